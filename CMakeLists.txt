@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.20)
+project(ovaldem VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the solver is only meaningful optimised.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Warnings on everywhere; no fused multiply-add contraction so that results do
+# not depend on what the compiler chooses to fuse (determinism, STYLE.md).
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+
+option(OVALDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OVALDEM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+
+add_subdirectory(solver)
+add_subdirectory(render)
+add_subdirectory(apps)
+
+if(OVALDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# The off-screen renderer (OSMesa, libpng, FFmpeg) arrives with issue 5.

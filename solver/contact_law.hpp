@@ -1,0 +1,66 @@
+#pragma once
+// The paper's contact law (section 2, Fig. 3): a Voigt model (spring + dashpot)
+// in the normal and in the tangential direction, and a Coulomb slider
+// |Ft| <= c + Fn tan(phi_mu). The law never sees shapes (STYLE.md habit 1):
+// it takes the overlap, its rate and the tangential velocity from the contact
+// geometry and returns the force magnitudes.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ovaldem {
+
+// Parameters as the user gives them; Table 1 of the paper by default.
+struct ContactParams {
+  double kn = 6.6e7;          // normal spring [N/m]
+  double kt = 6.6e7;          // tangential spring [N/m]
+  double eta_n = 200.0;       // normal dashpot [N s/m]
+  double eta_t = 0.8;         // tangential dashpot [N s/m]
+  double friction_deg = 27.0; // inter-particle friction angle phi_mu [deg]
+  double cohesion = 0.0;      // c [N]; zero in the paper
+  // The Voigt element can pull while the overlap closes fast; a granular
+  // contact cannot. true: Fn = max(0, kn*delta + eta_n*ddelta/dt).
+  bool no_tension = true;
+};
+
+// Validated, precomputed form used in the inner loop.
+struct ContactLaw {
+  double kn, kt, eta_n, eta_t, mu, cohesion, inv_kt;
+  bool no_tension;
+
+  // Throws std::invalid_argument naming the offending parameter.
+  explicit ContactLaw(const ContactParams& p);
+};
+
+struct ContactForce {
+  double normal;      // Fn >= 0 (no_tension), pushes the pair apart [N]
+  double tangential;  // Ft along the contact tangent t, acting on the first body [N]
+};
+
+// overlap: delta > 0 [m]; approach_rate: d(delta)/dt [m/s];
+// slip_rate: tangential velocity of the second body relative to the first at
+// the contact point, along t [m/s]; spring: the incremental tangential spring
+// elongation carried by the contact [m], updated here.
+//
+// The tangential spring is stored as a scalar along the current tangent: in
+// 2D that is the incremental spring rotated into the new tangent each step
+// with its length kept.
+inline ContactForce contact_force(const ContactLaw& law, double overlap,
+                                  double approach_rate, double slip_rate,
+                                  double dt, double& spring) {
+  double fn = law.kn * overlap + law.eta_n * approach_rate;
+  if (law.no_tension) fn = std::max(fn, 0.0);
+  spring += slip_rate * dt;
+  double ft = law.kt * spring + law.eta_t * slip_rate;
+  const double limit = law.cohesion + law.mu * std::max(fn, 0.0);
+  if (std::abs(ft) > limit) {
+    // Slider active: the force sits on the Coulomb limit and the spring is
+    // reset to carry exactly that force (Cundall & Strack 1979).
+    ft = std::copysign(limit, ft);
+    spring = ft * law.inv_kt;
+  }
+  return {fn, ft};
+}
+
+}  // namespace ovaldem

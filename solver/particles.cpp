@@ -1,0 +1,56 @@
+#include "solver/particles.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace ovaldem {
+
+std::size_t Particles::add(double px, double py, double angle, double a, double b,
+                           double rho, double thickness) {
+  const std::size_t i = size();
+  id.push_back(static_cast<std::int32_t>(i));
+  x.push_back(px);
+  y.push_back(py);
+  theta.push_back(angle);
+  vx.push_back(0.0);
+  vy.push_back(0.0);
+  omega.push_back(0.0);
+  fx.push_back(0.0);
+  fy.push_back(0.0);
+  torque.push_back(0.0);
+  const double m = rho * std::numbers::pi * a * b * thickness;
+  const double inertia_i = m * (a * a + b * b) / 4.0;  // ellipse; disk: m r^2 / 2
+  mass.push_back(m);
+  inertia.push_back(inertia_i);
+  inv_mass.push_back(1.0 / m);
+  inv_inertia.push_back(1.0 / inertia_i);
+  semi_major.push_back(a);
+  semi_minor.push_back(b);
+  cos_t.push_back(1.0);
+  sin_t.push_back(0.0);
+  m11.push_back(a * a);
+  m12.push_back(0.0);
+  m22.push_back(b * b);
+  refresh_orientation(i);
+  return i;
+}
+
+void Particles::refresh_orientation(std::size_t i) {
+  const double c = std::cos(theta[i]);
+  const double s = std::sin(theta[i]);
+  const double a2 = semi_major[i] * semi_major[i];
+  const double b2 = semi_minor[i] * semi_minor[i];
+  cos_t[i] = c;
+  sin_t[i] = s;
+  m11[i] = a2 * c * c + b2 * s * s;
+  m22[i] = a2 * s * s + b2 * c * c;
+  m12[i] = (a2 - b2) * c * s;
+}
+
+bool Particles::all_disks() const {
+  for (std::size_t i = 0; i < size(); ++i)
+    if (semi_major[i] != semi_minor[i]) return false;
+  return true;
+}
+
+}  // namespace ovaldem

@@ -1,0 +1,57 @@
+#pragma once
+// Particle state as a structure of arrays (STYLE.md habit 4): what the contact
+// loop and the integrator touch every step is contiguous.
+//
+// Units SI, 2D per unit thickness: a particle is a cylinder `thickness` long
+// out of plane, so its mass is rho * area * thickness and every force is a
+// force on that length (DESIGN.md "Physics").
+//
+// Every element is an ellipse with semi-axes a >= b; a disk is a == b. The
+// auxiliary circle of the paper (section 2) is the circle of radius a.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace ovaldem {
+
+struct Particles {
+  // Stable identity: contact history is keyed by it, never by array slot.
+  std::vector<std::int32_t> id;
+
+  // Kinematics. Velocities are leapfrog half-step values v(t - dt/2).
+  std::vector<double> x, y, theta;    // centre [m], orientation of the long axis [rad]
+  std::vector<double> vx, vy, omega;  // [m/s], [rad/s]
+
+  // Accumulated this step.
+  std::vector<double> fx, fy, torque;  // [N], [N m] (per unit thickness t)
+
+  // Inertia. inv_mass == 0 or inv_inertia == 0 lock translation or rotation.
+  std::vector<double> mass, inertia;
+  std::vector<double> inv_mass, inv_inertia;
+
+  // Shape.
+  std::vector<double> semi_major, semi_minor;  // a >= b [m]
+  // Orientation cache kept in step with theta, so that the inner loop needs no
+  // trigonometry: (cos, sin) of theta and the shape matrix
+  // M = R diag(a^2, b^2) R^T, whose quadratic form n^T M n is the squared
+  // support half-width of the ellipse in direction n.
+  std::vector<double> cos_t, sin_t;
+  std::vector<double> m11, m12, m22;
+
+  std::size_t size() const { return x.size(); }
+
+  // Append an ellipse with semi-axes a >= b (a == b: a disk) of density rho
+  // [kg/m^3] and out-of-plane thickness [m]. Returns its index.
+  std::size_t add(double x, double y, double theta, double a, double b,
+                  double rho, double thickness);
+
+  // Recompute cos_t, sin_t and the shape matrix of particle i from theta.
+  void refresh_orientation(std::size_t i);
+
+  // True when every element is a disk: the solver then runs its closed-form
+  // disk kernels only.
+  bool all_disks() const;
+};
+
+}  // namespace ovaldem

@@ -1,0 +1,42 @@
+#pragma once
+// A rigid horizontal plate: an infinite line y = const across the periodic
+// cell (the bottom and top of the paper's specimen). It touches particles
+// through the same contact law as particle pairs and records the force the
+// particles exert on it every step.
+
+#include <cstdint>
+#include <vector>
+
+namespace ovaldem {
+
+enum class PlateDrive {
+  Fixed,     // does not move
+  Velocity,  // moves with the prescribed (vx, vy)
+  Stress,    // servo: vy follows the error in normal stress; vx prescribed
+};
+
+struct Plate {
+  bool active = false;
+  PlateDrive drive = PlateDrive::Fixed;
+  double y = 0.0;               // height of the line [m]
+  double x = 0.0;               // horizontal travel since creation [m]
+  double vx = 0.0, vy = 0.0;    // [m/s]
+
+  // Stress servo (drive == Stress): the plate moves towards the specimen while
+  // the normal stress it feels is below target, away from it when above:
+  // |vy| = min(max_speed, gain * |sigma - target|).
+  double target_stress = 0.0;   // [Pa] compressive positive
+  double servo_gain = 0.0;      // [m/(s Pa)]
+  double max_speed = 0.0;       // [m/s]
+
+  // Force the particles exerted on the plate in the last step [N per unit
+  // thickness]; fy > 0 pushes the plate up.
+  double fx = 0.0, fy = 0.0;
+  int contacts = 0;
+
+  // Contact history, one entry per particle slot (stable ids are slots).
+  std::vector<double> spring;
+  std::vector<std::uint8_t> touching;
+};
+
+}  // namespace ovaldem

@@ -1,0 +1,58 @@
+#include "solver/scenes.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "solver/measures.hpp"
+#include "solver/random.hpp"
+
+namespace ovaldem {
+
+World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
+  if (spec.count <= 0) throw std::invalid_argument("element count must be > 0");
+  if (!(spec.d_min > 0.0) || !(spec.d_max >= spec.d_min))
+    throw std::invalid_argument("element diameters need 0 < d_min <= d_max");
+  if (!(spec.flatness > 0.0) || spec.flatness > 1.0)
+    throw std::invalid_argument("flatness ratio must lie in (0, 1]");
+
+  Random rng(spec.seed);
+  const double sq = std::sqrt(spec.flatness);
+  const double a_max = 0.5 * spec.d_max / sq;
+  const double spacing = 2.0 * a_max * 1.05;  // auxiliary circles never touch
+  const int columns = static_cast<int>(std::floor(params.width / spacing));
+  if (columns < 1) throw std::invalid_argument("cell narrower than one element");
+  const double pitch = params.width / columns;
+
+  Particles p;
+  for (int k = 0; k < spec.count; ++k) {
+    const double d = rng.uniform(spec.d_min, spec.d_max);
+    const double a = 0.5 * d / sq, b = 0.5 * d * sq;
+    const int row = k / columns, col = k % columns;
+    const double room = 0.5 * (pitch - 2.0 * a);  // free play inside the site
+    const double x = (col + 0.5) * pitch + rng.uniform(-room, room);
+    const double y = (row + 0.5) * spacing;
+    const double theta = spec.flatness < 1.0 ? rng.uniform(0.0, std::numbers::pi) : 0.0;
+    const std::size_t i = p.add(x, y, theta, a, b, params.density, params.thickness);
+    p.vx[i] = rng.uniform(-0.025, 0.025);
+  }
+  World world(params, std::move(p));
+  world.bottom().active = true;
+  world.bottom().drive = PlateDrive::Fixed;
+  world.bottom().y = 0.0;
+  return world;
+}
+
+long settle(World& world, double ke_per_element, long max_steps) {
+  const double threshold = ke_per_element * static_cast<double>(world.particles().size());
+  long steps = 0;
+  while (steps < max_steps) {
+    const long chunk = std::min<long>(1000, max_steps - steps);
+    world.run(chunk);
+    steps += chunk;
+    if (kinetic_energy(world.particles()) < threshold) break;
+  }
+  return steps;
+}
+
+}  // namespace ovaldem
