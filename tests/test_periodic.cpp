@@ -1,0 +1,94 @@
+// Periodic wrap: a contact across the x boundary of the cell gives the same
+// forces, step by step, as the same pair in the middle of the cell.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "helpers.hpp"
+#include "solver/scenes.hpp"
+
+namespace ovaldem {
+namespace {
+
+// Two touching disks with a relative sliding velocity and spins, their
+// midpoint at x = mid (wrapped into the cell).
+World sliding_pair(double mid) {
+  WorldParams w = test::no_gravity();
+  Particles p;
+  const double r1 = 1.4e-3, r2 = 1.7e-3, gap = -2e-6;  // overlapping by 2 um
+  const double half = 0.5 * (r1 + r2 + gap);
+  const double c = std::cos(0.6), s = std::sin(0.6);  // the line of centres is oblique
+  auto wrap = [&](double x) { return x - w.width * std::floor(x / w.width); };
+  p.add(wrap(mid - half * c), 0.05 - half * s, 0.0, r1, r1, w.density, w.thickness);
+  p.add(wrap(mid + half * c), 0.05 + half * s, 0.0, r2, r2, w.density, w.thickness);
+  p.vx[0] = 0.01;
+  p.vy[0] = -0.02;
+  p.omega[0] = 3.0;
+  p.vx[1] = -0.015;
+  p.omega[1] = -5.0;
+  return World(w, std::move(p));
+}
+
+TEST(Periodic, ContactAcrossTheBoundaryMatchesTheInterior) {
+  World inside = sliding_pair(0.04);
+  World across = sliding_pair(0.0);  // the pair straddles x = 0 = width
+  ASSERT_LT(across.particles().x[1], 0.01);
+  ASSERT_GT(across.particles().x[0], 0.07);
+  int loaded_steps = 0;
+  for (int s = 0; s < 200; ++s) {
+    inside.step();
+    across.step();
+    const Particles& a = inside.particles();
+    const Particles& b = across.particles();
+    const double scale = std::abs(a.fx[0]) + std::abs(a.fy[0]) + 1e-30;
+    if (a.fx[0] != 0.0) ++loaded_steps;
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(a.fx[i], b.fx[i], 1e-9 * scale) << "step " << s;
+      EXPECT_NEAR(a.fy[i], b.fy[i], 1e-9 * scale) << "step " << s;
+      EXPECT_NEAR(a.torque[i], b.torque[i], 1e-9 * scale * 2e-3) << "step " << s;
+    }
+  }
+  EXPECT_GE(loaded_steps, 5);  // the pair really was in contact
+}
+
+// The whole free-fall bed moved by half the cell: every contact that crossed
+// the boundary is now interior and the other way round; forces must not care.
+TEST(Periodic, ShiftedBedHasTheSameForces) {
+  World world = make_free_fall(WorldParams{}, AssemblySpec{});
+  world.run(60000);  // the lower layers have landed and are in contact
+  World shifted = world;
+  for (double& x : shifted.particles().x) x += 0.5 * world.params().width;
+  world.step();
+  shifted.step();
+  const Particles& a = world.particles();
+  const Particles& b = shifted.particles();
+  double scale = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) scale = std::max(scale, std::abs(a.fy[i]));
+  int loaded = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a.fx[i] != 0.0) ++loaded;
+    EXPECT_NEAR(a.fx[i], b.fx[i], 1e-7 * scale) << "element " << i;
+    EXPECT_NEAR(a.fy[i], b.fy[i], 1e-7 * scale) << "element " << i;
+    EXPECT_NEAR(a.torque[i], b.torque[i], 1e-7 * scale * 1.8e-3) << "element " << i;
+  }
+  EXPECT_GT(loaded, 300);
+  EXPECT_EQ(world.contact_count(), shifted.contact_count());
+}
+
+TEST(Periodic, ElementsLeavingTheCellReenterOnTheOtherSide) {
+  WorldParams w = test::no_gravity();
+  Particles p;
+  p.add(0.079, 0.05, 0.0, 1.5e-3, 1.5e-3, w.density, w.thickness);
+  p.vx[0] = 1.0;
+  World world(w, std::move(p));
+  world.run(2001);  // 4 mm to the right: x = 0.083 -> 0.003 after the wrap
+  world.run(1);     // (positions are wrapped when the neighbour list rebuilds)
+  const double x = world.particles().x[0];
+  EXPECT_GE(x, 0.0);
+  EXPECT_NEAR(x, 0.079 + 2002 * w.dt * 1.0 - w.width, 1e-12);
+}
+
+}  // namespace
+}  // namespace ovaldem
