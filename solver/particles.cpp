@@ -36,8 +36,10 @@ std::size_t Particles::add(double px, double py, double angle, double a, double 
 }
 
 void Particles::refresh_orientation(std::size_t i) {
-  const double c = std::cos(theta[i]);
-  const double s = std::sin(theta[i]);
+  set_pose(i, std::cos(theta[i]), std::sin(theta[i]));
+}
+
+void Particles::set_pose(std::size_t i, double c, double s) {
   const double a2 = semi_major[i] * semi_major[i];
   const double b2 = semi_minor[i] * semi_minor[i];
   cos_t[i] = c;

@@ -48,6 +48,9 @@ struct Particles {
 
   // Recompute cos_t, sin_t and the shape matrix of particle i from theta.
   void refresh_orientation(std::size_t i);
+  // Set the cache of particle i to the long-axis direction (c, s), a unit
+  // vector, without touching theta (the integrator rotates it incrementally).
+  void set_pose(std::size_t i, double c, double s);
 
   // True when every element is a disk: the solver then runs its closed-form
   // disk kernels only.

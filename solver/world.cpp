@@ -49,6 +49,23 @@ struct DiskPairs {
   }
 };
 
+// Narrow phase for assemblies with ovals: the paper's two steps (section 2).
+// Auxiliary circles first; the exact ellipse test only for pairs whose
+// auxiliary circles touch. Disk pairs keep the closed form.
+struct EllipsePairs {
+  static bool collide(const Particles& p, std::size_t i, std::size_t j, double dx, double dy,
+                      PairRecord& r, ContactGeometry& g) {
+    const double ai = p.semi_major[i], aj = p.semi_major[j];
+    const bool disk_i = ai == p.semi_minor[i], disk_j = aj == p.semi_minor[j];
+    if (disk_i && disk_j) return collide_disk_disk(dx, dy, ai, aj, g);
+    const double reach = ai + aj;
+    if (dx * dx + dy * dy >= reach * reach) return false;  // auxiliary circles apart
+    const EllipsePose pi{p.m11[i], p.m12[i], p.m22[i], p.cos_t[i], p.sin_t[i]};
+    const EllipsePose pj{p.m11[j], p.m12[j], p.m22[j], p.cos_t[j], p.sin_t[j]};
+    return collide_ellipse_ellipse(dx, dy, pi, pj, r.nx, r.ny, !r.touching, g);
+  }
+};
+
 }  // namespace
 
 World::World(const WorldParams& params, Particles particles)
@@ -95,7 +112,7 @@ void World::step() {
 
   // Narrow phase and contact forces.
   if (disks_only_) pair_forces<DiskPairs>();
-  else throw std::logic_error("oval elements need the ellipse narrow phase (issue 3)");
+  else pair_forces<EllipsePairs>();
 
   // Plates.
   if (bottom_.active) plate_forces(bottom_, -1);
@@ -185,7 +202,9 @@ void World::integrate() {
     p_.x[i] += p_.vx[i] * dt;
     p_.y[i] += p_.vy[i] * dt;
     p_.omega[i] += p_.torque[i] * p_.inv_inertia[i] * dt;
-    p_.theta[i] += p_.omega[i] * dt;
+    const double turn = p_.omega[i] * dt;
+    p_.theta[i] += turn;
+    if (!disks_only_ && p_.semi_major[i] != p_.semi_minor[i]) rotate_pose(i, turn);
     checksum += p_.x[i] + p_.y[i] + p_.omega[i];
   }
   if (!std::isfinite(checksum)) {
@@ -193,6 +212,19 @@ void World::integrate() {
     msg << "numerical blow-up at step " << steps_ << ": a position or velocity is not finite";
     throw NumericalBlowup(msg.str());
   }
+}
+
+void World::rotate_pose(std::size_t i, double turn) {
+  // Rotate (cos, sin) by the small angle `turn` (|turn| << 1e-2 rad at any
+  // stable dt) by its Taylor series, so no trigonometry runs per step; the
+  // truncation error is below turn^6 / 720.
+  const double t2 = turn * turn;
+  const double ct = 1.0 - t2 * (0.5 - t2 / 24.0);
+  const double st = turn * (1.0 - t2 * (1.0 / 6.0 - t2 / 120.0));
+  const double c = p_.cos_t[i] * ct - p_.sin_t[i] * st;
+  const double s = p_.sin_t[i] * ct + p_.cos_t[i] * st;
+  const double renorm = 1.5 - 0.5 * (c * c + s * s);  // one Newton step to |(c, s)| = 1
+  p_.set_pose(i, c * renorm, s * renorm);
 }
 
 void World::drive_plate(Plate& plate, int side) {

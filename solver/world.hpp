@@ -67,6 +67,7 @@ class World {
   void pair_forces();
   void plate_forces(Plate& plate, int side);
   void integrate();
+  void rotate_pose(std::size_t i, double turn);
   void drive_plate(Plate& plate, int side);
 
   WorldParams params_;

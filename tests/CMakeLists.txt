@@ -14,6 +14,7 @@ ovaldem_test(test_periodic)
 ovaldem_test(test_energy)
 ovaldem_test(test_determinism)
 ovaldem_test(test_validation)
+ovaldem_test(test_ellipse_contact)
 
 if(OVALDEM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
