@@ -70,6 +70,113 @@ struct EllipsePose {
   double c, s;
 };
 
+// What a contact keeps from one step to the next to start the next search
+// near its answer: the last normal (or separating axis) and the reciprocals
+// 1/s_a, 1/s_b and 1/g'' there (0: unknown).
+struct ContactWarmStart {
+  double nx, ny;
+  double inv_sa = 0.0, inv_sb = 0.0, inv_g2 = 0.0;
+};
+
+namespace detail {
+
+// The gap g(u) of collide_ellipse_ellipse and its first two derivatives with
+// respect to the angle phi of u = (cos phi, sin phi), t = du/dphi = perp(u).
+// For each ellipse the support half-width s = sqrt(q), q = u^T M u, and with
+// p = u^T M t and r = t^T M t = trace(M) - q:
+//   s' = p / s,   s'' = (r - q - s'^2) / s.
+// In the (u, t) frame the support point is s u + s' t, and it moves along t
+// at the ellipse's radius of curvature there, rho = s + s''.
+struct GapLocal {
+  double g, g1, g2;
+  double sa, sa1, rho_a, inv_sa;
+  double sb, sb1, rho_b, inv_sb;
+};
+
+// 1/sqrt(q) from a guess y of it, by the series (1 - e)^(-1/2) = 1 + e/2 +
+// 3e^2/8 + O(e^3), e = 1 - q y^2, when the guess is within 1e-5 (truncation
+// below 4e-16); else directly. A tracked contact's guess is last step's value.
+inline double rsqrt_near(double q, double y) {
+  const double e = 1.0 - q * y * y;
+  if (std::abs(e) > 1e-5) return 1.0 / std::sqrt(q);
+  return y * (1.0 + e * (0.5 + 0.375 * e));
+}
+
+// 1/x from a guess z of it: 1/(1 - e) = 1 + e + e^2 + O(e^3), e = 1 - x z.
+inline double reciprocal_near(double x, double z) {
+  const double e = 1.0 - x * z;
+  if (std::abs(e) > 1e-5) return 1.0 / x;
+  return z * (1.0 + e * (1.0 + e));
+}
+
+// guess_a, guess_b: 1/s of each ellipse at a nearby direction (0: none).
+inline GapLocal gap_local(double dx, double dy, const EllipsePose& a, const EllipsePose& b,
+                          double ux, double uy, double guess_a = 0.0, double guess_b = 0.0) {
+  const double xx = ux * ux, yy = uy * uy, xy = ux * uy, xmy = xx - yy;
+  const double qa = a.m11 * xx + 2.0 * a.m12 * xy + a.m22 * yy;
+  const double qb = b.m11 * xx + 2.0 * b.m12 * xy + b.m22 * yy;
+  const double pa = (a.m22 - a.m11) * xy + a.m12 * xmy;
+  const double pb = (b.m22 - b.m11) * xy + b.m12 * xmy;
+  const double ra = a.m11 + a.m22 - qa, rb = b.m11 + b.m22 - qb;
+  GapLocal L;
+  const double inv_a = rsqrt_near(qa, guess_a), inv_b = rsqrt_near(qb, guess_b);
+  L.inv_sa = inv_a;
+  L.inv_sb = inv_b;
+  L.sa = qa * inv_a;
+  L.sb = qb * inv_b;
+  L.sa1 = pa * inv_a;
+  L.sb1 = pb * inv_b;
+  const double sa2 = (ra - qa - L.sa1 * L.sa1) * inv_a;
+  const double sb2 = (rb - qb - L.sb1 * L.sb1) * inv_b;
+  L.rho_a = L.sa + sa2;
+  L.rho_b = L.sb + sb2;
+  const double dn = dx * ux + dy * uy, dt = dy * ux - dx * uy;
+  L.g = dn - L.sa - L.sb;
+  L.g1 = dt - L.sa1 - L.sb1;
+  L.g2 = -dn - sa2 - sb2;
+  return L;
+}
+
+inline double gap(double dx, double dy, const EllipsePose& a, const EllipsePose& b, double ux,
+                  double uy) {
+  const double xx = ux * ux, yy = uy * uy, xy2 = 2.0 * ux * uy;
+  return dx * ux + dy * uy - std::sqrt(a.m11 * xx + a.m12 * xy2 + a.m22 * yy) -
+         std::sqrt(b.m11 * xx + b.m12 * xy2 + b.m22 * yy);
+}
+
+// Below this Newton step [rad] the iteration is in its quadratic regime: one
+// step leaves an angle error ~1e-8 rad and the gap is its quadratic model's
+// maximum, exact to ~1e-20 m.
+constexpr double kFinalStep = 1e-4;
+
+// Finish from a point u where the Newton step `step` is small: rotate the
+// normal by it, take the gap as the quadratic model's maximum g + g1 step/2,
+// and move the support points A (of a, normal u) and A' (of b, normal -u)
+// along t by their radii of curvature times the step. Contact point: midway
+// between A and A'.
+inline bool finish(double dx, double dy, const GapLocal& L, double ux, double uy, double step,
+                   double inv_g2, ContactWarmStart& w, ContactGeometry& g) {
+  const double tx = -uy, ty = ux;
+  const double c = 1.0 - 0.5 * step * step;  // cos(step) to O(step^4); sin(step) ~ step
+  const double nx = c * ux + step * tx, ny = c * uy + step * ty;
+  w = {nx, ny, L.inv_sa, L.inv_sb, inv_g2};
+  const double gmax = L.g + 0.5 * L.g1 * step;
+  if (gmax > 0.0) return false;
+  // A = s_a u + (s_a' + step rho_a) t;  A' = d - s_b u - (s_b' + step rho_b) t.
+  const double mid_u = 0.5 * (L.sa - L.sb);
+  const double mid_t = 0.5 * (L.sa1 + step * L.rho_a - L.sb1 - step * L.rho_b);
+  g.nx = nx;
+  g.ny = ny;
+  g.overlap = -gmax;
+  g.ax = 0.5 * dx + mid_u * ux + mid_t * tx;
+  g.ay = 0.5 * dy + mid_u * uy + mid_t * ty;
+  g.bx = g.ax - dx;
+  g.by = g.ay - dy;
+  return true;
+}
+
+}  // namespace detail
+
 // Two ellipses; (dx, dy) = centre of b minus centre of a. Paper Fig. 4(b):
 // the common-normal method. For a unit direction n let A be the point of
 // ellipse a whose outward normal is n and A' the point of b whose outward
@@ -80,31 +187,45 @@ struct EllipsePose {
 // "AS and A'S' on the same line"). Its maximum over n is the distance of the
 // two ellipses when positive, and minus the penetration depth (the minimum
 // translation that separates them) when negative; the maximiser is the
-// contact normal. We find it by Newton's method on the normal's angle,
-// with the analytic first and second derivatives, a step cap and step
-// halving (monotone ascent), from the best of a few starts.
+// contact normal. We find it by Newton's method on the normal's angle with
+// the analytic first and second derivatives.
 //
-// (nx, ny): in, the previous normal or separating axis of this pair (warm
-// start); out, the new one. `fresh`: the pair was not touching last step, so
-// also try the short-axis directions as starts. Any direction with g > 0 is a
-// separating axis and ends the test at once (cheap rejection).
+// w: in, the previous normal or separating axis of this pair and the
+// reciprocals there (warm start); out, the new ones. `fresh`: the pair was
+// not touching last step.
+//  - A touching pair is tracked: from last step's normal, one Newton step
+//    (the normal turns by ~omega dt, far below kFinalStep), with the square
+//    roots and divisions refined from last step's reciprocals: no sqrt, no
+//    division on this path.
+//  - Otherwise, or when the step is large: cheap rejection first (any
+//    direction with g > 0 is a separating axis: the last one, the line of
+//    centres, the normals of the flat sides), then Newton ascent from the
+//    best start with a step cap and step halving (never descending).
 // Iterations are bounded; the result is never NaN.
 inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a,
-                                    const EllipsePose& b, double& nx, double& ny, bool fresh,
+                                    const EllipsePose& b, ContactWarmStart& w, bool fresh,
                                     ContactGeometry& g) {
-  auto gap = [&](double ux, double uy) {
-    return dx * ux + dy * uy -
-           std::sqrt(a.m11 * ux * ux + 2.0 * a.m12 * ux * uy + a.m22 * uy * uy) -
-           std::sqrt(b.m11 * ux * ux + 2.0 * b.m12 * ux * uy + b.m22 * uy * uy);
-  };
+  using namespace detail;
+  double ux = w.nx, uy = w.ny;
+  if (!fresh) {
+    const GapLocal L = gap_local(dx, dy, a, b, ux, uy, w.inv_sa, w.inv_sb);
+    if (L.g2 < 0.0) {
+      const double inv_g2 = reciprocal_near(L.g2, w.inv_g2);
+      const double step = -L.g1 * inv_g2;
+      if (std::abs(step) < kFinalStep) return finish(dx, dy, L, ux, uy, step, inv_g2, w, g);
+    }
+    if (L.g > 0.0) return false;  // last step's normal still separates them
+  }
+  double& nx = w.nx;
+  double& ny = w.ny;
+
   // Starts: the warm normal and the line of centres.
-  double ux = nx, uy = ny;
-  double best = gap(ux, uy);
+  double best = gap(dx, dy, a, b, ux, uy);
   if (best > 0.0) return false;
   const double dist = std::sqrt(dx * dx + dy * dy);
   if (dist > 0.0) {
     const double cx = dx / dist, cy = dy / dist;
-    const double gc = gap(cx, cy);
+    const double gc = gap(dx, dy, a, b, cx, cy);
     if (gc > 0.0) {
       nx = cx;
       ny = cy;
@@ -117,47 +238,29 @@ inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a,
     for (const EllipsePose* e : {&a, &b}) {
       double sx = -e->s, sy = e->c;
       if (sx * dx + sy * dy < 0.0) { sx = -sx; sy = -sy; }
-      const double gs = gap(sx, sy);
+      const double gs = gap(dx, dy, a, b, sx, sy);
       if (gs > 0.0) { nx = sx; ny = sy; return false; }
       if (gs > best) { best = gs; ux = sx; uy = sy; }
     }
   }
 
-  // Newton ascent on the angle phi of u = (cos phi, sin phi), t = du/dphi.
-  // With q = u^T M u, p = u^T M t, r = t^T M t and s = sqrt(q):
-  //   s' = p / s,   s'' = (r - q) / s - p^2 / s^3.
-  struct Local { double g, g1, g2; };
-  auto local = [&](double vx, double vy) {
-    const double tx = -vy, ty = vx;
-    const double qa = a.m11 * vx * vx + 2.0 * a.m12 * vx * vy + a.m22 * vy * vy;
-    const double pa = a.m11 * vx * tx + a.m12 * (vx * ty + vy * tx) + a.m22 * vy * ty;
-    const double ra = a.m11 * tx * tx + 2.0 * a.m12 * tx * ty + a.m22 * ty * ty;
-    const double qb = b.m11 * vx * vx + 2.0 * b.m12 * vx * vy + b.m22 * vy * vy;
-    const double pb = b.m11 * vx * tx + b.m12 * (vx * ty + vy * tx) + b.m22 * vy * ty;
-    const double rb = b.m11 * tx * tx + 2.0 * b.m12 * tx * ty + b.m22 * ty * ty;
-    const double sa = std::sqrt(qa), sb = std::sqrt(qb);
-    const double dn = dx * vx + dy * vy, dt = dx * tx + dy * ty;
-    return Local{dn - sa - sb, dt - pa / sa - pb / sb,
-                 -dn - (ra - qa) / sa + pa * pa / (qa * sa) - (rb - qb) / sb + pb * pb / (qb * sb)};
-  };
-  constexpr double kMaxStep = 0.3;     // rad
-  constexpr double kTolerance = 1e-10; // rad
-  Local here = local(ux, uy);
+  constexpr double kMaxStep = 0.3;  // rad
+  GapLocal here = gap_local(dx, dy, a, b, ux, uy);
   for (int iter = 0; iter < 40; ++iter) {
     double step = here.g2 < 0.0 ? -here.g1 / here.g2 : std::copysign(kMaxStep, here.g1);
     step = std::clamp(step, -kMaxStep, kMaxStep);
-    if (std::abs(step) < kTolerance) break;
+    if (here.g2 < 0.0 && std::abs(step) < kFinalStep) break;
     // Move along the tangent and renormalise (a rotation by atan(step)).
     double vx, vy;
-    Local there;
-    for (;;) {
+    GapLocal there;
+    for (int halving = 0;; ++halving) {
       vx = ux - step * uy;
       vy = uy + step * ux;
       const double inv = 1.0 / std::sqrt(vx * vx + vy * vy);
       vx *= inv;
       vy *= inv;
-      there = local(vx, vy);
-      if (there.g >= here.g || std::abs(step) < kTolerance) break;
+      there = gap_local(dx, dy, a, b, vx, vy);
+      if (there.g >= here.g || halving == 30) break;
       step *= 0.5;  // overshot: halve the step, never descend
     }
     ux = vx;
@@ -169,24 +272,9 @@ inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a,
       return false;
     }
   }
-
-  nx = ux;
-  ny = uy;
-  const double qa = a.m11 * ux * ux + 2.0 * a.m12 * ux * uy + a.m22 * uy * uy;
-  const double qb = b.m11 * ux * ux + 2.0 * b.m12 * ux * uy + b.m22 * uy * uy;
-  const double sa = std::sqrt(qa), sb = std::sqrt(qb);
-  // Support points A (of a, normal u) and A' (of b, normal -u), relative to
-  // the centre of a; the contact point is midway between them.
-  const double ax = (a.m11 * ux + a.m12 * uy) / sa, ay = (a.m12 * ux + a.m22 * uy) / sa;
-  const double bx = dx - (b.m11 * ux + b.m12 * uy) / sb, by = dy - (b.m12 * ux + b.m22 * uy) / sb;
-  g.nx = ux;
-  g.ny = uy;
-  g.overlap = -here.g;
-  g.ax = 0.5 * (ax + bx);
-  g.ay = 0.5 * (ay + by);
-  g.bx = g.ax - dx;
-  g.by = g.ay - dy;
-  return true;
+  const double inv_g2 = 1.0 / here.g2;
+  const double step = here.g2 < 0.0 ? std::clamp(-here.g1 * inv_g2, -kFinalStep, kFinalStep) : 0.0;
+  return finish(dx, dy, here, ux, uy, step, inv_g2, w, g);
 }
 
 }  // namespace ovaldem

@@ -17,7 +17,8 @@ std::uint64_t pair_key(std::int32_t id_a, std::int32_t id_b) {
 
 struct History {
   std::uint64_t key;
-  double spring, nx, ny;
+  double spring;
+  ContactWarmStart warm;
 };
 
 }  // namespace
@@ -46,7 +47,7 @@ void NeighborList::rebuild(Particles& p) {
   std::vector<History> history;
   history.reserve(pairs_.size());
   for (const PairRecord& r : pairs_)
-    if (r.touching) history.push_back({pair_key(p.id[r.i], p.id[r.j]), r.spring, r.nx, r.ny});
+    if (r.touching) history.push_back({pair_key(p.id[r.i], p.id[r.j]), r.spring, r.warm});
   std::sort(history.begin(), history.end(),
             [](const History& a, const History& b) { return a.key < b.key; });
   pairs_.clear();
@@ -107,16 +108,14 @@ void NeighborList::rebuild(Particles& p) {
     const double dy = p.y[b] - p.y[a];
     const double reach = p.semi_major[a] + p.semi_major[b] + skin_;
     if (dx * dx + dy * dy >= reach * reach) return;
-    PairRecord r{a, b, shift, 0.0, dx, dy, false};
     const double len = std::sqrt(dx * dx + dy * dy);
-    if (len > 0.0) { r.nx = dx / len; r.ny = dy / len; } else { r.nx = 1.0; r.ny = 0.0; }
+    PairRecord r{a, b, shift, 0.0, {len > 0.0 ? dx / len : 1.0, len > 0.0 ? dy / len : 0.0}, false};
     const std::uint64_t key = pair_key(p.id[a], p.id[b]);
     auto it = std::lower_bound(history.begin(), history.end(), key,
                                [](const History& h, std::uint64_t k) { return h.key < k; });
     if (it != history.end() && it->key == key) {
       r.spring = it->spring;
-      r.nx = it->nx;
-      r.ny = it->ny;
+      r.warm = it->warm;
       r.touching = true;
     }
     pairs_.push_back(r);

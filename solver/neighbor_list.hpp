@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/collide.hpp"
 #include "solver/particles.hpp"
 
 namespace ovaldem {
@@ -20,8 +21,8 @@ struct PairRecord {
   std::int32_t i, j;   // particle slots; j's image near i is at x[j] + shift
   double shift;        // periodic image offset of j [m]: 0 or +-width
   double spring;       // tangential spring elongation [m] (contact_law.hpp)
-  double nx, ny;       // last common normal, i -> j (warm start for ellipses)
-  bool touching;       // in contact at the last force evaluation
+  ContactWarmStart warm;  // last common normal i -> j and friends (ellipses)
+  bool touching;          // in geometric contact at the last force evaluation
 };
 
 class NeighborList {

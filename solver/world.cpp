@@ -62,7 +62,7 @@ struct EllipsePairs {
     if (dx * dx + dy * dy >= reach * reach) return false;  // auxiliary circles apart
     const EllipsePose pi{p.m11[i], p.m12[i], p.m22[i], p.cos_t[i], p.sin_t[i]};
     const EllipsePose pj{p.m11[j], p.m12[j], p.m22[j], p.cos_t[j], p.sin_t[j]};
-    return collide_ellipse_ellipse(dx, dy, pi, pj, r.nx, r.ny, !r.touching, g);
+    return collide_ellipse_ellipse(dx, dy, pi, pj, r.warm, !r.touching, g);
   }
 };
 
@@ -140,8 +140,6 @@ void World::pair_forces() {
       continue;
     }
     if (g.overlap > overlap_limit_) overlap_blowup(g.overlap, overlap_limit_, p_.id[i], p_.id[j]);
-    r.nx = g.nx;
-    r.ny = g.ny;
     if (!r.touching) r.spring = 0.0;  // a new contact starts unloaded
     r.touching = true;
     const ContactKinematics k =

@@ -15,6 +15,7 @@ ovaldem_test(test_energy)
 ovaldem_test(test_determinism)
 ovaldem_test(test_validation)
 ovaldem_test(test_ellipse_contact)
+ovaldem_test(test_oval_dynamics)
 
 if(OVALDEM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -33,9 +33,9 @@ double touching_distance(const test::Ellipse& a, const test::Ellipse& b, double 
   double lo = 0.0, hi = a.A + b.A;
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
-    double nx = ex, ny = ey;
+    ContactWarmStart w{ex, ey};
     ContactGeometry g{};
-    (collide_ellipse_ellipse(mid * ex, mid * ey, pose_of(a), pose_of(b), nx, ny, true, g) ? lo : hi) = mid;
+    (collide_ellipse_ellipse(mid * ex, mid * ey, pose_of(a), pose_of(b), w, true, g) ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -48,11 +48,11 @@ struct Errors {
 constexpr double kEquivalentDiameter = 3e-3;
 
 // Judge one call of the solver against the reference.
-void check_pair(const test::Ellipse& a, const test::Ellipse& b, double dx, double dy, double nx,
-                double ny, bool fresh, Errors& e) {
+void check_pair(const test::Ellipse& a, const test::Ellipse& b, double dx, double dy,
+                ContactWarmStart w, bool fresh, Errors& e) {
   const test::ReferenceContact ref = test::reference_contact(a, b, dx, dy);
   ContactGeometry g{};
-  const bool hit = collide_ellipse_ellipse(dx, dy, pose_of(a), pose_of(b), nx, ny, fresh, g);
+  const bool hit = collide_ellipse_ellipse(dx, dy, pose_of(a), pose_of(b), w, fresh, g);
   ++e.pairs;
   if (std::abs(ref.signed_distance) < 1e-9 * kEquivalentDiameter) {
     ++e.excused;
@@ -74,9 +74,15 @@ void check_pair(const test::Ellipse& a, const test::Ellipse& b, double dx, doubl
   EXPECT_TRUE(std::isfinite(g.overlap) && std::isfinite(g.ax) && std::isfinite(g.bx));
 }
 
+enum class Start {
+  Fresh,     // a new pair: the line of centres
+  Stale,     // a normal 1e-3 rad off and no reciprocals: the robust search
+  Tracking,  // last step's full warm start (poses turned by 1e-5 rad since)
+};
+
 // Random pairs around contact: overlaps and gaps up to 5% of the smaller
 // short semi-axis, one in five within 1e-6 d of tangency.
-Errors random_pairs(int count, double flat_lo, double flat_hi, std::uint64_t seed, bool warm) {
+Errors random_pairs(int count, double flat_lo, double flat_hi, std::uint64_t seed, Start start) {
   Random rng(seed);
   Errors e;
   for (int k = 0; k < count; ++k) {
@@ -89,14 +95,24 @@ Errors random_pairs(int count, double flat_lo, double flat_hi, std::uint64_t see
     const double offset = (k % 5 == 0) ? rng.uniform(-1e-6, 1e-6) * kEquivalentDiameter
                                        : rng.uniform(-0.05, 0.05) * b_min;
     const double dx = (touch + offset) * ex, dy = (touch + offset) * ey;
-    if (!warm) {
-      check_pair(a, b, dx, dy, ex, ey, true, e);  // a new pair starts on the line of centres
-      continue;
+    if (start == Start::Fresh) {
+      check_pair(a, b, dx, dy, {ex, ey}, true, e);
+    } else if (start == Start::Stale) {
+      const test::ReferenceContact ref = test::reference_contact(a, b, dx, dy);
+      const double c = std::cos(1e-3), s = std::sin(1e-3);
+      check_pair(a, b, dx, dy, {ref.nx * c - ref.ny * s, ref.nx * s + ref.ny * c}, false, e);
+    } else {
+      // Last step: both turned back by 1e-5 rad, centres 1e-9 m closer.
+      test::Ellipse a0 = a, b0 = b;
+      a0.theta -= 1e-5;
+      b0.theta += 1e-5;
+      const double back = 1.0 - 1e-9 / std::hypot(dx, dy);
+      ContactWarmStart w{ex, ey};
+      ContactGeometry g0{};
+      const bool touching =
+          collide_ellipse_ellipse(dx * back, dy * back, pose_of(a0), pose_of(b0), w, true, g0);
+      check_pair(a, b, dx, dy, w, !touching, e);
     }
-    // Tracking: last step's normal, 1e-3 rad off the present one.
-    const test::ReferenceContact ref = test::reference_contact(a, b, dx, dy);
-    const double c = std::cos(1e-3), s = std::sin(1e-3);
-    check_pair(a, b, dx, dy, ref.nx * c - ref.ny * s, ref.nx * s + ref.ny * c, false, e);
   }
   return e;
 }
@@ -113,15 +129,19 @@ void report_and_check(const char* what, const Errors& e) {
 }
 
 TEST(EllipseContact, MatchesIndependentReferenceOnRandomPairs) {
-  report_and_check("flatness 0.3-1.0, fresh", random_pairs(10000, 0.3, 1.0, 11, false));
+  report_and_check("flatness 0.3-1.0, fresh   ", random_pairs(10000, 0.3, 1.0, 11, Start::Fresh));
 }
 
-TEST(EllipseContact, MatchesReferenceWhenWarmStarted) {
-  report_and_check("flatness 0.3-1.0, warm ", random_pairs(3000, 0.3, 1.0, 12, true));
+TEST(EllipseContact, MatchesReferenceFromAStaleNormal) {
+  report_and_check("flatness 0.3-1.0, stale   ", random_pairs(3000, 0.3, 1.0, 12, Start::Stale));
+}
+
+TEST(EllipseContact, MatchesReferenceWhenTracking) {
+  report_and_check("flatness 0.3-1.0, tracking", random_pairs(3000, 0.3, 1.0, 14, Start::Tracking));
 }
 
 TEST(EllipseContact, MatchesReferenceForVeryFlatElements) {
-  report_and_check("flatness 0.2-0.3, fresh", random_pairs(3000, 0.2, 0.3, 13, false));
+  report_and_check("flatness 0.2-0.3, fresh   ", random_pairs(3000, 0.2, 0.3, 13, Start::Fresh));
 }
 
 TEST(EllipseContact, NearParallelLongAxesSideBySide) {
@@ -141,9 +161,9 @@ TEST(EllipseContact, NearParallelLongAxesSideBySide) {
     const double c = std::cos(base), s = std::sin(base);
     const double along = side_by_side ? slide : sep, across = side_by_side ? sep : slide;
     const double dx = along * c - across * s, dy = along * s + across * c;
-    check_pair(a, b, dx, dy, dx / std::hypot(dx, dy), dy / std::hypot(dx, dy), true, e);
+    check_pair(a, b, dx, dy, {dx / std::hypot(dx, dy), dy / std::hypot(dx, dy)}, true, e);
   }
-  report_and_check("near-parallel          ", e);
+  report_and_check("near-parallel             ", e);
 }
 
 TEST(EllipseContact, FlatnessOneReproducesDisks) {
@@ -157,8 +177,8 @@ TEST(EllipseContact, FlatnessOneReproducesDisks) {
     const test::Ellipse ea{ra, ra, rng.uniform(0.0, 6.0)}, eb{rb, rb, rng.uniform(0.0, 6.0)};
     ContactGeometry disk{}, oval{};
     ASSERT_TRUE(collide_disk_disk(dx, dy, ra, rb, disk));
-    double nx = std::cos(phi + 0.3), ny = std::sin(phi + 0.3);
-    ASSERT_TRUE(collide_ellipse_ellipse(dx, dy, pose_of(ea), pose_of(eb), nx, ny, true, oval));
+    ContactWarmStart w{std::cos(phi + 0.3), std::sin(phi + 0.3)};
+    ASSERT_TRUE(collide_ellipse_ellipse(dx, dy, pose_of(ea), pose_of(eb), w, true, oval));
     const double scale = ra + rb;
     for (double diff : {oval.overlap - disk.overlap, oval.nx - disk.nx, oval.ny - disk.ny,
                         (oval.ax - disk.ax) / scale, (oval.ay - disk.ay) / scale,
