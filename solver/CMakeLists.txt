@@ -7,6 +7,9 @@ add_library(ovaldem_solver
   stability.cpp
   scenes.cpp
   measures.cpp
+  specimen.cpp
+  shear_test.cpp
+  state_io.cpp
 )
 target_include_directories(ovaldem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ovaldem_solver PUBLIC Eigen3::Eigen)

@@ -58,8 +58,10 @@ void NeighborList::rebuild(Particles& p) {
 
   double a_max = 0.0, y_min = p.y[0], y_max = p.y[0];
   for (std::size_t i = 0; i < n; ++i) {
-    p.x[i] -= width_ * std::floor(p.x[i] / width_);  // wrap into [0, width)
-    if (p.x[i] >= width_) p.x[i] = 0.0;              // guards the rounding edge
+    const double wraps = std::floor(p.x[i] / width_);  // wrap into [0, width)
+    p.x[i] -= width_ * wraps;
+    p.image[i] += static_cast<std::int32_t>(wraps);
+    if (p.x[i] >= width_) p.x[i] = 0.0;  // guards the rounding edge
     a_max = std::max(a_max, p.semi_major[i]);
     y_min = std::min(y_min, p.y[i]);
     y_max = std::max(y_max, p.y[i]);

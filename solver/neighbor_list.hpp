@@ -46,6 +46,7 @@ class NeighborList {
   long rebuild_count() const { return rebuilds_; }
 
  private:
+  friend class StateCodec;  // state_io.cpp
   double skin_, width_;
   long rebuilds_ = 0;
   std::vector<PairRecord> pairs_;

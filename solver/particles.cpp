@@ -11,6 +11,7 @@ std::size_t Particles::add(double px, double py, double angle, double a, double 
   id.push_back(static_cast<std::int32_t>(i));
   x.push_back(px);
   y.push_back(py);
+  image.push_back(0);
   theta.push_back(angle);
   vx.push_back(0.0);
   vy.push_back(0.0);
@@ -24,6 +25,7 @@ std::size_t Particles::add(double px, double py, double angle, double a, double 
   inertia.push_back(inertia_i);
   inv_mass.push_back(1.0 / m);
   inv_inertia.push_back(1.0 / inertia_i);
+  layer.push_back(kFree);
   semi_major.push_back(a);
   semi_minor.push_back(b);
   cos_t.push_back(1.0);

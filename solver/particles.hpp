@@ -15,12 +15,17 @@
 
 namespace ovaldem {
 
+enum Layer : std::uint8_t { kFree = 0, kBottomLayer = 1, kTopLayer = 2 };
+
 struct Particles {
   // Stable identity: contact history is keyed by it, never by array slot.
   std::vector<std::int32_t> id;
 
   // Kinematics. Velocities are leapfrog half-step values v(t - dt/2).
   std::vector<double> x, y, theta;    // centre [m], orientation of the long axis [rad]
+  // Periodic image: the unwrapped centre is x + image * width (LAMMPS-style
+  // image flags, counted when the neighbour list wraps x into the cell).
+  std::vector<std::int32_t> image;
   std::vector<double> vx, vy, omega;  // [m/s], [rad/s]
 
   // Accumulated this step.
@@ -29,6 +34,10 @@ struct Particles {
   // Inertia. inv_mass == 0 or inv_inertia == 0 lock translation or rotation.
   std::vector<double> mass, inertia;
   std::vector<double> inv_mass, inv_inertia;
+
+  // Rough boundary layers (DESIGN.md "Boundaries"): an element glued to a
+  // plate moves rigidly with it and does not turn. 0: free, else the Layer.
+  std::vector<std::uint8_t> layer;
 
   // Shape.
   std::vector<double> semi_major, semi_minor;  // a >= b [m]

@@ -29,10 +29,17 @@ struct Plate {
   double servo_gain = 0.0;      // [m/(s Pa)]
   double max_speed = 0.0;       // [m/s]
 
-  // Force the particles exerted on the plate in the last step [N per unit
-  // thickness]; fy > 0 pushes the plate up.
+  // Force the particles exerted on the plate line in the last step [N per
+  // unit thickness t]; fy > 0 pushes the plate up.
   double fx = 0.0, fy = 0.0;
   int contacts = 0;
+  // Force the free particles exerted on the elements glued to this plate
+  // (gravity excluded: the layer is driven, not free). The specimen's load
+  // on the boundary is (fx + layer_fx, fy + layer_fy).
+  double layer_fx = 0.0, layer_fy = 0.0;
+
+  double boundary_fx() const { return fx + layer_fx; }
+  double boundary_fy() const { return fy + layer_fy; }
 
   // Contact history, one entry per particle slot (stable ids are slots).
   std::vector<double> spring;

@@ -102,6 +102,13 @@ World::World(const WorldParams& params, Particles particles)
   }
 }
 
+void World::set_contact(const ContactParams& contact) {
+  law_ = ContactLaw(contact);
+  params_.contact = contact;
+  critical_dt_ = critical_time_step(p_, params_.contact, params_.wall);
+  if (params_.dt > critical_dt_) throw std::invalid_argument("time step above the critical step");
+}
+
 void World::step() {
   // Broad phase.
   if (neighbors_.stale(p_)) neighbors_.rebuild(p_);
@@ -117,6 +124,12 @@ void World::step() {
   // Plates.
   if (bottom_.active) plate_forces(bottom_, -1);
   if (top_.active) plate_forces(top_, +1);
+  if (stress_requested_) {
+    const double volume = params_.width * stress_height() * params_.thickness;
+    const auto& s = stress_sum_;
+    stress_ = {-s[0] / volume, -s[1] / volume, -0.5 * (s[2] + s[3]) / volume};
+    stress_requested_ = false;
+  }
 
   integrate();
   if (bottom_.active) drive_plate(bottom_, -1);
@@ -128,6 +141,8 @@ void World::step() {
 template <class Narrow>
 void World::pair_forces() {
   const double dt = params_.dt;
+  const bool stress = stress_requested_;
+  double sxx = 0.0, syy = 0.0, sxy = 0.0, syx = 0.0;  // sum of F (x) branch
   for (PairRecord& r : neighbors_.pairs()) {
     const auto i = static_cast<std::size_t>(r.i);
     const auto j = static_cast<std::size_t>(r.j);
@@ -152,7 +167,14 @@ void World::pair_forces() {
     p_.fy[j] -= F.y;
     p_.torque[i] += g.ax * F.y - g.ay * F.x;
     p_.torque[j] -= g.bx * F.y - g.by * F.x;
+    if (stress && (p_.layer[i] == kFree || p_.layer[j] == kFree)) {
+      sxx += F.x * dx;
+      syy += F.y * dy;
+      sxy += F.x * dy;
+      syx += F.y * dx;
+    }
   }
+  if (stress) stress_sum_ = {sxx, syy, sxy, syx};
 }
 
 void World::plate_forces(Plate& plate, int side) {
@@ -180,6 +202,12 @@ void World::plate_forces(Plate& plate, int side) {
     p_.torque[i] += g.ax * F.y - g.ay * F.x;
     fx -= F.x;
     fy -= F.y;
+    if (stress_requested_ && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
+      stress_sum_[0] += F.x * g.ax;
+      stress_sum_[1] += F.y * g.ay;
+      stress_sum_[2] += F.x * g.ay;
+      stress_sum_[3] += F.y * g.ax;
+    }
   }
   plate.fx = fx;
   plate.fy = fy;
@@ -192,7 +220,19 @@ void World::integrate() {
   const double dt = params_.dt;
   const double gx = params_.gravity_x, gy = params_.gravity_y;
   double checksum = 0.0;
+  bottom_.layer_fx = bottom_.layer_fy = top_.layer_fx = top_.layer_fy = 0.0;
   for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.layer[i] != kFree) {  // glued: moves with its plate, never turns
+      Plate& plate = p_.layer[i] == kTopLayer ? top_ : bottom_;
+      plate.layer_fx += p_.fx[i];
+      plate.layer_fy += p_.fy[i];
+      p_.vx[i] = plate.vx;
+      p_.vy[i] = plate.vy;
+      p_.omega[i] = 0.0;
+      p_.x[i] += plate.vx * dt;
+      p_.y[i] += plate.vy * dt;
+      continue;
+    }
     if (p_.inv_mass[i] > 0.0) {
       p_.vx[i] += (p_.fx[i] * p_.inv_mass[i] + gx) * dt;
       p_.vy[i] += (p_.fy[i] * p_.inv_mass[i] + gy) * dt;
@@ -239,6 +279,35 @@ void World::drive_plate(Plate& plate, int side) {
   }
   plate.x += plate.vx * dt;
   plate.y += plate.vy * dt;
+}
+
+int World::glue_layer(Layer layer, double reach) {
+  Plate& plate = layer == kTopLayer ? top_ : bottom_;
+  const int side = layer == kTopLayer ? +1 : -1;
+  int glued = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.layer[i] != kFree) continue;
+    ContactGeometry g;
+    if (!collide_ellipse_line(p_.m12[i], p_.m22[i], plate.y - p_.y[i] - side * reach, side, g))
+      continue;
+    p_.layer[i] = layer;
+    ++glued;
+  }
+  return glued;
+}
+
+double World::stress_height() const {
+  // Between the plates; once boundary layers are glued, between the mean
+  // heights of their centres (contacts inside a layer are not counted).
+  double y_bottom = bottom_.y, y_top = top_.y, sum[3] = {0, 0, 0};
+  int count[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    sum[p_.layer[i]] += p_.y[i];
+    ++count[p_.layer[i]];
+  }
+  if (count[kBottomLayer] > 0) y_bottom = sum[kBottomLayer] / count[kBottomLayer];
+  if (count[kTopLayer] > 0) y_top = sum[kTopLayer] / count[kTopLayer];
+  return y_top - y_bottom;
 }
 
 int World::contact_count() const {

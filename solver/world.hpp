@@ -6,6 +6,7 @@
 //   broad phase (Verlet list, rebuilt when stale) -> narrow phase + contact
 //   forces -> plate contacts -> integrate -> drive plates.
 
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -44,6 +45,9 @@ class World {
   World(const WorldParams& params, Particles particles);
 
   void step();
+  // Replace the particle-particle contact law (e.g. the deposition friction
+  // of the preparation); validated like the constructor's.
+  void set_contact(const ContactParams& contact);
   void run(long steps) { for (long s = 0; s < steps; ++s) step(); }
 
   Particles& particles() { return p_; }
@@ -62,7 +66,26 @@ class World {
   // Number of particle-particle pairs in geometric contact at the last step.
   int contact_count() const;
 
+  // Glue to the plate every free element within `reach` [m] of touching it
+  // (the rough boundary). Returns how many were glued.
+  int glue_layer(Layer layer, double reach);
+
+  // Love-Weber mean stress over the specimen [Pa], compressive positive:
+  // sigma = -(1 / (W H t)) sum_c f_c (x) l_c over the contacts of the last
+  // step: particle pairs (f on the first body, l the branch vector to the
+  // second) and plate contacts (l from the centre to the contact point).
+  // With glued boundary layers the contacts inside a layer are left out and
+  // H runs between the layers' mean centre heights (stress_height()).
+  // Computed when requested before a step.
+  struct Stress {
+    double xx = 0.0, yy = 0.0, xy = 0.0;
+  };
+  void request_stress() { stress_requested_ = true; }
+  const Stress& stress() const { return stress_; }
+  double stress_height() const;
+
  private:
+  friend class StateCodec;  // state_io.cpp: reads and writes every member
   template <class Narrow>
   void pair_forces();
   void plate_forces(Plate& plate, int side);
@@ -80,6 +103,9 @@ class World {
   double overlap_limit_;
   double time_ = 0.0;
   long steps_ = 0;
+  bool stress_requested_ = false;
+  std::array<double, 4> stress_sum_{};  // xx, yy, xy, yx sums of f (x) l
+  Stress stress_;
 };
 
 }  // namespace ovaldem

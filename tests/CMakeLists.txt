@@ -16,6 +16,7 @@ ovaldem_test(test_determinism)
 ovaldem_test(test_validation)
 ovaldem_test(test_ellipse_contact)
 ovaldem_test(test_oval_dynamics)
+ovaldem_test(test_shear)
 
 if(OVALDEM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

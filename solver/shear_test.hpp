@@ -1,0 +1,76 @@
+#pragma once
+// Constant-volume simple shear (paper section 4): the elements touching each
+// plate are glued to it (rough boundaries, no slip), the top plate's height
+// is held (constant volume: the paper's stand-in for undrained loading, after
+// Dyvik et al. 1987) and it is moved horizontally, monotonically or along a
+// triangular strain history (paper Fig. 7). Gravity stays on.
+
+#include <vector>
+
+#include "solver/world.hpp"
+
+namespace ovaldem {
+
+struct ShearParams {
+  enum class Loading { Monotonic, Cyclic };
+  Loading loading = Loading::Monotonic;
+  double strain_rate = 0.2;    // |d gamma / dt| [1/s]
+  double final_strain = 0.30;  // monotonic: stop at this gamma
+  double amplitude = 0.06;     // cyclic: strain amplitude (paper Fig. 7)
+  int cycles = 5;              // cyclic: number of full cycles
+  double glue_reach = 1e-3;    // elements within this of a plate are glued [m]
+};
+
+// One row of the time series. Stresses in Pa, compressive positive.
+struct ShearSample {
+  double time, gamma;
+  long step;
+  double tau;             // shear stress on the top boundary
+  double sigma_v_top;     // vertical stress on the top boundary
+  double sigma_v_bottom;  // vertical stress on the bottom boundary
+  double sxx, syy, sxy;   // Love-Weber mean stress between the plates
+  double friction_deg;    // mobilised friction angle atan(tau / sigma_v_top)
+  double coordination;    // particle-particle contacts per element, 2C/N
+  double kinetic_energy;  // of the free elements [J]
+  double inertial_number; // gamma_dot d_mean / sqrt(sigma_v_top / rho)
+};
+
+// Where a shear test stands: enough to resume it from a state file.
+struct ShearState {
+  ShearParams params;
+  double path = 0.0;             // strain path travelled
+  double height = 0.0;           // between the plates [m]
+  double d_mean = 0.0;           // mean equivalent diameter [m]
+  std::vector<double> x0, y0, theta0;  // reference: start of shear (x unwrapped)
+};
+
+class ShearTest {
+ public:
+  // Glues the boundary layers and records the reference state (positions
+  // and angles at the start of shear, from which displacements count).
+  ShearTest(World& world, const ShearParams& params);
+  // Resumes a test saved with its world.
+  ShearTest(World& world, ShearState state);
+
+  bool done() const { return s_.path >= total_path_; }
+  // One time step; with `measure` the step also yields a sample.
+  void step(bool measure = false);
+  ShearSample sample() const { return last_; }
+
+  double gamma() const;         // top displacement / specimen height
+  long total_steps() const;     // the whole strain history at this dt
+  double progress() const { return s_.path / total_path_; }
+  const ShearParams& params() const { return s_.params; }
+  const ShearState& state() const { return s_; }
+
+ private:
+  double direction() const;  // +1 or -1: where the strain history goes next
+  static double path_length(const ShearParams& p);
+
+  World& world_;
+  ShearState s_;
+  double total_path_;
+  ShearSample last_{};
+};
+
+}  // namespace ovaldem

@@ -1,0 +1,50 @@
+#pragma once
+// Specimen preparation (paper section 3): elements generated without overlap
+// above the bottom plate, free fall under 1 g into the periodic cell,
+// settling, then one-dimensional compression by a servo-controlled top plate
+// to the initial vertical stress sigma_v0.
+//
+// Dense or loose is a deposition knob: the inter-particle friction angle
+// during the fall and the settling (frictionless grains pack densely, rough
+// ones loosely: the standard way to set the density of DEM specimens). It is
+// set back to the material's value before compression.
+
+#include <functional>
+
+#include "solver/scenes.hpp"
+
+namespace ovaldem {
+
+struct PreparationParams {
+  AssemblySpec assembly;
+  double deposition_friction_deg = 27.0;  // the dense/loose knob [deg]
+  double settled_ke_per_element = 1e-8;   // settling criterion [J]
+  double max_time = 2.0;                  // per stage, simulated [s]
+
+  double sigma_v0 = 0.06 * 98066.5;       // target vertical stress [Pa]
+  double stress_tolerance = 0.01;         // relative, held at the end
+  double servo_gain = 3e-7;               // [m/(s Pa)]
+  double servo_max_speed = 0.05;          // [m/s]
+};
+
+// Progress callbacks receive a stage name and a fraction in [0, 1].
+using Progress = std::function<void(const char* stage, double fraction)>;
+
+struct Specimen {
+  World world;
+  double packing_fraction;  // element area / cell area between the plates
+  double void_ratio;        // (1 - packing) / packing
+  double height;            // between the plates [m]
+  long deposition_steps, compression_steps;
+};
+
+// Validates, then runs free fall, settling and compression. Throws
+// std::invalid_argument for bad parameters and std::runtime_error when a
+// stage does not converge within max_time.
+Specimen prepare_specimen(const WorldParams& world, const PreparationParams& prep,
+                          const Progress& progress = {});
+
+// Area of the elements over the area between the plates.
+double specimen_packing_fraction(const World& world);
+
+}  // namespace ovaldem

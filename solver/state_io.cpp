@@ -1,0 +1,212 @@
+#include "solver/state_io.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <type_traits>
+
+namespace ovaldem {
+
+namespace {
+
+constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
+constexpr std::uint32_t kVersion = 1;
+
+class Writer {
+ public:
+  explicit Writer(std::ostream& out) : out_(out) {}
+  template <class T>
+  void value(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    out_.write(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <class T>
+  void array(const std::vector<T>& v) {
+    value<std::uint64_t>(v.size());
+    out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+  }
+
+ private:
+  std::ostream& out_;
+};
+
+class Reader {
+ public:
+  Reader(std::istream& in, const std::string& path) : in_(in), path_(path) {}
+  template <class T>
+  T value() {
+    T v;
+    in_.read(reinterpret_cast<char*>(&v), sizeof v);
+    if (!in_) fail("truncated");
+    return v;
+  }
+  template <class T>
+  std::vector<T> array(std::uint64_t expected, bool checked = true) {
+    const auto n = checked ? value<std::uint64_t>() : expected;
+    if (n != expected) fail("inconsistent array length");
+    if (n > (std::uint64_t{1} << 32)) fail("implausible array length");
+    std::vector<T> v(n);
+    in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+    if (!in_) fail("truncated");
+    return v;
+  }
+  template <class T>
+  std::vector<T> array() {
+    return array<T>(value<std::uint64_t>(), /*checked=*/false);
+  }
+  std::uint64_t count() { return value<std::uint64_t>(); }
+  [[noreturn]] void fail(const char* why) const {
+    throw std::runtime_error("state file " + path_ + ": " + why);
+  }
+
+ private:
+  std::istream& in_;
+  std::string path_;
+};
+
+// The visitors take const or mutable structs alike (writing or reading).
+template <class Visitor, class Contact>
+void visit_contact(Visitor& v, Contact& c) {
+  v(c.kn); v(c.kt); v(c.eta_n); v(c.eta_t); v(c.friction_deg); v(c.cohesion); v(c.no_tension);
+}
+
+template <class Visitor, class Params>
+void visit_params(Visitor& v, Params& w) {
+  v(w.width); v(w.thickness); v(w.density); v(w.dt); v(w.gravity_x); v(w.gravity_y); v(w.skin);
+  visit_contact(v, w.contact);
+  visit_contact(v, w.wall);
+  v(w.max_overlap_fraction);
+}
+
+template <class Visitor, class PlateT>
+void visit_plate_scalars(Visitor& v, PlateT& p) {
+  v(p.active); v(p.drive); v(p.y); v(p.x); v(p.vx); v(p.vy); v(p.target_stress);
+  v(p.servo_gain); v(p.max_speed); v(p.fx); v(p.fy); v(p.contacts); v(p.layer_fx); v(p.layer_fy);
+}
+
+// Every array of Particles, in declaration order.
+template <class Visitor, class ParticlesT>
+void visit_particles(Visitor& v, ParticlesT& p) {
+  v(p.id); v(p.x); v(p.y); v(p.theta); v(p.image); v(p.vx); v(p.vy); v(p.omega);
+  v(p.fx); v(p.fy); v(p.torque); v(p.mass); v(p.inertia); v(p.inv_mass); v(p.inv_inertia);
+  v(p.layer); v(p.semi_major); v(p.semi_minor); v(p.cos_t); v(p.sin_t); v(p.m11); v(p.m12); v(p.m22);
+}
+
+}  // namespace
+
+class StateCodec {
+ public:
+  static void write(Writer& out, const World& world) {
+    auto scalar = [&](const auto& x) { out.value(x); };
+    visit_params(scalar, world.params_);
+    out.value(world.time_);
+    out.value(world.steps_);
+    out.value<std::uint64_t>(world.p_.size());
+    auto arrays = [&](const auto& a) { out.array(a); };
+    visit_particles(arrays, world.p_);
+    for (const Plate* plate : {&world.bottom_, &world.top_}) {
+      visit_plate_scalars(scalar, *plate);
+      out.array(plate->spring);
+      out.array(plate->touching);
+    }
+    const NeighborList& n = world.neighbors_;
+    out.value(n.skin_);
+    out.value(n.width_);
+    out.value(n.rebuilds_);
+    out.array(n.x_built_);
+    out.array(n.y_built_);
+    out.array(n.pairs_);
+  }
+
+  static World read(Reader& in) {
+    WorldParams params;
+    auto scalar = [&](auto& x) { x = in.value<std::remove_reference_t<decltype(x)>>(); };
+    visit_params(scalar, params);
+    const auto time = in.value<double>();
+    const auto steps = in.value<long>();
+    const std::uint64_t n = in.count();
+    Particles p;
+    auto arrays = [&](auto& a) { a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
+    visit_particles(arrays, p);
+    World world(params, std::move(p));
+    world.time_ = time;
+    world.steps_ = steps;
+    for (Plate* plate : {&world.bottom_, &world.top_}) {
+      visit_plate_scalars(scalar, *plate);
+      plate->spring = in.array<double>(n);
+      plate->touching = in.array<std::uint8_t>(n);
+    }
+    NeighborList& list = world.neighbors_;
+    list.skin_ = in.value<double>();
+    list.width_ = in.value<double>();
+    list.rebuilds_ = in.value<long>();
+    list.x_built_ = in.array<double>();
+    list.y_built_ = in.array<double>(list.x_built_.size());
+    list.pairs_ = in.array<PairRecord>();
+    for (const PairRecord& r : list.pairs_)
+      if (r.i < 0 || r.j < 0 || static_cast<std::uint64_t>(r.i) >= n || static_cast<std::uint64_t>(r.j) >= n)
+        in.fail("contact list names an element that does not exist");
+    return world;
+  }
+};
+
+void save_state(const std::string& path, const World& world, const ShearTest* shear) {
+  const std::string temp = path + ".part";
+  {
+    std::ofstream file(temp, std::ios::binary | std::ios::trunc);
+    if (!file) throw std::runtime_error("cannot write state file " + path);
+    Writer out(file);
+    file.write(kMagic, sizeof kMagic);
+    out.value(kVersion);
+    out.value<std::uint32_t>(shear ? 1u : 0u);
+    StateCodec::write(out, world);
+    if (shear) {
+      const ShearState& s = shear->state();
+      out.value(s.params);
+      out.value(s.path);
+      out.value(s.height);
+      out.value(s.d_mean);
+      out.array(s.x0);
+      out.array(s.y0);
+      out.array(s.theta0);
+    }
+    file.flush();
+    if (!file) {
+      std::remove(temp.c_str());
+      throw std::runtime_error("cannot write state file " + path);
+    }
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    std::remove(temp.c_str());
+    throw std::runtime_error("cannot write state file " + path);
+  }
+}
+
+SavedState load_state(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error("cannot open state file " + path);
+  Reader in(file, path);
+  char magic[sizeof kMagic];
+  file.read(magic, sizeof magic);
+  if (!file || std::memcmp(magic, kMagic, sizeof kMagic) != 0) in.fail("not an ovaldem state file");
+  if (in.value<std::uint32_t>() != kVersion) in.fail("unsupported format version");
+  const auto flags = in.value<std::uint32_t>();
+  World world = StateCodec::read(in);
+  std::optional<ShearState> shear;
+  if (flags & 1u) {
+    ShearState s;
+    s.params = in.value<ShearParams>();
+    s.path = in.value<double>();
+    s.height = in.value<double>();
+    s.d_mean = in.value<double>();
+    const std::uint64_t n = world.particles().size();
+    s.x0 = in.array<double>(n);
+    s.y0 = in.array<double>(n);
+    s.theta0 = in.array<double>(n);
+    shear = std::move(s);
+  }
+  return {std::move(world), std::move(shear)};
+}
+
+}  // namespace ovaldem

@@ -1,0 +1,41 @@
+#pragma once
+// Binary state files: everything needed to continue a run bit for bit or to
+// re-render a frame later.
+//
+// Layout (little-endian, as written by this machine; version 1):
+//   8 bytes   magic "OVALDEM\0"
+//   u32       format version (1)
+//   u32       content flags (bit 0: a shear test is in progress)
+//   World     parameters (WorldParams, field by field as f64/u8), time (f64),
+//             step count (i64), particles (count u64, then every array of
+//             Particles in declaration order, each as count values), the two
+//             plates (scalars, then spring and touching arrays), the
+//             neighbour list (skin, width, rebuild count, built positions,
+//             the pair records with their contact history)
+//   Shear     (flag bit 0) ShearParams, strain path travelled, height, mean
+//             diameter, reference x (unwrapped), y and theta of every element
+// Arrays are a u64 count followed by the raw values. Readers check the magic,
+// the version and every count, and name the file in their errors.
+
+#include <optional>
+#include <string>
+
+#include "solver/shear_test.hpp"
+#include "solver/world.hpp"
+
+namespace ovaldem {
+
+struct SavedState {
+  World world;
+  std::optional<ShearState> shear;
+};
+
+// Throws std::runtime_error naming the path when it cannot be written.
+// Writes to a temporary name and renames, so a file is never half-written.
+void save_state(const std::string& path, const World& world, const ShearTest* shear = nullptr);
+
+// Throws std::runtime_error naming the path on a missing, truncated or
+// foreign file.
+SavedState load_state(const std::string& path);
+
+}  // namespace ovaldem

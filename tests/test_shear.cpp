@@ -1,0 +1,176 @@
+// Specimen preparation and constant-volume simple shear on a small specimen
+// (200 disks in a 3 cm periodic cell).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "solver/measures.hpp"
+#include "solver/shear_test.hpp"
+#include "solver/specimen.hpp"
+#include "solver/state_io.hpp"
+
+namespace ovaldem {
+namespace {
+
+WorldParams small_cell() {
+  WorldParams w;
+  w.width = 0.03;
+  return w;
+}
+
+PreparationParams small_specimen(double deposition_friction) {
+  PreparationParams p;
+  p.assembly.count = 200;
+  p.deposition_friction_deg = deposition_friction;
+  return p;
+}
+
+class Shear : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    specimen_ = new Specimen(prepare_specimen(small_cell(), small_specimen(0.0)));
+  }
+  static void TearDownTestSuite() { delete specimen_; }
+  static Specimen* specimen_;
+};
+Specimen* Shear::specimen_ = nullptr;
+
+double plate_stress(const World& w, const Plate& plate) {
+  return std::abs(plate.boundary_fy()) / (w.params().width * w.params().thickness);
+}
+
+TEST_F(Shear, CompressedToSigmaV0WithinOnePercent) {
+  const double target = small_specimen(0.0).sigma_v0;
+  const double got = plate_stress(specimen_->world, specimen_->world.top());
+  std::printf("sigma_v0 target %.1f Pa, top plate %.1f Pa; packing %.4f, void ratio %.4f, H %.1f mm\n",
+              target, got, specimen_->packing_fraction, specimen_->void_ratio, specimen_->height * 1e3);
+  EXPECT_NEAR(got, target, 0.01 * target);
+  EXPECT_GT(specimen_->packing_fraction, 0.75);
+  EXPECT_LT(specimen_->packing_fraction, 0.91);
+}
+
+TEST_F(Shear, RoughDepositionGivesALooserSpecimen) {
+  const Specimen loose = prepare_specimen(small_cell(), small_specimen(27.0));
+  std::printf("packing: frictionless deposition %.4f, deposition at 27 deg %.4f\n",
+              specimen_->packing_fraction, loose.packing_fraction);
+  EXPECT_GT(specimen_->packing_fraction - loose.packing_fraction, 0.01);
+}
+
+TEST_F(Shear, TopPlateHeightIsHeldDuringShear) {
+  World world = specimen_->world;
+  const double y0 = world.top().y;
+  ShearParams p;
+  p.final_strain = 0.02;
+  ShearTest test(world, p);
+  while (!test.done()) test.step();
+  EXPECT_EQ(world.top().y, y0);
+  EXPECT_NEAR(test.gamma(), 0.02, 1e-3);
+}
+
+TEST_F(Shear, TinyStrainIsElastic) {
+  World world = specimen_->world;
+  ShearParams p;
+  p.strain_rate = 0.01;  // slow: the shear wave crosses the cell many times
+  p.final_strain = 4e-5;
+  ShearTest test(world, p);
+  double tau0 = 0.0, tau_half = 0.0;
+  test.step(true);
+  tau0 = test.sample().tau;
+  while (!test.done()) {
+    const bool half = std::abs(test.gamma() - 2e-5) < 0.5 * p.strain_rate * world.params().dt;
+    test.step(true);
+    if (half) tau_half = test.sample().tau;
+  }
+  const double d1 = tau_half - tau0, d2 = test.sample().tau - tau0;
+  std::printf("tau rise at gamma 2e-5: %.2f Pa, at 4e-5: %.2f Pa (ratio %.3f)\n", d1, d2, d2 / d1);
+  EXPECT_GT(d1, 0.0);
+  EXPECT_NEAR(d2 / d1, 2.0, 0.2);
+}
+
+// Between bare plates (the compressed specimen, before the boundary layers
+// are glued) the Love-Weber mean over the cell is the mean of the top and
+// bottom plate stresses: self-weight makes sigma_yy grow with depth.
+TEST_F(Shear, LoveWeberStressMatchesTheMeanPlateStress) {
+  World world = specimen_->world;
+  world.request_stress();
+  world.step();
+  const double top = plate_stress(world, world.top()), bottom = plate_stress(world, world.bottom());
+  const double plates = 0.5 * (top + bottom);
+  std::printf("sigma_v top %.1f, bottom %.1f, mean %.1f; Love-Weber syy %.1f, sxx %.1f Pa\n", top,
+              bottom, plates, world.stress().yy, world.stress().xx);
+  EXPECT_NEAR(world.stress().yy, plates, 0.02 * plates);
+  EXPECT_GT(bottom, top);  // self-weight
+}
+
+TEST_F(Shear, StrainGoesIntoTheSpecimen) {
+  World world = specimen_->world;
+  ShearParams p;
+  p.final_strain = 0.01;
+  ShearTest test(world, p);
+  while (!test.done()) test.step();
+  // Least-squares slope of u_x(y) over the free elements: the shear strain
+  // inside the specimen. Slip at a plate would leave it far below gamma.
+  const Particles& q = world.particles();
+  const ShearState& st = test.state();
+  double n = 0, sy = 0, su = 0, syy = 0, syu = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q.layer[i] != kFree) continue;
+    const double ux = q.x[i] + q.image[i] * world.params().width - st.x0[i];
+    n += 1; sy += q.y[i]; su += ux; syy += q.y[i] * q.y[i]; syu += q.y[i] * ux;
+  }
+  const double slope = (n * syu - sy * su) / (n * syy - sy * sy);
+  std::printf("gamma %.4f, strain inside the specimen %.4f\n", test.gamma(), slope);
+  EXPECT_GT(slope, 0.8 * test.gamma());
+  EXPECT_LT(slope, 1.3 * test.gamma());
+}
+
+TEST_F(Shear, SaveLoadContinueIsBitIdentical) {
+  World world = specimen_->world;
+  ShearParams p;
+  p.final_strain = 0.01;
+  ShearTest test(world, p);
+  for (int k = 0; k < 3000; ++k) test.step();
+  const std::string path = (std::filesystem::temp_directory_path() / "ovaldem_test.state").string();
+  save_state(path, world, &test);
+  for (int k = 0; k < 3000; ++k) test.step(k % 1000 == 0);
+  const std::uint64_t straight = state_hash(world.particles());
+
+  SavedState saved = load_state(path);
+  ASSERT_TRUE(saved.shear.has_value());
+  ShearTest resumed(saved.world, *saved.shear);
+  for (int k = 0; k < 3000; ++k) resumed.step(k % 1000 == 0);
+  EXPECT_EQ(state_hash(saved.world.particles()), straight);
+  EXPECT_EQ(resumed.sample().tau, test.sample().tau);
+  std::filesystem::remove(path);
+}
+
+TEST(StateFile, BadFilesAreRefusedNamingThePath) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string junk = (dir / "ovaldem_junk.state").string();
+  std::ofstream(junk) << "this is not a state file";
+  try {
+    load_state(junk);
+    FAIL() << "junk accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(junk), std::string::npos) << e.what();
+  }
+  // A truncated real file.
+  Particles p;
+  p.add(0.04, 0.01, 0.0, 1.5e-3, 1.5e-3, 2650.0, 1.0);
+  World world(WorldParams{}, std::move(p));
+  const std::string cut = (dir / "ovaldem_cut.state").string();
+  save_state(cut, world);
+  std::filesystem::resize_file(cut, std::filesystem::file_size(cut) / 2);
+  EXPECT_THROW(load_state(cut), std::runtime_error);
+  EXPECT_THROW(load_state((dir / "does_not_exist.state").string()), std::runtime_error);
+  EXPECT_THROW(save_state("/nonexistent-dir/x.state", world), std::runtime_error);
+  std::filesystem::remove(junk);
+  std::filesystem::remove(cut);
+}
+
+}  // namespace
+}  // namespace ovaldem
