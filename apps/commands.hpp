@@ -3,6 +3,7 @@
 // line (CLI11, one translation unit: it is slow to compile) and calls these.
 
 #include <cstdint>
+#include <string>
 
 namespace ovaldem::app {
 
@@ -16,5 +17,13 @@ struct DemoOptions {
 // The built-in default case: the paper's 1000 disks falling freely into the
 // 8 cm periodic cell; prints packing fraction, coordination and wall time.
 int run_demo(const DemoOptions& options);
+
+// Prepare the case's specimen (free fall, settling, compression) into a state file.
+int run_prepare(const std::string& case_path, const std::string& out_state);
+// Shear a prepared (or partly sheared) specimen; outputs go to out_dir
+// (default out/<case name>).
+int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out_dir);
+// Both.
+int run_case(const std::string& case_path, const std::string& out_dir);
 
 }  // namespace ovaldem::app

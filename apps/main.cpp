@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "apps/commands.hpp"
 
@@ -29,9 +30,32 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 
+  std::string case_path, state_out, from_state, out_dir;
+  CLI::App* prepare_cmd = app.add_subcommand(
+      "prepare", "Prepare a case's specimen: free fall, settling, 1D compression to sigma_v0");
+  prepare_cmd->add_option("case", case_path, "case file (TOML), e.g. apps/cases/monotonic-oval.toml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  prepare_cmd->add_option("-o,--out", state_out, "state file to write")->required();
+
+  CLI::App* shear_cmd = app.add_subcommand(
+      "shear", "Constant-volume simple shear of a prepared specimen (monotonic or cyclic)");
+  shear_cmd->add_option("case", case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  shear_cmd->add_option("--from", from_state, "prepared specimen (from ovaldem prepare)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  shear_cmd->add_option("--out", out_dir, "output directory (default out/<case name>)");
+
+  CLI::App* run_cmd = app.add_subcommand("run", "Prepare and shear a case: time series, summary, states");
+  run_cmd->add_option("case", case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("--out", out_dir, "output directory (default out/<case name>)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo_cmd->parsed()) return ovaldem::app::run_demo(demo);
+    if (prepare_cmd->parsed()) return ovaldem::app::run_prepare(case_path, state_out);
+    if (shear_cmd->parsed()) return ovaldem::app::run_shear(case_path, from_state, out_dir);
+    if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ovaldem: error: %s\n", e.what());
     return 1;

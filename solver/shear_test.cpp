@@ -1,5 +1,6 @@
 #include "solver/shear_test.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -87,6 +88,10 @@ void ShearTest::step(bool measure) {
   s.time = world_.time();
   s.step = world_.step_count();
   s.gamma = gamma();
+  s.cycle = s_.params.loading == ShearParams::Loading::Cyclic
+                ? static_cast<int>(std::min<double>(s_.params.cycles - 1,
+                                                    std::floor((s_.path - 1e-12) / (4.0 * s_.params.amplitude))))
+                : 0;
   s.tau = -top.boundary_fx() / area;
   s.sigma_v_top = top.boundary_fy() / area;
   s.sigma_v_bottom = -bottom.boundary_fy() / area;
@@ -107,6 +112,30 @@ void ShearTest::step(bool measure) {
                           ? rate * s_.d_mean / std::sqrt(s.sigma_v_top / rho)
                           : std::numeric_limits<double>::infinity();
   last_ = s;
+}
+
+ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params) {
+  ShearSummary out;
+  if (params.loading == ShearParams::Loading::Monotonic) {
+    for (const ShearSample& s : samples) {
+      if (s.gamma < 1e-3) continue;
+      if (s.friction_deg > out.peak_friction_deg) {
+        out.peak_friction_deg = s.friction_deg;
+        out.peak_friction_gamma = s.gamma;
+      }
+      out.peak_tau = std::max(out.peak_tau, s.tau);
+    }
+    return out;
+  }
+  for (const ShearSample& s : samples) {
+    if (s.cycle >= static_cast<int>(out.cycles.size()))
+      out.cycles.push_back({s.tau, s.tau, s.sigma_v_top});
+    ShearSummary::Cycle& c = out.cycles[static_cast<std::size_t>(s.cycle)];
+    c.peak_tau = std::max(c.peak_tau, s.tau);
+    c.min_tau = std::min(c.min_tau, s.tau);
+    c.sigma_v_end = s.sigma_v_top;
+  }
+  return out;
 }
 
 }  // namespace ovaldem

@@ -25,6 +25,7 @@ struct ShearParams {
 struct ShearSample {
   double time, gamma;
   long step;
+  int cycle;              // cyclic loading: 0-based cycle; monotonic: 0
   double tau;             // shear stress on the top boundary
   double sigma_v_top;     // vertical stress on the top boundary
   double sigma_v_bottom;  // vertical stress on the bottom boundary
@@ -72,5 +73,21 @@ class ShearTest {
   double total_path_;
   ShearSample last_{};
 };
+
+// The run's headline numbers (paper section 4).
+struct ShearSummary {
+  // Monotonic: the peak mobilised friction angle and where it occurs.
+  double peak_friction_deg = 0.0, peak_friction_gamma = 0.0, peak_tau = 0.0;
+  // Cyclic, per cycle: peak tau at +amplitude, trough at -amplitude, and
+  // sigma_v on the top at the end of the cycle (the pore-pressure analogue).
+  struct Cycle {
+    double peak_tau, min_tau, sigma_v_end;
+  };
+  std::vector<Cycle> cycles;
+};
+
+// Samples with gamma below 0.1% are left out of the monotonic peak (the
+// first steps of shear are a transient, not a strength).
+ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params);
 
 }  // namespace ovaldem

@@ -23,3 +23,33 @@ if(OVALDEM_BUILD_BENCHMARKS)
   add_executable(bench_solver bench_solver.cpp)
   target_link_libraries(bench_solver PRIVATE ovaldem_solver benchmark::benchmark)
 endif()
+
+add_executable(test_case_file test_case_file.cpp)
+target_link_libraries(test_case_file PRIVATE ovaldem_cases GTest::gtest_main)
+target_compile_definitions(test_case_file PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_case_file DISCOVERY_TIMEOUT 60)
+
+# The command line end to end: a tiny case runs and writes its outputs; a
+# misspelt key fails with a one-line message naming it.
+add_test(NAME cli.run_tiny_case
+         COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear)
+set_tests_properties(cli.run_tiny_case PROPERTIES
+  PASS_REGULAR_EXPRESSION "peak mobilised friction angle [0-9.]+ deg.*wrote .*summary.json")
+add_test(NAME cli.summary_of_tiny_case
+         COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/summary.json)
+set_tests_properties(cli.summary_of_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
+  PASS_REGULAR_EXPRESSION "\"packing_fraction\": 0[.][0-9]+.*\"peak_friction_deg\": [0-9.]+")
+add_test(NAME cli.states_of_tiny_case
+         COMMAND ${CMAKE_COMMAND} -E sha256sum ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/series.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states/state_00000.bin
+                 ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.state)
+set_tests_properties(cli.states_of_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
+  PASS_REGULAR_EXPRESSION "final.state")
+add_test(NAME cli.misspelt_key_is_named
+         COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml)
+set_tests_properties(cli.misspelt_key_is_named PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.misspelt_key_message
+         COMMAND sh -c "$<TARGET_FILE:ovaldem> run ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml 2>&1; true")
+set_tests_properties(cli.misspelt_key_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "error: .*bad-key.toml:[0-9]+: material.eta_tt: unknown key")

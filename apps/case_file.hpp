@@ -1,0 +1,41 @@
+#pragma once
+// Case files (TOML): every parameter of a run in one file. Unknown or
+// misspelt keys, missing sections and out-of-range values are refused with
+// the file, the line and the key named. See apps/cases/*.toml.
+//
+// Units: SI (m, s, kg, N). Stresses are strings with a unit, "5.9 kPa",
+// "0.06 kgf/cm2" or "5884 Pa", or plain numbers in Pa.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "solver/shear_test.hpp"
+#include "solver/specimen.hpp"
+
+namespace ovaldem::app {
+
+struct OutputParams {
+  long sample_every = 500;         // steps between time-series rows
+  double state_every_strain = 0.0; // strain between state snapshots (0: none)
+};
+
+struct Case {
+  std::string name, description, path;
+  WorldParams world;
+  PreparationParams preparation;
+  ShearParams shear;
+  OutputParams output;
+};
+
+struct CaseError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws CaseError with a one-line "file:line: key: what is wrong" message.
+Case load_case(const std::string& path);
+
+// "5.9 kPa" -> 5900. Throws std::invalid_argument naming the text.
+double parse_stress(const std::string& text);
+
+}  // namespace ovaldem::app

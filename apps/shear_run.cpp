@@ -1,0 +1,224 @@
+// `ovaldem prepare`, `ovaldem shear` and `ovaldem run`: a case file through
+// specimen preparation and constant-volume shear to a time series, a summary
+// and state snapshots.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <stdexcept>
+
+#include "apps/case_file.hpp"
+#include "apps/commands.hpp"
+#include "apps/progress.hpp"
+#include "solver/state_io.hpp"
+
+namespace ovaldem::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+void make_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw std::runtime_error("cannot create output directory " + dir.string());
+}
+
+std::ofstream open_output(const fs::path& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  return out;
+}
+
+// Writes to a temporary name and renames when complete.
+void commit(std::ofstream& out, const fs::path& temp, const fs::path& final_path) {
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + final_path.string());
+  fs::rename(temp, final_path);
+}
+
+struct RunRecord {
+  double packing_fraction = 0.0, void_ratio = 0.0, height = 0.0;
+  double prepare_seconds = 0.0, shear_seconds = 0.0;
+  long shear_steps = 0;
+};
+
+void print_specimen(const Specimen& s, double seconds) {
+  std::printf("  specimen: height %.2f mm, packing fraction %.4f, void ratio %.4f (%.1f s)\n",
+              s.height * 1e3, s.packing_fraction, s.void_ratio, seconds);
+}
+
+void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const ShearSummary& s,
+                   const std::vector<ShearSample>& samples) {
+  const fs::path temp = dir / "summary.json.part";
+  std::ofstream out = open_output(temp);
+  out.precision(8);
+  const bool cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
+  out << "{\n  \"case\": \"" << c.name << "\",\n"
+      << "  \"elements\": " << c.preparation.assembly.count << ",\n"
+      << "  \"flatness\": " << c.preparation.assembly.flatness << ",\n"
+      << "  \"sigma_v0_Pa\": " << c.preparation.sigma_v0 << ",\n"
+      << "  \"packing_fraction\": " << r.packing_fraction << ",\n"
+      << "  \"void_ratio\": " << r.void_ratio << ",\n"
+      << "  \"height_m\": " << r.height << ",\n"
+      << "  \"loading\": \"" << (cyclic ? "cyclic" : "monotonic") << "\",\n"
+      << "  \"strain_rate_per_s\": " << c.shear.strain_rate << ",\n"
+      << "  \"final_gamma\": " << (samples.empty() ? 0.0 : samples.back().gamma) << ",\n"
+      << "  \"max_inertial_number\": " << [&] {
+           double m = 0.0;
+           for (const ShearSample& x : samples) if (x.gamma > 1e-3) m = std::max(m, x.inertial_number);
+           return m;
+         }() << ",\n";
+  if (!cyclic) {
+    out << "  \"peak_friction_deg\": " << s.peak_friction_deg << ",\n"
+        << "  \"peak_friction_gamma\": " << s.peak_friction_gamma << ",\n"
+        << "  \"peak_tau_Pa\": " << s.peak_tau << ",\n";
+  } else {
+    out << "  \"cycles\": [\n";
+    for (std::size_t k = 0; k < s.cycles.size(); ++k)
+      out << "    {\"cycle\": " << k + 1 << ", \"peak_tau_Pa\": " << s.cycles[k].peak_tau
+          << ", \"min_tau_Pa\": " << s.cycles[k].min_tau << ", \"sigma_v_end_Pa\": "
+          << s.cycles[k].sigma_v_end << "}" << (k + 1 < s.cycles.size() ? "," : "") << "\n";
+    out << "  ],\n";
+  }
+  out << "  \"prepare_wall_s\": " << r.prepare_seconds << ",\n"
+      << "  \"shear_wall_s\": " << r.shear_seconds << ",\n"
+      << "  \"shear_steps\": " << r.shear_steps << "\n}\n";
+  commit(out, temp, dir / "summary.json");
+}
+
+void print_summary(const Case& c, const ShearSummary& s) {
+  if (c.shear.loading == ShearParams::Loading::Monotonic) {
+    std::printf("  peak mobilised friction angle %.2f deg at gamma %.4f (peak tau %.4g Pa)\n",
+                s.peak_friction_deg, s.peak_friction_gamma, s.peak_tau);
+    return;
+  }
+  std::printf("  cycle  peak tau [Pa]  min tau [Pa]  sigma_v at end [Pa]\n");
+  for (std::size_t k = 0; k < s.cycles.size(); ++k)
+    std::printf("  %5zu  %13.5g  %12.5g  %19.5g\n", k + 1, s.cycles[k].peak_tau, s.cycles[k].min_tau,
+                s.cycles[k].sigma_v_end);
+}
+
+// Shears `world` (a prepared specimen, or a saved one mid-shear) and writes
+// series.csv, summary.json and the state snapshots into `dir`.
+void shear_and_report(const Case& c, World& world, std::optional<ShearState> resume,
+                      const fs::path& dir, RunRecord record) {
+  make_dir(dir);
+  ShearTest test = resume ? ShearTest(world, std::move(*resume)) : ShearTest(world, c.shear);
+  const fs::path csv_temp = dir / "series.csv.part";
+  std::ofstream csv = open_output(csv_temp);
+  csv.precision(10);
+  csv << "time_s,step,cycle,gamma,tau_Pa,sigma_v_top_Pa,sigma_v_bottom_Pa,sxx_Pa,syy_Pa,sxy_Pa,"
+         "friction_deg,coordination,kinetic_energy_J,inertial_number\n";
+  std::vector<ShearSample> samples;
+  const fs::path states = dir / "states";
+  if (c.output.state_every_strain > 0.0) make_dir(states);
+  double next_state = 0.0;
+  int state_index = 0;
+
+  ProgressBar bar;
+  const auto start = Clock::now();
+  const long total = test.total_steps();
+  long k = 0;
+  std::printf("  shear: %s, %ld steps\n",
+              c.shear.loading == ShearParams::Loading::Monotonic ? "monotonic" : "cyclic", total);
+  std::fflush(stdout);
+  while (!test.done()) {
+    const bool measure = k % c.output.sample_every == 0;
+    test.step(measure);
+    ++k;
+    if (measure) {
+      const ShearSample& s = test.sample();
+      samples.push_back(s);
+      csv << s.time << ',' << s.step << ',' << s.cycle << ',' << s.gamma << ',' << s.tau << ','
+          << s.sigma_v_top << ',' << s.sigma_v_bottom << ',' << s.sxx << ',' << s.syy << ','
+          << s.sxy << ',' << s.friction_deg << ',' << s.coordination << ',' << s.kinetic_energy
+          << ',' << s.inertial_number << '\n';
+      if (k % (c.output.sample_every * 20) == 1) bar.update("shear", test.progress());
+    }
+    if (c.output.state_every_strain > 0.0 && test.state().path >= next_state) {
+      char name[32];
+      std::snprintf(name, sizeof name, "state_%05d.bin", state_index++);
+      save_state((states / name).string(), world, &test);
+      next_state += c.output.state_every_strain;
+    }
+  }
+  bar.done();
+  record.shear_seconds = seconds_since(start);
+  record.shear_steps = k;
+  commit(csv, csv_temp, dir / "series.csv");
+  save_state((dir / "final.state").string(), world, &test);
+  const ShearSummary summary = summarize(samples, test.params());
+  write_summary(dir, c, record, summary, samples);
+  std::printf("  sheared in %.1f s (%.1f million particle-steps/s)\n", record.shear_seconds,
+              static_cast<double>(k) * world.particles().size() / record.shear_seconds / 1e6);
+  print_summary(c, summary);
+  std::printf("  wrote %s/{series.csv,summary.json,final.state}\n", dir.string().c_str());
+}
+
+Specimen prepare(const Case& c, double& seconds) {
+  ProgressBar bar;
+  const auto start = Clock::now();
+  Specimen s = prepare_specimen(c.world, c.preparation,
+                                [&](const char* stage, double f) { bar.update(stage, f); });
+  bar.done();
+  seconds = seconds_since(start);
+  print_specimen(s, seconds);
+  return s;
+}
+
+fs::path default_out(const Case& c, const std::string& out) {
+  return out.empty() ? fs::path("out") / c.name : fs::path(out);
+}
+
+}  // namespace
+
+int run_prepare(const std::string& case_path, const std::string& out_state) {
+  const Case c = load_case(case_path);
+  std::printf("ovaldem prepare %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
+              c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
+  double seconds = 0.0;
+  const Specimen s = prepare(c, seconds);
+  save_state(out_state, s.world);
+  std::printf("  wrote %s\n", out_state.c_str());
+  return 0;
+}
+
+int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out) {
+  const Case c = load_case(case_path);
+  SavedState saved = load_state(from_state);
+  std::printf("ovaldem shear %s from %s\n", c.name.c_str(), from_state.c_str());
+  RunRecord record;
+  record.height = saved.world.top().y - saved.world.bottom().y;
+  record.packing_fraction = specimen_packing_fraction(saved.world);
+  record.void_ratio = (1.0 - record.packing_fraction) / record.packing_fraction;
+  shear_and_report(c, saved.world, std::move(saved.shear), default_out(c, out), record);
+  return 0;
+}
+
+int run_case(const std::string& case_path, const std::string& out) {
+  const Case c = load_case(case_path);
+  const fs::path dir = default_out(c, out);
+  make_dir(dir);
+  std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
+              c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
+  RunRecord record;
+  Specimen s = prepare(c, record.prepare_seconds);
+  save_state((dir / "specimen.state").string(), s.world);
+  record.packing_fraction = s.packing_fraction;
+  record.void_ratio = s.void_ratio;
+  record.height = s.height;
+  shear_and_report(c, s.world, std::nullopt, dir, record);
+  return 0;
+}
+
+}  // namespace ovaldem::app

@@ -1,0 +1,109 @@
+// Case files: the shipped cases load; mistakes are named with file and line.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "apps/case_file.hpp"
+
+namespace ovaldem::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kCases = fs::path(OVALDEM_SOURCE_DIR) / "apps" / "cases";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The error message for the monotonic-oval case with one text replacement.
+std::string error_for(const std::string& from, const std::string& to) {
+  std::string text = read(kCases / "monotonic-oval.toml");
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const fs::path path = fs::temp_directory_path() / "ovaldem_bad_case.toml";
+  std::ofstream(path) << text;
+  try {
+    load_case(path.string());
+  } catch (const CaseError& e) {
+    fs::remove(path);
+    return e.what();
+  }
+  fs::remove(path);
+  return "";
+}
+
+TEST(CaseFile, TheSixPaperCasesLoad) {
+  int n = 0;
+  for (const char* name : {"monotonic-circle", "monotonic-oval", "cyclic-dense-circle",
+                           "cyclic-dense-oval", "cyclic-loose-circle", "cyclic-loose-oval"}) {
+    const Case c = load_case((kCases / (std::string(name) + ".toml")).string());
+    EXPECT_EQ(c.name, name);
+    EXPECT_EQ(c.preparation.assembly.count, 1000);
+    EXPECT_DOUBLE_EQ(c.world.contact.kn, 6.6e7);
+    EXPECT_DOUBLE_EQ(c.world.contact.eta_t, 0.8);
+    EXPECT_DOUBLE_EQ(c.world.dt, 2e-6);
+    const bool loose = std::string(name).find("loose") != std::string::npos;
+    EXPECT_NEAR(c.preparation.sigma_v0, (loose ? 1.0 : 0.06) * 98066.5, 1e-9);
+    EXPECT_DOUBLE_EQ(c.preparation.assembly.flatness,
+                     std::string(name).find("oval") != std::string::npos ? 0.5 : 1.0);
+    ++n;
+  }
+  EXPECT_EQ(n, 6);
+}
+
+TEST(CaseFile, UnknownKeyIsNamedWithItsLine) {
+  const std::string msg = error_for("amplitude = 0.06", "amplitud = 0.06");
+  EXPECT_NE(msg.find("ovaldem_bad_case.toml:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("shear.amplitud: unknown key"), std::string::npos) << msg;
+}
+
+TEST(CaseFile, NegativeStiffnessIsRefused) {
+  const std::string msg = error_for("kn = 6.6e7", "kn = -6.6e7");
+  EXPECT_NE(msg.find("material.kn"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("out of range"), std::string::npos) << msg;
+}
+
+TEST(CaseFile, MissingSectionIsNamed) {
+  const std::string msg = error_for("[material]", "[materials]");
+  EXPECT_NE(msg.find("materials: unknown key"), std::string::npos) << msg;
+  std::string text = read(kCases / "monotonic-oval.toml");
+  const auto start = text.find("[shear]"), end = text.find("[output]");
+  text.erase(start, end - start);
+  const fs::path path = fs::temp_directory_path() / "ovaldem_no_shear.toml";
+  std::ofstream(path) << text;
+  try {
+    load_case(path.string());
+    FAIL() << "accepted a case without [shear]";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("[shear]: missing section"), std::string::npos) << e.what();
+  }
+  fs::remove(path);
+}
+
+TEST(CaseFile, BadValuesAreNamed) {
+  EXPECT_NE(error_for("loading = \"monotonic\"", "loading = \"sideways\"").find("shear.loading"),
+            std::string::npos);
+  EXPECT_NE(error_for("\"0.06 kgf/cm2\"", "\"0.06 psi\"").find("unknown unit 'psi'"), std::string::npos);
+  EXPECT_NE(error_for("count = 1000", "count = 10.5").find("elements.count: must be a whole number"),
+            std::string::npos);
+  EXPECT_NE(error_for("flatness = 0.5", "flatness = 1.5").find("elements.flatness"), std::string::npos);
+  EXPECT_NE(error_for("seed = 1", "seed = [1").find("ovaldem_bad_case.toml:"), std::string::npos);
+}
+
+TEST(CaseFile, StressUnits) {
+  EXPECT_DOUBLE_EQ(parse_stress("5884 Pa"), 5884.0);
+  EXPECT_DOUBLE_EQ(parse_stress("5.9 kPa"), 5900.0);
+  EXPECT_DOUBLE_EQ(parse_stress("1 kgf/cm2"), 98066.5);
+  EXPECT_DOUBLE_EQ(parse_stress("0.06 kgf/cm^2"), 0.06 * 98066.5);
+  EXPECT_THROW(parse_stress("kPa"), std::invalid_argument);
+  EXPECT_THROW(parse_stress("5 kPa extra"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ovaldem::app
