@@ -26,4 +26,12 @@ int run_shear(const std::string& case_path, const std::string& from_state, const
 // Both.
 int run_case(const std::string& case_path, const std::string& out_dir);
 
+struct RenderOptions {
+  std::string state, out, color_by = "ux", colormap = "viridis", range, title;
+  int width = 1600, dpi = 300;
+  bool arrows = false, no_outline = false;
+};
+// A state file to a PNG figure.
+int run_render(const RenderOptions& options);
+
 }  // namespace ovaldem::app

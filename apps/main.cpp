@@ -50,12 +50,36 @@ int main(int argc, char** argv) {
   run_cmd->add_option("case", case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("--out", out_dir, "output directory (default out/<case name>)");
 
+  ovaldem::app::RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand("render", "Render a state file to a figure-quality PNG");
+  render_cmd->add_option("state", render.state, "state file (from run, prepare or shear)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  render_cmd->add_option("-o,--out", render.out, "PNG to write")->required();
+  render_cmd->add_option("--color-by", render.color_by, "ux, uy, u, rotation, speed or coordination")
+      ->check(CLI::IsMember({"ux", "uy", "u", "rotation", "speed", "coordination"}))
+      ->capture_default_str();
+  render_cmd->add_option("--colormap", render.colormap, "viridis, coolwarm (diverging) or grey")
+      ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}))
+      ->capture_default_str();
+  render_cmd->add_option("--range", render.range, "colour range LO:HI in the quantity's unit (default: data)");
+  render_cmd->add_option("--width", render.width, "image width [px]")
+      ->check(CLI::Range(200, 16384))
+      ->capture_default_str();
+  render_cmd->add_option("--dpi", render.dpi, "resolution written to the PNG (pHYs)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  render_cmd->add_option("--title", render.title, "title (default: the state file's name)");
+  render_cmd->add_flag("--arrows", render.arrows, "displacement arrows from the reference (paper Fig. 6)");
+  render_cmd->add_flag("--no-outline", render.no_outline, "no element outlines");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo_cmd->parsed()) return ovaldem::app::run_demo(demo);
     if (prepare_cmd->parsed()) return ovaldem::app::run_prepare(case_path, state_out);
     if (shear_cmd->parsed()) return ovaldem::app::run_shear(case_path, from_state, out_dir);
     if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir);
+    if (render_cmd->parsed()) return ovaldem::app::run_render(render);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ovaldem: error: %s\n", e.what());
     return 1;

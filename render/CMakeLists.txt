@@ -1,1 +1,19 @@
-# The off-screen renderer (OSMesa, libpng, FFmpeg) arrives with issue 5.
+# The off-screen renderer: OSMesa (never libGL: see STACK.md), libpng,
+# FreeType with DejaVu Sans. Turns solver snapshots into pixels and files.
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_library(ovaldem_render
+  gl_context.cpp
+  ellipse_renderer.cpp
+  colormap.cpp
+  text.cpp
+  figure.cpp
+  png_io.cpp
+)
+target_include_directories(ovaldem_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ovaldem_render PUBLIC ovaldem_solver PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+target_compile_definitions(ovaldem_render PRIVATE
+  OVALDEM_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

@@ -10,6 +10,7 @@ add_library(ovaldem_solver
   specimen.cpp
   shear_test.cpp
   state_io.cpp
+  snapshot.cpp
 )
 target_include_directories(ovaldem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ovaldem_solver PUBLIC Eigen3::Eigen)

@@ -53,3 +53,7 @@ add_test(NAME cli.misspelt_key_message
          COMMAND sh -c "$<TARGET_FILE:ovaldem> run ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml 2>&1; true")
 set_tests_properties(cli.misspelt_key_message PROPERTIES
   PASS_REGULAR_EXPRESSION "error: .*bad-key.toml:[0-9]+: material.eta_tt: unknown key")
+
+add_executable(test_render test_render.cpp)
+target_link_libraries(test_render PRIVATE ovaldem_render GTest::gtest_main)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,252 @@
+#include "render/figure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "render/colormap.hpp"
+#include "render/text.hpp"
+
+namespace ovaldem::render {
+
+namespace {
+
+constexpr Rgb kBackground{255, 255, 255};
+constexpr Rgb kInk{25, 25, 25};
+constexpr Rgb kPlate{90, 90, 90};
+constexpr Rgb kOutline{40, 40, 40};
+
+std::string format(double v, int digits = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string exact(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Round tick spacing covering [lo, hi] with about `target` intervals.
+double tick_step(double lo, double hi, int target) {
+  const double raw = (hi - lo) / target;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * mag >= raw) return m * mag;
+  return 10.0 * mag;
+}
+
+// Anti-aliased line of width w [px] by distance to the segment, clipped to
+// the columns [clip_x0, clip_x1).
+void draw_line(Image& img, double x0, double y0, double x1, double y1, double w, Rgb c, int clip_x0,
+               int clip_x1) {
+  const int xa = std::max(clip_x0, static_cast<int>(std::floor(std::min(x0, x1) - w)));
+  const int xb = std::min(clip_x1 - 1, static_cast<int>(std::ceil(std::max(x0, x1) + w)));
+  const int ya = static_cast<int>(std::floor(std::min(y0, y1) - w)), yb = static_cast<int>(std::ceil(std::max(y0, y1) + w));
+  const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
+  for (int y = ya; y <= yb; ++y)
+    for (int x = xa; x <= xb; ++x) {
+      const double px = x + 0.5 - x0, py = y + 0.5 - y0;
+      const double t = len2 > 0.0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
+      const double d = std::hypot(px - t * dx, py - t * dy);
+      img.blend(x, y, c, std::clamp(0.5 * w + 0.5 - d, 0.0, 1.0));
+    }
+}
+
+void draw_arrow(Image& img, double x0, double y0, double x1, double y1, double w, Rgb c, int clip_x0,
+                int clip_x1) {
+  const double len = std::hypot(x1 - x0, y1 - y0);
+  if (len < 0.5) return;
+  draw_line(img, x0, y0, x1, y1, w, c, clip_x0, clip_x1);
+  const double head = std::min(0.35 * len, 4.0 * w + 3.0);
+  const double ux = (x1 - x0) / len, uy = (y1 - y0) / len;
+  for (double s : {-1.0, 1.0}) {
+    const double hx = x1 - head * (ux * 0.87 - s * uy * 0.5), hy = y1 - head * (uy * 0.87 + s * ux * 0.5);
+    draw_line(img, x1, y1, hx, hy, w, c, clip_x0, clip_x1);
+  }
+}
+
+}  // namespace
+
+QuantityInfo info(Quantity q) {
+  switch (q) {
+    case Quantity::Ux: return {"ux", "horizontal displacement u_x [mm]", "u\xe2\x82\x93 [mm]", 1e3};
+    case Quantity::Uy: return {"uy", "vertical displacement u_y [mm]", "u\xe1\xb5\xa7 [mm]", 1e3};
+    case Quantity::Displacement: return {"u", "displacement |u| [mm]", "|u| [mm]", 1e3};
+    case Quantity::Rotation: return {"rotation", "rotation [deg]", "\xce\xb8 [deg]", 180.0 / std::numbers::pi};
+    case Quantity::Speed: return {"speed", "speed [mm/s]", "|v| [mm/s]", 1e3};
+    case Quantity::Coordination: return {"coordination", "contacts per element", "contacts", 1.0};
+  }
+  return {"ux", "", "", 1.0};
+}
+
+Quantity parse_quantity(const std::string& key) {
+  for (Quantity q : {Quantity::Ux, Quantity::Uy, Quantity::Displacement, Quantity::Rotation,
+                     Quantity::Speed, Quantity::Coordination})
+    if (key == info(q).key) return q;
+  throw std::invalid_argument("unknown quantity '" + key +
+                              "' (use ux, uy, u, rotation, speed or coordination)");
+}
+
+std::vector<double> element_values(const Snapshot& s, Quantity q) {
+  std::vector<double> v(s.size());
+  const double scale = info(q).scale;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    switch (q) {
+      case Quantity::Ux: v[i] = s.ux[i]; break;
+      case Quantity::Uy: v[i] = s.uy[i]; break;
+      case Quantity::Displacement: v[i] = std::hypot(s.ux[i], s.uy[i]); break;
+      case Quantity::Rotation: v[i] = s.rotation[i]; break;
+      case Quantity::Speed: v[i] = s.speed[i]; break;
+      case Quantity::Coordination: v[i] = s.coordination[i]; break;
+    }
+    v[i] *= scale;
+  }
+  return v;
+}
+
+Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const FigureOptions& o) {
+  if (o.width < 200 || o.width > EllipseRenderer::kMaxSize) {
+    std::ostringstream msg;
+    msg << "figure width " << o.width << " px is outside 200.." << EllipseRenderer::kMaxSize;
+    throw std::invalid_argument(msg.str());
+  }
+  if (s.size() == 0) throw std::invalid_argument("the snapshot has no elements");
+  const Colormap cmap = Colormap::named(o.colormap);
+  const QuantityInfo qi = info(o.quantity);
+  const std::vector<double> values = element_values(s, o.quantity);
+
+  std::pair<double, double> range;
+  if (o.range) {
+    range = *o.range;
+    if (!(range.second > range.first)) throw std::invalid_argument("colour range needs LO < HI");
+  } else {
+    range = {*std::min_element(values.begin(), values.end()), *std::max_element(values.begin(), values.end())};
+    if (range.second - range.first < 1e-12) range = {range.first - 0.5, range.first + 0.5};
+  }
+
+  // Layout in pixels (font size follows the width).
+  const int font = std::max(12, o.width / 60);
+  const int left = 2 * font, right = 7 * font, top = 3 * font, bottom = 3 * font;
+  const int plate_px = std::max(3, font / 2);
+  const double y_lo = s.y_bottom;
+  double y_hi = s.has_top ? s.y_top : y_lo;
+  for (std::size_t i = 0; i < s.size(); ++i) y_hi = std::max(y_hi, s.y[i] + s.a[i]);
+  const int cell_w = o.width - left - right;
+  const double scale = cell_w / s.width;  // px per metre
+  const int cell_h = static_cast<int>(std::ceil((y_hi - y_lo) * scale));
+  int height = top + plate_px + cell_h + plate_px + bottom;
+  height += height % 2;  // even sizes suit video encoders
+  if (height > EllipseRenderer::kMaxSize)
+    throw std::invalid_argument("figure height " + std::to_string(height) + " px is above the limit");
+
+  // GL coordinates (origin bottom-left): world (x, y) -> (X, Y).
+  const double X0 = left, Y0 = bottom + plate_px;
+  auto to_gl = [&](double x, double y) { return std::pair<double, double>{X0 + x * scale, Y0 + (y - y_lo) * scale}; };
+
+  std::vector<EllipseInstance> inst;
+  inst.reserve(s.size() + s.size() / 8);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double t = (values[i] - range.first) / (range.second - range.first);
+    const Rgb c = cmap.at(t);
+    for (double shift : {0.0, -s.width, s.width}) {
+      const double x = s.x[i] + shift;
+      if (shift != 0.0 && (x + s.a[i] < 0.0 || x - s.a[i] > s.width)) continue;  // periodic image
+      const auto [gx, gy] = to_gl(x, s.y[i]);
+      inst.push_back({static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(s.a[i] * scale),
+                      static_cast<float>(s.b[i] * scale), static_cast<float>(std::cos(s.theta[i])),
+                      static_cast<float>(std::sin(s.theta[i])), c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f});
+    }
+  }
+  const PixelRect clip{left, bottom, left + cell_w, height - top};
+  const float outline = o.outline ? std::max(1.0f, static_cast<float>(o.width) / 1600.0f) : 0.0f;
+  Image img = renderer.draw(o.width, height, kBackground, inst, clip, outline, kOutline);
+
+  // Image rows run top-down: row = height - Y.
+  auto row = [&](double Y) { return static_cast<int>(std::lround(height - Y)); };
+  img.fill_rect(left, row(Y0), left + cell_w, row(Y0 - plate_px), kPlate);
+  if (s.has_top) {
+    const double Yt = Y0 + (s.y_top - y_lo) * scale;
+    img.fill_rect(left, row(Yt + plate_px), left + cell_w, row(Yt), kPlate);
+  }
+  if (o.arrows && s.has_reference) {
+    // From the reference position to the current one; an arrow that leaves
+    // the periodic cell is drawn again one or more cell widths over, and
+    // every copy is clipped to the cell.
+    const double cell_px = s.width * scale;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const auto [x1, y1] = to_gl(s.x[i], s.y[i]);
+      const double x0 = x1 - s.ux[i] * scale, y0 = y1 - s.uy[i] * scale;
+      const int copies = static_cast<int>(std::ceil(std::abs(s.ux[i]) / s.width)) + 1;
+      for (int k = -copies; k <= copies; ++k) {
+        const double shift = k * cell_px;
+        if (std::max(x0, x1) + shift < left || std::min(x0, x1) + shift > left + cell_w) continue;
+        draw_arrow(img, x0 + shift, height - y0, x1 + shift, height - y1, std::max(1.0, font / 12.0), kInk,
+                   left, left + cell_w);
+      }
+    }
+  }
+
+  TextRenderer text(font);
+  // Title.
+  char title[256];
+  std::snprintf(title, sizeof title, "%s   \xce\xb3 = %.2f%%   step %ld   t = %.4f s", s.case_name.c_str(),
+                100.0 * s.gamma, s.step, s.time);
+  text.draw(img, left, static_cast<int>(1.9 * font), title, kInk);
+
+  // Colorbar beside the cell, with round ticks.
+  const int bar_x0 = left + cell_w + font, bar_x1 = bar_x0 + font;
+  const int bar_top = top + plate_px, bar_bottom = height - bottom - plate_px;
+  for (int y = bar_top; y < bar_bottom; ++y) {
+    const double t = 1.0 - (y - bar_top + 0.5) / (bar_bottom - bar_top);
+    img.fill_rect(bar_x0, y, bar_x1, y + 1, cmap.at(t));
+  }
+  const double step = tick_step(range.first, range.second, 5);
+  for (double v = std::ceil(range.first / step - 1e-9) * step; v <= range.second + 1e-9 * step; v += step) {
+    const double t = (v - range.first) / (range.second - range.first);
+    const int y = bar_bottom - static_cast<int>(std::lround(t * (bar_bottom - bar_top)));
+    img.fill_rect(bar_x1, y, bar_x1 + font / 3, y + std::max(1, font / 12), kInk);
+    text.draw(img, bar_x1 + font / 2, y + font / 3, format(std::abs(v) < 1e-12 * step ? 0.0 : v), kInk);
+  }
+  text.draw(img, o.width - font / 2, top - font / 3, qi.short_label, kInk, TextRenderer::Align::Right);
+
+  // Scale bar: a round length near a fifth of the cell.
+  const double bar_m = tick_step(0.0, s.width / 5.0, 1);
+  const int sb_x0 = left, sb_x1 = left + static_cast<int>(std::lround(bar_m * scale));
+  const int sb_y = height - bottom + font;
+  img.fill_rect(sb_x0, sb_y, sb_x1, sb_y + std::max(2, font / 5), kInk);
+  text.draw(img, sb_x1 + font / 2, sb_y + font / 2, format(bar_m * 1e3) + " mm", kInk);
+
+  Figure fig;
+  fig.image = std::move(img);
+  fig.range = range;
+  const double mpp = 1.0 / scale;
+  fig.metadata = {
+      {"Software", std::string("ovaldem ") + OVALDEM_VERSION},
+      {"Case", s.case_name},
+      {"Step", std::to_string(s.step)},
+      {"Time", exact(s.time)},
+      {"Gamma", exact(s.gamma)},
+      {"Quantity", qi.key},
+      {"QuantityLabel", qi.label},
+      {"Colormap", cmap.name()},
+      {"RangeLow", exact(range.first)},
+      {"RangeHigh", exact(range.second)},
+      {"MetresPerPixel", exact(mpp)},
+      // World coordinates of the top-left corner of pixel (0, 0); x grows to
+      // the right, y grows upwards (rows run down).
+      {"OriginX", exact(-left * mpp)},
+      {"OriginY", exact(y_lo + (height - Y0) * mpp)},
+      {"CellPixels", std::to_string(left) + " " + std::to_string(row(Y0 + (y_hi - y_lo) * scale)) + " " +
+                         std::to_string(left + cell_w) + " " + std::to_string(row(Y0))},
+      {"PlateBottom", exact(s.y_bottom)},
+      {"PlateTop", exact(s.has_top ? s.y_top : y_hi)},
+  };
+  return fig;
+}
+
+}  // namespace ovaldem::render

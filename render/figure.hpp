@@ -1,0 +1,52 @@
+#pragma once
+// A figure of a snapshot: the specimen's elements coloured by a quantity,
+// the plates, a colorbar with ticks and a label with units, a scale bar in
+// mm, a title line, optional displacement arrows (paper Fig. 6), and the
+// metadata that makes the PNG self-describing.
+
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "render/ellipse_renderer.hpp"
+#include "render/png_io.hpp"
+#include "solver/snapshot.hpp"
+
+namespace ovaldem::render {
+
+enum class Quantity { Ux, Uy, Displacement, Rotation, Speed, Coordination };
+
+struct QuantityInfo {
+  const char* key;    // command-line and metadata name
+  const char* label;        // long label, with units (metadata)
+  const char* short_label;  // over the colorbar
+  double scale;             // SI value times scale = the unit shown
+};
+QuantityInfo info(Quantity q);
+// "ux", "uy", "u", "rotation", "speed", "coordination"; throws
+// std::invalid_argument naming the text otherwise.
+Quantity parse_quantity(const std::string& key);
+
+struct FigureOptions {
+  int width = 1600;                       // image width [px]; height follows the cell
+  Quantity quantity = Quantity::Ux;
+  std::string colormap = "viridis";
+  std::optional<std::pair<double, double>> range;  // in the shown unit; auto: min..max
+  bool outline = true;
+  bool arrows = false;
+  int dpi = 300;
+};
+
+struct Figure {
+  Image image;
+  Metadata metadata;
+  std::pair<double, double> range;  // the range used, in the shown unit
+};
+
+// The per-element values of q, in the shown unit.
+std::vector<double> element_values(const Snapshot& s, Quantity q);
+
+Figure render_figure(const EllipseRenderer& renderer, const Snapshot& snapshot,
+                     const FigureOptions& options);
+
+}  // namespace ovaldem::render

@@ -1,0 +1,169 @@
+#include "render/png_io.hpp"
+
+#include <png.h>
+
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+namespace ovaldem::render {
+
+namespace {
+
+// libpng reports errors by longjmp; keep the message for the exception we
+// throw once back on our side of setjmp (STACK.md).
+struct ErrorSink {
+  char message[256] = "unknown libpng error";
+};
+
+void on_error(png_structp png, png_const_charp msg) {
+  auto* sink = static_cast<ErrorSink*>(png_get_error_ptr(png));
+  std::snprintf(sink->message, sizeof sink->message, "%s", msg);
+  png_longjmp(png, 1);
+}
+void on_warning(png_structp, png_const_charp) {}
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+}  // namespace
+
+std::string metadata_value(const Metadata& text, const std::string& key) {
+  for (const auto& [k, v] : text)
+    if (k == key) return v;
+  return "";
+}
+
+namespace {
+
+// The libpng calls, with setjmp, in a function that owns no C++ objects (so
+// nothing with a destructor lives across the longjmp). False on error.
+bool encode(std::FILE* file, const Image& image, png_text* chunks, int n_chunks, png_bytep* rows,
+            int dpi, ErrorSink& sink) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    std::snprintf(sink.message, sizeof sink.message, "out of memory");
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_compression_level(png, 6);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  const auto ppm = static_cast<png_uint_32>(std::lround(dpi / 0.0254));
+  png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
+  if (n_chunks > 0) png_set_text(png, info, chunks, n_chunks);
+  png_set_rows(png, info, rows);
+  png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+}  // namespace
+
+void write_png(const std::string& path, const Image& image, const Metadata& text, int dpi) {
+  if (image.width < 1 || image.height < 1) throw std::runtime_error("cannot write an empty image to " + path);
+  const std::string temp = path + ".part";
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(temp.c_str(), "wb"));
+  if (!file) throw std::runtime_error("cannot write " + path);
+  std::vector<png_text> chunks(text.size());
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    chunks[k].compression = PNG_TEXT_COMPRESSION_NONE;
+    chunks[k].key = const_cast<char*>(text[k].first.c_str());
+    chunks[k].text = const_cast<char*>(text[k].second.c_str());
+  }
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y)
+    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.at(0, y));
+  ErrorSink sink;
+  const bool ok = encode(file.get(), image, chunks.data(), static_cast<int>(chunks.size()), rows.data(), dpi, sink) &&
+                  std::fflush(file.get()) == 0 && !std::ferror(file.get());
+  file.reset();
+  if (!ok || std::rename(temp.c_str(), path.c_str()) != 0) {
+    std::remove(temp.c_str());
+    throw std::runtime_error("cannot write " + path + (ok ? "" : std::string(": ") + sink.message));
+  }
+}
+
+namespace {
+
+struct Decoded {
+  png_uint_32 width = 0, height = 0, ppm = 0;
+  bool metres = false;
+};
+
+// Reads the header (first call, rows == nullptr) or the pixels and text.
+bool decode(std::FILE* file, Image* image, Metadata* text, Decoded& d, ErrorSink& sink) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  png_infop end = png ? png_create_info_struct(png) : nullptr;
+  if (!end) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    std::snprintf(sink.message, sizeof sink.message, "out of memory");
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, &end);
+    return false;
+  }
+  png_init_io(png, file);
+  png_set_sig_bytes(png, 8);
+  png_read_info(png, info);
+  png_set_expand(png);
+  png_set_strip_16(png);
+  png_set_strip_alpha(png);
+  png_set_gray_to_rgb(png);
+  png_read_update_info(png, info);
+  d.width = png_get_image_width(png, info);
+  d.height = png_get_image_height(png, info);
+  if (image == nullptr || d.width != static_cast<png_uint_32>(image->width) ||
+      d.height != static_cast<png_uint_32>(image->height)) {
+    png_destroy_read_struct(&png, &info, &end);
+    return true;  // the caller allocates and calls again
+  }
+  for (png_uint_32 y = 0; y < d.height; ++y) png_read_row(png, image->at(0, static_cast<int>(y)), nullptr);
+  png_read_end(png, end);
+  for (png_infop i : {info, end}) {
+    png_textp chunks = nullptr;
+    const int n = png_get_text(png, i, &chunks, nullptr);
+    for (int k = 0; k < n; ++k) text->emplace_back(chunks[k].key, chunks[k].text);
+  }
+  png_uint_32 ry = 0;
+  int unit = 0;
+  if (png_get_pHYs(png, info, &d.ppm, &ry, &unit)) d.metres = unit == PNG_RESOLUTION_METER;
+  png_destroy_read_struct(&png, &info, &end);
+  return true;
+}
+
+}  // namespace
+
+PngFile read_png(const std::string& path) {
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+  if (!file) throw std::runtime_error("cannot open " + path);
+  png_byte signature[8] = {};
+  if (std::fread(signature, 1, 8, file.get()) != 8 || png_sig_cmp(signature, 0, 8) != 0)
+    throw std::runtime_error(path + ": not a PNG file");
+  ErrorSink sink;
+  Decoded d;
+  if (!decode(file.get(), nullptr, nullptr, d, sink))
+    throw std::runtime_error(path + ": corrupt PNG (" + sink.message + ")");
+  if (d.width == 0 || d.height == 0 || d.width > 65536 || d.height > 65536)
+    throw std::runtime_error(path + ": implausible PNG size");
+  PngFile out;
+  out.image = Image(static_cast<int>(d.width), static_cast<int>(d.height), {0, 0, 0});
+  std::fseek(file.get(), 8, SEEK_SET);
+  if (!decode(file.get(), &out.image, &out.text, d, sink))
+    throw std::runtime_error(path + ": corrupt PNG (" + sink.message + ")");
+  if (d.metres) out.dpi = static_cast<int>(std::lround(d.ppm * 0.0254));
+  return out;
+}
+
+}  // namespace ovaldem::render

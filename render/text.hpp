@@ -1,0 +1,34 @@
+#pragma once
+// Text through FreeType with DejaVu Sans, blended into an Image with the
+// glyphs' anti-aliased coverage.
+
+#include <memory>
+#include <string>
+
+#include "render/image.hpp"
+
+namespace ovaldem::render {
+
+class TextRenderer {
+ public:
+  // pixel_size: the em height in pixels. Throws std::runtime_error when the
+  // font cannot be loaded (package fonts-dejavu-core).
+  explicit TextRenderer(int pixel_size);
+  ~TextRenderer();
+  TextRenderer(const TextRenderer&) = delete;
+  TextRenderer& operator=(const TextRenderer&) = delete;
+
+  enum class Align { Left, Centre, Right };
+  // Draws UTF-8 `text` with its baseline at row y; x is the left, centre or
+  // right end. Returns the advance width in pixels.
+  int draw(Image& image, int x, int y, const std::string& text, Rgb colour, Align align = Align::Left);
+  int measure(const std::string& text);
+  int pixel_size() const { return size_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int size_;
+};
+
+}  // namespace ovaldem::render

@@ -1,0 +1,49 @@
+#include "solver/snapshot.hpp"
+
+#include <cmath>
+
+namespace ovaldem {
+
+Snapshot make_snapshot(const World& world, const ShearState* reference, const std::string& case_name) {
+  const Particles& p = world.particles();
+  const double w = world.params().width;
+  Snapshot s;
+  s.case_name = case_name;
+  s.step = world.step_count();
+  s.time = world.time();
+  s.width = w;
+  s.y_bottom = world.bottom().y;
+  s.y_top = world.top().y;
+  s.has_top = world.top().active;
+  s.has_reference = reference != nullptr;
+  s.gamma = reference ? world.top().x / reference->height : 0.0;
+  const std::size_t n = p.size();
+  s.coordination.assign(n, 0);
+  for (const PairRecord& r : world.neighbors().pairs())
+    if (r.touching) {
+      ++s.coordination[static_cast<std::size_t>(r.i)];
+      ++s.coordination[static_cast<std::size_t>(r.j)];
+    }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = p.x[i] - w * std::floor(p.x[i] / w);
+    s.x.push_back(x);
+    s.y.push_back(p.y[i]);
+    s.theta.push_back(p.theta[i]);
+    s.a.push_back(p.semi_major[i]);
+    s.b.push_back(p.semi_minor[i]);
+    s.speed.push_back(std::hypot(p.vx[i], p.vy[i]));
+    s.layer.push_back(p.layer[i]);
+    if (reference) {
+      s.ux.push_back(p.x[i] + p.image[i] * w - reference->x0[i]);
+      s.uy.push_back(p.y[i] - reference->y0[i]);
+      s.rotation.push_back(p.theta[i] - reference->theta0[i]);
+    } else {
+      s.ux.push_back(0.0);
+      s.uy.push_back(0.0);
+      s.rotation.push_back(0.0);
+    }
+  }
+  return s;
+}
+
+}  // namespace ovaldem

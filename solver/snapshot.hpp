@@ -1,0 +1,35 @@
+#pragma once
+// An immutable copy of what a frame needs: the solver's only product for
+// renderers and writers (DESIGN.md "Data flow"). No GL, PNG or FFmpeg here.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "solver/shear_test.hpp"
+#include "solver/world.hpp"
+
+namespace ovaldem {
+
+struct Snapshot {
+  std::string case_name;
+  long step = 0;
+  double time = 0.0, gamma = 0.0;
+  double width = 0.0;                 // periodic cell [m]
+  double y_bottom = 0.0, y_top = 0.0; // plate heights [m]
+  bool has_top = false;
+  // Per element: centre (x in [0, width)), long-axis angle, semi-axes.
+  std::vector<double> x, y, theta, a, b;
+  // Since the reference state (start of shear); zero without one.
+  std::vector<double> ux, uy, rotation;
+  std::vector<double> speed;
+  std::vector<int> coordination;
+  std::vector<std::uint8_t> layer;
+  bool has_reference = false;
+
+  std::size_t size() const { return x.size(); }
+};
+
+Snapshot make_snapshot(const World& world, const ShearState* reference, const std::string& case_name);
+
+}  // namespace ovaldem

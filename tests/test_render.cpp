@@ -1,0 +1,210 @@
+// The off-screen renderer: exact colours, areas and orientations of the
+// drawn ellipses, periodic images, PNG metadata round trip, bad input.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "render/colormap.hpp"
+#include "render/figure.hpp"
+#include "render/gl_context.hpp"
+#include "render/png_io.hpp"
+
+namespace ovaldem::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Render : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    gl_ = new GlContext;
+    renderer_ = new EllipseRenderer(*gl_);
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete gl_;
+  }
+  static GlContext* gl_;
+  static EllipseRenderer* renderer_;
+};
+GlContext* Render::gl_ = nullptr;
+EllipseRenderer* Render::renderer_ = nullptr;
+
+// A synthetic 8 cm x 5 cm cell with the given ellipses (x, y, theta, a, b, ux).
+Snapshot cell(const std::vector<std::array<double, 6>>& elements) {
+  Snapshot s;
+  s.case_name = "synthetic";
+  s.width = 0.08;
+  s.y_bottom = 0.0;
+  s.y_top = 0.05;
+  s.has_top = true;
+  s.has_reference = true;
+  for (const auto& e : elements) {
+    s.x.push_back(e[0]);
+    s.y.push_back(e[1]);
+    s.theta.push_back(e[2]);
+    s.a.push_back(e[3]);
+    s.b.push_back(e[4]);
+    s.ux.push_back(e[5]);
+    s.uy.push_back(0.0);
+    s.rotation.push_back(0.0);
+    s.speed.push_back(0.0);
+    s.coordination.push_back(0);
+    s.layer.push_back(0);
+  }
+  return s;
+}
+
+FigureOptions plain(int width = 1600) {
+  FigureOptions o;
+  o.width = width;
+  o.outline = false;
+  o.range = std::pair<double, double>{0.0, 10.0};  // mm
+  return o;
+}
+
+// World (x, y) -> pixel (column, row) from the figure's own metadata.
+std::pair<int, int> pixel_of(const Figure& f, double x, double y) {
+  const double mpp = std::stod(metadata_value(f.metadata, "MetresPerPixel"));
+  const double ox = std::stod(metadata_value(f.metadata, "OriginX"));
+  const double oy = std::stod(metadata_value(f.metadata, "OriginY"));
+  return {static_cast<int>(std::floor((x - ox) / mpp)), static_cast<int>(std::floor((oy - y) / mpp))};
+}
+
+TEST_F(Render, CentrePixelsHaveExactlyTheColormapColour) {
+  const Snapshot s = cell({{0.02, 0.02, 0.3, 2e-3, 1e-3, 1e-3},
+                           {0.04, 0.03, 1.2, 1.5e-3, 1.5e-3, 5e-3},
+                           {0.06, 0.015, -0.7, 3e-3, 0.8e-3, 9.5e-3}});
+  const Figure f = render_figure(*renderer_, s, plain());
+  const Colormap viridis = Colormap::named("viridis");
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto [c, r] = pixel_of(f, s.x[i], s.y[i]);
+    const Rgb want = viridis.at(s.ux[i] * 1e3 / 10.0);
+    EXPECT_EQ(f.image.pixel(c, r), want) << "element " << i;
+  }
+}
+
+struct Moments {
+  double area, cx, cy, angle_deg;
+};
+
+// Coverage-weighted moments of one ellipse of colour `fill` on white.
+Moments moments(const Image& img, Rgb fill) {
+  int k = 0;
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(255 - fill[static_cast<std::size_t>(j)]) > std::abs(255 - fill[static_cast<std::size_t>(k)])) k = j;
+  double m0 = 0, mx = 0, my = 0, mxx = 0, myy = 0, mxy = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const Rgb p = img.pixel(x, y);
+      const double alpha = (255.0 - p[static_cast<std::size_t>(k)]) / (255.0 - fill[static_cast<std::size_t>(k)]);
+      if (alpha <= 0.0) continue;
+      const double px = x + 0.5, py = -(y + 0.5);  // y up
+      m0 += alpha;
+      mx += alpha * px;
+      my += alpha * py;
+      mxx += alpha * px * px;
+      myy += alpha * py * py;
+      mxy += alpha * px * py;
+    }
+  const double cx = mx / m0, cy = my / m0;
+  const double cxx = mxx / m0 - cx * cx, cyy = myy / m0 - cy * cy, cxy = mxy / m0 - cx * cy;
+  return {m0, cx, cy, 0.5 * std::atan2(2.0 * cxy, cxx - cyy) * 180.0 / std::numbers::pi};
+}
+
+TEST_F(Render, EllipseAreaAndOrientationMatchTheShape) {
+  const Colormap grey = Colormap::named("grey");
+  double worst_area = 0.0, worst_angle = 0.0;
+  for (double theta_deg : {0.0, 17.0, 45.0, 80.0, 123.0}) {
+    for (int width : {800, 1600}) {
+      const double a = 3e-3, b = 1.2e-3, theta = theta_deg * std::numbers::pi / 180.0;
+      Snapshot s = cell({{0.04, 0.025, theta, a, b, 2e-3}});
+      s.has_top = true;
+      FigureOptions o = plain(width);
+      o.colormap = "grey";
+      Figure f = render_figure(*renderer_, s, o);
+      // Keep only the cell (drop plates, text, colorbar).
+      std::istringstream cellpx(metadata_value(f.metadata, "CellPixels"));
+      int x0, y0, x1, y1;
+      cellpx >> x0 >> y0 >> x1 >> y1;
+      Image inside(x1 - x0, y1 - y0, {255, 255, 255});
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const Rgb p = f.image.pixel(x, y);
+          std::copy(p.begin(), p.end(), inside.at(x - x0, y - y0));
+        }
+      const Moments m = moments(inside, grey.at(0.2));
+      const double mpp = std::stod(metadata_value(f.metadata, "MetresPerPixel"));
+      const double expected = std::numbers::pi * a * b / (mpp * mpp);
+      worst_area = std::max(worst_area, std::abs(m.area / expected - 1.0));
+      double d = std::fmod(m.angle_deg - theta_deg + 540.0, 180.0) - 0.0;
+      if (d > 90.0) d -= 180.0;
+      worst_angle = std::max(worst_angle, std::abs(d));
+    }
+  }
+  std::printf("worst area error %.3f%%, worst orientation error %.3f deg\n", 100.0 * worst_area, worst_angle);
+  EXPECT_LT(worst_area, 0.01);
+  EXPECT_LT(worst_angle, 0.5);
+}
+
+TEST_F(Render, ElementAcrossThePeriodicBoundaryShowsOnBothSides) {
+  const Snapshot s = cell({{0.0795, 0.02, 0.0, 2e-3, 2e-3, 8e-3}});  // reaches 1.5 mm past x = W
+  const Figure f = render_figure(*renderer_, s, plain());
+  const Rgb want = Colormap::named("viridis").at(0.8);
+  const auto [left_c, r] = pixel_of(f, 0.0008, 0.02);  // inside the wrapped part
+  const auto [right_c, r2] = pixel_of(f, 0.0790, 0.02);
+  EXPECT_EQ(f.image.pixel(left_c, r), want);
+  EXPECT_EQ(f.image.pixel(right_c, r2), want);
+  const auto [outside_c, r3] = pixel_of(f, -0.0008, 0.02);  // left of the cell: clipped
+  EXPECT_NE(f.image.pixel(outside_c, r3), want);
+}
+
+TEST_F(Render, PngRoundTripsPixelsAndMetadata) {
+  const Snapshot s = cell({{0.03, 0.02, 0.5, 2e-3, 1e-3, 4e-3}});
+  const Figure f = render_figure(*renderer_, s, plain(600));
+  const std::string path = (fs::temp_directory_path() / "ovaldem_roundtrip.png").string();
+  write_png(path, f.image, f.metadata, 300);
+  const PngFile back = read_png(path);
+  EXPECT_EQ(back.dpi, 300);
+  EXPECT_EQ(back.image.width, f.image.width);
+  EXPECT_EQ(back.image.rgb, f.image.rgb);
+  for (const auto& [k, v] : f.metadata) EXPECT_EQ(metadata_value(back.text, k), v) << k;
+  EXPECT_EQ(metadata_value(back.text, "Quantity"), "ux");
+  EXPECT_EQ(metadata_value(back.text, "Colormap"), "viridis");
+  fs::remove(path);
+}
+
+TEST_F(Render, BadSizeAndUnwritablePathGiveClearErrorsAndNoFile) {
+  const Snapshot s = cell({{0.03, 0.02, 0.5, 2e-3, 1e-3, 4e-3}});
+  FigureOptions o = plain(20000);
+  try {
+    render_figure(*renderer_, s, o);
+    FAIL() << "accepted a 20000 px figure";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("20000"), std::string::npos) << e.what();
+  }
+  const Figure f = render_figure(*renderer_, s, plain(400));
+  EXPECT_THROW(write_png("/nonexistent-dir/fig.png", f.image, f.metadata), std::runtime_error);
+  EXPECT_FALSE(fs::exists("/nonexistent-dir/fig.png.part"));
+  const std::string junk = (fs::temp_directory_path() / "ovaldem_corrupt.png").string();
+  write_png(junk, f.image, f.metadata);
+  fs::resize_file(junk, fs::file_size(junk) / 2);
+  try {
+    read_png(junk);
+    FAIL() << "read a truncated PNG";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(junk), std::string::npos) << e.what();
+  }
+  std::ofstream(junk) << "not a png";
+  EXPECT_THROW(read_png(junk), std::runtime_error);
+  fs::remove(junk);
+}
+
+}  // namespace
+}  // namespace ovaldem::render
