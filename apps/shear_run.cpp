@@ -80,6 +80,8 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
          }() << ",\n";
   if (!cyclic) {
     out << "  \"peak_friction_deg\": " << s.peak_friction_deg << ",\n"
+        << "  \"peak_friction_definition\": \"max atan(tau/sigma_v) where sigma_v >= sigma_v0\",\n"
+        << "  \"large_strain_friction_deg\": " << s.large_strain_friction_deg << ",\n"
         << "  \"peak_friction_gamma\": " << s.peak_friction_gamma << ",\n"
         << "  \"peak_tau_Pa\": " << s.peak_tau << ",\n";
   } else {
@@ -98,8 +100,9 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
 
 void print_summary(const Case& c, const ShearSummary& s) {
   if (c.shear.loading == ShearParams::Loading::Monotonic) {
-    std::printf("  peak mobilised friction angle %.2f deg at gamma %.4f (peak tau %.4g Pa)\n",
-                s.peak_friction_deg, s.peak_friction_gamma, s.peak_tau);
+    std::printf("  peak mobilised friction angle %.2f deg at gamma %.4f (where sigma_v >= sigma_v0); "
+                "mean over the last third %.2f deg; peak tau %.4g Pa\n",
+                s.peak_friction_deg, s.peak_friction_gamma, s.large_strain_friction_deg, s.peak_tau);
     return;
   }
   std::printf("  cycle  peak tau [Pa]  min tau [Pa]  sigma_v at end [Pa]\n");
@@ -157,7 +160,7 @@ void shear_and_report(const Case& c, World& world, std::optional<ShearState> res
   record.shear_steps = k;
   commit(csv, csv_temp, dir / "series.csv");
   save_state((dir / "final.state").string(), world, &test);
-  const ShearSummary summary = summarize(samples, test.params());
+  const ShearSummary summary = summarize(samples, test.params(), c.preparation.sigma_v0);
   write_summary(dir, c, record, summary, samples);
   std::printf("  sheared in %.1f s (%.1f million particle-steps/s)\n", record.shear_seconds,
               static_cast<double>(k) * world.particles().size() / record.shear_seconds / 1e6);

@@ -114,17 +114,25 @@ void ShearTest::step(bool measure) {
   last_ = s;
 }
 
-ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params) {
+ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params,
+                       double sigma_floor) {
   ShearSummary out;
   if (params.loading == ShearParams::Loading::Monotonic) {
+    double late_sum = 0.0;
+    int late_count = 0;
     for (const ShearSample& s : samples) {
-      if (s.gamma < 1e-3) continue;
+      out.peak_tau = std::max(out.peak_tau, s.tau);
+      if (s.gamma >= params.final_strain * 2.0 / 3.0) {
+        late_sum += s.friction_deg;
+        ++late_count;
+      }
+      if (s.sigma_v_top < sigma_floor) continue;
       if (s.friction_deg > out.peak_friction_deg) {
         out.peak_friction_deg = s.friction_deg;
         out.peak_friction_gamma = s.gamma;
       }
-      out.peak_tau = std::max(out.peak_tau, s.tau);
     }
+    out.large_strain_friction_deg = late_count ? late_sum / late_count : 0.0;
     return out;
   }
   for (const ShearSample& s : samples) {

@@ -76,8 +76,10 @@ class ShearTest {
 
 // The run's headline numbers (paper section 4).
 struct ShearSummary {
-  // Monotonic: the peak mobilised friction angle and where it occurs.
+  // Monotonic: the peak mobilised friction angle and where it occurs, and
+  // its mean over the last third of the strain path (the large-strain value).
   double peak_friction_deg = 0.0, peak_friction_gamma = 0.0, peak_tau = 0.0;
+  double large_strain_friction_deg = 0.0;
   // Cyclic, per cycle: peak tau at +amplitude, trough at -amplitude, and
   // sigma_v on the top at the end of the cycle (the pore-pressure analogue).
   struct Cycle {
@@ -86,8 +88,11 @@ struct ShearSummary {
   std::vector<Cycle> cycles;
 };
 
-// Samples with gamma below 0.1% are left out of the monotonic peak (the
-// first steps of shear are a transient, not a strength).
-ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params);
+// The monotonic peak counts only samples whose vertical stress is at least
+// `sigma_floor` (the initial sigma_v0): where a contracting specimen has
+// lost most of its vertical stress, tau / sigma_v is a ratio of small,
+// noisy numbers, not a strength.
+ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params,
+                       double sigma_floor);
 
 }  // namespace ovaldem

@@ -22,6 +22,8 @@ if(OVALDEM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_solver bench_solver.cpp)
   target_link_libraries(bench_solver PRIVATE ovaldem_solver benchmark::benchmark)
+  add_executable(bench_render bench_render.cpp)
+  target_link_libraries(bench_render PRIVATE ovaldem_render benchmark::benchmark)
 endif()
 
 add_executable(test_case_file test_case_file.cpp)
