@@ -11,7 +11,8 @@ build_dir="${BUILD_DIR:-$here/build}"
 jobs="${JOBS:-$(nproc)}"
 
 packages=(build-essential cmake pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev
-          libgtest-dev libbenchmark-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core)
+          libgtest-dev libbenchmark-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+          libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")

@@ -18,13 +18,24 @@ struct DemoOptions {
 // 8 cm periodic cell; prints packing fraction, coordination and wall time.
 int run_demo(const DemoOptions& options);
 
+// Frames streamed from the shear: a movie and/or a PNG sequence.
+struct MovieRequest {
+  std::string movie, frames_dir;
+  double every_strain = 0.002;  // strain path between frames (0: use every_steps)
+  long every_steps = 0;
+  std::string color_by = "ux", colormap;  // colormap "": viridis, coolwarm for cyclic
+  int width = 1280, fps = 30, crf = 20;
+  bool wanted() const { return !movie.empty() || !frames_dir.empty(); }
+};
+
 // Prepare the case's specimen (free fall, settling, compression) into a state file.
 int run_prepare(const std::string& case_path, const std::string& out_state);
 // Shear a prepared (or partly sheared) specimen; outputs go to out_dir
 // (default out/<case name>).
-int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out_dir);
+int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out_dir,
+              const MovieRequest& movie);
 // Both.
-int run_case(const std::string& case_path, const std::string& out_dir);
+int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie);
 
 struct RenderOptions {
   std::string state, out, color_by = "ux", colormap = "viridis", range, title;

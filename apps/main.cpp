@@ -50,6 +50,27 @@ int main(int argc, char** argv) {
   run_cmd->add_option("case", case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("--out", out_dir, "output directory (default out/<case name>)");
 
+  ovaldem::app::MovieRequest movie;
+  for (CLI::App* cmd : {shear_cmd, run_cmd}) {
+    cmd->add_option("--movie", movie.movie, "write a movie of the shear (H.264 MP4)");
+    cmd->add_option("--frames", movie.frames_dir, "write the frames as self-describing PNGs into DIR");
+    auto* strain = cmd->add_option("--every-strain", movie.every_strain, "strain between frames")
+                       ->check(CLI::PositiveNumber)
+                       ->capture_default_str();
+    cmd->add_option("--every", movie.every_steps, "steps between frames (instead of --every-strain)")
+        ->check(CLI::PositiveNumber)
+        ->excludes(strain)
+        ->each([&movie](const std::string&) { movie.every_strain = 0.0; });
+    cmd->add_option("--color-by", movie.color_by, "ux, uy, u, rotation, speed or coordination")
+        ->check(CLI::IsMember({"ux", "uy", "u", "rotation", "speed", "coordination"}))
+        ->capture_default_str();
+    cmd->add_option("--colormap", movie.colormap, "viridis, coolwarm or grey (default: viridis; coolwarm for cyclic)")
+        ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}));
+    cmd->add_option("--movie-width", movie.width, "frame width [px]")->check(CLI::Range(200, 7680))->capture_default_str();
+    cmd->add_option("--fps", movie.fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
+    cmd->add_option("--crf", movie.crf, "H.264 quality (lower is better)")->check(CLI::Range(0, 51))->capture_default_str();
+  }
+
   ovaldem::app::RenderOptions render;
   CLI::App* render_cmd = app.add_subcommand("render", "Render a state file to a figure-quality PNG");
   render_cmd->add_option("state", render.state, "state file (from run, prepare or shear)")
@@ -77,8 +98,8 @@ int main(int argc, char** argv) {
   try {
     if (demo_cmd->parsed()) return ovaldem::app::run_demo(demo);
     if (prepare_cmd->parsed()) return ovaldem::app::run_prepare(case_path, state_out);
-    if (shear_cmd->parsed()) return ovaldem::app::run_shear(case_path, from_state, out_dir);
-    if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir);
+    if (shear_cmd->parsed()) return ovaldem::app::run_shear(case_path, from_state, out_dir, movie);
+    if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir, movie);
     if (render_cmd->parsed()) return ovaldem::app::run_render(render);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ovaldem: error: %s\n", e.what());

@@ -13,6 +13,8 @@
 #include "apps/case_file.hpp"
 #include "apps/commands.hpp"
 #include "apps/progress.hpp"
+#include "render/movie_sink.hpp"
+#include "solver/snapshot_sink.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -111,12 +113,35 @@ void print_summary(const Case& c, const ShearSummary& s) {
                 s.cycles[k].sigma_v_end);
 }
 
+// The movie pipeline on its own thread, with a colour range fixed for the
+// whole run (the largest |u_x| the strain history can reach).
+std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, const ShearTest& test) {
+  if (!m.wanted()) return nullptr;
+  render::MovieOptions o;
+  o.movie = m.movie;
+  o.frames_dir = m.frames_dir;
+  o.figure.width = m.width;
+  o.figure.quantity = render::parse_quantity(m.color_by);
+  const bool cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
+  o.figure.colormap = !m.colormap.empty() ? m.colormap : cyclic ? "coolwarm" : "viridis";
+  const double reach_mm = 1e3 * test.state().height * (cyclic ? c.shear.amplitude : c.shear.final_strain);
+  if (o.figure.quantity == render::Quantity::Ux)
+    o.figure.range = cyclic ? std::pair{-reach_mm, reach_mm} : std::pair{0.0, reach_mm};
+  o.video.fps = m.fps;
+  o.video.crf = m.crf;
+  return std::make_unique<AsyncSink>(std::make_unique<render::MovieSink>(o), 4);
+}
+
 // Shears `world` (a prepared specimen, or a saved one mid-shear) and writes
 // series.csv, summary.json and the state snapshots into `dir`.
 void shear_and_report(const Case& c, World& world, std::optional<ShearState> resume,
-                      const fs::path& dir, RunRecord record) {
+                      const fs::path& dir, RunRecord record, const MovieRequest& movie) {
   make_dir(dir);
   ShearTest test = resume ? ShearTest(world, std::move(*resume)) : ShearTest(world, c.shear);
+  std::unique_ptr<SnapshotSink> frames = movie_sink(c, movie, test);
+  const long frame_steps = movie.every_strain > 0.0
+                               ? std::max(1L, std::lround(movie.every_strain / (c.shear.strain_rate * c.world.dt)))
+                               : std::max(1L, movie.every_steps);
   const fs::path csv_temp = dir / "series.csv.part";
   std::ofstream csv = open_output(csv_temp);
   csv.precision(10);
@@ -137,6 +162,7 @@ void shear_and_report(const Case& c, World& world, std::optional<ShearState> res
   std::fflush(stdout);
   while (!test.done()) {
     const bool measure = k % c.output.sample_every == 0;
+    if (frames && k % frame_steps == 0) frames->consume(make_snapshot(world, &test.state(), c.name));
     test.step(measure);
     ++k;
     if (measure) {
@@ -155,7 +181,9 @@ void shear_and_report(const Case& c, World& world, std::optional<ShearState> res
       next_state += c.output.state_every_strain;
     }
   }
+  if (frames) frames->consume(make_snapshot(world, &test.state(), c.name));  // the last state
   bar.done();
+  if (frames) frames->close();
   record.shear_seconds = seconds_since(start);
   record.shear_steps = k;
   commit(csv, csv_temp, dir / "series.csv");
@@ -166,6 +194,8 @@ void shear_and_report(const Case& c, World& world, std::optional<ShearState> res
               static_cast<double>(k) * world.particles().size() / record.shear_seconds / 1e6);
   print_summary(c, summary);
   std::printf("  wrote %s/{series.csv,summary.json,final.state}\n", dir.string().c_str());
+  if (!movie.movie.empty()) std::printf("  wrote %s\n", movie.movie.c_str());
+  if (!movie.frames_dir.empty()) std::printf("  wrote %s/frame_*.png\n", movie.frames_dir.c_str());
 }
 
 Specimen prepare(const Case& c, double& seconds) {
@@ -196,7 +226,8 @@ int run_prepare(const std::string& case_path, const std::string& out_state) {
   return 0;
 }
 
-int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out) {
+int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out,
+              const MovieRequest& movie) {
   const Case c = load_case(case_path);
   SavedState saved = load_state(from_state);
   std::printf("ovaldem shear %s from %s\n", c.name.c_str(), from_state.c_str());
@@ -204,11 +235,11 @@ int run_shear(const std::string& case_path, const std::string& from_state, const
   record.height = saved.world.top().y - saved.world.bottom().y;
   record.packing_fraction = specimen_packing_fraction(saved.world);
   record.void_ratio = (1.0 - record.packing_fraction) / record.packing_fraction;
-  shear_and_report(c, saved.world, std::move(saved.shear), default_out(c, out), record);
+  shear_and_report(c, saved.world, std::move(saved.shear), default_out(c, out), record, movie);
   return 0;
 }
 
-int run_case(const std::string& case_path, const std::string& out) {
+int run_case(const std::string& case_path, const std::string& out, const MovieRequest& movie) {
   const Case c = load_case(case_path);
   const fs::path dir = default_out(c, out);
   make_dir(dir);
@@ -220,7 +251,7 @@ int run_case(const std::string& case_path, const std::string& out) {
   record.packing_fraction = s.packing_fraction;
   record.void_ratio = s.void_ratio;
   record.height = s.height;
-  shear_and_report(c, s.world, std::nullopt, dir, record);
+  shear_and_report(c, s.world, std::nullopt, dir, record, movie);
   return 0;
 }
 

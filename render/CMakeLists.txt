@@ -4,6 +4,7 @@ find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 
 add_library(ovaldem_render
   gl_context.cpp
@@ -12,8 +13,10 @@ add_library(ovaldem_render
   text.cpp
   figure.cpp
   png_io.cpp
+  video_encoder.cpp
+  movie_sink.cpp
 )
 target_include_directories(ovaldem_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(ovaldem_render PUBLIC ovaldem_solver PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+target_link_libraries(ovaldem_render PUBLIC ovaldem_solver PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG PNG::PNG Freetype::Freetype)
 target_compile_definitions(ovaldem_render PRIVATE
   OVALDEM_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -75,7 +76,37 @@ GLuint compile(GLenum type, const char* source) {
 struct EllipseRenderer::Impl {
   GLuint program = 0, vao = 0, corners = 0, instances = 0;
   GLint viewport = -1, outline = -1, outline_color = -1;
+  // The off-screen target, kept while frames keep their size.
+  GLuint fbo = 0, color = 0;
+  int fbo_width = 0, fbo_height = 0;
+  std::vector<std::uint8_t> readback;
+  void target(int width, int height) {
+    if (fbo && width == fbo_width && height == fbo_height) {
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+      return;
+    }
+    release_target();
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      release_target();
+      throw std::runtime_error("renderer: cannot create the off-screen framebuffer");
+    }
+    fbo_width = width;
+    fbo_height = height;
+  }
+  void release_target() {
+    if (color) glDeleteRenderbuffers(1, &color);
+    if (fbo) glDeleteFramebuffers(1, &fbo);
+    color = fbo = 0;
+    fbo_width = fbo_height = 0;
+  }
   ~Impl() {
+    release_target();
     if (instances) glDeleteBuffers(1, &instances);
     if (corners) glDeleteBuffers(1, &corners);
     if (vao) glDeleteVertexArrays(1, &vao);
@@ -129,18 +160,7 @@ Image EllipseRenderer::draw(int width, int height, Rgb background,
     msg << "image size " << width << " x " << height << " px is outside 1.." << kMaxSize;
     throw std::invalid_argument(msg.str());
   }
-  GLuint fbo = 0, color = 0;
-  glGenFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glGenRenderbuffers(1, &color);
-  glBindRenderbuffer(GL_RENDERBUFFER, color);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    glDeleteRenderbuffers(1, &color);
-    glDeleteFramebuffers(1, &fbo);
-    throw std::runtime_error("renderer: cannot create the off-screen framebuffer");
-  }
+  impl_->target(width, height);
   glViewport(0, 0, width, height);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(background[0] / 255.0f, background[1] / 255.0f, background[2] / 255.0f, 1.0f);
@@ -162,12 +182,11 @@ Image EllipseRenderer::draw(int width, int height, Rgb background,
   glBindVertexArray(0);
 
   // Read back bottom-up RGBA, store top-down RGB.
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
+  std::vector<std::uint8_t>& rgba = impl_->readback;
+  rgba.resize(static_cast<std::size_t>(width) * height * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteRenderbuffers(1, &color);
-  glDeleteFramebuffers(1, &fbo);
 
   Image out(width, height, background);
   for (int y = 0; y < height; ++y) {

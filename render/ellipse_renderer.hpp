@@ -33,7 +33,8 @@ class EllipseRenderer {
 
   // Draws into a width x height image (1..16384 each; throws
   // std::invalid_argument otherwise), clipped to `clip`, on `background`.
-  // outline_px > 0 draws an outline of that width inside each edge.
+  // outline_px > 0 draws an outline of that width inside each edge. The
+  // framebuffer is kept between frames of one size (not thread-safe).
   Image draw(int width, int height, Rgb background, const std::vector<EllipseInstance>& ellipses,
              PixelRect clip, float outline_px, Rgb outline) const;
 

@@ -11,7 +11,10 @@ add_library(ovaldem_solver
   shear_test.cpp
   state_io.cpp
   snapshot.cpp
+  snapshot_sink.cpp
 )
 target_include_directories(ovaldem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ovaldem_solver PUBLIC Eigen3::Eigen)
 target_compile_definitions(ovaldem_solver PUBLIC OVALDEM_VERSION="${PROJECT_VERSION}")
+find_package(Threads REQUIRED)
+target_link_libraries(ovaldem_solver PUBLIC Threads::Threads)

@@ -59,3 +59,7 @@ set_tests_properties(cli.misspelt_key_message PROPERTIES
 add_executable(test_render test_render.cpp)
 target_link_libraries(test_render PRIVATE ovaldem_render GTest::gtest_main)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
+
+add_executable(test_video test_video.cpp)
+target_link_libraries(test_video PRIVATE ovaldem_render GTest::gtest_main)
+gtest_discover_tests(test_video DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,39 @@
+#pragma once
+// A snapshot sink that renders figures and writes them as a movie and/or a
+// PNG sequence (each frame self-describing, as from `ovaldem render`). The
+// GL context is made on first use, on the thread that consumes (run it
+// behind an AsyncSink so that the solver keeps stepping).
+
+#include <memory>
+#include <string>
+
+#include "render/figure.hpp"
+#include "render/video_encoder.hpp"
+#include "solver/snapshot_sink.hpp"
+
+namespace ovaldem::render {
+
+struct MovieOptions {
+  std::string movie;       // MP4 path; empty: none
+  std::string frames_dir;  // PNG sequence directory; empty: none
+  FigureOptions figure;    // give it a fixed range, or colours drift between frames
+  VideoOptions video;
+};
+
+class MovieSink : public SnapshotSink {
+ public:
+  explicit MovieSink(MovieOptions options);
+  ~MovieSink() override;
+  void consume(const Snapshot& snapshot) override;
+  void close() override;
+  long frames() const { return frames_; }
+
+ private:
+  struct Gl;
+  MovieOptions options_;
+  std::unique_ptr<Gl> gl_;
+  std::unique_ptr<VideoEncoder> video_;
+  long frames_ = 0;
+};
+
+}  // namespace ovaldem::render

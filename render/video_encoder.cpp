@@ -1,0 +1,316 @@
+#include "render/video_encoder.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+namespace ovaldem::render {
+
+namespace {
+
+std::string av_error(int code) {
+  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, buf, sizeof buf);
+  return buf;
+}
+
+void check(int code, const std::string& what) {
+  if (code < 0) throw std::runtime_error(what + ": " + av_error(code));
+}
+
+// BT.709 coefficients for RGB -> YUV, limited range.
+void set_bt709(SwsContext* sws, bool to_yuv) {
+  const int* coeffs = sws_getCoefficients(SWS_CS_ITU709);
+  if (to_yuv) sws_setColorspaceDetails(sws, coeffs, 1, coeffs, 0, 0, 1 << 16, 1 << 16);
+  else sws_setColorspaceDetails(sws, coeffs, 0, coeffs, 1, 0, 1 << 16, 1 << 16);
+}
+
+// Stream-copies `in` into `out` with the index moved to the front.
+void remux_faststart(const std::string& in, const std::string& out) {
+  AVFormatContext* src = nullptr;
+  check(avformat_open_input(&src, in.c_str(), nullptr, nullptr), "cannot reopen " + in);
+  AVFormatContext* dst = nullptr;
+  auto cleanup = [&] {
+    if (dst && dst->pb) avio_closep(&dst->pb);
+    avformat_free_context(dst);
+    avformat_close_input(&src);
+  };
+  try {
+    check(avformat_find_stream_info(src, nullptr), "cannot read " + in);
+    check(avformat_alloc_output_context2(&dst, nullptr, "mp4", out.c_str()), "cannot write " + out);
+    for (unsigned k = 0; k < src->nb_streams; ++k) {
+      AVStream* s = avformat_new_stream(dst, nullptr);
+      check(avcodec_parameters_copy(s->codecpar, src->streams[k]->codecpar), "cannot copy the stream");
+      s->codecpar->codec_tag = 0;
+      s->time_base = src->streams[k]->time_base;
+    }
+    check(avio_open(&dst->pb, out.c_str(), AVIO_FLAG_WRITE), "cannot write " + out);
+    AVDictionary* opts = nullptr;
+    av_dict_set(&opts, "movflags", "+faststart", 0);
+    const int header = avformat_write_header(dst, &opts);
+    av_dict_free(&opts);
+    check(header, "cannot write " + out);
+    AVPacket* pkt = av_packet_alloc();
+    while (av_read_frame(src, pkt) >= 0) {
+      av_packet_rescale_ts(pkt, src->streams[pkt->stream_index]->time_base,
+                           dst->streams[pkt->stream_index]->time_base);
+      pkt->pos = -1;
+      const int w = av_interleaved_write_frame(dst, pkt);
+      av_packet_unref(pkt);
+      if (w < 0) {
+        av_packet_free(&pkt);
+        check(w, "cannot write " + out);
+      }
+    }
+    av_packet_free(&pkt);
+    check(av_write_trailer(dst), "cannot finish " + out);
+  } catch (...) {
+    cleanup();
+    throw;
+  }
+  cleanup();
+}
+
+}  // namespace
+
+struct VideoEncoder::Impl {
+  std::string path, part;
+  int width = 0, height = 0;
+  long frames = 0;
+  bool finished = false;
+  AVFormatContext* fmt = nullptr;
+  AVCodecContext* codec = nullptr;
+  AVStream* stream = nullptr;
+  SwsContext* sws = nullptr;
+  AVFrame* frame = nullptr;
+  AVPacket* packet = nullptr;
+
+  void drain() {
+    for (;;) {
+      const int r = avcodec_receive_packet(codec, packet);
+      if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return;
+      check(r, "video encoder");
+      packet->duration = 1;  // libx264 leaves it 0: the last frame would be lost
+      av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
+      packet->stream_index = stream->index;
+      check(av_interleaved_write_frame(fmt, packet), "cannot write " + part);
+    }
+  }
+  void close() {
+    if (fmt && fmt->pb) avio_closep(&fmt->pb);
+    avformat_free_context(fmt);
+    fmt = nullptr;
+    avcodec_free_context(&codec);
+    sws_freeContext(sws);
+    sws = nullptr;
+    av_frame_free(&frame);
+    av_packet_free(&packet);
+  }
+};
+
+VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const VideoOptions& o)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.path = path;
+  m.part = path + ".part";
+  m.width = width;
+  m.height = height;
+  if (width < 2 || height < 2 || width % 2 || height % 2)
+    throw std::runtime_error("video frames must have even width and height, not " + std::to_string(width) +
+                             " x " + std::to_string(height));
+  if (o.fps < 1 || o.fps > 240) throw std::runtime_error("video fps must lie in 1..240");
+  av_log_set_level(AV_LOG_ERROR);  // libx264 otherwise prints its statistics
+  if (o.crf < 0 || o.crf > 51) throw std::runtime_error("video crf must lie in 0..51");
+  try {
+    const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
+    if (!h264) throw std::runtime_error("libavcodec has no libx264 encoder");
+    check(avformat_alloc_output_context2(&m.fmt, nullptr, "mp4", m.part.c_str()), "cannot write " + path);
+    m.stream = avformat_new_stream(m.fmt, nullptr);
+    m.codec = avcodec_alloc_context3(h264);
+    m.codec->width = width;
+    m.codec->height = height;
+    m.codec->time_base = {1, o.fps};
+    m.codec->framerate = {o.fps, 1};
+    m.codec->gop_size = o.fps;  // a keyframe, hence a fragment, every second
+    m.codec->pix_fmt = AV_PIX_FMT_YUV420P;
+    m.codec->color_primaries = AVCOL_PRI_BT709;
+    m.codec->color_trc = AVCOL_TRC_BT709;
+    m.codec->colorspace = AVCOL_SPC_BT709;
+    m.codec->color_range = AVCOL_RANGE_MPEG;
+    if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) m.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    check(av_opt_set(m.codec->priv_data, "preset", o.preset.c_str(), 0), "video preset '" + o.preset + "'");
+    check(av_opt_set(m.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0), "video crf");
+    check(avcodec_open2(m.codec, h264, nullptr), "cannot open the H.264 encoder");
+    check(avcodec_parameters_from_context(m.stream->codecpar, m.codec), "video stream");
+    m.stream->time_base = m.codec->time_base;
+    check(avio_open(&m.fmt->pb, m.part.c_str(), AVIO_FLAG_WRITE), "cannot write " + m.part);
+    AVDictionary* opts = nullptr;
+    av_dict_set(&opts, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
+    av_dict_set(&opts, "flush_packets", "1", 0);
+    const int header = avformat_write_header(m.fmt, &opts);
+    av_dict_free(&opts);
+    check(header, "cannot write " + m.part);
+    m.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P,
+                           SWS_BICUBIC, nullptr, nullptr, nullptr);
+    if (!m.sws) throw std::runtime_error("swscale: no RGB to YUV conversion");
+    set_bt709(m.sws, true);
+    m.frame = av_frame_alloc();
+    m.frame->format = AV_PIX_FMT_YUV420P;
+    m.frame->width = width;
+    m.frame->height = height;
+    check(av_frame_get_buffer(m.frame, 0), "video frame");
+    m.packet = av_packet_alloc();
+  } catch (...) {
+    m.close();
+    std::remove(m.part.c_str());
+    throw;
+  }
+}
+
+VideoEncoder::~VideoEncoder() {
+  if (!impl_->finished && impl_->fmt) {
+    // Abandoned: flush what the muxer holds; the fragmented .part stays playable.
+    try {
+      avcodec_send_frame(impl_->codec, nullptr);
+      impl_->drain();
+      av_write_trailer(impl_->fmt);
+    } catch (...) {
+    }
+  }
+  impl_->close();
+}
+
+long VideoEncoder::frames() const { return impl_->frames; }
+
+void VideoEncoder::add(const Image& img) {
+  Impl& m = *impl_;
+  if (img.width != m.width || img.height != m.height)
+    throw std::runtime_error("video frame size changed");
+  check(av_frame_make_writable(m.frame), "video frame");
+  const std::uint8_t* src[1] = {img.rgb.data()};
+  const int stride[1] = {3 * img.width};
+  sws_scale(m.sws, src, stride, 0, img.height, m.frame->data, m.frame->linesize);
+  m.frame->pts = m.frames++;
+  check(avcodec_send_frame(m.codec, m.frame), "video encoder");
+  m.drain();
+}
+
+void VideoEncoder::finish() {
+  Impl& m = *impl_;
+  if (m.finished) return;
+  check(avcodec_send_frame(m.codec, nullptr), "video encoder");
+  m.drain();
+  check(av_write_trailer(m.fmt), "cannot finish " + m.part);
+  m.close();
+  m.finished = true;
+  remux_faststart(m.part, m.path);
+  std::remove(m.part.c_str());
+}
+
+VideoInfo probe_video(const std::string& path) {
+  AVFormatContext* fmt = nullptr;
+  check(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), "cannot open video " + path);
+  VideoInfo info;
+  AVCodecContext* dec = nullptr;
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  try {
+    check(avformat_find_stream_info(fmt, nullptr), "cannot read video " + path);
+    const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    check(s, "no video stream in " + path);
+    const AVCodecParameters* par = fmt->streams[s]->codecpar;
+    info.codec = avcodec_get_name(par->codec_id);
+    info.width = par->width;
+    info.height = par->height;
+    const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+    dec = avcodec_alloc_context3(codec);
+    check(avcodec_parameters_to_context(dec, par), "decoder");
+    check(avcodec_open2(dec, codec, nullptr), "decoder");
+    int64_t first = INT64_MAX, last_end = 0;  // presentation span of the packets
+    const AVRational tb = fmt->streams[s]->time_base;
+    auto receive = [&] {
+      while (avcodec_receive_frame(dec, frame) >= 0) ++info.frames;
+    };
+    while (av_read_frame(fmt, pkt) >= 0) {
+      if (pkt->stream_index == s) {
+        first = std::min<int64_t>(first, pkt->pts);
+        last_end = std::max<int64_t>(last_end, pkt->pts + pkt->duration);
+        if (avcodec_send_packet(dec, pkt) >= 0) receive();
+      }
+      av_packet_unref(pkt);
+    }
+    avcodec_send_packet(dec, nullptr);
+    receive();
+    if (info.frames > 0) info.duration = static_cast<double>(last_end - first) * tb.num / tb.den;
+  } catch (...) {
+    av_frame_free(&frame);
+    av_packet_free(&pkt);
+    avcodec_free_context(&dec);
+    avformat_close_input(&fmt);
+    throw;
+  }
+  av_frame_free(&frame);
+  av_packet_free(&pkt);
+  avcodec_free_context(&dec);
+  avformat_close_input(&fmt);
+  return info;
+}
+
+Image decode_frame(const std::string& path, long index) {
+  AVFormatContext* fmt = nullptr;
+  check(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), "cannot open video " + path);
+  check(avformat_find_stream_info(fmt, nullptr), "cannot read video " + path);
+  const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  check(s, "no video stream in " + path);
+  const AVCodecParameters* par = fmt->streams[s]->codecpar;
+  const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+  AVCodecContext* dec = avcodec_alloc_context3(codec);
+  avcodec_parameters_to_context(dec, par);
+  avcodec_open2(dec, codec, nullptr);
+  AVPacket* pkt = av_packet_alloc();
+  AVFrame* frame = av_frame_alloc();
+  Image out;
+  long seen = 0;
+  auto take = [&]() -> bool {
+    while (avcodec_receive_frame(dec, frame) >= 0) {
+      if (seen++ != index) continue;
+      out = Image(frame->width, frame->height, {0, 0, 0});
+      SwsContext* sws = sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format),
+                                       frame->width, frame->height, AV_PIX_FMT_RGB24, SWS_BICUBIC, nullptr,
+                                       nullptr, nullptr);
+      set_bt709(sws, false);
+      std::uint8_t* dst[1] = {out.rgb.data()};
+      const int stride[1] = {3 * out.width};
+      sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
+      sws_freeContext(sws);
+      return true;
+    }
+    return false;
+  };
+  bool done = false;
+  while (!done && av_read_frame(fmt, pkt) >= 0) {
+    if (pkt->stream_index == s && avcodec_send_packet(dec, pkt) >= 0) done = take();
+    av_packet_unref(pkt);
+  }
+  if (!done) {
+    avcodec_send_packet(dec, nullptr);
+    done = take();
+  }
+  av_frame_free(&frame);
+  av_packet_free(&pkt);
+  avcodec_free_context(&dec);
+  avformat_close_input(&fmt);
+  if (!done) throw std::runtime_error(path + " has no frame " + std::to_string(index));
+  return out;
+}
+
+}  // namespace ovaldem::render

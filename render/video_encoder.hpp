@@ -1,0 +1,57 @@
+#pragma once
+// H.264 in MP4 through libavcodec/libavformat/libswscale: yuv420p, BT.709
+// tagged, constant frame rate with correct timestamps and durations.
+//
+// Crash safety: frames go to "<path>.part", a fragmented MP4 (a fragment at
+// every keyframe, one a second), so a run killed midway leaves a playable
+// file with the frames written so far. finish() remuxes it (stream copy,
+// no re-encoding) into a normal MP4 at <path> with the index at the front
+// (faststart: it starts playing before it is fully downloaded) and removes
+// the .part file.
+
+#include <memory>
+#include <string>
+
+#include "render/image.hpp"
+
+namespace ovaldem::render {
+
+struct VideoOptions {
+  int fps = 30;
+  int crf = 20;                     // x264 quality: lower is better, 18-23 typical
+  std::string preset = "veryfast";  // x264 speed/size trade-off
+};
+
+class VideoEncoder {
+ public:
+  // width and height must be even (yuv420p). Throws std::runtime_error naming
+  // the path or the option at fault.
+  VideoEncoder(const std::string& path, int width, int height, const VideoOptions& options = {});
+  ~VideoEncoder();  // without finish(): the .part file stays, playable
+  VideoEncoder(const VideoEncoder&) = delete;
+  VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+  void add(const Image& frame);  // the frame's size must match
+  void finish();
+  long frames() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct VideoInfo {
+  std::string codec;
+  int width = 0, height = 0;
+  long frames = 0;
+  double duration = 0.0;  // [s]
+};
+
+// Opens a video with libavformat and counts its frames by decoding them.
+// Throws std::runtime_error naming the path when it cannot be read.
+VideoInfo probe_video(const std::string& path);
+
+// Decodes frame `index` (0-based) of a video to RGB.
+Image decode_frame(const std::string& path, long index);
+
+}  // namespace ovaldem::render
