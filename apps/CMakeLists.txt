@@ -1,6 +1,11 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
+# The demo's case is compiled in from apps/cases/monotonic-oval.toml.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cases/monotonic-oval.toml OVALDEM_BUILTIN_CASE)
+configure_file(builtin_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/builtin_case.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/monotonic-oval.toml)
+
 add_executable(ovaldem
   main.cpp
   demo.cpp
@@ -12,3 +17,4 @@ add_library(ovaldem_cases case_file.cpp)
 target_include_directories(ovaldem_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ovaldem_cases PUBLIC ovaldem_solver tomlplusplus::tomlplusplus)
 target_link_libraries(ovaldem PRIVATE ovaldem_cases ovaldem_render CLI11::CLI11)
+target_include_directories(ovaldem PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

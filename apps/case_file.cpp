@@ -1,6 +1,7 @@
 #include "apps/case_file.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -14,9 +15,9 @@ constexpr double kKgfPerCm2 = 98066.5;  // Pa
 
 class Parser {
  public:
-  explicit Parser(const std::string& path) : path_(path) {
+  Parser(const std::string& text, const std::string& path) : path_(path) {
     try {
-      root_ = toml::parse_file(path);
+      root_ = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
       std::ostringstream msg;
       msg << path << ":" << e.source().begin.line << ": " << e.description();
@@ -131,7 +132,15 @@ double parse_stress(const std::string& text) {
 }
 
 Case load_case(const std::string& path) {
-  Parser in(path);
+  std::ifstream file(path);
+  if (!file) throw CaseError("cannot read case file " + path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return parse_case(text.str(), path);
+}
+
+Case parse_case(const std::string& text, const std::string& path) {
+  Parser in(text, path);
   Case c;
   c.path = path;
   const toml::table& root = in.root();

@@ -34,6 +34,8 @@ struct CaseError : std::runtime_error {
 
 // Throws CaseError with a one-line "file:line: key: what is wrong" message.
 Case load_case(const std::string& path);
+// The same from text; `path` names it in messages.
+Case parse_case(const std::string& text, const std::string& path);
 
 // "5.9 kPa" -> 5900. Throws std::invalid_argument naming the text.
 double parse_stress(const std::string& text);

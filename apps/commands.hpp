@@ -8,14 +8,12 @@
 namespace ovaldem::app {
 
 struct DemoOptions {
-  int count = 1000;
-  std::uint64_t seed = 1;
-  double max_time = 0.6;        // simulated seconds of free fall and settling
-  double settled_ke = 1e-9;     // J per element
+  std::string out = "out/demo";
 };
 
-// The built-in default case: the paper's 1000 disks falling freely into the
-// 8 cm periodic cell; prints packing fraction, coordination and wall time.
+// The built-in default case: the paper's monotonic simple shear of 1000
+// ovals (apps/cases/monotonic-oval.toml, compiled in), full size. Writes a
+// shear-band movie, the final frame as a PNG, the CSV and the summary.
 int run_demo(const DemoOptions& options);
 
 // Frames streamed from the shear: a movie and/or a PNG sequence.
@@ -36,6 +34,8 @@ int run_shear(const std::string& case_path, const std::string& from_state, const
               const MovieRequest& movie);
 // Both.
 int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie);
+struct Case;
+int run_case(const Case& c, const std::string& out_dir, const MovieRequest& movie);
 
 struct RenderOptions {
   std::string state, out, color_by = "ux", colormap = "viridis", range, title;

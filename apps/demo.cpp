@@ -1,47 +1,42 @@
-#include <chrono>
-#include <cmath>
-#include <cstdio>
+// `ovaldem demo`: the built-in default case end to end.
 
+#include <cstdio>
+#include <filesystem>
+
+#include "apps/builtin_case.hpp"  // generated: kBuiltinCase, apps/cases/monotonic-oval.toml
+#include "apps/case_file.hpp"
 #include "apps/commands.hpp"
-#include "solver/measures.hpp"
-#include "solver/scenes.hpp"
+#include "render/figure.hpp"
+#include "render/gl_context.hpp"
+#include "solver/snapshot.hpp"
+#include "solver/state_io.hpp"
 
 namespace ovaldem::app {
 
 int run_demo(const DemoOptions& options) {
-  WorldParams params;  // paper Table 1, 8 cm periodic cell, 1 g
-  AssemblySpec spec;
-  spec.count = options.count;
-  spec.seed = options.seed;
+  namespace fs = std::filesystem;
+  const Case c = parse_case(kBuiltinCase, "built-in case (apps/cases/monotonic-oval.toml)");
+  const fs::path dir = options.out;
+  MovieRequest movie;
+  movie.movie = (dir / "shear-band.mp4").string();
+  movie.every_strain = 0.002;  // 150 frames to gamma = 30%: 5 s at 30 fps
+  std::printf("ovaldem demo: %s\n", c.description.c_str());
+  std::printf("  (the paper's full size: %d elements; about 4 minutes on 2 cores)\n",
+              c.preparation.assembly.count);
+  run_case(c, dir.string(), movie);
 
-  const auto start = std::chrono::steady_clock::now();
-  World world = make_free_fall(params, spec);
-  const long max_steps = std::lround(options.max_time / params.dt);
-  std::printf("ovaldem demo: free fall of %d disks (d %.1f-%.1f mm) into an %.0f mm periodic cell\n",
-              spec.count, spec.d_min * 1e3, spec.d_max * 1e3, params.width * 1e3);
-  std::printf("  dt = %.3g s (critical %.3g s), up to %ld steps\n", params.dt, world.critical_dt(),
-              max_steps);
-  std::fflush(stdout);
-  const long steps = settle(world, options.settled_ke, max_steps);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  const Particles& p = world.particles();
-  const double d_mean = 0.5 * (spec.d_min + spec.d_max);
-  const double surface = surface_height(p, params.width, 10);
-  // Packing measured away from the plate and the loose surface layer.
-  const double lo = 2.0 * d_mean, hi = surface - 2.0 * d_mean;
-  const double phi = packing_fraction(p, params.width, lo, hi);
-  const double ke = kinetic_energy(p) / static_cast<double>(p.size());
-  std::printf("  settled after %ld steps (%.3f s simulated): KE per element %.3g J%s\n", steps,
-              world.time(), ke, ke < options.settled_ke ? "" : " (time limit reached first)");
-  std::printf("  bed height        %.2f mm\n", surface * 1e3);
-  std::printf("  packing fraction  %.4f (void ratio %.4f) in %.1f < y < %.1f mm\n", phi,
-              (1.0 - phi) / phi, lo * 1e3, hi * 1e3);
-  std::printf("  coordination      %.3f contacts per element\n", coordination_number(world));
-  std::printf("  bottom plate load %.4g N (weight %.4g N)\n", -world.bottom().fy,
-              [&] { double m = 0; for (double mi : p.mass) m += mi; return m * 9.81; }());
-  std::printf("  wall time         %.2f s (%.1f million particle-steps/s)\n", wall,
-              static_cast<double>(steps) * p.size() / wall / 1e6);
+  // The final frame as a figure-quality PNG, with the paper's Fig. 6 arrows.
+  const SavedState final_state = load_state((dir / "final.state").string());
+  const Snapshot snap = make_snapshot(final_state.world, &*final_state.shear, c.name);
+  render::GlContext gl;
+  render::EllipseRenderer renderer(gl);
+  render::FigureOptions fig;
+  fig.width = 1600;
+  const render::Figure figure = render::render_figure(renderer, snap, fig);
+  const std::string png = (dir / "final.png").string();
+  render::write_png(png, figure.image, figure.metadata, fig.dpi);
+  std::printf("\n  movie   %s\n  figure  %s\n  series  %s\n  summary %s\n", movie.movie.c_str(), png.c_str(),
+              (dir / "series.csv").string().c_str(), (dir / "summary.json").string().c_str());
   return 0;
 }
 

@@ -17,18 +17,8 @@ int main(int argc, char** argv) {
 
   ovaldem::app::DemoOptions demo;
   CLI::App* demo_cmd = app.add_subcommand(
-      "demo", "Built-in default case: free fall of the paper's 1000 disks; prints a summary");
-  demo_cmd->add_option("--count", demo.count, "number of elements")
-      ->check(CLI::Range(2, 1000000))
-      ->capture_default_str();
-  demo_cmd->add_option("--seed", demo.seed, "random seed")->capture_default_str();
-  demo_cmd->add_option("--max-time", demo.max_time, "simulated time limit [s]")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  demo_cmd->add_option("--settled-ke", demo.settled_ke,
-                       "settled when the kinetic energy per element falls below this [J]")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+      "demo", "Built-in default case: monotonic shear of the paper's 1000 ovals -> movie, PNG, CSV");
+  demo_cmd->add_option("--out", demo.out, "output directory")->capture_default_str();
 
   std::string case_path, state_out, from_state, out_dir;
   CLI::App* prepare_cmd = app.add_subcommand(

@@ -75,11 +75,15 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
       << "  \"loading\": \"" << (cyclic ? "cyclic" : "monotonic") << "\",\n"
       << "  \"strain_rate_per_s\": " << c.shear.strain_rate << ",\n"
       << "  \"final_gamma\": " << (samples.empty() ? 0.0 : samples.back().gamma) << ",\n"
+      // Quasi-static check, where the specimen carries at least sigma_v0
+      // (I diverges where a liquefied specimen carries nothing).
       << "  \"max_inertial_number\": " << [&] {
            double m = 0.0;
-           for (const ShearSample& x : samples) if (x.gamma > 1e-3) m = std::max(m, x.inertial_number);
+           for (const ShearSample& x : samples)
+             if (x.sigma_v_top >= c.preparation.sigma_v0) m = std::max(m, x.inertial_number);
            return m;
-         }() << ",\n";
+         }() << ",\n"
+      << "  \"max_inertial_number_definition\": \"over samples with sigma_v >= sigma_v0\",\n";
   if (!cyclic) {
     out << "  \"peak_friction_deg\": " << s.peak_friction_deg << ",\n"
         << "  \"peak_friction_definition\": \"max atan(tau/sigma_v) where sigma_v >= sigma_v0\",\n"
@@ -240,7 +244,10 @@ int run_shear(const std::string& case_path, const std::string& from_state, const
 }
 
 int run_case(const std::string& case_path, const std::string& out, const MovieRequest& movie) {
-  const Case c = load_case(case_path);
+  return run_case(load_case(case_path), out, movie);
+}
+
+int run_case(const Case& c, const std::string& out, const MovieRequest& movie) {
   const fs::path dir = default_out(c, out);
   make_dir(dir);
   std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
