@@ -11,6 +11,7 @@ add_executable(ovaldem
   demo.cpp
   shear_run.cpp
   render_command.cpp
+  movie_command.cpp
 )
 # Case files are parsed in their own library so the tests can use them.
 add_library(ovaldem_cases case_file.cpp)

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace ovaldem::app {
 
@@ -44,5 +45,15 @@ struct RenderOptions {
 };
 // A state file to a PNG figure.
 int run_render(const RenderOptions& options);
+// "LO:HI" -> (LO, HI); throws std::invalid_argument naming the text.
+std::pair<double, double> parse_range(const std::string& text);
+
+struct MovieCommandOptions {
+  std::string states_dir, out, frames_dir, color_by = "ux", colormap = "viridis", range, title;
+  int width = 1280, fps = 30, crf = 20;
+  bool arrows = false;
+};
+// Saved states (sorted by name) to a movie and/or PNG frames.
+int run_movie(const MovieCommandOptions& options);
 
 }  // namespace ovaldem::app

@@ -84,13 +84,36 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--arrows", render.arrows, "displacement arrows from the reference (paper Fig. 6)");
   render_cmd->add_flag("--no-outline", render.no_outline, "no element outlines");
 
+  ovaldem::app::MovieCommandOptions remake;
+  CLI::App* movie_cmd = app.add_subcommand("movie", "Re-render a movie from saved states (e.g. out/CASE/states)");
+  movie_cmd->add_option("states", remake.states_dir, "directory of state files")->required()->check(CLI::ExistingDirectory);
+  movie_cmd->add_option("-o,--out", remake.out, "MP4 to write");
+  movie_cmd->add_option("--frames", remake.frames_dir, "also write the frames as PNGs into DIR");
+  movie_cmd->add_option("--color-by", remake.color_by, "ux, uy, u, rotation, speed or coordination")
+      ->check(CLI::IsMember({"ux", "uy", "u", "rotation", "speed", "coordination"}))
+      ->capture_default_str();
+  movie_cmd->add_option("--colormap", remake.colormap, "viridis, coolwarm or grey")
+      ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}))
+      ->capture_default_str();
+  movie_cmd->add_option("--range", remake.range, "colour range LO:HI (default: the last state's)");
+  movie_cmd->add_option("--width", remake.width, "frame width [px]")->check(CLI::Range(200, 7680))->capture_default_str();
+  movie_cmd->add_option("--fps", remake.fps, "frame rate")->check(CLI::Range(1, 240))->capture_default_str();
+  movie_cmd->add_option("--crf", remake.crf, "H.264 quality")->check(CLI::Range(0, 51))->capture_default_str();
+  movie_cmd->add_option("--title", remake.title, "title (default: the directory's name)");
+  movie_cmd->add_flag("--arrows", remake.arrows, "displacement arrows");
+
   CLI11_PARSE(app, argc, argv);
+  if (movie_cmd->parsed() && remake.out.empty() && remake.frames_dir.empty()) {
+    std::fprintf(stderr, "ovaldem: error: movie: give --out FILE.mp4 and/or --frames DIR\n");
+    return 1;
+  }
   try {
     if (demo_cmd->parsed()) return ovaldem::app::run_demo(demo);
     if (prepare_cmd->parsed()) return ovaldem::app::run_prepare(case_path, state_out);
     if (shear_cmd->parsed()) return ovaldem::app::run_shear(case_path, from_state, out_dir, movie);
     if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir, movie);
     if (render_cmd->parsed()) return ovaldem::app::run_render(render);
+    if (movie_cmd->parsed()) return ovaldem::app::run_movie(remake);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ovaldem: error: %s\n", e.what());
     return 1;

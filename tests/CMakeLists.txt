@@ -63,3 +63,13 @@ gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 add_executable(test_video test_video.cpp)
 target_link_libraries(test_video PRIVATE ovaldem_render GTest::gtest_main)
 gtest_discover_tests(test_video DISCOVERY_TIMEOUT 60)
+add_test(NAME cli.movie_from_saved_states
+         COMMAND ovaldem movie ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/remade.mp4 --width 400)
+set_tests_properties(cli.movie_from_saved_states PROPERTIES DEPENDS cli.run_tiny_case
+  PASS_REGULAR_EXPRESSION "wrote .*remade.mp4 \\([0-9]+ frames from")
+add_test(NAME cli.render_final_state
+         COMMAND ovaldem render ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.state
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.png --arrows --width 600)
+set_tests_properties(cli.render_final_state PROPERTIES DEPENDS cli.run_tiny_case
+  PASS_REGULAR_EXPRESSION "wrote .*final.png \\(600 x [0-9]+ px")

@@ -1,0 +1,54 @@
+// `ovaldem movie`: re-render a movie (and/or PNG frames) from saved states.
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+#include "apps/commands.hpp"
+#include "render/movie_sink.hpp"
+#include "solver/snapshot.hpp"
+#include "solver/state_io.hpp"
+
+namespace ovaldem::app {
+
+int run_movie(const MovieCommandOptions& o) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> states;
+  for (const auto& entry : fs::directory_iterator(o.states_dir))
+    if (entry.path().extension() == ".bin" || entry.path().extension() == ".state") states.push_back(entry.path());
+  std::sort(states.begin(), states.end());
+  if (states.empty()) throw std::runtime_error("no state files (*.bin, *.state) in " + o.states_dir);
+
+  render::MovieOptions m;
+  m.movie = o.out;
+  m.frames_dir = o.frames_dir;
+  m.figure.width = o.width;
+  m.figure.quantity = render::parse_quantity(o.color_by);
+  m.figure.colormap = o.colormap;
+  m.figure.arrows = o.arrows;
+  m.video.fps = o.fps;
+  m.video.crf = o.crf;
+  const std::string title = o.title.empty() ? fs::path(o.states_dir).filename().string() : o.title;
+  if (!o.range.empty()) {
+    m.figure.range = parse_range(o.range);
+  } else {  // one range for the whole movie: the last state's (the largest displacements)
+    const SavedState last = load_state(states.back().string());
+    const Snapshot s = make_snapshot(last.world, last.shear ? &*last.shear : nullptr, title);
+    const std::vector<double> v = render::element_values(s, m.figure.quantity);
+    m.figure.range = std::pair{*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
+    if (m.figure.range->second <= m.figure.range->first) m.figure.range->second = m.figure.range->first + 1.0;
+  }
+  render::MovieSink sink(m);
+  for (const fs::path& p : states) {
+    const SavedState st = load_state(p.string());
+    sink.consume(make_snapshot(st.world, st.shear ? &*st.shear : nullptr, title));
+  }
+  sink.close();
+  std::printf("wrote %s%s%s (%zu frames from %s)\n", o.out.c_str(), o.out.empty() || o.frames_dir.empty() ? "" : " and ",
+              o.frames_dir.empty() ? "" : (o.frames_dir + "/frame_*.png").c_str(), states.size(), o.states_dir.c_str());
+  return 0;
+}
+
+}  // namespace ovaldem::app
