@@ -12,6 +12,7 @@ add_executable(ovaldem
   shear_run.cpp
   render_command.cpp
   movie_command.cpp
+  band_command.cpp
 )
 # Case files are parsed in their own library so the tests can use them.
 add_library(ovaldem_cases case_file.cpp)

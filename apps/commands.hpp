@@ -56,4 +56,12 @@ struct MovieCommandOptions {
 // Saved states (sorted by name) to a movie and/or PNG frames.
 int run_movie(const MovieCommandOptions& options);
 
+struct BandOptions {
+  std::string input, definition = "all", colormap, range;
+  double bin_diameters = 1.0, metres_per_pixel = 0.0, origin_y = 0.0, mean_diameter_mm = 0.0;
+  bool origin_y_set = false, json = false;
+};
+// Shear-zone width of a state (particles) or a rendered frame (pixels).
+int run_band(const BandOptions& options);
+
 }  // namespace ovaldem::app

@@ -102,6 +102,26 @@ int main(int argc, char** argv) {
   movie_cmd->add_option("--title", remake.title, "title (default: the directory's name)");
   movie_cmd->add_flag("--arrows", remake.arrows, "displacement arrows");
 
+  ovaldem::app::BandOptions band;
+  CLI::App* band_cmd = app.add_subcommand("band", "Shear-zone width of a state or of a frame coloured by ux");
+  band_cmd->add_option("input", band.input, "state file or PNG frame")->required()->check(CLI::ExistingFile);
+  band_cmd->add_option("--definition", band.definition, "fwhm, 10-90, erf or all")
+      ->check(CLI::IsMember({"fwhm", "10-90", "erf", "all"}))
+      ->capture_default_str();
+  band_cmd->add_option("--bin", band.bin_diameters, "profile bin height in mean diameters")
+      ->check(CLI::Range(0.05, 20.0))
+      ->capture_default_str();
+  band_cmd->add_flag("--json", band.json, "print JSON");
+  band_cmd->add_option("--mean-diameter", band.mean_diameter_mm, "mean diameter [mm] (default: from the input)")
+      ->check(CLI::PositiveNumber);
+  band_cmd->add_option("--colormap", band.colormap, "frames without metadata: the colormap")
+      ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}));
+  band_cmd->add_option("--range", band.range, "frames without metadata: colour range LO:HI [mm]");
+  band_cmd->add_option("--metres-per-pixel", band.metres_per_pixel, "frames without metadata: scale")
+      ->check(CLI::PositiveNumber);
+  band_cmd->add_option("--origin-y", band.origin_y, "frames without metadata: world y of the top edge [m]")
+      ->each([&band](const std::string&) { band.origin_y_set = true; });
+
   CLI11_PARSE(app, argc, argv);
   if (movie_cmd->parsed() && remake.out.empty() && remake.frames_dir.empty()) {
     std::fprintf(stderr, "ovaldem: error: movie: give --out FILE.mp4 and/or --frames DIR\n");
@@ -114,6 +134,7 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir, movie);
     if (render_cmd->parsed()) return ovaldem::app::run_render(render);
     if (movie_cmd->parsed()) return ovaldem::app::run_movie(remake);
+    if (band_cmd->parsed()) return ovaldem::app::run_band(band);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ovaldem: error: %s\n", e.what());
     return 1;

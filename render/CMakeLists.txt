@@ -15,6 +15,7 @@ add_library(ovaldem_render
   png_io.cpp
   video_encoder.cpp
   movie_sink.cpp
+  frame_band.cpp
 )
 target_include_directories(ovaldem_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ovaldem_render PUBLIC ovaldem_solver PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG PNG::PNG Freetype::Freetype)

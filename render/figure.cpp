@@ -9,6 +9,7 @@
 
 #include "render/colormap.hpp"
 #include "render/text.hpp"
+#include "solver/shear_zone.hpp"
 
 namespace ovaldem::render {
 
@@ -244,6 +245,7 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
       {"CellPixels", std::to_string(left) + " " + std::to_string(row(Y0 + (y_hi - y_lo) * scale)) + " " +
                          std::to_string(left + cell_w) + " " + std::to_string(row(Y0))},
       {"PlateBottom", exact(s.y_bottom)},
+      {"MeanDiameter", exact(mean_diameter(s))},
       {"PlateTop", exact(s.has_top ? s.y_top : y_hi)},
   };
   return fig;

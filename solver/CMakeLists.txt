@@ -12,6 +12,7 @@ add_library(ovaldem_solver
   state_io.cpp
   snapshot.cpp
   snapshot_sink.cpp
+  shear_zone.cpp
 )
 target_include_directories(ovaldem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ovaldem_solver PUBLIC Eigen3::Eigen)

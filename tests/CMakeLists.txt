@@ -73,3 +73,10 @@ add_test(NAME cli.render_final_state
                  -o ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.png --arrows --width 600)
 set_tests_properties(cli.render_final_state PROPERTIES DEPENDS cli.run_tiny_case
   PASS_REGULAR_EXPRESSION "wrote .*final.png \\(600 x [0-9]+ px")
+
+add_executable(test_shear_zone test_shear_zone.cpp)
+target_link_libraries(test_shear_zone PRIVATE ovaldem_render GTest::gtest_main)
+gtest_discover_tests(test_shear_zone DISCOVERY_TIMEOUT 60)
+add_test(NAME cli.band_of_corrupt_png
+         COMMAND sh -c "printf '\\211PNG\\r\\n\\032\\n garbage' > ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png; $<TARGET_FILE:ovaldem> band ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png 2>&1; test $? -eq 1")
+set_tests_properties(cli.band_of_corrupt_png PROPERTIES PASS_REGULAR_EXPRESSION "error: .*corrupt.png: corrupt PNG")

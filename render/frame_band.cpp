@@ -1,0 +1,89 @@
+#include "render/frame_band.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "render/colormap.hpp"
+
+namespace ovaldem::render {
+
+FrameCalibration calibrate(const PngFile& png, const std::string& path, const CalibrationOverrides& o) {
+  auto need = [&](const char* key) {
+    const std::string v = metadata_value(png.text, key);
+    if (v.empty())
+      throw std::runtime_error(path + ": no '" + key +
+                               "' in the PNG metadata (not an ovaldem frame?); give it on the command line");
+    return v;
+  };
+  auto number = [&](const char* key, const std::optional<double>& given) {
+    if (given) return *given;
+    const std::string v = need(key);
+    try {
+      return std::stod(v);
+    } catch (const std::exception&) {
+      throw std::runtime_error(path + ": metadata '" + key + "' = '" + v + "' is not a number");
+    }
+  };
+  FrameCalibration c;
+  c.quantity = metadata_value(png.text, "Quantity");
+  if (c.quantity.empty() && !(o.range && o.metres_per_pixel && o.origin_y)) need("Quantity");
+  if (!c.quantity.empty() && c.quantity != "ux")
+    throw std::runtime_error(path + ": the frame is coloured by '" + c.quantity +
+                             "'; the shear-zone width needs a frame coloured by ux");
+  c.colormap = o.colormap ? *o.colormap : need("Colormap");
+  Colormap::named(c.colormap);  // validates the name
+  c.range_lo = o.range ? o.range->first : number("RangeLow", std::nullopt);
+  c.range_hi = o.range ? o.range->second : number("RangeHigh", std::nullopt);
+  if (!(c.range_hi > c.range_lo)) throw std::runtime_error(path + ": the colour range is empty");
+  c.metres_per_pixel = number("MetresPerPixel", o.metres_per_pixel);
+  c.origin_y = number("OriginY", o.origin_y);
+  if (!(c.metres_per_pixel > 0.0)) throw std::runtime_error(path + ": metres per pixel must be > 0");
+  const std::string plates_b = metadata_value(png.text, "PlateBottom"), plates_t = metadata_value(png.text, "PlateTop");
+  c.plate_top = plates_t.empty() ? c.origin_y : std::stod(plates_t);
+  c.plate_bottom = plates_b.empty() ? c.origin_y - png.image.height * c.metres_per_pixel : std::stod(plates_b);
+  c.mean_diameter = o.mean_diameter ? *o.mean_diameter
+                                    : (metadata_value(png.text, "MeanDiameter").empty()
+                                           ? 0.0
+                                           : std::stod(metadata_value(png.text, "MeanDiameter")));
+  c.x0 = 0;
+  c.x1 = png.image.width;
+  std::istringstream cell(metadata_value(png.text, "CellPixels"));
+  int x0, y0, x1, y1;
+  if (cell >> x0 >> y0 >> x1 >> y1) {
+    c.x0 = x0;
+    c.x1 = x1;
+  }
+  return c;
+}
+
+Profile frame_profile(const PngFile& png, const FrameCalibration& c, double bin) {
+  if (!(bin > 0.0)) throw std::invalid_argument("profile bin must be > 0 m");
+  const Colormap map = Colormap::named(c.colormap);
+  const double height = c.plate_top - c.plate_bottom;
+  const int n = std::max(1, static_cast<int>(std::floor(height / bin)));
+  std::vector<double> sum(static_cast<std::size_t>(n), 0.0);
+  std::vector<long> count(static_cast<std::size_t>(n), 0);
+  const double to_metres = 1e-3;  // u_x is shown in mm
+  for (int row = 0; row < png.image.height; ++row) {
+    const double y = c.origin_y - (row + 0.5) * c.metres_per_pixel;
+    if (y <= c.plate_bottom || y >= c.plate_top) continue;
+    const int k = std::min(n - 1, static_cast<int>(std::floor((y - c.plate_bottom) / (height / n))));
+    for (int x = std::max(0, c.x0); x < std::min(png.image.width, c.x1); ++x) {
+      const std::optional<double> t = map.invert(png.image.pixel(x, row));
+      if (!t) continue;
+      sum[static_cast<std::size_t>(k)] += (c.range_lo + *t * (c.range_hi - c.range_lo)) * to_metres;
+      ++count[static_cast<std::size_t>(k)];
+    }
+  }
+  Profile p;
+  for (int k = 0; k < n; ++k)
+    if (count[static_cast<std::size_t>(k)] > 0) {
+      p.y.push_back(c.plate_bottom + (k + 0.5) * height / n);
+      p.ux.push_back(sum[static_cast<std::size_t>(k)] / static_cast<double>(count[static_cast<std::size_t>(k)]));
+    }
+  return p;
+}
+
+}  // namespace ovaldem::render

@@ -1,0 +1,44 @@
+#pragma once
+// Shear-zone width from a horizontal displacement profile u_x(y) averaged
+// over x (paper section 4.1: "the ratio of width of shear zone to the mean
+// diameter ... about 7.5 and 4.5 for circular and oval elements"). Three
+// definitions, all in metres:
+//  (a) fwhm:  full width at half maximum of du_x/dy (the peak of the
+//             derivative of the binned profile, central differences);
+//  (b) w10_90: the height over which u_x climbs from 10% to 90% of its jump
+//             between the lowest and the highest bin;
+//  (c) erf:   the width parameter w of a least-squares fit
+//             u_x = A + B erf((y - c) / w); for an erf profile
+//             fwhm = 2 sqrt(ln 2) w = 1.665 w and w10_90 = 1.812 w.
+// The band's centre is the fit's c, kept inside the profile (a band against
+// a plate is fitted as the part of an erf that fits in the specimen).
+
+#include <string>
+#include <vector>
+
+#include "solver/snapshot.hpp"
+
+namespace ovaldem {
+
+struct Profile {
+  std::vector<double> y, ux;  // bin centres [m], mean u_x [m]; empty bins dropped
+};
+
+struct BandWidth {
+  double fwhm = 0.0, w10_90 = 0.0, erf = 0.0;  // [m]
+  double centre = 0.0;                         // [m]
+  double jump = 0.0;                           // u_x(top) - u_x(bottom) [m]
+};
+
+// Area-weighted mean u_x of the elements (glued layers included, as a frame
+// shows them) in bins of height about `bin` [m] between the plates.
+Profile displacement_profile(const Snapshot& s, double bin);
+
+// Throws std::invalid_argument when the profile is too short or flat to
+// have a band (fewer than 5 bins, or no displacement jump).
+BandWidth measure_band(const Profile& p);
+
+// Mean equivalent diameter sqrt(4 A B) of the elements [m].
+double mean_diameter(const Snapshot& s);
+
+}  // namespace ovaldem

@@ -1,0 +1,155 @@
+// Shear-zone width: known erf profiles come back with their width from
+// particles and from rendered frames; frame and particles agree on a
+// sheared specimen; bad frames give clear errors.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "render/figure.hpp"
+#include "render/frame_band.hpp"
+#include "render/gl_context.hpp"
+#include "solver/shear_test.hpp"
+#include "solver/snapshot.hpp"
+#include "solver/specimen.hpp"
+
+namespace ovaldem {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A dense grid of 1 mm disks in an 8 cm x 6 cm cell displaced by
+// u_x = J/2 (1 + erf((y - c) / w)).
+Snapshot erf_specimen(double c, double w, double jump) {
+  Snapshot s;
+  s.case_name = "erf profile";
+  s.width = 0.08;
+  s.y_top = 0.06;
+  s.has_top = true;
+  s.has_reference = true;
+  for (double y = 0.0006; y < 0.06; y += 0.0011)
+    for (double x = 0.0006; x < 0.08; x += 0.0011) {
+      s.x.push_back(x);
+      s.y.push_back(y);
+      s.theta.push_back(0.0);
+      s.a.push_back(0.0005);
+      s.b.push_back(0.0005);
+      s.ux.push_back(0.5 * jump * (1.0 + std::erf((y - c) / w)));
+      s.uy.push_back(0.0);
+      s.rotation.push_back(0.0);
+      s.speed.push_back(0.0);
+      s.coordination.push_back(0);
+      s.layer.push_back(0);
+    }
+  return s;
+}
+
+render::PngFile frame_of(const render::Figure& f) { return {f.image, f.metadata, 300}; }
+
+class ShearZone : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    gl_ = new render::GlContext;
+    renderer_ = new render::EllipseRenderer(*gl_);
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete gl_;
+  }
+  static render::GlContext* gl_;
+  static render::EllipseRenderer* renderer_;
+};
+render::GlContext* ShearZone::gl_ = nullptr;
+render::EllipseRenderer* ShearZone::renderer_ = nullptr;
+
+TEST_F(ShearZone, KnownErfProfilesComeBackWithTheirWidth) {
+  double worst_frame = 0.0, worst_particles = 0.0, worst_fwhm = 0.0;
+  for (double w : {0.004, 0.008, 0.012})
+    for (double c : {0.024, 0.036}) {
+      const Snapshot s = erf_specimen(c, w, 0.02);
+      const BandWidth from_particles = measure_band(displacement_profile(s, 0.001));
+      render::FigureOptions o;
+      o.width = 1600;
+      o.range = std::pair<double, double>{0.0, 20.0};  // mm
+      const render::Figure f = render::render_figure(*renderer_, s, o);
+      const render::PngFile png = frame_of(f);
+      const render::FrameCalibration cal = render::calibrate(png, "synthetic", {});
+      const BandWidth from_frame = measure_band(render::frame_profile(png, cal, 0.001));
+      worst_frame = std::max(worst_frame, std::abs(from_frame.erf / w - 1.0));
+      worst_particles = std::max(worst_particles, std::abs(from_particles.erf / w - 1.0));
+      worst_fwhm = std::max(worst_fwhm, std::abs(from_frame.fwhm / (1.6651 * w) - 1.0));
+      EXPECT_NEAR(from_frame.centre, c, 0.05 * w);
+      EXPECT_NEAR(from_frame.w10_90, 1.8124 * w, 0.05 * 1.8124 * w + 0.001);
+    }
+  std::printf("erf width error: frames %.2f%%, particles %.2f%%; fwhm vs 1.665 w: %.2f%%\n",
+              100 * worst_frame, 100 * worst_particles, 100 * worst_fwhm);
+  EXPECT_LT(worst_frame, 0.05);
+  EXPECT_LT(worst_particles, 0.05);
+  EXPECT_LT(worst_fwhm, 0.10);
+}
+
+TEST_F(ShearZone, FrameAndParticlesAgreeOnAShearedSpecimen) {
+  WorldParams w;
+  w.width = 0.03;
+  PreparationParams prep;
+  prep.assembly.count = 300;
+  prep.deposition_friction_deg = 0.0;
+  Specimen spec = prepare_specimen(w, prep);
+  ShearParams sp;
+  sp.final_strain = 0.10;
+  ShearTest test(spec.world, sp);
+  while (!test.done()) test.step();
+  const Snapshot s = make_snapshot(spec.world, &test.state(), "sheared");
+  const double d = mean_diameter(s);
+  const BandWidth particles = measure_band(displacement_profile(s, d));
+  render::FigureOptions o;
+  o.width = 1200;
+  const render::Figure f = render::render_figure(*renderer_, s, o);
+  const render::PngFile png = frame_of(f);
+  const BandWidth frame = measure_band(render::frame_profile(png, render::calibrate(png, "sheared", {}), d));
+  std::printf("widths / d, particles vs frame: fwhm %.2f vs %.2f, 10-90 %.2f vs %.2f, erf %.2f vs %.2f\n",
+              particles.fwhm / d, frame.fwhm / d, particles.w10_90 / d, frame.w10_90 / d, particles.erf / d,
+              frame.erf / d);
+  EXPECT_NEAR(frame.fwhm, particles.fwhm, 0.5 * d);
+  EXPECT_NEAR(frame.w10_90, particles.w10_90, 0.5 * d);
+  EXPECT_NEAR(frame.erf, particles.erf, 0.5 * d);
+}
+
+TEST_F(ShearZone, BadFramesGiveClearErrors) {
+  const Snapshot s = erf_specimen(0.03, 0.006, 0.02);
+  render::FigureOptions o;
+  o.width = 800;
+  render::Figure f = render::render_figure(*renderer_, s, o);
+  // No metadata, no options.
+  try {
+    render::calibrate({f.image, {}, 0}, "bare.png", {});
+    FAIL() << "a frame without metadata was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("bare.png: no 'Quantity'"), std::string::npos) << e.what();
+  }
+  // Coloured by another quantity.
+  o.quantity = render::Quantity::Rotation;
+  const render::Figure rot = render::render_figure(*renderer_, s, o);
+  try {
+    render::calibrate(frame_of(rot), "rotation.png", {});
+    FAIL() << "a rotation frame was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("coloured by 'rotation'"), std::string::npos) << e.what();
+  }
+  // Without metadata but with the calibration given, it measures.
+  render::CalibrationOverrides over;
+  over.colormap = "viridis";
+  over.range = f.range;
+  over.metres_per_pixel = std::stod(render::metadata_value(f.metadata, "MetresPerPixel"));
+  over.origin_y = std::stod(render::metadata_value(f.metadata, "OriginY"));
+  const render::PngFile bare{f.image, {}, 0};
+  const BandWidth b = measure_band(render::frame_profile(bare, render::calibrate(bare, "bare.png", over), 0.001));
+  EXPECT_NEAR(b.erf, 0.006, 0.1 * 0.006);
+  // A flat profile has no band.
+  EXPECT_THROW(measure_band(Profile{{0.01, 0.02, 0.03, 0.04, 0.05}, {1, 1, 1, 1, 1}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ovaldem
