@@ -13,6 +13,8 @@ add_executable(ovaldem
   render_command.cpp
   movie_command.cpp
   band_command.cpp
+  plot_command.cpp
+  series_csv.cpp
 )
 # Case files are parsed in their own library so the tests can use them.
 add_library(ovaldem_cases case_file.cpp)

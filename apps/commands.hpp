@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace ovaldem::app {
 
@@ -63,5 +64,13 @@ struct BandOptions {
 };
 // Shear-zone width of a state (particles) or a rendered frame (pixels).
 int run_band(const BandOptions& options);
+
+struct PlotCommandOptions {
+  std::vector<std::string> inputs, labels;
+  std::string kind = "stress-strain", units = "kPa", out, title;
+  int width = 1200, height = 900;
+};
+// Stress-strain or stress-path figure of one or more series.csv files.
+int run_plot(const PlotCommandOptions& options);
 
 }  // namespace ovaldem::app

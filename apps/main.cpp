@@ -122,6 +122,23 @@ int main(int argc, char** argv) {
   band_cmd->add_option("--origin-y", band.origin_y, "frames without metadata: world y of the top edge [m]")
       ->each([&band](const std::string&) { band.origin_y_set = true; });
 
+  ovaldem::app::PlotCommandOptions plot;
+  CLI::App* plot_cmd = app.add_subcommand("plot", "Stress-strain or stress-path figure from series.csv files");
+  plot_cmd->add_option("series", plot.inputs, "series.csv files (from ovaldem run)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  plot_cmd->add_option("--kind", plot.kind, "stress-strain (tau vs gamma) or stress-path (tau vs sigma_v)")
+      ->check(CLI::IsMember({"stress-strain", "stress-path"}))
+      ->capture_default_str();
+  plot_cmd->add_option("--units", plot.units, "kPa or kgf/cm2")
+      ->check(CLI::IsMember({"kPa", "kgf/cm2"}))
+      ->capture_default_str();
+  plot_cmd->add_option("-o,--out", plot.out, "PNG to write")->required();
+  plot_cmd->add_option("--labels", plot.labels, "legend labels (default: the CSVs' directory names)")->delimiter(',');
+  plot_cmd->add_option("--title", plot.title, "title");
+  plot_cmd->add_option("--width", plot.width, "width [px]")->check(CLI::Range(200, 16384))->capture_default_str();
+  plot_cmd->add_option("--height", plot.height, "height [px]")->check(CLI::Range(200, 16384))->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   if (movie_cmd->parsed() && remake.out.empty() && remake.frames_dir.empty()) {
     std::fprintf(stderr, "ovaldem: error: movie: give --out FILE.mp4 and/or --frames DIR\n");
@@ -135,6 +152,7 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) return ovaldem::app::run_render(render);
     if (movie_cmd->parsed()) return ovaldem::app::run_movie(remake);
     if (band_cmd->parsed()) return ovaldem::app::run_band(band);
+    if (plot_cmd->parsed()) return ovaldem::app::run_plot(plot);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ovaldem: error: %s\n", e.what());
     return 1;

@@ -12,6 +12,8 @@ add_library(ovaldem_render
   colormap.cpp
   text.cpp
   figure.cpp
+  draw.cpp
+  plot.cpp
   png_io.cpp
   video_encoder.cpp
   movie_sink.cpp

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "render/colormap.hpp"
+#include "render/draw.hpp"
+#include "render/ticks.hpp"
 #include "render/text.hpp"
 #include "solver/shear_zone.hpp"
 
@@ -30,45 +32,6 @@ std::string exact(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-
-// Round tick spacing covering [lo, hi] with about `target` intervals.
-double tick_step(double lo, double hi, int target) {
-  const double raw = (hi - lo) / target;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (m * mag >= raw) return m * mag;
-  return 10.0 * mag;
-}
-
-// Anti-aliased line of width w [px] by distance to the segment, clipped to
-// the columns [clip_x0, clip_x1).
-void draw_line(Image& img, double x0, double y0, double x1, double y1, double w, Rgb c, int clip_x0,
-               int clip_x1) {
-  const int xa = std::max(clip_x0, static_cast<int>(std::floor(std::min(x0, x1) - w)));
-  const int xb = std::min(clip_x1 - 1, static_cast<int>(std::ceil(std::max(x0, x1) + w)));
-  const int ya = static_cast<int>(std::floor(std::min(y0, y1) - w)), yb = static_cast<int>(std::ceil(std::max(y0, y1) + w));
-  const double dx = x1 - x0, dy = y1 - y0, len2 = dx * dx + dy * dy;
-  for (int y = ya; y <= yb; ++y)
-    for (int x = xa; x <= xb; ++x) {
-      const double px = x + 0.5 - x0, py = y + 0.5 - y0;
-      const double t = len2 > 0.0 ? std::clamp((px * dx + py * dy) / len2, 0.0, 1.0) : 0.0;
-      const double d = std::hypot(px - t * dx, py - t * dy);
-      img.blend(x, y, c, std::clamp(0.5 * w + 0.5 - d, 0.0, 1.0));
-    }
-}
-
-void draw_arrow(Image& img, double x0, double y0, double x1, double y1, double w, Rgb c, int clip_x0,
-                int clip_x1) {
-  const double len = std::hypot(x1 - x0, y1 - y0);
-  if (len < 0.5) return;
-  draw_line(img, x0, y0, x1, y1, w, c, clip_x0, clip_x1);
-  const double head = std::min(0.35 * len, 4.0 * w + 3.0);
-  const double ux = (x1 - x0) / len, uy = (y1 - y0) / len;
-  for (double s : {-1.0, 1.0}) {
-    const double hx = x1 - head * (ux * 0.87 - s * uy * 0.5), hy = y1 - head * (uy * 0.87 + s * ux * 0.5);
-    draw_line(img, x1, y1, hx, hy, w, c, clip_x0, clip_x1);
-  }
 }
 
 }  // namespace

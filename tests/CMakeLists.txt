@@ -80,3 +80,13 @@ gtest_discover_tests(test_shear_zone DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.band_of_corrupt_png
          COMMAND sh -c "printf '\\211PNG\\r\\n\\032\\n garbage' > ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png; $<TARGET_FILE:ovaldem> band ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png 2>&1; test $? -eq 1")
 set_tests_properties(cli.band_of_corrupt_png PROPERTIES PASS_REGULAR_EXPRESSION "error: .*corrupt.png: corrupt PNG")
+
+add_executable(test_plot test_plot.cpp ${PROJECT_SOURCE_DIR}/apps/series_csv.cpp)
+target_link_libraries(test_plot PRIVATE ovaldem_render GTest::gtest_main)
+target_include_directories(test_plot PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(test_plot DISCOVERY_TIMEOUT 60)
+add_test(NAME cli.plot_tiny_case
+         COMMAND ovaldem plot ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/series.csv --kind stress-path
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/path.png)
+set_tests_properties(cli.plot_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
+  PASS_REGULAR_EXPRESSION "wrote .*path.png \\(1200 x 900 px, 1 series\\)")

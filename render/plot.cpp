@@ -1,0 +1,129 @@
+#include "render/plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "render/draw.hpp"
+#include "render/text.hpp"
+
+namespace ovaldem::render {
+
+namespace {
+
+constexpr Rgb kInk{25, 25, 25};
+constexpr Rgb kGrid{225, 225, 225};
+
+std::string label_of(double v, double step) {
+  if (std::abs(v) < 1e-9 * step) v = 0.0;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
+Rgb series_colour(std::size_t k) {
+  static const Rgb palette[] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167}, {86, 180, 233},
+                                {230, 159, 0}};
+  return palette[k % (sizeof palette / sizeof palette[0])];
+}
+
+Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
+  if (o.width < 200 || o.height < 200 || o.width > 16384 || o.height > 16384)
+    throw std::invalid_argument("plot size " + std::to_string(o.width) + " x " + std::to_string(o.height) +
+                                " px is outside 200..16384");
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const Series& s : series)
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
+      x0 = std::min(x0, s.x[k]);
+      x1 = std::max(x1, s.x[k]);
+      y0 = std::min(y0, s.y[k]);
+      y1 = std::max(y1, s.y[k]);
+    }
+  for (const Marker& m : o.markers) {  // markers lie inside the axes too
+    x0 = std::min(x0, m.x);
+    x1 = std::max(x1, m.x);
+    y0 = std::min(y0, m.y);
+    y1 = std::max(y1, m.y);
+  }
+  if (!std::isfinite(x0)) throw std::invalid_argument("nothing to plot: no finite data");
+
+  Plot p;
+  p.x = o.x_axis ? *o.x_axis : nice_axis(x0, x1);
+  p.y = o.y_axis ? *o.y_axis : nice_axis(y0, y1);
+  const int font = std::max(12, o.height / 38);
+  p.left = 6.0 * font;
+  p.right = o.width - 1.5 * font;
+  p.top = 2.8 * font;
+  p.bottom = o.height - 3.8 * font;
+  p.image = Image(o.width, o.height, {255, 255, 255});
+  Image& img = p.image;
+  TextRenderer text(font);
+  const double line_w = std::max(1.5, font / 9.0);
+
+  // Grid and ticks.
+  for (double v = p.x.lo; v <= p.x.hi + 1e-9 * p.x.step; v += p.x.step) {
+    const double px = p.pixel(v, 0).first;
+    if (o.grid) draw_line(img, px, p.top, px, p.bottom, 1.0, kGrid);
+    draw_line(img, px, p.bottom, px, p.bottom + font / 3.0, line_w, kInk);
+    text.draw(img, static_cast<int>(px), static_cast<int>(p.bottom + 1.4 * font), label_of(v, p.x.step), kInk,
+              TextRenderer::Align::Centre);
+  }
+  for (double v = p.y.lo; v <= p.y.hi + 1e-9 * p.y.step; v += p.y.step) {
+    const double py = p.pixel(0, v).second;
+    if (o.grid) draw_line(img, p.left, py, p.right, py, 1.0, kGrid);
+    draw_line(img, p.left - font / 3.0, py, p.left, py, line_w, kInk);
+    text.draw(img, static_cast<int>(p.left - 0.6 * font), static_cast<int>(py + font / 3.0), label_of(v, p.y.step),
+              kInk, TextRenderer::Align::Right);
+  }
+  // Zero lines where they fall inside (stress paths cross tau = 0).
+  if (p.y.lo < 0.0 && p.y.hi > 0.0) draw_line(img, p.left, p.pixel(0, 0).second, p.right, p.pixel(0, 0).second, 1.0, {160, 160, 160});
+  if (p.x.lo < 0.0 && p.x.hi > 0.0) draw_line(img, p.pixel(0, 0).first, p.top, p.pixel(0, 0).first, p.bottom, 1.0, {160, 160, 160});
+
+  // Curves, clipped to the plot area by construction of the axes.
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Series& s = series[k];
+    for (std::size_t i = 1; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i - 1] + s.y[i - 1] + s.x[i] + s.y[i])) continue;
+      const auto [ax, ay] = p.pixel(s.x[i - 1], s.y[i - 1]);
+      const auto [bx, by] = p.pixel(s.x[i], s.y[i]);
+      draw_line(img, ax, ay, bx, by, line_w, series_colour(k), static_cast<int>(p.left), static_cast<int>(p.right) + 1);
+    }
+    if (s.x.size() == 1) {
+      const auto [ax, ay] = p.pixel(s.x[0], s.y[0]);
+      draw_dot(img, ax, ay, 2.0 * line_w, series_colour(k));
+    }
+  }
+  for (const Marker& m : o.markers) {
+    const auto [mx, my] = p.pixel(m.x, m.y);
+    draw_dot(img, mx, my, 2.2 * line_w, kInk);
+    text.draw(img, static_cast<int>(mx + 0.4 * font), static_cast<int>(my - 0.4 * font), m.label, kInk);
+  }
+  if (o.current) {
+    const auto [cx, cy] = p.pixel(o.current->first, o.current->second);
+    draw_dot(img, cx, cy, 3.5 * line_w, {200, 30, 30});
+  }
+
+  // Frame, labels, title, legend.
+  draw_line(img, p.left, p.bottom, p.right, p.bottom, line_w, kInk);
+  draw_line(img, p.left, p.top, p.left, p.bottom, line_w, kInk);
+  text.draw(img, static_cast<int>(0.5 * (p.left + p.right)), static_cast<int>(o.height - 0.9 * font), o.x_label, kInk,
+            TextRenderer::Align::Centre);
+  text.draw(img, static_cast<int>(0.3 * font), static_cast<int>(p.top - 0.8 * font), o.y_label, kInk);
+  text.draw(img, o.width / 2, static_cast<int>(1.3 * font), o.title, kInk, TextRenderer::Align::Centre);
+  int row = static_cast<int>(p.top + 1.4 * font);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    if (series[k].label.empty()) continue;
+    const double lx = p.left + font;
+    draw_line(img, lx, row - font / 3.0, lx + 2.0 * font, row - font / 3.0, 2.0 * line_w, series_colour(k));
+    text.draw(img, static_cast<int>(lx + 2.6 * font), row, series[k].label, kInk);
+    row += static_cast<int>(1.4 * font);
+  }
+  return p;
+}
+
+}  // namespace ovaldem::render

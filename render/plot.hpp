@@ -1,0 +1,54 @@
+#pragma once
+// Line plots for the paper's curves (tau against gamma, tau against sigma_v;
+// Figs. 5, 8-11): axes with round ticks covering the data, labels with
+// units, a title, a legend, an optional grid, lettered markers.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/image.hpp"
+#include "render/ticks.hpp"
+
+namespace ovaldem::render {
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+};
+
+struct Marker {
+  double x, y;
+  std::string label;  // e.g. "A", "B", ... at the cycle peaks
+  std::size_t series = 0;
+};
+
+struct PlotOptions {
+  int width = 1200, height = 900;
+  std::string title, x_label, y_label;
+  bool grid = true;
+  std::vector<Marker> markers;
+  // An optional current point (a movie's side panel): a dot on series 0.
+  std::optional<std::pair<double, double>> current;
+  std::optional<Axis> x_axis, y_axis;  // default: round axes covering the data
+};
+
+struct Plot {
+  Image image;
+  Axis x, y;
+  double left, right, top, bottom;  // plot area [px], rows top-down
+  // Data coordinates to pixel coordinates (x right, y down).
+  std::pair<double, double> pixel(double xv, double yv) const {
+    return {left + (xv - x.lo) / (x.hi - x.lo) * (right - left),
+            bottom - (yv - y.lo) / (y.hi - y.lo) * (bottom - top)};
+  }
+};
+
+// Throws std::invalid_argument for sizes outside 200..16384 or no data.
+Plot draw_plot(const std::vector<Series>& series, const PlotOptions& options);
+
+// The colour of series k (a colour-blind-safe qualitative palette).
+Rgb series_colour(std::size_t k);
+
+}  // namespace ovaldem::render

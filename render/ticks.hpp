@@ -1,0 +1,32 @@
+#pragma once
+// Round tick spacings and axis ranges (1, 2, 2.5 or 5 times a power of ten).
+
+#include <cmath>
+
+namespace ovaldem::render {
+
+// The round spacing giving about `target` intervals over [lo, hi].
+inline double tick_step(double lo, double hi, int target) {
+  const double raw = (hi - lo) / target;
+  if (!(raw > 0.0)) return 1.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * mag >= raw * (1.0 - 1e-12)) return m * mag;
+  return 10.0 * mag;
+}
+
+struct Axis {
+  double lo, hi, step;  // lo and hi are multiples of step covering the data
+};
+
+inline Axis nice_axis(double lo, double hi, int target = 5) {
+  if (!(hi > lo)) {
+    const double pad = lo == 0.0 ? 1.0 : 0.1 * std::abs(lo);
+    lo -= pad;
+    hi += pad;
+  }
+  const double step = tick_step(lo, hi, target);
+  return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step, step};
+}
+
+}  // namespace ovaldem::render

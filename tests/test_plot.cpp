@@ -1,0 +1,103 @@
+// Plots: data land on the expected pixels, ticks are round and cover the
+// data, and malformed series files are named with their line or column.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "apps/series_csv.hpp"
+#include "render/plot.hpp"
+#include "solver/random.hpp"
+
+namespace ovaldem {
+namespace {
+
+namespace fs = std::filesystem;
+using render::Plot;
+
+// Ink-weighted centroid of the dark pixels within r of (x, y).
+std::pair<double, double> centroid(const render::Image& img, double x, double y, int r) {
+  double w = 0, sx = 0, sy = 0;
+  for (int py = static_cast<int>(y) - r; py <= static_cast<int>(y) + r; ++py)
+    for (int px = static_cast<int>(x) - r; px <= static_cast<int>(x) + r; ++px) {
+      const render::Rgb c = img.pixel(px, py);
+      const double ink = 255.0 - c[0];
+      if (c[0] > 120 || c[0] != c[1]) continue;  // markers are the dark grey ink
+      w += ink;
+      sx += ink * (px + 0.5);
+      sy += ink * (py + 0.5);
+    }
+  return {sx / w, sy / w};
+}
+
+TEST(Plot, MarkersAndLinesLandOnTheExpectedPixels) {
+  render::PlotOptions o;
+  o.grid = false;
+  const std::vector<std::pair<double, double>> points = {{1.0, 2.0}, {7.5, 3.25}, {4.2, -1.7}};
+  for (const auto& [x, y] : points) o.markers.push_back({x, y, ""});
+  render::Series line{"", {-2.0, 12.0}, {5.0, 5.0}};
+  const Plot p = render::draw_plot({line}, o);
+  double worst = 0.0;
+  for (const auto& [x, y] : points) {
+    const auto [ex, ey] = p.pixel(x, y);
+    const auto [cx, cy] = centroid(p.image, ex, ey, 6);
+    worst = std::max({worst, std::abs(cx - ex), std::abs(cy - ey)});
+  }
+  std::printf("worst marker offset %.3f px\n", worst);
+  EXPECT_LT(worst, 1.0);
+  // The horizontal line y = 5: the most coloured row of a middle column.
+  const int column = static_cast<int>(p.pixel(5.0, 0.0).first);
+  int best_row = 0, best = 256 * 3;
+  for (int row = 0; row < p.image.height; ++row) {
+    const render::Rgb c = p.image.pixel(column, row);
+    if (c[2] > 150 && c[0] < 60 && c[0] + c[1] < best) {  // the first series is blue
+      best = c[0] + c[1];
+      best_row = row;
+    }
+  }
+  EXPECT_NEAR(best_row + 0.5, p.pixel(0.0, 5.0).second, 1.0);
+}
+
+TEST(Plot, TicksAreRoundAndCoverTheData) {
+  Random rng(9);
+  for (int k = 0; k < 2000; ++k) {
+    const double scale = std::pow(10.0, rng.uniform(-6.0, 6.0));
+    double lo = rng.uniform(-1.0, 1.0) * scale, hi = lo + rng.uniform(0.01, 3.0) * scale;
+    const render::Axis a = render::nice_axis(lo, hi);
+    ASSERT_LE(a.lo, lo + 1e-12 * scale) << lo << " " << hi;
+    ASSERT_GE(a.hi, hi - 1e-12 * scale) << lo << " " << hi;
+    const double mantissa = a.step / std::pow(10.0, std::floor(std::log10(a.step)));
+    EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+                std::abs(mantissa - 2.5) < 1e-9 || std::abs(mantissa - 5) < 1e-9)
+        << a.step;
+    const double intervals = (a.hi - a.lo) / a.step;
+    EXPECT_NEAR(intervals, std::round(intervals), 1e-6);
+    EXPECT_LE(intervals, 12.5);
+    EXPECT_GE(intervals, 2.0);
+  }
+}
+
+std::string error_reading(const std::string& text) {
+  const fs::path path = fs::temp_directory_path() / "ovaldem_series.csv";
+  std::ofstream(path) << text;
+  try {
+    const app::SeriesTable t = app::read_series_csv(path.string());
+    t.column("tau_Pa");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Plot, MalformedSeriesAreNamed) {
+  EXPECT_NE(error_reading("gamma,sigma_v_top_Pa\n0.1,5\n").find("no column 'tau_Pa'"), std::string::npos);
+  EXPECT_NE(error_reading("gamma,tau_Pa\n0.1,5\n0.2\n").find("ovaldem_series.csv:3: 1 fields"), std::string::npos);
+  EXPECT_NE(error_reading("gamma,tau_Pa\n0.1,5\n0.2,x7\n").find(":3: 'x7' is not a number (column tau_Pa)"),
+            std::string::npos);
+  EXPECT_EQ(error_reading("gamma,tau_Pa\n0.1,5\n0.2,7\n"), "");
+}
+
+}  // namespace
+}  // namespace ovaldem
