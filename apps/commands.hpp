@@ -25,6 +25,7 @@ struct MovieRequest {
   long every_steps = 0;
   std::string color_by = "ux", colormap;  // colormap "": viridis, coolwarm for cyclic
   int width = 1280, fps = 30, crf = 20;
+  bool stress_panel = false;  // tau-gamma curve beside the particles
   bool wanted() const { return !movie.empty() || !frames_dir.empty(); }
 };
 
@@ -52,7 +53,7 @@ std::pair<double, double> parse_range(const std::string& text);
 struct MovieCommandOptions {
   std::string states_dir, out, frames_dir, color_by = "ux", colormap = "viridis", range, title;
   int width = 1280, fps = 30, crf = 20;
-  bool arrows = false;
+  bool arrows = false, stress_panel = false;
 };
 // Saved states (sorted by name) to a movie and/or PNG frames.
 int run_movie(const MovieCommandOptions& options);

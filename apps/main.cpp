@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--movie-width", movie.width, "frame width [px]")->check(CLI::Range(200, 7680))->capture_default_str();
     cmd->add_option("--fps", movie.fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
     cmd->add_option("--crf", movie.crf, "H.264 quality (lower is better)")->check(CLI::Range(0, 51))->capture_default_str();
+    cmd->add_flag("--stress-panel", movie.stress_panel, "the tau-gamma curve beside the particles in each frame");
   }
 
   ovaldem::app::RenderOptions render;
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
   movie_cmd->add_option("--crf", remake.crf, "H.264 quality")->check(CLI::Range(0, 51))->capture_default_str();
   movie_cmd->add_option("--title", remake.title, "title (default: the directory's name)");
   movie_cmd->add_flag("--arrows", remake.arrows, "displacement arrows");
+  movie_cmd->add_flag("--stress-panel", remake.stress_panel, "the tau-gamma curve beside the particles");
 
   ovaldem::app::BandOptions band;
   CLI::App* band_cmd = app.add_subcommand("band", "Shear-zone width of a state or of a frame coloured by ux");

@@ -30,6 +30,7 @@ int run_movie(const MovieCommandOptions& o) {
   m.figure.arrows = o.arrows;
   m.video.fps = o.fps;
   m.video.crf = o.crf;
+  m.stress_panel = o.stress_panel;
   const std::string title = o.title.empty() ? fs::path(o.states_dir).filename().string() : o.title;
   if (!o.range.empty()) {
     m.figure.range = parse_range(o.range);

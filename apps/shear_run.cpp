@@ -14,6 +14,7 @@
 #include "apps/commands.hpp"
 #include "apps/progress.hpp"
 #include "render/movie_sink.hpp"
+#include "render/ticks.hpp"
 #include "solver/snapshot_sink.hpp"
 #include "solver/state_io.hpp"
 
@@ -133,6 +134,10 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
     o.figure.range = cyclic ? std::pair{-reach_mm, reach_mm} : std::pair{0.0, reach_mm};
   o.video.fps = m.fps;
   o.video.crf = m.crf;
+  o.stress_panel = m.stress_panel;
+  // Panel axes for the whole strain history; tau's grows with the run.
+  o.panel_gamma_percent = cyclic ? render::nice_axis(-100.0 * c.shear.amplitude, 100.0 * c.shear.amplitude)
+                                 : render::nice_axis(0.0, 100.0 * c.shear.final_strain);
   return std::make_unique<AsyncSink>(std::make_unique<render::MovieSink>(o), 4);
 }
 

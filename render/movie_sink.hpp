@@ -5,9 +5,11 @@
 // behind an AsyncSink so that the solver keeps stepping).
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "render/figure.hpp"
+#include "render/plot.hpp"
 #include "render/video_encoder.hpp"
 #include "solver/snapshot_sink.hpp"
 
@@ -18,6 +20,10 @@ struct MovieOptions {
   std::string frames_dir;  // PNG sequence directory; empty: none
   FigureOptions figure;    // give it a fixed range, or colours drift between frames
   VideoOptions video;
+  // A side panel with the tau-gamma curve up to the frame and a dot at the
+  // current point (paper Fig. 5a, 8a-11a), its axes fixed for the movie.
+  bool stress_panel = false;
+  std::optional<Axis> panel_gamma_percent, panel_tau_kpa;
 };
 
 class MovieSink : public SnapshotSink {
@@ -34,6 +40,7 @@ class MovieSink : public SnapshotSink {
   std::unique_ptr<Gl> gl_;
   std::unique_ptr<VideoEncoder> video_;
   long frames_ = 0;
+  Series history_;  // gamma [%] and tau [kPa] of the frames so far
 };
 
 }  // namespace ovaldem::render

@@ -55,7 +55,7 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
   Plot p;
   p.x = o.x_axis ? *o.x_axis : nice_axis(x0, x1);
   p.y = o.y_axis ? *o.y_axis : nice_axis(y0, y1);
-  const int font = std::max(12, o.height / 38);
+  const int font = o.font > 0 ? o.font : std::max(12, o.height / 38);
   p.left = 6.0 * font;
   p.right = o.width - 1.5 * font;
   p.top = 2.8 * font;

@@ -28,6 +28,7 @@ struct PlotOptions {
   int width = 1200, height = 900;
   std::string title, x_label, y_label;
   bool grid = true;
+  int font = 0;  // text height [px]; 0: height / 38
   std::vector<Marker> markers;
   // An optional current point (a movie's side panel): a dot on series 0.
   std::optional<std::pair<double, double>> current;

@@ -160,6 +160,30 @@ TEST(Video, SlowSinkNeitherDeadlocksNorDropsFrames) {
   for (long k = 0; k < 60; ++k) EXPECT_EQ(seen[static_cast<std::size_t>(k)], k);
 }
 
+TEST(Video, StressPanelSitsBesideTheParticles) {
+  const std::string path = (fs::temp_directory_path() / "ovaldem_panel.mp4").string();
+  MovieOptions o;
+  o.movie = path;
+  o.figure = movie_figure();
+  o.stress_panel = true;
+  MovieSink sink(o);
+  for (int k = 0; k < 5; ++k) {
+    Snapshot s = frame_snapshot(k / 5.0);
+    s.gamma = 0.01 * k;
+    s.tau = 1e3 * k;
+    sink.consume(s);
+  }
+  sink.close();
+  const VideoInfo info = probe_video(path);
+  GlContext gl;
+  EllipseRenderer renderer(gl);
+  const Figure alone = render_figure(renderer, frame_snapshot(0.0), movie_figure());
+  EXPECT_EQ(info.frames, 5);
+  EXPECT_EQ(info.height, alone.image.height);
+  EXPECT_EQ(info.width, alone.image.width + (static_cast<int>(0.8 * alone.image.height) / 2) * 2);
+  fs::remove(path);
+}
+
 struct FailingSink : SnapshotSink {
   void consume(const Snapshot&) override { throw std::runtime_error("disk full"); }
 };
