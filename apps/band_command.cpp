@@ -1,5 +1,6 @@
 // `ovaldem band`: the shear-zone width of a state or of a rendered frame.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 
 #include "apps/commands.hpp"
 #include "render/frame_band.hpp"
+#include "render/plot.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 
@@ -49,6 +51,36 @@ int run_band(const BandOptions& o) {
     source = "particles";
   }
   const BandWidth b = measure_band(profile);
+  if (!o.plot.empty()) {
+    // u_x(y) and du_x/dy (scaled onto the u_x axis), the band marked.
+    render::Series u{"u_x [mm]", {}, {}}, slope{"du_x/dy (scaled)", {}, {}};
+    const double peak = *std::max_element(b.slope.begin(), b.slope.end());
+    for (std::size_t k = 0; k < profile.y.size(); ++k) {
+      u.x.push_back(profile.ux[k] * 1e3);
+      u.y.push_back(profile.y[k] * 1e3);
+      slope.x.push_back(peak > 0.0 ? profile.ux.front() * 1e3 + b.slope[k] / peak * b.jump * 1e3 : 0.0);
+      slope.y.push_back(profile.y[k] * 1e3);
+    }
+    render::PlotOptions p;
+    p.width = 900;
+    p.height = 1000;
+    p.title = "shear zone (" + source + ")";
+    p.x_label = "u\xe2\x82\x93 [mm]";
+    p.y_label = "y [mm]";
+    auto at = [&](double y) {  // u_x of the profile at height y
+      for (std::size_t k = 0; k + 1 < profile.y.size(); ++k)
+        if (profile.y[k] <= y && y <= profile.y[k + 1]) {
+          const double t = (y - profile.y[k]) / (profile.y[k + 1] - profile.y[k]);
+          return 1e3 * (profile.ux[k] + t * (profile.ux[k + 1] - profile.ux[k]));
+        }
+      return 1e3 * (y < profile.y.front() ? profile.ux.front() : profile.ux.back());
+    };
+    p.markers = {{at(b.y10), b.y10 * 1e3, "10%"}, {at(b.y90), b.y90 * 1e3, "90%"},
+                 {at(b.centre), b.centre * 1e3, "centre"},
+                 {at(b.fwhm_lo), b.fwhm_lo * 1e3, "half max"}, {at(b.fwhm_hi), b.fwhm_hi * 1e3, "half max"}};
+    const render::Plot plot = render::draw_plot({u, slope}, p);
+    render::write_png(o.plot, plot.image, {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "band profile"}});
+  }
   if (o.json) {
     std::printf("{\"source\": \"%s\", \"mean_diameter_m\": %.6g, \"centre_m\": %.6g, \"jump_m\": %.6g,\n"
                 " \"fwhm_m\": %.6g, \"fwhm_d\": %.4g, \"w10_90_m\": %.6g, \"w10_90_d\": %.4g,"
@@ -67,6 +99,7 @@ int run_band(const BandOptions& o) {
   if (o.definition == "all" || o.definition == "10-90") line("10-90", "height of the 10%-90% rise of u_x", b.w10_90);
   if (o.definition == "all" || o.definition == "erf")
     line("erf", "w of u_x = A + B erf((y - c)/w) (fwhm = 1.665 w)", b.erf);
+  if (!o.plot.empty()) std::printf("  wrote %s\n", o.plot.c_str());
   return 0;
 }
 

@@ -59,7 +59,7 @@ struct MovieCommandOptions {
 int run_movie(const MovieCommandOptions& options);
 
 struct BandOptions {
-  std::string input, definition = "all", colormap, range;
+  std::string input, definition = "all", colormap, range, plot;
   double bin_diameters = 1.0, metres_per_pixel = 0.0, origin_y = 0.0, mean_diameter_mm = 0.0;
   bool origin_y_set = false, json = false;
 };

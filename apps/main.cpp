@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.05, 20.0))
       ->capture_default_str();
   band_cmd->add_flag("--json", band.json, "print JSON");
+  band_cmd->add_option("--plot", band.plot, "write the profile u_x(y) and du_x/dy with the band marked (PNG)");
   band_cmd->add_option("--mean-diameter", band.mean_diameter_mm, "mean diameter [mm] (default: from the input)")
       ->check(CLI::PositiveNumber);
   band_cmd->add_option("--colormap", band.colormap, "frames without metadata: the colormap")

@@ -166,11 +166,17 @@ BandWidth measure_band(const Profile& p) {
       break;
     }
   out.fwhm = hi - lo;
+  out.fwhm_lo = lo;
+  out.fwhm_hi = hi;
+  out.slope = slope;
+  for (double& v : out.slope) v *= sign;
 
   // (b) 10%-90% of the jump.
   const double y10 = crossing(p, u0 + 0.1 * out.jump, true);
   const double y90 = crossing(p, u0 + 0.9 * out.jump, false);
   out.w10_90 = std::abs(y90 - y10);
+  out.y10 = y10;
+  out.y90 = y90;
 
   // (c) erf fit, started from (a) and (b).
   double A = 0.5 * (u0 + u1), B = 0.5 * out.jump, c = p.y[peak], w = std::max(out.w10_90 / 1.812, 1e-6);

@@ -28,6 +28,9 @@ struct BandWidth {
   double fwhm = 0.0, w10_90 = 0.0, erf = 0.0;  // [m]
   double centre = 0.0;                         // [m]
   double jump = 0.0;                           // u_x(top) - u_x(bottom) [m]
+  double y10 = 0.0, y90 = 0.0;                 // where u_x reaches 10% and 90% [m]
+  double fwhm_lo = 0.0, fwhm_hi = 0.0;         // edges of the half maximum [m]
+  std::vector<double> slope;                   // du_x/dy at the bins [-]
 };
 
 // Area-weighted mean u_x of the elements (glued layers included, as a frame

@@ -90,3 +90,8 @@ add_test(NAME cli.plot_tiny_case
                  -o ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/path.png)
 set_tests_properties(cli.plot_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
   PASS_REGULAR_EXPRESSION "wrote .*path.png \\(1200 x 900 px, 1 series\\)")
+add_test(NAME cli.band_of_tiny_case
+         COMMAND ovaldem band ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.state
+                 --plot ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/band.png)
+set_tests_properties(cli.band_of_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
+  PASS_REGULAR_EXPRESSION "fwhm +[0-9.]+ mm = +[0-9.]+ d.*wrote .*band.png")
