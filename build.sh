@@ -12,7 +12,7 @@ jobs="${JOBS:-$(nproc)}"
 
 packages=(build-essential cmake pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev
           libgtest-dev libbenchmark-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
-          libavcodec-dev libavformat-dev libavutil-dev libswscale-dev)
+          libavcodec-dev libavformat-dev libavutil-dev libswscale-dev python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")

@@ -5,6 +5,14 @@ find_package(tomlplusplus REQUIRED)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cases/monotonic-oval.toml OVALDEM_BUILTIN_CASE)
 configure_file(builtin_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/builtin_case.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/monotonic-oval.toml)
+# The paper's six cases, compiled in for `ovaldem paper`.
+set(OVALDEM_PAPER_CASES "")
+foreach(name monotonic-circle monotonic-oval cyclic-dense-circle cyclic-dense-oval cyclic-loose-circle cyclic-loose-oval)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cases/${name}.toml text)
+  string(APPEND OVALDEM_PAPER_CASES "    {\"${name}\", R\"ovaldem_case(${text})ovaldem_case\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/${name}.toml)
+endforeach()
+configure_file(paper_cases.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/paper_cases.hpp @ONLY)
 
 add_executable(ovaldem
   main.cpp
@@ -15,6 +23,7 @@ add_executable(ovaldem
   band_command.cpp
   plot_command.cpp
   series_csv.cpp
+  paper_command.cpp
 )
 # Case files are parsed in their own library so the tests can use them.
 add_library(ovaldem_cases case_file.cpp)

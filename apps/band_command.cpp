@@ -25,7 +25,7 @@ bool is_png(const std::string& path) {
 
 }  // namespace
 
-int run_band(const BandOptions& o) {
+BandResult measure_band_of(const BandOptions& o) {
   Profile profile;
   double d_mean = 0.0;
   std::string source;
@@ -50,7 +50,16 @@ int run_band(const BandOptions& o) {
     profile = displacement_profile(s, o.bin_diameters * d_mean);
     source = "particles";
   }
-  const BandWidth b = measure_band(profile);
+  const BandWidth width = measure_band(profile);
+  return {width, d_mean, source, profile};
+}
+
+int run_band(const BandOptions& o) {
+  const BandResult r = measure_band_of(o);
+  const BandWidth& b = r.width;
+  const Profile& profile = r.profile;
+  const double d_mean = r.mean_diameter;
+  const std::string& source = r.source;
   if (!o.plot.empty()) {
     // u_x(y) and du_x/dy (scaled onto the u_x axis), the band marked.
     render::Series u{"u_x [mm]", {}, {}}, slope{"du_x/dy (scaled)", {}, {}};

@@ -3,6 +3,9 @@
 // line (CLI11, one translation unit: it is slow to compile) and calls these.
 
 #include <cstdint>
+
+#include "solver/shear_test.hpp"
+#include "solver/shear_zone.hpp"
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,6 +42,14 @@ int run_shear(const std::string& case_path, const std::string& from_state, const
 int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie);
 struct Case;
 int run_case(const Case& c, const std::string& out_dir, const MovieRequest& movie);
+// What a run gives back, beside its files.
+struct CaseResult {
+  double packing_fraction = 0.0, void_ratio = 0.0, height = 0.0;
+  double prepare_seconds = 0.0, shear_seconds = 0.0;
+  long shear_steps = 0;
+  ShearSummary summary;
+};
+CaseResult run_case_result(const Case& c, const std::string& out_dir, const MovieRequest& movie);
 
 struct RenderOptions {
   std::string state, out, color_by = "ux", colormap = "viridis", range, title;
@@ -65,6 +76,20 @@ struct BandOptions {
 };
 // Shear-zone width of a state (particles) or a rendered frame (pixels).
 int run_band(const BandOptions& options);
+struct BandResult {
+  BandWidth width;
+  double mean_diameter;
+  std::string source;  // "particles" or "frame"
+  Profile profile;
+};
+BandResult measure_band_of(const BandOptions& options);
+
+struct PaperOptions {
+  std::string out = "out/paper";
+  bool quick = false;
+};
+// The paper's six cases, its figures and a comparison table.
+int run_paper(const PaperOptions& options);
 
 struct PlotCommandOptions {
   std::vector<std::string> inputs, labels;

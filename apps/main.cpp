@@ -142,6 +142,11 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--width", plot.width, "width [px]")->check(CLI::Range(200, 16384))->capture_default_str();
   plot_cmd->add_option("--height", plot.height, "height [px]")->check(CLI::Range(200, 16384))->capture_default_str();
 
+  ovaldem::app::PaperOptions paper;
+  CLI::App* paper_cmd = app.add_subcommand("paper", "All six cases of the paper -> figures, movies, comparison table");
+  paper_cmd->add_option("--out", paper.out, "output directory")->capture_default_str();
+  paper_cmd->add_flag("--quick", paper.quick, "a reduced variant (150 elements, 2% strain, 2 cycles): a few minutes");
+
   CLI11_PARSE(app, argc, argv);
   if (movie_cmd->parsed() && remake.out.empty() && remake.frames_dir.empty()) {
     std::fprintf(stderr, "ovaldem: error: movie: give --out FILE.mp4 and/or --frames DIR\n");
@@ -156,6 +161,7 @@ int main(int argc, char** argv) {
     if (movie_cmd->parsed()) return ovaldem::app::run_movie(remake);
     if (band_cmd->parsed()) return ovaldem::app::run_band(band);
     if (plot_cmd->parsed()) return ovaldem::app::run_plot(plot);
+    if (paper_cmd->parsed()) return ovaldem::app::run_paper(paper);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ovaldem: error: %s\n", e.what());
     return 1;

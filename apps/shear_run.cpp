@@ -49,11 +49,7 @@ void commit(std::ofstream& out, const fs::path& temp, const fs::path& final_path
   fs::rename(temp, final_path);
 }
 
-struct RunRecord {
-  double packing_fraction = 0.0, void_ratio = 0.0, height = 0.0;
-  double prepare_seconds = 0.0, shear_seconds = 0.0;
-  long shear_steps = 0;
-};
+using RunRecord = CaseResult;
 
 void print_specimen(const Specimen& s, double seconds) {
   std::printf("  specimen: height %.2f mm, packing fraction %.4f, void ratio %.4f (%.1f s)\n",
@@ -143,8 +139,8 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
 
 // Shears `world` (a prepared specimen, or a saved one mid-shear) and writes
 // series.csv, summary.json and the state snapshots into `dir`.
-void shear_and_report(const Case& c, World& world, std::optional<ShearState> resume,
-                      const fs::path& dir, RunRecord record, const MovieRequest& movie) {
+CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearState> resume,
+                            const fs::path& dir, RunRecord record, const MovieRequest& movie) {
   make_dir(dir);
   ShearTest test = resume ? ShearTest(world, std::move(*resume)) : ShearTest(world, c.shear);
   std::unique_ptr<SnapshotSink> frames = movie_sink(c, movie, test);
@@ -205,6 +201,8 @@ void shear_and_report(const Case& c, World& world, std::optional<ShearState> res
   std::printf("  wrote %s/{series.csv,summary.json,final.state}\n", dir.string().c_str());
   if (!movie.movie.empty()) std::printf("  wrote %s\n", movie.movie.c_str());
   if (!movie.frames_dir.empty()) std::printf("  wrote %s/frame_*.png\n", movie.frames_dir.c_str());
+  record.summary = summary;
+  return record;
 }
 
 Specimen prepare(const Case& c, double& seconds) {
@@ -253,6 +251,11 @@ int run_case(const std::string& case_path, const std::string& out, const MovieRe
 }
 
 int run_case(const Case& c, const std::string& out, const MovieRequest& movie) {
+  run_case_result(c, out, movie);
+  return 0;
+}
+
+CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie) {
   const fs::path dir = default_out(c, out);
   make_dir(dir);
   std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
@@ -263,8 +266,7 @@ int run_case(const Case& c, const std::string& out, const MovieRequest& movie) {
   record.packing_fraction = s.packing_fraction;
   record.void_ratio = s.void_ratio;
   record.height = s.height;
-  shear_and_report(c, s.world, std::nullopt, dir, record, movie);
-  return 0;
+  return shear_and_report(c, s.world, std::nullopt, dir, record, movie);
 }
 
 }  // namespace ovaldem::app

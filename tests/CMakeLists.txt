@@ -95,3 +95,12 @@ add_test(NAME cli.band_of_tiny_case
                  --plot ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/band.png)
 set_tests_properties(cli.band_of_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
   PASS_REGULAR_EXPRESSION "fwhm +[0-9.]+ mm = +[0-9.]+ d.*wrote .*band.png")
+
+# `ovaldem paper --quick` end to end (about half a minute), then its outputs checked.
+add_test(NAME cli.paper_quick COMMAND ovaldem paper --quick --out ${CMAKE_CURRENT_BINARY_DIR}/paper-quick)
+set_tests_properties(cli.paper_quick PROPERTIES TIMEOUT 600 FIXTURES_SETUP paper_quick
+  PASS_REGULAR_EXPRESSION "ovaldem paper: 6 cases")
+add_executable(test_paper_outputs test_paper_outputs.cpp)
+target_link_libraries(test_paper_outputs PRIVATE ovaldem_render GTest::gtest_main)
+target_compile_definitions(test_paper_outputs PRIVATE OVALDEM_PAPER_OUT="${CMAKE_CURRENT_BINARY_DIR}/paper-quick")
+gtest_discover_tests(test_paper_outputs DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED paper_quick)

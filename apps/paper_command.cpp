@@ -1,0 +1,164 @@
+// `ovaldem paper`: the paper's six cases, its figures (5, 6, 8-11), a movie
+// of each monotonic case, and a table of our numbers beside the paper's.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "apps/case_file.hpp"
+#include "apps/commands.hpp"
+#include "apps/paper_cases.hpp"  // generated
+
+namespace ovaldem::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A reduced variant that runs in about two minutes: fewer elements in a
+// narrower cell, 2% monotonic strain, two cycles of 1%.
+void make_quick(Case& c) {
+  c.preparation.assembly.count = 150;
+  c.world.width = 0.03;
+  c.shear.final_strain = 0.02;
+  c.shear.amplitude = 0.01;
+  c.shear.cycles = 2;
+  c.output.state_every_strain = 0.0;
+  c.output.sample_every = 200;
+}
+
+struct Row {
+  std::string name;
+  bool cyclic;
+  CaseResult result;
+  BandResult particles, frame;
+};
+
+std::string number(double v, const char* fmt = "%.4g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+void write_table(const fs::path& dir, const std::vector<Row>& rows, double total_seconds, bool quick) {
+  std::ofstream md(dir / "summary.md"), js(dir / "summary.json");
+  if (!md || !js) throw std::runtime_error("cannot write the summary in " + dir.string());
+  md << "# ovaldem paper" << (quick ? " --quick (reduced: 150 elements, 3 cm cell, 2% strain, 2 cycles of 1%)" : "")
+     << "\n\nTotal wall time " << number(total_seconds, "%.0f") << " s.\n\n"
+     << "| case | packing fraction | void ratio | result | paper | wall time (prepare + shear) |\n|---|---|---|---|---|---|\n";
+  js << "{\n  \"quick\": " << (quick ? "true" : "false") << ",\n  \"total_wall_s\": " << total_seconds
+     << ",\n  \"cases\": [\n";
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    const CaseResult& c = r.result;
+    std::string result, paper;
+    js << "    {\"case\": \"" << r.name << "\", \"packing_fraction\": " << c.packing_fraction
+       << ", \"void_ratio\": " << c.void_ratio << ", \"prepare_wall_s\": " << c.prepare_seconds
+       << ", \"shear_wall_s\": " << c.shear_seconds;
+    if (!r.cyclic) {
+      const double d = r.particles.mean_diameter;
+      result = "peak friction " + number(c.summary.peak_friction_deg, "%.1f") + " deg; width/d fwhm " +
+               number(r.particles.width.fwhm / d, "%.1f") + " (frame " + number(r.frame.width.fwhm / d, "%.1f") +
+               "), 10-90 " + number(r.particles.width.w10_90 / d, "%.1f") + " (" +
+               number(r.frame.width.w10_90 / d, "%.1f") + "), erf " + number(r.particles.width.erf / d, "%.1f") +
+               " (" + number(r.frame.width.erf / d, "%.1f") + ")";
+      paper = r.name.find("oval") != std::string::npos ? "about 30 deg; width 4.5 d" : "about 20 deg; width 7.5 d";
+      js << ", \"peak_friction_deg\": " << c.summary.peak_friction_deg
+         << ", \"large_strain_friction_deg\": " << c.summary.large_strain_friction_deg << ", \"width_d\": {"
+         << "\"particles\": {\"fwhm\": " << r.particles.width.fwhm / d << ", \"w10_90\": " << r.particles.width.w10_90 / d
+         << ", \"erf\": " << r.particles.width.erf / d << "}, \"frame\": {\"fwhm\": " << r.frame.width.fwhm / d
+         << ", \"w10_90\": " << r.frame.width.w10_90 / d << ", \"erf\": " << r.frame.width.erf / d << "}}";
+    } else {
+      result = "peak tau / sigma_v at end per cycle [kPa]:";
+      js << ", \"cycles\": [";
+      for (std::size_t i = 0; i < c.summary.cycles.size(); ++i) {
+        const auto& cy = c.summary.cycles[i];
+        char cell[64];
+        std::snprintf(cell, sizeof cell, " %.3g/%.3g", cy.peak_tau / 1e3, cy.sigma_v_end / 1e3);
+        result += cell;
+        js << (i ? ", " : "") << "{\"peak_tau_Pa\": " << cy.peak_tau << ", \"sigma_v_end_Pa\": " << cy.sigma_v_end << "}";
+      }
+      js << "]";
+      paper = r.name.find("dense") != std::string::npos ? "peaks fall cycle by cycle" : "sigma_v falls cycle by cycle";
+    }
+    js << "}" << (k + 1 < rows.size() ? "," : "") << "\n";
+    md << "| " << r.name << " | " << number(c.packing_fraction) << " | " << number(c.void_ratio) << " | " << result
+       << " | " << paper << " | " << number(c.prepare_seconds, "%.0f") << " + " << number(c.shear_seconds, "%.0f")
+       << " s |\n";
+  }
+  js << "  ]\n}\n";
+  if (!md || !js) throw std::runtime_error("cannot write the summary in " + dir.string());
+}
+
+}  // namespace
+
+int run_paper(const PaperOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path dir = o.out;
+  fs::create_directories(dir / "figures");
+  std::vector<Row> rows;
+  for (const PaperCase& pc : kPaperCases) {
+    Case c = parse_case(pc.toml, std::string("built-in case ") + pc.name);
+    if (o.quick) make_quick(c);
+    Row r;
+    r.name = pc.name;
+    r.cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
+    MovieRequest movie;
+    if (!r.cyclic) {
+      movie.movie = (dir / (r.name + ".mp4")).string();
+      movie.width = 960;
+      movie.stress_panel = true;
+    }
+    r.result = run_case_result(c, (dir / r.name).string(), movie);
+    rows.push_back(r);
+  }
+  // Figures: paper Figs. 5 (monotonic), 6 (movements at the end), 8-11 (cyclic).
+  const auto csv = [&](const std::string& name) { return (dir / name / "series.csv").string(); };
+  const auto plot = [&](std::vector<std::string> inputs, const char* kind, const std::string& out, const std::string& title) {
+    PlotCommandOptions p;
+    p.inputs = std::move(inputs);
+    p.kind = kind;
+    p.out = (dir / "figures" / out).string();
+    p.title = title;
+    p.width = 1000;
+    p.height = 750;
+    run_plot(p);
+  };
+  plot({csv("monotonic-circle"), csv("monotonic-oval")}, "stress-strain", "fig5a.png", "Fig. 5(a) monotonic, stress-strain");
+  plot({csv("monotonic-circle"), csv("monotonic-oval")}, "stress-path", "fig5b.png", "Fig. 5(b) monotonic, stress path");
+  const char* cyclic[][2] = {{"cyclic-dense-circle", "8"}, {"cyclic-dense-oval", "9"},
+                             {"cyclic-loose-circle", "10"}, {"cyclic-loose-oval", "11"}};
+  for (const auto& cy : cyclic) {
+    plot({csv(cy[0])}, "stress-strain", std::string("fig") + cy[1] + "a.png", std::string("Fig. ") + cy[1] + "(a) " + cy[0]);
+    plot({csv(cy[0])}, "stress-path", std::string("fig") + cy[1] + "b.png", std::string("Fig. ") + cy[1] + "(b) " + cy[0]);
+  }
+  for (Row& r : rows) {
+    if (r.cyclic) continue;
+    const std::string state = (dir / r.name / "final.state").string();
+    RenderOptions ro;
+    ro.state = state;
+    ro.out = (dir / "figures" / ("fig6-" + r.name + ".png")).string();
+    ro.arrows = true;
+    ro.title = r.name;
+    ro.width = 1000;
+    run_render(ro);
+    RenderOptions plain = ro;  // the frame the width is measured on: no arrows
+    plain.arrows = false;
+    plain.out = (dir / r.name / "final-ux.png").string();
+    run_render(plain);
+    BandOptions b;
+    b.input = state;
+    r.particles = measure_band_of(b);
+    b.input = plain.out;
+    r.frame = measure_band_of(b);
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_table(dir, rows, total, o.quick);
+  std::printf("\novaldem paper: %zu cases in %.0f s -> %s/{summary.md,summary.json,figures/,*.mp4}\n", rows.size(),
+              total, dir.string().c_str());
+  return 0;
+}
+
+}  // namespace ovaldem::app
