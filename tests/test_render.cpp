@@ -14,6 +14,7 @@
 #include "render/figure.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
+#include "synthetic_snapshot.hpp"
 
 namespace ovaldem::render {
 namespace {
@@ -38,26 +39,8 @@ EllipseRenderer* Render::renderer_ = nullptr;
 
 // A synthetic 8 cm x 5 cm cell with the given ellipses (x, y, theta, a, b, ux).
 Snapshot cell(const std::vector<std::array<double, 6>>& elements) {
-  Snapshot s;
-  s.case_name = "synthetic";
-  s.width = 0.08;
-  s.y_bottom = 0.0;
-  s.y_top = 0.05;
-  s.has_top = true;
-  s.has_reference = true;
-  for (const auto& e : elements) {
-    s.x.push_back(e[0]);
-    s.y.push_back(e[1]);
-    s.theta.push_back(e[2]);
-    s.a.push_back(e[3]);
-    s.b.push_back(e[4]);
-    s.ux.push_back(e[5]);
-    s.uy.push_back(0.0);
-    s.rotation.push_back(0.0);
-    s.speed.push_back(0.0);
-    s.coordination.push_back(0);
-    s.layer.push_back(0);
-  }
+  Snapshot s = test::empty_cell(0.08, 0.05, "synthetic");
+  for (const auto& e : elements) test::add_element(s, e[0], e[1], e[2], e[3], e[4], e[5]);
   return s;
 }
 

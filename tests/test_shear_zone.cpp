@@ -14,6 +14,7 @@
 #include "solver/shear_test.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/specimen.hpp"
+#include "synthetic_snapshot.hpp"
 
 namespace ovaldem {
 namespace {
@@ -23,26 +24,10 @@ namespace fs = std::filesystem;
 // A dense grid of 1 mm disks in an 8 cm x 6 cm cell displaced by
 // u_x = J/2 (1 + erf((y - c) / w)).
 Snapshot erf_specimen(double c, double w, double jump) {
-  Snapshot s;
-  s.case_name = "erf profile";
-  s.width = 0.08;
-  s.y_top = 0.06;
-  s.has_top = true;
-  s.has_reference = true;
+  Snapshot s = test::empty_cell(0.08, 0.06, "erf profile");
   for (double y = 0.0006; y < 0.06; y += 0.0011)
-    for (double x = 0.0006; x < 0.08; x += 0.0011) {
-      s.x.push_back(x);
-      s.y.push_back(y);
-      s.theta.push_back(0.0);
-      s.a.push_back(0.0005);
-      s.b.push_back(0.0005);
-      s.ux.push_back(0.5 * jump * (1.0 + std::erf((y - c) / w)));
-      s.uy.push_back(0.0);
-      s.rotation.push_back(0.0);
-      s.speed.push_back(0.0);
-      s.coordination.push_back(0);
-      s.layer.push_back(0);
-    }
+    for (double x = 0.0006; x < 0.08; x += 0.0011)
+      test::add_element(s, x, y, 0.0, 0.0005, 0.0005, 0.5 * jump * (1.0 + std::erf((y - c) / w)));
   return s;
 }
 

@@ -19,6 +19,7 @@
 #include "render/movie_sink.hpp"
 #include "render/video_encoder.hpp"
 #include "solver/snapshot_sink.hpp"
+#include "synthetic_snapshot.hpp"
 
 namespace ovaldem::render {
 namespace {
@@ -27,25 +28,10 @@ namespace fs = std::filesystem;
 
 // A synthetic specimen whose elements slide by `shift` of the cell.
 Snapshot frame_snapshot(double shift) {
-  Snapshot s;
-  s.case_name = "movie test";
-  s.width = 0.08;
-  s.y_top = 0.04;
-  s.has_top = true;
-  s.has_reference = true;
+  Snapshot s = test::empty_cell(0.08, 0.04, "movie test");
   for (int k = 0; k < 60; ++k) {
     const double x = std::fmod(0.004 + 0.0125 * (k % 6) + shift * 0.08 * (k / 6) / 10.0, 0.08);
-    s.x.push_back(x);
-    s.y.push_back(0.003 + 0.0037 * (k / 6));
-    s.theta.push_back(0.3 * k);
-    s.a.push_back(2.1e-3);
-    s.b.push_back(1.05e-3);
-    s.ux.push_back(shift * 0.008 * (k / 6) / 10.0);
-    s.uy.push_back(0.0);
-    s.rotation.push_back(0.0);
-    s.speed.push_back(0.0);
-    s.coordination.push_back(0);
-    s.layer.push_back(0);
+    test::add_element(s, x, 0.003 + 0.0037 * (k / 6), 0.3 * k, 2.1e-3, 1.05e-3, shift * 0.008 * (k / 6) / 10.0);
   }
   return s;
 }
