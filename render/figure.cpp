@@ -98,8 +98,11 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   const int left = 2 * font, right = 7 * font, top = 3 * font, bottom = 3 * font;
   const int plate_px = std::max(3, font / 2);
   const double y_lo = s.y_bottom;
+  // Up to the top plate (the frame keeps its size through a run), or above
+  // the highest element when there is none.
   double y_hi = s.has_top ? s.y_top : y_lo;
-  for (std::size_t i = 0; i < s.size(); ++i) y_hi = std::max(y_hi, s.y[i] + s.a[i]);
+  if (!s.has_top)
+    for (std::size_t i = 0; i < s.size(); ++i) y_hi = std::max(y_hi, s.y[i] + s.a[i]);
   const int cell_w = o.width - left - right;
   const double scale = cell_w / s.width;  // px per metre
   const int cell_h = static_cast<int>(std::ceil((y_hi - y_lo) * scale));

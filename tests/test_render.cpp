@@ -148,6 +148,15 @@ TEST_F(Render, ElementAcrossThePeriodicBoundaryShowsOnBothSides) {
   EXPECT_NE(f.image.pixel(outside_c, r3), want);
 }
 
+TEST_F(Render, FrameSizeStaysWhenElementsReachIntoTheTopPlate) {
+  // Glued ovals overlap the top plate a little, by amounts that change as
+  // they move; a movie's frames must keep one size regardless.
+  const Figure below = render_figure(*renderer_, cell({{0.03, 0.02, 0.5, 2e-3, 1e-3, 4e-3}}), plain(800));
+  const Figure into = render_figure(*renderer_, cell({{0.03, 0.0495, 0.5, 2e-3, 1e-3, 4e-3}}), plain(800));
+  EXPECT_EQ(below.image.height, into.image.height);
+  EXPECT_EQ(below.image.width, into.image.width);
+}
+
 TEST_F(Render, PngRoundTripsPixelsAndMetadata) {
   const Snapshot s = cell({{0.03, 0.02, 0.5, 2e-3, 1e-3, 4e-3}});
   const Figure f = render_figure(*renderer_, s, plain(600));
