@@ -43,14 +43,16 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
   return world;
 }
 
-long settle(World& world, double ke_per_element, long max_steps) {
+long settle(World& world, double ke_per_element, long max_steps,
+            const std::function<void(double)>& progress) {
   const double threshold = ke_per_element * static_cast<double>(world.particles().size());
   long steps = 0;
   while (steps < max_steps) {
     const long chunk = std::min<long>(1000, max_steps - steps);
     world.run(chunk);
     steps += chunk;
-    if (kinetic_energy(world.particles()) < threshold) break;
+    if (progress) progress(static_cast<double>(steps) / static_cast<double>(max_steps));
+    if (steps >= 20000 && kinetic_energy(world.particles()) < threshold) break;
   }
   return steps;
 }

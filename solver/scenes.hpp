@@ -3,6 +3,7 @@
 // (STYLE.md habit 8).
 
 #include <cstdint>
+#include <functional>
 
 #include "solver/world.hpp"
 
@@ -27,8 +28,10 @@ struct AssemblySpec {
 World make_free_fall(const WorldParams& params, const AssemblySpec& spec);
 
 // Steps `world` until its kinetic energy per element falls below
-// ke_per_element [J] (checked every 1000 steps) or max_steps pass.
-// Returns the steps taken.
-long settle(World& world, double ke_per_element, long max_steps);
+// ke_per_element [J] (checked every 1000 steps, after at least 20,000) or
+// max_steps pass. Returns the steps taken; `progress` gets the fraction of
+// max_steps done.
+long settle(World& world, double ke_per_element, long max_steps,
+            const std::function<void(double)>& progress = {});
 
 }  // namespace ovaldem

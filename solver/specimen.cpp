@@ -53,18 +53,14 @@ Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep
   deposit.contact.friction_deg = prep.deposition_friction_deg;
   World world = make_free_fall(deposit, prep.assembly);
   const double threshold = prep.settled_ke_per_element * static_cast<double>(prep.assembly.count);
-  long fall_steps = 0;
-  while (true) {
-    world.run(1000);
-    fall_steps += 1000;
-    if (progress) progress("free fall", static_cast<double>(fall_steps) / max_steps);
-    if (fall_steps > 20000 && kinetic_energy(world.particles()) < threshold) break;
-    if (fall_steps >= max_steps) {
-      std::ostringstream msg;
-      msg << "free fall did not settle within " << prep.max_time << " s (kinetic energy "
-          << kinetic_energy(world.particles()) << " J); raise preparation.max_time";
-      throw std::runtime_error(msg.str());
-    }
+  const long fall_steps = settle(world, prep.settled_ke_per_element, max_steps, [&](double f) {
+    if (progress) progress("free fall", f);
+  });
+  if (kinetic_energy(world.particles()) >= threshold) {
+    std::ostringstream msg;
+    msg << "free fall did not settle within " << prep.max_time << " s (kinetic energy "
+        << kinetic_energy(world.particles()) << " J); raise preparation.max_time";
+    throw std::runtime_error(msg.str());
   }
 
   // The material's friction from now on, and a top plate just above the
