@@ -106,7 +106,12 @@ void World::set_contact(const ContactParams& contact) {
   law_ = ContactLaw(contact);
   params_.contact = contact;
   critical_dt_ = critical_time_step(p_, params_.contact, params_.wall);
-  if (params_.dt > critical_dt_) throw std::invalid_argument("time step above the critical step");
+  if (params_.dt > critical_dt_) {
+    std::ostringstream msg;
+    msg << "time step dt = " << params_.dt << " s exceeds the critical step " << critical_dt_
+        << " s of the new contact law";
+    throw std::invalid_argument(msg.str());
+  }
 }
 
 void World::step() {
