@@ -158,7 +158,7 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
     }
   }
 
-  TextRenderer text(font);
+  TextRenderer& text = TextRenderer::cached(font);
   // Title.
   char title[256];
   std::snprintf(title, sizeof title, "%s   \xce\xb3 = %.2f%%   step %ld   t = %.4f s", s.case_name.c_str(),

@@ -62,7 +62,7 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
   p.bottom = o.height - 3.8 * font;
   p.image = Image(o.width, o.height, {255, 255, 255});
   Image& img = p.image;
-  TextRenderer text(font);
+  TextRenderer& text = TextRenderer::cached(font);
   const double line_w = std::max(1.5, font / 9.0);
 
   // Grid and ticks.

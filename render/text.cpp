@@ -1,5 +1,6 @@
 #include "render/text.hpp"
 
+#include <map>
 #include <stdexcept>
 #include <vector>
 
@@ -45,6 +46,13 @@ TextRenderer::TextRenderer(int pixel_size) : impl_(std::make_unique<Impl>()), si
 }
 
 TextRenderer::~TextRenderer() = default;
+
+TextRenderer& TextRenderer::cached(int pixel_size) {
+  thread_local std::map<int, std::unique_ptr<TextRenderer>> renderers;
+  std::unique_ptr<TextRenderer>& r = renderers[pixel_size];
+  if (!r) r = std::make_unique<TextRenderer>(pixel_size);
+  return *r;
+}
 
 int TextRenderer::measure(const std::string& text) {
   long advance = 0;

@@ -14,6 +14,9 @@ class TextRenderer {
   // pixel_size: the em height in pixels. Throws std::runtime_error when the
   // font cannot be loaded (package fonts-dejavu-core).
   explicit TextRenderer(int pixel_size);
+  // One renderer per size and thread, made on first use: frames of a movie
+  // do not reload the font.
+  static TextRenderer& cached(int pixel_size);
   ~TextRenderer();
   TextRenderer(const TextRenderer&) = delete;
   TextRenderer& operator=(const TextRenderer&) = delete;
