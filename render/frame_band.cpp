@@ -17,14 +17,20 @@ FrameCalibration calibrate(const PngFile& png, const std::string& path, const Ca
                                "' in the PNG metadata (not an ovaldem frame?); give it on the command line");
     return v;
   };
-  auto number = [&](const char* key, const std::optional<double>& given) {
-    if (given) return *given;
-    const std::string v = need(key);
+  auto parse = [&](const char* key, const std::string& v) {
     try {
       return std::stod(v);
     } catch (const std::exception&) {
       throw std::runtime_error(path + ": metadata '" + key + "' = '" + v + "' is not a number");
     }
+  };
+  auto number = [&](const char* key, const std::optional<double>& given) {
+    return given ? *given : parse(key, need(key));
+  };
+  // Optional keys: their value when present and well-formed, else `fallback`.
+  auto optional_number = [&](const char* key, double fallback) {
+    const std::string v = metadata_value(png.text, key);
+    return v.empty() ? fallback : parse(key, v);
   };
   FrameCalibration c;
   c.quantity = metadata_value(png.text, "Quantity");
@@ -40,13 +46,9 @@ FrameCalibration calibrate(const PngFile& png, const std::string& path, const Ca
   c.metres_per_pixel = number("MetresPerPixel", o.metres_per_pixel);
   c.origin_y = number("OriginY", o.origin_y);
   if (!(c.metres_per_pixel > 0.0)) throw std::runtime_error(path + ": metres per pixel must be > 0");
-  const std::string plates_b = metadata_value(png.text, "PlateBottom"), plates_t = metadata_value(png.text, "PlateTop");
-  c.plate_top = plates_t.empty() ? c.origin_y : std::stod(plates_t);
-  c.plate_bottom = plates_b.empty() ? c.origin_y - png.image.height * c.metres_per_pixel : std::stod(plates_b);
-  c.mean_diameter = o.mean_diameter ? *o.mean_diameter
-                                    : (metadata_value(png.text, "MeanDiameter").empty()
-                                           ? 0.0
-                                           : std::stod(metadata_value(png.text, "MeanDiameter")));
+  c.plate_top = optional_number("PlateTop", c.origin_y);
+  c.plate_bottom = optional_number("PlateBottom", c.origin_y - png.image.height * c.metres_per_pixel);
+  c.mean_diameter = o.mean_diameter ? *o.mean_diameter : optional_number("MeanDiameter", 0.0);
   c.x0 = 0;
   c.x1 = png.image.width;
   std::istringstream cell(metadata_value(png.text, "CellPixels"));

@@ -93,6 +93,13 @@ void visit_particles(Visitor& v, ParticlesT& p) {
   v(p.layer); v(p.semi_major); v(p.semi_minor); v(p.cos_t); v(p.sin_t); v(p.m11); v(p.m12); v(p.m22);
 }
 
+// The shear test's progress: scalars, then the reference arrays.
+template <class Visitor, class Arrays, class State>
+void visit_shear(Visitor& scalar, Arrays& arrays, State& s) {
+  scalar(s.params); scalar(s.path); scalar(s.height); scalar(s.d_mean);
+  arrays(s.x0); arrays(s.y0); arrays(s.theta0);
+}
+
 }  // namespace
 
 class StateCodec {
@@ -162,14 +169,9 @@ void save_state(const std::string& path, const World& world, const ShearTest* sh
     out.value<std::uint32_t>(shear ? 1u : 0u);
     StateCodec::write(out, world);
     if (shear) {
-      const ShearState& s = shear->state();
-      out.value(s.params);
-      out.value(s.path);
-      out.value(s.height);
-      out.value(s.d_mean);
-      out.array(s.x0);
-      out.array(s.y0);
-      out.array(s.theta0);
+      auto scalar = [&](const auto& x) { out.value(x); };
+      auto arrays = [&](const auto& a) { out.array(a); };
+      visit_shear(scalar, arrays, shear->state());
     }
     file.flush();
     if (!file) {
@@ -196,14 +198,10 @@ SavedState load_state(const std::string& path) {
   std::optional<ShearState> shear;
   if (flags & 1u) {
     ShearState s;
-    s.params = in.value<ShearParams>();
-    s.path = in.value<double>();
-    s.height = in.value<double>();
-    s.d_mean = in.value<double>();
     const std::uint64_t n = world.particles().size();
-    s.x0 = in.array<double>(n);
-    s.y0 = in.array<double>(n);
-    s.theta0 = in.array<double>(n);
+    auto scalar = [&](auto& x) { x = in.value<std::remove_reference_t<decltype(x)>>(); };
+    auto arrays = [&](auto& a) { a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
+    visit_shear(scalar, arrays, s);
     shear = std::move(s);
   }
   return {std::move(world), std::move(shear)};
