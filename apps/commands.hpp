@@ -55,6 +55,8 @@ struct RenderOptions {
   std::string state, out, color_by = "ux", colormap = "viridis", range, title;
   int width = 1600, dpi = 300;
   bool arrows = false, no_outline = false;
+  double zoom = 1.0;
+  std::vector<double> centre_mm;  // empty or {x, y}
 };
 // A state file to a PNG figure.
 int run_render(const RenderOptions& options);

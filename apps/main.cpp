@@ -84,6 +84,12 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--title", render.title, "title (default: the state file's name)");
   render_cmd->add_flag("--arrows", render.arrows, "displacement arrows from the reference (paper Fig. 6)");
   render_cmd->add_flag("--no-outline", render.no_outline, "no element outlines");
+  render_cmd->add_option("--zoom", render.zoom, "show 1/ZOOM of the cell's width and height")
+      ->check(CLI::Range(1.0, 64.0))
+      ->capture_default_str();
+  render_cmd->add_option("--centre,--center", render.centre_mm, "the zoomed window's centre X,Y [mm]")
+      ->delimiter(',')
+      ->expected(2);
 
   ovaldem::app::MovieCommandOptions remake;
   CLI::App* movie_cmd = app.add_subcommand("movie", "Re-render a movie from saved states (e.g. out/CASE/states)");

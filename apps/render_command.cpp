@@ -35,6 +35,8 @@ int run_render(const RenderOptions& o) {
   fig.outline = !o.no_outline;
   fig.arrows = o.arrows;
   fig.dpi = o.dpi;
+  fig.zoom = o.zoom;
+  if (o.centre_mm.size() == 2) fig.centre = std::pair{o.centre_mm[0] * 1e-3, o.centre_mm[1] * 1e-3};
   const SavedState saved = load_state(o.state);
   const std::string title = o.title.empty() ? std::filesystem::path(o.state).stem().string() : o.title;
   const Snapshot snap = make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr, title);

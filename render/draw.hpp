@@ -6,12 +6,15 @@
 
 namespace ovaldem::render {
 
+// The pixels [x0, x1) x [y0, y1) (rows down) that drawing may touch.
+struct ClipBox {
+  int x0 = -1000000, y0 = -1000000, x1 = 1000000, y1 = 1000000;
+};
+
 // A line of width w [px] between pixel-space points (x right, y down),
-// coverage from the distance to the segment; only columns [clip_x0, clip_x1).
-void draw_line(Image& img, double x0, double y0, double x1, double y1, double w, Rgb c,
-               int clip_x0 = -1000000, int clip_x1 = 1000000);
-void draw_arrow(Image& img, double x0, double y0, double x1, double y1, double w, Rgb c, int clip_x0,
-                int clip_x1);
+// coverage from the distance to the segment, inside `clip`.
+void draw_line(Image& img, double x0, double y0, double x1, double y1, double w, Rgb c, ClipBox clip = {});
+void draw_arrow(Image& img, double x0, double y0, double x1, double y1, double w, Rgb c, ClipBox clip);
 // A filled disk of radius r [px].
 void draw_dot(Image& img, double x, double y, double r, Rgb c);
 

@@ -73,13 +73,74 @@ std::vector<double> element_values(const Snapshot& s, Quantity q) {
   return v;
 }
 
-Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const FigureOptions& o) {
+namespace {
+
+// Where everything goes, in pixels (font size follows the width), and the
+// world window the cell shows.
+struct Layout {
+  int font, left, right, top, bottom, plate_px;
+  double y_lo, y_hi;  // the whole cell's height range [m]
+  Window window;
+  int cell_w, cell_h, width, height;
+  double scale;  // px per metre
+};
+
+Layout layout(const Snapshot& s, const FigureOptions& o) {
   if (o.width < 200 || o.width > EllipseRenderer::kMaxSize) {
     std::ostringstream msg;
     msg << "figure width " << o.width << " px is outside 200.." << EllipseRenderer::kMaxSize;
     throw std::invalid_argument(msg.str());
   }
+  if (!(o.zoom >= 1.0 && o.zoom <= kMaxZoom)) {
+    std::ostringstream msg;
+    msg << "zoom " << o.zoom << " is outside 1.." << kMaxZoom;
+    throw std::invalid_argument(msg.str());
+  }
+  if (o.centre && !(std::isfinite(o.centre->first) && std::isfinite(o.centre->second)))
+    throw std::invalid_argument("zoom centre is not a finite point");
   if (s.size() == 0) throw std::invalid_argument("the snapshot has no elements");
+  Layout l;
+  l.font = std::max(12, o.width / 60);
+  l.left = 2 * l.font;
+  l.right = 7 * l.font;
+  l.top = 3 * l.font;
+  l.bottom = 3 * l.font;
+  l.plate_px = std::max(3, l.font / 2);
+  l.y_lo = s.y_bottom;
+  // Up to the top plate (the frame keeps its size through a run), or above
+  // the highest element when there is none.
+  l.y_hi = s.has_top ? s.y_top : l.y_lo;
+  if (!s.has_top)
+    for (std::size_t i = 0; i < s.size(); ++i) l.y_hi = std::max(l.y_hi, s.y[i] + s.a[i]);
+  l.cell_w = o.width - l.left - l.right;
+  l.cell_h = static_cast<int>(std::ceil((l.y_hi - l.y_lo) * l.cell_w / s.width));
+  l.width = o.width;
+  l.height = l.top + l.plate_px + l.cell_h + l.plate_px + l.bottom;
+  l.height += l.height % 2;  // even sizes suit video encoders
+  if (l.height > EllipseRenderer::kMaxSize)
+    throw std::invalid_argument("figure height " + std::to_string(l.height) + " px is above the limit");
+
+  const double ww = s.width / o.zoom, wh = (l.y_hi - l.y_lo) / o.zoom;
+  double cx = o.centre ? o.centre->first : 0.5 * s.width;
+  double cy = o.centre ? o.centre->second : 0.5 * (l.y_lo + l.y_hi);
+  cx = std::clamp(cx, 0.5 * ww, s.width - 0.5 * ww);
+  cy = std::clamp(cy, l.y_lo + 0.5 * wh, l.y_hi - 0.5 * wh);
+  l.window = {cx - 0.5 * ww, cx + 0.5 * ww, cy - 0.5 * wh, cy + 0.5 * wh};
+  l.scale = l.cell_w / ww;
+  return l;
+}
+
+}  // namespace
+
+Window figure_window(const Snapshot& s, const FigureOptions& o) { return layout(s, o).window; }
+
+std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& o) {
+  const Layout l = layout(s, o);
+  return {l.width, l.height};
+}
+
+Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const FigureOptions& o) {
+  const Layout l = layout(s, o);
   const Colormap cmap = Colormap::named(o.colormap);
   const QuantityInfo qi = info(o.quantity);
   const std::vector<double> values = element_values(s, o.quantity);
@@ -93,36 +154,25 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
     if (range.second - range.first < 1e-12) range = {range.first - 0.5, range.first + 0.5};
   }
 
-  // Layout in pixels (font size follows the width).
-  const int font = std::max(12, o.width / 60);
-  const int left = 2 * font, right = 7 * font, top = 3 * font, bottom = 3 * font;
-  const int plate_px = std::max(3, font / 2);
-  const double y_lo = s.y_bottom;
-  // Up to the top plate (the frame keeps its size through a run), or above
-  // the highest element when there is none.
-  double y_hi = s.has_top ? s.y_top : y_lo;
-  if (!s.has_top)
-    for (std::size_t i = 0; i < s.size(); ++i) y_hi = std::max(y_hi, s.y[i] + s.a[i]);
-  const int cell_w = o.width - left - right;
-  const double scale = cell_w / s.width;  // px per metre
-  const int cell_h = static_cast<int>(std::ceil((y_hi - y_lo) * scale));
-  int height = top + plate_px + cell_h + plate_px + bottom;
-  height += height % 2;  // even sizes suit video encoders
-  if (height > EllipseRenderer::kMaxSize)
-    throw std::invalid_argument("figure height " + std::to_string(height) + " px is above the limit");
-
+  const int font = l.font, left = l.left, top = l.top, bottom = l.bottom, plate_px = l.plate_px;
+  const int cell_w = l.cell_w, height = l.height;
+  const double scale = l.scale;
+  const Window& w = l.window;
   // GL coordinates (origin bottom-left): world (x, y) -> (X, Y).
   const double X0 = left, Y0 = bottom + plate_px;
-  auto to_gl = [&](double x, double y) { return std::pair<double, double>{X0 + x * scale, Y0 + (y - y_lo) * scale}; };
+  auto to_gl = [&](double x, double y) {
+    return std::pair<double, double>{X0 + (x - w.x0) * scale, Y0 + (y - w.y0) * scale};
+  };
 
   std::vector<EllipseInstance> inst;
   inst.reserve(s.size() + s.size() / 8);
   for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.y[i] + s.a[i] < w.y0 || s.y[i] - s.a[i] > w.y1) continue;  // outside the window
     const double t = (values[i] - range.first) / (range.second - range.first);
     const Rgb c = cmap.at(t);
-    for (double shift : {0.0, -s.width, s.width}) {
+    for (double shift : {0.0, -s.width, s.width}) {  // the element and its periodic images
       const double x = s.x[i] + shift;
-      if (shift != 0.0 && (x + s.a[i] < 0.0 || x - s.a[i] > s.width)) continue;  // periodic image
+      if (x + s.a[i] < w.x0 || x - s.a[i] > w.x1) continue;
       const auto [gx, gy] = to_gl(x, s.y[i]);
       inst.push_back({static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(s.a[i] * scale),
                       static_cast<float>(s.b[i] * scale), static_cast<float>(std::cos(s.theta[i])),
@@ -133,27 +183,32 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   const float outline = o.outline ? std::max(1.0f, static_cast<float>(o.width) / 1600.0f) : 0.0f;
   Image img = renderer.draw(o.width, height, kBackground, inst, clip, outline, kOutline);
 
-  // Image rows run top-down: row = height - Y.
+  // Image rows run top-down: row = height - Y. A plate is drawn where the
+  // window reaches it (within half a pixel).
   auto row = [&](double Y) { return static_cast<int>(std::lround(height - Y)); };
-  img.fill_rect(left, row(Y0), left + cell_w, row(Y0 - plate_px), kPlate);
-  if (s.has_top) {
-    const double Yt = Y0 + (s.y_top - y_lo) * scale;
+  if (w.y0 - s.y_bottom < 0.5 / scale) {
+    const double Yb = to_gl(0.0, s.y_bottom).second;
+    img.fill_rect(left, row(Yb), left + cell_w, row(Yb - plate_px), kPlate);
+  }
+  if (s.has_top && s.y_top - w.y1 < 0.5 / scale) {
+    const double Yt = to_gl(0.0, s.y_top).second;
     img.fill_rect(left, row(Yt + plate_px), left + cell_w, row(Yt), kPlate);
   }
   if (o.arrows && s.has_reference) {
     // From the reference position to the current one; an arrow that leaves
     // the periodic cell is drawn again one or more cell widths over, and
-    // every copy is clipped to the cell.
+    // every copy is clipped to the window.
     const double cell_px = s.width * scale;
+    const ClipBox box{left, top, left + cell_w, height - bottom - plate_px};
     for (std::size_t i = 0; i < s.size(); ++i) {
       const auto [x1, y1] = to_gl(s.x[i], s.y[i]);
       const double x0 = x1 - s.ux[i] * scale, y0 = y1 - s.uy[i] * scale;
+      if (std::max(y0, y1) < Y0 || std::min(y0, y1) > Y0 + (w.y1 - w.y0) * scale) continue;
       const int copies = static_cast<int>(std::ceil(std::abs(s.ux[i]) / s.width)) + 1;
       for (int k = -copies; k <= copies; ++k) {
         const double shift = k * cell_px;
         if (std::max(x0, x1) + shift < left || std::min(x0, x1) + shift > left + cell_w) continue;
-        draw_arrow(img, x0 + shift, height - y0, x1 + shift, height - y1, std::max(1.0, font / 12.0), kInk,
-                   left, left + cell_w);
+        draw_arrow(img, x0 + shift, height - y0, x1 + shift, height - y1, std::max(1.0, font / 12.0), kInk, box);
       }
     }
   }
@@ -163,7 +218,9 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   char title[256];
   std::snprintf(title, sizeof title, "%s   \xce\xb3 = %.2f%%   step %ld   t = %.4f s", s.case_name.c_str(),
                 100.0 * s.gamma, s.step, s.time);
-  text.draw(img, left, static_cast<int>(1.9 * font), title, kInk);
+  std::string heading = title;
+  if (o.zoom > 1.0) heading += "   zoom \xc3\x97" + format(o.zoom);
+  text.draw(img, left, static_cast<int>(1.9 * font), heading, kInk);
 
   // Colorbar beside the cell, with round ticks.
   const int bar_x0 = left + cell_w + font, bar_x1 = bar_x0 + font;
@@ -182,7 +239,7 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   text.draw(img, o.width - font / 2, top - font / 3, qi.short_label, kInk, TextRenderer::Align::Right);
 
   // Scale bar: a round length near a fifth of the cell.
-  const double bar_m = tick_step(0.0, s.width / 5.0, 1);
+  const double bar_m = tick_step(0.0, (w.x1 - w.x0) / 5.0, 1);
   const int sb_x0 = left, sb_x1 = left + static_cast<int>(std::lround(bar_m * scale));
   const int sb_y = height - bottom + font;
   img.fill_rect(sb_x0, sb_y, sb_x1, sb_y + std::max(2, font / 5), kInk);
@@ -206,13 +263,15 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
       {"MetresPerPixel", exact(mpp)},
       // World coordinates of the top-left corner of pixel (0, 0); x grows to
       // the right, y grows upwards (rows run down).
-      {"OriginX", exact(-left * mpp)},
-      {"OriginY", exact(y_lo + (height - Y0) * mpp)},
-      {"CellPixels", std::to_string(left) + " " + std::to_string(row(Y0 + (y_hi - y_lo) * scale)) + " " +
+      {"OriginX", exact(w.x0 - left * mpp)},
+      {"OriginY", exact(w.y0 + (height - Y0) * mpp)},
+      {"CellPixels", std::to_string(left) + " " + std::to_string(row(Y0 + (w.y1 - w.y0) * scale)) + " " +
                          std::to_string(left + cell_w) + " " + std::to_string(row(Y0))},
       {"PlateBottom", exact(s.y_bottom)},
       {"MeanDiameter", exact(mean_diameter(s))},
-      {"PlateTop", exact(s.has_top ? s.y_top : y_hi)},
+      {"PlateTop", exact(s.has_top ? s.y_top : l.y_hi)},
+      // The world window shown [m]: x0 x1 y0 y1 (the whole cell unless zoomed).
+      {"Window", exact(w.x0) + " " + exact(w.x1) + " " + exact(w.y0) + " " + exact(w.y1)},
   };
   return fig;
 }

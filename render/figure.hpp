@@ -35,13 +35,30 @@ struct FigureOptions {
   bool outline = true;
   bool arrows = false;
   int dpi = 300;
+  // Zoom into the cell: the window shows 1/zoom of the cell's width and
+  // height around `centre` (world metres; default the cell's middle), moved
+  // as little as needed to stay inside the cell. The image keeps the size
+  // of the whole cell's figure, so zooming never changes a movie's frame.
+  double zoom = 1.0;
+  std::optional<std::pair<double, double>> centre;
 };
+
+constexpr double kMaxZoom = 64.0;
 
 struct Figure {
   Image image;
   Metadata metadata;
   std::pair<double, double> range;  // the range used, in the shown unit
 };
+
+// The world window a figure shows [m]: x in [x0, x1], y in [y0, y1].
+struct Window {
+  double x0, x1, y0, y1;
+};
+Window figure_window(const Snapshot& s, const FigureOptions& options);
+
+// The image size render_figure gives, without rendering (width, height).
+std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& options);
 
 // The per-element values of q, in the shown unit.
 std::vector<double> element_values(const Snapshot& s, Quantity q);

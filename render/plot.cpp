@@ -91,7 +91,8 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
       if (!std::isfinite(s.x[i - 1] + s.y[i - 1] + s.x[i] + s.y[i])) continue;
       const auto [ax, ay] = p.pixel(s.x[i - 1], s.y[i - 1]);
       const auto [bx, by] = p.pixel(s.x[i], s.y[i]);
-      draw_line(img, ax, ay, bx, by, line_w, series_colour(k), static_cast<int>(p.left), static_cast<int>(p.right) + 1);
+      draw_line(img, ax, ay, bx, by, line_w, series_colour(k),
+                {static_cast<int>(p.left), 0, static_cast<int>(p.right) + 1, img.height});
     }
     if (s.x.size() == 1) {
       const auto [ax, ay] = p.pixel(s.x[0], s.y[0]);

@@ -101,6 +101,24 @@ Moments moments(const Image& img, Rgb fill) {
   return {m0, cx, cy, 0.5 * std::atan2(2.0 * cxy, cxx - cyy) * 180.0 / std::numbers::pi};
 }
 
+// Only the cell of a figure (no plates, text or colorbar), and where it starts.
+struct CellPixels {
+  Image image;
+  int x0, y0;
+};
+CellPixels cell_pixels(const Figure& f) {
+  std::istringstream cellpx(metadata_value(f.metadata, "CellPixels"));
+  int x0, y0, x1, y1;
+  cellpx >> x0 >> y0 >> x1 >> y1;
+  Image inside(x1 - x0, y1 - y0, {255, 255, 255});
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const Rgb p = f.image.pixel(x, y);
+      std::copy(p.begin(), p.end(), inside.at(x - x0, y - y0));
+    }
+  return {std::move(inside), x0, y0};
+}
+
 TEST_F(Render, EllipseAreaAndOrientationMatchTheShape) {
   const Colormap grey = Colormap::named("grey");
   double worst_area = 0.0, worst_angle = 0.0;
@@ -112,17 +130,7 @@ TEST_F(Render, EllipseAreaAndOrientationMatchTheShape) {
       FigureOptions o = plain(width);
       o.colormap = "grey";
       Figure f = render_figure(*renderer_, s, o);
-      // Keep only the cell (drop plates, text, colorbar).
-      std::istringstream cellpx(metadata_value(f.metadata, "CellPixels"));
-      int x0, y0, x1, y1;
-      cellpx >> x0 >> y0 >> x1 >> y1;
-      Image inside(x1 - x0, y1 - y0, {255, 255, 255});
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          const Rgb p = f.image.pixel(x, y);
-          std::copy(p.begin(), p.end(), inside.at(x - x0, y - y0));
-        }
-      const Moments m = moments(inside, grey.at(0.2));
+      const Moments m = moments(cell_pixels(f).image, grey.at(0.2));
       const double mpp = std::stod(metadata_value(f.metadata, "MetresPerPixel"));
       const double expected = std::numbers::pi * a * b / (mpp * mpp);
       worst_area = std::max(worst_area, std::abs(m.area / expected - 1.0));
@@ -134,6 +142,46 @@ TEST_F(Render, EllipseAreaAndOrientationMatchTheShape) {
   std::printf("worst area error %.3f%%, worst orientation error %.3f deg\n", 100.0 * worst_area, worst_angle);
   EXPECT_LT(worst_area, 0.01);
   EXPECT_LT(worst_angle, 0.5);
+}
+
+TEST_F(Render, ZoomMagnifiesAboutTheCentreAndKeepsTheFrameSize) {
+  const Snapshot s = cell({{0.05, 0.02, 0.4, 1.6e-3, 0.8e-3, 4e-3}});
+  const Rgb fill = Colormap::named("viridis").at(0.4);
+  const Figure whole = render_figure(*renderer_, s, plain(1000));
+  FigureOptions o = plain(1000);
+  o.zoom = 4.0;
+  o.centre = std::pair{0.05, 0.02};
+  const Figure zoomed = render_figure(*renderer_, s, o);
+  EXPECT_EQ(zoomed.image.width, whole.image.width);
+  EXPECT_EQ(zoomed.image.height, whole.image.height);
+  // The window is a quarter of the cell each way, centred on the element.
+  const Window w = figure_window(s, o);
+  EXPECT_NEAR(w.x1 - w.x0, 0.02, 1e-15);
+  EXPECT_NEAR(w.y1 - w.y0, 0.0125, 1e-15);
+  EXPECT_NEAR(0.5 * (w.x0 + w.x1), 0.05, 1e-15);
+  const CellPixels zoomed_cell = cell_pixels(zoomed);
+  const Moments a = moments(cell_pixels(whole).image, fill), b = moments(zoomed_cell.image, fill);
+  EXPECT_NEAR(b.area / a.area, 16.0, 16.0 * 0.005);  // area x zoom^2
+  EXPECT_NEAR(b.angle_deg, 0.4 * 180.0 / std::numbers::pi, 0.02);
+  const auto [c, r] = pixel_of(zoomed, 0.05, 0.02);  // the metadata follow the window
+  EXPECT_NEAR(zoomed_cell.x0 + b.cx, c + 0.5, 0.6);
+  EXPECT_NEAR(zoomed_cell.y0 - b.cy, r + 0.5, 0.6);
+  EXPECT_EQ(zoomed.image.pixel(c, r), fill);
+  // No plate inside a window that reaches neither; the bottom one where it does.
+  const Rgb plate{90, 90, 90};
+  const auto plate_row = [&](const Figure& f) {
+    const auto [col, row] = pixel_of(f, 0.05, 0.0);
+    return f.image.pixel(col, row + 2);
+  };
+  EXPECT_EQ(plate_row(whole), plate);
+  EXPECT_NE(plate_row(zoomed), plate);
+  o.centre = std::pair{0.0, -1.0};  // beyond the corner: moved inside the cell
+  const Window corner = figure_window(s, o);
+  EXPECT_DOUBLE_EQ(corner.x0, 0.0);
+  EXPECT_DOUBLE_EQ(corner.y0, 0.0);
+  EXPECT_EQ(plate_row(render_figure(*renderer_, s, o)), plate);
+  o.zoom = 100.0;
+  EXPECT_THROW(render_figure(*renderer_, s, o), std::invalid_argument);
 }
 
 TEST_F(Render, ElementAcrossThePeriodicBoundaryShowsOnBothSides) {
