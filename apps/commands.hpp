@@ -3,9 +3,11 @@
 // line (CLI11, one translation unit: it is slow to compile) and calls these.
 
 #include <cstdint>
+#include <functional>
 
 #include "solver/shear_test.hpp"
 #include "solver/shear_zone.hpp"
+#include "solver/specimen.hpp"
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,7 +51,17 @@ struct CaseResult {
   long shear_steps = 0;
   ShearSummary summary;
 };
-CaseResult run_case_result(const Case& c, const std::string& out_dir, const MovieRequest& movie);
+// Someone watching a run as it goes (the viewer). Both are called on the
+// solver's thread and may block (that pauses the run) or throw (that stops
+// it): `prepare` every 1000 steps of the preparation, `shear` every
+// `shear_every` steps of the shear and once after the last.
+struct RunWatcher {
+  Progress prepare;
+  std::function<void(const World&, const ShearTest&)> shear;
+  long shear_every = 1000;
+};
+CaseResult run_case_result(const Case& c, const std::string& out_dir, const MovieRequest& movie,
+                           const RunWatcher& watcher = {});
 
 struct RenderOptions {
   std::string state, out, color_by = "ux", colormap = "viridis", range, title;

@@ -15,11 +15,7 @@ namespace ovaldem::app {
 
 int run_movie(const MovieCommandOptions& o) {
   namespace fs = std::filesystem;
-  std::vector<fs::path> states;
-  for (const auto& entry : fs::directory_iterator(o.states_dir))
-    if (entry.path().extension() == ".bin" || entry.path().extension() == ".state") states.push_back(entry.path());
-  std::sort(states.begin(), states.end());
-  if (states.empty()) throw std::runtime_error("no state files (*.bin, *.state) in " + o.states_dir);
+  const std::vector<std::string> states = state_files(o.states_dir);
 
   render::MovieOptions m;
   m.movie = o.out;
@@ -35,15 +31,15 @@ int run_movie(const MovieCommandOptions& o) {
   if (!o.range.empty()) {
     m.figure.range = parse_range(o.range);
   } else {  // one range for the whole movie: the last state's (the largest displacements)
-    const SavedState last = load_state(states.back().string());
+    const SavedState last = load_state(states.back());
     const Snapshot s = make_snapshot(last.world, last.shear ? &*last.shear : nullptr, title);
     const std::vector<double> v = render::element_values(s, m.figure.quantity);
     m.figure.range = std::pair{*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
     if (m.figure.range->second <= m.figure.range->first) m.figure.range->second = m.figure.range->first + 1.0;
   }
   render::MovieSink sink(m);
-  for (const fs::path& p : states) {
-    const SavedState st = load_state(p.string());
+  for (const std::string& p : states) {
+    const SavedState st = load_state(p);
     sink.consume(make_snapshot(st.world, st.shear ? &*st.shear : nullptr, title));
   }
   sink.close();

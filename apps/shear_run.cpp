@@ -132,7 +132,7 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
   o.video.crf = m.crf;
   o.stress_panel = m.stress_panel;
   // Panel axes for the whole strain history; tau's grows with the run.
-  o.panel_gamma_percent = cyclic ? render::nice_axis(-100.0 * c.shear.amplitude, 100.0 * c.shear.amplitude)
+  o.panel.gamma_percent = cyclic ? render::nice_axis(-100.0 * c.shear.amplitude, 100.0 * c.shear.amplitude)
                                  : render::nice_axis(0.0, 100.0 * c.shear.final_strain);
   return std::make_unique<AsyncSink>(std::make_unique<render::MovieSink>(o), 4);
 }
@@ -140,7 +140,8 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
 // Shears `world` (a prepared specimen, or a saved one mid-shear) and writes
 // series.csv, summary.json and the state snapshots into `dir`.
 CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearState> resume,
-                            const fs::path& dir, RunRecord record, const MovieRequest& movie) {
+                            const fs::path& dir, RunRecord record, const MovieRequest& movie,
+                            const RunWatcher& watcher = {}) {
   make_dir(dir);
   ShearTest test = resume ? ShearTest(world, std::move(*resume)) : ShearTest(world, c.shear);
   std::unique_ptr<SnapshotSink> frames = movie_sink(c, movie, test);
@@ -168,6 +169,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   while (!test.done()) {
     const bool measure = k % c.output.sample_every == 0;
     if (frames && k % frame_steps == 0) frames->consume(make_snapshot(world, &test.state(), c.name));
+    if (watcher.shear && k % watcher.shear_every == 0) watcher.shear(world, test);
     test.step(measure);
     ++k;
     if (measure) {
@@ -187,6 +189,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
     }
   }
   if (frames) frames->consume(make_snapshot(world, &test.state(), c.name));  // the last state
+  if (watcher.shear) watcher.shear(world, test);
   bar.done();
   if (frames) frames->close();
   record.shear_seconds = seconds_since(start);
@@ -205,11 +208,13 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   return record;
 }
 
-Specimen prepare(const Case& c, double& seconds) {
+Specimen prepare(const Case& c, double& seconds, const RunWatcher& watcher = {}) {
   ProgressBar bar;
   const auto start = Clock::now();
-  Specimen s = prepare_specimen(c.world, c.preparation,
-                                [&](const char* stage, double f) { bar.update(stage, f); });
+  Specimen s = prepare_specimen(c.world, c.preparation, [&](const World& w, const char* stage, double f) {
+    bar.update(stage, f);
+    if (watcher.prepare) watcher.prepare(w, stage, f);
+  });
   bar.done();
   seconds = seconds_since(start);
   print_specimen(s, seconds);
@@ -255,18 +260,19 @@ int run_case(const Case& c, const std::string& out, const MovieRequest& movie) {
   return 0;
 }
 
-CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie) {
+CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie,
+                           const RunWatcher& watcher) {
   const fs::path dir = default_out(c, out);
   make_dir(dir);
   std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
               c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
   RunRecord record;
-  Specimen s = prepare(c, record.prepare_seconds);
+  Specimen s = prepare(c, record.prepare_seconds, watcher);
   save_state((dir / "specimen.state").string(), s.world);
   record.packing_fraction = s.packing_fraction;
   record.void_ratio = s.void_ratio;
   record.height = s.height;
-  return shear_and_report(c, s.world, std::nullopt, dir, record, movie);
+  return shear_and_report(c, s.world, std::nullopt, dir, record, movie, watcher);
 }
 
 }  // namespace ovaldem::app

@@ -17,6 +17,7 @@ add_library(ovaldem_render
   png_io.cpp
   video_encoder.cpp
   movie_sink.cpp
+  stress_panel.cpp
   frame_band.cpp
 )
 target_include_directories(ovaldem_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "render/gl_context.hpp"
+#include "render/stress_panel.hpp"
 
 namespace ovaldem::render {
 
@@ -24,39 +25,13 @@ MovieSink::MovieSink(MovieOptions options) : options_(std::move(options)) {
 
 MovieSink::~MovieSink() = default;
 
-namespace {
-
-// The figure with the stress panel to its right, the panel as tall as the
-// figure and 0.8 times as wide (even width for the encoder).
-Image with_panel(const Image& figure, const Series& history, const MovieOptions& o) {
-  PlotOptions p;
-  p.height = figure.height;
-  p.width = (static_cast<int>(0.8 * figure.height) / 2) * 2;
-  p.font = std::max(12, o.figure.width / 55);  // the figure's text size
-  p.x_label = "\xce\xb3 [%]";
-  p.y_label = "\xcf\x84 [kPa]";
-  p.title = "stress-strain";
-  p.x_axis = o.panel_gamma_percent;
-  p.y_axis = o.panel_tau_kpa;
-  p.current = std::pair{history.x.back(), history.y.back()};
-  const Plot plot = draw_plot({history}, p);
-  Image out(figure.width + plot.image.width, figure.height, {255, 255, 255});
-  for (int y = 0; y < figure.height; ++y) {
-    std::copy_n(figure.at(0, y), 3 * figure.width, out.at(0, y));
-    std::copy_n(plot.image.at(0, y), 3 * plot.image.width, out.at(figure.width, y));
-  }
-  return out;
-}
-
-}  // namespace
-
 void MovieSink::consume(const Snapshot& snapshot) {
   if (!gl_) gl_ = std::make_unique<Gl>();
   Figure fig = render_figure(gl_->renderer, snapshot, options_.figure);
   if (options_.stress_panel) {
     history_.x.push_back(100.0 * snapshot.gamma);
     history_.y.push_back(snapshot.tau / 1e3);
-    fig.image = with_panel(fig.image, history_, options_);
+    fig.image = with_stress_panel(fig.image, options_.figure.width, history_, options_.panel);
   }
   if (!options_.movie.empty()) {
     if (!video_) video_ = std::make_unique<VideoEncoder>(options_.movie, fig.image.width, fig.image.height, options_.video);

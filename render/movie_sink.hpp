@@ -10,6 +10,7 @@
 
 #include "render/figure.hpp"
 #include "render/plot.hpp"
+#include "render/stress_panel.hpp"
 #include "render/video_encoder.hpp"
 #include "solver/snapshot_sink.hpp"
 
@@ -23,7 +24,7 @@ struct MovieOptions {
   // A side panel with the tau-gamma curve up to the frame and a dot at the
   // current point (paper Fig. 5a, 8a-11a), its axes fixed for the movie.
   bool stress_panel = false;
-  std::optional<Axis> panel_gamma_percent, panel_tau_kpa;
+  StressPanelAxes panel;
 };
 
 class MovieSink : public SnapshotSink {

@@ -39,10 +39,16 @@ std::string metadata_value(const Metadata& text, const std::string& key) {
 
 namespace {
 
+// libpng's output goes to a string.
+void append(png_structp png, png_bytep data, png_size_t n) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), n);
+}
+void no_flush(png_structp) {}
+
 // The libpng calls, with setjmp, in a function that owns no C++ objects (so
 // nothing with a destructor lives across the longjmp). False on error.
-bool encode(std::FILE* file, const Image& image, png_text* chunks, int n_chunks, png_bytep* rows,
-            int dpi, ErrorSink& sink) {
+bool encode(std::string* out, const Image& image, png_text* chunks, int n_chunks, png_bytep* rows, int dpi,
+            int compression, ErrorSink& sink) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
@@ -54,8 +60,8 @@ bool encode(std::FILE* file, const Image& image, png_text* chunks, int n_chunks,
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, file);
-  png_set_compression_level(png, 6);
+  png_set_write_fn(png, out, append, no_flush);
+  png_set_compression_level(png, compression);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   const auto ppm = static_cast<png_uint_32>(std::lround(dpi / 0.0254));
@@ -69,11 +75,8 @@ bool encode(std::FILE* file, const Image& image, png_text* chunks, int n_chunks,
 
 }  // namespace
 
-void write_png(const std::string& path, const Image& image, const Metadata& text, int dpi) {
-  if (image.width < 1 || image.height < 1) throw std::runtime_error("cannot write an empty image to " + path);
-  const std::string temp = path + ".part";
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(temp.c_str(), "wb"));
-  if (!file) throw std::runtime_error("cannot write " + path);
+std::string encode_png(const Image& image, const Metadata& text, int dpi, int compression) {
+  if (image.width < 1 || image.height < 1) throw std::runtime_error("cannot encode an empty image");
   std::vector<png_text> chunks(text.size());
   for (std::size_t k = 0; k < text.size(); ++k) {
     chunks[k].compression = PNG_TEXT_COMPRESSION_NONE;
@@ -83,13 +86,25 @@ void write_png(const std::string& path, const Image& image, const Metadata& text
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   for (int y = 0; y < image.height; ++y)
     rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.at(0, y));
+  std::string out;
   ErrorSink sink;
-  const bool ok = encode(file.get(), image, chunks.data(), static_cast<int>(chunks.size()), rows.data(), dpi, sink) &&
+  if (!encode(&out, image, chunks.data(), static_cast<int>(chunks.size()), rows.data(), dpi, compression, sink))
+    throw std::runtime_error(std::string("cannot encode a PNG: ") + sink.message);
+  return out;
+}
+
+void write_png(const std::string& path, const Image& image, const Metadata& text, int dpi) {
+  if (image.width < 1 || image.height < 1) throw std::runtime_error("cannot write an empty image to " + path);
+  const std::string bytes = encode_png(image, text, dpi);
+  const std::string temp = path + ".part";
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(temp.c_str(), "wb"));
+  if (!file) throw std::runtime_error("cannot write " + path);
+  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size() &&
                   std::fflush(file.get()) == 0 && !std::ferror(file.get());
   file.reset();
   if (!ok || std::rename(temp.c_str(), path.c_str()) != 0) {
     std::remove(temp.c_str());
-    throw std::runtime_error("cannot write " + path + (ok ? "" : std::string(": ") + sink.message));
+    throw std::runtime_error("cannot write " + path);
   }
 }
 

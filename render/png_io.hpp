@@ -16,6 +16,9 @@ using Metadata = std::vector<std::pair<std::string, std::string>>;
 // name. Throws std::runtime_error naming the path when it cannot.
 void write_png(const std::string& path, const Image& image, const Metadata& text, int dpi = 300);
 
+// The PNG file's bytes (zlib level `compression`: 1 is fast, 9 small).
+std::string encode_png(const Image& image, const Metadata& text, int dpi = 300, int compression = 6);
+
 struct PngFile {
   Image image;
   Metadata text;

@@ -54,7 +54,7 @@ Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep
   World world = make_free_fall(deposit, prep.assembly);
   const double threshold = prep.settled_ke_per_element * static_cast<double>(prep.assembly.count);
   const long fall_steps = settle(world, prep.settled_ke_per_element, max_steps, [&](double f) {
-    if (progress) progress("free fall", f);
+    if (progress) progress(world, "free fall", f);
   });
   if (kinetic_energy(world.particles()) >= threshold) {
     std::ostringstream msg;
@@ -86,7 +86,7 @@ Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep
     const double error = std::abs(plate_stress(world, plate) / prep.sigma_v0 - 1.0);
     within = error < prep.stress_tolerance ? within + 1 : 0;
     if (within == 10000 && kinetic_energy(world.particles()) > threshold) within = 0;
-    if (progress && steps % 1000 == 0) progress("compression", static_cast<double>(steps) / max_steps);
+    if (progress && steps % 1000 == 0) progress(world, "compression", static_cast<double>(steps) / max_steps);
     if (steps >= max_steps) {
       std::ostringstream msg;
       msg << "compression did not reach sigma_v0 = " << prep.sigma_v0 << " Pa within "

@@ -27,8 +27,9 @@ struct PreparationParams {
   double servo_max_speed = 0.05;          // [m/s]
 };
 
-// Progress callbacks receive a stage name and a fraction in [0, 1].
-using Progress = std::function<void(const char* stage, double fraction)>;
+// Progress callbacks receive the world (to watch it), a stage name and a
+// fraction in [0, 1], every 1000 steps; the run waits while one runs.
+using Progress = std::function<void(const World& world, const char* stage, double fraction)>;
 
 struct Specimen {
   World world;

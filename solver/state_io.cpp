@@ -1,7 +1,9 @@
 #include "solver/state_io.hpp"
 
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <type_traits>
@@ -205,6 +207,18 @@ SavedState load_state(const std::string& path) {
     shear = std::move(s);
   }
   return {std::move(world), std::move(shear)};
+}
+
+std::vector<std::string> state_files(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<std::string> files;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".bin" || it->path().extension() == ".state") files.push_back(it->path().string());
+  if (ec) throw std::runtime_error("cannot read the directory " + dir + ": " + ec.message());
+  if (files.empty()) throw std::runtime_error("no state files (*.bin, *.state) in " + dir);
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace ovaldem

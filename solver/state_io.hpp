@@ -19,6 +19,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "solver/shear_test.hpp"
 #include "solver/world.hpp"
@@ -37,5 +38,10 @@ void save_state(const std::string& path, const World& world, const ShearTest* sh
 // Throws std::runtime_error naming the path on a missing, truncated or
 // foreign file.
 SavedState load_state(const std::string& path);
+
+// The state files (*.bin, *.state) in a directory, sorted by name (the order
+// they were written in). Throws std::runtime_error naming the directory when
+// it cannot be read or holds none.
+std::vector<std::string> state_files(const std::string& dir);
 
 }  // namespace ovaldem

@@ -1,0 +1,30 @@
+#include "render/stress_panel.hpp"
+
+#include <algorithm>
+
+namespace ovaldem::render {
+
+int stress_panel_width(int figure_height) { return (static_cast<int>(0.8 * figure_height) / 2) * 2; }
+
+Image with_stress_panel(const Image& figure, int figure_width, const Series& history,
+                        const StressPanelAxes& axes) {
+  PlotOptions p;
+  p.height = figure.height;
+  p.width = stress_panel_width(figure.height);
+  p.font = std::max(12, figure_width / 55);  // the figure's text size
+  p.x_label = "\xce\xb3 [%]";
+  p.y_label = "\xcf\x84 [kPa]";
+  p.title = "stress-strain";
+  p.x_axis = axes.gamma_percent;
+  p.y_axis = axes.tau_kpa;
+  p.current = std::pair{history.x.back(), history.y.back()};
+  const Plot plot = draw_plot({history}, p);
+  Image out(figure.width + plot.image.width, figure.height, {255, 255, 255});
+  for (int y = 0; y < figure.height; ++y) {
+    std::copy_n(figure.at(0, y), 3 * figure.width, out.at(0, y));
+    std::copy_n(plot.image.at(0, y), 3 * plot.image.width, out.at(figure.width, y));
+  }
+  return out;
+}
+
+}  // namespace ovaldem::render

@@ -1,0 +1,26 @@
+#pragma once
+// The stress-strain side panel of movies and of the viewer: the tau-gamma
+// curve up to the frame with a dot at the current point (paper Fig. 5a,
+// 8a-11a), as tall as the figure and 0.8 times as wide, joined to its right.
+
+#include <optional>
+
+#include "render/image.hpp"
+#include "render/plot.hpp"
+
+namespace ovaldem::render {
+
+struct StressPanelAxes {
+  // Fixed axes keep the curve still from frame to frame; default: the data's.
+  std::optional<Axis> gamma_percent, tau_kpa;
+};
+
+// `history` holds gamma [%] and tau [kPa] up to the current frame (its last
+// point); `figure_width` is the figure's requested width (sets the text size).
+Image with_stress_panel(const Image& figure, int figure_width, const Series& history,
+                        const StressPanelAxes& axes);
+
+// The panel's width beside a figure of this height (even, for encoders).
+int stress_panel_width(int figure_height);
+
+}  // namespace ovaldem::render
