@@ -14,8 +14,22 @@ foreach(name monotonic-circle monotonic-oval cyclic-dense-circle cyclic-dense-ov
 endforeach()
 configure_file(paper_cases.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/paper_cases.hpp @ONLY)
 
-add_executable(ovaldem
-  main.cpp
+# The viewer's page is compiled in from apps/view/page.html.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html OVALDEM_VIEW_PAGE)
+configure_file(view_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/view_page.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+# Case files are parsed in their own library so the tests can use them.
+add_library(ovaldem_cases case_file.cpp)
+target_include_directories(ovaldem_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(ovaldem_cases PUBLIC ovaldem_solver tomlplusplus::tomlplusplus)
+
+# The subcommands, in a library so that the tests can drive them (the
+# viewer's HTTP tests serve from inside the test process).
+add_library(ovaldem_commands
   demo.cpp
   shear_run.cpp
   render_command.cpp
@@ -24,10 +38,15 @@ add_executable(ovaldem
   plot_command.cpp
   series_csv.cpp
   paper_command.cpp
+  view_command.cpp
+  view/frame_source.cpp
+  view/frame_request.cpp
+  view/render_worker.cpp
+  view/movie_job.cpp
+  view/view_server.cpp
 )
-# Case files are parsed in their own library so the tests can use them.
-add_library(ovaldem_cases case_file.cpp)
-target_include_directories(ovaldem_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(ovaldem_cases PUBLIC ovaldem_solver tomlplusplus::tomlplusplus)
-target_link_libraries(ovaldem PRIVATE ovaldem_cases ovaldem_render CLI11::CLI11)
-target_include_directories(ovaldem PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(ovaldem_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(ovaldem_commands PUBLIC ovaldem_cases ovaldem_render PRIVATE PkgConfig::HTTPLIB)
+
+add_executable(ovaldem main.cpp)
+target_link_libraries(ovaldem PRIVATE ovaldem_commands CLI11::CLI11)

@@ -113,4 +113,12 @@ struct PlotCommandOptions {
 // Stress-strain or stress-path figure of one or more series.csv files.
 int run_plot(const PlotCommandOptions& options);
 
+struct ViewCommandOptions {
+  std::string input, host = "127.0.0.1", out;  // input: a case file (live) or a states directory
+  int port = 8080;
+  bool paused = false;  // a live case starts paused
+};
+// The browser viewer (apps/view/view_server.hpp); serves until Ctrl-C.
+int run_view(const ViewCommandOptions& options);
+
 }  // namespace ovaldem::app

@@ -153,6 +153,17 @@ int main(int argc, char** argv) {
   paper_cmd->add_option("--out", paper.out, "output directory")->capture_default_str();
   paper_cmd->add_flag("--quick", paper.quick, "a reduced variant (150 elements, 2% strain, 2 cycles): a few minutes");
 
+  ovaldem::app::ViewCommandOptions view;
+  CLI::App* view_cmd = app.add_subcommand(
+      "view", "Browser viewer: watch a case run live, or scrub saved states; renders on this machine");
+  view_cmd->add_option("input", view.input, "case file (TOML: run it live) or directory of states (e.g. out/CASE/states)")
+      ->required()
+      ->check(CLI::ExistingPath);
+  view_cmd->add_option("--port", view.port, "TCP port (0: any free one)")->check(CLI::Range(0, 65535))->capture_default_str();
+  view_cmd->add_option("--host", view.host, "address to listen on (loopback by default)")->capture_default_str();
+  view_cmd->add_option("--out", view.out, "outputs of a live run and movies (default out/<case> or out/view)");
+  view_cmd->add_flag("--paused", view.paused, "a live case waits for Run on the page");
+
   CLI11_PARSE(app, argc, argv);
   if (movie_cmd->parsed() && remake.out.empty() && remake.frames_dir.empty()) {
     std::fprintf(stderr, "ovaldem: error: movie: give --out FILE.mp4 and/or --frames DIR\n");
@@ -168,6 +179,7 @@ int main(int argc, char** argv) {
     if (band_cmd->parsed()) return ovaldem::app::run_band(band);
     if (plot_cmd->parsed()) return ovaldem::app::run_plot(plot);
     if (paper_cmd->parsed()) return ovaldem::app::run_paper(paper);
+    if (view_cmd->parsed()) return ovaldem::app::run_view(view);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ovaldem: error: %s\n", e.what());
     return 1;

@@ -2,7 +2,16 @@
 
 #include <algorithm>
 
+#include "render/ticks.hpp"
+
 namespace ovaldem::render {
+
+StressPanelAxes stress_panel_axes(const Series& h) {
+  if (h.x.empty()) return {};
+  const auto [g_lo, g_hi] = std::minmax_element(h.x.begin(), h.x.end());
+  const auto [t_lo, t_hi] = std::minmax_element(h.y.begin(), h.y.end());
+  return {nice_axis(std::min(0.0, *g_lo), std::max(*g_hi, 1e-3)), nice_axis(std::min(0.0, *t_lo), std::max(*t_hi, 1e-3))};
+}
 
 int stress_panel_width(int figure_height) { return (static_cast<int>(0.8 * figure_height) / 2) * 2; }
 

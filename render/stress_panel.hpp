@@ -15,6 +15,9 @@ struct StressPanelAxes {
   std::optional<Axis> gamma_percent, tau_kpa;
 };
 
+// Round axes over a whole history (and zero), for a panel that stays still.
+StressPanelAxes stress_panel_axes(const Series& whole_history);
+
 // `history` holds gamma [%] and tau [kPa] up to the current frame (its last
 // point); `figure_width` is the figure's requested width (sets the text size).
 Image with_stress_panel(const Image& figure, int figure_width, const Series& history,

@@ -1,0 +1,175 @@
+#include "apps/view/frame_source.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "apps/commands.hpp"
+#include "solver/state_io.hpp"
+
+namespace ovaldem::app {
+
+namespace {
+
+std::out_of_range no_frame(std::size_t index, std::size_t count) {
+  return std::out_of_range("frame " + std::to_string(index) + " does not exist (there are " +
+                           std::to_string(count) + ")");
+}
+
+// gamma [%] and tau [kPa] of the frames [0, end) that have a shear reference.
+render::Series history_of(const std::vector<std::shared_ptr<const Snapshot>>& frames, std::size_t end) {
+  render::Series s;
+  for (std::size_t i = 0; i < end && i < frames.size(); ++i)
+    if (frames[i]->has_reference) {
+      s.x.push_back(100.0 * frames[i]->gamma);
+      s.y.push_back(frames[i]->tau / 1e3);
+    }
+  return s;
+}
+
+// Thrown from the watcher to end a run the viewer is leaving.
+struct Stopped {};
+
+}  // namespace
+
+StateDirectory::StateDirectory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  // out/CASE/states is titled CASE.
+  fs::path path = fs::absolute(dir).lexically_normal();
+  if (!path.has_filename()) path = path.parent_path();
+  title_ = (path.filename() == "states" ? path.parent_path() : path).filename().string();
+  for (const std::string& path : state_files(dir)) {
+    const SavedState st = load_state(path);
+    // Titled like `ovaldem render` titles a state: by its file's stem.
+    frames_.push_back(std::make_shared<const Snapshot>(
+        make_snapshot(st.world, st.shear ? &*st.shear : nullptr, fs::path(path).stem().string())));
+  }
+}
+
+std::shared_ptr<const Snapshot> StateDirectory::frame(std::size_t index) {
+  if (index >= frames_.size()) throw no_frame(index, frames_.size());
+  return frames_[index];
+}
+
+render::Series StateDirectory::stress_history(std::size_t index) const { return history_of(frames_, index + 1); }
+
+const char* to_string(LiveRun::State s) {
+  switch (s) {
+    case LiveRun::State::Running: return "running";
+    case LiveRun::State::Paused: return "paused";
+    case LiveRun::State::Done: return "done";
+    case LiveRun::State::Failed: return "failed";
+    case LiveRun::State::Stopped: return "stopped";
+  }
+  return "unknown";
+}
+
+LiveRun::LiveRun(Case c, std::string out_dir, bool start_paused)
+    : case_(std::move(c)), out_dir_(std::move(out_dir)), state_(start_paused ? State::Paused : State::Running) {
+  thread_ = std::thread([this] { run(); });
+}
+
+LiveRun::~LiveRun() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  thread_.join();
+}
+
+std::size_t LiveRun::count() const {
+  std::lock_guard lock(mutex_);
+  return frames_.size();
+}
+
+std::shared_ptr<const Snapshot> LiveRun::frame(std::size_t index) {
+  std::lock_guard lock(mutex_);
+  if (index >= frames_.size()) throw no_frame(index, frames_.size());
+  return frames_[index];
+}
+
+render::Series LiveRun::stress_history(std::size_t index) const {
+  std::lock_guard lock(mutex_);
+  return history_of(frames_, index + 1);
+}
+
+void LiveRun::pause() {
+  std::lock_guard lock(mutex_);
+  if (state_ == State::Running) state_ = State::Paused;
+  changed_.notify_all();
+}
+
+void LiveRun::resume() {
+  std::lock_guard lock(mutex_);
+  if (state_ == State::Paused) state_ = State::Running;
+  changed_.notify_all();
+}
+
+LiveRun::Status LiveRun::status() const {
+  std::lock_guard lock(mutex_);
+  return {state_, stage_, message_, fraction_, frames_.size(), generation_};
+}
+
+LiveRun::Status LiveRun::wait_for_change(const Status& seen, int timeout_ms) const {
+  std::unique_lock lock(mutex_);
+  changed_.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] {
+    return stopping_ || state_ != seen.state || frames_.size() != seen.frames || generation_ != seen.generation ||
+           stage_ != seen.stage || std::floor(100.0 * fraction_) != std::floor(100.0 * seen.fraction);
+  });
+  return {state_, stage_, message_, fraction_, frames_.size(), generation_};
+}
+
+void LiveRun::publish(std::shared_ptr<const Snapshot> s) {
+  std::lock_guard lock(mutex_);
+  if (frames_.size() >= kMaxFrames) {
+    std::vector<std::shared_ptr<const Snapshot>> kept;
+    for (std::size_t i = 0; i < frames_.size(); i += 2) kept.push_back(frames_[i]);
+    frames_ = std::move(kept);
+    ++generation_;
+  }
+  frames_.push_back(std::move(s));
+  changed_.notify_all();
+}
+
+void LiveRun::checkpoint(const char* stage, double fraction) {
+  std::unique_lock lock(mutex_);
+  stage_ = stage;
+  fraction_ = fraction;
+  changed_.notify_all();
+  changed_.wait(lock, [&] { return stopping_ || state_ != State::Paused; });
+  if (stopping_) throw Stopped{};
+}
+
+void LiveRun::run() {
+  RunWatcher watcher;
+  long calls = 0;
+  watcher.prepare = [&](const World& world, const char* stage, double fraction) {
+    if (calls++ % 5 == 0) publish(std::make_shared<const Snapshot>(make_snapshot(world, nullptr, case_.name)));
+    checkpoint(stage, fraction);
+  };
+  watcher.shear_every = std::max(1L, std::lround(0.002 / (case_.shear.strain_rate * case_.world.dt)));
+  watcher.shear = [&](const World& world, const ShearTest& test) {
+    publish(std::make_shared<const Snapshot>(make_snapshot(world, &test.state(), case_.name)));
+    checkpoint("shear", test.progress());
+  };
+  State end = State::Done;
+  std::string message;
+  try {
+    checkpoint("starting", 0.0);
+    run_case_result(case_, out_dir_, MovieRequest{}, watcher);
+  } catch (const Stopped&) {
+    end = State::Stopped;
+  } catch (const std::exception& e) {
+    end = State::Failed;
+    message = e.what();
+  }
+  std::lock_guard lock(mutex_);
+  state_ = end;
+  message_ = message;
+  if (end == State::Done) fraction_ = 1.0;
+  changed_.notify_all();
+}
+
+}  // namespace ovaldem::app

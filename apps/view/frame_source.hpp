@@ -1,0 +1,105 @@
+#pragma once
+// What the viewer shows: a sequence of snapshots, either saved states read
+// from a directory or a case running live on its own thread. The viewer
+// only asks for frames by index; the client never names a file.
+
+#include <condition_variable>
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "apps/case_file.hpp"
+#include "render/plot.hpp"
+#include "solver/snapshot.hpp"
+
+namespace ovaldem::app {
+
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual std::string title() const = 0;
+  virtual bool live() const = 0;
+  virtual std::size_t count() const = 0;
+  // Throws std::out_of_range for an index at or past count().
+  virtual std::shared_ptr<const Snapshot> frame(std::size_t index) = 0;
+  // gamma [%] and tau [kPa] of the sheared frames up to `index` (the
+  // stress-strain panel's curve); empty before the shear starts.
+  virtual render::Series stress_history(std::size_t index) const = 0;
+  // The same for all frames (the panel's fixed axes).
+  render::Series stress_history() const { return count() ? stress_history(count() - 1) : render::Series{}; }
+};
+
+// Saved states (sorted by name, as `ovaldem movie` takes them). Every file
+// is read once at the start, so a bad one is reported before serving, and
+// the snapshots are kept (about 100 kB per 1000 elements).
+class StateDirectory : public FrameSource {
+ public:
+  explicit StateDirectory(const std::string& dir);
+  std::string title() const override { return title_; }
+  bool live() const override { return false; }
+  std::size_t count() const override { return frames_.size(); }
+  std::shared_ptr<const Snapshot> frame(std::size_t index) override;
+  render::Series stress_history(std::size_t index) const override;
+
+ private:
+  std::string title_;
+  std::vector<std::shared_ptr<const Snapshot>> frames_;
+};
+
+// A case run on a thread of its own (its usual outputs go to `out_dir`),
+// with a frame every 5000 steps of the preparation and every 0.2% strain of
+// the shear. The run never waits for a viewer, only for pause().
+class LiveRun : public FrameSource {
+ public:
+  enum class State { Running, Paused, Done, Failed, Stopped };
+  struct Status {
+    State state;
+    std::string stage, message;  // message: the error of a failed run
+    double fraction;             // of the stage (preparation: of its time limit)
+    std::size_t frames;
+    long generation;             // grows when old frames are thinned out
+  };
+
+  // Frames kept at most; beyond, every second one is dropped (oldest first
+  // in time order, so the history stays evenly spaced).
+  static constexpr std::size_t kMaxFrames = 1500;
+
+  LiveRun(Case c, std::string out_dir, bool start_paused);
+  ~LiveRun() override;  // stops the run and waits for its thread
+  std::string title() const override { return case_.name; }
+  bool live() const override { return true; }
+  std::size_t count() const override;
+  std::shared_ptr<const Snapshot> frame(std::size_t index) override;
+  render::Series stress_history(std::size_t index) const override;
+
+  void pause();
+  void resume();
+  Status status() const;
+  // Waits until the status differs from `seen` (frames, state or a 1%
+  // step of progress) or `timeout_ms` passes; returns the status.
+  Status wait_for_change(const Status& seen, int timeout_ms) const;
+
+ private:
+  void run();
+  void publish(std::shared_ptr<const Snapshot> s);
+  void checkpoint(const char* stage, double fraction);  // blocks while paused
+
+  Case case_;
+  std::string out_dir_;
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  std::vector<std::shared_ptr<const Snapshot>> frames_;
+  State state_;
+  bool stopping_ = false;
+  std::string stage_ = "starting", message_;
+  double fraction_ = 0.0;
+  long generation_ = 0;
+  std::thread thread_;
+};
+
+const char* to_string(LiveRun::State s);
+
+}  // namespace ovaldem::app

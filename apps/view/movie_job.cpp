@@ -1,0 +1,96 @@
+#include "apps/view/movie_job.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "render/movie_sink.hpp"
+
+namespace ovaldem::app {
+
+const char* to_string(MovieJob::State s) {
+  switch (s) {
+    case MovieJob::State::Idle: return "idle";
+    case MovieJob::State::Running: return "running";
+    case MovieJob::State::Done: return "done";
+    case MovieJob::State::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+MovieJob::MovieJob(FrameSource& source, std::string out_dir) : source_(source), out_dir_(std::move(out_dir)) {}
+
+MovieJob::~MovieJob() {
+  stopping_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+bool MovieJob::start(const FrameRequest& request) {
+  std::lock_guard lock(mutex_);
+  if (status_.state == State::Running) return false;
+  if (thread_.joinable()) thread_.join();  // the last job, finished
+  // A name of our own making: the client never names a path.
+  std::string stem;
+  for (char ch : source_.title()) stem += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
+  const std::string name = stem + "-movie-" + std::to_string(++made_) + ".mp4";
+  status_ = {State::Running, 0, 0, name, ""};
+  path_.clear();
+  thread_ = std::thread([this, request, p = (std::filesystem::path(out_dir_) / name).string()] { run(request, p); });
+  return true;
+}
+
+MovieJob::Status MovieJob::status() const {
+  std::lock_guard lock(mutex_);
+  return status_;
+}
+
+std::string MovieJob::path() const {
+  std::lock_guard lock(mutex_);
+  return path_;
+}
+
+void MovieJob::run(FrameRequest q, std::string path) {
+  try {
+    std::filesystem::create_directories(out_dir_);
+    // With the stress panel, only the sheared frames (the curve needs a
+    // point in every frame, and the frame size must not change).
+    std::vector<std::shared_ptr<const Snapshot>> frames;
+    for (std::size_t i = 0, n = source_.count(); i < n; ++i) {
+      auto s = source_.frame(i);
+      if (!q.view.panel || s->has_reference) frames.push_back(std::move(s));
+    }
+    if (frames.empty()) throw std::runtime_error("no frames to make a movie of (the shear has not started)");
+    {
+      std::lock_guard lock(mutex_);
+      status_.total = static_cast<long>(frames.size());
+    }
+    render::MovieOptions m;
+    m.movie = path;
+    m.figure = q.view.figure;
+    m.video.fps = q.fps;
+    m.stress_panel = q.view.panel;
+    m.panel = render::stress_panel_axes(source_.stress_history());
+    if (!m.figure.range) {  // one range for the whole movie: the last frame's, as `ovaldem movie`
+      const std::vector<double> v = render::element_values(*frames.back(), m.figure.quantity);
+      const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+      m.figure.range = std::pair{*lo, *hi > *lo ? *hi : *lo + 1.0};
+    }
+    render::MovieSink sink(m);
+    for (const auto& s : frames) {
+      if (stopping_) return;
+      sink.consume(*s);
+      std::lock_guard lock(mutex_);
+      ++status_.done;
+    }
+    sink.close();
+    std::lock_guard lock(mutex_);
+    status_.state = State::Done;
+    path_ = path;
+  } catch (const std::exception& e) {
+    std::lock_guard lock(mutex_);
+    status_.state = State::Failed;
+    status_.error = e.what();
+  }
+}
+
+}  // namespace ovaldem::app

@@ -1,0 +1,266 @@
+#include "apps/view/view_server.hpp"
+
+#include <httplib.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "apps/view_page.hpp"  // generated: kViewPage, apps/view/page.html
+#include "render/png_io.hpp"
+
+namespace ovaldem::app {
+
+namespace {
+
+using Kind = FrameRequest::Kind;
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (const char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (u < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", u);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// Headers carry ASCII only.
+std::string ascii(std::string s) {
+  for (char& ch : s)
+    if (static_cast<unsigned char>(ch) >= 0x80) ch = '?';
+  return s;
+}
+
+void answer_error(httplib::Response& res, int status, const std::string& reason) {
+  res.status = status;
+  res.set_content("{\"error\": " + json_string(reason) + "}\n", "application/json");
+}
+
+std::string frame_info(const FrameRequest& q, const Rendered& r, std::size_t frames) {
+  const Snapshot& s = *r.snapshot;
+  const render::Metadata& m = r.metadata;
+  std::istringstream cell(render::metadata_value(m, "CellPixels"));
+  int c[4] = {0, 0, 0, 0};
+  cell >> c[0] >> c[1] >> c[2] >> c[3];
+  std::ostringstream o;
+  o << "{\"index\": " << q.index << ", \"frames\": " << frames << ", \"title\": " << json_string(s.case_name)
+    << ", \"step\": " << s.step << ", \"time\": " << json_number(s.time) << ", \"gamma\": " << json_number(s.gamma)
+    << ", \"sheared\": " << (s.has_reference ? "true" : "false") << ", \"quantity\": "
+    << json_string(render::metadata_value(m, "Quantity")) << ", \"label\": "
+    << json_string(render::metadata_value(m, "QuantityLabel")) << ", \"range\": [" << json_number(r.range.first)
+    << ", " << json_number(r.range.second) << "], \"width\": " << r.image.width << ", \"height\": " << r.image.height
+    << ", \"figure_width\": " << r.figure_width << ", \"panel\": " << (r.panel ? "true" : "false")
+    << ", \"metres_per_pixel\": " << render::metadata_value(m, "MetresPerPixel")
+    << ", \"origin\": [" << render::metadata_value(m, "OriginX") << ", " << render::metadata_value(m, "OriginY")
+    << "], \"cell\": [" << c[0] << ", " << c[1] << ", " << c[2] << ", " << c[3] << "], \"window_mm\": ["
+    << json_number(1e3 * r.window.x0) << ", " << json_number(1e3 * r.window.x1) << ", "
+    << json_number(1e3 * r.window.y0) << ", " << json_number(1e3 * r.window.y1)
+    << "], \"zoom\": " << json_number(q.view.figure.zoom) << "}";
+  return o.str();
+}
+
+// A file name of our own making for a downloaded figure.
+std::string figure_name(const Rendered& r, std::size_t index) {
+  std::string stem;
+  for (char ch : r.snapshot->case_name) stem += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
+  return stem + "-" + std::to_string(index) + "-" + render::metadata_value(r.metadata, "Quantity") + ".png";
+}
+
+}  // namespace
+
+ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir)
+    : source_(source), live_(live), renderer_(source), movie_(source, std::move(out_dir)),
+      http_(std::make_unique<httplib::Server>()) {
+  // Event streams hold a thread each; keep enough for everything else.
+  http_->new_task_queue = [] { return new httplib::ThreadPool(kMaxEventStreams + 8); };
+  http_->set_payload_max_length(4096);  // requests carry their options in the query
+  http_->set_keep_alive_timeout(2);
+  http_->set_read_timeout(5);
+  http_->set_write_timeout(5);
+  routes();
+}
+
+ViewServer::~ViewServer() { stop(); }
+
+int ViewServer::bind(const std::string& host, int port) {
+  const bool ok = port == 0 ? (port = http_->bind_to_any_port(host)) > 0 : http_->bind_to_port(host, port);
+  if (!ok) throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port) + " (in use, or not an address of this machine)");
+  return port;
+}
+
+void ViewServer::serve() { http_->listen_after_bind(); }
+
+void ViewServer::stop() {
+  stopping_ = true;
+  http_->stop();
+}
+
+std::string ViewServer::status_json(bool with_renders) const {
+  std::ostringstream o;
+  o << "{\"frames\": " << source_.count();
+  if (with_renders) o << ", \"renders\": " << renderer_.renders();
+  if (live_) {
+    const LiveRun::Status s = live_->status();
+    o << ", \"generation\": " << s.generation << ", \"run\": {\"state\": " << json_string(to_string(s.state))
+      << ", \"stage\": " << json_string(s.stage) << ", \"fraction\": " << json_number(s.fraction)
+      << ", \"message\": " << json_string(s.message) << "}";
+  } else {
+    o << ", \"generation\": 0, \"run\": null";
+  }
+  const MovieJob::Status m = movie_.status();
+  o << ", \"movie\": {\"state\": " << json_string(to_string(m.state)) << ", \"done\": " << m.done
+    << ", \"total\": " << m.total << ", \"file\": " << json_string(m.file) << ", \"error\": " << json_string(m.error)
+    << "}}";
+  return o.str();
+}
+
+void ViewServer::routes() {
+  using httplib::Request;
+  using httplib::Response;
+  http_->set_error_handler(httplib::Server::HandlerWithResponse([](const Request& req, Response& res) {
+    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    answer_error(res, res.status, res.status == 404 ? "no such endpoint: " + ascii(req.method + " " + req.path)
+                                                    : "malformed request");
+    return httplib::Server::HandlerResponse::Handled;
+  }));
+  http_->set_exception_handler([](const Request&, Response& res, std::exception_ptr e) {
+    try {
+      std::rethrow_exception(e);
+    } catch (const std::exception& x) {
+      answer_error(res, 500, x.what());
+    } catch (...) {
+      answer_error(res, 500, "internal error");
+    }
+  });
+
+  http_->Get("/", [](const Request&, Response& res) { res.set_content(kViewPage, "text/html; charset=utf-8"); });
+
+  http_->Get("/api/info", [this](const Request&, Response& res) {
+    std::ostringstream o;
+    o << "{\"title\": " << json_string(source_.title()) << ", \"live\": " << (live_ ? "true" : "false")
+      << ", \"frames\": " << source_.count() << ", \"quantities\": [";
+    const render::Quantity all[] = {render::Quantity::Ux, render::Quantity::Uy, render::Quantity::Displacement,
+                                    render::Quantity::Rotation, render::Quantity::Speed,
+                                    render::Quantity::Coordination};
+    for (std::size_t k = 0; k < std::size(all); ++k)
+      o << (k ? ", " : "") << "{\"key\": " << json_string(render::info(all[k]).key)
+        << ", \"label\": " << json_string(render::info(all[k]).label) << "}";
+    o << "], \"colormaps\": [\"viridis\", \"coolwarm\", \"grey\"], \"limits\": {\"frame_side\": " << kMaxFrameSide
+      << ", \"movie_width\": " << kMaxMovieWidth << ", \"zoom\": " << json_number(render::kMaxZoom) << "}}";
+    res.set_content(o.str(), "application/json");
+  });
+
+  http_->Get("/api/status", [this](const Request&, Response& res) { res.set_content(status_json(true), "application/json"); });
+
+  http_->Get("/api/events", [this](const Request&, Response& res) {
+    if (++streams_ > kMaxEventStreams) {
+      --streams_;
+      answer_error(res, 503, "too many event streams are open");
+      return;
+    }
+    res.set_header("Cache-Control", "no-store");
+    // Sends the status whenever it changes (checked five times a second),
+    // and a comment every 10 s so that a vanished client is noticed.
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [this, last = std::string(), quiet = 0](std::size_t, httplib::DataSink& sink) mutable {
+          for (int waited = 0; !stopping_; ++waited) {
+            const std::string now = status_json(false);
+            if (now != last) {
+              last = now;
+              const std::string event = "event: status\ndata: " + now + "\n\n";
+              return sink.write(event.data(), event.size());
+            }
+            if (++quiet % 50 == 0) return sink.write(": ping\n\n", 9);
+            if (!sink.is_writable()) return false;
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+          }
+          sink.done();
+          return true;
+        },
+        [this](bool) { --streams_; });
+  });
+
+  const auto serve_image = [this](const Request& req, Response& res, Kind kind) {
+    FrameRequest q;
+    std::future<Rendered> pending;
+    try {
+      q = parse_frame_request(kind, req.params, source_.count());
+      pending = renderer_.submit(q);
+    } catch (const BadRequest& e) {
+      return answer_error(res, 400, e.what());
+    } catch (const Busy& e) {
+      return answer_error(res, 503, e.what());
+    }
+    try {
+      const Rendered r = pending.get();
+      const bool figure = kind == Kind::Figure;
+      res.set_content(render::encode_png(r.image, r.metadata, figure ? q.view.figure.dpi : 96, figure ? 6 : 1),
+                      "image/png");
+      res.set_header("X-Frame-Info", ascii(frame_info(q, r, source_.count())));
+      res.set_header("Cache-Control", "no-store");
+      if (figure) res.set_header("Content-Disposition", "attachment; filename=\"" + figure_name(r, q.index) + "\"");
+    } catch (const Superseded& e) {
+      answer_error(res, 409, e.what());
+    } catch (const std::out_of_range& e) {
+      answer_error(res, 404, e.what());
+    } catch (const std::invalid_argument& e) {
+      answer_error(res, 400, e.what());
+    }
+  };
+  http_->Get("/api/frame", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Frame); });
+  http_->Get("/api/figure", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Figure); });
+
+  const auto control = [this](Response& res, bool run) {
+    if (!live_) return answer_error(res, 409, "these are saved states: there is no run to start or pause");
+    if (run) live_->resume();
+    else live_->pause();
+    res.set_content(status_json(true), "application/json");
+  };
+  http_->Post("/api/run", [control](const Request&, Response& res) { control(res, true); });
+  http_->Post("/api/pause", [control](const Request&, Response& res) { control(res, false); });
+
+  http_->Post("/api/movie", [this](const Request& req, Response& res) {
+    try {
+      const FrameRequest q = parse_frame_request(Kind::Movie, req.params, source_.count());
+      if (source_.count() == 0) return answer_error(res, 409, "there are no frames yet");
+      if (!movie_.start(q)) return answer_error(res, 409, "a movie is being made already");
+      res.status = 202;
+      res.set_content(status_json(true), "application/json");
+    } catch (const BadRequest& e) {
+      answer_error(res, 400, e.what());
+    }
+  });
+  http_->Get("/api/movie", [this](const Request&, Response& res) { res.set_content(status_json(true), "application/json"); });
+  http_->Get("/api/movie/file", [this](const Request&, Response& res) {
+    const std::string path = movie_.path();
+    if (path.empty()) return answer_error(res, 404, "no movie has been finished yet");
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    if (!in) return answer_error(res, 500, "cannot read the movie");
+    res.set_content(bytes.str(), "video/mp4");
+    res.set_header("Content-Disposition", "attachment; filename=\"" + movie_.status().file + "\"");
+  });
+}
+
+}  // namespace ovaldem::app
