@@ -20,7 +20,7 @@ configure_file(view_page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/view_
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html)
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 # Case files are parsed in their own library so the tests can use them.
 add_library(ovaldem_cases case_file.cpp)

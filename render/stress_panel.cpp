@@ -13,7 +13,7 @@ StressPanelAxes stress_panel_axes(const Series& h) {
   return {nice_axis(std::min(0.0, *g_lo), std::max(*g_hi, 1e-3)), nice_axis(std::min(0.0, *t_lo), std::max(*t_hi, 1e-3))};
 }
 
-int stress_panel_width(int figure_height) { return (static_cast<int>(0.8 * figure_height) / 2) * 2; }
+int stress_panel_width(int figure_height) { return std::max(200, (static_cast<int>(0.8 * figure_height) / 2) * 2); }
 
 Image with_stress_panel(const Image& figure, int figure_width, const Series& history,
                         const StressPanelAxes& axes) {

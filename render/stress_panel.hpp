@@ -20,10 +20,14 @@ StressPanelAxes stress_panel_axes(const Series& whole_history);
 
 // `history` holds gamma [%] and tau [kPa] up to the current frame (its last
 // point); `figure_width` is the figure's requested width (sets the text size).
+// Throws std::invalid_argument for figures lower than kMinStressPanelHeight.
 Image with_stress_panel(const Image& figure, int figure_width, const Series& history,
                         const StressPanelAxes& axes);
 
-// The panel's width beside a figure of this height (even, for encoders).
+// The panel's width beside a figure of this height (even, for encoders;
+// 200 px at least).
 int stress_panel_width(int figure_height);
+// Plots need 200 px of height.
+constexpr int kMinStressPanelHeight = 200;
 
 }  // namespace ovaldem::render

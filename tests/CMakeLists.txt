@@ -36,7 +36,7 @@ gtest_discover_tests(test_case_file DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.run_tiny_case
          COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml
                  --out ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear)
-set_tests_properties(cli.run_tiny_case PROPERTIES
+set_tests_properties(cli.run_tiny_case PROPERTIES FIXTURES_SETUP tiny_shear
   PASS_REGULAR_EXPRESSION "peak mobilised friction angle [0-9.]+ deg.*wrote .*summary.json")
 add_test(NAME cli.summary_of_tiny_case
          COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/summary.json)
@@ -104,3 +104,10 @@ add_executable(test_paper_outputs test_paper_outputs.cpp)
 target_link_libraries(test_paper_outputs PRIVATE ovaldem_render GTest::gtest_main)
 target_compile_definitions(test_paper_outputs PRIVATE OVALDEM_PAPER_OUT="${CMAKE_CURRENT_BINARY_DIR}/paper-quick")
 gtest_discover_tests(test_paper_outputs DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED paper_quick)
+
+# The viewer over HTTP, served inside the test process.
+add_executable(test_view test_view.cpp)
+target_link_libraries(test_view PRIVATE ovaldem_commands PkgConfig::HTTPLIB GTest::gtest_main)
+target_compile_definitions(test_view PRIVATE OVALDEM_TINY_STATES="${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states"
+                                             OVALDEM_TINY_CASE="${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml")
+gtest_discover_tests(test_view DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300)

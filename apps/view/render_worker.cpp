@@ -101,6 +101,7 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   out.panel = q.view.panel && !history.x.empty();
   if (q.kind == FrameRequest::Kind::Frame) o.width = fit_figure_width(s, o, q.box_width, q.box_height, q.view.panel);
   render::Figure fig = render::render_figure(renderer, s, o);
+  out.panel = out.panel && fig.image.height >= render::kMinStressPanelHeight;  // else no room for a plot
   if (out.panel) {
     // Axes over every frame there is, so the curve stays put while scrubbing.
     const render::StressPanelAxes axes = render::stress_panel_axes(source_.stress_history());
