@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Install what ovaldem needs (Debian 12, as root), build it, and run it.
 #   bash build.sh demo [ARGS...]   build, then run the built-in default case
-#   bash build.sh test             build, then run the whole test suite (ctest)
+#   bash build.sh test             build, then run the whole test suite (ctest),
+#                                  the viewer's browser test included (installs
+#                                  chromium and playwright-core for it)
 #   bash build.sh bench [ARGS...]  build, then run the solver benchmarks
 #   bash build.sh                  build only
 # BUILD_DIR (default: build) and JOBS (default: nproc) may be set.
@@ -12,7 +14,14 @@ jobs="${JOBS:-$(nproc)}"
 
 packages=(build-essential cmake pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev
           libgtest-dev libbenchmark-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
-          libavcodec-dev libavformat-dev libavutil-dev libswscale-dev python3)
+          libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libcpp-httplib-dev python3)
+action="${1:-build}"
+[ $# -gt 0 ] && shift
+# The browser test of `ovaldem view`: Debian's chromium, driven from Node.
+if [ "$action" = test ]; then
+  packages+=(chromium)
+  command -v npm >/dev/null || packages+=(nodejs npm)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
@@ -27,11 +36,19 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+browser_test=AUTO
+if [ "$action" = test ]; then
+  browser_test=ON
+  browser="$here/tests/browser"
+  if [ ! -d "$browser/node_modules/playwright-core" ]; then
+    echo "build.sh: installing playwright-core (tests/browser/package-lock.json)"
+    (cd "$browser" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  fi
+fi
+
+cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DOVALDEM_BROWSER_TEST="$browser_test" >/dev/null
 cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
 
-action="${1:-build}"
-[ $# -gt 0 ] && shift
 case "$action" in
   build) ;;
   demo)  exec "$build_dir/bin/ovaldem" demo "$@" ;;

@@ -1,0 +1,193 @@
+// End-to-end test of `ovaldem view` in a real headless browser (Debian's
+// chromium driven by playwright-core): load the page, recolour, zoom with
+// the wheel, pan by dragging, move the slider, toggle the panel, and check
+// each time that the image on the page changed and equals, pixel for
+// pixel, what `ovaldem render` makes of the same state with the same
+// options.
+//
+//   node view.test.mjs OVALDEM STATES_DIR SCRATCH_DIR
+import { spawn, execFileSync } from "node:child_process";
+import { mkdirSync, readFileSync, readdirSync } from "node:fs";
+import path from "node:path";
+import { chromium } from "playwright-core";
+
+const [ovaldem, statesDir, scratch] = process.argv.slice(2);
+if (!scratch) {
+  console.error("usage: node view.test.mjs OVALDEM STATES_DIR SCRATCH_DIR");
+  process.exit(2);
+}
+mkdirSync(scratch, { recursive: true });
+const states = readdirSync(statesDir).filter((f) => f.endsWith(".bin") || f.endsWith(".state")).sort();
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
+  if (!ok) failures++;
+}
+
+// The server, on a free port it reports on its first line.
+const server = spawn(ovaldem, ["view", statesDir, "--port", "0", "--out", scratch], { stdio: ["ignore", "pipe", "inherit"] });
+const base = await new Promise((resolve, reject) => {
+  let out = "";
+  server.stdout.on("data", (d) => {
+    out += d;
+    const m = out.match(/at (http:\/\/127\.0\.0\.1:\d+\/)/);
+    if (m) resolve(m[1]);
+  });
+  server.on("exit", (code) => reject(new Error(`ovaldem view exited (${code}) before serving: ${out}`)));
+  setTimeout(() => reject(new Error("ovaldem view did not start within 20 s")), 20000);
+});
+
+const browser = await chromium.launch({
+  executablePath: "/usr/bin/chromium",
+  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"],
+});
+const problems = [];
+try {
+  const page = await browser.newPage({ viewport: { width: 1200, height: 900 }, deviceScaleFactor: 1 });
+  page.on("pageerror", (e) => problems.push("page error: " + e.message));
+  page.on("console", (m) => { if (m.type() === "error") problems.push("console: " + m.text()); });
+  page.on("request", (r) => { if (!r.url().startsWith(base) && !r.url().startsWith("blob:") && !r.url().startsWith("data:")) problems.push("external request: " + r.url()); });
+
+  // Waits for the page to show a frame that satisfies `predicate(info)`.
+  const shown = async (predicate, what) => {
+    await page.waitForFunction(`(() => { const f = window.ovaldemView.frame;
+      return f && !window.ovaldemView.inflight && !window.ovaldemView.dirty && (${predicate})(f); })()`,
+      null, { timeout: 30000 }).catch(() => { throw new Error("the page never showed " + what); });
+    return page.evaluate(() => window.ovaldemView.frame);
+  };
+
+  // The shown image's pixels, and whether it is drawn 1:1 (not stretched).
+  const pixelsOf = (selector) => page.evaluate(async (sel) => {
+    const img = document.querySelector(sel);
+    await img.decode();
+    const c = document.createElement("canvas");
+    c.width = img.naturalWidth; c.height = img.naturalHeight;
+    const g = c.getContext("2d");
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    let h = 2166136261;
+    for (let i = 0; i < d.length; i += 7) h = Math.imul(h ^ d[i], 16777619) >>> 0;
+    return { w: c.width, h: c.height, shownWidth: img.getBoundingClientRect().width, hash: h };
+  }, selector);
+
+  // Compares the shown image with a PNG file, in the page (the browser decodes both).
+  const compare = (file) => page.evaluate(async (dataUrl) => {
+    const load = (src) => new Promise((ok, bad) => { const i = new Image(); i.onload = () => ok(i); i.onerror = bad; i.src = src; });
+    const a = document.getElementById("frame"), b = await load(dataUrl);
+    if (a.naturalWidth !== b.naturalWidth || a.naturalHeight !== b.naturalHeight)
+      return { sameSize: false, size: [a.naturalWidth, a.naturalHeight, b.naturalWidth, b.naturalHeight] };
+    const px = (img) => { const c = document.createElement("canvas"); c.width = img.naturalWidth; c.height = img.naturalHeight;
+      const g = c.getContext("2d"); g.drawImage(img, 0, 0); return g.getImageData(0, 0, c.width, c.height).data; };
+    const p = px(a), q = px(b);
+    let differ = 0, max = 0;
+    for (let i = 0; i < p.length; i += 4) {
+      const d = Math.max(Math.abs(p[i] - q[i]), Math.abs(p[i + 1] - q[i + 1]), Math.abs(p[i + 2] - q[i + 2]));
+      if (d > 0) differ++;
+      if (d > max) max = d;
+    }
+    return { sameSize: true, differ, max, pixels: p.length / 4 };
+  }, "data:image/png;base64," + readFileSync(file).toString("base64"));
+
+  // What the page last asked for, as `ovaldem render` options.
+  const renderLike = async (info, name) => {
+    const url = new URL(await page.evaluate(() => window.ovaldemView.lastUrl), base);
+    const q = url.searchParams, out = path.join(scratch, name + ".png");
+    const args = ["render", path.join(statesDir, states[info.index]), "-o", out, "--width", String(info.figure_width),
+                  "--color-by", q.get("color"), "--colormap", q.get("cmap")];
+    if (q.get("arrows") === "1") args.push("--arrows");
+    if (q.get("outline") === "0") args.push("--no-outline");
+    if (q.has("zoom")) args.push("--zoom", q.get("zoom"), "--centre", `${q.get("cx")},${q.get("cy")}`);
+    if (q.has("lo")) args.push("--range", `${q.get("lo")}:${q.get("hi")}`);
+    execFileSync(ovaldem, args, { stdio: "ignore" });
+    return out;
+  };
+  const matches = async (info, name) => {
+    const r = await compare(await renderLike(info, name));
+    check(r.sameSize && r.differ === 0, `${name}: the shown image equals ovaldem render's (${JSON.stringify(r)})`);
+  };
+
+  await page.goto(base);
+  let info = await shown("(f) => true", "a first frame");
+  check(info.index === states.length - 1, `first frame is the last state (${info.index})`);
+  let px = await pixelsOf("#frame");
+  check(px.w === px.shownWidth, `drawn 1:1 at the viewport's size (${px.w} px image, ${px.shownWidth} px on the page)`);
+  check(px.h <= 900 && px.w <= 1200 && px.h > 500, `fits the viewport (${px.w} x ${px.h})`);
+  await matches(info, "first");
+  let last = px.hash;
+
+  // Recolour.
+  await page.selectOption("#color", "rotation");
+  await page.selectOption("#cmap", "coolwarm");
+  info = await shown("(f) => f.quantity === 'rotation' && window.ovaldemView.lastUrl.includes('cmap=coolwarm')", "the rotation");
+  px = await pixelsOf("#frame");
+  check(px.hash !== last, "recolouring changed the image");
+  last = px.hash;
+  await matches(info, "recoloured");
+
+  // Zoom with the wheel over the middle of the cell.
+  const box = await page.locator("#frame").boundingBox();
+  const cx = box.x + (info.cell[0] + info.cell[2]) / 2, cy = box.y + (info.cell[1] + info.cell[3]) / 2;
+  await page.mouse.move(cx, cy);
+  await page.mouse.wheel(0, -600);
+  info = await shown("(f) => f.zoom > 1.5", "a zoomed frame");
+  px = await pixelsOf("#frame");
+  check(px.hash !== last, `zooming changed the image (zoom ${info.zoom})`);
+  check(px.w === px.shownWidth, "the zoomed frame is re-rendered at full resolution, not stretched");
+  last = px.hash;
+  await matches(info, "zoomed");
+
+  // Pan by dragging.
+  const before = info.window_mm;
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  await page.mouse.move(cx + 60, cy + 40, { steps: 8 });
+  await page.mouse.up();
+  info = await shown(`(f) => f.window_mm[0] !== ${before[0]}`, "a panned frame");
+  check(info.window_mm[0] < before[0], `dragging right moved the window left (${before[0]} -> ${info.window_mm[0]} mm)`);
+  px = await pixelsOf("#frame");
+  check(px.hash !== last, "panning changed the image");
+  last = px.hash;
+  await matches(info, "panned");
+
+  // The timeline slider.
+  await page.$eval("#timeline", (el) => { el.value = 0; el.dispatchEvent(new Event("input")); });
+  info = await shown("(f) => f.index === 0", "frame 0");
+  px = await pixelsOf("#frame");
+  check(px.hash !== last, "moving the slider changed the image");
+  last = px.hash;
+  await matches(info, "slider");
+
+  // The stress-strain panel, then back to the whole cell.
+  await page.check("#panel");
+  await page.click("#reset-view");
+  info = await shown("(f) => f.panel && f.zoom === 1", "the panel");
+  px = await pixelsOf("#frame");
+  check(px.w > info.figure_width && px.w <= 1200, `the panel sits beside the frame (${info.figure_width} + ${px.w - info.figure_width} px)`);
+
+  // Save figure (without the panel): the link gives a PNG of the chosen width.
+  await page.screenshot({ path: path.join(scratch, "page.png") });
+  await page.uncheck("#panel");
+  await shown("(f) => !f.panel", "the frame without the panel");
+  await page.fill("#figure-width", "900");
+  await page.dispatchEvent("#figure-width", "change");
+  const figure = await page.evaluate(async () => {
+    const r = await fetch(document.getElementById("save-figure").href);
+    const bytes = new Uint8Array(await r.arrayBuffer());
+    const width = (bytes[16] << 24) | (bytes[17] << 16) | (bytes[18] << 8) | bytes[19];  // IHDR
+    return { status: r.status, type: r.headers.get("Content-Type"), disposition: r.headers.get("Content-Disposition"), width };
+  });
+  check(figure.status === 200 && figure.type === "image/png" && /attachment/.test(figure.disposition) && figure.width === 900,
+        `save figure downloads a PNG (${JSON.stringify(figure)})`);
+
+  check(problems.length === 0, "no page errors, console errors or external requests" + (problems.length ? ": " + problems.join("; ") : ""));
+} catch (e) {
+  check(false, e.message);
+} finally {
+  await browser.close();
+  server.kill("SIGINT");
+}
+const code = await new Promise((resolve) => server.on("exit", (c) => resolve(c)));
+check(code === 0, `ovaldem view stopped cleanly on Ctrl-C (exit ${code})`);
+console.log(failures ? `${failures} check(s) failed` : "all checks passed");
+process.exit(failures ? 1 : 0);
