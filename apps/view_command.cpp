@@ -33,12 +33,14 @@ int run_view(const ViewCommandOptions& o) {
   } else {
     Case c = load_case(o.input);
     if (out.empty()) out = (fs::path("out") / c.name).string();
-    auto run = std::make_unique<LiveRun>(std::move(c), out, o.paused);
+    // Paused until the server is listening, so a port in use stops nothing half-run.
+    auto run = std::make_unique<LiveRun>(std::move(c), out, /*start_paused=*/true);
     live = run.get();
     source = std::move(run);
   }
   ViewServer server(*source, live, (fs::path(out) / "movies").string());
   const int port = server.bind(o.host, o.port);
+  if (live && !o.paused) live->resume();
   std::printf("ovaldem view: %s (%s) at http://%s:%d/  (Ctrl-C to stop)\n", source->title().c_str(),
               live ? "live run" : "saved states", o.host.find(':') != std::string::npos ? ("[" + o.host + "]").c_str() : o.host.c_str(), port);
   if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1")

@@ -130,7 +130,7 @@ endif()
 if(have_browser AND NOT OVALDEM_BROWSER_TEST STREQUAL "OFF")
   add_test(NAME browser.view
            COMMAND ${OVALDEM_NODE} view.test.mjs $<TARGET_FILE:ovaldem> ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states
-                   ${CMAKE_CURRENT_BINARY_DIR}/browser-view
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/browser-view
            WORKING_DIRECTORY ${browser_dir})
   set_tests_properties(browser.view PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "all checks passed" FAIL_REGULAR_EXPRESSION "FAIL")

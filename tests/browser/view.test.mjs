@@ -1,19 +1,21 @@
 // End-to-end test of `ovaldem view` in a real headless browser (Debian's
-// chromium driven by playwright-core): load the page, recolour, zoom with
-// the wheel, pan by dragging, move the slider, toggle the panel, and check
-// each time that the image on the page changed and equals, pixel for
-// pixel, what `ovaldem render` makes of the same state with the same
-// options.
+// chromium driven by playwright-core).
+// Saved states: load the page, recolour, zoom with the wheel, pan by
+// dragging, move the slider, toggle the panel, save a figure, and check each
+// time that the image on the page changed and equals, pixel for pixel, what
+// `ovaldem render` makes of the same state with the same options.
+// A live run (started paused): Run on the page, frames arrive without a
+// reload while the solver runs, the last one equals the final state's render.
 //
-//   node view.test.mjs OVALDEM STATES_DIR SCRATCH_DIR
+//   node view.test.mjs OVALDEM STATES_DIR CASE.toml SCRATCH_DIR
 import { spawn, execFileSync } from "node:child_process";
 import { mkdirSync, readFileSync, readdirSync } from "node:fs";
 import path from "node:path";
 import { chromium } from "playwright-core";
 
-const [ovaldem, statesDir, scratch] = process.argv.slice(2);
+const [ovaldem, statesDir, liveCase, scratch] = process.argv.slice(2);
 if (!scratch) {
-  console.error("usage: node view.test.mjs OVALDEM STATES_DIR SCRATCH_DIR");
+  console.error("usage: node view.test.mjs OVALDEM STATES_DIR CASE.toml SCRATCH_DIR");
   process.exit(2);
 }
 mkdirSync(scratch, { recursive: true });
@@ -25,30 +27,37 @@ function check(ok, what) {
   if (!ok) failures++;
 }
 
-// The server, on a free port it reports on its first line.
-const server = spawn(ovaldem, ["view", statesDir, "--port", "0", "--out", scratch], { stdio: ["ignore", "pipe", "inherit"] });
-const base = await new Promise((resolve, reject) => {
-  let out = "";
-  server.stdout.on("data", (d) => {
-    out += d;
-    const m = out.match(/at (http:\/\/127\.0\.0\.1:\d+\/)/);
-    if (m) resolve(m[1]);
+// A server on a free port, which it reports on its first line.
+async function startServer(args) {
+  const server = spawn(ovaldem, ["view", ...args, "--port", "0"], { stdio: ["ignore", "pipe", "inherit"] });
+  const base = await new Promise((resolve, reject) => {
+    let out = "";
+    server.stdout.on("data", (d) => {
+      out += d;
+      const m = out.match(/at (http:\/\/127\.0\.0\.1:\d+\/)/);
+      if (m) resolve(m[1]);
+    });
+    server.on("exit", (code) => reject(new Error(`ovaldem view exited (${code}) before serving: ${out}`)));
+    setTimeout(() => reject(new Error("ovaldem view did not start within 20 s")), 20000);
   });
-  server.on("exit", (code) => reject(new Error(`ovaldem view exited (${code}) before serving: ${out}`)));
-  setTimeout(() => reject(new Error("ovaldem view did not start within 20 s")), 20000);
-});
+  const exited = new Promise((resolve) => server.on("exit", (c) => resolve(c)));
+  return { base, stop: async () => { server.kill("SIGINT"); return exited; } };
+}
 
 const browser = await chromium.launch({
   executablePath: "/usr/bin/chromium",
   args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"],
 });
-const problems = [];
-try {
+
+// A page on `base`, with its problems collected and the helpers below.
+async function openPage(base) {
+  const problems = [];
   const page = await browser.newPage({ viewport: { width: 1200, height: 900 }, deviceScaleFactor: 1 });
   page.on("pageerror", (e) => problems.push("page error: " + e.message));
   page.on("console", (m) => { if (m.type() === "error") problems.push("console: " + m.text()); });
   page.on("request", (r) => { if (!r.url().startsWith(base) && !r.url().startsWith("blob:") && !r.url().startsWith("data:")) problems.push("external request: " + r.url()); });
-
+  let loads = 0;
+  page.on("load", () => loads++);
   // Waits for the page to show a frame that satisfies `predicate(info)`.
   const shown = async (predicate, what) => {
     await page.waitForFunction(`(() => { const f = window.ovaldemView.frame;
@@ -90,24 +99,35 @@ try {
   }, "data:image/png;base64," + readFileSync(file).toString("base64"));
 
   // What the page last asked for, as `ovaldem render` options.
-  const renderLike = async (info, name) => {
+  const renderLike = async (info, name, state, title) => {
     const url = new URL(await page.evaluate(() => window.ovaldemView.lastUrl), base);
     const q = url.searchParams, out = path.join(scratch, name + ".png");
-    const args = ["render", path.join(statesDir, states[info.index]), "-o", out, "--width", String(info.figure_width),
+    const args = ["render", state, "-o", out, "--width", String(info.figure_width),
                   "--color-by", q.get("color"), "--colormap", q.get("cmap")];
     if (q.get("arrows") === "1") args.push("--arrows");
     if (q.get("outline") === "0") args.push("--no-outline");
     if (q.has("zoom")) args.push("--zoom", q.get("zoom"), "--centre", `${q.get("cx")},${q.get("cy")}`);
     if (q.has("lo")) args.push("--range", `${q.get("lo")}:${q.get("hi")}`);
+    if (title) args.push("--title", title);
     execFileSync(ovaldem, args, { stdio: "ignore" });
     return out;
   };
-  const matches = async (info, name) => {
-    const r = await compare(await renderLike(info, name));
+  const matches = async (info, name, state = path.join(statesDir, states[info.index]), title = null) => {
+    const r = await compare(await renderLike(info, name, state, title));
     check(r.sameSize && r.differ === 0, `${name}: the shown image equals ovaldem render's (${JSON.stringify(r)})`);
   };
 
   await page.goto(base);
+  const done = () => check(problems.length === 0 && loads === 1,
+    `no reloads, page errors, console errors or external requests (loads ${loads})` + (problems.length ? ": " + problems.join("; ") : ""));
+  return { page, shown, pixelsOf, matches, done };
+}
+
+async function savedStates() {
+  const server = await startServer([statesDir, "--out", path.join(scratch, "saved")]);
+  try {
+    const { page, shown, pixelsOf, matches, done } = await openPage(server.base);
+
   let info = await shown("(f) => true", "a first frame");
   check(info.index === states.length - 1, `first frame is the last state (${info.index})`);
   let px = await pixelsOf("#frame");
@@ -144,7 +164,10 @@ try {
   await page.mouse.move(cx + 60, cy + 40, { steps: 8 });
   await page.mouse.up();
   info = await shown(`(f) => f.window_mm[0] !== ${before[0]}`, "a panned frame");
-  check(info.window_mm[0] < before[0], `dragging right moved the window left (${before[0]} -> ${info.window_mm[0]} mm)`);
+  // 60 px to the right at the frame's scale (the window stays inside the cell).
+  const expected = Math.max(0, before[0] - 60 * 1e3 * info.metres_per_pixel);
+  check(Math.abs(info.window_mm[0] - expected) < 1e-3,
+        `dragging 60 px right moved the window left by as much (${before[0]} -> ${info.window_mm[0]} mm, expected ${expected.toFixed(4)})`);
   px = await pixelsOf("#frame");
   check(px.hash !== last, "panning changed the image");
   last = px.hash;
@@ -180,14 +203,42 @@ try {
   check(figure.status === 200 && figure.type === "image/png" && /attachment/.test(figure.disposition) && figure.width === 900,
         `save figure downloads a PNG (${JSON.stringify(figure)})`);
 
-  check(problems.length === 0, "no page errors, console errors or external requests" + (problems.length ? ": " + problems.join("; ") : ""));
+  done();
+  } finally {
+    const code = await server.stop();
+    check(code === 0, `ovaldem view stopped cleanly on Ctrl-C (exit ${code})`);
+  }
+}
+
+async function liveRun() {
+  const out = path.join(scratch, "live");
+  const server = await startServer([liveCase, "--paused", "--out", out]);
+  try {
+    const { page, shown, matches, done } = await openPage(server.base);
+    await page.waitForFunction(() => /^paused/.test(document.getElementById("run-state").textContent));
+    check(await page.textContent("#run-toggle") === "Run", "a run started with --paused waits for Run");
+    await page.click("#run-toggle");
+    await page.waitForFunction(() => /^done/.test(document.getElementById("run-state").textContent), null, { timeout: 120000 });
+    const status = await page.evaluate(async () => (await fetch("/api/status")).json());
+    const info = await shown(`(f) => f.index === ${status.frames - 1}`, "the last live frame");
+    const seen = await page.evaluate(() => window.ovaldemView.framesShown);
+    check(seen >= 3, `frames reached the page while the run went on (${seen} shown of ${status.frames})`);
+    check(info.sheared && info.gamma > 0.009, `the page followed the run to its end (gamma ${info.gamma})`);
+    await matches(info, "live-final", path.join(out, "final.state"), "tiny-shear");
+    done();
+  } finally {
+    const code = await server.stop();
+    check(code === 0, `ovaldem view of a live run stopped cleanly (exit ${code})`);
+  }
+}
+
+try {
+  await savedStates();
+  await liveRun();
 } catch (e) {
   check(false, e.message);
 } finally {
   await browser.close();
-  server.kill("SIGINT");
 }
-const code = await new Promise((resolve) => server.on("exit", (c) => resolve(c)));
-check(code === 0, `ovaldem view stopped cleanly on Ctrl-C (exit ${code})`);
 console.log(failures ? `${failures} check(s) failed` : "all checks passed");
 process.exit(failures ? 1 : 0);
