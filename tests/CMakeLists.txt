@@ -111,6 +111,10 @@ target_link_libraries(test_view PRIVATE ovaldem_commands PkgConfig::HTTPLIB GTes
 target_compile_definitions(test_view PRIVATE OVALDEM_TINY_STATES="${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states"
                                              OVALDEM_TINY_CASE="${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml")
 gtest_discover_tests(test_view DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300)
+add_test(NAME cli.view_names_the_bad_key
+         COMMAND sh -c "$<TARGET_FILE:ovaldem> view ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml --port 0 2>&1; echo status $?")
+set_tests_properties(cli.view_names_the_bad_key PROPERTIES
+  PASS_REGULAR_EXPRESSION "error: .*bad-key.toml:[0-9]+: material.eta_tt: unknown key.*status 1")
 
 # The viewer end to end in a real headless browser (tests/browser): needs
 # node, Debian's chromium and playwright-core (`bash build.sh test` installs

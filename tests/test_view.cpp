@@ -72,6 +72,7 @@ class Served {
     return c;
   }
   ViewServer& server() { return server_; }
+  int port() const { return port_; }
 
  private:
   ViewServer server_;
@@ -330,6 +331,33 @@ TEST_F(View, EventsStreamTheStatus) {
   });
   EXPECT_EQ(got.rfind("event: status\ndata: {", 0), 0u) << got;
   EXPECT_EQ(json_field(got, "frames"), std::to_string(states_->count()));
+}
+
+TEST_F(View, ABusyPortAndBadStateDirectoriesAreNamed) {
+  Served first(*states_, nullptr);
+  const int port = first.port();
+  ViewServer second(*states_, nullptr, scratch("movies").string());
+  try {
+    second.bind("127.0.0.1", port);
+    ADD_FAILURE() << "a second server bound a busy port";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot listen on 127.0.0.1:" + std::to_string(port)), std::string::npos)
+        << e.what();
+  }
+  const fs::path empty = scratch("empty");
+  try {
+    StateDirectory none(empty.string());
+    ADD_FAILURE() << "an empty directory was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no state files"), std::string::npos) << e.what();
+  }
+  std::ofstream(empty / "state_00000.bin") << "not a state";
+  try {
+    StateDirectory corrupt(empty.string());
+    ADD_FAILURE() << "a corrupt state was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("state_00000.bin"), std::string::npos) << e.what();
+  }
 }
 
 // The tiny case, sheared further so that pausing has time to show.

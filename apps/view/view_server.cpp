@@ -92,6 +92,12 @@ ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir)
       http_(std::make_unique<httplib::Server>()) {
   // Event streams hold a thread each; keep enough for everything else.
   http_->new_task_queue = [] { return new httplib::ThreadPool(kMaxEventStreams + 8); };
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a
+  // second viewer would share a busy port silently instead of failing.
+  http_->set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   http_->set_payload_max_length(4096);  // requests carry their options in the query
   http_->set_keep_alive_timeout(2);
   http_->set_read_timeout(5);
