@@ -132,8 +132,8 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
   o.video.crf = m.crf;
   o.stress_panel = m.stress_panel;
   // Panel axes for the whole strain history; tau's grows with the run.
-  o.panel.gamma_percent = cyclic ? render::nice_axis(-100.0 * c.shear.amplitude, 100.0 * c.shear.amplitude)
-                                 : render::nice_axis(0.0, 100.0 * c.shear.final_strain);
+  const auto [gamma_lo, gamma_hi] = gamma_extent(c.shear);
+  o.panel.gamma_percent = render::nice_axis(100.0 * gamma_lo, 100.0 * gamma_hi);
   return std::make_unique<AsyncSink>(std::make_unique<render::MovieSink>(o), 4);
 }
 

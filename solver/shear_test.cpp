@@ -11,6 +11,11 @@
 
 namespace ovaldem {
 
+std::pair<double, double> gamma_extent(const ShearParams& p) {
+  return p.loading == ShearParams::Loading::Cyclic ? std::pair{-p.amplitude, p.amplitude}
+                                                   : std::pair{0.0, p.final_strain};
+}
+
 double ShearTest::path_length(const ShearParams& p) {
   return p.loading == ShearParams::Loading::Monotonic ? p.final_strain
                                                       : 4.0 * p.amplitude * p.cycles;

@@ -5,6 +5,7 @@
 // Dyvik et al. 1987) and it is moved horizontally, monotonically or along a
 // triangular strain history (paper Fig. 7). Gravity stays on.
 
+#include <utility>
 #include <vector>
 
 #include "solver/world.hpp"
@@ -20,6 +21,10 @@ struct ShearParams {
   int cycles = 5;              // cyclic: number of full cycles
   double glue_reach = 1e-3;    // elements within this of a plate are glued [m]
 };
+
+// The range of gamma a strain history covers: [0, final_strain] or
+// [-amplitude, amplitude].
+std::pair<double, double> gamma_extent(const ShearParams& p);
 
 // One row of the time series. Stresses in Pa, compressive positive.
 struct ShearSample {

@@ -1,11 +1,13 @@
 #include "apps/view/frame_source.hpp"
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "apps/commands.hpp"
+#include "render/ticks.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -54,6 +56,12 @@ std::shared_ptr<const Snapshot> StateDirectory::frame(std::size_t index) {
 
 render::Series StateDirectory::stress_history(std::size_t index) const { return history_of(frames_, index + 1); }
 
+std::string file_stem(const std::string& title) {
+  std::string stem;
+  for (char ch : title) stem += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
+  return stem.empty() ? "ovaldem" : stem;
+}
+
 const char* to_string(LiveRun::State s) {
   switch (s) {
     case LiveRun::State::Running: return "running";
@@ -93,6 +101,13 @@ std::shared_ptr<const Snapshot> LiveRun::frame(std::size_t index) {
 render::Series LiveRun::stress_history(std::size_t index) const {
   std::lock_guard lock(mutex_);
   return history_of(frames_, index + 1);
+}
+
+render::StressPanelAxes LiveRun::panel_axes() const {
+  render::StressPanelAxes axes = FrameSource::panel_axes();
+  const auto [lo, hi] = gamma_extent(case_.shear);
+  axes.gamma_percent = render::nice_axis(100.0 * lo, 100.0 * hi);
+  return axes;
 }
 
 void LiveRun::pause() {

@@ -13,6 +13,7 @@
 
 #include "apps/case_file.hpp"
 #include "render/plot.hpp"
+#include "render/stress_panel.hpp"
 #include "solver/snapshot.hpp"
 
 namespace ovaldem::app {
@@ -28,8 +29,11 @@ class FrameSource {
   // gamma [%] and tau [kPa] of the sheared frames up to `index` (the
   // stress-strain panel's curve); empty before the shear starts.
   virtual render::Series stress_history(std::size_t index) const = 0;
-  // The same for all frames (the panel's fixed axes).
+  // The same for all frames.
   render::Series stress_history() const { return count() ? stress_history(count() - 1) : render::Series{}; }
+  // Fixed axes for the panel, so that the curve stays put while scrubbing:
+  // round axes over all frames there are.
+  virtual render::StressPanelAxes panel_axes() const { return render::stress_panel_axes(stress_history()); }
 };
 
 // Saved states (sorted by name, as `ovaldem movie` takes them). Every file
@@ -74,6 +78,8 @@ class LiveRun : public FrameSource {
   std::size_t count() const override;
   std::shared_ptr<const Snapshot> frame(std::size_t index) override;
   render::Series stress_history(std::size_t index) const override;
+  // The strain axis covers the whole strain history the case will run.
+  render::StressPanelAxes panel_axes() const override;
 
   void pause();
   void resume();
@@ -101,5 +107,9 @@ class LiveRun : public FrameSource {
 };
 
 const char* to_string(LiveRun::State s);
+
+// A title as a file-name stem the viewer can make files of (letters,
+// digits and '-'; anything else becomes '_').
+std::string file_stem(const std::string& title);
 
 }  // namespace ovaldem::app

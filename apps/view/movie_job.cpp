@@ -1,7 +1,6 @@
 #include "apps/view/movie_job.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include "render/movie_sink.hpp"
@@ -30,9 +29,7 @@ bool MovieJob::start(const FrameRequest& request) {
   if (status_.state == State::Running) return false;
   if (thread_.joinable()) thread_.join();  // the last job, finished
   // A name of our own making: the client never names a path.
-  std::string stem;
-  for (char ch : source_.title()) stem += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
-  const std::string name = stem + "-movie-" + std::to_string(++made_) + ".mp4";
+  const std::string name = file_stem(source_.title()) + "-movie-" + std::to_string(++made_) + ".mp4";
   status_ = {State::Running, 0, 0, name, ""};
   path_.clear();
   thread_ = std::thread([this, request, p = (std::filesystem::path(out_dir_) / name).string()] { run(request, p); });
@@ -69,7 +66,7 @@ void MovieJob::run(FrameRequest q, std::string path) {
     m.figure = q.view.figure;
     m.video.fps = q.fps;
     m.stress_panel = q.view.panel;
-    m.panel = render::stress_panel_axes(source_.stress_history());
+    m.panel = source_.panel_axes();
     if (!m.figure.range) {  // one range for the whole movie: the last frame's, as `ovaldem movie`
       const std::vector<double> v = render::element_values(*frames.back(), m.figure.quantity);
       const auto [lo, hi] = std::minmax_element(v.begin(), v.end());

@@ -104,7 +104,7 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   out.panel = out.panel && fig.image.height >= render::kMinStressPanelHeight;  // else no room for a plot
   if (out.panel) {
     // Axes over every frame there is, so the curve stays put while scrubbing.
-    const render::StressPanelAxes axes = render::stress_panel_axes(source_.stress_history());
+    const render::StressPanelAxes axes = source_.panel_axes();
     fig.image = render::with_stress_panel(fig.image, o.width, history, axes);
   }
   out.image = std::move(fig.image);

@@ -80,9 +80,7 @@ std::string frame_info(const FrameRequest& q, const Rendered& r, std::size_t fra
 
 // A file name of our own making for a downloaded figure.
 std::string figure_name(const Rendered& r, std::size_t index) {
-  std::string stem;
-  for (char ch : r.snapshot->case_name) stem += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' ? ch : '_';
-  return stem + "-" + std::to_string(index) + "-" + render::metadata_value(r.metadata, "Quantity") + ".png";
+  return file_stem(r.snapshot->case_name) + "-" + std::to_string(index) + "-" + render::metadata_value(r.metadata, "Quantity") + ".png";
 }
 
 }  // namespace

@@ -3,11 +3,10 @@
 // stress-strain panel on, and the page is captured while the run goes on.
 //
 //   node screenshot.mjs OVALDEM CASE.toml OUT.png [FRACTION=0.5] [WIDTHxHEIGHT=1600x1000]
-import { spawn } from "node:child_process";
 import { mkdtempSync } from "node:fs";
 import os from "node:os";
 import path from "node:path";
-import { chromium } from "playwright-core";
+import { launchChromium, startServer } from "./serve.mjs";
 
 const [ovaldem, caseFile, outPng, fractionText = "0.5", size = "1600x1000"] = process.argv.slice(2);
 if (!outPng) {
@@ -17,23 +16,11 @@ if (!outPng) {
 const fraction = Number(fractionText);
 const [width, height] = size.split("x").map(Number);
 const runDir = mkdtempSync(path.join(os.tmpdir(), "ovaldem-screenshot-"));
-const server = spawn(ovaldem, ["view", caseFile, "--port", "0", "--out", runDir], { stdio: ["ignore", "pipe", "inherit"] });
-const base = await new Promise((resolve, reject) => {
-  let out = "";
-  server.stdout.on("data", (d) => {
-    out += d;
-    const m = out.match(/at (http:\/\/127\.0\.0\.1:\d+\/)/);
-    if (m) resolve(m[1]);
-  });
-  server.on("exit", (code) => reject(new Error(`ovaldem view exited (${code}): ${out}`)));
-});
-const browser = await chromium.launch({
-  executablePath: "/usr/bin/chromium",
-  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"],
-});
+const server = await startServer(ovaldem, [caseFile, "--out", runDir]);
+const browser = await launchChromium();
 try {
   const page = await browser.newPage({ viewport: { width, height }, deviceScaleFactor: 1 });
-  await page.goto(base);
+  await page.goto(server.base);
   await page.waitForFunction(() => window.ovaldemView && window.ovaldemView.info);
   await page.check("#panel");
   console.log(`waiting for the shear to be ${100 * fraction}% done (the preparation comes first) ...`);
@@ -48,5 +35,5 @@ try {
   console.log(`wrote ${outPng}`);
 } finally {
   await browser.close();
-  server.kill("SIGINT");
+  await server.stop();
 }

@@ -8,10 +8,10 @@
 // reload while the solver runs, the last one equals the final state's render.
 //
 //   node view.test.mjs OVALDEM STATES_DIR CASE.toml SCRATCH_DIR
-import { spawn, execFileSync } from "node:child_process";
+import { execFileSync } from "node:child_process";
 import { mkdirSync, readFileSync, readdirSync } from "node:fs";
 import path from "node:path";
-import { chromium } from "playwright-core";
+import { launchChromium, startServer } from "./serve.mjs";
 
 const [ovaldem, statesDir, liveCase, scratch] = process.argv.slice(2);
 if (!scratch) {
@@ -27,27 +27,7 @@ function check(ok, what) {
   if (!ok) failures++;
 }
 
-// A server on a free port, which it reports on its first line.
-async function startServer(args) {
-  const server = spawn(ovaldem, ["view", ...args, "--port", "0"], { stdio: ["ignore", "pipe", "inherit"] });
-  const base = await new Promise((resolve, reject) => {
-    let out = "";
-    server.stdout.on("data", (d) => {
-      out += d;
-      const m = out.match(/at (http:\/\/127\.0\.0\.1:\d+\/)/);
-      if (m) resolve(m[1]);
-    });
-    server.on("exit", (code) => reject(new Error(`ovaldem view exited (${code}) before serving: ${out}`)));
-    setTimeout(() => reject(new Error("ovaldem view did not start within 20 s")), 20000);
-  });
-  const exited = new Promise((resolve) => server.on("exit", (c) => resolve(c)));
-  return { base, stop: async () => { server.kill("SIGINT"); return exited; } };
-}
-
-const browser = await chromium.launch({
-  executablePath: "/usr/bin/chromium",
-  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"],
-});
+const browser = await launchChromium();
 
 // A page on `base`, with its problems collected and the helpers below.
 async function openPage(base) {
@@ -124,7 +104,7 @@ async function openPage(base) {
 }
 
 async function savedStates() {
-  const server = await startServer([statesDir, "--out", path.join(scratch, "saved")]);
+  const server = await startServer(ovaldem, [statesDir, "--out", path.join(scratch, "saved")]);
   try {
     const { page, shown, pixelsOf, matches, done } = await openPage(server.base);
 
@@ -212,7 +192,7 @@ async function savedStates() {
 
 async function liveRun() {
   const out = path.join(scratch, "live");
-  const server = await startServer([liveCase, "--paused", "--out", out]);
+  const server = await startServer(ovaldem, [liveCase, "--paused", "--out", out]);
   try {
     const { page, shown, matches, done } = await openPage(server.base);
     await page.waitForFunction(() => /^paused/.test(document.getElementById("run-state").textContent));
