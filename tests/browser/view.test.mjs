@@ -1,9 +1,10 @@
 // End-to-end test of `ovaldem view` in a real headless browser (Debian's
 // chromium driven by playwright-core).
 // Saved states: load the page, recolour, zoom with the wheel, pan by
-// dragging, move the slider, toggle the panel, save a figure, and check each
-// time that the image on the page changed and equals, pixel for pixel, what
-// `ovaldem render` makes of the same state with the same options.
+// dragging, move the slider, and check each time that the image on the page
+// changed and equals, pixel for pixel, what `ovaldem render` makes of the
+// same state with the same options; toggle the panel, save a figure, make a
+// movie.
 // A live run (started paused): Run on the page, frames arrive without a
 // reload while the solver runs, the last one equals the final state's render.
 //
@@ -183,6 +184,18 @@ async function savedStates() {
   check(figure.status === 200 && figure.type === "image/png" && /attachment/.test(figure.disposition) && figure.width === 900,
         `save figure downloads a PNG (${JSON.stringify(figure)})`);
 
+  // Make movie: progress, then a link to the file.
+  await page.fill("#movie-width", "400");
+  await page.click("#make-movie");
+  await page.waitForSelector("#movie-file:not([hidden])", { timeout: 60000 });
+  const movie = await page.evaluate(async () => {
+    const a = document.getElementById("movie-file");
+    const r = await fetch(a.href);
+    return { status: r.status, type: r.headers.get("Content-Type"), bytes: (await r.arrayBuffer()).byteLength,
+             name: a.download, state: document.getElementById("movie-state").textContent };
+  });
+  check(movie.status === 200 && movie.type === "video/mp4" && movie.bytes > 1000 && /\.mp4$/.test(movie.name),
+        `make movie offers the finished file (${JSON.stringify(movie)})`);
   done();
   } finally {
     const code = await server.stop();
