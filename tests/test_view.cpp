@@ -197,6 +197,27 @@ TEST_F(View, MalformedFrameRequestsAreRefusedWithAReason) {
   EXPECT_EQ(big_body->status, 413);
 }
 
+TEST_F(View, OtherSitesCannotReadOrDrive) {
+  Served s(*states_, nullptr);
+  httplib::Client c = s.client();
+  const auto rebound = c.Get("/api/info", {{"Host", "evil.example:8080"}});
+  ASSERT_TRUE(rebound);
+  EXPECT_EQ(rebound->status, 403);
+  EXPECT_NE(rebound->body.find("Host 'evil.example:8080' is not this viewer"), std::string::npos) << rebound->body;
+  const auto cross = c.Post("/api/movie?width=400", {{"Origin", "http://evil.example"}}, "", "text/plain");
+  ASSERT_TRUE(cross);
+  EXPECT_EQ(cross->status, 403);
+  EXPECT_NE(cross->body.find("cross-site request refused"), std::string::npos);
+  for (const char* host : {"localhost:9000", "127.0.0.1", "[::1]:8080"}) {  // tunnels forward other ports
+    const auto ok = c.Get("/api/status", {{"Host", host}});
+    ASSERT_TRUE(ok);
+    EXPECT_EQ(ok->status, 200) << host;
+  }
+  const auto same_site = c.Post("/api/pause", {{"Origin", "http://localhost:9000"}}, "", "text/plain");
+  ASSERT_TRUE(same_site);
+  EXPECT_EQ(same_site->status, 409);  // reached the handler: no run to pause
+}
+
 TEST_F(View, ZoomKeepsTheFrameAndShowsAQuarterOfTheCell) {
   Served s(*states_, nullptr);
   httplib::Client c = s.client();

@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -78,6 +79,18 @@ std::string frame_info(const FrameRequest& q, const Rendered& r, std::size_t fra
   return o.str();
 }
 
+// "localhost:8080" -> "localhost", "[::1]:80" -> "::1", "http://127.0.0.1:9" -> "127.0.0.1".
+std::string host_part(std::string h) {
+  if (const auto scheme = h.find("://"); scheme != std::string::npos) h = h.substr(scheme + 3);
+  if (!h.empty() && h[0] == '[') return h.substr(1, h.find(']') - 1);
+  if (std::count(h.begin(), h.end(), ':') == 1) h = h.substr(0, h.find(':'));
+  return h;
+}
+
+bool is_loopback(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
 // A file name of our own making for a downloaded figure.
 std::string figure_name(const Rendered& r, std::size_t index) {
   return file_stem(r.snapshot->case_name) + "-" + std::to_string(index) + "-" + render::metadata_value(r.metadata, "Quantity") + ".png";
@@ -106,6 +119,7 @@ ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir)
 ViewServer::~ViewServer() { stop(); }
 
 int ViewServer::bind(const std::string& host, int port) {
+  loopback_ = is_loopback(host_part(host));
   const bool ok = port == 0 ? (port = http_->bind_to_any_port(host)) > 0 : http_->bind_to_port(host, port);
   if (!ok) throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port) + " (in use, or not an address of this machine)");
   return port;
@@ -146,6 +160,23 @@ void ViewServer::routes() {
                                                     : "malformed request");
     return httplib::Server::HandlerResponse::Handled;
   }));
+  // Served on loopback, the viewer answers only requests addressed to
+  // loopback (no DNS rebinding: a page of another site cannot read frames)
+  // and takes POSTs only from its own pages (no cross-site Run or Pause).
+  http_->set_pre_routing_handler([this](const Request& req, Response& res) {
+    if (!loopback_) return httplib::Server::HandlerResponse::Unhandled;
+    const std::string host = req.get_header_value("Host");
+    if (!is_loopback(host_part(host))) {
+      answer_error(res, 403, "Host '" + ascii(host.substr(0, 80)) + "' is not this viewer: it serves loopback only "
+                             "(start it with --host to serve beyond)");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (req.method == "POST" && req.has_header("Origin") && !is_loopback(host_part(req.get_header_value("Origin")))) {
+      answer_error(res, 403, "cross-site request refused");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
   http_->set_exception_handler([](const Request&, Response& res, std::exception_ptr e) {
     try {
       std::rethrow_exception(e);

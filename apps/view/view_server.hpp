@@ -17,7 +17,8 @@
 //
 // Malformed requests get 400 with {"error": reason}; a missing frame 404; a
 // request that does not apply (pause a saved run, a second movie) 409; a
-// superseded frame 409; too much waiting 503.
+// superseded frame 409; too much waiting 503. On loopback, a request
+// addressed to another host, or a POST from another origin, gets 403.
 
 #include <atomic>
 #include <memory>
@@ -61,6 +62,7 @@ class ViewServer {
   std::unique_ptr<httplib::Server> http_;
   std::atomic<int> streams_{0};
   std::atomic<bool> stopping_{false};
+  bool loopback_ = true;  // bound to a loopback address
 };
 
 }  // namespace ovaldem::app
