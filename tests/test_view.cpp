@@ -80,6 +80,17 @@ class Served {
   std::thread thread_;
 };
 
+template <class Predicate>
+std::string wait_for_status(httplib::Client& c, Predicate done, int seconds) {
+  std::string status;
+  for (const auto t0 = Clock::now(); Clock::now() - t0 < std::chrono::seconds(seconds);) {
+    status = c.Get("/api/status")->body;
+    if (done(status)) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return status;
+}
+
 class View : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { states_ = new StateDirectory(OVALDEM_TINY_STATES); }
@@ -381,23 +392,34 @@ TEST_F(View, ABusyPortAndBadStateDirectoriesAreNamed) {
   }
 }
 
+TEST_F(View, ADirectoryBeingWrittenIsFollowed) {
+  const fs::path dir = scratch("growing");
+  const std::vector<std::string> files = state_files(OVALDEM_TINY_STATES);
+  ASSERT_GE(files.size(), 3u);
+  fs::copy_file(files[0], dir / fs::path(files[0]).filename(), fs::copy_options::overwrite_existing);
+  StateDirectory growing(dir.string());
+  Served s(growing, nullptr);
+  httplib::Client c = s.client();
+  EXPECT_EQ(json_field(c.Get("/api/status")->body, "frames"), "1");
+  // As a run writes them: a temporary name, then the final one.
+  const fs::path temp = dir / (fs::path(files[1]).filename().string() + ".part");
+  fs::copy_file(files[1], temp);
+  std::ofstream(dir / "notes.txt") << "not a state";
+  fs::rename(temp, dir / fs::path(files[1]).filename());
+  std::string status = wait_for_status(c, [](const std::string& st) { return json_field(st, "frames") == "2"; }, 10);
+  EXPECT_EQ(json_field(status, "frames"), "2");
+  const auto r = c.Get("/api/frame?index=1&width=400&height=400");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(json_field(r->get_header_value("X-Frame-Info"), "title"), fs::path(files[1]).stem().string());
+}
+
 // The tiny case, sheared further so that pausing has time to show.
 Case long_tiny_case() {
   Case c = load_case(OVALDEM_TINY_CASE);
   c.shear.final_strain = 0.1;
   c.output.state_every_strain = 0.0;
   return c;
-}
-
-template <class Predicate>
-std::string wait_for_status(httplib::Client& c, Predicate done, int seconds) {
-  std::string status;
-  for (const auto t0 = Clock::now(); Clock::now() - t0 < std::chrono::seconds(seconds);) {
-    status = c.Get("/api/status")->body;
-    if (done(status)) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return status;
 }
 
 TEST(ViewLive, RunPausesResumesAndFinishes) {

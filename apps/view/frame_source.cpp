@@ -3,6 +3,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -35,26 +36,75 @@ struct Stopped {};
 
 }  // namespace
 
-StateDirectory::StateDirectory(const std::string& dir) {
+StateDirectory::StateDirectory(const std::string& dir) : dir_(dir) {
   namespace fs = std::filesystem;
   // out/CASE/states is titled CASE.
   fs::path path = fs::absolute(dir).lexically_normal();
   if (!path.has_filename()) path = path.parent_path();
   title_ = (path.filename() == "states" ? path.parent_path() : path).filename().string();
-  for (const std::string& path : state_files(dir)) {
-    const SavedState st = load_state(path);
-    // Titled like `ovaldem render` titles a state: by its file's stem.
-    frames_.push_back(std::make_shared<const Snapshot>(
-        make_snapshot(st.world, st.shear ? &*st.shear : nullptr, fs::path(path).stem().string())));
+  load_new(true);
+  follower_ = std::thread([this] { follow(); });
+}
+
+StateDirectory::~StateDirectory() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  stop_.notify_all();
+  follower_.join();
+}
+
+void StateDirectory::load_new(bool first) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  try {
+    files = state_files(dir_);
+  } catch (const std::runtime_error&) {
+    if (first) throw;
+    return;  // gone for a moment: keep what we have
+  }
+  for (const std::string& file : files) {
+    if (!last_.empty() && file <= last_) continue;
+    last_ = file;  // tried once, good or bad
+    try {
+      const SavedState st = load_state(file);
+      // Titled like `ovaldem render` titles a state: by its file's stem.
+      auto s = std::make_shared<const Snapshot>(
+          make_snapshot(st.world, st.shear ? &*st.shear : nullptr, fs::path(file).stem().string()));
+      std::lock_guard lock(mutex_);
+      frames_.push_back(std::move(s));
+    } catch (const std::runtime_error& e) {
+      if (first) throw;
+      std::fprintf(stderr, "ovaldem view: skipping %s\n", e.what());
+    }
   }
 }
 
+void StateDirectory::follow() {
+  std::unique_lock lock(mutex_);
+  while (!stop_.wait_for(lock, std::chrono::seconds(1), [&] { return stopping_; })) {
+    lock.unlock();
+    load_new(false);
+    lock.lock();
+  }
+}
+
+std::size_t StateDirectory::count() const {
+  std::lock_guard lock(mutex_);
+  return frames_.size();
+}
+
 std::shared_ptr<const Snapshot> StateDirectory::frame(std::size_t index) {
+  std::lock_guard lock(mutex_);
   if (index >= frames_.size()) throw no_frame(index, frames_.size());
   return frames_[index];
 }
 
-render::Series StateDirectory::stress_history(std::size_t index) const { return history_of(frames_, index + 1); }
+render::Series StateDirectory::stress_history(std::size_t index) const {
+  std::lock_guard lock(mutex_);
+  return history_of(frames_, index + 1);
+}
 
 std::string file_stem(const std::string& title) {
   std::string stem;

@@ -37,20 +37,32 @@ class FrameSource {
 };
 
 // Saved states (sorted by name, as `ovaldem movie` takes them). Every file
-// is read once at the start, so a bad one is reported before serving, and
-// the snapshots are kept (about 100 kB per 1000 elements).
+// is read at the start, so a bad one is reported before serving, and the
+// snapshots are kept (about 100 kB per 1000 elements). The directory is
+// followed: state files that appear later (a run still writing them; they
+// are complete when they have their name) are added within a second.
 class StateDirectory : public FrameSource {
  public:
   explicit StateDirectory(const std::string& dir);
+  ~StateDirectory() override;
   std::string title() const override { return title_; }
   bool live() const override { return false; }
-  std::size_t count() const override { return frames_.size(); }
+  std::size_t count() const override;
   std::shared_ptr<const Snapshot> frame(std::size_t index) override;
   render::Series stress_history(std::size_t index) const override;
 
  private:
-  std::string title_;
+  // Loads the files that sort after the last one read; the first time,
+  // errors throw, later they are reported once and the file is skipped.
+  void load_new(bool first);
+  void follow();
+
+  std::string dir_, title_, last_;
+  mutable std::mutex mutex_;
+  std::condition_variable stop_;
+  bool stopping_ = false;
   std::vector<std::shared_ptr<const Snapshot>> frames_;
+  std::thread follower_;
 };
 
 // A case run on a thread of its own (its usual outputs go to `out_dir`),
