@@ -93,7 +93,8 @@ bool is_loopback(const std::string& host) {
 
 // A file name of our own making for a downloaded figure.
 std::string figure_name(const Rendered& r, std::size_t index) {
-  return file_stem(r.snapshot->case_name) + "-" + std::to_string(index) + "-" + render::metadata_value(r.metadata, "Quantity") + ".png";
+  return file_stem(r.snapshot->case_name) + "-" + std::to_string(index) + "-" +
+         render::metadata_value(r.metadata, "Quantity") + ".png";
 }
 
 }  // namespace
@@ -120,9 +121,11 @@ ViewServer::~ViewServer() { stop(); }
 
 int ViewServer::bind(const std::string& host, int port) {
   loopback_ = is_loopback(host_part(host));
-  const bool ok = port == 0 ? (port = http_->bind_to_any_port(host)) > 0 : http_->bind_to_port(host, port);
-  if (!ok) throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port) + " (in use, or not an address of this machine)");
-  return port;
+  const int bound = port == 0 ? http_->bind_to_any_port(host) : http_->bind_to_port(host, port) ? port : -1;
+  if (bound <= 0)
+    throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port) +
+                             " (the port is in use, or that is not an address of this machine)");
+  return bound;
 }
 
 void ViewServer::serve() { http_->listen_after_bind(); }
