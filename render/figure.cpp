@@ -107,11 +107,8 @@ Layout layout(const Snapshot& s, const FigureOptions& o) {
   l.bottom = 3 * l.font;
   l.plate_px = std::max(3, l.font / 2);
   l.y_lo = s.y_bottom;
-  // Up to the top plate (the frame keeps its size through a run), or above
-  // the highest element when there is none.
-  l.y_hi = s.has_top ? s.y_top : l.y_lo;
-  if (!s.has_top)
-    for (std::size_t i = 0; i < s.size(); ++i) l.y_hi = std::max(l.y_hi, s.y[i] + s.a[i]);
+  l.y_hi = o.top ? *o.top : default_top(s);
+  if (!(l.y_hi > l.y_lo)) throw std::invalid_argument("the figure's top is not above the bottom plate");
   l.cell_w = o.width - l.left - l.right;
   l.cell_h = static_cast<int>(std::ceil((l.y_hi - l.y_lo) * l.cell_w / s.width));
   l.width = o.width;
@@ -131,6 +128,15 @@ Layout layout(const Snapshot& s, const FigureOptions& o) {
 }
 
 }  // namespace
+
+double default_top(const Snapshot& s) {
+  // Up to the top plate (the frame keeps its size through a shear), or the
+  // highest element when there is none.
+  if (s.has_top) return s.y_top;
+  double top = s.y_bottom;
+  for (std::size_t i = 0; i < s.size(); ++i) top = std::max(top, s.y[i] + s.a[i]);
+  return top;
+}
 
 Window figure_window(const Snapshot& s, const FigureOptions& o) { return layout(s, o).window; }
 

@@ -41,6 +41,10 @@ struct FigureOptions {
   // of the whole cell's figure, so zooming never changes a movie's frame.
   double zoom = 1.0;
   std::optional<std::pair<double, double>> centre;
+  // The highest world y shown [m]; default: the top plate, or the highest
+  // element without one. Fixed, it keeps the frame size through a
+  // deposition, where neither stays put.
+  std::optional<double> top;
 };
 
 constexpr double kMaxZoom = 64.0;
@@ -59,6 +63,10 @@ Window figure_window(const Snapshot& s, const FigureOptions& options);
 
 // The image size render_figure gives, without rendering (width, height).
 std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& options);
+
+// Where the figure of `s` ends by default: the top plate, or the highest
+// element without one [m].
+double default_top(const Snapshot& s);
 
 // The per-element values of q, in the shown unit.
 std::vector<double> element_values(const Snapshot& s, Quantity q);

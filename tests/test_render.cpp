@@ -184,6 +184,24 @@ TEST_F(Render, ZoomMagnifiesAboutTheCentreAndKeepsTheFrameSize) {
   EXPECT_THROW(render_figure(*renderer_, s, o), std::invalid_argument);
 }
 
+TEST_F(Render, AFixedTopKeepsTheFrameThroughADeposition) {
+  Snapshot falling = cell({{0.03, 0.04, 0.0, 2e-3, 1e-3, 0.0}});
+  falling.has_top = false;  // no plate yet: by default the figure ends at the highest element
+  Snapshot settled = falling;
+  settled.y[0] = 0.01;
+  EXPECT_DOUBLE_EQ(default_top(falling), 0.042);
+  FigureOptions o = plain(800);
+  EXPECT_NE(figure_size(falling, o), figure_size(settled, o));
+  o.top = 0.05;
+  EXPECT_EQ(figure_size(falling, o), figure_size(settled, o));
+  const Figure a = render_figure(*renderer_, falling, o), b = render_figure(*renderer_, settled, o);
+  EXPECT_EQ(metadata_value(a.metadata, "MetresPerPixel"), metadata_value(b.metadata, "MetresPerPixel"));
+  const auto [c, r] = pixel_of(b, 0.03, 0.01);
+  EXPECT_EQ(b.image.pixel(c, r), Colormap::named("viridis").at(0.0));
+  o.top = -1.0;
+  EXPECT_THROW(render_figure(*renderer_, falling, o), std::invalid_argument);
+}
+
 TEST_F(Render, ElementAcrossThePeriodicBoundaryShowsOnBothSides) {
   const Snapshot s = cell({{0.0795, 0.02, 0.0, 2e-3, 2e-3, 8e-3}});  // reaches 1.5 mm past x = W
   const Figure f = render_figure(*renderer_, s, plain());

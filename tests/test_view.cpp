@@ -437,6 +437,21 @@ TEST(ViewLive, RunPausesResumesAndFinishes) {
   EXPECT_NE(early->body.find("no frames yet"), std::string::npos);
 
   ASSERT_EQ(c.Post("/api/run")->status, 200);
+  // A movie of the preparation so far: falling grains and a descending
+  // plate, in frames of one size.
+  status = wait_for_status(c, [](const std::string& st) { return std::stoi(json_field(st, "frames")) >= 3; }, 120);
+  ASSERT_EQ(json_field(c.Post("/api/pause")->body, "state"), "paused");
+  ASSERT_NE(json_field(c.Get("/api/status")->body, "stage"), "shear") << "the preparation was over too soon";
+  const std::string prep_frames = json_field(c.Get("/api/status")->body, "frames");
+  ASSERT_EQ(c.Post("/api/movie?width=300&color=speed")->status, 202);
+  status = wait_for_status(c, [](const std::string& st) { return st.find("\"state\": \"running\", \"done\"") == std::string::npos; }, 60);
+  const auto movie = c.Get("/api/movie/file");
+  ASSERT_TRUE(movie);
+  ASSERT_EQ(movie->status, 200) << status;
+  const fs::path copy = scratch("live-movie") / "prep.mp4";
+  std::ofstream(copy, std::ios::binary) << movie->body;
+  EXPECT_EQ(render::probe_video(copy.string()).frames, std::stol(prep_frames));
+  ASSERT_EQ(c.Post("/api/run")->status, 200);
   status = wait_for_status(c, [](const std::string& st) { return json_field(st, "stage") == "shear"; }, 120);
   ASSERT_EQ(json_field(status, "stage"), "shear") << status;
   const auto paused = c.Post("/api/pause");

@@ -49,14 +49,22 @@ std::string MovieJob::path() const {
 void MovieJob::run(FrameRequest q, std::string path) {
   try {
     std::filesystem::create_directories(out_dir_);
-    // With the stress panel, only the sheared frames (the curve needs a
-    // point in every frame, and the frame size must not change).
-    std::vector<std::shared_ptr<const Snapshot>> frames;
+    // One phase, in frames of one size: the shear's frames once there are
+    // any (the top plate holds still), else the preparation's, up to the
+    // highest point any of them reaches (falling grains, a descending plate).
+    std::vector<std::shared_ptr<const Snapshot>> all, sheared;
     for (std::size_t i = 0, n = source_.count(); i < n; ++i) {
-      auto s = source_.frame(i);
-      if (!q.view.panel || s->has_reference) frames.push_back(std::move(s));
+      all.push_back(source_.frame(i));
+      if (all.back()->has_reference) sheared.push_back(all.back());
     }
-    if (frames.empty()) throw std::runtime_error("no frames to make a movie of (the shear has not started)");
+    if (q.view.panel && sheared.empty())
+      throw std::runtime_error("the stress-strain panel needs the shear, which has not started");
+    const std::vector<std::shared_ptr<const Snapshot>>& frames = sheared.empty() ? all : sheared;
+    if (sheared.empty()) {
+      double top = 0.0;
+      for (const auto& s : frames) top = std::max(top, render::default_top(*s));
+      q.view.figure.top = top;
+    }
     {
       std::lock_guard lock(mutex_);
       status_.total = static_cast<long>(frames.size());
