@@ -6,6 +6,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "apps/case_file.hpp"
 
 namespace ovaldem::app {
@@ -21,12 +23,17 @@ std::string read(const fs::path& p) {
 }
 
 // The error message for the monotonic-oval case with one text replacement.
+// ctest runs the cases of this file in parallel processes: one file each.
+fs::path scratch_case(const std::string& stem) {
+  return fs::temp_directory_path() / (stem + "_" + std::to_string(::getpid()) + ".toml");
+}
+
 std::string error_for(const std::string& from, const std::string& to) {
   std::string text = read(kCases / "monotonic-oval.toml");
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
-  const fs::path path = fs::temp_directory_path() / "ovaldem_bad_case.toml";
+  const fs::path path = scratch_case("ovaldem_bad_case");
   std::ofstream(path) << text;
   try {
     load_case(path.string());
@@ -59,7 +66,7 @@ TEST(CaseFile, TheSixPaperCasesLoad) {
 
 TEST(CaseFile, UnknownKeyIsNamedWithItsLine) {
   const std::string msg = error_for("amplitude = 0.06", "amplitud = 0.06");
-  EXPECT_NE(msg.find("ovaldem_bad_case.toml:"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(scratch_case("ovaldem_bad_case").filename().string() + ":"), std::string::npos) << msg;
   EXPECT_NE(msg.find("shear.amplitud: unknown key"), std::string::npos) << msg;
 }
 
@@ -75,7 +82,7 @@ TEST(CaseFile, MissingSectionIsNamed) {
   std::string text = read(kCases / "monotonic-oval.toml");
   const auto start = text.find("[shear]"), end = text.find("[output]");
   text.erase(start, end - start);
-  const fs::path path = fs::temp_directory_path() / "ovaldem_no_shear.toml";
+  const fs::path path = scratch_case("ovaldem_no_shear");
   std::ofstream(path) << text;
   try {
     load_case(path.string());
@@ -93,7 +100,7 @@ TEST(CaseFile, BadValuesAreNamed) {
   EXPECT_NE(error_for("count = 1000", "count = 10.5").find("elements.count: must be a whole number"),
             std::string::npos);
   EXPECT_NE(error_for("flatness = 0.5", "flatness = 1.5").find("elements.flatness"), std::string::npos);
-  EXPECT_NE(error_for("seed = 1", "seed = [1").find("ovaldem_bad_case.toml:"), std::string::npos);
+  EXPECT_NE(error_for("seed = 1", "seed = [1").find(scratch_case("ovaldem_bad_case").filename().string() + ":"), std::string::npos);
 }
 
 TEST(CaseFile, StressUnits) {
