@@ -159,6 +159,20 @@ TEST_F(View, FrameFitsTheBoxAndEqualsTheFigureRenderedDirectly) {
   EXPECT_EQ(render::metadata_value(direct.metadata, "RangeHigh"), render::metadata_value(png.text, "RangeHigh"));
 }
 
+TEST_F(View, FrameInfoCarriesTheShearZoneOfTheParticles) {
+  Served s(*states_, nullptr);
+  httplib::Client c = s.client();
+  const std::string info = c.Get("/api/frame?index=2&width=600&height=600")->get_header_value("X-Frame-Info");
+  const Snapshot& snap = *states_->frame(2);
+  const double d = mean_diameter(snap);
+  const BandWidth want = measure_band(displacement_profile(snap, d));
+  EXPECT_NEAR(std::stod(json_field(info, "fwhm_d")), want.fwhm / d, 1e-8);
+  EXPECT_NEAR(std::stod(json_field(info, "w10_90_d")), want.w10_90 / d, 1e-8);
+  EXPECT_NEAR(std::stod(json_field(info, "erf_d")), want.erf / d, 1e-8);
+  EXPECT_NEAR(std::stod(json_field(info, "mean_diameter_mm")), 1e3 * d, 1e-8);
+  EXPECT_NEAR(std::stod(json_field(info, "jump_d")), want.jump / d, 1e-8);
+}
+
 TEST_F(View, MalformedFrameRequestsAreRefusedWithAReason) {
   Served s(*states_, nullptr);
   const std::string ok = "/api/frame?index=0&width=600&height=500";
@@ -468,6 +482,7 @@ TEST(ViewLive, RunPausesResumesAndFinishes) {
   EXPECT_EQ(json_field(latest->get_header_value("X-Frame-Info"), "sheared"), "true");
   const auto first = c.Get("/api/frame?index=0&width=400&height=400");
   EXPECT_EQ(json_field(first->get_header_value("X-Frame-Info"), "sheared"), "false");  // the free fall
+  EXPECT_EQ(json_field(first->get_header_value("X-Frame-Info"), "band"), "null");      // no shear zone
 
   ASSERT_EQ(c.Post("/api/run")->status, 200);
   status = wait_for_status(c, [](const std::string& st) { return json_field(st, "state") == "done"; }, 120);

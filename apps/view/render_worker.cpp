@@ -112,6 +112,14 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   out.range = fig.range;
   out.window = render::figure_window(s, o);
   out.figure_width = o.width;
+  out.mean_diameter = mean_diameter(s);
+  if (s.has_reference) {
+    try {
+      out.band = measure_band(displacement_profile(s, out.mean_diameter));
+    } catch (const std::invalid_argument&) {
+      // no band to measure yet
+    }
+  }
   return out;
 }
 

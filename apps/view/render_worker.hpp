@@ -18,6 +18,7 @@
 #include "apps/view/frame_request.hpp"
 #include "apps/view/frame_source.hpp"
 #include "render/figure.hpp"
+#include "solver/shear_zone.hpp"
 
 namespace ovaldem::app {
 
@@ -29,6 +30,11 @@ struct Rendered {
   int figure_width = 0;
   bool panel = false;  // drawn (not before the shear has a curve)
   std::shared_ptr<const Snapshot> snapshot;
+  // The shear zone of the frame (from the particles, bins of one mean
+  // diameter, as `ovaldem band STATE`); none before the shear or while u_x
+  // has no jump.
+  std::optional<BandWidth> band;
+  double mean_diameter = 0.0;  // [m]
 };
 
 struct Superseded : std::runtime_error {

@@ -75,7 +75,17 @@ std::string frame_info(const FrameRequest& q, const Rendered& r, std::size_t fra
     << "], \"cell\": [" << c[0] << ", " << c[1] << ", " << c[2] << ", " << c[3] << "], \"window_mm\": ["
     << json_number(1e3 * r.window.x0) << ", " << json_number(1e3 * r.window.x1) << ", "
     << json_number(1e3 * r.window.y0) << ", " << json_number(1e3 * r.window.y1)
-    << "], \"zoom\": " << json_number(q.view.figure.zoom) << "}";
+    << "], \"zoom\": " << json_number(q.view.figure.zoom) << ", \"mean_diameter_mm\": "
+    << json_number(1e3 * r.mean_diameter) << ", \"band\": ";
+  if (r.band) {
+    const double d = r.mean_diameter;
+    o << "{\"fwhm_d\": " << json_number(r.band->fwhm / d) << ", \"w10_90_d\": " << json_number(r.band->w10_90 / d)
+      << ", \"erf_d\": " << json_number(r.band->erf / d) << ", \"centre_mm\": " << json_number(1e3 * r.band->centre)
+      << ", \"jump_d\": " << json_number(r.band->jump / d) << "}";
+  } else {
+    o << "null";
+  }
+  o << "}";
   return o.str();
 }
 
