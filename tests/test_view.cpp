@@ -214,6 +214,18 @@ TEST_F(View, MalformedFrameRequestsAreRefusedWithAReason) {
   ASSERT_TRUE(missing);
   EXPECT_EQ(missing->status, 404);
   EXPECT_NE(missing->body.find("no such endpoint: GET /api/nothing"), std::string::npos);
+  const auto wrong_method = c.Get("/api/run");
+  ASSERT_TRUE(wrong_method);
+  EXPECT_EQ(wrong_method->status, 405);
+  EXPECT_NE(wrong_method->body.find("GET /api/run: use POST"), std::string::npos) << wrong_method->body;
+  EXPECT_EQ(wrong_method->get_header_value("Allow"), "POST");
+  EXPECT_EQ(c.Post("/api/frame?index=0&width=600&height=500")->status, 405);
+  for (const char* no_options : {"/api/info?x=1", "/api/status?verbose=1", "/api/movie/file?name=/etc/passwd"}) {
+    const auto r = c.Get(no_options);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 400) << no_options;
+    EXPECT_NE(r->body.find("takes no parameters"), std::string::npos) << r->body;
+  }
   const auto long_uri = c.Get("/api/frame?index=0&width=600&height=500&x=" + std::string(9000, 'a'));
   ASSERT_TRUE(long_uri);
   EXPECT_EQ(long_uri->status, 414);

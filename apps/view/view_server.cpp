@@ -101,6 +101,40 @@ bool is_loopback(const std::string& host) {
   return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
 }
 
+// What the server answers to, and whether the request carries options (the
+// others refuse parameters rather than ignore them).
+struct Endpoint {
+  const char* method;
+  const char* path;
+  bool options;
+};
+constexpr Endpoint kEndpoints[] = {
+    {"GET", "/", true},           {"GET", "/api/info", false},    {"GET", "/api/status", false},
+    {"GET", "/api/events", false}, {"GET", "/api/frame", true},    {"GET", "/api/figure", true},
+    {"POST", "/api/run", false},  {"POST", "/api/pause", false},  {"POST", "/api/movie", true},
+    {"GET", "/api/movie", false}, {"GET", "/api/movie/file", false},
+};
+
+// 405 for a known path with the wrong method, 400 for parameters where
+// none are taken; else on to the routes (which answer 404 for the rest).
+httplib::Server::HandlerResponse check_endpoint(const httplib::Request& req, httplib::Response& res) {
+  const std::string method = req.method == "HEAD" ? "GET" : req.method;
+  const Endpoint* known = nullptr;
+  for (const Endpoint& e : kEndpoints)
+    if (req.path == e.path) {
+      known = &e;
+      if (method == e.method) {
+        if (e.options || req.params.empty()) return httplib::Server::HandlerResponse::Unhandled;
+        answer_error(res, 400, std::string(e.method) + " " + e.path + " takes no parameters");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+    }
+  if (!known) return httplib::Server::HandlerResponse::Unhandled;
+  answer_error(res, 405, ascii(req.method) + " " + req.path + ": use " + known->method);
+  res.set_header("Allow", known->method);
+  return httplib::Server::HandlerResponse::Handled;
+}
+
 // A file name of our own making for a downloaded figure.
 std::string figure_name(const Rendered& r, std::size_t index) {
   return file_stem(r.snapshot->case_name) + "-" + std::to_string(index) + "-" +
@@ -177,7 +211,7 @@ void ViewServer::routes() {
   // loopback (no DNS rebinding: a page of another site cannot read frames)
   // and takes POSTs only from its own pages (no cross-site Run or Pause).
   http_->set_pre_routing_handler([this](const Request& req, Response& res) {
-    if (!loopback_) return httplib::Server::HandlerResponse::Unhandled;
+    if (!loopback_) return check_endpoint(req, res);
     const std::string host = req.get_header_value("Host");
     if (!is_loopback(host_part(host))) {
       answer_error(res, 403, "Host '" + ascii(host.substr(0, 80)) + "' is not this viewer: it serves loopback only "
@@ -188,7 +222,7 @@ void ViewServer::routes() {
       answer_error(res, 403, "cross-site request refused");
       return httplib::Server::HandlerResponse::Handled;
     }
-    return httplib::Server::HandlerResponse::Unhandled;
+    return check_endpoint(req, res);
   });
   http_->set_exception_handler([](const Request&, Response& res, std::exception_ptr e) {
     try {
