@@ -20,21 +20,44 @@ std::out_of_range no_frame(std::size_t index, std::size_t count) {
                            std::to_string(count) + ")");
 }
 
-// gamma [%] and tau [kPa] of the frames [0, end) that have a shear reference.
-render::Series history_of(const std::vector<std::shared_ptr<const Snapshot>>& frames, std::size_t end) {
-  render::Series s;
-  for (std::size_t i = 0; i < end && i < frames.size(); ++i)
-    if (frames[i]->has_reference) {
-      s.x.push_back(100.0 * frames[i]->gamma);
-      s.y.push_back(frames[i]->tau / 1e3);
-    }
-  return s;
-}
-
 // Thrown from the watcher to end a run the viewer is leaving.
 struct Stopped {};
 
 }  // namespace
+
+std::size_t FrameList::size() const {
+  std::lock_guard lock(mutex_);
+  return frames_.size();
+}
+
+std::shared_ptr<const Snapshot> FrameList::at(std::size_t index) const {
+  std::lock_guard lock(mutex_);
+  if (index >= frames_.size()) throw no_frame(index, frames_.size());
+  return frames_[index];
+}
+
+render::Series FrameList::stress_history(std::size_t end) const {
+  std::lock_guard lock(mutex_);
+  render::Series s;
+  for (std::size_t i = 0; i < end && i < frames_.size(); ++i)
+    if (frames_[i]->has_reference) {
+      s.x.push_back(100.0 * frames_[i]->gamma);
+      s.y.push_back(frames_[i]->tau / 1e3);
+    }
+  return s;
+}
+
+void FrameList::push(std::shared_ptr<const Snapshot> s) {
+  std::lock_guard lock(mutex_);
+  frames_.push_back(std::move(s));
+}
+
+void FrameList::thin() {
+  std::lock_guard lock(mutex_);
+  std::vector<std::shared_ptr<const Snapshot>> kept;
+  for (std::size_t i = 0; i < frames_.size(); i += 2) kept.push_back(frames_[i]);
+  frames_ = std::move(kept);
+}
 
 StateDirectory::StateDirectory(const std::string& dir) : dir_(dir) {
   namespace fs = std::filesystem;
@@ -70,10 +93,8 @@ void StateDirectory::load_new(bool first) {
     try {
       const SavedState st = load_state(file);
       // Titled like `ovaldem render` titles a state: by its file's stem.
-      auto s = std::make_shared<const Snapshot>(
-          make_snapshot(st.world, st.shear ? &*st.shear : nullptr, fs::path(file).stem().string()));
-      std::lock_guard lock(mutex_);
-      frames_.push_back(std::move(s));
+      frames_.push(std::make_shared<const Snapshot>(
+          make_snapshot(st.world, st.shear ? &*st.shear : nullptr, fs::path(file).stem().string())));
     } catch (const std::runtime_error& e) {
       if (first) throw;
       std::fprintf(stderr, "ovaldem view: skipping %s\n", e.what());
@@ -88,22 +109,6 @@ void StateDirectory::follow() {
     load_new(false);
     lock.lock();
   }
-}
-
-std::size_t StateDirectory::count() const {
-  std::lock_guard lock(mutex_);
-  return frames_.size();
-}
-
-std::shared_ptr<const Snapshot> StateDirectory::frame(std::size_t index) {
-  std::lock_guard lock(mutex_);
-  if (index >= frames_.size()) throw no_frame(index, frames_.size());
-  return frames_[index];
-}
-
-render::Series StateDirectory::stress_history(std::size_t index) const {
-  std::lock_guard lock(mutex_);
-  return history_of(frames_, index + 1);
 }
 
 std::string file_stem(const std::string& title) {
@@ -137,22 +142,6 @@ LiveRun::~LiveRun() {
   thread_.join();
 }
 
-std::size_t LiveRun::count() const {
-  std::lock_guard lock(mutex_);
-  return frames_.size();
-}
-
-std::shared_ptr<const Snapshot> LiveRun::frame(std::size_t index) {
-  std::lock_guard lock(mutex_);
-  if (index >= frames_.size()) throw no_frame(index, frames_.size());
-  return frames_[index];
-}
-
-render::Series LiveRun::stress_history(std::size_t index) const {
-  std::lock_guard lock(mutex_);
-  return history_of(frames_, index + 1);
-}
-
 render::StressPanelAxes LiveRun::panel_axes() const {
   render::StressPanelAxes axes = FrameSource::panel_axes();
   const auto [lo, hi] = gamma_extent(case_.shear);
@@ -177,32 +166,19 @@ LiveRun::Status LiveRun::status() const {
   return {state_, stage_, message_, fraction_, frames_.size(), generation_};
 }
 
-LiveRun::Status LiveRun::wait_for_change(const Status& seen, int timeout_ms) const {
-  std::unique_lock lock(mutex_);
-  changed_.wait_for(lock, std::chrono::milliseconds(timeout_ms), [&] {
-    return stopping_ || state_ != seen.state || frames_.size() != seen.frames || generation_ != seen.generation ||
-           stage_ != seen.stage || std::floor(100.0 * fraction_) != std::floor(100.0 * seen.fraction);
-  });
-  return {state_, stage_, message_, fraction_, frames_.size(), generation_};
-}
-
 void LiveRun::publish(std::shared_ptr<const Snapshot> s) {
-  std::lock_guard lock(mutex_);
+  std::lock_guard lock(mutex_);  // the count and the generation change together
   if (frames_.size() >= kMaxFrames) {
-    std::vector<std::shared_ptr<const Snapshot>> kept;
-    for (std::size_t i = 0; i < frames_.size(); i += 2) kept.push_back(frames_[i]);
-    frames_ = std::move(kept);
+    frames_.thin();
     ++generation_;
   }
-  frames_.push_back(std::move(s));
-  changed_.notify_all();
+  frames_.push(std::move(s));
 }
 
 void LiveRun::checkpoint(const char* stage, double fraction) {
   std::unique_lock lock(mutex_);
   stage_ = stage;
   fraction_ = fraction;
-  changed_.notify_all();
   changed_.wait(lock, [&] { return stopping_ || state_ != State::Paused; });
   if (stopping_) throw Stopped{};
 }
@@ -234,7 +210,6 @@ void LiveRun::run() {
   state_ = end;
   message_ = message;
   if (end == State::Done) fraction_ = 1.0;
-  changed_.notify_all();
 }
 
 }  // namespace ovaldem::app

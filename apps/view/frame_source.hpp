@@ -18,6 +18,23 @@
 
 namespace ovaldem::app {
 
+// Snapshots shared by the thread that adds them and the viewer's threads.
+class FrameList {
+ public:
+  std::size_t size() const;
+  // Throws std::out_of_range for an index at or past size().
+  std::shared_ptr<const Snapshot> at(std::size_t index) const;
+  // gamma [%] and tau [kPa] of the frames [0, end) that have a shear reference.
+  render::Series stress_history(std::size_t end) const;
+  void push(std::shared_ptr<const Snapshot> s);
+  // Keeps every second frame (the first, the third, ...).
+  void thin();
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::shared_ptr<const Snapshot>> frames_;
+};
+
 class FrameSource {
  public:
   virtual ~FrameSource() = default;
@@ -47,9 +64,9 @@ class StateDirectory : public FrameSource {
   ~StateDirectory() override;
   std::string title() const override { return title_; }
   bool live() const override { return false; }
-  std::size_t count() const override;
-  std::shared_ptr<const Snapshot> frame(std::size_t index) override;
-  render::Series stress_history(std::size_t index) const override;
+  std::size_t count() const override { return frames_.size(); }
+  std::shared_ptr<const Snapshot> frame(std::size_t index) override { return frames_.at(index); }
+  render::Series stress_history(std::size_t index) const override { return frames_.stress_history(index + 1); }
 
  private:
   // Loads the files that sort after the last one read; the first time,
@@ -58,10 +75,10 @@ class StateDirectory : public FrameSource {
   void follow();
 
   std::string dir_, title_, last_;
-  mutable std::mutex mutex_;
+  FrameList frames_;
+  std::mutex mutex_;
   std::condition_variable stop_;
   bool stopping_ = false;
-  std::vector<std::shared_ptr<const Snapshot>> frames_;
   std::thread follower_;
 };
 
@@ -87,18 +104,15 @@ class LiveRun : public FrameSource {
   ~LiveRun() override;  // stops the run and waits for its thread
   std::string title() const override { return case_.name; }
   bool live() const override { return true; }
-  std::size_t count() const override;
-  std::shared_ptr<const Snapshot> frame(std::size_t index) override;
-  render::Series stress_history(std::size_t index) const override;
+  std::size_t count() const override { return frames_.size(); }
+  std::shared_ptr<const Snapshot> frame(std::size_t index) override { return frames_.at(index); }
+  render::Series stress_history(std::size_t index) const override { return frames_.stress_history(index + 1); }
   // The strain axis covers the whole strain history the case will run.
   render::StressPanelAxes panel_axes() const override;
 
   void pause();
   void resume();
   Status status() const;
-  // Waits until the status differs from `seen` (frames, state or a 1%
-  // step of progress) or `timeout_ms` passes; returns the status.
-  Status wait_for_change(const Status& seen, int timeout_ms) const;
 
  private:
   void run();
@@ -107,9 +121,9 @@ class LiveRun : public FrameSource {
 
   Case case_;
   std::string out_dir_;
-  mutable std::mutex mutex_;
-  mutable std::condition_variable changed_;
-  std::vector<std::shared_ptr<const Snapshot>> frames_;
+  FrameList frames_;
+  mutable std::mutex mutex_;  // the state below; taken before frames_'s
+  std::condition_variable changed_;  // wakes a paused run
   State state_;
   bool stopping_ = false;
   std::string stage_ = "starting", message_;
