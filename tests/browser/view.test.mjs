@@ -31,7 +31,7 @@ function check(ok, what) {
 const browser = await launchChromium();
 
 // A page on `base`, with its problems collected and the helpers below.
-async function openPage(base) {
+async function openPage(base, address = base) {
   const problems = [];
   const page = await browser.newPage({ viewport: { width: 1200, height: 900 }, deviceScaleFactor: 1 });
   page.on("pageerror", (e) => problems.push("page error: " + e.message));
@@ -98,7 +98,7 @@ async function openPage(base) {
     check(r.sameSize && r.differ === 0, `${name}: the shown image equals ovaldem render's (${JSON.stringify(r)})`);
   };
 
-  await page.goto(base);
+  await page.goto(address);
   const done = () => check(problems.length === 0 && loads === 1,
     `no reloads, page errors, console errors or external requests (loads ${loads})` + (problems.length ? ": " + problems.join("; ") : ""));
   return { page, shown, pixelsOf, matches, done };
@@ -161,6 +161,16 @@ async function savedStates() {
   check(px.hash !== last, "moving the slider changed the image");
   last = px.hash;
   await matches(info, "slider");
+
+  // The address keeps the view: a second page opened on it shows the same frame.
+  const second = await openPage(server.base, page.url());
+  const again = await second.shown("(f) => true", "the frame of a shared link");
+  check(again.index === 0 && again.quantity === "rotation" && again.zoom === info.zoom &&
+        JSON.stringify(again.window_mm) === JSON.stringify(info.window_mm),
+        `a shared link shows the same view (${page.url().split("#")[1]})`);
+  await second.matches(again, "shared-link");
+  second.done();
+  await second.page.close();
 
   // The stress-strain panel, then back to the whole cell.
   await page.check("#panel");
