@@ -383,12 +383,28 @@ TEST_F(View, EventsStreamTheStatus) {
   Served s(*states_, nullptr);
   std::string got;
   httplib::Client c = s.client();
-  const auto r = c.Get("/api/events", [&](const char* data, std::size_t n) {
+  c.Get("/api/events", [&](const char* data, std::size_t n) {
     got.append(data, n);
     return got.find("\n\n") == std::string::npos;  // one event is enough
   });
   EXPECT_EQ(got.rfind("event: status\ndata: {", 0), 0u) << got;
   EXPECT_EQ(json_field(got, "frames"), std::to_string(states_->count()));
+}
+
+TEST_F(View, AVanishedPageGivesItsEventStreamBack) {
+  Served s(*states_, nullptr);
+  // More pages than streams, one after another, each leaving after its
+  // first event: every one is served, so the ones gone have let go.
+  for (int k = 0; k < 2 * ViewServer::kMaxEventStreams; ++k) {
+    httplib::Client c = s.client();
+    std::string got;
+    c.Get("/api/events", [&](const char* data, std::size_t n) {
+      got.append(data, n);
+      return got.find("\n\n") == std::string::npos;
+    });
+    EXPECT_EQ(got.rfind("event: status", 0), 0u) << "page " << k << ": " << got;
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  }
 }
 
 TEST_F(View, ABusyPortAndBadStateDirectoriesAreNamed) {
