@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--colormap", render.colormap, "viridis, coolwarm (diverging) or grey")
       ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}))
       ->capture_default_str();
-  render_cmd->add_option("--range", render.range, "colour range LO:HI in the quantity's unit (default: data)");
+  render_cmd->add_option("--range", render.range, "colour range LO:HI in the quantity's unit (default: the data's; symmetric about 0 for coolwarm)");
   render_cmd->add_option("--width", render.width, "image width [px]")
       ->check(CLI::Range(200, 16384))
       ->capture_default_str();

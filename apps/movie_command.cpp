@@ -33,9 +33,7 @@ int run_movie(const MovieCommandOptions& o) {
   } else {  // one range for the whole movie: the last state's (the largest displacements)
     const SavedState last = load_state(states.back());
     const Snapshot s = make_snapshot(last.world, last.shear ? &*last.shear : nullptr, title);
-    const std::vector<double> v = render::element_values(s, m.figure.quantity);
-    m.figure.range = std::pair{*std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end())};
-    if (m.figure.range->second <= m.figure.range->first) m.figure.range->second = m.figure.range->first + 1.0;
+    m.figure.range = render::automatic_range(s, m.figure.quantity, m.figure.colormap);
   }
   render::MovieSink sink(m);
   for (const std::string& p : states) {

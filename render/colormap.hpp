@@ -19,6 +19,9 @@ class Colormap {
   static std::vector<std::string> names();
 
   const std::string& name() const { return name_; }
+  // Diverging maps put zero at their neutral middle (automatic ranges are
+  // symmetric about zero for them).
+  bool diverging() const { return name_ == "coolwarm"; }
   // t in [0, 1] (clamped) -> colour.
   Rgb at(double t) const;
   // The t whose colour is nearest to c, when within `tolerance` (8-bit

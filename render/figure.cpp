@@ -145,20 +145,27 @@ std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& o) {
   return {l.width, l.height};
 }
 
+std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const std::string& colormap) {
+  const std::vector<double> values = element_values(s, q);
+  if (values.empty()) return {-0.5, 0.5};
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  std::pair<double, double> range{*lo, *hi};
+  if (Colormap::named(colormap).diverging()) {
+    const double m = std::max(std::abs(range.first), std::abs(range.second));
+    range = {-m, m};
+  }
+  if (range.second - range.first < 1e-12) range = {range.first - 0.5, range.first + 0.5};
+  return range;
+}
+
 Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const FigureOptions& o) {
   const Layout l = layout(s, o);
   const Colormap cmap = Colormap::named(o.colormap);
   const QuantityInfo qi = info(o.quantity);
   const std::vector<double> values = element_values(s, o.quantity);
 
-  std::pair<double, double> range;
-  if (o.range) {
-    range = *o.range;
-    if (!(range.second > range.first)) throw std::invalid_argument("colour range needs LO < HI");
-  } else {
-    range = {*std::min_element(values.begin(), values.end()), *std::max_element(values.begin(), values.end())};
-    if (range.second - range.first < 1e-12) range = {range.first - 0.5, range.first + 0.5};
-  }
+  const std::pair<double, double> range = o.range ? *o.range : automatic_range(s, o.quantity, o.colormap);
+  if (!(range.second > range.first)) throw std::invalid_argument("colour range needs LO < HI");
 
   const int font = l.font, left = l.left, top = l.top, bottom = l.bottom, plate_px = l.plate_px;
   const int cell_w = l.cell_w, height = l.height;

@@ -31,7 +31,9 @@ struct FigureOptions {
   int width = 1600;                       // image width [px]; height follows the cell
   Quantity quantity = Quantity::Ux;
   std::string colormap = "viridis";
-  std::optional<std::pair<double, double>> range;  // in the shown unit; auto: min..max
+  // In the shown unit; automatic: min..max of the data, or -m..m with
+  // m = max |value| for a diverging colormap (zero at its neutral middle).
+  std::optional<std::pair<double, double>> range;
   bool outline = true;
   bool arrows = false;
   int dpi = 300;
@@ -67,6 +69,9 @@ std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& options)
 // Where the figure of `s` ends by default: the top plate, or the highest
 // element without one [m].
 double default_top(const Snapshot& s);
+
+// The automatic colour range of `options.range` for this snapshot.
+std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const std::string& colormap);
 
 // The per-element values of q, in the shown unit.
 std::vector<double> element_values(const Snapshot& s, Quantity q);

@@ -202,6 +202,23 @@ TEST_F(Render, AFixedTopKeepsTheFrameThroughADeposition) {
   EXPECT_THROW(render_figure(*renderer_, falling, o), std::invalid_argument);
 }
 
+TEST_F(Render, ADivergingColormapCentresItsAutomaticRangeOnZero) {
+  const Snapshot s = cell({{0.02, 0.02, 0.0, 2e-3, 2e-3, 0.0}, {0.05, 0.02, 0.0, 2e-3, 2e-3, 3e-3},
+                           {0.07, 0.03, 0.0, 2e-3, 2e-3, -1e-3}});
+  FigureOptions o = plain(800);
+  o.range.reset();
+  o.colormap = "coolwarm";
+  const Figure f = render_figure(*renderer_, s, o);
+  EXPECT_DOUBLE_EQ(f.range.first, -3.0);  // mm: -max |u_x| .. max |u_x|
+  EXPECT_DOUBLE_EQ(f.range.second, 3.0);
+  const auto [c, r] = pixel_of(f, 0.02, 0.02);  // u_x = 0: the map's neutral middle
+  EXPECT_EQ(f.image.pixel(c, r), Colormap::named("coolwarm").at(0.5));
+  o.colormap = "viridis";  // sequential: the data's own range
+  const Figure v = render_figure(*renderer_, s, o);
+  EXPECT_DOUBLE_EQ(v.range.first, -1.0);
+  EXPECT_DOUBLE_EQ(v.range.second, 3.0);
+}
+
 TEST_F(Render, ElementAcrossThePeriodicBoundaryShowsOnBothSides) {
   const Snapshot s = cell({{0.0795, 0.02, 0.0, 2e-3, 2e-3, 8e-3}});  // reaches 1.5 mm past x = W
   const Figure f = render_figure(*renderer_, s, plain());

@@ -75,11 +75,8 @@ void MovieJob::run(FrameRequest q, std::string path) {
     m.video.fps = q.fps;
     m.stress_panel = q.view.panel;
     m.panel = source_.panel_axes();
-    if (!m.figure.range) {  // one range for the whole movie: the last frame's, as `ovaldem movie`
-      const std::vector<double> v = render::element_values(*frames.back(), m.figure.quantity);
-      const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-      m.figure.range = std::pair{*lo, *hi > *lo ? *hi : *lo + 1.0};
-    }
+    if (!m.figure.range)  // one range for the whole movie: the last frame's, as `ovaldem movie`
+      m.figure.range = render::automatic_range(*frames.back(), m.figure.quantity, m.figure.colormap);
     render::MovieSink sink(m);
     for (const auto& s : frames) {
       if (stopping_) return;
