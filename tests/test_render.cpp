@@ -169,9 +169,12 @@ TEST_F(Render, ZoomMagnifiesAboutTheCentreAndKeepsTheFrameSize) {
   EXPECT_EQ(zoomed.image.pixel(c, r), fill);
   // No plate inside a window that reaches neither; the bottom one where it does.
   const Rgb plate{90, 90, 90};
+  // Just below the cell, where the bottom plate is drawn when it is shown.
   const auto plate_row = [&](const Figure& f) {
-    const auto [col, row] = pixel_of(f, 0.05, 0.0);
-    return f.image.pixel(col, row + 2);
+    std::istringstream cellpx(metadata_value(f.metadata, "CellPixels"));
+    int x0, y0, x1, y1;
+    cellpx >> x0 >> y0 >> x1 >> y1;
+    return f.image.pixel((x0 + x1) / 2, y1 + 1);
   };
   EXPECT_EQ(plate_row(whole), plate);
   EXPECT_NE(plate_row(zoomed), plate);
