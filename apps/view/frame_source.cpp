@@ -186,14 +186,16 @@ void LiveRun::checkpoint(const char* stage, double fraction) {
 void LiveRun::run() {
   RunWatcher watcher;
   long calls = 0;
+  // The checkpoint comes first, so that nothing is published once pause()
+  // has returned (the frame of a paused checkpoint follows the resume).
   watcher.prepare = [&](const World& world, const char* stage, double fraction) {
-    if (calls++ % 5 == 0) publish(std::make_shared<const Snapshot>(make_snapshot(world, nullptr, case_.name)));
     checkpoint(stage, fraction);
+    if (calls++ % 5 == 0) publish(std::make_shared<const Snapshot>(make_snapshot(world, nullptr, case_.name)));
   };
   watcher.shear_every = std::max(1L, std::lround(0.002 / (case_.shear.strain_rate * case_.world.dt)));
   watcher.shear = [&](const World& world, const ShearTest& test) {
-    publish(std::make_shared<const Snapshot>(make_snapshot(world, &test.state(), case_.name)));
     checkpoint("shear", test.progress());
+    publish(std::make_shared<const Snapshot>(make_snapshot(world, &test.state(), case_.name)));
   };
   State end = State::Done;
   std::string message;
