@@ -7,6 +7,8 @@
 #include <pthread.h>
 #include <thread>
 
+#include <unistd.h>
+
 #include "apps/case_file.hpp"
 #include "apps/commands.hpp"
 #include "apps/view/view_server.hpp"
@@ -43,9 +45,15 @@ int run_view(const ViewCommandOptions& o) {
   if (live && !o.paused) live->resume();
   std::printf("ovaldem view: %s (%s) at http://%s:%d/  (Ctrl-C to stop)\n", source->title().c_str(),
               live ? "live run" : "saved states", o.host.find(':') != std::string::npos ? ("[" + o.host + "]").c_str() : o.host.c_str(), port);
-  if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1")
+  if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1") {
     std::printf("  note: listening beyond this machine: whoever reaches %s can watch and drive the run\n",
                 o.host.c_str());
+  } else {
+    char name[256] = "this-machine";
+    gethostname(name, sizeof name - 1);
+    std::printf("  from another machine: ssh -N -L %d:localhost:%d %s, then open http://localhost:%d/\n", port,
+                port, name, port);
+  }
   std::fflush(stdout);
   std::thread stopper([&] {
     int sig = 0;
