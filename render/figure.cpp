@@ -145,17 +145,24 @@ std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& o) {
   return {l.width, l.height};
 }
 
-std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const std::string& colormap) {
-  const std::vector<double> values = element_values(s, q);
+namespace {
+
+std::pair<double, double> range_of(const std::vector<double>& values, const Colormap& cmap) {
   if (values.empty()) return {-0.5, 0.5};
   const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
   std::pair<double, double> range{*lo, *hi};
-  if (Colormap::named(colormap).diverging()) {
+  if (cmap.diverging()) {
     const double m = std::max(std::abs(range.first), std::abs(range.second));
     range = {-m, m};
   }
   if (range.second - range.first < 1e-12) range = {range.first - 0.5, range.first + 0.5};
   return range;
+}
+
+}  // namespace
+
+std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const std::string& colormap) {
+  return range_of(element_values(s, q), Colormap::named(colormap));
 }
 
 Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const FigureOptions& o) {
@@ -164,7 +171,7 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   const QuantityInfo qi = info(o.quantity);
   const std::vector<double> values = element_values(s, o.quantity);
 
-  const std::pair<double, double> range = o.range ? *o.range : automatic_range(s, o.quantity, o.colormap);
+  const std::pair<double, double> range = o.range ? *o.range : range_of(values, cmap);
   if (!(range.second > range.first)) throw std::invalid_argument("colour range needs LO < HI");
 
   const int font = l.font, left = l.left, top = l.top, bottom = l.bottom, plate_px = l.plate_px;

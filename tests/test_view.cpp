@@ -39,6 +39,13 @@ render::PngFile decode(const std::string& bytes, const std::string& name) {
   return render::read_png(path.string());
 }
 
+// The figure as `ovaldem render` makes it: here, with a context of our own.
+render::Figure render_directly(const Snapshot& s, const render::FigureOptions& o) {
+  render::GlContext gl;
+  render::EllipseRenderer renderer(gl);
+  return render::render_figure(renderer, s, o);
+}
+
 // A value of a flat JSON object, as text ("" when absent); enough for
 // the fields these tests read.
 std::string json_field(const std::string& json, const std::string& key) {
@@ -150,9 +157,7 @@ TEST_F(View, FrameFitsTheBoxAndEqualsTheFigureRenderedDirectly) {
   o.quantity = render::Quantity::Rotation;
   o.colormap = "coolwarm";
   o.arrows = true;
-  render::GlContext gl;
-  render::EllipseRenderer renderer(gl);
-  const render::Figure direct = render::render_figure(renderer, *states_->frame(1), o);
+  const render::Figure direct = render_directly(*states_->frame(1), o);
   ASSERT_EQ(direct.image.width, png.image.width);
   ASSERT_EQ(direct.image.height, png.image.height);
   EXPECT_TRUE(direct.image.rgb == png.image.rgb) << "the served frame differs from the direct render";
@@ -302,9 +307,7 @@ TEST_F(View, FigureIsADownloadWithTheMetadataOfRender) {
   o.width = 1200;
   o.zoom = 2.0;
   o.centre = std::pair{0.010, 0.010};
-  render::GlContext gl;
-  render::EllipseRenderer renderer(gl);
-  const render::Figure direct = render::render_figure(renderer, *states_->frame(2), o);
+  const render::Figure direct = render_directly(*states_->frame(2), o);
   EXPECT_TRUE(direct.image.rgb == png.image.rgb);
   EXPECT_EQ(direct.metadata, png.text);  // every key and value, in order
   const auto bad = s.client().Get("/api/figure?index=2&width=1200&dpi=0");
