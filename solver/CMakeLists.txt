@@ -3,6 +3,10 @@ add_library(ovaldem_solver
   particles.cpp
   contact_law.cpp
   neighbor_list.cpp
+  pair_forces.cpp
+  spatial_order.cpp
+  thread_pool.cpp
+  leapfrog.cpp
   world.cpp
   stability.cpp
   scenes.cpp
@@ -19,3 +23,10 @@ target_link_libraries(ovaldem_solver PUBLIC Eigen3::Eigen)
 target_compile_definitions(ovaldem_solver PUBLIC OVALDEM_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
 target_link_libraries(ovaldem_solver PUBLIC Threads::Threads)
+# The step's batched passes vectorise under `#pragma omp simd` (no OpenMP
+# runtime: -fopenmp-simd only honours the pragma). For that, square roots
+# need not set errno and floating-point operations are taken not to trap
+# (nothing here reads errno or the FP environment): both let the compiler
+# evaluate the arms of a select unconditionally; neither changes a result
+# (no reassociation, no contraction).
+target_compile_options(ovaldem_solver PRIVATE -fopenmp-simd -fno-math-errno -fno-trapping-math)

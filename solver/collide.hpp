@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ovaldem {
 
@@ -93,41 +94,36 @@ struct GapLocal {
   double sb, sb1, rho_b, inv_sb;
 };
 
-// 1/sqrt(q) from a guess y of it, by the series (1 - e)^(-1/2) = 1 + e/2 +
-// 3e^2/8 + O(e^3), e = 1 - q y^2, when the guess is within 1e-5 (truncation
-// below 4e-16); else directly. A tracked contact's guess is last step's value.
-inline double rsqrt_near(double q, double y) {
-  const double e = 1.0 - q * y * y;
-  if (std::abs(e) > 1e-5) return 1.0 / std::sqrt(q);
-  return y * (1.0 + e * (0.5 + 0.375 * e));
-}
-
-// 1/x from a guess z of it: 1/(1 - e) = 1 + e + e^2 + O(e^3), e = 1 - x z.
-inline double reciprocal_near(double x, double z) {
-  const double e = 1.0 - x * z;
-  if (std::abs(e) > 1e-5) return 1.0 / x;
-  return z * (1.0 + e * (1.0 + e));
-}
-
-// guess_a, guess_b: 1/s of each ellipse at a nearby direction (0: none).
-inline GapLocal gap_local(double dx, double dy, const EllipsePose& a, const EllipsePose& b,
-                          double ux, double uy, double guess_a = 0.0, double guess_b = 0.0) {
+// The quadratic forms of both ellipses along u and t: q = u^T M u,
+// p = u^T M t, r = t^T M t = trace(M) - q.
+struct SupportForms {
+  double qa, qb, pa, pb, ra, rb;
+};
+inline SupportForms support_forms(const EllipsePose& a, const EllipsePose& b, double ux, double uy) {
   const double xx = ux * ux, yy = uy * uy, xy = ux * uy, xmy = xx - yy;
-  const double qa = a.m11 * xx + 2.0 * a.m12 * xy + a.m22 * yy;
-  const double qb = b.m11 * xx + 2.0 * b.m12 * xy + b.m22 * yy;
-  const double pa = (a.m22 - a.m11) * xy + a.m12 * xmy;
-  const double pb = (b.m22 - b.m11) * xy + b.m12 * xmy;
-  const double ra = a.m11 + a.m22 - qa, rb = b.m11 + b.m22 - qb;
+  SupportForms f;
+  f.qa = a.m11 * xx + 2.0 * a.m12 * xy + a.m22 * yy;
+  f.qb = b.m11 * xx + 2.0 * b.m12 * xy + b.m22 * yy;
+  f.pa = (a.m22 - a.m11) * xy + a.m12 * xmy;
+  f.pb = (b.m22 - b.m11) * xy + b.m12 * xmy;
+  f.ra = a.m11 + a.m22 - f.qa;
+  f.rb = b.m11 + b.m22 - f.qb;
+  return f;
+}
+
+// The gap and its derivatives from the forms and the reciprocal support
+// half-widths inv_a = 1/sqrt(qa), inv_b = 1/sqrt(qb).
+inline GapLocal gap_local(double dx, double dy, const SupportForms& f, double ux, double uy,
+                          double inv_a, double inv_b) {
   GapLocal L;
-  const double inv_a = rsqrt_near(qa, guess_a), inv_b = rsqrt_near(qb, guess_b);
   L.inv_sa = inv_a;
   L.inv_sb = inv_b;
-  L.sa = qa * inv_a;
-  L.sb = qb * inv_b;
-  L.sa1 = pa * inv_a;
-  L.sb1 = pb * inv_b;
-  const double sa2 = (ra - qa - L.sa1 * L.sa1) * inv_a;
-  const double sb2 = (rb - qb - L.sb1 * L.sb1) * inv_b;
+  L.sa = f.qa * inv_a;
+  L.sb = f.qb * inv_b;
+  L.sa1 = f.pa * inv_a;
+  L.sb1 = f.pb * inv_b;
+  const double sa2 = (f.ra - f.qa - L.sa1 * L.sa1) * inv_a;
+  const double sb2 = (f.rb - f.qb - L.sb1 * L.sb1) * inv_b;
   L.rho_a = L.sa + sa2;
   L.rho_b = L.sb + sb2;
   const double dn = dx * ux + dy * uy, dt = dy * ux - dx * uy;
@@ -136,6 +132,21 @@ inline GapLocal gap_local(double dx, double dy, const EllipsePose& a, const Elli
   L.g2 = -dn - sa2 - sb2;
   return L;
 }
+
+// Exactly, the reciprocals from square roots.
+inline GapLocal gap_local(double dx, double dy, const EllipsePose& a, const EllipsePose& b,
+                          double ux, double uy) {
+  const SupportForms f = support_forms(a, b, ux, uy);
+  return gap_local(dx, dy, f, ux, uy, 1.0 / std::sqrt(f.qa), 1.0 / std::sqrt(f.qb));
+}
+
+// A tracked contact refines last step's reciprocals instead of taking roots
+// and quotients: with e = 1 - q y^2 for y ~ 1/sqrt(q), and e = 1 - x z for
+// z ~ 1/x, the series (1 - e)^(-1/2) = 1 + e/2 + 3e^2/8 and 1/(1 - e) =
+// 1 + e + e^2 are exact to below 4e-16 while |e| < kNearLimit.
+constexpr double kNearLimit = 1e-5;
+inline double rsqrt_series(double y, double e) { return y * (1.0 + e * (0.5 + 0.375 * e)); }
+inline double reciprocal_series(double z, double e) { return z * (1.0 + e * (1.0 + e)); }
 
 inline double gap(double dx, double dy, const EllipsePose& a, const EllipsePose& b, double ux,
                   double uy) {
@@ -153,7 +164,8 @@ constexpr double kFinalStep = 1e-4;
 // normal by it, take the gap as the quadratic model's maximum g + g1 step/2,
 // and move the support points A (of a, normal u) and A' (of b, normal -u)
 // along t by their radii of curvature times the step. Contact point: midway
-// between A and A'.
+// between A and A'. Returns whether they touch; g is written either way (no
+// branch, for the vectorised tracking) and means something only then.
 inline bool finish(double dx, double dy, const GapLocal& L, double ux, double uy, double step,
                    double inv_g2, ContactWarmStart& w, ContactGeometry& g) {
   const double tx = -uy, ty = ux;
@@ -161,7 +173,6 @@ inline bool finish(double dx, double dy, const GapLocal& L, double ux, double uy
   const double nx = c * ux + step * tx, ny = c * uy + step * ty;
   w = {nx, ny, L.inv_sa, L.inv_sb, inv_g2};
   const double gmax = L.g + 0.5 * L.g1 * step;
-  if (gmax > 0.0) return false;
   // A = s_a u + (s_a' + step rho_a) t;  A' = d - s_b u - (s_b' + step rho_b) t.
   const double mid_u = 0.5 * (L.sa - L.sb);
   const double mid_t = 0.5 * (L.sa1 + step * L.rho_a - L.sb1 - step * L.rho_b);
@@ -172,10 +183,39 @@ inline bool finish(double dx, double dy, const GapLocal& L, double ux, double uy
   g.ay = 0.5 * dy + mid_u * uy + mid_t * ty;
   g.bx = g.ax - dx;
   g.by = g.ay - dy;
-  return true;
+  return gmax <= 0.0;
 }
 
 }  // namespace detail
+
+// The tracked step of collide_ellipse_ellipse on its own, for a pair that
+// touched last step: one Newton step from last step's normal w.(nx, ny), the
+// square roots and quotients refined from w's reciprocals (no root, no
+// division). Without branches, so that a loop over many tracked pairs
+// vectorises. Returns the gap at the new normal (<= 0: touching, with w_out
+// and g set), or NaN when one step cannot track the pair (the normal or a
+// support half-width changed too much since the last step, or there is no
+// last step): then it needs the full search, and w_out and g mean nothing.
+inline double track_ellipse_contact(double dx, double dy, const EllipsePose& a,
+                                    const EllipsePose& b, const ContactWarmStart& w,
+                                    ContactWarmStart& w_out, ContactGeometry& g) {
+  using namespace detail;
+  const SupportForms f = support_forms(a, b, w.nx, w.ny);
+  const double ea = 1.0 - f.qa * w.inv_sa * w.inv_sa;
+  const double eb = 1.0 - f.qb * w.inv_sb * w.inv_sb;
+  const GapLocal L =
+      gap_local(dx, dy, f, w.nx, w.ny, rsqrt_series(w.inv_sa, ea), rsqrt_series(w.inv_sb, eb));
+  const double eg = 1.0 - L.g2 * w.inv_g2;
+  const double inv_g2 = reciprocal_series(w.inv_g2, eg);
+  const double step = -L.g1 * inv_g2;
+  finish(dx, dy, L, w.nx, w.ny, step, inv_g2, w_out, g);
+  const double refined = std::max({std::abs(ea), std::abs(eb), std::abs(eg)});
+  // (Nested selects rather than &&: the loops of them vectorise.)
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  return refined < kNearLimit
+             ? (L.g2 < 0.0 ? (std::abs(step) < kFinalStep ? L.g + 0.5 * L.g1 * step : nan) : nan)
+             : nan;
+}
 
 // Two ellipses; (dx, dy) = centre of b minus centre of a. Paper Fig. 4(b):
 // the common-normal method. For a unit direction n let A be the point of
@@ -208,13 +248,12 @@ inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a,
   using namespace detail;
   double ux = w.nx, uy = w.ny;
   if (!fresh) {
-    const GapLocal L = gap_local(dx, dy, a, b, ux, uy, w.inv_sa, w.inv_sb);
-    if (L.g2 < 0.0) {
-      const double inv_g2 = reciprocal_near(L.g2, w.inv_g2);
-      const double step = -L.g1 * inv_g2;
-      if (std::abs(step) < kFinalStep) return finish(dx, dy, L, ux, uy, step, inv_g2, w, g);
+    ContactWarmStart tracked;
+    const double gap_tracked = track_ellipse_contact(dx, dy, a, b, w, tracked, g);
+    if (!std::isnan(gap_tracked)) {
+      w = tracked;
+      return gap_tracked <= 0.0;
     }
-    if (L.g > 0.0) return false;  // last step's normal still separates them
   }
   double& nx = w.nx;
   double& ny = w.ny;

@@ -49,17 +49,17 @@ struct ContactForce {
 inline ContactForce contact_force(const ContactLaw& law, double overlap,
                                   double approach_rate, double slip_rate,
                                   double dt, double& spring) {
+  // Written without branches, so that a loop over many contacts vectorises.
   double fn = law.kn * overlap + law.eta_n * approach_rate;
-  if (law.no_tension) fn = std::max(fn, 0.0);
-  spring += slip_rate * dt;
-  double ft = law.kt * spring + law.eta_t * slip_rate;
+  fn = law.no_tension ? std::max(fn, 0.0) : fn;
+  const double elongation = spring + slip_rate * dt;
+  const double trial = law.kt * elongation + law.eta_t * slip_rate;
   const double limit = law.cohesion + law.mu * std::max(fn, 0.0);
-  if (std::abs(ft) > limit) {
-    // Slider active: the force sits on the Coulomb limit and the spring is
-    // reset to carry exactly that force (Cundall & Strack 1979).
-    ft = std::copysign(limit, ft);
-    spring = ft * law.inv_kt;
-  }
+  // Slider active: the force sits on the Coulomb limit and the spring is
+  // reset to carry exactly that force (Cundall & Strack 1979).
+  const bool slides = std::abs(trial) > limit;
+  const double ft = slides ? std::copysign(limit, trial) : trial;
+  spring = slides ? ft * law.inv_kt : elongation;
   return {fn, ft};
 }
 

@@ -13,10 +13,16 @@ class World;
 // from the leapfrog half-step velocities.
 double kinetic_energy(const Particles& p);
 
+// The kinetic energy [J] of the motions that can change a packing:
+// translation, and the rotation of ovals. A disk spinning about its centre
+// moves nothing; without friction (a frictionless deposition) nothing acts
+// on its spin either, and it would keep a settled bed "moving" forever.
+double settling_energy(const Particles& p);
+
 // Mean number of particle-particle contacts per element, 2 C / N.
 double coordination_number(const World& world);
 
-// FNV-1a hash of the bits of positions, angles and velocities.
+// FNV-1a hash of the bits of positions, angles and velocities, by element id.
 std::uint64_t state_hash(const Particles& p);
 
 }  // namespace ovaldem

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solver/spatial_order.hpp"
+
 namespace ovaldem {
 
 namespace {
@@ -15,13 +17,26 @@ std::uint64_t pair_key(std::int32_t id_a, std::int32_t id_b) {
   return (lo << 32) | hi;
 }
 
-struct History {
-  std::uint64_t key;
-  double spring;
-  ContactWarmStart warm;
-};
-
 }  // namespace
+
+void ContactPairs::clear() {
+  i.clear();
+  j.clear();
+  shift.clear();
+  spring.clear();
+  warm.clear();
+  touching.clear();
+}
+
+void ContactPairs::push(std::int32_t a, std::int32_t b, double shift_ab, double spring_ab,
+                        const ContactWarmStart& warm_ab, bool touching_ab) {
+  i.push_back(a);
+  j.push_back(b);
+  shift.push_back(shift_ab);
+  spring.push_back(spring_ab);
+  warm.push_back(warm_ab);
+  touching.push_back(touching_ab ? 1 : 0);
+}
 
 NeighborList::NeighborList(double skin, double width) : skin_(skin), width_(width) {
   if (!(skin > 0.0)) throw std::invalid_argument("neighbour skin must be > 0 m");
@@ -30,25 +45,23 @@ NeighborList::NeighborList(double skin, double width) : skin_(skin), width_(widt
 
 bool NeighborList::stale(const Particles& p) const {
   if (x_built_.size() != p.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double dx = p.x[i] - x_built_[i];
-    const double dy = p.y[i] - y_built_[i];
-    if (dx * dx + dy * dy > limit2) return true;
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (moved_too_far(i, p.x[i], p.y[i])) return true;
   return false;
 }
 
-void NeighborList::rebuild(Particles& p) {
+void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
   ++rebuilds_;
   const std::size_t n = p.size();
 
   // History of the pairs that were touching, sorted by stable-id key.
-  std::vector<History> history;
-  history.reserve(pairs_.size());
-  for (const PairRecord& r : pairs_)
-    if (r.touching) history.push_back({pair_key(p.id[r.i], p.id[r.j]), r.spring, r.warm});
-  std::sort(history.begin(), history.end(),
+  history_.clear();
+  for (std::size_t k = 0; k < pairs_.size(); ++k)
+    if (pairs_.touching[k])
+      history_.push_back({pair_key(p.id[static_cast<std::size_t>(pairs_.i[k])],
+                                   p.id[static_cast<std::size_t>(pairs_.j[k])]),
+                          pairs_.spring[k], pairs_.warm[k]});
+  std::sort(history_.begin(), history_.end(),
             [](const History& a, const History& b) { return a.key < b.key; });
   pairs_.clear();
 
@@ -65,8 +78,6 @@ void NeighborList::rebuild(Particles& p) {
     a_max = std::max(a_max, p.semi_major[i]);
     y_min = std::min(y_min, p.y[i]);
     y_max = std::max(y_max, p.y[i]);
-    x_built_[i] = p.x[i];
-    y_built_[i] = p.y[i];
   }
   if (!std::isfinite(y_min) || !std::isfinite(y_max))
     throw std::runtime_error("numerical blow-up: a particle position is not finite");
@@ -82,67 +93,104 @@ void NeighborList::rebuild(Particles& p) {
         << " m): the periodic cell is too narrow for these elements";
     throw std::invalid_argument(msg.str());
   }
+  if (order) {
+    *order = morton_order(p, range);
+    apply_order(p, *order);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    x_built_[i] = p.x[i];
+    y_built_[i] = p.y[i];
+  }
   const double cell_w = width_ / ncx;
   const int ncy = static_cast<int>(std::floor((y_max - y_min) / range)) + 1;
   const std::size_t ncells = static_cast<std::size_t>(ncx) * static_cast<std::size_t>(ncy);
 
-  // Counting sort of particles into cells: deterministic order.
-  auto cell_of = [&](std::size_t i) {
+  // Counting sort of particles into cells: deterministic order. cell_items_
+  // holds the slots of each cell in increasing order, and element_start_
+  // (for now) each element's cell.
+  std::vector<std::int32_t>& cell_of = element_start_;
+  cell_of.resize(n);
+  cell_start_.assign(ncells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
     const int cx = std::min(ncx - 1, static_cast<int>(p.x[i] / cell_w));
     const int cy = std::min(ncy - 1, static_cast<int>((p.y[i] - y_min) / range));
-    return static_cast<std::size_t>(cy) * static_cast<std::size_t>(ncx) + static_cast<std::size_t>(cx);
-  };
-  cell_start_.assign(ncells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of(i) + 1];
+    cell_of[i] = cy * ncx + cx;
+    ++cell_start_[static_cast<std::size_t>(cell_of[i]) + 1];
+  }
   for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_items_.resize(n);
   {
     std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_items_[static_cast<std::size_t>(fill[cell_of(i)]++)] = static_cast<std::int32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      cell_items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of[i])]++)] =
+          static_cast<std::int32_t>(i);
   }
 
   auto consider = [&](std::int32_t a, std::int32_t b) {
     // Canonical order by stable id, so the stored normal keeps its sense.
-    if (p.id[a] > p.id[b]) std::swap(a, b);
-    double dx = p.x[b] - p.x[a];
+    if (p.id[static_cast<std::size_t>(a)] > p.id[static_cast<std::size_t>(b)]) std::swap(a, b);
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    double dx = p.x[ub] - p.x[ua];
     const double shift = -width_ * std::round(dx / width_);  // minimum image
     dx += shift;
-    const double dy = p.y[b] - p.y[a];
-    const double reach = p.semi_major[a] + p.semi_major[b] + skin_;
+    const double dy = p.y[ub] - p.y[ua];
+    const double reach = p.semi_major[ua] + p.semi_major[ub] + skin_;
     if (dx * dx + dy * dy >= reach * reach) return;
     const double len = std::sqrt(dx * dx + dy * dy);
-    PairRecord r{a, b, shift, 0.0, {len > 0.0 ? dx / len : 1.0, len > 0.0 ? dy / len : 0.0}, false};
-    const std::uint64_t key = pair_key(p.id[a], p.id[b]);
-    auto it = std::lower_bound(history.begin(), history.end(), key,
+    const ContactWarmStart line{len > 0.0 ? dx / len : 1.0, len > 0.0 ? dy / len : 0.0};
+    const std::uint64_t key = pair_key(p.id[ua], p.id[ub]);
+    auto it = std::lower_bound(history_.begin(), history_.end(), key,
                                [](const History& h, std::uint64_t k) { return h.key < k; });
-    if (it != history.end() && it->key == key) {
-      r.spring = it->spring;
-      r.warm = it->warm;
-      r.touching = true;
-    }
-    pairs_.push_back(r);
+    if (it != history_.end() && it->key == key) pairs_.push(a, b, shift, it->spring, it->warm, true);
+    else pairs_.push(a, b, shift, 0.0, line, false);
   };
 
-  // Half stencil: own cell, east, and the three cells above.
+  // Element by element in slot order, so that the pairs follow the elements:
+  // the later elements of its own cell, then all of the east cell and of
+  // the three cells above (a half stencil: every pair once).
   static constexpr int kStencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  for (int cy = 0; cy < ncy; ++cy) {
-    for (int cx = 0; cx < ncx; ++cx) {
-      const std::size_t c = static_cast<std::size_t>(cy * ncx + cx);
-      for (std::int32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
-        const std::int32_t a = cell_items_[static_cast<std::size_t>(s)];
-        for (std::int32_t t = s + 1; t < cell_start_[c + 1]; ++t)
-          consider(a, cell_items_[static_cast<std::size_t>(t)]);
-        for (const auto& d : kStencil) {
-          const int ny = cy + d[1];
-          if (ny >= ncy) continue;
-          const int nx = (cx + d[0] + ncx) % ncx;
-          const std::size_t o = static_cast<std::size_t>(ny * ncx + nx);
-          for (std::int32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t)
-            consider(a, cell_items_[static_cast<std::size_t>(t)]);
-        }
-      }
+  for (std::size_t a = 0; a < n; ++a) {
+    const int c = cell_of[a];
+    const int cx = c % ncx, cy = c / ncx;
+    const auto sa = static_cast<std::int32_t>(a);
+    for (std::int32_t t = cell_start_[static_cast<std::size_t>(c)]; t < cell_start_[static_cast<std::size_t>(c) + 1]; ++t) {
+      const std::int32_t b = cell_items_[static_cast<std::size_t>(t)];
+      if (b > sa) consider(sa, b);
+    }
+    for (const auto& d : kStencil) {
+      const int ny = cy + d[1];
+      if (ny >= ncy) continue;
+      const int nx = (cx + d[0] + ncx) % ncx;
+      const std::size_t o = static_cast<std::size_t>(ny * ncx + nx);
+      for (std::int32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t)
+        consider(sa, cell_items_[static_cast<std::size_t>(t)]);
     }
   }
+  index_elements(n);
+}
+
+void NeighborList::index_elements(std::size_t elements) {
+  element_start_.assign(elements + 1, 0);
+  const std::size_t m = pairs_.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    ++element_start_[static_cast<std::size_t>(pairs_.i[k]) + 1];
+    ++element_start_[static_cast<std::size_t>(pairs_.j[k]) + 1];
+  }
+  for (std::size_t e = 0; e < elements; ++e) element_start_[e + 1] += element_start_[e];
+  element_pairs_.resize(2 * m);
+  std::vector<std::int32_t> fill(element_start_.begin(), element_start_.end() - 1);
+  for (std::size_t k = 0; k < m; ++k) {
+    const auto sk = static_cast<std::int32_t>(2 * k);
+    element_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_.i[k])]++)] = sk;
+    element_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_.j[k])]++)] = sk + 1;
+  }
+}
+
+std::size_t NeighborList::bytes() const {
+  auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return cap(pairs_.i) + cap(pairs_.j) + cap(pairs_.shift) + cap(pairs_.spring) + cap(pairs_.warm) +
+         cap(pairs_.touching) + cap(x_built_) + cap(y_built_) + cap(element_start_) +
+         cap(element_pairs_) + cap(cell_start_) + cap(cell_items_) + cap(history_);
 }
 
 }  // namespace ovaldem

@@ -42,13 +42,12 @@ void Particles::refresh_orientation(std::size_t i) {
 }
 
 void Particles::set_pose(std::size_t i, double c, double s) {
-  const double a2 = semi_major[i] * semi_major[i];
-  const double b2 = semi_minor[i] * semi_minor[i];
+  const ShapeMatrix m = shape_matrix(semi_major[i] * semi_major[i], semi_minor[i] * semi_minor[i], c, s);
   cos_t[i] = c;
   sin_t[i] = s;
-  m11[i] = a2 * c * c + b2 * s * s;
-  m22[i] = a2 * s * s + b2 * c * c;
-  m12[i] = (a2 - b2) * c * s;
+  m11[i] = m.m11;
+  m12[i] = m.m12;
+  m22[i] = m.m22;
 }
 
 bool Particles::all_disks() const {

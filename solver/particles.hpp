@@ -17,6 +17,15 @@ namespace ovaldem {
 
 enum Layer : std::uint8_t { kFree = 0, kBottomLayer = 1, kTopLayer = 2 };
 
+// The shape matrix M = R diag(a^2, b^2) R^T of an ellipse whose long axis
+// points along the unit vector (c, s).
+struct ShapeMatrix {
+  double m11, m12, m22;
+};
+inline ShapeMatrix shape_matrix(double a2, double b2, double c, double s) {
+  return {a2 * c * c + b2 * s * s, (a2 - b2) * c * s, a2 * s * s + b2 * c * c};
+}
+
 struct Particles {
   // Stable identity: contact history is keyed by it, never by array slot.
   std::vector<std::int32_t> id;
@@ -50,6 +59,13 @@ struct Particles {
 
   std::size_t size() const { return x.size(); }
 
+  // Calls f(array) for every per-element array, in declaration order: the
+  // one list that state files and the spatial reordering go through.
+  template <class F>
+  void for_each_array(F&& f) { visit_arrays(*this, f); }
+  template <class F>
+  void for_each_array(F&& f) const { visit_arrays(*this, f); }
+
   // Append an ellipse with semi-axes a >= b (a == b: a disk) of density rho
   // [kg/m^3] and out-of-plane thickness [m]. Returns its index.
   std::size_t add(double x, double y, double theta, double a, double b,
@@ -64,6 +80,15 @@ struct Particles {
   // True when every element is a disk: the solver then runs its closed-form
   // disk kernels only.
   bool all_disks() const;
+
+ private:
+  template <class Self, class F>
+  static void visit_arrays(Self& p, F& f) {
+    f(p.id); f(p.x); f(p.y); f(p.theta); f(p.image); f(p.vx); f(p.vy); f(p.omega);
+    f(p.fx); f(p.fy); f(p.torque); f(p.mass); f(p.inertia); f(p.inv_mass); f(p.inv_inertia);
+    f(p.layer); f(p.semi_major); f(p.semi_minor); f(p.cos_t); f(p.sin_t); f(p.m11); f(p.m12);
+    f(p.m22);
+  }
 };
 
 }  // namespace ovaldem

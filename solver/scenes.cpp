@@ -1,6 +1,7 @@
 #include "solver/scenes.hpp"
 
 #include <cmath>
+#include <utility>
 #include <numbers>
 #include <stdexcept>
 
@@ -44,16 +45,21 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
 }
 
 long settle(World& world, double ke_per_element, long max_steps,
-            const std::function<void(double)>& progress) {
+            const std::function<void(double)>& progress, double damping, long* damped_steps) {
   const double threshold = ke_per_element * static_cast<double>(world.particles().size());
-  long steps = 0;
+  long steps = 0, damped = 0;
   while (steps < max_steps) {
     const long chunk = std::min<long>(1000, max_steps - steps);
     world.run(chunk);
     steps += chunk;
+    if (world.damping() > 0.0) damped += chunk;
     if (progress) progress(static_cast<double>(steps) / static_cast<double>(max_steps));
-    if (steps >= 20000 && kinetic_energy(world.particles()) < threshold) break;
+    const double moving = settling_energy(std::as_const(world).particles());
+    if (steps >= 20000 && moving < threshold) break;
+    if (damping > 0.0 && moving < 100.0 * threshold) world.set_damping(damping);
   }
+  world.set_damping(0.0);
+  if (damped_steps) *damped_steps = damped;
   return steps;
 }
 

@@ -27,11 +27,15 @@ struct AssemblySpec {
 // ready to fall freely under gravity into the periodic cell.
 World make_free_fall(const WorldParams& params, const AssemblySpec& spec);
 
-// Steps `world` until its kinetic energy per element falls below
-// ke_per_element [J] (checked every 1000 steps, after at least 20,000) or
-// max_steps pass. Returns the steps taken; `progress` gets the fraction of
-// max_steps done.
+// Steps `world` until its settling energy (measures.hpp) per element falls
+// below ke_per_element [J] (checked every 1000 steps, after at least
+// 20,000) or max_steps pass. Once the bed has landed (settling energy below
+// 100 times the criterion), `damping` [1/s] damps the velocities until it
+// returns (World::set_damping; it leaves the world undamped). Returns the
+// steps taken and, in *damped_steps, how many of them were damped.
+// `progress` gets the fraction of max_steps done.
 long settle(World& world, double ke_per_element, long max_steps,
-            const std::function<void(double)>& progress = {});
+            const std::function<void(double)>& progress = {}, double damping = 0.0,
+            long* damped_steps = nullptr);
 
 }  // namespace ovaldem

@@ -54,7 +54,8 @@ ShearTest::ShearTest(World& world, const ShearParams& params)
   s_.height = world.top().y - world.bottom().y;
   const Particles& p = world.particles();
   double d_sum = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t id = 0; id < p.size(); ++id) {
+    const std::size_t i = world.slot_of(static_cast<std::int32_t>(id));
     s_.x0.push_back(p.x[i] + p.image[i] * world.params().width);
     s_.y0.push_back(p.y[i]);
     s_.theta0.push_back(p.theta[i]);

@@ -47,7 +47,7 @@ struct ShearState {
   double path = 0.0;             // strain path travelled
   double height = 0.0;           // between the plates [m]
   double d_mean = 0.0;           // mean equivalent diameter [m]
-  std::vector<double> x0, y0, theta0;  // reference: start of shear (x unwrapped)
+  std::vector<double> x0, y0, theta0;  // reference: start of shear (x unwrapped), by element id
 };
 
 class ShearTest {

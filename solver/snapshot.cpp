@@ -20,14 +20,17 @@ Snapshot make_snapshot(const World& world, const ShearState* reference, const st
   const double area = w * world.params().thickness;
   s.tau = -world.top().boundary_fx() / area;
   s.sigma_v = world.top().boundary_fy() / area;
+  // Per element in the order of the stable ids, wherever they are stored.
   const std::size_t n = p.size();
-  s.coordination.assign(n, 0);
-  for (const PairRecord& r : world.neighbors().pairs())
-    if (r.touching) {
-      ++s.coordination[static_cast<std::size_t>(r.i)];
-      ++s.coordination[static_cast<std::size_t>(r.j)];
+  std::vector<int> contacts(n, 0);
+  const ContactPairs& pairs = world.neighbors().pairs();
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (pairs.touching[k]) {
+      ++contacts[static_cast<std::size_t>(pairs.i[k])];
+      ++contacts[static_cast<std::size_t>(pairs.j[k])];
     }
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t id = 0; id < n; ++id) {
+    const std::size_t i = world.slot_of(static_cast<std::int32_t>(id));
     const double x = p.x[i] - w * std::floor(p.x[i] / w);
     s.x.push_back(x);
     s.y.push_back(p.y[i]);
@@ -36,10 +39,11 @@ Snapshot make_snapshot(const World& world, const ShearState* reference, const st
     s.b.push_back(p.semi_minor[i]);
     s.speed.push_back(std::hypot(p.vx[i], p.vy[i]));
     s.layer.push_back(p.layer[i]);
+    s.coordination.push_back(contacts[i]);
     if (reference) {
-      s.ux.push_back(p.x[i] + p.image[i] * w - reference->x0[i]);
-      s.uy.push_back(p.y[i] - reference->y0[i]);
-      s.rotation.push_back(p.theta[i] - reference->theta0[i]);
+      s.ux.push_back(p.x[i] + p.image[i] * w - reference->x0[id]);
+      s.uy.push_back(p.y[i] - reference->y0[id]);
+      s.rotation.push_back(p.theta[i] - reference->theta0[id]);
     } else {
       s.ux.push_back(0.0);
       s.uy.push_back(0.0);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,6 +27,8 @@ void check(const PreparationParams& p) {
           "deposition_friction_deg", p.deposition_friction_deg, "must lie in [0, 90) degrees");
   require(p.settled_ke_per_element > 0.0, "settled_ke_per_element", p.settled_ke_per_element, "must be > 0 J");
   require(p.max_time > 0.0, "max_time", p.max_time, "must be > 0 s");
+  require(p.settling_damping >= 0.0 && std::isfinite(p.settling_damping), "settling_damping",
+          p.settling_damping, "must be a finite rate >= 0 1/s");
   require(p.sigma_v0 > 0.0, "sigma_v0", p.sigma_v0, "must be > 0 Pa");
   require(p.stress_tolerance > 0.0 && p.stress_tolerance < 1.0, "stress_tolerance",
           p.stress_tolerance, "must lie in (0, 1)");
@@ -53,13 +56,18 @@ Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep
   deposit.contact.friction_deg = prep.deposition_friction_deg;
   World world = make_free_fall(deposit, prep.assembly);
   const double threshold = prep.settled_ke_per_element * static_cast<double>(prep.assembly.count);
-  const long fall_steps = settle(world, prep.settled_ke_per_element, max_steps, [&](double f) {
-    if (progress) progress(world, "free fall", f);
-  });
-  if (kinetic_energy(world.particles()) >= threshold) {
+  long damped_steps = 0;
+  const long fall_steps = settle(
+      world, prep.settled_ke_per_element, max_steps,
+      [&](double f) {
+        if (progress) progress(world, "free fall", f);
+      },
+      prep.settling_damping, &damped_steps);
+  const double moving = settling_energy(std::as_const(world).particles());
+  if (moving >= threshold) {
     std::ostringstream msg;
-    msg << "free fall did not settle within " << prep.max_time << " s (kinetic energy "
-        << kinetic_energy(world.particles()) << " J); raise preparation.max_time";
+    msg << "free fall did not settle within " << prep.max_time << " s (kinetic energy " << moving
+        << " J); raise preparation.max_time";
     throw std::runtime_error(msg.str());
   }
 
@@ -85,7 +93,7 @@ Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep
     ++steps;
     const double error = std::abs(plate_stress(world, plate) / prep.sigma_v0 - 1.0);
     within = error < prep.stress_tolerance ? within + 1 : 0;
-    if (within == 10000 && kinetic_energy(world.particles()) > threshold) within = 0;
+    if (within == 10000 && kinetic_energy(std::as_const(world).particles()) > threshold) within = 0;
     if (progress && steps % 1000 == 0) progress(world, "compression", static_cast<double>(steps) / max_steps);
     if (steps >= max_steps) {
       std::ostringstream msg;
@@ -97,7 +105,7 @@ Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep
   }
   const double phi = specimen_packing_fraction(world);
   const double height = world.top().y - world.bottom().y;
-  return Specimen{std::move(world), phi, (1.0 - phi) / phi, height, fall_steps, steps};
+  return Specimen{std::move(world), phi, (1.0 - phi) / phi, height, fall_steps, steps, damped_steps};
 }
 
 }  // namespace ovaldem

@@ -18,7 +18,11 @@ namespace ovaldem {
 struct PreparationParams {
   AssemblySpec assembly;
   double deposition_friction_deg = 27.0;  // the dense/loose knob [deg]
-  double settled_ke_per_element = 1e-8;   // settling criterion [J]
+  double settled_ke_per_element = 1e-8;   // settling criterion: settling_energy per element [J]
+  // Viscous damping [1/s] once the fallen bed has landed (scenes.hpp:
+  // settle), off again before compression; 0: none. A numerical aid for
+  // depositions that would oscillate for seconds (frictionless grains).
+  double settling_damping = 0.0;
   double max_time = 2.0;                  // per stage, simulated [s]
 
   double sigma_v0 = 0.06 * 98066.5;       // target vertical stress [Pa]
@@ -37,6 +41,7 @@ struct Specimen {
   double void_ratio;        // (1 - packing) / packing
   double height;            // between the plates [m]
   long deposition_steps, compression_steps;
+  long damped_steps;        // of the deposition steps, those with settling damping
 };
 
 // Validates, then runs free fall, settling and compression. Throws

@@ -87,12 +87,29 @@ void visit_plate_scalars(Visitor& v, PlateT& p) {
   v(p.servo_gain); v(p.max_speed); v(p.fx); v(p.fy); v(p.contacts); v(p.layer_fx); v(p.layer_fy);
 }
 
-// Every array of Particles, in declaration order.
-template <class Visitor, class ParticlesT>
-void visit_particles(Visitor& v, ParticlesT& p) {
-  v(p.id); v(p.x); v(p.y); v(p.theta); v(p.image); v(p.vx); v(p.vy); v(p.omega);
-  v(p.fx); v(p.fy); v(p.torque); v(p.mass); v(p.inertia); v(p.inv_mass); v(p.inv_inertia);
-  v(p.layer); v(p.semi_major); v(p.semi_minor); v(p.cos_t); v(p.sin_t); v(p.m11); v(p.m12); v(p.m22);
+// A pair as format version 1 lays it out: the in-memory record of the first
+// solver (72 bytes; the 7 bytes of padding written as zeros).
+struct PairRecordV1 {
+  std::int32_t i, j;
+  double shift, spring;
+  ContactWarmStart warm;
+  std::uint8_t touching;
+  std::uint8_t padding[7];
+};
+static_assert(sizeof(PairRecordV1) == 72);
+
+std::vector<PairRecordV1> pair_records(const ContactPairs& pairs) {
+  std::vector<PairRecordV1> records(pairs.size());  // value-initialised: padding zero
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    PairRecordV1& r = records[k];
+    r.i = pairs.i[k];
+    r.j = pairs.j[k];
+    r.shift = pairs.shift[k];
+    r.spring = pairs.spring[k];
+    r.warm = pairs.warm[k];
+    r.touching = static_cast<std::uint8_t>(pairs.touching[k]);
+  }
+  return records;
 }
 
 // The shear test's progress: scalars, then the reference arrays.
@@ -113,7 +130,7 @@ class StateCodec {
     out.value(world.steps_);
     out.value<std::uint64_t>(world.p_.size());
     auto arrays = [&](const auto& a) { out.array(a); };
-    visit_particles(arrays, world.p_);
+    world.p_.for_each_array(arrays);
     for (const Plate* plate : {&world.bottom_, &world.top_}) {
       visit_plate_scalars(scalar, *plate);
       out.array(plate->spring);
@@ -125,7 +142,7 @@ class StateCodec {
     out.value(n.rebuilds_);
     out.array(n.x_built_);
     out.array(n.y_built_);
-    out.array(n.pairs_);
+    out.array(pair_records(n.pairs_));
   }
 
   static World read(Reader& in) {
@@ -137,7 +154,7 @@ class StateCodec {
     const std::uint64_t n = in.count();
     Particles p;
     auto arrays = [&](auto& a) { a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
-    visit_particles(arrays, p);
+    p.for_each_array(arrays);
     World world(params, std::move(p));
     world.time_ = time;
     world.steps_ = steps;
@@ -152,10 +169,12 @@ class StateCodec {
     list.rebuilds_ = in.value<long>();
     list.x_built_ = in.array<double>();
     list.y_built_ = in.array<double>(list.x_built_.size());
-    list.pairs_ = in.array<PairRecord>();
-    for (const PairRecord& r : list.pairs_)
+    for (const PairRecordV1& r : in.array<PairRecordV1>()) {
       if (r.i < 0 || r.j < 0 || static_cast<std::uint64_t>(r.i) >= n || static_cast<std::uint64_t>(r.j) >= n)
         in.fail("contact list names an element that does not exist");
+      list.pairs_.push(r.i, r.j, r.shift, r.spring, r.warm, r.touching != 0);
+    }
+    list.index_elements(n);
     return world;
   }
 };

@@ -6,32 +6,20 @@
 #include <stdexcept>
 
 #include "solver/collide.hpp"
+#include "solver/contact_kinematics.hpp"
+#include "solver/leapfrog.hpp"
+#include "solver/spatial_order.hpp"
 #include "solver/stability.hpp"
 
 namespace ovaldem {
 
 namespace {
 
-// Relative velocity of body 2 with respect to body 1 at the contact point,
-// resolved along the normal (as an approach rate) and the tangent t = perp(n).
-struct ContactKinematics {
-  double approach_rate, slip_rate;
-};
+// Neighbour-list rebuilds between two spatial re-sorts of the elements.
+constexpr long kReorderEvery = 8;
 
-inline ContactKinematics kinematics(const ContactGeometry& g, double v1x, double v1y,
-                                    double w1, double v2x, double v2y, double w2) {
-  // v + omega x r, with omega x r = omega * (-r_y, r_x) in 2D.
-  const double rx = (v2x - w2 * g.by) - (v1x - w1 * g.ay);
-  const double ry = (v2y + w2 * g.bx) - (v1y + w1 * g.ax);
-  return {-(rx * g.nx + ry * g.ny), -rx * g.ny + ry * g.nx};
-}
-
-// Force on body 1 from the law's magnitudes: -Fn n + Ft t.
-struct Force2 {
-  double x, y;
-};
-inline Force2 force_on_first(const ContactGeometry& g, const ContactForce& f) {
-  return {-f.normal * g.nx - f.tangential * g.ny, -f.normal * g.ny + f.tangential * g.nx};
+int blocks_of(std::size_t count, std::size_t block) {
+  return static_cast<int>((count + block - 1) / block);
 }
 
 [[noreturn]] void overlap_blowup(double overlap, double limit, std::int32_t a, std::int32_t b) {
@@ -40,31 +28,6 @@ inline Force2 force_on_first(const ContactGeometry& g, const ContactForce& f) {
       << " exceeds the limit " << limit << " m (check dt, stiffness and loading rate)";
   throw NumericalBlowup(msg.str());
 }
-
-// Narrow phase for disk pairs: the exact closed form.
-struct DiskPairs {
-  static bool collide(const Particles& p, std::size_t i, std::size_t j, double dx, double dy,
-                      PairRecord&, ContactGeometry& g) {
-    return collide_disk_disk(dx, dy, p.semi_major[i], p.semi_major[j], g);
-  }
-};
-
-// Narrow phase for assemblies with ovals: the paper's two steps (section 2).
-// Auxiliary circles first; the exact ellipse test only for pairs whose
-// auxiliary circles touch. Disk pairs keep the closed form.
-struct EllipsePairs {
-  static bool collide(const Particles& p, std::size_t i, std::size_t j, double dx, double dy,
-                      PairRecord& r, ContactGeometry& g) {
-    const double ai = p.semi_major[i], aj = p.semi_major[j];
-    const bool disk_i = ai == p.semi_minor[i], disk_j = aj == p.semi_minor[j];
-    if (disk_i && disk_j) return collide_disk_disk(dx, dy, ai, aj, g);
-    const double reach = ai + aj;
-    if (dx * dx + dy * dy >= reach * reach) return false;  // auxiliary circles apart
-    const EllipsePose pi{p.m11[i], p.m12[i], p.m22[i], p.cos_t[i], p.sin_t[i]};
-    const EllipsePose pj{p.m11[j], p.m12[j], p.m22[j], p.cos_t[j], p.sin_t[j]};
-    return collide_ellipse_ellipse(dx, dy, pi, pj, r.warm, !r.touching, g);
-  }
-};
 
 }  // namespace
 
@@ -100,6 +63,32 @@ World::World(const WorldParams& params, Particles particles)
     plate->spring.assign(p_.size(), 0.0);
     plate->touching.assign(p_.size(), 0);
   }
+  index_ids();
+  scratch_.resize(1);
+}
+
+void World::index_ids() {
+  const std::size_t n = p_.size();
+  slot_of_id_.assign(n, -1);
+  for (std::size_t s = 0; s < n; ++s) {
+    const std::int32_t id = p_.id[s];
+    if (id < 0 || static_cast<std::size_t>(id) >= n || slot_of_id_[static_cast<std::size_t>(id)] != -1)
+      throw std::invalid_argument("element ids must be 0 .. N-1, each once");
+    slot_of_id_[static_cast<std::size_t>(id)] = static_cast<std::int32_t>(s);
+  }
+}
+
+void World::set_threads(int threads) {
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
+  if (threads == pool_.threads()) return;
+  pool_ = ThreadPoolHandle(threads);
+  scratch_.resize(static_cast<std::size_t>(threads));
+}
+
+void World::set_damping(double per_second) {
+  if (!(per_second >= 0.0) || !std::isfinite(per_second))
+    throw std::invalid_argument("damping must be a finite rate >= 0 1/s");
+  damping_ = per_second;
 }
 
 void World::set_contact(const ContactParams& contact) {
@@ -116,158 +105,196 @@ void World::set_contact(const ContactParams& contact) {
 
 void World::step() {
   // Broad phase.
-  if (neighbors_.stale(p_)) neighbors_.rebuild(p_);
+  if (rebuild_due_ || (edited_ && neighbors_.stale(p_))) rebuild_neighbors();
+  edited_ = false;
+  // The Love-Weber volume at the positions the forces are taken at.
+  const double volume =
+      stress_requested_ ? params_.width * stress_height() * params_.thickness : 0.0;
 
-  std::fill(p_.fx.begin(), p_.fx.end(), 0.0);
-  std::fill(p_.fy.begin(), p_.fy.end(), 0.0);
-  std::fill(p_.torque.begin(), p_.torque.end(), 0.0);
+  pair_phase();     // narrow phase and contact forces, per pair
+  element_phase();  // per element: pair forces, plates, integration
 
-  // Narrow phase and contact forces.
-  if (disks_only_) pair_forces<DiskPairs>();
-  else pair_forces<EllipsePairs>();
-
-  // Plates.
-  if (bottom_.active) plate_forces(bottom_, -1);
-  if (top_.active) plate_forces(top_, +1);
   if (stress_requested_) {
-    const double volume = params_.width * stress_height() * params_.thickness;
     const auto& s = stress_sum_;
     stress_ = {-s[0] / volume, -s[1] / volume, -0.5 * (s[2] + s[3]) / volume};
     stress_requested_ = false;
   }
-
-  integrate();
   if (bottom_.active) drive_plate(bottom_, -1);
   if (top_.active) drive_plate(top_, +1);
   time_ += params_.dt;
   ++steps_;
 }
 
-template <class Narrow>
-void World::pair_forces() {
-  const double dt = params_.dt;
-  const bool stress = stress_requested_;
-  double sxx = 0.0, syy = 0.0, sxy = 0.0, syx = 0.0;  // sum of F (x) branch
-  for (PairRecord& r : neighbors_.pairs()) {
-    const auto i = static_cast<std::size_t>(r.i);
-    const auto j = static_cast<std::size_t>(r.j);
-    const double dx = p_.x[j] + r.shift - p_.x[i];
-    const double dy = p_.y[j] - p_.y[i];
-    ContactGeometry g;
-    if (!Narrow::collide(p_, i, j, dx, dy, r, g)) {
-      r.touching = false;  // contact opened: its history is dropped
-      r.spring = 0.0;
-      continue;
+void World::rebuild_neighbors() {
+  std::vector<std::int32_t> order;
+  const bool reorder = neighbors_.rebuild_count() % kReorderEvery == 0;
+  neighbors_.rebuild(p_, reorder ? &order : nullptr);
+  if (reorder) {
+    for (Plate* plate : {&bottom_, &top_}) {
+      apply_order(plate->spring, order);
+      apply_order(plate->touching, order);
     }
-    if (g.overlap > overlap_limit_) overlap_blowup(g.overlap, overlap_limit_, p_.id[i], p_.id[j]);
-    if (!r.touching) r.spring = 0.0;  // a new contact starts unloaded
-    r.touching = true;
-    const ContactKinematics k =
-        kinematics(g, p_.vx[i], p_.vy[i], p_.omega[i], p_.vx[j], p_.vy[j], p_.omega[j]);
-    const ContactForce f = contact_force(law_, g.overlap, k.approach_rate, k.slip_rate, dt, r.spring);
-    const Force2 F = force_on_first(g, f);
-    p_.fx[i] += F.x;
-    p_.fy[i] += F.y;
-    p_.fx[j] -= F.x;
-    p_.fy[j] -= F.y;
-    p_.torque[i] += g.ax * F.y - g.ay * F.x;
-    p_.torque[j] -= g.bx * F.y - g.by * F.x;
-    if (stress && (p_.layer[i] == kFree || p_.layer[j] == kFree)) {
-      sxx += F.x * dx;
-      syy += F.y * dy;
-      sxy += F.x * dy;
-      syx += F.y * dx;
-    }
+    index_ids();
   }
-  if (stress) stress_sum_ = {sxx, syy, sxy, syx};
+  rebuild_due_ = false;
 }
 
-void World::plate_forces(Plate& plate, int side) {
-  const double dt = params_.dt;
-  double fx = 0.0, fy = 0.0;
-  int contacts = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    ContactGeometry g;
-    if (!collide_ellipse_line(p_.m12[i], p_.m22[i], plate.y - p_.y[i], side, g)) {
-      plate.touching[i] = 0;
-      plate.spring[i] = 0.0;
-      continue;
+void World::pair_phase() {
+  ContactPairs& pairs = neighbors_.pairs();
+  const std::size_t m = pairs.size();
+  pair_forces_.resize(2 * m);
+  pair_blocks_.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
+  const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, overlap_limit_, disks_only_,
+                         stress_requested_};
+  pool_->for_blocks(static_cast<int>(pair_blocks_.size()), [&](int b, int thread) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
+    pair_forces_block(job, begin, std::min(m, begin + kPairBlock),
+                      scratch_[static_cast<std::size_t>(thread)].pairs,
+                      pair_blocks_[static_cast<std::size_t>(b)]);
+  });
+  std::array<double, 4> sum{};
+  for (const PairBlockResult& r : pair_blocks_) {  // in block order
+    if (r.runaway >= 0) {
+      const auto k = static_cast<std::size_t>(r.runaway);
+      overlap_blowup(r.runaway_overlap, overlap_limit_, p_.id[static_cast<std::size_t>(pairs.i[k])],
+                     p_.id[static_cast<std::size_t>(pairs.j[k])]);
     }
-    if (g.overlap > overlap_limit_) overlap_blowup(g.overlap, overlap_limit_, p_.id[i], -1);
-    if (!plate.touching[i]) plate.spring[i] = 0.0;
-    plate.touching[i] = 1;
-    ++contacts;
-    const ContactKinematics k =
-        kinematics(g, p_.vx[i], p_.vy[i], p_.omega[i], plate.vx, plate.vy, 0.0);
-    const ContactForce f =
-        contact_force(wall_law_, g.overlap, k.approach_rate, k.slip_rate, dt, plate.spring[i]);
-    const Force2 F = force_on_first(g, f);
-    p_.fx[i] += F.x;
-    p_.fy[i] += F.y;
-    p_.torque[i] += g.ax * F.y - g.ay * F.x;
-    fx -= F.x;
-    fy -= F.y;
-    if (stress_requested_ && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
-      stress_sum_[0] += F.x * g.ax;
-      stress_sum_[1] += F.y * g.ay;
-      stress_sum_[2] += F.x * g.ay;
-      stress_sum_[3] += F.y * g.ax;
-    }
+    for (std::size_t c = 0; c < 4; ++c) sum[c] += r.stress[c];
   }
-  plate.fx = fx;
-  plate.fy = fy;
-  plate.contacts = contacts;
+  stress_sum_ = sum;
 }
 
-void World::integrate() {
-  // Leapfrog (central differences): v(t+dt/2) = v(t-dt/2) + a(t) dt,
-  // x(t+dt) = x(t) + v(t+dt/2) dt.
-  const double dt = params_.dt;
-  const double gx = params_.gravity_x, gy = params_.gravity_y;
-  double checksum = 0.0;
-  bottom_.layer_fx = bottom_.layer_fy = top_.layer_fx = top_.layer_fy = 0.0;
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (p_.layer[i] != kFree) {  // glued: moves with its plate, never turns
-      Plate& plate = p_.layer[i] == kTopLayer ? top_ : bottom_;
-      plate.layer_fx += p_.fx[i];
-      plate.layer_fy += p_.fy[i];
-      p_.vx[i] = plate.vx;
-      p_.vy[i] = plate.vy;
-      p_.omega[i] = 0.0;
-      p_.x[i] += plate.vx * dt;
-      p_.y[i] += plate.vy * dt;
-      continue;
+void World::element_phase() {
+  const std::size_t n = p_.size();
+  element_blocks_.resize(static_cast<std::size_t>(blocks_of(n, kElementBlock)));
+  pool_->for_blocks(static_cast<int>(element_blocks_.size()), [&](int b, int thread) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kElementBlock;
+    element_block(begin, std::min(n, begin + kElementBlock), element_blocks_[static_cast<std::size_t>(b)],
+                  scratch_[static_cast<std::size_t>(thread)].elements);
+  });
+  // Sums over the blocks, in block order.
+  ElementBlockResult total{};
+  for (const ElementBlockResult& r : element_blocks_) {
+    if (r.runaway >= 0 && total.runaway < 0) {
+      total.runaway = r.runaway;
+      total.runaway_overlap = r.runaway_overlap;
     }
-    if (p_.inv_mass[i] > 0.0) {
-      p_.vx[i] += (p_.fx[i] * p_.inv_mass[i] + gx) * dt;
-      p_.vy[i] += (p_.fy[i] * p_.inv_mass[i] + gy) * dt;
+    for (int s = 0; s < 2; ++s) {
+      total.plate_fx[s] += r.plate_fx[s];
+      total.plate_fy[s] += r.plate_fy[s];
+      total.plate_contacts[s] += r.plate_contacts[s];
+      total.layer_fx[s] += r.layer_fx[s];
+      total.layer_fy[s] += r.layer_fy[s];
     }
-    p_.x[i] += p_.vx[i] * dt;
-    p_.y[i] += p_.vy[i] * dt;
-    p_.omega[i] += p_.torque[i] * p_.inv_inertia[i] * dt;
-    const double turn = p_.omega[i] * dt;
-    p_.theta[i] += turn;
-    if (!disks_only_ && p_.semi_major[i] != p_.semi_minor[i]) rotate_pose(i, turn);
-    checksum += p_.x[i] + p_.y[i] + p_.omega[i];
+    for (std::size_t c = 0; c < 4; ++c) total.stress[c] += r.stress[c];
+    total.checksum += r.checksum;
+    total.moved = total.moved || r.moved;
   }
-  if (!std::isfinite(checksum)) {
+  if (total.runaway >= 0)
+    overlap_blowup(total.runaway_overlap, overlap_limit_, p_.id[static_cast<std::size_t>(total.runaway)], -1);
+  Plate* plates[2] = {&bottom_, &top_};
+  for (int s = 0; s < 2; ++s) {
+    Plate& plate = *plates[s];
+    if (plate.active) {
+      plate.fx = total.plate_fx[s];
+      plate.fy = total.plate_fy[s];
+      plate.contacts = total.plate_contacts[s];
+    }
+    plate.layer_fx = total.layer_fx[s];
+    plate.layer_fy = total.layer_fy[s];
+  }
+  for (std::size_t c = 0; c < 4; ++c) stress_sum_[c] += total.stress[c];
+  if (!std::isfinite(total.checksum)) {
     std::ostringstream msg;
     msg << "numerical blow-up at step " << steps_ << ": a position or velocity is not finite";
     throw NumericalBlowup(msg.str());
   }
+  rebuild_due_ = total.moved;
 }
 
-void World::rotate_pose(std::size_t i, double turn) {
-  // Rotate (cos, sin) by the small angle `turn` (|turn| << 1e-2 rad at any
-  // stable dt) by its Taylor series, so no trigonometry runs per step; the
-  // truncation error is below turn^6 / 720.
-  const double t2 = turn * turn;
-  const double ct = 1.0 - t2 * (0.5 - t2 / 24.0);
-  const double st = turn * (1.0 - t2 * (1.0 / 6.0 - t2 / 120.0));
-  const double c = p_.cos_t[i] * ct - p_.sin_t[i] * st;
-  const double s = p_.sin_t[i] * ct + p_.cos_t[i] * st;
-  const double renorm = 1.5 - 0.5 * (c * c + s * s);  // one Newton step to |(c, s)| = 1
-  p_.set_pose(i, c * renorm, s * renorm);
+void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult& r,
+                          LeapfrogScratch& scratch) {
+  r = ElementBlockResult{};
+  const std::int32_t* start = neighbors_.element_start().data();
+  const std::int32_t* entries = neighbors_.element_pairs().data();
+  const BodyForce* body = pair_forces_.data();
+  const std::uint8_t* layer = p_.layer.data();
+  double* __restrict fx_out = p_.fx.data();
+  double* __restrict fy_out = p_.fy.data();
+  double* __restrict torque_out = p_.torque.data();
+  const Plate* plates[3] = {nullptr, &bottom_, &top_};  // by Layer
+  for (std::size_t i = begin; i < end; ++i) {
+    // The element's pairs in increasing order: the same sum on any thread.
+    double fx = 0.0, fy = 0.0, torque = 0.0;
+    for (std::int32_t e = start[i]; e < start[i + 1]; ++e) {
+      const BodyForce& f = body[entries[e]];
+      fx += f.fx;
+      fy += f.fy;
+      torque += f.torque;
+    }
+    // The support half-height sqrt(m22) never exceeds the semi-major axis:
+    // an element farther than that from a plate does not touch it.
+    const double reach = p_.semi_major[i] * (1.0 + 1e-9);
+    if (bottom_.active) plate_contact(bottom_, -1, i, p_.y[i] - bottom_.y < reach, fx, fy, torque, r);
+    if (top_.active) plate_contact(top_, +1, i, top_.y - p_.y[i] < reach, fx, fy, torque, r);
+    fx_out[i] = fx;
+    fy_out[i] = fy;
+    torque_out[i] = torque;
+    const std::size_t m = i - begin;
+    if (layer[i] == kFree) {
+      scratch.glued[m] = 0.0;
+      scratch.plate_vx[m] = scratch.plate_vy[m] = 0.0;
+      continue;
+    }
+    // Glued: moves with its plate; its load is the plate's (Plate::layer_fx).
+    const int s = layer[i] == kTopLayer ? 1 : 0;
+    r.layer_fx[s] += fx;
+    r.layer_fy[s] += fy;
+    scratch.glued[m] = 1.0;
+    scratch.plate_vx[m] = plates[layer[i]]->vx;
+    scratch.plate_vy[m] = plates[layer[i]]->vy;
+  }
+  const LeapfrogJob job{p_, neighbors_.built_x(), neighbors_.built_y(),
+                        0.25 * neighbors_.skin() * neighbors_.skin(), params_.dt,
+                        params_.gravity_x, params_.gravity_y, damping_, !disks_only_};
+  const LeapfrogResult moved = leapfrog_block(job, begin, end, scratch);
+  r.checksum = moved.checksum;
+  r.moved = moved.moved;
+}
+
+void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, double& fx,
+                          double& fy, double& torque, ElementBlockResult& r) {
+  const int s = side > 0 ? 1 : 0;
+  const double height = plate.y - p_.y[i];
+  ContactGeometry g;
+  if (!near || !collide_ellipse_line(p_.m12[i], p_.m22[i], height, side, g)) {
+    plate.touching[i] = 0;
+    plate.spring[i] = 0.0;
+    return;
+  }
+  if (g.overlap > overlap_limit_ && r.runaway < 0) {
+    r.runaway = static_cast<std::int64_t>(i);
+    r.runaway_overlap = g.overlap;
+  }
+  if (!plate.touching[i]) plate.spring[i] = 0.0;  // a new contact starts unloaded
+  plate.touching[i] = 1;
+  ++r.plate_contacts[s];
+  const ContactKinematics k =
+      kinematics(g, p_.vx[i], p_.vy[i], p_.omega[i], plate.vx, plate.vy, 0.0);
+  const ContactForce f =
+      contact_force(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, plate.spring[i]);
+  const Force2 F = force_on_first(g, f);
+  fx += F.x;
+  fy += F.y;
+  torque += g.ax * F.y - g.ay * F.x;
+  r.plate_fx[s] -= F.x;
+  r.plate_fy[s] -= F.y;
+  if (stress_requested_ && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
+    r.stress[0] += F.x * g.ax;
+    r.stress[1] += F.y * g.ay;
+    r.stress[2] += F.x * g.ay;
+    r.stress[3] += F.y * g.ax;
+  }
 }
 
 void World::drive_plate(Plate& plate, int side) {
@@ -317,8 +344,24 @@ double World::stress_height() const {
 
 int World::contact_count() const {
   int n = 0;
-  for (const PairRecord& r : neighbors_.pairs()) n += r.touching ? 1 : 0;
+  for (std::int32_t t : neighbors_.pairs().touching) n += t;
   return n;
+}
+
+std::size_t World::bytes() const {
+  std::size_t total = 0;
+  auto add = [&total](const auto& v) { total += v.capacity() * sizeof(v[0]); };
+  p_.for_each_array(add);
+  for (const Plate* plate : {&bottom_, &top_}) {
+    add(plate->spring);
+    add(plate->touching);
+  }
+  add(slot_of_id_);
+  add(pair_forces_);
+  add(scratch_);
+  add(pair_blocks_);
+  add(element_blocks_);
+  return total + neighbors_.bytes();
 }
 
 }  // namespace ovaldem

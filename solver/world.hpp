@@ -3,8 +3,20 @@
 // plate, stepped by explicit central differences (leapfrog) with a fixed dt.
 //
 // A step reads as named phases (STYLE.md habit 5):
-//   broad phase (Verlet list, rebuilt when stale) -> narrow phase + contact
-//   forces -> plate contacts -> integrate -> drive plates.
+//   broad phase (Verlet list, rebuilt when stale; the elements re-sorted in
+//   space every few rebuilds) -> narrow phase + contact forces, per pair ->
+//   per element: the sum of its pairs' forces, plate contacts, integrate ->
+//   drive plates.
+//
+// Threads: the pair and the element phases run on a pool of T threads in
+// blocks of a fixed size; every pair and element writes its own slot and the
+// sums over blocks are taken in block order, so a state is bit-identical
+// for every T (thread_pool.hpp).
+//
+// Elements are stored in the order of their place in space (slots), which
+// changes as they move; their stable ids (Particles::id, 0..N-1) do not.
+// Everything outside the world that follows an element (shear references,
+// snapshots, files) goes by id: slot_of(id).
 
 #include <array>
 #include <cstdint>
@@ -12,9 +24,12 @@
 #include <string>
 
 #include "solver/contact_law.hpp"
+#include "solver/leapfrog.hpp"
 #include "solver/neighbor_list.hpp"
+#include "solver/pair_forces.hpp"
 #include "solver/particles.hpp"
 #include "solver/plate.hpp"
+#include "solver/thread_pool.hpp"
 
 namespace ovaldem {
 
@@ -45,18 +60,36 @@ class World {
   World(const WorldParams& params, Particles particles);
 
   void step();
+  // Threads for the step (>= 1; the result does not depend on it).
+  void set_threads(int threads);
+  int threads() const { return pool_.threads(); }
   // Replace the particle-particle contact law (e.g. the deposition friction
   // of the preparation); validated like the constructor's.
   void set_contact(const ContactParams& contact);
+  // Viscous damping of the free elements' velocities, a = -c v [1/s]: a
+  // numerical aid of the preparation (specimen.hpp), never of a test; 0 off.
+  // Not part of the saved state: a run that saves states has it off.
+  void set_damping(double per_second);
+  double damping() const { return damping_; }
   void run(long steps) { for (long s = 0; s < steps; ++s) step(); }
 
-  Particles& particles() { return p_; }
+  // Mutable access may move elements: the next step checks the whole
+  // neighbour list again (between steps the integrator keeps that check).
+  Particles& particles() {
+    edited_ = true;
+    return p_;
+  }
   const Particles& particles() const { return p_; }
+  // The slot of the element with stable id `id`, and all of them by id.
+  std::size_t slot_of(std::int32_t id) const { return static_cast<std::size_t>(slot_of_id_[static_cast<std::size_t>(id)]); }
+  const std::vector<std::int32_t>& slots_by_id() const { return slot_of_id_; }
   Plate& bottom() { return bottom_; }
   Plate& top() { return top_; }
   const Plate& bottom() const { return bottom_; }
   const Plate& top() const { return top_; }
   const NeighborList& neighbors() const { return neighbors_; }
+  // Bytes held for the elements, their pairs and the step's buffers.
+  std::size_t bytes() const;
   const WorldParams& params() const { return params_; }
 
   double time() const { return time_; }
@@ -86,12 +119,27 @@ class World {
 
  private:
   friend class StateCodec;  // state_io.cpp: reads and writes every member
-  template <class Narrow>
-  void pair_forces();
-  void plate_forces(Plate& plate, int side);
-  void integrate();
-  void rotate_pose(std::size_t i, double turn);
+  // What a block of elements adds up, per plate (0 bottom, 1 top).
+  struct ElementBlockResult {
+    double plate_fx[2] = {0, 0}, plate_fy[2] = {0, 0};  // contact forces on the plate lines
+    int plate_contacts[2] = {0, 0};
+    double layer_fx[2] = {0, 0}, layer_fy[2] = {0, 0};  // forces on the glued layers
+    std::array<double, 4> stress{};   // F (x) l of plate contacts with free elements
+    double checksum = 0.0;            // finite while the state is
+    bool moved = false;               // an element went beyond half the skin
+    std::int64_t runaway = -1;        // first element whose plate overlap passed the limit
+    double runaway_overlap = 0.0;
+  };
+  void rebuild_neighbors();
+  void pair_phase();
+  void element_phase();
+  void element_block(std::size_t begin, std::size_t end, ElementBlockResult& r,
+                     LeapfrogScratch& scratch);
+  // `near`: within reach of the plate (else no contact, without a root).
+  void plate_contact(Plate& plate, int side, std::size_t i, bool near,
+                     double& fx, double& fy, double& torque, ElementBlockResult& r);
   void drive_plate(Plate& plate, int side);
+  void index_ids();
 
   WorldParams params_;
   ContactLaw law_, wall_law_;
@@ -104,8 +152,22 @@ class World {
   double time_ = 0.0;
   long steps_ = 0;
   bool stress_requested_ = false;
+  double damping_ = 0.0;
   std::array<double, 4> stress_sum_{};  // xx, yy, xy, yx sums of f (x) l
   Stress stress_;
+
+  std::vector<std::int32_t> slot_of_id_;
+  bool edited_ = true;        // particles may have been moved from outside
+  bool rebuild_due_ = false;  // an element moved beyond half the skin
+  ThreadPoolHandle pool_;
+  PairForces pair_forces_;
+  struct ThreadScratch {
+    PairScratch pairs;
+    LeapfrogScratch elements;
+  };
+  std::vector<ThreadScratch> scratch_;  // one per thread
+  std::vector<PairBlockResult> pair_blocks_;
+  std::vector<ElementBlockResult> element_blocks_;
 };
 
 }  // namespace ovaldem

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "helpers.hpp"
 #include "solver/scenes.hpp"
@@ -34,20 +35,22 @@ World sliding_pair(double mid) {
 TEST(Periodic, ContactAcrossTheBoundaryMatchesTheInterior) {
   World inside = sliding_pair(0.04);
   World across = sliding_pair(0.0);  // the pair straddles x = 0 = width
-  ASSERT_LT(across.particles().x[1], 0.01);
-  ASSERT_GT(across.particles().x[0], 0.07);
+  ASSERT_LT(std::as_const(across).particles().x[across.slot_of(1)], 0.01);
+  ASSERT_GT(std::as_const(across).particles().x[across.slot_of(0)], 0.07);
   int loaded_steps = 0;
   for (int s = 0; s < 200; ++s) {
     inside.step();
     across.step();
-    const Particles& a = inside.particles();
-    const Particles& b = across.particles();
-    const double scale = std::abs(a.fx[0]) + std::abs(a.fy[0]) + 1e-30;
-    if (a.fx[0] != 0.0) ++loaded_steps;
-    for (int i = 0; i < 2; ++i) {
-      EXPECT_NEAR(a.fx[i], b.fx[i], 1e-9 * scale) << "step " << s;
-      EXPECT_NEAR(a.fy[i], b.fy[i], 1e-9 * scale) << "step " << s;
-      EXPECT_NEAR(a.torque[i], b.torque[i], 1e-9 * scale * 2e-3) << "step " << s;
+    const Particles& a = std::as_const(inside).particles();
+    const Particles& b = std::as_const(across).particles();
+    const std::size_t a0 = inside.slot_of(0);
+    const double scale = std::abs(a.fx[a0]) + std::abs(a.fy[a0]) + 1e-30;
+    if (a.fx[a0] != 0.0) ++loaded_steps;
+    for (int id = 0; id < 2; ++id) {  // elements by id: the worlds may store them apart
+      const std::size_t i = inside.slot_of(id), j = across.slot_of(id);
+      EXPECT_NEAR(a.fx[i], b.fx[j], 1e-9 * scale) << "step " << s;
+      EXPECT_NEAR(a.fy[i], b.fy[j], 1e-9 * scale) << "step " << s;
+      EXPECT_NEAR(a.torque[i], b.torque[j], 1e-9 * scale * 2e-3) << "step " << s;
     }
   }
   EXPECT_GE(loaded_steps, 5);  // the pair really was in contact
@@ -62,16 +65,17 @@ TEST(Periodic, ShiftedBedHasTheSameForces) {
   for (double& x : shifted.particles().x) x += 0.5 * world.params().width;
   world.step();
   shifted.step();
-  const Particles& a = world.particles();
-  const Particles& b = shifted.particles();
+  const Particles& a = std::as_const(world).particles();
+  const Particles& b = std::as_const(shifted).particles();
   double scale = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) scale = std::max(scale, std::abs(a.fy[i]));
   int loaded = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(a.size()); ++id) {
+    const std::size_t i = world.slot_of(id), j = shifted.slot_of(id);
     if (a.fx[i] != 0.0) ++loaded;
-    EXPECT_NEAR(a.fx[i], b.fx[i], 1e-7 * scale) << "element " << i;
-    EXPECT_NEAR(a.fy[i], b.fy[i], 1e-7 * scale) << "element " << i;
-    EXPECT_NEAR(a.torque[i], b.torque[i], 1e-7 * scale * 1.8e-3) << "element " << i;
+    EXPECT_NEAR(a.fx[i], b.fx[j], 1e-7 * scale) << "element " << id;
+    EXPECT_NEAR(a.fy[i], b.fy[j], 1e-7 * scale) << "element " << id;
+    EXPECT_NEAR(a.torque[i], b.torque[j], 1e-7 * scale * 1.8e-3) << "element " << id;
   }
   EXPECT_GT(loaded, 300);
   EXPECT_EQ(world.contact_count(), shifted.contact_count());

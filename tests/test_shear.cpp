@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +28,9 @@ PreparationParams small_specimen(double deposition_friction) {
   PreparationParams p;
   p.assembly.count = 200;
   p.deposition_friction_deg = deposition_friction;
+  // Frictionless grains keep sliding in their pockets for seconds: damp the
+  // landed bed (1/c = 50 ms) so that it settles within max_time.
+  p.settling_damping = 20.0;
   return p;
 }
 
@@ -74,19 +79,24 @@ TEST_F(Shear, TopPlateHeightIsHeldDuringShear) {
 TEST_F(Shear, TinyStrainIsElastic) {
   World world = specimen_->world;
   ShearParams p;
-  p.strain_rate = 0.01;  // slow: the shear wave crosses the cell many times
-  p.final_strain = 4e-5;
+  // Tiny: relative contact displacements (gamma d ~ 1e-8 m) far below the
+  // overlaps (~3e-7 m at 5.9 kPa), so no contact opens and no new one
+  // slides. (At 4e-5 they are half an overlap: the response softens, d2/d1
+  // 1.4-1.9 over six seeds.) Slow: the stress wave of the start, rho c v,
+  // stays far below the elastic rise (at 1e-4 /s: 1.91-1.95 over six seeds).
+  p.strain_rate = 1e-4;
+  p.final_strain = 4e-6;
   ShearTest test(world, p);
   double tau0 = 0.0, tau_half = 0.0;
   test.step(true);
   tau0 = test.sample().tau;
   while (!test.done()) {
-    const bool half = std::abs(test.gamma() - 2e-5) < 0.5 * p.strain_rate * world.params().dt;
+    const bool half = std::abs(test.gamma() - 2e-6) < 0.5 * p.strain_rate * world.params().dt;
     test.step(true);
     if (half) tau_half = test.sample().tau;
   }
   const double d1 = tau_half - tau0, d2 = test.sample().tau - tau0;
-  std::printf("tau rise at gamma 2e-5: %.2f Pa, at 4e-5: %.2f Pa (ratio %.3f)\n", d1, d2, d2 / d1);
+  std::printf("tau rise at gamma 2e-6: %.2f Pa, at 4e-6: %.2f Pa (ratio %.3f)\n", d1, d2, d2 / d1);
   EXPECT_GT(d1, 0.0);
   EXPECT_NEAR(d2 / d1, 2.0, 0.2);
 }
@@ -112,17 +122,36 @@ TEST_F(Shear, StrainGoesIntoTheSpecimen) {
   p.final_strain = 0.01;
   ShearTest test(world, p);
   while (!test.done()) test.step();
-  // Least-squares slope of u_x(y) over the free elements: the shear strain
-  // inside the specimen. Slip at a plate would leave it far below gamma.
-  const Particles& q = world.particles();
+  // The shear strain carried inside the specimen: the difference of u_x
+  // between the free elements next to the top and to the bottom boundary
+  // (the highest and lowest 15% of their height range), over their distance.
+  // Slip at a plate would leave it far below gamma. (A least-squares slope of
+  // u_x(y) over all free elements is no measure of slip: it also depends on
+  // where the strain localises, 0.7 to 1.4 gamma over six seeds at 1%.)
+  const Particles& q = std::as_const(world).particles();
   const ShearState& st = test.state();
-  double n = 0, sy = 0, su = 0, syy = 0, syu = 0;
+  double y_low = 1e9, y_high = -1e9;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (q.layer[i] == kFree) {
+      y_low = std::min(y_low, q.y[i]);
+      y_high = std::max(y_high, q.y[i]);
+    }
+  const double span = y_high - y_low;
+  double u_top = 0, y_top = 0, n_top = 0, u_bottom = 0, y_bottom = 0, n_bottom = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (q.layer[i] != kFree) continue;
-    const double ux = q.x[i] + q.image[i] * world.params().width - st.x0[i];
-    n += 1; sy += q.y[i]; su += ux; syy += q.y[i] * q.y[i]; syu += q.y[i] * ux;
+    const double ux = q.x[i] + q.image[i] * world.params().width - st.x0[static_cast<std::size_t>(q.id[i])];
+    if (q.y[i] > y_high - 0.15 * span) {
+      u_top += ux;
+      y_top += q.y[i];
+      ++n_top;
+    } else if (q.y[i] < y_low + 0.15 * span) {
+      u_bottom += ux;
+      y_bottom += q.y[i];
+      ++n_bottom;
+    }
   }
-  const double slope = (n * syu - sy * su) / (n * syy - sy * sy);
+  const double slope = (u_top / n_top - u_bottom / n_bottom) / (y_top / n_top - y_bottom / n_bottom);
   std::printf("gamma %.4f, strain inside the specimen %.4f\n", test.gamma(), slope);
   EXPECT_GT(slope, 0.8 * test.gamma());
   EXPECT_LT(slope, 1.3 * test.gamma());
