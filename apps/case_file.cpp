@@ -144,12 +144,13 @@ Case parse_case(const std::string& text, const std::string& path) {
   Case c;
   c.path = path;
   const toml::table& root = in.root();
-  in.only(root, "", {"name", "description", "seed", "elements", "material", "cell", "preparation",
-                     "compression", "shear", "output"});
+  in.only(root, "", {"name", "description", "seed", "threads", "elements", "material", "cell",
+                     "preparation", "compression", "shear", "output"});
   c.name = in.text(root, "", "name", "");
   if (c.name.empty()) in.fail(nullptr, "name", "missing (the case's name, used for output names)");
   c.description = in.text(root, "", "description", "");
   const long seed = in.integer(root, "", "seed", 1, 0, 1L << 62);
+  c.threads = static_cast<int>(in.integer(root, "", "threads", 0, 0, 256));
 
   const toml::table& el = in.section("elements");
   in.only(el, "elements.", {"count", "diameter_min", "diameter_max", "flatness"});
@@ -179,12 +180,14 @@ Case parse_case(const std::string& text, const std::string& path) {
   c.world.dt = in.number(cell, "cell", "time_step", c.world.dt, 0.0, 1.0, true);
 
   const toml::table& prep = in.section("preparation");
-  in.only(prep, "preparation.", {"deposition_friction_deg", "settled_ke_per_element", "max_time"});
+  in.only(prep, "preparation.",
+          {"deposition_friction_deg", "settled_ke_per_element", "settling_damping", "max_time"});
   PreparationParams& p = c.preparation;
   p.deposition_friction_deg =
       in.number(prep, "preparation", "deposition_friction_deg", p.deposition_friction_deg, 0.0, 89.9);
   p.settled_ke_per_element =
       in.number(prep, "preparation", "settled_ke_per_element", p.settled_ke_per_element, 0.0, 1.0, true);
+  p.settling_damping = in.number(prep, "preparation", "settling_damping", p.settling_damping, 0.0, 1e6);
   p.max_time = in.number(prep, "preparation", "max_time", p.max_time, 0.0, 1e4, true);
 
   const toml::table& comp = in.section("compression");

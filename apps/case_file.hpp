@@ -22,6 +22,9 @@ struct OutputParams {
 
 struct Case {
   std::string name, description, path;
+  // Threads that step the solver; 0: automatic (solver_threads). The
+  // result does not depend on it.
+  int threads = 0;
   WorldParams world;
   PreparationParams preparation;
   ShearParams shear;

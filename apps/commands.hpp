@@ -16,7 +16,12 @@ namespace ovaldem::app {
 
 struct DemoOptions {
   std::string out = "out/demo";
+  int threads = 0;  // 0: automatic
 };
+
+// The threads a run steps the solver with: the case's (or --threads), else
+// the machine's cores, less one for a movie's render thread.
+int solver_threads(int requested, bool movie);
 
 // The built-in default case: the paper's monotonic simple shear of 1000
 // ovals (apps/cases/monotonic-oval.toml, compiled in), full size. Writes a
@@ -35,13 +40,15 @@ struct MovieRequest {
 };
 
 // Prepare the case's specimen (free fall, settling, compression) into a state file.
-int run_prepare(const std::string& case_path, const std::string& out_state);
+// `threads` (0: the case's) overrides the case file's key in all three.
+int run_prepare(const std::string& case_path, const std::string& out_state, int threads = 0);
 // Shear a prepared (or partly sheared) specimen; outputs go to out_dir
 // (default out/<case name>).
 int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out_dir,
-              const MovieRequest& movie);
+              const MovieRequest& movie, int threads = 0);
 // Both.
-int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie);
+int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie,
+             int threads = 0);
 struct Case;
 int run_case(const Case& c, const std::string& out_dir, const MovieRequest& movie);
 // What a run gives back, beside its files.
@@ -101,6 +108,7 @@ BandResult measure_band_of(const BandOptions& options);
 struct PaperOptions {
   std::string out = "out/paper";
   bool quick = false;
+  int jobs = 0;  // cases run side by side; 0: the machine's cores
 };
 // The paper's six cases, its figures and a comparison table.
 int run_paper(const PaperOptions& options);
@@ -116,6 +124,7 @@ int run_plot(const PlotCommandOptions& options);
 struct ViewCommandOptions {
   std::string input, host = "127.0.0.1", out;  // input: a case file (live) or a states directory
   int port = 8080;
+  int threads = 0;      // a live case's solver threads (0: the case's, else automatic)
   bool paused = false;  // a live case starts paused
 };
 // The browser viewer (apps/view/view_server.hpp); serves until Ctrl-C.

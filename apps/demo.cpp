@@ -15,7 +15,8 @@ namespace ovaldem::app {
 
 int run_demo(const DemoOptions& options) {
   namespace fs = std::filesystem;
-  const Case c = parse_case(kBuiltinCase, "built-in case (apps/cases/monotonic-oval.toml)");
+  Case c = parse_case(kBuiltinCase, "built-in case (apps/cases/monotonic-oval.toml)");
+  if (options.threads > 0) c.threads = options.threads;
   const fs::path dir = options.out;
   MovieRequest movie;
   movie.movie = (dir / "shear-band.mp4").string();

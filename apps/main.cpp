@@ -19,6 +19,12 @@ int main(int argc, char** argv) {
   CLI::App* demo_cmd = app.add_subcommand(
       "demo", "Built-in default case: monotonic shear of the paper's 1000 ovals -> movie, PNG, CSV");
   demo_cmd->add_option("--out", demo.out, "output directory")->capture_default_str();
+  int threads = 0;
+  auto add_threads = [](CLI::App* cmd, int& n) {
+    cmd->add_option("--threads", n, "threads stepping the solver (default: the case's key, else the cores, less one for a movie)")
+        ->check(CLI::Range(1, 256));
+  };
+  add_threads(demo_cmd, demo.threads);
 
   std::string case_path, state_out, from_state, out_dir;
   CLI::App* prepare_cmd = app.add_subcommand(
@@ -27,6 +33,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   prepare_cmd->add_option("-o,--out", state_out, "state file to write")->required();
+  add_threads(prepare_cmd, threads);
 
   CLI::App* shear_cmd = app.add_subcommand(
       "shear", "Constant-volume simple shear of a prepared specimen (monotonic or cyclic)");
@@ -35,10 +42,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   shear_cmd->add_option("--out", out_dir, "output directory (default out/<case name>)");
+  add_threads(shear_cmd, threads);
 
   CLI::App* run_cmd = app.add_subcommand("run", "Prepare and shear a case: time series, summary, states");
   run_cmd->add_option("case", case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("--out", out_dir, "output directory (default out/<case name>)");
+  add_threads(run_cmd, threads);
 
   ovaldem::app::MovieRequest movie;
   for (CLI::App* cmd : {shear_cmd, run_cmd}) {
@@ -152,6 +161,8 @@ int main(int argc, char** argv) {
   CLI::App* paper_cmd = app.add_subcommand("paper", "All six cases of the paper -> figures, movies, comparison table");
   paper_cmd->add_option("--out", paper.out, "output directory")->capture_default_str();
   paper_cmd->add_flag("--quick", paper.quick, "a reduced variant (150 elements, 2% strain, 2 cycles): a few minutes");
+  paper_cmd->add_option("--jobs", paper.jobs, "cases run side by side, one solver thread each (default: the cores)")
+      ->check(CLI::Range(1, 64));
 
   ovaldem::app::ViewCommandOptions view;
   CLI::App* view_cmd = app.add_subcommand(
@@ -163,6 +174,7 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--host", view.host, "address to listen on (loopback by default)")->capture_default_str();
   view_cmd->add_option("--out", view.out, "outputs of a live run and movies (default out/<case> or out/view)");
   view_cmd->add_flag("--paused", view.paused, "a live case waits for Run on the page");
+  add_threads(view_cmd, view.threads);
 
   CLI11_PARSE(app, argc, argv);
   if (movie_cmd->parsed() && remake.out.empty() && remake.frames_dir.empty()) {
@@ -171,9 +183,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (demo_cmd->parsed()) return ovaldem::app::run_demo(demo);
-    if (prepare_cmd->parsed()) return ovaldem::app::run_prepare(case_path, state_out);
-    if (shear_cmd->parsed()) return ovaldem::app::run_shear(case_path, from_state, out_dir, movie);
-    if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir, movie);
+    if (prepare_cmd->parsed()) return ovaldem::app::run_prepare(case_path, state_out, threads);
+    if (shear_cmd->parsed()) return ovaldem::app::run_shear(case_path, from_state, out_dir, movie, threads);
+    if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir, movie, threads);
     if (render_cmd->parsed()) return ovaldem::app::run_render(render);
     if (movie_cmd->parsed()) return ovaldem::app::run_movie(remake);
     if (band_cmd->parsed()) return ovaldem::app::run_band(band);

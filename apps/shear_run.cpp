@@ -9,6 +9,7 @@
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 
 #include "apps/case_file.hpp"
 #include "apps/commands.hpp"
@@ -50,6 +51,16 @@ void commit(std::ofstream& out, const fs::path& temp, const fs::path& final_path
 }
 
 using RunRecord = CaseResult;
+
+}  // namespace
+
+int solver_threads(int requested, bool movie) {
+  if (requested > 0) return requested;
+  const int cores = static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(1, (cores > 0 ? cores : 1) - (movie ? 1 : 0));
+}
+
+namespace {
 
 void print_specimen(const Specimen& s, double seconds) {
   std::printf("  specimen: height %.2f mm, packing fraction %.4f, void ratio %.4f (%.1f s)\n",
@@ -143,6 +154,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
                             const fs::path& dir, RunRecord record, const MovieRequest& movie,
                             const RunWatcher& watcher = {}) {
   make_dir(dir);
+  world.set_threads(solver_threads(c.threads, movie.wanted()));
   ShearTest test = resume ? ShearTest(world, std::move(*resume)) : ShearTest(world, c.shear);
   std::unique_ptr<SnapshotSink> frames = movie_sink(c, movie, test);
   const long frame_steps = movie.every_strain > 0.0
@@ -211,14 +223,24 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
 Specimen prepare(const Case& c, double& seconds, const RunWatcher& watcher = {}) {
   ProgressBar bar;
   const auto start = Clock::now();
-  Specimen s = prepare_specimen(c.world, c.preparation, [&](const World& w, const char* stage, double f) {
-    bar.update(stage, f);
-    if (watcher.prepare) watcher.prepare(w, stage, f);
-  });
+  Specimen s = prepare_specimen(
+      c.world, c.preparation,
+      [&](const World& w, const char* stage, double f) {
+        bar.update(stage, f);
+        if (watcher.prepare) watcher.prepare(w, stage, f);
+      },
+      solver_threads(c.threads, false));
   bar.done();
   seconds = seconds_since(start);
   print_specimen(s, seconds);
   return s;
+}
+
+// The case file, its threads overridden by a --threads given.
+Case load_case_with(const std::string& path, int threads) {
+  Case c = load_case(path);
+  if (threads > 0) c.threads = threads;
+  return c;
 }
 
 fs::path default_out(const Case& c, const std::string& out) {
@@ -227,8 +249,8 @@ fs::path default_out(const Case& c, const std::string& out) {
 
 }  // namespace
 
-int run_prepare(const std::string& case_path, const std::string& out_state) {
-  const Case c = load_case(case_path);
+int run_prepare(const std::string& case_path, const std::string& out_state, int threads) {
+  const Case c = load_case_with(case_path, threads);
   std::printf("ovaldem prepare %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
               c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
   double seconds = 0.0;
@@ -239,8 +261,8 @@ int run_prepare(const std::string& case_path, const std::string& out_state) {
 }
 
 int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out,
-              const MovieRequest& movie) {
-  const Case c = load_case(case_path);
+              const MovieRequest& movie, int threads) {
+  const Case c = load_case_with(case_path, threads);
   SavedState saved = load_state(from_state);
   std::printf("ovaldem shear %s from %s\n", c.name.c_str(), from_state.c_str());
   RunRecord record;
@@ -251,8 +273,9 @@ int run_shear(const std::string& case_path, const std::string& from_state, const
   return 0;
 }
 
-int run_case(const std::string& case_path, const std::string& out, const MovieRequest& movie) {
-  return run_case(load_case(case_path), out, movie);
+int run_case(const std::string& case_path, const std::string& out, const MovieRequest& movie,
+             int threads) {
+  return run_case(load_case_with(case_path, threads), out, movie);
 }
 
 int run_case(const Case& c, const std::string& out, const MovieRequest& movie) {

@@ -34,6 +34,8 @@ int run_view(const ViewCommandOptions& o) {
     if (out.empty()) out = "out/view";
   } else {
     Case c = load_case(o.input);
+    if (o.threads > 0) c.threads = o.threads;
+    if (c.threads == 0) c.threads = solver_threads(0, /*movie=*/true);  // a core for the renders
     if (out.empty()) out = (fs::path("out") / c.name).string();
     // Paused until the server is listening, so a port in use stops nothing half-run.
     auto run = std::make_unique<LiveRun>(std::move(c), out, /*start_paused=*/true);

@@ -47,7 +47,7 @@ double specimen_packing_fraction(const World& world) {
 }
 
 Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep,
-                          const Progress& progress) {
+                          const Progress& progress, int threads) {
   check(prep);
   const long max_steps = std::lround(prep.max_time / base.dt);
 
@@ -55,6 +55,7 @@ Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep
   WorldParams deposit = base;
   deposit.contact.friction_deg = prep.deposition_friction_deg;
   World world = make_free_fall(deposit, prep.assembly);
+  world.set_threads(threads);
   const double threshold = prep.settled_ke_per_element * static_cast<double>(prep.assembly.count);
   long damped_steps = 0;
   const long fall_steps = settle(

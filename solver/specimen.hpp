@@ -47,8 +47,9 @@ struct Specimen {
 // Validates, then runs free fall, settling and compression. Throws
 // std::invalid_argument for bad parameters and std::runtime_error when a
 // stage does not converge within max_time.
+// `threads` step the solver (the result does not depend on them).
 Specimen prepare_specimen(const WorldParams& world, const PreparationParams& prep,
-                          const Progress& progress = {});
+                          const Progress& progress = {}, int threads = 1);
 
 // Area of the elements over the area between the plates.
 double specimen_packing_fraction(const World& world);

@@ -112,6 +112,20 @@ std::vector<PairRecordV1> pair_records(const ContactPairs& pairs) {
   return records;
 }
 
+// ShearParams as version 1 lays them out (the raw struct), the padding
+// zeroed: identical runs give identical files.
+ShearParams without_padding(const ShearParams& in) {
+  ShearParams out;
+  std::memset(static_cast<void*>(&out), 0, sizeof out);
+  out.loading = in.loading;
+  out.strain_rate = in.strain_rate;
+  out.final_strain = in.final_strain;
+  out.amplitude = in.amplitude;
+  out.cycles = in.cycles;
+  out.glue_reach = in.glue_reach;
+  return out;
+}
+
 // The shear test's progress: scalars, then the reference arrays.
 template <class Visitor, class Arrays, class State>
 void visit_shear(Visitor& scalar, Arrays& arrays, State& s) {
@@ -192,7 +206,9 @@ void save_state(const std::string& path, const World& world, const ShearTest* sh
     if (shear) {
       auto scalar = [&](const auto& x) { out.value(x); };
       auto arrays = [&](const auto& a) { out.array(a); };
-      visit_shear(scalar, arrays, shear->state());
+      ShearState state = shear->state();
+      state.params = without_padding(state.params);
+      visit_shear(scalar, arrays, state);
     }
     file.flush();
     if (!file) {

@@ -22,6 +22,17 @@ inline void cpu_relax() {
 // between two phases of a step, shorter than anything a user would notice.
 constexpr int kSpins = 4000;
 
+// Spins until done() (unless `spin` is false), then sleeps on `cv` until it is.
+template <class Done>
+void wait_until(bool spin, std::mutex& m, std::condition_variable& cv, Done done) {
+  for (int s = 0; spin && s < kSpins; ++s) {
+    if (done()) return;
+    cpu_relax();
+  }
+  std::unique_lock<std::mutex> lock(m);
+  cv.wait(lock, done);
+}
+
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) : threads_(threads) {
@@ -34,9 +45,12 @@ ThreadPool::ThreadPool(int threads) : threads_(threads) {
 }
 
 ThreadPool::~ThreadPool() {
-  stop_.store(true, std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_release);
-  generation_.notify_all();
+  {
+    std::lock_guard<std::mutex> lock(sleep_);
+    stop_.store(true, std::memory_order_relaxed);
+    generation_.fetch_add(1, std::memory_order_release);
+  }
+  work_ready_.notify_all();
   for (std::thread& w : workers_) w.join();
 }
 
@@ -52,17 +66,16 @@ void ThreadPool::dispatch(Job job, void* context) {
   job_ = job;
   context_ = context;
   pending_.store(threads_ - 1, std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_release);  // publishes job_ and context_
-  generation_.notify_all();
-  run_guarded(0);
-  for (int spin = 0; pending_.load(std::memory_order_acquire) != 0; ++spin) {
-    if (spin < kSpins && !oversubscribed_) {
-      cpu_relax();
-      continue;
-    }
-    const int left = pending_.load(std::memory_order_acquire);
-    if (left != 0) pending_.wait(left, std::memory_order_acquire);
+  {
+    // Under the lock, so that a worker about to sleep either sees the new
+    // generation or is already waiting when it is announced.
+    std::lock_guard<std::mutex> lock(sleep_);
+    generation_.fetch_add(1, std::memory_order_release);  // publishes job_ and context_
   }
+  work_ready_.notify_all();
+  run_guarded(0);
+  wait_until(!oversubscribed_, sleep_, work_done_,
+             [this] { return pending_.load(std::memory_order_acquire) == 0; });
   for (std::exception_ptr& e : errors_)
     if (e) {
       std::exception_ptr first = e;
@@ -72,19 +85,19 @@ void ThreadPool::dispatch(Job job, void* context) {
 }
 
 void ThreadPool::work(int thread) {
-  std::uint32_t seen = generation_.load(std::memory_order_acquire);
+  // The generation the pool was made with, not the one this thread first
+  // sees: a dispatch may come before the thread has started.
+  std::uint32_t seen = 0;
   for (;;) {
-    for (int spin = 0; generation_.load(std::memory_order_acquire) == seen; ++spin) {
-      if (spin < kSpins && !oversubscribed_) {
-        cpu_relax();
-        continue;
-      }
-      generation_.wait(seen, std::memory_order_acquire);
-    }
+    wait_until(!oversubscribed_, sleep_, work_ready_,
+               [&] { return generation_.load(std::memory_order_acquire) != seen; });
     seen = generation_.load(std::memory_order_acquire);
     if (stop_.load(std::memory_order_relaxed)) return;
     run_guarded(thread);
-    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      std::lock_guard<std::mutex> lock(sleep_);  // the dispatcher may be about to sleep
+      work_done_.notify_one();
+    }
   }
 }
 

@@ -11,12 +11,14 @@
 //
 // Workers spin briefly between phases (a step at the paper's 1000 elements
 // lasts tens of microseconds, far less than a sleep and wake-up), then sleep
-// on a futex (std::atomic::wait) when the solver pauses for longer.
+// on a condition variable when the solver pauses for longer.
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -67,9 +69,11 @@ class ThreadPool {
   std::vector<std::exception_ptr> errors_;
   Job job_ = nullptr;
   void* context_ = nullptr;
-  std::atomic<std::uint32_t> generation_{0};  // bumped per dispatch; 0 never means "stop"
+  std::atomic<std::uint32_t> generation_{0};  // bumped per dispatch
   std::atomic<int> pending_{0};               // workers still running the current job
   std::atomic<bool> stop_{false};
+  std::mutex sleep_;                          // for those that wait longer than a spin
+  std::condition_variable work_ready_, work_done_;
 };
 
 // A pool held as a value: a copy gets a pool of its own with as many

@@ -268,8 +268,10 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
   const double height = plate.y - p_.y[i];
   ContactGeometry g;
   if (!near || !collide_ellipse_line(p_.m12[i], p_.m22[i], height, side, g)) {
-    plate.touching[i] = 0;
-    plate.spring[i] = 0.0;
+    if (plate.touching[i]) {  // (only then: most elements are far from a plate)
+      plate.touching[i] = 0;
+      plate.spring[i] = 0.0;
+    }
     return;
   }
   if (g.overlap > overlap_limit_ && r.runaway < 0) {

@@ -17,6 +17,7 @@ ovaldem_test(test_validation)
 ovaldem_test(test_ellipse_contact)
 ovaldem_test(test_oval_dynamics)
 ovaldem_test(test_shear)
+ovaldem_test(test_threads)
 
 if(OVALDEM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -48,6 +49,22 @@ add_test(NAME cli.states_of_tiny_case
                  ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.state)
 set_tests_properties(cli.states_of_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
   PASS_REGULAR_EXPRESSION "final.state")
+# --threads changes nothing: the same case on 1 and on 3 threads writes
+# byte-identical states and series.
+add_test(NAME cli.tiny_case_on_three_threads
+         COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml --threads 3
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear-3)
+set_tests_properties(cli.tiny_case_on_three_threads PROPERTIES FIXTURES_SETUP tiny_shear_3)
+add_test(NAME cli.threads_give_identical_states
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.state
+                 ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear-3/final.state)
+set_tests_properties(cli.threads_give_identical_states PROPERTIES
+  DEPENDS "cli.run_tiny_case;cli.tiny_case_on_three_threads" FIXTURES_REQUIRED "tiny_shear;tiny_shear_3")
+add_test(NAME cli.threads_give_identical_series
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/series.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear-3/series.csv)
+set_tests_properties(cli.threads_give_identical_series PROPERTIES
+  DEPENDS "cli.run_tiny_case;cli.tiny_case_on_three_threads" FIXTURES_REQUIRED "tiny_shear;tiny_shear_3")
 add_test(NAME cli.misspelt_key_is_named
          COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml)
 set_tests_properties(cli.misspelt_key_is_named PROPERTIES WILL_FAIL TRUE)

@@ -1,60 +1,179 @@
 // Solver throughput in particle-steps per second (items_per_second), on the
-// paper's workload: 1000 elements, d 2.4-3.6 mm, 8 cm periodic cell, Table 1,
-// as disks and as the paper's ovals (flatness 0.5).
-//   SettledBed : stepping a bed at rest under gravity (after free fall)
-//   FreeFall   : the LAMMPS peer's deposition stage (peers/lammps/in.deposit:
-//                200,000 steps from the lattice), comparable side by side.
+// paper's workload: elements of d 2.4-3.6 mm, Table 1, as disks and as the
+// paper's ovals (flatness 0.5), on 1 and 2 threads.
+//   SettledBed : 1000 elements stepping a bed at rest under gravity
+//   Deposition : the LAMMPS peer's deposition stage (shared/peers/lammps
+//                in.deposit: 1000 elements, 200,000 steps from the lattice)
+//   Shear      : the LAMMPS peer's shear stage (in.shear): 1000 elements
+//                compressed to 50 kPa, constant-volume shear at 1 /s
+//   Scale      : free-fall beds of 10^3 to 10^6 elements at the paper's
+//                number of elements per cell width (the cell 8 cm wide per
+//                1000), 3000 steps (300 at 10^6); also bytes per element
 // Not part of ctest. Run: build/bin/bench_solver --benchmark_repetitions=3
+// (bench/compare_lammps.sh runs the LAMMPS peer beside it).
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <cmath>
+#include <map>
 
 #include "solver/scenes.hpp"
+#include "solver/shear_test.hpp"
+#include "solver/specimen.hpp"
 
 namespace ovaldem {
 namespace {
 
-World settled_bed(double flatness) {
+AssemblySpec assembly(double flatness) {
   AssemblySpec spec;
   spec.flatness = flatness;
-  World world = make_free_fall(WorldParams{}, spec);
-  settle(world, 1e-9, 300000);
-  return world;
+  return spec;
+}
+
+void report(benchmark::State& state, const World& world, long steps) {
+  const auto n = static_cast<double>(world.particles().size());
+  state.SetItemsProcessed(static_cast<std::int64_t>(static_cast<double>(state.iterations()) * steps * n));
+  state.counters["contacts_per_element"] = 2.0 * world.contact_count() / n;
+  state.counters["candidate_pairs_per_element"] = static_cast<double>(world.neighbors().pairs().size()) / n;
+  state.counters["bytes_per_element"] = static_cast<double>(world.bytes()) / n;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_MiB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;  // of the process so far
 }
 
 // Beds are settled once per flatness and kept (settling takes seconds).
-World& bed(double flatness) {
-  static World disks = settled_bed(1.0);
-  static World ovals = settled_bed(0.5);
-  return flatness == 1.0 ? disks : ovals;
+const World& bed(double flatness) {
+  static std::map<double, World> beds;
+  auto it = beds.find(flatness);
+  if (it == beds.end()) {
+    World world = make_free_fall(WorldParams{}, assembly(flatness));
+    settle(world, 1e-9, 300000);
+    it = beds.emplace(flatness, std::move(world)).first;
+  }
+  return it->second;
 }
 
 // The ratio of the ovals' time per step to the disks' is the paper's
 // "four times" figure (section 2).
 void BM_SettledBed(benchmark::State& state, double flatness) {
-  World& world = bed(flatness);
+  World world = bed(flatness);
+  world.set_threads(static_cast<int>(state.range(0)));
   for (auto _ : state) world.step();
-  state.SetItemsProcessed(state.iterations() * static_cast<long>(world.particles().size()));
-  state.counters["contacts_per_element"] = 2.0 * world.contact_count() / 1000.0;
-  state.counters["candidate_pairs"] = static_cast<double>(world.neighbors().pairs().size());
+  report(state, world, 1);
 }
-BENCHMARK_CAPTURE(BM_SettledBed, disks, 1.0)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
-BENCHMARK_CAPTURE(BM_SettledBed, ovals, 0.5)->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_SettledBed, disks, 1.0)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SettledBed, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
 
-void BM_FreeFall(benchmark::State& state, double flatness) {
-  const long steps = state.range(0);
-  AssemblySpec spec;
-  spec.flatness = flatness;
+void BM_Deposition(benchmark::State& state, double flatness) {
+  constexpr long kSteps = 200000;  // in.deposit's nsteps
   for (auto _ : state) {
     state.PauseTiming();
-    World world = make_free_fall(WorldParams{}, spec);
+    World world = make_free_fall(WorldParams{}, assembly(flatness));
+    world.set_threads(static_cast<int>(state.range(0)));
     state.ResumeTiming();
-    world.run(steps);
-    benchmark::DoNotOptimize(world.particles().y.data());
+    world.run(kSteps);
+    state.PauseTiming();
+    report(state, world, kSteps);
+    state.ResumeTiming();
   }
-  state.SetItemsProcessed(state.iterations() * steps * 1000);
 }
-BENCHMARK_CAPTURE(BM_FreeFall, disks, 1.0)->Arg(200000)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FreeFall, ovals, 0.5)->Arg(200000)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Deposition, disks, 1.0)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Deposition, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// A specimen like the peer's (in.compress): deposited with the material's
+// friction, compressed to 50 kPa. Prepared once per flatness.
+const World& specimen(double flatness) {
+  static std::map<double, World> specimens;
+  auto it = specimens.find(flatness);
+  if (it == specimens.end()) {
+    PreparationParams p;
+    p.assembly = assembly(flatness);
+    p.sigma_v0 = 50e3;
+    p.max_time = 4.0;
+    it = specimens.emplace(flatness, prepare_specimen(WorldParams{}, p, {}, 2).world).first;
+  }
+  return it->second;
+}
+
+void BM_Shear(benchmark::State& state, double flatness) {
+  constexpr long kSteps = 100000;
+  for (auto _ : state) {
+    state.PauseTiming();
+    World world = specimen(flatness);
+    world.set_threads(static_cast<int>(state.range(0)));
+    ShearParams p;
+    p.strain_rate = 1.0;  // in.shear: 0.1 m/s over ~0.1 m
+    ShearTest test(world, p);
+    state.ResumeTiming();
+    for (long s = 0; s < kSteps; ++s) test.step(s % 500 == 0);  // sampled like a run
+    state.PauseTiming();
+    report(state, world, kSteps);
+    state.ResumeTiming();
+  }
+}
+BENCHMARK_CAPTURE(BM_Shear, disks, 1.0)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Shear, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The paper's free fall of 1000 elements after 40,000 steps (the lower
+// layers have landed, the upper still fall), laid side by side `copies`
+// times in a cell as many times wider: every size has the same state per
+// column, so the cost per element can only change through memory.
+World tiled_free_fall(double flatness, int copies) {
+  static std::map<double, World> columns;
+  auto it = columns.find(flatness);
+  if (it == columns.end()) {
+    World world = make_free_fall(WorldParams{}, assembly(flatness));
+    world.set_threads(2);
+    world.run(40000);
+    it = columns.emplace(flatness, std::move(world)).first;
+  }
+  const World& column = it->second;
+  const Particles& q = column.particles();
+  WorldParams params = column.params();
+  const double width = params.width;
+  params.width = width * copies;
+  Particles p;
+  for (int c = 0; c < copies; ++c)
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double x = q.x[i] - width * std::floor(q.x[i] / width) + c * width;
+      const std::size_t k = p.add(x, q.y[i], q.theta[i], q.semi_major[i], q.semi_minor[i], params.density,
+                                  params.thickness);
+      p.vx[k] = q.vx[i];
+      p.vy[k] = q.vy[i];
+      p.omega[k] = q.omega[i];
+    }
+  World world(params, std::move(p));
+  world.bottom() = column.bottom();
+  world.bottom().spring.assign(world.particles().size(), 0.0);
+  world.bottom().touching.assign(world.particles().size(), 0);
+  return world;
+}
+
+void BM_Scale(benchmark::State& state, double flatness) {
+  const auto elements = state.range(0);
+  const long steps = elements >= 1000000 ? 300 : 3000;
+  World world = tiled_free_fall(flatness, static_cast<int>(elements / 1000));
+  world.set_threads(static_cast<int>(state.range(1)));
+  world.run(500);  // the contacts' history builds up again, the elements sorted in space
+  const long rebuilds = world.neighbors().rebuild_count();
+  for (auto _ : state) world.run(steps);
+  report(state, world, steps);
+  state.counters["steps_per_rebuild"] =
+      static_cast<double>(steps) / static_cast<double>(world.neighbors().rebuild_count() - rebuilds);
+}
+BENCHMARK_CAPTURE(BM_Scale, disks, 1.0)
+    ->ArgNames({"elements", "threads"})
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2}})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Scale, ovals, 0.5)
+    ->ArgNames({"elements", "threads"})
+    ->ArgsProduct({{1000, 10000, 100000}, {1, 2}})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ovaldem

@@ -101,6 +101,11 @@ TEST(CaseFile, BadValuesAreNamed) {
             std::string::npos);
   EXPECT_NE(error_for("flatness = 0.5", "flatness = 1.5").find("elements.flatness"), std::string::npos);
   EXPECT_NE(error_for("seed = 1", "seed = [1").find(scratch_case("ovaldem_bad_case").filename().string() + ":"), std::string::npos);
+  EXPECT_NE(error_for("seed = 1", "seed = 1\nthreads = -2").find("threads: = -2 is out of range [0, 256]"),
+            std::string::npos);
+  EXPECT_NE(error_for("max_time = 3.0", "max_time = 3.0\nsettling_damping = -1")
+                .find("preparation.settling_damping"),
+            std::string::npos);
 }
 
 TEST(CaseFile, StressUnits) {
