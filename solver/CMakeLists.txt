@@ -7,6 +7,7 @@ add_library(ovaldem_solver
   spatial_order.cpp
   thread_pool.cpp
   leapfrog.cpp
+  simd.cpp
   world.cpp
   stability.cpp
   scenes.cpp

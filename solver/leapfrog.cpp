@@ -1,16 +1,14 @@
 #include "solver/leapfrog.hpp"
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define OVALDEM_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define OVALDEM_SIMD_CLONES
-#endif
+#include <cmath>
+
+#include "solver/simd.hpp"
 
 namespace ovaldem {
 
 namespace {
 
-// Inlined into each clone, so that it is compiled for each target.
+// Inlined into each clone of the kernels below (simd.hpp).
 template <bool kOvals>
 [[gnu::always_inline]] inline LeapfrogResult leapfrog(const LeapfrogJob& job, std::size_t begin, std::size_t n,
                         const LeapfrogScratch& s) {
@@ -39,6 +37,7 @@ template <bool kOvals>
   const double* b = p.semi_minor.data() + begin;
   const double* xb = job.x_built + begin;
   const double* yb = job.y_built + begin;
+  const double* theta_b = job.theta_built + begin;
   double checksum = 0.0;
   long moved = 0;
 #pragma omp simd reduction(+ : checksum) reduction(| : moved)
@@ -74,6 +73,7 @@ template <bool kOvals>
       const double sn = sin_t[m] * ct + cos_t[m] * st;
       const double renorm = 1.5 - 0.5 * (c * c + sn * sn);
       const bool turns = !glued && a[m] != b[m];
+      moved |= turns && std::abs(theta[m] - theta_b[m]) > job.turn_limit ? 1 : 0;
       const double cn = turns ? c * renorm : cos_t[m];
       const double sn_new = turns ? sn * renorm : sin_t[m];
       const ShapeMatrix shape = shape_matrix(a[m] * a[m], b[m] * b[m], cn, sn_new);
@@ -87,17 +87,17 @@ template <bool kOvals>
   return {checksum, moved != 0};
 }
 
-OVALDEM_SIMD_CLONES
-LeapfrogResult leapfrog_disks(const LeapfrogJob& job, std::size_t begin, std::size_t n,
-                              const LeapfrogScratch& s) {
+OVALDEM_SIMD_KERNEL(LeapfrogResult, leapfrog_disks,
+                    (const LeapfrogJob& job, std::size_t begin, std::size_t n, const LeapfrogScratch& s),
+                    (job, begin, n, s), {
   return leapfrog<false>(job, begin, n, s);
-}
+})
 
-OVALDEM_SIMD_CLONES
-LeapfrogResult leapfrog_ovals(const LeapfrogJob& job, std::size_t begin, std::size_t n,
-                              const LeapfrogScratch& s) {
+OVALDEM_SIMD_KERNEL(LeapfrogResult, leapfrog_ovals,
+                    (const LeapfrogJob& job, std::size_t begin, std::size_t n, const LeapfrogScratch& s),
+                    (job, begin, n, s), {
   return leapfrog<true>(job, begin, n, s);
-}
+})
 
 }  // namespace
 

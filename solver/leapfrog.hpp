@@ -2,8 +2,8 @@
 // Time integration of a block of elements: leapfrog (central differences),
 // v(t + dt/2) = v(t - dt/2) + a(t) dt, x(t + dt) = x(t) + v(t + dt/2) dt,
 // with the orientation of ovals turned incrementally. Written as one loop
-// without branches, so that it vectorises (AVX2 where the CPU has it, as in
-// pair_forces.hpp).
+// without branches, so that it vectorises (for the CPU's instruction set:
+// simd.hpp).
 
 #include <cstddef>
 
@@ -22,9 +22,11 @@ struct LeapfrogScratch {
 
 struct LeapfrogJob {
   Particles& particles;
-  const double* x_built;  // positions at the last neighbour-list build
+  const double* x_built;  // positions and angles at the last neighbour-list build
   const double* y_built;
+  const double* theta_built;
   double moved_limit2;    // squared displacement that makes the list stale [m^2]
+  double turn_limit;      // turn of an oval that makes it stale [rad]
   double dt, gravity_x, gravity_y;
   double damping;         // viscous damping of the free elements [1/s] (preparation only)
   bool ovals;             // some elements are ovals: keep their pose in step

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,6 +11,10 @@
 namespace ovaldem {
 
 namespace {
+
+// How far turning by one radian moves the support line of an ellipse
+// (the largest |ds/dtheta| of its support half-width s, (a^2 - b^2)/(2b)).
+double turn_reach(double a, double b) { return (a * a - b * b) / (2.0 * b); }
 
 std::uint64_t pair_key(std::int32_t id_a, std::int32_t id_b) {
   const auto lo = static_cast<std::uint64_t>(std::min(id_a, id_b));
@@ -24,7 +29,7 @@ void ContactPairs::clear() {
   j.clear();
   shift.clear();
   spring.clear();
-  warm.clear();
+  for (auto* v : {&warm_nx, &warm_ny, &warm_inv_sa, &warm_inv_sb, &warm_inv_g2}) v->clear();
   touching.clear();
 }
 
@@ -34,7 +39,11 @@ void ContactPairs::push(std::int32_t a, std::int32_t b, double shift_ab, double 
   j.push_back(b);
   shift.push_back(shift_ab);
   spring.push_back(spring_ab);
-  warm.push_back(warm_ab);
+  warm_nx.push_back(warm_ab.nx);
+  warm_ny.push_back(warm_ab.ny);
+  warm_inv_sa.push_back(warm_ab.inv_sa);
+  warm_inv_sb.push_back(warm_ab.inv_sb);
+  warm_inv_g2.push_back(warm_ab.inv_g2);
   touching.push_back(touching_ab ? 1 : 0);
 }
 
@@ -44,9 +53,14 @@ NeighborList::NeighborList(double skin, double width) : skin_(skin), width_(widt
 }
 
 bool NeighborList::stale(const Particles& p) const {
-  if (x_built_.size() != p.size()) return true;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (moved_too_far(i, p.x[i], p.y[i])) return true;
+  if (x_built_.size() != p.size() || theta_built_.size() != p.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double dx = p.x[i] - x_built_[i], dy = p.y[i] - y_built_[i];
+    if (dx * dx + dy * dy > limit2) return true;
+    if (p.semi_major[i] != p.semi_minor[i] && std::abs(p.theta[i] - theta_built_[i]) > turn_limit_)
+      return true;
+  }
   return false;
 }
 
@@ -60,7 +74,7 @@ void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
     if (pairs_.touching[k])
       history_.push_back({pair_key(p.id[static_cast<std::size_t>(pairs_.i[k])],
                                    p.id[static_cast<std::size_t>(pairs_.j[k])]),
-                          pairs_.spring[k], pairs_.warm[k]});
+                          pairs_.spring[k], pairs_.warm(k)});
   std::sort(history_.begin(), history_.end(),
             [](const History& a, const History& b) { return a.key < b.key; });
   pairs_.clear();
@@ -101,6 +115,7 @@ void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
     x_built_[i] = p.x[i];
     y_built_[i] = p.y[i];
   }
+  assume_built_angles(p);
   const double cell_w = width_ / ncx;
   const int ncy = static_cast<int>(std::floor((y_max - y_min) / range)) + 1;
   const std::size_t ncells = static_cast<std::size_t>(ncx) * static_cast<std::size_t>(ncy);
@@ -137,6 +152,14 @@ void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
     const double reach = p.semi_major[ua] + p.semi_major[ub] + skin_;
     if (dx * dx + dy * dy >= reach * reach) return;
     const double len = std::sqrt(dx * dx + dy * dy);
+    const double turns = turn_reach(p.semi_major[ua], p.semi_minor[ua]) + turn_reach(p.semi_major[ub], p.semi_minor[ub]);
+    if (turns > 0.0 && len > 0.0) {  // ovals: the gap along the line of centres
+      const double ux = dx / len, uy = dy / len;
+      auto support = [&](std::size_t e) {
+        return std::sqrt(p.m11[e] * ux * ux + 2.0 * p.m12[e] * ux * uy + p.m22[e] * uy * uy);
+      };
+      if (len - support(ua) - support(ub) >= skin_ + turns * turn_limit_) return;
+    }
     const ContactWarmStart line{len > 0.0 ? dx / len : 1.0, len > 0.0 ? dy / len : 0.0};
     const std::uint64_t key = pair_key(p.id[ua], p.id[ub]);
     auto it = std::lower_bound(history_.begin(), history_.end(), key,
@@ -169,6 +192,15 @@ void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
   index_elements(n);
 }
 
+void NeighborList::assume_built_angles(const Particles& p) {
+  theta_built_ = p.theta;
+  double reach_max = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    reach_max = std::max(reach_max, turn_reach(p.semi_major[i], p.semi_minor[i]));
+  // Turning may close as much of a gap as moving: skin/2 for both together.
+  turn_limit_ = reach_max > 0.0 ? skin_ / (4.0 * reach_max) : std::numeric_limits<double>::infinity();
+}
+
 void NeighborList::index_elements(std::size_t elements) {
   element_start_.assign(elements + 1, 0);
   const std::size_t m = pairs_.size();
@@ -180,16 +212,17 @@ void NeighborList::index_elements(std::size_t elements) {
   element_pairs_.resize(2 * m);
   std::vector<std::int32_t> fill(element_start_.begin(), element_start_.end() - 1);
   for (std::size_t k = 0; k < m; ++k) {
-    const auto sk = static_cast<std::int32_t>(2 * k);
+    const auto sk = static_cast<std::int32_t>(k), sm = static_cast<std::int32_t>(m);
     element_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_.i[k])]++)] = sk;
-    element_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_.j[k])]++)] = sk + 1;
+    element_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_.j[k])]++)] = sm + sk;
   }
 }
 
 std::size_t NeighborList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return cap(pairs_.i) + cap(pairs_.j) + cap(pairs_.shift) + cap(pairs_.spring) + cap(pairs_.warm) +
-         cap(pairs_.touching) + cap(x_built_) + cap(y_built_) + cap(element_start_) +
+  return cap(pairs_.i) + cap(pairs_.j) + cap(pairs_.shift) + cap(pairs_.spring) +
+         5 * cap(pairs_.warm_nx) +
+         cap(pairs_.touching) + cap(x_built_) + cap(y_built_) + cap(theta_built_) + cap(element_start_) +
          cap(element_pairs_) + cap(cell_start_) + cap(cell_items_) + cap(history_);
 }
 

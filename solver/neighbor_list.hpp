@@ -4,6 +4,15 @@
 // until some particle has moved more than half the skin (paper section 2:
 // "first, the judgement of contacts between the two auxiliary circles").
 //
+// For ovals the list is tighter than the auxiliary circles: a pair whose
+// gap along the line of centres (a lower bound of the distance of the two
+// ellipses) exceeds what the two can close before the next rebuild is left
+// out. Until then each element moves less than skin/2 and turns less than
+// turn_limit, and turning by an angle t moves the support line of an
+// ellipse with semi-axes a >= b by at most (a^2 - b^2)/(2b) t (its turn
+// reach times t; zero for a disk), so a pair is kept when
+//   gap < skin + (turn reach_i + turn reach_j) turn_limit.
+//
 // The pairs also carry each contact's history (tangential spring and the
 // last common normal), so the hot loop reads contiguous arrays and does no
 // lookups. History survives a rebuild by matching stable particle ids in one
@@ -27,11 +36,23 @@ struct ContactPairs {
   std::vector<std::int32_t> i, j;        // particle slots; j's image near i is at x[j] + shift
   std::vector<double> shift;             // periodic image offset of j [m]: 0 or +-width
   std::vector<double> spring;            // tangential spring elongation [m] (contact_law.hpp)
-  std::vector<ContactWarmStart> warm;    // last common normal i -> j and friends (ellipses)
-  std::vector<std::int32_t> touching;    // 1: in geometric contact at the last force evaluation
-                                         // (32 bits, as wide as the indices: the law's loop vectorises)
+  // Last common normal i -> j and friends (ellipses: ContactWarmStart),
+  // field by field: next to the index arrays, a loop over them vectorises.
+  std::vector<double> warm_nx, warm_ny, warm_inv_sa, warm_inv_sb, warm_inv_g2;
+  std::vector<std::int64_t> touching;    // 1: in geometric contact at the last force evaluation
+                                         // (64 bits, as wide as the doubles beside it: the loops vectorise)
 
   std::size_t size() const { return i.size(); }
+  ContactWarmStart warm(std::size_t k) const {
+    return {warm_nx[k], warm_ny[k], warm_inv_sa[k], warm_inv_sb[k], warm_inv_g2[k]};
+  }
+  void set_warm(std::size_t k, const ContactWarmStart& w) {
+    warm_nx[k] = w.nx;
+    warm_ny[k] = w.ny;
+    warm_inv_sa[k] = w.inv_sa;
+    warm_inv_sb[k] = w.inv_sb;
+    warm_inv_g2[k] = w.inv_g2;
+  }
   void clear();
   void push(std::int32_t a, std::int32_t b, double shift, double spring,
             const ContactWarmStart& warm, bool touching);
@@ -43,14 +64,10 @@ class NeighborList {
   // list. width: periodic cell width [m].
   NeighborList(double skin, double width);
 
-  // True when a particle has moved more than skin/2 since the last rebuild,
-  // or when the list has never been built.
+  // True when a particle has moved more than skin/2, or an oval turned more
+  // than turn_limit, since the last rebuild, or when the list has never
+  // been built.
   bool stale(const Particles& p) const;
-  // The same test for one particle (the integrator asks it as it goes).
-  bool moved_too_far(std::size_t i, double x, double y) const {
-    const double dx = x - x_built_[i], dy = y - y_built_[i];
-    return dx * dx + dy * dy > 0.25 * skin_ * skin_;
-  }
 
   // Wraps positions into [0, width), rebuilds the candidate pairs and carries
   // over the history of pairs that were touching. With `order`, the
@@ -63,17 +80,25 @@ class NeighborList {
   ContactPairs& pairs() { return pairs_; }
   const ContactPairs& pairs() const { return pairs_; }
   // The pairs of element e, entries element_pairs()[element_start()[e] ..
-  // element_start()[e + 1]) in increasing pair order k: 2k where e is the
-  // pair's first body i, 2k + 1 where it is the second body j (the index of
-  // its BodyForce in pair_forces.hpp).
+  // element_start()[e + 1]) in increasing pair order k: k where e is the
+  // pair's first body i, M + k where it is the second body j, for M pairs
+  // (the index of its entry in PairForces, pair_forces.hpp).
   const std::vector<std::int32_t>& element_start() const { return element_start_; }
   const std::vector<std::int32_t>& element_pairs() const { return element_pairs_; }
   // Rebuilds element_start/element_pairs from the pairs (after loading).
   void index_elements(std::size_t elements);
+  // For a list read from a version-1 state file, which kept no angles: the
+  // current angles stand for those of the build. (Such a list holds every
+  // pair within the auxiliary circles, so none was left out by turn_limit.)
+  void assume_built_angles(const Particles& p);
 
-  // Positions at the last build (what moved_too_far compares with).
+  // Positions and angles at the last build (what stale compares with).
   const double* built_x() const { return x_built_.data(); }
   const double* built_y() const { return y_built_.data(); }
+  const double* built_theta() const { return theta_built_.data(); }
+  // The largest turn [rad] of an oval before the list is stale (infinite
+  // when every element is a disk).
+  double turn_limit() const { return turn_limit_; }
   double skin() const { return skin_; }
   double width() const { return width_; }
   long rebuild_count() const { return rebuilds_; }
@@ -85,7 +110,8 @@ class NeighborList {
   double skin_, width_;
   long rebuilds_ = 0;
   ContactPairs pairs_;
-  std::vector<double> x_built_, y_built_;
+  std::vector<double> x_built_, y_built_, theta_built_;
+  double turn_limit_ = 0.0;
   std::vector<std::int32_t> element_start_, element_pairs_;
   // Scratch reused across rebuilds.
   std::vector<std::int32_t> cell_start_, cell_items_;

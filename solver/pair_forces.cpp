@@ -4,16 +4,15 @@
 
 #include "solver/collide.hpp"
 #include "solver/contact_kinematics.hpp"
-
-// The vectorising passes: an AVX2 clone beside the baseline one, chosen by
-// the CPU at load time.
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define OVALDEM_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define OVALDEM_SIMD_CLONES
-#endif
+#include "solver/simd.hpp"
 
 namespace ovaldem {
+
+void PairForces::resize(std::size_t pairs) {
+  fx.resize(2 * pairs);
+  fy.resize(2 * pairs);
+  torque.resize(2 * pairs);
+}
 
 namespace {
 
@@ -31,29 +30,31 @@ void store_geometry(PairScratch& s, std::size_t m, const ContactGeometry& g, boo
 }
 
 // Centre offsets (j's image minus i) of the block's pairs.
-OVALDEM_SIMD_CLONES
-void offsets(const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t n,
-             PairScratch& s) {
+OVALDEM_SIMD_KERNEL(void, offsets,
+                    (const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t n,
+                     PairScratch& s),
+                    (p, pairs, begin, n, s), {
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
   const double* shift = pairs.shift.data() + begin;
   const double* x = p.x.data();
   const double* y = p.y.data();
-#pragma omp simd
+_Pragma("omp simd")
   for (std::size_t m = 0; m < n; ++m) {
     s.dx[m] = x[J[m]] + shift[m] - x[I[m]];
     s.dy[m] = y[J[m]] - y[I[m]];
   }
-}
+})
 
 // collide_disk_disk for every pair of the block, without branches.
-OVALDEM_SIMD_CLONES
-void disk_geometry(const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t n,
-                   PairScratch& s) {
+OVALDEM_SIMD_KERNEL(void, disk_geometry,
+                    (const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t n,
+                     PairScratch& s),
+                    (p, pairs, begin, n, s), {
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
   const double* r = p.semi_major.data();
-#pragma omp simd
+_Pragma("omp simd")
   for (std::size_t m = 0; m < n; ++m) {
     const double dx = s.dx[m], dy = s.dy[m];
     const double ri = r[I[m]], rj = r[J[m]];
@@ -65,7 +66,7 @@ void disk_geometry(const Particles& p, const ContactPairs& pairs, std::size_t be
     const bool touch = d2 < reach * reach;
     const double overlap = touch ? reach - d : 0.0;
     const double arm_a = ri - 0.5 * overlap, arm_b = rj - 0.5 * overlap;
-    s.touch[m] = touch ? 1 : 0;
+    s.touch[m] = touch ? 1.0 : 0.0;
     s.overlap[m] = overlap;
     s.nx[m] = nx;
     s.ny[m] = ny;
@@ -74,161 +75,119 @@ void disk_geometry(const Particles& p, const ContactPairs& pairs, std::size_t be
     s.bx[m] = -arm_b * nx;
     s.by[m] = -arm_b * ny;
   }
-}
+})
 
-// track_ellipse_contact for the tracked pairs of the block, side by side.
-OVALDEM_SIMD_CLONES
-void track_touching(const Particles& p, const ContactPairs& pairs, std::size_t begin, int count,
-                    PairScratch& s) {
+// The narrow phase of an assembly with ovals for every pair of the block at
+// once, without branches (vectorises): each pair is tracked as if it had
+// touched last step and tested against last step's separating axis as if it
+// had not, and the answer that applies is kept. Auxiliary circles apart: no
+// contact (paper section 2: the exact test only for pairs whose auxiliary
+// circles touch). Touching last step: the tracked step, unless it cannot
+// track the pair. Not touching: apart while last step's axis still
+// separates them. The rest, and pairs of two disks in a mixed assembly, are
+// flagged for the full search. Every pair's warm start is written back
+// (changed only where tracked).
+OVALDEM_SIMD_KERNEL(void, ellipse_pass,
+                    (const Particles& p, ContactPairs& pairs, std::size_t begin, std::size_t n,
+                     PairScratch& s),
+                    (p, pairs, begin, n, s), {
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
-  const ContactWarmStart* warm = pairs.warm.data() + begin;
+  const std::int64_t* touching = pairs.touching.data() + begin;
+  double* w_nx = pairs.warm_nx.data() + begin;
+  double* w_ny = pairs.warm_ny.data() + begin;
+  double* w_sa = pairs.warm_inv_sa.data() + begin;
+  double* w_sb = pairs.warm_inv_sb.data() + begin;
+  double* w_g2 = pairs.warm_inv_g2.data() + begin;
+  const double *a = p.semi_major.data(), *b = p.semi_minor.data();
   const double *m11 = p.m11.data(), *m12 = p.m12.data(), *m22 = p.m22.data();
-#pragma omp simd
-  for (int q = 0; q < count; ++q) {
-    const auto m = static_cast<std::size_t>(s.tracked[q]);  // 64-bit: gathers vectorise
-    const auto i = static_cast<std::size_t>(I[m]), j = static_cast<std::size_t>(J[m]);
-    const EllipsePose a{m11[i], m12[i], m22[i], 0.0, 0.0};
-    const EllipsePose b{m11[j], m12[j], m22[j], 0.0, 0.0};
-    ContactWarmStart w_out;
-    ContactGeometry g;
-    s.tracked_gap[q] = track_ellipse_contact(s.dx[m], s.dy[m], a, b, warm[m], w_out, g);
-    s.warm[0][q] = w_out.nx;
-    s.warm[1][q] = w_out.ny;
-    s.warm[2][q] = w_out.inv_sa;
-    s.warm[3][q] = w_out.inv_sb;
-    s.warm[4][q] = w_out.inv_g2;
-    s.geometry[0][q] = g.overlap;
-    s.geometry[1][q] = g.nx;
-    s.geometry[2][q] = g.ny;
-    s.geometry[3][q] = g.ax;
-    s.geometry[4][q] = g.ay;
-    s.geometry[5][q] = g.bx;
-    s.geometry[6][q] = g.by;
-  }
-}
-
-// The gap along last step's separating axis for the checked pairs (the
-// first test of collide_ellipse_ellipse for a pair that was not touching).
-OVALDEM_SIMD_CLONES
-void gap_along_warm_axis(const Particles& p, const ContactPairs& pairs, std::size_t begin,
-                         int count, PairScratch& s) {
-  const Index* I = pairs.i.data() + begin;
-  const Index* J = pairs.j.data() + begin;
-  const ContactWarmStart* warm = pairs.warm.data() + begin;
-  const double *m11 = p.m11.data(), *m12 = p.m12.data(), *m22 = p.m22.data();
-#pragma omp simd
-  for (int q = 0; q < count; ++q) {
-    const auto m = static_cast<std::size_t>(s.checked[q]);
-    const auto i = static_cast<std::size_t>(I[m]), j = static_cast<std::size_t>(J[m]);
-    const EllipsePose a{m11[i], m12[i], m22[i], 0.0, 0.0};
-    const EllipsePose b{m11[j], m12[j], m22[j], 0.0, 0.0};
-    s.gap[q] = detail::gap(s.dx[m], s.dy[m], a, b, warm[m].nx, warm[m].ny);
-  }
-}
-
-// What each pair of an assembly with ovals needs, as a number (the loop
-// vectorises): both disks, the closed form; auxiliary circles apart, nothing
-// (no contact); else touching last step, tracking; else the separating-axis
-// check. Every pair starts out apart.
-constexpr double kDiskPair = 0.0, kAuxApart = 1.0, kTrack = 2.0, kCheck = 3.0;
-
-OVALDEM_SIMD_CLONES
-void classify_pairs(const Particles& p, const ContactPairs& pairs, std::size_t begin,
-                    std::size_t n, PairScratch& s) {
-  const Index* I = pairs.i.data() + begin;
-  const Index* J = pairs.j.data() + begin;
-  const std::int32_t* touching = pairs.touching.data() + begin;
-  const double* a = p.semi_major.data();
-  const double* b = p.semi_minor.data();
-#pragma omp simd
+_Pragma("omp simd")
   for (std::size_t m = 0; m < n; ++m) {
-    const auto i = static_cast<std::size_t>(I[m]), j = static_cast<std::size_t>(J[m]);
-    const double ai = a[i], aj = a[j];
+    const Index i = I[m], j = J[m];
     const double dx = s.dx[m], dy = s.dy[m];
-    const double reach = ai + aj;  // auxiliary circles: radius a (paper section 2)
-    const double near = touching[m] != 0 ? kTrack : kCheck;
-    const double ellipses = dx * dx + dy * dy < reach * reach ? near : kAuxApart;
-    const double disks = (ai == b[i] ? 1.0 : 0.0) * (aj == b[j] ? 1.0 : 0.0);  // (no &&: vectorises)
-    s.kind[m] = disks > 0.0 ? kDiskPair : ellipses;
-    s.touch[m] = 0;
-    s.overlap[m] = 0.0;
-    s.nx[m] = 1.0;
-    s.ny[m] = 0.0;
-    s.ax[m] = s.ay[m] = s.bx[m] = s.by[m] = 0.0;
+    const double reach = a[i] + a[j];
+    const double near = dx * dx + dy * dy < reach * reach ? 1.0 : 0.0;
+    const double disks = (a[i] == b[i] ? 1.0 : 0.0) * (a[j] == b[j] ? 1.0 : 0.0);  // (no &&: vectorises)
+    const EllipsePose pa{m11[i], m12[i], m22[i], 0.0, 0.0};
+    const EllipsePose pb{m11[j], m12[j], m22[j], 0.0, 0.0};
+    const ContactWarmStart w{w_nx[m], w_ny[m], w_sa[m], w_sb[m], w_g2[m]};
+    ContactWarmStart tracked;
+    ContactGeometry g;
+    const double gap_tracked = track_ellipse_contact(dx, dy, pa, pb, w, tracked, g);
+    const double gap_warm = detail::gap(dx, dy, pa, pb, w.nx, w.ny);
+    // (Selects of numbers, no && or ||: GCC vectorises those.)
+    const double was_touching = touching[m] != 0 ? 1.0 : 0.0;
+    const double tracks = gap_tracked == gap_tracked ? was_touching : 0.0;  // not NaN
+    const double apart_on_axis = gap_warm > 0.0 ? 1.0 - was_touching : 0.0;
+    const double settled = tracks + apart_on_axis;  // 0 or 1
+    const double search = disks > 0.0 ? 1.0 : near * (1.0 - settled);
+    const double keep = tracks * near * (1.0 - disks);     // the tracked step's answer counts
+    const bool touch = (gap_tracked <= 0.0 ? keep : 0.0) > 0.0;
+    const bool renew = keep > 0.0;
+    s.search[m] = search;
+    s.touch[m] = touch ? 1.0 : 0.0;
+    s.overlap[m] = touch ? g.overlap : 0.0;
+    s.nx[m] = touch ? g.nx : 1.0;
+    s.ny[m] = touch ? g.ny : 0.0;
+    s.ax[m] = touch ? g.ax : 0.0;
+    s.ay[m] = touch ? g.ay : 0.0;
+    s.bx[m] = touch ? g.bx : 0.0;
+    s.by[m] = touch ? g.by : 0.0;
+    w_nx[m] = renew ? tracked.nx : w.nx;
+    w_ny[m] = renew ? tracked.ny : w.ny;
+    w_sa[m] = renew ? tracked.inv_sa : w.inv_sa;
+    w_sb[m] = renew ? tracked.inv_sb : w.inv_sb;
+    w_g2[m] = renew ? tracked.inv_g2 : w.inv_g2;
   }
-}
+})
 
-// The paper's two steps for assemblies with ovals (section 2): auxiliary
-// circles first; the exact ellipse test only for pairs whose auxiliary
-// circles touch. Disk pairs keep the closed form.
+// Assemblies with ovals: the vectorised pass, then one pair at a time what
+// it could not settle (rarely more than a few pairs a block).
 void ellipse_geometry(const Particles& p, ContactPairs& pairs, std::size_t begin, std::size_t n,
                       PairScratch& s) {
-  classify_pairs(p, pairs, begin, n, s);
-  int tracked = 0, checked = 0, searched = 0;
+  ellipse_pass(p, pairs, begin, n, s);
   for (std::size_t m = 0; m < n; ++m) {
-    const double kind = s.kind[m];
-    if (kind == kTrack) s.tracked[tracked++] = static_cast<Index>(m);
-    else if (kind == kCheck) s.checked[checked++] = static_cast<Index>(m);
-    else if (kind == kDiskPair) {
-      const std::size_t k = begin + m;
-      const double ai = p.semi_major[static_cast<std::size_t>(pairs.i[k])];
-      const double aj = p.semi_major[static_cast<std::size_t>(pairs.j[k])];
-      ContactGeometry g;
-      if (collide_disk_disk(s.dx[m], s.dy[m], ai, aj, g)) store_geometry(s, m, g, true);
-    }
-  }
-
-  track_touching(p, pairs, begin, tracked, s);
-  for (int q = 0; q < tracked; ++q) {
-    const Index m = s.tracked[q];
-    if (std::isnan(s.tracked_gap[q])) {
-      s.searched[searched++] = m;
-      continue;
-    }
-    pairs.warm[begin + static_cast<std::size_t>(m)] = {s.warm[0][q], s.warm[1][q], s.warm[2][q],
-                                                       s.warm[3][q], s.warm[4][q]};
-    if (s.tracked_gap[q] <= 0.0)
-      store_geometry(s, static_cast<std::size_t>(m),
-                     {s.geometry[1][q], s.geometry[2][q], s.geometry[0][q], s.geometry[3][q],
-                      s.geometry[4][q], s.geometry[5][q], s.geometry[6][q]},
-                     true);
-  }
-
-  gap_along_warm_axis(p, pairs, begin, checked, s);
-  for (int q = 0; q < checked; ++q)
-    if (!(s.gap[q] > 0.0)) s.searched[searched++] = s.checked[q];
-
-  // What neither settled: the full search, one pair at a time.
-  for (int q = 0; q < searched; ++q) {
-    const auto m = static_cast<std::size_t>(s.searched[q]);
+    if (s.search[m] == 0.0) continue;
     const std::size_t k = begin + m;
     const auto i = static_cast<std::size_t>(pairs.i[k]), j = static_cast<std::size_t>(pairs.j[k]);
-    const EllipsePose pi{p.m11[i], p.m12[i], p.m22[i], p.cos_t[i], p.sin_t[i]};
-    const EllipsePose pj{p.m11[j], p.m12[j], p.m22[j], p.cos_t[j], p.sin_t[j]};
     ContactGeometry g;
-    if (collide_ellipse_ellipse(s.dx[m], s.dy[m], pi, pj, pairs.warm[k], !pairs.touching[k], g))
-      store_geometry(s, m, g, true);
+    bool touch;
+    if (p.semi_major[i] == p.semi_minor[i] && p.semi_major[j] == p.semi_minor[j]) {
+      touch = collide_disk_disk(s.dx[m], s.dy[m], p.semi_major[i], p.semi_major[j], g);
+    } else {
+      const EllipsePose pi{p.m11[i], p.m12[i], p.m22[i], p.cos_t[i], p.sin_t[i]};
+      const EllipsePose pj{p.m11[j], p.m12[j], p.m22[j], p.cos_t[j], p.sin_t[j]};
+      ContactWarmStart w = pairs.warm(k);
+      touch = collide_ellipse_ellipse(s.dx[m], s.dy[m], pi, pj, w, !pairs.touching[k], g);
+      pairs.set_warm(k, w);
+    }
+    if (touch) store_geometry(s, m, g, true);
   }
 }
 
 // The contact law for every pair of the block (paper Fig. 3), into the
 // pairs' force slots; the history of pairs that are not in contact is
 // dropped, a new contact starts unloaded.
-OVALDEM_SIMD_CLONES
-void contact_law_block(const Particles& p, ContactPairs& pairs, PairForces& out,
-                       const ContactLaw& law, double dt, std::size_t begin, std::size_t n,
-                       const PairScratch& s) {
+OVALDEM_SIMD_KERNEL(void, contact_law_block,
+                    (const Particles& p, ContactPairs& pairs, PairForces& out, const ContactLaw& law,
+                     double dt, std::size_t begin, std::size_t n, const PairScratch& s),
+                    (p, pairs, out, law, dt, begin, n, s), {
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
   double* spring = pairs.spring.data() + begin;
-  std::int32_t* touching = pairs.touching.data() + begin;
-  BodyForce* body = out.data() + 2 * begin;
+  std::int64_t* touching = pairs.touching.data() + begin;
+  const std::size_t M = pairs.size();  // where the second bodies' entries start
+  double* fx_i = out.fx.data() + begin;
+  double* fy_i = out.fy.data() + begin;
+  double* torque_i = out.torque.data() + begin;
+  double* fx_j = out.fx.data() + M + begin;
+  double* fy_j = out.fy.data() + M + begin;
+  double* torque_j = out.torque.data() + M + begin;
   const double *vx = p.vx.data(), *vy = p.vy.data(), *w = p.omega.data();
-#pragma omp simd
+_Pragma("omp simd")
   for (std::size_t m = 0; m < n; ++m) {
     const Index i = I[m], j = J[m];
-    const bool touch = s.touch[m] != 0;
+    const bool touch = s.touch[m] > 0.0;
     const ContactGeometry g{s.nx[m], s.ny[m], s.overlap[m], s.ax[m], s.ay[m], s.bx[m], s.by[m]};
     const ContactKinematics k = kinematics(g, vx[i], vy[i], w[i], vx[j], vy[j], w[j]);
     double elongation = touching[m] ? spring[m] : 0.0;  // a new contact starts unloaded
@@ -236,22 +195,25 @@ void contact_law_block(const Particles& p, ContactPairs& pairs, PairForces& out,
         contact_force(law, g.overlap, k.approach_rate, k.slip_rate, dt, elongation);
     const ContactForce f{touch ? law_force.normal : 0.0, touch ? law_force.tangential : 0.0};
     const Force2 F = force_on_first(g, f);
-    body[2 * m] = {F.x, F.y, g.ax * F.y - g.ay * F.x};
-    body[2 * m + 1] = {-F.x, -F.y, -(g.bx * F.y - g.by * F.x)};
+    fx_i[m] = F.x;
+    fy_i[m] = F.y;
+    torque_i[m] = g.ax * F.y - g.ay * F.x;
+    fx_j[m] = -F.x;
+    fy_j[m] = -F.y;
+    torque_j[m] = -(g.bx * F.y - g.by * F.x);
     spring[m] = touch ? elongation : 0.0;  // contact opened: its history is dropped
     touching[m] = touch ? 1 : 0;
   }
-}
+})
 
 // The deepest overlap of the block (zero where apart). A loop of its own:
 // a max reduction in the law's loop keeps GCC 12 from vectorising that.
-OVALDEM_SIMD_CLONES
-double deepest_overlap(std::size_t n, const PairScratch& s) {
+OVALDEM_SIMD_KERNEL(double, deepest_overlap, (std::size_t n, const PairScratch& s), (n, s), {
   double deepest = 0.0;
-#pragma omp simd reduction(max : deepest)
+_Pragma("omp simd reduction(max : deepest)")
   for (std::size_t m = 0; m < n; ++m) deepest = std::max(deepest, s.overlap[m]);
   return deepest;
-}
+})
 
 }  // namespace
 
@@ -282,7 +244,7 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
     const auto i = static_cast<std::size_t>(job.pairs.i[k]);
     const auto j = static_cast<std::size_t>(job.pairs.j[k]);
     if (p.layer[i] != kFree && p.layer[j] != kFree) continue;  // inside a glued layer
-    const double Fx = job.forces[2 * k].fx, Fy = job.forces[2 * k].fy;
+    const double Fx = job.forces.fx[k], Fy = job.forces.fy[k];
     sxx += Fx * s.dx[m];
     syy += Fy * s.dy[m];
     sxy += Fx * s.dy[m];

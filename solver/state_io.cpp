@@ -13,7 +13,8 @@ namespace ovaldem {
 namespace {
 
 constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
-constexpr std::uint32_t kVersion = 1;
+// 2: the neighbour list keeps the angles at its build and its turn limit.
+constexpr std::uint32_t kVersion = 2;
 
 class Writer {
  public:
@@ -106,7 +107,7 @@ std::vector<PairRecordV1> pair_records(const ContactPairs& pairs) {
     r.j = pairs.j[k];
     r.shift = pairs.shift[k];
     r.spring = pairs.spring[k];
-    r.warm = pairs.warm[k];
+    r.warm = pairs.warm(k);
     r.touching = static_cast<std::uint8_t>(pairs.touching[k]);
   }
   return records;
@@ -156,10 +157,12 @@ class StateCodec {
     out.value(n.rebuilds_);
     out.array(n.x_built_);
     out.array(n.y_built_);
+    out.array(n.theta_built_);
+    out.value(n.turn_limit_);
     out.array(pair_records(n.pairs_));
   }
 
-  static World read(Reader& in) {
+  static World read(Reader& in, std::uint32_t version) {
     WorldParams params;
     auto scalar = [&](auto& x) { x = in.value<std::remove_reference_t<decltype(x)>>(); };
     visit_params(scalar, params);
@@ -183,6 +186,12 @@ class StateCodec {
     list.rebuilds_ = in.value<long>();
     list.x_built_ = in.array<double>();
     list.y_built_ = in.array<double>(list.x_built_.size());
+    if (version >= 2) {
+      list.theta_built_ = in.array<double>(list.x_built_.size());
+      list.turn_limit_ = in.value<double>();
+    } else {
+      list.assume_built_angles(world.p_);
+    }
     for (const PairRecordV1& r : in.array<PairRecordV1>()) {
       if (r.i < 0 || r.j < 0 || static_cast<std::uint64_t>(r.i) >= n || static_cast<std::uint64_t>(r.j) >= n)
         in.fail("contact list names an element that does not exist");
@@ -229,9 +238,10 @@ SavedState load_state(const std::string& path) {
   char magic[sizeof kMagic];
   file.read(magic, sizeof magic);
   if (!file || std::memcmp(magic, kMagic, sizeof kMagic) != 0) in.fail("not an ovaldem state file");
-  if (in.value<std::uint32_t>() != kVersion) in.fail("unsupported format version");
+  const auto version = in.value<std::uint32_t>();
+  if (version < 1 || version > kVersion) in.fail("unsupported format version");
   const auto flags = in.value<std::uint32_t>();
-  World world = StateCodec::read(in);
+  World world = StateCodec::read(in, version);
   std::optional<ShearState> shear;
   if (flags & 1u) {
     ShearState s;

@@ -2,18 +2,21 @@
 // Binary state files: everything needed to continue a run bit for bit or to
 // re-render a frame later.
 //
-// Layout (little-endian, as written by this machine; version 1):
+// Layout (little-endian, as written by this machine; version 2):
 //   8 bytes   magic "OVALDEM\0"
-//   u32       format version (1)
+//   u32       format version (2; 1 is still read)
 //   u32       content flags (bit 0: a shear test is in progress)
 //   World     parameters (WorldParams, field by field as f64/u8), time (f64),
 //             step count (i64), particles (count u64, then every array of
-//             Particles in declaration order, each as count values), the two
-//             plates (scalars, then spring and touching arrays), the
+//             Particles in declaration order, each as count values, in the
+//             order the world stores them: the id array says which is which),
+//             the two plates (scalars, then spring and touching arrays), the
 //             neighbour list (skin, width, rebuild count, built positions,
-//             the pair records with their contact history)
+//             [v2] built angles and the turn limit (f64), the pair records
+//             with their contact history)
 //   Shear     (flag bit 0) ShearParams, strain path travelled, height, mean
 //             diameter, reference x (unwrapped), y and theta of every element
+//             by id
 // Arrays are a u64 count followed by the raw values. Readers check the magic,
 // the version and every count, and name the file in their errors.
 

@@ -142,7 +142,7 @@ void World::rebuild_neighbors() {
 void World::pair_phase() {
   ContactPairs& pairs = neighbors_.pairs();
   const std::size_t m = pairs.size();
-  pair_forces_.resize(2 * m);
+  pair_forces_.resize(m);
   pair_blocks_.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
   const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, overlap_limit_, disks_only_,
                          stress_requested_};
@@ -217,7 +217,9 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
   r = ElementBlockResult{};
   const std::int32_t* start = neighbors_.element_start().data();
   const std::int32_t* entries = neighbors_.element_pairs().data();
-  const BodyForce* body = pair_forces_.data();
+  const double* pfx = pair_forces_.fx.data();
+  const double* pfy = pair_forces_.fy.data();
+  const double* ptorque = pair_forces_.torque.data();
   const std::uint8_t* layer = p_.layer.data();
   double* __restrict fx_out = p_.fx.data();
   double* __restrict fy_out = p_.fy.data();
@@ -227,10 +229,10 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     // The element's pairs in increasing order: the same sum on any thread.
     double fx = 0.0, fy = 0.0, torque = 0.0;
     for (std::int32_t e = start[i]; e < start[i + 1]; ++e) {
-      const BodyForce& f = body[entries[e]];
-      fx += f.fx;
-      fy += f.fy;
-      torque += f.torque;
+      const std::int32_t k = entries[e];
+      fx += pfx[k];
+      fy += pfy[k];
+      torque += ptorque[k];
     }
     // The support half-height sqrt(m22) never exceeds the semi-major axis:
     // an element farther than that from a plate does not touch it.
@@ -254,8 +256,8 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     scratch.plate_vx[m] = plates[layer[i]]->vx;
     scratch.plate_vy[m] = plates[layer[i]]->vy;
   }
-  const LeapfrogJob job{p_, neighbors_.built_x(), neighbors_.built_y(),
-                        0.25 * neighbors_.skin() * neighbors_.skin(), params_.dt,
+  const LeapfrogJob job{p_, neighbors_.built_x(), neighbors_.built_y(), neighbors_.built_theta(),
+                        0.25 * neighbors_.skin() * neighbors_.skin(), neighbors_.turn_limit(), params_.dt,
                         params_.gravity_x, params_.gravity_y, damping_, !disks_only_};
   const LeapfrogResult moved = leapfrog_block(job, begin, end, scratch);
   r.checksum = moved.checksum;
@@ -346,7 +348,7 @@ double World::stress_height() const {
 
 int World::contact_count() const {
   int n = 0;
-  for (std::int32_t t : neighbors_.pairs().touching) n += t;
+  for (std::int64_t t : neighbors_.pairs().touching) n += static_cast<int>(t);
   return n;
 }
 
@@ -359,7 +361,9 @@ std::size_t World::bytes() const {
     add(plate->touching);
   }
   add(slot_of_id_);
-  add(pair_forces_);
+  add(pair_forces_.fx);
+  add(pair_forces_.fy);
+  add(pair_forces_.torque);
   add(scratch_);
   add(pair_blocks_);
   add(element_blocks_);

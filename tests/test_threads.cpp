@@ -6,9 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string>
+
+#include <unistd.h>
 
 #include "solver/measures.hpp"
+#include "solver/simd.hpp"
 #include "solver/scenes.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
@@ -74,6 +80,45 @@ std::uint64_t free_fall_with(int threads) {
 TEST(Threads, FreeFallOfOvalsIsBitIdenticalForAnyThreadCount) {
   const std::uint64_t one = free_fall_with(1);
   for (int threads : {2, 3}) EXPECT_EQ(free_fall_with(threads), one) << threads << " threads";
+}
+
+// The SIMD levels (simd.hpp) give the same bits: this binary run again with
+// OVALDEM_SIMD set to each level the CPU has prints the sheared specimen's
+// outcome, and all must agree.
+TEST(Simd, PrintOutcome) {
+  if (!std::getenv("OVALDEM_PRINT_OUTCOME")) GTEST_SKIP() << "run by Simd.LevelsGiveTheSameBits";
+  const Outcome o = shear_with(2, 1500);
+  std::printf("outcome %s %016llx %016llx %016llx %016llx\n", simd::name(simd::level()),
+              static_cast<unsigned long long>(o.hash), static_cast<unsigned long long>(o.tau),
+              static_cast<unsigned long long>(o.sigma_v), static_cast<unsigned long long>(o.syy));
+}
+
+TEST(Simd, LevelsGiveTheSameBits) {
+  char self[4096];
+  const ssize_t length = readlink("/proc/self/exe", self, sizeof self - 1);
+  ASSERT_GT(length, 0);
+  self[length] = '\0';
+  std::string first;
+  int levels = 0;
+  for (simd::Level level : {simd::Level::kBaseline, simd::Level::kAvx2, simd::Level::kAvx512}) {
+    if (static_cast<int>(level) > static_cast<int>(simd::level())) break;  // the CPU has no such
+    const std::string command = std::string("OVALDEM_PRINT_OUTCOME=1 OVALDEM_SIMD=") + simd::name(level) +
+                                " " + self + " --gtest_filter=Simd.PrintOutcome 2>&1";
+    FILE* child = popen(command.c_str(), "r");
+    ASSERT_NE(child, nullptr);
+    char line[512];
+    std::string outcome;
+    while (std::fgets(line, sizeof line, child))
+      if (std::strncmp(line, "outcome ", 8) == 0) outcome = line;
+    ASSERT_EQ(pclose(child), 0) << command;
+    ASSERT_EQ(outcome.rfind(std::string("outcome ") + simd::name(level), 0), 0u) << outcome;
+    const std::string bits = outcome.substr(outcome.find(' ', 8));
+    if (first.empty()) first = bits;
+    EXPECT_EQ(bits, first) << simd::name(level);
+    ++levels;
+  }
+  EXPECT_GE(levels, 1);
+  std::printf("%d SIMD levels agree (this CPU: %s)\n", levels, simd::name(simd::level()));
 }
 
 TEST(Threads, ThreadCountIsValidated) {
