@@ -66,9 +66,16 @@ struct RunWatcher {
   Progress prepare;
   std::function<void(const World&, const ShearTest&)> shear;
   long shear_every = 1000;
+  bool quiet = false;  // the run prints nothing (its caller reports)
 };
 CaseResult run_case_result(const Case& c, const std::string& out_dir, const MovieRequest& movie,
                            const RunWatcher& watcher = {});
+// Its two halves, for a caller that shears one specimen in several cases
+// (ovaldem paper): the case's specimen (seconds: its wall time), and the
+// shear of a copy of it into out_dir (which also gets specimen.state).
+Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher = {});
+CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_seconds,
+                      const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher = {});
 
 struct RenderOptions {
   std::string state, out, color_by = "ux", colormap = "viridis", range, title;

@@ -1,11 +1,20 @@
 // `ovaldem paper`: the paper's six cases, its figures (5, 6, 8-11), a movie
 // of each monotonic case, and a table of our numbers beside the paper's.
+// The cases run side by side, one solver thread each, and cases that
+// prepare alike shear one specimen: the files are those of `ovaldem run`.
 
+#include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "apps/case_file.hpp"
 #include "apps/commands.hpp"
@@ -92,13 +101,150 @@ void write_table(const fs::path& dir, const std::vector<Row>& rows, double total
   if (!md || !js) throw std::runtime_error("cannot write the summary in " + dir.string());
 }
 
+// One specimen per distinct preparation: the cases that prepare alike (the
+// dense monotonic and cyclic cases of one shape) shear copies of it.
+std::string specimen_key(const Case& c) {
+  std::ostringstream k;
+  k.precision(17);
+  const WorldParams& w = c.world;
+  const PreparationParams& p = c.preparation;
+  const AssemblySpec& a = p.assembly;
+  auto law = [&k](const ContactParams& l) {
+    k << l.kn << ' ' << l.kt << ' ' << l.eta_n << ' ' << l.eta_t << ' ' << l.friction_deg << ' '
+      << l.cohesion << ' ' << l.no_tension << ' ';
+  };
+  k << w.width << ' ' << w.thickness << ' ' << w.density << ' ' << w.dt << ' ' << w.gravity_x << ' '
+    << w.gravity_y << ' ' << w.skin << ' ' << w.max_overlap_fraction << ' ';
+  law(w.contact);
+  law(w.wall);
+  k << a.count << ' ' << a.d_min << ' ' << a.d_max << ' ' << a.flatness << ' ' << a.seed << ' '
+    << p.deposition_friction_deg << ' ' << p.settled_ke_per_element << ' ' << p.settling_damping << ' '
+    << p.max_time << ' ' << p.sigma_v0 << ' ' << p.stress_tolerance << ' ' << p.servo_gain << ' '
+    << p.servo_max_speed;
+  return k.str();
+}
+
+// The work of a shear, for the order of the queue: steps times elements,
+// ovals counted twice.
+double shear_work(const Case& c) {
+  const ShearParams& s = c.shear;
+  const double path = s.loading == ShearParams::Loading::Cyclic ? 4.0 * s.amplitude * s.cycles : s.final_strain;
+  return path / (s.strain_rate * c.world.dt) * c.preparation.assembly.count *
+         (c.preparation.assembly.flatness < 1.0 ? 2.0 : 1.0);
+}
+
+// Prepares each distinct specimen once and shears every case, `jobs` tasks
+// at a time, one solver thread each: the preparations first (they unlock
+// the shears), then the longest shears. Each case's files are what
+// `ovaldem run` writes; a line reports each task as it ends.
+void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>& movies,
+                      const fs::path& dir, int jobs, std::vector<Row>& rows) {
+  struct Specimens {
+    std::string key;
+    std::vector<std::size_t> cases;
+    std::optional<Specimen> specimen;
+    double seconds = 0.0;
+    bool started = false;
+  };
+  std::vector<Specimens> groups;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (jobs > 1) cases[i].threads = 1;
+    const std::string key = specimen_key(cases[i]);
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const Specimens& s) { return s.key == key; });
+    if (g == groups.end()) g = groups.insert(groups.end(), Specimens{key, {}, std::nullopt, 0.0, false});
+    g->cases.push_back(i);
+  }
+  std::vector<std::size_t> shears(cases.size());  // longest first
+  for (std::size_t i = 0; i < shears.size(); ++i) shears[i] = i;
+  std::stable_sort(shears.begin(), shears.end(),
+                   [&](std::size_t a, std::size_t b) { return shear_work(cases[a]) > shear_work(cases[b]); });
+  std::vector<bool> sheared(cases.size(), false);
+  const std::size_t tasks = groups.size() + cases.size();
+  std::size_t done = 0;
+  std::mutex lock;
+  std::condition_variable changed;
+  std::exception_ptr failure;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto report = [&](const std::string& what) {  // under `lock`
+    ++done;
+    std::printf("  [%zu/%zu] %s (%.0f s in)\n", done, tasks, what.c_str(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::fflush(stdout);
+  };
+  RunWatcher quiet;
+  quiet.quiet = true;
+  auto worker = [&] {
+    std::unique_lock<std::mutex> held(lock);
+    for (;;) {
+      if (failure || done == tasks) return;
+      Specimens* prepare = nullptr;
+      for (Specimens& g : groups)
+        if (!g.started) {
+          prepare = &g;
+          break;
+        }
+      std::size_t shear = cases.size();
+      if (!prepare)
+        for (std::size_t i : shears) {
+          const auto g = std::find_if(groups.begin(), groups.end(), [&](const Specimens& s) {
+            return std::find(s.cases.begin(), s.cases.end(), i) != s.cases.end();
+          });
+          if (!sheared[i] && g->specimen) {
+            shear = i;
+            break;
+          }
+        }
+      if (!prepare && shear == cases.size()) {
+        changed.wait(held);  // what is left waits for a preparation under way
+        continue;
+      }
+      try {
+        if (prepare) {
+          prepare->started = true;
+          const Case c = cases[prepare->cases.front()];
+          held.unlock();
+          double seconds = 0.0;
+          Specimen s = prepare_case(c, seconds, quiet);
+          held.lock();
+          prepare->seconds = seconds;
+          report("prepared the specimen of " + c.name + ": packing fraction " +
+                 number(s.packing_fraction) + ", " + number(seconds, "%.0f") + " s");
+          prepare->specimen = std::move(s);
+        } else {
+          sheared[shear] = true;
+          const auto g = std::find_if(groups.begin(), groups.end(), [&](const Specimens& s) {
+            return std::find(s.cases.begin(), s.cases.end(), shear) != s.cases.end();
+          });
+          held.unlock();
+          CaseResult r = shear_case(cases[shear], *g->specimen, g->seconds,
+                                    (dir / rows[shear].name).string(), movies[shear], quiet);
+          held.lock();
+          rows[shear].result = r;
+          report("sheared " + rows[shear].name + " in " + number(r.shear_seconds, "%.0f") + " s");
+        }
+      } catch (...) {
+        if (!held.owns_lock()) held.lock();
+        if (!failure) failure = std::current_exception();
+      }
+      changed.notify_all();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int j = 1; j < jobs; ++j) workers.emplace_back(worker);
+  worker();
+  for (std::thread& w : workers) w.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 int run_paper(const PaperOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path dir = o.out;
   fs::create_directories(dir / "figures");
+  std::vector<Case> cases;
   std::vector<Row> rows;
+  std::vector<MovieRequest> movies;
   for (const PaperCase& pc : kPaperCases) {
     Case c = parse_case(pc.toml, std::string("built-in case ") + pc.name);
     if (o.quick) make_quick(c);
@@ -111,9 +257,14 @@ int run_paper(const PaperOptions& o) {
       movie.width = 960;
       movie.stress_panel = true;
     }
-    r.result = run_case_result(c, (dir / r.name).string(), movie);
+    cases.push_back(c);
     rows.push_back(r);
+    movies.push_back(movie);
   }
+  const int jobs = o.jobs > 0 ? o.jobs : solver_threads(0, false);
+  std::printf("ovaldem paper: %zu cases%s, %d side by side\n", cases.size(), o.quick ? " (quick)" : "", jobs);
+  std::fflush(stdout);
+  run_side_by_side(cases, movies, dir, jobs, rows);
   // Figures: paper Figs. 5 (monotonic), 6 (movements at the end), 8-11 (cyclic).
   const auto csv = [&](const std::string& name) { return (dir / name / "series.csv").string(); };
   const auto plot = [&](std::vector<std::string> inputs, const char* kind, const std::string& out, const std::string& title) {

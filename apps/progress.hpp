@@ -11,7 +11,8 @@ namespace ovaldem::app {
 
 class ProgressBar {
  public:
-  ProgressBar() : enabled_(isatty(STDOUT_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
+  explicit ProgressBar(bool wanted = true)
+      : enabled_(wanted && isatty(STDOUT_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
 
   void update(const std::string& stage, double fraction) {
     if (!enabled_) return;

@@ -62,7 +62,8 @@ int solver_threads(int requested, bool movie) {
 
 namespace {
 
-void print_specimen(const Specimen& s, double seconds) {
+void print_specimen(const Specimen& s, double seconds, bool quiet) {
+  if (quiet) return;
   std::printf("  specimen: height %.2f mm, packing fraction %.4f, void ratio %.4f (%.1f s)\n",
               s.height * 1e3, s.packing_fraction, s.void_ratio, seconds);
 }
@@ -112,7 +113,8 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
   commit(out, temp, dir / "summary.json");
 }
 
-void print_summary(const Case& c, const ShearSummary& s) {
+void print_summary(const Case& c, const ShearSummary& s, bool quiet) {
+  if (quiet) return;
   if (c.shear.loading == ShearParams::Loading::Monotonic) {
     std::printf("  peak mobilised friction angle %.2f deg at gamma %.4f (where sigma_v >= sigma_v0); "
                 "mean over the last third %.2f deg; peak tau %.4g Pa\n",
@@ -171,13 +173,16 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   double next_state = 0.0;
   int state_index = 0;
 
-  ProgressBar bar;
+  const bool quiet = watcher.quiet;
+  ProgressBar bar(!quiet);
   const auto start = Clock::now();
   const long total = test.total_steps();
   long k = 0;
-  std::printf("  shear: %s, %ld steps\n",
-              c.shear.loading == ShearParams::Loading::Monotonic ? "monotonic" : "cyclic", total);
-  std::fflush(stdout);
+  if (!quiet) {
+    std::printf("  shear: %s, %ld steps\n",
+                c.shear.loading == ShearParams::Loading::Monotonic ? "monotonic" : "cyclic", total);
+    std::fflush(stdout);
+  }
   while (!test.done()) {
     const bool measure = k % c.output.sample_every == 0;
     if (frames && k % frame_steps == 0) frames->consume(make_snapshot(world, &test.state(), c.name));
@@ -210,18 +215,23 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   save_state((dir / "final.state").string(), world, &test);
   const ShearSummary summary = summarize(samples, test.params(), c.preparation.sigma_v0);
   write_summary(dir, c, record, summary, samples);
-  std::printf("  sheared in %.1f s (%.1f million particle-steps/s)\n", record.shear_seconds,
-              static_cast<double>(k) * world.particles().size() / record.shear_seconds / 1e6);
-  print_summary(c, summary);
-  std::printf("  wrote %s/{series.csv,summary.json,final.state}\n", dir.string().c_str());
-  if (!movie.movie.empty()) std::printf("  wrote %s\n", movie.movie.c_str());
-  if (!movie.frames_dir.empty()) std::printf("  wrote %s/frame_*.png\n", movie.frames_dir.c_str());
+  if (!quiet)
+    std::printf("  sheared in %.1f s (%.1f million particle-steps/s)\n", record.shear_seconds,
+                static_cast<double>(k) * world.particles().size() / record.shear_seconds / 1e6);
+  print_summary(c, summary, quiet);
+  if (!quiet) {
+    std::printf("  wrote %s/{series.csv,summary.json,final.state}\n", dir.string().c_str());
+    if (!movie.movie.empty()) std::printf("  wrote %s\n", movie.movie.c_str());
+    if (!movie.frames_dir.empty()) std::printf("  wrote %s/frame_*.png\n", movie.frames_dir.c_str());
+  }
   record.summary = summary;
   return record;
 }
 
-Specimen prepare(const Case& c, double& seconds, const RunWatcher& watcher = {}) {
-  ProgressBar bar;
+}  // namespace
+
+Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher) {
+  ProgressBar bar(!watcher.quiet);
   const auto start = Clock::now();
   Specimen s = prepare_specimen(
       c.world, c.preparation,
@@ -232,9 +242,11 @@ Specimen prepare(const Case& c, double& seconds, const RunWatcher& watcher = {})
       solver_threads(c.threads, false));
   bar.done();
   seconds = seconds_since(start);
-  print_specimen(s, seconds);
+  print_specimen(s, seconds, watcher.quiet);
   return s;
 }
+
+namespace {
 
 // The case file, its threads overridden by a --threads given.
 Case load_case_with(const std::string& path, int threads) {
@@ -254,7 +266,7 @@ int run_prepare(const std::string& case_path, const std::string& out_state, int 
   std::printf("ovaldem prepare %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
               c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
   double seconds = 0.0;
-  const Specimen s = prepare(c, seconds);
+  const Specimen s = prepare_case(c, seconds);
   save_state(out_state, s.world);
   std::printf("  wrote %s\n", out_state.c_str());
   return 0;
@@ -287,15 +299,26 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
                            const RunWatcher& watcher) {
   const fs::path dir = default_out(c, out);
   make_dir(dir);
-  std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
-              c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
+  if (!watcher.quiet)
+    std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
+                c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
+  double prepare_seconds = 0.0;
+  const Specimen s = prepare_case(c, prepare_seconds, watcher);
+  return shear_case(c, s, prepare_seconds, dir.string(), movie, watcher);
+}
+
+CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_seconds,
+                      const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher) {
+  const fs::path dir = out_dir;
+  make_dir(dir);
+  save_state((dir / "specimen.state").string(), specimen.world);
   RunRecord record;
-  Specimen s = prepare(c, record.prepare_seconds, watcher);
-  save_state((dir / "specimen.state").string(), s.world);
-  record.packing_fraction = s.packing_fraction;
-  record.void_ratio = s.void_ratio;
-  record.height = s.height;
-  return shear_and_report(c, s.world, std::nullopt, dir, record, movie, watcher);
+  record.prepare_seconds = prepare_seconds;
+  record.packing_fraction = specimen.packing_fraction;
+  record.void_ratio = specimen.void_ratio;
+  record.height = specimen.height;
+  World world = specimen.world;
+  return shear_and_report(c, world, std::nullopt, dir, record, movie, watcher);
 }
 
 }  // namespace ovaldem::app
