@@ -26,6 +26,8 @@ int run_movie(const MovieCommandOptions& o) {
   m.figure.arrows = o.arrows;
   m.video.fps = o.fps;
   m.video.crf = o.crf;
+  m.video.threads = 0;       // nothing else runs: the encoder may take every core
+  m.video.lookahead = true;  // and the memory for smaller files
   m.stress_panel = o.stress_panel;
   const std::string title = o.title.empty() ? fs::path(o.states_dir).filename().string() : o.title;
   if (!o.range.empty()) {

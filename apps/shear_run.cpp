@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -143,6 +144,12 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
     o.figure.range = cyclic ? std::pair{-reach_mm, reach_mm} : std::pair{0.0, reach_mm};
   o.video.fps = m.fps;
   o.video.crf = m.crf;
+  // The frames are rendered beside the solver: one llvmpipe thread, not
+  // one per core, is what keeps the movie from slowing it (measured: the
+  // shear with a 1920-px movie took 1.16x its time without; 1.08x so).
+  // (Read when the first GL context is made, on the movie's thread; a
+  // user's own setting wins.)
+  setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
   o.stress_panel = m.stress_panel;
   // Panel axes for the whole strain history; tau's grows with the run.
   const auto [gamma_lo, gamma_hi] = gamma_extent(c.shear);
@@ -156,7 +163,13 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
                             const fs::path& dir, RunRecord record, const MovieRequest& movie,
                             const RunWatcher& watcher = {}) {
   make_dir(dir);
-  world.set_threads(solver_threads(c.threads, movie.wanted()));
+  const int threads = solver_threads(c.threads, movie.wanted());
+  world.set_threads(threads);
+  const auto cores = static_cast<int>(std::thread::hardware_concurrency());
+  if (!watcher.quiet && movie.wanted() && cores > 0 && threads + 1 > cores)
+    std::printf("  note: %d solver threads and the movie's renderer share %d cores; with a movie, "
+                "%d solver thread%s (the default) run faster\n",
+                threads, cores, std::max(1, cores - 1), cores - 1 > 1 ? "s" : "");
   ShearTest test = resume ? ShearTest(world, std::move(*resume)) : ShearTest(world, c.shear);
   std::unique_ptr<SnapshotSink> frames = movie_sink(c, movie, test);
   const long frame_steps = movie.every_strain > 0.0

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 extern "C" {
@@ -147,7 +148,13 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const
     m.codec->colorspace = AVCOL_SPC_BT709;
     m.codec->color_range = AVCOL_RANGE_MPEG;
     if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) m.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    m.codec->thread_count = o.threads;
     check(av_opt_set(m.codec->priv_data, "preset", o.preset.c_str(), 0), "video preset '" + o.preset + "'");
+    // Without lookahead x264 holds two or three frames, not a dozen (at
+    // 1920 x 2470 each costs some 35 MB): no macroblock tree, no B-frames.
+    if (!o.lookahead)
+      check(av_opt_set(m.codec->priv_data, "x264-params", "rc-lookahead=0:mbtree=0:bframes=0", 0),
+            "video lookahead");
     check(av_opt_set(m.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0), "video crf");
     check(avcodec_open2(m.codec, h264, nullptr), "cannot open the H.264 encoder");
     check(avcodec_parameters_from_context(m.stream->codecpar, m.codec), "video stream");

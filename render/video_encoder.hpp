@@ -20,6 +20,14 @@ struct VideoOptions {
   int fps = 30;
   int crf = 20;                     // x264 quality: lower is better, 18-23 typical
   std::string preset = "veryfast";  // x264 speed/size trade-off
+  // Encoder threads (0: x264's choice, 1.5 per core). Beside a running
+  // solver one is right: the frames come from one render thread anyway.
+  int threads = 1;
+  // x264's frame lookahead (macroblock tree, B-frames): a file about 30%
+  // smaller, for some 230 MB more memory at 1920 x 2470 (measured: a run
+  // with such a movie peaked at 652 MiB with it and 8 threads' worth of
+  // frames, 276 MiB without). Worth it when nothing else runs.
+  bool lookahead = false;
 };
 
 class VideoEncoder {
