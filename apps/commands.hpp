@@ -20,8 +20,14 @@ struct DemoOptions {
 };
 
 // The threads a run steps the solver with: the case's (or --threads), else
-// the machine's cores, less one for a movie's render thread.
-int solver_threads(int requested, bool movie);
+// the machine's cores, less one for a movie's render thread; but one for
+// fewer than 4000 disks, whose steps are too short to share (measured
+// here: 2 threads gave 0.94x the throughput of 1 on the paper's 1000-disk
+// deposition and 0.96-1.05x in its shear; 1.9x at 10,000 disks; 1.33x in
+// the shear of the paper's 1000 ovals, whose steps cost twice as much).
+int solver_threads(int requested, bool movie, long elements = 1L << 40, bool ovals = true);
+// The cores of this machine.
+int machine_cores();
 
 // The built-in default case: the paper's monotonic simple shear of 1000
 // ovals (apps/cases/monotonic-oval.toml, compiled in), full size. Writes a

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   demo_cmd->add_option("--out", demo.out, "output directory")->capture_default_str();
   int threads = 0;
   auto add_threads = [](CLI::App* cmd, int& n) {
-    cmd->add_option("--threads", n, "threads stepping the solver (default: the case's key, else the cores, less one for a movie)")
+    cmd->add_option("--threads", n, "threads stepping the solver (default: the case's key, else the cores, less one for a movie; 1 below 4000 disks)")
         ->check(CLI::Range(1, 256));
   };
   add_threads(demo_cmd, demo.threads);

@@ -55,10 +55,12 @@ using RunRecord = CaseResult;
 
 }  // namespace
 
-int solver_threads(int requested, bool movie) {
+int machine_cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+int solver_threads(int requested, bool movie, long elements, bool ovals) {
   if (requested > 0) return requested;
-  const int cores = static_cast<int>(std::thread::hardware_concurrency());
-  return std::max(1, (cores > 0 ? cores : 1) - (movie ? 1 : 0));
+  if (!ovals && elements < 4000) return 1;
+  return std::max(1, machine_cores() - (movie ? 1 : 0));
 }
 
 namespace {
@@ -163,10 +165,11 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
                             const fs::path& dir, RunRecord record, const MovieRequest& movie,
                             const RunWatcher& watcher = {}) {
   make_dir(dir);
-  const int threads = solver_threads(c.threads, movie.wanted());
+  const AssemblySpec& a = c.preparation.assembly;
+  const int threads = solver_threads(c.threads, movie.wanted(), a.count, a.flatness < 1.0);
   world.set_threads(threads);
-  const auto cores = static_cast<int>(std::thread::hardware_concurrency());
-  if (!watcher.quiet && movie.wanted() && cores > 0 && threads + 1 > cores)
+  const int cores = machine_cores();
+  if (!watcher.quiet && movie.wanted() && threads + 1 > cores)
     std::printf("  note: %d solver threads and the movie's renderer share %d cores; with a movie, "
                 "%d solver thread%s (the default) run faster\n",
                 threads, cores, std::max(1, cores - 1), cores - 1 > 1 ? "s" : "");
@@ -252,7 +255,7 @@ Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher)
         bar.update(stage, f);
         if (watcher.prepare) watcher.prepare(w, stage, f);
       },
-      solver_threads(c.threads, false));
+      solver_threads(c.threads, false, c.preparation.assembly.count, c.preparation.assembly.flatness < 1.0));
   bar.done();
   seconds = seconds_since(start);
   print_specimen(s, seconds, watcher.quiet);

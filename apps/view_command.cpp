@@ -35,7 +35,9 @@ int run_view(const ViewCommandOptions& o) {
   } else {
     Case c = load_case(o.input);
     if (o.threads > 0) c.threads = o.threads;
-    if (c.threads == 0) c.threads = solver_threads(0, /*movie=*/true);  // a core for the renders
+    if (c.threads == 0)  // a core for the renders
+      c.threads = solver_threads(0, /*movie=*/true, c.preparation.assembly.count,
+                                 c.preparation.assembly.flatness < 1.0);
     if (out.empty()) out = (fs::path("out") / c.name).string();
     // Paused until the server is listening, so a port in use stops nothing half-run.
     auto run = std::make_unique<LiveRun>(std::move(c), out, /*start_paused=*/true);

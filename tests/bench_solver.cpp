@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "solver/scenes.hpp"
 #include "solver/shear_test.hpp"
@@ -31,6 +32,7 @@ AssemblySpec assembly(double flatness) {
   return spec;
 }
 
+// After the timing loop (state.iterations() counts the iterations done).
 void report(benchmark::State& state, const World& world, long steps) {
   const auto n = static_cast<double>(world.particles().size());
   state.SetItemsProcessed(static_cast<std::int64_t>(static_cast<double>(state.iterations()) * steps * n));
@@ -67,16 +69,15 @@ BENCHMARK_CAPTURE(BM_SettledBed, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)
 
 void BM_Deposition(benchmark::State& state, double flatness) {
   constexpr long kSteps = 200000;  // in.deposit's nsteps
+  std::optional<World> world;
   for (auto _ : state) {
     state.PauseTiming();
-    World world = make_free_fall(WorldParams{}, assembly(flatness));
-    world.set_threads(static_cast<int>(state.range(0)));
+    world.emplace(make_free_fall(WorldParams{}, assembly(flatness)));
+    world->set_threads(static_cast<int>(state.range(0)));
     state.ResumeTiming();
-    world.run(kSteps);
-    state.PauseTiming();
-    report(state, world, kSteps);
-    state.ResumeTiming();
+    world->run(kSteps);
   }
+  report(state, *world, kSteps);
 }
 BENCHMARK_CAPTURE(BM_Deposition, disks, 1.0)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Deposition, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
@@ -98,19 +99,18 @@ const World& specimen(double flatness) {
 
 void BM_Shear(benchmark::State& state, double flatness) {
   constexpr long kSteps = 100000;
+  std::optional<World> world;
   for (auto _ : state) {
     state.PauseTiming();
-    World world = specimen(flatness);
-    world.set_threads(static_cast<int>(state.range(0)));
+    world.emplace(specimen(flatness));
+    world->set_threads(static_cast<int>(state.range(0)));
     ShearParams p;
     p.strain_rate = 1.0;  // in.shear: 0.1 m/s over ~0.1 m
-    ShearTest test(world, p);
+    ShearTest test(*world, p);
     state.ResumeTiming();
     for (long s = 0; s < kSteps; ++s) test.step(s % 500 == 0);  // sampled like a run
-    state.PauseTiming();
-    report(state, world, kSteps);
-    state.ResumeTiming();
   }
+  report(state, *world, kSteps);
 }
 BENCHMARK_CAPTURE(BM_Shear, disks, 1.0)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Shear, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
