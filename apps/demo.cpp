@@ -22,7 +22,7 @@ int run_demo(const DemoOptions& options) {
   movie.movie = (dir / "shear-band.mp4").string();
   movie.every_strain = 0.002;  // 150 frames to gamma = 30%: 5 s at 30 fps
   std::printf("ovaldem demo: %s\n", c.description.c_str());
-  std::printf("  (the paper's full size: %d elements; about 4 minutes on 2 cores)\n",
+  std::printf("  (the paper's full size: %d elements; about a minute on 2 cores)\n",
               c.preparation.assembly.count);
   run_case(c, dir.string(), movie);
 
