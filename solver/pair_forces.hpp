@@ -27,7 +27,7 @@
 
 namespace ovaldem {
 
-// Pairs per block: the scratch of a block (about 25 kB) fits in L1.
+// Pairs per block: the scratch of a block (11 kB) stays in L1.
 constexpr std::size_t kPairBlock = 128;
 
 // The forces of the last step, per pair and body, for M pairs: entry k acts
@@ -49,19 +49,21 @@ struct PairBlockResult {
 };
 
 // Structure-of-arrays scratch of one block, per thread, reused from block
-// to block. Geometry by position m in the block; the lists hold positions.
+// to block: each pair's centre offset and contact geometry by its position
+// m in the block. Flags are doubles, as wide as the data: the loops that
+// mix narrower types with doubles do not vectorise.
 struct PairScratch {
   static constexpr std::size_t N = kPairBlock;
   alignas(64) double dx[N], dy[N];
   alignas(64) double overlap[N], nx[N], ny[N], ax[N], ay[N], bx[N], by[N];
-  alignas(64) double touch[N];  // 1: in contact this step (a double: the loops vectorise)
-  alignas(64) double search[N];        // ovals: 1 where only the full search can tell
+  alignas(64) double touch[N];   // 1: in contact this step
+  alignas(64) double search[N];  // ovals: 1 where only the full search can tell
 };
 
 struct PairForceJob {
   const Particles& particles;
   ContactPairs& pairs;
-  PairForces& forces;  // 2 per pair
+  PairForces& forces;
   const ContactLaw& law;
   double dt;
   double overlap_limit;  // [m]
