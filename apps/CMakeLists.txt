@@ -31,6 +31,8 @@ target_link_libraries(ovaldem_cases PUBLIC ovaldem_solver tomlplusplus::tomlplus
 # viewer's HTTP tests serve from inside the test process).
 add_library(ovaldem_commands
   demo.cpp
+  interrupt.cpp
+  run_directory.cpp
   shear_run.cpp
   render_command.cpp
   movie_command.cpp

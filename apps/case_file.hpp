@@ -18,10 +18,14 @@ namespace ovaldem::app {
 struct OutputParams {
   long sample_every = 500;         // steps between time-series rows
   double state_every_strain = 0.0; // strain between state snapshots (0: none)
+  // Wall time between checkpoints of a shear (checkpoint.state, what
+  // --resume continues from after a kill; a stop signal writes one too).
+  double checkpoint_minutes = 10.0;
 };
 
 struct Case {
   std::string name, description, path;
+  std::string text;  // the case file's TOML, as read (a run keeps a copy)
   // Threads that step the solver; 0: automatic (solver_threads). The
   // result does not depend on it.
   int threads = 0;

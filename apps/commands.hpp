@@ -52,16 +52,18 @@ int run_prepare(const std::string& case_path, const std::string& out_state, int 
 // (default out/<case name>).
 int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out_dir,
               const MovieRequest& movie, int threads = 0);
-// Both.
+// Both. With `resume`, a run that was killed in out_dir goes on from its
+// newest complete state (apps/run_directory.hpp), and a complete one is left.
 int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie,
-             int threads = 0);
+             int threads = 0, bool resume = false);
 struct Case;
-int run_case(const Case& c, const std::string& out_dir, const MovieRequest& movie);
+int run_case(const Case& c, const std::string& out_dir, const MovieRequest& movie, bool resume = false);
 // What a run gives back, beside its files.
 struct CaseResult {
   double packing_fraction = 0.0, void_ratio = 0.0, height = 0.0;
   double prepare_seconds = 0.0, shear_seconds = 0.0;
   long shear_steps = 0;
+  int segments = 1;  // runs of the process it took (--resume adds one)
   ShearSummary summary;
 };
 // Someone watching a run as it goes (the viewer). Both are called on the
@@ -75,7 +77,7 @@ struct RunWatcher {
   bool quiet = false;  // the run prints nothing (its caller reports)
 };
 CaseResult run_case_result(const Case& c, const std::string& out_dir, const MovieRequest& movie,
-                           const RunWatcher& watcher = {});
+                           const RunWatcher& watcher = {}, bool resume = false);
 // Its two halves, for a caller that shears one specimen in several cases
 // (ovaldem paper): the case's specimen (seconds: its wall time), and the
 // shear of a copy of it into out_dir (which also gets specimen.state).

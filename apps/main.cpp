@@ -8,6 +8,7 @@
 #include <string>
 
 #include "apps/commands.hpp"
+#include "apps/interrupt.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"ovaldem " OVALDEM_VERSION
@@ -48,6 +49,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("case", case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("--out", out_dir, "output directory (default out/<case name>)");
   add_threads(run_cmd, threads);
+  bool resume = false;
+  run_cmd->add_flag("--resume", resume,
+                    "continue a killed run in the output directory from its newest complete state "
+                    "(a complete run is left as it is)");
 
   ovaldem::app::MovieRequest movie;
   for (CLI::App* cmd : {shear_cmd, run_cmd}) {
@@ -181,17 +186,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ovaldem: error: movie: give --out FILE.mp4 and/or --frames DIR\n");
     return 1;
   }
+  // Runs stop cleanly on SIGTERM (Slurm) and Ctrl-C; the viewer keeps its own.
+  if (!view_cmd->parsed()) ovaldem::app::catch_stop_signals();
   try {
     if (demo_cmd->parsed()) return ovaldem::app::run_demo(demo);
     if (prepare_cmd->parsed()) return ovaldem::app::run_prepare(case_path, state_out, threads);
     if (shear_cmd->parsed()) return ovaldem::app::run_shear(case_path, from_state, out_dir, movie, threads);
-    if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir, movie, threads);
+    if (run_cmd->parsed()) return ovaldem::app::run_case(case_path, out_dir, movie, threads, resume);
     if (render_cmd->parsed()) return ovaldem::app::run_render(render);
     if (movie_cmd->parsed()) return ovaldem::app::run_movie(remake);
     if (band_cmd->parsed()) return ovaldem::app::run_band(band);
     if (plot_cmd->parsed()) return ovaldem::app::run_plot(plot);
     if (paper_cmd->parsed()) return ovaldem::app::run_paper(paper);
     if (view_cmd->parsed()) return ovaldem::app::run_view(view);
+  } catch (const ovaldem::app::Interrupted& e) {
+    std::fprintf(stderr, "ovaldem: stopped: %s\n", e.what());
+    return ovaldem::app::kInterruptedExit;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ovaldem: error: %s\n", e.what());
     return 1;

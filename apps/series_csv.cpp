@@ -1,5 +1,6 @@
 #include "apps/series_csv.hpp"
 
+#include <charconv>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -18,7 +19,94 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// The columns of series.csv and the sample's fields they hold, in order.
+constexpr int kColumns = 14;
+
+void append(std::string& out, double v) {
+  char buf[32];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+void append(std::string& out, long v) {
+  char buf[24];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+// Parses one complete row; false if it is not kColumns numbers.
+bool parse_row(const std::string& line, ShearSample& s) {
+  double v[kColumns];
+  const char* p = line.data();
+  const char* end = p + line.size();
+  for (int k = 0; k < kColumns; ++k) {
+    const auto [next, ec] = std::from_chars(p, end, v[k]);
+    if (ec != std::errc() || (k + 1 < kColumns ? next == end || *next != ',' : next != end)) return false;
+    p = next + 1;
+  }
+  s.time = v[0];
+  s.step = static_cast<long>(v[1]);
+  s.cycle = static_cast<int>(v[2]);
+  s.gamma = v[3];
+  s.tau = v[4];
+  s.sigma_v_top = v[5];
+  s.sigma_v_bottom = v[6];
+  s.sxx = v[7];
+  s.syy = v[8];
+  s.sxy = v[9];
+  s.friction_deg = v[10];
+  s.coordination = v[11];
+  s.kinetic_energy = v[12];
+  s.inertial_number = v[13];
+  return true;
+}
+
 }  // namespace
+
+const std::string& series_header() {
+  static const std::string header =
+      "time_s,step,cycle,gamma,tau_Pa,sigma_v_top_Pa,sigma_v_bottom_Pa,sxx_Pa,syy_Pa,sxy_Pa,"
+      "friction_deg,coordination,kinetic_energy_J,inertial_number\n";
+  return header;
+}
+
+std::string series_row(const ShearSample& s) {
+  std::string row;
+  row.reserve(256);
+  append(row, s.time);
+  row += ',';
+  append(row, s.step);
+  row += ',';
+  append(row, static_cast<long>(s.cycle));
+  for (double v : {s.gamma, s.tau, s.sigma_v_top, s.sigma_v_bottom, s.sxx, s.syy, s.sxy, s.friction_deg,
+                   s.coordination, s.kinetic_energy, s.inertial_number}) {
+    row += ',';
+    append(row, v);
+  }
+  row += '\n';
+  return row;
+}
+
+SeriesPrefix read_series_prefix(const std::string& path, long last_step) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::ostringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  const std::string& header = series_header();
+  if (text.compare(0, header.size(), header) != 0)
+    throw std::runtime_error(path + ": not a series written by this ovaldem (its header differs)");
+  SeriesPrefix prefix;
+  std::size_t pos = header.size();
+  while (pos < text.size()) {
+    const std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) break;  // a row cut short by the kill
+    ShearSample s{};
+    if (!parse_row(text.substr(pos, eol - pos), s) || s.step > last_step) break;
+    prefix.samples.push_back(s);
+    pos = eol + 1;
+  }
+  prefix.text = text.substr(0, pos);
+  return prefix;
+}
 
 const std::vector<double>& SeriesTable::column(const std::string& name) const {
   for (std::size_t k = 0; k < columns.size(); ++k)

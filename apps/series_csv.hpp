@@ -1,8 +1,11 @@
 #pragma once
-// The time series written by `ovaldem run` (series.csv), read back for plots.
+// The time series written by `ovaldem run` (series.csv): its rows, written
+// as the shear goes and read back for plots and for resuming a run.
 
 #include <string>
 #include <vector>
+
+#include "solver/shear_test.hpp"
 
 namespace ovaldem::app {
 
@@ -18,5 +21,22 @@ struct SeriesTable {
 // Throws std::runtime_error naming the file and line of a malformed row
 // (wrong number of fields, a field that is not a number).
 SeriesTable read_series_csv(const std::string& path);
+
+// The header line of series.csv (with its newline), units in the names.
+const std::string& series_header();
+// One row (with its newline). Numbers in their shortest exact form, so that
+// a row read back is the sample it was written from, bit for bit (a resumed
+// run's summary is computed from the rows before the resume point).
+std::string series_row(const ShearSample& s);
+
+// What a killed run's series.csv.part holds up to a step: the header and the
+// complete rows with step <= last_step, as text and as samples. Stops at the
+// first row past last_step or a row cut short. Throws std::runtime_error
+// naming the file when it is missing or its header is not series_header().
+struct SeriesPrefix {
+  std::string text;
+  std::vector<ShearSample> samples;
+};
+SeriesPrefix read_series_prefix(const std::string& path, long last_step);
 
 }  // namespace ovaldem::app

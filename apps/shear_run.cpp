@@ -14,7 +14,10 @@
 
 #include "apps/case_file.hpp"
 #include "apps/commands.hpp"
+#include "apps/interrupt.hpp"
 #include "apps/progress.hpp"
+#include "apps/run_directory.hpp"
+#include "apps/series_csv.hpp"
 #include "render/movie_sink.hpp"
 #include "render/ticks.hpp"
 #include "solver/snapshot_sink.hpp"
@@ -112,6 +115,7 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
   }
   out << "  \"prepare_wall_s\": " << r.prepare_seconds << ",\n"
       << "  \"shear_wall_s\": " << r.shear_seconds << ",\n"
+      << "  \"run_segments\": " << r.segments << ",\n"
       << "  \"shear_steps\": " << r.shear_steps << "\n}\n";
   commit(out, temp, dir / "summary.json");
 }
@@ -159,81 +163,161 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
   return std::make_unique<AsyncSink>(std::make_unique<render::MovieSink>(o), 4);
 }
 
+// Frames of the shear before `step` for a resumed run's movie, from the
+// snapshots in states/ (the killed run's frames are in its .part movie,
+// which is not continued). Returns how many.
+int replay_frames(SnapshotSink& sink, const fs::path& states, long step, const std::string& name) {
+  std::vector<std::string> files;
+  try {
+    files = state_files(states.string());
+  } catch (const std::runtime_error&) {  // none saved
+    return 0;
+  }
+  int n = 0;
+  for (const std::string& f : files) {
+    const SavedState s = load_state(f);
+    if (!s.shear || s.world.step_count() >= step) break;
+    sink.consume(make_snapshot(s.world, &*s.shear, name));
+    ++n;
+  }
+  return n;
+}
+
+// Where a resumed shear picks up its outputs: the series up to its state,
+// and the wall time of the segments before.
+struct ShearResume {
+  SeriesPrefix series;
+  WallTime wall;
+};
+
 // Shears `world` (a prepared specimen, or a saved one mid-shear) and writes
-// series.csv, summary.json and the state snapshots into `dir`.
+// series.csv, summary.json and the state snapshots into `dir`. Output
+// cadences count steps of shear (ShearTest::steps_done), so a resumed shear
+// writes what the uninterrupted one would have from its state on.
 CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearState> resume,
                             const fs::path& dir, RunRecord record, const MovieRequest& movie,
-                            const RunWatcher& watcher = {}) {
+                            const RunWatcher& watcher = {}, ShearResume from = {}) {
   make_dir(dir);
   const AssemblySpec& a = c.preparation.assembly;
   const int threads = solver_threads(c.threads, movie.wanted(), a.count, a.flatness < 1.0);
   world.set_threads(threads);
   const int cores = machine_cores();
-  if (!watcher.quiet && movie.wanted() && threads + 1 > cores)
+  const bool quiet = watcher.quiet;
+  if (!quiet && movie.wanted() && threads + 1 > cores)
     std::printf("  note: %d solver threads and the movie's renderer share %d cores; with a movie, "
                 "%d solver thread%s (the default) run faster\n",
                 threads, cores, std::max(1, cores - 1), cores - 1 > 1 ? "s" : "");
   ShearTest test = resume ? ShearTest(world, std::move(*resume)) : ShearTest(world, c.shear);
+  const long sample_every = c.output.sample_every;
+  const long k_start = test.steps_done();
+  std::vector<ShearSample> samples = std::move(from.series.samples);
+  if (k_start > 0) {
+    const long rows = (k_start + sample_every - 1) / sample_every;
+    if (static_cast<long>(samples.size()) != rows)
+      throw std::runtime_error(dir.string() + "/series.csv.part holds " + std::to_string(samples.size()) +
+                               " rows before the state at shear step " + std::to_string(k_start) + ", which needs " +
+                               std::to_string(rows) + ": cannot resume without a gap");
+  }
+  WallTime wall = from.wall;
+  if (k_start == 0) wall.prepare_s = record.prepare_seconds;
+  record.prepare_seconds = wall.prepare_s;
+  ++wall.segments;
+  write_wall_time(dir, wall);
+  const double shear_before = wall.shear_s;
+
   std::unique_ptr<SnapshotSink> frames = movie_sink(c, movie, test);
+  if (frames && k_start > 0) {
+    const int n = replay_frames(*frames, dir / "states", world.step_count(), c.name);
+    if (!quiet)
+      std::printf("  movie: %d frames before the resume point re-made from %s/states, then every %s\n", n,
+                  dir.string().c_str(), movie.every_strain > 0.0 ? "--every-strain" : "--every steps");
+  }
   const long frame_steps = movie.every_strain > 0.0
                                ? std::max(1L, std::lround(movie.every_strain / (c.shear.strain_rate * c.world.dt)))
                                : std::max(1L, movie.every_steps);
   const fs::path csv_temp = dir / "series.csv.part";
-  std::ofstream csv = open_output(csv_temp);
-  csv.precision(10);
-  csv << "time_s,step,cycle,gamma,tau_Pa,sigma_v_top_Pa,sigma_v_bottom_Pa,sxx_Pa,syy_Pa,sxy_Pa,"
-         "friction_deg,coordination,kinetic_energy_J,inertial_number\n";
-  std::vector<ShearSample> samples;
+  std::ofstream csv(csv_temp, std::ios::binary | std::ios::trunc);
+  if (!csv) throw std::runtime_error("cannot write " + csv_temp.string());
+  csv << (k_start > 0 ? from.series.text : series_header());
   const fs::path states = dir / "states";
-  if (c.output.state_every_strain > 0.0) make_dir(states);
+  const double state_every = c.output.state_every_strain;
+  if (state_every > 0.0) make_dir(states);
   double next_state = 0.0;
   int state_index = 0;
+  // The snapshots the uninterrupted run had written by this state.
+  if (k_start > 0 && state_every > 0.0)
+    while (test.state().path >= next_state) {
+      ++state_index;
+      next_state += state_every;
+    }
 
-  const bool quiet = watcher.quiet;
   ProgressBar bar(!quiet);
   const auto start = Clock::now();
+  auto last_checkpoint = start;
+  const double checkpoint_s = 60.0 * c.output.checkpoint_minutes;
+  // A state the run can resume from: the series it needs goes to disk first.
+  auto save_resumable = [&](const fs::path& path) {
+    csv.flush();
+    if (!csv) throw std::runtime_error("cannot write " + csv_temp.string());
+    save_state(path.string(), world, &test);
+    wall.shear_s = shear_before + seconds_since(start);
+    write_wall_time(dir, wall);
+  };
   const long total = test.total_steps();
-  long k = 0;
+  long k = k_start;
   if (!quiet) {
-    std::printf("  shear: %s, %ld steps\n",
-                c.shear.loading == ShearParams::Loading::Monotonic ? "monotonic" : "cyclic", total);
+    std::printf("  shear: %s, %ld steps%s\n",
+                c.shear.loading == ShearParams::Loading::Monotonic ? "monotonic" : "cyclic", total,
+                k_start > 0 ? (", resumed at step " + std::to_string(k_start)).c_str() : "");
     std::fflush(stdout);
   }
   while (!test.done()) {
-    const bool measure = k % c.output.sample_every == 0;
+    if (const int signal = stop_signal()) {
+      bar.done();
+      save_resumable(dir / "checkpoint.state");
+      char what[160];
+      std::snprintf(what, sizeof what, "at shear step %ld of %ld (gamma %.4f); checkpoint written", k, total,
+                    test.gamma());
+      throw Interrupted(signal_name(signal) + " " + what + " to " + (dir / "checkpoint.state").string());
+    }
+    const bool measure = k % sample_every == 0;
     if (frames && k % frame_steps == 0) frames->consume(make_snapshot(world, &test.state(), c.name));
     if (watcher.shear && k % watcher.shear_every == 0) watcher.shear(world, test);
     test.step(measure);
     ++k;
     if (measure) {
-      const ShearSample& s = test.sample();
-      samples.push_back(s);
-      csv << s.time << ',' << s.step << ',' << s.cycle << ',' << s.gamma << ',' << s.tau << ','
-          << s.sigma_v_top << ',' << s.sigma_v_bottom << ',' << s.sxx << ',' << s.syy << ','
-          << s.sxy << ',' << s.friction_deg << ',' << s.coordination << ',' << s.kinetic_energy
-          << ',' << s.inertial_number << '\n';
-      if (k % (c.output.sample_every * 20) == 1) bar.update("shear", test.progress());
+      samples.push_back(test.sample());
+      csv << series_row(samples.back());
+      if (k % (sample_every * 20) == 1) bar.update("shear", test.progress());
     }
-    if (c.output.state_every_strain > 0.0 && test.state().path >= next_state) {
+    if (state_every > 0.0 && test.state().path >= next_state) {
       char name[32];
       std::snprintf(name, sizeof name, "state_%05d.bin", state_index++);
-      save_state((states / name).string(), world, &test);
-      next_state += c.output.state_every_strain;
+      save_resumable(states / name);
+      next_state += state_every;
+    }
+    if (k % 256 == 0 && seconds_since(last_checkpoint) >= checkpoint_s) {
+      save_resumable(dir / "checkpoint.state");
+      last_checkpoint = Clock::now();
     }
   }
   if (frames) frames->consume(make_snapshot(world, &test.state(), c.name));  // the last state
   if (watcher.shear) watcher.shear(world, test);
   bar.done();
   if (frames) frames->close();
-  record.shear_seconds = seconds_since(start);
+  const double segment_seconds = seconds_since(start);
+  record.shear_seconds = shear_before + segment_seconds;
   record.shear_steps = k;
+  record.segments = wall.segments;
   commit(csv, csv_temp, dir / "series.csv");
   save_state((dir / "final.state").string(), world, &test);
   const ShearSummary summary = summarize(samples, test.params(), c.preparation.sigma_v0);
   write_summary(dir, c, record, summary, samples);
+  std::error_code ec;
+  fs::remove(dir / "checkpoint.state", ec);  // the run is complete: final.state says where it ended
   if (!quiet)
-    std::printf("  sheared in %.1f s (%.1f million particle-steps/s)\n", record.shear_seconds,
-                static_cast<double>(k) * world.particles().size() / record.shear_seconds / 1e6);
+    std::printf("  sheared in %.1f s (%.1f million particle-steps/s)\n", segment_seconds,
+                static_cast<double>(k - k_start) * world.particles().size() / segment_seconds / 1e6);
   print_summary(c, summary, quiet);
   if (!quiet) {
     std::printf("  wrote %s/{series.csv,summary.json,final.state}\n", dir.string().c_str());
@@ -252,6 +336,9 @@ Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher)
   Specimen s = prepare_specimen(
       c.world, c.preparation,
       [&](const World& w, const char* stage, double f) {
+        if (const int signal = stop_signal())
+          throw Interrupted(signal_name(signal) + " during " + stage +
+                            ": the preparation is not kept (--resume starts it again)");
         bar.update(stage, f);
         if (watcher.prepare) watcher.prepare(w, stage, f);
       },
@@ -302,22 +389,61 @@ int run_shear(const std::string& case_path, const std::string& from_state, const
 }
 
 int run_case(const std::string& case_path, const std::string& out, const MovieRequest& movie,
-             int threads) {
-  return run_case(load_case_with(case_path, threads), out, movie);
+             int threads, bool resume) {
+  return run_case(load_case_with(case_path, threads), out, movie, resume);
 }
 
-int run_case(const Case& c, const std::string& out, const MovieRequest& movie) {
-  run_case_result(c, out, movie);
+int run_case(const Case& c, const std::string& out, const MovieRequest& movie, bool resume) {
+  run_case_result(c, out, movie, {}, resume);
   return 0;
 }
 
+namespace {
+
+// The record of a run whose specimen is saved in `dir`.
+RunRecord record_of_specimen(const fs::path& dir) {
+  const std::string path = (dir / "specimen.state").string();
+  const SavedState specimen = load_state(path);
+  RunRecord record;
+  record.height = specimen.world.top().y - specimen.world.bottom().y;
+  record.packing_fraction = specimen_packing_fraction(specimen.world);
+  record.void_ratio = (1.0 - record.packing_fraction) / record.packing_fraction;
+  return record;
+}
+
+}  // namespace
+
 CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie,
-                           const RunWatcher& watcher) {
+                           const RunWatcher& watcher, bool resume) {
   const fs::path dir = default_out(c, out);
-  make_dir(dir);
-  if (!watcher.quiet)
+  claim_run_directory(dir, c.text, resume);
+  const ResumePoint at = resume ? resume_point(dir) : ResumePoint{};
+  const bool quiet = watcher.quiet;
+  if (!quiet)
     std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
                 c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
+  using Stage = ResumePoint::Stage;
+  switch (at.stage) {
+    case Stage::Complete:
+      if (!quiet) std::printf("  already complete: %s/summary.json\n", dir.string().c_str());
+      return {};
+    case Stage::Shearing: {
+      SavedState state = load_state(at.state);
+      if (!quiet) std::printf("  resuming from %s\n", at.state.c_str());
+      ShearResume from{read_series_prefix((dir / "series.csv.part").string(), state.world.step_count()),
+                       read_wall_time(dir)};
+      return shear_and_report(c, state.world, std::move(state.shear), dir, record_of_specimen(dir), movie,
+                              watcher, std::move(from));
+    }
+    case Stage::Prepared: {
+      if (!quiet) std::printf("  resuming from %s\n", at.state.c_str());
+      SavedState specimen = load_state(at.state);
+      return shear_and_report(c, specimen.world, std::nullopt, dir, record_of_specimen(dir), movie, watcher,
+                              {{}, read_wall_time(dir)});
+    }
+    case Stage::Fresh:
+      break;
+  }
   double prepare_seconds = 0.0;
   const Specimen s = prepare_case(c, prepare_seconds, watcher);
   return shear_case(c, s, prepare_seconds, dir.string(), movie, watcher);

@@ -52,6 +52,7 @@ ShearTest::ShearTest(World& world, const ShearParams& params)
     plate->x = 0.0;
   }
   s_.height = world.top().y - world.bottom().y;
+  s_.start_step = world.step_count();
   const Particles& p = world.particles();
   double d_sum = 0.0;
   for (std::size_t id = 0; id < p.size(); ++id) {

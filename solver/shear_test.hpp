@@ -47,6 +47,7 @@ struct ShearState {
   double path = 0.0;             // strain path travelled
   double height = 0.0;           // between the plates [m]
   double d_mean = 0.0;           // mean equivalent diameter [m]
+  long start_step = 0;           // the world's step count when the shear began
   std::vector<double> x0, y0, theta0;  // reference: start of shear (x unwrapped), by element id
 };
 
@@ -68,6 +69,9 @@ class ShearTest {
   double progress() const { return s_.path / total_path_; }
   const ShearParams& params() const { return s_.params; }
   const ShearState& state() const { return s_; }
+  // Steps of shear taken (what output cadences count, so that a resumed
+  // run samples where the uninterrupted one did).
+  long steps_done() const { return world_.step_count() - s_.start_step; }
 
  private:
   double direction() const;  // +1 or -1: where the strain history goes next

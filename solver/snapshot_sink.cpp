@@ -11,10 +11,15 @@ AsyncSink::AsyncSink(std::unique_ptr<SnapshotSink> inner, std::size_t capacity)
 }
 
 AsyncSink::~AsyncSink() {
-  try {
-    close();
-  } catch (...) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!closed_) {
+      abandoned_ = closing_ = closed_ = true;
+      queue_.clear();
+      changed_.notify_all();
+    }
   }
+  if (worker_.joinable()) worker_.join();
 }
 
 void AsyncSink::rethrow_locked() {
@@ -36,7 +41,7 @@ void AsyncSink::work() {
     {
       std::unique_lock<std::mutex> lock(mutex_);
       changed_.wait(lock, [this] { return !queue_.empty() || closing_; });
-      if (queue_.empty()) break;  // closing, and drained
+      if (queue_.empty()) break;  // closing, and drained (or abandoned)
       next = std::move(queue_.front());
     }
     try {
@@ -49,8 +54,14 @@ void AsyncSink::work() {
       return;
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    queue_.pop_front();  // popped after use: the queue bounds what is in flight
+    // Popped after use: the queue bounds what is in flight (an abandoning
+    // destructor may have emptied it meanwhile).
+    if (!queue_.empty()) queue_.pop_front();
     changed_.notify_all();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (abandoned_) return;
   }
   try {
     inner_->close();

@@ -27,7 +27,10 @@ class SnapshotSink {
 class AsyncSink : public SnapshotSink {
  public:
   AsyncSink(std::unique_ptr<SnapshotSink> inner, std::size_t capacity);
-  ~AsyncSink() override;  // closes if close() was not called; never throws
+  // Without close() (an error or a stop signal unwinding the run) the
+  // queued snapshots are dropped and the inner sink is destroyed unclosed:
+  // an unfinished movie stays under its .part name. Never throws.
+  ~AsyncSink() override;
 
   // Blocks while the queue is full. Rethrows an error of the worker.
   void consume(const Snapshot& snapshot) override;
@@ -43,7 +46,7 @@ class AsyncSink : public SnapshotSink {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Snapshot> queue_;
-  bool closing_ = false, closed_ = false;
+  bool closing_ = false, closed_ = false, abandoned_ = false;
   std::exception_ptr error_;
   std::thread worker_;
 };

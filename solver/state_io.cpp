@@ -14,7 +14,7 @@ namespace {
 
 constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
 // 2: the neighbour list keeps the angles at its build and its turn limit.
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 
 class Writer {
  public:
@@ -218,6 +218,7 @@ void save_state(const std::string& path, const World& world, const ShearTest* sh
       ShearState state = shear->state();
       state.params = without_padding(state.params);
       visit_shear(scalar, arrays, state);
+      out.value<std::int64_t>(state.start_step);  // v3
     }
     file.flush();
     if (!file) {
@@ -249,6 +250,8 @@ SavedState load_state(const std::string& path) {
     auto scalar = [&](auto& x) { x = in.value<std::remove_reference_t<decltype(x)>>(); };
     auto arrays = [&](auto& a) { a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
     visit_shear(scalar, arrays, s);
+    // Older files do not say when the shear began: its steps count from here.
+    s.start_step = version >= 3 ? static_cast<long>(in.value<std::int64_t>()) : world.step_count();
     shear = std::move(s);
   }
   return {std::move(world), std::move(shear)};

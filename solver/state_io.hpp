@@ -2,9 +2,9 @@
 // Binary state files: everything needed to continue a run bit for bit or to
 // re-render a frame later.
 //
-// Layout (little-endian, as written by this machine; version 2):
+// Layout (little-endian, as written by this machine; version 3):
 //   8 bytes   magic "OVALDEM\0"
-//   u32       format version (2; 1 is still read)
+//   u32       format version (3; 1 and 2 are still read)
 //   u32       content flags (bit 0: a shear test is in progress)
 //   World     parameters (WorldParams, field by field as f64/u8), time (f64),
 //             step count (i64), particles (count u64, then every array of
@@ -16,7 +16,7 @@
 //             with their contact history)
 //   Shear     (flag bit 0) ShearParams, strain path travelled, height, mean
 //             diameter, reference x (unwrapped), y and theta of every element
-//             by id
+//             by id, [v3] the world's step count when the shear began (i64)
 // Arrays are a u64 count followed by the raw values. Readers check the magic,
 // the version and every count, and name the file in their errors.
 

@@ -65,6 +65,12 @@ add_test(NAME cli.threads_give_identical_series
                  ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear-3/series.csv)
 set_tests_properties(cli.threads_give_identical_series PROPERTIES
   DEPENDS "cli.run_tiny_case;cli.tiny_case_on_three_threads" FIXTURES_REQUIRED "tiny_shear;tiny_shear_3")
+# Runs that survive being killed: SIGKILL or SIGTERM mid-shear, then
+# --resume, gives the uninterrupted run's files byte for byte.
+add_test(NAME cli.resume_after_kill
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume.sh $<TARGET_FILE:ovaldem>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/resume)
+set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "resume: all checks passed")
 add_test(NAME cli.misspelt_key_is_named
          COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml)
 set_tests_properties(cli.misspelt_key_is_named PROPERTIES WILL_FAIL TRUE)

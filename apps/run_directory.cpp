@@ -1,0 +1,118 @@
+#include "apps/run_directory.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "solver/state_io.hpp"
+
+namespace ovaldem::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  const fs::path temp = path.string() + ".part";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+  }
+  fs::rename(temp, path);
+}
+
+// The shear step count of a state file, or -1 when it holds no shear or
+// cannot be read.
+long shear_step_of(const fs::path& path) {
+  try {
+    const SavedState s = load_state(path.string());
+    return s.shear ? s.world.step_count() : -1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ovaldem: note: passing over %s: %s\n", path.string().c_str(), e.what());
+    return -1;
+  }
+}
+
+}  // namespace
+
+WallTime read_wall_time(const fs::path& dir) {
+  WallTime w;
+  std::ifstream in(dir / "wall_time.json");
+  std::string key;
+  // {"prepare_s": x, "shear_s": y, "segments": n}, as written below.
+  while (in >> key) {
+    if (key == "\"prepare_s\":") in >> w.prepare_s;
+    else if (key == "\"shear_s\":") in >> w.shear_s;
+    else if (key == "\"segments\":") in >> w.segments;
+  }
+  return w;
+}
+
+void write_wall_time(const fs::path& dir, const WallTime& w) {
+  std::ostringstream text;
+  text.precision(10);
+  text << "{ \"prepare_s\": " << w.prepare_s << " , \"shear_s\": " << w.shear_s << " , \"segments\": "
+       << w.segments << " }\n";
+  write_text(dir / "wall_time.json", text.str());
+}
+
+ResumePoint resume_point(const fs::path& dir) {
+  using Stage = ResumePoint::Stage;
+  if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) return {Stage::Complete, ""};
+  fs::path newest;
+  long newest_step = -1;
+  auto consider = [&](const fs::path& p) {
+    const long step = fs::exists(p) ? shear_step_of(p) : -1;
+    if (step > newest_step) {
+      newest_step = step;
+      newest = p;
+    }
+    return step >= 0;
+  };
+  consider(dir / "checkpoint.state");
+  std::vector<std::string> states;
+  if (fs::is_directory(dir / "states")) try {
+      states = state_files((dir / "states").string());
+    } catch (const std::runtime_error&) {  // none yet
+    }
+  // The newest readable snapshot: from the last name back.
+  for (auto it = states.rbegin(); it != states.rend() && !consider(*it); ++it) {
+  }
+  if (newest_step >= 0) return {Stage::Shearing, newest.string()};
+  if (fs::exists(dir / "specimen.state")) return {Stage::Prepared, (dir / "specimen.state").string()};
+  return {Stage::Fresh, ""};
+}
+
+void claim_run_directory(const fs::path& dir, const std::string& case_text, bool resume) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw std::runtime_error("cannot create output directory " + dir.string());
+  const fs::path copy = dir / "case.toml";
+  if (resume && fs::exists(copy)) {
+    if (read_text(copy) != case_text)
+      throw std::runtime_error(dir.string() + " holds a run of another case (its case.toml differs): "
+                               "resume with that case, or give another --out");
+    return;
+  }
+  if (!resume) {
+    for (const char* name : {"checkpoint.state", "series.csv.part", "series.csv", "final.state", "summary.json",
+                             "specimen.state", "wall_time.json"})
+      fs::remove(dir / name, ec);
+    if (fs::is_directory(dir / "states"))
+      for (const fs::directory_entry& e : fs::directory_iterator(dir / "states", ec))
+        if (e.path().extension() == ".bin") fs::remove(e.path(), ec);
+  }
+  write_text(copy, case_text);
+}
+
+}  // namespace ovaldem::app

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Runs that survive being killed (issue 15): two identical runs write
+# byte-identical files; a run killed with SIGKILL mid-shear, or stopped with
+# SIGTERM (exit 75, a checkpoint), and then resumed writes the series and the
+# final state of the uninterrupted run, byte for byte, and the same summary
+# values (wall times and segments aside).
+#   resume.sh OVALDEM CASE.toml WORKDIR
+set -euo pipefail
+ovaldem=$1 case_file=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+cd "$work"
+# The tiny case sheared to 10% (250,000 steps, a few seconds) with a
+# checkpoint every 0.1 s of wall time, so that a kill lands mid-shear.
+sed -e 's/^final_strain = .*/final_strain = 0.1/' -e 's/^name = .*/name = "tiny-long"/' "$case_file" > long.toml
+printf 'checkpoint_minutes = 0.002\n' >> long.toml
+grep -q '^final_strain = 0.1$' long.toml
+
+"$ovaldem" run long.toml --out ref > ref.log
+"$ovaldem" run long.toml --out ref2 > ref2.log
+for f in series.csv final.state specimen.state states/state_00010.bin; do
+  cmp "ref/$f" "ref2/$f" || { echo "identical runs differ in $f"; exit 1; }
+done
+
+values() { grep -v -E '"(prepare|shear)_wall_s"|"run_segments"' "$1"; }
+same_as_ref() {
+  cmp ref/series.csv "$1/series.csv" || { echo "$1: series.csv differs from the uninterrupted run's"; exit 1; }
+  cmp ref/final.state "$1/final.state" || { echo "$1: final.state differs"; exit 1; }
+  diff <(values ref/summary.json) <(values "$1/summary.json") || { echo "$1: summary differs"; exit 1; }
+  grep -q '"run_segments": 2' "$1/summary.json" || { echo "$1: not resumed once"; exit 1; }
+}
+# Waits for a file (mid-shear), at most 60 s.
+wait_for() { for _ in $(seq 3000); do [ -e "$1" ] && return 0; sleep 0.02; done; echo "no $1"; exit 1; }
+
+# SIGKILL: nothing to clean up with; the newest complete state is taken.
+"$ovaldem" run long.toml --out kill > kill.log 2>&1 &
+pid=$!
+wait_for kill/states/state_00008.bin
+kill -KILL $pid
+wait $pid 2>/dev/null && { echo "the killed run exited 0"; exit 1; }
+[ ! -e kill/summary.json ] && [ ! -e kill/series.csv ] || { echo "a killed run left final names"; exit 1; }
+"$ovaldem" run long.toml --out kill --resume > kill-resume.log
+grep -q 'resumed at step' kill-resume.log
+same_as_ref kill
+
+# SIGTERM: a checkpoint at the step it arrived, exit status 75.
+"$ovaldem" run long.toml --out term > term.log 2>&1 &
+pid=$!
+wait_for term/states/state_00004.bin
+kill -TERM $pid
+status=0; wait $pid || status=$?
+[ $status -eq 75 ] || { echo "SIGTERM: exit status $status, not 75"; cat term.log; exit 1; }
+grep -q 'checkpoint written' term.log && [ -f term/checkpoint.state ]
+"$ovaldem" run long.toml --out term --resume > term-resume.log
+grep -q 'resuming from term/checkpoint.state' term-resume.log
+same_as_ref term
+[ ! -e term/checkpoint.state ] || { echo "a complete run kept its checkpoint"; exit 1; }
+
+# A complete run is left as it is; another case's directory is refused.
+"$ovaldem" run long.toml --out term --resume | grep -q 'already complete'
+sed 's/^seed = .*/seed = 2/' long.toml > other.toml
+if "$ovaldem" run other.toml --out term --resume 2> other.err; then echo "another case resumed"; exit 1; fi
+grep -q 'holds a run of another case' other.err
+echo "resume: all checks passed"
