@@ -32,8 +32,12 @@ target_link_libraries(ovaldem_cases PUBLIC ovaldem_solver tomlplusplus::tomlplus
 add_library(ovaldem_commands
   demo.cpp
   interrupt.cpp
+  json.cpp
   run_directory.cpp
   shear_run.cpp
+  study_file.cpp
+  sweep_points.cpp
+  sweep_command.cpp
   render_command.cpp
   movie_command.cpp
   band_command.cpp

@@ -30,7 +30,7 @@ class Parser {
     msg << path_;
     if (node && node->source().begin.line > 0) msg << ":" << node->source().begin.line;
     msg << ": " << key << ": " << what;
-    throw CaseError(msg.str());
+    throw CaseError(msg.str(), key, what);
   }
 
   // Refuses keys of `table` outside `allowed`.

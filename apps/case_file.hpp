@@ -36,7 +36,10 @@ struct Case {
 };
 
 struct CaseError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit CaseError(const std::string& message, std::string key_ = "", std::string problem_ = "")
+      : std::runtime_error(message), key(std::move(key_)), problem(std::move(problem_)) {}
+  std::string key;      // the dotted key at fault ("elements.flatness"), or "" for TOML syntax
+  std::string problem;  // what is wrong with it, without the place
 };
 
 // Throws CaseError with a one-line "file:line: key: what is wrong" message.

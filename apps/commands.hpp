@@ -128,6 +128,21 @@ struct PaperOptions {
 // The paper's six cases, its figures and a comparison table.
 int run_paper(const PaperOptions& options);
 
+struct SweepOptions {
+  std::string study, out;  // out: default out/<study name>
+  int jobs = 0;            // local: runs at a time; 0: the cores / the study's threads_per_run
+  bool status = false, collect = false, retry_failed = false;
+  bool slurm = false;      // submit a job array instead of running here
+  std::string partition, time;
+  int cpus_per_task = 0;   // 0: the study's threads_per_run
+  std::vector<std::string> sbatch_args;
+};
+// A study (apps/study_file.hpp): its points run here N at a time or as a
+// Slurm job array; --status and --collect report on either.
+int run_sweep(const SweepOptions& options);
+// One point of a study, placed in `dir` by the sweep (what its executors run).
+int run_study_point(const std::string& dir, int threads);
+
 struct PlotCommandOptions {
   std::vector<std::string> inputs, labels;
   std::string kind = "stress-strain", units = "kPa", out, title;

@@ -169,6 +169,34 @@ int main(int argc, char** argv) {
   paper_cmd->add_option("--jobs", paper.jobs, "cases run side by side, one solver thread each (default: the cores)")
       ->check(CLI::Range(1, 64));
 
+  ovaldem::app::SweepOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "A study of many runs (STUDY.toml: a base case and axes of case keys), here or on Slurm");
+  sweep_cmd->add_option("study", sweep.study, "study file (TOML), e.g. apps/studies/shape.toml")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep_cmd->add_option("--out", sweep.out, "the study's directory (default out/<study name>)");
+  sweep_cmd->add_option("--jobs", sweep.jobs, "runs at a time here (default: the cores / threads_per_run)")
+      ->check(CLI::Range(1, 256));
+  auto* status_flag = sweep_cmd->add_flag("--status", sweep.status, "show each point's state (and write manifest.json)");
+  auto* collect_flag = sweep_cmd->add_flag("--collect", sweep.collect, "gather the done points into sweep.csv and sweep.md");
+  sweep_cmd->add_flag("--retry-failed", sweep.retry_failed, "run the failed points again too");
+  auto* slurm_flag = sweep_cmd->add_flag("--slurm", sweep.slurm, "submit the points as a Slurm job array (sbatch)");
+  for (auto* extra : {sweep_cmd->add_option("--partition", sweep.partition, "Slurm partition"),
+                      sweep_cmd->add_option("--time", sweep.time, "Slurm time limit per point (e.g. 1:00:00)"),
+                      sweep_cmd->add_option("--cpus-per-task", sweep.cpus_per_task,
+                                            "Slurm CPUs per point (default threads_per_run)")
+                          ->check(CLI::Range(1, 256)),
+                      sweep_cmd->add_option("--sbatch-arg", sweep.sbatch_args, "an extra #SBATCH line (repeatable)")})
+    extra->needs(slurm_flag);
+  std::string point_dir;
+  CLI::App* point_cmd = app.add_subcommand("point", "Run (or resume) one point of a study in its directory: what the sweep's executors start");
+  point_cmd->add_option("dir", point_dir, "the point's directory (out/<study>/<point>, with its case.toml)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  add_threads(point_cmd, threads);
+  status_flag->excludes(collect_flag)->excludes(slurm_flag);
+
   ovaldem::app::ViewCommandOptions view;
   CLI::App* view_cmd = app.add_subcommand(
       "view", "Browser viewer: watch a case run live, or scrub saved states; renders on this machine");
@@ -199,6 +227,8 @@ int main(int argc, char** argv) {
     if (plot_cmd->parsed()) return ovaldem::app::run_plot(plot);
     if (paper_cmd->parsed()) return ovaldem::app::run_paper(paper);
     if (view_cmd->parsed()) return ovaldem::app::run_view(view);
+    if (sweep_cmd->parsed()) return ovaldem::app::run_sweep(sweep);
+    if (point_cmd->parsed()) return ovaldem::app::run_study_point(point_dir, threads);
   } catch (const ovaldem::app::Interrupted& e) {
     std::fprintf(stderr, "ovaldem: stopped: %s\n", e.what());
     return ovaldem::app::kInterruptedExit;

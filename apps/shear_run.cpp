@@ -15,11 +15,13 @@
 #include "apps/case_file.hpp"
 #include "apps/commands.hpp"
 #include "apps/interrupt.hpp"
+#include "apps/json.hpp"
 #include "apps/progress.hpp"
 #include "apps/run_directory.hpp"
 #include "apps/series_csv.hpp"
 #include "render/movie_sink.hpp"
 #include "render/ticks.hpp"
+#include "solver/shear_zone.hpp"
 #include "solver/snapshot_sink.hpp"
 #include "solver/state_io.hpp"
 
@@ -74,13 +76,31 @@ void print_specimen(const Specimen& s, double seconds, bool quiet) {
               s.height * 1e3, s.packing_fraction, s.void_ratio, seconds);
 }
 
+// The shear zone at the end of the run, from the particles (as `ovaldem
+// band final.state`: bins of one mean diameter), in mean diameters.
+struct FinalBand {
+  bool measured = false;
+  double fwhm_d = 0.0, w10_90_d = 0.0, erf_d = 0.0, centre_mm = 0.0;
+};
+
+FinalBand final_band(const World& world, const ShearTest& test) {
+  const Snapshot s = make_snapshot(world, &test.state(), "");
+  const double d = mean_diameter(s);
+  try {
+    const BandWidth b = measure_band(displacement_profile(s, d));
+    return {true, b.fwhm / d, b.w10_90 / d, b.erf / d, 1e3 * (b.centre - world.bottom().y)};
+  } catch (const std::invalid_argument&) {  // no band (a flat profile): left out of the summary
+    return {};
+  }
+}
+
 void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const ShearSummary& s,
-                   const std::vector<ShearSample>& samples) {
+                   const std::vector<ShearSample>& samples, const FinalBand& band) {
   const fs::path temp = dir / "summary.json.part";
   std::ofstream out = open_output(temp);
   out.precision(8);
   const bool cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
-  out << "{\n  \"case\": \"" << c.name << "\",\n"
+  out << "{\n  \"case\": " << json_quote(c.name) << ",\n"
       << "  \"elements\": " << c.preparation.assembly.count << ",\n"
       << "  \"flatness\": " << c.preparation.assembly.flatness << ",\n"
       << "  \"sigma_v0_Pa\": " << c.preparation.sigma_v0 << ",\n"
@@ -113,6 +133,12 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
           << s.cycles[k].sigma_v_end << "}" << (k + 1 < s.cycles.size() ? "," : "") << "\n";
     out << "  ],\n";
   }
+  if (band.measured)
+    out << "  \"band_fwhm_d\": " << band.fwhm_d << ",\n"
+        << "  \"band_10_90_d\": " << band.w10_90_d << ",\n"
+        << "  \"band_erf_d\": " << band.erf_d << ",\n"
+        << "  \"band_centre_mm\": " << band.centre_mm << ",\n"
+        << "  \"band_definition\": \"final state, particles, bins of one mean diameter; centre above the bottom plate\",\n";
   out << "  \"prepare_wall_s\": " << r.prepare_seconds << ",\n"
       << "  \"shear_wall_s\": " << r.shear_seconds << ",\n"
       << "  \"run_segments\": " << r.segments << ",\n"
@@ -312,7 +338,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   commit(csv, csv_temp, dir / "series.csv");
   save_state((dir / "final.state").string(), world, &test);
   const ShearSummary summary = summarize(samples, test.params(), c.preparation.sigma_v0);
-  write_summary(dir, c, record, summary, samples);
+  write_summary(dir, c, record, summary, samples, final_band(world, test));
   std::error_code ec;
   fs::remove(dir / "checkpoint.state", ec);  // the run is complete: final.state says where it ended
   if (!quiet)

@@ -1,0 +1,346 @@
+#include "apps/sweep_points.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <unistd.h>
+
+#include "apps/case_file.hpp"
+#include "apps/commands.hpp"
+#include "apps/interrupt.hpp"
+#include "apps/json.hpp"
+
+namespace ovaldem::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string first_line(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  const fs::path temp = path.string() + ".part";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + path.string());
+  }
+  fs::rename(temp, path);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string host_name() {
+  char name[256] = {};
+  gethostname(name, sizeof name - 1);
+  return name;
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+// A CSV field, quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
+}  // namespace
+
+const char* state_name(PointStatus::State s) {
+  switch (s) {
+    case PointStatus::State::Pending: return "pending";
+    case PointStatus::State::Running: return "running";
+    case PointStatus::State::Done: return "done";
+    case PointStatus::State::Failed: return "failed";
+  }
+  return "?";
+}
+
+PointStatus point_status(const fs::path& dir) {
+  PointStatus s;
+  if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) {
+    s.state = PointStatus::State::Done;
+    try {
+      const Json j = read_json((dir / "summary.json").string());
+      s.wall_s = j.number_or("prepare_wall_s", 0.0) + j.number_or("shear_wall_s", 0.0);
+    } catch (const std::runtime_error&) {
+    }
+    return s;
+  }
+  if (fs::exists(dir / "running")) {
+    // "host pid [slurm task]": a local process that is gone left its run behind.
+    std::istringstream in(first_line(dir / "running"));
+    std::string host;
+    long pid = 0;
+    in >> host >> pid;
+    const bool gone = host == host_name() && pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    if (!gone) {
+      s.state = PointStatus::State::Running;
+      s.where = first_line(dir / "running");
+      return s;
+    }
+  }
+  if (fs::exists(dir / "error.txt")) {
+    s.state = PointStatus::State::Failed;
+    s.error = first_line(dir / "error.txt");
+    return s;
+  }
+  s.partial = fs::exists(dir / "specimen.state");
+  return s;
+}
+
+void place_points(const Study& study, const fs::path& out) {
+  for (const StudyPoint& p : study.points) {
+    const fs::path copy = out / p.name / "case.toml";
+    if (fs::exists(copy) && read_text(copy) != p.case_text)
+      throw std::runtime_error((out / p.name).string() + " holds a run of another case than the study's point " +
+                               p.name + " (was " + study.path + " edited?): remove it, or give another --out");
+  }
+  for (const StudyPoint& p : study.points) {
+    fs::create_directories(out / p.name);
+    if (!fs::exists(out / p.name / "case.toml")) write_file(out / p.name / "case.toml", p.case_text);
+  }
+}
+
+void run_point(const fs::path& dir, int threads) {
+  const fs::path case_path = dir / "case.toml";
+  if (!fs::exists(case_path))
+    throw std::runtime_error(dir.string() + ": no case.toml (not a point of a study placed by ovaldem sweep)");
+  std::string where = host_name() + " " + std::to_string(getpid());
+  if (const char* job = std::getenv("SLURM_ARRAY_JOB_ID"))
+    where += std::string(" slurm ") + job + "_" + (std::getenv("SLURM_ARRAY_TASK_ID") ? std::getenv("SLURM_ARRAY_TASK_ID") : "");
+  write_file(dir / "running", where + "\n");
+  std::error_code ec;
+  fs::remove(dir / "error.txt", ec);
+  try {
+    Case c = load_case(case_path.string());
+    c.threads = threads;
+    run_case_result(c, dir.string(), MovieRequest{}, RunWatcher{}, /*resume=*/true);
+  } catch (const Interrupted&) {
+    fs::remove(dir / "running", ec);
+    throw;
+  } catch (const std::exception& e) {
+    write_file(dir / "error.txt", std::string(e.what()) + "\n");
+    fs::remove(dir / "running", ec);
+    throw;
+  }
+  fs::remove(dir / "running", ec);
+}
+
+void write_manifest(const Study& study, const fs::path& out) {
+  std::ostringstream j;
+  j << "{\n  \"study\": " << json_quote(study.name) << ",\n  \"file\": " << json_quote(study.path)
+    << ",\n  \"base\": " << json_quote(study.base) << ",\n  \"points\": [\n";
+  for (std::size_t k = 0; k < study.points.size(); ++k) {
+    const StudyPoint& p = study.points[k];
+    const PointStatus s = point_status(out / p.name);
+    j << "    {\"name\": " << json_quote(p.name) << ", \"dir\": " << json_quote((out / p.name).string())
+      << ", \"parameters\": {";
+    for (std::size_t a = 0; a < p.parameters.size(); ++a)
+      j << (a ? ", " : "") << json_quote(p.parameters[a].first) << ": " << json_quote(p.parameters[a].second);
+    j << "}, \"state\": \"" << state_name(s.state) << "\"";
+    if (s.partial) j << ", \"resumable\": true";
+    if (!s.error.empty()) j << ", \"error\": " << json_quote(s.error);
+    if (!s.where.empty()) j << ", \"where\": " << json_quote(s.where);
+    if (s.state == PointStatus::State::Done) j << ", \"wall_s\": " << number_text(s.wall_s);
+    j << "}" << (k + 1 < study.points.size() ? "," : "") << "\n";
+  }
+  j << "  ]\n}\n";
+  write_file(out / "manifest.json", j.str());
+}
+
+namespace {
+
+// The summary's values of a point, by sweep.csv column.
+std::map<std::string, double> summary_values(const Json& j) {
+  std::map<std::string, double> v;
+  for (const char* key : {"packing_fraction", "void_ratio", "peak_friction_deg", "peak_friction_gamma",
+                          "large_strain_friction_deg", "peak_tau_Pa", "band_fwhm_d", "band_10_90_d", "band_erf_d",
+                          "band_centre_mm", "prepare_wall_s", "shear_wall_s", "run_segments"})
+    if (const Json* x = j.find(key); x && x->type == Json::Type::Number) v[key] = x->number;
+  if (v.count("prepare_wall_s") && v.count("shear_wall_s")) v["wall_s"] = v["prepare_wall_s"] + v["shear_wall_s"];
+  if (const Json* cycles = j.find("cycles"); cycles && cycles->type == Json::Type::Array)
+    for (std::size_t k = 0; k < cycles->array.size(); ++k)
+      for (const char* key : {"peak_tau_Pa", "min_tau_Pa", "sigma_v_end_Pa"})
+        if (const Json* x = cycles->array[k].find(key); x && x->type == Json::Type::Number)
+          v["cycle" + std::to_string(k + 1) + "_" + key] = x->number;
+  return v;
+}
+
+// sweep.csv's value columns, in this order (cycle columns after the
+// friction, as many as the longest run has; wall times last).
+std::vector<std::string> value_columns(const std::vector<std::map<std::string, double>>& rows) {
+  std::vector<std::string> order = {"packing_fraction", "void_ratio", "peak_friction_deg", "peak_friction_gamma",
+                                    "large_strain_friction_deg", "peak_tau_Pa", "band_fwhm_d", "band_10_90_d",
+                                    "band_erf_d", "band_centre_mm"};
+  int cycles = 0;
+  for (const auto& r : rows)
+    while (r.count("cycle" + std::to_string(cycles + 1) + "_peak_tau_Pa")) ++cycles;
+  for (int k = 1; k <= cycles; ++k)
+    for (const char* key : {"peak_tau_Pa", "min_tau_Pa", "sigma_v_end_Pa"})
+      order.push_back("cycle" + std::to_string(k) + "_" + key);
+  for (const char* key : {"prepare_wall_s", "shear_wall_s", "wall_s", "run_segments"}) order.push_back(key);
+  std::vector<std::string> present;
+  for (const std::string& c : order)
+    if (std::any_of(rows.begin(), rows.end(), [&](const auto& r) { return r.count(c) > 0; })) present.push_back(c);
+  return present;
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+}  // namespace
+
+int collect_sweep(const Study& study, const fs::path& out) {
+  std::vector<PointStatus> status;
+  std::vector<std::map<std::string, double>> values;
+  for (const StudyPoint& p : study.points) {
+    status.push_back(point_status(out / p.name));
+    std::map<std::string, double> v;
+    if (status.back().state == PointStatus::State::Done) v = summary_values(read_json((out / p.name / "summary.json").string()));
+    values.push_back(std::move(v));
+  }
+  const std::vector<std::string> columns = value_columns(values);
+  int done = 0;
+  std::ostringstream csv;
+  csv << "point";
+  for (const std::string& a : study.axes) csv << ',' << csv_field(a);
+  csv << ",state";
+  for (const std::string& c : columns) csv << ',' << c;
+  csv << ",error\n";
+  for (std::size_t k = 0; k < study.points.size(); ++k) {
+    const StudyPoint& p = study.points[k];
+    done += status[k].state == PointStatus::State::Done;
+    csv << csv_field(p.name);
+    for (const auto& [key, value] : p.parameters) csv << ',' << csv_field(value);
+    csv << ',' << state_name(status[k].state);
+    for (const std::string& c : columns) {
+      csv << ',';
+      if (auto it = values[k].find(c); it != values[k].end()) csv << number_text(it->second);
+    }
+    csv << ',' << csv_field(status[k].error) << '\n';
+  }
+  write_file(out / "sweep.csv", csv.str());
+
+  // sweep.md: the same rows, rounded, and where the study has seeds, the
+  // mean and standard deviation over them for each other combination.
+  std::ostringstream md;
+  md << "# Study " << study.name << "\n\n";
+  if (!study.description.empty()) md << study.description << "\n\n";
+  md << "Base case `" << study.base << "`, " << study.points.size() << " points (" << done << " done). "
+     << "Written by `ovaldem sweep " << study.path << " --collect`; the values with full precision are in sweep.csv.\n\n";
+  const std::vector<std::string> shown = [&] {
+    std::vector<std::string> s;
+    for (const std::string& c : columns)
+      if (c.rfind("cycle", 0) != 0 && c != "prepare_wall_s" && c != "shear_wall_s" && c != "run_segments" &&
+          c != "peak_tau_Pa")
+        s.push_back(c);
+    return s;
+  }();
+  auto header = [&](const std::vector<std::string>& first) {
+    md << "|";
+    for (const std::string& f : first) md << " " << f << " |";
+    for (const std::string& c : shown) md << " " << c << " |";
+    md << "\n|";
+    for (std::size_t k = 0; k < first.size() + shown.size(); ++k) md << (k < first.size() ? "---|" : "---:|");
+    md << "\n";
+  };
+  std::vector<std::string> first = {"point"};
+  first.insert(first.end(), study.axes.begin(), study.axes.end());
+  first.push_back("state");
+  header(first);
+  for (std::size_t k = 0; k < study.points.size(); ++k) {
+    md << "| " << study.points[k].name << " |";
+    for (const auto& [key, value] : study.points[k].parameters) md << " " << value << " |";
+    md << " " << state_name(status[k].state) << " |";
+    for (const std::string& c : shown) {
+      auto it = values[k].find(c);
+      md << " " << (it == values[k].end() ? "" : short_number(it->second)) << " |";
+    }
+    md << "\n";
+  }
+  const auto seed_axis = std::find(study.axes.begin(), study.axes.end(), "seed");
+  if (seed_axis != study.axes.end() && done > 0) {
+    const std::size_t seed_index = static_cast<std::size_t>(seed_axis - study.axes.begin());
+    std::vector<std::string> group_keys;
+    for (std::size_t a = 0; a < study.axes.size(); ++a)
+      if (a != seed_index) group_keys.push_back(study.axes[a]);
+    // Groups in the order they first appear.
+    std::vector<std::string> group_order;
+    std::map<std::string, std::vector<std::size_t>> groups;
+    for (std::size_t k = 0; k < study.points.size(); ++k) {
+      if (status[k].state != PointStatus::State::Done) continue;
+      std::string g;
+      for (std::size_t a = 0; a < study.axes.size(); ++a)
+        if (a != seed_index) g += study.points[k].parameters[a].second + "\t";
+      if (!groups.count(g)) group_order.push_back(g);
+      groups[g].push_back(k);
+    }
+    md << "\nMean and standard deviation over the seeds (n: how many are done):\n\n";
+    std::vector<std::string> f = group_keys;
+    f.push_back("n");
+    header(f);
+    for (const std::string& g : group_order) {
+      const std::vector<std::size_t>& members = groups[g];
+      md << "|";
+      std::istringstream parts(g);
+      for (std::string v; std::getline(parts, v, '\t');) md << " " << v << " |";
+      md << " " << members.size() << " |";
+      for (const std::string& c : shown) {
+        std::vector<double> xs;
+        for (std::size_t k : members)
+          if (auto it = values[k].find(c); it != values[k].end()) xs.push_back(it->second);
+        if (xs.empty()) {
+          md << " |";
+          continue;
+        }
+        double mean = 0.0;
+        for (double x : xs) mean += x / static_cast<double>(xs.size());
+        double var = 0.0;
+        for (double x : xs) var += (x - mean) * (x - mean);
+        const double sd = xs.size() > 1 ? std::sqrt(var / static_cast<double>(xs.size() - 1)) : 0.0;
+        md << " " << short_number(mean) << " ± " << short_number(sd) << " |";
+      }
+      md << "\n";
+    }
+  }
+  bool any_failed = false;
+  for (std::size_t k = 0; k < study.points.size(); ++k)
+    if (status[k].state == PointStatus::State::Failed) {
+      if (!any_failed) md << "\nFailed points:\n\n";
+      any_failed = true;
+      md << "- " << study.points[k].name << ": " << status[k].error << "\n";
+    }
+  write_file(out / "sweep.md", md.str());
+  return done;
+}
+
+}  // namespace ovaldem::app

@@ -1,0 +1,48 @@
+#pragma once
+// The points of a study on disk: out/<study>/<point>/ holds a run (see
+// apps/run_directory.hpp) and two markers, `running` (host, pid and Slurm
+// task of the process working on it) and `error.txt` (why it failed). A
+// point's state is read from its directory, never remembered elsewhere, so
+// the local executor, Slurm tasks and --status agree, and a study killed
+// at any moment is resumed by running it again.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "apps/study_file.hpp"
+
+namespace ovaldem::app {
+
+struct PointStatus {
+  enum class State { Pending, Running, Done, Failed };
+  State state = State::Pending;
+  bool partial = false;   // pending with work to resume (a killed run)
+  std::string error;      // failed: the run's one-line error
+  std::string where;      // running: "host pid" or the Slurm task
+  double wall_s = 0.0;    // done: preparation + shear wall time
+};
+const char* state_name(PointStatus::State s);
+
+// What the point's directory says.
+PointStatus point_status(const std::filesystem::path& dir);
+
+// Writes each point's case.toml (what its run reads: a point's directory
+// is all a local or Slurm task needs). Throws std::runtime_error before
+// writing anything when a point's directory holds a run of another case
+// (the study was edited since).
+void place_points(const Study& study, const std::filesystem::path& out);
+
+// Runs the point in `dir` in this process (`ovaldem point DIR`), resuming
+// whatever it left, with the markers kept: the executors' unit of work.
+// Rethrows the run's error after writing it to error.txt.
+void run_point(const std::filesystem::path& dir, int threads);
+
+// out/manifest.json: the study and each point's parameters and state.
+void write_manifest(const Study& study, const std::filesystem::path& out);
+
+// out/sweep.csv and out/sweep.md: a row per point, its parameters and
+// its summary (apps/shear_run.cpp's summary.json). Returns how many are done.
+int collect_sweep(const Study& study, const std::filesystem::path& out);
+
+}  // namespace ovaldem::app
