@@ -62,7 +62,9 @@ int run_band(const BandOptions& o) {
   const std::string& source = r.source;
   if (!o.plot.empty()) {
     // u_x(y) and du_x/dy (scaled onto the u_x axis), the band marked.
-    render::Series u{"u_x [mm]", {}, {}}, slope{"du_x/dy (scaled)", {}, {}};
+    render::Series u, slope;
+    u.label = "u_x [mm]";
+    slope.label = "du_x/dy (scaled)";
     const double peak = *std::max_element(b.slope.begin(), b.slope.end());
     for (std::size_t k = 0; k < profile.y.size(); ++k) {
       u.x.push_back(profile.ux[k] * 1e3);

@@ -147,8 +147,13 @@ struct PlotCommandOptions {
   std::vector<std::string> inputs, labels;
   std::string kind = "stress-strain", units = "kPa", out, title;
   int width = 1200, height = 900;
+  // A study's sweep.csv: a parameter column against value columns, the mean
+  // and spread of the rows (seeds) at each x, a curve per value of `by`.
+  std::string x, by;
+  std::vector<std::string> y;
 };
-// Stress-strain or stress-path figure of one or more series.csv files.
+// Stress-strain or stress-path figure of one or more series.csv files, or
+// (with x) a study's results from its sweep.csv.
 int run_plot(const PlotCommandOptions& options);
 
 struct ViewCommandOptions {

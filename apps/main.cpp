@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
 
   ovaldem::app::PlotCommandOptions plot;
   CLI::App* plot_cmd = app.add_subcommand("plot", "Stress-strain or stress-path figure from series.csv files");
-  plot_cmd->add_option("series", plot.inputs, "series.csv files (from ovaldem run)")
+  plot_cmd->add_option("series", plot.inputs, "series.csv files (from ovaldem run), or one sweep.csv with --x")
       ->required()
       ->check(CLI::ExistingFile);
   plot_cmd->add_option("--kind", plot.kind, "stress-strain (tau vs gamma) or stress-path (tau vs sigma_v)")
@@ -161,6 +161,11 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--title", plot.title, "title");
   plot_cmd->add_option("--width", plot.width, "width [px]")->check(CLI::Range(200, 16384))->capture_default_str();
   plot_cmd->add_option("--height", plot.height, "height [px]")->check(CLI::Range(200, 16384))->capture_default_str();
+  auto* x_opt = plot_cmd->add_option("--x", plot.x, "sweep.csv: the parameter on the x axis (e.g. elements.flatness)");
+  plot_cmd->add_option("--y", plot.y, "sweep.csv: the columns to plot (e.g. peak_friction_deg or band_10_90_d,band_erf_d)")
+      ->delimiter(',')
+      ->needs(x_opt);
+  plot_cmd->add_option("--by", plot.by, "sweep.csv: a curve per value of this parameter")->needs(x_opt);
 
   ovaldem::app::PaperOptions paper;
   CLI::App* paper_cmd = app.add_subcommand("paper", "All six cases of the paper -> figures, movies, comparison table");

@@ -1,9 +1,12 @@
 // `ovaldem plot`: stress-strain and stress-path figures from series.csv
-// files (paper Figs. 5, 8-11), several series on one figure.
+// files (paper Figs. 5, 8-11), several series on one figure; and a study's
+// results from its sweep.csv, mean and spread over the seeds.
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 #include "apps/commands.hpp"
@@ -13,7 +16,158 @@
 
 namespace ovaldem::app {
 
+namespace {
+
+// How a sweep.csv column reads on an axis or in a legend.
+std::string axis_name(const std::string& column) {
+  static const std::map<std::string, std::string> names = {
+      {"elements.flatness", "flatness (short / long axis)"},
+      {"peak_friction_deg", "peak mobilised friction angle [\xc2\xb0]"},
+      {"large_strain_friction_deg", "large-strain friction angle [\xc2\xb0]"},
+      {"packing_fraction", "packing fraction"},
+      {"void_ratio", "void ratio"},
+      {"band_fwhm_d", "shear-zone width, FWHM [d]"},
+      {"band_10_90_d", "shear-zone width, 10-90% [d]"},
+      {"band_erf_d", "shear-zone width, erf [d]"},
+      {"band_centre_mm", "shear-zone centre [mm]"},
+      {"wall_s", "wall time [s]"},
+  };
+  const auto it = names.find(column);
+  return it == names.end() ? column : it->second;
+}
+
+// "shear-zone width, 10-90% [d]" -> the quantity ("shear-zone width"),
+// the variant ("10-90%") and the unit ("[d]").
+struct AxisName {
+  std::string quantity, variant, unit;
+};
+AxisName split_name(const std::string& column) {
+  std::string name = axis_name(column);
+  AxisName a;
+  if (const std::size_t u = name.rfind(" ["); u != std::string::npos) {
+    a.unit = name.substr(u + 1);
+    name = name.substr(0, u);
+  }
+  const std::size_t comma = name.find(", ");
+  a.quantity = name.substr(0, comma);
+  if (comma != std::string::npos) a.variant = name.substr(comma + 2);
+  return a;
+}
+
+// Several columns of one quantity share its name on the y axis, and the
+// legend names their variants; otherwise the legend names each in full.
+bool one_quantity(const std::vector<std::string>& columns) {
+  const AxisName first = split_name(columns[0]);
+  return std::all_of(columns.begin(), columns.end(), [&](const std::string& c) {
+    const AxisName a = split_name(c);
+    return a.quantity == first.quantity && a.unit == first.unit && !a.variant.empty();
+  });
+}
+std::string legend_name(const std::string& column, const std::vector<std::string>& columns) {
+  return one_quantity(columns) ? split_name(column).variant : axis_name(column);
+}
+std::string y_axis_name(const std::vector<std::string>& columns) {
+  if (columns.size() == 1) return axis_name(columns[0]);
+  if (!one_quantity(columns)) return "";
+  const AxisName a = split_name(columns[0]);
+  return a.quantity + (a.unit.empty() ? "" : " " + a.unit);
+}
+
+double number_in(const std::string& field, bool& ok) {
+  char* end = nullptr;
+  const double v = std::strtod(field.c_str(), &end);
+  ok = !field.empty() && end && *end == '\0';
+  return v;
+}
+
+// sweep.csv: for each y column (and each value of `by`), the rows that are
+// done grouped by x: their mean (a line), their range (bars) and each of
+// them (faint dots).
+int plot_sweep(const PlotCommandOptions& o) {
+  if (o.inputs.size() != 1) throw std::runtime_error("plot --x: give one sweep.csv");
+  if (o.y.empty()) throw std::runtime_error("plot --x: give the columns to plot with --y");
+  const std::string& path = o.inputs[0];
+  const TextTable t = read_csv_text(path);
+  const std::size_t xi = t.index(o.x, path), state = t.index("state", path);
+  const std::size_t byi = o.by.empty() ? 0 : t.index(o.by, path);
+  std::vector<render::Series> series;
+  std::size_t rows_used = 0;
+  for (const std::string& column : o.y) {
+    const std::size_t yi = t.index(column, path);
+    std::vector<std::string> groups;  // values of `by`, in order of appearance
+    for (const auto& r : t.rows)
+      if (std::find(groups.begin(), groups.end(), o.by.empty() ? "" : r[byi]) == groups.end())
+        groups.push_back(o.by.empty() ? "" : r[byi]);
+    for (const std::string& g : groups) {
+      std::map<double, std::vector<double>> at;  // x -> the rows' values
+      for (std::size_t k = 0; k < t.rows.size(); ++k) {
+        const auto& r = t.rows[k];
+        if (r[state] != "done" || (!o.by.empty() && r[byi] != g)) continue;
+        bool okx = false, oky = false;
+        const double x = number_in(r[xi], okx), y = number_in(r[yi], oky);
+        if (!okx) throw std::runtime_error(path + ":" + std::to_string(k + 2) + ": " + o.x + " '" + r[xi] + "' is not a number");
+        if (!oky) continue;  // not measured for this point
+        at[x].push_back(y);
+        ++rows_used;
+      }
+      if (at.empty()) continue;
+      render::Series mean, each;
+      std::size_t n_max = 0;
+      for (const auto& [x, ys] : at) {
+        double m = 0.0;
+        for (double y : ys) m += y / static_cast<double>(ys.size());
+        mean.x.push_back(x);
+        mean.y.push_back(m);
+        mean.y_lo.push_back(*std::min_element(ys.begin(), ys.end()));
+        mean.y_hi.push_back(*std::max_element(ys.begin(), ys.end()));
+        for (double y : ys) {
+          each.x.push_back(x);
+          each.y.push_back(y);
+        }
+        n_max = std::max(n_max, ys.size());
+      }
+      const std::string what = o.y.size() > 1 ? legend_name(column, o.y) : "";
+      const std::string by = o.by.empty() ? "" : o.by.substr(o.by.rfind('.') + 1) + " " + g;
+      mean.label = what + (what.empty() || by.empty() ? "" : ", ") + by;
+      if (mean.label.empty()) mean.label = "mean";
+      mean.label += " (bars: range of " + std::to_string(n_max) + ")";
+      mean.dot = 2.0;
+      each.line = false;
+      each.dot = 1.4;
+      each.faint = true;
+      mean.colour = each.colour = static_cast<int>(series.size() / 2);  // a curve and its samples alike
+      series.push_back(std::move(each));  // behind the mean
+      series.push_back(std::move(mean));
+    }
+  }
+  if (series.empty()) throw std::runtime_error(path + ": no point that is done has these values");
+  render::PlotOptions p;
+  p.width = o.width;
+  p.height = o.height;
+  p.x_label = axis_name(o.x);
+  p.y_label = y_axis_name(o.y);
+  p.title = o.title;
+  // Points at the ends of the x range keep their bars off the frame.
+  double x_lo = series[0].x.front(), x_hi = x_lo;
+  for (const render::Series& sr : series)
+    for (double x : sr.x) {
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+    }
+  const double margin = 0.04 * std::max(x_hi - x_lo, 1e-9 + 0.1 * std::abs(x_lo));
+  p.x_axis = render::nice_axis(x_lo - margin, x_hi + margin);
+  const render::Plot plot = render::draw_plot(series, p);
+  render::write_png(o.out, plot.image, {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "sweep"},
+                                        {"Source", path}});
+  std::printf("wrote %s (%d x %d px, %zu curves from %zu rows)\n", o.out.c_str(), plot.image.width,
+              plot.image.height, series.size() / 2, rows_used);
+  return 0;
+}
+
+}  // namespace
+
 int run_plot(const PlotCommandOptions& o) {
+  if (!o.x.empty()) return plot_sweep(o);
   const bool path_plot = o.kind == "stress-path";
   const double unit = o.units == "kgf/cm2" ? 98066.5 : 1e3;  // Pa per shown unit
   const std::string u = o.units == "kgf/cm2" ? "kgf/cm\xc2\xb2" : "kPa";

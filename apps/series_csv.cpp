@@ -61,6 +61,65 @@ bool parse_row(const std::string& line, ShearSample& s) {
 
 }  // namespace
 
+std::size_t TextTable::index(const std::string& column, const std::string& path) const {
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (columns[k] == column) return k;
+  std::string known;
+  for (const std::string& c : columns) known += (known.empty() ? "" : ", ") + c;
+  throw std::runtime_error(path + ": no column '" + column + "' (it has " + known + ")");
+}
+
+TextTable read_csv_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::ostringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  TextTable t;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, any = false;
+  long line = 1, row_line = 1;
+  auto end_row = [&] {
+    row.push_back(field);
+    field.clear();
+    if (t.columns.empty()) t.columns = row;
+    else if (row.size() != t.columns.size())
+      throw std::runtime_error(path + ":" + std::to_string(row_line) + ": " + std::to_string(row.size()) +
+                               " fields where the header has " + std::to_string(t.columns.size()));
+    else t.rows.push_back(row);
+    row.clear();
+    any = false;
+    row_line = line + 1;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += text[++i];
+      else if (c == '"') quoted = false;
+      else field += c;
+      line += c == '\n';
+    } else if (c == '"') {
+      quoted = any = true;
+    } else if (c == ',') {
+      row.push_back(field);
+      field.clear();
+      any = true;
+    } else if (c == '\n') {
+      if (any || !field.empty()) end_row();
+      else row_line = line + 1;
+      ++line;
+    } else if (c != '\r') {
+      field += c;
+      any = true;
+    }
+  }
+  if (quoted) throw std::runtime_error(path + ":" + std::to_string(row_line) + ": a quoted field is not closed");
+  if (any || !field.empty()) end_row();
+  if (t.columns.empty()) throw std::runtime_error(path + ": empty file");
+  return t;
+}
+
 const std::string& series_header() {
   static const std::string header =
       "time_s,step,cycle,gamma,tau_Pa,sigma_v_top_Pa,sigma_v_bottom_Pa,sxx_Pa,syy_Pa,sxy_Pa,"

@@ -22,6 +22,17 @@ struct SeriesTable {
 // (wrong number of fields, a field that is not a number).
 SeriesTable read_series_csv(const std::string& path);
 
+// A CSV file of text fields (sweep.csv: names, states and errors beside
+// numbers), RFC 4180 quoting. Throws std::runtime_error naming the file
+// and line of a row whose field count differs from the header's.
+struct TextTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+  // The column's index; throws naming the file and the column when absent.
+  std::size_t index(const std::string& column, const std::string& path) const;
+};
+TextTable read_csv_text(const std::string& path);
+
 // The header line of series.csv (with its newline), units in the names.
 const std::string& series_header();
 // One row (with its newline). Numbers in their shortest exact form, so that

@@ -94,6 +94,7 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
   std::printf("ovaldem sweep %s: %zu points, %d done, %zu to run, %d at a time (%d thread%s each) -> %s\n",
               study.name.c_str(), study.points.size(), done, queue.size(), jobs, study.threads_per_run,
               study.threads_per_run > 1 ? "s" : "", out.string().c_str());
+  std::fflush(stdout);
   write_manifest(study, out);
   const bool tty = isatty(STDOUT_FILENO) == 1;
   std::map<pid_t, std::pair<const StudyPoint*, Clock::time_point>> running;
@@ -114,9 +115,10 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
   };
   auto say = [&](const std::string& line) {
     std::printf("%s  %s\n", tty ? "\r\033[K" : "", line.c_str());
+    std::fflush(stdout);
   };
   int interrupted = 0;
-  while (next < queue.size() || !running.empty()) {
+  while ((!interrupted && next < queue.size()) || !running.empty()) {
     if (const int signal = stop_signal(); signal && !interrupted) {
       interrupted = signal;
       say(signal_name(signal) + ": stopping the running points (each writes its checkpoint)");

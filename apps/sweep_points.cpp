@@ -33,7 +33,8 @@ std::string first_line(const fs::path& path) {
 }
 
 void write_file(const fs::path& path, const std::string& text) {
-  const fs::path temp = path.string() + ".part";
+  // Unique per process: --collect may run beside the sweep that writes the same files.
+  const fs::path temp = path.string() + "." + std::to_string(getpid()) + ".part";
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out << text;

@@ -41,8 +41,8 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
       if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
       x0 = std::min(x0, s.x[k]);
       x1 = std::max(x1, s.x[k]);
-      y0 = std::min(y0, s.y[k]);
-      y1 = std::max(y1, s.y[k]);
+      y0 = std::min(y0, k < s.y_lo.size() ? s.y_lo[k] : s.y[k]);
+      y1 = std::max(y1, k < s.y_hi.size() ? s.y_hi[k] : s.y[k]);
     }
   for (const Marker& m : o.markers) {  // markers lie inside the axes too
     x0 = std::min(x0, m.x);
@@ -84,19 +84,34 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
   if (p.y.lo < 0.0 && p.y.hi > 0.0) draw_line(img, p.left, p.pixel(0, 0).second, p.right, p.pixel(0, 0).second, 1.0, {160, 160, 160});
   if (p.x.lo < 0.0 && p.x.hi > 0.0) draw_line(img, p.pixel(0, 0).first, p.top, p.pixel(0, 0).first, p.bottom, 1.0, {160, 160, 160});
 
-  // Curves, clipped to the plot area by construction of the axes.
+  // Curves, clipped to the plot area by construction of the axes; spreads
+  // as bars with caps; dots.
+  const ClipBox area{static_cast<int>(p.left), 0, static_cast<int>(p.right) + 1, img.height};
   for (std::size_t k = 0; k < series.size(); ++k) {
     const Series& s = series[k];
-    for (std::size_t i = 1; i < s.x.size(); ++i) {
+    Rgb colour = series_colour(s.colour >= 0 ? static_cast<std::size_t>(s.colour) : k);
+    if (s.faint)  // two fifths of the way from white
+      for (std::uint8_t& c : colour) c = static_cast<std::uint8_t>(255 - (255 - c) * 2 / 5);
+    for (std::size_t i = 1; s.line && i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i - 1] + s.y[i - 1] + s.x[i] + s.y[i])) continue;
       const auto [ax, ay] = p.pixel(s.x[i - 1], s.y[i - 1]);
       const auto [bx, by] = p.pixel(s.x[i], s.y[i]);
-      draw_line(img, ax, ay, bx, by, line_w, series_colour(k),
-                {static_cast<int>(p.left), 0, static_cast<int>(p.right) + 1, img.height});
+      draw_line(img, ax, ay, bx, by, line_w, colour, area);
     }
-    if (s.x.size() == 1) {
-      const auto [ax, ay] = p.pixel(s.x[0], s.y[0]);
-      draw_dot(img, ax, ay, 2.0 * line_w, series_colour(k));
+    for (std::size_t i = 0; i < s.x.size() && i < s.y_lo.size() && i < s.y_hi.size(); ++i) {
+      if (!std::isfinite(s.x[i] + s.y_lo[i] + s.y_hi[i])) continue;
+      const auto [bx, lo] = p.pixel(s.x[i], s.y_lo[i]);
+      const double hi = p.pixel(s.x[i], s.y_hi[i]).second;
+      const double cap = 0.35 * font;
+      draw_line(img, bx, lo, bx, hi, line_w, colour, area);
+      draw_line(img, bx - cap, lo, bx + cap, lo, line_w, colour, area);
+      draw_line(img, bx - cap, hi, bx + cap, hi, line_w, colour, area);
+    }
+    const double r = s.dot > 0.0 ? s.dot * line_w : s.x.size() == 1 ? 2.0 * line_w : 0.0;
+    for (std::size_t i = 0; r > 0.0 && i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i] + s.y[i])) continue;
+      const auto [ax, ay] = p.pixel(s.x[i], s.y[i]);
+      draw_dot(img, ax, ay, r, colour);
     }
   }
   for (const Marker& m : o.markers) {
@@ -116,13 +131,41 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
             TextRenderer::Align::Centre);
   text.draw(img, static_cast<int>(0.3 * font), static_cast<int>(p.top - 0.8 * font), o.y_label, kInk);
   text.draw(img, o.width / 2, static_cast<int>(1.3 * font), o.title, kInk, TextRenderer::Align::Centre);
-  int row = static_cast<int>(p.top + 1.4 * font);
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    if (series[k].label.empty()) continue;
-    const double lx = p.left + font;
-    draw_line(img, lx, row - font / 3.0, lx + 2.0 * font, row - font / 3.0, 2.0 * line_w, series_colour(k));
-    text.draw(img, static_cast<int>(lx + 2.6 * font), row, series[k].label, kInk);
-    row += static_cast<int>(1.4 * font);
+  // The legend in the corner of the plot area that the fewest data cover.
+  int rows = 0, label_w = 0;
+  for (const Series& sr : series)
+    if (!sr.label.empty()) {
+      ++rows;
+      label_w = std::max(label_w, text.measure(sr.label));
+    }
+  if (rows > 0) {
+    const double box_w = 3.6 * font + label_w, box_h = 1.4 * font * rows + 0.6 * font;
+    double best_x = p.left, best_y = p.top;
+    long best = -1;
+    for (const auto& [cx, cy] : {std::pair{p.left, p.top}, std::pair{p.right - box_w, p.top},
+                                  std::pair{p.left, p.bottom - box_h}, std::pair{p.right - box_w, p.bottom - box_h}}) {
+      long covered = 0;
+      for (const Series& sr : series)
+        for (std::size_t i = 0; i < sr.x.size(); ++i) {
+          const auto [px, py] = p.pixel(sr.x[i], sr.y[i]);
+          covered += px >= cx - font && px <= cx + box_w + font && py >= cy - font && py <= cy + box_h + font;
+        }
+      if (best < 0 || covered < best) {
+        best = covered;
+        best_x = cx;
+        best_y = cy;
+      }
+    }
+    int row = static_cast<int>(best_y + 1.4 * font);
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      if (series[k].label.empty()) continue;
+      const double lx = best_x + font;
+      const Rgb colour = series_colour(series[k].colour >= 0 ? static_cast<std::size_t>(series[k].colour) : k);
+      draw_line(img, lx, row - font / 3.0, lx + 2.0 * font, row - font / 3.0, 2.0 * line_w, colour);
+      if (series[k].dot > 0.0) draw_dot(img, lx + font, row - font / 3.0, series[k].dot * line_w, colour);
+      text.draw(img, static_cast<int>(lx + 2.6 * font), row, series[k].label, kInk);
+      row += static_cast<int>(1.4 * font);
+    }
   }
   return p;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Line plots for the paper's curves (tau against gamma, tau against sigma_v;
-// Figs. 5, 8-11): axes with round ticks covering the data, labels with
-// units, a title, a legend, an optional grid, lettered markers.
+// Figs. 5, 8-11) and a study's results (means with their spread): axes with
+// round ticks covering the data, labels with units, a title, a legend in
+// the corner with the least data, an optional grid, lettered markers.
 
 #include <optional>
 #include <string>
@@ -16,6 +17,11 @@ namespace ovaldem::render {
 struct Series {
   std::string label;
   std::vector<double> x, y;
+  std::vector<double> y_lo, y_hi;  // optional: a bar from y_lo to y_hi at each point (a spread)
+  bool line = true;                // the points joined
+  double dot = 0.0;                // a dot of this radius [line widths] at each point (0: none)
+  bool faint = false;              // the series' colour lightened (individual samples behind a mean)
+  int colour = -1;                 // index into the palette (series_colour); -1: the series' own index
 };
 
 struct Marker {

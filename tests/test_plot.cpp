@@ -37,7 +37,9 @@ TEST(Plot, MarkersAndLinesLandOnTheExpectedPixels) {
   o.grid = false;
   const std::vector<std::pair<double, double>> points = {{1.0, 2.0}, {7.5, 3.25}, {4.2, -1.7}};
   for (const auto& [x, y] : points) o.markers.push_back({x, y, ""});
-  render::Series line{"", {-2.0, 12.0}, {5.0, 5.0}};
+  render::Series line;
+  line.x = {-2.0, 12.0};
+  line.y = {5.0, 5.0};
   const Plot p = render::draw_plot({line}, o);
   double worst = 0.0;
   for (const auto& [x, y] : points) {
