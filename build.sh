@@ -17,9 +17,10 @@ packages=(build-essential cmake pkg-config libeigen3-dev libcli11-dev libtomlplu
           libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libcpp-httplib-dev python3)
 action="${1:-build}"
 [ $# -gt 0 ] && shift
-# The browser test of `ovaldem view`: Debian's chromium, driven from Node.
+# The browser test of `ovaldem view`: Debian's chromium, driven from Node;
+# the sweep's Slurm test: a one-node cluster (slurm-wlm, munge).
 if [ "$action" = test ]; then
-  packages+=(chromium)
+  packages+=(chromium slurm-wlm munge)
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
 missing=()

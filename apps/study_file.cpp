@@ -225,7 +225,8 @@ Study load_study(const std::string& path) {
     std::set<std::string> seen;
     for (const toml::node& v : *list) {
       if (v.is_table() || v.is_array()) in.fail(&v, axes[a].key, "values must be numbers, strings or booleans");
-      if (!seen.insert(value_text(v)).second) in.fail(&v, axes[a].key, "the value " + value_text(v) + " is repeated");
+      if (!seen.insert(value_text(v)).second && combine == "grid")
+        in.fail(&v, axes[a].key, "the value " + value_text(v) + " is repeated");
       std::vector<std::pair<std::string, const toml::node*>> one = fixed;
       one.push_back({axes[a].key, &v});
       build(one, study.name, "");
@@ -277,7 +278,8 @@ Study load_study(const std::string& path) {
       p.name += (a ? "_" : "") + labels[a] + "-" + file_safe(value_text(v));
     }
     p.case_text = build(overrides, study.name + "/" + p.name, p.name);
-    if (study.find(p.name)) throw std::runtime_error(path + ": two points are both named " + p.name);
+    if (study.find(p.name))
+      in.fail(axes[0].value, "[axes]", "two points would both be " + p.name + " (zipped values repeat)");
     study.points.push_back(std::move(p));
   }
   return study;

@@ -187,7 +187,7 @@ std::string slurm_script(const Study& study, const fs::path& out, const std::vec
     << "#SBATCH --array=0-" << points.size() - 1 << "\n"
     << "#SBATCH --ntasks=1\n"
     << "#SBATCH --cpus-per-task=" << cpus << "\n"
-    << "#SBATCH --output=" << (out / "slurm" / "%A_%a.log").string() << "\n"
+    << "#SBATCH --output=" << fs::absolute(out / "slurm" / "%A_%a.log").string() << "\n"
     << "#SBATCH --open-mode=append\n"
     << "#SBATCH --requeue\n"
     << "#SBATCH --signal=TERM@120\n";

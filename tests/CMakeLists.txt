@@ -71,6 +71,22 @@ add_test(NAME cli.resume_after_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume.sh $<TARGET_FILE:ovaldem>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/resume)
 set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "resume: all checks passed")
+# Studies: the local executor, bad study files, and a real one-node Slurm
+# cluster (started and stopped by the test; needs root, slurm-wlm, munge).
+add_test(NAME sweep.local_executor
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_local.sh $<TARGET_FILE:ovaldem>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/sweep-local)
+set_tests_properties(sweep.local_executor PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "local sweep: all checks passed")
+add_test(NAME sweep.bad_study_files
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bad_studies.sh $<TARGET_FILE:ovaldem>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/bad-studies)
+set_tests_properties(sweep.bad_study_files PROPERTIES PASS_REGULAR_EXPRESSION "bad studies: all refused")
+add_test(NAME sweep.slurm_cluster
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_sweep.sh $<TARGET_FILE:ovaldem>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/studies/tiny.toml ${CMAKE_CURRENT_BINARY_DIR}/sweep-slurm)
+# Alone: its tasks and the cluster's daemons want the machine's cores.
+set_tests_properties(sweep.slurm_cluster PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+  PASS_REGULAR_EXPRESSION "slurm sweep: all checks passed")
 add_test(NAME cli.misspelt_key_is_named
          COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml)
 set_tests_properties(cli.misspelt_key_is_named PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# The sweep on a real one-node Slurm cluster (issue 15): a 4-point tiny
+# study submitted with --slurm gives the sweep.csv of the local executor,
+# value for value; an array task sent SIGTERM mid-shear (as Slurm does at
+# preemption and before a time limit) checkpoints, requeues itself and
+# resumes to the same result. The daemons are stopped by their pid files.
+#   slurm_sweep.sh OVALDEM STUDY.toml WORKDIR
+set -euo pipefail
+ovaldem=$1 study=$2 work=$3
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+trap 'bash "$here/slurm_cluster.sh" stop "$work/cluster"' EXIT
+SLURM_CONF=$(bash "$here/slurm_cluster.sh" start "$work/cluster")
+export SLURM_CONF
+
+"$ovaldem" sweep "$study" --out local > local.log
+"$ovaldem" sweep "$study" --out slurm --slurm > submit.log
+job=$(tail -n 1 slurm/slurm/jobs.txt | cut -d' ' -f1)
+echo "submitted job array $job"
+# Waits (at most $2 s) for a command to succeed.
+wait_until() { for _ in $(seq $(($2 * 10))); do eval "$1" && return 0; sleep 0.1; done; echo "timed out: $1"; exit 1; }
+
+# SIGTERM to the first task mid-shear: a checkpoint, exit 75, requeue.
+point=slurm/flatness-1_seed-1
+wait_until "[ -e $point/states/state_00001.bin ]" 120
+# To the task's step (the run), as Slurm signals ahead of a time limit:
+# `scancel --signal=TERM JOB_0` reaches it too, but then retries for about
+# 95 s to signal the batch step while the task is being requeued.
+scancel --signal=TERM "${job}_0.0"
+log=slurm/slurm/${job}_0.log
+wait_until "grep -q 'requeued' $log" 60
+grep -q 'ovaldem: stopped: SIGTERM at shear step' $log
+[ -f $point/checkpoint.state ]
+# Slurm holds a requeued job for two minutes; make it eligible now.
+wait_until "squeue -h -j ${job}_0 -o %T | grep -q PENDING" 30
+scontrol update JobId="${job}_0" StartTime=now
+wait_until "[ -z \"\$(squeue -h -j $job)\" ]" 300
+cat $log
+
+grep -q '(restart 1)' $log || { echo "the task did not run again after its requeue"; exit 1; }
+grep -q 'resumed at step' $log || { echo "the requeued task did not resume from its checkpoint"; exit 1; }
+grep -q '"run_segments": 2' $point/summary.json
+"$ovaldem" sweep "$study" --out slurm --status
+"$ovaldem" sweep "$study" --out slurm --collect
+# The results value for value; wall times and segments are the runs' own.
+results() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /wall_s|run_segments/ }
+                      { line = ""; for (i = 1; i <= NF; i++) if (keep[i]) line = line $i ","; print line }' "$1"; }
+diff <(results local/sweep.csv) <(results slurm/sweep.csv) || { echo "Slurm and local sweeps differ"; exit 1; }
+[ "$(grep -c ',done,' slurm/sweep.csv)" -eq 4 ]
+echo "slurm sweep: all checks passed"

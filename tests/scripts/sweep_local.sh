@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The local executor (issue 15): a point that fails is reported with its
+# error and blocks nothing; running the study again skips what is done and
+# leaves the failed point unless --retry-failed; sweep.csv, sweep.md,
+# manifest.json and the sweep plot come out.
+#   sweep_local.sh OVALDEM CASE.toml WORKDIR
+set -euo pipefail
+ovaldem=$1 case_file=$2 work=$3
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+cp "$case_file" base.toml
+# Zipped: the first point cannot settle in 0.01 s and fails; the others run.
+cat > study.toml <<'T'
+name = "zipped"
+base = "base.toml"
+combine = "zip"
+[axes]
+"preparation.max_time" = [0.01, 3.0, 3.0]
+seed = [1, 1, 2]
+T
+status=0; "$ovaldem" sweep study.toml --out s --jobs 2 > first.log 2>&1 || status=$?
+cat first.log
+[ $status -eq 1 ] || { echo "a study with a failed point exited $status"; exit 1; }
+grep -q 'max_time-0.01_seed-1: failed: free fall did not settle within 0.01 s' first.log
+grep -q '2/3 done, 0 running, 1 failed' first.log
+grep -q '"state": "failed", "error": "free fall did not settle' s/manifest.json
+[ "$(grep -c '"state": "done"' s/manifest.json)" -eq 2 ]
+grep -q '^max_time-0.01_seed-1,0.01,1,failed,.*free fall did not settle' s/sweep.csv
+grep -q '^max_time-3_seed-2,3,2,done,0\.[0-9]' s/sweep.csv
+grep -q '| max_time-3_seed-1 | 3 | 1 | done |' s/sweep.md
+# Again: nothing runs (done points skipped, the failed one left).
+before=$(sha256sum s/max_time-3_seed-1/summary.json)
+status=0; "$ovaldem" sweep study.toml --out s > second.log 2>&1 || status=$?
+grep -q '3 points, 2 done, 0 to run' second.log
+grep -q 'failed before (free fall did not settle' second.log
+[ "$(sha256sum s/max_time-3_seed-1/summary.json)" = "$before" ] || { echo "a done point ran again"; exit 1; }
+# --retry-failed runs it again (and it fails again, deterministically).
+status=0; "$ovaldem" sweep study.toml --out s --retry-failed > third.log 2>&1 || status=$?
+grep -q '3 points, 2 done, 1 to run' third.log
+# An edited study does not take over the points of the old one.
+printf '[set]\n"shear.final_strain" = 0.02\n' >> study.toml
+if "$ovaldem" sweep study.toml --out s 2> edited.err; then echo "an edited study ran over the old points"; exit 1; fi
+grep -q 'holds a run of another case than the study' edited.err
+"$ovaldem" plot s/sweep.csv --x seed --y peak_friction_deg,large_strain_friction_deg -o plot.png | grep -q '2 curves from 4 rows'
+echo "local sweep: all checks passed"
