@@ -297,35 +297,47 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
                 k_start > 0 ? (", resumed at step " + std::to_string(k_start)).c_str() : "");
     std::fflush(stdout);
   }
-  while (!test.done()) {
-    if (const int signal = stop_signal()) {
-      bar.done();
-      save_resumable(dir / "checkpoint.state");
-      char what[160];
-      std::snprintf(what, sizeof what, "at shear step %ld of %ld (gamma %.4f); checkpoint written", k, total,
-                    test.gamma());
-      throw Interrupted(signal_name(signal) + " " + what + " to " + (dir / "checkpoint.state").string());
+  try {
+    while (!test.done()) {
+      if (const int signal = stop_signal()) {
+        bar.done();
+        save_resumable(dir / "checkpoint.state");
+        char what[160];
+        std::snprintf(what, sizeof what, "at shear step %ld of %ld (gamma %.4f); checkpoint written", k, total,
+                      test.gamma());
+        throw Interrupted(signal_name(signal) + " " + what + " to " + (dir / "checkpoint.state").string());
+      }
+      const bool measure = k % sample_every == 0;
+      if (frames && k % frame_steps == 0) frames->consume(make_snapshot(world, &test.state(), c.name));
+      if (watcher.shear && k % watcher.shear_every == 0) watcher.shear(world, test);
+      test.step(measure);
+      ++k;
+      if (measure) {
+        samples.push_back(test.sample());
+        csv << series_row(samples.back());
+        if (k % (sample_every * 20) == 1) bar.update("shear", test.progress());
+      }
+      if (state_every > 0.0 && test.state().path >= next_state) {
+        char name[32];
+        std::snprintf(name, sizeof name, "state_%05d.bin", state_index++);
+        save_resumable(states / name);
+        next_state += state_every;
+      }
+      if (k % 256 == 0 && seconds_since(last_checkpoint) >= checkpoint_s) {
+        save_resumable(dir / "checkpoint.state");
+        last_checkpoint = Clock::now();
+      }
     }
-    const bool measure = k % sample_every == 0;
-    if (frames && k % frame_steps == 0) frames->consume(make_snapshot(world, &test.state(), c.name));
-    if (watcher.shear && k % watcher.shear_every == 0) watcher.shear(world, test);
-    test.step(measure);
-    ++k;
-    if (measure) {
-      samples.push_back(test.sample());
-      csv << series_row(samples.back());
-      if (k % (sample_every * 20) == 1) bar.update("shear", test.progress());
-    }
-    if (state_every > 0.0 && test.state().path >= next_state) {
-      char name[32];
-      std::snprintf(name, sizeof name, "state_%05d.bin", state_index++);
-      save_resumable(states / name);
-      next_state += state_every;
-    }
-    if (k % 256 == 0 && seconds_since(last_checkpoint) >= checkpoint_s) {
-      save_resumable(dir / "checkpoint.state");
-      last_checkpoint = Clock::now();
-    }
+  } catch (const NumericalBlowup& e) {
+    // Where the shear had got to: a dense specimen at constant volume can
+    // load itself far beyond sigma_v0, past what the contacts' stiffness holds.
+    char where[160];
+    const double sv = samples.empty() ? 0.0 : samples.back().sigma_v_top;
+    std::snprintf(where, sizeof where, "at gamma %.4f, sigma_v %.4g kPa (%.0f x sigma_v0): ", test.gamma(), sv / 1e3,
+                  sv / c.preparation.sigma_v0);
+    std::string what = e.what();  // "numerical blow-up...: detail"
+    const std::size_t colon = what.find(": ");
+    throw NumericalBlowup(colon == std::string::npos ? where + what : what.insert(colon + 2, where));
   }
   if (frames) frames->consume(make_snapshot(world, &test.state(), c.name));  // the last state
   if (watcher.shear) watcher.shear(world, test);
