@@ -22,8 +22,8 @@ namespace {
 std::string axis_name(const std::string& column) {
   static const std::map<std::string, std::string> names = {
       {"elements.flatness", "flatness (short / long axis)"},
-      {"peak_friction_deg", "peak mobilised friction angle [\xc2\xb0]"},
-      {"large_strain_friction_deg", "large-strain friction angle [\xc2\xb0]"},
+      {"peak_friction_deg", "mobilised friction angle, peak [\xc2\xb0]"},
+      {"large_strain_friction_deg", "mobilised friction angle, mean over the last third of the strain [\xc2\xb0]"},
       {"packing_fraction", "packing fraction"},
       {"void_ratio", "void ratio"},
       {"band_fwhm_d", "shear-zone width, FWHM [d]"},
@@ -112,7 +112,7 @@ int plot_sweep(const PlotCommandOptions& o) {
       }
       if (at.empty()) continue;
       render::Series mean, each;
-      std::size_t n_max = 0;
+      std::size_t n_max = 0, n_min = SIZE_MAX;
       for (const auto& [x, ys] : at) {
         double m = 0.0;
         for (double y : ys) m += y / static_cast<double>(ys.size());
@@ -125,12 +125,15 @@ int plot_sweep(const PlotCommandOptions& o) {
           each.y.push_back(y);
         }
         n_max = std::max(n_max, ys.size());
+        n_min = std::min(n_min, ys.size());
       }
       const std::string what = o.y.size() > 1 ? legend_name(column, o.y) : "";
       const std::string by = o.by.empty() ? "" : o.by.substr(o.by.rfind('.') + 1) + " " + g;
       mean.label = what + (what.empty() || by.empty() ? "" : ", ") + by;
       if (mean.label.empty()) mean.label = "mean";
-      mean.label += " (bars: range of " + std::to_string(n_max) + ")";
+      mean.label += n_min == n_max ? " (mean of " + std::to_string(n_max) + "; bars: range)"
+                                   : " (mean of " + std::to_string(n_min) + "-" + std::to_string(n_max) +
+                                         "; bars: range)";
       mean.dot = 2.0;
       each.line = false;
       each.dot = 1.4;
@@ -141,6 +144,18 @@ int plot_sweep(const PlotCommandOptions& o) {
     }
   }
   if (series.empty()) throw std::runtime_error(path + ": no point that is done has these values");
+  // Curves side by side by a hair, so that their bars at one x stay apart.
+  const std::size_t curves = series.size() / 2;
+  if (curves > 1) {
+    double lo = series[0].x.front(), hi = lo;
+    for (const render::Series& sr : series)
+      for (double x : sr.x) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    for (std::size_t k = 0; k < series.size(); ++k)
+      for (double& x : series[k].x) x += 0.008 * (hi - lo) * (static_cast<double>(k / 2) - 0.5 * (curves - 1));
+  }
   render::PlotOptions p;
   p.width = o.width;
   p.height = o.height;
@@ -155,7 +170,7 @@ int plot_sweep(const PlotCommandOptions& o) {
       x_hi = std::max(x_hi, x);
     }
   const double margin = 0.04 * std::max(x_hi - x_lo, 1e-9 + 0.1 * std::abs(x_lo));
-  p.x_axis = render::nice_axis(x_lo - margin, x_hi + margin);
+  p.x_axis = render::Axis{x_lo - margin, x_hi + margin, render::tick_step(x_lo, x_hi, 9)};
   const render::Plot plot = render::draw_plot(series, p);
   render::write_png(o.out, plot.image, {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "sweep"},
                                         {"Source", path}});

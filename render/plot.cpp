@@ -58,22 +58,28 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
   const int font = o.font > 0 ? o.font : std::max(12, o.height / 38);
   p.left = 6.0 * font;
   p.right = o.width - 1.5 * font;
-  p.top = 2.8 * font;
+  TextRenderer& text = TextRenderer::cached(font);
+  // The y label sits above the axis, left; a long one beside a long title
+  // would run into it, so then the plot area starts a row lower.
+  const bool crowded = !o.title.empty() && !o.y_label.empty() &&
+                       0.3 * font + text.measure(o.y_label) + font > 0.5 * (o.width - text.measure(o.title));
+  p.top = (crowded ? 4.0 : 2.8) * font;
   p.bottom = o.height - 3.8 * font;
   p.image = Image(o.width, o.height, {255, 255, 255});
   Image& img = p.image;
-  TextRenderer& text = TextRenderer::cached(font);
   const double line_w = std::max(1.5, font / 9.0);
 
   // Grid and ticks.
-  for (double v = p.x.lo; v <= p.x.hi + 1e-9 * p.x.step; v += p.x.step) {
+  // Ticks at the multiples of the step inside the axis (its ends need not be one).
+  auto first_tick = [](const Axis& a) { return std::ceil(a.lo / a.step - 1e-9) * a.step; };
+  for (double v = first_tick(p.x); v <= p.x.hi + 1e-9 * p.x.step; v += p.x.step) {
     const double px = p.pixel(v, 0).first;
     if (o.grid) draw_line(img, px, p.top, px, p.bottom, 1.0, kGrid);
     draw_line(img, px, p.bottom, px, p.bottom + font / 3.0, line_w, kInk);
     text.draw(img, static_cast<int>(px), static_cast<int>(p.bottom + 1.4 * font), label_of(v, p.x.step), kInk,
               TextRenderer::Align::Centre);
   }
-  for (double v = p.y.lo; v <= p.y.hi + 1e-9 * p.y.step; v += p.y.step) {
+  for (double v = first_tick(p.y); v <= p.y.hi + 1e-9 * p.y.step; v += p.y.step) {
     const double py = p.pixel(0, v).second;
     if (o.grid) draw_line(img, p.left, py, p.right, py, 1.0, kGrid);
     draw_line(img, p.left - font / 3.0, py, p.left, py, line_w, kInk);
@@ -139,7 +145,7 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
       label_w = std::max(label_w, text.measure(sr.label));
     }
   if (rows > 0) {
-    const double box_w = 3.6 * font + label_w, box_h = 1.4 * font * rows + 0.6 * font;
+    const double box_w = 4.6 * font + label_w, box_h = 1.4 * font * rows + 0.6 * font;
     double best_x = p.left, best_y = p.top;
     long best = -1;
     for (const auto& [cx, cy] : {std::pair{p.left, p.top}, std::pair{p.right - box_w, p.top},
