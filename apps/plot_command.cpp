@@ -11,6 +11,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/series_csv.hpp"
+#include "apps/sweep_points.hpp"
 #include "render/plot.hpp"
 #include "render/png_io.hpp"
 
@@ -18,22 +19,13 @@ namespace ovaldem::app {
 
 namespace {
 
-// How a sweep.csv column reads on an axis or in a legend.
+// How a sweep.csv column reads on an axis or in a legend: the registry's
+// label, else (a case key) its name.
 std::string axis_name(const std::string& column) {
-  static const std::map<std::string, std::string> names = {
-      {"elements.flatness", "flatness (short / long axis)"},
-      {"peak_friction_deg", "mobilised friction angle, peak [\xc2\xb0]"},
-      {"large_strain_friction_deg", "mobilised friction angle, mean over the last third of the strain [\xc2\xb0]"},
-      {"packing_fraction", "packing fraction"},
-      {"void_ratio", "void ratio"},
-      {"band_fwhm_d", "shear-zone width, FWHM [d]"},
-      {"band_10_90_d", "shear-zone width, 10-90% [d]"},
-      {"band_erf_d", "shear-zone width, erf [d]"},
-      {"band_centre_mm", "shear-zone centre [mm]"},
-      {"wall_s", "wall time [s]"},
-  };
-  const auto it = names.find(column);
-  return it == names.end() ? column : it->second;
+  if (column == "elements.flatness") return "flatness (short / long axis)";
+  for (const SweepColumn& c : sweep_columns())
+    if (column == c.key && *c.label) return c.label;
+  return column;
 }
 
 // "shear-zone width, 10-90% [d]" -> the quantity ("shear-zone width"),

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -12,24 +14,6 @@ namespace ovaldem::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  const fs::path temp = path.string() + ".part";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-  }
-  fs::rename(temp, path);
-}
 
 // The shear step count of a state file, or -1 when it holds no shear or
 // cannot be read.
@@ -44,6 +28,28 @@ long shear_step_of(const fs::path& path) {
 }
 
 }  // namespace
+
+std::string read_text_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_text_file(const fs::path& path, const std::string& text) {
+  const fs::path temp = path.string() + "." + std::to_string(getpid()) + ".part";
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(temp, ec);
+      throw std::runtime_error("cannot write " + path.string());
+    }
+  }
+  fs::rename(temp, path);
+}
 
 WallTime read_wall_time(const fs::path& dir) {
   WallTime w;
@@ -63,7 +69,7 @@ void write_wall_time(const fs::path& dir, const WallTime& w) {
   text.precision(10);
   text << "{ \"prepare_s\": " << w.prepare_s << " , \"shear_s\": " << w.shear_s << " , \"segments\": "
        << w.segments << " }\n";
-  write_text(dir / "wall_time.json", text.str());
+  write_text_file(dir / "wall_time.json", text.str());
 }
 
 ResumePoint resume_point(const fs::path& dir) {
@@ -99,7 +105,7 @@ void claim_run_directory(const fs::path& dir, const std::string& case_text, bool
   if (ec || !fs::is_directory(dir)) throw std::runtime_error("cannot create output directory " + dir.string());
   const fs::path copy = dir / "case.toml";
   if (resume && fs::exists(copy)) {
-    if (read_text(copy) != case_text)
+    if (read_text_file(copy) != case_text)
       throw std::runtime_error(dir.string() + " holds a run of another case (its case.toml differs): "
                                "resume with that case, or give another --out");
     return;
@@ -112,7 +118,7 @@ void claim_run_directory(const fs::path& dir, const std::string& case_text, bool
       for (const fs::directory_entry& e : fs::directory_iterator(dir / "states", ec))
         if (e.path().extension() == ".bin") fs::remove(e.path(), ec);
   }
-  write_text(copy, case_text);
+  write_text_file(copy, case_text);
 }
 
 }  // namespace ovaldem::app

@@ -36,6 +36,12 @@ struct ResumePoint {
 // for the next newest, with a note on stderr.
 ResumePoint resume_point(const std::filesystem::path& dir);
 
+// A small text file whole: read, or written under a temporary name unique
+// to this process and renamed (two processes may write the same file).
+// Reading a missing file gives "".
+std::string read_text_file(const std::filesystem::path& path);
+void write_text_file(const std::filesystem::path& path, const std::string& text);
+
 // Makes `dir` this case's: creates it and writes case.toml, or, resuming,
 // refuses (std::runtime_error naming the directory) one that holds another
 // case's run. A fresh run first removes an earlier run's outputs, so that

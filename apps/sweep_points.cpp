@@ -18,6 +18,7 @@
 #include "apps/commands.hpp"
 #include "apps/interrupt.hpp"
 #include "apps/json.hpp"
+#include "apps/run_directory.hpp"
 
 namespace ovaldem::app {
 
@@ -25,30 +26,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A cyclic run's per-cycle values (summary.json "cycles").
+constexpr const char* kCycleKeys[] = {"peak_tau_Pa", "min_tau_Pa", "sigma_v_end_Pa"};
+
 std::string first_line(const fs::path& path) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
   return line;
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  // Unique per process: --collect may run beside the sweep that writes the same files.
-  const fs::path temp = path.string() + "." + std::to_string(getpid()) + ".part";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-  }
-  fs::rename(temp, path);
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 std::string host_name() {
@@ -71,6 +56,27 @@ std::string csv_field(const std::string& s) {
 }
 
 }  // namespace
+
+const std::vector<SweepColumn>& sweep_columns() {
+  static const std::vector<SweepColumn> columns = {
+      {"packing_fraction", "packing fraction", true},
+      {"void_ratio", "void ratio", true},
+      {"peak_friction_deg", "mobilised friction angle, peak [\xc2\xb0]", true},
+      {"peak_friction_gamma", "shear strain at the peak friction", true},
+      {"large_strain_friction_deg", "mobilised friction angle, mean over the last third of the strain [\xc2\xb0]", true},
+      {"peak_tau_Pa", "peak shear stress [Pa]", false},
+      {"band_fwhm_d", "shear-zone width, FWHM [d]", true},
+      {"band_10_90_d", "shear-zone width, 10-90% [d]", true},
+      {"band_erf_d", "shear-zone width, erf [d]", true},
+      {"band_centre_mm", "shear-zone centre above the bottom plate [mm]", true},
+      {"cycles", "", false},
+      {"prepare_wall_s", "wall time of the preparation [s]", false},
+      {"shear_wall_s", "wall time of the shear [s]", false},
+      {"wall_s", "wall time [s]", true},
+      {"run_segments", "runs of the process", false},
+  };
+  return columns;
+}
 
 const char* state_name(PointStatus::State s) {
   switch (s) {
@@ -118,13 +124,13 @@ PointStatus point_status(const fs::path& dir) {
 void place_points(const Study& study, const fs::path& out) {
   for (const StudyPoint& p : study.points) {
     const fs::path copy = out / p.name / "case.toml";
-    if (fs::exists(copy) && read_text(copy) != p.case_text)
+    if (fs::exists(copy) && read_text_file(copy) != p.case_text)
       throw std::runtime_error((out / p.name).string() + " holds a run of another case than the study's point " +
                                p.name + " (was " + study.path + " edited?): remove it, or give another --out");
   }
   for (const StudyPoint& p : study.points) {
     fs::create_directories(out / p.name);
-    if (!fs::exists(out / p.name / "case.toml")) write_file(out / p.name / "case.toml", p.case_text);
+    if (!fs::exists(out / p.name / "case.toml")) write_text_file(out / p.name / "case.toml", p.case_text);
   }
 }
 
@@ -135,7 +141,7 @@ void run_point(const fs::path& dir, int threads) {
   std::string where = host_name() + " " + std::to_string(getpid());
   if (const char* job = std::getenv("SLURM_ARRAY_JOB_ID"))
     where += std::string(" slurm ") + job + "_" + (std::getenv("SLURM_ARRAY_TASK_ID") ? std::getenv("SLURM_ARRAY_TASK_ID") : "");
-  write_file(dir / "running", where + "\n");
+  write_text_file(dir / "running", where + "\n");
   std::error_code ec;
   fs::remove(dir / "error.txt", ec);
   try {
@@ -146,7 +152,7 @@ void run_point(const fs::path& dir, int threads) {
     fs::remove(dir / "running", ec);
     throw;
   } catch (const std::exception& e) {
-    write_file(dir / "error.txt", std::string(e.what()) + "\n");
+    write_text_file(dir / "error.txt", std::string(e.what()) + "\n");
     fs::remove(dir / "running", ec);
     throw;
   }
@@ -172,7 +178,7 @@ void write_manifest(const Study& study, const fs::path& out) {
     j << "}" << (k + 1 < study.points.size() ? "," : "") << "\n";
   }
   j << "  ]\n}\n";
-  write_file(out / "manifest.json", j.str());
+  write_text_file(out / "manifest.json", j.str());
 }
 
 namespace {
@@ -180,36 +186,42 @@ namespace {
 // The summary's values of a point, by sweep.csv column.
 std::map<std::string, double> summary_values(const Json& j) {
   std::map<std::string, double> v;
-  for (const char* key : {"packing_fraction", "void_ratio", "peak_friction_deg", "peak_friction_gamma",
-                          "large_strain_friction_deg", "peak_tau_Pa", "band_fwhm_d", "band_10_90_d", "band_erf_d",
-                          "band_centre_mm", "prepare_wall_s", "shear_wall_s", "run_segments"})
-    if (const Json* x = j.find(key); x && x->type == Json::Type::Number) v[key] = x->number;
+  for (const SweepColumn& c : sweep_columns())
+    if (const Json* x = j.find(c.key); x && x->type == Json::Type::Number) v[c.key] = x->number;
   if (v.count("prepare_wall_s") && v.count("shear_wall_s")) v["wall_s"] = v["prepare_wall_s"] + v["shear_wall_s"];
   if (const Json* cycles = j.find("cycles"); cycles && cycles->type == Json::Type::Array)
     for (std::size_t k = 0; k < cycles->array.size(); ++k)
-      for (const char* key : {"peak_tau_Pa", "min_tau_Pa", "sigma_v_end_Pa"})
+      for (const char* key : kCycleKeys)
         if (const Json* x = cycles->array[k].find(key); x && x->type == Json::Type::Number)
           v["cycle" + std::to_string(k + 1) + "_" + key] = x->number;
   return v;
 }
 
-// sweep.csv's value columns, in this order (cycle columns after the
-// friction, as many as the longest run has; wall times last).
+// sweep.csv's value columns: the registry's, the cycle columns as many as
+// the longest run has, each only if some point has it.
 std::vector<std::string> value_columns(const std::vector<std::map<std::string, double>>& rows) {
-  std::vector<std::string> order = {"packing_fraction", "void_ratio", "peak_friction_deg", "peak_friction_gamma",
-                                    "large_strain_friction_deg", "peak_tau_Pa", "band_fwhm_d", "band_10_90_d",
-                                    "band_erf_d", "band_centre_mm"};
   int cycles = 0;
   for (const auto& r : rows)
     while (r.count("cycle" + std::to_string(cycles + 1) + "_peak_tau_Pa")) ++cycles;
-  for (int k = 1; k <= cycles; ++k)
-    for (const char* key : {"peak_tau_Pa", "min_tau_Pa", "sigma_v_end_Pa"})
-      order.push_back("cycle" + std::to_string(k) + "_" + key);
-  for (const char* key : {"prepare_wall_s", "shear_wall_s", "wall_s", "run_segments"}) order.push_back(key);
+  std::vector<std::string> order;
+  for (const SweepColumn& c : sweep_columns()) {
+    if (std::string(c.key) != "cycles") {
+      order.push_back(c.key);
+      continue;
+    }
+    for (int k = 1; k <= cycles; ++k)
+      for (const char* key : kCycleKeys) order.push_back("cycle" + std::to_string(k) + "_" + key);
+  }
   std::vector<std::string> present;
   for (const std::string& c : order)
     if (std::any_of(rows.begin(), rows.end(), [&](const auto& r) { return r.count(c) > 0; })) present.push_back(c);
   return present;
+}
+
+bool in_markdown(const std::string& column) {
+  for (const SweepColumn& c : sweep_columns())
+    if (column == c.key) return c.in_markdown;
+  return false;
 }
 
 std::string short_number(double v) {
@@ -249,7 +261,7 @@ int collect_sweep(const Study& study, const fs::path& out) {
     }
     csv << ',' << csv_field(status[k].error) << '\n';
   }
-  write_file(out / "sweep.csv", csv.str());
+  write_text_file(out / "sweep.csv", csv.str());
 
   // sweep.md: the same rows, rounded, and where the study has seeds, the
   // mean and standard deviation over them for each other combination.
@@ -258,14 +270,9 @@ int collect_sweep(const Study& study, const fs::path& out) {
   if (!study.description.empty()) md << study.description << "\n\n";
   md << "Base case `" << study.base << "`, " << study.points.size() << " points (" << done << " done). "
      << "Written by `ovaldem sweep " << study.path << " --collect`; the values with full precision are in sweep.csv.\n\n";
-  const std::vector<std::string> shown = [&] {
-    std::vector<std::string> s;
-    for (const std::string& c : columns)
-      if (c.rfind("cycle", 0) != 0 && c != "prepare_wall_s" && c != "shear_wall_s" && c != "run_segments" &&
-          c != "peak_tau_Pa")
-        s.push_back(c);
-    return s;
-  }();
+  std::vector<std::string> shown;
+  for (const std::string& c : columns)
+    if (in_markdown(c)) shown.push_back(c);
   auto header = [&](const std::vector<std::string>& first) {
     md << "|";
     for (const std::string& f : first) md << " " << f << " |";
@@ -340,7 +347,7 @@ int collect_sweep(const Study& study, const fs::path& out) {
       any_failed = true;
       md << "- " << study.points[k].name << ": " << status[k].error << "\n";
     }
-  write_file(out / "sweep.md", md.str());
+  write_text_file(out / "sweep.md", md.str());
   return done;
 }
 

@@ -41,6 +41,18 @@ void run_point(const std::filesystem::path& dir, int threads);
 // out/manifest.json: the study and each point's parameters and state.
 void write_manifest(const Study& study, const std::filesystem::path& out);
 
+// The values sweep.csv holds after a point's parameters and state, in
+// their order, and how figures label them: the one list that the table,
+// its markdown and `ovaldem plot sweep.csv` read. Per-cycle columns
+// (cycleK_peak_tau_Pa, cycleK_min_tau_Pa, cycleK_sigma_v_end_Pa) stand
+// where the entry "cycles" does.
+struct SweepColumn {
+  const char* key;    // the summary.json key (wall_s: the sum of the two wall times)
+  const char* label;  // "quantity, variant [unit]" on a figure's axis
+  bool in_markdown;   // shown in sweep.md's tables
+};
+const std::vector<SweepColumn>& sweep_columns();
+
 // out/sweep.csv and out/sweep.md: a row per point, its parameters and
 // its summary (apps/shear_run.cpp's summary.json). Returns how many are done.
 int collect_sweep(const Study& study, const std::filesystem::path& out);
