@@ -199,17 +199,39 @@ Case parse_case(const std::string& text, const std::string& path) {
   p.servo_max_speed = in.number(comp, "compression", "servo_max_speed", p.servo_max_speed, 0.0, 10.0, true);
 
   const toml::table& sh = in.section("shear");
-  in.only(sh, "shear.", {"loading", "strain_rate", "final_strain", "amplitude", "cycles", "glue_reach"});
+  in.only(sh, "shear.", {"loading", "strain_rate", "final_strain", "amplitude", "cycles", "glue_reach", "csr",
+                         "waveform", "frequency", "servo_gain", "servo_integral_time", "servo_max_rate", "liquefaction_sigma_ratio",
+                         "liquefaction_da_strain"});
   ShearParams& s = c.shear;
   const std::string loading = in.text(sh, "shear", "loading", "monotonic");
-  if (loading == "monotonic") s.loading = ShearParams::Loading::Monotonic;
-  else if (loading == "cyclic") s.loading = ShearParams::Loading::Cyclic;
-  else in.fail(sh.get("loading"), "shear.loading", "must be \"monotonic\" or \"cyclic\", not \"" + loading + "\"");
+  bool known = false;
+  for (const auto l : {ShearParams::Loading::Monotonic, ShearParams::Loading::Cyclic, ShearParams::Loading::CyclicStress})
+    if (loading == loading_name(l)) {
+      s.loading = l;
+      known = true;
+    }
+  if (!known)
+    in.fail(sh.get("loading"), "shear.loading",
+            "must be \"monotonic\", \"cyclic\" or \"cyclic-stress\", not \"" + loading + "\"");
   s.strain_rate = in.number(sh, "shear", "strain_rate", s.strain_rate, 0.0, 1e3, true);
   s.final_strain = in.number(sh, "shear", "final_strain", s.final_strain, 0.0, 10.0, true);
   s.amplitude = in.number(sh, "shear", "amplitude", s.amplitude, 0.0, 1.0, true);
   s.cycles = static_cast<int>(in.integer(sh, "shear", "cycles", s.cycles, 1, 1000));
   s.glue_reach = in.number(sh, "shear", "glue_reach", s.glue_reach, 0.0, 1.0);
+  // Stress control (loading = "cyclic-stress").
+  s.csr = in.number(sh, "shear", "csr", s.csr, 0.0, 10.0, true);
+  const std::string waveform = in.text(sh, "shear", "waveform", "sine");
+  if (waveform == "sine") s.waveform = ShearParams::Waveform::Sine;
+  else if (waveform == "triangle") s.waveform = ShearParams::Waveform::Triangle;
+  else in.fail(sh.get("waveform"), "shear.waveform", "must be \"sine\" or \"triangle\", not \"" + waveform + "\"");
+  s.frequency = in.number(sh, "shear", "frequency", s.frequency, 0.0, 1e4, true);
+  s.servo_gain = in.number(sh, "shear", "servo_gain", s.servo_gain, 0.0, 1e6, true);
+  s.servo_integral_time = in.number(sh, "shear", "servo_integral_time", s.servo_integral_time, 0.0, 1e3, true);
+  s.servo_max_rate = in.number(sh, "shear", "servo_max_rate", s.servo_max_rate, 0.0, 1e3, true);
+  s.liquefaction_sigma_ratio =
+      in.number(sh, "shear", "liquefaction_sigma_ratio", s.liquefaction_sigma_ratio, 0.0, 0.99, true);
+  s.liquefaction_da_strain = in.number(sh, "shear", "liquefaction_da_strain", s.liquefaction_da_strain, 0.0, 1.0, true);
+  s.sigma_v0 = p.sigma_v0;  // the reference of csr and of the sigma_v criterion
 
   if (const toml::node* out_node = root.get("output")) {
     if (!out_node->is_table()) in.fail(out_node, "output", "must be a section [output]");

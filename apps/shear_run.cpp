@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -94,12 +95,22 @@ FinalBand final_band(const World& world, const ShearTest& test) {
   }
 }
 
+// A count of cycles, or null when the criterion was not reached (< 0).
+std::string json_number(double cycles) {
+  if (cycles < 0.0) return "null";
+  std::ostringstream text;
+  text.precision(8);
+  text << cycles;
+  return text.str();
+}
+
 void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const ShearSummary& s,
                    const std::vector<ShearSample>& samples, const FinalBand& band) {
   const fs::path temp = dir / "summary.json.part";
   std::ofstream out = open_output(temp);
   out.precision(8);
-  const bool cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
+  const ShearParams& sp = c.shear;
+  const bool monotonic = sp.loading == ShearParams::Loading::Monotonic;
   out << "{\n  \"case\": " << json_quote(c.name) << ",\n"
       << "  \"elements\": " << c.preparation.assembly.count << ",\n"
       << "  \"flatness\": " << c.preparation.assembly.flatness << ",\n"
@@ -107,9 +118,20 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
       << "  \"packing_fraction\": " << r.packing_fraction << ",\n"
       << "  \"void_ratio\": " << r.void_ratio << ",\n"
       << "  \"height_m\": " << r.height << ",\n"
-      << "  \"loading\": \"" << (cyclic ? "cyclic" : "monotonic") << "\",\n"
-      << "  \"strain_rate_per_s\": " << c.shear.strain_rate << ",\n"
-      << "  \"final_gamma\": " << (samples.empty() ? 0.0 : samples.back().gamma) << ",\n"
+      << "  \"loading\": \"" << loading_name(sp.loading) << "\",\n";
+  if (sp.loading == ShearParams::Loading::CyclicStress)
+    out << "  \"csr\": " << sp.csr << ",\n"
+        << "  \"waveform\": \"" << (sp.waveform == ShearParams::Waveform::Sine ? "sine" : "triangle") << "\",\n"
+        << "  \"frequency_Hz\": " << sp.frequency << ",\n"
+        << "  \"max_cycles\": " << sp.cycles << ",\n"
+        // Cycles (fractional, from the start of shear) to each criterion; null: not reached.
+        << "  \"n_liquefaction_sigma\": " << json_number(s.n_liquefaction_sigma) << ",\n"
+        << "  \"n_liquefaction_strain\": " << json_number(s.n_liquefaction_strain) << ",\n"
+        << "  \"liquefaction_definition\": \"sigma_v <= " << sp.liquefaction_sigma_ratio
+        << " sigma_v0; double-amplitude shear strain in a cycle >= " << sp.liquefaction_da_strain << "\",\n";
+  else
+    out << "  \"strain_rate_per_s\": " << sp.strain_rate << ",\n";
+  out << "  \"final_gamma\": " << (samples.empty() ? 0.0 : samples.back().gamma) << ",\n"
       // Quasi-static check, where the specimen carries at least sigma_v0
       // (I diverges where a liquefied specimen carries nothing).
       << "  \"max_inertial_number\": " << [&] {
@@ -119,7 +141,7 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
            return m;
          }() << ",\n"
       << "  \"max_inertial_number_definition\": \"over samples with sigma_v >= sigma_v0\",\n";
-  if (!cyclic) {
+  if (monotonic) {
     out << "  \"peak_friction_deg\": " << s.peak_friction_deg << ",\n"
         << "  \"peak_friction_definition\": \"max atan(tau/sigma_v) where sigma_v >= sigma_v0\",\n"
         << "  \"large_strain_friction_deg\": " << s.large_strain_friction_deg << ",\n"
@@ -158,6 +180,11 @@ void print_summary(const Case& c, const ShearSummary& s, bool quiet) {
   for (std::size_t k = 0; k < s.cycles.size(); ++k)
     std::printf("  %5zu  %13.5g  %12.5g  %19.5g\n", k + 1, s.cycles[k].peak_tau, s.cycles[k].min_tau,
                 s.cycles[k].sigma_v_end);
+  if (c.shear.loading != ShearParams::Loading::CyclicStress) return;
+  auto cycles = [](double n) { return n < 0.0 ? std::string("not reached") : std::to_string(n).substr(0, 6) + " cycles"; };
+  std::printf("  liquefaction: sigma_v <= %g sigma_v0 after %s; double-amplitude strain %g after %s (csr %g)\n",
+              c.shear.liquefaction_sigma_ratio, cycles(s.n_liquefaction_sigma).c_str(), c.shear.liquefaction_da_strain,
+              cycles(s.n_liquefaction_strain).c_str(), c.shear.csr);
 }
 
 // The movie pipeline on its own thread, with a colour range fixed for the
@@ -169,11 +196,11 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
   o.frames_dir = m.frames_dir;
   o.figure.width = m.width;
   o.figure.quantity = render::parse_quantity(m.color_by);
-  const bool cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
+  const bool cyclic = c.shear.loading != ShearParams::Loading::Monotonic;
   o.figure.colormap = !m.colormap.empty() ? m.colormap : cyclic ? "coolwarm" : "viridis";
-  const double reach_mm = 1e3 * test.state().height * (cyclic ? c.shear.amplitude : c.shear.final_strain);
+  const auto [gamma_lo, gamma_hi] = gamma_extent(c.shear);
   if (o.figure.quantity == render::Quantity::Ux)
-    o.figure.range = cyclic ? std::pair{-reach_mm, reach_mm} : std::pair{0.0, reach_mm};
+    o.figure.range = {1e3 * test.state().height * gamma_lo, 1e3 * test.state().height * gamma_hi};
   o.video.fps = m.fps;
   o.video.crf = m.crf;
   // The frames are rendered beside the solver: one llvmpipe thread, not
@@ -184,7 +211,6 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
   setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
   o.stress_panel = m.stress_panel;
   // Panel axes for the whole strain history; tau's grows with the run.
-  const auto [gamma_lo, gamma_hi] = gamma_extent(c.shear);
   o.panel.gamma_percent = render::nice_axis(100.0 * gamma_lo, 100.0 * gamma_hi);
   return std::make_unique<AsyncSink>(std::make_unique<render::MovieSink>(o), 4);
 }
@@ -292,8 +318,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   const long total = test.total_steps();
   long k = k_start;
   if (!quiet) {
-    std::printf("  shear: %s, %ld steps%s\n",
-                c.shear.loading == ShearParams::Loading::Monotonic ? "monotonic" : "cyclic", total,
+    std::printf("  shear: %s, %ld steps%s\n", loading_name(c.shear.loading), total,
                 k_start > 0 ? (", resumed at step " + std::to_string(k_start)).c_str() : "");
     std::fflush(stdout);
   }
@@ -349,7 +374,9 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   record.segments = wall.segments;
   commit(csv, csv_temp, dir / "series.csv");
   save_state((dir / "final.state").string(), world, &test);
-  const ShearSummary summary = summarize(samples, test.params(), c.preparation.sigma_v0);
+  ShearSummary summary = summarize(samples, test.params(), c.preparation.sigma_v0);
+  summary.n_liquefaction_sigma = test.state().liquefied_sigma_at;
+  summary.n_liquefaction_strain = test.state().liquefied_strain_at;
   write_summary(dir, c, record, summary, samples, final_band(world, test));
   std::error_code ec;
   fs::remove(dir / "checkpoint.state", ec);  // the run is complete: final.state says where it ended

@@ -11,14 +11,76 @@
 
 namespace ovaldem {
 
+const char* loading_name(ShearParams::Loading loading) {
+  switch (loading) {
+    case ShearParams::Loading::Monotonic: return "monotonic";
+    case ShearParams::Loading::Cyclic: return "cyclic";
+    case ShearParams::Loading::CyclicStress: return "cyclic-stress";
+  }
+  return "?";
+}
+
 std::pair<double, double> gamma_extent(const ShearParams& p) {
-  return p.loading == ShearParams::Loading::Cyclic ? std::pair{-p.amplitude, p.amplitude}
-                                                   : std::pair{0.0, p.final_strain};
+  switch (p.loading) {
+    case ShearParams::Loading::Monotonic: return {0.0, p.final_strain};
+    case ShearParams::Loading::Cyclic: return {-p.amplitude, p.amplitude};
+    case ShearParams::Loading::CyclicStress: break;
+  }
+  return {-0.5 * p.liquefaction_da_strain, 0.5 * p.liquefaction_da_strain};
 }
 
 double ShearTest::path_length(const ShearParams& p) {
-  return p.loading == ShearParams::Loading::Monotonic ? p.final_strain
-                                                      : 4.0 * p.amplitude * p.cycles;
+  switch (p.loading) {
+    case ShearParams::Loading::Monotonic: return p.final_strain;
+    case ShearParams::Loading::Cyclic: return 4.0 * p.amplitude * p.cycles;
+    case ShearParams::Loading::CyclicStress: break;
+  }
+  return 0.0;  // not a strain path: see done()
+}
+
+bool ShearTest::done() const {
+  if (s_.params.loading != ShearParams::Loading::CyclicStress) return s_.path >= total_path_;
+  const bool liquefied = s_.liquefied_sigma_at >= 0.0 && s_.liquefied_strain_at >= 0.0;
+  return liquefied || cycles_done() >= s_.params.cycles - 1e-9;
+}
+
+double ShearTest::progress() const {
+  if (s_.params.loading != ShearParams::Loading::CyclicStress) return s_.path / total_path_;
+  return cycles_done() / s_.params.cycles;
+}
+
+double ShearTest::cycles_done() const { return std::max(0.0, cycle_time()) * s_.params.frequency; }
+
+double ShearTest::tau_target(double t) const {
+  if (t <= 0.0) return 0.0;
+  const double phase = t * s_.params.frequency;  // in cycles
+  const double amplitude = s_.params.csr * s_.params.sigma_v0;
+  if (s_.params.waveform == ShearParams::Waveform::Sine)
+    return amplitude * std::sin(2.0 * std::numbers::pi * phase);
+  // Triangle: 0 -> +1 -> -1 -> 0 over a cycle, like the strain history of Fig. 7.
+  const double u = phase - std::floor(phase);
+  return amplitude * (u < 0.25 ? 4.0 * u : u < 0.75 ? 2.0 - 4.0 * u : 4.0 * u - 4.0);
+}
+
+// Liquefaction (Ishihara 1993's two usual criteria): the vertical stress,
+// the analogue of the effective stress at constant volume, down to a small
+// fraction of sigma_v0; and a double-amplitude shear strain within one
+// cycle (7.5% is common in laboratory practice).
+void ShearTest::track_liquefaction(double sigma_v_top) {
+  const double n = cycles_done();
+  const int cycle = static_cast<int>(std::floor(n));
+  const double g = gamma();
+  if (cycle != s_.extremes_cycle) {
+    s_.extremes_cycle = cycle;
+    s_.gamma_hi = s_.gamma_lo = g;
+  }
+  s_.gamma_hi = std::max(s_.gamma_hi, g);
+  s_.gamma_lo = std::min(s_.gamma_lo, g);
+  if (cycle_time() <= 0.0) return;  // the take-up: no cycle yet
+  if (s_.liquefied_strain_at < 0.0 && s_.gamma_hi - s_.gamma_lo >= s_.params.liquefaction_da_strain)
+    s_.liquefied_strain_at = n;
+  if (s_.liquefied_sigma_at < 0.0 && sigma_v_top <= s_.params.liquefaction_sigma_ratio * s_.params.sigma_v0)
+    s_.liquefied_sigma_at = n;
 }
 
 ShearTest::ShearTest(World& world, ShearState state)
@@ -41,6 +103,18 @@ ShearTest::ShearTest(World& world, const ShearParams& params)
   require(params.amplitude > 0.0, "amplitude", params.amplitude, "must be > 0");
   require(params.cycles >= 1, "cycles", params.cycles, "must be >= 1");
   require(params.glue_reach >= 0.0, "glue_reach", params.glue_reach, "must be >= 0 m");
+  if (params.loading == ShearParams::Loading::CyclicStress) {
+    require(params.csr > 0.0, "csr", params.csr, "must be > 0");
+    require(params.sigma_v0 > 0.0, "sigma_v0", params.sigma_v0, "must be > 0 Pa");
+    require(params.frequency > 0.0, "frequency", params.frequency, "must be > 0 Hz");
+    require(params.servo_gain > 0.0, "servo_gain", params.servo_gain, "must be > 0 1/s");
+    require(params.servo_integral_time > 0.0, "servo_integral_time", params.servo_integral_time, "must be > 0 s");
+    require(params.servo_max_rate > 0.0, "servo_max_rate", params.servo_max_rate, "must be > 0 1/s");
+    require(params.liquefaction_sigma_ratio > 0.0 && params.liquefaction_sigma_ratio < 1.0,
+            "liquefaction_sigma_ratio", params.liquefaction_sigma_ratio, "must lie in (0, 1)");
+    require(params.liquefaction_da_strain > 0.0, "liquefaction_da_strain", params.liquefaction_da_strain,
+            "must be > 0");
+  }
   if (!world.top().active || !world.bottom().active)
     throw std::invalid_argument("simple shear needs a specimen between two plates (prepare one first)");
 
@@ -76,29 +150,55 @@ double ShearTest::direction() const {
 double ShearTest::gamma() const { return world_.top().x / s_.height; }
 
 long ShearTest::total_steps() const {
+  if (s_.params.loading == ShearParams::Loading::CyclicStress)
+    return std::lround((s_.params.cycles / s_.params.frequency + kTakeUpTime) / world_.params().dt);
   return std::lround(total_path_ / (s_.params.strain_rate * world_.params().dt));
 }
 
 void ShearTest::step(bool measure) {
   const double dt = world_.params().dt;
-  const double rate = s_.params.strain_rate;
-  world_.top().vx = direction() * rate * s_.height;
+  const double area = world_.params().width * world_.params().thickness;
+  const bool stress_control = s_.params.loading == ShearParams::Loading::CyclicStress;
+  double rate = s_.params.strain_rate;
+  if (stress_control) {
+    // The strain rate from the error of the last step's boundary stress
+    // against this step's target (as a ratio of sigma_v0), proportional and
+    // integral, capped at servo_max_rate; the integral stops growing while
+    // the cap holds (no wind-up).
+    const ShearParams& p = s_.params;
+    const double tau = -world_.top().boundary_fx() / area;
+    const double e = (tau_target(cycle_time() + dt) - tau) / p.sigma_v0;
+    const double wanted = p.servo_gain * e + s_.servo_integral;
+    const double gamma_rate = std::clamp(wanted, -p.servo_max_rate, p.servo_max_rate);
+    if (gamma_rate == wanted || (wanted > 0.0) != (e > 0.0))
+      s_.servo_integral += p.servo_gain * e * dt / p.servo_integral_time;
+    world_.top().vx = gamma_rate * s_.height;
+    rate = std::abs(gamma_rate);
+  } else {
+    world_.top().vx = direction() * rate * s_.height;
+  }
   if (measure) world_.request_stress();
   world_.step();
   s_.path += rate * dt;
+  if (stress_control) track_liquefaction(world_.top().boundary_fy() / area);
   if (!measure) return;
 
-  const double area = world_.params().width * world_.params().thickness;
   const Plate& top = world_.top();
   const Plate& bottom = world_.bottom();
   ShearSample s;
   s.time = world_.time();
   s.step = world_.step_count();
   s.gamma = gamma();
-  s.cycle = s_.params.loading == ShearParams::Loading::Cyclic
-                ? static_cast<int>(std::min<double>(s_.params.cycles - 1,
-                                                    std::floor((s_.path - 1e-12) / (4.0 * s_.params.amplitude))))
-                : 0;
+  switch (s_.params.loading) {
+    case ShearParams::Loading::Monotonic: s.cycle = 0; break;
+    case ShearParams::Loading::Cyclic:
+      s.cycle = static_cast<int>(std::min<double>(s_.params.cycles - 1,
+                                                  std::floor((s_.path - 1e-12) / (4.0 * s_.params.amplitude))));
+      break;
+    case ShearParams::Loading::CyclicStress:
+      s.cycle = static_cast<int>(std::clamp(std::floor(cycles_done() - 1e-12), 0.0, s_.params.cycles - 1.0));
+      break;
+  }
   s.tau = -top.boundary_fx() / area;
   s.sigma_v_top = top.boundary_fy() / area;
   s.sigma_v_bottom = -bottom.boundary_fy() / area;
@@ -143,8 +243,8 @@ ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParam
     return out;
   }
   for (const ShearSample& s : samples) {
-    if (s.cycle >= static_cast<int>(out.cycles.size()))
-      out.cycles.push_back({s.tau, s.tau, s.sigma_v_top});
+    if (s.cycle < 0) continue;
+    while (s.cycle >= static_cast<int>(out.cycles.size())) out.cycles.push_back({s.tau, s.tau, s.sigma_v_top});
     ShearSummary::Cycle& c = out.cycles[static_cast<std::size_t>(s.cycle)];
     c.peak_tau = std::max(c.peak_tau, s.tau);
     c.min_tau = std::min(c.min_tau, s.tau);

@@ -3,7 +3,9 @@
 // plate are glued to it (rough boundaries, no slip), the top plate's height
 // is held (constant volume: the paper's stand-in for undrained loading, after
 // Dyvik et al. 1987) and it is moved horizontally, monotonically or along a
-// triangular strain history (paper Fig. 7). Gravity stays on.
+// triangular strain history (paper Fig. 7), or so that the shear stress on
+// it follows a cyclic target (stress control, as a cyclic simple shear
+// test in the laboratory). Gravity stays on.
 
 #include <utility>
 #include <vector>
@@ -13,17 +15,42 @@
 namespace ovaldem {
 
 struct ShearParams {
-  enum class Loading { Monotonic, Cyclic };
+  enum class Loading { Monotonic, Cyclic, CyclicStress };
   Loading loading = Loading::Monotonic;
   double strain_rate = 0.2;    // |d gamma / dt| [1/s]
   double final_strain = 0.30;  // monotonic: stop at this gamma
   double amplitude = 0.06;     // cyclic: strain amplitude (paper Fig. 7)
-  int cycles = 5;              // cyclic: number of full cycles
+  int cycles = 5;              // cyclic: number of full cycles; cyclic-stress: the most
   double glue_reach = 1e-3;    // elements within this of a plate are glued [m]
+
+  // Cyclic-stress: tau on the top boundary follows csr sigma_v0 w(f t),
+  // w a sine or a triangle of unit amplitude starting upwards, through a
+  // proportional-integral servo of the top plate's horizontal speed (its
+  // height is held), until the specimen has liquefied by both criteria or
+  // `cycles` have passed. The first kTakeUpTime the servo holds tau at 0
+  // (taking up the shear stress that the preparation left on the plate);
+  // t and the cycles count from its end.
+  enum class Waveform { Sine, Triangle };
+  Waveform waveform = Waveform::Sine;
+  double csr = 0.1;               // cyclic stress ratio tau_cyc / sigma_v0
+  double sigma_v0 = 98066.5;      // the reference vertical stress [Pa]
+  double frequency = 1.0;         // [Hz]
+  // d gamma/dt = servo_gain (e + integral of e / servo_integral_time), e the
+  // error of tau over sigma_v0: the crossover of the loop is about
+  // servo_gain G / sigma_v0, G the specimen's shear modulus.
+  double servo_gain = 20.0;           // [1/s]
+  double servo_integral_time = 0.05;  // [s]
+  double servo_max_rate = 1.0;        // cap on |d gamma / dt| [1/s]
+  double liquefaction_sigma_ratio = 0.05;  // liquefied: sigma_v <= this x sigma_v0
+  double liquefaction_da_strain = 0.075;   // liquefied: double-amplitude strain in a cycle
 };
 
+// "monotonic", "cyclic" or "cyclic-stress": the case files' names.
+const char* loading_name(ShearParams::Loading loading);
+
 // The range of gamma a strain history covers: [0, final_strain] or
-// [-amplitude, amplitude].
+// [-amplitude, amplitude]; for stress control, the double amplitude of the
+// liquefaction criterion about 0.
 std::pair<double, double> gamma_extent(const ShearParams& p);
 
 // One row of the time series. Stresses in Pa, compressive positive.
@@ -48,25 +75,39 @@ struct ShearState {
   double height = 0.0;           // between the plates [m]
   double d_mean = 0.0;           // mean equivalent diameter [m]
   long start_step = 0;           // the world's step count when the shear began
+  // Cyclic-stress: gamma's extremes in the current cycle, and when (in
+  // cycles since the start) each liquefaction criterion was first met
+  // (-1: not yet).
+  int extremes_cycle = 0;
+  double gamma_hi = 0.0, gamma_lo = 0.0;
+  double liquefied_sigma_at = -1.0, liquefied_strain_at = -1.0;
+  double servo_integral = 0.0;  // the servo's integral term [1/s]
   std::vector<double> x0, y0, theta0;  // reference: start of shear (x unwrapped), by element id
 };
 
 class ShearTest {
  public:
+  static constexpr double kTakeUpTime = 0.02;  // [s] stress control: tau held at 0 first
+
   // Glues the boundary layers and records the reference state (positions
   // and angles at the start of shear, from which displacements count).
   ShearTest(World& world, const ShearParams& params);
   // Resumes a test saved with its world.
   ShearTest(World& world, ShearState state);
 
-  bool done() const { return s_.path >= total_path_; }
+  bool done() const;
   // One time step; with `measure` the step also yields a sample.
   void step(bool measure = false);
   ShearSample sample() const { return last_; }
 
   double gamma() const;         // top displacement / specimen height
-  long total_steps() const;     // the whole strain history at this dt
-  double progress() const { return s_.path / total_path_; }
+  long total_steps() const;     // the whole strain history at this dt (stress control: the most)
+  double progress() const;
+  // Cyclic-stress: the target tau at a time of the cycles [Pa] (0 before
+  // they start), and the cycles done.
+  double tau_target(double t) const;
+  double cycles_done() const;
+  double cycle_time() const { return shear_time() - kTakeUpTime; }
   const ShearParams& params() const { return s_.params; }
   const ShearState& state() const { return s_; }
   // Steps of shear taken (what output cadences count, so that a resumed
@@ -75,6 +116,8 @@ class ShearTest {
 
  private:
   double direction() const;  // +1 or -1: where the strain history goes next
+  double shear_time() const { return static_cast<double>(steps_done()) * world_.params().dt; }
+  void track_liquefaction(double sigma_v_top);
   static double path_length(const ShearParams& p);
 
   World& world_;
@@ -95,6 +138,8 @@ struct ShearSummary {
     double peak_tau, min_tau, sigma_v_end;
   };
   std::vector<Cycle> cycles;
+  // Cyclic-stress: the cycles to liquefaction by each criterion (-1: not reached).
+  double n_liquefaction_sigma = -1.0, n_liquefaction_strain = -1.0;
 };
 
 // The monotonic peak counts only samples whose vertical stress is at least

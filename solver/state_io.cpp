@@ -113,10 +113,19 @@ std::vector<PairRecordV1> pair_records(const ContactPairs& pairs) {
   return records;
 }
 
-// ShearParams as version 1 lays them out (the raw struct), the padding
-// zeroed: identical runs give identical files.
-ShearParams without_padding(const ShearParams& in) {
-  ShearParams out;
+// The shear parameters as versions 1 and 2 lay them out (the raw struct of
+// the first solver, 48 bytes; its 8 bytes of padding written as zeros).
+// Version 3 writes the stress-control parameters after them, field by field.
+struct ShearParamsV1 {
+  ShearParams::Loading loading;
+  double strain_rate, final_strain, amplitude;
+  int cycles;
+  double glue_reach;
+};
+static_assert(sizeof(ShearParamsV1) == 48);
+
+ShearParamsV1 v1_layout(const ShearParams& in) {
+  ShearParamsV1 out;
   std::memset(static_cast<void*>(&out), 0, sizeof out);
   out.loading = in.loading;
   out.strain_rate = in.strain_rate;
@@ -127,11 +136,32 @@ ShearParams without_padding(const ShearParams& in) {
   return out;
 }
 
+void from_v1_layout(const ShearParamsV1& in, ShearParams& out) {
+  out.loading = in.loading;
+  out.strain_rate = in.strain_rate;
+  out.final_strain = in.final_strain;
+  out.amplitude = in.amplitude;
+  out.cycles = in.cycles;
+  out.glue_reach = in.glue_reach;
+}
+
 // The shear test's progress: scalars, then the reference arrays.
 template <class Visitor, class Arrays, class State>
 void visit_shear(Visitor& scalar, Arrays& arrays, State& s) {
-  scalar(s.params); scalar(s.path); scalar(s.height); scalar(s.d_mean);
+  scalar(s.path); scalar(s.height); scalar(s.d_mean);
   arrays(s.x0); arrays(s.y0); arrays(s.theta0);
+}
+
+// Version 3 after the above: when the shear began, the stress-control
+// parameters and the liquefaction trackers.
+template <class Visitor, class State>
+void visit_shear_v3(Visitor& v, State& s) {
+  v(s.start_step);
+  v(s.params.waveform); v(s.params.csr); v(s.params.sigma_v0); v(s.params.frequency); v(s.params.servo_gain);
+  v(s.params.servo_integral_time); v(s.params.servo_max_rate); v(s.params.liquefaction_sigma_ratio);
+  v(s.params.liquefaction_da_strain);
+  v(s.extremes_cycle); v(s.gamma_hi); v(s.gamma_lo); v(s.liquefied_sigma_at); v(s.liquefied_strain_at);
+  v(s.servo_integral);
 }
 
 }  // namespace
@@ -215,10 +245,10 @@ void save_state(const std::string& path, const World& world, const ShearTest* sh
     if (shear) {
       auto scalar = [&](const auto& x) { out.value(x); };
       auto arrays = [&](const auto& a) { out.array(a); };
-      ShearState state = shear->state();
-      state.params = without_padding(state.params);
+      const ShearState& state = shear->state();
+      out.value(v1_layout(state.params));
       visit_shear(scalar, arrays, state);
-      out.value<std::int64_t>(state.start_step);  // v3
+      visit_shear_v3(scalar, state);
     }
     file.flush();
     if (!file) {
@@ -249,9 +279,11 @@ SavedState load_state(const std::string& path) {
     const std::uint64_t n = world.particles().size();
     auto scalar = [&](auto& x) { x = in.value<std::remove_reference_t<decltype(x)>>(); };
     auto arrays = [&](auto& a) { a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
+    from_v1_layout(in.value<ShearParamsV1>(), s.params);
     visit_shear(scalar, arrays, s);
     // Older files do not say when the shear began: its steps count from here.
-    s.start_step = version >= 3 ? static_cast<long>(in.value<std::int64_t>()) : world.step_count();
+    s.start_step = world.step_count();
+    if (version >= 3) visit_shear_v3(scalar, s);
     shear = std::move(s);
   }
   return {std::move(world), std::move(shear)};

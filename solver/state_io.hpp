@@ -16,7 +16,12 @@
 //             with their contact history)
 //   Shear     (flag bit 0) ShearParams, strain path travelled, height, mean
 //             diameter, reference x (unwrapped), y and theta of every element
-//             by id, [v3] the world's step count when the shear began (i64)
+//             by id, [v3] the world's step count when the shear began (i64),
+//             the stress-control parameters (waveform u32, csr, sigma_v0,
+//             frequency, servo gain, integral time and rate cap, the two
+//             liquefaction criteria, f64) and trackers (cycle i32, gamma's
+//             extremes, the cycles at which each criterion was met, the
+//             servo's integral, f64)
 // Arrays are a u64 count followed by the raw values. Readers check the magic,
 // the version and every count, and name the file in their errors.
 
