@@ -182,7 +182,8 @@ Case parse_case(const std::string& text, const std::string& path) {
 
   const toml::table& prep = in.section("preparation");
   in.only(prep, "preparation.",
-          {"deposition_friction_deg", "settled_ke_per_element", "settling_damping", "max_time"});
+          {"deposition_friction_deg", "settled_ke_per_element", "settling_damping", "max_time", "target_void_ratio",
+           "target_relative_density", "density_tolerance", "loosest_friction_deg", "density_trials"});
   PreparationParams& p = c.preparation;
   p.deposition_friction_deg =
       in.number(prep, "preparation", "deposition_friction_deg", p.deposition_friction_deg, 0.0, 89.9);
@@ -190,6 +191,27 @@ Case parse_case(const std::string& text, const std::string& path) {
       in.number(prep, "preparation", "settled_ke_per_element", p.settled_ke_per_element, 0.0, 1.0, true);
   p.settling_damping = in.number(prep, "preparation", "settling_damping", p.settling_damping, 0.0, 1e6);
   p.max_time = in.number(prep, "preparation", "max_time", p.max_time, 0.0, 1e4, true);
+  // A density target instead of a deposition friction (specimen.hpp: DensityTarget).
+  DensityTarget& d = p.density;
+  const toml::node* e_node = prep.get("target_void_ratio");
+  const toml::node* dr_node = prep.get("target_relative_density");
+  if (e_node && dr_node)
+    in.fail(dr_node, "preparation.target_relative_density", "give target_void_ratio or target_relative_density, not both");
+  if (e_node && prep.get("deposition_friction_deg"))
+    in.fail(e_node, "preparation.target_void_ratio", "the search sets the deposition friction: leave deposition_friction_deg out");
+  if (dr_node && prep.get("deposition_friction_deg"))
+    in.fail(dr_node, "preparation.target_relative_density",
+            "the search sets the deposition friction: leave deposition_friction_deg out");
+  if (e_node) {
+    d.kind = DensityTarget::Kind::VoidRatio;
+    d.value = in.number(prep, "preparation", "target_void_ratio", 0.0, 0.0, 10.0, true);
+  } else if (dr_node) {
+    d.kind = DensityTarget::Kind::RelativeDensity;
+    d.value = in.number(prep, "preparation", "target_relative_density", 0.0, 0.0, 1.0);
+  }
+  d.tolerance = in.number(prep, "preparation", "density_tolerance", d.tolerance, 0.0, 1.0, true);
+  d.loosest_friction_deg = in.number(prep, "preparation", "loosest_friction_deg", d.loosest_friction_deg, 0.0, 89.9, true);
+  d.max_trials = static_cast<int>(in.integer(prep, "preparation", "density_trials", d.max_trials, 1, 100));
 
   const toml::table& comp = in.section("compression");
   in.only(comp, "compression.", {"sigma_v0", "tolerance", "servo_gain", "servo_max_speed"});

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 
 #include "solver/shear_test.hpp"
 #include "solver/shear_zone.hpp"
@@ -64,6 +65,7 @@ struct CaseResult {
   double prepare_seconds = 0.0, shear_seconds = 0.0;
   long shear_steps = 0;
   int segments = 1;  // runs of the process it took (--resume adds one)
+  std::optional<DensitySearch> density;  // with a density target
   ShearSummary summary;
 };
 // Someone watching a run as it goes (the viewer). Both are called on the

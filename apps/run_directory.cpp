@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include "apps/json.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -72,6 +73,30 @@ void write_wall_time(const fs::path& dir, const WallTime& w) {
   write_text_file(dir / "wall_time.json", text.str());
 }
 
+void write_density_search(const fs::path& dir, const DensitySearch& d) {
+  std::ostringstream j;
+  j.precision(17);
+  j << "{\"e_min\": " << d.e_min << ", \"e_max\": " << d.e_max << ", \"e_target\": " << d.e_target
+    << ", \"trials\": [";
+  for (std::size_t k = 0; k < d.trials.size(); ++k)
+    j << (k ? ", " : "") << "[" << d.trials[k].friction_deg << ", " << d.trials[k].void_ratio << "]";
+  j << "]}\n";
+  write_text_file(dir / "density.json", j.str());
+}
+
+std::optional<DensitySearch> read_density_search(const fs::path& dir) {
+  if (!fs::exists(dir / "density.json")) return std::nullopt;
+  const Json j = read_json((dir / "density.json").string());
+  DensitySearch d;
+  d.e_min = j.number_or("e_min", 0.0);
+  d.e_max = j.number_or("e_max", 0.0);
+  d.e_target = j.number_or("e_target", 0.0);
+  if (const Json* trials = j.find("trials"))
+    for (const Json& t : trials->array)
+      if (t.array.size() == 2) d.trials.push_back({t.array[0].number, t.array[1].number});
+  return d;
+}
+
 ResumePoint resume_point(const fs::path& dir) {
   using Stage = ResumePoint::Stage;
   if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) return {Stage::Complete, ""};
@@ -112,7 +137,7 @@ void claim_run_directory(const fs::path& dir, const std::string& case_text, bool
   }
   if (!resume) {
     for (const char* name : {"checkpoint.state", "series.csv.part", "series.csv", "final.state", "summary.json",
-                             "specimen.state", "wall_time.json"})
+                             "specimen.state", "wall_time.json", "density.json"})
       fs::remove(dir / name, ec);
     if (fs::is_directory(dir / "states"))
       for (const fs::directory_entry& e : fs::directory_iterator(dir / "states", ec))

@@ -4,6 +4,7 @@
 //
 //   case.toml          the case as it was run (a resumed run must match it)
 //   specimen.state     the prepared specimen (once preparation is done)
+//   density.json       with a density target: e_min, e_max, the trials
 //   states/*.bin       snapshots every output.state_every_strain of shear
 //   checkpoint.state   the newest checkpoint: every output.checkpoint_minutes
 //                      of wall time, and when a stop signal arrives
@@ -15,7 +16,10 @@
 // so whatever has its final name is whole.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+
+#include "solver/specimen.hpp"
 
 namespace ovaldem::app {
 
@@ -26,6 +30,10 @@ struct WallTime {
 // Zeros when the file is absent.
 WallTime read_wall_time(const std::filesystem::path& dir);
 void write_wall_time(const std::filesystem::path& dir, const WallTime& wall);
+
+// density.json: what the density search did (absent: no target).
+void write_density_search(const std::filesystem::path& dir, const DensitySearch& search);
+std::optional<DensitySearch> read_density_search(const std::filesystem::path& dir);
 
 struct ResumePoint {
   enum class Stage { Fresh, Prepared, Shearing, Complete };

@@ -75,6 +75,14 @@ void print_specimen(const Specimen& s, double seconds, bool quiet) {
   if (quiet) return;
   std::printf("  specimen: height %.2f mm, packing fraction %.4f, void ratio %.4f (%.1f s)\n",
               s.height * 1e3, s.packing_fraction, s.void_ratio, seconds);
+  if (!s.density_search) return;
+  const DensitySearch& d = *s.density_search;
+  std::printf("  density: e_min %.4f, e_max %.4f, target %.4f, reached %.4f (relative density %.3f) in %zu "
+              "preparations:",
+              d.e_min, d.e_max, d.e_target, s.void_ratio, (d.e_max - s.void_ratio) / (d.e_max - d.e_min),
+              d.trials.size());
+  for (const DensitySearch::Trial& t : d.trials) std::printf(" %.2f deg -> %.4f;", t.friction_deg, t.void_ratio);
+  std::printf("\n");
 }
 
 // The shear zone at the end of the run, from the particles (as `ovaldem
@@ -117,7 +125,23 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
       << "  \"sigma_v0_Pa\": " << c.preparation.sigma_v0 << ",\n"
       << "  \"packing_fraction\": " << r.packing_fraction << ",\n"
       << "  \"void_ratio\": " << r.void_ratio << ",\n"
-      << "  \"height_m\": " << r.height << ",\n"
+      << "  \"height_m\": " << r.height << ",\n";
+  if (r.density) {
+    const DensitySearch& d = *r.density;
+    out << "  \"e_min\": " << d.e_min << ",\n"
+        << "  \"e_max\": " << d.e_max << ",\n"
+        << "  \"relative_density\": " << (d.e_max - r.void_ratio) / (d.e_max - d.e_min) << ",\n"
+        << "  \"e_target\": " << d.e_target << ",\n"
+        << "  \"density_method\": \"e_min: frictionless deposition; e_max: deposition at "
+        << c.preparation.density.loosest_friction_deg
+        << " deg; then bisection on the deposition friction; each settled and compressed to sigma_v0\",\n"
+        << "  \"density_trials\": [";
+    for (std::size_t k = 0; k < d.trials.size(); ++k)
+      out << (k ? ", " : "") << "{\"deposition_friction_deg\": " << d.trials[k].friction_deg
+          << ", \"void_ratio\": " << d.trials[k].void_ratio << "}";
+    out << "],\n";
+  }
+  out
       << "  \"loading\": \"" << loading_name(sp.loading) << "\",\n";
   if (sp.loading == ShearParams::Loading::CyclicStress)
     out << "  \"csr\": " << sp.csr << ",\n"
@@ -470,6 +494,7 @@ RunRecord record_of_specimen(const fs::path& dir) {
   const std::string path = (dir / "specimen.state").string();
   const SavedState specimen = load_state(path);
   RunRecord record;
+  record.density = read_density_search(dir);
   record.height = specimen.world.top().y - specimen.world.bottom().y;
   record.packing_fraction = specimen_packing_fraction(specimen.world);
   record.void_ratio = (1.0 - record.packing_fraction) / record.packing_fraction;
@@ -518,8 +543,10 @@ CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_se
                       const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher) {
   const fs::path dir = out_dir;
   make_dir(dir);
+  if (specimen.density_search) write_density_search(dir, *specimen.density_search);
   save_state((dir / "specimen.state").string(), specimen.world);
   RunRecord record;
+  record.density = specimen.density_search;
   record.prepare_seconds = prepare_seconds;
   record.packing_fraction = specimen.packing_fraction;
   record.void_ratio = specimen.void_ratio;

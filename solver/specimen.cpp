@@ -34,6 +34,15 @@ void check(const PreparationParams& p) {
           p.stress_tolerance, "must lie in (0, 1)");
   require(p.servo_gain > 0.0, "servo_gain", p.servo_gain, "must be > 0 m/(s Pa)");
   require(p.servo_max_speed > 0.0, "servo_max_speed", p.servo_max_speed, "must be > 0 m/s");
+  if (p.density.kind == DensityTarget::Kind::None) return;
+  require(p.density.kind == DensityTarget::Kind::VoidRatio || (p.density.value >= 0.0 && p.density.value <= 1.0),
+          "target_relative_density", p.density.value, "must lie in [0, 1]");
+  require(p.density.value > 0.0 || p.density.kind == DensityTarget::Kind::RelativeDensity, "target_void_ratio",
+          p.density.value, "must be > 0");
+  require(p.density.tolerance > 0.0, "density_tolerance", p.density.tolerance, "must be > 0");
+  require(p.density.loosest_friction_deg > 0.0 && p.density.loosest_friction_deg < 90.0, "loosest_friction_deg",
+          p.density.loosest_friction_deg, "must lie in (0, 90) degrees");
+  require(p.density.max_trials >= 1, "density_trials", p.density.max_trials, "must be >= 1");
 }
 
 }  // namespace
@@ -46,9 +55,11 @@ double specimen_packing_fraction(const World& world) {
   return area / (world.params().width * (world.top().y - world.bottom().y));
 }
 
-Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep,
-                          const Progress& progress, int threads) {
-  check(prep);
+namespace {
+
+// One deposition at prep.deposition_friction_deg, settled and compressed.
+Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, const Progress& progress,
+                     int threads) {
   const long max_steps = std::lround(prep.max_time / base.dt);
 
   // Free fall and settling with the deposition friction.
@@ -107,6 +118,62 @@ Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep
   const double phi = specimen_packing_fraction(world);
   const double height = world.top().y - world.bottom().y;
   return Specimen{std::move(world), phi, (1.0 - phi) / phi, height, fall_steps, steps, damped_steps};
+}
+
+// The density search (DensityTarget). The void ratio falls with the
+// deposition friction's fall, not strictly (a packing is chaotic to a few
+// thousandths): bisection keeps the bracket whose ends straddle the target.
+Specimen prepare_at_density(const WorldParams& base, const PreparationParams& prep, const Progress& progress,
+                            int threads) {
+  const DensityTarget& d = prep.density;
+  DensitySearch search;
+  auto trial = [&](double friction) {
+    PreparationParams p = prep;
+    p.deposition_friction_deg = friction;
+    Specimen s = prepare_one(base, p, progress, threads);
+    search.trials.push_back({friction, s.void_ratio});
+    return s;
+  };
+  Specimen dense = trial(0.0);
+  Specimen loose = trial(d.loosest_friction_deg);
+  search.e_min = dense.void_ratio;
+  search.e_max = loose.void_ratio;
+  const bool by_void_ratio = d.kind == DensityTarget::Kind::VoidRatio;
+  search.e_target = by_void_ratio ? d.value : search.e_max - d.value * (search.e_max - search.e_min);
+  if (search.e_target < search.e_min - d.tolerance || search.e_target > search.e_max + d.tolerance) {
+    std::ostringstream msg;
+    msg << "preparation." << (by_void_ratio ? "target_void_ratio" : "target_relative_density") << " = " << d.value
+        << " (void ratio " << search.e_target << ") is out of reach: the preparation makes void ratios from " << search.e_min << " (frictionless deposition) to "
+        << search.e_max << " (deposition at " << d.loosest_friction_deg << " deg) for this assembly";
+    throw std::invalid_argument(msg.str());
+  }
+  auto done = [&](Specimen s) {
+    s.density_search = search;
+    return s;
+  };
+  if (std::abs(dense.void_ratio - search.e_target) <= d.tolerance) return done(std::move(dense));
+  if (std::abs(loose.void_ratio - search.e_target) <= d.tolerance) return done(std::move(loose));
+  double lo = 0.0, hi = d.loosest_friction_deg;  // e(lo) < target < e(hi)
+  for (int k = 0; k < d.max_trials; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    Specimen s = trial(mid);
+    if (std::abs(s.void_ratio - search.e_target) <= d.tolerance) return done(std::move(s));
+    (s.void_ratio < search.e_target ? lo : hi) = mid;
+  }
+  std::ostringstream msg;
+  msg << "no specimen within " << d.tolerance << " of void ratio " << search.e_target << " after "
+      << search.trials.size() << " preparations (deposition friction bracketed in [" << lo << ", " << hi
+      << "] deg); raise preparation.density_trials or density_tolerance";
+  throw std::runtime_error(msg.str());
+}
+
+}  // namespace
+
+Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep, const Progress& progress,
+                          int threads) {
+  check(prep);
+  if (prep.density.kind == DensityTarget::Kind::None) return prepare_one(base, prep, progress, threads);
+  return prepare_at_density(base, prep, progress, threads);
 }
 
 }  // namespace ovaldem

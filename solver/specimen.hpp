@@ -10,10 +10,37 @@
 // set back to the material's value before compression.
 
 #include <functional>
+#include <optional>
+#include <vector>
 
 #include "solver/scenes.hpp"
 
 namespace ovaldem {
+
+// A specimen at a chosen density: the deposition friction is searched for,
+// by bisection between the two ends of what the preparation can make
+// (frictionless deposition, the densest, gives e_min; deposition at
+// loosest_friction_deg gives e_max), each trial settled and compressed to
+// sigma_v0 like any specimen, until the void ratio lies within tolerance of
+// the target. Relative density D_r = (e_max - e) / (e_max - e_min) of the
+// same assembly (elements, seed, cell), so it means the same for every shape.
+struct DensityTarget {
+  enum class Kind { None, VoidRatio, RelativeDensity };
+  Kind kind = Kind::None;
+  double value = 0.0;                  // the void ratio, or D_r in [0, 1]
+  double tolerance = 0.005;            // on the void ratio
+  double loosest_friction_deg = 45.0;  // the deposition friction of e_max [deg]
+  int max_trials = 10;                 // bisection trials after the two ends
+};
+
+// What the search did: the ends, the target and every trial in order.
+struct DensitySearch {
+  double e_min = 0.0, e_max = 0.0, e_target = 0.0;
+  struct Trial {
+    double friction_deg, void_ratio;
+  };
+  std::vector<Trial> trials;  // the two ends first
+};
 
 struct PreparationParams {
   AssemblySpec assembly;
@@ -29,6 +56,7 @@ struct PreparationParams {
   double stress_tolerance = 0.01;         // relative, held at the end
   double servo_gain = 3e-7;               // [m/(s Pa)]
   double servo_max_speed = 0.05;          // [m/s]
+  DensityTarget density;                  // kind None: deposition_friction_deg as given
 };
 
 // Progress callbacks receive the world (to watch it), a stage name and a
@@ -42,11 +70,14 @@ struct Specimen {
   double height;            // between the plates [m]
   long deposition_steps, compression_steps;
   long damped_steps;        // of the deposition steps, those with settling damping
+  std::optional<DensitySearch> density_search = std::nullopt;  // with a density target
 };
 
-// Validates, then runs free fall, settling and compression. Throws
-// std::invalid_argument for bad parameters and std::runtime_error when a
-// stage does not converge within max_time.
+// Validates, then runs free fall, settling and compression (with a density
+// target: the search above, every trial so). Throws std::invalid_argument
+// for bad parameters or a target outside [e_min, e_max] (naming the range),
+// and std::runtime_error when a stage does not converge within max_time or
+// no trial lands within the tolerance.
 // `threads` step the solver (the result does not depend on them).
 Specimen prepare_specimen(const WorldParams& world, const PreparationParams& prep,
                           const Progress& progress = {}, int threads = 1);

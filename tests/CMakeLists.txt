@@ -18,6 +18,7 @@ ovaldem_test(test_ellipse_contact)
 ovaldem_test(test_oval_dynamics)
 ovaldem_test(test_shear)
 ovaldem_test(test_stress_control)
+ovaldem_test(test_density_target)
 ovaldem_test(test_threads)
 
 if(OVALDEM_BUILD_BENCHMARKS)

@@ -108,6 +108,29 @@ TEST(CaseFile, BadValuesAreNamed) {
             std::string::npos);
 }
 
+// The keys of stress-controlled cycles and of density targets (issue 16).
+TEST(CaseFile, StressControlAndDensityKeysAreNamedWithTheirLine) {
+  const std::string file = scratch_case("ovaldem_bad_case").filename().string() + ":";
+  auto named = [&](const std::string& error, const std::string& what) {
+    EXPECT_NE(error.find(file), std::string::npos) << error;
+    EXPECT_NE(error.find(what), std::string::npos) << error;
+  };
+  named(error_for("loading = \"monotonic\"", "loading = \"cyclic-stress\"\nwaveform = \"square\""),
+        "shear.waveform: must be \"sine\" or \"triangle\", not \"square\"");
+  named(error_for("loading = \"monotonic\"", "loading = \"cyclic-stress\"\ncsr = -0.1"), "shear.csr: = -0.1 is out of range");
+  named(error_for("loading = \"monotonic\"", "frequency = 0"), "shear.frequency: = 0 is out of range");
+  named(error_for("loading = \"monotonic\"", "liquefaction_sigma_ratio = 1.5"), "shear.liquefaction_sigma_ratio");
+  named(error_for("deposition_friction_deg = 5.0", "target_relative_density = 1.5"),
+        "preparation.target_relative_density: = 1.5 is out of range [0, 1]");
+  named(error_for("deposition_friction_deg = 5.0", "target_void_ratio = 0.2\ntarget_relative_density = 0.5"),
+        "preparation.target_relative_density: give target_void_ratio or target_relative_density, not both");
+  named(error_for("deposition_friction_deg = 5.0", "deposition_friction_deg = 5.0\ntarget_void_ratio = 0.2"),
+        "preparation.target_void_ratio: the search sets the deposition friction");
+  named(error_for("deposition_friction_deg = 5.0", "target_void_ratio = 0.2\ndensity_trials = 0"),
+        "preparation.density_trials: = 0 is out of range [1, 100]");
+  EXPECT_EQ(error_for("deposition_friction_deg = 5.0", "target_relative_density = 0.6\nloosest_friction_deg = 40"), "");
+}
+
 TEST(CaseFile, StressUnits) {
   EXPECT_DOUBLE_EQ(parse_stress("5884 Pa"), 5884.0);
   EXPECT_DOUBLE_EQ(parse_stress("5.9 kPa"), 5900.0);

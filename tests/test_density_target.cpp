@@ -1,0 +1,74 @@
+// Specimens at a chosen density (DensityTarget): the search lands within
+// its tolerance of the target void ratio, relative density is measured
+// between the two ends of the preparation, and a target outside them is
+// refused naming the range.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "solver/specimen.hpp"
+
+namespace ovaldem {
+namespace {
+
+WorldParams small_cell() {
+  WorldParams w;
+  w.width = 0.03;
+  return w;
+}
+
+PreparationParams targeted(DensityTarget::Kind kind, double value) {
+  PreparationParams p;
+  p.assembly.count = 150;
+  p.sigma_v0 = 98066.5;
+  p.settling_damping = 20.0;  // frictionless depositions settle in time
+  p.density.kind = kind;
+  p.density.value = value;
+  return p;
+}
+
+void print(const Specimen& s) {
+  const DensitySearch& d = *s.density_search;
+  std::printf("e_min %.4f, e_max %.4f, target %.4f, reached %.4f in %zu preparations\n", d.e_min, d.e_max,
+              d.e_target, s.void_ratio, d.trials.size());
+}
+
+TEST(DensityTarget, AVoidRatioBetweenTheEndsIsReachedWithinTheTolerance) {
+  // Half-way between the ends of this assembly (measured: 0.2353 and 0.2681).
+  const Specimen s = prepare_specimen(small_cell(), targeted(DensityTarget::Kind::VoidRatio, 0.25));
+  ASSERT_TRUE(s.density_search.has_value());
+  print(s);
+  EXPECT_NEAR(s.void_ratio, 0.25, 0.005);
+  const DensitySearch& d = *s.density_search;
+  EXPECT_LT(d.e_min, d.e_max);
+  EXPECT_EQ(d.trials.front().friction_deg, 0.0);
+  EXPECT_EQ(d.trials[1].friction_deg, 45.0);
+  EXPECT_EQ(d.trials.back().void_ratio, s.void_ratio);  // the specimen is the last trial
+}
+
+TEST(DensityTarget, RelativeDensityIsMeasuredBetweenTheEnds) {
+  const Specimen s = prepare_specimen(small_cell(), targeted(DensityTarget::Kind::RelativeDensity, 0.7));
+  print(s);
+  const DensitySearch& d = *s.density_search;
+  EXPECT_DOUBLE_EQ(d.e_target, d.e_max - 0.7 * (d.e_max - d.e_min));
+  EXPECT_NEAR(s.void_ratio, d.e_target, 0.005);
+}
+
+TEST(DensityTarget, AnUnreachableTargetIsRefusedNamingTheRange) {
+  try {
+    prepare_specimen(small_cell(), targeted(DensityTarget::Kind::VoidRatio, 0.1));
+    FAIL() << "a void ratio of 0.1 was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    std::printf("%s\n", e.what());
+    EXPECT_NE(what.find("preparation.target_void_ratio = 0.1"), std::string::npos);
+    EXPECT_NE(what.find("from 0.2"), std::string::npos);
+    EXPECT_NE(what.find("(frictionless deposition) to 0.2"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace ovaldem
