@@ -131,6 +131,29 @@ double parse_stress(const std::string& text) {
   throw std::invalid_argument("'" + text + "': unknown unit '" + unit + "' (use Pa, kPa, MPa or kgf/cm2)");
 }
 
+std::string preparation_key(const Case& c) {
+  std::ostringstream k;
+  k.precision(17);
+  const WorldParams& w = c.world;
+  const PreparationParams& p = c.preparation;
+  const AssemblySpec& a = p.assembly;
+  const DensityTarget& d = p.density;
+  auto law = [&k](const ContactParams& l) {
+    k << l.kn << ' ' << l.kt << ' ' << l.eta_n << ' ' << l.eta_t << ' ' << l.friction_deg << ' '
+      << l.cohesion << ' ' << l.no_tension << ' ';
+  };
+  k << w.width << ' ' << w.thickness << ' ' << w.density << ' ' << w.dt << ' ' << w.gravity_x << ' '
+    << w.gravity_y << ' ' << w.skin << ' ' << w.max_overlap_fraction << ' ';
+  law(w.contact);
+  law(w.wall);
+  k << a.count << ' ' << a.d_min << ' ' << a.d_max << ' ' << a.flatness << ' ' << a.seed << ' '
+    << p.deposition_friction_deg << ' ' << p.settled_ke_per_element << ' ' << p.settling_damping << ' '
+    << p.max_time << ' ' << p.sigma_v0 << ' ' << p.stress_tolerance << ' ' << p.servo_gain << ' '
+    << p.servo_max_speed << ' ' << static_cast<int>(d.kind) << ' ' << d.value << ' ' << d.tolerance << ' '
+    << d.loosest_friction_deg << ' ' << d.max_trials;
+  return k.str();
+}
+
 Case load_case(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw CaseError("cannot read case file " + path);

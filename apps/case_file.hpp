@@ -47,6 +47,11 @@ Case load_case(const std::string& path);
 // The same from text; `path` names it in messages.
 Case parse_case(const std::string& text, const std::string& path);
 
+// Every input that decides a case's specimen, as text: cases with equal
+// keys prepare bit-identical specimens (ovaldem paper and the sweep's
+// points share one).
+std::string preparation_key(const Case& c);
+
 // "5.9 kPa" -> 5900. Throws std::invalid_argument naming the text.
 double parse_stress(const std::string& text);
 

@@ -153,6 +153,8 @@ struct PlotCommandOptions {
   // and spread of the rows (seeds) at each x, a curve per value of `by`.
   std::string x, by;
   std::vector<std::string> y;
+  bool swap = false;   // the values on the horizontal axis, the parameter up (CSR against N_L)
+  bool log_x = false;  // a logarithmic horizontal axis
 };
 // Stress-strain or stress-path figure of one or more series.csv files, or
 // (with x) a study's results from its sweep.csv.

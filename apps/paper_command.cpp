@@ -101,29 +101,6 @@ void write_table(const fs::path& dir, const std::vector<Row>& rows, double total
   if (!md || !js) throw std::runtime_error("cannot write the summary in " + dir.string());
 }
 
-// One specimen per distinct preparation: the cases that prepare alike (the
-// dense monotonic and cyclic cases of one shape) shear copies of it.
-std::string specimen_key(const Case& c) {
-  std::ostringstream k;
-  k.precision(17);
-  const WorldParams& w = c.world;
-  const PreparationParams& p = c.preparation;
-  const AssemblySpec& a = p.assembly;
-  auto law = [&k](const ContactParams& l) {
-    k << l.kn << ' ' << l.kt << ' ' << l.eta_n << ' ' << l.eta_t << ' ' << l.friction_deg << ' '
-      << l.cohesion << ' ' << l.no_tension << ' ';
-  };
-  k << w.width << ' ' << w.thickness << ' ' << w.density << ' ' << w.dt << ' ' << w.gravity_x << ' '
-    << w.gravity_y << ' ' << w.skin << ' ' << w.max_overlap_fraction << ' ';
-  law(w.contact);
-  law(w.wall);
-  k << a.count << ' ' << a.d_min << ' ' << a.d_max << ' ' << a.flatness << ' ' << a.seed << ' '
-    << p.deposition_friction_deg << ' ' << p.settled_ke_per_element << ' ' << p.settling_damping << ' '
-    << p.max_time << ' ' << p.sigma_v0 << ' ' << p.stress_tolerance << ' ' << p.servo_gain << ' '
-    << p.servo_max_speed;
-  return k.str();
-}
-
 // The work of a shear, for the order of the queue: steps times elements,
 // ovals counted twice.
 double shear_work(const Case& c) {
@@ -149,7 +126,7 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
   std::vector<Specimens> groups;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     if (jobs > 1) cases[i].threads = 1;
-    const std::string key = specimen_key(cases[i]);
+    const std::string key = preparation_key(cases[i]);
     auto g = std::find_if(groups.begin(), groups.end(), [&](const Specimens& s) { return s.key == key; });
     if (g == groups.end()) g = groups.insert(groups.end(), Specimens{key, {}, std::nullopt, 0.0, false});
     g->cases.push_back(i);

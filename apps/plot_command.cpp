@@ -23,6 +23,7 @@ namespace {
 // label, else (a case key) its name.
 std::string axis_name(const std::string& column) {
   if (column == "elements.flatness") return "flatness (short / long axis)";
+  if (column == "shear.csr") return "cyclic stress ratio \xcf\x84_cyc / \xcf\x83\xe1\xb5\xa5\xe2\x82\x80";
   for (const SweepColumn& c : sweep_columns())
     if (column == c.key && *c.label) return c.label;
   return column;
@@ -108,13 +109,15 @@ int plot_sweep(const PlotCommandOptions& o) {
       for (const auto& [x, ys] : at) {
         double m = 0.0;
         for (double y : ys) m += y / static_cast<double>(ys.size());
-        mean.x.push_back(x);
-        mean.y.push_back(m);
-        mean.y_lo.push_back(*std::min_element(ys.begin(), ys.end()));
-        mean.y_hi.push_back(*std::max_element(ys.begin(), ys.end()));
+        const double lo = *std::min_element(ys.begin(), ys.end()), hi = *std::max_element(ys.begin(), ys.end());
+        // Swapped: the values across (their bars horizontal), the parameter up.
+        (o.swap ? mean.y : mean.x).push_back(x);
+        (o.swap ? mean.x : mean.y).push_back(m);
+        (o.swap ? mean.x_lo : mean.y_lo).push_back(lo);
+        (o.swap ? mean.x_hi : mean.y_hi).push_back(hi);
         for (double y : ys) {
-          each.x.push_back(x);
-          each.y.push_back(y);
+          (o.swap ? each.y : each.x).push_back(x);
+          (o.swap ? each.x : each.y).push_back(y);
         }
         n_max = std::max(n_max, ys.size());
         n_min = std::min(n_min, ys.size());
@@ -138,7 +141,7 @@ int plot_sweep(const PlotCommandOptions& o) {
   if (series.empty()) throw std::runtime_error(path + ": no point that is done has these values");
   // Curves side by side by a hair, so that their bars at one x stay apart.
   const std::size_t curves = series.size() / 2;
-  if (curves > 1) {
+  if (curves > 1 && !o.swap) {
     double lo = series[0].x.front(), hi = lo;
     for (const render::Series& sr : series)
       for (double x : sr.x) {
@@ -151,9 +154,10 @@ int plot_sweep(const PlotCommandOptions& o) {
   render::PlotOptions p;
   p.width = o.width;
   p.height = o.height;
-  p.x_label = axis_name(o.x);
-  p.y_label = y_axis_name(o.y);
+  p.x_label = o.swap ? y_axis_name(o.y) : axis_name(o.x);
+  p.y_label = o.swap ? axis_name(o.x) : y_axis_name(o.y);
   p.title = o.title;
+  p.log_x = o.log_x;
   // Points at the ends of the x range keep their bars off the frame.
   double x_lo = series[0].x.front(), x_hi = x_lo;
   for (const render::Series& sr : series)
@@ -162,7 +166,7 @@ int plot_sweep(const PlotCommandOptions& o) {
       x_hi = std::max(x_hi, x);
     }
   const double margin = 0.04 * std::max(x_hi - x_lo, 1e-9 + 0.1 * std::abs(x_lo));
-  p.x_axis = render::Axis{x_lo - margin, x_hi + margin, render::tick_step(x_lo, x_hi, 9)};
+  if (!o.swap && !o.log_x) p.x_axis = render::Axis{x_lo - margin, x_hi + margin, render::tick_step(x_lo, x_hi, 9)};
   const render::Plot plot = render::draw_plot(series, p);
   render::write_png(o.out, plot.image, {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "sweep"},
                                         {"Source", path}});

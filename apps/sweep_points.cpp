@@ -12,6 +12,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <chrono>
+#include <thread>
+
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "apps/case_file.hpp"
@@ -19,6 +23,7 @@
 #include "apps/interrupt.hpp"
 #include "apps/json.hpp"
 #include "apps/run_directory.hpp"
+#include "solver/state_io.hpp"
 
 namespace ovaldem::app {
 
@@ -61,6 +66,9 @@ const std::vector<SweepColumn>& sweep_columns() {
   static const std::vector<SweepColumn> columns = {
       {"packing_fraction", "packing fraction", true},
       {"void_ratio", "void ratio", true},
+      {"e_min", "void ratio, densest (frictionless deposition)", true},
+      {"e_max", "void ratio, loosest", true},
+      {"relative_density", "relative density", true},
       {"peak_friction_deg", "mobilised friction angle, peak [\xc2\xb0]", true},
       {"peak_friction_gamma", "shear strain at the peak friction", true},
       {"large_strain_friction_deg", "mobilised friction angle, mean over the last third of the strain [\xc2\xb0]", true},
@@ -69,6 +77,8 @@ const std::vector<SweepColumn>& sweep_columns() {
       {"band_10_90_d", "shear-zone width, 10-90% [d]", true},
       {"band_erf_d", "shear-zone width, erf [d]", true},
       {"band_centre_mm", "shear-zone centre above the bottom plate [mm]", true},
+      {"n_liquefaction_sigma", "cycles to liquefaction N_L, sigma_v down to 5% [cycles]", true},
+      {"n_liquefaction_strain", "cycles to liquefaction N_L, 7.5% double amplitude [cycles]", true},
       {"cycles", "", false},
       {"prepare_wall_s", "wall time of the preparation [s]", false},
       {"shear_wall_s", "wall time of the shear [s]", false},
@@ -134,6 +144,85 @@ void place_points(const Study& study, const fs::path& out) {
   }
 }
 
+namespace {
+
+// FNV-1a, 64 bits, as 16 hex digits: a file name for a preparation key.
+std::string key_name(const std::string& key) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+bool process_gone(const std::string& marker) {
+  std::istringstream in(marker);
+  std::string host;
+  long pid = 0;
+  in >> host >> pid;
+  return host == host_name() && pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+void copy_specimen(const fs::path& from, const fs::path& to) {
+  if (fs::exists(from / "density.json")) fs::copy_file(from / "density.json", to / "density.json", fs::copy_options::overwrite_existing);
+  const fs::path temp = to / ("specimen.state." + std::to_string(getpid()) + ".part");
+  fs::copy_file(from / "specimen.state", temp, fs::copy_options::overwrite_existing);
+  fs::rename(temp, to / "specimen.state");
+}
+
+// The point's specimen from the study's shared ones, prepared here if no
+// other point has it or is making it.
+void obtain_specimen(const Case& c, const fs::path& dir) {
+  const fs::path shared = dir.parent_path() / "specimens" / key_name(preparation_key(c));
+  fs::create_directories(shared);
+  const fs::path lock = shared / "lock";
+  const std::string me = host_name() + " " + std::to_string(getpid());
+  for (bool said = false;; said = true) {
+    if (fs::exists(shared / "specimen.state")) {
+      copy_specimen(shared, dir);
+      std::printf("  specimen: shared with the study's other points that prepare alike (%s)\n",
+                  shared.string().c_str());
+      return;
+    }
+    const int fd = open(lock.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd >= 0) {
+      const std::string line = me + "\n";
+      if (write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
+        close(fd);
+        fs::remove(lock);
+        throw std::runtime_error("cannot write " + lock.string());
+      }
+      close(fd);
+      try {
+        double seconds = 0.0;
+        const Specimen s = prepare_case(c, seconds);
+        if (s.density_search) write_density_search(shared, *s.density_search);
+        save_state((shared / "specimen.state").string(), s.world);
+        copy_specimen(shared, dir);
+        write_wall_time(dir, WallTime{seconds, 0.0, 0});
+      } catch (...) {
+        fs::remove(lock);
+        throw;
+      }
+      fs::remove(lock);
+      return;
+    }
+    // Another point prepares it; a local one that died left its lock.
+    if (process_gone(first_line(lock))) {
+      std::error_code ec;
+      fs::remove(lock, ec);
+      continue;
+    }
+    if (!said) std::printf("  specimen: waiting for %s (%s)\n", shared.string().c_str(), first_line(lock).c_str());
+    std::fflush(stdout);
+    if (const int signal = stop_signal())
+      throw Interrupted(signal_name(signal) + " while waiting for the shared specimen");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+}
+
+}  // namespace
+
 void run_point(const fs::path& dir, int threads) {
   const fs::path case_path = dir / "case.toml";
   if (!fs::exists(case_path))
@@ -147,6 +236,7 @@ void run_point(const fs::path& dir, int threads) {
   try {
     Case c = load_case(case_path.string());
     c.threads = threads;
+    if (resume_point(dir).stage == ResumePoint::Stage::Fresh) obtain_specimen(c, dir);
     run_case_result(c, dir.string(), MovieRequest{}, RunWatcher{}, /*resume=*/true);
   } catch (const Interrupted&) {
     fs::remove(dir / "running", ec);

@@ -35,7 +35,12 @@ void place_points(const Study& study, const std::filesystem::path& out);
 
 // Runs the point in `dir` in this process (`ovaldem point DIR`), resuming
 // whatever it left, with the markers kept: the executors' unit of work.
-// Rethrows the run's error after writing it to error.txt.
+// Points whose cases prepare alike (case_file.hpp: preparation_key) share
+// one specimen, in DIR/../specimens/<key>/: the first point to need it
+// prepares it (holding a lock file there), the others wait and copy it
+// (a density search of several preparations is done once per specimen,
+// not once per point). Rethrows the run's error after writing it to
+// error.txt.
 void run_point(const std::filesystem::path& dir, int threads);
 
 // out/manifest.json: the study and each point's parameters and state.

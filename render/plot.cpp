@@ -31,20 +31,32 @@ Rgb series_colour(std::size_t k) {
   return palette[k % (sizeof palette / sizeof palette[0])];
 }
 
-Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
+Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
   if (o.width < 200 || o.height < 200 || o.width > 16384 || o.height > 16384)
     throw std::invalid_argument("plot size " + std::to_string(o.width) + " x " + std::to_string(o.height) +
                                 " px is outside 200..16384");
+  // A log axis plots log10 x (what is not positive is left out).
+  std::vector<Series> logged;
+  if (o.log_x) {
+    logged = given;
+    for (Series& s : logged)
+      for (std::vector<double>* xs : {&s.x, &s.x_lo, &s.x_hi})
+        for (double& x : *xs) x = x > 0.0 ? std::log10(x) : std::numeric_limits<double>::quiet_NaN();
+  }
+  const std::vector<Series>& series = o.log_x ? logged : given;
+  std::vector<Marker> markers = o.markers;
+  if (o.log_x)
+    for (Marker& m : markers) m.x = m.x > 0.0 ? std::log10(m.x) : std::numeric_limits<double>::quiet_NaN();
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const Series& s : series)
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
-      x0 = std::min(x0, s.x[k]);
-      x1 = std::max(x1, s.x[k]);
+      x0 = std::min(x0, k < s.x_lo.size() && std::isfinite(s.x_lo[k]) ? s.x_lo[k] : s.x[k]);
+      x1 = std::max(x1, k < s.x_hi.size() && std::isfinite(s.x_hi[k]) ? s.x_hi[k] : s.x[k]);
       y0 = std::min(y0, k < s.y_lo.size() ? s.y_lo[k] : s.y[k]);
       y1 = std::max(y1, k < s.y_hi.size() ? s.y_hi[k] : s.y[k]);
     }
-  for (const Marker& m : o.markers) {  // markers lie inside the axes too
+  for (const Marker& m : markers) {  // markers lie inside the axes too
     x0 = std::min(x0, m.x);
     x1 = std::max(x1, m.x);
     y0 = std::min(y0, m.y);
@@ -53,7 +65,9 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
   if (!std::isfinite(x0)) throw std::invalid_argument("nothing to plot: no finite data");
 
   Plot p;
-  p.x = o.x_axis ? *o.x_axis : nice_axis(x0, x1);
+  p.x = o.x_axis ? *o.x_axis
+        : o.log_x ? Axis{std::floor(x0 + 1e-9), std::max(std::ceil(x1 - 1e-9), std::floor(x0 + 1e-9) + 1.0), 1.0}
+                  : nice_axis(x0, x1);
   p.y = o.y_axis ? *o.y_axis : nice_axis(y0, y1);
   const int font = o.font > 0 ? o.font : std::max(12, o.height / 38);
   p.left = 6.0 * font;
@@ -76,8 +90,13 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
     const double px = p.pixel(v, 0).first;
     if (o.grid) draw_line(img, px, p.top, px, p.bottom, 1.0, kGrid);
     draw_line(img, px, p.bottom, px, p.bottom + font / 3.0, line_w, kInk);
-    text.draw(img, static_cast<int>(px), static_cast<int>(p.bottom + 1.4 * font), label_of(v, p.x.step), kInk,
+    text.draw(img, static_cast<int>(px), static_cast<int>(p.bottom + 1.4 * font),
+              o.log_x ? label_of(std::pow(10.0, std::round(v)), 1.0) : label_of(v, p.x.step), kInk,
               TextRenderer::Align::Centre);
+    for (int m = 2; o.log_x && m <= 9 && v + std::log10(m) < p.x.hi; ++m) {  // minor ticks
+      const double mx = p.pixel(v + std::log10(m), 0).first;
+      draw_line(img, mx, p.bottom, mx, p.bottom + font / 5.0, line_w, kInk);
+    }
   }
   for (double v = first_tick(p.y); v <= p.y.hi + 1e-9 * p.y.step; v += p.y.step) {
     const double py = p.pixel(0, v).second;
@@ -113,6 +132,15 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
       draw_line(img, bx - cap, lo, bx + cap, lo, line_w, colour, area);
       draw_line(img, bx - cap, hi, bx + cap, hi, line_w, colour, area);
     }
+    for (std::size_t i = 0; i < s.y.size() && i < s.x_lo.size() && i < s.x_hi.size(); ++i) {
+      if (!std::isfinite(s.y[i] + s.x_lo[i] + s.x_hi[i])) continue;
+      const auto [lo, by] = p.pixel(s.x_lo[i], s.y[i]);
+      const double hi = p.pixel(s.x_hi[i], s.y[i]).first;
+      const double cap = 0.35 * font;
+      draw_line(img, lo, by, hi, by, line_w, colour, area);
+      draw_line(img, lo, by - cap, lo, by + cap, line_w, colour, area);
+      draw_line(img, hi, by - cap, hi, by + cap, line_w, colour, area);
+    }
     const double r = s.dot > 0.0 ? s.dot * line_w : s.x.size() == 1 ? 2.0 * line_w : 0.0;
     for (std::size_t i = 0; r > 0.0 && i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i] + s.y[i])) continue;
@@ -120,7 +148,7 @@ Plot draw_plot(const std::vector<Series>& series, const PlotOptions& o) {
       draw_dot(img, ax, ay, r, colour);
     }
   }
-  for (const Marker& m : o.markers) {
+  for (const Marker& m : markers) {
     const auto [mx, my] = p.pixel(m.x, m.y);
     draw_dot(img, mx, my, 2.2 * line_w, kInk);
     text.draw(img, static_cast<int>(mx + 0.4 * font), static_cast<int>(my - 0.4 * font), m.label, kInk);

@@ -18,6 +18,7 @@ struct Series {
   std::string label;
   std::vector<double> x, y;
   std::vector<double> y_lo, y_hi;  // optional: a bar from y_lo to y_hi at each point (a spread)
+  std::vector<double> x_lo, x_hi;  // optional: the same, horizontal
   bool line = true;                // the points joined
   double dot = 0.0;                // a dot of this radius [line widths] at each point (0: none)
   bool faint = false;              // the series' colour lightened (individual samples behind a mean)
@@ -39,6 +40,9 @@ struct PlotOptions {
   // An optional current point (a movie's side panel): a dot on series 0.
   std::optional<std::pair<double, double>> current;
   std::optional<Axis> x_axis, y_axis;  // default: round axes covering the data
+  // A logarithmic x axis: decades labelled, 2-9 ticked between (x > 0;
+  // x_axis, if given, in decades: {lo, hi, 1}).
+  bool log_x = false;
 };
 
 struct Plot {
