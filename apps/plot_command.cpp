@@ -125,10 +125,8 @@ int plot_sweep(const PlotCommandOptions& o) {
       const std::string what = o.y.size() > 1 ? legend_name(column, o.y) : "";
       const std::string by = o.by.empty() ? "" : o.by.substr(o.by.rfind('.') + 1) + " " + g;
       mean.label = what + (what.empty() || by.empty() ? "" : ", ") + by;
-      if (mean.label.empty()) mean.label = "mean";
-      mean.label += n_min == n_max ? " (mean of " + std::to_string(n_max) + "; bars: range)"
-                                   : " (mean of " + std::to_string(n_min) + "-" + std::to_string(n_max) +
-                                         "; bars: range)";
+      const std::string n = n_min == n_max ? std::to_string(n_max) : std::to_string(n_min) + "-" + std::to_string(n_max);
+      mean.label += mean.label.empty() ? "mean of " + n + " (bars: range)" : " (mean of " + n + "; bars: range)";
       mean.dot = 2.0;
       each.line = false;
       each.dot = 1.4;

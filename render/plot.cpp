@@ -96,6 +96,10 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
     for (int m = 2; o.log_x && m <= 9 && v + std::log10(m) < p.x.hi; ++m) {  // minor ticks
       const double mx = p.pixel(v + std::log10(m), 0).first;
       draw_line(img, mx, p.bottom, mx, p.bottom + font / 5.0, line_w, kInk);
+      // Labelled at 2 and 5 where the axis spans two decades or less.
+      if ((m == 2 || m == 5) && p.x.hi - p.x.lo <= 2.0 + 1e-9)
+        text.draw(img, static_cast<int>(mx), static_cast<int>(p.bottom + 1.4 * font),
+                  label_of(m * std::pow(10.0, std::round(v)), 1.0), kInk, TextRenderer::Align::Centre);
     }
   }
   for (double v = first_tick(p.y); v <= p.y.hi + 1e-9 * p.y.step; v += p.y.step) {
@@ -124,7 +128,7 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
       draw_line(img, ax, ay, bx, by, line_w, colour, area);
     }
     for (std::size_t i = 0; i < s.x.size() && i < s.y_lo.size() && i < s.y_hi.size(); ++i) {
-      if (!std::isfinite(s.x[i] + s.y_lo[i] + s.y_hi[i])) continue;
+      if (!std::isfinite(s.x[i] + s.y_lo[i] + s.y_hi[i]) || s.y_lo[i] == s.y_hi[i]) continue;
       const auto [bx, lo] = p.pixel(s.x[i], s.y_lo[i]);
       const double hi = p.pixel(s.x[i], s.y_hi[i]).second;
       const double cap = 0.35 * font;
@@ -133,7 +137,7 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
       draw_line(img, bx - cap, hi, bx + cap, hi, line_w, colour, area);
     }
     for (std::size_t i = 0; i < s.y.size() && i < s.x_lo.size() && i < s.x_hi.size(); ++i) {
-      if (!std::isfinite(s.y[i] + s.x_lo[i] + s.x_hi[i])) continue;
+      if (!std::isfinite(s.y[i] + s.x_lo[i] + s.x_hi[i]) || s.x_lo[i] == s.x_hi[i]) continue;
       const auto [lo, by] = p.pixel(s.x_lo[i], s.y[i]);
       const double hi = p.pixel(s.x_hi[i], s.y[i]).first;
       const double cap = 0.35 * font;

@@ -40,5 +40,25 @@ grep -q '3 points, 2 done, 1 to run' third.log
 printf '[set]\n"shear.final_strain" = 0.02\n' >> study.toml
 if "$ovaldem" sweep study.toml --out s 2> edited.err; then echo "an edited study ran over the old points"; exit 1; fi
 grep -q 'holds a run of another case than the study' edited.err
+# Points that prepare alike share one specimen: one point prepares it
+# (a density search of three or more preparations), the other copies it.
+sed -e 's/^deposition_friction_deg = .*/target_relative_density = 0.5/' -e 's/^loading = .*/loading = "cyclic-stress"\ncsr = 0.35\nfrequency = 2.0/' \
+    -e 's/^sigma_v0 = .*/sigma_v0 = "1.0 kgf\/cm2"/' -e 's/^cycles = .*/cycles = 20/' -e 's/^count = 150/count = 200/' base.toml > stress.toml
+cat > shared.toml <<'T'
+name = "shared"
+base = "stress.toml"
+[axes]
+"shear.csr" = [0.25, 0.35]
+T
+"$ovaldem" sweep shared.toml --out sh > shared.log
+[ "$(ls sh/specimens | wc -l)" -eq 1 ] || { echo "not one shared specimen"; exit 1; }
+[ "$(grep -l 'density: e_min' sh/csr-*/log.txt | wc -l)" -eq 1 ] || { echo "the density search ran more than once"; exit 1; }
+grep -q 'shared with the study' sh/csr-0.35/log.txt sh/csr-0.25/log.txt
+cmp sh/csr-0.25/specimen.state sh/csr-0.35/specimen.state
+# N_L is in the table and falls with the stress ratio.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i }
+         NR > 1 { n[$(col["shear.csr"])] = $(col["n_liquefaction_sigma"]) }
+         END { if (!(n["0.25"] > n["0.35"] && n["0.35"] > 0)) { print "N_L " n["0.25"] " " n["0.35"]; exit 1 } }' sh/sweep.csv
+"$ovaldem" plot sh/sweep.csv --x shear.csr --y n_liquefaction_sigma --swap --log-x -o csr.png | grep -q '1 curves from 2 rows'
 "$ovaldem" plot s/sweep.csv --x seed --y peak_friction_deg,large_strain_friction_deg -o plot.png | grep -q '2 curves from 4 rows'
 echo "local sweep: all checks passed"
