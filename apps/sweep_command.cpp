@@ -20,6 +20,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "apps/case_file.hpp"
 #include "apps/commands.hpp"
 #include "apps/interrupt.hpp"
 #include "apps/study_file.hpp"
@@ -98,6 +99,17 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
   write_manifest(study, out);
   const bool tty = isatty(STDOUT_FILENO) == 1;
   std::map<pid_t, std::pair<const StudyPoint*, Clock::time_point>> running;
+  // Each queued point's shared specimen: a point whose specimen another
+  // running point is still making waits for it, so the next to start is
+  // one that can work now, if there is one.
+  std::map<const StudyPoint*, fs::path> specimen_of;
+  for (const StudyPoint* p : queue) specimen_of[p] = shared_specimen_dir(out, parse_case(p->case_text, p->name));
+  auto can_work = [&](const StudyPoint* p) {
+    if (fs::exists(specimen_of[p] / "specimen.state")) return true;
+    for (const auto& [pid, r] : running)
+      if (specimen_of[r.first] == specimen_of[p]) return false;
+    return true;
+  };
   std::size_t next = 0;
   double done_wall = 0.0;
   int done_here = 0;
@@ -125,6 +137,8 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
       for (const auto& [pid, what] : running) kill(pid, SIGTERM);
     }
     while (!interrupted && next < queue.size() && static_cast<int>(running.size()) < jobs) {
+      const auto ready = std::find_if(queue.begin() + static_cast<long>(next), queue.end(), can_work);
+      if (ready != queue.end()) std::rotate(queue.begin() + static_cast<long>(next), ready, ready + 1);
       const StudyPoint* p = queue[next++];
       running[spawn_point(exe, out / p->name, study.threads_per_run)] = {p, Clock::now()};
       write_manifest(study, out);

@@ -173,7 +173,7 @@ void copy_specimen(const fs::path& from, const fs::path& to) {
 // The point's specimen from the study's shared ones, prepared here if no
 // other point has it or is making it.
 void obtain_specimen(const Case& c, const fs::path& dir) {
-  const fs::path shared = dir.parent_path() / "specimens" / key_name(preparation_key(c));
+  const fs::path shared = shared_specimen_dir(dir.parent_path(), c);
   fs::create_directories(shared);
   const fs::path lock = shared / "lock";
   const std::string me = host_name() + " " + std::to_string(getpid());
@@ -222,6 +222,10 @@ void obtain_specimen(const Case& c, const fs::path& dir) {
 }
 
 }  // namespace
+
+fs::path shared_specimen_dir(const fs::path& out, const Case& c) {
+  return out / "specimens" / key_name(preparation_key(c));
+}
 
 void run_point(const fs::path& dir, int threads) {
   const fs::path case_path = dir / "case.toml";

@@ -33,6 +33,10 @@ PointStatus point_status(const std::filesystem::path& dir);
 // (the study was edited since).
 void place_points(const Study& study, const std::filesystem::path& out);
 
+struct Case;
+// Where the points of a study in `out` keep the specimen of a case.
+std::filesystem::path shared_specimen_dir(const std::filesystem::path& out, const Case& c);
+
 // Runs the point in `dir` in this process (`ovaldem point DIR`), resuming
 // whatever it left, with the markers kept: the executors' unit of work.
 // Points whose cases prepare alike (case_file.hpp: preparation_key) share
