@@ -246,7 +246,7 @@ Case parse_case(const std::string& text, const std::string& path) {
   const toml::table& sh = in.section("shear");
   in.only(sh, "shear.", {"loading", "strain_rate", "final_strain", "amplitude", "cycles", "glue_reach", "csr",
                          "waveform", "frequency", "servo_gain", "servo_integral_time", "servo_max_rate", "liquefaction_sigma_ratio",
-                         "liquefaction_da_strain"});
+                         "liquefaction_da_strain", "gravity"});
   ShearParams& s = c.shear;
   const std::string loading = in.text(sh, "shear", "loading", "monotonic");
   bool known = false;
@@ -277,6 +277,10 @@ Case parse_case(const std::string& text, const std::string& path) {
       in.number(sh, "shear", "liquefaction_sigma_ratio", s.liquefaction_sigma_ratio, 0.0, 0.99, true);
   s.liquefaction_da_strain = in.number(sh, "shear", "liquefaction_da_strain", s.liquefaction_da_strain, 0.0, 1.0, true);
   s.sigma_v0 = p.sigma_v0;  // the reference of csr and of the sigma_v criterion
+  if (const toml::node* g = sh.get("gravity")) {
+    if (!g->is_boolean()) in.fail(g, "shear.gravity", "must be true or false");
+    s.gravity = *g->value<bool>();
+  }
 
   if (const toml::node* out_node = root.get("output")) {
     if (!out_node->is_table()) in.fail(out_node, "output", "must be a section [output]");

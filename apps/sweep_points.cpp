@@ -272,6 +272,7 @@ void write_manifest(const Study& study, const fs::path& out) {
     j << "}" << (k + 1 < study.points.size() ? "," : "") << "\n";
   }
   j << "  ]\n}\n";
+  fs::create_directories(out);
   write_text_file(out / "manifest.json", j.str());
 }
 

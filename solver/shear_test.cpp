@@ -118,6 +118,7 @@ ShearTest::ShearTest(World& world, const ShearParams& params)
   if (!world.top().active || !world.bottom().active)
     throw std::invalid_argument("simple shear needs a specimen between two plates (prepare one first)");
 
+  if (!params.gravity) world.set_gravity(0.0, 0.0);
   world.glue_layer(kBottomLayer, params.glue_reach);
   world.glue_layer(kTopLayer, params.glue_reach);
   for (Plate* plate : {&world.bottom(), &world.top()}) {

@@ -5,7 +5,7 @@
 // Dyvik et al. 1987) and it is moved horizontally, monotonically or along a
 // triangular strain history (paper Fig. 7), or so that the shear stress on
 // it follows a cyclic target (stress control, as a cyclic simple shear
-// test in the laboratory). Gravity stays on.
+// test in the laboratory). Gravity stays on unless `gravity` is false.
 
 #include <utility>
 #include <vector>
@@ -22,6 +22,10 @@ struct ShearParams {
   double amplitude = 0.06;     // cyclic: strain amplitude (paper Fig. 7)
   int cycles = 5;              // cyclic: number of full cycles; cyclic-stress: the most
   double glue_reach = 1e-3;    // elements within this of a plate are glued [m]
+  // Gravity during shear (the preparation always has it): off, the specimen
+  // has no self-weight gradient of stress (at sigma_v0 = 5.9 kPa it adds
+  // about 2.4 kPa from top to bottom).
+  bool gravity = true;
 
   // Cyclic-stress: tau on the top boundary follows csr sigma_v0 w(f t),
   // w a sine or a triangle of unit amplitude starting upwards, through a

@@ -162,6 +162,7 @@ void visit_shear_v3(Visitor& v, State& s) {
   v(s.params.liquefaction_da_strain);
   v(s.extremes_cycle); v(s.gamma_hi); v(s.gamma_lo); v(s.liquefied_sigma_at); v(s.liquefied_strain_at);
   v(s.servo_integral);
+  v(s.params.gravity);
 }
 
 }  // namespace

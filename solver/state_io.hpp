@@ -21,7 +21,7 @@
 //             frequency, servo gain, integral time and rate cap, the two
 //             liquefaction criteria, f64) and trackers (cycle i32, gamma's
 //             extremes, the cycles at which each criterion was met, the
-//             servo's integral, f64)
+//             servo's integral, f64), gravity during shear (u8)
 // Arrays are a u64 count followed by the raw values. Readers check the magic,
 // the version and every count, and name the file in their errors.
 

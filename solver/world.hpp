@@ -66,6 +66,10 @@ class World {
   // Replace the particle-particle contact law (e.g. the deposition friction
   // of the preparation); validated like the constructor's.
   void set_contact(const ContactParams& contact);
+  void set_gravity(double gx, double gy) {
+    params_.gravity_x = gx;
+    params_.gravity_y = gy;
+  }
   // Viscous damping of the free elements' velocities, a = -c v [1/s]: a
   // numerical aid of the preparation (specimen.hpp), never of a test; 0 off.
   // Not part of the saved state: a run that saves states has it off.
