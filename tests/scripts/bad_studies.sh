@@ -47,7 +47,7 @@ base = "nothing.toml"
 [axes]
 seed = [1]
 T
-expect bad-set '^ovaldem: error: bad-set\.toml:4: shear\.loading: must be "monotonic" or "cyclic"' <<'T'
+expect bad-set '^ovaldem: error: bad-set\.toml:4: shear\.loading: must be "monotonic", "cyclic" or "cyclic-stress"' <<'T'
 name = "s"
 base = "monotonic-oval"
 [set]
