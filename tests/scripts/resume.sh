@@ -55,8 +55,27 @@ grep -q 'resuming from term/checkpoint.state' term-resume.log
 same_as_ref term
 [ ! -e term/checkpoint.state ] || { echo "a complete run kept its checkpoint"; exit 1; }
 
+# Stress control resumes as exactly: the servo's integral and the
+# liquefaction trackers are in the state.
+sed -e 's/^loading = .*/loading = "cyclic-stress"\ncsr = 0.35\nfrequency = 2.0/' -e 's/^cycles = .*/cycles = 20/' \
+    -e 's/^sigma_v0 = .*/sigma_v0 = "1.0 kgf\/cm2"/' -e 's/^deposition_friction_deg = .*/deposition_friction_deg = 27.0/' \
+    -e 's/^state_every_strain = .*/state_every_strain = 0.001/' "$case_file" > stress.toml
+"$ovaldem" run stress.toml --out stress-ref > stress-ref.log
+grep -q 'liquefaction: sigma_v <= 0.05 sigma_v0 after [0-9.]* cycles' stress-ref.log
+"$ovaldem" run stress.toml --out stress > stress.log 2>&1 &
+pid=$!
+wait_for stress/states/state_00008.bin
+kill -KILL $pid
+wait $pid 2>/dev/null && { echo "the killed run exited 0"; exit 1; }
+"$ovaldem" run stress.toml --out stress --resume > stress-resume.log
+grep -q "resumed at step" stress-resume.log
+cmp stress-ref/series.csv stress/series.csv && cmp stress-ref/final.state stress/final.state ||
+  { echo "a resumed stress-controlled run differs"; exit 1; }
+diff <(values stress-ref/summary.json) <(values stress/summary.json)
+
 # A complete run is left as it is; another case's directory is refused.
-"$ovaldem" run long.toml --out term --resume | grep -q 'already complete'
+"$ovaldem" run long.toml --out term --resume > complete.log
+grep -q 'already complete' complete.log
 sed 's/^seed = .*/seed = 2/' long.toml > other.toml
 if "$ovaldem" run other.toml --out term --resume 2> other.err; then echo "another case resumed"; exit 1; fi
 grep -q 'holds a run of another case' other.err
