@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -156,15 +157,18 @@ int plot_sweep(const PlotCommandOptions& o) {
   p.y_label = o.swap ? axis_name(o.x) : y_axis_name(o.y);
   p.title = o.title;
   p.log_x = o.log_x;
-  // Points at the ends of the x range keep their bars off the frame.
-  double x_lo = series[0].x.front(), x_hi = x_lo;
+  // The parameter's axis hugs its values with a margin, so that points at
+  // its ends keep their bars off the frame.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const render::Series& sr : series)
-    for (double x : sr.x) {
-      x_lo = std::min(x_lo, x);
-      x_hi = std::max(x_hi, x);
+    for (double v : o.swap ? sr.y : sr.x) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
     }
-  const double margin = 0.04 * std::max(x_hi - x_lo, 1e-9 + 0.1 * std::abs(x_lo));
-  if (!o.swap && !o.log_x) p.x_axis = render::Axis{x_lo - margin, x_hi + margin, render::tick_step(x_lo, x_hi, 9)};
+  const double margin = 0.04 * std::max(hi - lo, 1e-9 + 0.1 * std::abs(lo));
+  const render::Axis axis{lo - margin, hi + margin, render::tick_step(lo, hi, 9)};
+  if (o.swap) p.y_axis = axis;
+  else if (!o.log_x) p.x_axis = axis;
   const render::Plot plot = render::draw_plot(series, p);
   render::write_png(o.out, plot.image, {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "sweep"},
                                         {"Source", path}});

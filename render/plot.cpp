@@ -111,7 +111,7 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
   }
   // Zero lines where they fall inside (stress paths cross tau = 0).
   if (p.y.lo < 0.0 && p.y.hi > 0.0) draw_line(img, p.left, p.pixel(0, 0).second, p.right, p.pixel(0, 0).second, 1.0, {160, 160, 160});
-  if (p.x.lo < 0.0 && p.x.hi > 0.0) draw_line(img, p.pixel(0, 0).first, p.top, p.pixel(0, 0).first, p.bottom, 1.0, {160, 160, 160});
+  if (!o.log_x && p.x.lo < 0.0 && p.x.hi > 0.0) draw_line(img, p.pixel(0, 0).first, p.top, p.pixel(0, 0).first, p.bottom, 1.0, {160, 160, 160});
 
   // Curves, clipped to the plot area by construction of the axes; spreads
   // as bars with caps; dots.
