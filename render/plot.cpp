@@ -127,23 +127,25 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
       const auto [bx, by] = p.pixel(s.x[i], s.y[i]);
       draw_line(img, ax, ay, bx, by, line_w, colour, area);
     }
+    // A spread bar from (ax, ay) to (bx, by) with caps across it.
+    auto bar = [&](double ax, double ay, double bx, double by) {
+      const double len = std::hypot(bx - ax, by - ay), cap = 0.35 * font;
+      const double cx = (ay - by) / len * cap, cy = (bx - ax) / len * cap;
+      draw_line(img, ax, ay, bx, by, line_w, colour, area);
+      draw_line(img, ax - cx, ay - cy, ax + cx, ay + cy, line_w, colour, area);
+      draw_line(img, bx - cx, by - cy, bx + cx, by + cy, line_w, colour, area);
+    };
     for (std::size_t i = 0; i < s.x.size() && i < s.y_lo.size() && i < s.y_hi.size(); ++i) {
       if (!std::isfinite(s.x[i] + s.y_lo[i] + s.y_hi[i]) || s.y_lo[i] == s.y_hi[i]) continue;
-      const auto [bx, lo] = p.pixel(s.x[i], s.y_lo[i]);
-      const double hi = p.pixel(s.x[i], s.y_hi[i]).second;
-      const double cap = 0.35 * font;
-      draw_line(img, bx, lo, bx, hi, line_w, colour, area);
-      draw_line(img, bx - cap, lo, bx + cap, lo, line_w, colour, area);
-      draw_line(img, bx - cap, hi, bx + cap, hi, line_w, colour, area);
+      const auto [ax, ay] = p.pixel(s.x[i], s.y_lo[i]);
+      const auto [bx, by] = p.pixel(s.x[i], s.y_hi[i]);
+      bar(ax, ay, bx, by);
     }
     for (std::size_t i = 0; i < s.y.size() && i < s.x_lo.size() && i < s.x_hi.size(); ++i) {
       if (!std::isfinite(s.y[i] + s.x_lo[i] + s.x_hi[i]) || s.x_lo[i] == s.x_hi[i]) continue;
-      const auto [lo, by] = p.pixel(s.x_lo[i], s.y[i]);
-      const double hi = p.pixel(s.x_hi[i], s.y[i]).first;
-      const double cap = 0.35 * font;
-      draw_line(img, lo, by, hi, by, line_w, colour, area);
-      draw_line(img, lo, by - cap, lo, by + cap, line_w, colour, area);
-      draw_line(img, hi, by - cap, hi, by + cap, line_w, colour, area);
+      const auto [ax, ay] = p.pixel(s.x_lo[i], s.y[i]);
+      const auto [bx, by] = p.pixel(s.x_hi[i], s.y[i]);
+      bar(ax, ay, bx, by);
     }
     const double r = s.dot > 0.0 ? s.dot * line_w : s.x.size() == 1 ? 2.0 * line_w : 0.0;
     for (std::size_t i = 0; r > 0.0 && i < s.x.size(); ++i) {

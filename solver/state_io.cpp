@@ -124,25 +124,22 @@ struct ShearParamsV1 {
 };
 static_assert(sizeof(ShearParamsV1) == 48);
 
+// The fields the two layouts share, either way.
+template <class From, class To>
+void copy_v1_fields(const From& in, To& out) {
+  out.loading = in.loading;
+  out.strain_rate = in.strain_rate;
+  out.final_strain = in.final_strain;
+  out.amplitude = in.amplitude;
+  out.cycles = in.cycles;
+  out.glue_reach = in.glue_reach;
+}
+
 ShearParamsV1 v1_layout(const ShearParams& in) {
   ShearParamsV1 out;
   std::memset(static_cast<void*>(&out), 0, sizeof out);
-  out.loading = in.loading;
-  out.strain_rate = in.strain_rate;
-  out.final_strain = in.final_strain;
-  out.amplitude = in.amplitude;
-  out.cycles = in.cycles;
-  out.glue_reach = in.glue_reach;
+  copy_v1_fields(in, out);
   return out;
-}
-
-void from_v1_layout(const ShearParamsV1& in, ShearParams& out) {
-  out.loading = in.loading;
-  out.strain_rate = in.strain_rate;
-  out.final_strain = in.final_strain;
-  out.amplitude = in.amplitude;
-  out.cycles = in.cycles;
-  out.glue_reach = in.glue_reach;
 }
 
 // The shear test's progress: scalars, then the reference arrays.
@@ -280,7 +277,7 @@ SavedState load_state(const std::string& path) {
     const std::uint64_t n = world.particles().size();
     auto scalar = [&](auto& x) { x = in.value<std::remove_reference_t<decltype(x)>>(); };
     auto arrays = [&](auto& a) { a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
-    from_v1_layout(in.value<ShearParamsV1>(), s.params);
+    copy_v1_fields(in.value<ShearParamsV1>(), s.params);
     visit_shear(scalar, arrays, s);
     // Older files do not say when the shear began: its steps count from here.
     s.start_step = world.step_count();

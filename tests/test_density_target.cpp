@@ -10,15 +10,12 @@
 #include <string>
 
 #include "solver/specimen.hpp"
+#include "helpers.hpp"
 
 namespace ovaldem {
 namespace {
 
-WorldParams small_cell() {
-  WorldParams w;
-  w.width = 0.03;
-  return w;
-}
+using test::small_cell;
 
 PreparationParams targeted(DensityTarget::Kind kind, double value) {
   PreparationParams p;

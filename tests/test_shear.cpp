@@ -13,16 +13,13 @@
 #include "solver/measures.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
+#include "helpers.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem {
 namespace {
 
-WorldParams small_cell() {
-  WorldParams w;
-  w.width = 0.03;
-  return w;
-}
+using test::small_cell;
 
 PreparationParams small_specimen(double deposition_friction) {
   PreparationParams p;

@@ -11,6 +11,7 @@
 
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
+#include "helpers.hpp"
 
 namespace ovaldem {
 namespace {
@@ -19,13 +20,11 @@ namespace {
 class StressControl : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    WorldParams w;
-    w.width = 0.03;
     PreparationParams p;
     p.assembly.count = 200;
     p.deposition_friction_deg = 27.0;
     p.sigma_v0 = 98066.5;
-    specimen_ = new Specimen(prepare_specimen(w, p));
+    specimen_ = new Specimen(prepare_specimen(test::small_cell(), p));
   }
   static void TearDownTestSuite() { delete specimen_; }
   static ShearParams cycles_of(double csr, int cycles) {
