@@ -528,8 +528,10 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
     case Stage::Prepared: {
       if (!quiet) std::printf("  resuming from %s\n", at.state.c_str());
       SavedState specimen = load_state(at.state);
-      return shear_and_report(c, specimen.world, std::nullopt, dir, record_of_specimen(dir), movie, watcher,
-                              {{}, read_wall_time(dir)});
+      const WallTime wall = read_wall_time(dir);
+      RunRecord record = record_of_specimen(dir);
+      record.prepare_seconds = wall.prepare_s;  // 0 for a specimen shared from another point
+      return shear_and_report(c, specimen.world, std::nullopt, dir, record, movie, watcher, {{}, wall});
     }
     case Stage::Fresh:
       break;
