@@ -62,10 +62,10 @@ double ShearTest::tau_target(double t) const {
   return amplitude * (u < 0.25 ? 4.0 * u : u < 0.75 ? 2.0 - 4.0 * u : 4.0 * u - 4.0);
 }
 
-// Liquefaction (Ishihara 1993's two usual criteria): the vertical stress,
+// Liquefaction by the two usual laboratory criteria: the vertical stress,
 // the analogue of the effective stress at constant volume, down to a small
 // fraction of sigma_v0; and a double-amplitude shear strain within one
-// cycle (7.5% is common in laboratory practice).
+// cycle (7.5% is a common choice in laboratory practice).
 void ShearTest::track_liquefaction(double sigma_v_top) {
   const double n = cycles_done();
   const int cycle = static_cast<int>(std::floor(n));
