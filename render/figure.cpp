@@ -235,9 +235,13 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
 
   TextRenderer& text = TextRenderer::cached(font);
   // Title.
+  // gamma to two decimals of a percent, with a true minus sign and no "-0.00".
+  char gamma[32];
+  std::snprintf(gamma, sizeof gamma, "%.2f", std::abs(100.0 * s.gamma));
+  const bool negative = s.gamma < 0.0 && std::string(gamma) != "0.00";
   char title[256];
-  std::snprintf(title, sizeof title, "%s   \xce\xb3 = %.2f%%   step %ld   t = %.4f s", s.case_name.c_str(),
-                100.0 * s.gamma, s.step, s.time);
+  std::snprintf(title, sizeof title, "%s   \xce\xb3 = %s%s%%   step %ld   t = %.4f s", s.case_name.c_str(),
+                negative ? "\xe2\x88\x92" : "", gamma, s.step, s.time);
   std::string heading = title;
   if (o.zoom > 1.0) heading += "   zoom \xc3\x97" + format(o.zoom);
   text.draw(img, left, static_cast<int>(1.9 * font), heading, kInk);
@@ -254,7 +258,8 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
     const double t = (v - range.first) / (range.second - range.first);
     const int y = bar_bottom - static_cast<int>(std::lround(t * (bar_bottom - bar_top)));
     img.fill_rect(bar_x1, y, bar_x1 + font / 3, y + std::max(1, font / 12), kInk);
-    text.draw(img, bar_x1 + font / 2, y + font / 3, format(std::abs(v) < 1e-12 * step ? 0.0 : v), kInk);
+    // A space after the tick mark, so that a minus sign is not read as part of it.
+    text.draw(img, bar_x1 + font / 3 + font / 3, y + font / 3, tick_label(v, step), kInk);
   }
   text.draw(img, o.width - font / 2, top - font / 3, qi.short_label, kInk, TextRenderer::Align::Right);
 

@@ -8,6 +8,7 @@
 
 #include "render/draw.hpp"
 #include "render/text.hpp"
+#include "render/ticks.hpp"
 
 namespace ovaldem::render {
 
@@ -15,13 +16,6 @@ namespace {
 
 constexpr Rgb kInk{25, 25, 25};
 constexpr Rgb kGrid{225, 225, 225};
-
-std::string label_of(double v, double step) {
-  if (std::abs(v) < 1e-9 * step) v = 0.0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -91,7 +85,7 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
     if (o.grid) draw_line(img, px, p.top, px, p.bottom, 1.0, kGrid);
     draw_line(img, px, p.bottom, px, p.bottom + font / 3.0, line_w, kInk);
     text.draw(img, static_cast<int>(px), static_cast<int>(p.bottom + 1.4 * font),
-              o.log_x ? label_of(std::pow(10.0, std::round(v)), 1.0) : label_of(v, p.x.step), kInk,
+              o.log_x ? tick_label(std::pow(10.0, std::round(v)), 1.0) : tick_label(v, p.x.step), kInk,
               TextRenderer::Align::Centre);
     for (int m = 2; o.log_x && m <= 9 && v + std::log10(m) < p.x.hi; ++m) {  // minor ticks
       const double mx = p.pixel(v + std::log10(m), 0).first;
@@ -99,14 +93,14 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
       // Labelled at 2 and 5 where the axis spans two decades or less.
       if ((m == 2 || m == 5) && p.x.hi - p.x.lo <= 2.0 + 1e-9)
         text.draw(img, static_cast<int>(mx), static_cast<int>(p.bottom + 1.4 * font),
-                  label_of(m * std::pow(10.0, std::round(v)), 1.0), kInk, TextRenderer::Align::Centre);
+                  tick_label(m * std::pow(10.0, std::round(v)), 1.0), kInk, TextRenderer::Align::Centre);
     }
   }
   for (double v = first_tick(p.y); v <= p.y.hi + 1e-9 * p.y.step; v += p.y.step) {
     const double py = p.pixel(0, v).second;
     if (o.grid) draw_line(img, p.left, py, p.right, py, 1.0, kGrid);
     draw_line(img, p.left - font / 3.0, py, p.left, py, line_w, kInk);
-    text.draw(img, static_cast<int>(p.left - 0.6 * font), static_cast<int>(py + font / 3.0), label_of(v, p.y.step),
+    text.draw(img, static_cast<int>(p.left - 0.6 * font), static_cast<int>(py + font / 3.0), tick_label(v, p.y.step),
               kInk, TextRenderer::Align::Right);
   }
   // Zero lines where they fall inside (stress paths cross tau = 0).

@@ -2,6 +2,8 @@
 // Round tick spacings and axis ranges (1, 2, 2.5 or 5 times a power of ten).
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace ovaldem::render {
 
@@ -13,6 +15,15 @@ inline double tick_step(double lo, double hi, int target) {
   for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
     if (m * mag >= raw * (1.0 - 1e-12)) return m * mag;
   return 10.0 * mag;
+}
+
+// A tick's number as figures print it: %g, 0 for a rounding residue near
+// zero, and a true minus sign (U+2212), not a hyphen, before negatives.
+inline std::string tick_label(double v, double step) {
+  if (std::abs(v) < 1e-9 * step) v = 0.0;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", std::abs(v));
+  return (v < 0.0 ? "\xe2\x88\x92" : "") + std::string(buf);
 }
 
 struct Axis {
