@@ -27,9 +27,13 @@ inline std::string tick_label(double v, double step) {
 }
 
 struct Axis {
-  double lo, hi, step;  // lo and hi are multiples of step covering the data
+  double lo, hi, step;  // covering the data; ticks at the multiples of step inside
 };
 
+// An axis that hugs the data: each end at the next multiple of the step
+// outward when that leaves at most half a step empty, else 4% of the span
+// beyond the data (so data ending at -5 on a step of 100 gets no empty
+// tick down to -100).
 inline Axis nice_axis(double lo, double hi, int target = 5) {
   if (!(hi > lo)) {
     const double pad = lo == 0.0 ? 1.0 : 0.1 * std::abs(lo);
@@ -37,7 +41,9 @@ inline Axis nice_axis(double lo, double hi, int target = 5) {
     hi += pad;
   }
   const double step = tick_step(lo, hi, target);
-  return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step, step};
+  const double pad = 0.04 * (hi - lo);
+  const double round_lo = std::floor(lo / step + 1e-9) * step, round_hi = std::ceil(hi / step - 1e-9) * step;
+  return {lo - round_lo <= 0.5 * step ? round_lo : lo - pad, round_hi - hi <= 0.5 * step ? round_hi : hi + pad, step};
 }
 
 }  // namespace ovaldem::render

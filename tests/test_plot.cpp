@@ -74,10 +74,14 @@ TEST(Plot, TicksAreRoundAndCoverTheData) {
     EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
                 std::abs(mantissa - 2.5) < 1e-9 || std::abs(mantissa - 5) < 1e-9)
         << a.step;
-    const double intervals = (a.hi - a.lo) / a.step;
-    EXPECT_NEAR(intervals, std::round(intervals), 1e-6);
-    EXPECT_LE(intervals, 12.5);
-    EXPECT_GE(intervals, 2.0);
+    // The axis hugs the data: no more than half a step, or 4% of the span,
+    // empty beyond either end; an end off the step's multiples only then.
+    const double slack = std::max(0.5 * a.step, 0.04 * (hi - lo)) * (1.0 + 1e-9);
+    EXPECT_LE(lo - a.lo, slack) << lo << " " << hi;
+    EXPECT_LE(a.hi - hi, slack) << lo << " " << hi;
+    const double ticks = std::floor(a.hi / a.step + 1e-9) - std::ceil(a.lo / a.step - 1e-9) + 1.0;
+    EXPECT_LE(ticks, 13.0);
+    EXPECT_GE(ticks, 2.0);
   }
 }
 
