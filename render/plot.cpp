@@ -148,10 +148,34 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
       draw_dot(img, ax, ay, r, colour);
     }
   }
+  // Marker labels: beside their dot, in the first of eight places (then
+  // farther out) that overlaps no label placed before and stays in the
+  // plot area; where none is free, the least crowded one.
   for (const Marker& m : markers) {
     const auto [mx, my] = p.pixel(m.x, m.y);
     draw_dot(img, mx, my, 2.2 * line_w, kInk);
-    text.draw(img, static_cast<int>(mx + 0.4 * font), static_cast<int>(my - 0.4 * font), m.label, kInk);
+    if (!std::isfinite(mx + my)) continue;
+    const double w = text.measure(m.label), h = 0.8 * font, gap = 0.4 * font;
+    LabelBox best{};
+    int best_hits = -1;
+    for (int ring = 1; ring <= 3 && best_hits != 0; ++ring)
+      for (const auto& [dx, dy] : {std::pair{1, -1}, std::pair{1, 1}, std::pair{-1, -1}, std::pair{-1, 1}, std::pair{1, 0},
+                                   std::pair{-1, 0}, std::pair{0, -1}, std::pair{0, 1}}) {
+        const double d = gap + (ring - 1) * 0.9 * font;
+        const double cx = mx + dx * (d + 0.5 * w) , cy = my + dy * (d + 0.5 * h);
+        const LabelBox b{cx - 0.5 * w, cy - 0.5 * h, cx + 0.5 * w, cy + 0.5 * h};
+        if (b.x0 < p.left || b.x1 > p.right || b.y0 < p.top || b.y1 > p.bottom) continue;
+        int hits = 0;
+        for (const LabelBox& other : p.marker_labels) hits += b.overlaps(other);
+        if (best_hits < 0 || hits < best_hits) {
+          best = b;
+          best_hits = hits;
+        }
+        if (hits == 0) break;
+      }
+    if (best_hits < 0) best = {mx + gap, my - gap - h, mx + gap + w, my - gap};  // no room inside at all
+    p.marker_labels.push_back(best);
+    text.draw(img, static_cast<int>(std::lround(best.x0)), static_cast<int>(std::lround(best.y1)), m.label, kInk);
   }
   if (o.current) {
     const auto [cx, cy] = p.pixel(o.current->first, o.current->second);

@@ -45,10 +45,17 @@ struct PlotOptions {
   bool log_x = false;
 };
 
+// A label's box on the image [px]: x0 <= x < x1, y0 <= y < y1.
+struct LabelBox {
+  double x0, y0, x1, y1;
+  bool overlaps(const LabelBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
 struct Plot {
   Image image;
   Axis x, y;
   double left, right, top, bottom;  // plot area [px], rows top-down
+  std::vector<LabelBox> marker_labels;  // where the markers' labels went, in their order
   // Data coordinates to pixel coordinates (x right, y down).
   std::pair<double, double> pixel(double xv, double yv) const {
     return {left + (xv - x.lo) / (x.hi - x.lo) * (right - left),

@@ -97,6 +97,30 @@ std::string error_reading(const std::string& text) {
   return "";
 }
 
+// Issue 17: annotations never overlap each other or leave the plot, even
+// for markers piled on one point (the cyclic peaks of a liquefied run all
+// sit at the origin of its stress path) or at its corner.
+TEST(Plot, MarkerLabelsNeitherOverlapNorLeaveThePlot) {
+  render::PlotOptions o;
+  render::Series line;
+  line.x = {0.0, 100.0};
+  line.y = {-50.0, 75.0};
+  for (int k = 0; k < 6; ++k) o.markers.push_back({0.5 * k, 0.2 * k, std::string(1, static_cast<char>('A' + k))});
+  o.markers.push_back({100.0, 75.0, "F"});  // the top right corner
+  o.markers.push_back({100.0, 75.0, "G"});
+  const Plot p = render::draw_plot({line}, o);
+  ASSERT_EQ(p.marker_labels.size(), o.markers.size());
+  for (std::size_t a = 0; a < p.marker_labels.size(); ++a) {
+    const render::LabelBox& b = p.marker_labels[a];
+    EXPECT_GE(b.x0, p.left) << o.markers[a].label;
+    EXPECT_LE(b.x1, p.right) << o.markers[a].label;
+    EXPECT_GE(b.y0, p.top) << o.markers[a].label;
+    EXPECT_LE(b.y1, p.bottom) << o.markers[a].label;
+    for (std::size_t c = a + 1; c < p.marker_labels.size(); ++c)
+      EXPECT_FALSE(b.overlaps(p.marker_labels[c])) << o.markers[a].label << " and " << o.markers[c].label;
+  }
+}
+
 TEST(Plot, MalformedSeriesAreNamed) {
   EXPECT_NE(error_reading("gamma,sigma_v_top_Pa\n0.1,5\n").find("no column 'tau_Pa'"), std::string::npos);
   EXPECT_NE(error_reading("gamma,tau_Pa\n0.1,5\n0.2\n").find("ovaldem_series.csv:3: 1 fields"), std::string::npos);
