@@ -94,7 +94,13 @@ async function openPage(base, address = base) {
     return out;
   };
   const matches = async (info, name, state = path.join(statesDir, states[info.index]), title = null) => {
-    const r = await compare(await renderLike(info, name, state, title));
+    // The page may have asked for a new size (a layout change) whose frame
+    // is still on its way: compare once the shown frame is the one asked for.
+    let r = await compare(await renderLike(info, name, state, title));
+    for (let k = 0; k < 25 && !r.sameSize; ++k) {
+      await new Promise((done) => setTimeout(done, 200));
+      r = await compare(await renderLike(info, name, state, title));
+    }
     check(r.sameSize && r.differ === 0, `${name}: the shown image equals ovaldem render's (${JSON.stringify(r)})`);
   };
 
