@@ -155,6 +155,9 @@ struct PlotCommandOptions {
   std::vector<std::string> y;
   bool swap = false;   // the values on the horizontal axis, the parameter up (CSR against N_L)
   bool log_x = false;  // a logarithmic horizontal axis
+  // Rows done without a value (a run that did not liquefy) drawn at this
+  // column's value instead, as run-outs (e.g. max_cycles).
+  std::string runout;
 };
 // Stress-strain or stress-path figure of one or more series.csv files, or
 // (with x) a study's results from its sweep.csv.

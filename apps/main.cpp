@@ -169,6 +169,9 @@ int main(int argc, char** argv) {
   plot_cmd->add_flag("--swap", plot.swap, "sweep.csv: the values across, the --x parameter up (e.g. CSR against N_L)")
       ->needs(x_opt);
   plot_cmd->add_flag("--log-x", plot.log_x, "sweep.csv: a logarithmic horizontal axis")->needs(x_opt);
+  plot_cmd->add_option("--runout", plot.runout,
+                       "sweep.csv: rows without a value drawn at this column's (e.g. max_cycles: not liquefied)")
+      ->needs(x_opt);
 
   ovaldem::app::PaperOptions paper;
   CLI::App* paper_cmd = app.add_subcommand("paper", "All six cases of the paper -> figures, movies, comparison table");

@@ -85,7 +85,7 @@ int plot_sweep(const PlotCommandOptions& o) {
   const std::size_t xi = t.index(o.x, path), state = t.index("state", path);
   const std::size_t byi = o.by.empty() ? 0 : t.index(o.by, path);
   std::vector<render::Series> series;
-  std::size_t rows_used = 0;
+  std::size_t rows_used = 0, curves_drawn = 0;
   for (const std::string& column : o.y) {
     const std::size_t yi = t.index(column, path);
     std::vector<std::string> groups;  // values of `by`, in order of appearance
@@ -94,17 +94,28 @@ int plot_sweep(const PlotCommandOptions& o) {
         groups.push_back(o.by.empty() ? "" : r[byi]);
     for (const std::string& g : groups) {
       std::map<double, std::vector<double>> at;  // x -> the rows' values
+      render::Series runouts;                      // rows without a value, at the run-out column's
+      double runout_value = 0.0;
       for (std::size_t k = 0; k < t.rows.size(); ++k) {
         const auto& r = t.rows[k];
         if (r[state] != "done" || (!o.by.empty() && r[byi] != g)) continue;
         bool okx = false, oky = false;
         const double x = number_in(r[xi], okx), y = number_in(r[yi], oky);
         if (!okx) throw std::runtime_error(path + ":" + std::to_string(k + 2) + ": " + o.x + " '" + r[xi] + "' is not a number");
-        if (!oky) continue;  // not measured for this point
+        if (!oky) {  // not reached, or not measured for this point
+          bool okr = false;
+          if (!o.runout.empty()) runout_value = number_in(r[t.index(o.runout, path)], okr);
+          if (okr) {
+            (o.swap ? runouts.x : runouts.y).push_back(runout_value);
+            (o.swap ? runouts.y : runouts.x).push_back(x);
+            ++rows_used;
+          }
+          continue;
+        }
         at[x].push_back(y);
         ++rows_used;
       }
-      if (at.empty()) continue;
+      if (at.empty() && runouts.x.empty()) continue;
       render::Series mean, each;
       std::size_t n_max = 0, n_min = SIZE_MAX;
       for (const auto& [x, ys] : at) {
@@ -132,23 +143,37 @@ int plot_sweep(const PlotCommandOptions& o) {
       each.line = false;
       each.dot = 1.4;
       each.faint = true;
-      mean.colour = each.colour = static_cast<int>(series.size() / 2);  // a curve and its samples alike
-      series.push_back(std::move(each));  // behind the mean
-      series.push_back(std::move(mean));
+      const int colour = static_cast<int>(curves_drawn++);
+      mean.colour = each.colour = colour;  // a curve and its samples alike
+      if (!at.empty()) {
+        series.push_back(std::move(each));  // behind the mean
+        series.push_back(std::move(mean));
+      }
+      if (!runouts.x.empty()) {
+        char limit[32];
+        std::snprintf(limit, sizeof limit, "%g", runout_value);
+        runouts.label = (by.empty() ? std::string("") : by + ": ") + "none within " + limit + " (" + o.runout + ")";
+        runouts.line = false;
+        runouts.dot = 2.4;
+        runouts.colour = colour;
+        series.push_back(std::move(runouts));
+      }
     }
   }
   if (series.empty()) throw std::runtime_error(path + ": no point that is done has these values");
-  // Curves side by side by a hair, so that their bars at one x stay apart.
-  const std::size_t curves = series.size() / 2;
-  if (curves > 1 && !o.swap) {
-    double lo = series[0].x.front(), hi = lo;
+  // Curves side by side by a hair along the parameter, so that their bars
+  // (and run-outs) at one value stay apart.
+  const std::size_t curves = curves_drawn;
+  if (curves > 1) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const render::Series& sr : series)
-      for (double x : sr.x) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
+      for (double v : o.swap ? sr.y : sr.x) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
       }
-    for (std::size_t k = 0; k < series.size(); ++k)
-      for (double& x : series[k].x) x += 0.008 * (hi - lo) * (static_cast<double>(k / 2) - 0.5 * (curves - 1));
+    for (render::Series& sr : series)
+      for (double& v : o.swap ? sr.y : sr.x)
+        v += 0.008 * (hi - lo) * (static_cast<double>(sr.colour) - 0.5 * (curves - 1));
   }
   render::PlotOptions p;
   p.width = o.width;
@@ -173,7 +198,7 @@ int plot_sweep(const PlotCommandOptions& o) {
   render::write_png(o.out, plot.image, {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "sweep"},
                                         {"Source", path}});
   std::printf("wrote %s (%d x %d px, %zu curves from %zu rows)\n", o.out.c_str(), plot.image.width,
-              plot.image.height, series.size() / 2, rows_used);
+              plot.image.height, curves_drawn, rows_used);
   return 0;
 }
 

@@ -79,6 +79,7 @@ const std::vector<SweepColumn>& sweep_columns() {
       {"band_centre_mm", "shear-zone centre above the bottom plate [mm]", true},
       {"n_liquefaction_sigma", "cycles to liquefaction N_L, sigma_v down to 5% [cycles]", true},
       {"n_liquefaction_strain", "cycles to liquefaction N_L, 7.5% double amplitude [cycles]", true},
+      {"max_cycles", "the most cycles of the run", false},
       {"cycles", "", false},
       {"prepare_wall_s", "wall time of the preparation [s]", false},
       {"shear_wall_s", "wall time of the shear [s]", false},

@@ -219,7 +219,7 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
       if (series[k].label.empty()) continue;
       const double lx = best_x + font;
       const Rgb colour = series_colour(series[k].colour >= 0 ? static_cast<std::size_t>(series[k].colour) : k);
-      draw_line(img, lx, row - font / 3.0, lx + 2.0 * font, row - font / 3.0, 2.0 * line_w, colour);
+      if (series[k].line) draw_line(img, lx, row - font / 3.0, lx + 2.0 * font, row - font / 3.0, 2.0 * line_w, colour);
       if (series[k].dot > 0.0) draw_dot(img, lx + font, row - font / 3.0, series[k].dot * line_w, colour);
       text.draw(img, static_cast<int>(lx + 2.6 * font), row, series[k].label, kInk);
       row += static_cast<int>(1.4 * font);
