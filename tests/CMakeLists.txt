@@ -177,7 +177,9 @@ if(have_browser AND NOT OVALDEM_BROWSER_TEST STREQUAL "OFF")
            COMMAND ${OVALDEM_NODE} view.test.mjs $<TARGET_FILE:ovaldem> ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states
                    ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/browser-view
            WORKING_DIRECTORY ${browser_dir})
-  set_tests_properties(browser.view PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300
+  # Alone: on a loaded 2-core machine chromium's layout and the frames'
+  # arrival raced (a frame compared while its resized successor was on the way).
+  set_tests_properties(browser.view PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300 RUN_SERIAL TRUE
                        PASS_REGULAR_EXPRESSION "all checks passed" FAIL_REGULAR_EXPRESSION "FAIL")
 else()
   message(STATUS "browser test of ovaldem view: not run (OVALDEM_BROWSER_TEST=${OVALDEM_BROWSER_TEST}, "
