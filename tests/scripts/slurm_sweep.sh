@@ -8,6 +8,9 @@
 set -euo pipefail
 ovaldem=$1 study=$2 work=$3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# Daemons a killed earlier run left (no trap ran) are stopped by their pid
+# files before the folder that holds them goes.
+[ -d "$work/cluster" ] && bash "$here/slurm_cluster.sh" stop "$work/cluster"
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 trap 'bash "$here/slurm_cluster.sh" stop "$work/cluster"' EXIT
 SLURM_CONF=$(bash "$here/slurm_cluster.sh" start "$work/cluster")
