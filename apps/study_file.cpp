@@ -133,10 +133,9 @@ Study load_study(const std::string& path) {
   all << file.rdbuf();
   Study study;
   study.path = path;
-  study.text = all.str();
   toml::table root;
   try {
-    root = toml::parse(study.text, path);
+    root = toml::parse(all.str(), path);
   } catch (const toml::parse_error& e) {
     throw std::runtime_error(path + ":" + std::to_string(e.source().begin.line) + ": " +
                              std::string(e.description()));

@@ -30,7 +30,6 @@ struct StudyPoint {
 
 struct Study {
   std::string name, description, path;
-  std::string text;  // the study file, as read
   std::string base;  // as written: a compiled-in case's name or a path
   std::vector<std::string> axes;  // the case keys varied, in the file's order
   int threads_per_run = 1;
