@@ -15,6 +15,7 @@ add_library(ovaldem_solver
   specimen.cpp
   shear_test.cpp
   state_io.cpp
+  contact_network.cpp
   snapshot.cpp
   snapshot_sink.cpp
   shear_zone.cpp

@@ -14,6 +14,10 @@ void PairForces::resize(std::size_t pairs) {
   torque.resize(2 * pairs);
 }
 
+void PairGeometry::resize(std::size_t pairs) {
+  for (std::vector<double>* v : {&overlap, &nx, &ny, &ax, &ay, &bx, &by}) v->resize(pairs);
+}
+
 namespace {
 
 using Index = std::int32_t;
@@ -236,6 +240,18 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
       }
   }
 
+  if (PairGeometry* g = job.geometry) {
+    for (std::size_t m = 0; m < n; ++m) {
+      const std::size_t k = begin + m;
+      g->overlap[k] = s.touch[m] > 0.0 ? s.overlap[m] : 0.0;
+      g->nx[k] = s.nx[m];
+      g->ny[k] = s.ny[m];
+      g->ax[k] = s.ax[m];
+      g->ay[k] = s.ay[m];
+      g->bx[k] = s.bx[m];
+      g->by[k] = s.by[m];
+    }
+  }
   if (!job.stress) return;
   double sxx = 0.0, syy = 0.0, sxy = 0.0, syx = 0.0;  // sum of F (x) branch
   for (std::size_t m = 0; m < n; ++m) {

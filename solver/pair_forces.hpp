@@ -40,6 +40,15 @@ struct PairForces {
   void resize(std::size_t pairs);
 };
 
+// The geometry of every pair at the last force evaluation, by pair index,
+// kept only when asked for (World::request_contacts): the overlap (0:
+// apart), the common normal from the first body to the second and the
+// contact point minus each centre.
+struct PairGeometry {
+  std::vector<double> overlap, nx, ny, ax, ay, bx, by;
+  void resize(std::size_t pairs);
+};
+
 // What a block reports: the first of its pairs whose overlap passed the
 // blow-up limit, and its share of the Love-Weber sums.
 struct PairBlockResult {
@@ -69,6 +78,7 @@ struct PairForceJob {
   double overlap_limit;  // [m]
   bool disks_only;       // every element a disk: the closed form only
   bool stress;           // accumulate F (x) branch over pairs with a free element
+  PairGeometry* geometry = nullptr;  // where to keep each pair's geometry, if anywhere
 };
 
 // Pairs [begin, end) with end - begin <= kPairBlock.

@@ -50,6 +50,7 @@ Snapshot make_snapshot(const World& world, const ShearState* reference, const st
       s.rotation.push_back(0.0);
     }
   }
+  s.network = contact_network(world);
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/contact_network.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/world.hpp"
 
@@ -27,6 +28,9 @@ struct Snapshot {
   std::vector<int> coordination;
   std::vector<std::uint8_t> layer;
   bool has_reference = false;
+  // The contacts, forces and element stresses at these positions; empty for
+  // a snapshot made without a world (tests' synthetic cells).
+  ContactNetwork network;
 
   std::size_t size() const { return x.size(); }
 };

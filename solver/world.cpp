@@ -119,6 +119,7 @@ void World::step() {
     stress_ = {-s[0] / volume, -s[1] / volume, -0.5 * (s[2] + s[3]) / volume};
     stress_requested_ = false;
   }
+  contacts_requested_ = false;
   if (bottom_.active) drive_plate(bottom_, -1);
   if (top_.active) drive_plate(top_, +1);
   time_ += params_.dt;
@@ -144,8 +145,9 @@ void World::pair_phase() {
   const std::size_t m = pairs.size();
   pair_forces_.resize(m);
   pair_blocks_.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
+  if (contacts_requested_) pair_geometry_.resize(m);
   const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, overlap_limit_, disks_only_,
-                         stress_requested_};
+                         stress_requested_, contacts_requested_ ? &pair_geometry_ : nullptr};
   pool_->for_blocks(static_cast<int>(pair_blocks_.size()), [&](int b, int thread) {
     const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
     pair_forces_block(job, begin, std::min(m, begin + kPairBlock),
@@ -166,6 +168,7 @@ void World::pair_phase() {
 
 void World::element_phase() {
   const std::size_t n = p_.size();
+  if (contacts_requested_) plate_contacts_.assign(2 * n, PlateContact{});
   element_blocks_.resize(static_cast<std::size_t>(blocks_of(n, kElementBlock)));
   pool_->for_blocks(static_cast<int>(element_blocks_.size()), [&](int b, int thread) {
     const std::size_t begin = static_cast<std::size_t>(b) * kElementBlock;
@@ -293,6 +296,7 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
   torque += g.ax * F.y - g.ay * F.x;
   r.plate_fx[s] -= F.x;
   r.plate_fy[s] -= F.y;
+  if (contacts_requested_) plate_contacts_[2 * i + static_cast<std::size_t>(s)] = {true, F.x, F.y, g.ax, g.ay, g.overlap};
   if (stress_requested_ && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
     r.stress[0] += F.x * g.ax;
     r.stress[1] += F.y * g.ay;

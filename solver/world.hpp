@@ -121,6 +121,22 @@ class World {
   const Stress& stress() const { return stress_; }
   double stress_height() const;
 
+  // Keep the geometry of every contact of the next step, pairs and plates
+  // (what contact_network.hpp reads); off, the step keeps none.
+  struct PlateContact {
+    bool touching = false;
+    double fx = 0.0, fy = 0.0;  // force on the element [N]
+    double ax = 0.0, ay = 0.0;  // contact point minus the element's centre [m]
+    double overlap = 0.0;       // [m]
+  };
+  void request_contacts() { contacts_requested_ = true; }
+  // Valid after a step that was asked to keep them: per pair (the
+  // neighbour list's order) its geometry and forces, per element slot its
+  // contacts with the bottom (2 i) and the top plate (2 i + 1).
+  const PairGeometry& pair_geometry() const { return pair_geometry_; }
+  const PairForces& pair_forces() const { return pair_forces_; }
+  const std::vector<PlateContact>& plate_contacts() const { return plate_contacts_; }
+
  private:
   friend class StateCodec;  // state_io.cpp: reads and writes every member
   // What a block of elements adds up, per plate (0 bottom, 1 top).
@@ -156,6 +172,9 @@ class World {
   double time_ = 0.0;
   long steps_ = 0;
   bool stress_requested_ = false;
+  bool contacts_requested_ = false;
+  PairGeometry pair_geometry_;
+  std::vector<PlateContact> plate_contacts_;
   double damping_ = 0.0;
   std::array<double, 4> stress_sum_{};  // xx, yy, xy, yx sums of f (x) l
   Stress stress_;

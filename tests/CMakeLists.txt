@@ -20,6 +20,7 @@ ovaldem_test(test_shear)
 ovaldem_test(test_stress_control)
 ovaldem_test(test_density_target)
 ovaldem_test(test_threads)
+ovaldem_test(test_contact_network)
 
 if(OVALDEM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

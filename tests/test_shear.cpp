@@ -9,7 +9,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
+#include "solver/contact_network.hpp"
 #include "solver/measures.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
@@ -111,6 +113,91 @@ TEST_F(Shear, LoveWeberStressMatchesTheMeanPlateStress) {
               bottom, plates, world.stress().yy, world.stress().xx);
   EXPECT_NEAR(world.stress().yy, plates, 0.02 * plates);
   EXPECT_GT(bottom, top);  // self-weight
+}
+
+// The element stresses of the network, weighted by their areas, add up to
+// the solver's own Love-Weber stress of the specimen (World::stress, a sum
+// over the contacts' branch vectors): between bare plates every contact
+// counts in both. And each element's net contact force is the one the
+// solver's next step puts on it.
+TEST_F(Shear, ElementStressesSumToTheSpecimenStress) {
+  const World& world = specimen_->world;
+  const ContactNetwork net = contact_network(world);
+  const double w = world.params().width;
+  double xx = 0.0, yy = 0.0, xy = 0.0;
+  const Particles& p = world.particles();
+  for (std::size_t s = 0; s < p.size(); ++s) {
+    const Stress2& e = net.stress[static_cast<std::size_t>(p.id[s])];
+    const double area = std::numbers::pi * p.semi_major[s] * p.semi_minor[s];
+    xx += area * e.xx;
+    yy += area * e.yy;
+    xy += area * e.xy;
+  }
+  const double cell = w * world.stress_height();  // V / t
+  const double scale = std::abs(net.specimen.xx) + std::abs(net.specimen.yy);
+  std::printf("Love-Weber over the cell: xx %.3f yy %.3f xy %.4f Pa; from the elements: %.3f %.3f %.4f Pa\n",
+              net.specimen.xx, net.specimen.yy, net.specimen.xy, xx / cell, yy / cell, xy / cell);
+  ASSERT_GT(scale, 0.5 * small_specimen(0.0).sigma_v0);
+  EXPECT_NEAR(xx / cell, net.specimen.xx, 1e-9 * scale);
+  EXPECT_NEAR(yy / cell, net.specimen.yy, 1e-9 * scale);
+  EXPECT_NEAR(xy / cell, net.specimen.xy, 1e-9 * scale);
+
+  World next = world;
+  next.step();
+  const Particles& q = std::as_const(next).particles();
+  double largest = 0.0;
+  for (std::size_t s = 0; s < q.size(); ++s) largest = std::max(largest, std::abs(q.fy[s]));
+  for (std::size_t s = 0; s < q.size(); ++s) {
+    const auto id = static_cast<std::size_t>(q.id[s]);
+    EXPECT_NEAR(net.fx[id], q.fx[s], 1e-12 * largest) << "element " << id;
+    EXPECT_NEAR(net.fy[id], q.fy[s], 1e-12 * largest) << "element " << id;
+  }
+}
+
+// In a sheared specimen (glued boundary layers, periodic contacts) the
+// element stresses summed over every element equal the sum over the
+// network's contacts of f (x) (j's image - i) and, for plates, f (x) arm:
+// the contacts' points and images agree with the elements' stresses.
+TEST_F(Shear, ElementStressesSumToTheContactsBranchSum) {
+  World world = specimen_->world;
+  ShearParams params;
+  params.final_strain = 0.02;
+  ShearTest test(world, params);
+  while (!test.done()) test.step();
+  const ContactNetwork net = contact_network(world);
+  const Particles& p = std::as_const(world).particles();
+  std::vector<double> cx(p.size()), cy(p.size());
+  const double w = world.params().width;
+  for (std::size_t s = 0; s < p.size(); ++s) {
+    cx[static_cast<std::size_t>(p.id[s])] = p.x[s] - w * std::floor(p.x[s] / w);
+    cy[static_cast<std::size_t>(p.id[s])] = p.y[s];
+  }
+  double branch[3] = {0, 0, 0}, elements[3] = {0, 0, 0};
+  int periodic = 0;
+  for (const Contact& c : net.contacts) {
+    const auto i = static_cast<std::size_t>(c.i);
+    const double lx = c.j < 0 ? c.x - cx[i] : c.jx - cx[i], ly = c.j < 0 ? c.y - cy[i] : c.jy - cy[i];
+    branch[0] += c.fx * lx;
+    branch[1] += c.fy * ly;
+    branch[2] += 0.5 * (c.fx * ly + c.fy * lx);
+    if (c.shift != 0.0) {
+      ++periodic;
+      const auto j = static_cast<std::size_t>(c.j);
+      EXPECT_NEAR(c.jx - c.shift, cx[j], 1e-12) << "contact " << c.i << "-" << c.j;
+    }
+  }
+  for (std::size_t s = 0; s < p.size(); ++s) {
+    const Stress2& e = net.stress[static_cast<std::size_t>(p.id[s])];
+    const double vol = std::numbers::pi * p.semi_major[s] * p.semi_minor[s] * world.params().thickness;
+    elements[0] -= vol * e.xx;
+    elements[1] -= vol * e.yy;
+    elements[2] -= vol * e.xy;
+  }
+  std::printf("%zu contacts, %d periodic; sum f (x) l: %.6g %.6g %.6g N m\n", net.contacts.size(), periodic,
+              branch[0], branch[1], branch[2]);
+  EXPECT_GT(periodic, 0);
+  const double scale = std::abs(branch[0]) + std::abs(branch[1]);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(elements[k], branch[k], 1e-9 * scale) << "component " << k;
 }
 
 TEST_F(Shear, StrainGoesIntoTheSpecimen) {
