@@ -18,9 +18,10 @@ packages=(build-essential cmake pkg-config libeigen3-dev libcli11-dev libtomlplu
 action="${1:-build}"
 [ $# -gt 0 ] && shift
 # The browser test of `ovaldem view`: Debian's chromium, driven from Node;
-# the sweep's Slurm test: a one-node cluster (slurm-wlm, munge).
+# the sweep's Slurm test: a one-node cluster (slurm-wlm, munge); the
+# exports' readers: VTK's (python3-vtk9) and LAMMPS's.
 if [ "$action" = test ]; then
-  packages+=(chromium slurm-wlm munge)
+  packages+=(chromium slurm-wlm munge python3-vtk9 lammps)
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
 missing=()

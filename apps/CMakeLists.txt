@@ -41,6 +41,13 @@ add_library(ovaldem_commands
   render_command.cpp
   movie_command.cpp
   band_command.cpp
+  export_command.cpp
+  export/fields.cpp
+  export/formats.cpp
+  export/vtk_writer.cpp
+  export/lammps_dump.cpp
+  export/csv_tables.cpp
+  export/export_sink.cpp
   plot_command.cpp
   series_csv.cpp
   paper_command.cpp

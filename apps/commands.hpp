@@ -35,7 +35,7 @@ int machine_cores();
 // shear-band movie, the final frame as a PNG, the CSV and the summary.
 int run_demo(const DemoOptions& options);
 
-// Frames streamed from the shear: a movie and/or a PNG sequence.
+// What is streamed from the shear: a movie and/or a PNG sequence, and exports.
 struct MovieRequest {
   std::string movie, frames_dir;
   double every_strain = 0.002;  // strain path between frames (0: use every_steps)
@@ -44,6 +44,9 @@ struct MovieRequest {
   int width = 1280, fps = 30, crf = 20;
   bool stress_panel = false;  // tau-gamma curve beside the particles
   bool wanted() const { return !movie.empty() || !frames_dir.empty(); }
+  // And states exported as they go (apps/export/formats.hpp), at their own cadence.
+  std::string export_dir, export_format = "vtk";
+  double export_every_strain = 0.01;
 };
 
 // Prepare the case's specimen (free fall, settling, compression) into a state file.
@@ -106,6 +109,13 @@ struct MovieCommandOptions {
 };
 // Saved states (sorted by name) to a movie and/or PNG frames.
 int run_movie(const MovieCommandOptions& options);
+
+struct ExportOptions {
+  std::string input;   // a state file or a directory of them
+  std::string format = "vtk", out;
+};
+// States to ParaView, OVITO or pandas files (apps/export/formats.hpp).
+int run_export(const ExportOptions& options);
 
 struct BandOptions {
   std::string input, definition = "all", colormap, range, plot;

@@ -9,6 +9,8 @@
 
 #include "apps/commands.hpp"
 #include "apps/interrupt.hpp"
+#include "apps/export/formats.hpp"
+#include "render/figure.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"ovaldem " OVALDEM_VERSION
@@ -54,6 +56,11 @@ int main(int argc, char** argv) {
                     "continue a killed run in the output directory from its newest complete state "
                     "(a complete run is left as it is)");
 
+  const std::vector<std::string> quantities = ovaldem::render::quantity_keys();
+  std::string quantity_help = "colour by: ";
+  for (const std::string& q : quantities) quantity_help += (q == quantities.front() ? "" : ", ") + q;
+  std::vector<std::string> formats;
+  for (const auto& f : ovaldem::exports::export_formats()) formats.emplace_back(f.key);
   ovaldem::app::MovieRequest movie;
   for (CLI::App* cmd : {shear_cmd, run_cmd}) {
     cmd->add_option("--movie", movie.movie, "write a movie of the shear (H.264 MP4)");
@@ -65,8 +72,8 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->excludes(strain)
         ->each([&movie](const std::string&) { movie.every_strain = 0.0; });
-    cmd->add_option("--color-by", movie.color_by, "ux, uy, u, rotation, speed or coordination")
-        ->check(CLI::IsMember({"ux", "uy", "u", "rotation", "speed", "coordination"}))
+    cmd->add_option("--color-by", movie.color_by, quantity_help)
+        ->check(CLI::IsMember(quantities))
         ->capture_default_str();
     cmd->add_option("--colormap", movie.colormap, "viridis, coolwarm or grey (default: viridis; coolwarm for cyclic)")
         ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}));
@@ -74,6 +81,13 @@ int main(int argc, char** argv) {
     cmd->add_option("--fps", movie.fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
     cmd->add_option("--crf", movie.crf, "H.264 quality (lower is better)")->check(CLI::Range(0, 51))->capture_default_str();
     cmd->add_flag("--stress-panel", movie.stress_panel, "the tau-gamma curve beside the particles in each frame");
+    cmd->add_option("--export", movie.export_dir, "export states into DIR as the shear goes (see `ovaldem export`)");
+    cmd->add_option("--export-format", movie.export_format, "vtk, dump or csv")
+        ->check(CLI::IsMember(formats))
+        ->capture_default_str();
+    cmd->add_option("--export-every-strain", movie.export_every_strain, "strain between exported states")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
   }
 
   ovaldem::app::RenderOptions render;
@@ -82,8 +96,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   render_cmd->add_option("-o,--out", render.out, "PNG to write")->required();
-  render_cmd->add_option("--color-by", render.color_by, "ux, uy, u, rotation, speed or coordination")
-      ->check(CLI::IsMember({"ux", "uy", "u", "rotation", "speed", "coordination"}))
+  render_cmd->add_option("--color-by", render.color_by, quantity_help)
+      ->check(CLI::IsMember(quantities))
       ->capture_default_str();
   render_cmd->add_option("--colormap", render.colormap, "viridis, coolwarm (diverging) or grey")
       ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}))
@@ -110,8 +124,8 @@ int main(int argc, char** argv) {
   movie_cmd->add_option("states", remake.states_dir, "directory of state files")->required()->check(CLI::ExistingDirectory);
   movie_cmd->add_option("-o,--out", remake.out, "MP4 to write");
   movie_cmd->add_option("--frames", remake.frames_dir, "also write the frames as PNGs into DIR");
-  movie_cmd->add_option("--color-by", remake.color_by, "ux, uy, u, rotation, speed or coordination")
-      ->check(CLI::IsMember({"ux", "uy", "u", "rotation", "speed", "coordination"}))
+  movie_cmd->add_option("--color-by", remake.color_by, quantity_help)
+      ->check(CLI::IsMember(quantities))
       ->capture_default_str();
   movie_cmd->add_option("--colormap", remake.colormap, "viridis, coolwarm or grey")
       ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}))
@@ -125,6 +139,12 @@ int main(int argc, char** argv) {
   movie_cmd->add_flag("--stress-panel", remake.stress_panel, "the tau-gamma curve beside the particles");
 
   ovaldem::app::BandOptions band;
+  ovaldem::app::ExportOptions exporting;
+  CLI::App* export_cmd = app.add_subcommand("export", "Write states as VTK (ParaView), LAMMPS dump (OVITO) or CSV files");
+  export_cmd->add_option("input", exporting.input, "state file, or a directory of them (e.g. out/CASE/states)")->required();
+  export_cmd->add_option("--format", exporting.format, "vtk, dump or csv")->check(CLI::IsMember(formats))->capture_default_str();
+  export_cmd->add_option("-o,--out", exporting.out, "directory to write into (created)")->required();
+
   CLI::App* band_cmd = app.add_subcommand("band", "Shear-zone width of a state or of a frame coloured by ux");
   band_cmd->add_option("input", band.input, "state file or PNG frame")->required()->check(CLI::ExistingFile);
   band_cmd->add_option("--definition", band.definition, "fwhm, 10-90, erf or all")
@@ -220,7 +240,14 @@ int main(int argc, char** argv) {
   view_cmd->add_flag("--paused", view.paused, "a live case waits for Run on the page");
   add_threads(view_cmd, view.threads);
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line that names the option, as every other error ("ovaldem: error: ...").
+    std::fprintf(stderr, "ovaldem: error: %s (see --help)\n", e.what());
+    return e.get_exit_code();
+  }
   if (movie_cmd->parsed() && remake.out.empty() && remake.frames_dir.empty()) {
     std::fprintf(stderr, "ovaldem: error: movie: give --out FILE.mp4 and/or --frames DIR\n");
     return 1;
@@ -235,6 +262,7 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) return ovaldem::app::run_render(render);
     if (movie_cmd->parsed()) return ovaldem::app::run_movie(remake);
     if (band_cmd->parsed()) return ovaldem::app::run_band(band);
+    if (export_cmd->parsed()) return ovaldem::app::run_export(exporting);
     if (plot_cmd->parsed()) return ovaldem::app::run_plot(plot);
     if (paper_cmd->parsed()) return ovaldem::app::run_paper(paper);
     if (view_cmd->parsed()) return ovaldem::app::run_view(view);

@@ -40,8 +40,7 @@ int run_render(const RenderOptions& o) {
   const SavedState saved = load_state(o.state);
   const std::string title = o.title.empty() ? std::filesystem::path(o.state).stem().string() : o.title;
   const Snapshot snap = make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr, title);
-  if (!snap.has_reference && fig.quantity != render::Quantity::Speed &&
-      fig.quantity != render::Quantity::Coordination)
+  if (!snap.has_reference && render::info(fig.quantity).reference)
     std::fprintf(stderr, "ovaldem: note: %s has no shear reference; displacements and rotations are zero\n",
                  o.state.c_str());
   render::GlContext gl;

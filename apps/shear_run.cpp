@@ -20,6 +20,7 @@
 #include "apps/progress.hpp"
 #include "apps/run_directory.hpp"
 #include "apps/series_csv.hpp"
+#include "apps/export/export_sink.hpp"
 #include "render/movie_sink.hpp"
 #include "render/ticks.hpp"
 #include "solver/shear_zone.hpp"
@@ -308,6 +309,15 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
       std::printf("  movie: %d frames before the resume point re-made from %s/states, then every %s\n", n,
                   dir.string().c_str(), movie.every_strain > 0.0 ? "--every-strain" : "--every steps");
   }
+  std::unique_ptr<SnapshotSink> exports;
+  long export_steps = 0;
+  if (!movie.export_dir.empty()) {
+    exports = std::make_unique<AsyncSink>(
+        std::make_unique<exports::ExportSink>(movie.export_dir, exports::export_format(movie.export_format),
+                                              k_start > 0 ? world.step_count() : -1),
+        4);
+    export_steps = std::max(1L, std::lround(movie.export_every_strain / (c.shear.strain_rate * c.world.dt)));
+  }
   const long frame_steps = movie.every_strain > 0.0
                                ? std::max(1L, std::lround(movie.every_strain / (c.shear.strain_rate * c.world.dt)))
                                : std::max(1L, movie.every_steps);
@@ -358,6 +368,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
       }
       const bool measure = k % sample_every == 0;
       if (frames && k % frame_steps == 0) frames->consume(make_snapshot(world, &test.state(), c.name));
+      if (exports && k % export_steps == 0) exports->consume(make_snapshot(world, &test.state(), c.name));
       if (watcher.shear && k % watcher.shear_every == 0) watcher.shear(world, test);
       test.step(measure);
       ++k;
@@ -388,10 +399,15 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
     const std::size_t colon = what.find(": ");
     throw NumericalBlowup(colon == std::string::npos ? where + what : what.insert(colon + 2, where));
   }
-  if (frames) frames->consume(make_snapshot(world, &test.state(), c.name));  // the last state
+  if (frames || exports) {  // the last state
+    const Snapshot last = make_snapshot(world, &test.state(), c.name);
+    if (frames) frames->consume(last);
+    if (exports) exports->consume(last);
+  }
   if (watcher.shear) watcher.shear(world, test);
   bar.done();
   if (frames) frames->close();
+  if (exports) exports->close();
   const double segment_seconds = seconds_since(start);
   record.shear_seconds = shear_before + segment_seconds;
   record.shear_steps = k;
@@ -467,6 +483,7 @@ int run_prepare(const std::string& case_path, const std::string& out_state, int 
 int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out,
               const MovieRequest& movie, int threads) {
   const Case c = load_case_with(case_path, threads);
+  if (!movie.export_dir.empty()) exports::require_writable_directory(movie.export_dir);  // before any work
   SavedState saved = load_state(from_state);
   std::printf("ovaldem shear %s from %s\n", c.name.c_str(), from_state.c_str());
   RunRecord record;
@@ -506,6 +523,7 @@ RunRecord record_of_specimen(const fs::path& dir) {
 CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie,
                            const RunWatcher& watcher, bool resume) {
   const fs::path dir = default_out(c, out);
+  if (!movie.export_dir.empty()) exports::require_writable_directory(movie.export_dir);  // before any work
   claim_run_directory(dir, c.text, resume);
   const ResumePoint at = resume ? resume_point(dir) : ResumePoint{};
   const bool quiet = watcher.quiet;

@@ -36,27 +36,50 @@ std::string exact(double v) {
 
 }  // namespace
 
+namespace {
+
+// Every quantity a figure can colour by, once (render, movie, the viewer and
+// the exports list these).
+constexpr QuantityInfo kQuantities[] = {
+    {Quantity::Ux, "ux", "horizontal displacement u_x [mm]", "u\xe2\x82\x93 [mm]", 1e3, true, false},
+    {Quantity::Uy, "uy", "vertical displacement u_y [mm]", "u\xe1\xb5\xa7 [mm]", 1e3, true, false},
+    {Quantity::Displacement, "u", "displacement |u| [mm]", "|u| [mm]", 1e3, true, false},
+    {Quantity::Rotation, "rotation", "rotation [deg]", "\xce\xb8 [deg]", 180.0 / std::numbers::pi, true, false},
+    {Quantity::Speed, "speed", "speed [mm/s]", "|v| [mm/s]", 1e3, false, false},
+    {Quantity::Coordination, "coordination", "contacts per element", "contacts", 1.0, false, false},
+    // Love-Weber stress of the element (contact_network.hpp), compressive positive.
+    {Quantity::MeanStress, "mean-stress", "mean stress of the element (sxx + syy)/2 [kPa]", "p [kPa]", 1e-3, false, true},
+    {Quantity::DeviatoricStress, "deviatoric-stress", "deviatoric stress of the element, Mohr radius [kPa]",
+     "q [kPa]", 1e-3, false, true},
+    {Quantity::ContactForce, "force", "largest contact force on the element [N]", "|f| [N]", 1.0, false, true},
+};
+
+}  // namespace
+
 QuantityInfo info(Quantity q) {
-  switch (q) {
-    case Quantity::Ux: return {"ux", "horizontal displacement u_x [mm]", "u\xe2\x82\x93 [mm]", 1e3};
-    case Quantity::Uy: return {"uy", "vertical displacement u_y [mm]", "u\xe1\xb5\xa7 [mm]", 1e3};
-    case Quantity::Displacement: return {"u", "displacement |u| [mm]", "|u| [mm]", 1e3};
-    case Quantity::Rotation: return {"rotation", "rotation [deg]", "\xce\xb8 [deg]", 180.0 / std::numbers::pi};
-    case Quantity::Speed: return {"speed", "speed [mm/s]", "|v| [mm/s]", 1e3};
-    case Quantity::Coordination: return {"coordination", "contacts per element", "contacts", 1.0};
-  }
-  return {"ux", "", "", 1.0};
+  for (const QuantityInfo& i : kQuantities)
+    if (i.quantity == q) return i;
+  throw std::logic_error("quantity without an entry in kQuantities");
+}
+
+std::vector<std::string> quantity_keys() {
+  std::vector<std::string> keys;
+  for (const QuantityInfo& i : kQuantities) keys.emplace_back(i.key);
+  return keys;
 }
 
 Quantity parse_quantity(const std::string& key) {
-  for (Quantity q : {Quantity::Ux, Quantity::Uy, Quantity::Displacement, Quantity::Rotation,
-                     Quantity::Speed, Quantity::Coordination})
-    if (key == info(q).key) return q;
-  throw std::invalid_argument("unknown quantity '" + key +
-                              "' (use ux, uy, u, rotation, speed or coordination)");
+  std::string all;
+  for (const QuantityInfo& i : kQuantities) {
+    if (key == i.key) return i.quantity;
+    all += (all.empty() ? "" : ", ") + std::string(i.key);
+  }
+  throw std::invalid_argument("unknown quantity '" + key + "' (use " + all + ")");
 }
 
 std::vector<double> element_values(const Snapshot& s, Quantity q) {
+  if (info(q).contacts && s.network.stress.size() != s.size())
+    throw std::invalid_argument(std::string("colouring by ") + info(q).key + " needs the contact forces, and this snapshot has none");
   std::vector<double> v(s.size());
   const double scale = info(q).scale;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -65,8 +88,11 @@ std::vector<double> element_values(const Snapshot& s, Quantity q) {
       case Quantity::Uy: v[i] = s.uy[i]; break;
       case Quantity::Displacement: v[i] = std::hypot(s.ux[i], s.uy[i]); break;
       case Quantity::Rotation: v[i] = s.rotation[i]; break;
-      case Quantity::Speed: v[i] = s.speed[i]; break;
+      case Quantity::Speed: v[i] = std::hypot(s.vx[i], s.vy[i]); break;
       case Quantity::Coordination: v[i] = s.coordination[i]; break;
+      case Quantity::MeanStress: v[i] = s.network.stress[i].mean(); break;
+      case Quantity::DeviatoricStress: v[i] = s.network.stress[i].deviatoric(); break;
+      case Quantity::ContactForce: v[i] = s.network.force[i]; break;
     }
     v[i] *= scale;
   }

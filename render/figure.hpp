@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "render/ellipse_renderer.hpp"
 #include "render/png_io.hpp"
@@ -14,17 +15,22 @@
 
 namespace ovaldem::render {
 
-enum class Quantity { Ux, Uy, Displacement, Rotation, Speed, Coordination };
+enum class Quantity { Ux, Uy, Displacement, Rotation, Speed, Coordination, MeanStress, DeviatoricStress, ContactForce };
 
 struct QuantityInfo {
-  const char* key;    // command-line and metadata name
+  Quantity quantity;
+  const char* key;          // command-line and metadata name
   const char* label;        // long label, with units (metadata)
   const char* short_label;  // over the colorbar
   double scale;             // SI value times scale = the unit shown
+  bool reference;           // counts from the start of shear (zero without it)
+  bool contacts;            // from the snapshot's contact network
 };
 QuantityInfo info(Quantity q);
-// "ux", "uy", "u", "rotation", "speed", "coordination"; throws
-// std::invalid_argument naming the text otherwise.
+// The keys, in the order the help lists them.
+std::vector<std::string> quantity_keys();
+// A key of quantity_keys(); throws std::invalid_argument naming the text
+// otherwise.
 Quantity parse_quantity(const std::string& key);
 
 struct FigureOptions {

@@ -37,7 +37,9 @@ Snapshot make_snapshot(const World& world, const ShearState* reference, const st
     s.theta.push_back(p.theta[i]);
     s.a.push_back(p.semi_major[i]);
     s.b.push_back(p.semi_minor[i]);
-    s.speed.push_back(std::hypot(p.vx[i], p.vy[i]));
+    s.vx.push_back(p.vx[i]);
+    s.vy.push_back(p.vy[i]);
+    s.omega.push_back(p.omega[i]);
     s.layer.push_back(p.layer[i]);
     s.coordination.push_back(contacts[i]);
     if (reference) {

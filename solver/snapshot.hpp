@@ -24,7 +24,7 @@ struct Snapshot {
   std::vector<double> x, y, theta, a, b;
   // Since the reference state (start of shear); zero without one.
   std::vector<double> ux, uy, rotation;
-  std::vector<double> speed;
+  std::vector<double> vx, vy, omega;  // [m/s], [rad/s] (leapfrog half-step values)
   std::vector<int> coordination;
   std::vector<std::uint8_t> layer;
   bool has_reference = false;

@@ -74,6 +74,13 @@ add_test(NAME cli.resume_after_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume.sh $<TARGET_FILE:ovaldem>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/resume)
 set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "resume: all checks passed")
+# Exports read back by VTK's own reader (python3-vtk9) and by LAMMPS's
+# read_dump; bad arguments refused.
+add_test(NAME cli.exports_read_by_vtk_and_lammps
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/exports.sh $<TARGET_FILE:ovaldem>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/exports)
+set_tests_properties(cli.exports_read_by_vtk_and_lammps PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "exports: all checks passed")
 # Studies: the local executor, bad study files, and a real one-node Slurm
 # cluster (started and stopped by the test; needs root, slurm-wlm, munge).
 add_test(NAME sweep.local_executor

@@ -28,7 +28,9 @@ inline void add_element(Snapshot& s, double x, double y, double theta, double a,
   s.ux.push_back(ux);
   s.uy.push_back(0.0);
   s.rotation.push_back(0.0);
-  s.speed.push_back(0.0);
+  s.vx.push_back(0.0);
+  s.vy.push_back(0.0);
+  s.omega.push_back(0.0);
   s.coordination.push_back(0);
   s.layer.push_back(0);
 }

@@ -87,7 +87,7 @@ class Reader {
 ViewOptions view_options(const Reader& r) {
   ViewOptions v;
   render::FigureOptions& f = v.figure;
-  f.quantity = render::parse_quantity(r.choice("color", {"ux", "uy", "u", "rotation", "speed", "coordination"}, "ux"));
+  f.quantity = render::parse_quantity(r.choice("color", render::quantity_keys(), "ux"));
   f.colormap = r.choice("cmap", {"viridis", "coolwarm", "grey"}, "viridis");
   if (r.has("lo") != r.has("hi")) throw BadRequest("give both lo and hi for a fixed colour range, or neither");
   if (r.has("lo")) {

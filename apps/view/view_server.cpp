@@ -240,12 +240,10 @@ void ViewServer::routes() {
     std::ostringstream o;
     o << "{\"title\": " << json_string(source_.title()) << ", \"live\": " << (live_ ? "true" : "false")
       << ", \"frames\": " << source_.count() << ", \"quantities\": [";
-    const render::Quantity all[] = {render::Quantity::Ux, render::Quantity::Uy, render::Quantity::Displacement,
-                                    render::Quantity::Rotation, render::Quantity::Speed,
-                                    render::Quantity::Coordination};
-    for (std::size_t k = 0; k < std::size(all); ++k)
-      o << (k ? ", " : "") << "{\"key\": " << json_string(render::info(all[k]).key)
-        << ", \"label\": " << json_string(render::info(all[k]).label) << "}";
+    const std::vector<std::string> keys = render::quantity_keys();
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      o << (k ? ", " : "") << "{\"key\": " << json_string(keys[k])
+        << ", \"label\": " << json_string(render::info(render::parse_quantity(keys[k])).label) << "}";
     o << "], \"colormaps\": [\"viridis\", \"coolwarm\", \"grey\"], \"limits\": {\"frame_side\": " << kMaxFrameSide
       << ", \"movie_width\": " << kMaxMovieWidth << ", \"zoom\": " << json_number(render::kMaxZoom) << "}}";
     res.set_content(o.str(), "application/json");
