@@ -93,7 +93,8 @@ CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_se
 struct RenderOptions {
   std::string state, out, color_by = "ux", colormap = "viridis", range, title;
   int width = 1600, dpi = 300;
-  bool arrows = false, no_outline = false;
+  bool arrows = false, no_outline = false, forces = false;
+  double force_cap = 0.0;  // [N]; 0: automatic
   double zoom = 1.0;
   std::vector<double> centre_mm;  // empty or {x, y}
 };

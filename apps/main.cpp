@@ -112,6 +112,9 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--title", render.title, "title (default: the state file's name)");
   render_cmd->add_flag("--arrows", render.arrows, "displacement arrows from the reference (paper Fig. 6)");
   render_cmd->add_flag("--no-outline", render.no_outline, "no element outlines");
+  render_cmd->add_flag("--forces", render.forces, "force chains: segments between contacting centres, width by normal force");
+  render_cmd->add_option("--force-cap", render.force_cap, "normal force [N] drawn at full width (default: 3x the mean)")
+      ->check(CLI::PositiveNumber);
   render_cmd->add_option("--zoom", render.zoom, "show 1/ZOOM of the cell's width and height")
       ->check(CLI::Range(1.0, 64.0))
       ->capture_default_str();

@@ -34,6 +34,8 @@ int run_render(const RenderOptions& o) {
   if (!o.range.empty()) fig.range = parse_range(o.range);
   fig.outline = !o.no_outline;
   fig.arrows = o.arrows;
+  fig.forces = o.forces;
+  if (o.force_cap > 0.0) fig.force_cap = o.force_cap;
   fig.dpi = o.dpi;
   fig.zoom = o.zoom;
   if (o.centre_mm.size() == 2) fig.centre = std::pair{o.centre_mm[0] * 1e-3, o.centre_mm[1] * 1e-3};

@@ -187,6 +187,29 @@ std::pair<double, double> range_of(const std::vector<double>& values, const Colo
 
 }  // namespace
 
+double force_width(double fn, double cap, double px_per_diameter) {
+  return kForceWidth * px_per_diameter * std::min(1.0, std::max(0.0, fn) / cap);
+}
+
+namespace {
+
+double automatic_force_cap(const Snapshot& s) {
+  double sum = 0.0;
+  int n = 0;
+  for (const Contact& c : s.network.contacts)
+    if (c.j >= 0) {
+      sum += c.fn;
+      ++n;
+    }
+  return n > 0 && sum > 0.0 ? kForceCapOfMean * sum / n : 1.0;
+}
+
+std::string force_text(double newtons) {
+  return newtons >= 1e3 ? format(newtons / 1e3) + " kN" : format(newtons) + " N";
+}
+
+}  // namespace
+
 std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const std::string& colormap) {
   return range_of(element_values(s, q), Colormap::named(colormap));
 }
@@ -239,6 +262,28 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   if (s.has_top && s.y_top - w.y1 < 0.5 / scale) {
     const double Yt = to_gl(0.0, s.y_top).second;
     img.fill_rect(left, row(Yt + plate_px), left + cell_w, row(Yt), kPlate);
+  }
+  double force_cap = 0.0;
+  const double px_per_diameter = mean_diameter(s) * scale;
+  if (o.forces) {
+    if (s.network.fx.size() != s.size())
+      throw std::invalid_argument("force chains need the contact forces, and this snapshot has none");
+    force_cap = o.force_cap ? *o.force_cap : automatic_force_cap(s);
+    if (!(force_cap > 0.0)) throw std::invalid_argument("the force cap must be > 0 N");
+    // Each segment with its periodic copies, clipped to the cell: a contact
+    // across the boundary shows on both sides.
+    const ClipBox box{left, top, left + cell_w, height - bottom - plate_px};
+    for (const Contact& c : s.network.contacts) {
+      const double w_px = force_width(c.fn, force_cap, px_per_diameter);
+      if (w_px <= 0.0) continue;
+      const auto i = static_cast<std::size_t>(c.i);
+      for (double shift : {0.0, -s.width, s.width}) {
+        const auto [x0, y0] = to_gl(s.x[i] + shift, s.y[i]);
+        const auto [x1, y1] = to_gl(c.jx + shift, c.jy);
+        if (std::max(x0, x1) + w_px < left || std::min(x0, x1) - w_px > left + cell_w) continue;
+        draw_line(img, x0, height - y0, x1, height - y1, w_px, kInk, box);
+      }
+    }
   }
   if (o.arrows && s.has_reference) {
     // From the reference position to the current one; an arrow that leaves
@@ -294,11 +339,24 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   const int sb_x0 = left, sb_x1 = left + static_cast<int>(std::lround(bar_m * scale));
   const int sb_y = height - bottom + font;
   img.fill_rect(sb_x0, sb_y, sb_x1, sb_y + std::max(2, font / 5), kInk);
-  text.draw(img, sb_x1 + font / 2, sb_y + font / 2, format(bar_m * 1e3) + " mm", kInk);
+  const int sb_end = sb_x1 + font / 2 + text.draw(img, sb_x1 + font / 2, sb_y + font / 2, format(bar_m * 1e3) + " mm", kInk);
+
+  if (o.forces) {  // The legend of the force chains: the cap and half of it.
+    int x = sb_end + 2 * font;
+    x += text.draw(img, x, sb_y + font / 2, "normal force", kInk) + font;
+    const int sample = 2 * font;
+    for (const double f : {force_cap, 0.5 * force_cap}) {
+      const double y = sb_y + font / 8.0, half = 0.5 * force_width(f, force_cap, px_per_diameter);
+      draw_line(img, x + half, y, x + sample - half, y, 2 * half, kInk);
+      x += sample + font / 2;
+      x += text.draw(img, x, sb_y + font / 2, (f == force_cap ? "\xe2\x89\xa5 " : "") + force_text(f), kInk) + font;
+    }
+  }
 
   Figure fig;
   fig.image = std::move(img);
   fig.range = range;
+  fig.force_cap = force_cap;
   const double mpp = 1.0 / scale;
   fig.metadata = {
       {"Software", std::string("ovaldem ") + OVALDEM_VERSION},
@@ -324,6 +382,7 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
       // The world window shown [m]: x0 x1 y0 y1 (the whole cell unless zoomed).
       {"Window", exact(w.x0) + " " + exact(w.x1) + " " + exact(w.y0) + " " + exact(w.y1)},
   };
+  if (o.forces) fig.metadata.push_back({"ForceCap", exact(force_cap)});
   return fig;
 }
 

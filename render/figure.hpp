@@ -42,6 +42,13 @@ struct FigureOptions {
   std::optional<std::pair<double, double>> range;
   bool outline = true;
   bool arrows = false;
+  // Force chains: a segment between the centres of every two elements in
+  // contact (and from a centre to its plate contact), its width
+  // proportional to the normal force, kForceWidth mean diameters at
+  // force_cap and above; automatic cap: kForceCapOfMean times the mean
+  // normal force of the pair contacts.
+  bool forces = false;
+  std::optional<double> force_cap;  // [N]
   int dpi = 300;
   // Zoom into the cell: the window shows 1/zoom of the cell's width and
   // height around `centre` (world metres; default the cell's middle), moved
@@ -56,11 +63,18 @@ struct FigureOptions {
 };
 
 constexpr double kMaxZoom = 64.0;
+constexpr double kForceWidth = 0.3;      // mean diameters
+constexpr double kForceCapOfMean = 3.0;
+
+// The width [px] a force chain's segment of normal force fn [N] is drawn
+// with, at `px_per_diameter` and cap [N].
+double force_width(double fn, double cap, double px_per_diameter);
 
 struct Figure {
   Image image;
   Metadata metadata;
   std::pair<double, double> range;  // the range used, in the shown unit
+  double force_cap = 0.0;           // [N], with options.forces
 };
 
 // The world window a figure shows [m]: x in [x0, x1], y in [y0, y1].

@@ -234,6 +234,77 @@ TEST_F(Render, ElementAcrossThePeriodicBoundaryShowsOnBothSides) {
   EXPECT_NE(f.image.pixel(outside_c, r3), want);
 }
 
+// Force chains: a contact between two elements, as a snapshot's network
+// would list it (normal force fn, from i's centre to j's image).
+void add_contact(Snapshot& s, int i, int j, double jx, double fn) {
+  Contact c;
+  c.i = i;
+  c.j = j;
+  c.jx = jx;
+  c.jy = s.y[static_cast<std::size_t>(j)];
+  c.fn = fn;
+  c.shift = jx - s.x[static_cast<std::size_t>(j)];
+  s.network.contacts.push_back(c);
+  s.network.fx.assign(s.size(), 0.0);
+}
+
+// The ink across a vertical line through (x, y), from the colour `under`
+// to black, in pixels: the drawn width of a horizontal segment there.
+double ink_across(const Figure& f, double x, double y, Rgb under, int reach) {
+  const auto [col, row] = pixel_of(f, x, y);
+  double ink = 0.0;
+  for (int r = row - reach; r <= row + reach; ++r) {
+    const Rgb p = f.image.pixel(col, r);
+    ink += static_cast<double>(under[1] - p[1]) / (under[1] - 25);  // kInk is (25, 25, 25)
+  }
+  return ink;
+}
+
+// A segment's width at its middle follows its normal force: width =
+// kForceWidth mean diameters at the cap, proportional below it.
+TEST_F(Render, ForceChainWidthFollowsTheNormalForce) {
+  const double r = 2e-3;
+  // Pairs overlapping far enough that the line across a segment's middle
+  // stays inside both elements.
+  Snapshot s = cell({{0.020, 0.02, 0.0, r, r, 5e-3}, {0.023, 0.02, 0.0, r, r, 5e-3},
+                     {0.050, 0.03, 0.0, r, r, 5e-3}, {0.053, 0.03, 0.0, r, r, 5e-3}});
+  add_contact(s, 0, 1, 0.023, 100.0);  // the cap
+  add_contact(s, 2, 3, 0.053, 40.0);
+  FigureOptions o = plain(1600);
+  o.forces = true;
+  o.force_cap = 100.0;
+  const Figure f = render_figure(*renderer_, s, o);
+  const Rgb fill = Colormap::named("viridis").at(0.5);
+  const double px_per_m = 1.0 / std::stod(metadata_value(f.metadata, "MetresPerPixel"));
+  const double diameter_px = 2 * r * px_per_m;
+  const double full = ink_across(f, 0.0215, 0.02, fill, 16), part = ink_across(f, 0.0515, 0.03, fill, 16);
+  std::printf("force chain widths: %.2f px at the cap (expected %.2f), %.2f px at 0.4 of it (expected %.2f)\n",
+              full, kForceWidth * diameter_px, part, 0.4 * kForceWidth * diameter_px);
+  EXPECT_NEAR(full, kForceWidth * diameter_px, 1.0);
+  EXPECT_NEAR(part, 0.4 * kForceWidth * diameter_px, 1.0);
+  EXPECT_EQ(metadata_value(f.metadata, "ForceCap"), "100");
+  // Without --forces, nothing is drawn there.
+  const Figure bare = render_figure(*renderer_, s, plain(1600));
+  EXPECT_NEAR(ink_across(bare, 0.0215, 0.02, fill, 16), 0.0, 1e-9);
+}
+
+// A contact across the periodic boundary is drawn on both sides of the
+// cell, each part clipped to it.
+TEST_F(Render, PeriodicForceChainShowsOnBothSides) {
+  const double r = 2e-3;
+  Snapshot s = cell({{0.0785, 0.02, 0.0, r, r, 5e-3}, {0.0015, 0.02, 0.0, r, r, 5e-3}});
+  add_contact(s, 0, 1, 0.0815, 100.0);  // j's image beyond x = W
+  FigureOptions o = plain(1600);
+  o.forces = true;
+  o.force_cap = 100.0;
+  const Figure f = render_figure(*renderer_, s, o);
+  const Rgb fill = Colormap::named("viridis").at(0.5);
+  const double px_per_m = 1.0 / std::stod(metadata_value(f.metadata, "MetresPerPixel"));
+  const double want = kForceWidth * 2 * r * px_per_m;
+  EXPECT_NEAR(ink_across(f, 0.0795, 0.02, fill, 16), want, 1.0);  // right of the cell
+  EXPECT_NEAR(ink_across(f, 0.0005, 0.02, fill, 16), want, 1.0);  // and its left edge
+}
+
 TEST_F(Render, FrameSizeStaysWhenElementsReachIntoTheTopPlate) {
   // Glued ovals overlap the top plate a little, by amounts that change as
   // they move; a movie's frames must keep one size regardless.
