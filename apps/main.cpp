@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--fps", movie.fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
     cmd->add_option("--crf", movie.crf, "H.264 quality (lower is better)")->check(CLI::Range(0, 51))->capture_default_str();
     cmd->add_flag("--stress-panel", movie.stress_panel, "the tau-gamma curve beside the particles in each frame");
+    cmd->add_flag("--forces", movie.forces, "force chains over the elements in each frame");
     cmd->add_option("--export", movie.export_dir, "export states into DIR as the shear goes (see `ovaldem export`)");
     cmd->add_option("--export-format", movie.export_format, "vtk, dump or csv")
         ->check(CLI::IsMember(formats))
@@ -139,6 +140,7 @@ int main(int argc, char** argv) {
   movie_cmd->add_option("--crf", remake.crf, "H.264 quality")->check(CLI::Range(0, 51))->capture_default_str();
   movie_cmd->add_option("--title", remake.title, "title (default: the directory's name)");
   movie_cmd->add_flag("--arrows", remake.arrows, "displacement arrows");
+  movie_cmd->add_flag("--forces", remake.forces, "force chains over the elements");
   movie_cmd->add_flag("--stress-panel", remake.stress_panel, "the tau-gamma curve beside the particles");
 
   ovaldem::app::BandOptions band;

@@ -24,6 +24,7 @@ int run_movie(const MovieCommandOptions& o) {
   m.figure.quantity = render::parse_quantity(o.color_by);
   m.figure.colormap = o.colormap;
   m.figure.arrows = o.arrows;
+  m.figure.forces = o.forces;
   m.video.fps = o.fps;
   m.video.crf = o.crf;
   m.video.threads = 0;       // nothing else runs: the encoder may take every core

@@ -235,6 +235,7 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
   // user's own setting wins.)
   setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
   o.stress_panel = m.stress_panel;
+  o.figure.forces = m.forces;
   // Panel axes for the whole strain history; tau's grows with the run.
   o.panel.gamma_percent = render::nice_axis(100.0 * gamma_lo, 100.0 * gamma_hi);
   return std::make_unique<AsyncSink>(std::make_unique<render::MovieSink>(o), 4);

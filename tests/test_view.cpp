@@ -164,6 +164,27 @@ TEST_F(View, FrameFitsTheBoxAndEqualsTheFigureRenderedDirectly) {
   EXPECT_EQ(render::metadata_value(direct.metadata, "RangeHigh"), render::metadata_value(png.text, "RangeHigh"));
 }
 
+// The force-chain toggle: the served frame with forces=1 and coloured by
+// an element stress is the figure `ovaldem render --forces` makes.
+TEST_F(View, ForceChainsAndStressColoursAreServed) {
+  Served s(*states_, nullptr);
+  const auto r = s.client().Get("/api/frame?index=1&width=700&height=600&color=mean-stress&forces=1");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const render::PngFile png = decode(r->body, "frame.png");
+  EXPECT_EQ(render::metadata_value(png.text, "Quantity"), "mean-stress");
+  EXPECT_FALSE(render::metadata_value(png.text, "ForceCap").empty());
+  render::FigureOptions o;
+  o.width = std::stoi(json_field(r->get_header_value("X-Frame-Info"), "figure_width"));
+  o.quantity = render::Quantity::MeanStress;
+  o.forces = true;
+  const render::Figure direct = render_directly(*states_->frame(1), o);
+  ASSERT_EQ(direct.image.width, png.image.width);
+  EXPECT_TRUE(direct.image.rgb == png.image.rgb) << "the served frame differs from the direct render";
+  o.forces = false;
+  EXPECT_FALSE(render_directly(*states_->frame(1), o).image.rgb == png.image.rgb) << "no force chains drawn";
+}
+
 TEST_F(View, FrameInfoCarriesTheShearZoneOfTheParticles) {
   Served s(*states_, nullptr);
   httplib::Client c = s.client();
