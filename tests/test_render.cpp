@@ -260,6 +260,16 @@ double ink_across(const Figure& f, double x, double y, Rgb under, int reach) {
   return ink;
 }
 
+// The figure with force chains, the cap at 100 N, and its scale [px/m].
+std::pair<Figure, double> with_forces(const EllipseRenderer& renderer, const Snapshot& s) {
+  FigureOptions o = plain(1600);
+  o.forces = true;
+  o.force_cap = 100.0;
+  Figure f = render_figure(renderer, s, o);
+  const double px_per_m = 1.0 / std::stod(metadata_value(f.metadata, "MetresPerPixel"));
+  return {std::move(f), px_per_m};
+}
+
 // A segment's width at its middle follows its normal force: width =
 // kForceWidth mean diameters at the cap, proportional below it.
 TEST_F(Render, ForceChainWidthFollowsTheNormalForce) {
@@ -270,12 +280,8 @@ TEST_F(Render, ForceChainWidthFollowsTheNormalForce) {
                      {0.050, 0.03, 0.0, r, r, 5e-3}, {0.053, 0.03, 0.0, r, r, 5e-3}});
   add_contact(s, 0, 1, 0.023, 100.0);  // the cap
   add_contact(s, 2, 3, 0.053, 40.0);
-  FigureOptions o = plain(1600);
-  o.forces = true;
-  o.force_cap = 100.0;
-  const Figure f = render_figure(*renderer_, s, o);
+  const auto [f, px_per_m] = with_forces(*renderer_, s);
   const Rgb fill = Colormap::named("viridis").at(0.5);
-  const double px_per_m = 1.0 / std::stod(metadata_value(f.metadata, "MetresPerPixel"));
   const double diameter_px = 2 * r * px_per_m;
   const double full = ink_across(f, 0.0215, 0.02, fill, 16), part = ink_across(f, 0.0515, 0.03, fill, 16);
   std::printf("force chain widths: %.2f px at the cap (expected %.2f), %.2f px at 0.4 of it (expected %.2f)\n",
@@ -294,12 +300,8 @@ TEST_F(Render, PeriodicForceChainShowsOnBothSides) {
   const double r = 2e-3;
   Snapshot s = cell({{0.0785, 0.02, 0.0, r, r, 5e-3}, {0.0015, 0.02, 0.0, r, r, 5e-3}});
   add_contact(s, 0, 1, 0.0815, 100.0);  // j's image beyond x = W
-  FigureOptions o = plain(1600);
-  o.forces = true;
-  o.force_cap = 100.0;
-  const Figure f = render_figure(*renderer_, s, o);
+  const auto [f, px_per_m] = with_forces(*renderer_, s);
   const Rgb fill = Colormap::named("viridis").at(0.5);
-  const double px_per_m = 1.0 / std::stod(metadata_value(f.metadata, "MetresPerPixel"));
   const double want = kForceWidth * 2 * r * px_per_m;
   EXPECT_NEAR(ink_across(f, 0.0795, 0.02, fill, 16), want, 1.0);  // right of the cell
   EXPECT_NEAR(ink_across(f, 0.0005, 0.02, fill, 16), want, 1.0);  // and its left edge
