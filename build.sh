@@ -5,6 +5,9 @@
 #                                  the viewer's browser test included (installs
 #                                  chromium and playwright-core for it)
 #   bash build.sh bench [ARGS...]  build, then run the solver benchmarks
+#   bash build.sh paraview EXPORT_DIR OUT.png [STEM]
+#                                  a figure of an exported state drawn by
+#                                  ParaView's pvbatch (apps/export/paraview_figure.py)
 #   bash build.sh                  build only
 # BUILD_DIR (default: build) and JOBS (default: nproc) may be set.
 set -euo pipefail
@@ -23,6 +26,11 @@ action="${1:-build}"
 if [ "$action" = test ]; then
   packages+=(chromium slurm-wlm munge python3-vtk9 lammps)
   command -v npm >/dev/null || packages+=(nodejs npm)
+fi
+# ParaView's Python (python3-paraview) conflicts with python3-vtk9, which the
+# tests read exports with: it is unpacked into the build folder, not installed.
+if [ "$action" = paraview ]; then
+  packages+=(paraview xvfb xauth)
 fi
 missing=()
 for p in "${packages[@]}"; do
@@ -56,5 +64,12 @@ case "$action" in
   demo)  exec "$build_dir/bin/ovaldem" demo "$@" ;;
   test)  cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" "$@" ;;
   bench) exec "$build_dir/bin/bench_solver" "$@" ;;
-  *) echo "build.sh: unknown action '$action' (use demo, test, bench or nothing)" >&2; exit 2 ;;
+  paraview)
+    pv="$build_dir/python3-paraview"
+    if [ ! -d "$pv/usr/lib/python3/dist-packages/paraview" ]; then
+      rm -rf "$pv" && mkdir -p "$pv"
+      (cd "$pv" && apt-get download -qq python3-paraview 2>/dev/null && dpkg -x python3-paraview_*.deb . && rm python3-paraview_*.deb)
+    fi
+    PYTHONPATH="$pv/usr/lib/python3/dist-packages" exec xvfb-run -a pvbatch "$here/apps/export/paraview_figure.py" "$@" ;;
+  *) echo "build.sh: unknown action '$action' (use demo, test, bench, paraview or nothing)" >&2; exit 2 ;;
 esac

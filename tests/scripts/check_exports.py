@@ -1,7 +1,7 @@
 """The VTK exports as VTK's own reader sees them (vtkXMLPolyDataReader of
 Debian's python3-vtk9; VTK has no .pvd reader, ParaView's is not packaged
 beside it, so the collections are read as the XML they are).
-  check_exports.py VTK_DIR CSV_DIR STREAMED_DIR
+  check_exports.py VTK_DIR CSV_DIR [STREAMED_DIR]
 Checks: every collection entry is read, with its time and strain; counts,
 fields and values equal the CSV export of the same states (CSV in shortest
 exact form, VTK raw Float64: equal to the bit); the shape tensor's
@@ -17,7 +17,8 @@ import xml.etree.ElementTree as ET
 
 import vtk
 
-vtk_dir, csv_dir, streamed_dir = sys.argv[1:4]
+vtk_dir, csv_dir = sys.argv[1:3]
+streamed_dir = sys.argv[3] if len(sys.argv) > 3 else None
 
 
 def read_vtp(path):
@@ -75,6 +76,7 @@ for part in ("contacts", "plates"):
         f for _, f in elements_pvd], f"{part}.pvd lists other states"
 for (t, file), (g, _) in zip(elements_pvd, gamma_pvd):
     stem = file[: -len(".elements.vtp")]
+    oriented = 0
     e = read_vtp(os.path.join(vtk_dir, file))
     assert field(e, "TimeValue") == t, f"{file}: time {field(e, 'TimeValue')} vs the collection's {t}"
     assert field(e, "gamma") == g, f"{file}: gamma vs the collection's"
@@ -92,11 +94,16 @@ for (t, file), (g, _) in zip(elements_pvd, gamma_pvd):
         assert a is not None, f"{file}: no point array {name}"
         assert a.GetNumberOfComponents() == kind, f"{file}: {name} has {a.GetNumberOfComponents()} components"
         check_against_csv(a, er, name, kind)
-    # The shape tensor draws the element: eigenvalues a, b in plane, zz = b.
+    # The shape tensor draws the element: eigenvalues a, b in plane, zz = b,
+    # and the major axis along the element's angle (mod pi) where a > b.
     for (xx, xy, _, _, yy, _, _, _, zz), r in zip(tuples(pd.GetArray("shape")), er):
         a, b = float(r["semi_major"]), float(r["semi_minor"])
         mean, radius = 0.5 * (xx + yy), math.hypot(0.5 * (xx - yy), xy)
         assert abs(mean + radius - a) < 1e-12 * a and abs(mean - radius - b) < 1e-12 * a and zz == b, "shape tensor"
+        if a > 1.01 * b:
+            turn = 0.5 * math.atan2(2 * xy, xx - yy) - float(r["angle"])
+            assert abs(math.remainder(turn, math.pi)) < 1e-9, f"{file}: shape tensor's axis off the angle by {turn}"
+            oriented += 1
 
     c = read_vtp(os.path.join(vtk_dir, stem + ".contacts.vtp"))
     cr = rows(os.path.join(csv_dir, stem + ".contacts.csv"))
@@ -151,7 +158,9 @@ for (t, file), (g, _) in zip(elements_pvd, gamma_pvd):
     checked_states += 1
     last = (stem, n, m, periodic)
 print(f"VTK: {checked_states} states read back; the last ({last[0]}): {last[1]} elements, {last[2]} contacts, "
-      f"{last[3]} periodic")
+      f"{last[3]} periodic, {oriented} oval axes along their angle")
+if streamed_dir is None:
+    sys.exit(0)
 
 # The run's own exports: the same files as the export of its saved states
 # where a step is in both (nothing is simulated twice).

@@ -16,6 +16,17 @@ cd "$work"
 "$ovaldem" export run/final.state --format dump -o dump > dump.log
 /usr/bin/python3 "$here/check_exports.py" vtk csv streamed
 
+# Ovals: the shape tensor's major axis lies along each element's angle (the
+# disks above leave it undefined), so that ParaView's Tensor Glyph draws them
+# as they are.
+sed 's/^flatness = 1.0 /flatness = 0.5 /; s/^final_strain = 0.01/final_strain = 0.002/;
+     s/^state_every_strain = 0.005/state_every_strain = 0.001/' "$case_file" > oval.toml
+"$ovaldem" run oval.toml --out oval > oval.log
+"$ovaldem" export oval/states --format vtk -o oval-vtk > /dev/null
+"$ovaldem" export oval/states --format csv -o oval-csv > /dev/null
+/usr/bin/python3 "$here/check_exports.py" oval-vtk oval-csv | tee oval-check.log
+grep -q ', 150 oval axes along their angle' oval-check.log || { echo "ovals: not every axis was checked"; exit 1; }
+
 # LAMMPS reads the dump back: the same ids and positions, to the last bit
 # (both sides print 17 significant digits).
 cat > in.read_dump <<'LMP'
