@@ -1,70 +1,131 @@
 #include "solver/state_io.hpp"
 
-#include <cstdio>
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
+#include <string_view>
 #include <type_traits>
 
 namespace ovaldem {
 
 namespace {
 
+static_assert(std::endian::native == std::endian::little, "state files are little-endian: this host is not");
+
 constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
 // 2: the neighbour list keeps the angles at its build and its turn limit.
-constexpr std::uint32_t kVersion = 3;
+// 3: the shear's start step, stress control and liquefaction trackers.
+// 4: every value field by field (no structs, no padding), the file's length
+//    in the header and a CRC-32 after the contents.
+constexpr std::uint32_t kVersion = 4;
+constexpr std::size_t kHeaderBytes = 8 + 4 + 4;  // magic, version, flags
+constexpr std::size_t kV4HeaderBytes = kHeaderBytes + 8;  // and the file's length
+
+// CRC-32 (IEEE 802.3, reflected 0xEDB88320, as zlib and PNG use it): it finds
+// every error burst up to 32 bits long, so every damaged byte.
+std::uint32_t crc32(std::string_view bytes) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (const char byte : bytes) c = table[(c ^ static_cast<std::uint8_t>(byte)) & 0xFFu] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+// Values in their fixed-width little-endian form: bool as u8, an enum as its
+// underlying integer, int as i32, long as i64, double as f64.
+template <class T>
+constexpr bool kPlainValue = std::is_arithmetic_v<T> || std::is_enum_v<T>;
 
 class Writer {
  public:
-  explicit Writer(std::ostream& out) : out_(out) {}
   template <class T>
   void value(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out_.write(reinterpret_cast<const char*>(&v), sizeof v);
+    static_assert(kPlainValue<T>, "state files hold numbers only: write a struct field by field");
+    if constexpr (std::is_same_v<T, bool>) {
+      bytes_.push_back(v ? '\1' : '\0');
+    } else {
+      bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+    }
   }
   template <class T>
   void array(const std::vector<T>& v) {
+    static_assert(kPlainValue<T> && !std::is_same_v<T, bool>);
     value<std::uint64_t>(v.size());
-    out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
+  std::string& bytes() { return bytes_; }
 
  private:
-  std::ostream& out_;
+  std::string bytes_;
 };
 
 class Reader {
  public:
-  Reader(std::istream& in, const std::string& path) : in_(in), path_(path) {}
+  Reader(std::string_view bytes, const std::string& path) : bytes_(bytes), path_(path) {}
   template <class T>
   T value() {
-    T v;
-    in_.read(reinterpret_cast<char*>(&v), sizeof v);
-    if (!in_) fail("truncated");
-    return v;
+    static_assert(kPlainValue<T>);
+    if constexpr (std::is_same_v<T, bool>) {
+      const auto b = value<std::uint8_t>();
+      if (b > 1) fail("damaged (a flag that is neither 0 nor 1)");
+      return b != 0;
+    } else {
+      T v;
+      std::memcpy(&v, take(sizeof v), sizeof v);
+      return v;
+    }
   }
   template <class T>
-  std::vector<T> array(std::uint64_t expected, bool checked = true) {
-    const auto n = checked ? value<std::uint64_t>() : expected;
-    if (n != expected) fail("inconsistent array length");
-    if (n > (std::uint64_t{1} << 32)) fail("implausible array length");
-    std::vector<T> v(n);
-    in_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-    if (!in_) fail("truncated");
-    return v;
+  std::vector<T> array(std::uint64_t expected) {
+    if (value<std::uint64_t>() != expected) fail("inconsistent array length");
+    return values<T>(expected);
   }
   template <class T>
   std::vector<T> array() {
-    return array<T>(value<std::uint64_t>(), /*checked=*/false);
+    return values<T>(value<std::uint64_t>());
   }
   std::uint64_t count() { return value<std::uint64_t>(); }
-  [[noreturn]] void fail(const char* why) const {
-    throw std::runtime_error("state file " + path_ + ": " + why);
-  }
+  void skip(std::size_t n) { take(n); }
+  std::size_t position() const { return at_; }
+  [[noreturn]] void fail(const std::string& why) const { throw std::runtime_error("state file " + path_ + ": " + why); }
 
  private:
-  std::istream& in_;
+  const char* take(std::size_t n) {
+    if (n > bytes_.size() - at_) fail("truncated");
+    const char* p = bytes_.data() + at_;
+    at_ += n;
+    return p;
+  }
+  template <class T>
+  std::vector<T> values(std::uint64_t n) {
+    static_assert(kPlainValue<T> && !std::is_same_v<T, bool>);
+    // Checked against what is left before anything is allocated.
+    if (n > (bytes_.size() - at_) / sizeof(T)) fail("truncated (an array longer than the file)");
+    std::vector<T> v(n);
+    std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
+    return v;
+  }
+
+  std::string_view bytes_;
+  std::size_t at_ = 0;
   std::string path_;
 };
 
@@ -88,58 +149,26 @@ void visit_plate_scalars(Visitor& v, PlateT& p) {
   v(p.servo_gain); v(p.max_speed); v(p.fx); v(p.fy); v(p.contacts); v(p.layer_fx); v(p.layer_fy);
 }
 
-// A pair as format version 1 lays it out: the in-memory record of the first
-// solver (72 bytes; the 7 bytes of padding written as zeros).
-struct PairRecordV1 {
-  std::int32_t i, j;
-  double shift, spring;
-  ContactWarmStart warm;
-  std::uint8_t touching;
-  std::uint8_t padding[7];
-};
-static_assert(sizeof(PairRecordV1) == 72);
-
-std::vector<PairRecordV1> pair_records(const ContactPairs& pairs) {
-  std::vector<PairRecordV1> records(pairs.size());  // value-initialised: padding zero
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    PairRecordV1& r = records[k];
-    r.i = pairs.i[k];
-    r.j = pairs.j[k];
-    r.shift = pairs.shift[k];
-    r.spring = pairs.spring[k];
-    r.warm = pairs.warm(k);
-    r.touching = static_cast<std::uint8_t>(pairs.touching[k]);
-  }
-  return records;
+template <class Visitor, class Warm>
+void visit_warm_start(Visitor& v, Warm& w) {
+  v(w.nx); v(w.ny); v(w.inv_sa); v(w.inv_sb); v(w.inv_g2);
 }
 
-// The shear parameters as versions 1 and 2 lay them out (the raw struct of
-// the first solver, 48 bytes; its 8 bytes of padding written as zeros).
-// Version 3 writes the stress-control parameters after them, field by field.
-struct ShearParamsV1 {
-  ShearParams::Loading loading;
-  double strain_rate, final_strain, amplitude;
-  int cycles;
-  double glue_reach;
-};
-static_assert(sizeof(ShearParamsV1) == 48);
+// Versions 1-3 wrote two structs raw, with their padding (as zeros): a pair
+// record (i, j: i32; shift, spring: f64; the warm start: 5 f64; touching: u8;
+// 7 bytes of padding) and the shear parameters below.
+constexpr std::size_t kPairPaddingV1 = 7;
 
-// The fields the two layouts share, either way.
-template <class From, class To>
-void copy_v1_fields(const From& in, To& out) {
-  out.loading = in.loading;
-  out.strain_rate = in.strain_rate;
-  out.final_strain = in.final_strain;
-  out.amplitude = in.amplitude;
-  out.cycles = in.cycles;
-  out.glue_reach = in.glue_reach;
-}
-
-ShearParamsV1 v1_layout(const ShearParams& in) {
-  ShearParamsV1 out;
-  std::memset(static_cast<void*>(&out), 0, sizeof out);
-  copy_v1_fields(in, out);
-  return out;
+// The shear parameters of the first solver: loading (i32), 4 bytes of padding,
+// strain_rate, final_strain, amplitude (f64), cycles (i32), 4 bytes of
+// padding, glue_reach (f64); version 4 writes them without the padding.
+template <class Visitor, class Params>
+void visit_shear_params(Visitor& v, Params& p, bool padded) {
+  v(p.loading);
+  if (padded) v.padding(4);
+  v(p.strain_rate); v(p.final_strain); v(p.amplitude); v(p.cycles);
+  if (padded) v.padding(4);
+  v(p.glue_reach);
 }
 
 // The shear test's progress: scalars, then the reference arrays.
@@ -149,7 +178,7 @@ void visit_shear(Visitor& scalar, Arrays& arrays, State& s) {
   arrays(s.x0); arrays(s.y0); arrays(s.theta0);
 }
 
-// Version 3 after the above: when the shear began, the stress-control
+// Version 3 on, after the above: when the shear began, the stress-control
 // parameters and the liquefaction trackers.
 template <class Visitor, class State>
 void visit_shear_v3(Visitor& v, State& s) {
@@ -162,12 +191,55 @@ void visit_shear_v3(Visitor& v, State& s) {
   v(s.params.gravity);
 }
 
+// Writes each scalar it is shown.
+struct Put {
+  Writer& out;
+  template <class T>
+  void operator()(const T& x) { out.value(x); }
+  void padding(std::size_t) {}
+};
+
+// Reads each scalar it is shown (padding of the old layouts skipped).
+struct Get {
+  Reader& in;
+  template <class T>
+  void operator()(T& x) { x = in.value<T>(); }
+  void padding(std::size_t n) { in.skip(n); }
+};
+
+template <class E>
+bool enum_at_most(E e, E last) {
+  using U = std::underlying_type_t<E>;
+  return static_cast<U>(e) >= 0 && static_cast<U>(e) <= static_cast<U>(last);
+}
+
+// What a reader can check that the structures themselves do not: values the
+// solver would index with, divide by or allocate from.
+void check_world(const Reader& in, const WorldParams& params, const Particles& p) {
+  auto finite = [](double x) { return std::isfinite(x); };
+  if (!finite(params.width) || params.width <= 0.0 || !finite(params.skin) || params.skin <= 0.0 ||
+      params.skin > params.width)
+    in.fail("implausible cell width or skin");
+  const std::size_t n = p.size();
+  std::vector<char> seen(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t id = p.id[k];
+    if (id < 0 || static_cast<std::size_t>(id) >= n || seen[static_cast<std::size_t>(id)])
+      in.fail("element ids are not 0 .. n-1, each once");
+    seen[static_cast<std::size_t>(id)] = 1;
+    if (!(p.semi_minor[k] > 0.0) || !(p.semi_major[k] >= p.semi_minor[k]) || !finite(p.semi_major[k]) ||
+        !finite(p.x[k]) || !finite(p.y[k]) || !finite(p.theta[k]) || !(p.mass[k] > 0.0) || !(p.inertia[k] > 0.0))
+      in.fail("element " + std::to_string(id) + " has no plausible shape, mass or position");
+    if (p.layer[k] > kTopLayer) in.fail("element " + std::to_string(id) + " is in no known layer");
+  }
+}
+
 }  // namespace
 
 class StateCodec {
  public:
   static void write(Writer& out, const World& world) {
-    auto scalar = [&](const auto& x) { out.value(x); };
+    Put scalar{out};
     visit_params(scalar, world.params_);
     out.value(world.time_);
     out.value(world.steps_);
@@ -187,12 +259,22 @@ class StateCodec {
     out.array(n.y_built_);
     out.array(n.theta_built_);
     out.value(n.turn_limit_);
-    out.array(pair_records(n.pairs_));
+    const ContactPairs& pairs = n.pairs_;
+    out.value<std::uint64_t>(pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      out.value(pairs.i[k]);
+      out.value(pairs.j[k]);
+      out.value(pairs.shift[k]);
+      out.value(pairs.spring[k]);
+      const ContactWarmStart warm = pairs.warm(k);
+      visit_warm_start(scalar, warm);
+      out.value(static_cast<bool>(pairs.touching[k]));
+    }
   }
 
   static World read(Reader& in, std::uint32_t version) {
     WorldParams params;
-    auto scalar = [&](auto& x) { x = in.value<std::remove_reference_t<decltype(x)>>(); };
+    Get scalar{in};
     visit_params(scalar, params);
     const auto time = in.value<double>();
     const auto steps = in.value<long>();
@@ -200,11 +282,19 @@ class StateCodec {
     Particles p;
     auto arrays = [&](auto& a) { a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
     p.for_each_array(arrays);
-    World world(params, std::move(p));
+    check_world(in, params, p);
+    std::optional<World> made;
+    try {
+      made.emplace(params, std::move(p));
+    } catch (const std::invalid_argument& e) {
+      in.fail(e.what());
+    }
+    World& world = *made;
     world.time_ = time;
     world.steps_ = steps;
     for (Plate* plate : {&world.bottom_, &world.top_}) {
       visit_plate_scalars(scalar, *plate);
+      if (!enum_at_most(plate->drive, PlateDrive::Stress)) in.fail("a plate has no known drive");
       plate->spring = in.array<double>(n);
       plate->touching = in.array<std::uint8_t>(n);
     }
@@ -213,6 +303,7 @@ class StateCodec {
     list.width_ = in.value<double>();
     list.rebuilds_ = in.value<long>();
     list.x_built_ = in.array<double>();
+    if (!list.x_built_.empty() && list.x_built_.size() != n) in.fail("the neighbour list was built for other elements");
     list.y_built_ = in.array<double>(list.x_built_.size());
     if (version >= 2) {
       list.theta_built_ = in.array<double>(list.x_built_.size());
@@ -220,71 +311,137 @@ class StateCodec {
     } else {
       list.assume_built_angles(world.p_);
     }
-    for (const PairRecordV1& r : in.array<PairRecordV1>()) {
-      if (r.i < 0 || r.j < 0 || static_cast<std::uint64_t>(r.i) >= n || static_cast<std::uint64_t>(r.j) >= n)
+    const std::uint64_t pairs = in.count();
+    for (std::uint64_t k = 0; k < pairs; ++k) {
+      const auto i = in.value<std::int32_t>();
+      const auto j = in.value<std::int32_t>();
+      const auto shift = in.value<double>();
+      const auto spring = in.value<double>();
+      ContactWarmStart warm{};
+      visit_warm_start(scalar, warm);
+      const auto touching = in.value<bool>();
+      if (version < 4) in.skip(kPairPaddingV1);
+      if (i < 0 || j < 0 || static_cast<std::uint64_t>(i) >= n || static_cast<std::uint64_t>(j) >= n)
         in.fail("contact list names an element that does not exist");
-      list.pairs_.push(r.i, r.j, r.shift, r.spring, r.warm, r.touching != 0);
+      list.pairs_.push(i, j, shift, spring, warm, touching);
     }
     list.index_elements(n);
-    return world;
+    return std::move(world);
   }
 };
 
+namespace {
+
+std::string encode(const World& world, const ShearTest* shear) {
+  Writer out;
+  out.bytes().append(kMagic, sizeof kMagic);
+  out.value(kVersion);
+  out.value<std::uint32_t>(shear ? 1u : 0u);
+  out.value<std::uint64_t>(0);  // the file's length, known at the end
+  StateCodec::write(out, world);
+  if (shear) {
+    Put scalar{out};
+    auto arrays = [&](const auto& a) { out.array(a); };
+    const ShearState& state = shear->state();
+    visit_shear_params(scalar, state.params, /*padded=*/false);
+    visit_shear(scalar, arrays, state);
+    visit_shear_v3(scalar, state);
+  }
+  std::string& bytes = out.bytes();
+  const std::uint64_t length = bytes.size() + sizeof(std::uint32_t);
+  std::memcpy(bytes.data() + kHeaderBytes, &length, sizeof length);
+  out.value(crc32(bytes));
+  return std::move(bytes);
+}
+
+// Writes all of `bytes` to `path` or throws naming it and the reason (a full
+// disk, a file-size limit); a partial file is removed.
+void write_file(const std::string& path, const std::string& shown, std::string_view bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error("cannot write state file " + shown + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  int error = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error = n < 0 ? errno : ENOSPC;
+      break;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    ::unlink(path.c_str());
+    throw std::runtime_error("cannot write state file " + shown + ": " + std::strerror(error));
+  }
+}
+
+}  // namespace
+
 void save_state(const std::string& path, const World& world, const ShearTest* shear) {
   const std::string temp = path + ".part";
-  {
-    std::ofstream file(temp, std::ios::binary | std::ios::trunc);
-    if (!file) throw std::runtime_error("cannot write state file " + path);
-    Writer out(file);
-    file.write(kMagic, sizeof kMagic);
-    out.value(kVersion);
-    out.value<std::uint32_t>(shear ? 1u : 0u);
-    StateCodec::write(out, world);
-    if (shear) {
-      auto scalar = [&](const auto& x) { out.value(x); };
-      auto arrays = [&](const auto& a) { out.array(a); };
-      const ShearState& state = shear->state();
-      out.value(v1_layout(state.params));
-      visit_shear(scalar, arrays, state);
-      visit_shear_v3(scalar, state);
-    }
-    file.flush();
-    if (!file) {
-      std::remove(temp.c_str());
-      throw std::runtime_error("cannot write state file " + path);
-    }
-  }
+  write_file(temp, path, encode(world, shear));
   if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
     std::remove(temp.c_str());
-    throw std::runtime_error("cannot write state file " + path);
+    throw std::runtime_error("cannot write state file " + path + ": " + std::strerror(error));
   }
+}
+
+SavedState parse_state(std::string_view bytes, const std::string& path) {
+  Reader in(bytes, path);
+  if (bytes.size() < kHeaderBytes || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    in.fail("not an ovaldem state file");
+  in.skip(sizeof kMagic);
+  const auto version = in.value<std::uint32_t>();
+  if (version < 1 || version > kVersion) in.fail("unsupported format version " + std::to_string(version));
+  const auto flags = in.value<std::uint32_t>();
+  if (flags > 1u) in.fail("damaged (unknown content flags)");
+  std::size_t end = bytes.size();
+  if (version >= 4) {
+    const auto length = in.value<std::uint64_t>();
+    if (length != bytes.size())
+      in.fail(length > bytes.size() ? "truncated (" + std::to_string(bytes.size()) + " of " +
+                                          std::to_string(length) + " bytes)"
+                                    : "damaged (its header gives a length of " + std::to_string(length) +
+                                          " bytes, the file has " + std::to_string(bytes.size()) + ")");
+    if (length < kV4HeaderBytes + sizeof(std::uint32_t)) in.fail("truncated");
+    end = bytes.size() - sizeof(std::uint32_t);
+    std::uint32_t stored;
+    std::memcpy(&stored, bytes.data() + end, sizeof stored);
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // the fuzzers reach the parser behind the checksum
+    if (stored != crc32(bytes.substr(0, end))) in.fail("damaged (checksum mismatch)");
+#endif
+  }
+  Reader body(bytes.substr(0, end), path);
+  body.skip(in.position());
+  World world = StateCodec::read(body, version);
+  std::optional<ShearState> shear;
+  if (flags & 1u) {
+    ShearState s;
+    const std::uint64_t n = world.particles().size();
+    Get scalar{body};
+    auto arrays = [&](auto& a) { a = body.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
+    visit_shear_params(scalar, s.params, /*padded=*/version < 4);
+    if (!enum_at_most(s.params.loading, ShearParams::Loading::CyclicStress)) body.fail("unknown loading");
+    visit_shear(scalar, arrays, s);
+    // Older files do not say when the shear began: its steps count from here.
+    s.start_step = world.step_count();
+    if (version >= 3) visit_shear_v3(scalar, s);
+    if (!enum_at_most(s.params.waveform, ShearParams::Waveform::Triangle)) body.fail("unknown waveform");
+    shear = std::move(s);
+  }
+  if (body.position() != end) body.fail("damaged (" + std::to_string(end - body.position()) + " bytes after the state)");
+  return {std::move(world), std::move(shear)};
 }
 
 SavedState load_state(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error("cannot open state file " + path);
-  Reader in(file, path);
-  char magic[sizeof kMagic];
-  file.read(magic, sizeof magic);
-  if (!file || std::memcmp(magic, kMagic, sizeof kMagic) != 0) in.fail("not an ovaldem state file");
-  const auto version = in.value<std::uint32_t>();
-  if (version < 1 || version > kVersion) in.fail("unsupported format version");
-  const auto flags = in.value<std::uint32_t>();
-  World world = StateCodec::read(in, version);
-  std::optional<ShearState> shear;
-  if (flags & 1u) {
-    ShearState s;
-    const std::uint64_t n = world.particles().size();
-    auto scalar = [&](auto& x) { x = in.value<std::remove_reference_t<decltype(x)>>(); };
-    auto arrays = [&](auto& a) { a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
-    copy_v1_fields(in.value<ShearParamsV1>(), s.params);
-    visit_shear(scalar, arrays, s);
-    // Older files do not say when the shear began: its steps count from here.
-    s.start_step = world.step_count();
-    if (version >= 3) visit_shear_v3(scalar, s);
-    shear = std::move(s);
-  }
-  return {std::move(world), std::move(shear)};
+  std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (file.bad()) throw std::runtime_error("cannot read state file " + path);
+  return parse_state(bytes, path);
 }
 
 std::vector<std::string> state_files(const std::string& dir) {

@@ -21,6 +21,8 @@ ovaldem_test(test_stress_control)
 ovaldem_test(test_density_target)
 ovaldem_test(test_threads)
 ovaldem_test(test_contact_network)
+ovaldem_test(test_state_file)
+target_compile_definitions(test_state_file PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(OVALDEM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -261,29 +261,5 @@ TEST_F(Shear, SaveLoadContinueIsBitIdentical) {
   std::filesystem::remove(path);
 }
 
-TEST(StateFile, BadFilesAreRefusedNamingThePath) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string junk = (dir / "ovaldem_junk.state").string();
-  std::ofstream(junk) << "this is not a state file";
-  try {
-    load_state(junk);
-    FAIL() << "junk accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(junk), std::string::npos) << e.what();
-  }
-  // A truncated real file.
-  Particles p;
-  p.add(0.04, 0.01, 0.0, 1.5e-3, 1.5e-3, 2650.0, 1.0);
-  World world(WorldParams{}, std::move(p));
-  const std::string cut = (dir / "ovaldem_cut.state").string();
-  save_state(cut, world);
-  std::filesystem::resize_file(cut, std::filesystem::file_size(cut) / 2);
-  EXPECT_THROW(load_state(cut), std::runtime_error);
-  EXPECT_THROW(load_state((dir / "does_not_exist.state").string()), std::runtime_error);
-  EXPECT_THROW(save_state("/nonexistent-dir/x.state", world), std::runtime_error);
-  std::filesystem::remove(junk);
-  std::filesystem::remove(cut);
-}
-
 }  // namespace
 }  // namespace ovaldem
