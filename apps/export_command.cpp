@@ -6,6 +6,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/export/export_sink.hpp"
+#include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -17,7 +18,7 @@ int run_export(const ExportOptions& o) {
   if (fs::is_directory(o.input)) files = state_files(o.input);
   else if (fs::is_regular_file(o.input)) files = {o.input};
   else throw std::runtime_error("no state file or directory " + o.input);
-  exports::require_writable_directory(o.out);
+  require_writable_directory(o.out, "export");
   std::vector<exports::SeriesEntry> series;
   for (const std::string& file : files) {
     const SavedState st = load_state(file);

@@ -1,6 +1,7 @@
 // ovaldem: 2D distinct element analysis of sand with circular and oval
 // elements. Thin front end: parse, wire, report.
 
+#include <csignal>
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -13,6 +14,10 @@
 #include "render/figure.hpp"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) would kill us with SIGXFSZ mid-write and
+  // leave no word; ignored, the write fails with EFBIG and the writer names
+  // the file, as for a full disk.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"ovaldem " OVALDEM_VERSION
                " - 2D distinct element analysis of sand with circular and oval elements"};
   app.set_version_flag("--version", "ovaldem " OVALDEM_VERSION);
@@ -240,7 +245,11 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingPath);
   view_cmd->add_option("--port", view.port, "TCP port (0: any free one)")->check(CLI::Range(0, 65535))->capture_default_str();
-  view_cmd->add_option("--host", view.host, "address to listen on (loopback by default)")->capture_default_str();
+  view_cmd->add_option("--host", view.host, "address to listen on (loopback by default; beyond it a token is required)")
+      ->capture_default_str();
+  view_cmd->add_option("--token", view.token,
+                       "secret every request must show (cookie, 'Authorization: token T'); default beyond loopback: "
+                       "a random one, printed in the address");
   view_cmd->add_option("--out", view.out, "outputs of a live run and movies (default out/<case> or out/view)");
   view_cmd->add_flag("--paused", view.paused, "a live case waits for Run on the page");
   add_threads(view_cmd, view.threads);

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "apps/json.hpp"
+#include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -38,18 +39,8 @@ std::string read_text_file(const fs::path& path) {
 }
 
 void write_text_file(const fs::path& path, const std::string& text) {
-  const fs::path temp = path.string() + "." + std::to_string(getpid()) + ".part";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(temp, ec);
-      throw std::runtime_error("cannot write " + path.string());
-    }
-  }
-  fs::rename(temp, path);
+  // The pid in the temporary name: points of a study may write the same file.
+  write_file_atomically(path.string(), text, path.string() + "." + std::to_string(getpid()) + ".part");
 }
 
 WallTime read_wall_time(const fs::path& dir) {
@@ -127,7 +118,9 @@ ResumePoint resume_point(const fs::path& dir) {
 void claim_run_directory(const fs::path& dir, const std::string& case_text, bool resume) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw std::runtime_error("cannot create output directory " + dir.string());
+  if (ec || !fs::is_directory(dir))
+    throw std::runtime_error("cannot create output directory " + dir.string() + ": " +
+                             (ec ? ec.message() : std::string("a file of that name exists")));
   const fs::path copy = dir / "case.toml";
   if (resume && fs::exists(copy)) {
     if (read_text_file(copy) != case_text)

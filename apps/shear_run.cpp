@@ -25,6 +25,7 @@
 #include "render/ticks.hpp"
 #include "solver/shear_zone.hpp"
 #include "solver/snapshot_sink.hpp"
+#include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -42,19 +43,28 @@ void make_dir(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
-    throw std::runtime_error("cannot create output directory " + dir.string());
+    throw std::runtime_error("cannot create output directory " + dir.string() + ": " +
+                             (ec ? ec.message() : std::string("a file of that name exists")));
+}
+
+// Before any work: an output that cannot be written is refused at once, not
+// after the preparation.
+void require_writable_outputs(const MovieRequest& movie) {
+  if (!movie.movie.empty()) require_writable_directory(fs::path(movie.movie).parent_path().string(), "movie");
+  if (!movie.frames_dir.empty()) require_writable_directory(movie.frames_dir, "frames");
+  if (!movie.export_dir.empty()) require_writable_directory(movie.export_dir, "export");
 }
 
 std::ofstream open_output(const fs::path& path) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  if (!out) throw std::runtime_error(write_error(path.string()));
   return out;
 }
 
 // Writes to a temporary name and renames when complete.
 void commit(std::ofstream& out, const fs::path& temp, const fs::path& final_path) {
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + final_path.string());
+  if (!out) throw std::runtime_error(write_error(final_path.string()));
   fs::rename(temp, final_path);
 }
 
@@ -324,7 +334,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
                                : std::max(1L, movie.every_steps);
   const fs::path csv_temp = dir / "series.csv.part";
   std::ofstream csv(csv_temp, std::ios::binary | std::ios::trunc);
-  if (!csv) throw std::runtime_error("cannot write " + csv_temp.string());
+  if (!csv) throw std::runtime_error(write_error(csv_temp.string()));
   csv << (k_start > 0 ? from.series.text : series_header());
   const fs::path states = dir / "states";
   const double state_every = c.output.state_every_strain;
@@ -345,7 +355,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   // A state the run can resume from: the series it needs goes to disk first.
   auto save_resumable = [&](const fs::path& path) {
     csv.flush();
-    if (!csv) throw std::runtime_error("cannot write " + csv_temp.string());
+    if (!csv) throw std::runtime_error(write_error(csv_temp.string()));
     save_state(path.string(), world, &test);
     wall.shear_s = shear_before + seconds_since(start);
     write_wall_time(dir, wall);
@@ -484,7 +494,7 @@ int run_prepare(const std::string& case_path, const std::string& out_state, int 
 int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out,
               const MovieRequest& movie, int threads) {
   const Case c = load_case_with(case_path, threads);
-  if (!movie.export_dir.empty()) exports::require_writable_directory(movie.export_dir);  // before any work
+  require_writable_outputs(movie);
   SavedState saved = load_state(from_state);
   std::printf("ovaldem shear %s from %s\n", c.name.c_str(), from_state.c_str());
   RunRecord record;
@@ -524,7 +534,7 @@ RunRecord record_of_specimen(const fs::path& dir) {
 CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie,
                            const RunWatcher& watcher, bool resume) {
   const fs::path dir = default_out(c, out);
-  if (!movie.export_dir.empty()) exports::require_writable_directory(movie.export_dir);  // before any work
+  require_writable_outputs(movie);
   claim_run_directory(dir, c.text, resume);
   const ResumePoint at = resume ? resume_point(dir) : ResumePoint{};
   const bool quiet = watcher.quiet;

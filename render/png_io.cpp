@@ -1,5 +1,7 @@
 #include "render/png_io.hpp"
 
+#include "solver/output_file.hpp"
+
 #include <png.h>
 
 #include <cmath>
@@ -96,16 +98,7 @@ std::string encode_png(const Image& image, const Metadata& text, int dpi, int co
 void write_png(const std::string& path, const Image& image, const Metadata& text, int dpi) {
   if (image.width < 1 || image.height < 1) throw std::runtime_error("cannot write an empty image to " + path);
   const std::string bytes = encode_png(image, text, dpi);
-  const std::string temp = path + ".part";
-  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(temp.c_str(), "wb"));
-  if (!file) throw std::runtime_error("cannot write " + path);
-  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), file.get()) == bytes.size() &&
-                  std::fflush(file.get()) == 0 && !std::ferror(file.get());
-  file.reset();
-  if (!ok || std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write " + path);
-  }
+  write_file_atomically(path, bytes);
 }
 
 namespace {

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 extern "C" {
@@ -35,8 +37,22 @@ void set_bt709(SwsContext* sws, bool to_yuv) {
   else sws_setColorspaceDetails(sws, coeffs, 0, coeffs, 1, 0, 1 << 16, 1 << 16);
 }
 
-// Stream-copies `in` into `out` with the index moved to the front.
-void remux_faststart(const std::string& in, const std::string& out) {
+// libavformat buffers its writes and keeps a failed one (a full disk, a
+// file-size limit) in pb->error, which av_interleaved_write_frame need not
+// return: ask after each write, and of the final flush and close.
+void check_written(AVFormatContext* fmt, int code, const std::string& path) {
+  check(code, "cannot write " + path);
+  if (fmt->pb && fmt->pb->error < 0) check(fmt->pb->error, "cannot write " + path);
+}
+void close_written(AVFormatContext* fmt, const std::string& path) {
+  check_written(fmt, av_write_trailer(fmt), path);
+  check(avio_closep(&fmt->pb), "cannot write " + path);
+}
+
+// Stream-copies `in` into `out` with the index moved to the front, through a
+// temporary name: a failed or killed copy leaves no file named `out`.
+void remux_faststart(const std::string& in, const std::string& final_out) {
+  const std::string out = final_out + ".faststart";
   AVFormatContext* src = nullptr;
   check(avformat_open_input(&src, in.c_str(), nullptr, nullptr), "cannot reopen " + in);
   AVFormatContext* dst = nullptr;
@@ -67,18 +83,25 @@ void remux_faststart(const std::string& in, const std::string& out) {
       pkt->pos = -1;
       const int w = av_interleaved_write_frame(dst, pkt);
       av_packet_unref(pkt);
-      if (w < 0) {
+      try {
+        check_written(dst, w, final_out);
+      } catch (...) {
         av_packet_free(&pkt);
-        check(w, "cannot write " + out);
+        throw;
       }
     }
     av_packet_free(&pkt);
-    check(av_write_trailer(dst), "cannot finish " + out);
+    close_written(dst, final_out);
   } catch (...) {
     cleanup();
+    std::remove(out.c_str());
     throw;
   }
   cleanup();
+  if (std::rename(out.c_str(), final_out.c_str()) != 0) {
+    std::remove(out.c_str());
+    throw std::runtime_error("cannot write " + final_out + ": " + std::strerror(errno));
+  }
 }
 
 }  // namespace
@@ -103,7 +126,7 @@ struct VideoEncoder::Impl {
       packet->duration = 1;  // libx264 leaves it 0: the last frame would be lost
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
-      check(av_interleaved_write_frame(fmt, packet), "cannot write " + part);
+      check_written(fmt, av_interleaved_write_frame(fmt, packet), part);
     }
   }
   void close() {
@@ -214,11 +237,11 @@ void VideoEncoder::add(const Image& img) {
 void VideoEncoder::finish() {
   Impl& m = *impl_;
   if (m.finished) return;
+  m.finished = true;  // from here on, once: a failed flush or trailer is not retried by the destructor
   check(avcodec_send_frame(m.codec, nullptr), "video encoder");
   m.drain();
-  check(av_write_trailer(m.fmt), "cannot finish " + m.part);
+  close_written(m.fmt, m.part);
   m.close();
-  m.finished = true;
   remux_faststart(m.part, m.path);
   std::remove(m.part.c_str());
 }

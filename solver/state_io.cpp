@@ -1,12 +1,8 @@
 #include "solver/state_io.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -16,6 +12,8 @@
 #include <stdexcept>
 #include <string_view>
 #include <type_traits>
+
+#include "solver/output_file.hpp"
 
 namespace ovaldem {
 
@@ -354,39 +352,10 @@ std::string encode(const World& world, const ShearTest* shear) {
   return std::move(bytes);
 }
 
-// Writes all of `bytes` to `path` or throws naming it and the reason (a full
-// disk, a file-size limit); a partial file is removed.
-void write_file(const std::string& path, const std::string& shown, std::string_view bytes) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write state file " + shown + ": " + std::strerror(errno));
-  std::size_t done = 0;
-  int error = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      error = n < 0 ? errno : ENOSPC;
-      break;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error != 0) {
-    ::unlink(path.c_str());
-    throw std::runtime_error("cannot write state file " + shown + ": " + std::strerror(error));
-  }
-}
-
 }  // namespace
 
 void save_state(const std::string& path, const World& world, const ShearTest* shear) {
-  const std::string temp = path + ".part";
-  write_file(temp, path, encode(world, shear));
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    std::remove(temp.c_str());
-    throw std::runtime_error("cannot write state file " + path + ": " + std::strerror(error));
-  }
+  write_file_atomically(path, encode(world, shear));
 }
 
 SavedState parse_state(std::string_view bytes, const std::string& path) {

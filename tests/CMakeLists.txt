@@ -38,74 +38,71 @@ target_compile_definitions(test_case_file PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_
 gtest_discover_tests(test_case_file DISCOVERY_TIMEOUT 60)
 
 # The command line end to end: a tiny case runs and writes its outputs; a
-# misspelt key fails with a one-line message naming it.
+# misspelt key fails with a one-line message naming it. Each test checks the
+# exit status and the output (tests/scripts/expect.sh); the tests of the
+# tiny case's outputs require its fixture, which starts from an empty folder.
+set(EXPECT bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/expect.sh)
+set(TINY ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear)
 add_test(NAME cli.run_tiny_case
-         COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear)
-set_tests_properties(cli.run_tiny_case PROPERTIES FIXTURES_SETUP tiny_shear
-  PASS_REGULAR_EXPRESSION "peak mobilised friction angle [0-9.]+ deg.*wrote .*summary.json")
+         COMMAND ${EXPECT} --fresh ${TINY} 0 "peak mobilised friction angle [0-9.]+ deg.*wrote .*summary.json"
+                 $<TARGET_FILE:ovaldem> run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml --out ${TINY})
+set_tests_properties(cli.run_tiny_case PROPERTIES FIXTURES_SETUP tiny_shear)
 add_test(NAME cli.summary_of_tiny_case
-         COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/summary.json)
-set_tests_properties(cli.summary_of_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
-  PASS_REGULAR_EXPRESSION "\"packing_fraction\": 0[.][0-9]+.*\"peak_friction_deg\": [0-9.]+")
+         COMMAND ${EXPECT} 0 "\"packing_fraction\": 0[.][0-9]+.*\"peak_friction_deg\": [0-9.]+"
+                 ${CMAKE_COMMAND} -E cat ${TINY}/summary.json)
+set_tests_properties(cli.summary_of_tiny_case PROPERTIES FIXTURES_REQUIRED tiny_shear)
+# Every saved state loads (checksums included): exported, all three.
 add_test(NAME cli.states_of_tiny_case
-         COMMAND ${CMAKE_COMMAND} -E sha256sum ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/series.csv
-                 ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states/state_00000.bin
-                 ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.state)
-set_tests_properties(cli.states_of_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
-  PASS_REGULAR_EXPRESSION "final.state")
+         COMMAND ${EXPECT} --fresh ${TINY}-states-csv 0 "wrote 3 states as csv"
+                 $<TARGET_FILE:ovaldem> export ${TINY}/states --format csv -o ${TINY}-states-csv)
+set_tests_properties(cli.states_of_tiny_case PROPERTIES FIXTURES_REQUIRED tiny_shear)
 # --threads changes nothing: the same case on 1 and on 3 threads writes
 # byte-identical states and series.
 add_test(NAME cli.tiny_case_on_three_threads
-         COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml --threads 3
-                 --out ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear-3)
+         COMMAND ${EXPECT} --fresh ${TINY}-3 0 "wrote .*summary.json"
+                 $<TARGET_FILE:ovaldem> run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml --threads 3 --out ${TINY}-3)
 set_tests_properties(cli.tiny_case_on_three_threads PROPERTIES FIXTURES_SETUP tiny_shear_3)
 add_test(NAME cli.threads_give_identical_states
-         COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.state
-                 ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear-3/final.state)
-set_tests_properties(cli.threads_give_identical_states PROPERTIES
-  DEPENDS "cli.run_tiny_case;cli.tiny_case_on_three_threads" FIXTURES_REQUIRED "tiny_shear;tiny_shear_3")
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${TINY}/final.state ${TINY}-3/final.state)
+set_tests_properties(cli.threads_give_identical_states PROPERTIES FIXTURES_REQUIRED "tiny_shear;tiny_shear_3")
 add_test(NAME cli.threads_give_identical_series
-         COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/series.csv
-                 ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear-3/series.csv)
-set_tests_properties(cli.threads_give_identical_series PROPERTIES
-  DEPENDS "cli.run_tiny_case;cli.tiny_case_on_three_threads" FIXTURES_REQUIRED "tiny_shear;tiny_shear_3")
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${TINY}/series.csv ${TINY}-3/series.csv)
+set_tests_properties(cli.threads_give_identical_series PROPERTIES FIXTURES_REQUIRED "tiny_shear;tiny_shear_3")
 # Runs that survive being killed: SIGKILL or SIGTERM mid-shear, then
 # --resume, gives the uninterrupted run's files byte for byte.
 add_test(NAME cli.resume_after_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume.sh $<TARGET_FILE:ovaldem>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/resume)
-set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "resume: all checks passed")
+set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
+# Outputs under a file-size limit (as on a full disk) and unwritable outputs.
+add_test(NAME cli.outputs_under_a_full_disk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/disk_full.sh $<TARGET_FILE:ovaldem>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/disk-full)
+set_tests_properties(cli.outputs_under_a_full_disk PROPERTIES TIMEOUT 300)
 # Exports read back by VTK's own reader (python3-vtk9) and by LAMMPS's
 # read_dump; bad arguments refused.
 add_test(NAME cli.exports_read_by_vtk_and_lammps
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/exports.sh $<TARGET_FILE:ovaldem>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/exports)
-set_tests_properties(cli.exports_read_by_vtk_and_lammps PROPERTIES TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "exports: all checks passed")
+set_tests_properties(cli.exports_read_by_vtk_and_lammps PROPERTIES TIMEOUT 300)
 # Studies: the local executor, bad study files, and a real one-node Slurm
 # cluster (started and stopped by the test; needs root, slurm-wlm, munge).
 add_test(NAME sweep.local_executor
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_local.sh $<TARGET_FILE:ovaldem>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/sweep-local)
-set_tests_properties(sweep.local_executor PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "local sweep: all checks passed")
+set_tests_properties(sweep.local_executor PROPERTIES TIMEOUT 300)
 add_test(NAME sweep.bad_study_files
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bad_studies.sh $<TARGET_FILE:ovaldem>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/bad-studies)
-set_tests_properties(sweep.bad_study_files PROPERTIES PASS_REGULAR_EXPRESSION "bad studies: all refused")
+
 add_test(NAME sweep.slurm_cluster
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_sweep.sh $<TARGET_FILE:ovaldem>
                  ${CMAKE_CURRENT_SOURCE_DIR}/studies/tiny.toml ${CMAKE_CURRENT_BINARY_DIR}/sweep-slurm)
 # Alone: its tasks and the cluster's daemons want the machine's cores.
-set_tests_properties(sweep.slurm_cluster PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
-  PASS_REGULAR_EXPRESSION "slurm sweep: all checks passed")
+set_tests_properties(sweep.slurm_cluster PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME cli.misspelt_key_is_named
-         COMMAND ovaldem run ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml)
-set_tests_properties(cli.misspelt_key_is_named PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli.misspelt_key_message
-         COMMAND sh -c "$<TARGET_FILE:ovaldem> run ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml 2>&1; true")
-set_tests_properties(cli.misspelt_key_message PROPERTIES
-  PASS_REGULAR_EXPRESSION "error: .*bad-key.toml:[0-9]+: material.eta_tt: unknown key")
+         COMMAND ${EXPECT} 1 "^ovaldem: error: [^ ]*bad-key.toml:18: material.eta_tt: unknown key [(]misspelt[?][)]$"
+                 $<TARGET_FILE:ovaldem> run ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml)
 
 add_executable(test_render test_render.cpp)
 target_link_libraries(test_render PRIVATE ovaldem_render GTest::gtest_main)
@@ -115,42 +112,39 @@ add_executable(test_video test_video.cpp)
 target_link_libraries(test_video PRIVATE ovaldem_render GTest::gtest_main)
 gtest_discover_tests(test_video DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.movie_from_saved_states
-         COMMAND ovaldem movie ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/remade.mp4 --width 400)
-set_tests_properties(cli.movie_from_saved_states PROPERTIES DEPENDS cli.run_tiny_case
-  PASS_REGULAR_EXPRESSION "wrote .*remade.mp4 \\([0-9]+ frames from")
+         COMMAND ${EXPECT} 0 "wrote .*remade.mp4 \\(3 frames from"
+                 $<TARGET_FILE:ovaldem> movie ${TINY}/states -o ${TINY}/remade.mp4 --width 400)
+set_tests_properties(cli.movie_from_saved_states PROPERTIES FIXTURES_REQUIRED tiny_shear)
 add_test(NAME cli.render_final_state
-         COMMAND ovaldem render ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.state
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.png --arrows --width 600)
-set_tests_properties(cli.render_final_state PROPERTIES DEPENDS cli.run_tiny_case
-  PASS_REGULAR_EXPRESSION "wrote .*final.png \\(600 x [0-9]+ px")
+         COMMAND ${EXPECT} 0 "wrote .*final.png \\(600 x [0-9]+ px"
+                 $<TARGET_FILE:ovaldem> render ${TINY}/final.state -o ${TINY}/final.png --arrows --width 600)
+set_tests_properties(cli.render_final_state PROPERTIES FIXTURES_REQUIRED tiny_shear)
 
 add_executable(test_shear_zone test_shear_zone.cpp)
 target_link_libraries(test_shear_zone PRIVATE ovaldem_render GTest::gtest_main)
 gtest_discover_tests(test_shear_zone DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.band_of_corrupt_png
-         COMMAND sh -c "printf '\\211PNG\\r\\n\\032\\n garbage' > ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png; $<TARGET_FILE:ovaldem> band ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png 2>&1; test $? -eq 1")
-set_tests_properties(cli.band_of_corrupt_png PROPERTIES PASS_REGULAR_EXPRESSION "error: .*corrupt.png: corrupt PNG")
+         COMMAND ${EXPECT} 1 "error: .*corrupt.png: corrupt PNG"
+                 sh -c "printf '\\211PNG\\r\\n\\032\\n garbage' > ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png && exec $<TARGET_FILE:ovaldem> band ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png")
 
 add_executable(test_plot test_plot.cpp ${PROJECT_SOURCE_DIR}/apps/series_csv.cpp)
 target_link_libraries(test_plot PRIVATE ovaldem_render GTest::gtest_main)
 target_include_directories(test_plot PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(test_plot DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.plot_tiny_case
-         COMMAND ovaldem plot ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/series.csv --kind stress-path
-                 -o ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/path.png)
-set_tests_properties(cli.plot_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
-  PASS_REGULAR_EXPRESSION "wrote .*path.png \\(1200 x 900 px, 1 series\\)")
+         COMMAND ${EXPECT} 0 "wrote .*path.png \\(1200 x 900 px, 1 series\\)"
+                 $<TARGET_FILE:ovaldem> plot ${TINY}/series.csv --kind stress-path -o ${TINY}/path.png)
+set_tests_properties(cli.plot_tiny_case PROPERTIES FIXTURES_REQUIRED tiny_shear)
 add_test(NAME cli.band_of_tiny_case
-         COMMAND ovaldem band ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/final.state
-                 --plot ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/band.png)
-set_tests_properties(cli.band_of_tiny_case PROPERTIES DEPENDS cli.run_tiny_case
-  PASS_REGULAR_EXPRESSION "fwhm +[0-9.]+ mm = +[0-9.]+ d.*wrote .*band.png")
+         COMMAND ${EXPECT} 0 "fwhm +[0-9.]+ mm = +[0-9.]+ d.*wrote .*band.png"
+                 $<TARGET_FILE:ovaldem> band ${TINY}/final.state --plot ${TINY}/band.png)
+set_tests_properties(cli.band_of_tiny_case PROPERTIES FIXTURES_REQUIRED tiny_shear)
 
 # `ovaldem paper --quick` end to end (about half a minute), then its outputs checked.
-add_test(NAME cli.paper_quick COMMAND ovaldem paper --quick --out ${CMAKE_CURRENT_BINARY_DIR}/paper-quick)
-set_tests_properties(cli.paper_quick PROPERTIES TIMEOUT 600 FIXTURES_SETUP paper_quick
-  PASS_REGULAR_EXPRESSION "ovaldem paper: 6 cases")
+add_test(NAME cli.paper_quick
+         COMMAND ${EXPECT} --fresh ${CMAKE_CURRENT_BINARY_DIR}/paper-quick 0 "ovaldem paper: 6 cases"
+                 $<TARGET_FILE:ovaldem> paper --quick --out ${CMAKE_CURRENT_BINARY_DIR}/paper-quick)
+set_tests_properties(cli.paper_quick PROPERTIES TIMEOUT 600 FIXTURES_SETUP paper_quick)
 add_executable(test_paper_outputs test_paper_outputs.cpp)
 target_link_libraries(test_paper_outputs PRIVATE ovaldem_render GTest::gtest_main)
 target_compile_definitions(test_paper_outputs PRIVATE OVALDEM_PAPER_OUT="${CMAKE_CURRENT_BINARY_DIR}/paper-quick")

@@ -1,5 +1,7 @@
 #include "apps/export/export_sink.hpp"
 
+#include "solver/output_file.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -9,23 +11,13 @@
 
 namespace ovaldem::exports {
 
-void require_writable_directory(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  const std::filesystem::path probe = dir / ".ovaldem-write-test";
-  std::ofstream(probe) << "x";
-  if (ec || !std::filesystem::exists(probe))
-    throw std::runtime_error("cannot write to the export directory " + dir.string());
-  std::filesystem::remove(probe, ec);
-}
-
 namespace {
 constexpr const char* kIndexHeader = "stem,step,time,gamma\n";
 }  // namespace
 
 ExportSink::ExportSink(std::filesystem::path dir, const ExportFormat& format, long resume_step)
     : dir_(std::move(dir)), format_(format) {
-  require_writable_directory(dir_);
+  require_writable_directory(dir_.string(), "export");
   if (resume_step < 0) return;
   std::istringstream index(app::read_text_file(dir_ / "index.csv"));
   std::string line;

@@ -14,10 +14,6 @@
 
 namespace ovaldem::exports {
 
-// Creates `dir` and checks that it can be written (std::runtime_error
-// naming it otherwise), before any state is.
-void require_writable_directory(const std::filesystem::path& dir);
-
 class ExportSink : public SnapshotSink {
  public:
   // resume_step >= 0: keep the states of the index before that step.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs that survive being killed (issue 15): two identical runs write
 # byte-identical files; a run killed with SIGKILL mid-shear, or stopped with
-# SIGTERM (exit 75, a checkpoint), and then resumed writes the series and the
+# SIGTERM or SIGINT (exit 75, a checkpoint), and then resumed writes the series and the
 # final state of the uninterrupted run, byte for byte, and the same summary
 # values (wall times and segments aside).
 #   resume.sh OVALDEM CASE.toml WORKDIR
@@ -42,18 +42,23 @@ wait $pid 2>/dev/null && { echo "the killed run exited 0"; exit 1; }
 grep -q 'resumed at step' kill-resume.log
 same_as_ref kill
 
-# SIGTERM: a checkpoint at the step it arrived, exit status 75.
-"$ovaldem" run long.toml --out term > term.log 2>&1 &
-pid=$!
-wait_for term/states/state_00004.bin
-kill -TERM $pid
-status=0; wait $pid || status=$?
-[ $status -eq 75 ] || { echo "SIGTERM: exit status $status, not 75"; cat term.log; exit 1; }
-grep -q 'checkpoint written' term.log && [ -f term/checkpoint.state ]
-"$ovaldem" run long.toml --out term --resume > term-resume.log
-grep -q 'resuming from term/checkpoint.state' term-resume.log
-same_as_ref term
-[ ! -e term/checkpoint.state ] || { echo "a complete run kept its checkpoint"; exit 1; }
+# SIGTERM (a batch system) and SIGINT (Ctrl-C): a checkpoint at the step it
+# arrived, exit status 75, the same resumable state either way.
+for sig in TERM INT; do
+  dir=$(echo "$sig" | tr 'A-Z' 'a-z')
+  "$ovaldem" run long.toml --out "$dir" > "$dir.log" 2>&1 &
+  pid=$!
+  wait_for "$dir/states/state_00004.bin"
+  kill -"$sig" $pid
+  status=0; wait $pid || status=$?
+  [ $status -eq 75 ] || { echo "SIG$sig: exit status $status, not 75"; cat "$dir.log"; exit 1; }
+  grep -q "SIG$sig at shear step .*checkpoint written" "$dir.log" && [ -f "$dir/checkpoint.state" ] ||
+    { echo "SIG$sig: no checkpoint"; cat "$dir.log"; exit 1; }
+  "$ovaldem" run long.toml --out "$dir" --resume > "$dir-resume.log"
+  grep -q "resuming from $dir/checkpoint.state" "$dir-resume.log"
+  same_as_ref "$dir"
+  [ ! -e "$dir/checkpoint.state" ] || { echo "a complete run kept its checkpoint"; exit 1; }
+done
 
 # Stress control resumes as exactly: the servo's integral and the
 # liquefaction trackers are in the state.
