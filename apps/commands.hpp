@@ -177,6 +177,7 @@ int run_plot(const PlotCommandOptions& options);
 
 struct ViewCommandOptions {
   std::string input, host = "127.0.0.1", out;  // input: a case file (live) or a states directory
+  std::string token;    // required of every request; empty: generated beyond loopback, none on it
   int port = 8080;
   int threads = 0;      // a live case's solver threads (0: the case's, else automatic)
   bool paused = false;  // a live case starts paused
