@@ -54,6 +54,9 @@ TEST(Energy, ElasticPairConservesEnergyOver100Impacts) {
   std::printf("worst relative energy error over 100 impacts: %.3e at dt = 2e-6 s, %.3e at dt = 5e-7 s\n",
               paper_dt, fine_dt);
   EXPECT_LT(fine_dt, 5e-3);
+  // At the paper's dt the phase errors add up to about 5% (5.1% here).
+  EXPECT_LT(paper_dt, 0.06);
+  EXPECT_GT(paper_dt, 4.0 * fine_dt);  // and shrink with the step: a discretisation error, not a leak
 }
 
 }  // namespace

@@ -174,6 +174,31 @@ TEST(OvalDynamics, PairForcesAreEqualAndOppositeWithTorquesAboutTheContactPoint)
   EXPECT_NEAR(q.torque[0], g.ax * q.fy[0] - g.ay * q.fx[0], 1e-12 * scale);
   EXPECT_NEAR(q.torque[1], g.bx * q.fy[1] - g.by * q.fx[1], 1e-12 * scale);
   EXPECT_GT(std::abs(q.torque[0]), 1e-3 * scale);  // ovals: the normal force has a lever
+  // Independently of the contact geometry above: the torques conserve angular
+  // momentum about the origin, and the force's line of action that torque 0
+  // implies ((c - r0) x F = torque 0) runs through the lens where the two
+  // ellipses overlap, found by testing points of the line against each
+  // ellipse's own equation.
+  const double fx = q.fx[0], fy = q.fy[0], f = std::hypot(fx, fy);
+  const double l_total = q.torque[0] + q.torque[1] + (before.x[0] * fy - before.y[0] * fx) -
+                         (before.x[1] * fy - before.y[1] * fx);
+  EXPECT_NEAR(l_total, 0.0, 1e-12 * scale);
+  auto inside = [&](std::size_t i, double x, double y) {
+    const double c = std::cos(before.theta[i]), sn = std::sin(before.theta[i]);
+    const double u = c * (x - before.x[i]) + sn * (y - before.y[i]), v = -sn * (x - before.x[i]) + c * (y - before.y[i]);
+    return (u / kA) * (u / kA) + (v / kB) * (v / kB) <= 1.0;
+  };
+  // The foot of the perpendicular from r0 to the line, then along it.
+  const double arm = q.torque[0] / f;  // signed distance of the line from r0
+  const double x_foot = before.x[0] + arm * fy / f, y_foot = before.y[0] - arm * fx / f;
+  int in_both = 0;
+  for (int k = -100000; k <= 100000; ++k) {
+    const double s = 2.0 * kA * k / 100000.0;
+    const double x = x_foot + s * fx / f, y = y_foot + s * fy / f;
+    in_both += inside(0, x, y) && inside(1, x, y);
+  }
+  std::printf("line of action through the overlap for %d of 200001 points (spacing %.1e m)\n", in_both, 2.0 * kA / 1e5);
+  EXPECT_GT(in_both, 0);
 }
 
 TEST(OvalDynamics, StackedOvalsRestOnEachOther) {

@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 
@@ -17,19 +20,51 @@ namespace {
 namespace fs = std::filesystem;
 using render::Plot;
 
-// Ink-weighted centroid of the dark pixels within r of (x, y).
-std::pair<double, double> centroid(const render::Image& img, double x, double y, int r) {
+bool dark(const render::Rgb& c) { return c[0] <= 120 && c[0] == c[1] && c[1] == c[2]; }  // the ink of markers and ticks
+
+// Ink-weighted centroid of the dark pixels within r of (x, y); none when
+// there is no ink there (a marker not drawn, or drawn far off).
+std::optional<std::pair<double, double>> centroid(const render::Image& img, double x, double y, int r) {
   double w = 0, sx = 0, sy = 0;
   for (int py = static_cast<int>(y) - r; py <= static_cast<int>(y) + r; ++py)
     for (int px = static_cast<int>(x) - r; px <= static_cast<int>(x) + r; ++px) {
       const render::Rgb c = img.pixel(px, py);
+      if (!dark(c)) continue;
       const double ink = 255.0 - c[0];
-      if (c[0] > 120 || c[0] != c[1]) continue;  // markers are the dark grey ink
       w += ink;
       sx += ink * (px + 0.5);
       sy += ink * (py + 0.5);
     }
-  return {sx / w, sy / w};
+  if (w < 5 * 255.0) return std::nullopt;
+  return std::make_pair(sx / w, sy / w);
+}
+
+// The centres of the dark runs along a row (or a column) of the image,
+// between pixels `from` and `to`: the tick marks a reader reads the axis by.
+std::vector<double> dark_runs(const render::Image& img, int fixed, bool along_row, int from, int to) {
+  std::vector<double> centres;
+  int start = -1;
+  for (int k = from; k <= to; ++k) {
+    const bool ink = k < to && dark(along_row ? img.pixel(k, fixed) : img.pixel(fixed, k));
+    if (ink && start < 0) start = k;
+    if (!ink && start >= 0) {
+      centres.push_back(0.5 * (start + k));
+      start = -1;
+    }
+  }
+  return centres;
+}
+
+// value -> pixel, least squares through the ticks (values lo, lo + step, ...).
+std::pair<double, double> fit_ticks(const std::vector<double>& pixels, double first, double step) {
+  const double n = static_cast<double>(pixels.size());
+  double sv = 0, sp = 0, svv = 0, svp = 0;
+  for (std::size_t k = 0; k < pixels.size(); ++k) {
+    const double v = first + static_cast<double>(k) * step;
+    sv += v; sp += pixels[k]; svv += v * v; svp += v * pixels[k];
+  }
+  const double slope = (n * svp - sv * sp) / (n * svv - sv * sv);
+  return {slope, (sp - slope * sv) / n};
 }
 
 TEST(Plot, MarkersAndLinesLandOnTheExpectedPixels) {
@@ -41,16 +76,28 @@ TEST(Plot, MarkersAndLinesLandOnTheExpectedPixels) {
   line.x = {-2.0, 12.0};
   line.y = {5.0, 5.0};
   const Plot p = render::draw_plot({line}, o);
+  // The mapping a reader uses: the tick marks found in the image (just
+  // outside the plot area, below it and left of it) at the axes' round values.
+  const std::vector<double> x_ticks =
+      dark_runs(p.image, static_cast<int>(p.bottom) + 3, true, static_cast<int>(p.left) + 1, p.image.width);
+  std::vector<double> y_ticks = dark_runs(p.image, static_cast<int>(p.left) - 3, false, 0, static_cast<int>(p.bottom) + 2);
+  std::reverse(y_ticks.begin(), y_ticks.end());  // rows run down, values up
+  ASSERT_GE(x_ticks.size(), 3u);
+  ASSERT_GE(y_ticks.size(), 3u);
+  auto first = [](const render::Axis& a) { return std::ceil(a.lo / a.step - 1e-9) * a.step; };
+  const auto [xs, x0] = fit_ticks(x_ticks, first(p.x), p.x.step);
+  const auto [ys, y0] = fit_ticks(y_ticks, first(p.y), p.y.step);
   double worst = 0.0;
   for (const auto& [x, y] : points) {
-    const auto [ex, ey] = p.pixel(x, y);
-    const auto [cx, cy] = centroid(p.image, ex, ey, 6);
-    worst = std::max({worst, std::abs(cx - ex), std::abs(cy - ey)});
+    const double ex = x0 + xs * x, ey = y0 + ys * y;
+    const auto c = centroid(p.image, ex, ey, 6);
+    ASSERT_TRUE(c.has_value()) << "no marker ink within 6 px of (" << x << ", " << y << ")";
+    worst = std::max({worst, std::abs(c->first - ex), std::abs(c->second - ey)});
   }
   std::printf("worst marker offset %.3f px\n", worst);
   EXPECT_LT(worst, 1.0);
   // The horizontal line y = 5: the most coloured row of a middle column.
-  const int column = static_cast<int>(p.pixel(5.0, 0.0).first);
+  const int column = static_cast<int>(x0 + xs * 5.0);
   int best_row = 0, best = 256 * 3;
   for (int row = 0; row < p.image.height; ++row) {
     const render::Rgb c = p.image.pixel(column, row);
@@ -59,7 +106,7 @@ TEST(Plot, MarkersAndLinesLandOnTheExpectedPixels) {
       best_row = row;
     }
   }
-  EXPECT_NEAR(best_row + 0.5, p.pixel(0.0, 5.0).second, 1.0);
+  EXPECT_NEAR(best_row + 0.5, y0 + ys * 5.0, 1.0);
 }
 
 TEST(Plot, TicksAreRoundAndCoverTheData) {

@@ -47,12 +47,21 @@ double plate_stress(const World& w, const Plate& plate) {
   return std::abs(plate.boundary_fy()) / (w.params().width * w.params().thickness);
 }
 
+// The servo stops on the top plate's stress; checked here by what it does not
+// look at: the bottom plate carries the top's load plus the elements' weight,
+// so (bottom force - weight) / area is the vertical stress at the top.
 TEST_F(Shear, CompressedToSigmaV0WithinOnePercent) {
   const double target = small_specimen(0.0).sigma_v0;
-  const double got = plate_stress(specimen_->world, specimen_->world.top());
-  std::printf("sigma_v0 target %.1f Pa, top plate %.1f Pa; packing %.4f, void ratio %.4f, H %.1f mm\n",
-              target, got, specimen_->packing_fraction, specimen_->void_ratio, specimen_->height * 1e3);
-  EXPECT_NEAR(got, target, 0.01 * target);
+  const World& w = specimen_->world;
+  double weight = 0.0;
+  for (double m : w.particles().mass) weight += m * std::abs(w.params().gravity_y);
+  const double area = w.params().width * w.params().thickness;
+  const double from_bottom = (std::abs(w.bottom().boundary_fy()) - weight) / area;
+  std::printf("sigma_v0 target %.1f Pa, bottom plate less the weight %.1f Pa (top plate %.1f Pa, weight %.1f Pa); "
+              "packing %.4f, void ratio %.4f, H %.1f mm\n",
+              target, from_bottom, plate_stress(w, w.top()), weight / area, specimen_->packing_fraction,
+              specimen_->void_ratio, specimen_->height * 1e3);
+  EXPECT_NEAR(from_bottom, target, 0.01 * target);
   EXPECT_GT(specimen_->packing_fraction, 0.75);
   EXPECT_LT(specimen_->packing_fraction, 0.91);
 }
