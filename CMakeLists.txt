@@ -15,6 +15,25 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # not depend on what the compiler chooses to fuse (determinism, STYLE.md).
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 
+# The suite under AddressSanitizer and UndefinedBehaviorSanitizer (a build
+# folder of its own: bash build.sh sanitize); any report fails the test.
+option(OVALDEM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(OVALDEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer targets of the readers (clang only; a build folder of its own:
+# bash build.sh fuzz). Everything is built for them with ASan and UBSan.
+option(OVALDEM_FUZZ "Build the fuzz targets with libFuzzer" OFF)
+if(OVALDEM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "OVALDEM_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 option(OVALDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OVALDEM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 

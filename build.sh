@@ -4,6 +4,10 @@
 #   bash build.sh test             build, then run the whole test suite (ctest),
 #                                  the viewer's browser test included (installs
 #                                  chromium and playwright-core for it)
+#   bash build.sh sanitize         build with ASan and UBSan (build-asan) and run
+#                                  the suite under them (a report fails its test)
+#   bash build.sh fuzz [SECONDS]   build the readers' libFuzzer targets with clang
+#                                  (build-fuzz) and run each SECONDS (default 60)
 #   bash build.sh bench [ARGS...]  build, then run the solver benchmarks
 #   bash build.sh paraview EXPORT_DIR OUT.png [STEM]
 #                                  a figure of an exported state drawn by
@@ -27,6 +31,8 @@ if [ "$action" = test ]; then
   packages+=(chromium slurm-wlm munge python3-vtk9 lammps)
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
+[ "$action" = sanitize ] && packages+=(slurm-wlm munge python3-vtk9 lammps)
+[ "$action" = fuzz ] && packages+=(clang libclang-rt-14-dev)
 # ParaView's Python (python3-paraview) conflicts with python3-vtk9, which the
 # tests read exports with: it is unpacked into the build folder, not installed.
 if [ "$action" = paraview ]; then
@@ -56,6 +62,31 @@ if [ "$action" = test ]; then
   fi
 fi
 
+case "$action" in
+  sanitize)
+    # The whole suite but the browser test (chromium's pages time out under
+    # ASan's slowdown on 2 cores) and the benchmarks. LeakSanitizer's reports
+    # of the libraries' own one-time allocations (Mesa's llvmpipe, FFmpeg,
+    # fontconfig) are suppressed by name in tests/sanitizer/lsan.supp; ours
+    # are not.
+    build_dir="${BUILD_DIR:-$here/build-asan}"
+    cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOVALDEM_SANITIZE=ON \
+          -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
+    cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    export LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0"
+    cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" --timeout 900 "$@" ;;
+  fuzz)
+    seconds="${1:-60}"
+    build_dir="${BUILD_DIR:-$here/build-fuzz}"
+    CXX=clang++ cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOVALDEM_FUZZ=ON \
+          -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
+    targets=(fuzz_state fuzz_frame_png fuzz_series_csv fuzz_case_file fuzz_study_file fuzz_frame_request)
+    cmake --build "$build_dir" -j "$jobs" --target "${targets[@]}" -- --no-print-directory
+    exec bash "$here/tests/fuzz/run.sh" "$build_dir" "$seconds" "$jobs" "${targets[@]}" ;;
+esac
+
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DOVALDEM_BROWSER_TEST="$browser_test" >/dev/null
 cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
 
@@ -71,5 +102,5 @@ case "$action" in
       (cd "$pv" && apt-get download -qq python3-paraview 2>/dev/null && dpkg -x python3-paraview_*.deb . && rm python3-paraview_*.deb)
     fi
     PYTHONPATH="$pv/usr/lib/python3/dist-packages" exec xvfb-run -a pvbatch "$here/apps/export/paraview_figure.py" "$@" ;;
-  *) echo "build.sh: unknown action '$action' (use demo, test, bench, paraview or nothing)" >&2; exit 2 ;;
+  *) echo "build.sh: unknown action '$action' (use demo, test, sanitize, fuzz, bench, paraview or nothing)" >&2; exit 2 ;;
 esac

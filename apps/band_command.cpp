@@ -50,8 +50,11 @@ BandResult measure_band_of(const BandOptions& o) {
     profile = displacement_profile(s, o.bin_diameters * d_mean);
     source = "particles";
   }
-  const BandWidth width = measure_band(profile);
-  return {width, d_mean, source, profile};
+  try {
+    return {measure_band(profile), d_mean, source, profile};
+  } catch (const std::invalid_argument& e) {  // a profile the input could not give a band of
+    throw std::runtime_error(o.input + ": " + e.what());
+  }
 }
 
 int run_band(const BandOptions& o) {

@@ -14,6 +14,7 @@ add_library(ovaldem_solver
   measures.cpp
   specimen.cpp
   shear_test.cpp
+  crc32.cpp
   output_file.cpp
   state_io.cpp
   contact_network.cpp

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "solver/crc32.hpp"
 #include "solver/output_file.hpp"
 
 namespace ovaldem {
@@ -29,23 +30,6 @@ constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
 constexpr std::uint32_t kVersion = 4;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4;  // magic, version, flags
 constexpr std::size_t kV4HeaderBytes = kHeaderBytes + 8;  // and the file's length
-
-// CRC-32 (IEEE 802.3, reflected 0xEDB88320, as zlib and PNG use it): it finds
-// every error burst up to 32 bits long, so every damaged byte.
-std::uint32_t crc32(std::string_view bytes) {
-  static const auto table = [] {
-    std::array<std::uint32_t, 256> t{};
-    for (std::uint32_t n = 0; n < 256; ++n) {
-      std::uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  std::uint32_t c = 0xFFFFFFFFu;
-  for (const char byte : bytes) c = table[(c ^ static_cast<std::uint8_t>(byte)) & 0xFFu] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
-}
 
 // Values in their fixed-width little-endian form: bool as u8, an enum as its
 // underlying integer, int as i32, long as i64, double as f64.
@@ -379,9 +363,7 @@ SavedState parse_state(std::string_view bytes, const std::string& path) {
     end = bytes.size() - sizeof(std::uint32_t);
     std::uint32_t stored;
     std::memcpy(&stored, bytes.data() + end, sizeof stored);
-#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // the fuzzers reach the parser behind the checksum
     if (stored != crc32(bytes.substr(0, end))) in.fail("damaged (checksum mismatch)");
-#endif
   }
   Reader body(bytes.substr(0, end), path);
   body.skip(in.position());
