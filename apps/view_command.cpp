@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <memory>
 #include <pthread.h>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <unistd.h>
@@ -17,6 +19,8 @@ namespace ovaldem::app {
 
 int run_view(const ViewCommandOptions& o) {
   namespace fs = std::filesystem;
+  if (!o.token.empty() && !is_valid_token(o.token))
+    throw std::runtime_error("--token: give 16 to 256 letters, digits, '-', '.', '_' or '~'");
   // Ctrl-C and SIGTERM go to one thread that stops the server; every other
   // thread (solver, renderer, llvmpipe's, the HTTP pool) is made after this
   // and keeps them blocked.
@@ -44,19 +48,30 @@ int run_view(const ViewCommandOptions& o) {
     live = run.get();
     source = std::move(run);
   }
-  ViewServer server(*source, live, (fs::path(out) / "movies").string());
+  // Beyond loopback, whoever reaches the port could drive the run: a token
+  // is required there, a random one unless given. Only a generated one is
+  // printed (in the address the user opens); a given one is never echoed.
+  const bool loopback = is_loopback_host(o.host);
+  const bool generated = o.token.empty() && !loopback;
+  const std::string token = generated ? random_token() : o.token;
+  ViewServer server(*source, live, (fs::path(out) / "movies").string(), token);
   const int port = server.bind(o.host, o.port);
   if (live && !o.paused) live->resume();
-  std::printf("ovaldem view: %s (%s) at http://%s:%d/  (Ctrl-C to stop)\n", source->title().c_str(),
-              live ? "live run" : "saved states", o.host.find(':') != std::string::npos ? ("[" + o.host + "]").c_str() : o.host.c_str(), port);
-  if (o.host != "127.0.0.1" && o.host != "localhost" && o.host != "::1") {
-    std::printf("  note: listening beyond this machine: whoever reaches %s can watch and drive the run\n",
-                o.host.c_str());
+  char name[256] = "this-machine";
+  gethostname(name, sizeof name - 1);
+  // A wildcard address is no place to open: name the machine instead.
+  const std::string host = o.host == "0.0.0.0" || o.host == "::" ? name
+                           : o.host.find(':') != std::string::npos ? "[" + o.host + "]"
+                                                                   : o.host;
+  std::printf("ovaldem view: %s (%s) at http://%s:%d/%s  (Ctrl-C to stop)\n", source->title().c_str(),
+              live ? "live run" : "saved states", host.c_str(), port, generated ? ("?token=" + token).c_str() : "");
+  if (!loopback) {
+    std::printf("  note: listening beyond this machine (%s): whoever reaches port %d and has the %s can watch and "
+                "drive the run (scripts: header 'Authorization: token T')\n",
+                o.host.c_str(), port, generated ? "token in this address" : "token given with --token");
   } else {
-    char name[256] = "this-machine";
-    gethostname(name, sizeof name - 1);
-    std::printf("  from another machine: ssh -N -L %d:localhost:%d %s, then open http://localhost:%d/\n", port,
-                port, name, port);
+    std::printf("  from another machine: ssh -N -L %d:localhost:%d %s, then open http://localhost:%d/%s\n", port,
+                port, name, port, o.token.empty() ? "" : "?token= and the token given with --token");
   }
   std::fflush(stdout);
   std::thread stopper([&] {

@@ -160,6 +160,12 @@ add_test(NAME cli.view_names_the_bad_key
          COMMAND sh -c "$<TARGET_FILE:ovaldem> view ${CMAKE_CURRENT_SOURCE_DIR}/cases/bad-key.toml --port 0 2>&1; echo status $?")
 set_tests_properties(cli.view_names_the_bad_key PROPERTIES
   PASS_REGULAR_EXPRESSION "error: .*bad-key.toml:[0-9]+: material.eta_tt: unknown key.*status 1")
+# Beyond loopback a token: generated and printed once, or given and never printed.
+add_test(NAME cli.view_token
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/view_token.sh $<TARGET_FILE:ovaldem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states ${CMAKE_CURRENT_BINARY_DIR}/view-token)
+set_tests_properties(cli.view_token PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "view token checks passed")
 
 # The viewer end to end in a real headless browser (tests/browser): needs
 # node, Debian's chromium and playwright-core (`bash build.sh test` installs
@@ -185,7 +191,16 @@ if(have_browser AND NOT OVALDEM_BROWSER_TEST STREQUAL "OFF")
   # arrival raced (a frame compared while its resized successor was on the way).
   set_tests_properties(browser.view PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300 RUN_SERIAL TRUE
                        PASS_REGULAR_EXPRESSION "all checks passed" FAIL_REGULAR_EXPRESSION "FAIL")
+  # Beyond loopback: the printed address with its token, then the cookie alone.
+  add_test(NAME browser.view_token
+           COMMAND ${OVALDEM_NODE} view_token.test.mjs $<TARGET_FILE:ovaldem> ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states
+           WORKING_DIRECTORY ${browser_dir})
+  set_tests_properties(browser.view_token PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "all checks passed" FAIL_REGULAR_EXPRESSION "FAIL")
 else()
   message(STATUS "browser test of ovaldem view: not run (OVALDEM_BROWSER_TEST=${OVALDEM_BROWSER_TEST}, "
                  "node, chromium and playwright-core found: ${have_browser})")
 endif()
+
+# The readers' fuzz targets and their replay (tests/fuzz).
+add_subdirectory(fuzz)

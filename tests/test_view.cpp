@@ -5,13 +5,25 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
 #include <thread>
 #include <vector>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "apps/case_file.hpp"
 #include "apps/view/view_server.hpp"
@@ -65,7 +77,8 @@ std::string json_field(const std::string& json, const std::string& key) {
 // A server on a free loopback port, serving on its own thread.
 class Served {
  public:
-  Served(FrameSource& source, LiveRun* live) : server_(source, live, scratch("movies").string()) {
+  Served(FrameSource& source, LiveRun* live, std::string token = {})
+      : server_(source, live, scratch("movies").string(), std::move(token)) {
     port_ = server_.bind("127.0.0.1", 0);
     thread_ = std::thread([this] { server_.serve(); });
   }
@@ -86,6 +99,66 @@ class Served {
   int port_ = 0;
   std::thread thread_;
 };
+
+// A bare TCP connection, for the clients httplib's would not be: those that
+// never finish a request, say nothing, or drop a stream.
+class RawClient {
+ public:
+  explicit RawClient(int port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (fd_ < 0 || ::connect(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0)
+      throw std::runtime_error("cannot connect to port " + std::to_string(port));
+  }
+  RawClient(const RawClient&) = delete;
+  ~RawClient() { ::close(fd_); }
+  void send(const std::string& text) { ASSERT_EQ(::send(fd_, text.data(), text.size(), MSG_NOSIGNAL), static_cast<ssize_t>(text.size())); }
+  // What arrives until `end` has come, the server closes, or `seconds` pass.
+  std::string read_until(const std::string& end, double seconds) {
+    std::string got;
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    while (got.find(end) == std::string::npos && wait_readable(deadline)) {
+      char buf[4096];
+      const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+      if (n <= 0) break;
+      got.append(buf, static_cast<std::size_t>(n));
+    }
+    return got;
+  }
+  // Seconds from now until the server closes the connection (at most `limit`).
+  double seconds_to_close(double limit) {
+    const auto t0 = Clock::now();
+    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
+    while (wait_readable(deadline)) {
+      char buf[4096];
+      if (::recv(fd_, buf, sizeof buf, 0) <= 0) break;
+    }
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+
+ private:
+  bool wait_readable(Clock::time_point deadline) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    pollfd p{fd_, POLLIN, 0};
+    return left > 0 && ::poll(&p, 1, static_cast<int>(left)) == 1;
+  }
+  int fd_;
+};
+
+int thread_count() {
+  const auto tasks = fs::directory_iterator("/proc/self/task");
+  return static_cast<int>(std::distance(fs::begin(tasks), fs::end(tasks)));
+}
+
+// A line of /proc/self/status in kB ("VmHWM": the peak resident set).
+long proc_status_kb(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key + ":", 0) == 0) return std::stol(line.substr(key.size() + 1));
+  return -1;
+}
 
 template <class Predicate>
 std::string wait_for_status(httplib::Client& c, Predicate done, int seconds) {
@@ -281,6 +354,111 @@ TEST_F(View, OtherSitesCannotReadOrDrive) {
   EXPECT_EQ(same_site->status, 409);  // reached the handler: no run to pause
 }
 
+// A token, as beyond loopback (the CLI makes one there). This machine has no
+// other interface, so the server with a token is bound to 127.0.0.1: the
+// token checks are the same, the loopback Host and Origin checks come on top.
+TEST_F(View, ATokenIsRequiredOfEveryRequest) {
+  const std::string token = random_token();
+  ASSERT_EQ(token.size(), 64u);
+  EXPECT_EQ(token.find_first_not_of("0123456789abcdef"), std::string::npos) << token;
+  EXPECT_NE(random_token(), token);
+  // Everything the server prints while refusing and serving (a lambda, so
+  // that a failed ASSERT still ends the capture and shows).
+  const auto session = [&] {
+    Served s(*states_, nullptr, token);
+    httplib::Client c = s.client();
+    const std::string cookie = "ovaldem_token_" + std::to_string(s.port());
+    const std::pair<std::string, std::string> requests[] = {
+        {"GET", "/"}, {"GET", "/api/info"}, {"GET", "/api/status"}, {"GET", "/api/events"},
+        {"GET", "/api/frame?index=0&width=400&height=400"}, {"GET", "/api/figure?index=0&width=400"},
+        {"POST", "/api/run"}, {"POST", "/api/pause"}, {"POST", "/api/movie?width=100"}, {"GET", "/api/movie"},
+        {"GET", "/api/movie/file"}, {"GET", "/api/nothing"}};
+    // The answer (of an event stream: its head and first event).
+    const auto send = [&](const std::pair<std::string, std::string>& q,
+                          const httplib::Headers& h) -> std::optional<httplib::Response> {
+      if (q.first == "POST") {
+        const auto r = c.Post(q.second.c_str(), h, "", "text/plain");
+        return r ? std::optional(*r) : std::nullopt;
+      }
+      httplib::Response got;
+      const auto r = c.Get(
+          q.second.c_str(), h,
+          [&](const httplib::Response& head) {
+            got = head;
+            return true;
+          },
+          [&](const char* data, std::size_t n) {
+            got.body.append(data, n);
+            return q.second != "/api/events" || got.body.find("\n\n") == std::string::npos;
+          });
+      return r || !got.body.empty() ? std::optional(got) : std::nullopt;
+    };
+    std::string wrong = token;
+    wrong[40] = wrong[40] == '0' ? '1' : '0';
+    const httplib::Headers refused[] = {
+        {},
+        {{"Authorization", "token " + wrong}},
+        {{"Authorization", "token " + token.substr(0, 32)}},  // other lengths
+        {{"Authorization", "token " + token + "0"}},
+        {{"Authorization", token}},
+        {{"Cookie", cookie + "=" + wrong}},
+        {{"Cookie", "ovaldem_token_1=" + token}},  // another viewer's
+    };
+    for (const auto& q : requests)
+      for (const httplib::Headers& h : refused) {
+        const auto r = send(q, h);
+        ASSERT_TRUE(r) << q.second;
+        EXPECT_EQ(r->status, 401) << q.first << " " << q.second;
+        EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
+        EXPECT_NE(r->body.find("{\"error\": \"this viewer needs its token"), std::string::npos) << r->body;
+        EXPECT_FALSE(r->has_header("Set-Cookie"));
+      }
+    for (const std::string& query : {"/?token=" + wrong, "/?token=" + token.substr(1), "/api/status?token=" + token}) {
+      const auto r = c.Get(query.c_str());
+      ASSERT_TRUE(r);
+      EXPECT_EQ(r->status, 401) << query;  // in the query only on the page, and only the right one
+    }
+
+    const auto page = c.Get(("/?token=" + token).c_str());
+    ASSERT_TRUE(page);
+    EXPECT_EQ(page->status, 200);
+    EXPECT_NE(page->body.find("<title>ovaldem view</title>"), std::string::npos);
+    const std::string set = page->get_header_value("Set-Cookie");
+    EXPECT_EQ(set.rfind(cookie + "=" + token + ";", 0), 0u) << set;
+    EXPECT_NE(set.find("; HttpOnly"), std::string::npos) << set;
+    EXPECT_NE(set.find("; SameSite=Strict"), std::string::npos) << set;
+    EXPECT_NE(set.find("; Path=/"), std::string::npos) << set;
+
+    // The cookie alone (as the browser sends it, among others), or the header.
+    for (const httplib::Headers& h : {httplib::Headers{{"Cookie", "theme=dark; " + cookie + "=" + token}},
+                                      httplib::Headers{{"Authorization", "token " + token}}})
+      for (const auto& q : requests) {
+        const auto r = send(q, h);
+        ASSERT_TRUE(r) << q.second;
+        EXPECT_NE(r->status, 401) << q.first << " " << q.second << ": " << r->body;
+        if (q.second == "/api/status" || q.second.rfind("/api/frame", 0) == 0) {
+          EXPECT_EQ(r->status, 200) << q.second;
+        }
+      }
+    const auto other_host = c.Get("/api/info", {{"Authorization", "token " + token}, {"Host", "evil.example"}});
+    ASSERT_TRUE(other_host);
+    EXPECT_EQ(other_host->status, 403);  // the loopback checks still apply
+  };
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  session();
+  const std::string printed = testing::internal::GetCapturedStdout() + testing::internal::GetCapturedStderr();
+  if (HasFailure()) std::fputs(printed.c_str(), stdout);  // gtest's own messages were captured too
+  EXPECT_EQ(printed.find(token), std::string::npos) << "the server printed its token";
+  EXPECT_EQ(printed.find(token.substr(0, 16)), std::string::npos) << "the server printed part of its token";
+
+  ViewServer open(*states_, nullptr, scratch("movies").string());
+  EXPECT_THROW(open.bind("0.0.0.0", 0), std::invalid_argument);  // never beyond loopback without a token
+  EXPECT_THROW(ViewServer(*states_, nullptr, scratch("movies").string(), "short"), std::invalid_argument);
+  EXPECT_TRUE(is_valid_token("a-given.token_of~20"));
+  EXPECT_FALSE(is_valid_token("sixteen chars ok"));  // spaces cannot go into a cookie
+}
+
 TEST_F(View, ZoomKeepsTheFrameAndShowsAQuarterOfTheCell) {
   Served s(*states_, nullptr);
   httplib::Client c = s.client();
@@ -336,27 +514,246 @@ TEST_F(View, FigureIsADownloadWithTheMetadataOfRender) {
   EXPECT_EQ(bad->status, 400);
 }
 
-TEST_F(View, FastRequestsAreCoalescedNotQueued) {
+// One page (one client id) asking fast is coalesced; requests without an id
+// are each their connection's, so none supersedes another.
+TEST_F(View, FastRequestsOfOnePageAreCoalescedNotQueued) {
   Served s(*states_, nullptr);
-  const long before = s.server().renders();
-  constexpr int kRequests = 40;
-  std::atomic<int> rendered{0}, superseded{0}, other{0};
+  for (const std::string client : {"&client=page-1", ""}) {
+    const long before = s.server().renders();
+    const int requests = client.empty() ? 10 : 40;
+    std::atomic<int> rendered{0}, superseded{0}, other{0};
+    std::vector<std::thread> clients;
+    for (int k = 0; k < requests; ++k)
+      clients.emplace_back([&, k] {
+        const auto r = s.client().Get("/api/frame?index=" + std::to_string(k % 3) + "&width=1600&height=1600&zoom=" +
+                                      std::to_string(1.0 + 0.05 * k) + client);
+        if (r && r->status == 200) ++rendered;
+        else if (r && r->status == 409 && r->body.find("superseded") != std::string::npos) ++superseded;
+        else ++other;
+      });
+    for (std::thread& t : clients) t.join();
+    std::printf("%d requests%s: %d rendered, %d superseded\n", requests, client.empty() ? " without an id" : " of one page",
+                rendered.load(), superseded.load());
+    EXPECT_EQ(other, 0);
+    EXPECT_EQ(rendered + superseded, requests);
+    EXPECT_EQ(s.server().renders() - before, rendered);  // nothing rendered that nobody got
+    if (client.empty()) {
+      EXPECT_EQ(superseded, 0);
+    } else {
+      EXPECT_GT(superseded, 0);
+      EXPECT_GE(rendered, 1);
+    }
+  }
+  const auto bad = s.client().Get("/api/frame?index=0&width=400&height=400&client=a:b");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_NE(bad->body.find("client=a:b: expected letters, digits"), std::string::npos) << bad->body;
+}
+
+// Every waiting frame holds an HTTP thread: the clients waiting are bounded,
+// a client already waiting may still ask again, and figures wait apart.
+TEST_F(View, WaitingClientsAreBounded) {
+  RenderWorker worker(*states_);
+  FrameRequest q;
+  q.box_width = q.box_height = 1600;
+  std::vector<std::future<Rendered>> pending;
+  int busy = 0;
+  for (std::size_t k = 0; k < RenderWorker::kMaxWaitingClients + 6; ++k) {
+    q.client = "client-" + std::to_string(k);
+    try {
+      pending.push_back(worker.submit(q));
+    } catch (const Busy& e) {
+      EXPECT_GE(k, RenderWorker::kMaxWaitingClients) << "refused with fewer than the most clients waiting";
+      EXPECT_NE(std::string(e.what()).find("too many clients are waiting"), std::string::npos);
+      ++busy;
+    }
+  }
+  EXPECT_GE(busy, 4) << "the render thread cannot have taken more than two while these were asked";
+  q.client = "client-" + std::to_string(RenderWorker::kMaxWaitingClients - 1);  // still waiting: supersedes
+  EXPECT_NO_THROW(pending.push_back(worker.submit(q)));
+  FrameRequest figure;
+  figure.kind = FrameRequest::Kind::Figure;
+  figure.view.figure.width = 400;
+  EXPECT_NO_THROW(pending.push_back(worker.submit(figure)));
+  int rendered = 0, superseded = 0;
+  for (auto& p : pending) {
+    try {
+      p.get();
+      ++rendered;
+    } catch (const Superseded&) {
+      ++superseded;
+    }
+  }
+  EXPECT_EQ(superseded, 1);
+  EXPECT_EQ(rendered, static_cast<int>(pending.size()) - 1);
+}
+
+// Clients take turns: a client asking again keeps its place in the queue
+// (its turn is not lost by asking for a newer view, nor won by asking often).
+TEST_F(View, AClientAskingAgainKeepsItsTurn) {
+  RenderWorker worker(*states_);
+  FrameRequest q;
+  q.box_width = q.box_height = 1600;
+  const auto ask = [&](const std::string& client, double zoom) {
+    q.client = client;
+    q.view.figure.zoom = zoom;
+    return worker.submit(q);
+  };
+  std::future<Rendered> a = ask("a", 1.0), b1 = ask("b", 1.0), c = ask("c", 1.0), b2 = ask("b", 2.0);
+  EXPECT_THROW(b1.get(), Superseded);
+  c.wait();
+  EXPECT_EQ(b2.wait_for(std::chrono::seconds(0)), std::future_status::ready) << "c was rendered before b, who came first";
+  for (auto* f : {&a, &b2, &c}) EXPECT_NO_THROW(f->get());
+}
+
+// The viewer under load, on loopback, in bounded loops: 50 event streams
+// opened and dropped; then, while 8 clients hang in the middle of a request
+// and 4 connect and say nothing, 20 pages ask for 25 frames each in a burst
+// (5 connections at a time each) and /api/status is asked all along.
+TEST_F(View, UnderLoadEveryPageGetsFramesAndStatusStaysQuick) {
+  Served s(*states_, nullptr);
+  ASSERT_EQ(s.client().Get("/api/frame?index=0&width=400&height=400")->status, 200);  // the GL context is up
+  const int threads_before = thread_count();
+  const long renders_before = s.server().renders();
+
+  // Event streams: 10 waves of 5 pages, each page leaving after its first
+  // event. Every wave gets kMaxEventStreams streams only if the pages
+  // gone before have given theirs back.
+  const auto streams_released = [&] {
+    for (const auto t0 = Clock::now(); s.server().event_streams() > 0 && Clock::now() - t0 < std::chrono::seconds(3);)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return s.server().event_streams() == 0;
+  };
+  int streams_served = 0, streams_refused = 0;
+  for (int wave = 0; wave < 10; ++wave) {
+    std::vector<std::unique_ptr<RawClient>> pages;
+    for (int k = 0; k < 5; ++k) {
+      pages.push_back(std::make_unique<RawClient>(s.port()));
+      // (Connection: close, so that a 503 ends without the keep-alive wait.)
+      pages.back()->send("GET /api/events HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n");
+    }
+    for (auto& page : pages) {
+      const std::string got = page->read_until("\n\n", 5);
+      if (got.find("event: status") != std::string::npos) ++streams_served;
+      else if (got.rfind("HTTP/1.1 503", 0) == 0) ++streams_refused;
+      else ADD_FAILURE() << "an event stream answered: " << got;
+    }
+    pages.clear();  // dropped
+    EXPECT_TRUE(streams_released()) << "wave " << wave << ": dropped event streams are still held";
+  }
+  const int streams_left = s.server().event_streams();
+  EXPECT_EQ(streams_served, 10 * ViewServer::kMaxEventStreams);
+  {
+    std::vector<std::unique_ptr<RawClient>> pages;
+    for (int k = 0; k < ViewServer::kMaxEventStreams; ++k) {
+      pages.push_back(std::make_unique<RawClient>(s.port()));
+      pages.back()->send("GET /api/events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+      EXPECT_NE(pages.back()->read_until("\n\n", 5).find("event: status"), std::string::npos) << "stream " << k;
+    }
+  }
+
+  // Clients that never finish a request, and ones that never start one.
+  std::vector<std::unique_ptr<RawClient>> slow, silent;
+  for (int k = 0; k < 8; ++k) {
+    slow.push_back(std::make_unique<RawClient>(s.port()));
+    slow.back()->send("GET /api/status HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: ");
+  }
+  for (int k = 0; k < 4; ++k) silent.push_back(std::make_unique<RawClient>(s.port()));
+  const auto slow_since = Clock::now();
+  std::vector<double> slow_closed(slow.size()), silent_closed(silent.size());  // [s] after slow_since
+  std::vector<std::thread> watchers;
+  for (std::size_t k = 0; k < slow.size(); ++k)
+    watchers.emplace_back([&, k] { slow_closed[k] = slow[k]->seconds_to_close(30); });
+  for (std::size_t k = 0; k < silent.size(); ++k)
+    watchers.emplace_back([&, k] { silent_closed[k] = silent[k]->seconds_to_close(30); });
+
+  // A burst: each client asks 5 frames at once, as a page that would not
+  // wait; its newest is never superseded, so it gets one frame a burst at least.
+  constexpr int kClients = 20, kBursts = 5, kAtOnce = 5;  // 25 requests per client
+  std::atomic<bool> burst_over{false};
+  std::vector<double> status_ms;
+  int threads_peak = 0;
+  std::thread poller([&] {
+    httplib::Client c = s.client();
+    while (!burst_over) {
+      const auto t0 = Clock::now();
+      const auto r = c.Get("/api/status");
+      status_ms.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
+      if (!r || r->status != 200) ADD_FAILURE() << "/api/status failed under load";
+      threads_peak = std::max(threads_peak, thread_count());
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+  std::mutex counts_mutex;
+  std::map<int, int> frames;  // per client
+  int superseded = 0, other = 0;
+  std::string first_other;
   std::vector<std::thread> clients;
-  for (int k = 0; k < kRequests; ++k)
-    clients.emplace_back([&, k] {
-      const auto r = s.client().Get("/api/frame?index=" + std::to_string(k % 3) + "&width=1600&height=1600&zoom=" +
-                                    std::to_string(1.0 + 0.05 * k));
-      if (r && r->status == 200) ++rendered;
-      else if (r && r->status == 409 && r->body.find("superseded") != std::string::npos) ++superseded;
-      else ++other;
+  for (int client = 0; client < kClients; ++client)
+    clients.emplace_back([&, client] {
+      for (int burst = 0; burst < kBursts; ++burst) {
+        std::vector<std::thread> at_once;
+        for (int k = 0; k < kAtOnce; ++k)
+          at_once.emplace_back([&, client, burst, k] {
+            const auto r = s.client().Get("/api/frame?index=" + std::to_string((burst + k) % 3) +
+                                          "&width=1000&height=1000&zoom=" + std::to_string(1.0 + 0.1 * (burst * kAtOnce + k)) +
+                                          "&client=load-" + std::to_string(client));
+            std::lock_guard lock(counts_mutex);
+            if (r && r->status == 200) ++frames[client];
+            else if (r && r->status == 409 && r->body.find("superseded") != std::string::npos) ++superseded;
+            else if (++other == 1) first_other = r ? std::to_string(r->status) + " " + r->body : httplib::to_string(r.error());
+          });
+        for (std::thread& t : at_once) t.join();
+      }
     });
   for (std::thread& t : clients) t.join();
-  std::printf("%d requests: %d rendered, %d superseded\n", kRequests, rendered.load(), superseded.load());
-  EXPECT_EQ(other, 0);
+  const double burst_s = std::chrono::duration<double>(Clock::now() - slow_since).count();
+  burst_over = true;
+  poller.join();
+
+  constexpr int kRequests = kClients * kBursts * kAtOnce;
+  int rendered = 0, fewest = kRequests;
+  for (int client = 0; client < kClients; ++client) {
+    EXPECT_GE(frames[client], kBursts) << "client " << client << " got less than a frame a burst";
+    rendered += frames[client];
+    fewest = std::min(fewest, frames[client]);
+  }
+  EXPECT_EQ(other, 0) << "the first: " << first_other;
   EXPECT_EQ(rendered + superseded, kRequests);
-  EXPECT_EQ(s.server().renders() - before, rendered);  // nothing rendered that nobody got
-  EXPECT_GT(superseded, 0);
-  EXPECT_GE(rendered, 1);
+  EXPECT_EQ(s.server().renders() - renders_before, rendered);
+
+  // The hanging clients are let go: silent ones after the 2 s keep-alive
+  // wait, half-sent requests after the 5 s read timeout (a 400) and that
+  // wait again (1 s of slack each) ...
+  for (std::thread& t : watchers) t.join();
+  for (const double t : silent_closed) EXPECT_LT(t, 3.0) << "a silent client was held";
+  for (const double t : slow_closed) EXPECT_LT(t, 8.0) << "a client that never finished its request was held";
+  // ... and the threads started for the burst end once idle.
+  int threads_after = thread_count();
+  for (const auto t0 = Clock::now(); threads_after > threads_before + 1 && Clock::now() - t0 < std::chrono::seconds(10);) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    threads_after = thread_count();
+  }
+  std::sort(status_ms.begin(), status_ms.end());
+  ASSERT_GE(status_ms.size(), 20u) << "the burst took " << burst_s << " s";
+  const double p50 = status_ms[status_ms.size() / 2], p99 = status_ms[(99 * status_ms.size() + 99) / 100 - 1];
+  std::printf("event streams: %d served, %d refused (at most %d at once), %d left open after they were dropped\n",
+              streams_served, streams_refused, ViewServer::kMaxEventStreams, streams_left);
+  std::printf("bursts: %d clients x %d requests (%d at once) in %.1f s beside %zu slow and %zu silent clients: %d "
+              "rendered, %d superseded; frames per client min %d, mean %.1f\n",
+              kClients, kBursts * kAtOnce, kAtOnce, burst_s, slow.size(), silent.size(), rendered, superseded, fewest,
+              static_cast<double>(rendered) / kClients);
+  std::printf("/api/status during the burst: %zu requests, p50 %.1f ms, p99 %.1f ms, max %.1f ms\n", status_ms.size(),
+              p50, p99, status_ms.back());
+  const int client_threads = kClients * (1 + kAtOnce) + 1 + static_cast<int>(watchers.size());
+  std::printf("threads: %d before, %d at the peak (%d of them this test's clients), %d after; silent clients closed "
+              "after %.1f s, slow ones after %.1f s; peak RSS (VmHWM, the test process with its clients) %ld kB\n",
+              threads_before, threads_peak, client_threads, threads_after,
+              *std::max_element(silent_closed.begin(), silent_closed.end()),
+              *std::max_element(slow_closed.begin(), slow_closed.end()), proc_status_kb("VmHWM"));
+  EXPECT_LT(p99, 100.0);
+  EXPECT_LE(threads_after, threads_before + 1);
+  EXPECT_LE(threads_peak, threads_before + client_threads + ViewServer::kMaxHttpThreads);
 }
 
 TEST_F(View, SavedStatesHaveNoRunToControl) {

@@ -1,5 +1,7 @@
 #include "apps/view/frame_request.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -63,6 +65,16 @@ class Reader {
     throw BadRequest(key + "=" + printable(text) + ": expected one of " + list);
   }
 
+  // A client's name for itself: letters, digits, '-' and '_' (at most 64, as every value).
+  const std::string& name(const std::string& key) const {
+    const std::string& text = value(key);
+    const bool fine = !text.empty() && std::all_of(text.begin(), text.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_';
+    });
+    if (!fine) throw BadRequest(key + "=" + printable(text) + ": expected letters, digits, '-' or '_'");
+    return text;
+  }
+
   const std::string& value(const std::string& key) const {
     const auto it = params_.find(key);
     if (it == params_.end()) throw BadRequest("parameter '" + key + "' is missing");
@@ -110,7 +122,7 @@ ViewOptions view_options(const Reader& r) {
 FrameRequest parse_frame_request(FrameRequest::Kind kind, const QueryParams& params, std::size_t frames) {
   std::set<std::string> keys{"color", "cmap", "lo", "hi", "outline", "arrows", "forces", "panel", "zoom", "cx", "cy", "width"};
   switch (kind) {
-    case FrameRequest::Kind::Frame: keys.insert({"index", "height"}); break;
+    case FrameRequest::Kind::Frame: keys.insert({"index", "height", "client"}); break;
     case FrameRequest::Kind::Figure: keys.insert({"index", "dpi"}); break;
     case FrameRequest::Kind::Movie: keys.insert("fps"); break;
   }
@@ -126,6 +138,7 @@ FrameRequest parse_frame_request(FrameRequest::Kind kind, const QueryParams& par
     case FrameRequest::Kind::Frame:
       q.box_width = static_cast<int>(r.integer("width", 200, kMaxFrameSide));
       q.box_height = static_cast<int>(r.integer("height", 100, kMaxFrameSide));
+      if (r.has("client")) q.client = r.name("client");
       break;
     case FrameRequest::Kind::Figure:
       q.view.figure.width = static_cast<int>(r.integer("width", 200, kMaxFrameSide));

@@ -30,7 +30,7 @@ struct ViewOptions {
 };
 
 // /api/frame: a frame for the page, as large as fits a box (the viewport).
-//   index, width, height; color, cmap, lo, hi, outline, arrows, panel, zoom, cx, cy
+//   index, width, height, client; color, cmap, lo, hi, outline, arrows, panel, zoom, cx, cy
 // /api/figure: a figure-quality PNG of a chosen width (as `ovaldem render`).
 //   index, width, dpi; and the view keys
 // /api/movie: every frame with one view, as a movie of a chosen width.
@@ -40,6 +40,9 @@ struct FrameRequest {
   Kind kind = Kind::Frame;
   std::size_t index = 0;
   int box_width = 0, box_height = 0;  // Frame
+  // Frame: who asks, for coalescing (render_worker.hpp): the page's random
+  // id (1 to 64 letters, digits, '-' or '_'); empty when not given.
+  std::string client;
   int fps = 30;                       // Movie
   ViewOptions view;                   // figure.width: Figure and Movie
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "apps/view/render_worker.hpp"
 #include "render/movie_sink.hpp"
 
 namespace ovaldem::app {
@@ -47,6 +48,7 @@ std::string MovieJob::path() const {
 }
 
 void MovieJob::run(FrameRequest q, std::string path) {
+  if (source_.live()) lower_thread_priority();  // and x264's threads, started after
   try {
     std::filesystem::create_directories(out_dir_);
     // One phase, in frames of one size: the shear's frames once there are

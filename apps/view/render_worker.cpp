@@ -1,11 +1,18 @@
 #include "apps/view/render_worker.hpp"
 
 #include <algorithm>
+#include <cassert>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "render/gl_context.hpp"
+#include "render/png_io.hpp"
 #include "render/stress_panel.hpp"
 
 namespace ovaldem::app {
+
+void lower_thread_priority() { ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19); }
 
 int fit_figure_width(const Snapshot& s, render::FigureOptions o, int box_width, int box_height, bool panel) {
   const auto fits = [&](int w) {
@@ -44,17 +51,27 @@ std::future<Rendered> RenderWorker::submit(const FrameRequest& request) {
   std::lock_guard lock(mutex_);
   if (stopping_) throw std::runtime_error("the viewer is stopping");
   if (request.kind == FrameRequest::Kind::Frame) {
-    if (frame_) frame_->promise.set_exception(std::make_exception_ptr(Superseded()));
-    frame_ = std::move(job);
+    assert(!request.client.empty());
+    if (const auto waiting = waiting_frames_.find(request.client); waiting != waiting_frames_.end()) {
+      // In the old one's place: asking again does not lose the client its turn.
+      waiting->second->promise.set_exception(std::make_exception_ptr(Superseded()));
+      *waiting->second = std::move(job);
+      return result;
+    }
+    if (waiting_frames_.size() >= kMaxWaitingClients) throw Busy("too many clients are waiting for frames; try again");
+    queue_.push_back(std::move(job));
+    waiting_frames_.emplace(request.client, std::prev(queue_.end()));
   } else {
-    if (figures_.size() >= kMaxWaitingFigures) throw Busy();
-    figures_.push_back(std::move(job));
+    if (waiting_figures_ >= kMaxWaitingFigures) throw Busy("too many figures are waiting; try again");
+    queue_.push_back(std::move(job));
+    ++waiting_figures_;
   }
   wake_.notify_one();
   return result;
 }
 
 void RenderWorker::work() {
+  if (source_.live()) lower_thread_priority();  // before the GL context starts llvmpipe's threads
   std::unique_ptr<render::GlContext> gl;
   std::unique_ptr<render::EllipseRenderer> renderer;
   std::exception_ptr gl_error;
@@ -68,28 +85,25 @@ void RenderWorker::work() {
     Job job;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stopping_ || frame_ || !figures_.empty(); });
+      wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
       if (stopping_) break;
-      if (frame_) {  // the page's frame first: it is what someone is looking at
-        job = std::move(*frame_);
-        frame_.reset();
-      } else {
-        job = std::move(figures_.front());
-        figures_.pop_front();
-      }
+      job = std::move(queue_.front());
+      queue_.pop_front();
+      if (job.request.kind == FrameRequest::Kind::Frame) waiting_frames_.erase(job.request.client);
+      else --waiting_figures_;
     }
     try {
       if (gl_error) std::rethrow_exception(gl_error);
-      job.promise.set_value(render(job.request, *renderer));
-      ++renders_;
+      Rendered done = render(job.request, *renderer);
+      ++renders_;  // first: whoever has the frame finds it counted
+      job.promise.set_value(std::move(done));
     } catch (...) {
       job.promise.set_exception(std::current_exception());
     }
   }
   std::lock_guard lock(mutex_);
   const auto stopped = std::make_exception_ptr(std::runtime_error("the viewer is stopping"));
-  if (frame_) frame_->promise.set_exception(stopped);
-  for (Job& j : figures_) j.promise.set_exception(stopped);
+  for (Job& j : queue_) j.promise.set_exception(stopped);
 }
 
 Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRenderer& renderer) {
@@ -107,7 +121,10 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
     const render::StressPanelAxes axes = source_.panel_axes();
     fig.image = render::with_stress_panel(fig.image, o.width, history, axes);
   }
-  out.image = std::move(fig.image);
+  const bool figure = q.kind == FrameRequest::Kind::Figure;
+  out.png = render::encode_png(fig.image, fig.metadata, figure ? o.dpi : 96, figure ? 6 : 1);
+  out.width = fig.image.width;
+  out.height = fig.image.height;
   out.metadata = std::move(fig.metadata);
   out.range = fig.range;
   out.window = render::figure_window(s, o);

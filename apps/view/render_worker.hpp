@@ -1,19 +1,34 @@
 #pragma once
 // The viewer's renderer: one thread owns the GL context (OSMesa contexts are
 // bound to the thread that made them) and renders what the HTTP handlers
-// ask for. Frames for the page wait in a single slot: a newer one takes it
-// and the older one ends as Superseded, so a fast drag never queues
-// hundreds of renders. Figures (downloads) queue, a few at most.
+// ask for, oldest first.
+//
+// Frames are coalesced per client (FrameRequest::client: the page's id, or
+// its connection): a client has at most one waiting frame, and its newer
+// request takes that frame's place in the queue while the older one ends as
+// Superseded, so a fast drag never queues hundreds of renders. (One slot
+// shared by all clients let each page supersede the others: 20 pages asking
+// at once got 77 frames of 500, and 5 of them none.) Clients take turns: the
+// queue keeps the order in which their waiting frames came, so each gets
+// every n-th render while n ask. Every waiting frame holds an HTTP thread,
+// so at most kMaxWaitingClients clients wait, and a few figures (downloads,
+// in the same queue); beyond, Busy.
+//
+// The PNG is encoded here too, so that all the CPU a render costs is this
+// thread's (and llvmpipe's, which it starts): beside a live run they go at
+// nice 19 (lower_thread_priority), taking only what the solver leaves.
 
 #include <atomic>
 #include <condition_variable>
-#include <deque>
 #include <future>
+#include <list>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <unordered_map>
 
 #include "apps/view/frame_request.hpp"
 #include "apps/view/frame_source.hpp"
@@ -23,7 +38,8 @@
 namespace ovaldem::app {
 
 struct Rendered {
-  render::Image image;
+  std::string png;  // frames at zlib level 1 (fast), figures at 6 with their dpi
+  int width = 0, height = 0;  // [px]
   render::Metadata metadata;  // the figure's, as `ovaldem render` writes it
   std::pair<double, double> range;
   render::Window window;
@@ -41,8 +57,13 @@ struct Superseded : std::runtime_error {
   Superseded() : std::runtime_error("superseded by a newer frame request") {}
 };
 struct Busy : std::runtime_error {
-  Busy() : std::runtime_error("too many figures are waiting; try again") {}
+  using std::runtime_error::runtime_error;
 };
+
+// Sets the calling thread, and the threads it starts after, to nice 19
+// (Linux: setpriority of a thread id is that thread's), so that renders and
+// movies beside a live run never slow its solver much; best effort.
+void lower_thread_priority();
 
 // The largest figure width whose frame (with the panel, if wanted) fits the
 // box; 200 px when none does.
@@ -51,11 +72,14 @@ int fit_figure_width(const Snapshot& s, render::FigureOptions options, int box_w
 class RenderWorker {
  public:
   static constexpr std::size_t kMaxWaitingFigures = 4;
+  static constexpr std::size_t kMaxWaitingClients = 64;
 
   explicit RenderWorker(FrameSource& source);
   ~RenderWorker();  // waiting requests end with an error
 
-  // Throws Busy when the figure queue is full.
+  // A frame supersedes the waiting frame of the same request.client (which
+  // must not be empty). Throws Busy for a frame of a new client when
+  // kMaxWaitingClients wait, and for a figure when kMaxWaitingFigures do.
   std::future<Rendered> submit(const FrameRequest& request);
   long renders() const { return renders_; }
 
@@ -70,8 +94,9 @@ class RenderWorker {
   FrameSource& source_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::optional<Job> frame_;
-  std::deque<Job> figures_;
+  std::list<Job> queue_;  // oldest first
+  std::unordered_map<std::string, std::list<Job>::iterator> waiting_frames_;  // by client
+  std::size_t waiting_figures_ = 0;
   bool stopping_ = false;
   std::atomic<long> renders_{0};
   std::thread thread_;

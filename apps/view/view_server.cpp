@@ -3,15 +3,20 @@
 #include <httplib.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <list>
+#include <mutex>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "apps/view_page.hpp"  // generated: kViewPage, apps/view/page.html
-#include "render/png_io.hpp"
 
 namespace ovaldem::app {
 
@@ -68,7 +73,7 @@ std::string frame_info(const FrameRequest& q, const Rendered& r, std::size_t fra
     << ", \"sheared\": " << (s.has_reference ? "true" : "false") << ", \"quantity\": "
     << json_string(render::metadata_value(m, "Quantity")) << ", \"label\": "
     << json_string(render::metadata_value(m, "QuantityLabel")) << ", \"range\": [" << json_number(r.range.first)
-    << ", " << json_number(r.range.second) << "], \"width\": " << r.image.width << ", \"height\": " << r.image.height
+    << ", " << json_number(r.range.second) << "], \"width\": " << r.width << ", \"height\": " << r.height
     << ", \"figure_width\": " << r.figure_width << ", \"panel\": " << (r.panel ? "true" : "false")
     << ", \"metres_per_pixel\": " << render::metadata_value(m, "MetresPerPixel")
     << ", \"origin\": [" << render::metadata_value(m, "OriginX") << ", " << render::metadata_value(m, "OriginY")
@@ -100,6 +105,102 @@ std::string host_part(std::string h) {
 bool is_loopback(const std::string& host) {
   return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
 }
+
+// Compares every byte of the token whatever differs first, so that the
+// answer's time tells nothing of how much of a guess was right.
+bool same_token(const std::string& given, const std::string& token) {
+  unsigned diff = given.size() != token.size();
+  for (std::size_t i = 0; i < token.size(); ++i)
+    diff |= static_cast<unsigned char>(token[i]) ^ static_cast<unsigned char>(i < given.size() ? given[i] : 0);
+  return diff == 0;
+}
+
+// The value of cookie `name` in a Cookie header ("a=1; b=2"); "" when absent.
+std::string cookie_value(const std::string& header, const std::string& name) {
+  std::istringstream in(header);
+  for (std::string item; std::getline(in, item, ';');) {
+    item.erase(0, item.find_first_not_of(' '));
+    if (item.size() > name.size() && item.compare(0, name.size(), name) == 0 && item[name.size()] == '=')
+      return item.substr(name.size() + 1);
+  }
+  return "";
+}
+
+// httplib's task queue (it runs each accepted connection to its end), with
+// threads started on demand and ended when idle: see view_server.hpp.
+class ElasticPool final : public httplib::TaskQueue {
+ public:
+  explicit ElasticPool(std::size_t max_threads) : max_threads_(max_threads) {}
+  ~ElasticPool() override { shutdown(); }
+
+  void enqueue(std::function<void()> job) override {
+    std::lock_guard lock(mutex_);
+    reap();
+    jobs_.push_back(std::move(job));
+    if (jobs_.size() > idle_ && workers_.size() < max_threads_) {
+      try {
+        Worker& w = workers_.emplace_back();
+        w.thread = std::thread([this, &w] { work(w); });
+      } catch (const std::system_error&) {
+        workers_.pop_back();  // out of threads: a running one takes the job when free
+      }
+    }
+    wake_.notify_one();
+  }
+
+  void shutdown() override {
+    std::list<Worker> all;
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+      all.swap(workers_);
+    }
+    wake_.notify_all();
+    for (Worker& w : all) w.thread.join();
+  }
+
+ private:
+  struct Worker {
+    std::thread thread;
+    bool ended = false;
+  };
+  static constexpr auto kLinger = std::chrono::seconds(3);
+
+  void work(Worker& self) {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      ++idle_;
+      const bool woken = wake_.wait_for(lock, kLinger, [&] { return stopping_ || !jobs_.empty(); });
+      --idle_;
+      if (!woken || jobs_.empty()) break;  // idle too long, or stopping (accepted connections are closed first)
+      std::function<void()> job = std::move(jobs_.front());
+      jobs_.pop_front();
+      lock.unlock();
+      job();
+      lock.lock();
+    }
+    self.ended = true;  // the next enqueue() joins it
+  }
+
+  // Joins the threads that ended (they hold no lock, so this does not wait on them).
+  void reap() {
+    for (auto w = workers_.begin(); w != workers_.end();)
+      if (w->ended) {
+        w->thread.join();
+        w = workers_.erase(w);
+      } else {
+        ++w;
+      }
+  }
+
+  const std::size_t max_threads_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::list<std::function<void()>> jobs_;
+  std::list<Worker> workers_;
+  std::size_t idle_ = 0;
+  bool stopping_ = false;
+};
 
 // What the server answers to, and whether the request carries options (the
 // others refuse parameters rather than ignore them).
@@ -143,16 +244,40 @@ std::string figure_name(const Rendered& r, std::size_t index) {
 
 }  // namespace
 
-ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir)
+bool is_loopback_host(const std::string& host) { return is_loopback(host_part(host)); }
+
+std::string random_token() {
+  unsigned char bytes[32];
+  std::ifstream urandom("/dev/urandom", std::ios::binary);
+  if (!urandom.read(reinterpret_cast<char*>(bytes), sizeof bytes))
+    throw std::runtime_error("cannot read /dev/urandom for the viewer's token (give one with --token)");
+  std::string hex;
+  for (const unsigned char b : bytes) {
+    char digits[3];
+    std::snprintf(digits, sizeof digits, "%02x", b);
+    hex += digits;
+  }
+  return hex;
+}
+
+bool is_valid_token(const std::string& token) {
+  return token.size() >= 16 && token.size() <= 256 && std::all_of(token.begin(), token.end(), [](char ch) {
+           return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '.' || ch == '_' || ch == '~';
+         });
+}
+
+ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir, std::string token)
     : source_(source), live_(live), renderer_(source), movie_(source, std::move(out_dir)),
-      http_(std::make_unique<httplib::Server>()) {
-  // Event streams hold a thread each; keep enough for everything else.
-  http_->new_task_queue = [] { return new httplib::ThreadPool(kMaxEventStreams + 8); };
+      http_(std::make_unique<httplib::Server>()), token_(std::move(token)) {
+  if (!token_.empty() && !is_valid_token(token_)) throw std::invalid_argument("the viewer's token is malformed");
+  http_->new_task_queue = [] { return new ElasticPool(kMaxHttpThreads); };
   // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a
   // second viewer would share a busy port silently instead of failing.
-  http_->set_socket_options([](socket_t sock) {
+  // Called for the listening socket alone (the last one tried is the one bound).
+  http_->set_socket_options([this](socket_t sock) {
     int yes = 1;
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    listener_ = sock;
   });
   http_->set_payload_max_length(4096);  // requests carry their options in the query
   http_->set_keep_alive_timeout(2);
@@ -164,11 +289,17 @@ ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir)
 ViewServer::~ViewServer() { stop(); }
 
 int ViewServer::bind(const std::string& host, int port) {
-  loopback_ = is_loopback(host_part(host));
+  loopback_ = is_loopback_host(host);
+  if (!loopback_ && token_.empty()) throw std::invalid_argument("serving " + host + " beyond loopback needs a token");
   const int bound = port == 0 ? http_->bind_to_any_port(host) : http_->bind_to_port(host, port) ? port : -1;
   if (bound <= 0)
     throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port) +
                              " (the port is in use, or that is not an address of this machine)");
+  // httplib listens with a backlog of 5: connections beyond, in a burst of
+  // pages, were dropped and retried by the client a second later. Listening
+  // again sets the backlog (Linux).
+  ::listen(listener_, kMaxHttpThreads);
+  cookie_ = "ovaldem_token_" + std::to_string(bound);
   return bound;
 }
 
@@ -177,6 +308,19 @@ void ViewServer::serve() { http_->listen_after_bind(); }
 void ViewServer::stop() {
   stopping_ = true;
   http_->stop();
+}
+
+bool ViewServer::authorized(const httplib::Request& req, httplib::Response& res) const {
+  if (token_.empty()) return true;
+  if (req.path == "/" && req.has_param("token") && same_token(req.get_param_value("token"), token_)) {
+    res.set_header("Set-Cookie", cookie_ + "=" + token_ + "; Path=/; HttpOnly; SameSite=Strict");
+    return true;
+  }
+  const std::string auth = req.get_header_value("Authorization");
+  if (auth.rfind("token ", 0) == 0 && same_token(auth.substr(6), token_)) return true;
+  for (std::size_t k = 0, n = req.get_header_value_count("Cookie"); k < n; ++k)
+    if (same_token(cookie_value(req.get_header_value("Cookie", k), cookie_), token_)) return true;
+  return false;
 }
 
 std::string ViewServer::status_json(bool with_renders) const {
@@ -211,6 +355,12 @@ void ViewServer::routes() {
   // loopback (no DNS rebinding: a page of another site cannot read frames)
   // and takes POSTs only from its own pages (no cross-site Run or Pause).
   http_->set_pre_routing_handler([this](const Request& req, Response& res) {
+    if (!authorized(req, res)) {
+      answer_error(res, 401, "this viewer needs its token: open the address it printed at start (/?token=...), "
+                             "or send the header 'Authorization: token T'");
+      res.set_header("WWW-Authenticate", "token");
+      return httplib::Server::HandlerResponse::Handled;
+    }
     if (!loopback_) return check_endpoint(req, res);
     const std::string host = req.get_header_value("Host");
     if (!is_loopback(host_part(host))) {
@@ -285,6 +435,9 @@ void ViewServer::routes() {
     std::future<Rendered> pending;
     try {
       q = parse_frame_request(kind, req.params, source_.count());
+      // A client without an id is its connection (an id has no '.' or ':'),
+      // not its address: the pages behind one SSH tunnel share an address.
+      if (kind == Kind::Frame && q.client.empty()) q.client = req.remote_addr + ":" + std::to_string(req.remote_port);
       pending = renderer_.submit(q);
     } catch (const BadRequest& e) {
       return answer_error(res, 400, e.what());
@@ -293,12 +446,10 @@ void ViewServer::routes() {
     }
     try {
       const Rendered r = pending.get();
-      const bool figure = kind == Kind::Figure;
-      res.set_content(render::encode_png(r.image, r.metadata, figure ? q.view.figure.dpi : 96, figure ? 6 : 1),
-                      "image/png");
+      res.set_content(r.png, "image/png");
       res.set_header("X-Frame-Info", ascii(frame_info(q, r, source_.count())));
       res.set_header("Cache-Control", "no-store");
-      if (figure) res.set_header("Content-Disposition", "attachment; filename=\"" + figure_name(r, q.index) + "\"");
+      if (kind == Kind::Figure) res.set_header("Content-Disposition", "attachment; filename=\"" + figure_name(r, q.index) + "\"");
     } catch (const Superseded& e) {
       answer_error(res, 409, e.what());
     } catch (const std::out_of_range& e) {

@@ -19,6 +19,20 @@
 // request that does not apply (pause a saved run, a second movie) 409; a
 // superseded frame 409; too much waiting 503. On loopback, a request
 // addressed to another host, or a POST from another origin, gets 403.
+//
+// With a token (required beyond loopback, as Jupyter does it) every request
+// without it gets 401: it comes as the cookie ovaldem_token_PORT (HttpOnly,
+// SameSite=Strict, so no other site's page sends it), as the header
+// `Authorization: token T` (scripts), or as `?token=T` on the page, which
+// answers with that cookie. The server never prints the token.
+//
+// Each connection is served on one thread, for as long as it lasts (keep-
+// alive, a frame waiting for its render, an event stream, a client that
+// never finishes its request: 5 s per silent read). Threads are started as
+// connections find none idle, up to kMaxHttpThreads, and end after a few
+// idle seconds, so that waiting frames (at most
+// RenderWorker::kMaxWaitingClients) and slow clients cannot keep
+// /api/status waiting, and a burst leaves no threads behind.
 
 #include <atomic>
 #include <memory>
@@ -30,28 +44,45 @@
 
 namespace httplib {
 class Server;
+struct Request;
+struct Response;
 }
 
 namespace ovaldem::app {
 
+// "localhost", "::1", "127.x.y.z" (a port or brackets may follow).
+bool is_loopback_host(const std::string& host);
+// 32 random bytes from /dev/urandom, as 64 hex digits.
+std::string random_token();
+// 16 to 256 letters, digits, '-', '.', '_' or '~' (it goes into a cookie).
+bool is_valid_token(const std::string& token);
+
 class ViewServer {
  public:
   static constexpr int kMaxEventStreams = 4;
+  static constexpr int kMaxHttpThreads = 128;
 
-  // `live` is the source when it is a live run (else null); movies go to `out_dir`.
-  ViewServer(FrameSource& source, LiveRun* live, std::string out_dir);
+  // `live` is the source when it is a live run (else null); movies go to
+  // `out_dir`. A token (is_valid_token) is required of every request; empty:
+  // none, which only a loopback address may be served with.
+  ViewServer(FrameSource& source, LiveRun* live, std::string out_dir, std::string token = {});
   ~ViewServer();
 
   // Binds (port 0: any free one) and returns the port; throws
-  // std::runtime_error naming host and port when it cannot.
+  // std::runtime_error naming host and port when it cannot, and
+  // std::invalid_argument beyond loopback without a token.
   int bind(const std::string& host, int port);
   // Serves until stop() (from another thread or a signal handler's thread).
   void serve();
   void stop();
   long renders() const { return renderer_.renders(); }
+  int event_streams() const { return streams_; }
 
  private:
   void routes();
+  // Whether the request shows the token (or none is needed); sets the
+  // cookie on the answer to a right `?token=` on the page.
+  bool authorized(const httplib::Request& req, httplib::Response& res) const;
   // The render count changes with every frame: not worth an event.
   std::string status_json(bool with_renders) const;
 
@@ -63,6 +94,9 @@ class ViewServer {
   std::atomic<int> streams_{0};
   std::atomic<bool> stopping_{false};
   bool loopback_ = true;  // bound to a loopback address
+  int listener_ = -1;     // the listening socket
+  const std::string token_;
+  std::string cookie_;  // its name: one per port, so that two viewers on a host keep theirs
 };
 
 }  // namespace ovaldem::app
