@@ -64,25 +64,32 @@ fi
 
 case "$action" in
   sanitize)
-    # The whole suite but the browser test (chromium's pages time out under
-    # ASan's slowdown on 2 cores) and the benchmarks. LeakSanitizer's reports
-    # of the libraries' own one-time allocations (Mesa's llvmpipe, FFmpeg,
-    # fontconfig) are suppressed by name in tests/sanitizer/lsan.supp; ours
-    # are not.
+    # The suite but what is slow under ASan and adds no code path of its
+    # own (long repeats of the tiny case: resume after kill, the exports'
+    # readers, the local and Slurm sweeps, paper --quick; bit-identity over
+    # threads and SIMD levels; the longest physics runs), the browser test
+    # (chromium under ASan's slowdown) and the benchmarks. LeakSanitizer's
+    # reports of allocations a library keeps on purpose are suppressed by
+    # name in tests/sanitizer/lsan.supp; ours are not.
     build_dir="${BUILD_DIR:-$here/build-asan}"
-    cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOVALDEM_SANITIZE=ON \
-          -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
+    cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
+          -DOVALDEM_SANITIZE=ON -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
     cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     export LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0"
-    cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" --timeout 900 "$@" ;;
+    slow='^(cli[.]resume_after_kill|cli[.]exports_read_by_vtk_and_lammps|sweep[.]local_executor|sweep[.]slurm_cluster'
+    slow+='|cli[.]paper_quick|PaperQuick[.].*|Simd[.]LevelsGiveTheSameBits|Threads[.]ShearedOvalsAreBitIdentical.*'
+    slow+='|Determinism[.]SameInputGivesBitIdenticalState|StressControl[.]ALargerCyclicStressRatioLiquefiesSooner'
+    slow+='|Shear[.]StrainGoesIntoTheSpecimen|Shear[.]RoughDepositionGivesALooserSpecimen)$'
+    cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" --timeout 900 -E "$slow" "$@" ;;
   fuzz)
     seconds="${1:-60}"
     build_dir="${BUILD_DIR:-$here/build-fuzz}"
-    CXX=clang++ cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOVALDEM_FUZZ=ON \
+    CXX=clang++ cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+          -DOVALDEM_FUZZ=ON \
           -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
-    targets=(fuzz_state fuzz_frame_png fuzz_series_csv fuzz_case_file fuzz_study_file fuzz_frame_request)
+    mapfile -t targets < <(awk '/^fuzz_/ {print $1}' "$here/tests/fuzz/seeds.txt")
     cmake --build "$build_dir" -j "$jobs" --target "${targets[@]}" -- --no-print-directory
     exec bash "$here/tests/fuzz/run.sh" "$build_dir" "$seconds" "$jobs" "${targets[@]}" ;;
 esac

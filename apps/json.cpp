@@ -69,7 +69,8 @@ class JsonParser {
         skip_space();
         std::string key = string_literal();
         expect(':');
-        v.object.emplace_back(std::move(key), value(depth + 1));
+        v.keys.push_back(std::move(key));
+        v.values.push_back(value(depth + 1));
       } while (take(','));
       expect('}');
     } else if (c == '[') {
@@ -140,8 +141,8 @@ class JsonParser {
 }  // namespace
 
 const Json* Json::find(const std::string& key) const {
-  for (const auto& [k, v] : object)
-    if (k == key) return &v;
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    if (keys[k] == key) return &values[k];
   return nullptr;
 }
 

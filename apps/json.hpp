@@ -3,7 +3,6 @@
 // sweep's tables) and the quoting of the strings it writes.
 
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace ovaldem::app {
@@ -15,7 +14,11 @@ struct Json {
   double number = 0.0;
   std::string string;
   std::vector<Json> array;
-  std::vector<std::pair<std::string, Json>> object;  // in the file's order
+  // An object's members in the file's order: keys[k] names values[k]. (Two
+  // vectors, not one of pairs: a pair of an incomplete Json is ill-formed,
+  // which clang's libstdc++ checks refuse.)
+  std::vector<std::string> keys;
+  std::vector<Json> values;
 
   // The member `key` of an object, or nullptr.
   const Json* find(const std::string& key) const;

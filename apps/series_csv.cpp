@@ -1,6 +1,7 @@
 #include "apps/series_csv.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -42,6 +43,10 @@ bool parse_row(const std::string& line, ShearSample& s) {
     if (ec != std::errc() || (k + 1 < kColumns ? next == end || *next != ',' : next != end)) return false;
     p = next + 1;
   }
+  // The step and the cycle are integers a run wrote: anything else (or out of
+  // their types' range, where the conversion would be undefined) is no row.
+  auto integral = [](double x, double limit) { return std::abs(x) <= limit && x == std::floor(x); };
+  if (!integral(v[1], 9.0e18) || !integral(v[2], 2.0e9)) return false;
   s.time = v[0];
   s.step = static_cast<long>(v[1]);
   s.cycle = static_cast<int>(v[2]);

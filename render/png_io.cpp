@@ -106,10 +106,17 @@ namespace {
 struct Decoded {
   png_uint_32 width = 0, height = 0, ppm = 0;
   bool metres = false;
+  bool implausible = false;  // no image, or larger than kMaxSide a side
 };
 
-// Reads the header (first call, rows == nullptr) or the pixels and text.
-bool decode(std::FILE* file, Image* image, Metadata* text, Decoded& d, ErrorSink& sink) {
+// The largest side read, as the renderer's (render/ellipse_renderer.hpp).
+constexpr png_uint_32 kMaxSide = 16384;
+
+// Reads header, pixels and text in one pass. The rows go into `pixels` as
+// they decode, so that a damaged file whose header claims a huge image holds
+// memory only for the rows it really has. (`pixels` is the caller's: libpng
+// leaves by longjmp, past this frame's destructors.)
+bool decode(std::FILE* file, std::vector<std::uint8_t>& pixels, Metadata& text, Decoded& d, ErrorSink& sink) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   png_infop end = png ? png_create_info_struct(png) : nullptr;
@@ -124,6 +131,15 @@ bool decode(std::FILE* file, Image* image, Metadata* text, Decoded& d, ErrorSink
   }
   png_init_io(png, file);
   png_set_sig_bytes(png, 8);
+  // Bounds on what a damaged or hostile file makes libpng allocate: our
+  // metadata is a few dozen short tEXt chunks, not thousands, nor text that
+  // inflates to megabytes (the fuzzer found both filling gigabytes).
+  png_set_user_limits(png, kMaxSide, kMaxSide);
+  png_set_chunk_cache_max(png, 256);
+  png_set_chunk_malloc_max(png, 1 << 20);
+  // Missing image data is an error, not rows of zeros (libpng's default
+  // "benign" treatment let a 5 kB file fill the 805 MB its header claimed).
+  png_set_benign_errors(png, 0);
   png_read_info(png, info);
   png_set_expand(png);
   png_set_strip_16(png);
@@ -132,17 +148,21 @@ bool decode(std::FILE* file, Image* image, Metadata* text, Decoded& d, ErrorSink
   png_read_update_info(png, info);
   d.width = png_get_image_width(png, info);
   d.height = png_get_image_height(png, info);
-  if (image == nullptr || d.width != static_cast<png_uint_32>(image->width) ||
-      d.height != static_cast<png_uint_32>(image->height)) {
+  if (d.width == 0 || d.height == 0 || d.width > kMaxSide || d.height > kMaxSide) {
+    d.implausible = true;
     png_destroy_read_struct(&png, &info, &end);
-    return true;  // the caller allocates and calls again
+    return false;
   }
-  for (png_uint_32 y = 0; y < d.height; ++y) png_read_row(png, image->at(0, static_cast<int>(y)), nullptr);
+  const std::size_t row = static_cast<std::size_t>(d.width) * 3;
+  for (png_uint_32 y = 0; y < d.height; ++y) {
+    pixels.resize(pixels.size() + row);
+    png_read_row(png, pixels.data() + pixels.size() - row, nullptr);
+  }
   png_read_end(png, end);
   for (png_infop i : {info, end}) {
     png_textp chunks = nullptr;
     const int n = png_get_text(png, i, &chunks, nullptr);
-    for (int k = 0; k < n; ++k) text->emplace_back(chunks[k].key, chunks[k].text);
+    for (int k = 0; k < n; ++k) text.emplace_back(chunks[k].key, chunks[k].text);
   }
   png_uint_32 ry = 0;
   int unit = 0;
@@ -161,15 +181,17 @@ PngFile read_png(const std::string& path) {
     throw std::runtime_error(path + ": not a PNG file");
   ErrorSink sink;
   Decoded d;
-  if (!decode(file.get(), nullptr, nullptr, d, sink))
-    throw std::runtime_error(path + ": corrupt PNG (" + sink.message + ")");
-  if (d.width == 0 || d.height == 0 || d.width > 65536 || d.height > 65536)
-    throw std::runtime_error(path + ": implausible PNG size");
   PngFile out;
-  out.image = Image(static_cast<int>(d.width), static_cast<int>(d.height), {0, 0, 0});
-  std::fseek(file.get(), 8, SEEK_SET);
-  if (!decode(file.get(), &out.image, &out.text, d, sink))
+  std::vector<std::uint8_t> pixels;
+  if (!decode(file.get(), pixels, out.text, d, sink)) {
+    if (d.implausible)
+      throw std::runtime_error(path + ": implausible PNG size (" + std::to_string(d.width) + " x " +
+                               std::to_string(d.height) + " px; at most " + std::to_string(kMaxSide) + " a side)");
     throw std::runtime_error(path + ": corrupt PNG (" + sink.message + ")");
+  }
+  out.image.width = static_cast<int>(d.width);
+  out.image.height = static_cast<int>(d.height);
+  out.image.rgb = std::move(pixels);
   if (d.metres) out.dpi = static_cast<int>(std::lround(d.ppm * 0.0254));
   return out;
 }

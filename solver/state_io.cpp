@@ -51,7 +51,7 @@ class Writer {
   void array(const std::vector<T>& v) {
     static_assert(kPlainValue<T> && !std::is_same_v<T, bool>);
     value<std::uint64_t>(v.size());
-    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    if (!v.empty()) bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
   std::string& bytes() { return bytes_; }
 
@@ -102,7 +102,7 @@ class Reader {
     // Checked against what is left before anything is allocated.
     if (n > (bytes_.size() - at_) / sizeof(T)) fail("truncated (an array longer than the file)");
     std::vector<T> v(n);
-    std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));  // an empty vector's data() may be null
     return v;
   }
 
