@@ -132,13 +132,13 @@ bool decode(std::FILE* file, std::vector<std::uint8_t>& pixels, Metadata& text, 
   png_init_io(png, file);
   png_set_sig_bytes(png, 8);
   // Bounds on what a damaged or hostile file makes libpng allocate: our
-  // metadata is a few dozen short tEXt chunks, not thousands, nor text that
-  // inflates to megabytes (the fuzzer found both filling gigabytes).
+  // metadata is a few dozen short tEXt chunks (Debian's libpng sets no limit:
+  // the fuzzer's tEXt chunks declaring gigabytes were allocated as declared).
   png_set_user_limits(png, kMaxSide, kMaxSide);
   png_set_chunk_cache_max(png, 256);
   png_set_chunk_malloc_max(png, 1 << 20);
-  // Missing image data is an error, not rows of zeros (libpng's default
-  // "benign" treatment let a 5 kB file fill the 805 MB its header claimed).
+  // Missing image data is an error, not rows of zeros as libpng's "benign"
+  // default has it: a cut file is refused, not read as a picture.
   png_set_benign_errors(png, 0);
   png_read_info(png, info);
   png_set_expand(png);
