@@ -5,7 +5,9 @@
 #include <filesystem>
 
 #include "render/gl_context.hpp"
+#include "render/png_io.hpp"
 #include "render/stress_panel.hpp"
+#include "solver/output_file.hpp"
 
 namespace ovaldem::render {
 
@@ -34,8 +36,9 @@ void MovieSink::consume(const Snapshot& snapshot) {
     fig.image = with_stress_panel(fig.image, options_.figure.width, history_, options_.panel);
   }
   if (!options_.movie.empty()) {
-    if (!video_) video_ = std::make_unique<VideoEncoder>(options_.movie, fig.image.width, fig.image.height, options_.video);
+    if (!video_) start_movie(fig);
     video_->add(fig.image);
+    write_table_row(fig);
   }
   if (!options_.frames_dir.empty()) {
     char name[32];
@@ -46,8 +49,49 @@ void MovieSink::consume(const Snapshot& snapshot) {
   ++frames_;
 }
 
+void MovieSink::start_movie(const Figure& first) {
+  VideoOptions video = options_.video;
+  for (const auto& [key, value] : first.metadata)
+    if (key != "Step" && key != "Time" && key != "Gamma") video.tags.emplace_back(key, value);
+  video.tags.emplace_back("FramesTable", std::filesystem::path(table_path()).filename().string());
+  video_ = std::make_unique<VideoEncoder>(options_.movie, first.image.width, first.image.height, video);
+  const std::string part = table_path() + ".part";
+  table_ = std::make_unique<std::ofstream>(part, std::ios::binary | std::ios::trunc);
+  if (!*table_) throw std::runtime_error(write_error(part));
+  *table_ << "frame";
+  for (const auto& [key, value] : first.metadata) {
+    table_keys_.push_back(key);
+    *table_ << ',' << key;
+  }
+  *table_ << '\n';
+}
+
+void MovieSink::write_table_row(const Figure& fig) {
+  *table_ << frames_;
+  for (const std::string& key : table_keys_) {
+    const std::string value = metadata_value(fig.metadata, key);
+    // CSV: quoted where a value holds a comma or a quote (labels might).
+    if (value.find_first_of(",\"") == std::string::npos) {
+      *table_ << ',' << value;
+    } else {
+      std::string quoted = "\"";
+      for (const char c : value) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+      *table_ << ',' << quoted << '"';
+    }
+  }
+  *table_ << '\n';
+  table_->flush();  // a row per frame on disk, as the fragmented movie keeps its frames
+  if (!*table_) throw std::runtime_error(write_error(table_path() + ".part"));
+}
+
+std::string MovieSink::table_path() const { return options_.movie + ".frames.csv"; }
+
 void MovieSink::close() {
-  if (video_) video_->finish();
+  if (!video_) return;
+  video_->finish();
+  table_->close();
+  if (!*table_) throw std::runtime_error(write_error(table_path() + ".part"));
+  std::filesystem::rename(table_path() + ".part", table_path());
 }
 
 }  // namespace ovaldem::render

@@ -3,10 +3,20 @@
 // PNG sequence (each frame self-describing, as from `ovaldem render`). The
 // GL context is made on first use, on the thread that consumes (run it
 // behind an AsyncSink so that the solver keeps stepping).
+//
+// A movie describes itself as its PNG frames do (issue 19): the container
+// carries the first frame's metadata but the per-frame keys (Step, Time,
+// Gamma) as MP4 tags, and FramesTable names a sidecar MOVIE.frames.csv
+// beside it with one row per frame: `frame` (0-based) and every key of the
+// figure's metadata, as in the frame's PNG. The sidecar grows as
+// MOVIE.frames.csv.part beside the movie's .part (a killed run's rows match
+// the frames it kept) and takes its name when the movie does.
 
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/figure.hpp"
 #include "render/plot.hpp"
@@ -37,9 +47,14 @@ class MovieSink : public SnapshotSink {
 
  private:
   struct Gl;
+  void start_movie(const Figure& first);
+  void write_table_row(const Figure& fig);
+  std::string table_path() const;
   MovieOptions options_;
   std::unique_ptr<Gl> gl_;
   std::unique_ptr<VideoEncoder> video_;
+  std::unique_ptr<std::ofstream> table_;  // the sidecar, while it is a .part
+  std::vector<std::string> table_keys_;
   long frames_ = 0;
   Series history_;  // gamma [%] and tau [kPa] of the frames so far
 };

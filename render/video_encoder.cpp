@@ -72,7 +72,8 @@ void remux_faststart(const std::string& in, const std::string& final_out) {
     }
     check(avio_open(&dst->pb, out.c_str(), AVIO_FLAG_WRITE), "cannot write " + out);
     AVDictionary* opts = nullptr;
-    av_dict_set(&opts, "movflags", "+faststart", 0);
+    av_dict_set(&opts, "movflags", "+faststart+use_metadata_tags", 0);
+    av_dict_copy(&dst->metadata, src->metadata, 0);
     const int header = avformat_write_header(dst, &opts);
     av_dict_free(&opts);
     check(header, "cannot write " + out);
@@ -184,7 +185,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const
     m.stream->time_base = m.codec->time_base;
     check(avio_open(&m.fmt->pb, m.part.c_str(), AVIO_FLAG_WRITE), "cannot write " + m.part);
     AVDictionary* opts = nullptr;
-    av_dict_set(&opts, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
+    av_dict_set(&opts, "movflags", "frag_keyframe+empty_moov+default_base_moof+use_metadata_tags", 0);
+    for (const auto& [key, value] : o.tags) av_dict_set(&m.fmt->metadata, key.c_str(), value.c_str(), 0);
     av_dict_set(&opts, "flush_packets", "1", 0);
     const int header = avformat_write_header(m.fmt, &opts);
     av_dict_free(&opts);
@@ -259,6 +261,8 @@ VideoInfo probe_video(const std::string& path) {
     check(s, "no video stream in " + path);
     const AVCodecParameters* par = fmt->streams[s]->codecpar;
     info.codec = avcodec_get_name(par->codec_id);
+    for (const AVDictionaryEntry* e = nullptr; (e = av_dict_get(fmt->metadata, "", e, AV_DICT_IGNORE_SUFFIX));)
+      info.tags.emplace_back(e->key, e->value);
     info.width = par->width;
     info.height = par->height;
     const AVCodec* codec = avcodec_find_decoder(par->codec_id);

@@ -11,6 +11,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "render/image.hpp"
 
@@ -28,6 +30,9 @@ struct VideoOptions {
   // with such a movie peaked at 652 MiB with it and 8 threads' worth of
   // frames, 276 MiB without). Worth it when nothing else runs.
   bool lookahead = false;
+  // Container metadata (MP4 'mdta' keys, any names): ovaldem's movies carry
+  // the calibration their PNG frames carry in tEXt (render/movie_sink.hpp).
+  std::vector<std::pair<std::string, std::string>> tags;
 };
 
 class VideoEncoder {
@@ -50,6 +55,7 @@ class VideoEncoder {
 
 struct VideoInfo {
   std::string codec;
+  std::vector<std::pair<std::string, std::string>> tags;  // the container's metadata
   int width = 0, height = 0;
   long frames = 0;
   double duration = 0.0;  // [s]

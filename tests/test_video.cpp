@@ -9,6 +9,9 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 #include <thread>
 
 #include <sys/wait.h>
@@ -17,6 +20,7 @@
 #include "render/figure.hpp"
 #include "render/gl_context.hpp"
 #include "render/movie_sink.hpp"
+#include "render/png_io.hpp"
 #include "render/video_encoder.hpp"
 #include "solver/snapshot_sink.hpp"
 #include "synthetic_snapshot.hpp"
@@ -73,8 +77,29 @@ TEST(Video, MovieHasTheFramesSizeAndDurationAndMatchesThePngs) {
 
   GlContext gl;
   EllipseRenderer renderer(gl);
+  // The movie describes itself (issue 19): the container carries the first
+  // frame's calibration, the sidecar every frame's metadata as its PNG has it.
+  const Figure first = render_figure(renderer, frame_snapshot(0.0), movie_figure());
+  auto tag = [&](const std::string& key) {
+    for (const auto& [k, v] : info.tags)
+      if (k == key) return v;
+    return std::string("(absent)");
+  };
+  for (const char* key : {"Colormap", "RangeLow", "RangeHigh", "MetresPerPixel", "OriginX", "OriginY", "PlateBottom",
+                          "PlateTop", "MeanDiameter", "Case", "Quantity", "CellPixels"})
+    EXPECT_EQ(tag(key), metadata_value(first.metadata, key)) << key;
+  EXPECT_EQ(tag("Step"), "(absent)");  // per frame: in the sidecar
+  EXPECT_EQ(tag("FramesTable"), "ovaldem_test.mp4.frames.csv");
+  std::ifstream table(path + ".frames.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(table, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 26u);  // the header and a row per frame
+  EXPECT_FALSE(fs::exists(path + ".frames.csv.part"));
   for (long k : {0L, 12L, 24L}) {
     const Figure fig = render_figure(renderer, frame_snapshot(k / 25.0), movie_figure());
+    std::string expected = std::to_string(k);
+    for (const auto& [key, value] : fig.metadata) expected += "," + value;
+    EXPECT_EQ(rows[static_cast<std::size_t>(k) + 1], expected) << "frame " << k;
     const Image decoded = decode_frame(path, k);
     ASSERT_EQ(decoded.width, fig.image.width);
     ASSERT_EQ(decoded.height, fig.image.height);
@@ -83,6 +108,7 @@ TEST(Video, MovieHasTheFramesSizeAndDurationAndMatchesThePngs) {
     EXPECT_GE(db, 35.0);
   }
   fs::remove(path);
+  fs::remove(path + ".frames.csv");
 }
 
 // Run in a fresh process (forking a process that has used llvmpipe's
