@@ -1,6 +1,8 @@
 // `ovaldem band`: the shear-zone width of a state or of a rendered frame.
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +11,9 @@
 #include "apps/commands.hpp"
 #include "render/frame_band.hpp"
 #include "render/plot.hpp"
+#include "render/png_io.hpp"
+#include "render/video_encoder.hpp"
+#include "apps/series_csv.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 
@@ -23,6 +28,115 @@ bool is_png(const std::string& path) {
   return in && sig[0] == 0x89 && sig[1] == 'P' && sig[2] == 'N' && sig[3] == 'G';
 }
 
+bool is_mp4(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  in.read(head, 8);
+  return in && std::string(head + 4, 4) == "ftyp";
+}
+
+// The calibration a frame's metadata lacks, from the command line.
+render::CalibrationOverrides overrides(const BandOptions& o) {
+  render::CalibrationOverrides over;
+  if (!o.colormap.empty()) over.colormap = o.colormap;
+  if (!o.range.empty()) over.range = parse_range(o.range);
+  if (o.metres_per_pixel > 0.0) over.metres_per_pixel = o.metres_per_pixel;
+  if (o.origin_y_set) over.origin_y = o.origin_y;
+  if (o.mean_diameter_mm > 0.0) over.mean_diameter = o.mean_diameter_mm * 1e-3;
+  return over;
+}
+
+// Every frame's metadata, from the sidecar the movie's tags name
+// (render/movie_sink.hpp); none for a movie without them.
+std::vector<render::Metadata> frame_metadata(const std::string& movie) {
+  namespace fs = std::filesystem;
+  std::string table;
+  for (const auto& [key, value] : render::video_tags(movie))
+    if (key == "FramesTable") table = (fs::path(movie).parent_path() / value).string();
+  if (table.empty()) return {};
+  // A killed run's movie.mp4.part has its table's .part beside it.
+  if (!fs::exists(table) && fs::exists(table + ".part")) table += ".part";
+  const TextTable t = read_csv_text(table);
+  std::vector<render::Metadata> frames;
+  for (const auto& row : t.rows) {
+    render::Metadata m;
+    for (std::size_t c = 1; c < t.columns.size(); ++c) m.emplace_back(t.columns[c], row[c]);
+    frames.push_back(std::move(m));
+  }
+  return frames;
+}
+
+// The band's evolution over a movie's frames: a CSV row per frame measured.
+int run_band_movie(const BandOptions& o) {
+  const std::vector<render::Metadata> meta = frame_metadata(o.input);
+  const render::CalibrationOverrides over = overrides(o);
+  if (meta.empty() && !(over.colormap && over.range && over.metres_per_pixel && over.origin_y && over.mean_diameter))
+    throw std::runtime_error(o.input + ": no calibration in the movie (made by another program, or by an ovaldem "
+                             "before 0.2): give --colormap, --range, --metres-per-pixel, --origin-y and "
+                             "--mean-diameter");
+  auto gamma_of = [&](long k) {
+    return k < static_cast<long>(meta.size()) ? std::atof(render::metadata_value(meta[k], "Gamma").c_str()) : NAN;
+  };
+  long chosen = o.frame;
+  if (o.gamma >= 0.0) {  // the frame nearest that strain
+    if (meta.empty()) throw std::runtime_error(o.input + ": --gamma needs the movie's frame table");
+    chosen = 0;
+    for (long k = 1; k < static_cast<long>(meta.size()); ++k)
+      if (std::abs(gamma_of(k) - o.gamma) < std::abs(gamma_of(chosen) - o.gamma)) chosen = k;
+  }
+  render::Series fwhm, w1090, erf, centre;
+  fwhm.label = "FWHM of du_x/dy";
+  w1090.label = "10-90% rise of u_x";
+  erf.label = "erf fit w";
+  centre.label = "centre above the bottom plate";
+  std::printf("frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d\n");
+  long measured = 0;
+  const long frames = render::for_each_frame(o.input, [&](long k, const render::Image& image) {
+    if (chosen >= 0 && k != chosen) return k < chosen;
+    if (!meta.empty() && k >= static_cast<long>(meta.size()))
+      throw std::runtime_error(o.input + ": frame " + std::to_string(k) + " has no row in the frame table");
+    render::PngFile png;
+    png.image = image;
+    if (!meta.empty()) png.text = meta[static_cast<std::size_t>(k)];
+    const std::string name = o.input + " frame " + std::to_string(k);
+    const render::FrameCalibration cal = render::calibrate(png, name, over);
+    const double d = cal.mean_diameter;
+    if (!(d > 0.0)) throw std::runtime_error(name + ": no mean diameter; give --mean-diameter MM");
+    const std::string step = meta.empty() ? "" : render::metadata_value(png.text, "Step");
+    const double g = gamma_of(k);
+    try {
+      const BandWidth b = measure_band(render::frame_profile(png, cal, o.bin_diameters * d));
+      // Before the shear the frame is one colour: what varies is the codec's
+      // noise, not a band (a jump under 2% of the colour range).
+      if (b.jump < 0.02 * (cal.range_hi - cal.range_lo) * 1e-3) throw std::invalid_argument("no displacement jump");
+      const double c = (b.centre - cal.plate_bottom) / d;
+      std::printf("%ld,%s,%.6g,%.4g,%.4g,%.4g,%.4g\n", k, step.c_str(), g, c, b.fwhm / d, b.w10_90 / d, b.erf / d);
+      const double x = std::isfinite(g) ? 100.0 * g : static_cast<double>(k);
+      for (auto [series, v] : {std::pair{&fwhm, b.fwhm / d}, {&w1090, b.w10_90 / d}, {&erf, b.erf / d}, {&centre, c}}) {
+        series->x.push_back(x);
+        series->y.push_back(v);
+      }
+    } catch (const std::invalid_argument&) {  // no band yet (before the shear, no displacement jump)
+      std::printf("%ld,%s,%.6g,,,,\n", k, step.c_str(), g);
+    }
+    ++measured;
+    return chosen < 0;
+  });
+  if (chosen >= frames) throw std::runtime_error(o.input + " has " + std::to_string(frames) + " frames, not frame " +
+                                                 std::to_string(chosen));
+  if (!o.plot.empty()) {
+    if (fwhm.x.size() < 2) throw std::runtime_error(o.input + ": fewer than two frames with a band to plot");
+    render::PlotOptions p;
+    p.title = "shear zone over the movie (" + std::filesystem::path(o.input).filename().string() + ")";
+    p.x_label = meta.empty() ? "frame" : "\xce\xb3 [%]";
+    p.y_label = "[mean diameters]";
+    render::write_png(o.plot, render::draw_plot({fwhm, w1090, erf, centre}, p).image,
+                      {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "band evolution"}});
+    std::fprintf(stderr, "wrote %s (%ld frames measured)\n", o.plot.c_str(), measured);
+  }
+  return 0;
+}
+
 }  // namespace
 
 BandResult measure_band_of(const BandOptions& o) {
@@ -31,13 +145,7 @@ BandResult measure_band_of(const BandOptions& o) {
   std::string source;
   if (is_png(o.input)) {
     const render::PngFile png = render::read_png(o.input);
-    render::CalibrationOverrides over;
-    if (!o.colormap.empty()) over.colormap = o.colormap;
-    if (!o.range.empty()) over.range = parse_range(o.range);
-    if (o.metres_per_pixel > 0.0) over.metres_per_pixel = o.metres_per_pixel;
-    if (o.origin_y_set) over.origin_y = o.origin_y;
-    if (o.mean_diameter_mm > 0.0) over.mean_diameter = o.mean_diameter_mm * 1e-3;
-    const render::FrameCalibration cal = render::calibrate(png, o.input, over);
+    const render::FrameCalibration cal = render::calibrate(png, o.input, overrides(o));
     d_mean = cal.mean_diameter;
     if (!(d_mean > 0.0)) throw std::runtime_error(o.input + ": no mean diameter; give --mean-diameter MM");
     profile = render::frame_profile(png, cal, o.bin_diameters * d_mean);
@@ -58,6 +166,7 @@ BandResult measure_band_of(const BandOptions& o) {
 }
 
 int run_band(const BandOptions& o) {
+  if (is_mp4(o.input)) return run_band_movie(o);
   const BandResult r = measure_band_of(o);
   const BandWidth& b = r.width;
   const Profile& profile = r.profile;

@@ -123,8 +123,13 @@ struct BandOptions {
   std::string input, definition = "all", colormap, range, plot;
   double bin_diameters = 1.0, metres_per_pixel = 0.0, origin_y = 0.0, mean_diameter_mm = 0.0;
   bool origin_y_set = false, json = false;
+  // A movie: one frame (0-based), or the one nearest a strain; default all.
+  long frame = -1;
+  double gamma = -1.0;  // < 0: none
 };
-// Shear-zone width of a state (particles) or a rendered frame (pixels).
+// Shear-zone width of a state (particles), a rendered frame (pixels), or
+// every frame of a movie (MP4: a CSV of the widths and the centre against
+// gamma on stdout, --plot their evolution).
 int run_band(const BandOptions& options);
 struct BandResult {
   BandWidth width;

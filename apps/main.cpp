@@ -156,7 +156,12 @@ int main(int argc, char** argv) {
   export_cmd->add_option("-o,--out", exporting.out, "directory to write into (created)")->required();
 
   CLI::App* band_cmd = app.add_subcommand("band", "Shear-zone width of a state or of a frame coloured by ux");
-  band_cmd->add_option("input", band.input, "state file or PNG frame")->required()->check(CLI::ExistingFile);
+  band_cmd->add_option("input", band.input, "state file, PNG frame, or MP4 movie (every frame: a CSV on stdout)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  band_cmd->add_option("--frame", band.frame, "a movie: only this frame (0-based)")->check(CLI::NonNegativeNumber);
+  band_cmd->add_option("--gamma", band.gamma, "a movie: only the frame nearest this shear strain (0.1 = 10%)")
+      ->check(CLI::NonNegativeNumber);
   band_cmd->add_option("--definition", band.definition, "fwhm, 10-90, erf or all")
       ->check(CLI::IsMember({"fwhm", "10-90", "erf", "all"}))
       ->capture_default_str();
@@ -164,7 +169,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.05, 20.0))
       ->capture_default_str();
   band_cmd->add_flag("--json", band.json, "print JSON");
-  band_cmd->add_option("--plot", band.plot, "write the profile u_x(y) and du_x/dy with the band marked (PNG)");
+  band_cmd->add_option("--plot", band.plot,
+                       "write the profile u_x(y) and du_x/dy with the band marked (PNG); a movie: the widths and the "
+                       "centre against gamma");
   band_cmd->add_option("--mean-diameter", band.mean_diameter_mm, "mean diameter [mm] (default: from the input)")
       ->check(CLI::PositiveNumber);
   band_cmd->add_option("--colormap", band.colormap, "frames without metadata: the colormap")

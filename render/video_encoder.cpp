@@ -1,6 +1,7 @@
 #include "render/video_encoder.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cstdint>
 #include <cstdio>
 #include <cerrno>
@@ -299,51 +300,88 @@ VideoInfo probe_video(const std::string& path) {
   return info;
 }
 
-Image decode_frame(const std::string& path, long index) {
+std::vector<std::pair<std::string, std::string>> video_tags(const std::string& path) {
   AVFormatContext* fmt = nullptr;
   check(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), "cannot open video " + path);
-  check(avformat_find_stream_info(fmt, nullptr), "cannot read video " + path);
-  const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  check(s, "no video stream in " + path);
-  const AVCodecParameters* par = fmt->streams[s]->codecpar;
-  const AVCodec* codec = avcodec_find_decoder(par->codec_id);
-  AVCodecContext* dec = avcodec_alloc_context3(codec);
-  avcodec_parameters_to_context(dec, par);
-  avcodec_open2(dec, codec, nullptr);
+  std::vector<std::pair<std::string, std::string>> tags;
+  for (const AVDictionaryEntry* e = nullptr; (e = av_dict_get(fmt->metadata, "", e, AV_DICT_IGNORE_SUFFIX));)
+    tags.emplace_back(e->key, e->value);
+  avformat_close_input(&fmt);
+  return tags;
+}
+
+long for_each_frame(const std::string& path, const std::function<bool(long, const Image&)>& visit) {
+  AVFormatContext* fmt = nullptr;
+  check(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), "cannot open video " + path);
+  AVCodecContext* dec = nullptr;
+  SwsContext* sws = nullptr;
   AVPacket* pkt = av_packet_alloc();
   AVFrame* frame = av_frame_alloc();
-  Image out;
   long seen = 0;
-  auto take = [&]() -> bool {
-    while (avcodec_receive_frame(dec, frame) >= 0) {
-      if (seen++ != index) continue;
-      out = Image(frame->width, frame->height, {0, 0, 0});
-      SwsContext* sws = sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format),
-                                       frame->width, frame->height, AV_PIX_FMT_RGB24, SWS_BICUBIC, nullptr,
-                                       nullptr, nullptr);
-      set_bt709(sws, false);
-      std::uint8_t* dst[1] = {out.rgb.data()};
-      const int stride[1] = {3 * out.width};
-      sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
-      sws_freeContext(sws);
-      return true;
+  bool more = true;
+  try {
+    check(avformat_find_stream_info(fmt, nullptr), "cannot read video " + path);
+    const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    check(s, "no video stream in " + path);
+    const AVCodecParameters* par = fmt->streams[s]->codecpar;
+    const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+    if (!codec) throw std::runtime_error(path + ": no decoder for its video");
+    dec = avcodec_alloc_context3(codec);
+    check(avcodec_parameters_to_context(dec, par), "decoder");
+    check(avcodec_open2(dec, codec, nullptr), "decoder");
+    Image out;
+    auto take = [&] {
+      while (more && avcodec_receive_frame(dec, frame) >= 0) {
+        if (out.width != frame->width || out.height != frame->height) {
+          out = Image(frame->width, frame->height, {0, 0, 0});
+          sws_freeContext(sws);
+          sws = sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
+                               frame->height, AV_PIX_FMT_RGB24, SWS_BICUBIC, nullptr, nullptr, nullptr);
+          if (!sws) throw std::runtime_error(path + ": swscale: no conversion to RGB");
+          set_bt709(sws, false);
+        }
+        std::uint8_t* dst[1] = {out.rgb.data()};
+        const int stride[1] = {3 * out.width};
+        sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
+        more = visit(seen++, out);
+      }
+    };
+    // A cut file (a killed run's .part) ends where its last complete
+    // fragment does: the read stops there, not with an error.
+    while (more && av_read_frame(fmt, pkt) >= 0) {
+      if (pkt->stream_index == s && avcodec_send_packet(dec, pkt) >= 0) take();
+      av_packet_unref(pkt);
     }
-    return false;
-  };
-  bool done = false;
-  while (!done && av_read_frame(fmt, pkt) >= 0) {
-    if (pkt->stream_index == s && avcodec_send_packet(dec, pkt) >= 0) done = take();
-    av_packet_unref(pkt);
+    if (more) {
+      avcodec_send_packet(dec, nullptr);
+      take();
+    }
+  } catch (...) {
+    sws_freeContext(sws);
+    av_frame_free(&frame);
+    av_packet_free(&pkt);
+    avcodec_free_context(&dec);
+    avformat_close_input(&fmt);
+    throw;
   }
-  if (!done) {
-    avcodec_send_packet(dec, nullptr);
-    done = take();
-  }
+  sws_freeContext(sws);
   av_frame_free(&frame);
   av_packet_free(&pkt);
   avcodec_free_context(&dec);
   avformat_close_input(&fmt);
-  if (!done) throw std::runtime_error(path + " has no frame " + std::to_string(index));
+  return seen;
+}
+
+Image decode_frame(const std::string& path, long index) {
+  Image out;
+  bool found = false;
+  for_each_frame(path, [&](long k, const Image& frame) {
+    if (k != index) return true;
+    out = frame;
+    found = true;
+    return false;
+  });
+  if (!found) throw std::runtime_error(path + " has no frame " + std::to_string(index));
   return out;
 }
 

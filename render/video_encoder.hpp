@@ -9,6 +9,7 @@
 // (faststart: it starts playing before it is fully downloaded) and removes
 // the .part file.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -64,6 +65,14 @@ struct VideoInfo {
 // Opens a video with libavformat and counts its frames by decoding them.
 // Throws std::runtime_error naming the path when it cannot be read.
 VideoInfo probe_video(const std::string& path);
+
+// The container's metadata, without decoding anything.
+std::vector<std::pair<std::string, std::string>> video_tags(const std::string& path);
+
+// Decodes the frames in order, to RGB, handing each (0-based index, image) to
+// `visit` until it returns false; returns how many were handed. A cut file
+// (a killed run's fragmented .part) gives its frames up to the cut.
+long for_each_frame(const std::string& path, const std::function<bool(long, const Image&)>& visit);
 
 // Decodes frame `index` (0-based) of a video to RGB.
 Image decode_frame(const std::string& path, long index);

@@ -135,6 +135,11 @@ add_test(NAME cli.plot_tiny_case
          COMMAND ${EXPECT} 0 "wrote .*path.png \\(1200 x 900 px, 1 series\\)"
                  $<TARGET_FILE:ovaldem> plot ${TINY}/series.csv --kind stress-path -o ${TINY}/path.png)
 set_tests_properties(cli.plot_tiny_case PROPERTIES FIXTURES_REQUIRED tiny_shear)
+# The band over a movie's frames, from the movie's own calibration.
+add_test(NAME cli.band_of_a_movie
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/band_movie.sh $<TARGET_FILE:ovaldem> ${TINY}/states
+                 ${CMAKE_CURRENT_BINARY_DIR}/band-movie)
+set_tests_properties(cli.band_of_a_movie PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 120)
 add_test(NAME cli.band_of_tiny_case
          COMMAND ${EXPECT} 0 "fwhm +[0-9.]+ mm = +[0-9.]+ d.*wrote .*band.png"
                  $<TARGET_FILE:ovaldem> band ${TINY}/final.state --plot ${TINY}/band.png)
