@@ -71,8 +71,8 @@ int run_band_movie(const BandOptions& o) {
   const std::vector<render::Metadata> meta = frame_metadata(o.input);
   const render::CalibrationOverrides over = overrides(o);
   if (meta.empty() && !(over.colormap && over.range && over.metres_per_pixel && over.origin_y && over.mean_diameter))
-    throw std::runtime_error(o.input + ": no calibration in the movie (made by another program, or by an ovaldem "
-                             "before 0.2): give --colormap, --range, --metres-per-pixel, --origin-y and "
+    throw std::runtime_error(o.input + ": no calibration in the movie (made by another program, or by an older "
+                             "ovaldem): give --colormap, --range, --metres-per-pixel, --origin-y and "
                              "--mean-diameter");
   auto gamma_of = [&](long k) {
     return k < static_cast<long>(meta.size()) ? std::atof(render::metadata_value(meta[k], "Gamma").c_str()) : NAN;
