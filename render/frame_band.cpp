@@ -49,6 +49,13 @@ FrameCalibration calibrate(const PngFile& png, const std::string& path, const Ca
   c.plate_top = optional_number("PlateTop", c.origin_y);
   c.plate_bottom = optional_number("PlateBottom", c.origin_y - png.image.height * c.metres_per_pixel);
   c.mean_diameter = o.mean_diameter ? *o.mean_diameter : optional_number("MeanDiameter", 0.0);
+  // Damaged metadata must not ask for an absurd profile (the bins are a
+  // fraction of a mean diameter: a million of them is no specimen of ours).
+  if (!std::isfinite(c.plate_top) || !std::isfinite(c.plate_bottom) || !(c.plate_top > c.plate_bottom) ||
+      !std::isfinite(c.origin_y) || !std::isfinite(c.metres_per_pixel))
+    throw std::runtime_error(path + ": the plates or the origin are not plausible");
+  if (c.mean_diameter > 0.0 && !(c.plate_top - c.plate_bottom < 1e5 * c.mean_diameter))
+    throw std::runtime_error(path + ": the mean diameter is not plausible beside the specimen's height");
   c.x0 = 0;
   c.x1 = png.image.width;
   std::istringstream cell(metadata_value(png.text, "CellPixels"));
