@@ -130,6 +130,11 @@ int run_band_movie(const BandOptions& o) {
     p.title = "shear zone over the movie (" + std::filesystem::path(o.input).filename().string() + ")";
     p.x_label = meta.empty() ? "frame" : "\xce\xb3 [%]";
     p.y_label = "[mean diameters]";
+    // Room above the curves for the legend (the centre runs near the top).
+    double top = 0.0;
+    for (const render::Series* series : {&fwhm, &w1090, &erf, &centre})
+      for (const double v : series->y) top = std::max(top, v);
+    p.y_axis = render::nice_axis(0.0, 1.45 * top);
     render::write_png(o.plot, render::draw_plot({fwhm, w1090, erf, centre}, p).image,
                       {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "band evolution"}});
     std::fprintf(stderr, "wrote %s (%ld frames measured)\n", o.plot.c_str(), measured);

@@ -189,7 +189,8 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
             TextRenderer::Align::Centre);
   text.draw(img, static_cast<int>(0.3 * font), static_cast<int>(p.top - 0.8 * font), o.y_label, kInk);
   text.draw(img, o.width / 2, static_cast<int>(1.3 * font), o.title, kInk, TextRenderer::Align::Centre);
-  // The legend in the corner of the plot area that the fewest data cover.
+  // The legend in the corner of the plot area that the fewest data cover:
+  // points, and the lines between them (sampled), which a legend hides too.
   int rows = 0, label_w = 0;
   for (const Series& sr : series)
     if (!sr.label.empty()) {
@@ -203,10 +204,16 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
     for (const auto& [cx, cy] : {std::pair{p.left, p.top}, std::pair{p.right - box_w, p.top},
                                   std::pair{p.left, p.bottom - box_h}, std::pair{p.right - box_w, p.bottom - box_h}}) {
       long covered = 0;
+      auto inside = [&](double x, double y) {
+        const auto [px, py] = p.pixel(x, y);
+        return px >= cx - font && px <= cx + box_w + font && py >= cy - font && py <= cy + box_h + font;
+      };
       for (const Series& sr : series)
         for (std::size_t i = 0; i < sr.x.size(); ++i) {
-          const auto [px, py] = p.pixel(sr.x[i], sr.y[i]);
-          covered += px >= cx - font && px <= cx + box_w + font && py >= cy - font && py <= cy + box_h + font;
+          covered += inside(sr.x[i], sr.y[i]);
+          if (sr.line && i + 1 < sr.x.size())
+            for (int k = 1; k < 8; ++k)
+              covered += inside(sr.x[i] + k / 8.0 * (sr.x[i + 1] - sr.x[i]), sr.y[i] + k / 8.0 * (sr.y[i + 1] - sr.y[i]));
         }
       if (best < 0 || covered < best) {
         best = covered;
