@@ -99,7 +99,8 @@ int run_band_movie(const BandOptions& o) {
     png.image = image;
     if (!meta.empty()) png.text = meta[static_cast<std::size_t>(k)];
     const std::string name = o.input + " frame " + std::to_string(k);
-    const render::FrameCalibration cal = render::calibrate(png, name, over);
+    render::FrameCalibration cal = render::calibrate(png, name, over);
+    cal.colour_tolerance = render::kVideoTolerance;
     const double d = cal.mean_diameter;
     if (!(d > 0.0)) throw std::runtime_error(name + ": no mean diameter; give --mean-diameter MM");
     const std::string step = meta.empty() ? "" : render::metadata_value(png.text, "Step");

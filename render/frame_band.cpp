@@ -80,7 +80,7 @@ Profile frame_profile(const PngFile& png, const FrameCalibration& c, double bin)
     if (y <= c.plate_bottom || y >= c.plate_top) continue;
     const int k = std::min(n - 1, static_cast<int>(std::floor((y - c.plate_bottom) / (height / n))));
     for (int x = std::max(0, c.x0); x < std::min(png.image.width, c.x1); ++x) {
-      const std::optional<double> t = map.invert(png.image.pixel(x, row));
+      const std::optional<double> t = map.invert(png.image.pixel(x, row), c.colour_tolerance);
       if (!t) continue;
       sum[static_cast<std::size_t>(k)] += (c.range_lo + *t * (c.range_hi - c.range_lo)) * to_metres;
       ++count[static_cast<std::size_t>(k)];

@@ -22,7 +22,21 @@ struct FrameCalibration {
   double plate_bottom = 0.0, plate_top = 0.0;
   double mean_diameter = 0.0;             // [m]; 0: unknown
   int x0 = 0, x1 = 0;                     // columns of the cell
+  // How far (RGB distance) a pixel may lie from the colormap and still be
+  // read as data: a PNG holds the map's colours exactly (3: rounding); a
+  // decoded H.264 frame does not (kVideoTolerance).
+  double colour_tolerance = 3.0;
 };
+
+// The colour tolerance for decoded H.264 frames (yuv420p, crf 20), from the
+// decoded error measured on the tiny case's 400 px movie against PNGs of the
+// same states in the same colour range: of the pixels the PNG reads as data,
+// a tolerance of 3 keeps 29% in the movie's frame, 6 keeps 57%, 12 keeps 80%
+// and 18 keeps 89%, while the pixels wrongly taken for data (outlines and
+// background blended by the codec) grow from 0.02% of the frame to 0.06%,
+// 0.24% and 0.57%, and the value error (rms) from 0.9% of the range to 1.1%,
+// 1.2% and 1.4%. 12 balances the two.
+constexpr double kVideoTolerance = 12.0;
 
 struct CalibrationOverrides {
   std::optional<std::string> colormap;

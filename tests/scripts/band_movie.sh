@@ -3,8 +3,8 @@
 # states is measured frame by frame from its own calibration (container tags
 # and the frame table), one CSV row per frame; --frame and --gamma pick one.
 # The FWHM of each sheared frame is within 0.5 d of the PNG of the same state
-# at the movie's width. (The 10-90 and erf widths of H.264 frames are not yet
-# within that: issue 19 item 3; printed, not asserted.)
+# at the movie's width. (The 10-90 and erf widths of the less sheared frame
+# are not yet within that: issue 19 item 3; printed, not asserted.)
 #   band_movie.sh OVALDEM STATES_DIR WORKDIR
 set -euo pipefail
 ovaldem=$1 states=$2 work=$3
