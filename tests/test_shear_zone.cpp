@@ -7,10 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "render/figure.hpp"
 #include "render/frame_band.hpp"
 #include "render/gl_context.hpp"
+#include "render/video_encoder.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/specimen.hpp"
@@ -73,6 +77,53 @@ TEST_F(ShearZone, KnownErfProfilesComeBackWithTheirWidth) {
   EXPECT_LT(worst_frame, 0.05);
   EXPECT_LT(worst_particles, 0.05);
   EXPECT_LT(worst_fwhm, 0.10);
+}
+
+// Issue 19: the same fields through H.264. Four erf fields (two widths, two
+// centres) as 1600 px frames of a movie at crf 20 and at crf 30, decoded and
+// read with each frame's own calibration and the video tolerance. The issue
+// asks for the erf width within 5% and the centre within 0.5 mean diameters
+// (1 mm disks) in every frame; measured now: 5.8% and 0.30 d at crf 20, 10.7%
+// and 0.74 d at crf 30 (item 3, the H.264-robust inversion, is open). The
+// bounds below hold what is reached, so that it cannot get worse unseen.
+TEST_F(ShearZone, ErfProfilesComeBackFromMoviesAtCrf20And30) {
+  const std::vector<std::pair<double, double>> fields = {{0.006, 0.024}, {0.010, 0.036}, {0.006, 0.036}, {0.010, 0.024}};
+  for (const int crf : {20, 30}) {
+    const std::string path = (fs::temp_directory_path() / ("ovaldem_erf_crf" + std::to_string(crf) + ".mp4")).string();
+    std::vector<render::Metadata> meta;
+    {
+      std::unique_ptr<render::VideoEncoder> video;
+      for (const auto& [w, c] : fields) {
+        render::FigureOptions o;
+        o.width = 1600;
+        o.range = std::pair<double, double>{0.0, 20.0};  // mm
+        const render::Figure f = render::render_figure(*renderer_, erf_specimen(c, w, 0.02), o);
+        render::VideoOptions v;
+        v.crf = crf;
+        if (!video) video = std::make_unique<render::VideoEncoder>(path, f.image.width, f.image.height, v);
+        video->add(f.image);
+        meta.push_back(f.metadata);
+      }
+      video->finish();
+    }
+    double worst_width = 0.0, worst_centre = 0.0;
+    const long frames = render::for_each_frame(path, [&](long k, const render::Image& image) {
+      const render::PngFile frame{image, meta[static_cast<std::size_t>(k)], 0};
+      render::FrameCalibration cal = render::calibrate(frame, "movie frame", {});
+      cal.colour_tolerance = render::kVideoTolerance;
+      const BandWidth b = measure_band(render::frame_profile(frame, cal, 0.001));
+      const auto [w, c] = fields[static_cast<std::size_t>(k)];
+      worst_width = std::max(worst_width, std::abs(b.erf / w - 1.0));
+      worst_centre = std::max(worst_centre, std::abs(b.centre - c) / 0.001);
+      return true;
+    });
+    fs::remove(path);
+    std::printf("crf %d: %ld frames, erf width within %.2f%%, centre within %.3f d\n", crf, frames, 100 * worst_width,
+                worst_centre);
+    EXPECT_EQ(frames, 4);
+    EXPECT_LT(worst_width, crf == 20 ? 0.07 : 0.12) << "crf " << crf;
+    EXPECT_LT(worst_centre, crf == 20 ? 0.4 : 0.85) << "crf " << crf;
+  }
 }
 
 TEST_F(ShearZone, FrameAndParticlesAgreeOnAShearedSpecimen) {
