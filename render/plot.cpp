@@ -201,8 +201,9 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
     const double box_w = 4.6 * font + label_w, box_h = 1.4 * font * rows + 0.6 * font;
     double best_x = p.left, best_y = p.top;
     long best = -1;
-    for (const auto& [cx, cy] : {std::pair{p.left, p.top}, std::pair{p.right - box_w, p.top},
-                                  std::pair{p.left, p.bottom - box_h}, std::pair{p.right - box_w, p.bottom - box_h}}) {
+    for (const auto& corner : {std::pair{p.left, p.top}, std::pair{p.right - box_w, p.top},
+                               std::pair{p.left, p.bottom - box_h}, std::pair{p.right - box_w, p.bottom - box_h}}) {
+      const double cx = corner.first, cy = corner.second;  // (clang 14 cannot capture structured bindings)
       long covered = 0;
       auto inside = [&](double x, double y) {
         const auto [px, py] = p.pixel(x, y);
