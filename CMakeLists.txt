@@ -30,7 +30,10 @@ if(OVALDEM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "OVALDEM_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -Wno-pass-failed: at the fuzz build's -O1 clang does not vectorize the
+  # solver's simd loops, and says so for each.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -Wno-pass-failed)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
