@@ -43,6 +43,13 @@ gtest_discover_tests(test_case_file DISCOVERY_TIMEOUT 60)
 # tiny case's outputs require its fixture, which starts from an empty folder.
 set(EXPECT bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/expect.sh)
 set(TINY ${CMAKE_CURRENT_BINARY_DIR}/tiny-shear)
+# A test script run on the tiny case: SCRIPT OVALDEM CASE.toml WORKDIR. The
+# scripts exit non-zero on the first failed check.
+function(ovaldem_case_script name script workdir)
+  add_test(NAME ${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script} $<TARGET_FILE:ovaldem>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/${workdir})
+endfunction()
 add_test(NAME cli.run_tiny_case
          COMMAND ${EXPECT} --fresh ${TINY} 0 "peak mobilised friction angle [0-9.]+ deg.*wrote .*summary.json"
                  $<TARGET_FILE:ovaldem> run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml --out ${TINY})
@@ -70,30 +77,20 @@ add_test(NAME cli.threads_give_identical_series
 set_tests_properties(cli.threads_give_identical_series PROPERTIES FIXTURES_REQUIRED "tiny_shear;tiny_shear_3")
 # Runs that survive being killed: SIGKILL or SIGTERM mid-shear, then
 # --resume, gives the uninterrupted run's files byte for byte.
-add_test(NAME cli.resume_after_kill
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/resume.sh $<TARGET_FILE:ovaldem>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/resume)
+ovaldem_case_script(cli.resume_after_kill resume.sh resume)
 set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
 # Outputs under a file-size limit (as on a full disk) and unwritable outputs.
-add_test(NAME cli.outputs_under_a_full_disk
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/disk_full.sh $<TARGET_FILE:ovaldem>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/disk-full)
+ovaldem_case_script(cli.outputs_under_a_full_disk disk_full.sh disk-full)
 set_tests_properties(cli.outputs_under_a_full_disk PROPERTIES TIMEOUT 300)
 # Exports read back by VTK's own reader (python3-vtk9) and by LAMMPS's
 # read_dump; bad arguments refused.
-add_test(NAME cli.exports_read_by_vtk_and_lammps
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/exports.sh $<TARGET_FILE:ovaldem>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/exports)
+ovaldem_case_script(cli.exports_read_by_vtk_and_lammps exports.sh exports)
 set_tests_properties(cli.exports_read_by_vtk_and_lammps PROPERTIES TIMEOUT 300)
 # Studies: the local executor, bad study files, and a real one-node Slurm
 # cluster (started and stopped by the test; needs root, slurm-wlm, munge).
-add_test(NAME sweep.local_executor
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_local.sh $<TARGET_FILE:ovaldem>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/sweep-local)
+ovaldem_case_script(sweep.local_executor sweep_local.sh sweep-local)
 set_tests_properties(sweep.local_executor PROPERTIES TIMEOUT 300)
-add_test(NAME sweep.bad_study_files
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bad_studies.sh $<TARGET_FILE:ovaldem>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml ${CMAKE_CURRENT_BINARY_DIR}/bad-studies)
+ovaldem_case_script(sweep.bad_study_files bad_studies.sh bad-studies)
 
 add_test(NAME sweep.slurm_cluster
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_sweep.sh $<TARGET_FILE:ovaldem>
