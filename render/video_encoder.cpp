@@ -31,6 +31,13 @@ void check(int code, const std::string& what) {
   if (code < 0) throw std::runtime_error(what + ": " + av_error(code));
 }
 
+// The frames are read back as data (`ovaldem band MOVIE`), so the colour
+// conversions round exactly: swscale's fast paths truncate, and a viridis
+// colour came back 1-2 units low in every channel even from a lossless
+// (crf 0) movie, which biased the inverted displacement by up to 1.2% of the
+// colour range. Full chroma interpolation on the way back, too.
+constexpr int kSwsFlags = SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT | SWS_FULL_CHR_H_INP;
+
 // BT.709 coefficients for RGB -> YUV, limited range.
 void set_bt709(SwsContext* sws, bool to_yuv) {
   const int* coeffs = sws_getCoefficients(SWS_CS_ITU709);
@@ -175,11 +182,17 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const
     if (m.fmt->oformat->flags & AVFMT_GLOBALHEADER) m.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     m.codec->thread_count = o.threads;
     check(av_opt_set(m.codec->priv_data, "preset", o.preset.c_str(), 0), "video preset '" + o.preset + "'");
+    // x264 drops the small coefficients of predicted blocks (the inter
+    // deadzone, DCT decimation): where an element's colour changes by a unit
+    // or two a frame, as a growing displacement field's does, the P-frames
+    // keep the old colour and the profile read from the movie lags the field
+    // (issue 19: an erf band read 4.3% too wide at crf 20, 7.5% at crf 30).
+    // Without them: 2.9% and 4.5%, for files about a third larger.
+    std::string params = "deadzone-inter=0:no-dct-decimate=1";
     // Without lookahead x264 holds two or three frames, not a dozen (at
     // 1920 x 2470 each costs some 35 MB): no macroblock tree, no B-frames.
-    if (!o.lookahead)
-      check(av_opt_set(m.codec->priv_data, "x264-params", "rc-lookahead=0:mbtree=0:bframes=0", 0),
-            "video lookahead");
+    if (!o.lookahead) params += ":rc-lookahead=0:mbtree=0:bframes=0";
+    check(av_opt_set(m.codec->priv_data, "x264-params", params.c_str(), 0), "video x264 parameters");
     check(av_opt_set(m.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0), "video crf");
     check(avcodec_open2(m.codec, h264, nullptr), "cannot open the H.264 encoder");
     check(avcodec_parameters_from_context(m.stream->codecpar, m.codec), "video stream");
@@ -193,7 +206,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const
     av_dict_free(&opts);
     check(header, "cannot write " + m.part);
     m.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P,
-                           SWS_BICUBIC, nullptr, nullptr, nullptr);
+                           kSwsFlags, nullptr, nullptr, nullptr);
     if (!m.sws) throw std::runtime_error("swscale: no RGB to YUV conversion");
     set_bt709(m.sws, true);
     m.frame = av_frame_alloc();
@@ -336,7 +349,7 @@ long for_each_frame(const std::string& path, const std::function<bool(long, cons
           out = Image(frame->width, frame->height, {0, 0, 0});
           sws_freeContext(sws);
           sws = sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
-                               frame->height, AV_PIX_FMT_RGB24, SWS_BICUBIC, nullptr, nullptr, nullptr);
+                               frame->height, AV_PIX_FMT_RGB24, kSwsFlags, nullptr, nullptr, nullptr);
           if (!sws) throw std::runtime_error(path + ": swscale: no conversion to RGB");
           set_bt709(sws, false);
         }
