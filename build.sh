@@ -26,12 +26,13 @@ action="${1:-build}"
 [ $# -gt 0 ] && shift
 # The browser test of `ovaldem view`: Debian's chromium, driven from Node;
 # the sweep's Slurm test: a one-node cluster (slurm-wlm, munge); the
-# exports' readers: VTK's (python3-vtk9) and LAMMPS's.
+# exports' readers: VTK's (python3-vtk9) and LAMMPS's; movies made by
+# another program for `ovaldem band`: FFmpeg's own command line (ffmpeg).
 if [ "$action" = test ]; then
-  packages+=(chromium slurm-wlm munge python3-vtk9 lammps)
+  packages+=(chromium slurm-wlm munge python3-vtk9 lammps ffmpeg)
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
-[ "$action" = sanitize ] && packages+=(slurm-wlm munge python3-vtk9 lammps)
+[ "$action" = sanitize ] && packages+=(slurm-wlm munge python3-vtk9 lammps ffmpeg)
 [ "$action" = fuzz ] && packages+=(clang libclang-rt-14-dev)
 # ParaView's Python (python3-paraview) conflicts with python3-vtk9, which the
 # tests read exports with: it is unpacked into the build folder, not installed.

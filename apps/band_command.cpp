@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "apps/commands.hpp"
+#include "render/band_history.hpp"
 #include "render/frame_band.hpp"
 #include "render/plot.hpp"
 #include "render/png_io.hpp"
@@ -46,100 +47,156 @@ render::CalibrationOverrides overrides(const BandOptions& o) {
   return over;
 }
 
-// Every frame's metadata, from the sidecar the movie's tags name
-// (render/movie_sink.hpp); none for a movie without them.
-std::vector<render::Metadata> frame_metadata(const std::string& movie) {
+// The calibration flags not given, as the message for a frame without
+// metadata names them ("" when all are there).
+std::string missing_flags(const render::CalibrationOverrides& over) {
+  std::vector<std::string> missing;
+  if (!over.colormap) missing.push_back("--colormap");
+  if (!over.range) missing.push_back("--range");
+  if (!over.metres_per_pixel) missing.push_back("--metres-per-pixel");
+  if (!over.origin_y) missing.push_back("--origin-y");
+  if (!over.mean_diameter) missing.push_back("--mean-diameter");
+  std::string out;
+  for (std::size_t k = 0; k < missing.size(); ++k)
+    out += (k == 0 ? "" : k + 1 == missing.size() ? " and " : ", ") + missing[k];
+  return out;
+}
+
+// What a movie says of its frames: the frame table its tags name
+// (render/movie_sink.hpp: every frame's PNG metadata), and its own tags (the
+// first frame's, less step, time and strain). A movie whose table is not
+// beside it is measured with its tags, the frames' strains unknown; one
+// without ovaldem's tags has neither.
+struct MovieMetadata {
+  std::vector<render::Metadata> table;
+  render::Metadata tags;
+  bool has_table = false;
+  bool calibrated() const { return has_table || !render::metadata_value(tags, "Quantity").empty(); }
+};
+
+MovieMetadata movie_metadata(const std::string& movie) {
   namespace fs = std::filesystem;
+  MovieMetadata out;
   std::string table;
-  for (const auto& [key, value] : render::video_tags(movie))
+  for (const auto& [key, value] : render::video_tags(movie)) {
     if (key == "FramesTable") table = (fs::path(movie).parent_path() / value).string();
-  if (table.empty()) return {};
+    else out.tags.emplace_back(key, value);
+  }
+  if (table.empty()) return out;
   // A killed run's movie.mp4.part has its table's .part beside it.
   if (!fs::exists(table) && fs::exists(table + ".part")) table += ".part";
+  if (!fs::exists(table)) {
+    std::fprintf(stderr, "%s: its frame table %s is not beside it: measured with the movie's calibration, the "
+                 "frames' strains unknown\n", movie.c_str(), fs::path(table).filename().c_str());
+    return out;
+  }
+  out.has_table = true;
   const TextTable t = read_csv_text(table);
-  std::vector<render::Metadata> frames;
   for (const auto& row : t.rows) {
     render::Metadata m;
     for (std::size_t c = 1; c < t.columns.size(); ++c) m.emplace_back(t.columns[c], row[c]);
-    frames.push_back(std::move(m));
+    out.table.push_back(std::move(m));
   }
-  return frames;
+  return out;
+}
+
+// One CSV row of the band's evolution (a frame or a state); empty widths
+// where there is no band yet.
+void print_band_row(long k, const std::string& step, double gamma, const std::optional<BandWidth>& b,
+                    double plate_bottom, double d) {
+  std::printf("%ld,%s,", k, step.c_str());
+  if (std::isfinite(gamma)) std::printf("%.6g", gamma);
+  if (b)
+    std::printf(",%.4g,%.4g,%.4g,%.4g\n", (b->centre - plate_bottom) / d, b->fwhm / d, b->w10_90 / d, b->erf / d);
+  else
+    std::printf(",,,,\n");
+}
+
+void plot_band_history(const render::BandHistory& h, const BandOptions& o, bool gamma_known, const char* what) {
+  if (h.fwhm.x.size() < 2) throw std::runtime_error(o.input + ": fewer than two " + what + " with a band to plot");
+  render::PlotOptions p;
+  p.title = std::string("shear zone over the ") + (std::string(what) == "frames" ? "movie" : "states") + " (" +
+            std::filesystem::path(o.input).filename().string() + ")";
+  p.x_label = gamma_known ? "\xce\xb3 [%]" : "frame";
+  render::write_png(o.plot, render::draw_band_history(h, p).image,
+                    {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "band evolution"}});
+  std::fprintf(stderr, "wrote %s (%zu %s with a band)\n", o.plot.c_str(), h.fwhm.x.size(), what);
 }
 
 // The band's evolution over a movie's frames: a CSV row per frame measured.
 int run_band_movie(const BandOptions& o) {
-  const std::vector<render::Metadata> meta = frame_metadata(o.input);
   const render::CalibrationOverrides over = overrides(o);
-  if (meta.empty() && !(over.colormap && over.range && over.metres_per_pixel && over.origin_y && over.mean_diameter))
+  const MovieMetadata movie = movie_metadata(o.input);
+  const std::vector<render::Metadata>& meta = movie.table;
+  const bool from_table = movie.has_table;
+  const std::string missing = missing_flags(over);
+  if (!movie.calibrated() && !missing.empty())
     throw std::runtime_error(o.input + ": no calibration in the movie (made by another program, or by an older "
-                             "ovaldem): give --colormap, --range, --metres-per-pixel, --origin-y and "
-                             "--mean-diameter");
+                             "ovaldem: re-render that with `ovaldem movie STATES`); give " + missing);
   auto gamma_of = [&](long k) {
-    return k < static_cast<long>(meta.size()) ? std::atof(render::metadata_value(meta[k], "Gamma").c_str()) : NAN;
+    return from_table && k < static_cast<long>(meta.size())
+               ? std::atof(render::metadata_value(meta[static_cast<std::size_t>(k)], "Gamma").c_str())
+               : NAN;
   };
   long chosen = o.frame;
   if (o.gamma >= 0.0) {  // the frame nearest that strain
-    if (meta.empty()) throw std::runtime_error(o.input + ": --gamma needs the movie's frame table");
+    if (!from_table) throw std::runtime_error(o.input + ": --gamma needs the movie's frame table");
     chosen = 0;
     for (long k = 1; k < static_cast<long>(meta.size()); ++k)
       if (std::abs(gamma_of(k) - o.gamma) < std::abs(gamma_of(chosen) - o.gamma)) chosen = k;
   }
-  render::Series fwhm, w1090, erf, centre;
-  fwhm.label = "FWHM of du_x/dy";
-  w1090.label = "10-90% rise of u_x";
-  erf.label = "erf fit w";
-  centre.label = "centre above the bottom plate";
+  render::BandHistory history;
   std::printf("frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d\n");
-  long measured = 0;
   const long frames = render::for_each_frame(o.input, [&](long k, const render::Image& image) {
     if (chosen >= 0 && k != chosen) return k < chosen;
-    if (!meta.empty() && k >= static_cast<long>(meta.size()))
+    if (from_table && k >= static_cast<long>(meta.size()))
       throw std::runtime_error(o.input + ": frame " + std::to_string(k) + " has no row in the frame table");
     render::PngFile png;
     png.image = image;
-    if (!meta.empty()) png.text = meta[static_cast<std::size_t>(k)];
+    png.text = from_table ? meta[static_cast<std::size_t>(k)] : movie.tags;
     const std::string name = o.input + " frame " + std::to_string(k);
     render::FrameCalibration cal = render::calibrate(png, name, over);
     cal.colour_tolerance = render::kVideoTolerance;
     const double d = cal.mean_diameter;
     if (!(d > 0.0)) throw std::runtime_error(name + ": no mean diameter; give --mean-diameter MM");
-    const std::string step = meta.empty() ? "" : render::metadata_value(png.text, "Step");
     const double g = gamma_of(k);
+    std::optional<BandWidth> b;
     try {
-      const BandWidth b = measure_band(render::frame_profile(png, cal, o.bin_diameters * d));
+      b = measure_band(render::frame_profile(png, cal, o.bin_diameters * d));
       // Before the shear the frame is one colour: what varies is the codec's
       // noise, not a band (a jump under 2% of the colour range).
-      if (b.jump < 0.02 * (cal.range_hi - cal.range_lo) * 1e-3) throw std::invalid_argument("no displacement jump");
-      const double c = (b.centre - cal.plate_bottom) / d;
-      std::printf("%ld,%s,%.6g,%.4g,%.4g,%.4g,%.4g\n", k, step.c_str(), g, c, b.fwhm / d, b.w10_90 / d, b.erf / d);
-      const double x = std::isfinite(g) ? 100.0 * g : static_cast<double>(k);
-      for (auto [series, v] : {std::pair{&fwhm, b.fwhm / d}, {&w1090, b.w10_90 / d}, {&erf, b.erf / d}, {&centre, c}}) {
-        series->x.push_back(x);
-        series->y.push_back(v);
-      }
-    } catch (const std::invalid_argument&) {  // no band yet (before the shear, no displacement jump)
-      std::printf("%ld,%s,%.6g,,,,\n", k, step.c_str(), g);
+      if (b->jump < 0.02 * (cal.range_hi - cal.range_lo) * 1e-3) b.reset();
+    } catch (const std::invalid_argument&) {  // no band yet (a flat profile)
     }
-    ++measured;
+    print_band_row(k, from_table ? render::metadata_value(png.text, "Step") : "", g, b, cal.plate_bottom, d);
+    if (b) history.add(std::isfinite(g) ? 100.0 * g : static_cast<double>(k), *b, cal.plate_bottom, d);
     return chosen < 0;
   });
   if (chosen >= frames) throw std::runtime_error(o.input + " has " + std::to_string(frames) + " frames, not frame " +
                                                  std::to_string(chosen));
-  if (!o.plot.empty()) {
-    if (fwhm.x.size() < 2) throw std::runtime_error(o.input + ": fewer than two frames with a band to plot");
-    render::PlotOptions p;
-    p.title = "shear zone over the movie (" + std::filesystem::path(o.input).filename().string() + ")";
-    p.x_label = meta.empty() ? "frame" : "\xce\xb3 [%]";
-    p.y_label = "[mean diameters]";
-    // Room above the curves for the legend (the centre runs near the top).
-    double top = 0.0;
-    for (const render::Series* series : {&fwhm, &w1090, &erf, &centre})
-      for (const double v : series->y) top = std::max(top, v);
-    p.y_axis = render::nice_axis(0.0, 1.45 * top);
-    render::write_png(o.plot, render::draw_plot({fwhm, w1090, erf, centre}, p).image,
-                      {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "band evolution"}});
-    std::fprintf(stderr, "wrote %s (%ld frames measured)\n", o.plot.c_str(), measured);
+  if (from_table && chosen < 0 && frames < static_cast<long>(meta.size()))
+    std::fprintf(stderr, "%s: cut short (a killed run's?): %ld of the %zu frames in its table decode\n",
+                 o.input.c_str(), frames, meta.size());
+  if (!o.plot.empty()) plot_band_history(history, o, from_table, "frames");
+  return 0;
+}
+
+// The band's evolution over a states directory, from the particles (as
+// `ovaldem band STATE` for each): the movie's CSV, the step and strain
+// from the states.
+int run_band_states(const BandOptions& o) {
+  render::BandHistory history;
+  std::printf("frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d\n");
+  long k = 0;
+  for (const std::string& path : state_files(o.input)) {
+    const SavedState st = load_state(path);
+    const Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, "");
+    const double d = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
+    const std::optional<BandWidth> b = snapshot_band(s, o.bin_diameters);
+    print_band_row(k++, std::to_string(s.step), s.gamma, b, s.y_bottom, d);
+    if (b) history.add(100.0 * s.gamma, *b, s.y_bottom, d);
   }
+  if (!o.plot.empty()) plot_band_history(history, o, true, "states");
   return 0;
 }
 
@@ -172,6 +229,7 @@ BandResult measure_band_of(const BandOptions& o) {
 }
 
 int run_band(const BandOptions& o) {
+  if (std::filesystem::is_directory(o.input)) return run_band_states(o);
   if (is_mp4(o.input)) return run_band_movie(o);
   const BandResult r = measure_band_of(o);
   const BandWidth& b = r.width;

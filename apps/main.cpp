@@ -156,9 +156,11 @@ int main(int argc, char** argv) {
   export_cmd->add_option("-o,--out", exporting.out, "directory to write into (created)")->required();
 
   CLI::App* band_cmd = app.add_subcommand("band", "Shear-zone width of a state or of a frame coloured by ux");
-  band_cmd->add_option("input", band.input, "state file, PNG frame, or MP4 movie (every frame: a CSV on stdout)")
+  band_cmd->add_option("input", band.input,
+                       "state file, PNG frame, MP4 movie or directory of states (these two: a CSV on stdout, a row "
+                       "per frame or state)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingPath);
   band_cmd->add_option("--frame", band.frame, "a movie: only this frame (0-based)")->check(CLI::NonNegativeNumber);
   band_cmd->add_option("--gamma", band.gamma, "a movie: only the frame nearest this shear strain (0.1 = 10%)")
       ->check(CLI::NonNegativeNumber);
@@ -170,7 +172,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   band_cmd->add_flag("--json", band.json, "print JSON");
   band_cmd->add_option("--plot", band.plot,
-                       "write the profile u_x(y) and du_x/dy with the band marked (PNG); a movie: the widths and the "
+                       "write the profile u_x(y) and du_x/dy with the band marked (PNG); a movie or states: the widths and the "
                        "centre against gamma");
   band_cmd->add_option("--mean-diameter", band.mean_diameter_mm, "mean diameter [mm] (default: from the input)")
       ->check(CLI::PositiveNumber);

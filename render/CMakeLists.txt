@@ -18,6 +18,7 @@ add_library(ovaldem_render
   video_encoder.cpp
   movie_sink.cpp
   stress_panel.cpp
+  band_history.cpp
   frame_band.cpp
 )
 target_include_directories(ovaldem_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -45,4 +45,13 @@ struct Image {
   }
 };
 
+// `right` joined to the right of `left` (side panels), on white where one is
+// lower than the other.
+inline Image beside(const Image& left, const Image& right) {
+  Image out(left.width + right.width, std::max(left.height, right.height), {255, 255, 255});
+  for (int y = 0; y < left.height; ++y) std::copy_n(left.at(0, y), 3 * left.width, out.at(0, y));
+  for (int y = 0; y < right.height; ++y) std::copy_n(right.at(0, y), 3 * right.width, out.at(left.width, y));
+  return out;
+}
+
 }  // namespace ovaldem::render

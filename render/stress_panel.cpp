@@ -27,13 +27,7 @@ Image with_stress_panel(const Image& figure, int figure_width, const Series& his
   p.x_axis = axes.gamma_percent;
   p.y_axis = axes.tau_kpa;
   p.current = std::pair{history.x.back(), history.y.back()};
-  const Plot plot = draw_plot({history}, p);
-  Image out(figure.width + plot.image.width, figure.height, {255, 255, 255});
-  for (int y = 0; y < figure.height; ++y) {
-    std::copy_n(figure.at(0, y), 3 * figure.width, out.at(0, y));
-    std::copy_n(plot.image.at(0, y), 3 * plot.image.width, out.at(figure.width, y));
-  }
-  return out;
+  return beside(figure, draw_plot({history}, p).image);
 }
 
 }  // namespace ovaldem::render

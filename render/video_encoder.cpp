@@ -324,6 +324,9 @@ std::vector<std::pair<std::string, std::string>> video_tags(const std::string& p
 }
 
 long for_each_frame(const std::string& path, const std::function<bool(long, const Image&)>& visit) {
+  // A cut file's last fragment is corrupt by nature: libav's complaints about
+  // it are no news (errors that matter are thrown below, naming the path).
+  av_log_set_level(AV_LOG_FATAL);
   AVFormatContext* fmt = nullptr;
   check(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), "cannot open video " + path);
   AVCodecContext* dec = nullptr;

@@ -48,6 +48,18 @@ Profile displacement_profile(const Snapshot& s, double bin) {
   return p;
 }
 
+std::optional<BandWidth> snapshot_band(const Snapshot& s, double bin_diameters) {
+  if (!s.has_reference || s.size() == 0) return std::nullopt;
+  const double d = mean_diameter(s);
+  try {
+    const BandWidth b = measure_band(displacement_profile(s, bin_diameters * d));
+    if (std::abs(b.jump) < 0.01 * d) return std::nullopt;
+    return b;
+  } catch (const std::invalid_argument&) {  // too few bins, or flat
+    return std::nullopt;
+  }
+}
+
 namespace {
 
 // Height where the piecewise-linear profile first reaches `level`, scanning

@@ -13,6 +13,7 @@
 // The band's centre is the fit's c, kept inside the profile (a band against
 // a plate is fitted as the part of an erf that fits in the specimen).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,5 +44,11 @@ BandWidth measure_band(const Profile& p);
 
 // Mean equivalent diameter sqrt(4 A B) of the elements [m].
 double mean_diameter(const Snapshot& s);
+
+// The band of a sheared snapshot from its particles, in bins of
+// `bin_diameters` mean diameters; none without a shear reference, or while the displacement jump
+// is under 1% of a mean diameter (before the shear there is no band, only
+// the noise of settling).
+std::optional<BandWidth> snapshot_band(const Snapshot& s, double bin_diameters = 1.0);
 
 }  // namespace ovaldem

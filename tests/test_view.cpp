@@ -493,6 +493,47 @@ TEST_F(View, StressPanelJoinsTheFrameInsideTheBox) {
   EXPECT_GT(png.image.width, std::stoi(json_field(info, "figure_width")) + 300);
 }
 
+// Issue 19: the band's evolution beside the stress panel. The curves are
+// the particles' widths of the frames up to the one shown (as `ovaldem band
+// STATES`), and the served frame is the stress-panel frame with the band
+// panel joined by the same code (a box wide enough that both frames are as
+// tall as the box allows, so the figure is the same).
+TEST_F(View, BandPanelShowsTheWidthsUpToTheFrameBesideTheStressPanel) {
+  Served s(*states_, nullptr);
+  httplib::Client c = s.client();
+  const auto one = c.Get("/api/frame?index=2&width=4000&height=600&panel=1");
+  const auto two = c.Get("/api/frame?index=2&width=4000&height=600&panel=1&band=1");
+  ASSERT_TRUE(one && two);
+  ASSERT_EQ(two->status, 200) << two->body;
+  const std::string info = two->get_header_value("X-Frame-Info");
+  EXPECT_EQ(json_field(info, "band_panel"), "true");
+  EXPECT_EQ(json_field(one->get_header_value("X-Frame-Info"), "band_panel"), "false");
+  const render::BandHistory h = states_->band_history(2);
+  ASSERT_EQ(h.fwhm.x.size(), 2u);  // frames 1 and 2: frame 0 is before the shear
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Snapshot& snap = *states_->frame(k + 1);
+    const double d = mean_diameter(snap);
+    const BandWidth want = measure_band(displacement_profile(snap, d));
+    EXPECT_NEAR(h.fwhm.x[k], 100.0 * snap.gamma, 1e-12);
+    EXPECT_NEAR(h.fwhm.y[k], want.fwhm / d, 1e-12);
+    EXPECT_NEAR(h.w10_90.y[k], want.w10_90 / d, 1e-12);
+    EXPECT_NEAR(h.erf.y[k], want.erf / d, 1e-12);
+    EXPECT_NEAR(h.centre.y[k], (want.centre - snap.y_bottom) / d, 1e-12);
+  }
+  const render::PngFile with_stress = decode(one->body, "stress.png");
+  const render::PngFile with_both = decode(two->body, "band.png");
+  const render::Image expected = render::with_band_panel(
+      with_stress.image, std::stoi(json_field(info, "figure_width")), h, states_->band_axes());
+  ASSERT_EQ(with_both.image.width, expected.width);
+  ASSERT_EQ(with_both.image.height, expected.height);
+  EXPECT_TRUE(with_both.image.rgb == expected.rgb) << "the band panel is not the history drawn beside the frame";
+  // In a box that width-limits the frame, both panels still fit it.
+  const auto boxed = c.Get("/api/frame?index=2&width=1200&height=600&panel=1&band=1");
+  const render::PngFile small = decode(boxed->body, "boxed.png");
+  EXPECT_LE(small.image.width, 1200);
+  EXPECT_GT(small.image.width, std::stoi(json_field(boxed->get_header_value("X-Frame-Info"), "figure_width")) + 400);
+}
+
 TEST_F(View, FigureIsADownloadWithTheMetadataOfRender) {
   Served s(*states_, nullptr);
   const auto r = s.client().Get("/api/figure?index=2&width=1200&dpi=150&zoom=2&cx=10&cy=10");
@@ -925,7 +966,7 @@ TEST(ViewLive, RunPausesResumesAndFinishes) {
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   EXPECT_EQ(json_field(c.Get("/api/status")->body, "frames"), frames) << "frames came while paused";
   const int n = std::stoi(frames);
-  const auto latest = c.Get("/api/frame?index=" + std::to_string(n - 1) + "&width=400&height=400&panel=1");
+  const auto latest = c.Get("/api/frame?index=" + std::to_string(n - 1) + "&width=400&height=400&panel=1&band=1");
   ASSERT_TRUE(latest);
   ASSERT_EQ(latest->status, 200) << latest->body;
   EXPECT_EQ(json_field(latest->get_header_value("X-Frame-Info"), "sheared"), "true");

@@ -111,6 +111,7 @@ ViewOptions view_options(const Reader& r) {
   f.arrows = r.flag("arrows", false);
   f.forces = r.flag("forces", false);
   v.panel = r.flag("panel", false);
+  v.band = r.flag("band", false);
   f.zoom = r.has("zoom") ? r.real("zoom", 1.0, render::kMaxZoom) : 1.0;
   if (r.has("cx") != r.has("cy")) throw BadRequest("give both cx and cy for the zoom centre, or neither");
   if (r.has("cx")) f.centre = std::pair{1e-3 * r.real("cx", -1e6, 1e6), 1e-3 * r.real("cy", -1e6, 1e6)};
@@ -120,7 +121,7 @@ ViewOptions view_options(const Reader& r) {
 }  // namespace
 
 FrameRequest parse_frame_request(FrameRequest::Kind kind, const QueryParams& params, std::size_t frames) {
-  std::set<std::string> keys{"color", "cmap", "lo", "hi", "outline", "arrows", "forces", "panel", "zoom", "cx", "cy", "width"};
+  std::set<std::string> keys{"color", "cmap", "lo", "hi", "outline", "arrows", "forces", "panel", "band", "zoom", "cx", "cy", "width"};
   switch (kind) {
     case FrameRequest::Kind::Frame: keys.insert({"index", "height", "client"}); break;
     case FrameRequest::Kind::Figure: keys.insert({"index", "dpi"}); break;

@@ -27,10 +27,11 @@ constexpr int kMaxMovieWidth = 3840;
 struct ViewOptions {
   render::FigureOptions figure;  // quantity, colormap, range, outline, arrows, zoom, centre
   bool panel = false;            // the stress-strain panel beside the frame
+  bool band = false;             // the shear band's evolution beside that
 };
 
 // /api/frame: a frame for the page, as large as fits a box (the viewport).
-//   index, width, height, client; color, cmap, lo, hi, outline, arrows, panel, zoom, cx, cy
+//   index, width, height, client; color, cmap, lo, hi, outline, arrows, panel, band, zoom, cx, cy
 // /api/figure: a figure-quality PNG of a chosen width (as `ovaldem render`).
 //   index, width, dpi; and the view keys
 // /api/movie: every frame with one view, as a movie of a chosen width.

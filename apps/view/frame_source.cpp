@@ -33,28 +33,38 @@ std::size_t FrameList::size() const {
 std::shared_ptr<const Snapshot> FrameList::at(std::size_t index) const {
   std::lock_guard lock(mutex_);
   if (index >= frames_.size()) throw no_frame(index, frames_.size());
-  return frames_[index];
+  return frames_[index].snapshot;
 }
 
 render::Series FrameList::stress_history(std::size_t end) const {
   std::lock_guard lock(mutex_);
   render::Series s;
   for (std::size_t i = 0; i < end && i < frames_.size(); ++i)
-    if (frames_[i]->has_reference) {
-      s.x.push_back(100.0 * frames_[i]->gamma);
-      s.y.push_back(frames_[i]->tau / 1e3);
+    if (frames_[i].snapshot->has_reference) {
+      s.x.push_back(100.0 * frames_[i].snapshot->gamma);
+      s.y.push_back(frames_[i].snapshot->tau / 1e3);
     }
   return s;
 }
 
-void FrameList::push(std::shared_ptr<const Snapshot> s) {
+render::BandHistory FrameList::band_history(std::size_t end) const {
   std::lock_guard lock(mutex_);
-  frames_.push_back(std::move(s));
+  render::BandHistory h;
+  for (std::size_t i = 0; i < end && i < frames_.size(); ++i)
+    if (const Frame& f = frames_[i]; f.band)
+      h.add(100.0 * f.snapshot->gamma, *f.band, f.snapshot->y_bottom, f.mean_diameter);
+  return h;
+}
+
+void FrameList::push(std::shared_ptr<const Snapshot> s) {
+  Frame f{s, snapshot_band(*s), mean_diameter(*s)};  // outside the lock: a few milliseconds
+  std::lock_guard lock(mutex_);
+  frames_.push_back(std::move(f));
 }
 
 void FrameList::thin() {
   std::lock_guard lock(mutex_);
-  std::vector<std::shared_ptr<const Snapshot>> kept;
+  std::vector<Frame> kept;
   for (std::size_t i = 0; i < frames_.size(); i += 2) kept.push_back(frames_[i]);
   frames_ = std::move(kept);
 }
@@ -140,6 +150,11 @@ LiveRun::~LiveRun() {
   }
   changed_.notify_all();
   thread_.join();
+}
+
+render::BandPanelAxes FrameSource::band_axes() const {
+  const render::BandHistory all = count() ? band_history(count() - 1) : render::BandHistory{};
+  return {panel_axes().gamma_percent, render::nice_axis(0.0, 1.45 * std::max(all.top(), 1.0))};
 }
 
 render::StressPanelAxes LiveRun::panel_axes() const {

@@ -7,11 +7,13 @@
 #include <cstddef>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "apps/case_file.hpp"
+#include "render/band_history.hpp"
 #include "render/plot.hpp"
 #include "render/stress_panel.hpp"
 #include "solver/snapshot.hpp"
@@ -26,13 +28,21 @@ class FrameList {
   std::shared_ptr<const Snapshot> at(std::size_t index) const;
   // gamma [%] and tau [kPa] of the frames [0, end) that have a shear reference.
   render::Series stress_history(std::size_t end) const;
+  // The band's widths and centre of the frames [0, end) that have one.
+  render::BandHistory band_history(std::size_t end) const;
+  // Measures the frame's band (render::snapshot_band) once, here.
   void push(std::shared_ptr<const Snapshot> s);
   // Keeps every second frame (the first, the third, ...).
   void thin();
 
  private:
+  struct Frame {
+    std::shared_ptr<const Snapshot> snapshot;
+    std::optional<BandWidth> band;
+    double mean_diameter;
+  };
   mutable std::mutex mutex_;
-  std::vector<std::shared_ptr<const Snapshot>> frames_;
+  std::vector<Frame> frames_;
 };
 
 class FrameSource {
@@ -46,11 +56,16 @@ class FrameSource {
   // gamma [%] and tau [kPa] of the sheared frames up to `index` (the
   // stress-strain panel's curve); empty before the shear starts.
   virtual render::Series stress_history(std::size_t index) const = 0;
+  // The band's evolution up to `index` (the band panel's curves).
+  virtual render::BandHistory band_history(std::size_t index) const = 0;
   // The same for all frames.
   render::Series stress_history() const { return count() ? stress_history(count() - 1) : render::Series{}; }
   // Fixed axes for the panel, so that the curve stays put while scrubbing:
   // round axes over all frames there are.
   virtual render::StressPanelAxes panel_axes() const { return render::stress_panel_axes(stress_history()); }
+  // The band panel's: the strain axis of the stress panel, widths from zero
+  // to room above the largest there is.
+  render::BandPanelAxes band_axes() const;
 };
 
 // Saved states (sorted by name, as `ovaldem movie` takes them). Every file
@@ -67,6 +82,7 @@ class StateDirectory : public FrameSource {
   std::size_t count() const override { return frames_.size(); }
   std::shared_ptr<const Snapshot> frame(std::size_t index) override { return frames_.at(index); }
   render::Series stress_history(std::size_t index) const override { return frames_.stress_history(index + 1); }
+  render::BandHistory band_history(std::size_t index) const override { return frames_.band_history(index + 1); }
 
  private:
   // Loads the files that sort after the last one read; the first time,
@@ -107,6 +123,7 @@ class LiveRun : public FrameSource {
   std::size_t count() const override { return frames_.size(); }
   std::shared_ptr<const Snapshot> frame(std::size_t index) override { return frames_.at(index); }
   render::Series stress_history(std::size_t index) const override { return frames_.stress_history(index + 1); }
+  render::BandHistory band_history(std::size_t index) const override { return frames_.band_history(index + 1); }
   // The strain axis covers the whole strain history the case will run.
   render::StressPanelAxes panel_axes() const override;
 

@@ -8,18 +8,19 @@
 
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
+#include "render/band_history.hpp"
 #include "render/stress_panel.hpp"
 
 namespace ovaldem::app {
 
 void lower_thread_priority() { ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19); }
 
-int fit_figure_width(const Snapshot& s, render::FigureOptions o, int box_width, int box_height, bool panel) {
+int fit_figure_width(const Snapshot& s, render::FigureOptions o, int box_width, int box_height, int panels) {
   const auto fits = [&](int w) {
     o.width = w;
     try {
       const auto [fw, fh] = render::figure_size(s, o);
-      return fh <= box_height && fw + (panel ? render::stress_panel_width(fh) : 0) <= box_width;
+      return fh <= box_height && fw + panels * render::stress_panel_width(fh) <= box_width;
     } catch (const std::invalid_argument&) {
       return false;
     }
@@ -112,15 +113,18 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   const Snapshot& s = *out.snapshot;
   render::FigureOptions o = q.view.figure;
   const render::Series history = q.view.panel ? source_.stress_history(q.index) : render::Series{};
+  const render::BandHistory bands = q.view.band ? source_.band_history(q.index) : render::BandHistory{};
   out.panel = q.view.panel && !history.x.empty();
-  if (q.kind == FrameRequest::Kind::Frame) o.width = fit_figure_width(s, o, q.box_width, q.box_height, q.view.panel);
+  out.band_panel = q.view.band && !bands.empty();
+  if (q.kind == FrameRequest::Kind::Frame)
+    o.width = fit_figure_width(s, o, q.box_width, q.box_height, int{q.view.panel} + int{q.view.band});
   render::Figure fig = render::render_figure(renderer, s, o);
-  out.panel = out.panel && fig.image.height >= render::kMinStressPanelHeight;  // else no room for a plot
-  if (out.panel) {
-    // Axes over every frame there is, so the curve stays put while scrubbing.
-    const render::StressPanelAxes axes = source_.panel_axes();
-    fig.image = render::with_stress_panel(fig.image, o.width, history, axes);
-  }
+  const bool room = fig.image.height >= render::kMinStressPanelHeight;  // else no room for a plot
+  out.panel = out.panel && room;
+  out.band_panel = out.band_panel && room;
+  // Axes over every frame there is, so the curves stay put while scrubbing.
+  if (out.panel) fig.image = render::with_stress_panel(fig.image, o.width, history, source_.panel_axes());
+  if (out.band_panel) fig.image = render::with_band_panel(fig.image, o.width, bands, source_.band_axes());
   const bool figure = q.kind == FrameRequest::Kind::Figure;
   out.png = render::encode_png(fig.image, fig.metadata, figure ? o.dpi : 96, figure ? 6 : 1);
   out.width = fig.image.width;
@@ -130,13 +134,7 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   out.window = render::figure_window(s, o);
   out.figure_width = o.width;
   out.mean_diameter = mean_diameter(s);
-  if (s.has_reference) {
-    try {
-      out.band = measure_band(displacement_profile(s, out.mean_diameter));
-    } catch (const std::invalid_argument&) {
-      // no band to measure yet
-    }
-  }
+  out.band = snapshot_band(s);
   return out;
 }
 

@@ -44,11 +44,11 @@ struct Rendered {
   std::pair<double, double> range;
   render::Window window;
   int figure_width = 0;
-  bool panel = false;  // drawn (not before the shear has a curve)
+  bool panel = false;       // drawn (not before the shear has a curve)
+  bool band_panel = false;  // drawn (not before the band has a point)
   std::shared_ptr<const Snapshot> snapshot;
-  // The shear zone of the frame (from the particles, bins of one mean
-  // diameter, as `ovaldem band STATE`); none before the shear or while u_x
-  // has no jump.
+  // The shear zone of the frame (snapshot_band: from the particles, bins of
+  // one mean diameter, as `ovaldem band STATE`).
   std::optional<BandWidth> band;
   double mean_diameter = 0.0;  // [m]
 };
@@ -65,9 +65,9 @@ struct Busy : std::runtime_error {
 // movies beside a live run never slow its solver much; best effort.
 void lower_thread_priority();
 
-// The largest figure width whose frame (with the panel, if wanted) fits the
+// The largest figure width whose frame (with `panels` side panels) fits the
 // box; 200 px when none does.
-int fit_figure_width(const Snapshot& s, render::FigureOptions options, int box_width, int box_height, bool panel);
+int fit_figure_width(const Snapshot& s, render::FigureOptions options, int box_width, int box_height, int panels);
 
 class RenderWorker {
  public:

@@ -75,6 +75,7 @@ std::string frame_info(const FrameRequest& q, const Rendered& r, std::size_t fra
     << json_string(render::metadata_value(m, "QuantityLabel")) << ", \"range\": [" << json_number(r.range.first)
     << ", " << json_number(r.range.second) << "], \"width\": " << r.width << ", \"height\": " << r.height
     << ", \"figure_width\": " << r.figure_width << ", \"panel\": " << (r.panel ? "true" : "false")
+    << ", \"band_panel\": " << (r.band_panel ? "true" : "false")
     << ", \"metres_per_pixel\": " << render::metadata_value(m, "MetresPerPixel")
     << ", \"origin\": [" << render::metadata_value(m, "OriginX") << ", " << render::metadata_value(m, "OriginY")
     << "], \"cell\": [" << c[0] << ", " << c[1] << ", " << c[2] << ", " << c[3] << "], \"window_mm\": ["
