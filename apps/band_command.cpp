@@ -100,16 +100,20 @@ MovieMetadata movie_metadata(const std::string& movie) {
   return out;
 }
 
-// One CSV row of the band's evolution (a frame or a state); empty widths
-// where there is no band yet.
+// The band's evolution as CSV (movies and states alike): the centre above
+// the bottom plate, the widths and the displacement jump in mean diameters.
+constexpr const char* kBandCsvHeader = "frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d,jump_d\n";
+
+// One row (a frame or a state); empty widths where there is no band yet.
 void print_band_row(long k, const std::string& step, double gamma, const std::optional<BandWidth>& b,
                     double plate_bottom, double d) {
   std::printf("%ld,%s,", k, step.c_str());
   if (std::isfinite(gamma)) std::printf("%.6g", gamma);
   if (b)
-    std::printf(",%.4g,%.4g,%.4g,%.4g\n", (b->centre - plate_bottom) / d, b->fwhm / d, b->w10_90 / d, b->erf / d);
+    std::printf(",%.4g,%.4g,%.4g,%.4g,%.4g\n", (b->centre - plate_bottom) / d, b->fwhm / d, b->w10_90 / d,
+                b->erf / d, b->jump / d);
   else
-    std::printf(",,,,\n");
+    std::printf(",,,,,\n");
 }
 
 void plot_band_history(const render::BandHistory& h, const BandOptions& o, bool gamma_known, const char* what) {
@@ -146,7 +150,9 @@ int run_band_movie(const BandOptions& o) {
       if (std::abs(gamma_of(k) - o.gamma) < std::abs(gamma_of(chosen) - o.gamma)) chosen = k;
   }
   render::BandHistory history;
-  std::printf("frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d\n");
+  long coarse = 0;  // frames whose jump spans under 10% of the colour range
+  double coarse_gamma = 0.0;
+  std::printf("%s", kBandCsvHeader);
   const long frames = render::for_each_frame(o.input, [&](long k, const render::Image& image) {
     if (chosen >= 0 && k != chosen) return k < chosen;
     if (from_table && k >= static_cast<long>(meta.size()))
@@ -168,6 +174,10 @@ int run_band_movie(const BandOptions& o) {
       if (b->jump < 0.02 * (cal.range_hi - cal.range_lo) * 1e-3) b.reset();
     } catch (const std::invalid_argument&) {  // no band yet (a flat profile)
     }
+    if (b && b->jump < 0.1 * (cal.range_hi - cal.range_lo) * 1e-3) {
+      ++coarse;
+      coarse_gamma = std::max(coarse_gamma, g);
+    }
     print_band_row(k, from_table ? render::metadata_value(png.text, "Step") : "", g, b, cal.plate_bottom, d);
     if (b) history.add(std::isfinite(g) ? 100.0 * g : static_cast<double>(k), *b, cal.plate_bottom, d);
     return chosen < 0;
@@ -177,6 +187,16 @@ int run_band_movie(const BandOptions& o) {
   if (from_table && chosen < 0 && frames < static_cast<long>(meta.size()))
     std::fprintf(stderr, "%s: cut short (a killed run's?): %ld of the %zu frames in its table decode\n",
                  o.input.c_str(), frames, meta.size());
+  // One colour range for a whole movie (the last state's) leaves the first
+  // sheared frames a few of its 256 levels: the demo's, at 3-10% of the
+  // range, were off the same state's PNG by up to 1.8 d (README).
+  if (coarse > 0) {
+    char upto[64] = "";
+    if (from_table) std::snprintf(upto, sizeof upto, " (up to gamma %.3g%%)", 100.0 * coarse_gamma);
+    std::fprintf(stderr, "%s: %ld frame%s%s %s a displacement jump under 10%% of the colour range: widths resting on a "
+                 "few of its colours, uncertain by a diameter or two (the states give them: ovaldem band STATES_DIR)\n",
+                 o.input.c_str(), coarse, coarse == 1 ? "" : "s", upto, coarse == 1 ? "has" : "have");
+  }
   if (!o.plot.empty()) plot_band_history(history, o, from_table, "frames");
   return 0;
 }
@@ -186,7 +206,7 @@ int run_band_movie(const BandOptions& o) {
 // from the states.
 int run_band_states(const BandOptions& o) {
   render::BandHistory history;
-  std::printf("frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d\n");
+  std::printf("%s", kBandCsvHeader);
   long k = 0;
   for (const std::string& path : state_files(o.input)) {
     const SavedState st = load_state(path);

@@ -19,11 +19,11 @@ cd "$work"
 "$ovaldem" band m.mp4 > band.csv
 "$ovaldem" band "$states" > particles.csv
 cat band.csv
-header="frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d"
+header="frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d,jump_d"
 [ "$(head -1 band.csv)" = "$header" ] && [ "$(head -1 particles.csv)" = "$header" ] || { echo "bad header"; exit 1; }
 [ "$(wc -l < band.csv)" -eq 4 ] && [ "$(wc -l < particles.csv)" -eq 4 ] || { echo "not one row per frame and state"; exit 1; }
-grep -q '^0,[0-9]*,[0-9.e-]*,,,,$' band.csv || { echo "the unsheared frame 0 was given a band"; exit 1; }
-grep -q '^0,[0-9]*,[0-9.e-]*,,,,$' particles.csv || { echo "the unsheared state 0 was given a band"; exit 1; }
+grep -q '^0,[0-9]*,[0-9.e-]*,,,,,$' band.csv || { echo "the unsheared frame 0 was given a band"; exit 1; }
+grep -q '^0,[0-9]*,[0-9.e-]*,,,,,$' particles.csv || { echo "the unsheared state 0 was given a band"; exit 1; }
 for k in 1 2; do "$ovaldem" band "fr/frame_0000$k.png" --json | tr -d '\n' > "png$k.json"; done
 python3 - <<'PY'
 import csv, json
@@ -31,6 +31,8 @@ movie = list(csv.DictReader(open("band.csv")))
 particles = list(csv.DictReader(open("particles.csv")))
 meta = list(csv.DictReader(open("m.mp4.frames.csv")))
 keys = ["centre_d", "fwhm_d", "w10_90_d", "erf_d"]
+for k in (1, 2):
+    assert abs(float(movie[k]["jump_d"]) - float(particles[k]["jump_d"])) <= 0.02, f"frame {k}: the jump differs"
 for k in (1, 2):
     png = json.load(open(f"png{k}.json"))
     d = float(meta[k]["MeanDiameter"])
@@ -49,6 +51,13 @@ grep -q 'has 3 frames, not frame 9' nine.err
 "$ovaldem" band m.mp4 --plot evolution.png > /dev/null 2> plot.log
 "$ovaldem" band "$states" --plot states.png > /dev/null 2>> plot.log
 [ -s evolution.png ] && [ -s states.png ]
+
+# A colour range twenty times the last state's jump leaves the frames a few
+# of its colours: said, with the strain up to which it holds.
+"$ovaldem" movie "$states" -o wide.mp4 --range 0:5 > /dev/null
+"$ovaldem" band wide.mp4 > /dev/null 2> wide.err
+grep -q 'wide.mp4: 2 frames (up to gamma 1%) have a displacement jump under 10% of the colour range' wide.err
+if grep -q 'under 10%' plot.log; then echo "the demo-sized movie was said to be coarse"; exit 1; fi
 
 # Another program's movie: every calibration flag is asked for, and only
 # those still missing once some are given.
@@ -74,7 +83,7 @@ PY
 )
 # shellcheck disable=SC2086  # the flags are words
 "$ovaldem" band old.mp4 $calibration > old.csv
-[ "$(wc -l < old.csv)" -eq 4 ] && grep -q '^2,,,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*$' old.csv || { echo "the stripped movie was not measured"; exit 1; }
+[ "$(wc -l < old.csv)" -eq 4 ] && grep -q '^2,,,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*$' old.csv || { echo "the stripped movie was not measured"; exit 1; }
 
 # Moved without its frame table: the movie's own calibration, strains unknown.
 mkdir lone && cp m.mp4 lone/
