@@ -43,6 +43,7 @@ struct MovieRequest {
   std::string color_by = "ux", colormap;  // colormap "": viridis, coolwarm for cyclic
   int width = 1280, fps = 30, crf = 20;
   bool stress_panel = false;  // tau-gamma curve beside the particles
+  bool band_panel = false;    // the band's widths against gamma beside that
   bool forces = false;        // force chains over the elements
   bool wanted() const { return !movie.empty() || !frames_dir.empty(); }
   // And states exported as they go (apps/export/formats.hpp), at their own cadence.
@@ -107,7 +108,7 @@ std::pair<double, double> parse_range(const std::string& text);
 struct MovieCommandOptions {
   std::string states_dir, out, frames_dir, color_by = "ux", colormap = "viridis", range, title;
   int width = 1280, fps = 30, crf = 20;
-  bool arrows = false, stress_panel = false, forces = false;
+  bool arrows = false, stress_panel = false, band_panel = false, forces = false;
 };
 // Saved states (sorted by name) to a movie and/or PNG frames.
 int run_movie(const MovieCommandOptions& options);

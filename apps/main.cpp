@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--fps", movie.fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
     cmd->add_option("--crf", movie.crf, "H.264 quality (lower is better)")->check(CLI::Range(0, 51))->capture_default_str();
     cmd->add_flag("--stress-panel", movie.stress_panel, "the tau-gamma curve beside the particles in each frame");
+    cmd->add_flag("--band-panel", movie.band_panel, "the shear band's widths and centre against gamma beside them");
     cmd->add_flag("--forces", movie.forces, "force chains over the elements in each frame");
     cmd->add_option("--export", movie.export_dir, "export states into DIR as the shear goes (see `ovaldem export`)");
     cmd->add_option("--export-format", movie.export_format, "vtk, dump or csv")
@@ -147,6 +148,7 @@ int main(int argc, char** argv) {
   movie_cmd->add_flag("--arrows", remake.arrows, "displacement arrows");
   movie_cmd->add_flag("--forces", remake.forces, "force chains over the elements");
   movie_cmd->add_flag("--stress-panel", remake.stress_panel, "the tau-gamma curve beside the particles");
+  movie_cmd->add_flag("--band-panel", remake.band_panel, "the shear band's widths and centre against gamma beside them");
 
   ovaldem::app::BandOptions band;
   ovaldem::app::ExportOptions exporting;

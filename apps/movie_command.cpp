@@ -30,6 +30,7 @@ int run_movie(const MovieCommandOptions& o) {
   m.video.threads = 0;       // nothing else runs: the encoder may take every core
   m.video.lookahead = true;  // and the memory for smaller files
   m.stress_panel = o.stress_panel;
+  m.band_panel = o.band_panel;
   const std::string title = o.title.empty() ? fs::path(o.states_dir).filename().string() : o.title;
   if (!o.range.empty()) {
     m.figure.range = parse_range(o.range);
@@ -37,6 +38,20 @@ int run_movie(const MovieCommandOptions& o) {
     const SavedState last = load_state(states.back());
     const Snapshot s = make_snapshot(last.world, last.shear ? &*last.shear : nullptr, title);
     m.figure.range = render::automatic_range(s, m.figure.quantity, m.figure.colormap);
+  }
+  if (o.stress_panel || o.band_panel) {  // fixed axes, over every state, so the curves stay put
+    render::Series stress;
+    render::BandHistory bands;
+    for (const std::string& p : states) {
+      const SavedState st = load_state(p);
+      const Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, title);
+      if (!s.has_reference) continue;
+      stress.x.push_back(100.0 * s.gamma);
+      stress.y.push_back(s.tau / 1e3);
+      if (const std::optional<BandWidth> b = snapshot_band(s)) bands.add(100.0 * s.gamma, *b, s.y_bottom, mean_diameter(s));
+    }
+    m.panel = render::stress_panel_axes(stress);
+    m.band_axes = {m.panel.gamma_percent, render::nice_axis(0.0, 1.45 * std::max(bands.top(), 1.0))};
   }
   render::MovieSink sink(m);
   for (const std::string& p : states) {

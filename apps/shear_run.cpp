@@ -248,6 +248,12 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
   o.figure.forces = m.forces;
   // Panel axes for the whole strain history; tau's grows with the run.
   o.panel.gamma_percent = render::nice_axis(100.0 * gamma_lo, 100.0 * gamma_hi);
+  // The band's centre lies between the plates: the specimen's height in
+  // mean diameters, with room above for the legend, holds every curve.
+  o.band_panel = m.band_panel;
+  o.band_axes.gamma_percent = o.panel.gamma_percent;
+  const double d_mean = 0.5 * (c.preparation.assembly.d_min + c.preparation.assembly.d_max);
+  o.band_axes.diameters = render::nice_axis(0.0, 1.45 * test.state().height / d_mean);
   return std::make_unique<AsyncSink>(std::make_unique<render::MovieSink>(o), 4);
 }
 

@@ -54,7 +54,7 @@ Image with_band_panel(const Image& figure, int figure_width, const BandHistory& 
   p.x_label = "\xce\xb3 [%]";
   p.x_axis = axes.gamma_percent;
   p.y_axis = axes.diameters;
-  return beside(figure, draw_band_history(history, p, true).image);
+  return beside(figure, draw_band_history(history, p, !history.empty()).image);
 }
 
 }  // namespace ovaldem::render

@@ -31,9 +31,10 @@ struct BandPanelAxes {
   std::optional<Axis> gamma_percent, diameters;
 };
 
-// The viewer's panel: the history up to the frame beside the figure, as tall
-// as it and stress_panel_width() wide. Throws std::invalid_argument for
-// figures under 200 px or an empty history.
+// The side panel of the viewer and of movies: the history up to the frame
+// beside the figure, as tall as it and stress_panel_width() wide. Throws
+// std::invalid_argument for figures under 200 px, or an empty history
+// without both axes (a movie's frames before the band have empty axes).
 Image with_band_panel(const Image& figure, int figure_width, const BandHistory& history, const BandPanelAxes& axes);
 
 }  // namespace ovaldem::render

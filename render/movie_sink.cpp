@@ -35,6 +35,11 @@ void MovieSink::consume(const Snapshot& snapshot) {
     history_.y.push_back(snapshot.tau / 1e3);
     fig.image = with_stress_panel(fig.image, options_.figure.width, history_, options_.panel);
   }
+  if (options_.band_panel) {
+    if (const std::optional<BandWidth> b = snapshot_band(snapshot))
+      bands_.add(100.0 * snapshot.gamma, *b, snapshot.y_bottom, mean_diameter(snapshot));
+    fig.image = with_band_panel(fig.image, options_.figure.width, bands_, options_.band_axes);
+  }
   if (!options_.movie.empty()) {
     if (!video_) start_movie(fig);
     video_->add(fig.image);

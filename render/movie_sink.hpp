@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "render/figure.hpp"
+#include "render/band_history.hpp"
 #include "render/plot.hpp"
 #include "render/stress_panel.hpp"
 #include "render/video_encoder.hpp"
@@ -35,6 +36,10 @@ struct MovieOptions {
   // current point (paper Fig. 5a, 8a-11a), its axes fixed for the movie.
   bool stress_panel = false;
   StressPanelAxes panel;
+  // Beside that, the shear band's widths and centre up to the frame
+  // (render/band_history.hpp, from the particles), its axes fixed too.
+  bool band_panel = false;
+  BandPanelAxes band_axes;
 };
 
 class MovieSink : public SnapshotSink {
@@ -56,7 +61,8 @@ class MovieSink : public SnapshotSink {
   std::unique_ptr<std::ofstream> table_;  // the sidecar, while it is a .part
   std::vector<std::string> table_keys_;
   long frames_ = 0;
-  Series history_;  // gamma [%] and tau [kPa] of the frames so far
+  Series history_;      // gamma [%] and tau [kPa] of the frames so far
+  BandHistory bands_;   // the band of the frames so far that have one
 };
 
 }  // namespace ovaldem::render

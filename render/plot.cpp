@@ -56,7 +56,9 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
     y0 = std::min(y0, m.y);
     y1 = std::max(y1, m.y);
   }
-  if (!std::isfinite(x0)) throw std::invalid_argument("nothing to plot: no finite data");
+  // Empty axes are a plot too when both are given (a movie's panel before
+  // its first point).
+  if (!std::isfinite(x0) && !(o.x_axis && o.y_axis)) throw std::invalid_argument("nothing to plot: no finite data");
 
   Plot p;
   p.x = o.x_axis ? *o.x_axis

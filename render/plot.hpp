@@ -63,7 +63,8 @@ struct Plot {
   }
 };
 
-// Throws std::invalid_argument for sizes outside 200..16384 or no data.
+// Throws std::invalid_argument for sizes outside 200..16384, or no data
+// unless both axes are given.
 Plot draw_plot(const std::vector<Series>& series, const PlotOptions& options);
 
 // The colour of series k (a colour-blind-safe qualitative palette).

@@ -77,6 +77,8 @@ void MovieJob::run(FrameRequest q, std::string path) {
     m.video.fps = q.fps;
     m.stress_panel = q.view.panel;
     m.panel = source_.panel_axes();
+    m.band_panel = q.view.band;
+    m.band_axes = source_.band_axes();
     if (!m.figure.range)  // one range for the whole movie: the last frame's, as `ovaldem movie`
       m.figure.range = render::automatic_range(*frames.back(), m.figure.quantity, m.figure.colormap);
     render::MovieSink sink(m);

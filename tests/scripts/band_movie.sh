@@ -52,6 +52,22 @@ grep -q 'has 3 frames, not frame 9' nine.err
 "$ovaldem" band "$states" --plot states.png > /dev/null 2>> plot.log
 [ -s evolution.png ] && [ -s states.png ]
 
+# With the stress and band panels beside the particles (fixed axes over
+# the states) the frames are wider, and the band read from them the same:
+# the calibration's cell keeps the panels out (within 0.05 d: the encoder
+# spends its bits over a wider frame).
+"$ovaldem" movie "$states" -o panels.mp4 --stress-panel --band-panel > /dev/null
+"$ovaldem" band panels.mp4 > panels.csv
+python3 - <<'PY'
+import csv
+a, b = list(csv.DictReader(open("band.csv"))), list(csv.DictReader(open("panels.csv")))
+assert len(a) == len(b) == 3
+for r, s in zip(a, b):
+    for key in ("centre_d", "fwhm_d", "w10_90_d", "erf_d"):
+        assert (r[key] == "") == (s[key] == ""), "a band with the panels, none without (or the reverse)"
+        assert r[key] == "" or abs(float(r[key]) - float(s[key])) <= 0.05, f"frame {r['frame']}: {key} moved with the panels"
+PY
+
 # A colour range twenty times the last state's jump leaves the frames a few
 # of its colours: said, with the strain up to which it holds.
 "$ovaldem" movie "$states" -o wide.mp4 --range 0:5 > /dev/null
