@@ -46,12 +46,7 @@ Plot draw_band_history(const BandHistory& h, PlotOptions p, bool current) {
 }
 
 Image with_band_panel(const Image& figure, int figure_width, const BandHistory& history, const BandPanelAxes& axes) {
-  PlotOptions p;
-  p.height = figure.height;
-  p.width = stress_panel_width(figure.height);
-  p.font = std::max(12, figure_width / 55);  // the figure's text size
-  p.title = "shear band";
-  p.x_label = "\xce\xb3 [%]";
+  PlotOptions p = side_panel_options(figure, figure_width, "shear band");
   p.x_axis = axes.gamma_percent;
   p.y_axis = axes.diameters;
   return beside(figure, draw_band_history(history, p, !history.empty()).image);

@@ -4,6 +4,7 @@
 // 8a-11a), as tall as the figure and 0.8 times as wide, joined to its right.
 
 #include <optional>
+#include <string>
 
 #include "render/image.hpp"
 #include "render/plot.hpp"
@@ -27,6 +28,10 @@ Image with_stress_panel(const Image& figure, int figure_width, const Series& his
 // The panel's width beside a figure of this height (even, for encoders;
 // 200 px at least).
 int stress_panel_width(int figure_height);
+// A side panel's plot against gamma [%] (this one, and the band's of
+// render/band_history.hpp): as tall as the figure, stress_panel_width()
+// wide, in the figure's text size.
+PlotOptions side_panel_options(const Image& figure, int figure_width, const std::string& title);
 // Plots need 200 px of height.
 constexpr int kMinStressPanelHeight = 200;
 
