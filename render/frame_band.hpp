@@ -29,13 +29,14 @@ struct FrameCalibration {
 };
 
 // The colour tolerance for decoded H.264 frames (yuv420p, crf 20), from the
-// decoded error measured on the tiny case's 400 px movie against PNGs of the
-// same states in the same colour range: of the pixels the PNG reads as data,
-// a tolerance of 3 keeps 29% in the movie's frame, 6 keeps 57%, 12 keeps 80%
+// decoded error measured on the tiny case's 400 px movie against its own PNG
+// frames (`movie --frames`): of the pixels the PNG reads as data, a
+// tolerance of 3 keeps 30% in the movie's frame, 6 keeps 58%, 12 keeps 80%
 // and 18 keeps 89%, while the pixels wrongly taken for data (outlines and
-// background blended by the codec) grow from 0.02% of the frame to 0.06%,
-// 0.24% and 0.57%, and the value error (rms) from 0.9% of the range to 1.1%,
-// 1.2% and 1.4%. 12 balances the two.
+// background blended by the codec) grow from 0.00% of the frame to 0.01%,
+// 0.05% and 0.22%, and the value error (rms) from 0.52% of the range to
+// 0.64%, 0.82% and 0.96%. 12 balances the two. (At the demo's 1280 px: 79%,
+// 89%, 95% and 97% kept, 0.00-0.09% wrongly taken.)
 constexpr double kVideoTolerance = 12.0;
 
 struct CalibrationOverrides {

@@ -187,7 +187,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const
     // or two a frame, as a growing displacement field's does, the P-frames
     // keep the old colour and the profile read from the movie lags the field
     // (issue 19: an erf band read 4.3% too wide at crf 20, 7.5% at crf 30).
-    // Without them: 2.9% and 4.5%, for files about a third larger.
+    // Without them: 2.9% and 4.5%, for files a third to two fifths larger
+    // (the demo's movie: 16.6 MB instead of 11.7).
     std::string params = "deadzone-inter=0:no-dct-decimate=1";
     // Without lookahead x264 holds two or three frames, not a dozen (at
     // 1920 x 2470 each costs some 35 MB): no macroblock tree, no B-frames.

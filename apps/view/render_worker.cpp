@@ -6,9 +6,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "render/band_history.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
-#include "render/band_history.hpp"
 #include "render/stress_panel.hpp"
 
 namespace ovaldem::app {
