@@ -143,7 +143,7 @@ std::string preparation_key(const Case& c) {
       << l.cohesion << ' ' << l.no_tension << ' ';
   };
   k << w.width << ' ' << w.thickness << ' ' << w.density << ' ' << w.dt << ' ' << w.gravity_x << ' '
-    << w.gravity_y << ' ' << w.skin << ' ' << w.max_overlap_fraction << ' ';
+    << w.gravity_y << ' ' << w.skin << ' ' << w.max_overlap_ratio << ' ';
   law(w.contact);
   law(w.wall);
   k << a.count << ' ' << a.d_min << ' ' << a.d_max << ' ' << a.flatness << ' ' << a.seed << ' '
@@ -169,7 +169,7 @@ Case parse_case(const std::string& text, const std::string& path) {
   c.text = text;
   const toml::table& root = in.root();
   in.only(root, "", {"name", "description", "seed", "threads", "elements", "material", "cell",
-                     "preparation", "compression", "shear", "output"});
+                     "preparation", "compression", "shear", "output", "guard"});
   c.name = in.text(root, "", "name", "");
   if (c.name.empty()) in.fail(nullptr, "name", "missing (the case's name, used for output names)");
   c.description = in.text(root, "", "description", "");
@@ -280,6 +280,16 @@ Case parse_case(const std::string& text, const std::string& path) {
   if (const toml::node* g = sh.get("gravity")) {
     if (!g->is_boolean()) in.fail(g, "shear.gravity", "must be true or false");
     s.gravity = *g->value<bool>();
+  }
+
+  // When a run stops (README "Guards"): both keys optional.
+  if (const toml::node* guard_node = root.get("guard")) {
+    if (!guard_node->is_table()) in.fail(guard_node, "guard", "must be a section [guard]");
+    const toml::table& guard = *guard_node->as_table();
+    in.only(guard, "guard.", {"max_overlap_ratio", "max_energy_error"});
+    c.world.max_overlap_ratio =
+        in.number(guard, "guard", "max_overlap_ratio", c.world.max_overlap_ratio, 0.0, 1.0, true);
+    s.max_energy_error = in.number(guard, "guard", "max_energy_error", s.max_energy_error, 0.0, 1e6, true);
   }
 
   if (const toml::node* out_node = root.get("output")) {

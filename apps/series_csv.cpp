@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 namespace ovaldem::app {
 
@@ -20,47 +21,70 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-// The columns of series.csv and the sample's fields they hold, in order.
-constexpr int kColumns = 14;
+// The columns of series.csv, in order: the one list that its header, its
+// rows and their reading go through. Integers (the step, the cycle) are
+// written as such.
+using Field = std::variant<double ShearSample::*, long ShearSample::*, int ShearSample::*>;
+struct Column {
+  const char* name;
+  Field field;
+};
+constexpr Column kColumns[] = {
+    {"time_s", &ShearSample::time},
+    {"step", &ShearSample::step},
+    {"cycle", &ShearSample::cycle},
+    {"gamma", &ShearSample::gamma},
+    {"tau_Pa", &ShearSample::tau},
+    {"sigma_v_top_Pa", &ShearSample::sigma_v_top},
+    {"sigma_v_bottom_Pa", &ShearSample::sigma_v_bottom},
+    {"sxx_Pa", &ShearSample::sxx},
+    {"syy_Pa", &ShearSample::syy},
+    {"sxy_Pa", &ShearSample::sxy},
+    {"friction_deg", &ShearSample::friction_deg},
+    {"coordination", &ShearSample::coordination},
+    {"kinetic_energy_J", &ShearSample::kinetic_energy},
+    {"inertial_number", &ShearSample::inertial_number},
+    {"kappa", &ShearSample::kappa},
+    {"mean_overlap_d", &ShearSample::mean_overlap_d},
+    {"plate_work_J", &ShearSample::plate_work},
+    {"gravity_work_J", &ShearSample::gravity_work},
+    {"elastic_energy_J", &ShearSample::elastic_energy},
+    {"dissipated_normal_J", &ShearSample::dissipated_normal},
+    {"dissipated_tangential_J", &ShearSample::dissipated_tangential},
+    {"dissipated_sliding_J", &ShearSample::dissipated_sliding},
+    {"energy_balance_error", &ShearSample::energy_balance_error},
+};
 
-void append(std::string& out, double v) {
+template <class T>
+void append(std::string& out, T v) {
   char buf[32];
   out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
-void append(std::string& out, long v) {
-  char buf[24];
-  out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
-
-// Parses one complete row; false if it is not kColumns numbers.
+// Parses one complete row; false if it is not a number for every column.
 bool parse_row(const std::string& line, ShearSample& s) {
-  double v[kColumns];
   const char* p = line.data();
   const char* end = p + line.size();
-  for (int k = 0; k < kColumns; ++k) {
-    const auto [next, ec] = std::from_chars(p, end, v[k]);
-    if (ec != std::errc() || (k + 1 < kColumns ? next == end || *next != ',' : next != end)) return false;
+  constexpr std::size_t n = std::size(kColumns);
+  for (std::size_t k = 0; k < n; ++k) {
+    double v;
+    const auto [next, ec] = std::from_chars(p, end, v);
+    if (ec != std::errc() || (k + 1 < n ? next == end || *next != ',' : next != end)) return false;
     p = next + 1;
+    // The step and the cycle are integers a run wrote: anything else (or out
+    // of their types' range, where the conversion would be undefined) is no row.
+    auto integral = [v](double limit) { return std::abs(v) <= limit && v == std::floor(v); };
+    const Field& f = kColumns[k].field;
+    if (auto* real = std::get_if<double ShearSample::*>(&f)) {
+      s.*(*real) = v;
+    } else if (auto* big = std::get_if<long ShearSample::*>(&f)) {
+      if (!integral(9.0e18)) return false;
+      s.*(*big) = static_cast<long>(v);
+    } else {
+      if (!integral(2.0e9)) return false;
+      s.*std::get<int ShearSample::*>(f) = static_cast<int>(v);
+    }
   }
-  // The step and the cycle are integers a run wrote: anything else (or out of
-  // their types' range, where the conversion would be undefined) is no row.
-  auto integral = [](double x, double limit) { return std::abs(x) <= limit && x == std::floor(x); };
-  if (!integral(v[1], 9.0e18) || !integral(v[2], 2.0e9)) return false;
-  s.time = v[0];
-  s.step = static_cast<long>(v[1]);
-  s.cycle = static_cast<int>(v[2]);
-  s.gamma = v[3];
-  s.tau = v[4];
-  s.sigma_v_top = v[5];
-  s.sigma_v_bottom = v[6];
-  s.sxx = v[7];
-  s.syy = v[8];
-  s.sxy = v[9];
-  s.friction_deg = v[10];
-  s.coordination = v[11];
-  s.kinetic_energy = v[12];
-  s.inertial_number = v[13];
   return true;
 }
 
@@ -126,24 +150,20 @@ TextTable read_csv_text(const std::string& path) {
 }
 
 const std::string& series_header() {
-  static const std::string header =
-      "time_s,step,cycle,gamma,tau_Pa,sigma_v_top_Pa,sigma_v_bottom_Pa,sxx_Pa,syy_Pa,sxy_Pa,"
-      "friction_deg,coordination,kinetic_energy_J,inertial_number\n";
+  static const std::string header = [] {
+    std::string h;
+    for (const Column& c : kColumns) h += std::string(h.empty() ? "" : ",") + c.name;
+    return h + '\n';
+  }();
   return header;
 }
 
 std::string series_row(const ShearSample& s) {
   std::string row;
-  row.reserve(256);
-  append(row, s.time);
-  row += ',';
-  append(row, s.step);
-  row += ',';
-  append(row, static_cast<long>(s.cycle));
-  for (double v : {s.gamma, s.tau, s.sigma_v_top, s.sigma_v_bottom, s.sxx, s.syy, s.sxy, s.friction_deg,
-                   s.coordination, s.kinetic_energy, s.inertial_number}) {
-    row += ',';
-    append(row, v);
+  row.reserve(512);
+  for (const Column& c : kColumns) {
+    if (!row.empty()) row += ',';
+    std::visit([&](auto field) { append(row, s.*field); }, c.field);
   }
   row += '\n';
   return row;

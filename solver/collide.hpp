@@ -1,7 +1,7 @@
 #pragma once
 // Contact geometry: pure functions of two shapes and their relative pose,
-// returning a small struct (STYLE.md habit 1). One function per shape pair,
-// named in argument order. The contact law never sees shapes.
+// returning a small struct. One function per shape pair, named in argument
+// order. The contact law never sees shapes.
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +14,21 @@ struct ContactGeometry {
   double overlap;   // penetration along the normal [m], > 0 in contact
   double ax, ay;    // contact point minus the first body's centre [m]
   double bx, by;    // contact point minus the second body's centre [m]
+  // The overlap at which this contact's geometry stops being valid [m]
+  // (the guard of world.hpp compares the overlap with it). For two convex
+  // bodies it is the smaller of
+  //  - rho_a + rho_b, the radii of curvature at the two support points:
+  //    along the common normal the gap g(n) of collide_ellipse_ellipse has
+  //    g'' = overlap - (rho_a + rho_b), so at that depth the normal stops
+  //    being a strict optimum and turns freely with the pose;
+  //  - s_a + s_b, the support half-widths along the normal: the centres lie
+  //    d.n = s_a + s_b - overlap apart along it, so at that depth they pass
+  //    each other and the normal flips.
+  // For two disks both are ra + rb (the centres coincide); for a line, whose
+  // radius of curvature is infinite, the ellipse's half-width along the
+  // line's normal (its centre reaches the line). 0: the common-normal solve
+  // did not converge, so the geometry is not known to be right at any depth.
+  double depth_limit;
 };
 
 // Two disks of radii ra, rb; (dx, dy) = centre of b minus centre of a.
@@ -32,6 +47,7 @@ inline bool collide_disk_disk(double dx, double dy, double ra, double rb,
     g.ny = 0.0;
   }
   g.overlap = reach - d;
+  g.depth_limit = reach;
   const double arm_a = ra - 0.5 * g.overlap;
   const double arm_b = rb - 0.5 * g.overlap;
   g.ax = arm_a * g.nx;
@@ -61,6 +77,7 @@ inline bool collide_ellipse_line(double m12, double m22, double height, int side
   g.ax = side * m12 / half;
   g.ay = side * half - 0.5 * side * overlap;       // middle of the overlap
   g.bx = g.by = 0.0;                               // the line has no centre
+  g.depth_limit = half;                            // the centre reaches the line
   return true;
 }
 
@@ -166,8 +183,10 @@ constexpr double kFinalStep = 1e-4;
 // along t by their radii of curvature times the step. Contact point: midway
 // between A and A'. Returns whether they touch; g is written either way (no
 // branch, for the vectorised tracking) and means something only then.
+// `converged`: false when the search stopped short of the optimum (its depth
+// limit is then 0: ContactGeometry::depth_limit).
 inline bool finish(double dx, double dy, const GapLocal& L, double ux, double uy, double step,
-                   double inv_g2, ContactWarmStart& w, ContactGeometry& g) {
+                   double inv_g2, ContactWarmStart& w, ContactGeometry& g, bool converged = true) {
   const double tx = -uy, ty = ux;
   const double c = 1.0 - 0.5 * step * step;  // cos(step) to O(step^4); sin(step) ~ step
   const double nx = c * ux + step * tx, ny = c * uy + step * ty;
@@ -183,6 +202,7 @@ inline bool finish(double dx, double dy, const GapLocal& L, double ux, double uy
   g.ay = 0.5 * dy + mid_u * uy + mid_t * ty;
   g.bx = g.ax - dx;
   g.by = g.ay - dy;
+  g.depth_limit = converged ? std::min(L.rho_a + L.rho_b, L.sa + L.sb) : 0.0;
   return gmax <= 0.0;
 }
 
@@ -241,7 +261,8 @@ inline double track_ellipse_contact(double dx, double dy, const EllipsePose& a,
 //    direction with g > 0 is a separating axis: the last one, the line of
 //    centres, the normals of the flat sides), then Newton ascent from the
 //    best start with a step cap and step halving (never descending).
-// Iterations are bounded; the result is never NaN.
+// Iterations are bounded; the result is never NaN, and a search that runs out
+// of them says so in g.depth_limit (0).
 inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a,
                                     const EllipsePose& b, ContactWarmStart& w, bool fresh,
                                     ContactGeometry& g) {
@@ -312,8 +333,10 @@ inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a,
     }
   }
   const double inv_g2 = 1.0 / here.g2;
-  const double step = here.g2 < 0.0 ? std::clamp(-here.g1 * inv_g2, -kFinalStep, kFinalStep) : 0.0;
-  return finish(dx, dy, here, ux, uy, step, inv_g2, w, g);
+  const double newton = -here.g1 * inv_g2;
+  const bool converged = here.g2 < 0.0 && std::abs(newton) < kFinalStep;
+  const double step = here.g2 < 0.0 ? std::clamp(newton, -kFinalStep, kFinalStep) : 0.0;
+  return finish(dx, dy, here, ux, uy, step, inv_g2, w, g, converged);
 }
 
 }  // namespace ovaldem

@@ -1,9 +1,9 @@
 #pragma once
 // The paper's contact law (section 2, Fig. 3): a Voigt model (spring + dashpot)
 // in the normal and in the tangential direction, and a Coulomb slider
-// |Ft| <= c + Fn tan(phi_mu). The law never sees shapes (STYLE.md habit 1):
-// it takes the overlap, its rate and the tangential velocity from the contact
-// geometry and returns the force magnitudes.
+// |Ft| <= c + Fn tan(phi_mu). The law never sees shapes: it takes the
+// overlap, its rate and the tangential velocity from the contact geometry
+// and returns the force magnitudes; contact_losses says what they dissipated.
 
 #include <algorithm>
 #include <cmath>
@@ -61,6 +61,29 @@ inline ContactForce contact_force(const ContactLaw& law, double overlap,
   const double ft = slides ? std::copysign(limit, trial) : trial;
   spring = slides ? ft * law.inv_kt : elongation;
   return {fn, ft};
+}
+
+// What a contact dissipated in a step [J] (per thickness t, as the forces),
+// for the energy balance (energy.hpp), from the force the law gave, the
+// rates it took and the tangential spring before and after it: the
+// dashpots' share of each force (the force less its spring's) times the
+// rate, and the slider's force times the slip its spring did not keep.
+//  - normal: (Fn - kn delta) d(delta)/dt dt; with the no-tension clamp that
+//    is -kn delta d(delta)/dt dt > 0 while Fn is held at 0;
+//  - tangential: (Ft - kt xi') v_t dt = eta_t v_t^2 dt while the contact
+//    sticks, 0 while it slides (then xi' = Ft / kt);
+//  - sliding: Ft (xi + v_t dt - xi'), 0 while it sticks.
+// A contact given no force and no spring (one that is not touching)
+// dissipates nothing, so that a loop can mask the force alone.
+struct ContactLosses {
+  double normal, tangential, sliding;
+};
+inline ContactLosses contact_losses(const ContactLaw& law, double overlap, double approach_rate,
+                                    double slip_rate, double dt, const ContactForce& f, double spring_before,
+                                    double spring_after) {
+  return {(f.normal - law.kn * overlap) * approach_rate * dt,
+          (f.tangential - law.kt * spring_after) * slip_rate * dt,
+          f.tangential * (spring_before + slip_rate * dt - spring_after)};
 }
 
 }  // namespace ovaldem

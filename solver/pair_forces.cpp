@@ -31,6 +31,7 @@ void store_geometry(PairScratch& s, std::size_t m, const ContactGeometry& g, boo
   s.ay[m] = g.ay;
   s.bx[m] = g.bx;
   s.by[m] = g.by;
+  s.depth[m] = touch ? g.depth_limit : 0.0;
 }
 
 // Centre offsets (j's image minus i) of the block's pairs.
@@ -78,6 +79,7 @@ _Pragma("omp simd")
     s.ay[m] = arm_a * ny;
     s.bx[m] = -arm_b * nx;
     s.by[m] = -arm_b * ny;
+    s.depth[m] = reach;  // (where apart the overlap is 0: never beyond it)
   }
 })
 
@@ -137,6 +139,7 @@ _Pragma("omp simd")
     s.ay[m] = touch ? g.ay : 0.0;
     s.bx[m] = touch ? g.bx : 0.0;
     s.by[m] = touch ? g.by : 0.0;
+    s.depth[m] = touch ? g.depth_limit : 0.0;
     w_nx[m] = renew ? tracked.nx : w.nx;
     w_ny[m] = renew ? tracked.ny : w.ny;
     w_sa[m] = renew ? tracked.inv_sa : w.inv_sa;
@@ -170,11 +173,11 @@ void ellipse_geometry(const Particles& p, ContactPairs& pairs, std::size_t begin
 }
 
 // The contact law for every pair of the block (paper Fig. 3), into the
-// pairs' force slots; the history of pairs that are not in contact is
-// dropped, a new contact starts unloaded.
+// pairs' force slots, and the energy each dissipated; the history of pairs
+// that are not in contact is dropped, a new contact starts unloaded.
 OVALDEM_SIMD_KERNEL(void, contact_law_block,
                     (const Particles& p, ContactPairs& pairs, PairForces& out, const ContactLaw& law,
-                     double dt, std::size_t begin, std::size_t n, const PairScratch& s),
+                     double dt, std::size_t begin, std::size_t n, PairScratch& s),
                     (p, pairs, out, law, dt, begin, n, s), {
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
@@ -192,31 +195,73 @@ _Pragma("omp simd")
   for (std::size_t m = 0; m < n; ++m) {
     const Index i = I[m], j = J[m];
     const bool touch = s.touch[m] > 0.0;
-    const ContactGeometry g{s.nx[m], s.ny[m], s.overlap[m], s.ax[m], s.ay[m], s.bx[m], s.by[m]};
+    const ContactGeometry g{s.nx[m], s.ny[m], s.overlap[m], s.ax[m], s.ay[m], s.bx[m], s.by[m], s.depth[m]};
     const ContactKinematics k = kinematics(g, vx[i], vy[i], w[i], vx[j], vy[j], w[j]);
-    double elongation = touching[m] ? spring[m] : 0.0;  // a new contact starts unloaded
+    const double before = touching[m] ? spring[m] : 0.0;  // a new contact starts unloaded
+    double elongation = before;
     const ContactForce law_force =
         contact_force(law, g.overlap, k.approach_rate, k.slip_rate, dt, elongation);
     const ContactForce f{touch ? law_force.normal : 0.0, touch ? law_force.tangential : 0.0};
+    const double after = touch ? elongation : 0.0;  // contact opened: its history is dropped
     const Force2 F = force_on_first(g, f);
+    const ContactLosses lost = contact_losses(law, g.overlap, k.approach_rate, k.slip_rate, dt, f, before, after);
+    s.loss_n[m] = lost.normal;
+    s.loss_t[m] = lost.tangential;
+    s.loss_s[m] = lost.sliding;
     fx_i[m] = F.x;
     fy_i[m] = F.y;
     torque_i[m] = g.ax * F.y - g.ay * F.x;
     fx_j[m] = -F.x;
     fy_j[m] = -F.y;
     torque_j[m] = -(g.bx * F.y - g.by * F.x);
-    spring[m] = touch ? elongation : 0.0;  // contact opened: its history is dropped
+    spring[m] = after;
     touching[m] = touch ? 1 : 0;
   }
 })
 
-// The deepest overlap of the block (zero where apart). A loop of its own:
-// a max reduction in the law's loop keeps GCC 12 from vectorising that.
-OVALDEM_SIMD_KERNEL(double, deepest_overlap, (std::size_t n, const PairScratch& s), (n, s), {
-  double deepest = 0.0;
-_Pragma("omp simd reduction(max : deepest)")
-  for (std::size_t m = 0; m < n; ++m) deepest = std::max(deepest, s.overlap[m]);
-  return deepest;
+// How far the block's worst contact is beyond its valid depth, overlap -
+// ratio x depth limit (<= 0 for all: every geometry holds; 0 where apart).
+// A loop of its own: a max reduction in the law's loop keeps GCC 12 from
+// vectorising that.
+OVALDEM_SIMD_KERNEL(double, worst_excess, (std::size_t n, double ratio, const PairScratch& s), (n, ratio, s), {
+  double worst = 0.0;
+_Pragma("omp simd reduction(max : worst)")
+  for (std::size_t m = 0; m < n; ++m) worst = std::max(worst, s.overlap[m] - ratio * s.depth[m]);
+  return worst;
+})
+
+// The sums of the block's dissipated energies, each in eight interleaved
+// running sums (pair m goes to lane m mod 8) added in lane order at the
+// end: independent chains of additions that vectorise at any width, and
+// the same bits at every SIMD level (no lane's order of additions depends
+// on it). One running sum would cost an addition's latency per pair.
+struct Dissipated {
+  double normal, tangential, sliding;
+};
+OVALDEM_SIMD_KERNEL(Dissipated, dissipated, (std::size_t n, const PairScratch& s), (n, s), {
+  constexpr std::size_t kLanes = 8;
+  double ln[kLanes] = {}, lt[kLanes] = {}, ls[kLanes] = {};
+  std::size_t m = 0;
+  for (; m + kLanes <= n; m += kLanes) {
+_Pragma("omp simd")
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      ln[l] += s.loss_n[m + l];
+      lt[l] += s.loss_t[m + l];
+      ls[l] += s.loss_s[m + l];
+    }
+  }
+  for (std::size_t l = 0; m + l < n; ++l) {
+    ln[l] += s.loss_n[m + l];
+    lt[l] += s.loss_t[m + l];
+    ls[l] += s.loss_s[m + l];
+  }
+  Dissipated sum{0.0, 0.0, 0.0};
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    sum.normal += ln[l];
+    sum.tangential += lt[l];
+    sum.sliding += ls[l];
+  }
+  return sum;
 })
 
 }  // namespace
@@ -231,14 +276,19 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
 
   result = PairBlockResult{};
   contact_law_block(p, job.pairs, job.forces, job.law, job.dt, begin, n, s);
-  if (deepest_overlap(n, s) > job.overlap_limit) {  // the run stops: name the first such pair
+  if (worst_excess(n, job.max_overlap_ratio, s) > 0.0) {  // the run stops: name the first such pair
     for (std::size_t m = 0; m < n; ++m)
-      if (s.touch[m] && s.overlap[m] > job.overlap_limit) {
+      if (s.touch[m] && s.overlap[m] > job.max_overlap_ratio * s.depth[m]) {
         result.runaway = static_cast<std::int64_t>(begin + m);
         result.runaway_overlap = s.overlap[m];
+        result.runaway_depth = s.depth[m];
         return;
       }
   }
+  const Dissipated lost = dissipated(n, s);
+  result.normal_damping = lost.normal;
+  result.tangential_damping = lost.tangential;
+  result.sliding = lost.sliding;
 
   if (PairGeometry* g = job.geometry) {
     for (std::size_t m = 0; m < n; ++m) {
@@ -250,6 +300,16 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
       g->ay[k] = s.ay[m];
       g->bx[k] = s.bx[m];
       g->by[k] = s.by[m];
+    }
+  }
+  if (job.energy) {
+    const double kn = job.law.kn, kt = job.law.kt;
+    for (std::size_t m = 0; m < n; ++m) {
+      if (!s.touch[m]) continue;
+      const double xi = job.pairs.spring[begin + m];
+      result.elastic += 0.5 * (kn * s.overlap[m] * s.overlap[m] + kt * xi * xi);
+      result.overlap_sum += s.overlap[m];
+      ++result.contacts;
     }
   }
   if (!job.stress) return;

@@ -27,7 +27,7 @@
 
 namespace ovaldem {
 
-// Pairs per block: the scratch of a block (11 kB) stays in L1.
+// Pairs per block: the scratch of a block (12 kB) stays in L1.
 constexpr std::size_t kPairBlock = 128;
 
 // The forces of the last step, per pair and body, for M pairs: entry k acts
@@ -49,12 +49,19 @@ struct PairGeometry {
   void resize(std::size_t pairs);
 };
 
-// What a block reports: the first of its pairs whose overlap passed the
-// blow-up limit, and its share of the Love-Weber sums.
+// What a block reports: the first of its pairs whose geometry is no longer
+// valid (its overlap beyond the ratio of its depth limit), the energy its
+// contacts dissipated, and, on request, its share of the Love-Weber sums,
+// of the elastic energy and of the overlaps.
 struct PairBlockResult {
   std::int64_t runaway = -1;        // pair index, -1: none
   double runaway_overlap = 0.0;     // [m]
+  double runaway_depth = 0.0;       // its ContactGeometry::depth_limit [m]
+  double normal_damping = 0.0, tangential_damping = 0.0, sliding = 0.0;  // [J] (energy.hpp)
   std::array<double, 4> stress{};   // xx, yy, xy, yx sums of F (x) branch
+  double elastic = 0.0;             // [J]
+  double overlap_sum = 0.0;         // [m], over the pairs in contact
+  int contacts = 0;
 };
 
 // Structure-of-arrays scratch of one block, per thread, reused from block
@@ -65,7 +72,9 @@ struct PairScratch {
   static constexpr std::size_t N = kPairBlock;
   alignas(64) double dx[N], dy[N];
   alignas(64) double overlap[N], nx[N], ny[N], ax[N], ay[N], bx[N], by[N];
+  alignas(64) double depth[N];   // ContactGeometry::depth_limit where in contact, else 0
   alignas(64) double touch[N];   // 1: in contact this step
+  alignas(64) double loss_n[N], loss_t[N], loss_s[N];  // ContactForce's dissipated energies
   alignas(64) double search[N];  // ovals: 1 where only the full search can tell
 };
 
@@ -75,9 +84,10 @@ struct PairForceJob {
   PairForces& forces;
   const ContactLaw& law;
   double dt;
-  double overlap_limit;  // [m]
+  double max_overlap_ratio;  // a contact's overlap over its depth limit that stops the run
   bool disks_only;       // every element a disk: the closed form only
   bool stress;           // accumulate F (x) branch over pairs with a free element
+  bool energy;           // sum the elastic energy and the overlaps
   PairGeometry* geometry = nullptr;  // where to keep each pair's geometry, if anywhere
 };
 

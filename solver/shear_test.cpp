@@ -115,6 +115,7 @@ ShearTest::ShearTest(World& world, const ShearParams& params)
     require(params.liquefaction_da_strain > 0.0, "liquefaction_da_strain", params.liquefaction_da_strain,
             "must be > 0");
   }
+  require(params.max_energy_error > 0.0, "max_energy_error", params.max_energy_error, "must be > 0");
   if (!world.top().active || !world.bottom().active)
     throw std::invalid_argument("simple shear needs a specimen between two plates (prepare one first)");
 
@@ -178,7 +179,10 @@ void ShearTest::step(bool measure) {
   } else {
     world_.top().vx = direction() * rate * s_.height;
   }
-  if (measure) world_.request_stress();
+  if (measure) {
+    world_.request_stress();
+    world_.request_energy();
+  }
   world_.step();
   s_.path += rate * dt;
   if (stress_control) track_liquefaction(world_.top().boundary_fy() / area);
@@ -208,18 +212,48 @@ void ShearTest::step(bool measure) {
   s.sxy = world_.stress().xy;
   s.friction_deg = std::atan2(s.tau, s.sigma_v_top) * 180.0 / std::numbers::pi;
   s.coordination = coordination_number(world_);
-  const Particles& p = world_.particles();
-  double ke = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.layer[i] == kFree)
-      ke += 0.5 * (p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) +
-                   p.inertia[i] * p.omega[i] * p.omega[i]);
-  s.kinetic_energy = ke;
   const double rho = world_.params().density;
-  s.inertial_number = s.sigma_v_top > 0.0
-                          ? rate * s_.d_mean / std::sqrt(s.sigma_v_top / rho)
-                          : std::numeric_limits<double>::infinity();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  s.inertial_number = s.sigma_v_top > 0.0 ? rate * s_.d_mean / std::sqrt(s.sigma_v_top / rho) : inf;
+  s.kappa = s.sigma_v_top > 0.0
+                ? world_.params().contact.kn / (world_.params().thickness * s.sigma_v_top)
+                : inf;
+  s.mean_overlap_d = world_.mean_overlap() / s_.d_mean;
+  account_energy(s);
   last_ = s;
+}
+
+void ShearTest::account_energy(ShearSample& s) {
+  const EnergyState& now = world_.energy();
+  if (!s_.energy_reference) {  // the balance counts from here
+    s_.energy0 = now;
+    s_.energy_reference = true;
+    world_.reset_ledger();
+  }
+  const EnergyState& e0 = s_.energy0;
+  const EnergyLedger& ledger = world_.ledger();
+  s.kinetic_energy = now.kinetic;
+  s.elastic_energy = now.elastic;
+  s.plate_work = ledger.plate_work;
+  s.gravity_work = e0.potential - now.potential;
+  s.dissipated_normal = ledger.normal_damping;
+  s.dissipated_tangential = ledger.tangential_damping;
+  s.dissipated_sliding = ledger.sliding;
+  const double work_in = s.plate_work + s.gravity_work;
+  const double taken = (now.elastic - e0.elastic) + (now.kinetic - e0.kinetic) + ledger.dissipated();
+  s.energy_balance_error = work_in != 0.0 ? (work_in - taken) / work_in : 0.0;
+  // The guard: energy from nowhere beyond a fraction of all that was in play.
+  const double created = taken - work_in;
+  const double in_play = e0.elastic + std::abs(e0.kinetic) + std::abs(s.plate_work) + std::abs(s.gravity_work);
+  if (created > s_.params.max_energy_error * in_play) {
+    std::ostringstream msg;
+    msg.precision(4);
+    msg << "energy from nowhere: the specimen holds and has dissipated " << created
+        << " J more than it held at the start of shear and was given since, " << created / in_play << " of the "
+        << in_play << " J in play (limit " << s_.params.max_energy_error
+        << ", guard.max_energy_error); kinetic energy " << now.kinetic << " J";
+    throw NumericalBlowup(msg.str());
+  }
 }
 
 ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params,

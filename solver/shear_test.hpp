@@ -47,6 +47,11 @@ struct ShearParams {
   double servo_max_rate = 1.0;        // cap on |d gamma / dt| [1/s]
   double liquefaction_sigma_ratio = 0.05;  // liquefied: sigma_v <= this x sigma_v0
   double liquefaction_da_strain = 0.075;   // liquefied: double-amplitude strain in a cycle
+  // Energy guard: the run stops when the specimen holds and has dissipated
+  // more energy than it held at the start and was given since, by more than
+  // this fraction of the energy in play (energy.hpp): energy from nowhere,
+  // what a numerical blow-up makes. A sound run stays within a percent.
+  double max_energy_error = 0.1;
 };
 
 // "monotonic", "cyclic" or "cyclic-stress": the case files' names.
@@ -68,8 +73,22 @@ struct ShearSample {
   double sxx, syy, sxy;   // Love-Weber mean stress between the plates
   double friction_deg;    // mobilised friction angle atan(tau / sigma_v_top)
   double coordination;    // particle-particle contacts per element, 2C/N
-  double kinetic_energy;  // of the free elements [J]
+  double kinetic_energy;  // of the free elements [J] (EnergyState::kinetic)
   double inertial_number; // gamma_dot d_mean / sqrt(sigma_v_top / rho)
+  // The energy balance since the first sample of the shear (energy.hpp) [J]:
+  // work in by the plates and by gravity, stored (elastic; the kinetic is
+  // above), dissipated (normal and tangential dashpots, sliding), and the
+  // balance error: (work in - the change of what is stored - what was
+  // dissipated) / work in (0 while no work has been done).
+  double plate_work, gravity_work, elastic_energy;
+  double dissipated_normal, dissipated_tangential, dissipated_sliding;
+  double energy_balance_error;
+  // The regime (Roux and Combe; GDR MiDi): the stiffness number
+  // kappa = kn / (t sigma_v_top) (2D: forces per thickness t; infinite where
+  // sigma_v_top <= 0) and the mean overlap of the pairs in contact over the
+  // mean diameter. Rigid grains: kappa >= 1e4.
+  double kappa;
+  double mean_overlap_d;
 };
 
 // Where a shear test stands: enough to resume it from a state file.
@@ -87,6 +106,12 @@ struct ShearState {
   double liquefied_sigma_at = -1.0, liquefied_strain_at = -1.0;
   double servo_integral = 0.0;  // the servo's integral term [1/s]
   std::vector<double> x0, y0, theta0;  // reference: start of shear (x unwrapped), by element id
+  // What the specimen held at the first sample of the shear, from which the
+  // energy balance counts (the world's ledger was reset there); false until
+  // that sample (or for a state written before the balance existed: it then
+  // counts from the next sample).
+  bool energy_reference = false;
+  EnergyState energy0;
 };
 
 class ShearTest {
@@ -122,6 +147,8 @@ class ShearTest {
   double direction() const;  // +1 or -1: where the strain history goes next
   double shear_time() const { return static_cast<double>(steps_done()) * world_.params().dt; }
   void track_liquefaction(double sigma_v_top);
+  // The energy columns of a sample, and the energy guard.
+  void account_energy(ShearSample& s);
   static double path_length(const ShearParams& p);
 
   World& world_;

@@ -27,7 +27,9 @@ constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
 // 3: the shear's start step, stress control and liquefaction trackers.
 // 4: every value field by field (no structs, no padding), the file's length
 //    in the header and a CRC-32 after the contents.
-constexpr std::uint32_t kVersion = 4;
+// 5: the geometry guard's ratio in place of the overlap fraction, the
+//    world's energy ledger, the shear's energy reference and energy guard.
+constexpr std::uint32_t kVersion = 5;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4;  // magic, version, flags
 constexpr std::size_t kV4HeaderBytes = kHeaderBytes + 8;  // and the file's length
 
@@ -117,12 +119,25 @@ void visit_contact(Visitor& v, Contact& c) {
   v(c.kn); v(c.kt); v(c.eta_n); v(c.eta_t); v(c.friction_deg); v(c.cohesion); v(c.no_tension);
 }
 
+// Versions 1-4 end with the old guard's overlap fraction (of the smallest
+// semi-minor axis), which has no meaning now: it is read and dropped, and
+// the world gets the default guard.
 template <class Visitor, class Params>
-void visit_params(Visitor& v, Params& w) {
+void visit_params(Visitor& v, Params& w, std::uint32_t version) {
   v(w.width); v(w.thickness); v(w.density); v(w.dt); v(w.gravity_x); v(w.gravity_y); v(w.skin);
   visit_contact(v, w.contact);
   visit_contact(v, w.wall);
-  v(w.max_overlap_fraction);
+  if (version >= 5) {
+    v(w.max_overlap_ratio);
+  } else {
+    double old_fraction = 0.0;
+    v(old_fraction);
+  }
+}
+
+template <class Visitor, class Ledger>
+void visit_ledger(Visitor& v, Ledger& l) {
+  v(l.plate_work); v(l.normal_damping); v(l.tangential_damping); v(l.sliding);
 }
 
 template <class Visitor, class PlateT>
@@ -171,6 +186,14 @@ void visit_shear_v3(Visitor& v, State& s) {
   v(s.extremes_cycle); v(s.gamma_hi); v(s.gamma_lo); v(s.liquefied_sigma_at); v(s.liquefied_strain_at);
   v(s.servo_integral);
   v(s.params.gravity);
+}
+
+// Version 5 on: the energy guard and the balance's reference.
+template <class Visitor, class State>
+void visit_shear_v5(Visitor& v, State& s) {
+  v(s.params.max_energy_error);
+  v(s.energy_reference);
+  v(s.energy0.kinetic); v(s.energy0.elastic); v(s.energy0.potential);
 }
 
 // Writes each scalar it is shown.
@@ -222,7 +245,8 @@ class StateCodec {
  public:
   static void write(Writer& out, const World& world) {
     Put scalar{out};
-    visit_params(scalar, world.params_);
+    visit_params(scalar, world.params_, kVersion);
+    visit_ledger(scalar, world.ledger_);
     out.value(world.time_);
     out.value(world.steps_);
     out.value<std::uint64_t>(world.p_.size());
@@ -257,7 +281,9 @@ class StateCodec {
   static World read(Reader& in, std::uint32_t version) {
     WorldParams params;
     Get scalar{in};
-    visit_params(scalar, params);
+    visit_params(scalar, params, version);
+    EnergyLedger ledger;
+    if (version >= 5) visit_ledger(scalar, ledger);
     const auto time = in.value<double>();
     const auto steps = in.value<long>();
     const std::uint64_t n = in.count();
@@ -272,6 +298,7 @@ class StateCodec {
       in.fail(e.what());
     }
     World& world = *made;
+    world.ledger_ = ledger;
     world.time_ = time;
     world.steps_ = steps;
     for (Plate* plate : {&world.bottom_, &world.top_}) {
@@ -328,6 +355,7 @@ std::string encode(const World& world, const ShearTest* shear) {
     visit_shear_params(scalar, state.params, /*padded=*/false);
     visit_shear(scalar, arrays, state);
     visit_shear_v3(scalar, state);
+    visit_shear_v5(scalar, state);
   }
   std::string& bytes = out.bytes();
   const std::uint64_t length = bytes.size() + sizeof(std::uint32_t);
@@ -380,6 +408,7 @@ SavedState parse_state(std::string_view bytes, const std::string& path) {
     // Older files do not say when the shear began: its steps count from here.
     s.start_step = world.step_count();
     if (version >= 3) visit_shear_v3(scalar, s);
+    if (version >= 5) visit_shear_v5(scalar, s);
     if (!enum_at_most(s.params.waveform, ShearParams::Waveform::Triangle)) body.fail("unknown waveform");
     shear = std::move(s);
   }

@@ -2,21 +2,23 @@
 // Binary state files: everything needed to continue a run bit for bit or to
 // re-render a frame later.
 //
-// Layout, version 4: little-endian, fixed-width values written one by one
+// Layout, version 5: little-endian, fixed-width values written one by one
 // (no structs, no padding: identical states give identical files). bool is
 // u8 (0 or 1), an enum its underlying i32, int i32, long i64, double f64; an
 // array is a u64 count and then its values.
 //   8 bytes   magic "OVALDEM\0"
-//   u32       format version (4; 1, 2 and 3 are still read)
+//   u32       format version (5; 1 to 4 are still read)
 //   u32       content flags (bit 0: a shear test is in progress)
 //   u64       the file's length in bytes (so a truncated file says so)
 //   World     parameters (WorldParams: width, thickness, density, dt,
 //             gravity x, y, skin; the particle and the wall ContactParams:
 //             kn, kt, eta_n, eta_t, friction_deg, cohesion, no_tension; the
-//             overlap limit), time (f64), step count (i64), particles (count
-//             u64, then every array of Particles in declaration order, each
-//             as count values, in the order the world stores them: the id
-//             array says which is which), the two plates (scalars, then
+//             geometry guard's ratio), the energy ledger (plate work,
+//             normal and tangential damping, sliding), time (f64), step
+//             count (i64), particles (count u64, then every array of
+//             Particles in declaration order, each as count values, in the
+//             order the world stores them: the id array says which is
+//             which), the two plates (scalars, then
 //             spring and touching arrays), the neighbour list (skin, width,
 //             rebuild count, built positions and angles, the turn limit (f64),
 //             the pairs: count u64, then per pair i, j (i32), shift, spring,
@@ -29,14 +31,18 @@
 //             frequency, servo gain, integral time and rate cap, the two
 //             liquefaction criteria) and trackers (cycle, gamma's extremes,
 //             the cycles at which each criterion was met, the servo's
-//             integral), gravity during shear
+//             integral), gravity during shear, the energy guard's limit,
+//             whether the balance has its reference and that reference
+//             (kinetic, elastic, potential energy)
 //   u32       CRC-32 (IEEE, as zlib) of every byte before it
-// Versions 1-3 have no length and no checksum, write a pair as a padded
-// 72-byte record and the shear parameters as a padded 48-byte one; 1 lacks
-// the built angles and the turn limit, 1 and 2 everything after the
-// reference arrays. Readers check the magic, the version, the length, the
-// checksum, every count and the values the solver indexes with, and name the
-// file in their errors.
+// Versions 1-4 have the old guard's overlap fraction where 5 has the ratio
+// (read and dropped: the default guard) and no ledger or energy fields (the
+// balance counts from the next sample). Versions 1-3 have no length and no
+// checksum, write a pair as a padded 72-byte record and the shear
+// parameters as a padded 48-byte one; 1 lacks the built angles and the turn
+// limit, 1 and 2 everything after the reference arrays. Readers check the
+// magic, the version, the length, the checksum, every count and the values
+// the solver indexes with, and name the file in their errors.
 
 #include <optional>
 #include <string>

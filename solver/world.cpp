@@ -22,10 +22,22 @@ int blocks_of(std::size_t count, std::size_t block) {
   return static_cast<int>((count + block - 1) / block);
 }
 
-[[noreturn]] void overlap_blowup(double overlap, double limit, std::int32_t a, std::int32_t b) {
+// The guard of WorldParams::max_overlap_ratio fired: say which contact and
+// why (b < 0: element a against a plate).
+[[noreturn]] void invalid_geometry(double overlap, double depth, double ratio, std::int32_t a, std::int32_t b) {
   std::ostringstream msg;
-  msg << "numerical blow-up: overlap " << overlap << " m between elements " << a << " and " << b
-      << " exceeds the limit " << limit << " m (check dt, stiffness and loading rate)";
+  msg.precision(4);
+  const std::string pair = b >= 0 ? "elements " + std::to_string(a) + " and " + std::to_string(b)
+                                  : "element " + std::to_string(a) + " and a plate";
+  if (depth <= 0.0) {
+    msg << "contact geometry not found: the common-normal search between " << pair
+        << " did not converge (overlap " << overlap << " m)";
+  } else {
+    msg << "contact geometry no longer valid: the overlap " << overlap << " m between " << pair << " is "
+        << overlap / depth << " of the depth " << depth << " m at which "
+        << (b >= 0 ? "their common normal degenerates" : "its centre reaches the plate")
+        << " (limit " << ratio << ", guard.max_overlap_ratio)";
+  }
   throw NumericalBlowup(msg.str());
 }
 
@@ -43,8 +55,8 @@ World::World(const WorldParams& params, Particles particles)
   require(std::isfinite(params.thickness) && params.thickness > 0.0, "thickness must be > 0 m");
   require(std::isfinite(params.density) && params.density > 0.0, "density must be > 0 kg/m^3");
   require(std::isfinite(params.dt) && params.dt > 0.0, "time step dt must be > 0 s");
-  require(params.max_overlap_fraction > 0.0 && params.max_overlap_fraction <= 1.0,
-          "max_overlap_fraction must lie in (0, 1]");
+  require(params.max_overlap_ratio > 0.0 && params.max_overlap_ratio <= 1.0,
+          "max_overlap_ratio must lie in (0, 1]");
   require(p_.size() > 0, "the world has no particles");
 
   critical_dt_ = critical_time_step(p_, params.contact, params.wall);
@@ -56,9 +68,6 @@ World::World(const WorldParams& params, Particles particles)
     throw std::invalid_argument(msg.str());
   }
   disks_only_ = p_.all_disks();
-  double b_min = p_.semi_minor[0];
-  for (double b : p_.semi_minor) b_min = std::min(b_min, b);
-  overlap_limit_ = params.max_overlap_fraction * b_min;
   for (Plate* plate : {&bottom_, &top_}) {
     plate->spring.assign(p_.size(), 0.0);
     plate->touching.assign(p_.size(), 0);
@@ -120,6 +129,7 @@ void World::step() {
     stress_requested_ = false;
   }
   contacts_requested_ = false;
+  energy_requested_ = false;
   if (bottom_.active) drive_plate(bottom_, -1);
   if (top_.active) drive_plate(top_, +1);
   time_ += params_.dt;
@@ -146,8 +156,8 @@ void World::pair_phase() {
   pair_forces_.resize(m);
   pair_blocks_.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
   if (contacts_requested_) pair_geometry_.resize(m);
-  const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, overlap_limit_, disks_only_,
-                         stress_requested_, contacts_requested_ ? &pair_geometry_ : nullptr};
+  const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, params_.max_overlap_ratio, disks_only_,
+                         stress_requested_, energy_requested_, contacts_requested_ ? &pair_geometry_ : nullptr};
   pool_->for_blocks(static_cast<int>(pair_blocks_.size()), [&](int b, int thread) {
     const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
     pair_forces_block(job, begin, std::min(m, begin + kPairBlock),
@@ -155,15 +165,28 @@ void World::pair_phase() {
                       pair_blocks_[static_cast<std::size_t>(b)]);
   });
   std::array<double, 4> sum{};
+  double elastic = 0.0, overlaps = 0.0;
+  int contacts = 0;
   for (const PairBlockResult& r : pair_blocks_) {  // in block order
     if (r.runaway >= 0) {
       const auto k = static_cast<std::size_t>(r.runaway);
-      overlap_blowup(r.runaway_overlap, overlap_limit_, p_.id[static_cast<std::size_t>(pairs.i[k])],
-                     p_.id[static_cast<std::size_t>(pairs.j[k])]);
+      invalid_geometry(r.runaway_overlap, r.runaway_depth, params_.max_overlap_ratio,
+                       p_.id[static_cast<std::size_t>(pairs.i[k])], p_.id[static_cast<std::size_t>(pairs.j[k])]);
     }
     for (std::size_t c = 0; c < 4; ++c) sum[c] += r.stress[c];
+    ledger_.normal_damping += r.normal_damping;
+    ledger_.tangential_damping += r.tangential_damping;
+    ledger_.sliding += r.sliding;
+    elastic += r.elastic;
+    overlaps += r.overlap_sum;
+    contacts += r.contacts;
   }
   stress_sum_ = sum;
+  if (energy_requested_) {
+    energy_ = EnergyState{0.0, elastic, 0.0};
+    energy_contacts_ = contacts;
+    overlap_sum_ = overlaps;
+  }
 }
 
 void World::element_phase() {
@@ -173,7 +196,7 @@ void World::element_phase() {
   pool_->for_blocks(static_cast<int>(element_blocks_.size()), [&](int b, int thread) {
     const std::size_t begin = static_cast<std::size_t>(b) * kElementBlock;
     element_block(begin, std::min(n, begin + kElementBlock), element_blocks_[static_cast<std::size_t>(b)],
-                  scratch_[static_cast<std::size_t>(thread)].elements);
+                  scratch_[static_cast<std::size_t>(thread)]);
   });
   // Sums over the blocks, in block order.
   ElementBlockResult total{};
@@ -181,6 +204,7 @@ void World::element_phase() {
     if (r.runaway >= 0 && total.runaway < 0) {
       total.runaway = r.runaway;
       total.runaway_overlap = r.runaway_overlap;
+      total.runaway_depth = r.runaway_depth;
     }
     for (int s = 0; s < 2; ++s) {
       total.plate_fx[s] += r.plate_fx[s];
@@ -192,9 +216,24 @@ void World::element_phase() {
     for (std::size_t c = 0; c < 4; ++c) total.stress[c] += r.stress[c];
     total.checksum += r.checksum;
     total.moved = total.moved || r.moved;
+    total.normal_damping += r.normal_damping;
+    total.tangential_damping += r.tangential_damping;
+    total.sliding += r.sliding;
+    total.energy.kinetic += r.energy.kinetic;
+    total.energy.elastic += r.energy.elastic;
+    total.energy.potential += r.energy.potential;
   }
   if (total.runaway >= 0)
-    overlap_blowup(total.runaway_overlap, overlap_limit_, p_.id[static_cast<std::size_t>(total.runaway)], -1);
+    invalid_geometry(total.runaway_overlap, total.runaway_depth, params_.max_overlap_ratio,
+                     p_.id[static_cast<std::size_t>(total.runaway)], -1);
+  ledger_.normal_damping += total.normal_damping;
+  ledger_.tangential_damping += total.tangential_damping;
+  ledger_.sliding += total.sliding;
+  if (energy_requested_) {
+    energy_.kinetic = total.energy.kinetic;
+    energy_.elastic += total.energy.elastic;
+    energy_.potential = total.energy.potential;
+  }
   Plate* plates[2] = {&bottom_, &top_};
   for (int s = 0; s < 2; ++s) {
     Plate& plate = *plates[s];
@@ -205,6 +244,12 @@ void World::element_phase() {
     }
     plate.layer_fx = total.layer_fx[s];
     plate.layer_fy = total.layer_fy[s];
+    // The drive moves the plate and its layer at (vx, vy) this step against
+    // the contact forces on them (energy.hpp): on the plate line, the
+    // reactions of its contacts; on the layer, its elements' pair and plate
+    // forces (the layer's own plate contacts cancel between the two).
+    ledger_.plate_work -= ((total.plate_fx[s] + plate.layer_fx) * plate.vx +
+                           (total.plate_fy[s] + plate.layer_fy) * plate.vy) * params_.dt;
   }
   for (std::size_t c = 0; c < 4; ++c) stress_sum_[c] += total.stress[c];
   if (!std::isfinite(total.checksum)) {
@@ -216,7 +261,8 @@ void World::element_phase() {
 }
 
 void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult& r,
-                          LeapfrogScratch& scratch) {
+                          ThreadScratch& thread) {
+  LeapfrogScratch& scratch = thread.elements;
   r = ElementBlockResult{};
   const std::int32_t* start = neighbors_.element_start().data();
   const std::int32_t* entries = neighbors_.element_pairs().data();
@@ -259,12 +305,35 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     scratch.plate_vx[m] = plates[layer[i]]->vx;
     scratch.plate_vy[m] = plates[layer[i]]->vy;
   }
+  if (energy_requested_) {  // before the leapfrog: positions and velocities of step n - 1/2
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::size_t m = i - begin;
+      thread.vx[m] = p_.vx[i];
+      thread.vy[m] = p_.vy[i];
+      thread.omega[m] = p_.omega[i];
+      if (layer[i] != kFree) continue;
+      const double x = p_.x[i] + p_.image[i] * params_.width;
+      r.energy.potential -= p_.mass[i] * (params_.gravity_x * x + params_.gravity_y * p_.y[i]);
+    }
+  }
   const LeapfrogJob job{p_, neighbors_.built_x(), neighbors_.built_y(), neighbors_.built_theta(),
                         0.25 * neighbors_.skin() * neighbors_.skin(), neighbors_.turn_limit(), params_.dt,
                         params_.gravity_x, params_.gravity_y, damping_, !disks_only_};
   const LeapfrogResult moved = leapfrog_block(job, begin, end, scratch);
   r.checksum = moved.checksum;
   r.moved = moved.moved;
+  if (energy_requested_) r.energy.kinetic = kinetic_at_step(begin, end, thread);
+}
+
+double World::kinetic_at_step(std::size_t begin, std::size_t end, const ThreadScratch& before) const {
+  double kinetic = 0.0;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (p_.layer[i] != kFree) continue;
+    const std::size_t m = i - begin;
+    kinetic += 0.5 * (p_.mass[i] * (before.vx[m] * p_.vx[i] + before.vy[m] * p_.vy[i]) +
+                      p_.inertia[i] * before.omega[m] * p_.omega[i]);
+  }
+  return kinetic;
 }
 
 void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, double& fx,
@@ -279,17 +348,26 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
     }
     return;
   }
-  if (g.overlap > overlap_limit_ && r.runaway < 0) {
+  if (g.overlap > params_.max_overlap_ratio * g.depth_limit && r.runaway < 0) {
     r.runaway = static_cast<std::int64_t>(i);
     r.runaway_overlap = g.overlap;
+    r.runaway_depth = g.depth_limit;
   }
   if (!plate.touching[i]) plate.spring[i] = 0.0;  // a new contact starts unloaded
   plate.touching[i] = 1;
+  const double spring_before = plate.spring[i];
   ++r.plate_contacts[s];
   const ContactKinematics k =
       kinematics(g, p_.vx[i], p_.vy[i], p_.omega[i], plate.vx, plate.vy, 0.0);
   const ContactForce f =
       contact_force(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, plate.spring[i]);
+  const ContactLosses lost =
+      contact_losses(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, f, spring_before, plate.spring[i]);
+  r.normal_damping += lost.normal;
+  r.tangential_damping += lost.tangential;
+  r.sliding += lost.sliding;
+  if (energy_requested_)
+    r.energy.elastic += 0.5 * (wall_law_.kn * g.overlap * g.overlap + wall_law_.kt * plate.spring[i] * plate.spring[i]);
   const Force2 F = force_on_first(g, f);
   fx += F.x;
   fy += F.y;

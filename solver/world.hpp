@@ -2,7 +2,7 @@
 // The DEM world: particles in a cell periodic in x between a bottom and a top
 // plate, stepped by explicit central differences (leapfrog) with a fixed dt.
 //
-// A step reads as named phases (STYLE.md habit 5):
+// A step reads as named phases:
 //   broad phase (Verlet list, rebuilt when stale; the elements re-sorted in
 //   space every few rebuilds) -> narrow phase + contact forces, per pair ->
 //   per element: the sum of its pairs' forces, plate contacts, integrate ->
@@ -24,6 +24,7 @@
 #include <string>
 
 #include "solver/contact_law.hpp"
+#include "solver/energy.hpp"
 #include "solver/leapfrog.hpp"
 #include "solver/neighbor_list.hpp"
 #include "solver/pair_forces.hpp"
@@ -35,7 +36,7 @@ namespace ovaldem {
 
 struct WorldParams {
   double width = 0.08;        // periodic cell width [m] (paper: 8 cm)
-  double thickness = 1.0;     // out-of-plane thickness t [m] (DESIGN.md)
+  double thickness = 1.0;     // out-of-plane thickness t [m] (particles.hpp)
   double density = 2650.0;    // rho [kg/m^3] (Toyoura sand)
   double dt = 2.0e-6;         // time step [s] (Table 1)
   double gravity_x = 0.0;     // [m/s^2]
@@ -43,12 +44,17 @@ struct WorldParams {
   double skin = 0.3e-3;       // Verlet skin [m] (0.1 mean diameter)
   ContactParams contact;      // particle-particle (Table 1)
   ContactParams wall;         // particle-plate (Table 1)
-  // Blow-up guard: a contact overlap beyond this fraction of the smallest
-  // semi-minor axis stops the run.
-  double max_overlap_fraction = 0.25;
+  // Geometry guard: a contact whose overlap passes this fraction of the
+  // depth at which its geometry stops being valid (ContactGeometry::
+  // depth_limit) stops the run, and so does a common-normal solve that did
+  // not converge. At half that depth the normal is twice as sensitive to
+  // the pose as at a grazing contact (g'' = overlap - (rho_a + rho_b)), and
+  // the centres still lie apart along it by half their grazing distance.
+  double max_overlap_ratio = 0.5;
 };
 
-// Thrown when the state stops making physical sense (NaN, runaway overlap).
+// Thrown when the state stops making physical sense: a value not finite, a
+// contact geometry no longer valid, energy from nowhere (shear_test.hpp).
 struct NumericalBlowup : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -121,6 +127,18 @@ class World {
   const Stress& stress() const { return stress_; }
   double stress_height() const;
 
+  // The energy (energy.hpp). The ledger adds up the plates' work and what
+  // the contacts dissipate at every step, from the last reset on; the state
+  // (kinetic, elastic, potential) is taken at the next step when requested.
+  const EnergyLedger& ledger() const { return ledger_; }
+  void reset_ledger() { ledger_ = {}; }
+  void request_energy() { energy_requested_ = true; }
+  const EnergyState& energy() const { return energy_; }
+  // Over the pairs in contact at the last step that asked for the energy:
+  // their number and mean overlap [m].
+  int energy_contacts() const { return energy_contacts_; }
+  double mean_overlap() const { return energy_contacts_ > 0 ? overlap_sum_ / energy_contacts_ : 0.0; }
+
   // Keep the geometry of every contact of the next step, pairs and plates
   // (what contact_network.hpp reads); off, the step keeps none.
   struct PlateContact {
@@ -147,14 +165,26 @@ class World {
     std::array<double, 4> stress{};   // F (x) l of plate contacts with free elements
     double checksum = 0.0;            // finite while the state is
     bool moved = false;               // an element went beyond half the skin
-    std::int64_t runaway = -1;        // first element whose plate overlap passed the limit
-    double runaway_overlap = 0.0;
+    std::int64_t runaway = -1;        // first element whose plate contact's geometry no longer holds
+    double runaway_overlap = 0.0, runaway_depth = 0.0;
+    double normal_damping = 0.0, tangential_damping = 0.0, sliding = 0.0;  // of plate contacts [J]
+    EnergyState energy;               // on request
+  };
+  struct ThreadScratch {
+    PairScratch pairs;
+    LeapfrogScratch elements;
+    // A block's velocities before the leapfrog, for the kinetic energy at
+    // the step (energy.hpp), when asked.
+    double vx[kElementBlock], vy[kElementBlock], omega[kElementBlock];
   };
   void rebuild_neighbors();
   void pair_phase();
   void element_phase();
   void element_block(std::size_t begin, std::size_t end, ElementBlockResult& r,
-                     LeapfrogScratch& scratch);
+                     ThreadScratch& scratch);
+  // The kinetic energy of the free elements of [begin, end) at this step,
+  // from their velocities before (scratch) and after the leapfrog.
+  double kinetic_at_step(std::size_t begin, std::size_t end, const ThreadScratch& scratch) const;
   // `near`: within reach of the plate (else no contact, without a root).
   void plate_contact(Plate& plate, int side, std::size_t i, bool near,
                      double& fx, double& fy, double& torque, ElementBlockResult& r);
@@ -168,11 +198,15 @@ class World {
   Plate bottom_, top_;
   bool disks_only_;
   double critical_dt_;
-  double overlap_limit_;
   double time_ = 0.0;
   long steps_ = 0;
   bool stress_requested_ = false;
   bool contacts_requested_ = false;
+  bool energy_requested_ = false;
+  EnergyLedger ledger_;
+  EnergyState energy_;
+  int energy_contacts_ = 0;
+  double overlap_sum_ = 0.0;
   PairGeometry pair_geometry_;
   std::vector<PlateContact> plate_contacts_;
   double damping_ = 0.0;
@@ -184,10 +218,6 @@ class World {
   bool rebuild_due_ = false;  // an element moved beyond half the skin
   ThreadPoolHandle pool_;
   PairForces pair_forces_;
-  struct ThreadScratch {
-    PairScratch pairs;
-    LeapfrogScratch elements;
-  };
   std::vector<ThreadScratch> scratch_;  // one per thread
   std::vector<PairBlockResult> pair_blocks_;
   std::vector<ElementBlockResult> element_blocks_;
