@@ -114,12 +114,13 @@ FinalBand final_band(const World& world, const ShearTest& test) {
   }
 }
 
-// A count of cycles, or null when the criterion was not reached (< 0).
-std::string json_number(double cycles) {
-  if (cycles < 0.0) return "null";
+// A number, or null where it is none (not finite, or < 0 for a count or a
+// strain that was never reached).
+std::string json_number(double v) {
+  if (!std::isfinite(v) || v < 0.0) return "null";
   std::ostringstream text;
   text.precision(8);
-  text << cycles;
+  text << v;
   return text.str();
 }
 
@@ -190,6 +191,24 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
           << s.cycles[k].sigma_v_end << "}" << (k + 1 < s.cycles.size() ? "," : "") << "\n";
     out << "  ],\n";
   }
+  // The regime (Roux and Combe; GDR MiDi) and the energy balance (series.csv).
+  out << "  \"peak_sigma_v_Pa\": " << s.peak_sigma_v << ",\n"
+      << "  \"kappa_min\": " << json_number(s.kappa_min) << ",\n"
+      << "  \"kappa_max\": " << json_number(s.kappa_max) << ",\n"
+      << "  \"gamma_kappa_below_1000\": " << json_number(s.gamma_kappa_below_1000) << ",\n"
+      << "  \"kappa_definition\": \"kn / (t sigma_v_top) over the shear's samples; rigid grains: kappa >= 1e4; "
+         "kappa_max null where sigma_v reached 0\",\n"
+      << "  \"max_mean_overlap_d\": " << s.max_mean_overlap_d << ",\n"
+      << "  \"max_inertial_number_all\": " << json_number([&] {
+           double m = 0.0;
+           for (const ShearSample& x : samples) m = std::max(m, x.inertial_number);
+           return m;
+         }()) << ",\n"
+      << "  \"energy_balance_error\": " << s.energy_balance_error << ",\n"
+      << "  \"max_energy_balance_error\": " << s.max_energy_balance_error << ",\n"
+      << "  \"energy_balance_definition\": \"(work in by plates and gravity - change of elastic and kinetic "
+         "energy - dissipated) / work in, since the first sample; max: largest magnitude after the first tenth of the "
+         "samples\",\n";
   if (band.measured)
     out << "  \"band_fwhm_d\": " << band.fwhm_d << ",\n"
         << "  \"band_10_90_d\": " << band.w10_90_d << ",\n"

@@ -172,10 +172,17 @@ inline double gap(double dx, double dy, const EllipsePose& a, const EllipsePose&
          std::sqrt(b.m11 * xx + b.m12 * xy2 + b.m22 * yy);
 }
 
-// Below this Newton step [rad] the iteration is in its quadratic regime: one
-// step leaves an angle error ~1e-8 rad and the gap is its quadratic model's
-// maximum, exact to ~1e-20 m.
+// Below this Newton step [rad] the iteration is in its quadratic regime: a
+// tracked contact, whose normal has turned by about omega dt since the last
+// step (1e-6 rad and less), finishes with one step; the gap is then its
+// quadratic model's maximum, whose error is of the order g3 step^3 (g3 the
+// gap's third derivative).
 constexpr double kFinalStep = 1e-4;
+// The full search iterates on until its step is below this [rad], so that
+// the finishing step leaves the normal ~1e-14 rad and the overlap ~1e-25 m
+// off (test ContactDepth.*; from a step of 1e-4 they were 1e-8 rad and
+// 3e-16 m, 3e-7 of an overlap of 1e-9 m).
+constexpr double kSearchStep = 1e-7;
 
 // Finish from a point u where the Newton step `step` is small: rotate the
 // normal by it, take the gap as the quadratic model's maximum g + g1 step/2,
@@ -309,7 +316,7 @@ inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a,
   for (int iter = 0; iter < 40; ++iter) {
     double step = here.g2 < 0.0 ? -here.g1 / here.g2 : std::copysign(kMaxStep, here.g1);
     step = std::clamp(step, -kMaxStep, kMaxStep);
-    if (here.g2 < 0.0 && std::abs(step) < kFinalStep) break;
+    if (here.g2 < 0.0 && std::abs(step) < kSearchStep) break;
     // Move along the tangent and renormalise (a rotation by atan(step)).
     double vx, vy;
     GapLocal there;

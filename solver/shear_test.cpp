@@ -256,9 +256,32 @@ void ShearTest::account_energy(ShearSample& s) {
   }
 }
 
+namespace {
+
+// What every loading reports: peak sigma_v, the regime and the energy balance.
+void summarize_regime(const std::vector<ShearSample>& samples, ShearSummary& out) {
+  if (samples.empty()) return;
+  out.kappa_min = out.kappa_max = samples.front().kappa;
+  const std::size_t settled = samples.size() / 10;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const ShearSample& s = samples[k];
+    out.peak_sigma_v = std::max(out.peak_sigma_v, s.sigma_v_top);
+    out.kappa_min = std::min(out.kappa_min, s.kappa);
+    out.kappa_max = std::max(out.kappa_max, s.kappa);
+    if (out.gamma_kappa_below_1000 < 0.0 && s.kappa < 1000.0) out.gamma_kappa_below_1000 = s.gamma;
+    out.max_mean_overlap_d = std::max(out.max_mean_overlap_d, s.mean_overlap_d);
+    if (k >= settled)
+      out.max_energy_balance_error = std::max(out.max_energy_balance_error, std::abs(s.energy_balance_error));
+  }
+  out.energy_balance_error = samples.back().energy_balance_error;
+}
+
+}  // namespace
+
 ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params,
                        double sigma_floor) {
   ShearSummary out;
+  summarize_regime(samples, out);
   if (params.loading == ShearParams::Loading::Monotonic) {
     double late_sum = 0.0;
     int late_count = 0;

@@ -171,6 +171,17 @@ struct ShearSummary {
   std::vector<Cycle> cycles;
   // Cyclic-stress: the cycles to liquefaction by each criterion (-1: not reached).
   double n_liquefaction_sigma = -1.0, n_liquefaction_strain = -1.0;
+  // Every loading: the largest vertical stress on the top, and the regime
+  // over the shear (ShearSample::kappa): kappa's extremes (kappa_max
+  // infinite where sigma_v reached 0), the gamma at which it first fell
+  // below 1000 (-1: never) and the largest mean overlap over d.
+  double peak_sigma_v = 0.0;
+  double kappa_min = 0.0, kappa_max = 0.0, gamma_kappa_below_1000 = -1.0;
+  double max_mean_overlap_d = 0.0;
+  // The energy balance error at the end and its largest magnitude over the
+  // samples after the first tenth of the shear (earlier the work in is small
+  // and the error a ratio of small numbers).
+  double energy_balance_error = 0.0, max_energy_balance_error = 0.0;
 };
 
 // The monotonic peak counts only samples whose vertical stress is at least

@@ -35,7 +35,7 @@ int blocks_of(std::size_t count, std::size_t block) {
   } else {
     msg << "contact geometry no longer valid: the overlap " << overlap << " m between " << pair << " is "
         << overlap / depth << " of the depth " << depth << " m at which "
-        << (b >= 0 ? "their common normal degenerates" : "its centre reaches the plate")
+        << (b >= 0 ? "their contact geometry fails" : "its centre reaches the plate")
         << " (limit " << ratio << ", guard.max_overlap_ratio)";
   }
   throw NumericalBlowup(msg.str());

@@ -131,6 +131,25 @@ TEST(CaseFile, StressControlAndDensityKeysAreNamedWithTheirLine) {
   EXPECT_EQ(error_for("deposition_friction_deg = 5.0", "target_relative_density = 0.6\nloosest_friction_deg = 40"), "");
 }
 
+// The guards' keys (README "Guards"): read, and refused out of range.
+TEST(CaseFile, GuardKeysAreReadAndChecked) {
+  const std::string sample = "state_every_strain = 0.01   # strain between state snapshots";  // the last line
+  EXPECT_NE(error_for(sample, sample + "\n[guard]\nmax_overlap_ratio = 1.5").find("guard.max_overlap_ratio: = 1.5 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_for(sample, sample + "\n[guard]\nmax_energy_error = 0").find("guard.max_energy_error: = 0 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_for(sample, sample + "\n[guard]\nmax_overlap = 0.5").find("guard.max_overlap: unknown key"),
+            std::string::npos);
+  std::string text = read(kCases / "monotonic-oval.toml");
+  text += "\n[guard]\nmax_overlap_ratio = 0.3\nmax_energy_error = 0.02\n";
+  const Case c = parse_case(text, "guarded.toml");
+  EXPECT_DOUBLE_EQ(c.world.max_overlap_ratio, 0.3);
+  EXPECT_DOUBLE_EQ(c.shear.max_energy_error, 0.02);
+  const Case d = load_case((kCases / "monotonic-oval.toml").string());
+  EXPECT_DOUBLE_EQ(d.world.max_overlap_ratio, 0.5);
+  EXPECT_DOUBLE_EQ(d.shear.max_energy_error, 0.1);
+}
+
 TEST(CaseFile, StressUnits) {
   EXPECT_DOUBLE_EQ(parse_stress("5884 Pa"), 5884.0);
   EXPECT_DOUBLE_EQ(parse_stress("5.9 kPa"), 5900.0);

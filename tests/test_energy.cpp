@@ -1,13 +1,19 @@
-// With dashpots and friction off, a pair of disks bouncing back and forth
-// through the periodic cell keeps its kinetic energy over 100 impacts.
+// Energy: with dashpots and friction off, a pair of disks bouncing back and
+// forth through the periodic cell keeps its kinetic energy over 100 impacts;
+// with them on, the world's ledger (energy.hpp) accounts for what an impact
+// and a sliding block lose, each against a measure it does not share; and
+// the balance of a constant-volume shear closes.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "helpers.hpp"
 #include "solver/measures.hpp"
+#include "solver/shear_test.hpp"
+#include "solver/specimen.hpp"
 
 namespace ovaldem {
 namespace {
@@ -58,6 +64,120 @@ TEST(Energy, ElasticPairConservesEnergyOver100Impacts) {
   EXPECT_LT(paper_dt, 0.06);
   EXPECT_GT(paper_dt, 4.0 * fine_dt);  // and shrink with the step: a discretisation error, not a leak
 }
+
+// A head-on impact of two disks without friction: what the pair's kinetic
+// energy loses (velocities taken when they are apart, so exact) is what the
+// ledger says the normal dashpot dissipated, and nothing else dissipates.
+// The dashpot's force acts with the approach rate of the half step before
+// (leapfrog), so the ledger counts its work with that rate instead of the
+// step's mean one: an error of about eta_n dt (v_in^2 - v_out^2) / 4 per
+// impact, 2.4% of this impact's loss at the paper's dt and first order in
+// dt. In a quasi-static shear the normal dashpots dissipate under 1% of
+// the work (ShearOf*), which bounds what this leaves in the balance.
+double impact_ledger_error(double dt) {
+  WorldParams w = test::no_gravity(dt);
+  w.contact.friction_deg = 0.0;
+  Particles p;
+  p.add(0.020, 0.05, 0.0, 1.5e-3, 1.5e-3, w.density, w.thickness);
+  p.add(0.025, 0.05, 0.0, 1.2e-3, 1.2e-3, w.density, w.thickness);
+  p.vx[0] = 0.5;
+  p.vx[1] = -0.5;
+  World world(w, std::move(p));
+  const double k0 = kinetic_energy(world.particles());
+  bool touched = false;
+  for (long s = 0; s < 200000; ++s) {
+    world.step();
+    touched = touched || world.contact_count() > 0;
+    if (touched && world.contact_count() == 0) break;
+  }
+  EXPECT_TRUE(touched);
+  const double lost = k0 - kinetic_energy(world.particles());
+  const EnergyLedger& l = world.ledger();
+  std::printf("impact at dt %.0e s: kinetic energy lost %.6e J (%.1f%%), normal dashpot %.6e J, tangential %.1e, "
+              "sliding %.1e; difference %.2e of the loss\n",
+              dt, lost, 100.0 * lost / k0, l.normal_damping, l.tangential_damping, l.sliding,
+              (l.normal_damping - lost) / lost);
+  EXPECT_GT(lost, 0.3 * k0);  // e ~ 0.69: half the energy goes
+  EXPECT_EQ(l.tangential_damping, 0.0);
+  EXPECT_EQ(l.sliding, 0.0);
+  return (l.normal_damping - lost) / lost;
+}
+
+TEST(Energy, ImpactLossIsTheNormalDashpotsDissipation) {
+  const double paper_dt = impact_ledger_error(2e-6);
+  const double fine_dt = impact_ledger_error(5e-7);
+  EXPECT_LT(std::abs(paper_dt), 0.06);   // measured: 4.3%
+  EXPECT_LT(std::abs(fine_dt), 0.015);   // 0.8%
+  EXPECT_GT(std::abs(paper_dt), 3.0 * std::abs(fine_dt));  // shrinks with dt: discretisation, not a leak
+}
+
+// A block (a disk whose rotation is locked) launched along the bottom
+// plate slides to rest: its kinetic energy goes to the slider, and the
+// slider's share is the Coulomb work mu m g times the distance slid.
+TEST(Energy, SlidingBlockLosesItsKineticEnergyToTheSlider) {
+  WorldParams w;
+  Particles p;
+  const double r = 1.5e-3;
+  p.add(0.04, r, 0.0, r, r, w.density, w.thickness);
+  p.inv_inertia[0] = 0.0;
+  World world(w, std::move(p));
+  world.bottom().active = true;
+  world.run(50000);  // settled on the plate
+  world.particles().vx[0] = 0.05;
+  world.reset_ledger();
+  const double k0 = kinetic_energy(world.particles()), x0 = world.particles().x[0];
+  world.run(20000);  // 40 ms: it stops after ~10 ms
+  const Particles& q = world.particles();
+  const double slid = q.x[0] + q.image[0] * w.width - x0;
+  const double mu = std::tan(w.wall.friction_deg * std::numbers::pi / 180.0);
+  const double coulomb = mu * q.mass[0] * std::abs(w.gravity_y) * slid;
+  const EnergyLedger& l = world.ledger();
+  std::printf("sliding block: kinetic energy %.6e J, slider %.6e J, tangential dashpot %.2e J, normal %.2e J; "
+              "mu m g x %.6e J (slid %.4f mm)\n",
+              k0, l.sliding, l.tangential_damping, l.normal_damping, coulomb, slid * 1e3);
+  EXPECT_LT(kinetic_energy(q), 1e-5 * k0);  // at rest but for the ringing of its tangential spring
+  EXPECT_NEAR(l.dissipated(), k0 - kinetic_energy(q), 1e-3 * k0);
+  EXPECT_NEAR(l.sliding, coulomb, 5e-3 * coulomb);
+}
+
+// Constant-volume shear of a small specimen to 2%, gravity on: the balance
+// closes within 1% at every sample after the first tenth. Each large term
+// is more than 1% of the work in, so that leaving any out, or getting its
+// sign wrong, would break the closure.
+void expect_shear_balances(double flatness) {
+  PreparationParams prep;
+  prep.assembly.count = 150;
+  prep.assembly.flatness = flatness;
+  prep.deposition_friction_deg = 5.0;
+  const Specimen specimen = prepare_specimen(test::small_cell(), prep);
+  World world = specimen.world;
+  ShearParams sp;
+  sp.final_strain = 0.02;
+  ShearTest test(world, sp);
+  std::vector<ShearSample> samples;
+  for (long k = 0; !test.done(); ++k) {
+    test.step(k % 500 == 0);
+    if (k % 500 == 0) samples.push_back(test.sample());
+  }
+  ASSERT_GT(samples.size(), 20u);
+  double worst = 0.0;
+  for (std::size_t k = samples.size() / 10; k < samples.size(); ++k)
+    worst = std::max(worst, std::abs(samples[k].energy_balance_error));
+  const ShearSample& e = samples.back();
+  const ShearSample& e0 = samples.front();
+  const double work = e.plate_work + e.gravity_work;
+  std::printf("flatness %.1f, gamma %.3f: plate work %.4e J, gravity %.3e J; elastic %.4e -> %.4e J, kinetic %.2e J; "
+              "dissipated: normal %.3e, tangential %.3e, sliding %.4e J; balance error %.2e at the end, worst %.2e\n",
+              flatness, e.gamma, e.plate_work, e.gravity_work, e0.elastic_energy, e.elastic_energy, e.kinetic_energy,
+              e.dissipated_normal, e.dissipated_tangential, e.dissipated_sliding, e.energy_balance_error, worst);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_GT(e.dissipated_sliding, 0.01 * work);
+  EXPECT_GT(std::abs(e.elastic_energy - e0.elastic_energy), 0.01 * work);
+  EXPECT_GT(e.plate_work, 0.0);
+}
+
+TEST(Energy, ShearOfDisksBalancesWithinOnePercent) { expect_shear_balances(1.0); }
+TEST(Energy, ShearOfOvalsBalancesWithinOnePercent) { expect_shear_balances(0.5); }
 
 }  // namespace
 }  // namespace ovaldem
