@@ -1,9 +1,10 @@
-// State files (solver/state_io): the version 4 layout is deterministic and
+// State files (solver/state_io): the version 5 layout is deterministic and
 // checked, so that a damaged or cut file is refused naming it, and files of
-// version 3 (kept in tests/data) still load.
+// versions 3 and 4 (kept in tests/data) still load.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -107,29 +108,39 @@ TEST_F(StateFile, TruncationAtEveryPercentIsRefused) {
   EXPECT_THROW(parse_state(bytes_ + '\0', "long.state"), std::runtime_error);
 }
 
-// tests/data/tiny-shear-v3.state: the tiny CLI case's final state as version
-// 3 wrote it (before checksums). It loads, and continues exactly as the same
-// state saved as version 4 and loaded back.
-TEST(StateFileVersions, VersionThreeStillLoadsAndContinuesAsVersionFour) {
-  const std::string v3 = std::string(OVALDEM_SOURCE_DIR) + "/tests/data/tiny-shear-v3.state";
-  SavedState old = load_state(v3);
+// tests/data/tiny-shear-v3.state and -v4.state: the tiny CLI case's final
+// state as versions 3 (before checksums) and 4 (before the energy balance
+// and the present guard) wrote it. Each loads with the default guard and no
+// energy reference, and continues exactly as the same state saved in the
+// current version and loaded back; its balance counts from its next sample.
+void expect_old_version_continues(const std::string& name, char version) {
+  const std::string old_path = std::string(OVALDEM_SOURCE_DIR) + "/tests/data/" + name;
+  SavedState old = load_state(old_path);
   ASSERT_TRUE(old.shear.has_value());
   EXPECT_EQ(old.world.particles().size(), 150u);
-  EXPECT_EQ(read_bytes(v3).substr(8, 4), std::string("\3\0\0\0", 4));
+  EXPECT_EQ(read_bytes(old_path).substr(8, 4), std::string(1, version) + std::string("\0\0\0", 3));
+  EXPECT_EQ(old.world.params().max_overlap_ratio, WorldParams{}.max_overlap_ratio);
+  EXPECT_FALSE(old.shear->energy_reference);
   ShearTest old_test(old.world, *old.shear);
-  const std::string v4 = temp_path("ovaldem_v4_of_v3.state");
-  save_state(v4, old.world, &old_test);
-  SavedState again = load_state(v4);
-  std::filesystem::remove(v4);
+  const std::string now = temp_path(("ovaldem_now_of_" + name).c_str());
+  save_state(now, old.world, &old_test);
+  SavedState again = load_state(now);
+  std::filesystem::remove(now);
   ShearTest again_test(again.world, *again.shear);
-  for (int k = 0; k < 200; ++k) {
-    old_test.step();
-    again_test.step();
+  for (int k = 0; k < 1001; ++k) {
+    old_test.step(k % 500 == 0);
+    again_test.step(k % 500 == 0);
   }
   EXPECT_EQ(old.world.particles().x, again.world.particles().x);
   EXPECT_EQ(old.world.particles().theta, again.world.particles().theta);
   EXPECT_EQ(old_test.gamma(), again_test.gamma());
+  EXPECT_TRUE(old_test.state().energy_reference);
+  EXPECT_EQ(old_test.sample().energy_balance_error, again_test.sample().energy_balance_error);
+  EXPECT_LT(std::abs(old_test.sample().energy_balance_error), 0.05);
 }
+
+TEST(StateFileVersions, VersionThreeStillLoadsAndContinues) { expect_old_version_continues("tiny-shear-v3.state", 3); }
+TEST(StateFileVersions, VersionFourStillLoadsAndContinues) { expect_old_version_continues("tiny-shear-v4.state", 4); }
 
 TEST(StateFileVersions, BadFilesAreRefusedNamingThePath) {
   const std::string junk = temp_path("ovaldem_junk.state");
