@@ -46,6 +46,7 @@ constexpr Column kColumns[] = {
     {"inertial_number", &ShearSample::inertial_number},
     {"kappa", &ShearSample::kappa},
     {"mean_overlap_d", &ShearSample::mean_overlap_d},
+    {"contact_depth_ratio", &ShearSample::contact_depth_ratio},
     {"plate_work_J", &ShearSample::plate_work},
     {"gravity_work_J", &ShearSample::gravity_work},
     {"elastic_energy_J", &ShearSample::elastic_energy},

@@ -199,6 +199,9 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
       << "  \"kappa_definition\": \"kn / (t sigma_v_top) over the shear's samples; rigid grains: kappa >= 1e4; "
          "kappa_max null where sigma_v reached 0\",\n"
       << "  \"max_mean_overlap_d\": " << s.max_mean_overlap_d << ",\n"
+      << "  \"max_contact_depth_ratio\": " << s.max_contact_depth_ratio << ",\n"
+      << "  \"contact_depth_ratio_definition\": \"the deepest contact's overlap over the depth at which its geometry "
+         "fails; the run stops beyond guard.max_overlap_ratio\",\n"
       << "  \"max_inertial_number_all\": " << json_number([&] {
            double m = 0.0;
            for (const ShearSample& x : samples) m = std::max(m, x.inertial_number);

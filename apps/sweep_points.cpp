@@ -77,6 +77,7 @@ const std::vector<SweepColumn>& sweep_columns() {
       {"kappa_min", "stiffness number kappa = kn / (t sigma_v), least", true},
       {"gamma_kappa_below_1000", "shear strain where kappa first fell below 1000", false},
       {"max_mean_overlap_d", "mean overlap / d, largest", false},
+      {"max_contact_depth_ratio", "deepest contact's overlap / its depth limit, largest", false},
       {"energy_balance_error", "energy balance error at the end", true},
       {"band_fwhm_d", "shear-zone width, FWHM [d]", true},
       {"band_10_90_d", "shear-zone width, 10-90% [d]", true},

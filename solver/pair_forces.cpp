@@ -310,6 +310,7 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
       result.elastic += 0.5 * (kn * s.overlap[m] * s.overlap[m] + kt * xi * xi);
       result.overlap_sum += s.overlap[m];
       ++result.contacts;
+      result.depth_ratio = std::max(result.depth_ratio, s.overlap[m] / s.depth[m]);
     }
   }
   if (!job.stress) return;

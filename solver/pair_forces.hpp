@@ -62,6 +62,7 @@ struct PairBlockResult {
   double elastic = 0.0;             // [J]
   double overlap_sum = 0.0;         // [m], over the pairs in contact
   int contacts = 0;
+  double depth_ratio = 0.0;         // the largest overlap / depth limit (the guard's measure)
 };
 
 // Structure-of-arrays scratch of one block, per thread, reused from block
@@ -87,7 +88,7 @@ struct PairForceJob {
   double max_overlap_ratio;  // a contact's overlap over its depth limit that stops the run
   bool disks_only;       // every element a disk: the closed form only
   bool stress;           // accumulate F (x) branch over pairs with a free element
-  bool energy;           // sum the elastic energy and the overlaps
+  bool energy;           // sum the elastic energy and the overlaps, and the largest depth ratio
   PairGeometry* geometry = nullptr;  // where to keep each pair's geometry, if anywhere
 };
 

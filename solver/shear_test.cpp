@@ -219,6 +219,7 @@ void ShearTest::step(bool measure) {
                 ? world_.params().contact.kn / (world_.params().thickness * s.sigma_v_top)
                 : inf;
   s.mean_overlap_d = world_.mean_overlap() / s_.d_mean;
+  s.contact_depth_ratio = world_.contact_depth_ratio();
   account_energy(s);
   last_ = s;
 }
@@ -270,6 +271,7 @@ void summarize_regime(const std::vector<ShearSample>& samples, ShearSummary& out
     out.kappa_max = std::max(out.kappa_max, s.kappa);
     if (out.gamma_kappa_below_1000 < 0.0 && s.kappa < 1000.0) out.gamma_kappa_below_1000 = s.gamma;
     out.max_mean_overlap_d = std::max(out.max_mean_overlap_d, s.mean_overlap_d);
+    out.max_contact_depth_ratio = std::max(out.max_contact_depth_ratio, s.contact_depth_ratio);
     if (k >= settled)
       out.max_energy_balance_error = std::max(out.max_energy_balance_error, std::abs(s.energy_balance_error));
   }

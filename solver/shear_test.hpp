@@ -89,6 +89,10 @@ struct ShearSample {
   // mean diameter. Rigid grains: kappa >= 1e4.
   double kappa;
   double mean_overlap_d;
+  // How near the geometry guard the deepest contact is: its overlap over
+  // its depth limit (World::contact_depth_ratio; the run stops beyond
+  // WorldParams::max_overlap_ratio).
+  double contact_depth_ratio;
 };
 
 // Where a shear test stands: enough to resume it from a state file.
@@ -174,10 +178,11 @@ struct ShearSummary {
   // Every loading: the largest vertical stress on the top, and the regime
   // over the shear (ShearSample::kappa): kappa's extremes (kappa_max
   // infinite where sigma_v reached 0), the gamma at which it first fell
-  // below 1000 (-1: never) and the largest mean overlap over d.
+  // below 1000 (-1: never), the largest mean overlap over d and the
+  // largest contact depth ratio.
   double peak_sigma_v = 0.0;
   double kappa_min = 0.0, kappa_max = 0.0, gamma_kappa_below_1000 = -1.0;
-  double max_mean_overlap_d = 0.0;
+  double max_mean_overlap_d = 0.0, max_contact_depth_ratio = 0.0;
   // The energy balance error at the end and its largest magnitude over the
   // samples after the first tenth of the shear (earlier the work in is small
   // and the error a ratio of small numbers).

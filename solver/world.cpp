@@ -165,7 +165,7 @@ void World::pair_phase() {
                       pair_blocks_[static_cast<std::size_t>(b)]);
   });
   std::array<double, 4> sum{};
-  double elastic = 0.0, overlaps = 0.0;
+  double elastic = 0.0, overlaps = 0.0, depth_ratio = 0.0;
   int contacts = 0;
   for (const PairBlockResult& r : pair_blocks_) {  // in block order
     if (r.runaway >= 0) {
@@ -180,12 +180,14 @@ void World::pair_phase() {
     elastic += r.elastic;
     overlaps += r.overlap_sum;
     contacts += r.contacts;
+    depth_ratio = std::max(depth_ratio, r.depth_ratio);
   }
   stress_sum_ = sum;
   if (energy_requested_) {
     energy_ = EnergyState{0.0, elastic, 0.0};
     energy_contacts_ = contacts;
     overlap_sum_ = overlaps;
+    depth_ratio_ = depth_ratio;
   }
 }
 
@@ -222,6 +224,7 @@ void World::element_phase() {
     total.energy.kinetic += r.energy.kinetic;
     total.energy.elastic += r.energy.elastic;
     total.energy.potential += r.energy.potential;
+    total.depth_ratio = std::max(total.depth_ratio, r.depth_ratio);
   }
   if (total.runaway >= 0)
     invalid_geometry(total.runaway_overlap, total.runaway_depth, params_.max_overlap_ratio,
@@ -233,6 +236,7 @@ void World::element_phase() {
     energy_.kinetic = total.energy.kinetic;
     energy_.elastic += total.energy.elastic;
     energy_.potential = total.energy.potential;
+    depth_ratio_ = std::max(depth_ratio_, total.depth_ratio);
   }
   Plate* plates[2] = {&bottom_, &top_};
   for (int s = 0; s < 2; ++s) {
@@ -366,8 +370,10 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
   r.normal_damping += lost.normal;
   r.tangential_damping += lost.tangential;
   r.sliding += lost.sliding;
-  if (energy_requested_)
+  if (energy_requested_) {
     r.energy.elastic += 0.5 * (wall_law_.kn * g.overlap * g.overlap + wall_law_.kt * plate.spring[i] * plate.spring[i]);
+    r.depth_ratio = std::max(r.depth_ratio, g.overlap / g.depth_limit);
+  }
   const Force2 F = force_on_first(g, f);
   fx += F.x;
   fy += F.y;

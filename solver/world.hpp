@@ -138,6 +138,9 @@ class World {
   // their number and mean overlap [m].
   int energy_contacts() const { return energy_contacts_; }
   double mean_overlap() const { return energy_contacts_ > 0 ? overlap_sum_ / energy_contacts_ : 0.0; }
+  // The largest overlap over its contact's depth limit, pairs and plates:
+  // how near the geometry guard (WorldParams::max_overlap_ratio) came.
+  double contact_depth_ratio() const { return depth_ratio_; }
 
   // Keep the geometry of every contact of the next step, pairs and plates
   // (what contact_network.hpp reads); off, the step keeps none.
@@ -169,6 +172,7 @@ class World {
     double runaway_overlap = 0.0, runaway_depth = 0.0;
     double normal_damping = 0.0, tangential_damping = 0.0, sliding = 0.0;  // of plate contacts [J]
     EnergyState energy;               // on request
+    double depth_ratio = 0.0;         // of plate contacts, on request
   };
   struct ThreadScratch {
     PairScratch pairs;
@@ -207,6 +211,7 @@ class World {
   EnergyState energy_;
   int energy_contacts_ = 0;
   double overlap_sum_ = 0.0;
+  double depth_ratio_ = 0.0;
   PairGeometry pair_geometry_;
   std::vector<PlateContact> plate_contacts_;
   double damping_ = 0.0;
