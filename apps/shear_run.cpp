@@ -202,11 +202,6 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
       << "  \"max_contact_depth_ratio\": " << s.max_contact_depth_ratio << ",\n"
       << "  \"contact_depth_ratio_definition\": \"the deepest contact's overlap over the depth at which its geometry "
          "fails; the run stops beyond guard.max_overlap_ratio\",\n"
-      << "  \"max_inertial_number_all\": " << json_number([&] {
-           double m = 0.0;
-           for (const ShearSample& x : samples) m = std::max(m, x.inertial_number);
-           return m;
-         }()) << ",\n"
       << "  \"energy_balance_error\": " << s.energy_balance_error << ",\n"
       << "  \"max_energy_balance_error\": " << s.max_energy_balance_error << ",\n"
       << "  \"energy_balance_definition\": \"(work in by plates and gravity - change of elastic and kinetic "
