@@ -76,7 +76,14 @@ inline ContactForce contact_force(const ContactLaw& law, double overlap,
 // A contact given no force and no spring (one that is not touching)
 // dissipates nothing, so that a loop can mask the force alone.
 struct ContactLosses {
-  double normal, tangential, sliding;
+  double normal = 0.0, tangential = 0.0, sliding = 0.0;
+  double total() const { return normal + tangential + sliding; }
+  ContactLosses& operator+=(const ContactLosses& o) {
+    normal += o.normal;
+    tangential += o.tangential;
+    sliding += o.sliding;
+    return *this;
+  }
 };
 inline ContactLosses contact_losses(const ContactLaw& law, double overlap, double approach_rate,
                                     double slip_rate, double dt, const ContactForce& f, double spring_before,

@@ -18,6 +18,8 @@
 // and of a contact's turning normal, a fraction of a percent at the paper's
 // dt (test Energy.*), or a bug, or a blow-up (ShearParams::max_energy_error).
 
+#include "solver/contact_law.hpp"
+
 namespace ovaldem {
 
 // Accumulated every step since World::reset_ledger() [J].
@@ -25,10 +27,9 @@ struct EnergyLedger {
   // Work of the plates' drives on the specimen: minus the contact forces on
   // each plate and its glued layer, dotted with its velocity, times dt.
   double plate_work = 0.0;
-  double normal_damping = 0.0;      // ContactForce::normal_damping, summed
-  double tangential_damping = 0.0;  // ContactForce::tangential_damping, summed
-  double sliding = 0.0;             // ContactForce::sliding, summed
-  double dissipated() const { return normal_damping + tangential_damping + sliding; }
+  // What the contacts dissipated (contact_losses of every contact, summed):
+  // normal and tangential dashpots, sliders.
+  ContactLosses dissipated;
 };
 
 // What the specimen holds at a step that asked (World::request_energy) [J].

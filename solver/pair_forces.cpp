@@ -235,10 +235,7 @@ _Pragma("omp simd reduction(max : worst)")
 // end: independent chains of additions that vectorise at any width, and
 // the same bits at every SIMD level (no lane's order of additions depends
 // on it). One running sum would cost an addition's latency per pair.
-struct Dissipated {
-  double normal, tangential, sliding;
-};
-OVALDEM_SIMD_KERNEL(Dissipated, dissipated, (std::size_t n, const PairScratch& s), (n, s), {
+OVALDEM_SIMD_KERNEL(ContactLosses, dissipated, (std::size_t n, const PairScratch& s), (n, s), {
   constexpr std::size_t kLanes = 8;
   double ln[kLanes] = {}, lt[kLanes] = {}, ls[kLanes] = {};
   std::size_t m = 0;
@@ -255,7 +252,7 @@ _Pragma("omp simd")
     lt[l] += s.loss_t[m + l];
     ls[l] += s.loss_s[m + l];
   }
-  Dissipated sum{0.0, 0.0, 0.0};
+  ContactLosses sum;
   for (std::size_t l = 0; l < kLanes; ++l) {
     sum.normal += ln[l];
     sum.tangential += lt[l];
@@ -285,10 +282,7 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
         return;
       }
   }
-  const Dissipated lost = dissipated(n, s);
-  result.normal_damping = lost.normal;
-  result.tangential_damping = lost.tangential;
-  result.sliding = lost.sliding;
+  result.dissipated = dissipated(n, s);
 
   if (PairGeometry* g = job.geometry) {
     for (std::size_t m = 0; m < n; ++m) {

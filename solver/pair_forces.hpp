@@ -57,7 +57,7 @@ struct PairBlockResult {
   std::int64_t runaway = -1;        // pair index, -1: none
   double runaway_overlap = 0.0;     // [m]
   double runaway_depth = 0.0;       // its ContactGeometry::depth_limit [m]
-  double normal_damping = 0.0, tangential_damping = 0.0, sliding = 0.0;  // [J] (energy.hpp)
+  ContactLosses dissipated;         // [J] (energy.hpp)
   std::array<double, 4> stress{};   // xx, yy, xy, yx sums of F (x) branch
   double elastic = 0.0;             // [J]
   double overlap_sum = 0.0;         // [m], over the pairs in contact

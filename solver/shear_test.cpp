@@ -237,11 +237,11 @@ void ShearTest::account_energy(ShearSample& s) {
   s.elastic_energy = now.elastic;
   s.plate_work = ledger.plate_work;
   s.gravity_work = e0.potential - now.potential;
-  s.dissipated_normal = ledger.normal_damping;
-  s.dissipated_tangential = ledger.tangential_damping;
-  s.dissipated_sliding = ledger.sliding;
+  s.dissipated_normal = ledger.dissipated.normal;
+  s.dissipated_tangential = ledger.dissipated.tangential;
+  s.dissipated_sliding = ledger.dissipated.sliding;
   const double work_in = s.plate_work + s.gravity_work;
-  const double taken = (now.elastic - e0.elastic) + (now.kinetic - e0.kinetic) + ledger.dissipated();
+  const double taken = (now.elastic - e0.elastic) + (now.kinetic - e0.kinetic) + ledger.dissipated.total();
   s.energy_balance_error = work_in != 0.0 ? (work_in - taken) / work_in : 0.0;
   // The guard: energy from nowhere beyond a fraction of all that was in play.
   const double created = taken - work_in;

@@ -137,7 +137,7 @@ void visit_params(Visitor& v, Params& w, std::uint32_t version) {
 
 template <class Visitor, class Ledger>
 void visit_ledger(Visitor& v, Ledger& l) {
-  v(l.plate_work); v(l.normal_damping); v(l.tangential_damping); v(l.sliding);
+  v(l.plate_work); v(l.dissipated.normal); v(l.dissipated.tangential); v(l.dissipated.sliding);
 }
 
 template <class Visitor, class PlateT>

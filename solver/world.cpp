@@ -174,9 +174,7 @@ void World::pair_phase() {
                        p_.id[static_cast<std::size_t>(pairs.i[k])], p_.id[static_cast<std::size_t>(pairs.j[k])]);
     }
     for (std::size_t c = 0; c < 4; ++c) sum[c] += r.stress[c];
-    ledger_.normal_damping += r.normal_damping;
-    ledger_.tangential_damping += r.tangential_damping;
-    ledger_.sliding += r.sliding;
+    ledger_.dissipated += r.dissipated;
     elastic += r.elastic;
     overlaps += r.overlap_sum;
     contacts += r.contacts;
@@ -218,9 +216,7 @@ void World::element_phase() {
     for (std::size_t c = 0; c < 4; ++c) total.stress[c] += r.stress[c];
     total.checksum += r.checksum;
     total.moved = total.moved || r.moved;
-    total.normal_damping += r.normal_damping;
-    total.tangential_damping += r.tangential_damping;
-    total.sliding += r.sliding;
+    total.dissipated += r.dissipated;
     total.energy.kinetic += r.energy.kinetic;
     total.energy.elastic += r.energy.elastic;
     total.energy.potential += r.energy.potential;
@@ -229,9 +225,7 @@ void World::element_phase() {
   if (total.runaway >= 0)
     invalid_geometry(total.runaway_overlap, total.runaway_depth, params_.max_overlap_ratio,
                      p_.id[static_cast<std::size_t>(total.runaway)], -1);
-  ledger_.normal_damping += total.normal_damping;
-  ledger_.tangential_damping += total.tangential_damping;
-  ledger_.sliding += total.sliding;
+  ledger_.dissipated += total.dissipated;
   if (energy_requested_) {
     energy_.kinetic = total.energy.kinetic;
     energy_.elastic += total.energy.elastic;
@@ -365,11 +359,8 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
       kinematics(g, p_.vx[i], p_.vy[i], p_.omega[i], plate.vx, plate.vy, 0.0);
   const ContactForce f =
       contact_force(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, plate.spring[i]);
-  const ContactLosses lost =
+  r.dissipated +=
       contact_losses(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, f, spring_before, plate.spring[i]);
-  r.normal_damping += lost.normal;
-  r.tangential_damping += lost.tangential;
-  r.sliding += lost.sliding;
   if (energy_requested_) {
     r.energy.elastic += 0.5 * (wall_law_.kn * g.overlap * g.overlap + wall_law_.kt * plate.spring[i] * plate.spring[i]);
     r.depth_ratio = std::max(r.depth_ratio, g.overlap / g.depth_limit);

@@ -170,7 +170,7 @@ class World {
     bool moved = false;               // an element went beyond half the skin
     std::int64_t runaway = -1;        // first element whose plate contact's geometry no longer holds
     double runaway_overlap = 0.0, runaway_depth = 0.0;
-    double normal_damping = 0.0, tangential_damping = 0.0, sliding = 0.0;  // of plate contacts [J]
+    ContactLosses dissipated;         // by plate contacts [J]
     EnergyState energy;               // on request
     double depth_ratio = 0.0;         // of plate contacts, on request
   };

@@ -95,12 +95,12 @@ double impact_ledger_error(double dt) {
   const EnergyLedger& l = world.ledger();
   std::printf("impact at dt %.0e s: kinetic energy lost %.6e J (%.1f%%), normal dashpot %.6e J, tangential %.1e, "
               "sliding %.1e; difference %.2e of the loss\n",
-              dt, lost, 100.0 * lost / k0, l.normal_damping, l.tangential_damping, l.sliding,
-              (l.normal_damping - lost) / lost);
+              dt, lost, 100.0 * lost / k0, l.dissipated.normal, l.dissipated.tangential, l.dissipated.sliding,
+              (l.dissipated.normal - lost) / lost);
   EXPECT_GT(lost, 0.3 * k0);  // e ~ 0.69: half the energy goes
-  EXPECT_EQ(l.tangential_damping, 0.0);
-  EXPECT_EQ(l.sliding, 0.0);
-  return (l.normal_damping - lost) / lost;
+  EXPECT_EQ(l.dissipated.tangential, 0.0);
+  EXPECT_EQ(l.dissipated.sliding, 0.0);
+  return (l.dissipated.normal - lost) / lost;
 }
 
 TEST(Energy, ImpactLossIsTheNormalDashpotsDissipation) {
@@ -134,10 +134,10 @@ TEST(Energy, SlidingBlockLosesItsKineticEnergyToTheSlider) {
   const EnergyLedger& l = world.ledger();
   std::printf("sliding block: kinetic energy %.6e J, slider %.6e J, tangential dashpot %.2e J, normal %.2e J; "
               "mu m g x %.6e J (slid %.4f mm)\n",
-              k0, l.sliding, l.tangential_damping, l.normal_damping, coulomb, slid * 1e3);
+              k0, l.dissipated.sliding, l.dissipated.tangential, l.dissipated.normal, coulomb, slid * 1e3);
   EXPECT_LT(kinetic_energy(q), 1e-5 * k0);  // at rest but for the ringing of its tangential spring
-  EXPECT_NEAR(l.dissipated(), k0 - kinetic_energy(q), 1e-3 * k0);
-  EXPECT_NEAR(l.sliding, coulomb, 5e-3 * coulomb);
+  EXPECT_NEAR(l.dissipated.total(), k0 - kinetic_energy(q), 1e-3 * k0);
+  EXPECT_NEAR(l.dissipated.sliding, coulomb, 5e-3 * coulomb);
 }
 
 // Constant-volume shear of a small specimen to 2%, gravity on: the balance
