@@ -3,6 +3,7 @@
 // results from its sweep.csv, mean and spread over the seeds.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -162,18 +163,23 @@ int plot_sweep(const PlotCommandOptions& o) {
   }
   if (series.empty()) throw std::runtime_error(path + ": no point that is done has these values");
   // Curves side by side by a hair along the parameter, so that their bars
-  // (and run-outs) at one value stay apart.
+  // (and run-outs) at one value stay apart: on a logarithmic axis by a
+  // factor (a shift in the value could push a point below zero).
   const std::size_t curves = curves_drawn;
   if (curves > 1) {
+    const bool log_axis = o.log_x && !o.swap;
+    auto along = [&](double v) { return log_axis ? std::log10(v) : v; };
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const render::Series& sr : series)
       for (double v : o.swap ? sr.y : sr.x) {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
+        lo = std::min(lo, along(v));
+        hi = std::max(hi, along(v));
       }
     for (render::Series& sr : series)
-      for (double& v : o.swap ? sr.y : sr.x)
-        v += 0.008 * (hi - lo) * (static_cast<double>(sr.colour) - 0.5 * (curves - 1));
+      for (double& v : o.swap ? sr.y : sr.x) {
+        const double shift = 0.008 * (hi - lo) * (static_cast<double>(sr.colour) - 0.5 * (curves - 1));
+        v = log_axis ? v * std::pow(10.0, shift) : v + shift;
+      }
   }
   render::PlotOptions p;
   p.width = o.width;

@@ -86,9 +86,12 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
     const double px = p.pixel(v, 0).first;
     if (o.grid) draw_line(img, px, p.top, px, p.bottom, 1.0, kGrid);
     draw_line(img, px, p.bottom, px, p.bottom + font / 3.0, line_w, kInk);
-    text.draw(img, static_cast<int>(px), static_cast<int>(p.bottom + 1.4 * font),
-              o.log_x ? tick_label(std::pow(10.0, std::round(v)), 1.0) : tick_label(v, p.x.step), kInk,
-              TextRenderer::Align::Centre);
+    // Centred under its tick, but kept inside the image (a long label at
+    // the axis' right end, 1e+10, would be cut).
+    const std::string label = o.log_x ? tick_label(std::pow(10.0, std::round(v)), 1.0) : tick_label(v, p.x.step);
+    const double half = 0.5 * text.measure(label) + 2.0;
+    text.draw(img, static_cast<int>(std::clamp(px, half, o.width - half)), static_cast<int>(p.bottom + 1.4 * font),
+              label, kInk, TextRenderer::Align::Centre);
     for (int m = 2; o.log_x && m <= 9 && v + std::log10(m) < p.x.hi; ++m) {  // minor ticks
       const double mx = p.pixel(v + std::log10(m), 0).first;
       draw_line(img, mx, p.bottom, mx, p.bottom + font / 5.0, line_w, kInk);
