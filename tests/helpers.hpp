@@ -1,6 +1,7 @@
 #pragma once
 // Small worlds shared by the tests.
 
+#include "solver/specimen.hpp"
 #include "solver/world.hpp"
 
 namespace ovaldem::test {
@@ -18,6 +19,27 @@ inline WorldParams small_cell() {
   WorldParams w;
   w.width = 0.03;
   return w;
+}
+
+// Two disks of radii 1.5 and 1.2 mm on the line y = 5 cm, at x_a and x_b,
+// moving along it at v_a and v_b.
+inline World two_disks(const WorldParams& w, double xa, double xb, double va, double vb) {
+  Particles p;
+  p.add(xa, 0.05, 0.0, 1.5e-3, 1.5e-3, w.density, w.thickness);
+  p.add(xb, 0.05, 0.0, 1.2e-3, 1.2e-3, w.density, w.thickness);
+  p.vx[0] = va;
+  p.vx[1] = vb;
+  return World(w, std::move(p));
+}
+
+// A small dense specimen (the paper's 5 deg deposition friction,
+// 0.06 kgf/cm2) of `count` elements in the 3 cm cell.
+inline Specimen small_dense_specimen(int count, double flatness) {
+  PreparationParams prep;
+  prep.assembly.count = count;
+  prep.assembly.flatness = flatness;
+  prep.deposition_friction_deg = 5.0;
+  return prepare_specimen(small_cell(), prep);
 }
 
 // Mass of a disk of diameter d per unit thickness (rho = 2650 kg/m^3).

@@ -13,7 +13,6 @@
 #include "helpers.hpp"
 #include "solver/measures.hpp"
 #include "solver/shear_test.hpp"
-#include "solver/specimen.hpp"
 
 namespace ovaldem {
 namespace {
@@ -28,12 +27,7 @@ double worst_energy_error(double dt, int* impacts_out) {
   w.contact.eta_n = w.contact.eta_t = 0.0;
   w.contact.friction_deg = 0.0;
   w.width = 0.02;  // short flights between impacts
-  Particles p;
-  p.add(0.005, 0.05, 0.0, 1.5e-3, 1.5e-3, w.density, w.thickness);
-  p.add(0.012, 0.05, 0.0, 1.2e-3, 1.2e-3, w.density, w.thickness);
-  p.vx[0] = 1.0;
-  p.vx[1] = -1.5;
-  World world(w, std::move(p));
+  World world = test::two_disks(w, 0.005, 0.012, 1.0, -1.5);
   const double e0 = kinetic_energy(world.particles());
   int impacts = 0;
   bool touching = false;
@@ -77,12 +71,7 @@ TEST(Energy, ElasticPairConservesEnergyOver100Impacts) {
 double impact_ledger_error(double dt) {
   WorldParams w = test::no_gravity(dt);
   w.contact.friction_deg = 0.0;
-  Particles p;
-  p.add(0.020, 0.05, 0.0, 1.5e-3, 1.5e-3, w.density, w.thickness);
-  p.add(0.025, 0.05, 0.0, 1.2e-3, 1.2e-3, w.density, w.thickness);
-  p.vx[0] = 0.5;
-  p.vx[1] = -0.5;
-  World world(w, std::move(p));
+  World world = test::two_disks(w, 0.020, 0.025, 0.5, -0.5);
   const double k0 = kinetic_energy(world.particles());
   bool touched = false;
   for (long s = 0; s < 200000; ++s) {
@@ -145,12 +134,7 @@ TEST(Energy, SlidingBlockLosesItsKineticEnergyToTheSlider) {
 // is more than 1% of the work in, so that leaving any out, or getting its
 // sign wrong, would break the closure.
 void expect_shear_balances(double flatness) {
-  PreparationParams prep;
-  prep.assembly.count = 150;
-  prep.assembly.flatness = flatness;
-  prep.deposition_friction_deg = 5.0;
-  const Specimen specimen = prepare_specimen(test::small_cell(), prep);
-  World world = specimen.world;
+  World world = test::small_dense_specimen(150, flatness).world;
   ShearParams sp;
   sp.final_strain = 0.02;
   ShearTest test(world, sp);

@@ -11,7 +11,6 @@
 
 #include "helpers.hpp"
 #include "solver/shear_test.hpp"
-#include "solver/specimen.hpp"
 
 namespace ovaldem {
 namespace {
@@ -95,11 +94,7 @@ TEST(Guards, ALargerRatioLetsTheSamePairGoDeeper) {
 // Kinetic energy given to a shearing specimen from outside, as a bug in the
 // integrator or a blow-up would: the next sample stops the shear.
 TEST(Guards, EnergyFromNowhereStopsTheShear) {
-  PreparationParams prep;
-  prep.assembly.count = 100;
-  prep.deposition_friction_deg = 5.0;
-  const Specimen specimen = prepare_specimen(test::small_cell(), prep);
-  World world = specimen.world;
+  World world = test::small_dense_specimen(100, 1.0).world;
   ShearParams sp;
   sp.final_strain = 0.01;
   ShearTest test(world, sp);
