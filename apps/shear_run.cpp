@@ -423,13 +423,13 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
       }
     }
   } catch (const NumericalBlowup& e) {
-    // Where the shear had got to: a dense specimen at constant volume can
-    // load itself far beyond sigma_v0, past what the contacts' stiffness holds.
+    // Where the shear had got to, after the guard's name ("contact geometry
+    // no longer valid: ...", "energy from nowhere: ...").
     char where[160];
     const double sv = samples.empty() ? 0.0 : samples.back().sigma_v_top;
     std::snprintf(where, sizeof where, "at gamma %.4f, sigma_v %.4g kPa (%.0f x sigma_v0): ", test.gamma(), sv / 1e3,
                   sv / c.preparation.sigma_v0);
-    std::string what = e.what();  // "numerical blow-up...: detail"
+    std::string what = e.what();
     const std::size_t colon = what.find(": ");
     throw NumericalBlowup(colon == std::string::npos ? where + what : what.insert(colon + 2, where));
   }
