@@ -32,6 +32,7 @@ target_link_libraries(ovaldem_cases PUBLIC ovaldem_solver tomlplusplus::tomlplus
 add_library(ovaldem_commands
   demo.cpp
   interrupt.cpp
+  interval.cpp
   json.cpp
   run_directory.cpp
   shear_run.cpp

@@ -156,9 +156,10 @@ struct SweepOptions {
   std::string partition, time;
   int cpus_per_task = 0;   // 0: the study's threads_per_run
   std::vector<std::string> sbatch_args;
+  std::string compare;     // KEY=A,B: compare the done points (sweep_points.hpp: compare_sweep)
 };
 // A study (apps/study_file.hpp): its points run here N at a time or as a
-// Slurm job array; --status and --collect report on either.
+// Slurm job array; --status, --collect and --compare report on either.
 int run_sweep(const SweepOptions& options);
 // One point of a study, placed in `dir` by the sweep (what its executors run).
 int run_study_point(const std::string& dir, int threads);
@@ -176,6 +177,9 @@ struct PlotCommandOptions {
   // Rows done without a value (a run that did not liquefy) drawn at this
   // column's value instead, as run-outs (e.g. max_cycles).
   std::string runout;
+  // The bars at each x: "ci95", the 95% confidence interval of the mean
+  // (Student's t, apps/interval.hpp; none for one row), or "range".
+  std::string bars = "ci95";
 };
 // Stress-strain or stress-path figure of one or more series.csv files, or
 // (with x) a study's results from its sweep.csv.

@@ -203,6 +203,9 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--width", plot.width, "width [px]")->check(CLI::Range(200, 16384))->capture_default_str();
   plot_cmd->add_option("--height", plot.height, "height [px]")->check(CLI::Range(200, 16384))->capture_default_str();
   auto* x_opt = plot_cmd->add_option("--x", plot.x, "sweep.csv: the parameter on the x axis (e.g. elements.flatness)");
+  plot_cmd->add_option("--bars", plot.bars, "sweep.csv: bars of the 95% confidence interval of the mean (ci95) or of the rows' range")
+      ->check(CLI::IsMember({"ci95", "range"}))
+      ->capture_default_str();
   plot_cmd->add_option("--y", plot.y, "sweep.csv: the columns to plot (e.g. peak_friction_deg or band_10_90_d,band_erf_d)")
       ->delimiter(',')
       ->needs(x_opt);
@@ -232,6 +235,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   auto* status_flag = sweep_cmd->add_flag("--status", sweep.status, "show each point's state (and write manifest.json)");
   auto* collect_flag = sweep_cmd->add_flag("--collect", sweep.collect, "gather the done points into sweep.csv and sweep.md");
+  auto* compare_option = sweep_cmd->add_option(
+      "--compare", sweep.compare,
+      "KEY=A,B: each value's difference of the means over the seeds between KEY = A and B, with its 95% interval");
   sweep_cmd->add_flag("--retry-failed", sweep.retry_failed, "run the failed points again too");
   auto* slurm_flag = sweep_cmd->add_flag("--slurm", sweep.slurm, "submit the points as a Slurm job array (sbatch)");
   for (auto* extra : {sweep_cmd->add_option("--partition", sweep.partition, "Slurm partition"),
@@ -248,6 +254,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   add_threads(point_cmd, threads);
   status_flag->excludes(collect_flag)->excludes(slurm_flag);
+  compare_option->excludes(status_flag)->excludes(collect_flag)->excludes(slurm_flag);
 
   ovaldem::app::ViewCommandOptions view;
   CLI::App* view_cmd = app.add_subcommand(

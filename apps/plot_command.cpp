@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "apps/commands.hpp"
+#include "apps/interval.hpp"
 #include "apps/series_csv.hpp"
 #include "apps/sweep_points.hpp"
 #include "render/plot.hpp"
@@ -76,8 +77,8 @@ double number_in(const std::string& field, bool& ok) {
 }
 
 // sweep.csv: for each y column (and each value of `by`), the rows that are
-// done grouped by x: their mean (a line), their range (bars) and each of
-// them (faint dots).
+// done grouped by x: their mean (a line), the 95% confidence interval of
+// the mean or their range (bars) and each of them (faint dots).
 int plot_sweep(const PlotCommandOptions& o) {
   if (o.inputs.size() != 1) throw std::runtime_error("plot --x: give one sweep.csv");
   if (o.y.empty()) throw std::runtime_error("plot --x: give the columns to plot with --y");
@@ -120,9 +121,12 @@ int plot_sweep(const PlotCommandOptions& o) {
       render::Series mean, each;
       std::size_t n_max = 0, n_min = SIZE_MAX;
       for (const auto& [x, ys] : at) {
-        double m = 0.0;
-        for (double y : ys) m += y / static_cast<double>(ys.size());
-        const double lo = *std::min_element(ys.begin(), ys.end()), hi = *std::max_element(ys.begin(), ys.end());
+        const SampleMean sm = sample_mean(ys);
+        const double m = sm.mean;
+        const bool interval = o.bars == "ci95";
+        const double half = interval && ys.size() > 1 ? sm.half_width : 0.0;
+        const double lo = interval ? m - half : *std::min_element(ys.begin(), ys.end());
+        const double hi = interval ? m + half : *std::max_element(ys.begin(), ys.end());
         // Swapped: the values across (their bars horizontal), the parameter up.
         (o.swap ? mean.y : mean.x).push_back(x);
         (o.swap ? mean.x : mean.y).push_back(m);
@@ -139,7 +143,8 @@ int plot_sweep(const PlotCommandOptions& o) {
       const std::string by = o.by.empty() ? "" : o.by.substr(o.by.rfind('.') + 1) + " " + g;
       mean.label = what + (what.empty() || by.empty() ? "" : ", ") + by;
       const std::string n = n_min == n_max ? std::to_string(n_max) : std::to_string(n_min) + "-" + std::to_string(n_max);
-      mean.label += mean.label.empty() ? "mean of " + n + " (bars: range)" : " (mean of " + n + "; bars: range)";
+      const std::string bars = o.bars == "ci95" ? "bars: 95% interval" : "bars: range";
+      mean.label += mean.label.empty() ? "mean of " + n + " (" + bars + ")" : " (mean of " + n + "; " + bars + ")";
       mean.dot = 2.0;
       each.line = false;
       each.dot = 1.4;

@@ -292,6 +292,10 @@ int run_sweep(const SweepOptions& o) {
   const Study study = load_study(o.study);
   const fs::path out = o.out.empty() ? fs::path("out") / study.name : fs::path(o.out);
   if (o.status) return print_status(study, out);
+  if (!o.compare.empty()) {
+    compare_sweep(study, out, o.compare);
+    return 0;
+  }
   if (o.collect) {
     const int done = collect_sweep(study, out);
     write_manifest(study, out);

@@ -21,6 +21,7 @@
 #include "apps/case_file.hpp"
 #include "apps/commands.hpp"
 #include "apps/interrupt.hpp"
+#include "apps/interval.hpp"
 #include "apps/json.hpp"
 #include "apps/run_directory.hpp"
 #include "solver/state_io.hpp"
@@ -332,17 +333,103 @@ std::string short_number(double v) {
   return buf;
 }
 
-}  // namespace
-
-int collect_sweep(const Study& study, const fs::path& out) {
-  std::vector<PointStatus> status;
-  std::vector<std::map<std::string, double>> values;
+// Each point's state and, where it is done, its summary's values.
+void read_points(const Study& study, const fs::path& out, std::vector<PointStatus>& status,
+                 std::vector<std::map<std::string, double>>& values) {
   for (const StudyPoint& p : study.points) {
     status.push_back(point_status(out / p.name));
     std::map<std::string, double> v;
     if (status.back().state == PointStatus::State::Done) v = summary_values(read_json((out / p.name / "summary.json").string()));
     values.push_back(std::move(v));
   }
+}
+
+// Two values of an axis are the same when they are as written, or equal
+// numbers ("1.0" and "1").
+bool same_value(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  char* end_a = nullptr;
+  char* end_b = nullptr;
+  const double x = std::strtod(a.c_str(), &end_a), y = std::strtod(b.c_str(), &end_b);
+  return end_a != a.c_str() && *end_a == '\0' && end_b != b.c_str() && *end_b == '\0' && x == y;
+}
+
+}  // namespace
+
+void compare_sweep(const Study& study, const fs::path& out, const std::string& spec) {
+  const std::size_t eq = spec.find('=');
+  const std::size_t comma = spec.find(',', eq == std::string::npos ? 0 : eq);
+  if (eq == std::string::npos || comma == std::string::npos || comma == eq + 1 || comma + 1 == spec.size())
+    throw std::runtime_error("--compare " + spec + ": give KEY=A,B (e.g. elements.flatness=1.0,0.5)");
+  const std::string key = spec.substr(0, eq);
+  const std::string a = spec.substr(eq + 1, comma - eq - 1), b = spec.substr(comma + 1);
+  const auto axis = std::find(study.axes.begin(), study.axes.end(), key);
+  if (axis == study.axes.end()) {
+    std::string axes;
+    for (const std::string& x : study.axes) axes += (axes.empty() ? "" : ", ") + x;
+    throw std::runtime_error(study.path + ": --compare " + key + ": not an axis of the study (its axes: " + axes + ")");
+  }
+  const std::size_t at = static_cast<std::size_t>(axis - study.axes.begin());
+  for (const std::string& v : {a, b})
+    if (std::none_of(study.points.begin(), study.points.end(),
+                     [&](const StudyPoint& p) { return same_value(p.parameters[at].second, v); }))
+      throw std::runtime_error(study.path + ": --compare " + key + ": " + v + " is none of its values");
+  std::vector<PointStatus> status;
+  std::vector<std::map<std::string, double>> values;
+  read_points(study, out, status, values);
+  // The points by the other axes' values (the seed aside), then by side.
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<std::size_t>> side_a, side_b;
+  for (std::size_t k = 0; k < study.points.size(); ++k) {
+    if (status[k].state != PointStatus::State::Done) continue;
+    const auto& params = study.points[k].parameters;
+    std::string group;
+    for (std::size_t x = 0; x < params.size(); ++x)
+      if (x != at && params[x].first != "seed") group += (group.empty() ? "" : ", ") + params[x].first + " = " + params[x].second;
+    const bool is_a = same_value(params[at].second, a), is_b = same_value(params[at].second, b);
+    if (!is_a && !is_b) continue;
+    if (!side_a.count(group) && !side_b.count(group)) order.push_back(group);
+    (is_a ? side_a : side_b)[group].push_back(k);
+    side_a[group];
+    side_b[group];
+  }
+  const std::vector<std::string> columns = value_columns(values);
+  bool any = false;
+  std::printf("compare %s = %s against %s: the difference of the means over the seeds, %s - %s, with its 95%% "
+              "confidence interval (Welch)\n",
+              key.c_str(), a.c_str(), b.c_str(), a.c_str(), b.c_str());
+  for (const std::string& group : order) {
+    if (side_a[group].empty() || side_b[group].empty()) continue;
+    any = true;
+    if (!group.empty()) std::printf("\nat %s:\n", group.c_str());
+    std::printf("  %-28s %18s %18s   %s\n", "column", (a + " (n)").c_str(), (b + " (n)").c_str(),
+                (a + " - " + b + " [95% interval]").c_str());
+    for (const std::string& c : columns) {
+      if (!in_markdown(c)) continue;
+      std::vector<double> xa, xb;
+      for (std::size_t k : side_a[group])
+        if (auto it = values[k].find(c); it != values[k].end()) xa.push_back(it->second);
+      for (std::size_t k : side_b[group])
+        if (auto it = values[k].find(c); it != values[k].end()) xb.push_back(it->second);
+      if (xa.empty() || xb.empty()) continue;
+      const MeanDifference d = mean_difference(xa, xb);
+      const std::string side_text_a = short_number(sample_mean(xa).mean) + " (" + std::to_string(xa.size()) + ")";
+      const std::string side_text_b = short_number(sample_mean(xb).mean) + " (" + std::to_string(xb.size()) + ")";
+      std::string diff = short_number(d.difference);
+      diff += std::isnan(d.half_width) ? " [one seed: no interval]"
+                                       : " [" + short_number(d.difference - d.half_width) + ", " +
+                                             short_number(d.difference + d.half_width) + "]";
+      std::printf("  %-28s %18s %18s   %s\n", c.c_str(), side_text_a.c_str(), side_text_b.c_str(), diff.c_str());
+    }
+  }
+  if (!any)
+    throw std::runtime_error(study.path + ": --compare " + spec + ": no combination of the other axes has done points at both values");
+}
+
+int collect_sweep(const Study& study, const fs::path& out) {
+  std::vector<PointStatus> status;
+  std::vector<std::map<std::string, double>> values;
+  read_points(study, out, status, values);
   const std::vector<std::string> columns = value_columns(values);
   int done = 0;
   std::ostringstream csv;
@@ -366,7 +453,8 @@ int collect_sweep(const Study& study, const fs::path& out) {
   write_text_file(out / "sweep.csv", csv.str());
 
   // sweep.md: the same rows, rounded, and where the study has seeds, the
-  // mean and standard deviation over them for each other combination.
+  // mean, standard deviation and 95% confidence interval of the mean over
+  // them for each other combination.
   std::ostringstream md;
   md << "# Study " << study.name << "\n\n";
   if (!study.description.empty()) md << study.description << "\n\n";
@@ -414,7 +502,8 @@ int collect_sweep(const Study& study, const fs::path& out) {
       if (!groups.count(g)) group_order.push_back(g);
       groups[g].push_back(k);
     }
-    md << "\nMean and standard deviation over the seeds (n: how many are done):\n\n";
+    md << "\nMean +- standard deviation over the seeds, and the 95% confidence interval of the mean in brackets "
+          "(Student's t with n - 1 degrees of freedom; n: how many are done):\n\n";
     std::vector<std::string> f = group_keys;
     f.push_back("n");
     header(f);
@@ -432,12 +521,10 @@ int collect_sweep(const Study& study, const fs::path& out) {
           md << " |";
           continue;
         }
-        double mean = 0.0;
-        for (double x : xs) mean += x / static_cast<double>(xs.size());
-        double var = 0.0;
-        for (double x : xs) var += (x - mean) * (x - mean);
-        const double sd = xs.size() > 1 ? std::sqrt(var / static_cast<double>(xs.size() - 1)) : 0.0;
-        md << " " << short_number(mean) << " ± " << short_number(sd) << " |";
+        const SampleMean m = sample_mean(xs);
+        md << " " << short_number(m.mean) << " ± " << short_number(m.sd);
+        if (m.n > 1) md << " [" << short_number(m.mean - m.half_width) << ", " << short_number(m.mean + m.half_width) << "]";
+        md << " |";
       }
       md << "\n";
     }

@@ -66,4 +66,12 @@ const std::vector<SweepColumn>& sweep_columns();
 // its summary (apps/shear_run.cpp's summary.json). Returns how many are done.
 int collect_sweep(const Study& study, const std::filesystem::path& out);
 
+// `ovaldem sweep STUDY --compare KEY=A,B`: for every value column, the
+// difference of the means over the seeds between the done points with KEY
+// at A and at B, with its 95% confidence interval (Welch), as a table on
+// stdout; once for each combination of the study's other axes (the seed
+// aside). Throws std::runtime_error naming the study when KEY is no axis,
+// a value is none of its values or no combination has done points at both.
+void compare_sweep(const Study& study, const std::filesystem::path& out, const std::string& spec);
+
 }  // namespace ovaldem::app

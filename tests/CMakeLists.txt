@@ -34,6 +34,11 @@ if(OVALDEM_BUILD_BENCHMARKS)
   target_link_libraries(bench_render PRIVATE ovaldem_render benchmark::benchmark)
 endif()
 
+add_executable(test_interval test_interval.cpp)
+target_link_libraries(test_interval PRIVATE ovaldem_commands GTest::gtest_main)
+target_compile_definitions(test_interval PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_interval DISCOVERY_TIMEOUT 60)
+
 add_executable(test_case_file test_case_file.cpp)
 target_link_libraries(test_case_file PRIVATE ovaldem_cases GTest::gtest_main)
 target_compile_definitions(test_case_file PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
