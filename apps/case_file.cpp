@@ -162,6 +162,21 @@ Case load_case(const std::string& path) {
   return parse_case(text.str(), path);
 }
 
+namespace {
+
+// [guard], optional: when a run stops (README "Energy, regime and guards").
+void read_guard(const Parser& in, const toml::table& root, Case& c) {
+  const toml::node* node = root.get("guard");
+  if (!node) return;
+  if (!node->is_table()) in.fail(node, "guard", "must be a section [guard]");
+  const toml::table& guard = *node->as_table();
+  in.only(guard, "guard.", {"max_overlap_ratio", "max_energy_error"});
+  c.world.max_overlap_ratio = in.number(guard, "guard", "max_overlap_ratio", c.world.max_overlap_ratio, 0.0, 1.0, true);
+  c.shear.max_energy_error = in.number(guard, "guard", "max_energy_error", c.shear.max_energy_error, 0.0, 1e6, true);
+}
+
+}  // namespace
+
 Case parse_case(const std::string& text, const std::string& path) {
   Parser in(text, path);
   Case c;
@@ -282,16 +297,7 @@ Case parse_case(const std::string& text, const std::string& path) {
     s.gravity = *g->value<bool>();
   }
 
-  // When a run stops (README "Guards"): both keys optional.
-  if (const toml::node* guard_node = root.get("guard")) {
-    if (!guard_node->is_table()) in.fail(guard_node, "guard", "must be a section [guard]");
-    const toml::table& guard = *guard_node->as_table();
-    in.only(guard, "guard.", {"max_overlap_ratio", "max_energy_error"});
-    c.world.max_overlap_ratio =
-        in.number(guard, "guard", "max_overlap_ratio", c.world.max_overlap_ratio, 0.0, 1.0, true);
-    s.max_energy_error = in.number(guard, "guard", "max_energy_error", s.max_energy_error, 0.0, 1e6, true);
-  }
-
+  read_guard(in, root, c);
   if (const toml::node* out_node = root.get("output")) {
     if (!out_node->is_table()) in.fail(out_node, "output", "must be a section [output]");
     const toml::table& out = *out_node->as_table();
