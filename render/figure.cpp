@@ -40,18 +40,28 @@ namespace {
 
 // Every quantity a figure can colour by, once (render, movie, the viewer and
 // the exports list these).
-constexpr QuantityInfo kQuantities[] = {
-    {Quantity::Ux, "ux", "horizontal displacement u_x [mm]", "u\xe2\x82\x93 [mm]", 1e3, true, false},
-    {Quantity::Uy, "uy", "vertical displacement u_y [mm]", "u\xe1\xb5\xa7 [mm]", 1e3, true, false},
-    {Quantity::Displacement, "u", "displacement |u| [mm]", "|u| [mm]", 1e3, true, false},
-    {Quantity::Rotation, "rotation", "rotation [deg]", "\xce\xb8 [deg]", 180.0 / std::numbers::pi, true, false},
-    {Quantity::Speed, "speed", "speed [mm/s]", "|v| [mm/s]", 1e3, false, false},
-    {Quantity::Coordination, "coordination", "contacts per element", "contacts", 1.0, false, false},
+const QuantityInfo kQuantities[] = {
+    {Quantity::Ux, "ux", "horizontal displacement u_x [mm]", "u\xe2\x82\x93 [mm]", 1e3, true, false, false, {}},
+    {Quantity::Uy, "uy", "vertical displacement u_y [mm]", "u\xe1\xb5\xa7 [mm]", 1e3, true, false, false, {}},
+    {Quantity::Displacement, "u", "displacement |u| [mm]", "|u| [mm]", 1e3, true, false, false, {}},
+    {Quantity::Rotation, "rotation", "rotation [deg]", "\xce\xb8 [deg]", 180.0 / std::numbers::pi, true, false, false, {}},
+    // The active band: u_x over the window as a share of the top plate's
+    // displacement over it (0 with the bottom plate, 1 with the top) ...
+    {Quantity::Dux, "dux", "u_x over the strain window / the top plate's displacement over it",
+     "\xce\x94u\xe2\x82\x93/\xce\x94U", 1.0, true, false, true, std::pair{0.0, 1.0}},
+    // ... and the rotation over it per mean diameter d of the top plate's
+    // travel, d dtheta / dU: -1 is a disk of diameter d rolling without
+    // slip between the plates, the most one contact's rolling can give.
+    {Quantity::Drotation, "drotation", "rotation over the strain window x mean diameter / the top plate's displacement over it",
+     "d \xce\x94\xce\xb8/\xce\x94U", 1.0, true, false, true, std::pair{-1.0, 1.0}},
+    {Quantity::Speed, "speed", "speed [mm/s]", "|v| [mm/s]", 1e3, false, false, false, {}},
+    {Quantity::Coordination, "coordination", "contacts per element", "contacts", 1.0, false, false, false, {}},
     // Love-Weber stress of the element (contact_network.hpp), compressive positive.
-    {Quantity::MeanStress, "mean-stress", "mean stress of the element (sxx + syy)/2 [kPa]", "p [kPa]", 1e-3, false, true},
+    {Quantity::MeanStress, "mean-stress", "mean stress of the element (sxx + syy)/2 [kPa]", "p [kPa]", 1e-3, false, true,
+     false, {}},
     {Quantity::DeviatoricStress, "deviatoric-stress", "deviatoric stress of the element, Mohr radius [kPa]",
-     "q [kPa]", 1e-3, false, true},
-    {Quantity::ContactForce, "force", "largest contact force on the element [N]", "|f| [N]", 1.0, false, true},
+     "q [kPa]", 1e-3, false, true, false, {}},
+    {Quantity::ContactForce, "force", "largest contact force on the element [N]", "|f| [N]", 1.0, false, true, false, {}},
 };
 
 }  // namespace
@@ -80,6 +90,14 @@ Quantity parse_quantity(const std::string& key) {
 std::vector<double> element_values(const Snapshot& s, Quantity q) {
   if (info(q).contacts && s.network.stress.size() != s.size())
     throw std::invalid_argument(std::string("colouring by ") + info(q).key + " needs the contact forces, and this snapshot has none");
+  if (info(q).window && !s.window)
+    throw std::invalid_argument(std::string("colouring by ") + info(q).key +
+                                " needs a strain window (--window STRAIN), and this snapshot has none");
+  // A window in which the top plate did not move (the first frame of a
+  // shear) has no increments to share out: zero.
+  const double top_dx = s.window ? s.window->top_dx : 0.0;
+  const double per_travel = top_dx != 0.0 ? 1.0 / top_dx : 0.0;
+  const double d = q == Quantity::Drotation ? mean_diameter(s) : 0.0;
   std::vector<double> v(s.size());
   const double scale = info(q).scale;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -88,6 +106,8 @@ std::vector<double> element_values(const Snapshot& s, Quantity q) {
       case Quantity::Uy: v[i] = s.uy[i]; break;
       case Quantity::Displacement: v[i] = std::hypot(s.ux[i], s.uy[i]); break;
       case Quantity::Rotation: v[i] = s.rotation[i]; break;
+      case Quantity::Dux: v[i] = s.ux[i] * per_travel; break;
+      case Quantity::Drotation: v[i] = s.rotation[i] * d * per_travel; break;
       case Quantity::Speed: v[i] = std::hypot(s.vx[i], s.vy[i]); break;
       case Quantity::Coordination: v[i] = s.coordination[i]; break;
       case Quantity::MeanStress: v[i] = s.network.stress[i].mean(); break;
@@ -211,6 +231,7 @@ std::string force_text(double newtons) {
 }  // namespace
 
 std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const std::string& colormap) {
+  if (info(q).fixed_range) return *info(q).fixed_range;
   return range_of(element_values(s, q), Colormap::named(colormap));
 }
 
@@ -220,7 +241,7 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   const QuantityInfo qi = info(o.quantity);
   const std::vector<double> values = element_values(s, o.quantity);
 
-  const std::pair<double, double> range = o.range ? *o.range : range_of(values, cmap);
+  const std::pair<double, double> range = o.range ? *o.range : qi.fixed_range ? *qi.fixed_range : range_of(values, cmap);
   if (!(range.second > range.first)) throw std::invalid_argument("colour range needs LO < HI");
 
   const int font = l.font, left = l.left, top = l.top, bottom = l.bottom, plate_px = l.plate_px;
@@ -314,6 +335,11 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   std::snprintf(title, sizeof title, "%s   \xce\xb3 = %s%s%%   step %ld   t = %.4f s", s.case_name.c_str(),
                 negative ? "\xe2\x88\x92" : "", gamma, s.step, s.time);
   std::string heading = title;
+  if (s.window && qi.window) {  // what the increment spans
+    char span[96];
+    std::snprintf(span, sizeof span, "   over \xce\xb3 %.1f\xe2\x80\x93%.1f%%", 100.0 * s.window->gamma0, 100.0 * s.gamma);
+    heading += span;
+  }
   if (o.zoom > 1.0) heading += "   zoom \xc3\x97" + format(o.zoom);
   text.draw(img, left, static_cast<int>(1.9 * font), heading, kInk);
 
@@ -383,6 +409,15 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
       {"Window", exact(w.x0) + " " + exact(w.x1) + " " + exact(w.y0) + " " + exact(w.y1)},
   };
   if (o.forces) fig.metadata.push_back({"ForceCap", exact(force_cap)});
+  if (s.window) {  // an incremental field: the states its window spans
+    const StrainWindow& win = *s.window;
+    fig.metadata.push_back({"WindowStrain", exact(win.strain)});
+    fig.metadata.push_back({"WindowStartState", win.start_name});
+    fig.metadata.push_back({"WindowStartStep", std::to_string(win.step0)});
+    fig.metadata.push_back({"WindowStartGamma", exact(win.gamma0)});
+    fig.metadata.push_back({"WindowEndState", win.end_name});
+    fig.metadata.push_back({"WindowTopTravel", exact(win.top_dx)});
+  }
   return fig;
 }
 

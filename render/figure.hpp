@@ -15,7 +15,9 @@
 
 namespace ovaldem::render {
 
-enum class Quantity { Ux, Uy, Displacement, Rotation, Speed, Coordination, MeanStress, DeviatoricStress, ContactForce };
+enum class Quantity {
+  Ux, Uy, Displacement, Rotation, Dux, Drotation, Speed, Coordination, MeanStress, DeviatoricStress, ContactForce
+};
 
 struct QuantityInfo {
   Quantity quantity;
@@ -25,6 +27,10 @@ struct QuantityInfo {
   double scale;             // SI value times scale = the unit shown
   bool reference;           // counts from the start of shear (zero without it)
   bool contacts;            // from the snapshot's contact network
+  // Over a strain window (an incremental snapshot, solver/strain_window.hpp),
+  // normalised so that its range is fixed by construction.
+  bool window;
+  std::optional<std::pair<double, double>> fixed_range;
 };
 QuantityInfo info(Quantity q);
 // The keys, in the order the help lists them.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <stdexcept>
 
@@ -13,7 +14,11 @@ double mean_diameter(const Snapshot& s) {
   return s.size() ? sum / static_cast<double>(s.size()) : 0.0;
 }
 
-Profile displacement_profile(const Snapshot& s, double bin) {
+namespace {
+
+// The area-weighted mean of `value` (one per element) in bins of height
+// about `bin` between the plates.
+Profile area_profile(const Snapshot& s, double bin, const std::vector<double>& value) {
   if (!(bin > 0.0)) throw std::invalid_argument("profile bin must be > 0 m");
   const double lo = s.y_bottom, hi = s.has_top ? s.y_top : lo + 1.0;
   const int n = std::max(1, static_cast<int>(std::floor((hi - lo) / bin)));
@@ -35,7 +40,7 @@ Profile displacement_profile(const Snapshot& s, double bin) {
     for (int k = k0; k <= k1; ++k) {
       const double t1 = (lo + k * h_bin - s.y[i]) / h, t2 = (lo + (k + 1) * h_bin - s.y[i]) / h;
       const double share = (G(t2) - G(t1)) / std::numbers::pi;
-      sum[static_cast<std::size_t>(k)] += share * s.ux[i];
+      sum[static_cast<std::size_t>(k)] += share * value[i];
       weight[static_cast<std::size_t>(k)] += share;
     }
   }
@@ -48,11 +53,21 @@ Profile displacement_profile(const Snapshot& s, double bin) {
   return p;
 }
 
-std::optional<BandWidth> snapshot_band(const Snapshot& s, double bin_diameters) {
+}  // namespace
+
+Profile displacement_profile(const Snapshot& s, double bin) { return area_profile(s, bin, s.ux); }
+
+Profile rotation_profile(const Snapshot& s, double bin) {
+  std::vector<double> magnitude(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) magnitude[i] = std::abs(s.rotation[i]);
+  return area_profile(s, bin, magnitude);
+}
+
+std::optional<BandWidth> snapshot_band(const Snapshot& s, double bin_diameters, const BandWidth* previous) {
   if (!s.has_reference || s.size() == 0) return std::nullopt;
   const double d = mean_diameter(s);
   try {
-    const BandWidth b = measure_band(displacement_profile(s, bin_diameters * d));
+    const BandWidth b = measure_band(displacement_profile(s, bin_diameters * d), previous);
     if (std::abs(b.jump) < 0.01 * d) return std::nullopt;
     return b;
   } catch (const std::invalid_argument&) {  // too few bins, or flat
@@ -77,25 +92,29 @@ double crossing(const Profile& p, double level, bool from_bottom) {
   return from_bottom ? p.y.front() : p.y.back();
 }
 
-// Least squares for u = A + B erf((y - c)/w) by Gauss-Newton with step halving.
-void fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
-  auto residual = [&](double a, double b, double cc, double ww) {
-    double r2 = 0.0;
+// A model of four parameters q of a profile: its value at y and, in `grad`,
+// the derivatives in q.
+using Model = std::function<double(double y, const double* q, double* grad)>;
+
+// Least squares of `model` over the profile by Gauss-Newton with step
+// halving, from q; a step is taken only to parameters `admissible` accepts.
+void least_squares(const Profile& p, const Model& model, const std::function<bool(const double*)>& admissible,
+                   double* q) {
+  auto residual = [&](const double* qq) {
+    double r2 = 0.0, grad[4];
     for (std::size_t k = 0; k < p.y.size(); ++k) {
-      const double r = a + b * std::erf((p.y[k] - cc) / ww) - p.ux[k];
+      const double r = model(p.y[k], qq, grad) - p.ux[k];
       r2 += r * r;
     }
     return r2;
   };
-  double best = residual(A, B, c, w);
+  double best = residual(q);
   for (int it = 0; it < 200; ++it) {
-    // Normal equations J^T J dx = -J^T r for (A, B, c, w).
+    // Normal equations J^T J dx = -J^T r.
     double JTJ[4][4] = {}, JTr[4] = {};
     for (std::size_t k = 0; k < p.y.size(); ++k) {
-      const double z = (p.y[k] - c) / w, e = std::erf(z);
-      const double g = 2.0 / std::sqrt(std::numbers::pi) * std::exp(-z * z);
-      const double J[4] = {1.0, e, -B * g / w, -B * g * z / w};
-      const double r = A + B * e - p.ux[k];
+      double J[4];
+      const double r = model(p.y[k], q, J) - p.ux[k];
       for (int i = 0; i < 4; ++i) {
         JTr[i] += J[i] * r;
         for (int j = 0; j < 4; ++j) JTJ[i][j] += J[i] * J[j];
@@ -108,12 +127,11 @@ void fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
       for (int j = 0; j < 4; ++j) M[i][j] = JTJ[i][j];
       M[i][4] = -JTr[i];
     }
-    bool singular = false;
     for (int col = 0; col < 4; ++col) {
       int piv = col;
       for (int r = col + 1; r < 4; ++r)
         if (std::abs(M[r][col]) > std::abs(M[piv][col])) piv = r;
-      if (std::abs(M[piv][col]) < 1e-300) { singular = true; break; }
+      if (std::abs(M[piv][col]) < 1e-300) return;  // singular
       for (int j = 0; j < 5; ++j) std::swap(M[col][j], M[piv][j]);
       for (int r = 0; r < 4; ++r) {
         if (r == col) continue;
@@ -121,33 +139,70 @@ void fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
         for (int j = col; j < 5; ++j) M[r][j] -= f * M[col][j];
       }
     }
-    if (singular) return;
     double dx[4];
     for (int i = 0; i < 4; ++i) dx[i] = M[i][4] / M[i][i];
-    double step = 1.0, trial = best;
-    double a2 = A, b2 = B, c2 = c, w2 = w;
+    double step = 1.0, trial = best, q2[4];
+    bool taken = false;
     for (int h = 0; h < 30; ++h, step *= 0.5) {
-      a2 = A + step * dx[0];
-      b2 = B + step * dx[1];
-      c2 = c + step * dx[2];
-      w2 = w + step * dx[3];
-      // The centre stays inside the profile: a band against a plate is half
-      // an erf, and an unconstrained centre would run off beyond the plate.
-      if (w2 <= 0.0 || c2 < p.y.front() || c2 > p.y.back()) continue;
-      trial = residual(a2, b2, c2, w2);
-      if (trial <= best) break;
+      for (int i = 0; i < 4; ++i) q2[i] = q[i] + step * dx[i];
+      if (!admissible(q2)) continue;
+      trial = residual(q2);
+      if (trial <= best) {
+        taken = true;
+        break;
+      }
     }
-    if (!(trial <= best) || w2 <= 0.0 || c2 < p.y.front() || c2 > p.y.back()) return;
-    const double change = std::abs(w2 - w) + std::abs(c2 - c);
-    A = a2; B = b2; c = c2; w = w2;
+    if (!taken) return;
+    const double change = std::abs(q2[2] - q[2]) + std::abs(q2[3] - q[3]);
+    for (int i = 0; i < 4; ++i) q[i] = q2[i];
     best = trial;
-    if (change < 1e-12 * (std::abs(w) + std::abs(c) + 1e-30)) return;
+    if (change < 1e-12 * (std::abs(q[2]) + std::abs(q[3]) + 1e-30)) return;
   }
+}
+
+// u = A + B erf((y - c)/w), q = (A, B, c, w). The centre stays inside the
+// profile: a band against a plate is half an erf, and an unconstrained
+// centre would run off beyond the plate.
+void fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
+  const Model erf_model = [](double y, const double* q, double* J) {
+    const double z = (y - q[2]) / q[3], e = std::erf(z);
+    const double g = 2.0 / std::sqrt(std::numbers::pi) * std::exp(-z * z);
+    J[0] = 1.0;
+    J[1] = e;
+    J[2] = -q[1] * g / q[3];
+    J[3] = -q[1] * g * z / q[3];
+    return q[0] + q[1] * e;
+  };
+  double q[4] = {A, B, c, w};
+  least_squares(p, erf_model, [&](const double* t) { return t[3] > 0.0 && t[2] >= p.y.front() && t[2] <= p.y.back(); }, q);
+  A = q[0];
+  B = q[1];
+  c = q[2];
+  w = q[3];
+}
+
+// The bins' heights where the slope is at least half of its highest, as
+// runs of consecutive bins: each run is a peak of the shear (a band), its
+// highest bin the candidate.
+std::vector<std::size_t> slope_peaks(const std::vector<double>& slope) {
+  const double half = 0.5 * *std::max_element(slope.begin(), slope.end());
+  std::vector<std::size_t> peaks;
+  for (std::size_t k = 0; k < slope.size();) {
+    if (slope[k] < half) {
+      ++k;
+      continue;
+    }
+    std::size_t top = k;
+    for (; k < slope.size() && slope[k] >= half; ++k)
+      if (slope[k] > slope[top]) top = k;
+    peaks.push_back(top);
+  }
+  return peaks;
 }
 
 }  // namespace
 
-BandWidth measure_band(const Profile& p) {
+BandWidth measure_band(const Profile& p, const BandWidth* previous) {
   const std::size_t n = p.y.size();
   if (n < 5) throw std::invalid_argument("the displacement profile has fewer than 5 bins: no band to measure");
   BandWidth out;
@@ -156,13 +211,37 @@ BandWidth measure_band(const Profile& p) {
   if (!(std::abs(out.jump) > 0.0)) throw std::invalid_argument("the displacement profile is flat: no band");
   const double sign = out.jump > 0.0 ? 1.0 : -1.0;
 
-  // (a) FWHM of du/dy.
-  std::vector<double> slope(n, 0.0);
+  std::vector<double> slope(n, 0.0);  // du/dy, central differences, positive across the band
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t a = k == 0 ? 0 : k - 1, b = k + 1 == n ? n - 1 : k + 1;
     slope[k] = sign * (p.ux[b] - p.ux[a]) / (p.y[b] - p.y[a]);
   }
-  const std::size_t peak = static_cast<std::size_t>(std::max_element(slope.begin(), slope.end()) - slope.begin());
+  const std::size_t highest = static_cast<std::size_t>(std::max_element(slope.begin(), slope.end()) - slope.begin());
+
+  // (b) 10%-90% of the jump.
+  const double y10 = crossing(p, u0 + 0.1 * out.jump, true);
+  const double y90 = crossing(p, u0 + 0.9 * out.jump, false);
+  out.w10_90 = std::abs(y90 - y10);
+  out.y10 = y10;
+  out.y90 = y90;
+
+  // (c) erf fit, started from the previous window's centre (the band is
+  // tracked) or the highest slope, and the 10-90 width.
+  double A = 0.5 * (u0 + u1), B = 0.5 * out.jump, w = std::max(out.w10_90 / 1.812, 1e-6);
+  double c = previous ? std::clamp(previous->centre, p.y.front(), p.y.back()) : p.y[highest];
+  fit_erf(p, A, B, c, w);
+  out.erf = w;
+  out.centre = c;
+
+  // (a) FWHM of du/dy about one peak: of the peaks at least half as high
+  // as the highest, the one nearest the previous window's (tracked), else
+  // the one nearest the erf centre. Two near-equal peaks (two bands) then
+  // give one answer that stays from window to window, and a peak is left
+  // only when it falls under half of the other.
+  const double anchor = previous ? previous->peak : c;
+  std::size_t peak = highest;
+  for (const std::size_t k : slope_peaks(slope))
+    if (std::abs(p.y[k] - anchor) < std::abs(p.y[peak] - anchor)) peak = k;
   const double half = 0.5 * slope[peak];
   double lo = p.y.front(), hi = p.y.back();
   for (std::size_t k = peak; k > 0; --k)
@@ -180,22 +259,40 @@ BandWidth measure_band(const Profile& p) {
   out.fwhm = hi - lo;
   out.fwhm_lo = lo;
   out.fwhm_hi = hi;
+  out.peak = p.y[peak];
   out.slope = slope;
   for (double& v : out.slope) v *= sign;
-
-  // (b) 10%-90% of the jump.
-  const double y10 = crossing(p, u0 + 0.1 * out.jump, true);
-  const double y90 = crossing(p, u0 + 0.9 * out.jump, false);
-  out.w10_90 = std::abs(y90 - y10);
-  out.y10 = y10;
-  out.y90 = y90;
-
-  // (c) erf fit, started from (a) and (b).
-  double A = 0.5 * (u0 + u1), B = 0.5 * out.jump, c = p.y[peak], w = std::max(out.w10_90 / 1.812, 1e-6);
-  fit_erf(p, A, B, c, w);
-  out.erf = w;
-  out.centre = c;
   return out;
+}
+
+double rotation_width(const Profile& p) {
+  const std::size_t n = p.y.size();
+  if (n < 5) throw std::invalid_argument("the rotation profile has fewer than 5 bins: no band to measure");
+  std::vector<double> sorted = p.ux;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t top = static_cast<std::size_t>(std::max_element(p.ux.begin(), p.ux.end()) - p.ux.begin());
+  const double background = sorted[n / 4], height = p.ux[top] - background;
+  if (!(height > 0.0)) throw std::invalid_argument("the rotation profile is flat: no band");
+  // Started from the highest bin and the half-height width of the excess.
+  std::size_t k0 = top, k1 = top;
+  while (k0 > 0 && p.ux[k0 - 1] - background >= 0.5 * height) --k0;
+  while (k1 + 1 < n && p.ux[k1 + 1] - background >= 0.5 * height) ++k1;
+  const double bin = (p.y.back() - p.y.front()) / static_cast<double>(n - 1);
+  double q[4] = {background, height, p.y[top], std::max(bin, (p.y[k1] - p.y[k0] + bin) / 2.3548)};
+  const Model gauss = [](double y, const double* q, double* J) {
+    const double z = (y - q[2]) / q[3], g = std::exp(-0.5 * z * z);
+    J[0] = 1.0;
+    J[1] = g;
+    J[2] = q[1] * g * z / q[3];
+    J[3] = q[1] * g * z * z / q[3];
+    return q[0] + q[1] * g;
+  };
+  // The band lies between the plates and is narrower than the specimen.
+  const double span = p.y.back() - p.y.front();
+  least_squares(p, gauss, [&](const double* t) {
+    return t[1] > 0.0 && t[3] > 0.0 && t[3] < span && t[2] >= p.y.front() && t[2] <= p.y.back();
+  }, q);
+  return q[3];
 }
 
 }  // namespace ovaldem

@@ -12,6 +12,12 @@
 //             fwhm = 2 sqrt(ln 2) w = 1.665 w and w10_90 = 1.812 w.
 // The band's centre is the fit's c, kept inside the profile (a band against
 // a plate is fitted as the part of an erf that fits in the specimen).
+// And from the elements' rotations (an incremental field's, over a strain
+// window: solver/strain_window.hpp):
+//  (d) rotation: the standard deviation s of a least-squares Gaussian
+//             |dtheta|(y) = r0 + R exp(-(y - c)^2 / (2 s^2)) over its
+//             background r0; the spin of a continuum sheared in an erf
+//             band is du_x/dy / 2, a Gaussian of s = w / sqrt(2).
 
 #include <optional>
 #include <string>
@@ -31,6 +37,7 @@ struct BandWidth {
   double jump = 0.0;                           // u_x(top) - u_x(bottom) [m]
   double y10 = 0.0, y90 = 0.0;                 // where u_x reaches 10% and 90% [m]
   double fwhm_lo = 0.0, fwhm_hi = 0.0;         // edges of the half maximum [m]
+  double peak = 0.0;                           // the height of the peak the fwhm is of [m]
   std::vector<double> slope;                   // du_x/dy at the bins [-]
 };
 
@@ -39,8 +46,18 @@ struct BandWidth {
 Profile displacement_profile(const Snapshot& s, double bin);
 
 // Throws std::invalid_argument when the profile is too short or flat to
-// have a band (fewer than 5 bins, or no displacement jump).
-BandWidth measure_band(const Profile& p);
+// have a band (fewer than 5 bins, or no displacement jump). With the band
+// of the previous window of a sequence, the band is tracked: the erf fit
+// starts from its centre, and the fwhm is of the peak nearest its peak
+// (README "Shear-zone width": two bands of near-equal slope).
+BandWidth measure_band(const Profile& p, const BandWidth* previous = nullptr);
+
+// The area-weighted mean |rotation| of the elements in bins (as
+// displacement_profile), in the profile's `ux`.
+Profile rotation_profile(const Snapshot& s, double bin);
+// (d) above [m]. Throws std::invalid_argument for fewer than 5 bins or a
+// flat profile.
+double rotation_width(const Profile& p);
 
 // Mean equivalent diameter sqrt(4 A B) of the elements [m].
 double mean_diameter(const Snapshot& s);
@@ -49,6 +66,7 @@ double mean_diameter(const Snapshot& s);
 // `bin_diameters` mean diameters; none without a shear reference, or while the displacement jump
 // is under 1% of a mean diameter (before the shear there is no band, only
 // the noise of settling).
-std::optional<BandWidth> snapshot_band(const Snapshot& s, double bin_diameters = 1.0);
+std::optional<BandWidth> snapshot_band(const Snapshot& s, double bin_diameters = 1.0,
+                                       const BandWidth* previous = nullptr);
 
 }  // namespace ovaldem

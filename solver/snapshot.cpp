@@ -17,6 +17,7 @@ Snapshot make_snapshot(const World& world, const ShearState* reference, const st
   s.has_top = world.top().active;
   s.has_reference = reference != nullptr;
   s.gamma = reference ? world.top().x / reference->height : 0.0;
+  s.top_x = reference ? world.top().x : 0.0;
   const double area = w * world.params().thickness;
   s.tau = -world.top().boundary_fx() / area;
   s.sigma_v = world.top().boundary_fy() / area;

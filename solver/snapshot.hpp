@@ -3,6 +3,7 @@
 // renderers and writers (DESIGN.md "Data flow"). No GL, PNG or FFmpeg here.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,16 @@
 #include "solver/world.hpp"
 
 namespace ovaldem {
+
+// The strain window an incremental snapshot's displacements span: from the
+// state `start_name` (step0, gamma0) to the snapshot itself (`end_name`).
+struct StrainWindow {
+  double strain = 0.0;  // the window asked for
+  long step0 = 0;
+  double gamma0 = 0.0;
+  double top_dx = 0.0;  // the top plate's displacement over the window [m]
+  std::string start_name, end_name;
+};
 
 struct Snapshot {
   std::string case_name;
@@ -28,6 +39,10 @@ struct Snapshot {
   std::vector<int> coordination;
   std::vector<std::uint8_t> layer;
   bool has_reference = false;
+  double top_x = 0.0;  // the top plate's horizontal displacement since the reference [m]
+  // An incremental snapshot (solver/strain_window.hpp) counts ux, uy and
+  // rotation from the start of its window instead.
+  std::optional<StrainWindow> window;
   // The contacts, forces and element stresses at these positions; empty for
   // a snapshot made without a world (tests' synthetic cells).
   ContactNetwork network;
