@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 #include "apps/commands.hpp"
@@ -15,8 +16,10 @@
 #include "render/png_io.hpp"
 #include "render/video_encoder.hpp"
 #include "apps/series_csv.hpp"
+#include "solver/active_band.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
+#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -101,19 +104,52 @@ MovieMetadata movie_metadata(const std::string& movie) {
 }
 
 // The band's evolution as CSV (movies and states alike): the centre above
-// the bottom plate, the widths and the displacement jump in mean diameters.
-constexpr const char* kBandCsvHeader = "frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d,jump_d\n";
+// the bottom plate, the widths and the displacement jump in mean diameters;
+// of an incremental field, the strain its window starts at and the
+// rotation width (solver/shear_zone.hpp, (d)).
+constexpr const char* kBandCsvHeader = "frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d,jump_d,gamma0,rotation_d\n";
 
 // One row (a frame or a state); empty widths where there is no band yet.
-void print_band_row(long k, const std::string& step, double gamma, const std::optional<BandWidth>& b,
-                    double plate_bottom, double d) {
+void print_band_row(long k, const std::string& step, double gamma, const WindowBand& w, bool windowed) {
   std::printf("%ld,%s,", k, step.c_str());
   if (std::isfinite(gamma)) std::printf("%.6g", gamma);
-  if (b)
-    std::printf(",%.4g,%.4g,%.4g,%.4g,%.4g\n", (b->centre - plate_bottom) / d, b->fwhm / d, b->w10_90 / d,
+  const double d = w.d;
+  if (const std::optional<BandWidth>& b = w.band)
+    std::printf(",%.4g,%.4g,%.4g,%.4g,%.4g,", (b->centre - w.plate_bottom) / d, b->fwhm / d, b->w10_90 / d,
                 b->erf / d, b->jump / d);
   else
-    std::printf(",,,,,\n");
+    std::printf(",,,,,,");
+  if (windowed && std::isfinite(w.gamma0)) std::printf("%.6g", w.gamma0);
+  std::printf(",");
+  if (w.rotation) std::printf("%.4g", *w.rotation / d);
+  std::printf("\n");
+}
+
+// The active band over the windows of a strain range, as text or JSON.
+void print_active_band(const std::optional<ActiveBand>& a, const BandOptions& o, const char* source) {
+  if (!a) throw std::runtime_error(o.input + ": no window with a band lies in gamma " + std::to_string(o.from_gamma) +
+                                   "-" + std::to_string(o.to_gamma));
+  const std::pair<const char*, const Spread*> rows[] = {
+      {"centre", &a->centre}, {"fwhm", &a->fwhm}, {"10_90", &a->w10_90}, {"erf", &a->erf}, {"rotation", &a->rotation}};
+  if (o.json) {
+    std::printf("{\"source\": \"%s\", \"window\": %.6g, \"from_gamma\": %.6g, \"to_gamma\": %.6g, \"windows\": %d", source,
+                a->range.window, a->range.from_gamma, a->range.to_gamma, a->windows);
+    for (const auto& [key, v] : rows) {
+      if (v->n == 0) continue;
+      std::printf(",\n \"%s_d\": %.4g, \"%s_sd_d\": %.4g, \"%s_n\": %d", key, v->mean, key, v->sd, key, v->n);
+    }
+    std::printf("}\n");
+    return;
+  }
+  std::printf("active band of %s (%s): %d windows of %.3g strain in gamma %.3g-%.3g, mean +- standard deviation "
+              "over them, in mean diameters\n",
+              o.input.c_str(), source, a->windows, a->range.window, a->range.from_gamma, a->range.to_gamma);
+  const char* what[] = {"centre above the bottom plate", "full width at half maximum of d(du_x)/dy",
+                        "height of the 10%-90% rise of du_x", "w of du_x = A + B erf((y - c)/w)",
+                        "standard deviation of the band of |d theta| over its background"};
+  for (std::size_t k = 0; k < 5; ++k)
+    if (rows[k].second->n > 0)
+      std::printf("  %-8s %6.2f +- %5.2f d   %s\n", rows[k].first, rows[k].second->mean, rows[k].second->sd, what[k]);
 }
 
 void plot_band_history(const render::BandHistory& h, const BandOptions& o, bool gamma_known, const char* what) {
@@ -127,7 +163,34 @@ void plot_band_history(const render::BandHistory& h, const BandOptions& o, bool 
   std::fprintf(stderr, "wrote %s (%zu %s with a band)\n", o.plot.c_str(), h.fwhm.x.size(), what);
 }
 
-// The band's evolution over a movie's frames: a CSV row per frame measured.
+// The band of one frame: of the displacement (ux, dux; tracked from the
+// previous frame's) or the rotation width (drotation). None before the shear,
+// where the frame is one colour and what varies is the codec's noise (a jump
+// under 2% of the colour range).
+WindowBand measure_frame(const render::PngFile& png, const render::FrameCalibration& cal, double bin,
+                         const BandWidth* previous) {
+  WindowBand w;
+  w.d = cal.mean_diameter;
+  w.plate_bottom = cal.plate_bottom;
+  const double gamma0 = std::atof(render::metadata_value(png.text, "WindowStartGamma").c_str());
+  w.gamma0 = render::metadata_value(png.text, "WindowStartGamma").empty() ? NAN : gamma0;
+  w.gamma = std::atof(render::metadata_value(png.text, "Gamma").c_str());
+  const double range = (cal.range_hi - cal.range_lo) * std::abs(cal.to_si);
+  try {
+    const Profile p = render::frame_profile(png, cal, bin);
+    if (cal.quantity == "drotation") {
+      w.rotation = rotation_width(p);
+    } else {
+      w.band = measure_band(p, previous);
+      if (std::abs(w.band->jump) < 0.02 * range) w.band.reset();
+    }
+  } catch (const std::invalid_argument&) {  // no band yet (a flat profile)
+  }
+  return w;
+}
+
+// The band's evolution over a movie's frames: a CSV row per frame measured,
+// or with --from-gamma the active band over the frames' windows in the range.
 int run_band_movie(const BandOptions& o) {
   const render::CalibrationOverrides over = overrides(o);
   const MovieMetadata movie = movie_metadata(o.input);
@@ -142,6 +205,8 @@ int run_band_movie(const BandOptions& o) {
                ? std::atof(render::metadata_value(meta[static_cast<std::size_t>(k)], "Gamma").c_str())
                : NAN;
   };
+  const bool averaged = o.from_gamma >= 0.0;
+  if (averaged && !from_table) throw std::runtime_error(o.input + ": --from-gamma needs the movie's frame table");
   long chosen = o.frame;
   if (o.gamma >= 0.0) {  // the frame nearest that strain
     if (!from_table) throw std::runtime_error(o.input + ": --gamma needs the movie's frame table");
@@ -149,10 +214,19 @@ int run_band_movie(const BandOptions& o) {
     for (long k = 1; k < static_cast<long>(meta.size()); ++k)
       if (std::abs(gamma_of(k) - o.gamma) < std::abs(gamma_of(chosen) - o.gamma)) chosen = k;
   }
+  const bool windowed = !render::metadata_value(from_table && !meta.empty() ? meta.front() : movie.tags, "WindowStrain").empty();
+  if (averaged && !windowed)
+    throw std::runtime_error(o.input + ": --from-gamma needs a movie of an incremental field (--color-by dux or drotation)");
+  std::optional<ActiveBandMeter> meter;
+  if (averaged) {
+    const double window = std::atof(render::metadata_value(meta.front(), "WindowStrain").c_str());
+    meter.emplace(ActiveBandRange{window, o.from_gamma, o.to_gamma}, o.bin_diameters);
+  }
   render::BandHistory history;
+  std::optional<BandWidth> previous;  // the band is tracked from frame to frame
   long coarse = 0;  // frames whose jump spans under 10% of the colour range
   double coarse_gamma = 0.0;
-  std::printf("%s", kBandCsvHeader);
+  if (!averaged) std::printf("%s", kBandCsvHeader);
   const long frames = render::for_each_frame(o.input, [&](long k, const render::Image& image) {
     if (chosen >= 0 && k != chosen) return k < chosen;
     if (from_table && k >= static_cast<long>(meta.size()))
@@ -166,19 +240,16 @@ int run_band_movie(const BandOptions& o) {
     const double d = cal.mean_diameter;
     if (!(d > 0.0)) throw std::runtime_error(name + ": no mean diameter; give --mean-diameter MM");
     const double g = gamma_of(k);
-    std::optional<BandWidth> b;
-    try {
-      b = measure_band(render::frame_profile(png, cal, o.bin_diameters * d));
-      // Before the shear the frame is one colour: what varies is the codec's
-      // noise, not a band (a jump under 2% of the colour range).
-      if (b->jump < 0.02 * (cal.range_hi - cal.range_lo) * 1e-3) b.reset();
-    } catch (const std::invalid_argument&) {  // no band yet (a flat profile)
-    }
-    if (b && b->jump < 0.1 * (cal.range_hi - cal.range_lo) * 1e-3) {
+    WindowBand w = measure_frame(png, cal, o.bin_diameters * d, previous ? &*previous : nullptr);
+    w.gamma = g;
+    if (w.band) previous = w.band;
+    const std::optional<BandWidth>& b = w.band;
+    if (b && std::abs(b->jump) < 0.1 * (cal.range_hi - cal.range_lo) * std::abs(cal.to_si)) {
       ++coarse;
       coarse_gamma = std::max(coarse_gamma, g);
     }
-    print_band_row(k, from_table ? render::metadata_value(png.text, "Step") : "", g, b, cal.plate_bottom, d);
+    if (meter) meter->record(w);
+    else print_band_row(k, from_table ? render::metadata_value(png.text, "Step") : "", g, w, windowed);
     if (b) history.add(std::isfinite(g) ? 100.0 * g : static_cast<double>(k), *b, cal.plate_bottom, d);
     return chosen < 0;
   });
@@ -189,32 +260,63 @@ int run_band_movie(const BandOptions& o) {
                  o.input.c_str(), frames, meta.size());
   // One colour range for a whole movie (the last state's) leaves the first
   // sheared frames a few of its 256 levels: the demo's, at 3-10% of the
-  // range, were off the same state's PNG by up to 1.8 d (README).
+  // range, were off the same state's PNG by up to 1.8 d (README). An
+  // incremental field's range is its window's: never coarse.
   if (coarse > 0) {
     char upto[64] = "";
     if (from_table) std::snprintf(upto, sizeof upto, " (up to gamma %.3g%%)", 100.0 * coarse_gamma);
     std::fprintf(stderr, "%s: %ld frame%s%s %s a displacement jump under 10%% of the colour range: widths resting on a "
-                 "few of its colours, uncertain by a diameter or two (the states give them: ovaldem band STATES_DIR)\n",
+                 "few of its colours, uncertain by a diameter or two (the states give them: ovaldem band STATES_DIR; "
+                 "or a movie of --color-by dux)\n",
                  o.input.c_str(), coarse, coarse == 1 ? "" : "s", upto, coarse == 1 ? "has" : "have");
   }
+  if (meter) print_active_band(meter->result(), o, "frames");
   if (!o.plot.empty()) plot_band_history(history, o, from_table, "frames");
   return 0;
 }
 
 // The band's evolution over a states directory, from the particles (as
 // `ovaldem band STATE` for each): the movie's CSV, the step and strain
-// from the states.
+// from the states. With --window, the active band of each state's window
+// (tracked), or with --from-gamma its mean and spread over the windows in
+// the range.
 int run_band_states(const BandOptions& o) {
+  const std::vector<std::string> files = state_files(o.input);
+  if (o.window > 0.0 && o.from_gamma >= 0.0) {
+    print_active_band(active_band_of_states(files, {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters), o, "particles");
+    return 0;
+  }
+  if (o.from_gamma >= 0.0) throw std::runtime_error(o.input + ": --from-gamma needs --window (the active band)");
+  std::optional<WindowHistory> windows;
+  std::optional<ActiveBandMeter> meter;  // tracks the band from window to window
+  if (o.window > 0.0) {
+    windows.emplace(o.window);
+    meter.emplace(ActiveBandRange{o.window, 0.0, 1e9}, o.bin_diameters);
+  }
   render::BandHistory history;
   std::printf("%s", kBandCsvHeader);
   long k = 0;
-  for (const std::string& path : state_files(o.input)) {
+  for (const std::string& path : files) {
     const SavedState st = load_state(path);
-    const Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, "");
+    Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, "");
     const double d = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
-    const std::optional<BandWidth> b = snapshot_band(s, o.bin_diameters);
-    print_band_row(k++, std::to_string(s.step), s.gamma, b, s.y_bottom, d);
-    if (b) history.add(100.0 * s.gamma, *b, s.y_bottom, d);
+    WindowBand w;
+    w.gamma = s.gamma;
+    w.gamma0 = NAN;
+    w.d = d;
+    w.plate_bottom = s.y_bottom;
+    if (windows && s.has_reference) {
+      s = windows->next(s, std::filesystem::path(path).filename().string());
+      w.gamma0 = s.window->gamma0;
+      if (const std::optional<WindowBand> m = meter->add(s)) {
+        w.band = m->band;
+        w.rotation = m->rotation;
+      }
+    } else if (!windows) {
+      w.band = snapshot_band(s, o.bin_diameters);
+    }
+    print_band_row(k++, std::to_string(s.step), s.gamma, w, windows.has_value());
+    if (w.band) history.add(100.0 * s.gamma, *w.band, s.y_bottom, d);
   }
   if (!o.plot.empty()) plot_band_history(history, o, true, "states");
   return 0;
@@ -223,26 +325,34 @@ int run_band_states(const BandOptions& o) {
 }  // namespace
 
 BandResult measure_band_of(const BandOptions& o) {
-  Profile profile;
-  double d_mean = 0.0;
-  std::string source;
-  if (is_png(o.input)) {
-    const render::PngFile png = render::read_png(o.input);
-    const render::FrameCalibration cal = render::calibrate(png, o.input, overrides(o));
-    d_mean = cal.mean_diameter;
-    if (!(d_mean > 0.0)) throw std::runtime_error(o.input + ": no mean diameter; give --mean-diameter MM");
-    profile = render::frame_profile(png, cal, o.bin_diameters * d_mean);
-    source = "frame";
-  } else {
-    const SavedState st = load_state(o.input);
-    if (!st.shear) throw std::runtime_error(o.input + ": the state has no shear reference (no displacements)");
-    const Snapshot s = make_snapshot(st.world, &*st.shear, "");
-    d_mean = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
-    profile = displacement_profile(s, o.bin_diameters * d_mean);
-    source = "particles";
-  }
+  BandResult r;
   try {
-    return {measure_band(profile), d_mean, source, profile};
+    if (is_png(o.input)) {
+      const render::PngFile png = render::read_png(o.input);
+      const render::FrameCalibration cal = render::calibrate(png, o.input, overrides(o));
+      r.mean_diameter = cal.mean_diameter;
+      if (!(r.mean_diameter > 0.0)) throw std::runtime_error(o.input + ": no mean diameter; give --mean-diameter MM");
+      r.profile = render::frame_profile(png, cal, o.bin_diameters * r.mean_diameter);
+      r.source = "frame";
+      r.windowed = cal.quantity != "ux";
+      if (cal.quantity == "drotation") {  // the rotation width alone
+        r.rotation = rotation_width(r.profile);
+        return r;
+      }
+    } else {
+      const SavedState st = load_state(o.input);
+      if (!st.shear) throw std::runtime_error(o.input + ": the state has no shear reference (no displacements)");
+      Snapshot s = make_snapshot(st.world, &*st.shear, "");
+      if (o.window > 0.0) s = incremental_of_state(o.input, s, o.window);
+      r.mean_diameter = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
+      r.profile = displacement_profile(s, o.bin_diameters * r.mean_diameter);
+      r.source = "particles";
+      r.windowed = s.window.has_value();
+      if (r.windowed) r.rotation = rotation_width(rotation_profile(s, o.bin_diameters * r.mean_diameter));
+    }
+    r.width = measure_band(r.profile);
+    r.displacement = true;
+    return r;
   } catch (const std::invalid_argument& e) {  // a profile the input could not give a band of
     throw std::runtime_error(o.input + ": " + e.what());
   }
@@ -252,6 +362,17 @@ int run_band(const BandOptions& o) {
   if (std::filesystem::is_directory(o.input)) return run_band_states(o);
   if (is_mp4(o.input)) return run_band_movie(o);
   const BandResult r = measure_band_of(o);
+  if (!r.displacement) {  // a frame of drotation
+    if (o.json)
+      std::printf("{\"source\": \"%s\", \"mean_diameter_m\": %.6g, \"rotation_m\": %.6g, \"rotation_d\": %.4g}\n",
+                  r.source.c_str(), r.mean_diameter, *r.rotation, *r.rotation / r.mean_diameter);
+    else
+      std::printf("rotation band of %s (%s; d = %.3f mm)\n  rotation %7.2f mm = %5.2f d   standard deviation of the "
+                  "band of |d theta| over its background\n",
+                  o.input.c_str(), r.source.c_str(), r.mean_diameter * 1e3, *r.rotation * 1e3,
+                  *r.rotation / r.mean_diameter);
+    return 0;
+  }
   const BandWidth& b = r.width;
   const Profile& profile = r.profile;
   const double d_mean = r.mean_diameter;
@@ -291,13 +412,16 @@ int run_band(const BandOptions& o) {
   if (o.json) {
     std::printf("{\"source\": \"%s\", \"mean_diameter_m\": %.6g, \"centre_m\": %.6g, \"jump_m\": %.6g,\n"
                 " \"fwhm_m\": %.6g, \"fwhm_d\": %.4g, \"w10_90_m\": %.6g, \"w10_90_d\": %.4g,"
-                " \"erf_m\": %.6g, \"erf_d\": %.4g}\n",
+                " \"erf_m\": %.6g, \"erf_d\": %.4g",
                 source.c_str(), d_mean, b.centre, b.jump, b.fwhm, b.fwhm / d_mean, b.w10_90, b.w10_90 / d_mean,
                 b.erf, b.erf / d_mean);
+    if (r.rotation) std::printf(", \"rotation_m\": %.6g, \"rotation_d\": %.4g", *r.rotation, *r.rotation / d_mean);
+    std::printf("}\n");
     return 0;
   }
-  std::printf("shear zone of %s (%s; %zu bins of %.2f mean diameters, d = %.3f mm)\n", o.input.c_str(),
-              source.c_str(), profile.y.size(), o.bin_diameters, d_mean * 1e3);
+  std::printf("%s of %s (%s; %zu bins of %.2f mean diameters, d = %.3f mm)\n",
+              r.windowed ? "active shear band" : "shear zone", o.input.c_str(), source.c_str(), profile.y.size(),
+              o.bin_diameters, d_mean * 1e3);
   std::printf("  centre at y = %.2f mm, displacement jump %.2f mm\n", b.centre * 1e3, b.jump * 1e3);
   auto line = [&](const char* name, const char* what, double w) {
     std::printf("  %-6s %7.2f mm = %5.2f d   %s\n", name, w * 1e3, w / d_mean, what);
@@ -306,6 +430,8 @@ int run_band(const BandOptions& o) {
   if (o.definition == "all" || o.definition == "10-90") line("10-90", "height of the 10%-90% rise of u_x", b.w10_90);
   if (o.definition == "all" || o.definition == "erf")
     line("erf", "w of u_x = A + B erf((y - c)/w) (fwhm = 1.665 w)", b.erf);
+  if (r.rotation && (o.definition == "all" || o.definition == "rotation"))
+    line("rotation", "standard deviation of the band of |d theta| over its background", *r.rotation);
   if (!o.plot.empty()) std::printf("  wrote %s\n", o.plot.c_str());
   return 0;
 }

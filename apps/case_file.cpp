@@ -301,12 +301,13 @@ Case parse_case(const std::string& text, const std::string& path) {
   if (const toml::node* out_node = root.get("output")) {
     if (!out_node->is_table()) in.fail(out_node, "output", "must be a section [output]");
     const toml::table& out = *out_node->as_table();
-    in.only(out, "output.", {"sample_every", "state_every_strain", "checkpoint_minutes"});
+    in.only(out, "output.", {"sample_every", "state_every_strain", "checkpoint_minutes", "window"});
     c.output.sample_every = in.integer(out, "output", "sample_every", c.output.sample_every, 1, 1L << 40);
     c.output.state_every_strain =
         in.number(out, "output", "state_every_strain", c.output.state_every_strain, 0.0, 10.0);
     c.output.checkpoint_minutes =
         in.number(out, "output", "checkpoint_minutes", c.output.checkpoint_minutes, 0.0, 1e6, true);
+    c.output.window = in.number(out, "output", "window", c.output.window, 0.0, 10.0, true);
   }
   return c;
 }

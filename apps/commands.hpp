@@ -41,6 +41,7 @@ struct MovieRequest {
   double every_strain = 0.002;  // strain path between frames (0: use every_steps)
   long every_steps = 0;
   std::string color_by = "ux", colormap;  // colormap "": viridis, coolwarm for cyclic
+  double window = 0.0;  // dux, drotation: the strain window (0: the case's output.window)
   int width = 1280, fps = 30, crf = 20;
   bool stress_panel = false;  // tau-gamma curve beside the particles
   bool band_panel = false;    // the band's widths against gamma beside that
@@ -93,7 +94,8 @@ CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_se
                       const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher = {});
 
 struct RenderOptions {
-  std::string state, out, color_by = "ux", colormap = "viridis", range, title;
+  std::string state, out, color_by = "ux", colormap, range, title;  // colormap "": the quantity's
+  double window = 0.02;  // dux, drotation: the strain window, its start among the state's sibling states
   int width = 1600, dpi = 300;
   bool arrows = false, no_outline = false, forces = false;
   double force_cap = 0.0;  // [N]; 0: automatic
@@ -106,7 +108,8 @@ int run_render(const RenderOptions& options);
 std::pair<double, double> parse_range(const std::string& text);
 
 struct MovieCommandOptions {
-  std::string states_dir, out, frames_dir, color_by = "ux", colormap = "viridis", range, title;
+  std::string states_dir, out, frames_dir, color_by = "ux", colormap, range, title;  // colormap "": the quantity's
+  double window = 0.02;  // dux, drotation: the strain window, each frame's start among the earlier states
   int width = 1280, fps = 30, crf = 20;
   bool arrows = false, stress_panel = false, band_panel = false, forces = false;
 };
@@ -122,6 +125,9 @@ int run_export(const ExportOptions& options);
 
 struct BandOptions {
   std::string input, definition = "all", colormap, range, plot;
+  // The active band (states): over a strain window (0: the accumulated
+  // displacement); the windows in [from, to] averaged (from < 0: each one).
+  double window = 0.0, from_gamma = -1.0, to_gamma = -1.0;
   double bin_diameters = 1.0, metres_per_pixel = 0.0, origin_y = 0.0, mean_diameter_mm = 0.0;
   bool origin_y_set = false, json = false;
   // A movie: one frame (0-based), or the one nearest a strain; default all.
@@ -133,10 +139,13 @@ struct BandOptions {
 // gamma on stdout, --plot their evolution).
 int run_band(const BandOptions& options);
 struct BandResult {
-  BandWidth width;
-  double mean_diameter;
-  std::string source;  // "particles" or "frame"
+  BandWidth width;       // with `displacement`
+  double mean_diameter = 0.0;
+  std::string source;    // "particles" or "frame"
   Profile profile;
+  bool displacement = false;      // false: a frame of drotation, the rotation width alone
+  bool windowed = false;          // an incremental field (--window, a frame of dux or drotation)
+  std::optional<double> rotation; // the rotation width [m] (incremental fields)
 };
 BandResult measure_band_of(const BandOptions& options);
 

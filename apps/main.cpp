@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
     cmd->add_option("--color-by", movie.color_by, quantity_help)
         ->check(CLI::IsMember(quantities))
         ->capture_default_str();
+    cmd->add_option("--window", movie.window, std::string("the strain window of dux and drotation (their displacement and rotation over the last WINDOW of shear strain)") + " (default: the case's output.window, 0.02)")
+        ->check(CLI::Range(1e-6, 10.0));
     cmd->add_option("--colormap", movie.colormap, "viridis, coolwarm or grey (default: viridis; coolwarm for cyclic)")
         ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}));
     cmd->add_option("--movie-width", movie.width, "frame width [px]")->check(CLI::Range(200, 7680))->capture_default_str();
@@ -106,9 +108,11 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--color-by", render.color_by, quantity_help)
       ->check(CLI::IsMember(quantities))
       ->capture_default_str();
-  render_cmd->add_option("--colormap", render.colormap, "viridis, coolwarm (diverging) or grey")
-      ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}))
+  render_cmd->add_option("--window", render.window, std::string("the strain window of dux and drotation (their displacement and rotation over the last WINDOW of shear strain)") + "; its start among the states beside STATE")
+      ->check(CLI::Range(1e-6, 10.0))
       ->capture_default_str();
+  render_cmd->add_option("--colormap", render.colormap, "viridis, coolwarm (diverging) or grey (default: coolwarm for drotation, else viridis)")
+      ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}));
   render_cmd->add_option("--range", render.range, "colour range LO:HI in the quantity's unit (default: the data's; symmetric about 0 for coolwarm)");
   render_cmd->add_option("--width", render.width, "image width [px]")
       ->check(CLI::Range(200, 16384))
@@ -137,9 +141,11 @@ int main(int argc, char** argv) {
   movie_cmd->add_option("--color-by", remake.color_by, quantity_help)
       ->check(CLI::IsMember(quantities))
       ->capture_default_str();
-  movie_cmd->add_option("--colormap", remake.colormap, "viridis, coolwarm or grey")
-      ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}))
+  movie_cmd->add_option("--window", remake.window, std::string("the strain window of dux and drotation (their displacement and rotation over the last WINDOW of shear strain)") + "; each frame's start among the earlier states")
+      ->check(CLI::Range(1e-6, 10.0))
       ->capture_default_str();
+  movie_cmd->add_option("--colormap", remake.colormap, "viridis, coolwarm or grey (default: coolwarm for drotation, else viridis)")
+      ->check(CLI::IsMember({"viridis", "coolwarm", "grey"}));
   movie_cmd->add_option("--range", remake.range, "colour range LO:HI (default: the last state's)");
   movie_cmd->add_option("--width", remake.width, "frame width [px]")->check(CLI::Range(200, 7680))->capture_default_str();
   movie_cmd->add_option("--fps", remake.fps, "frame rate")->check(CLI::Range(1, 240))->capture_default_str();
@@ -157,7 +163,7 @@ int main(int argc, char** argv) {
   export_cmd->add_option("--format", exporting.format, "vtk, dump or csv")->check(CLI::IsMember(formats))->capture_default_str();
   export_cmd->add_option("-o,--out", exporting.out, "directory to write into (created)")->required();
 
-  CLI::App* band_cmd = app.add_subcommand("band", "Shear-zone width of a state or of a frame coloured by ux");
+  CLI::App* band_cmd = app.add_subcommand("band", "Shear-zone width of a state, or of a frame coloured by ux, dux or drotation");
   band_cmd->add_option("input", band.input,
                        "state file, PNG frame, MP4 movie or directory of states (these two: a CSV on stdout, a row "
                        "per frame or state)")
@@ -166,8 +172,20 @@ int main(int argc, char** argv) {
   band_cmd->add_option("--frame", band.frame, "a movie: only this frame (0-based)")->check(CLI::NonNegativeNumber);
   band_cmd->add_option("--gamma", band.gamma, "a movie: only the frame nearest this shear strain (0.1 = 10%)")
       ->check(CLI::NonNegativeNumber);
-  band_cmd->add_option("--definition", band.definition, "fwhm, 10-90, erf or all")
-      ->check(CLI::IsMember({"fwhm", "10-90", "erf", "all"}))
+  band_cmd->add_option("--window", band.window,
+                       "states: the active band, of the displacement and rotation over the last WINDOW of shear strain "
+                       "(its start among the earlier states)")
+      ->check(CLI::Range(1e-6, 10.0));
+  auto* from_gamma = band_cmd->add_option("--from-gamma", band.from_gamma,
+                                          "states with --window, or a movie: the mean and spread over the windows in "
+                                          "[FROM, TO] of shear strain")
+                         ->check(CLI::NonNegativeNumber);
+  auto* to_gamma = band_cmd->add_option("--to-gamma", band.to_gamma, "the strain range's end (with --from-gamma)")
+                       ->check(CLI::NonNegativeNumber);
+  from_gamma->needs(to_gamma);
+  to_gamma->needs(from_gamma);
+  band_cmd->add_option("--definition", band.definition, "fwhm, 10-90, erf, rotation (with --window) or all")
+      ->check(CLI::IsMember({"fwhm", "10-90", "erf", "rotation", "all"}))
       ->capture_default_str();
   band_cmd->add_option("--bin", band.bin_diameters, "profile bin height in mean diameters")
       ->check(CLI::Range(0.05, 20.0))

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "render/movie_sink.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
+#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -22,7 +24,11 @@ int run_movie(const MovieCommandOptions& o) {
   m.frames_dir = o.frames_dir;
   m.figure.width = o.width;
   m.figure.quantity = render::parse_quantity(o.color_by);
-  m.figure.colormap = o.colormap;
+  m.figure.colormap = o.colormap.empty() ? render::default_colormap(m.figure.quantity) : o.colormap;
+  // An incremental field: each frame over the window before it, its start
+  // among the earlier states.
+  std::optional<WindowHistory> window;
+  if (render::info(m.figure.quantity).window) window.emplace(o.window);
   m.figure.arrows = o.arrows;
   m.figure.forces = o.forces;
   m.video.fps = o.fps;
@@ -56,11 +62,16 @@ int run_movie(const MovieCommandOptions& o) {
   render::MovieSink sink(m);
   for (const std::string& p : states) {
     const SavedState st = load_state(p);
-    sink.consume(make_snapshot(st.world, st.shear ? &*st.shear : nullptr, title));
+    const Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, title);
+    if (!window) {
+      sink.consume(s);
+    } else if (s.has_reference) {  // (states before the shear have no window)
+      sink.consume(window->next(s, fs::path(p).filename().string()));
+    }
   }
   sink.close();
-  std::printf("wrote %s%s%s (%zu frames from %s)\n", o.out.c_str(), o.out.empty() || o.frames_dir.empty() ? "" : " and ",
-              o.frames_dir.empty() ? "" : (o.frames_dir + "/frame_*.png").c_str(), states.size(), o.states_dir.c_str());
+  std::printf("wrote %s%s%s (%ld frames from %s)\n", o.out.c_str(), o.out.empty() || o.frames_dir.empty() ? "" : " and ",
+              o.frames_dir.empty() ? "" : (o.frames_dir + "/frame_*.png").c_str(), sink.frames(), o.states_dir.c_str());
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include "render/gl_context.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
+#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -30,7 +31,7 @@ int run_render(const RenderOptions& o) {
   render::FigureOptions fig;
   fig.width = o.width;
   fig.quantity = render::parse_quantity(o.color_by);
-  fig.colormap = o.colormap;
+  fig.colormap = o.colormap.empty() ? render::default_colormap(fig.quantity) : o.colormap;
   if (!o.range.empty()) fig.range = parse_range(o.range);
   fig.outline = !o.no_outline;
   fig.arrows = o.arrows;
@@ -41,7 +42,8 @@ int run_render(const RenderOptions& o) {
   if (o.centre_mm.size() == 2) fig.centre = std::pair{o.centre_mm[0] * 1e-3, o.centre_mm[1] * 1e-3};
   const SavedState saved = load_state(o.state);
   const std::string title = o.title.empty() ? std::filesystem::path(o.state).stem().string() : o.title;
-  const Snapshot snap = make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr, title);
+  Snapshot snap = make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr, title);
+  if (render::info(fig.quantity).window) snap = incremental_of_state(o.state, snap, o.window);
   if (!snap.has_reference && render::info(fig.quantity).reference)
     std::fprintf(stderr, "ovaldem: note: %s has no shear reference; displacements and rotations are zero\n",
                  o.state.c_str());

@@ -23,8 +23,10 @@
 #include "apps/export/export_sink.hpp"
 #include "render/movie_sink.hpp"
 #include "render/ticks.hpp"
+#include "solver/active_band.hpp"
 #include "solver/shear_zone.hpp"
 #include "solver/snapshot_sink.hpp"
+#include "solver/strain_window.hpp"
 #include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
@@ -114,6 +116,18 @@ FinalBand final_band(const World& world, const ShearTest& test) {
   }
 }
 
+// The active band over the last third of a monotonic shear (where the
+// large-strain friction is taken too), from the run's states: the band of
+// each window of output.window strain between two of them, tracked
+// (solver/active_band.hpp). None without states or a band.
+std::optional<ActiveBand> run_active_band(const fs::path& dir, const Case& c) {
+  if (c.shear.loading != ShearParams::Loading::Monotonic || !(c.output.state_every_strain > 0.0) ||
+      !fs::is_directory(dir / "states"))
+    return std::nullopt;
+  const ActiveBandRange range{c.output.window, c.shear.final_strain * 2.0 / 3.0, c.shear.final_strain};
+  return active_band_of_states(state_files((dir / "states").string()), range);
+}
+
 // A number, or null where it is none (not finite, or < 0 for a count or a
 // strain that was never reached).
 std::string json_number(double v) {
@@ -125,7 +139,8 @@ std::string json_number(double v) {
 }
 
 void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const ShearSummary& s,
-                   const std::vector<ShearSample>& samples, const FinalBand& band) {
+                   const std::vector<ShearSample>& samples, const FinalBand& band,
+                   const std::optional<ActiveBand>& active) {
   const fs::path temp = dir / "summary.json.part";
   std::ofstream out = open_output(temp);
   out.precision(8);
@@ -213,6 +228,23 @@ void write_summary(const fs::path& dir, const Case& c, const RunRecord& r, const
         << "  \"band_erf_d\": " << band.erf_d << ",\n"
         << "  \"band_centre_mm\": " << band.centre_mm << ",\n"
         << "  \"band_definition\": \"final state, particles, bins of one mean diameter; centre above the bottom plate\",\n";
+  if (active) {
+    auto spread = [&](const char* key, const Spread& v) {
+      out << "  \"active_band_" << key << "_d\": " << (v.n ? json_number(v.mean) : "null") << ",\n"
+          << "  \"active_band_" << key << "_sd_d\": " << (v.n ? json_number(v.sd) : "null") << ",\n";
+    };
+    spread("fwhm", active->fwhm);
+    spread("10_90", active->w10_90);
+    spread("erf", active->erf);
+    spread("rotation", active->rotation);
+    spread("centre", active->centre);
+    out << "  \"active_band_windows\": " << active->windows << ",\n"
+        << "  \"active_band_definition\": \"the displacement (rotation) over each window of " << active->range.window
+        << " strain between two states lying in gamma " << active->range.from_gamma << "-" << active->range.to_gamma
+        << ", band tracked from window to window, particles, bins of one mean diameter; mean and sample standard "
+           "deviation (_sd) over the windows; rotation: the standard deviation of a Gaussian of |d theta| over its "
+           "background; centre above the bottom plate\",\n";
+  }
   out << "  \"prepare_wall_s\": " << r.prepare_seconds << ",\n"
       << "  \"shear_wall_s\": " << r.shear_seconds << ",\n"
       << "  \"run_segments\": " << r.segments << ",\n"
@@ -271,7 +303,12 @@ std::unique_ptr<SnapshotSink> movie_sink(const Case& c, const MovieRequest& m, c
   o.band_axes.gamma_percent = o.panel.gamma_percent;
   const double d_mean = 0.5 * (c.preparation.assembly.d_min + c.preparation.assembly.d_max);
   o.band_axes.diameters = render::nice_axis(0.0, 1.45 * test.state().height / d_mean);
-  return std::make_unique<AsyncSink>(std::make_unique<render::MovieSink>(o), 4);
+  std::unique_ptr<SnapshotSink> sink = std::make_unique<render::MovieSink>(o);
+  // An incremental field's frames, each over the window before it (its
+  // band panel then shows the active band).
+  if (render::info(o.figure.quantity).window)
+    sink = std::make_unique<WindowedSink>(std::move(sink), m.window > 0.0 ? m.window : c.output.window);
+  return std::make_unique<AsyncSink>(std::move(sink), 4);
 }
 
 // Frames of the shear before `step` for a resumed run's movie, from the
@@ -451,7 +488,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   ShearSummary summary = summarize(samples, test.params(), c.preparation.sigma_v0);
   summary.n_liquefaction_sigma = test.state().liquefied_sigma_at;
   summary.n_liquefaction_strain = test.state().liquefied_strain_at;
-  write_summary(dir, c, record, summary, samples, final_band(world, test));
+  write_summary(dir, c, record, summary, samples, final_band(world, test), run_active_band(dir, c));
   std::error_code ec;
   fs::remove(dir / "checkpoint.state", ec);  // the run is complete: final.state says where it ended
   if (!quiet)

@@ -78,6 +78,8 @@ std::vector<std::string> quantity_keys() {
   return keys;
 }
 
+std::string default_colormap(Quantity q) { return q == Quantity::Drotation ? "coolwarm" : "viridis"; }
+
 Quantity parse_quantity(const std::string& key) {
   std::string all;
   for (const QuantityInfo& i : kQuantities) {

@@ -35,6 +35,9 @@ struct QuantityInfo {
 QuantityInfo info(Quantity q);
 // The keys, in the order the help lists them.
 std::vector<std::string> quantity_keys();
+// The colormap a quantity is drawn with unless one is asked for: coolwarm
+// (diverging about zero) for drotation, viridis for the others.
+std::string default_colormap(Quantity q);
 // A key of quantity_keys(); throws std::invalid_argument naming the text
 // otherwise.
 Quantity parse_quantity(const std::string& key);

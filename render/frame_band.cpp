@@ -35,9 +35,11 @@ FrameCalibration calibrate(const PngFile& png, const std::string& path, const Ca
   FrameCalibration c;
   c.quantity = metadata_value(png.text, "Quantity");
   if (c.quantity.empty() && !(o.range && o.metres_per_pixel && o.origin_y)) need("Quantity");
-  if (!c.quantity.empty() && c.quantity != "ux")
+  if (c.quantity.empty()) c.quantity = "ux";  // a frame without metadata, calibrated by hand
+  if (c.quantity != "ux" && c.quantity != "dux" && c.quantity != "drotation")
     throw std::runtime_error(path + ": the frame is coloured by '" + c.quantity +
-                             "'; the shear-zone width needs a frame coloured by ux");
+                             "'; the shear-zone width needs a frame coloured by ux, dux or drotation");
+  c.to_si = c.quantity == "ux" ? 1e-3 : c.quantity == "dux" ? optional_number("WindowTopTravel", 1.0) : 1.0;
   c.colormap = o.colormap ? *o.colormap : need("Colormap");
   Colormap::named(c.colormap);  // validates the name
   c.range_lo = o.range ? o.range->first : number("RangeLow", std::nullopt);
@@ -74,7 +76,7 @@ Profile frame_profile(const PngFile& png, const FrameCalibration& c, double bin)
   const int n = std::max(1, static_cast<int>(std::floor(height / bin)));
   std::vector<double> sum(static_cast<std::size_t>(n), 0.0);
   std::vector<long> count(static_cast<std::size_t>(n), 0);
-  const double to_metres = 1e-3;  // u_x is shown in mm
+  const bool magnitude = c.quantity == "drotation";
   for (int row = 0; row < png.image.height; ++row) {
     const double y = c.origin_y - (row + 0.5) * c.metres_per_pixel;
     if (y <= c.plate_bottom || y >= c.plate_top) continue;
@@ -82,7 +84,8 @@ Profile frame_profile(const PngFile& png, const FrameCalibration& c, double bin)
     for (int x = std::max(0, c.x0); x < std::min(png.image.width, c.x1); ++x) {
       const std::optional<double> t = map.invert(png.image.pixel(x, row), c.colour_tolerance);
       if (!t) continue;
-      sum[static_cast<std::size_t>(k)] += (c.range_lo + *t * (c.range_hi - c.range_lo)) * to_metres;
+      const double v = (c.range_lo + *t * (c.range_hi - c.range_lo)) * c.to_si;
+      sum[static_cast<std::size_t>(k)] += magnitude ? std::abs(v) : v;
       ++count[static_cast<std::size_t>(k)];
     }
   }

@@ -2,7 +2,11 @@
 // The displacement profile u_x(y) read back from a rendered frame: each
 // pixel's value by inverting the colormap, pixels the map does not produce
 // (background, outlines, arrows, text, plates) ignored, rows averaged and
-// binned like the particle profile (solver/shear_zone.hpp).
+// binned like the particle profile (solver/shear_zone.hpp). A frame of
+// the incremental u_x (dux, a share of the top plate's travel over the
+// window) gives u_x over the window in metres, from the travel its metadata
+// names; one of drotation gives the profile of |d theta d / dU| for the
+// rotation width (solver/shear_zone.hpp, (d)).
 
 #include <optional>
 #include <string>
@@ -15,7 +19,8 @@ namespace ovaldem::render {
 // How to read a frame. From its PNG metadata (ovaldem's tEXt chunks), each
 // field replaceable from the command line for frames without them.
 struct FrameCalibration {
-  std::string quantity, colormap;
+  std::string quantity, colormap;  // quantity: ux, dux or drotation
+  double to_si = 1e-3;            // a shown value times this: the profile's (u_x in mm: m)
   double range_lo = 0.0, range_hi = 0.0;  // in the shown unit (mm for u_x)
   double metres_per_pixel = 0.0;
   double origin_y = 0.0;                  // world y of the top edge of row 0 [m]
@@ -46,9 +51,10 @@ struct CalibrationOverrides {
 };
 
 // Throws std::runtime_error naming the file and the missing key, or when the
-// frame is coloured by another quantity than u_x.
+// frame is coloured by another quantity than ux, dux or drotation.
 FrameCalibration calibrate(const PngFile& png, const std::string& path, const CalibrationOverrides& o);
 
+// The rows' mean value (drotation: mean magnitude) in bins of about `bin` [m].
 Profile frame_profile(const PngFile& png, const FrameCalibration& cal, double bin);
 
 }  // namespace ovaldem::render

@@ -36,8 +36,11 @@ void MovieSink::consume(const Snapshot& snapshot) {
     fig.image = with_stress_panel(fig.image, options_.figure.width, history_, options_.panel);
   }
   if (options_.band_panel) {
-    if (const std::optional<BandWidth> b = snapshot_band(snapshot))
+    // Tracked from frame to frame (measure_band: two bands of near-equal slope).
+    if (const std::optional<BandWidth> b = snapshot_band(snapshot, 1.0, previous_band_ ? &*previous_band_ : nullptr)) {
       bands_.add(100.0 * snapshot.gamma, *b, snapshot.y_bottom, mean_diameter(snapshot));
+      previous_band_ = b;
+    }
     fig.image = with_band_panel(fig.image, options_.figure.width, bands_, options_.band_axes);
   }
   if (!options_.movie.empty()) {

@@ -22,6 +22,7 @@ add_library(ovaldem_solver
   snapshot_sink.cpp
   shear_zone.cpp
   strain_window.cpp
+  active_band.cpp
 )
 target_include_directories(ovaldem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ovaldem_solver PUBLIC Eigen3::Eigen)

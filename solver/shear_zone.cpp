@@ -98,8 +98,9 @@ using Model = std::function<double(double y, const double* q, double* grad)>;
 
 // Least squares of `model` over the profile by Gauss-Newton with step
 // halving, from q; a step is taken only to parameters `admissible` accepts.
-void least_squares(const Profile& p, const Model& model, const std::function<bool(const double*)>& admissible,
-                   double* q) {
+// Returns the sum of squared residuals at the end.
+double least_squares(const Profile& p, const Model& model, const std::function<bool(const double*)>& admissible,
+                     double* q) {
   auto residual = [&](const double* qq) {
     double r2 = 0.0, grad[4];
     for (std::size_t k = 0; k < p.y.size(); ++k) {
@@ -131,7 +132,7 @@ void least_squares(const Profile& p, const Model& model, const std::function<boo
       int piv = col;
       for (int r = col + 1; r < 4; ++r)
         if (std::abs(M[r][col]) > std::abs(M[piv][col])) piv = r;
-      if (std::abs(M[piv][col]) < 1e-300) return;  // singular
+      if (std::abs(M[piv][col]) < 1e-300) return best;  // singular
       for (int j = 0; j < 5; ++j) std::swap(M[col][j], M[piv][j]);
       for (int r = 0; r < 4; ++r) {
         if (r == col) continue;
@@ -152,18 +153,19 @@ void least_squares(const Profile& p, const Model& model, const std::function<boo
         break;
       }
     }
-    if (!taken) return;
+    if (!taken) return best;
     const double change = std::abs(q2[2] - q[2]) + std::abs(q2[3] - q[3]);
     for (int i = 0; i < 4; ++i) q[i] = q2[i];
     best = trial;
-    if (change < 1e-12 * (std::abs(q[2]) + std::abs(q[3]) + 1e-30)) return;
+    if (change < 1e-12 * (std::abs(q[2]) + std::abs(q[3]) + 1e-30)) return best;
   }
+  return best;
 }
 
 // u = A + B erf((y - c)/w), q = (A, B, c, w). The centre stays inside the
 // profile: a band against a plate is half an erf, and an unconstrained
 // centre would run off beyond the plate.
-void fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
+double fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
   const Model erf_model = [](double y, const double* q, double* J) {
     const double z = (y - q[2]) / q[3], e = std::erf(z);
     const double g = 2.0 / std::sqrt(std::numbers::pi) * std::exp(-z * z);
@@ -174,11 +176,13 @@ void fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
     return q[0] + q[1] * e;
   };
   double q[4] = {A, B, c, w};
-  least_squares(p, erf_model, [&](const double* t) { return t[3] > 0.0 && t[2] >= p.y.front() && t[2] <= p.y.back(); }, q);
+  const double r2 = least_squares(
+      p, erf_model, [&](const double* t) { return t[3] > 0.0 && t[2] >= p.y.front() && t[2] <= p.y.back(); }, q);
   A = q[0];
   B = q[1];
   c = q[2];
   w = q[3];
+  return r2;
 }
 
 // The bins' heights where the slope is at least half of its highest, as
@@ -225,13 +229,24 @@ BandWidth measure_band(const Profile& p, const BandWidth* previous) {
   out.y10 = y10;
   out.y90 = y90;
 
-  // (c) erf fit, started from the previous window's centre (the band is
-  // tracked) or the highest slope, and the 10-90 width.
-  double A = 0.5 * (u0 + u1), B = 0.5 * out.jump, w = std::max(out.w10_90 / 1.812, 1e-6);
-  double c = previous ? std::clamp(previous->centre, p.y.front(), p.y.back()) : p.y[highest];
-  fit_erf(p, A, B, c, w);
-  out.erf = w;
-  out.centre = c;
+  // (c) erf fit: the least squares of the fits started at the highest
+  // slope, at every peak (below) and at the previous window's centre, each
+  // with the 10-90 width; of equal fits, the first (the highest slope's).
+  const std::vector<std::size_t> peaks = slope_peaks(slope);
+  std::vector<double> starts{p.y[highest]};
+  for (const std::size_t k : peaks) starts.push_back(p.y[k]);
+  if (previous) starts.push_back(std::clamp(previous->centre, p.y.front(), p.y.back()));
+  double best = INFINITY;
+  for (const double c0 : starts) {
+    double A = 0.5 * (u0 + u1), B = 0.5 * out.jump, c = c0, w = std::max(out.w10_90 / 1.812, 1e-6);
+    const double r2 = fit_erf(p, A, B, c, w);
+    if (r2 < best * (1.0 - 1e-9)) {
+      best = r2;
+      out.erf = w;
+      out.centre = c;
+    }
+  }
+  const double c = out.centre;
 
   // (a) FWHM of du/dy about one peak: of the peaks at least half as high
   // as the highest, the one nearest the previous window's (tracked), else
@@ -240,7 +255,7 @@ BandWidth measure_band(const Profile& p, const BandWidth* previous) {
   // only when it falls under half of the other.
   const double anchor = previous ? previous->peak : c;
   std::size_t peak = highest;
-  for (const std::size_t k : slope_peaks(slope))
+  for (const std::size_t k : peaks)
     if (std::abs(p.y[k] - anchor) < std::abs(p.y[peak] - anchor)) peak = k;
   const double half = 0.5 * slope[peak];
   double lo = p.y.front(), hi = p.y.back();

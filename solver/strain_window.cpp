@@ -1,7 +1,10 @@
 #include "solver/strain_window.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
+
+#include "solver/state_io.hpp"
 
 namespace ovaldem {
 
@@ -34,6 +37,31 @@ Snapshot incremental(const Snapshot& now, const WindowStart& start, double windo
   }
   s.window = StrainWindow{window, start.step, start.gamma, now.top_x - start.top_x, start.name, now_name};
   return s;
+}
+
+Snapshot incremental_of_state(const std::string& path, const Snapshot& now, double window) {
+  namespace fs = std::filesystem;
+  if (!now.has_reference) throw std::runtime_error(path + ": the state has no shear reference: no strain window");
+  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  std::vector<std::string> earlier;
+  std::vector<double> gammas;
+  for (const std::string& f : state_files(dir.string())) {
+    if (fs::equivalent(f, path)) break;
+    const SavedState s = load_state(f);
+    if (!s.shear) continue;
+    earlier.push_back(f);
+    gammas.push_back(s.world.top().x / s.shear->height);  // as make_snapshot's gamma
+  }
+  const std::optional<std::size_t> k = choose_window_start(gammas, now.gamma, window);
+  if (!k) throw std::runtime_error(path + ": no earlier sheared state beside it to start a strain window from");
+  const SavedState start = load_state(earlier[*k]);
+  const Snapshot s0 = make_snapshot(start.world, &*start.shear, "");
+  try {
+    return incremental(now, window_start(s0, fs::path(earlier[*k]).filename().string()), window,
+                       fs::path(path).filename().string());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
 }
 
 WindowHistory::WindowHistory(double window) : window_(window) {

@@ -42,6 +42,12 @@ std::optional<std::size_t> choose_window_start(const std::vector<double>& earlie
 // one shear (their element counts differ, or `now` has no reference).
 Snapshot incremental(const Snapshot& now, const WindowStart& start, double window, const std::string& now_name);
 
+// The incremental snapshot of `now`, the snapshot of the state file at
+// `path`, over `window` strain, its start among the states beside it (a
+// run's states/, oldest first). Throws std::runtime_error naming the file
+// when it has no shear reference or no earlier sheared state beside it.
+Snapshot incremental_of_state(const std::string& path, const Snapshot& now, double window);
+
 // The window starts a stream of snapshots keeps (a movie, a live run, the
 // viewer): each one consumed becomes a start for later ones, and those a
 // window has left behind are dropped.

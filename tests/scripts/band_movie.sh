@@ -19,11 +19,11 @@ cd "$work"
 "$ovaldem" band m.mp4 > band.csv
 "$ovaldem" band "$states" > particles.csv
 cat band.csv
-header="frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d,jump_d"
+header="frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d,jump_d,gamma0,rotation_d"
 [ "$(head -1 band.csv)" = "$header" ] && [ "$(head -1 particles.csv)" = "$header" ] || { echo "bad header"; exit 1; }
 [ "$(wc -l < band.csv)" -eq 4 ] && [ "$(wc -l < particles.csv)" -eq 4 ] || { echo "not one row per frame and state"; exit 1; }
-grep -q '^0,[0-9]*,[0-9.e-]*,,,,,$' band.csv || { echo "the unsheared frame 0 was given a band"; exit 1; }
-grep -q '^0,[0-9]*,[0-9.e-]*,,,,,$' particles.csv || { echo "the unsheared state 0 was given a band"; exit 1; }
+grep -q '^0,[0-9]*,[0-9.e-]*,,,,,,,$' band.csv || { echo "the unsheared frame 0 was given a band"; exit 1; }
+grep -q '^0,[0-9]*,[0-9.e-]*,,,,,,,$' particles.csv || { echo "the unsheared state 0 was given a band"; exit 1; }
 for k in 1 2; do "$ovaldem" band "fr/frame_0000$k.png" --json | tr -d '\n' > "png$k.json"; done
 python3 - <<'PY'
 import csv, json
@@ -99,7 +99,7 @@ PY
 )
 # shellcheck disable=SC2086  # the flags are words
 "$ovaldem" band old.mp4 $calibration > old.csv
-[ "$(wc -l < old.csv)" -eq 4 ] && grep -q '^2,,,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*$' old.csv || { echo "the stripped movie was not measured"; exit 1; }
+[ "$(wc -l < old.csv)" -eq 4 ] && grep -q '^2,,,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*,,$' old.csv || { echo "the stripped movie was not measured"; exit 1; }
 
 # Moved without its frame table: the movie's own calibration, strains unknown.
 mkdir lone && cp m.mp4 lone/
