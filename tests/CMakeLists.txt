@@ -127,6 +127,9 @@ set_tests_properties(cli.render_final_state PROPERTIES FIXTURES_REQUIRED tiny_sh
 add_executable(test_shear_zone test_shear_zone.cpp)
 target_link_libraries(test_shear_zone PRIVATE ovaldem_render GTest::gtest_main)
 gtest_discover_tests(test_shear_zone DISCOVERY_TIMEOUT 60)
+add_executable(test_active_band test_active_band.cpp)
+target_link_libraries(test_active_band PRIVATE ovaldem_render GTest::gtest_main)
+gtest_discover_tests(test_active_band DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.band_of_corrupt_png
          COMMAND ${EXPECT} 1 "error: .*corrupt.png: corrupt PNG"
                  sh -c "printf '\\211PNG\\r\\n\\032\\n garbage' > ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png && exec $<TARGET_FILE:ovaldem> band ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png")
