@@ -248,8 +248,11 @@ int run_band_movie(const BandOptions& o) {
       ++coarse;
       coarse_gamma = std::max(coarse_gamma, g);
     }
-    if (meter) meter->record(w);
-    else print_band_row(k, from_table ? render::metadata_value(png.text, "Step") : "", g, w, windowed);
+    if (meter) {
+      if (w.band || w.rotation) meter->record(w);
+    } else {
+      print_band_row(k, from_table ? render::metadata_value(png.text, "Step") : "", g, w, windowed);
+    }
     if (b) history.add(std::isfinite(g) ? 100.0 * g : static_cast<double>(k), *b, cal.plate_bottom, d);
     return chosen < 0;
   });

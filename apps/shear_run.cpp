@@ -609,8 +609,12 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
     case Stage::Shearing: {
       SavedState state = load_state(at.state);
       if (!quiet) std::printf("  resuming from %s\n", at.state.c_str());
-      ShearResume from{read_series_prefix((dir / "series.csv.part").string(), state.world.step_count()),
-                       read_wall_time(dir)};
+      // A killed run's series is its .part; a finished run whose summary was
+      // removed (to be measured again by a newer ovaldem) has the whole
+      // series, and its newest state is the last: it is summarised again.
+      const fs::path series = fs::exists(dir / "series.csv.part") || !fs::exists(dir / "series.csv")
+                                  ? dir / "series.csv.part" : dir / "series.csv";
+      ShearResume from{read_series_prefix(series.string(), state.world.step_count()), read_wall_time(dir)};
       return shear_and_report(c, state.world, std::move(state.shear), dir, record_of_specimen(dir), movie,
                               watcher, std::move(from));
     }

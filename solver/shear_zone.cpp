@@ -96,11 +96,18 @@ double crossing(const Profile& p, double level, bool from_bottom) {
 // the derivatives in q.
 using Model = std::function<double(double y, const double* q, double* grad)>;
 
-// Least squares of `model` over the profile by Gauss-Newton with step
-// halving, from q; a step is taken only to parameters `admissible` accepts.
+// Bounds on the four parameters (infinite where there are none).
+struct Bounds {
+  double lo[4], hi[4];
+};
+
+// Least squares of `model` over the profile from q, by Gauss-Newton kept
+// inside the bounds: a parameter at a bound whose step would leave it is
+// held there while the others take their step (a band against a plate has
+// its centre at the plate and still a width to find), and every trial point
+// is projected into the bounds, its step halved until the fit improves.
 // Returns the sum of squared residuals at the end.
-double least_squares(const Profile& p, const Model& model, const std::function<bool(const double*)>& admissible,
-                     double* q) {
+double least_squares(const Profile& p, const Model& model, const Bounds& bounds, double* q) {
   auto residual = [&](const double* qq) {
     double r2 = 0.0, grad[4];
     for (std::size_t k = 0; k < p.y.size(); ++k) {
@@ -122,31 +129,38 @@ double least_squares(const Profile& p, const Model& model, const std::function<b
       }
     }
     for (int i = 0; i < 4; ++i) JTJ[i][i] *= 1.0 + 1e-9;
-    // Gaussian elimination.
-    double M[4][5];
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 4; ++j) M[i][j] = JTJ[i][j];
-      M[i][4] = -JTr[i];
-    }
-    for (int col = 0; col < 4; ++col) {
-      int piv = col;
-      for (int r = col + 1; r < 4; ++r)
-        if (std::abs(M[r][col]) > std::abs(M[piv][col])) piv = r;
-      if (std::abs(M[piv][col]) < 1e-300) return best;  // singular
-      for (int j = 0; j < 5; ++j) std::swap(M[col][j], M[piv][j]);
-      for (int r = 0; r < 4; ++r) {
-        if (r == col) continue;
-        const double f = M[r][col] / M[col][col];
-        for (int j = col; j < 5; ++j) M[r][j] -= f * M[col][j];
+    bool held[4] = {false, false, false, false};
+    double dx[4] = {0.0, 0.0, 0.0, 0.0};
+    for (int round = 0; round < 4; ++round) {
+      // Gaussian elimination, the held parameters' rows made dx_i = 0.
+      double M[4][5];
+      for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) M[i][j] = held[i] || held[j] ? (i == j ? 1.0 : 0.0) : JTJ[i][j];
+        M[i][4] = held[i] ? 0.0 : -JTr[i];
       }
+      for (int col = 0; col < 4; ++col) {
+        int piv = col;
+        for (int r = col + 1; r < 4; ++r)
+          if (std::abs(M[r][col]) > std::abs(M[piv][col])) piv = r;
+        if (std::abs(M[piv][col]) < 1e-300) return best;  // singular
+        for (int j = 0; j < 5; ++j) std::swap(M[col][j], M[piv][j]);
+        for (int r = 0; r < 4; ++r) {
+          if (r == col) continue;
+          const double f = M[r][col] / M[col][col];
+          for (int j = col; j < 5; ++j) M[r][j] -= f * M[col][j];
+        }
+      }
+      for (int i = 0; i < 4; ++i) dx[i] = M[i][4] / M[i][i];
+      bool more = false;
+      for (int i = 0; i < 4; ++i)
+        if (!held[i] && ((q[i] <= bounds.lo[i] && dx[i] < 0.0) || (q[i] >= bounds.hi[i] && dx[i] > 0.0)))
+          held[i] = more = true;
+      if (!more) break;
     }
-    double dx[4];
-    for (int i = 0; i < 4; ++i) dx[i] = M[i][4] / M[i][i];
     double step = 1.0, trial = best, q2[4];
     bool taken = false;
     for (int h = 0; h < 30; ++h, step *= 0.5) {
-      for (int i = 0; i < 4; ++i) q2[i] = q[i] + step * dx[i];
-      if (!admissible(q2)) continue;
+      for (int i = 0; i < 4; ++i) q2[i] = std::clamp(q[i] + step * dx[i], bounds.lo[i], bounds.hi[i]);
       trial = residual(q2);
       if (trial <= best) {
         taken = true;
@@ -164,7 +178,7 @@ double least_squares(const Profile& p, const Model& model, const std::function<b
 
 // u = A + B erf((y - c)/w), q = (A, B, c, w). The centre stays inside the
 // profile: a band against a plate is half an erf, and an unconstrained
-// centre would run off beyond the plate.
+// centre would run off beyond the plate. Returns the squared residual.
 double fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
   const Model erf_model = [](double y, const double* q, double* J) {
     const double z = (y - q[2]) / q[3], e = std::erf(z);
@@ -176,14 +190,19 @@ double fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
     return q[0] + q[1] * e;
   };
   double q[4] = {A, B, c, w};
-  const double r2 = least_squares(
-      p, erf_model, [&](const double* t) { return t[3] > 0.0 && t[2] >= p.y.front() && t[2] <= p.y.back(); }, q);
+  const double span = p.y.back() - p.y.front();
+  const Bounds bounds{{-INFINITY, -INFINITY, p.y.front(), 1e-9 * span}, {INFINITY, INFINITY, p.y.back(), INFINITY}};
+  const double r2 = least_squares(p, erf_model, bounds, q);
   A = q[0];
   B = q[1];
   c = q[2];
   w = q[3];
   return r2;
 }
+
+// How much less squared residual a fit from another start must leave than
+// the first start's to be taken (measure_band (c)).
+constexpr double kErfMargin = 0.1;
 
 // The bins' heights where the slope is at least half of its highest, as
 // runs of consecutive bins: each run is a peak of the shear (a band), its
@@ -229,18 +248,23 @@ BandWidth measure_band(const Profile& p, const BandWidth* previous) {
   out.y10 = y10;
   out.y90 = y90;
 
-  // (c) erf fit: the least squares of the fits started at the highest
-  // slope, at every peak (below) and at the previous window's centre, each
-  // with the 10-90 width; of equal fits, the first (the highest slope's).
+  // (c) erf fit, from several starts (each with the 10-90 width): the
+  // previous window's centre (the band is tracked) or else the highest
+  // slope, then every peak (below). Another start's fit is taken only where
+  // it leaves a tenth less of squared residual than the first start's: a
+  // band against a plate, or two near-equal bands, leave fits of near-equal
+  // residual with different widths, and the codec's or one window's noise
+  // must not choose among them.
   const std::vector<std::size_t> peaks = slope_peaks(slope);
-  std::vector<double> starts{p.y[highest]};
+  std::vector<double> starts{previous ? std::clamp(previous->centre, p.y.front(), p.y.back()) : p.y[highest]};
+  if (previous) starts.push_back(p.y[highest]);
   for (const std::size_t k : peaks) starts.push_back(p.y[k]);
-  if (previous) starts.push_back(std::clamp(previous->centre, p.y.front(), p.y.back()));
-  double best = INFINITY;
+  double first = INFINITY, best = INFINITY;
   for (const double c0 : starts) {
     double A = 0.5 * (u0 + u1), B = 0.5 * out.jump, c = c0, w = std::max(out.w10_90 / 1.812, 1e-6);
     const double r2 = fit_erf(p, A, B, c, w);
-    if (r2 < best * (1.0 - 1e-9)) {
+    if (first == INFINITY) first = r2;
+    if (best == INFINITY || (r2 < best && r2 < (1.0 - kErfMargin) * first)) {
       best = r2;
       out.erf = w;
       out.centre = c;
@@ -304,9 +328,8 @@ double rotation_width(const Profile& p) {
   };
   // The band lies between the plates and is narrower than the specimen.
   const double span = p.y.back() - p.y.front();
-  least_squares(p, gauss, [&](const double* t) {
-    return t[1] > 0.0 && t[3] > 0.0 && t[3] < span && t[2] >= p.y.front() && t[2] <= p.y.back();
-  }, q);
+  const Bounds bounds{{-INFINITY, 1e-300, p.y.front(), 1e-9 * span}, {INFINITY, INFINITY, p.y.back(), span}};
+  least_squares(p, gauss, bounds, q);
   return q[3];
 }
 

@@ -123,6 +123,16 @@ add_test(NAME cli.render_final_state
          COMMAND ${EXPECT} 0 "wrote .*final.png \\(600 x [0-9]+ px"
                  $<TARGET_FILE:ovaldem> render ${TINY}/final.state -o ${TINY}/final.png --arrows --width 600)
 set_tests_properties(cli.render_final_state PROPERTIES FIXTURES_REQUIRED tiny_shear)
+# The incremental u_x over the last 0.5% (the state before), and a state
+# with no earlier one beside it to start a window from.
+add_test(NAME cli.render_dux
+         COMMAND ${EXPECT} 0 "wrote .*dux.png \\(600 x [0-9]+ px, dux in \\[0, 1\\]\\)"
+                 $<TARGET_FILE:ovaldem> render ${TINY}/states/state_00002.bin -o ${TINY}/dux.png --color-by dux
+                 --window 0.005 --width 600)
+add_test(NAME cli.render_dux_without_an_earlier_state
+         COMMAND ${EXPECT} 1 "error: .*state_00000.bin: no earlier sheared state beside it to start a strain window from"
+                 $<TARGET_FILE:ovaldem> render ${TINY}/states/state_00000.bin -o ${TINY}/dux0.png --color-by dux)
+set_tests_properties(cli.render_dux cli.render_dux_without_an_earlier_state PROPERTIES FIXTURES_REQUIRED tiny_shear)
 
 add_executable(test_shear_zone test_shear_zone.cpp)
 target_link_libraries(test_shear_zone PRIVATE ovaldem_render GTest::gtest_main)

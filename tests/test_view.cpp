@@ -32,6 +32,7 @@
 #include "render/png_io.hpp"
 #include "render/video_encoder.hpp"
 #include "solver/state_io.hpp"
+#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 namespace {
@@ -551,6 +552,30 @@ TEST_F(View, FigureIsADownloadWithTheMetadataOfRender) {
   EXPECT_TRUE(direct.image.rgb == png.image.rgb);
   EXPECT_EQ(direct.metadata, png.text);  // every key and value, in order
   const auto bad = s.client().Get("/api/figure?index=2&width=1200&dpi=0");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400);
+}
+
+// An incremental field (issue 27): the frame over the window before it, as
+// `ovaldem render --color-by dux` draws it, its window in the metadata; a
+// window out of range is refused.
+TEST_F(View, DuxFigureIsTheFrameOverItsWindow) {
+  Served s(*states_, nullptr);
+  const auto r = s.client().Get("/api/figure?index=2&width=800&color=dux&window=0.005");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const render::PngFile png = decode(r->body, "figure.png");
+  render::FigureOptions o;
+  o.width = 800;
+  o.quantity = render::Quantity::Dux;
+  const Snapshot start = *states_->frame(1), end = *states_->frame(2);
+  ASSERT_TRUE(start.has_reference && end.gamma - start.gamma > 0.99 * 0.005) << "the tiny case's states are 0.5% apart";
+  const render::Figure direct =
+      render_directly(incremental(end, window_start(start, "frame 1"), 0.005, "frame 2"), o);
+  EXPECT_TRUE(direct.image.rgb == png.image.rgb);
+  EXPECT_EQ(render::metadata_value(png.text, "WindowStartState"), "frame 1");
+  EXPECT_EQ(render::metadata_value(png.text, "WindowStrain"), "0.0050000000000000001");
+  const auto bad = s.client().Get("/api/figure?index=2&width=800&color=dux&window=5");
   ASSERT_TRUE(bad);
   EXPECT_EQ(bad->status, 400);
 }

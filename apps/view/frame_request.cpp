@@ -107,6 +107,7 @@ ViewOptions view_options(const Reader& r) {
     if (!(hi > lo)) throw BadRequest("colour range: lo must be below hi");
     f.range = std::pair{lo, hi};
   }
+  if (r.has("window")) v.window = r.real("window", 1e-4, 1.0);
   f.outline = r.flag("outline", true);
   f.arrows = r.flag("arrows", false);
   f.forces = r.flag("forces", false);
@@ -121,7 +122,7 @@ ViewOptions view_options(const Reader& r) {
 }  // namespace
 
 FrameRequest parse_frame_request(FrameRequest::Kind kind, const QueryParams& params, std::size_t frames) {
-  std::set<std::string> keys{"color", "cmap", "lo", "hi", "outline", "arrows", "forces", "panel", "band", "zoom", "cx", "cy", "width"};
+  std::set<std::string> keys{"color", "cmap", "window", "lo", "hi", "outline", "arrows", "forces", "panel", "band", "zoom", "cx", "cy", "width"};
   switch (kind) {
     case FrameRequest::Kind::Frame: keys.insert({"index", "height", "client"}); break;
     case FrameRequest::Kind::Figure: keys.insert({"index", "dpi"}); break;

@@ -28,10 +28,11 @@ struct ViewOptions {
   render::FigureOptions figure;  // quantity, colormap, range, outline, arrows, zoom, centre
   bool panel = false;            // the stress-strain panel beside the frame
   bool band = false;             // the shear band's evolution beside that
+  double window = 0.02;          // dux, drotation: the strain window (solver/strain_window.hpp)
 };
 
 // /api/frame: a frame for the page, as large as fits a box (the viewport).
-//   index, width, height, client; color, cmap, lo, hi, outline, arrows, panel, band, zoom, cx, cy
+//   index, width, height, client; color, cmap, window, lo, hi, outline, arrows, panel, band, zoom, cx, cy
 // /api/figure: a figure-quality PNG of a chosen width (as `ovaldem render`).
 //   index, width, dpi; and the view keys
 // /api/movie: every frame with one view, as a movie of a chosen width.

@@ -10,6 +10,7 @@
 #include "apps/commands.hpp"
 #include "render/ticks.hpp"
 #include "solver/state_io.hpp"
+#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -150,6 +151,27 @@ LiveRun::~LiveRun() {
   }
   changed_.notify_all();
   thread_.join();
+}
+
+std::shared_ptr<const Snapshot> FrameSource::windowed(std::size_t index, double window) {
+  const std::shared_ptr<const Snapshot> now = frame(index);
+  const std::string name = "frame " + std::to_string(index);
+  if (!now->has_reference) {
+    auto still = std::make_shared<Snapshot>(*now);
+    still->window = StrainWindow{window, now->step, now->gamma, 0.0, name, name};
+    return still;
+  }
+  std::vector<double> gammas;
+  std::vector<std::size_t> sheared;
+  for (std::size_t i = 0; i < index; ++i)
+    if (const std::shared_ptr<const Snapshot> f = frame(i); f->has_reference) {
+      gammas.push_back(f->gamma);
+      sheared.push_back(i);
+    }
+  const std::optional<std::size_t> k = choose_window_start(gammas, now->gamma, window);
+  const std::size_t start = k ? sheared[*k] : index;
+  return std::make_shared<Snapshot>(
+      incremental(*now, window_start(*frame(start), "frame " + std::to_string(start)), window, name));
 }
 
 render::BandPanelAxes FrameSource::band_axes() const {

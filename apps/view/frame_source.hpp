@@ -58,6 +58,10 @@ class FrameSource {
   virtual render::Series stress_history(std::size_t index) const = 0;
   // The band's evolution up to `index` (the band panel's curves).
   virtual render::BandHistory band_history(std::size_t index) const = 0;
+  // The frame at `index` over a strain window (solver/strain_window.hpp),
+  // its start among the frames before it; before the shear, the frame with
+  // an empty window (nothing has moved over it).
+  std::shared_ptr<const Snapshot> windowed(std::size_t index, double window);
   // The same for all frames.
   render::Series stress_history() const { return count() ? stress_history(count() - 1) : render::Series{}; }
   // Fixed axes for the panel, so that the curve stays put while scrubbing:

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include "apps/view/render_worker.hpp"
 #include "render/movie_sink.hpp"
+#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -61,6 +64,9 @@ void MovieJob::run(FrameRequest q, std::string path) {
     }
     if (q.view.panel && sheared.empty())
       throw std::runtime_error("the stress-strain panel needs the shear, which has not started");
+    if (render::info(q.view.figure.quantity).window && sheared.empty())
+      throw std::runtime_error(std::string("a movie of ") + render::info(q.view.figure.quantity).key +
+                               " needs the shear, which has not started");
     const std::vector<std::shared_ptr<const Snapshot>>& frames = sheared.empty() ? all : sheared;
     if (sheared.empty()) {
       double top = 0.0;
@@ -82,9 +88,13 @@ void MovieJob::run(FrameRequest q, std::string path) {
     if (!m.figure.range)  // one range for the whole movie: the last frame's, as `ovaldem movie`
       m.figure.range = render::automatic_range(*frames.back(), m.figure.quantity, m.figure.colormap);
     render::MovieSink sink(m);
+    // An incremental field: each frame over the window before it.
+    std::optional<WindowHistory> window;
+    if (render::info(m.figure.quantity).window) window.emplace(q.view.window);
     for (const auto& s : frames) {
       if (stopping_) return;
-      sink.consume(*s);
+      if (window && s->has_reference) sink.consume(window->next(*s, "step " + std::to_string(s->step)));
+      else if (!window) sink.consume(*s);
       std::lock_guard lock(mutex_);
       ++status_.done;
     }

@@ -109,7 +109,8 @@ void RenderWorker::work() {
 
 Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRenderer& renderer) {
   Rendered out;
-  out.snapshot = source_.frame(q.index);
+  out.snapshot = render::info(q.view.figure.quantity).window ? source_.windowed(q.index, q.view.window)
+                                                             : source_.frame(q.index);
   const Snapshot& s = *out.snapshot;
   render::FigureOptions o = q.view.figure;
   const render::Series history = q.view.panel ? source_.stress_history(q.index) : render::Series{};

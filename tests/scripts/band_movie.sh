@@ -121,4 +121,41 @@ truncate -s -1000 cut/m.mp4.part
 cat cut.err
 [ "$(wc -l < cut.csv)" -eq 3 ] || { echo "the cut movie did not give its first two frames"; exit 1; }
 grep -q 'cut short .*: 2 of the 3 frames in its table decode' cut.err
+# An incremental field (issue 27): the movie of dux over a window of 0.5%
+# (one state back), read frame by frame, within 0.5 d of the particles'
+# active band (`band STATES --window`) in every frame with a band, and
+# each frame's window named in the table; averaged over a strain range.
+"$ovaldem" movie "$states" -o dux.mp4 --color-by dux --window 0.005 > /dev/null
+"$ovaldem" band dux.mp4 > dux.csv
+"$ovaldem" band "$states" --window 0.005 > dux-particles.csv
+python3 - <<'PY'
+import csv
+movie, particles = list(csv.DictReader(open("dux.csv"))), list(csv.DictReader(open("dux-particles.csv")))
+table = list(csv.DictReader(open("dux.mp4.frames.csv")))
+assert len(movie) == len(table) == 3 and len(particles) == 3, "not a frame per sheared state"
+assert table[2]["WindowStartState"] == "state_00001.bin" and table[2]["WindowEndState"] == "state_00002.bin", table[2]
+assert table[0]["RangeLow"] == "0" and table[0]["RangeHigh"] == "1", "dux's range is not 0..1"
+measured = 0
+for m, p in zip(movie, particles):
+    if p["erf_d"] == "": continue
+    measured += 1
+    assert m["gamma0"] == p["gamma0"], "frame and state windows differ"
+    for key in ("centre_d", "fwhm_d", "w10_90_d", "erf_d"):
+        assert abs(float(m[key]) - float(p[key])) <= 0.5, f"frame {m['frame']}: {key} {m[key]} vs particles {p[key]}"
+    print(f"dux frame {m['frame']}:", "; ".join(f"{k[:-2]} movie {m[k]} particles {p[k]}" for k in ("centre_d", "fwhm_d", "w10_90_d", "erf_d")))
+assert measured == 2, f"{measured} windows with a band, not 2"
+PY
+"$ovaldem" band "$states" --window 0.005 --from-gamma 0 --to-gamma 0.01 --json > avg.json
+"$ovaldem" band dux.mp4 --from-gamma 0 --to-gamma 0.01 --json > avg-movie.json
+python3 - <<'PY'
+import json
+a, m = json.load(open("avg.json")), json.load(open("avg-movie.json"))
+assert a["windows"] == 2 and m["windows"] == 2, (a, m)
+for key in ("centre_d", "fwhm_d", "erf_d"):
+    assert abs(a[key] - m[key]) <= 0.5, (key, a[key], m[key])
+print("averaged:", a)
+PY
+if "$ovaldem" band m.mp4 --from-gamma 0 --to-gamma 0.01 2> acc.err; then echo "an accumulated movie was averaged as windows"; exit 1; fi
+grep -q 'needs a movie of an incremental field' acc.err
+
 echo "band movie: all checks passed"
