@@ -255,7 +255,9 @@ int main(int argc, char** argv) {
   auto* collect_flag = sweep_cmd->add_flag("--collect", sweep.collect, "gather the done points into sweep.csv and sweep.md");
   auto* compare_option = sweep_cmd->add_option(
       "--compare", sweep.compare,
-      "KEY=A,B: each value's difference of the means over the seeds between KEY = A and B, with its 95% interval");
+      "KEY=A,B: each value's difference of the means over the seeds between KEY = A and B, with its 95% interval "
+      "(without KEY=A,B: the study's own `compare`)")
+      ->expected(0, 1);
   sweep_cmd->add_flag("--retry-failed", sweep.retry_failed, "run the failed points again too");
   auto* slurm_flag = sweep_cmd->add_flag("--slurm", sweep.slurm, "submit the points as a Slurm job array (sbatch)");
   for (auto* extra : {sweep_cmd->add_option("--partition", sweep.partition, "Slurm partition"),
@@ -316,6 +318,7 @@ int main(int argc, char** argv) {
     if (plot_cmd->parsed()) return ovaldem::app::run_plot(plot);
     if (paper_cmd->parsed()) return ovaldem::app::run_paper(paper);
     if (view_cmd->parsed()) return ovaldem::app::run_view(view);
+    if (sweep_cmd->parsed() && compare_option->count() > 0 && sweep.compare.empty()) sweep.compare = "study";
     if (sweep_cmd->parsed()) return ovaldem::app::run_sweep(sweep);
     if (point_cmd->parsed()) return ovaldem::app::run_study_point(point_dir, threads);
   } catch (const ovaldem::app::Interrupted& e) {

@@ -141,7 +141,7 @@ Study load_study(const std::string& path) {
                              std::string(e.description()));
   }
   StudyParser in(path);
-  const std::set<std::string> known = {"name", "description", "base", "combine", "threads_per_run", "set", "axes"};
+  const std::set<std::string> known = {"name", "description", "base", "combine", "threads_per_run", "compare", "set", "axes"};
   for (const auto& [k, v] : root)
     if (!known.count(std::string(k.str()))) in.fail(&v, std::string(k.str()), "unknown key (misspelt?)");
   study.name = in.text(root, "name", "");
@@ -153,6 +153,7 @@ Study load_study(const std::string& path) {
   const std::string combine = in.text(root, "combine", "grid");
   if (combine != "grid" && combine != "zip")
     in.fail(root.get("combine"), "combine", "must be \"grid\" or \"zip\", not \"" + combine + "\"");
+  study.compare = in.text(root, "compare", "");
   if (const toml::node* t = root.get("threads_per_run")) {
     const auto n = t->value<std::int64_t>();
     if (!t->is_integer() || *n < 1 || *n > 256) in.fail(t, "threads_per_run", "must be a whole number in [1, 256]");

@@ -6,6 +6,7 @@
 //   base = "monotonic-oval"     # a compiled-in case, or a case file (relative to the study)
 //   combine = "grid"            # every combination; "zip": the i-th values together
 //   threads_per_run = 1         # solver threads of each run (the result does not depend on it)
+//   compare = "elements.flatness=1.0,0.5"  # what `ovaldem sweep STUDY --compare` compares
 //   [set]                       # keys every point shares
 //   "output.state_every_strain" = 0.05
 //   [axes]                      # a case key and its values; the first varies slowest
@@ -33,6 +34,7 @@ struct Study {
   std::string base;  // as written: a compiled-in case's name or a path
   std::vector<std::string> axes;  // the case keys varied, in the file's order
   int threads_per_run = 1;
+  std::string compare;  // KEY=A,B for `sweep --compare` without one; "" none
   std::vector<StudyPoint> points;
   const StudyPoint* find(const std::string& point) const;
 };

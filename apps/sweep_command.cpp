@@ -293,7 +293,9 @@ int run_sweep(const SweepOptions& o) {
   const fs::path out = o.out.empty() ? fs::path("out") / study.name : fs::path(o.out);
   if (o.status) return print_status(study, out);
   if (!o.compare.empty()) {
-    compare_sweep(study, out, o.compare);
+    if (o.compare == "study" && study.compare.empty())
+      throw std::runtime_error(study.path + ": --compare without KEY=A,B, and the study states no `compare`");
+    compare_sweep(study, out, o.compare == "study" ? study.compare : o.compare);
     return 0;
   }
   if (o.collect) {
