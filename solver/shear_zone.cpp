@@ -282,15 +282,20 @@ BandWidth measure_band(const Profile& p, const BandWidth* previous) {
   for (const std::size_t k : peaks)
     if (std::abs(p.y[k] - anchor) < std::abs(p.y[peak] - anchor)) peak = k;
   const double half = 0.5 * slope[peak];
+  // An edge is where the slope falls under half for two bins running: a
+  // dip of one bin (one row of grains) near half the peak does not end the
+  // band, or frame and particles, one a percent off the other, would
+  // measure bands of a few diameters and of twenty.
+  auto below = [&](std::size_t k) { return slope[k] < half; };
   double lo = p.y.front(), hi = p.y.back();
   for (std::size_t k = peak; k > 0; --k)
-    if (slope[k - 1] < half) {
+    if (below(k - 1) && (k < 2 || below(k - 2))) {
       const double t = (slope[k] - half) / (slope[k] - slope[k - 1]);
       lo = p.y[k] + t * (p.y[k - 1] - p.y[k]);
       break;
     }
   for (std::size_t k = peak; k + 1 < n; ++k)
-    if (slope[k + 1] < half) {
+    if (below(k + 1) && (k + 2 >= n || below(k + 2))) {
       const double t = (slope[k] - half) / (slope[k] - slope[k + 1]);
       hi = p.y[k] + t * (p.y[k + 1] - p.y[k]);
       break;
