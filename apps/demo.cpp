@@ -36,7 +36,21 @@ int run_demo(const DemoOptions& options) {
   const render::Figure figure = render::render_figure(renderer, snap, fig);
   const std::string png = (dir / "final.png").string();
   render::write_png(png, figure.image, figure.metadata, fig.dpi);
-  std::printf("\n  movie   %s\n  figure  %s\n  series  %s\n  summary %s\n", movie.movie.c_str(), png.c_str(),
+  // And the active band: the displacement over the last 2% of strain, a
+  // frame per saved state (1%), each 0..1 of the top plate's travel over
+  // its window, so that the early frames are as readable as the late ones.
+  MovieCommandOptions active;
+  active.states_dir = (dir / "states").string();
+  active.out = (dir / "active-band.mp4").string();
+  active.color_by = "dux";
+  active.window = c.output.window;
+  active.fps = 10;
+  active.band_panel = true;
+  active.title = c.name;
+  run_movie(active);
+  std::printf("\n  movie   %s (u_x since the start of shear)\n  movie   %s (u_x over the last %g of strain: the "
+              "active band)\n  figure  %s\n  series  %s\n  summary %s\n",
+              movie.movie.c_str(), active.out.c_str(), c.output.window, png.c_str(),
               (dir / "series.csv").string().c_str(), (dir / "summary.json").string().c_str());
   return 0;
 }
