@@ -21,6 +21,7 @@
 #include "solver/active_band.hpp"
 #include "solver/shear_zone.hpp"
 #include "solver/strain_window.hpp"
+#include "gl_suite.hpp"
 #include "synthetic_snapshot.hpp"
 
 namespace ovaldem {
@@ -48,21 +49,7 @@ Snapshot grid_specimen(double top_x, double gamma, U u, Theta theta) {
 
 double erf_step(double y, double c, double w) { return 0.5 * (1.0 + std::erf((y - c) / w)); }
 
-class ActiveBand : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    gl_ = new render::GlContext;
-    renderer_ = new render::EllipseRenderer(*gl_);
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete gl_;
-  }
-  static render::GlContext* gl_;
-  static render::EllipseRenderer* renderer_;
-};
-render::GlContext* ActiveBand::gl_ = nullptr;
-render::EllipseRenderer* ActiveBand::renderer_ = nullptr;
+class ActiveBand : public test::GlSuite {};
 
 // The acceptance's field: over 45 frames an erf band of the incremental
 // u_x drifts (centre 18 -> 36 mm, 0.4 d a frame) and widens (w 3 -> 8 mm),

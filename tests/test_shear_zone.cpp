@@ -18,6 +18,7 @@
 #include "solver/shear_test.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/specimen.hpp"
+#include "gl_suite.hpp"
 #include "synthetic_snapshot.hpp"
 
 namespace ovaldem {
@@ -37,21 +38,7 @@ Snapshot erf_specimen(double c, double w, double jump) {
 
 render::PngFile frame_of(const render::Figure& f) { return {f.image, f.metadata, 300}; }
 
-class ShearZone : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    gl_ = new render::GlContext;
-    renderer_ = new render::EllipseRenderer(*gl_);
-  }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    delete gl_;
-  }
-  static render::GlContext* gl_;
-  static render::EllipseRenderer* renderer_;
-};
-render::GlContext* ShearZone::gl_ = nullptr;
-render::EllipseRenderer* ShearZone::renderer_ = nullptr;
+class ShearZone : public test::GlSuite {};
 
 TEST_F(ShearZone, KnownErfProfilesComeBackWithTheirWidth) {
   double worst_frame = 0.0, worst_particles = 0.0, worst_fwhm = 0.0;
