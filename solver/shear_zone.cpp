@@ -205,18 +205,22 @@ double fit_erf(const Profile& p, double& A, double& B, double& c, double& w) {
 constexpr double kErfMargin = 0.1;
 
 // The bins' heights where the slope is at least half of its highest, as
-// runs of consecutive bins: each run is a peak of the shear (a band), its
-// highest bin the candidate.
+// runs of bins: each run is a peak of the shear (a band), its highest bin
+// the candidate. As for the FWHM's edges, one bin under half does not end a
+// run (two do): else a run that one profile holds whole, another a percent
+// off splits in two, and the tracked peak jumps to the other half.
 std::vector<std::size_t> slope_peaks(const std::vector<double>& slope) {
   const double half = 0.5 * *std::max_element(slope.begin(), slope.end());
+  const std::size_t n = slope.size();
+  auto in_run = [&](std::size_t k) { return slope[k] >= half || (k + 1 < n && slope[k + 1] >= half); };
   std::vector<std::size_t> peaks;
-  for (std::size_t k = 0; k < slope.size();) {
+  for (std::size_t k = 0; k < n;) {
     if (slope[k] < half) {
       ++k;
       continue;
     }
     std::size_t top = k;
-    for (; k < slope.size() && slope[k] >= half; ++k)
+    for (; k < n && in_run(k); ++k)
       if (slope[k] > slope[top]) top = k;
     peaks.push_back(top);
   }
