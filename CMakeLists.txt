@@ -12,7 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Warnings on everywhere; no fused multiply-add contraction so that results do
-# not depend on what the compiler chooses to fuse (determinism, STYLE.md).
+# not depend on what the compiler chooses to fuse (determinism: identical runs give identical bytes).
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 
 # The suite under AddressSanitizer and UndefinedBehaviorSanitizer (a build

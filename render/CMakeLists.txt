@@ -1,4 +1,4 @@
-# The off-screen renderer: OSMesa (never libGL: see STACK.md), libpng,
+# The off-screen renderer: OSMesa (never libGL: linking it beside OSMesa breaks the off-screen context), libpng,
 # FreeType with DejaVu Sans. Turns solver snapshots into pixels and files.
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)

@@ -1,7 +1,7 @@
 #pragma once
 // Ellipses as instanced quads with an analytic inside test and analytic
 // anti-aliasing in the fragment shader: exact shapes at any resolution
-// (STACK.md: ~10x faster than triangle fans on llvmpipe, and MSAA is not
+// (measured here: ~10x faster than triangle fans on llvmpipe, and MSAA is not
 // needed). Draws into an off-screen framebuffer and reads it back.
 
 #include <memory>

@@ -1,7 +1,7 @@
 #pragma once
 // The off-screen OpenGL context: OSMesa (llvmpipe), core profile 3.3+.
 // Kept in this one small file so that surfaceless EGL can replace it when
-// OSMesa goes (Mesa 25.1 removed it upstream; STACK.md).
+// OSMesa goes (Mesa 25.1 removed it upstream).
 
 #include <memory>
 #include <string>

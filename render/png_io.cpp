@@ -15,7 +15,7 @@ namespace ovaldem::render {
 namespace {
 
 // libpng reports errors by longjmp; keep the message for the exception we
-// throw once back on our side of setjmp (STACK.md).
+// throw once back on our side of setjmp.
 struct ErrorSink {
   char message[256] = "unknown libpng error";
 };

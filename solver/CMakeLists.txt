@@ -1,4 +1,4 @@
-# The DEM library: depends on Eigen only (DESIGN.md). Never GL, PNG or FFmpeg.
+# The DEM library: depends on Eigen only. Never GL, PNG or FFmpeg.
 add_library(ovaldem_solver
   particles.cpp
   contact_law.cpp

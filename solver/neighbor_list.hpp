@@ -16,7 +16,7 @@
 // The pairs also carry each contact's history (tangential spring and the
 // last common normal), so the hot loop reads contiguous arrays and does no
 // lookups. History survives a rebuild by matching stable particle ids in one
-// place: NeighborList::rebuild (STYLE.md habit 3).
+// place: NeighborList::rebuild.
 //
 // Pairs are stored as a structure of arrays in the order of the element that
 // found them, so that a block of pairs touches a compact range of elements,

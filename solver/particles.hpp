@@ -1,10 +1,10 @@
 #pragma once
-// Particle state as a structure of arrays (STYLE.md habit 4): what the contact
+// Particle state as a structure of arrays: what the contact
 // loop and the integrator touch every step is contiguous.
 //
 // Units SI, 2D per unit thickness: a particle is a cylinder `thickness` long
 // out of plane, so its mass is rho * area * thickness and every force is a
-// force on that length (DESIGN.md "Physics").
+// force on that length (README "Model").
 //
 // Every element is an ellipse with semi-axes a >= b; a disk is a == b. The
 // auxiliary circle of the paper (section 2) is the circle of radius a.
@@ -44,7 +44,7 @@ struct Particles {
   std::vector<double> mass, inertia;
   std::vector<double> inv_mass, inv_inertia;
 
-  // Rough boundary layers (DESIGN.md "Boundaries"): an element glued to a
+  // Rough boundary layers (README "Model"): an element glued to a
   // plate moves rigidly with it and does not turn. 0: free, else the Layer.
   std::vector<std::uint8_t> layer;
 

@@ -1,6 +1,5 @@
 #pragma once
-// Scenes written once and shared by the tests, the benchmarks and the app
-// (STYLE.md habit 8).
+// Scenes written once and shared by the tests, the benchmarks and the app.
 
 #include <cstdint>
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 // An immutable copy of what a frame needs: the solver's only product for
-// renderers and writers (DESIGN.md "Data flow"). No GL, PNG or FFmpeg here.
+// renderers and writers (README "Layout"). No GL, PNG or FFmpeg here.
 
 #include <cstdint>
 #include <optional>

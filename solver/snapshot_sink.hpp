@@ -1,6 +1,6 @@
 #pragma once
-// Where snapshots go: the solver knows only this interface (DESIGN.md
-// "Data flow"). AsyncSink runs another sink on its own thread behind a
+// Where snapshots go: the solver knows only this interface (README
+// "Layout"). AsyncSink runs another sink on its own thread behind a
 // bounded queue, so rendering and encoding overlap with stepping: when the
 // queue is full the solver waits (memory stays bounded), and no snapshot is
 // ever dropped.

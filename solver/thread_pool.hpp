@@ -1,5 +1,5 @@
 #pragma once
-// A small pool of worker threads for the phases of one time step (DESIGN.md:
+// A small pool of worker threads for the phases of one time step (
 // threads live inside the solver's step).
 //
 // Determinism by construction: callers split their work into blocks whose

@@ -2,7 +2,7 @@
 // paper's workload: elements of d 2.4-3.6 mm, Table 1, as disks and as the
 // paper's ovals (flatness 0.5), on 1 and 2 threads.
 //   SettledBed : 1000 elements stepping a bed at rest under gravity
-//   Deposition : the LAMMPS peer's deposition stage (shared/peers/lammps
+//   Deposition : the LAMMPS peer's deposition stage (tests/peers/lammps
 //                in.deposit: 1000 elements, 200,000 steps from the lattice)
 //   Shear      : the LAMMPS peer's shear stage (in.shear): 1000 elements
 //                compressed to 50 kPa, constant-volume shear at 1 /s

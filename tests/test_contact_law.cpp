@@ -1,5 +1,5 @@
 // Head-on impact of two disks against the analytic linear spring-dashpot
-// solution, for both forms of the normal law (DESIGN.md "Pitfalls"):
+// solution, for both forms of the normal law:
 //  - tension allowed: the textbook e = exp(-zeta pi / sqrt(1 - zeta^2)) and
 //    a contact lasting pi / omega_d;
 //  - no tension (the default): the contact ends when kn delta + eta_n

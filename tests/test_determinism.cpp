@@ -1,5 +1,5 @@
 // Determinism: the paper's 1000-disk free fall run twice gives the same
-// state hash, bit for bit (STYLE.md habit 6).
+// state hash, bit for bit.
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #pragma once
-// What an export writes of a snapshot, once for every format (STYLE.md: one
+// What an export writes of a snapshot, once for every format (one
 // registry): the fields of an element and of a contact, each a scalar, a
 // 2D vector or a symmetric 2D tensor, with its unit. The VTK writer widens
 // vectors to 3 components and tensors to 3x3, the CSV writer spells out

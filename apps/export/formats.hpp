@@ -1,5 +1,5 @@
 #pragma once
-// The export formats, once (STYLE.md: one registry): what `ovaldem export
+// The export formats, once (one registry): what `ovaldem export
 // --format` and `run --export-format` accept, and the writer of each.
 //   vtk   VTK XML PolyData, raw binary appended, as ParaView writes it: per
 //         state S, S.elements.vtp (a point per element, element_fields()),

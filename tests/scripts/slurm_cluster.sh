@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A real one-node Slurm cluster on this machine, for the sweep's tests
-# (facts in shared/STACK.md): munged, slurmctld and slurmd on localhost,
+# (README "Studies"): munged, slurmctld and slurmd on localhost,
 # every file of theirs (config, state, spool, logs, pid files, munge's
 # socket) in DIR, so that nothing outside it is touched and a second run
 # starts clean.
