@@ -46,6 +46,8 @@ find_package(Eigen3 3.3 REQUIRED CONFIG)
 
 add_subdirectory(solver)
 add_subdirectory(render)
+add_subdirectory(export)
+add_subdirectory(run)
 add_subdirectory(apps)
 
 if(OVALDEM_BUILD_TESTS)

@@ -11,7 +11,7 @@
 #   bash build.sh bench [ARGS...]  build, then run the solver benchmarks
 #   bash build.sh paraview EXPORT_DIR OUT.png [STEM]
 #                                  a figure of an exported state drawn by
-#                                  ParaView's pvbatch (apps/export/paraview_figure.py)
+#                                  ParaView's pvbatch (export/paraview_figure.py)
 #   bash build.sh                  build only
 # BUILD_DIR (default: build) and JOBS (default: nproc) may be set.
 set -euo pipefail
@@ -109,6 +109,6 @@ case "$action" in
       rm -rf "$pv" && mkdir -p "$pv"
       (cd "$pv" && apt-get download -qq python3-paraview 2>/dev/null && dpkg -x python3-paraview_*.deb . && rm python3-paraview_*.deb)
     fi
-    PYTHONPATH="$pv/usr/lib/python3/dist-packages" exec xvfb-run -a pvbatch "$here/apps/export/paraview_figure.py" "$@" ;;
+    PYTHONPATH="$pv/usr/lib/python3/dist-packages" exec xvfb-run -a pvbatch "$here/export/paraview_figure.py" "$@" ;;
   *) echo "build.sh: unknown action '$action' (use demo, test, sanitize, fuzz, bench, paraview or nothing)" >&2; exit 2 ;;
 esac

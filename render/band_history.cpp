@@ -33,10 +33,15 @@ double BandHistory::top() const {
   return t;
 }
 
+Axis band_diameter_axis(double top) { return nice_axis(0.0, 1.45 * std::max(top, 1e-3)); }
+
+BandPanelAxes band_axes(const std::optional<Axis>& gamma_percent, double top) {
+  return {gamma_percent, band_diameter_axis(top)};
+}
+
 Plot draw_band_history(const BandHistory& h, PlotOptions p, bool current) {
   if (p.y_label.empty()) p.y_label = "[mean diameters]";
-  // Room above the curves for the legend (the centre runs near the top).
-  if (!p.y_axis) p.y_axis = nice_axis(0.0, 1.45 * std::max(h.top(), 1e-3));
+  if (!p.y_axis) p.y_axis = band_diameter_axis(h.top());
   // The current point is the last of series 0: put the centre first then.
   if (current && !h.empty()) {
     p.current = std::pair{h.centre.x.back(), h.centre.y.back()};

@@ -30,6 +30,11 @@ struct BandPanelAxes {
   // Fixed axes keep the curves still from frame to frame; default: the data's.
   std::optional<Axis> gamma_percent, diameters;
 };
+// The widths' axis: from zero to `top` [mean diameters] with room above the
+// curves for the legend (the centre runs near the top).
+Axis band_diameter_axis(double top);
+// The panel's axes: the strain's as given, the widths' up to `top`.
+BandPanelAxes band_axes(const std::optional<Axis>& gamma_percent, double top);
 
 // The side panel of the viewer and of movies: the history up to the frame
 // beside the figure, as tall as it and stress_panel_width() wide. Throws

@@ -237,25 +237,33 @@ std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const s
   return range_of(element_values(s, q), Colormap::named(colormap));
 }
 
-Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const FigureOptions& o) {
-  const Layout l = layout(s, o);
-  const Colormap cmap = Colormap::named(o.colormap);
-  const QuantityInfo qi = info(o.quantity);
-  const std::vector<double> values = element_values(s, o.quantity);
+namespace {
 
-  const std::pair<double, double> range = o.range ? *o.range : qi.fixed_range ? *qi.fixed_range : range_of(values, cmap);
-  if (!(range.second > range.first)) throw std::invalid_argument("colour range needs LO < HI");
+// A figure being drawn: its layout, and world to pixel coordinates.
+struct FigureFrame {
+  const Snapshot& s;
+  const FigureOptions& o;
+  Layout l;
+  double X0, Y0;  // GL coordinates (origin bottom-left) of the window's lower-left corner
 
-  const int font = l.font, left = l.left, top = l.top, bottom = l.bottom, plate_px = l.plate_px;
-  const int cell_w = l.cell_w, height = l.height;
-  const double scale = l.scale;
-  const Window& w = l.window;
-  // GL coordinates (origin bottom-left): world (x, y) -> (X, Y).
-  const double X0 = left, Y0 = bottom + plate_px;
-  auto to_gl = [&](double x, double y) {
-    return std::pair<double, double>{X0 + (x - w.x0) * scale, Y0 + (y - w.y0) * scale};
-  };
+  FigureFrame(const Snapshot& snap, const FigureOptions& opts)
+      : s(snap), o(opts), l(layout(snap, opts)), X0(l.left), Y0(l.bottom + l.plate_px) {}
+  // World (x, y) -> GL (X, Y).
+  std::pair<double, double> to_gl(double x, double y) const {
+    return {X0 + (x - l.window.x0) * l.scale, Y0 + (y - l.window.y0) * l.scale};
+  }
+  // Image rows run top-down: row = height - Y.
+  int row(double Y) const { return static_cast<int>(std::lround(l.height - Y)); }
+  // Where arrows and force chains are drawn: the cell, plates excluded.
+  ClipBox cell_box() const { return {l.left, l.top, l.left + l.cell_w, l.height - l.bottom - l.plate_px}; }
+};
 
+// The elements and their periodic images inside the window, coloured.
+std::vector<EllipseInstance> ellipse_instances(const FigureFrame& f, const std::vector<double>& values,
+                                               std::pair<double, double> range, const Colormap& cmap) {
+  const Snapshot& s = f.s;
+  const Window& w = f.l.window;
+  const double scale = f.l.scale;
   std::vector<EllipseInstance> inst;
   inst.reserve(s.size() + s.size() / 8);
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -265,70 +273,86 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
     for (double shift : {0.0, -s.width, s.width}) {  // the element and its periodic images
       const double x = s.x[i] + shift;
       if (x + s.a[i] < w.x0 || x - s.a[i] > w.x1) continue;
-      const auto [gx, gy] = to_gl(x, s.y[i]);
+      const auto [gx, gy] = f.to_gl(x, s.y[i]);
       inst.push_back({static_cast<float>(gx), static_cast<float>(gy), static_cast<float>(s.a[i] * scale),
                       static_cast<float>(s.b[i] * scale), static_cast<float>(std::cos(s.theta[i])),
                       static_cast<float>(std::sin(s.theta[i])), c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f});
     }
   }
-  const PixelRect clip{left, bottom, left + cell_w, height - top};
-  const float outline = o.outline ? std::max(1.0f, static_cast<float>(o.width) / 1600.0f) : 0.0f;
-  Image img = renderer.draw(o.width, height, kBackground, inst, clip, outline, kOutline);
+  return inst;
+}
 
-  // Image rows run top-down: row = height - Y. A plate is drawn where the
-  // window reaches it (within half a pixel).
-  auto row = [&](double Y) { return static_cast<int>(std::lround(height - Y)); };
+// A plate is drawn where the window reaches it (within half a pixel).
+void draw_plates(const FigureFrame& f, Image& img) {
+  const Snapshot& s = f.s;
+  const Window& w = f.l.window;
+  const double scale = f.l.scale;
+  const int left = f.l.left, cell_w = f.l.cell_w, plate_px = f.l.plate_px;
   if (w.y0 - s.y_bottom < 0.5 / scale) {
-    const double Yb = to_gl(0.0, s.y_bottom).second;
-    img.fill_rect(left, row(Yb), left + cell_w, row(Yb - plate_px), kPlate);
+    const double Yb = f.to_gl(0.0, s.y_bottom).second;
+    img.fill_rect(left, f.row(Yb), left + cell_w, f.row(Yb - plate_px), kPlate);
   }
   if (s.has_top && s.y_top - w.y1 < 0.5 / scale) {
-    const double Yt = to_gl(0.0, s.y_top).second;
-    img.fill_rect(left, row(Yt + plate_px), left + cell_w, row(Yt), kPlate);
+    const double Yt = f.to_gl(0.0, s.y_top).second;
+    img.fill_rect(left, f.row(Yt + plate_px), left + cell_w, f.row(Yt), kPlate);
   }
-  double force_cap = 0.0;
-  const double px_per_diameter = mean_diameter(s) * scale;
-  if (o.forces) {
-    if (s.network.fx.size() != s.size())
-      throw std::invalid_argument("force chains need the contact forces, and this snapshot has none");
-    force_cap = o.force_cap ? *o.force_cap : automatic_force_cap(s);
-    if (!(force_cap > 0.0)) throw std::invalid_argument("the force cap must be > 0 N");
-    // Each segment with its periodic copies, clipped to the cell: a contact
-    // across the boundary shows on both sides.
-    const ClipBox box{left, top, left + cell_w, height - bottom - plate_px};
-    for (const Contact& c : s.network.contacts) {
-      const double w_px = force_width(c.fn, force_cap, px_per_diameter);
-      if (w_px <= 0.0) continue;
-      const auto i = static_cast<std::size_t>(c.i);
-      for (double shift : {0.0, -s.width, s.width}) {
-        const auto [x0, y0] = to_gl(s.x[i] + shift, s.y[i]);
-        const auto [x1, y1] = to_gl(c.jx + shift, c.jy);
-        if (std::max(x0, x1) + w_px < left || std::min(x0, x1) - w_px > left + cell_w) continue;
-        draw_line(img, x0, height - y0, x1, height - y1, w_px, kInk, box);
-      }
-    }
-  }
-  if (o.arrows && s.has_reference) {
-    // From the reference position to the current one; an arrow that leaves
-    // the periodic cell is drawn again one or more cell widths over, and
-    // every copy is clipped to the window.
-    const double cell_px = s.width * scale;
-    const ClipBox box{left, top, left + cell_w, height - bottom - plate_px};
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const auto [x1, y1] = to_gl(s.x[i], s.y[i]);
-      const double x0 = x1 - s.ux[i] * scale, y0 = y1 - s.uy[i] * scale;
-      if (std::max(y0, y1) < Y0 || std::min(y0, y1) > Y0 + (w.y1 - w.y0) * scale) continue;
-      const int copies = static_cast<int>(std::ceil(std::abs(s.ux[i]) / s.width)) + 1;
-      for (int k = -copies; k <= copies; ++k) {
-        const double shift = k * cell_px;
-        if (std::max(x0, x1) + shift < left || std::min(x0, x1) + shift > left + cell_w) continue;
-        draw_arrow(img, x0 + shift, height - y0, x1 + shift, height - y1, std::max(1.0, font / 12.0), kInk, box);
-      }
-    }
-  }
+}
 
-  TextRenderer& text = TextRenderer::cached(font);
-  // Title.
+// Force chains (with options.forces); returns the force drawn at full width.
+double draw_force_chains(const FigureFrame& f, Image& img, double px_per_diameter) {
+  const Snapshot& s = f.s;
+  const FigureOptions& o = f.o;
+  const int left = f.l.left, cell_w = f.l.cell_w, height = f.l.height;
+  if (s.network.fx.size() != s.size())
+    throw std::invalid_argument("force chains need the contact forces, and this snapshot has none");
+  const double force_cap = o.force_cap ? *o.force_cap : automatic_force_cap(s);
+  if (!(force_cap > 0.0)) throw std::invalid_argument("the force cap must be > 0 N");
+  // Each segment with its periodic copies, clipped to the cell: a contact
+  // across the boundary shows on both sides.
+  const ClipBox box = f.cell_box();
+  for (const Contact& c : s.network.contacts) {
+    const double w_px = force_width(c.fn, force_cap, px_per_diameter);
+    if (w_px <= 0.0) continue;
+    const auto i = static_cast<std::size_t>(c.i);
+    for (double shift : {0.0, -s.width, s.width}) {
+      const auto [x0, y0] = f.to_gl(s.x[i] + shift, s.y[i]);
+      const auto [x1, y1] = f.to_gl(c.jx + shift, c.jy);
+      if (std::max(x0, x1) + w_px < left || std::min(x0, x1) - w_px > left + cell_w) continue;
+      draw_line(img, x0, height - y0, x1, height - y1, w_px, kInk, box);
+    }
+  }
+  return force_cap;
+}
+
+// Displacement arrows (paper Fig. 6), from the reference position.
+void draw_arrows(const FigureFrame& f, Image& img) {
+  const Snapshot& s = f.s;
+  const Window& w = f.l.window;
+  const double scale = f.l.scale, Y0 = f.Y0;
+  const int left = f.l.left, cell_w = f.l.cell_w, height = f.l.height, font = f.l.font;
+  // From the reference position to the current one; an arrow that leaves
+  // the periodic cell is drawn again one or more cell widths over, and
+  // every copy is clipped to the window.
+  const double cell_px = s.width * scale;
+  const ClipBox box = f.cell_box();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto [x1, y1] = f.to_gl(s.x[i], s.y[i]);
+    const double x0 = x1 - s.ux[i] * scale, y0 = y1 - s.uy[i] * scale;
+    if (std::max(y0, y1) < Y0 || std::min(y0, y1) > Y0 + (w.y1 - w.y0) * scale) continue;
+    const int copies = static_cast<int>(std::ceil(std::abs(s.ux[i]) / s.width)) + 1;
+    for (int k = -copies; k <= copies; ++k) {
+      const double shift = k * cell_px;
+      if (std::max(x0, x1) + shift < left || std::min(x0, x1) + shift > left + cell_w) continue;
+      draw_arrow(img, x0 + shift, height - y0, x1 + shift, height - y1, std::max(1.0, font / 12.0), kInk, box);
+    }
+  }
+}
+
+// The case, gamma, step and time (and the window of an increment, the zoom).
+void draw_title(const FigureFrame& f, Image& img, const QuantityInfo& qi, TextRenderer& text) {
+  const Snapshot& s = f.s;
+  const FigureOptions& o = f.o;
+  const int left = f.l.left, font = f.l.font;
   // gamma to two decimals of a percent, with a true minus sign and no "-0.00".
   char gamma[32];
   std::snprintf(gamma, sizeof gamma, "%.2f", std::abs(100.0 * s.gamma));
@@ -345,7 +369,14 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   if (o.zoom > 1.0) heading += "   zoom \xc3\x97" + format(o.zoom);
   text.draw(img, left, static_cast<int>(1.9 * font), heading, kInk);
 
-  // Colorbar beside the cell, with round ticks.
+}
+
+// The colorbar beside the cell, with round ticks, and the quantity's label.
+void draw_colorbar(const FigureFrame& f, Image& img, const Colormap& cmap, std::pair<double, double> range,
+                   const QuantityInfo& qi, TextRenderer& text) {
+  const FigureOptions& o = f.o;
+  const int left = f.l.left, cell_w = f.l.cell_w, font = f.l.font, top = f.l.top, plate_px = f.l.plate_px;
+  const int height = f.l.height, bottom = f.l.bottom;
   const int bar_x0 = left + cell_w + font, bar_x1 = bar_x0 + font;
   const int bar_top = top + plate_px, bar_bottom = height - bottom - plate_px;
   for (int y = bar_top; y < bar_bottom; ++y) {
@@ -362,6 +393,14 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   }
   text.draw(img, o.width - font / 2, top - font / 3, qi.short_label, kInk, TextRenderer::Align::Right);
 
+}
+
+// The scale bar, and the force chains' legend beside it (the cap and half
+// of it).
+void draw_scale_bar(const FigureFrame& f, Image& img, double force_cap, double px_per_diameter, TextRenderer& text) {
+  const Window& w = f.l.window;
+  const double scale = f.l.scale;
+  const int left = f.l.left, height = f.l.height, bottom = f.l.bottom, font = f.l.font;
   // Scale bar: a round length near a fifth of the cell.
   const double bar_m = tick_step(0.0, (w.x1 - w.x0) / 5.0, 1);
   const int sb_x0 = left, sb_x1 = left + static_cast<int>(std::lround(bar_m * scale));
@@ -369,24 +408,28 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   img.fill_rect(sb_x0, sb_y, sb_x1, sb_y + std::max(2, font / 5), kInk);
   const int sb_end = sb_x1 + font / 2 + text.draw(img, sb_x1 + font / 2, sb_y + font / 2, format(bar_m * 1e3) + " mm", kInk);
 
-  if (o.forces) {  // The legend of the force chains: the cap and half of it.
-    int x = sb_end + 2 * font;
-    x += text.draw(img, x, sb_y + font / 2, "normal force", kInk) + font;
-    const int sample = 2 * font;
-    for (const double f : {force_cap, 0.5 * force_cap}) {
-      const double y = sb_y + font / 8.0, half = 0.5 * force_width(f, force_cap, px_per_diameter);
-      draw_line(img, x + half, y, x + sample - half, y, 2 * half, kInk);
-      x += sample + font / 2;
-      x += text.draw(img, x, sb_y + font / 2, (f == force_cap ? "\xe2\x89\xa5 " : "") + force_text(f), kInk) + font;
-    }
+  if (!f.o.forces) return;  // the force chains' legend
+  int x = sb_end + 2 * font;
+  x += text.draw(img, x, sb_y + font / 2, "normal force", kInk) + font;
+  const int sample = 2 * font;
+  for (const double force : {force_cap, 0.5 * force_cap}) {
+    const double y = sb_y + font / 8.0, half = 0.5 * force_width(force, force_cap, px_per_diameter);
+    draw_line(img, x + half, y, x + sample - half, y, 2 * half, kInk);
+    x += sample + font / 2;
+    x += text.draw(img, x, sb_y + font / 2, (force == force_cap ? "\xe2\x89\xa5 " : "") + force_text(force), kInk) + font;
   }
+}
 
-  Figure fig;
-  fig.image = std::move(img);
-  fig.range = range;
-  fig.force_cap = force_cap;
+Metadata figure_metadata(const FigureFrame& f, const QuantityInfo& qi, const Colormap& cmap,
+                         std::pair<double, double> range, double force_cap) {
+  const Snapshot& s = f.s;
+  const FigureOptions& o = f.o;
+  const Layout& l = f.l;
+  const Window& w = l.window;
+  const double scale = l.scale, Y0 = f.Y0;
+  const int left = l.left, cell_w = l.cell_w, height = l.height;
   const double mpp = 1.0 / scale;
-  fig.metadata = {
+  Metadata m = {
       {"Software", std::string("ovaldem ") + OVALDEM_VERSION},
       {"Case", s.case_name},
       {"Step", std::to_string(s.step)},
@@ -402,24 +445,57 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
       // the right, y grows upwards (rows run down).
       {"OriginX", exact(w.x0 - left * mpp)},
       {"OriginY", exact(w.y0 + (height - Y0) * mpp)},
-      {"CellPixels", std::to_string(left) + " " + std::to_string(row(Y0 + (w.y1 - w.y0) * scale)) + " " +
-                         std::to_string(left + cell_w) + " " + std::to_string(row(Y0))},
+      {"CellPixels", std::to_string(left) + " " + std::to_string(f.row(Y0 + (w.y1 - w.y0) * scale)) + " " +
+                         std::to_string(left + cell_w) + " " + std::to_string(f.row(Y0))},
       {"PlateBottom", exact(s.y_bottom)},
       {"MeanDiameter", exact(mean_diameter(s))},
       {"PlateTop", exact(s.has_top ? s.y_top : l.y_hi)},
       // The world window shown [m]: x0 x1 y0 y1 (the whole cell unless zoomed).
       {"Window", exact(w.x0) + " " + exact(w.x1) + " " + exact(w.y0) + " " + exact(w.y1)},
   };
-  if (o.forces) fig.metadata.push_back({"ForceCap", exact(force_cap)});
+  if (o.forces) m.push_back({"ForceCap", exact(force_cap)});
   if (s.window) {  // an incremental field: the states its window spans
     const StrainWindow& win = *s.window;
-    fig.metadata.push_back({"WindowStrain", exact(win.strain)});
-    fig.metadata.push_back({"WindowStartState", win.start_name});
-    fig.metadata.push_back({"WindowStartStep", std::to_string(win.step0)});
-    fig.metadata.push_back({"WindowStartGamma", exact(win.gamma0)});
-    fig.metadata.push_back({"WindowEndState", win.end_name});
-    fig.metadata.push_back({"WindowTopTravel", exact(win.top_dx)});
+    m.push_back({"WindowStrain", exact(win.strain)});
+    m.push_back({"WindowStartState", win.start_name});
+    m.push_back({"WindowStartStep", std::to_string(win.step0)});
+    m.push_back({"WindowStartGamma", exact(win.gamma0)});
+    m.push_back({"WindowEndState", win.end_name});
+    m.push_back({"WindowTopTravel", exact(win.top_dx)});
   }
+  return m;
+}
+
+}  // namespace
+
+Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const FigureOptions& o) {
+  const FigureFrame f(s, o);
+  const Layout& l = f.l;
+  const Colormap cmap = Colormap::named(o.colormap);
+  const QuantityInfo qi = info(o.quantity);
+  const std::vector<double> values = element_values(s, o.quantity);
+  const std::pair<double, double> range = o.range ? *o.range : qi.fixed_range ? *qi.fixed_range : range_of(values, cmap);
+  if (!(range.second > range.first)) throw std::invalid_argument("colour range needs LO < HI");
+
+  const PixelRect clip{l.left, l.bottom, l.left + l.cell_w, l.height - l.top};
+  const float outline = o.outline ? std::max(1.0f, static_cast<float>(o.width) / 1600.0f) : 0.0f;
+  Image img = renderer.draw(o.width, l.height, kBackground, ellipse_instances(f, values, range, cmap), clip, outline,
+                            kOutline);
+  draw_plates(f, img);
+  const double px_per_diameter = mean_diameter(s) * l.scale;
+  const double force_cap = o.forces ? draw_force_chains(f, img, px_per_diameter) : 0.0;
+  if (o.arrows && s.has_reference) draw_arrows(f, img);
+  TextRenderer& text = TextRenderer::cached(l.font);
+  draw_title(f, img, qi, text);
+  draw_colorbar(f, img, cmap, range, qi, text);
+  draw_scale_bar(f, img, force_cap, px_per_diameter, text);
+
+  Figure fig;
+  fig.image = std::move(img);
+  fig.range = range;
+  fig.force_cap = force_cap;
+  fig.window = l.window;
+  fig.metadata = figure_metadata(f, qi, cmap, range, force_cap);
   return fig;
 }
 

@@ -79,18 +79,19 @@ constexpr double kForceCapOfMean = 3.0;
 // with, at `px_per_diameter` and cap [N].
 double force_width(double fn, double cap, double px_per_diameter);
 
-struct Figure {
-  Image image;
-  Metadata metadata;
-  std::pair<double, double> range;  // the range used, in the shown unit
-  double force_cap = 0.0;           // [N], with options.forces
-};
-
 // The world window a figure shows [m]: x in [x0, x1], y in [y0, y1].
 struct Window {
   double x0, x1, y0, y1;
 };
 Window figure_window(const Snapshot& s, const FigureOptions& options);
+
+struct Figure {
+  Image image;
+  Metadata metadata;
+  std::pair<double, double> range;  // the range used, in the shown unit
+  double force_cap = 0.0;           // [N], with options.forces
+  Window window{};                  // the world window it shows
+};
 
 // The image size render_figure gives, without rendering (width, height).
 std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& options);

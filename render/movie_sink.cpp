@@ -77,15 +77,7 @@ void MovieSink::start_movie(const Figure& first) {
 void MovieSink::write_table_row(const Figure& fig) {
   *table_ << frames_;
   for (const std::string& key : table_keys_) {
-    const std::string value = metadata_value(fig.metadata, key);
-    // CSV: quoted where a value holds a comma or a quote (labels might).
-    if (value.find_first_of(",\"") == std::string::npos) {
-      *table_ << ',' << value;
-    } else {
-      std::string quoted = "\"";
-      for (const char c : value) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-      *table_ << ',' << quoted << '"';
-    }
+    *table_ << ',' << csv_field(metadata_value(fig.metadata, key));  // labels may hold commas
   }
   *table_ << '\n';
   table_->flush();  // a row per frame on disk, as the fragmented movie keeps its frames

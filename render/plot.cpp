@@ -1,6 +1,7 @@
 #include "render/plot.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -25,22 +26,29 @@ Rgb series_colour(std::size_t k) {
   return palette[k % (sizeof palette / sizeof palette[0])];
 }
 
-Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
-  if (o.width < 200 || o.height < 200 || o.width > 16384 || o.height > 16384)
-    throw std::invalid_argument("plot size " + std::to_string(o.width) + " x " + std::to_string(o.height) +
-                                " px is outside 200..16384");
-  // A log axis plots log10 x (what is not positive is left out).
-  std::vector<Series> logged;
-  if (o.log_x) {
-    logged = given;
-    for (Series& s : logged)
-      for (std::vector<double>* xs : {&s.x, &s.x_lo, &s.x_hi})
-        for (double& x : *xs) x = x > 0.0 ? std::log10(x) : std::numeric_limits<double>::quiet_NaN();
-  }
-  const std::vector<Series>& series = o.log_x ? logged : given;
-  std::vector<Marker> markers = o.markers;
-  if (o.log_x)
-    for (Marker& m : markers) m.x = m.x > 0.0 ? std::log10(m.x) : std::numeric_limits<double>::quiet_NaN();
+namespace {
+
+// What the drawing phases of a plot share.
+struct PlotCanvas {
+  Plot& p;
+  const PlotOptions& o;
+  TextRenderer& text;
+  int font;
+  double line_w;
+};
+
+// A log axis plots log10 x (what is not positive is left out).
+std::vector<Series> logged_series(const std::vector<Series>& given) {
+  std::vector<Series> logged = given;
+  for (Series& s : logged)
+    for (std::vector<double>* xs : {&s.x, &s.x_lo, &s.x_hi})
+      for (double& x : *xs) x = x > 0.0 ? std::log10(x) : std::numeric_limits<double>::quiet_NaN();
+  return logged;
+}
+
+// The data's extent {x0, x1, y0, y1}, spreads and markers included
+// (infinite where there is none).
+std::array<double, 4> data_extent(const std::vector<Series>& series, const std::vector<Marker>& markers) {
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
   for (const Series& s : series)
     for (std::size_t k = 0; k < s.x.size(); ++k) {
@@ -56,30 +64,16 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
     y0 = std::min(y0, m.y);
     y1 = std::max(y1, m.y);
   }
-  // Empty axes are a plot too when both are given (a movie's panel before
-  // its first point).
-  if (!std::isfinite(x0) && !(o.x_axis && o.y_axis)) throw std::invalid_argument("nothing to plot: no finite data");
+  return {x0, x1, y0, y1};
+}
 
-  Plot p;
-  p.x = o.x_axis ? *o.x_axis
-        : o.log_x ? Axis{std::floor(x0 + 1e-9), std::max(std::ceil(x1 - 1e-9), std::floor(x0 + 1e-9) + 1.0), 1.0}
-                  : nice_axis(x0, x1);
-  p.y = o.y_axis ? *o.y_axis : nice_axis(y0, y1);
-  const int font = o.font > 0 ? o.font : std::max(12, o.height / 38);
-  p.left = 6.0 * font;
-  p.right = o.width - 1.5 * font;
-  TextRenderer& text = TextRenderer::cached(font);
-  // The y label sits above the axis, left; a long one beside a long title
-  // would run into it, so then the plot area starts a row lower.
-  const bool crowded = !o.title.empty() && !o.y_label.empty() &&
-                       0.3 * font + text.measure(o.y_label) + font > 0.5 * (o.width - text.measure(o.title));
-  p.top = (crowded ? 4.0 : 2.8) * font;
-  p.bottom = o.height - 3.8 * font;
-  p.image = Image(o.width, o.height, {255, 255, 255});
+void draw_ticks(const PlotCanvas& c) {
+  Plot& p = c.p;
+  const PlotOptions& o = c.o;
+  TextRenderer& text = c.text;
+  const int font = c.font;
+  const double line_w = c.line_w;
   Image& img = p.image;
-  const double line_w = std::max(1.5, font / 9.0);
-
-  // Grid and ticks.
   // Ticks at the multiples of the step inside the axis (its ends need not be one).
   auto first_tick = [](const Axis& a) { return std::ceil(a.lo / a.step - 1e-9) * a.step; };
   for (double v = first_tick(p.x); v <= p.x.hi + 1e-9 * p.x.step; v += p.x.step) {
@@ -112,6 +106,13 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
   if (p.y.lo < 0.0 && p.y.hi > 0.0) draw_line(img, p.left, p.pixel(0, 0).second, p.right, p.pixel(0, 0).second, 1.0, {160, 160, 160});
   if (!o.log_x && p.x.lo < 0.0 && p.x.hi > 0.0) draw_line(img, p.pixel(0, 0).first, p.top, p.pixel(0, 0).first, p.bottom, 1.0, {160, 160, 160});
 
+}
+
+void draw_series(const PlotCanvas& c, const std::vector<Series>& series) {
+  Plot& p = c.p;
+  const int font = c.font;
+  const double line_w = c.line_w;
+  Image& img = p.image;
   // Curves, clipped to the plot area by construction of the axes; spreads
   // as bars with caps; dots.
   const ClipBox area{static_cast<int>(p.left), 0, static_cast<int>(p.right) + 1, img.height};
@@ -153,6 +154,14 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
       draw_dot(img, ax, ay, r, colour);
     }
   }
+}
+
+void draw_markers(const PlotCanvas& c, const std::vector<Marker>& markers) {
+  Plot& p = c.p;
+  TextRenderer& text = c.text;
+  const int font = c.font;
+  const double line_w = c.line_w;
+  Image& img = p.image;
   // Marker labels: beside their dot, in the first of eight places (then
   // farther out) that overlaps no label placed before and stays in the
   // plot area; where none is free, the least crowded one.
@@ -182,18 +191,30 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
     p.marker_labels.push_back(best);
     text.draw(img, static_cast<int>(std::lround(best.x0)), static_cast<int>(std::lround(best.y1)), m.label, kInk);
   }
-  if (o.current) {
-    const auto [cx, cy] = p.pixel(o.current->first, o.current->second);
-    draw_dot(img, cx, cy, 3.5 * line_w, {200, 30, 30});
-  }
+}
 
-  // Frame, labels, title, legend.
+void draw_frame(const PlotCanvas& c) {
+  Plot& p = c.p;
+  const PlotOptions& o = c.o;
+  TextRenderer& text = c.text;
+  const int font = c.font;
+  const double line_w = c.line_w;
+  Image& img = p.image;
+  // Frame, labels, title.
   draw_line(img, p.left, p.bottom, p.right, p.bottom, line_w, kInk);
   draw_line(img, p.left, p.top, p.left, p.bottom, line_w, kInk);
   text.draw(img, static_cast<int>(0.5 * (p.left + p.right)), static_cast<int>(o.height - 0.9 * font), o.x_label, kInk,
             TextRenderer::Align::Centre);
   text.draw(img, static_cast<int>(0.3 * font), static_cast<int>(p.top - 0.8 * font), o.y_label, kInk);
   text.draw(img, o.width / 2, static_cast<int>(1.3 * font), o.title, kInk, TextRenderer::Align::Centre);
+}
+
+void draw_legend(const PlotCanvas& c, const std::vector<Series>& series) {
+  Plot& p = c.p;
+  TextRenderer& text = c.text;
+  const int font = c.font;
+  const double line_w = c.line_w;
+  Image& img = p.image;
   // The legend in the corner of the plot area that the fewest data cover:
   // points, and the lines between them (sampled), which a legend hides too.
   int rows = 0, label_w = 0;
@@ -238,6 +259,50 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
       row += static_cast<int>(1.4 * font);
     }
   }
+}
+
+}  // namespace
+
+Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
+  if (o.width < 200 || o.height < 200 || o.width > 16384 || o.height > 16384)
+    throw std::invalid_argument("plot size " + std::to_string(o.width) + " x " + std::to_string(o.height) +
+                                " px is outside 200..16384");
+  const std::vector<Series> logged = o.log_x ? logged_series(given) : std::vector<Series>{};
+  const std::vector<Series>& series = o.log_x ? logged : given;
+  std::vector<Marker> markers = o.markers;
+  if (o.log_x)
+    for (Marker& m : markers) m.x = m.x > 0.0 ? std::log10(m.x) : std::numeric_limits<double>::quiet_NaN();
+  const auto [x0, x1, y0, y1] = data_extent(series, markers);
+  // Empty axes are a plot too when both are given (a movie's panel before
+  // its first point).
+  if (!std::isfinite(x0) && !(o.x_axis && o.y_axis)) throw std::invalid_argument("nothing to plot: no finite data");
+
+  Plot p;
+  p.x = o.x_axis ? *o.x_axis
+        : o.log_x ? Axis{std::floor(x0 + 1e-9), std::max(std::ceil(x1 - 1e-9), std::floor(x0 + 1e-9) + 1.0), 1.0}
+                  : nice_axis(x0, x1);
+  p.y = o.y_axis ? *o.y_axis : nice_axis(y0, y1);
+  const int font = o.font > 0 ? o.font : std::max(12, o.height / 38);
+  p.left = 6.0 * font;
+  p.right = o.width - 1.5 * font;
+  TextRenderer& text = TextRenderer::cached(font);
+  // The y label sits above the axis, left; a long one beside a long title
+  // would run into it, so then the plot area starts a row lower.
+  const bool crowded = !o.title.empty() && !o.y_label.empty() &&
+                       0.3 * font + text.measure(o.y_label) + font > 0.5 * (o.width - text.measure(o.title));
+  p.top = (crowded ? 4.0 : 2.8) * font;
+  p.bottom = o.height - 3.8 * font;
+  p.image = Image(o.width, o.height, {255, 255, 255});
+  const PlotCanvas canvas{p, o, text, font, std::max(1.5, font / 9.0)};
+  draw_ticks(canvas);
+  draw_series(canvas, series);
+  draw_markers(canvas, markers);
+  if (o.current) {
+    const auto [cx, cy] = p.pixel(o.current->first, o.current->second);
+    draw_dot(p.image, cx, cy, 3.5 * canvas.line_w, {200, 30, 30});
+  }
+  draw_frame(canvas);
+  draw_legend(canvas, series);
   return p;
 }
 

@@ -4,7 +4,7 @@
 // window to the next (measure_band's `previous`), and the mean and spread
 // of every definition over the windows that lie in the range. The spread
 // over windows says how steady the band is; how sure a width is across
-// specimens is the seeds' business (apps/interval.hpp).
+// specimens is the seeds' business (run/interval.hpp).
 
 #include <optional>
 #include <string>

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace ovaldem {
@@ -54,6 +56,24 @@ void write_file_atomically(const std::string& path, std::string_view bytes, cons
     ::unlink(temp.c_str());
     throw std::runtime_error("cannot write " + path + ": " + reason(error));
   }
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  write_file_atomically(path, text, path + "." + std::to_string(getpid()) + ".part");
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' || c == '\r' ? ' ' : c);
+  return out + "\"";
 }
 
 }  // namespace ovaldem

@@ -19,6 +19,17 @@ void write_file_atomically(const std::string& path, std::string_view bytes, cons
 // "cannot write to the WHAT directory DIR: REASON".
 void require_writable_directory(const std::string& dir, const std::string& what);
 
+// A small text file whole: written under a temporary name unique to this
+// process and renamed (two processes, points of a study, may write the same
+// file), or read ("" for a missing file).
+void write_text_file(const std::string& path, const std::string& text);
+std::string read_text_file(const std::string& path);
+
+// A CSV field (RFC 4180): quoted, its quotes doubled, where it holds a
+// comma, a quote or a line break; a line break becomes a space, so that a
+// row is a line.
+std::string csv_field(const std::string& text);
+
 // "cannot write PATH: REASON" from errno, for stream writers that found their
 // stream failed (EIO when errno says nothing).
 std::string write_error(const std::string& path);

@@ -35,12 +35,17 @@ if(OVALDEM_BUILD_BENCHMARKS)
 endif()
 
 add_executable(test_interval test_interval.cpp)
-target_link_libraries(test_interval PRIVATE ovaldem_commands GTest::gtest_main)
+target_link_libraries(test_interval PRIVATE ovaldem_run GTest::gtest_main)
 target_compile_definitions(test_interval PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_interval DISCOVERY_TIMEOUT 60)
 
+add_executable(test_summary test_summary.cpp)
+target_link_libraries(test_summary PRIVATE ovaldem_run GTest::gtest_main)
+target_compile_definitions(test_summary PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_summary DISCOVERY_TIMEOUT 60)
+
 add_executable(test_case_file test_case_file.cpp)
-target_link_libraries(test_case_file PRIVATE ovaldem_cases GTest::gtest_main)
+target_link_libraries(test_case_file PRIVATE ovaldem_run GTest::gtest_main)
 target_compile_definitions(test_case_file PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_case_file DISCOVERY_TIMEOUT 60)
 
@@ -144,9 +149,8 @@ add_test(NAME cli.band_of_corrupt_png
          COMMAND ${EXPECT} 1 "error: .*corrupt.png: corrupt PNG"
                  sh -c "printf '\\211PNG\\r\\n\\032\\n garbage' > ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png && exec $<TARGET_FILE:ovaldem> band ${CMAKE_CURRENT_BINARY_DIR}/corrupt.png")
 
-add_executable(test_plot test_plot.cpp ${PROJECT_SOURCE_DIR}/apps/series_csv.cpp)
-target_link_libraries(test_plot PRIVATE ovaldem_render GTest::gtest_main)
-target_include_directories(test_plot PRIVATE ${PROJECT_SOURCE_DIR})
+add_executable(test_plot test_plot.cpp)
+target_link_libraries(test_plot PRIVATE ovaldem_run GTest::gtest_main)
 gtest_discover_tests(test_plot DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.plot_tiny_case
          COMMAND ${EXPECT} 0 "wrote .*path.png \\(1200 x 900 px, 1 series\\)"
@@ -174,7 +178,7 @@ gtest_discover_tests(test_paper_outputs DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES
 
 # The viewer over HTTP, served inside the test process.
 add_executable(test_view test_view.cpp)
-target_link_libraries(test_view PRIVATE ovaldem_commands PkgConfig::HTTPLIB GTest::gtest_main)
+target_link_libraries(test_view PRIVATE ovaldem_cli PkgConfig::HTTPLIB GTest::gtest_main)
 target_compile_definitions(test_view PRIVATE OVALDEM_TINY_STATES="${CMAKE_CURRENT_BINARY_DIR}/tiny-shear/states"
                                              OVALDEM_TINY_CASE="${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny-shear.toml")
 gtest_discover_tests(test_view DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300)

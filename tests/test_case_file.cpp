@@ -8,7 +8,7 @@
 
 #include <unistd.h>
 
-#include "apps/case_file.hpp"
+#include "run/case_file.hpp"
 
 namespace ovaldem::app {
 namespace {

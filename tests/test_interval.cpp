@@ -1,4 +1,4 @@
-// How sure a study's numbers are (apps/interval.hpp): Student's t quantiles
+// How sure a study's numbers are (run/interval.hpp): Student's t quantiles
 // against the printed tables and against an independent integration of the
 // t density; a sample's interval and Welch's difference of two samples
 // against hand computations; and both through sweep.md and sweep --compare
@@ -16,9 +16,10 @@
 
 #include <unistd.h>
 
-#include "apps/interval.hpp"
-#include "apps/study_file.hpp"
-#include "apps/sweep_points.hpp"
+#include "run/interval.hpp"
+#include "run/json_file.hpp"
+#include "run/study_file.hpp"
+#include "run/sweep_points.hpp"
 
 namespace ovaldem::app {
 namespace {
@@ -88,7 +89,7 @@ class StudyIntervals : public ::testing::Test {
     for (std::size_t k = 0; k < study_.points.size(); ++k) {
       const fs::path point = dir_ / "out" / study_.points[k].name;
       fs::create_directories(point);
-      std::ofstream(point / "summary.json") << "{\"peak_friction_deg\": " << friction[k / 3][k % 3] << "}\n";
+      write_json_file((point / "summary.json").string(), {{"peak_friction_deg", friction[k / 3][k % 3]}});
       std::ofstream(point / "final.state") << "";
     }
   }

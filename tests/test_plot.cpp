@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "apps/series_csv.hpp"
+#include "run/series_csv.hpp"
 #include "render/plot.hpp"
 #include "solver/random.hpp"
 

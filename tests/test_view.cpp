@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -25,7 +27,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include "apps/case_file.hpp"
+#include "run/case_file.hpp"
 #include "apps/view/view_server.hpp"
 #include "render/figure.hpp"
 #include "render/gl_context.hpp"
@@ -59,20 +61,26 @@ render::Figure render_directly(const Snapshot& s, const render::FigureOptions& o
   return render::render_figure(renderer, s, o);
 }
 
-// A value of a flat JSON object, as text ("" when absent); enough for
-// the fields these tests read.
+// The first member named `key` in a JSON document, depth first in the
+// document's order, as text: a string's characters, any other value as
+// JSON ("" when absent or the text is not JSON).
 std::string json_field(const std::string& json, const std::string& key) {
-  const std::string tag = "\"" + key + "\": ";
-  const auto at = json.find(tag);
-  if (at == std::string::npos) return "";
-  std::size_t begin = at + tag.size(), end = begin;
-  if (json[begin] == '"') {
-    end = json.find('"', begin + 1);
-    return json.substr(begin + 1, end - begin - 1);
-  }
-  if (json[begin] == '[') return json.substr(begin, json.find(']', begin) - begin + 1);
-  while (end < json.size() && json[end] != ',' && json[end] != '}') ++end;
-  return json.substr(begin, end - begin);
+  const nlohmann::ordered_json doc = nlohmann::ordered_json::parse(json, nullptr, /*allow_exceptions=*/false);
+  std::function<const nlohmann::ordered_json*(const nlohmann::ordered_json&)> find =
+      [&](const nlohmann::ordered_json& j) -> const nlohmann::ordered_json* {
+    if (j.is_object())
+      for (auto it = j.begin(); it != j.end(); ++it) {
+        if (it.key() == key) return &*it;
+        if (const auto* inner = find(*it)) return inner;
+      }
+    if (j.is_array())
+      for (const auto& v : j)
+        if (const auto* inner = find(v)) return inner;
+    return nullptr;
+  };
+  const nlohmann::ordered_json* v = find(doc);
+  if (!v) return "";
+  return v->is_string() ? v->get<std::string>() : v->dump();
 }
 
 // A server on a free loopback port, serving on its own thread.
@@ -202,7 +210,10 @@ TEST_F(View, InfoAndStatusDescribeTheStates) {
   EXPECT_EQ(json_field(info->body, "title"), "tiny-shear");
   EXPECT_EQ(json_field(info->body, "live"), "false");
   EXPECT_EQ(json_field(info->body, "frames"), std::to_string(states_->count()));
-  EXPECT_NE(info->body.find("\"key\": \"coordination\""), std::string::npos);
+  bool coordination = false;
+  const nlohmann::json parsed = nlohmann::json::parse(info->body);
+  for (const auto& q : parsed["quantities"]) coordination |= q["key"] == "coordination";
+  EXPECT_TRUE(coordination) << info->body;
   const auto status = s.client().Get("/api/status");
   ASSERT_TRUE(status);
   EXPECT_EQ(json_field(status->body, "run"), "null");
@@ -411,7 +422,7 @@ TEST_F(View, ATokenIsRequiredOfEveryRequest) {
         ASSERT_TRUE(r) << q.second;
         EXPECT_EQ(r->status, 401) << q.first << " " << q.second;
         EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
-        EXPECT_NE(r->body.find("{\"error\": \"this viewer needs its token"), std::string::npos) << r->body;
+        EXPECT_EQ(json_field(r->body, "error").rfind("this viewer needs its token", 0), 0u) << r->body;
         EXPECT_FALSE(r->has_header("Set-Cookie"));
       }
     for (const std::string& query : {"/?token=" + wrong, "/?token=" + token.substr(1), "/api/status?token=" + token}) {
@@ -471,8 +482,8 @@ TEST_F(View, ZoomKeepsTheFrameAndShowsAQuarterOfTheCell) {
   EXPECT_EQ(json_field(a, "width"), json_field(b, "width"));
   EXPECT_EQ(json_field(a, "height"), json_field(b, "height"));
   double u[4], w[4];
-  std::sscanf(json_field(a, "window_mm").c_str(), "[%lf, %lf, %lf, %lf]", &u[0], &u[1], &u[2], &u[3]);
-  std::sscanf(json_field(b, "window_mm").c_str(), "[%lf, %lf, %lf, %lf]", &w[0], &w[1], &w[2], &w[3]);
+  std::sscanf(json_field(a, "window_mm").c_str(), "[%lf,%lf,%lf,%lf]", &u[0], &u[1], &u[2], &u[3]);
+  std::sscanf(json_field(b, "window_mm").c_str(), "[%lf,%lf,%lf,%lf]", &w[0], &w[1], &w[2], &w[3]);
   EXPECT_EQ(u[0], 0.0);  // the whole 30 mm cell unzoomed
   EXPECT_NEAR(u[1], 30.0, 1e-9);
   EXPECT_NEAR(w[3] - w[2], 0.25 * (u[3] - u[2]), 1e-6);
@@ -875,7 +886,8 @@ TEST_F(View, EventsStreamTheStatus) {
     return got.find("\n\n") == std::string::npos;  // one event is enough
   });
   EXPECT_EQ(got.rfind("event: status\ndata: {", 0), 0u) << got;
-  EXPECT_EQ(json_field(got, "frames"), std::to_string(states_->count()));
+  const std::size_t data = got.find("data: ") + 6;
+  EXPECT_EQ(json_field(got.substr(data, got.find('\n', data) - data), "frames"), std::to_string(states_->count()));
 }
 
 TEST_F(View, AVanishedPageGivesItsEventStreamBack) {
@@ -973,7 +985,7 @@ TEST(ViewLive, RunPausesResumesAndFinishes) {
   ASSERT_NE(json_field(c.Get("/api/status")->body, "stage"), "shear") << "the preparation was over too soon";
   const std::string prep_frames = json_field(c.Get("/api/status")->body, "frames");
   ASSERT_EQ(c.Post("/api/movie?width=300&color=speed")->status, 202);
-  status = wait_for_status(c, [](const std::string& st) { return st.find("\"state\": \"running\", \"done\"") == std::string::npos; }, 60);
+  status = wait_for_status(c, [](const std::string& st) { return nlohmann::json::parse(st)["movie"]["state"] != "running"; }, 60);
   const auto movie = c.Get("/api/movie/file");
   ASSERT_TRUE(movie);
   ASSERT_EQ(movie->status, 200) << status;

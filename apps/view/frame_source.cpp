@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "apps/commands.hpp"
+#include "run/run_case.hpp"
 #include "render/ticks.hpp"
 #include "solver/state_io.hpp"
 #include "solver/strain_window.hpp"
@@ -176,7 +176,7 @@ std::shared_ptr<const Snapshot> FrameSource::windowed(std::size_t index, double 
 
 render::BandPanelAxes FrameSource::band_axes() const {
   const render::BandHistory all = count() ? band_history(count() - 1) : render::BandHistory{};
-  return {panel_axes().gamma_percent, render::nice_axis(0.0, 1.45 * std::max(all.top(), 1.0))};
+  return render::band_axes(panel_axes().gamma_percent, std::max(all.top(), 1.0));
 }
 
 render::StressPanelAxes LiveRun::panel_axes() const {

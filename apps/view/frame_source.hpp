@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "apps/case_file.hpp"
+#include "run/case_file.hpp"
 #include "render/band_history.hpp"
 #include "render/plot.hpp"
 #include "render/stress_panel.hpp"

@@ -16,38 +16,14 @@
 #include <system_error>
 #include <thread>
 
-#include "apps/view_page.hpp"  // generated: kViewPage, apps/view/page.html
+#include "apps/view/page.hpp"  // generated: kViewPage, apps/view/page.html
+#include "run/json_file.hpp"
 
 namespace ovaldem::app {
 
 namespace {
 
 using Kind = FrameRequest::Kind;
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (u < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", u);
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 
 // Headers carry ASCII only.
 std::string ascii(std::string s) {
@@ -58,41 +34,53 @@ std::string ascii(std::string s) {
 
 void answer_error(httplib::Response& res, int status, const std::string& reason) {
   res.status = status;
-  res.set_content("{\"error\": " + json_string(reason) + "}\n", "application/json");
+  res.set_content(Json{{"error", reason}}.dump() + "\n", "application/json");
 }
 
-std::string frame_info(const FrameRequest& q, const Rendered& r, std::size_t frames) {
+// A metadata value that is a number, or null.
+Json metadata_number(const render::Metadata& m, const char* key) {
+  try {
+    return std::stod(render::metadata_value(m, key));
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+// What the page needs of a frame beside its pixels (the X-Frame-Info header).
+Json frame_info(const FrameRequest& q, const Rendered& r, std::size_t frames) {
   const Snapshot& s = *r.snapshot;
   const render::Metadata& m = r.metadata;
   std::istringstream cell(render::metadata_value(m, "CellPixels"));
   int c[4] = {0, 0, 0, 0};
   cell >> c[0] >> c[1] >> c[2] >> c[3];
-  std::ostringstream o;
-  o << "{\"index\": " << q.index << ", \"frames\": " << frames << ", \"title\": " << json_string(s.case_name)
-    << ", \"step\": " << s.step << ", \"time\": " << json_number(s.time) << ", \"gamma\": " << json_number(s.gamma)
-    << ", \"sheared\": " << (s.has_reference ? "true" : "false") << ", \"quantity\": "
-    << json_string(render::metadata_value(m, "Quantity")) << ", \"label\": "
-    << json_string(render::metadata_value(m, "QuantityLabel")) << ", \"range\": [" << json_number(r.range.first)
-    << ", " << json_number(r.range.second) << "], \"width\": " << r.width << ", \"height\": " << r.height
-    << ", \"figure_width\": " << r.figure_width << ", \"panel\": " << (r.panel ? "true" : "false")
-    << ", \"band_panel\": " << (r.band_panel ? "true" : "false")
-    << ", \"metres_per_pixel\": " << render::metadata_value(m, "MetresPerPixel")
-    << ", \"origin\": [" << render::metadata_value(m, "OriginX") << ", " << render::metadata_value(m, "OriginY")
-    << "], \"cell\": [" << c[0] << ", " << c[1] << ", " << c[2] << ", " << c[3] << "], \"window_mm\": ["
-    << json_number(1e3 * r.window.x0) << ", " << json_number(1e3 * r.window.x1) << ", "
-    << json_number(1e3 * r.window.y0) << ", " << json_number(1e3 * r.window.y1)
-    << "], \"zoom\": " << json_number(q.view.figure.zoom) << ", \"mean_diameter_mm\": "
-    << json_number(1e3 * r.mean_diameter) << ", \"band\": ";
+  Json band = nullptr;
   if (r.band) {
     const double d = r.mean_diameter;
-    o << "{\"fwhm_d\": " << json_number(r.band->fwhm / d) << ", \"w10_90_d\": " << json_number(r.band->w10_90 / d)
-      << ", \"erf_d\": " << json_number(r.band->erf / d) << ", \"centre_mm\": " << json_number(1e3 * r.band->centre)
-      << ", \"jump_d\": " << json_number(r.band->jump / d) << "}";
-  } else {
-    o << "null";
+    band = {{"fwhm_d", r.band->fwhm / d}, {"w10_90_d", r.band->w10_90 / d}, {"erf_d", r.band->erf / d},
+            {"centre_mm", 1e3 * r.band->centre}, {"jump_d", r.band->jump / d}};
   }
-  o << "}";
-  return o.str();
+  return {{"index", q.index},
+          {"frames", frames},
+          {"title", s.case_name},
+          {"step", s.step},
+          {"time", s.time},
+          {"gamma", s.gamma},
+          {"sheared", s.has_reference},
+          {"quantity", render::metadata_value(m, "Quantity")},
+          {"label", render::metadata_value(m, "QuantityLabel")},
+          {"range", {r.range.first, r.range.second}},
+          {"width", r.width},
+          {"height", r.height},
+          {"figure_width", r.figure_width},
+          {"panel", r.panel},
+          {"band_panel", r.band_panel},
+          {"metres_per_pixel", metadata_number(m, "MetresPerPixel")},
+          {"origin", {metadata_number(m, "OriginX"), metadata_number(m, "OriginY")}},
+          {"cell", {c[0], c[1], c[2], c[3]}},
+          {"window_mm", {1e3 * r.window.x0, 1e3 * r.window.x1, 1e3 * r.window.y0, 1e3 * r.window.y1}},
+          {"zoom", q.view.figure.zoom},
+          {"mean_diameter_mm", 1e3 * r.mean_diameter},
+          {"band", band}};
 }
 
 // "localhost:8080" -> "localhost", "[::1]:80" -> "::1", "http://127.0.0.1:9" -> "127.0.0.1".
@@ -325,22 +313,19 @@ bool ViewServer::authorized(const httplib::Request& req, httplib::Response& res)
 }
 
 std::string ViewServer::status_json(bool with_renders) const {
-  std::ostringstream o;
-  o << "{\"frames\": " << source_.count();
-  if (with_renders) o << ", \"renders\": " << renderer_.renders();
+  Json j = {{"frames", source_.count()}};
+  if (with_renders) j["renders"] = renderer_.renders();
   if (live_) {
     const LiveRun::Status s = live_->status();
-    o << ", \"generation\": " << s.generation << ", \"run\": {\"state\": " << json_string(to_string(s.state))
-      << ", \"stage\": " << json_string(s.stage) << ", \"fraction\": " << json_number(s.fraction)
-      << ", \"message\": " << json_string(s.message) << "}";
+    j["generation"] = s.generation;
+    j["run"] = {{"state", to_string(s.state)}, {"stage", s.stage}, {"fraction", s.fraction}, {"message", s.message}};
   } else {
-    o << ", \"generation\": 0, \"run\": null";
+    j["generation"] = 0;
+    j["run"] = nullptr;
   }
   const MovieJob::Status m = movie_.status();
-  o << ", \"movie\": {\"state\": " << json_string(to_string(m.state)) << ", \"done\": " << m.done
-    << ", \"total\": " << m.total << ", \"file\": " << json_string(m.file) << ", \"error\": " << json_string(m.error)
-    << "}}";
-  return o.str();
+  j["movie"] = {{"state", to_string(m.state)}, {"done", m.done}, {"total", m.total}, {"file", m.file}, {"error", m.error}};
+  return j.dump();
 }
 
 void ViewServer::routes() {
@@ -388,16 +373,16 @@ void ViewServer::routes() {
   http_->Get("/", [](const Request&, Response& res) { res.set_content(kViewPage, "text/html; charset=utf-8"); });
 
   http_->Get("/api/info", [this](const Request&, Response& res) {
-    std::ostringstream o;
-    o << "{\"title\": " << json_string(source_.title()) << ", \"live\": " << (live_ ? "true" : "false")
-      << ", \"frames\": " << source_.count() << ", \"quantities\": [";
-    const std::vector<std::string> keys = render::quantity_keys();
-    for (std::size_t k = 0; k < keys.size(); ++k)
-      o << (k ? ", " : "") << "{\"key\": " << json_string(keys[k])
-        << ", \"label\": " << json_string(render::info(render::parse_quantity(keys[k])).label) << "}";
-    o << "], \"colormaps\": [\"viridis\", \"coolwarm\", \"grey\"], \"limits\": {\"frame_side\": " << kMaxFrameSide
-      << ", \"movie_width\": " << kMaxMovieWidth << ", \"zoom\": " << json_number(render::kMaxZoom) << "}}";
-    res.set_content(o.str(), "application/json");
+    Json quantities = Json::array();
+    for (const std::string& key : render::quantity_keys())
+      quantities.push_back({{"key", key}, {"label", render::info(render::parse_quantity(key)).label}});
+    const Json info = {{"title", source_.title()},
+                       {"live", live_ != nullptr},
+                       {"frames", source_.count()},
+                       {"quantities", quantities},
+                       {"colormaps", {"viridis", "coolwarm", "grey"}},
+                       {"limits", {{"frame_side", kMaxFrameSide}, {"movie_width", kMaxMovieWidth}, {"zoom", render::kMaxZoom}}}};
+    res.set_content(info.dump(), "application/json");
   });
 
   http_->Get("/api/status", [this](const Request&, Response& res) { res.set_content(status_json(true), "application/json"); });
@@ -448,7 +433,8 @@ void ViewServer::routes() {
     try {
       const Rendered r = pending.get();
       res.set_content(r.png, "image/png");
-      res.set_header("X-Frame-Info", ascii(frame_info(q, r, source_.count())));
+      // Headers carry ASCII only: the rest as JSON's \u escapes.
+      res.set_header("X-Frame-Info", frame_info(q, r, source_.count()).dump(-1, ' ', /*ensure_ascii=*/true));
       res.set_header("Cache-Control", "no-store");
       if (kind == Kind::Figure) res.set_header("Content-Disposition", "attachment; filename=\"" + figure_name(r, q.index) + "\"");
     } catch (const Superseded& e) {

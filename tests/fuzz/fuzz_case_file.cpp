@@ -1,8 +1,8 @@
-// The case file parser (apps/case_file) on arbitrary text.
+// The case file parser (run/case_file) on arbitrary text.
 #include <stdexcept>
 #include <string>
 
-#include "apps/case_file.hpp"
+#include "run/case_file.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,8 +1,8 @@
 // The series CSV readers: `ovaldem plot`'s, and the prefix a resumed run
-// continues (apps/series_csv), on arbitrary bytes.
+// continues (run/series_csv), on arbitrary bytes.
 #include <stdexcept>
 
-#include "apps/series_csv.hpp"
+#include "run/series_csv.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,8 +1,8 @@
-// The study file parser (apps/study_file) on arbitrary text; its base case
+// The study file parser (run/study_file) on arbitrary text; its base case
 // is looked up beside it, as for a real study.
 #include <stdexcept>
 
-#include "apps/study_file.hpp"
+#include "run/study_file.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

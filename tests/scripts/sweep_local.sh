@@ -22,8 +22,13 @@ cat first.log
 [ $status -eq 1 ] || { echo "a study with a failed point exited $status"; exit 1; }
 grep -q 'max_time-0.01_seed-1: failed: free fall did not settle within 0.01 s' first.log
 grep -q '2/3 done, 0 running, 1 failed' first.log
-grep -q '"state": "failed", "error": "free fall did not settle' s/manifest.json
-[ "$(grep -c '"state": "done"' s/manifest.json)" -eq 2 ]
+python3 - s/manifest.json <<'PY'
+import json, sys
+points = json.load(open(sys.argv[1]))["points"]
+failed = [p for p in points if p["state"] == "failed"]
+assert len(failed) == 1 and failed[0]["error"].startswith("free fall did not settle"), failed
+assert sum(p["state"] == "done" for p in points) == 2, points
+PY
 grep -q '^max_time-0.01_seed-1,0.01,1,failed,.*free fall did not settle' s/sweep.csv
 grep -q '^max_time-3_seed-2,3,2,done,0\.[0-9]' s/sweep.csv
 grep -q '| max_time-3_seed-1 | 3 | 1 | done |' s/sweep.md

@@ -37,7 +37,7 @@ token=$(grep -o -E '\?token=[0-9a-f]{64}  \(Ctrl-C' generated.log | cut -c8-71)
 base=http://127.0.0.1:$port
 expect "no token" 401 "$(code "$base/api/status")"
 expect "no token, the page" 401 "$(code "$base/")"
-curl -s "$base/api/info" | grep -q '^{"error": "this viewer needs its token' || { echo "401 without a JSON error"; exit 1; }
+curl -s "$base/api/info" | python3 -c 'import json, sys; assert json.load(sys.stdin)["error"].startswith("this viewer needs its token")' || { echo "401 without a JSON error"; exit 1; }
 expect "wrong token" 401 "$(code -H "Authorization: token ${token%?}x" "$base/api/status")"
 expect "header" 200 "$(code -H "Authorization: token $token" "$base/api/status")"
 curl -s -D headers.txt -o /dev/null "$base/?token=$token"

@@ -1,0 +1,502 @@
+// `ovaldem band`: the shear-zone width of a state or of a rendered frame.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+
+#include "apps/cli/command.hpp"
+#include "run/json_file.hpp"
+#include "apps/cli/commands.hpp"
+#include "apps/cli/options.hpp"
+#include "render/band_history.hpp"
+#include "render/frame_band.hpp"
+#include "render/plot.hpp"
+#include "render/png_io.hpp"
+#include "render/video_encoder.hpp"
+#include "run/series_csv.hpp"
+#include "solver/active_band.hpp"
+#include "solver/snapshot.hpp"
+#include "solver/state_io.hpp"
+#include "solver/strain_window.hpp"
+
+namespace ovaldem::app {
+
+namespace {
+
+bool is_png(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char sig[8] = {};
+  in.read(reinterpret_cast<char*>(sig), 8);
+  return in && sig[0] == 0x89 && sig[1] == 'P' && sig[2] == 'N' && sig[3] == 'G';
+}
+
+bool is_mp4(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  in.read(head, 8);
+  return in && std::string(head + 4, 4) == "ftyp";
+}
+
+// The calibration a frame's metadata lacks, from the command line.
+render::CalibrationOverrides overrides(const BandOptions& o) {
+  render::CalibrationOverrides over;
+  if (!o.colormap.empty()) over.colormap = o.colormap;
+  if (!o.range.empty()) over.range = parse_range(o.range);
+  if (o.metres_per_pixel > 0.0) over.metres_per_pixel = o.metres_per_pixel;
+  if (o.origin_y_set) over.origin_y = o.origin_y;
+  if (o.mean_diameter_mm > 0.0) over.mean_diameter = o.mean_diameter_mm * 1e-3;
+  return over;
+}
+
+// The calibration flags not given, as the message for a frame without
+// metadata names them ("" when all are there).
+std::string missing_flags(const render::CalibrationOverrides& over) {
+  std::vector<std::string> missing;
+  if (!over.colormap) missing.push_back("--colormap");
+  if (!over.range) missing.push_back("--range");
+  if (!over.metres_per_pixel) missing.push_back("--metres-per-pixel");
+  if (!over.origin_y) missing.push_back("--origin-y");
+  if (!over.mean_diameter) missing.push_back("--mean-diameter");
+  std::string out;
+  for (std::size_t k = 0; k < missing.size(); ++k)
+    out += (k == 0 ? "" : k + 1 == missing.size() ? " and " : ", ") + missing[k];
+  return out;
+}
+
+// What a movie says of its frames: the frame table its tags name
+// (render/movie_sink.hpp: every frame's PNG metadata), and its own tags (the
+// first frame's, less step, time and strain). A movie whose table is not
+// beside it is measured with its tags, the frames' strains unknown; one
+// without ovaldem's tags has neither.
+struct MovieMetadata {
+  std::vector<render::Metadata> table;
+  render::Metadata tags;
+  bool has_table = false;
+  bool calibrated() const { return has_table || !render::metadata_value(tags, "Quantity").empty(); }
+};
+
+MovieMetadata movie_metadata(const std::string& movie) {
+  namespace fs = std::filesystem;
+  MovieMetadata out;
+  std::string table;
+  for (const auto& [key, value] : render::video_tags(movie)) {
+    if (key == "FramesTable") table = (fs::path(movie).parent_path() / value).string();
+    else out.tags.emplace_back(key, value);
+  }
+  if (table.empty()) return out;
+  // A killed run's movie.mp4.part has its table's .part beside it.
+  if (!fs::exists(table) && fs::exists(table + ".part")) table += ".part";
+  if (!fs::exists(table)) {
+    std::fprintf(stderr, "%s: its frame table %s is not beside it: measured with the movie's calibration, the "
+                 "frames' strains unknown\n", movie.c_str(), fs::path(table).filename().c_str());
+    return out;
+  }
+  out.has_table = true;
+  const TextTable t = read_csv_text(table);
+  for (const auto& row : t.rows) {
+    render::Metadata m;
+    for (std::size_t c = 1; c < t.columns.size(); ++c) m.emplace_back(t.columns[c], row[c]);
+    out.table.push_back(std::move(m));
+  }
+  return out;
+}
+
+// The band's evolution as CSV (movies and states alike): the centre above
+// the bottom plate, the widths and the displacement jump in mean diameters;
+// of an incremental field, the strain its window starts at and the
+// rotation width (solver/shear_zone.hpp, (d)).
+constexpr const char* kBandCsvHeader = "frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d,jump_d,gamma0,rotation_d\n";
+
+// One row (a frame or a state); empty widths where there is no band yet.
+void print_band_row(long k, const std::string& step, double gamma, const WindowBand& w, bool windowed) {
+  std::printf("%ld,%s,", k, step.c_str());
+  if (std::isfinite(gamma)) std::printf("%.6g", gamma);
+  const double d = w.d;
+  if (const std::optional<BandWidth>& b = w.band)
+    std::printf(",%.4g,%.4g,%.4g,%.4g,%.4g,", (b->centre - w.plate_bottom) / d, b->fwhm / d, b->w10_90 / d,
+                b->erf / d, b->jump / d);
+  else
+    std::printf(",,,,,,");
+  if (windowed && std::isfinite(w.gamma0)) std::printf("%.6g", w.gamma0);
+  std::printf(",");
+  if (w.rotation) std::printf("%.4g", *w.rotation / d);
+  std::printf("\n");
+}
+
+// The active band over the windows of a strain range, as text or JSON.
+void print_active_band(const std::optional<ActiveBand>& a, const BandOptions& o, const char* source) {
+  if (!a) throw std::runtime_error(o.input + ": no window with a band lies in gamma " + std::to_string(o.from_gamma) +
+                                   "-" + std::to_string(o.to_gamma));
+  const std::pair<const char*, const Spread*> rows[] = {
+      {"centre", &a->centre}, {"fwhm", &a->fwhm}, {"10_90", &a->w10_90}, {"erf", &a->erf}, {"rotation", &a->rotation}};
+  if (o.json) {
+    Json j = {{"source", source},
+              {"window", rounded(a->range.window, 6)},
+              {"from_gamma", rounded(a->range.from_gamma, 6)},
+              {"to_gamma", rounded(a->range.to_gamma, 6)},
+              {"windows", a->windows}};
+    for (const auto& [key, v] : rows) {
+      if (v->n == 0) continue;
+      j[std::string(key) + "_d"] = rounded(v->mean, 4);
+      j[std::string(key) + "_sd_d"] = rounded(v->sd, 4);
+      j[std::string(key) + "_n"] = v->n;
+    }
+    std::printf("%s\n", j.dump().c_str());
+    return;
+  }
+  std::printf("active band of %s (%s): %d windows of %.3g strain in gamma %.3g-%.3g, mean +- standard deviation "
+              "over them, in mean diameters\n",
+              o.input.c_str(), source, a->windows, a->range.window, a->range.from_gamma, a->range.to_gamma);
+  const char* what[] = {"centre above the bottom plate", "full width at half maximum of d(du_x)/dy",
+                        "height of the 10%-90% rise of du_x", "w of du_x = A + B erf((y - c)/w)",
+                        "standard deviation of the band of |d theta| over its background"};
+  for (std::size_t k = 0; k < 5; ++k)
+    if (rows[k].second->n > 0)
+      std::printf("  %-8s %6.2f +- %5.2f d   %s\n", rows[k].first, rows[k].second->mean, rows[k].second->sd, what[k]);
+}
+
+void plot_band_history(const render::BandHistory& h, const BandOptions& o, bool gamma_known, const char* what) {
+  if (h.fwhm.x.size() < 2) throw std::runtime_error(o.input + ": fewer than two " + what + " with a band to plot");
+  render::PlotOptions p;
+  p.title = std::string("shear zone over the ") + (std::string(what) == "frames" ? "movie" : "states") + " (" +
+            std::filesystem::path(o.input).filename().string() + ")";
+  p.x_label = gamma_known ? "\xce\xb3 [%]" : "frame";
+  render::write_png(o.plot, render::draw_band_history(h, p).image,
+                    {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "band evolution"}});
+  std::fprintf(stderr, "wrote %s (%zu %s with a band)\n", o.plot.c_str(), h.fwhm.x.size(), what);
+}
+
+// The band of one frame: of the displacement (ux, dux; tracked from the
+// previous frame's) or the rotation width (drotation). None before the shear,
+// where the frame is one colour and what varies is the codec's noise (a jump
+// under 2% of the colour range).
+WindowBand measure_frame(const render::PngFile& png, const render::FrameCalibration& cal, double bin,
+                         const BandWidth* previous) {
+  WindowBand w;
+  w.d = cal.mean_diameter;
+  w.plate_bottom = cal.plate_bottom;
+  const double gamma0 = std::atof(render::metadata_value(png.text, "WindowStartGamma").c_str());
+  w.gamma0 = render::metadata_value(png.text, "WindowStartGamma").empty() ? NAN : gamma0;
+  w.gamma = std::atof(render::metadata_value(png.text, "Gamma").c_str());
+  const double range = (cal.range_hi - cal.range_lo) * std::abs(cal.to_si);
+  try {
+    const Profile p = render::frame_profile(png, cal, bin);
+    if (cal.quantity == "drotation") {
+      w.rotation = rotation_width(p);
+    } else {
+      w.band = measure_band(p, previous);
+      if (std::abs(w.band->jump) < 0.02 * range) w.band.reset();
+    }
+  } catch (const std::invalid_argument&) {  // no band yet (a flat profile)
+  }
+  return w;
+}
+
+// The band's evolution over a movie's frames: a CSV row per frame measured,
+// or with --from-gamma the active band over the frames' windows in the range.
+int run_band_movie(const BandOptions& o) {
+  const render::CalibrationOverrides over = overrides(o);
+  const MovieMetadata movie = movie_metadata(o.input);
+  const std::vector<render::Metadata>& meta = movie.table;
+  const bool from_table = movie.has_table;
+  const std::string missing = missing_flags(over);
+  if (!movie.calibrated() && !missing.empty())
+    throw std::runtime_error(o.input + ": no calibration in the movie (made by another program, or by an older "
+                             "ovaldem: re-render that with `ovaldem movie STATES`); give " + missing);
+  auto gamma_of = [&](long k) {
+    return from_table && k < static_cast<long>(meta.size())
+               ? std::atof(render::metadata_value(meta[static_cast<std::size_t>(k)], "Gamma").c_str())
+               : NAN;
+  };
+  const bool averaged = o.from_gamma >= 0.0;
+  if (averaged && !from_table) throw std::runtime_error(o.input + ": --from-gamma needs the movie's frame table");
+  long chosen = o.frame;
+  if (o.gamma >= 0.0) {  // the frame nearest that strain
+    if (!from_table) throw std::runtime_error(o.input + ": --gamma needs the movie's frame table");
+    chosen = 0;
+    for (long k = 1; k < static_cast<long>(meta.size()); ++k)
+      if (std::abs(gamma_of(k) - o.gamma) < std::abs(gamma_of(chosen) - o.gamma)) chosen = k;
+  }
+  const bool windowed = !render::metadata_value(from_table && !meta.empty() ? meta.front() : movie.tags, "WindowStrain").empty();
+  if (averaged && !windowed)
+    throw std::runtime_error(o.input + ": --from-gamma needs a movie of an incremental field (--color-by dux or drotation)");
+  std::optional<ActiveBandMeter> meter;
+  if (averaged) {
+    const double window = std::atof(render::metadata_value(meta.front(), "WindowStrain").c_str());
+    meter.emplace(ActiveBandRange{window, o.from_gamma, o.to_gamma}, o.bin_diameters);
+  }
+  render::BandHistory history;
+  std::optional<BandWidth> previous;  // the band is tracked from frame to frame
+  long coarse = 0;  // frames whose jump spans under 10% of the colour range
+  double coarse_gamma = 0.0;
+  if (!averaged) std::printf("%s", kBandCsvHeader);
+  const long frames = render::for_each_frame(o.input, [&](long k, const render::Image& image) {
+    if (chosen >= 0 && k != chosen) return k < chosen;
+    if (from_table && k >= static_cast<long>(meta.size()))
+      throw std::runtime_error(o.input + ": frame " + std::to_string(k) + " has no row in the frame table");
+    render::PngFile png;
+    png.image = image;
+    png.text = from_table ? meta[static_cast<std::size_t>(k)] : movie.tags;
+    const std::string name = o.input + " frame " + std::to_string(k);
+    render::FrameCalibration cal = render::calibrate(png, name, over);
+    cal.colour_tolerance = render::kVideoTolerance;
+    const double d = cal.mean_diameter;
+    if (!(d > 0.0)) throw std::runtime_error(name + ": no mean diameter; give --mean-diameter MM");
+    const double g = gamma_of(k);
+    WindowBand w = measure_frame(png, cal, o.bin_diameters * d, previous ? &*previous : nullptr);
+    w.gamma = g;
+    if (w.band) previous = w.band;
+    const std::optional<BandWidth>& b = w.band;
+    if (b && std::abs(b->jump) < 0.1 * (cal.range_hi - cal.range_lo) * std::abs(cal.to_si)) {
+      ++coarse;
+      coarse_gamma = std::max(coarse_gamma, g);
+    }
+    if (meter) {
+      if (w.band || w.rotation) meter->record(w);
+    } else {
+      print_band_row(k, from_table ? render::metadata_value(png.text, "Step") : "", g, w, windowed);
+    }
+    if (b) history.add(std::isfinite(g) ? 100.0 * g : static_cast<double>(k), *b, cal.plate_bottom, d);
+    return chosen < 0;
+  });
+  if (chosen >= frames) throw std::runtime_error(o.input + " has " + std::to_string(frames) + " frames, not frame " +
+                                                 std::to_string(chosen));
+  if (from_table && chosen < 0 && frames < static_cast<long>(meta.size()))
+    std::fprintf(stderr, "%s: cut short (a killed run's?): %ld of the %zu frames in its table decode\n",
+                 o.input.c_str(), frames, meta.size());
+  // One colour range for a whole movie (the last state's) leaves the first
+  // sheared frames a few of its 256 levels: the demo's, at 3-10% of the
+  // range, were off the same state's PNG by up to 1.8 d (README). An
+  // incremental field's range is its window's: never coarse.
+  if (coarse > 0) {
+    char upto[64] = "";
+    if (from_table) std::snprintf(upto, sizeof upto, " (up to gamma %.3g%%)", 100.0 * coarse_gamma);
+    std::fprintf(stderr, "%s: %ld frame%s%s %s a displacement jump under 10%% of the colour range: widths resting on a "
+                 "few of its colours, uncertain by a diameter or two (the states give them: ovaldem band STATES_DIR; "
+                 "or a movie of --color-by dux)\n",
+                 o.input.c_str(), coarse, coarse == 1 ? "" : "s", upto, coarse == 1 ? "has" : "have");
+  }
+  if (meter) print_active_band(meter->result(), o, "frames");
+  if (!o.plot.empty()) plot_band_history(history, o, from_table, "frames");
+  return 0;
+}
+
+// The band's evolution over a states directory, from the particles (as
+// `ovaldem band STATE` for each): the movie's CSV, the step and strain
+// from the states. With --window, the active band of each state's window
+// (tracked), or with --from-gamma its mean and spread over the windows in
+// the range.
+int run_band_states(const BandOptions& o) {
+  const std::vector<std::string> files = state_files(o.input);
+  if (o.window > 0.0 && o.from_gamma >= 0.0) {
+    print_active_band(active_band_of_states(files, {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters), o, "particles");
+    return 0;
+  }
+  if (o.from_gamma >= 0.0) throw std::runtime_error(o.input + ": --from-gamma needs --window (the active band)");
+  std::optional<WindowHistory> windows;
+  std::optional<ActiveBandMeter> meter;  // tracks the band from window to window
+  if (o.window > 0.0) {
+    windows.emplace(o.window);
+    meter.emplace(ActiveBandRange{o.window, 0.0, 1e9}, o.bin_diameters);
+  }
+  render::BandHistory history;
+  std::printf("%s", kBandCsvHeader);
+  long k = 0;
+  for (const std::string& path : files) {
+    const SavedState st = load_state(path);
+    Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, "");
+    const double d = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
+    WindowBand w;
+    w.gamma = s.gamma;
+    w.gamma0 = NAN;
+    w.d = d;
+    w.plate_bottom = s.y_bottom;
+    if (windows && s.has_reference) {
+      s = windows->next(s, std::filesystem::path(path).filename().string());
+      w.gamma0 = s.window->gamma0;
+      if (const std::optional<WindowBand> m = meter->add(s)) {
+        w.band = m->band;
+        w.rotation = m->rotation;
+      }
+    } else if (!windows) {
+      w.band = snapshot_band(s, o.bin_diameters);
+    }
+    print_band_row(k++, std::to_string(s.step), s.gamma, w, windows.has_value());
+    if (w.band) history.add(100.0 * s.gamma, *w.band, s.y_bottom, d);
+  }
+  if (!o.plot.empty()) plot_band_history(history, o, true, "states");
+  return 0;
+}
+
+}  // namespace
+
+BandResult measure_band_of(const BandOptions& o) {
+  BandResult r;
+  try {
+    if (is_png(o.input)) {
+      const render::PngFile png = render::read_png(o.input);
+      const render::FrameCalibration cal = render::calibrate(png, o.input, overrides(o));
+      r.mean_diameter = cal.mean_diameter;
+      if (!(r.mean_diameter > 0.0)) throw std::runtime_error(o.input + ": no mean diameter; give --mean-diameter MM");
+      r.profile = render::frame_profile(png, cal, o.bin_diameters * r.mean_diameter);
+      r.source = "frame";
+      r.windowed = cal.quantity != "ux";
+      if (cal.quantity == "drotation") {  // the rotation width alone
+        r.rotation = rotation_width(r.profile);
+        return r;
+      }
+    } else {
+      const SavedState st = load_state(o.input);
+      if (!st.shear) throw std::runtime_error(o.input + ": the state has no shear reference (no displacements)");
+      Snapshot s = make_snapshot(st.world, &*st.shear, "");
+      if (o.window > 0.0) s = incremental_of_state(o.input, s, o.window);
+      r.mean_diameter = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
+      r.profile = displacement_profile(s, o.bin_diameters * r.mean_diameter);
+      r.source = "particles";
+      r.windowed = s.window.has_value();
+      if (r.windowed) r.rotation = rotation_width(rotation_profile(s, o.bin_diameters * r.mean_diameter));
+    }
+    r.width = measure_band(r.profile);
+    r.displacement = true;
+    return r;
+  } catch (const std::invalid_argument& e) {  // a profile the input could not give a band of
+    throw std::runtime_error(o.input + ": " + e.what());
+  }
+}
+
+int run_band(const BandOptions& o) {
+  if (std::filesystem::is_directory(o.input)) return run_band_states(o);
+  if (is_mp4(o.input)) return run_band_movie(o);
+  const BandResult r = measure_band_of(o);
+  if (!r.displacement) {  // a frame of drotation
+    if (o.json)
+      std::printf("%s\n", Json({{"source", r.source},
+                                {"mean_diameter_m", rounded(r.mean_diameter, 6)},
+                                {"rotation_m", rounded(*r.rotation, 6)},
+                                {"rotation_d", rounded(*r.rotation / r.mean_diameter, 4)}})
+                               .dump()
+                               .c_str());
+    else
+      std::printf("rotation band of %s (%s; d = %.3f mm)\n  rotation %7.2f mm = %5.2f d   standard deviation of the "
+                  "band of |d theta| over its background\n",
+                  o.input.c_str(), r.source.c_str(), r.mean_diameter * 1e3, *r.rotation * 1e3,
+                  *r.rotation / r.mean_diameter);
+    return 0;
+  }
+  const BandWidth& b = r.width;
+  const Profile& profile = r.profile;
+  const double d_mean = r.mean_diameter;
+  const std::string& source = r.source;
+  if (!o.plot.empty()) {
+    // u_x(y) and du_x/dy (scaled onto the u_x axis), the band marked.
+    render::Series u, slope;
+    u.label = "u_x [mm]";
+    slope.label = "du_x/dy (scaled)";
+    const double peak = *std::max_element(b.slope.begin(), b.slope.end());
+    for (std::size_t k = 0; k < profile.y.size(); ++k) {
+      u.x.push_back(profile.ux[k] * 1e3);
+      u.y.push_back(profile.y[k] * 1e3);
+      slope.x.push_back(peak > 0.0 ? profile.ux.front() * 1e3 + b.slope[k] / peak * b.jump * 1e3 : 0.0);
+      slope.y.push_back(profile.y[k] * 1e3);
+    }
+    render::PlotOptions p;
+    p.width = 900;
+    p.height = 1000;
+    p.title = "shear zone (" + source + ")";
+    p.x_label = "u\xe2\x82\x93 [mm]";
+    p.y_label = "y [mm]";
+    auto at = [&](double y) {  // u_x of the profile at height y
+      for (std::size_t k = 0; k + 1 < profile.y.size(); ++k)
+        if (profile.y[k] <= y && y <= profile.y[k + 1]) {
+          const double t = (y - profile.y[k]) / (profile.y[k + 1] - profile.y[k]);
+          return 1e3 * (profile.ux[k] + t * (profile.ux[k + 1] - profile.ux[k]));
+        }
+      return 1e3 * (y < profile.y.front() ? profile.ux.front() : profile.ux.back());
+    };
+    p.markers = {{at(b.y10), b.y10 * 1e3, "10%"}, {at(b.y90), b.y90 * 1e3, "90%"},
+                 {at(b.centre), b.centre * 1e3, "centre"},
+                 {at(b.fwhm_lo), b.fwhm_lo * 1e3, "half max"}, {at(b.fwhm_hi), b.fwhm_hi * 1e3, "half max"}};
+    const render::Plot plot = render::draw_plot({u, slope}, p);
+    render::write_png(o.plot, plot.image, {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "band profile"}});
+  }
+  if (o.json) {
+    Json j = {{"source", source},          {"mean_diameter_m", rounded(d_mean, 6)},
+              {"centre_m", rounded(b.centre, 6)}, {"jump_m", rounded(b.jump, 6)},
+              {"fwhm_m", rounded(b.fwhm, 6)},    {"fwhm_d", rounded(b.fwhm / d_mean, 4)},
+              {"w10_90_m", rounded(b.w10_90, 6)}, {"w10_90_d", rounded(b.w10_90 / d_mean, 4)},
+              {"erf_m", rounded(b.erf, 6)},      {"erf_d", rounded(b.erf / d_mean, 4)}};
+    if (r.rotation) {
+      j["rotation_m"] = rounded(*r.rotation, 6);
+      j["rotation_d"] = rounded(*r.rotation / d_mean, 4);
+    }
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+  }
+  std::printf("%s of %s (%s; %zu bins of %.2f mean diameters, d = %.3f mm)\n",
+              r.windowed ? "active shear band" : "shear zone", o.input.c_str(), source.c_str(), profile.y.size(),
+              o.bin_diameters, d_mean * 1e3);
+  std::printf("  centre at y = %.2f mm, displacement jump %.2f mm\n", b.centre * 1e3, b.jump * 1e3);
+  auto line = [&](const char* name, const char* what, double w) {
+    std::printf("  %-6s %7.2f mm = %5.2f d   %s\n", name, w * 1e3, w / d_mean, what);
+  };
+  if (o.definition == "all" || o.definition == "fwhm") line("fwhm", "full width at half maximum of du_x/dy", b.fwhm);
+  if (o.definition == "all" || o.definition == "10-90") line("10-90", "height of the 10%-90% rise of u_x", b.w10_90);
+  if (o.definition == "all" || o.definition == "erf")
+    line("erf", "w of u_x = A + B erf((y - c)/w) (fwhm = 1.665 w)", b.erf);
+  if (r.rotation && (o.definition == "all" || o.definition == "rotation"))
+    line("rotation", "standard deviation of the band of |d theta| over its background", *r.rotation);
+  if (!o.plot.empty()) std::printf("  wrote %s\n", o.plot.c_str());
+  return 0;
+}
+
+Command band_command() {
+  return {"band", "Shear-zone width of a state, or of a frame coloured by ux, dux or drotation", [](CLI::App& cmd) {
+            auto o = std::make_shared<BandOptions>();
+            cmd.add_option("input", o->input,
+                           "state file, PNG frame, MP4 movie or directory of states (these two: a CSV on stdout, a "
+                           "row per frame or state)")
+                ->required()
+                ->check(CLI::ExistingPath);
+            cmd.add_option("--frame", o->frame, "a movie: only this frame (0-based)")->check(CLI::NonNegativeNumber);
+            cmd.add_option("--gamma", o->gamma, "a movie: only the frame nearest this shear strain (0.1 = 10%)")
+                ->check(CLI::NonNegativeNumber);
+            cmd.add_option("--window", o->window,
+                           "states: the active band, of the displacement and rotation over the last WINDOW of shear "
+                           "strain (its start among the earlier states)")
+                ->check(CLI::Range(1e-6, 10.0));
+            auto* from = cmd.add_option("--from-gamma", o->from_gamma,
+                                        "states with --window, or a movie: the mean and spread over the windows in "
+                                        "[FROM, TO] of shear strain")
+                             ->check(CLI::NonNegativeNumber);
+            auto* to = cmd.add_option("--to-gamma", o->to_gamma, "the strain range's end (with --from-gamma)")
+                           ->check(CLI::NonNegativeNumber);
+            from->needs(to);
+            to->needs(from);
+            cmd.add_option("--definition", o->definition, "fwhm, 10-90, erf, rotation (with --window) or all")
+                ->check(CLI::IsMember({"fwhm", "10-90", "erf", "rotation", "all"}))
+                ->capture_default_str();
+            cmd.add_option("--bin", o->bin_diameters, "profile bin height in mean diameters")
+                ->check(CLI::Range(0.05, 20.0))
+                ->capture_default_str();
+            cmd.add_flag("--json", o->json, "print JSON");
+            cmd.add_option("--plot", o->plot,
+                           "write the profile u_x(y) and du_x/dy with the band marked (PNG); a movie or states: the "
+                           "widths and the centre against gamma");
+            cmd.add_option("--mean-diameter", o->mean_diameter_mm, "mean diameter [mm] (default: from the input)")
+                ->check(CLI::PositiveNumber);
+            add_colormap_option(cmd, o->colormap, "frames without metadata: the colormap");
+            cmd.add_option("--range", o->range, "frames without metadata: colour range LO:HI [mm]");
+            cmd.add_option("--metres-per-pixel", o->metres_per_pixel, "frames without metadata: scale")
+                ->check(CLI::PositiveNumber);
+            cmd.add_option("--origin-y", o->origin_y, "frames without metadata: world y of the top edge [m]")
+                ->each([o](const std::string&) { o->origin_y_set = true; });
+            return [o] { return run_band(*o); };
+          }};
+}
+
+}  // namespace ovaldem::app

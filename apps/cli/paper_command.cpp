@@ -1,0 +1,323 @@
+// `ovaldem paper`: the paper's six cases, its figures (5, 6, 8-11), a movie
+// of each monotonic case, and a table of our numbers beside the paper's.
+// The cases run side by side, one solver thread each, and cases that
+// prepare alike shear one specimen: the files are those of `ovaldem run`.
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "run/case_file.hpp"
+#include "run/json_file.hpp"
+#include "solver/output_file.hpp"
+#include "apps/cli/command.hpp"
+#include "apps/cli/commands.hpp"
+#include "apps/cli/options.hpp"
+#include "run/paper_cases.hpp"  // generated
+
+namespace ovaldem::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A reduced variant that runs in about two minutes: fewer elements in a
+// narrower cell, 2% monotonic strain, two cycles of 1%.
+void make_quick(Case& c) {
+  c.preparation.assembly.count = 150;
+  c.world.width = 0.03;
+  c.shear.final_strain = 0.02;
+  c.shear.amplitude = 0.01;
+  c.shear.cycles = 2;
+  c.output.state_every_strain = 0.0;
+  c.output.sample_every = 200;
+}
+
+struct Row {
+  std::string name;
+  bool cyclic;
+  CaseResult result;
+  BandResult particles, frame;
+};
+
+std::string number(double v, const char* fmt = "%.4g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+// One case's entry of summary.json (six significant digits).
+Json case_json(const Row& r) {
+  const CaseResult& c = r.result;
+  Json j = {{"case", r.name},
+            {"packing_fraction", rounded(c.packing_fraction, 6)},
+            {"void_ratio", rounded(c.void_ratio, 6)},
+            {"prepare_wall_s", rounded(c.prepare_seconds, 6)},
+            {"shear_wall_s", rounded(c.shear_seconds, 6)}};
+  if (!r.cyclic) {
+    const double d = r.particles.mean_diameter;
+    auto widths = [d](const BandWidth& w) {
+      return Json{{"fwhm", rounded(w.fwhm / d, 6)}, {"w10_90", rounded(w.w10_90 / d, 6)}, {"erf", rounded(w.erf / d, 6)}};
+    };
+    j["peak_friction_deg"] = rounded(c.summary.peak_friction_deg, 6);
+    j["large_strain_friction_deg"] = rounded(c.summary.large_strain_friction_deg, 6);
+    j["width_d"] = {{"particles", widths(r.particles.width)}, {"frame", widths(r.frame.width)}};
+    return j;
+  }
+  Json cycles = Json::array();
+  for (const auto& cy : c.summary.cycles)
+    cycles.push_back({{"peak_tau_Pa", rounded(cy.peak_tau, 6)}, {"sigma_v_end_Pa", rounded(cy.sigma_v_end, 6)}});
+  j["cycles"] = cycles;
+  return j;
+}
+
+// One case's row of summary.md: its result beside the paper's.
+std::string case_row(const Row& r) {
+  const CaseResult& c = r.result;
+  std::string result, paper;
+  if (!r.cyclic) {
+    const double d = r.particles.mean_diameter;
+    result = "peak friction " + number(c.summary.peak_friction_deg, "%.1f") + " deg; width/d fwhm " +
+             number(r.particles.width.fwhm / d, "%.1f") + " (frame " + number(r.frame.width.fwhm / d, "%.1f") +
+             "), 10-90 " + number(r.particles.width.w10_90 / d, "%.1f") + " (" +
+             number(r.frame.width.w10_90 / d, "%.1f") + "), erf " + number(r.particles.width.erf / d, "%.1f") +
+             " (" + number(r.frame.width.erf / d, "%.1f") + ")";
+    paper = r.name.find("oval") != std::string::npos ? "about 30 deg; width 4.5 d" : "about 20 deg; width 7.5 d";
+  } else {
+    result = "peak tau / sigma_v at end per cycle [kPa]:";
+    for (const auto& cy : c.summary.cycles) {
+      char cell[64];
+      std::snprintf(cell, sizeof cell, " %.3g/%.3g", cy.peak_tau / 1e3, cy.sigma_v_end / 1e3);
+      result += cell;
+    }
+    paper = r.name.find("dense") != std::string::npos ? "peaks fall cycle by cycle" : "sigma_v falls cycle by cycle";
+  }
+  return "| " + r.name + " | " + number(c.packing_fraction) + " | " + number(c.void_ratio) + " | " + result + " | " +
+         paper + " | " + number(c.prepare_seconds, "%.0f") + " + " + number(c.shear_seconds, "%.0f") + " s |\n";
+}
+
+void write_table(const fs::path& dir, const std::vector<Row>& rows, double total_seconds, bool quick) {
+  std::string md = std::string("# ovaldem paper") +
+                   (quick ? " --quick (reduced: 150 elements, 3 cm cell, 2% strain, 2 cycles of 1%)" : "") +
+                   "\n\nTotal wall time " + number(total_seconds, "%.0f") + " s.\n\n" +
+                   "| case | packing fraction | void ratio | result | paper | wall time (prepare + shear) |\n"
+                   "|---|---|---|---|---|---|\n";
+  Json cases = Json::array();
+  for (const Row& r : rows) {
+    md += case_row(r);
+    cases.push_back(case_json(r));
+  }
+  write_text_file((dir / "summary.md").string(), md);
+  write_json_file((dir / "summary.json").string(),
+                  {{"quick", quick}, {"total_wall_s", rounded(total_seconds, 6)}, {"cases", cases}});
+}
+
+// The work of a shear, for the order of the queue: steps times elements,
+// ovals counted twice.
+double shear_work(const Case& c) {
+  const ShearParams& s = c.shear;
+  const double path = s.loading == ShearParams::Loading::Cyclic ? 4.0 * s.amplitude * s.cycles : s.final_strain;
+  return path / (s.strain_rate * c.world.dt) * c.preparation.assembly.count *
+         (c.preparation.assembly.flatness < 1.0 ? 2.0 : 1.0);
+}
+
+// Prepares each distinct specimen once and shears every case, `jobs` tasks
+// at a time, one solver thread each: the preparations first (they unlock
+// the shears), then the longest shears. Each case's files are what
+// `ovaldem run` writes; a line reports each task as it ends.
+void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>& movies,
+                      const fs::path& dir, int jobs, std::vector<Row>& rows) {
+  struct Specimens {
+    std::string key;
+    std::vector<std::size_t> cases;
+    std::optional<Specimen> specimen;
+    double seconds = 0.0;
+    bool started = false;
+  };
+  std::vector<Specimens> groups;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (jobs > 1) cases[i].threads = 1;
+    const std::string key = preparation_key(cases[i]);
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const Specimens& s) { return s.key == key; });
+    if (g == groups.end()) g = groups.insert(groups.end(), Specimens{key, {}, std::nullopt, 0.0, false});
+    g->cases.push_back(i);
+  }
+  std::vector<std::size_t> shears(cases.size());  // longest first
+  for (std::size_t i = 0; i < shears.size(); ++i) shears[i] = i;
+  std::stable_sort(shears.begin(), shears.end(),
+                   [&](std::size_t a, std::size_t b) { return shear_work(cases[a]) > shear_work(cases[b]); });
+  std::vector<bool> sheared(cases.size(), false);
+  const std::size_t tasks = groups.size() + cases.size();
+  std::size_t done = 0;
+  std::mutex lock;
+  std::condition_variable changed;
+  std::exception_ptr failure;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto report = [&](const std::string& what) {  // under `lock`
+    ++done;
+    std::printf("  [%zu/%zu] %s (%.0f s in)\n", done, tasks, what.c_str(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::fflush(stdout);
+  };
+  RunWatcher quiet;
+  quiet.quiet = true;
+  auto worker = [&] {
+    std::unique_lock<std::mutex> held(lock);
+    for (;;) {
+      if (failure || done == tasks) return;
+      Specimens* prepare = nullptr;
+      for (Specimens& g : groups)
+        if (!g.started) {
+          prepare = &g;
+          break;
+        }
+      std::size_t shear = cases.size();
+      if (!prepare)
+        for (std::size_t i : shears) {
+          const auto g = std::find_if(groups.begin(), groups.end(), [&](const Specimens& s) {
+            return std::find(s.cases.begin(), s.cases.end(), i) != s.cases.end();
+          });
+          if (!sheared[i] && g->specimen) {
+            shear = i;
+            break;
+          }
+        }
+      if (!prepare && shear == cases.size()) {
+        changed.wait(held);  // what is left waits for a preparation under way
+        continue;
+      }
+      try {
+        if (prepare) {
+          prepare->started = true;
+          const Case c = cases[prepare->cases.front()];
+          held.unlock();
+          double seconds = 0.0;
+          Specimen s = prepare_case(c, seconds, quiet);
+          held.lock();
+          prepare->seconds = seconds;
+          report("prepared the specimen of " + c.name + ": packing fraction " +
+                 number(s.packing_fraction) + ", " + number(seconds, "%.0f") + " s");
+          prepare->specimen = std::move(s);
+        } else {
+          sheared[shear] = true;
+          const auto g = std::find_if(groups.begin(), groups.end(), [&](const Specimens& s) {
+            return std::find(s.cases.begin(), s.cases.end(), shear) != s.cases.end();
+          });
+          held.unlock();
+          CaseResult r = shear_case(cases[shear], *g->specimen, g->seconds,
+                                    (dir / rows[shear].name).string(), movies[shear], quiet);
+          held.lock();
+          rows[shear].result = r;
+          report("sheared " + rows[shear].name + " in " + number(r.shear_seconds, "%.0f") + " s");
+        }
+      } catch (...) {
+        if (!held.owns_lock()) held.lock();
+        if (!failure) failure = std::current_exception();
+      }
+      changed.notify_all();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int j = 1; j < jobs; ++j) workers.emplace_back(worker);
+  worker();
+  for (std::thread& w : workers) w.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace
+
+int run_paper(const PaperOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path dir = o.out;
+  fs::create_directories(dir / "figures");
+  std::vector<Case> cases;
+  std::vector<Row> rows;
+  std::vector<MovieRequest> movies;
+  for (const PaperCase& pc : kPaperCases) {
+    Case c = parse_case(pc.toml, std::string("built-in case ") + pc.name);
+    if (o.quick) make_quick(c);
+    Row r;
+    r.name = pc.name;
+    r.cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
+    MovieRequest movie;
+    if (!r.cyclic) {
+      movie.movie = (dir / (r.name + ".mp4")).string();
+      movie.width = 960;
+      movie.stress_panel = true;
+    }
+    cases.push_back(c);
+    rows.push_back(r);
+    movies.push_back(movie);
+  }
+  const int jobs = o.jobs > 0 ? o.jobs : machine_cores();
+  std::printf("ovaldem paper: %zu cases%s, %d side by side\n", cases.size(), o.quick ? " (quick)" : "", jobs);
+  std::fflush(stdout);
+  run_side_by_side(cases, movies, dir, jobs, rows);
+  // Figures: paper Figs. 5 (monotonic), 6 (movements at the end), 8-11 (cyclic).
+  const auto csv = [&](const std::string& name) { return (dir / name / "series.csv").string(); };
+  const auto plot = [&](std::vector<std::string> inputs, const char* kind, const std::string& out, const std::string& title) {
+    PlotCommandOptions p;
+    p.inputs = std::move(inputs);
+    p.kind = kind;
+    p.out = (dir / "figures" / out).string();
+    p.title = title;
+    p.width = 1000;
+    p.height = 750;
+    run_plot(p);
+  };
+  plot({csv("monotonic-circle"), csv("monotonic-oval")}, "stress-strain", "fig5a.png", "Fig. 5(a) monotonic, stress-strain");
+  plot({csv("monotonic-circle"), csv("monotonic-oval")}, "stress-path", "fig5b.png", "Fig. 5(b) monotonic, stress path");
+  const char* cyclic[][2] = {{"cyclic-dense-circle", "8"}, {"cyclic-dense-oval", "9"},
+                             {"cyclic-loose-circle", "10"}, {"cyclic-loose-oval", "11"}};
+  for (const auto& cy : cyclic) {
+    plot({csv(cy[0])}, "stress-strain", std::string("fig") + cy[1] + "a.png", std::string("Fig. ") + cy[1] + "(a) " + cy[0]);
+    plot({csv(cy[0])}, "stress-path", std::string("fig") + cy[1] + "b.png", std::string("Fig. ") + cy[1] + "(b) " + cy[0]);
+  }
+  for (Row& r : rows) {
+    if (r.cyclic) continue;
+    const std::string state = (dir / r.name / "final.state").string();
+    RenderOptions ro;
+    ro.state = state;
+    ro.out = (dir / "figures" / ("fig6-" + r.name + ".png")).string();
+    ro.arrows = true;
+    ro.title = r.name;
+    ro.width = 1000;
+    run_render(ro);
+    RenderOptions plain = ro;  // the frame the width is measured on: no arrows
+    plain.arrows = false;
+    plain.out = (dir / r.name / "final-ux.png").string();
+    run_render(plain);
+    BandOptions b;
+    b.input = state;
+    r.particles = measure_band_of(b);
+    b.input = plain.out;
+    r.frame = measure_band_of(b);
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_table(dir, rows, total, o.quick);
+  std::printf("\novaldem paper: %zu cases in %.0f s -> %s/{summary.md,summary.json,figures/,*.mp4}\n", rows.size(),
+              total, dir.string().c_str());
+  return 0;
+}
+
+Command paper_command() {
+  return {"paper", "All six cases of the paper -> figures, movies, comparison table", [](CLI::App& cmd) {
+            auto o = std::make_shared<PaperOptions>();
+            cmd.add_option("--out", o->out, "output directory")->capture_default_str();
+            cmd.add_flag("--quick", o->quick, "a reduced variant (150 elements, 2% strain, 2 cycles): a few minutes");
+            cmd.add_option("--jobs", o->jobs, "cases run side by side, one solver thread each (default: the cores)")
+                ->check(CLI::Range(1, 64));
+            return [o] { return run_paper(*o); };
+          }};
+}
+
+}  // namespace ovaldem::app

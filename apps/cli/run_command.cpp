@@ -1,0 +1,39 @@
+// `ovaldem run`: a case prepared and sheared, or resumed where it stopped.
+
+#include "apps/cli/command.hpp"
+#include "apps/cli/commands.hpp"
+#include "apps/cli/options.hpp"
+
+namespace ovaldem::app {
+
+int run_case(const std::string& case_path, const std::string& out, const MovieRequest& movie, int threads,
+             bool resume) {
+  return run_case(load_case_with(case_path, threads), out, movie, resume);
+}
+
+int run_case(const Case& c, const std::string& out, const MovieRequest& movie, bool resume) {
+  run_case_result(c, out, movie, {}, resume);
+  return 0;
+}
+
+Command run_command() {
+  return {"run", "Prepare and shear a case: time series, summary, states", [](CLI::App& cmd) {
+            struct Options {
+              std::string case_path, out;
+              int threads = 0;
+              bool resume = false;
+              MovieRequest movie;
+            };
+            auto o = std::make_shared<Options>();
+            cmd.add_option("case", o->case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
+            cmd.add_option("--out", o->out, "output directory (default out/<case name>)");
+            add_threads_option(cmd, o->threads);
+            cmd.add_flag("--resume", o->resume,
+                         "continue a killed run in the output directory from its newest complete state (a complete "
+                         "run is left as it is)");
+            add_movie_request_options(cmd, o->movie);
+            return [o] { return run_case(o->case_path, o->out, o->movie, o->threads, o->resume); };
+          }};
+}
+
+}  // namespace ovaldem::app

@@ -1,0 +1,116 @@
+// `ovaldem view`: watch a live run or scrub saved states in a browser.
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <pthread.h>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include <unistd.h>
+
+#include "run/case_file.hpp"
+#include "apps/cli/command.hpp"
+#include "apps/cli/commands.hpp"
+#include "apps/cli/options.hpp"
+#include "apps/view/view_server.hpp"
+
+namespace ovaldem::app {
+
+int run_view(const ViewCommandOptions& o) {
+  namespace fs = std::filesystem;
+  if (!o.token.empty() && !is_valid_token(o.token))
+    throw std::runtime_error("--token: give 16 to 256 letters, digits, '-', '.', '_' or '~'");
+  // Ctrl-C and SIGTERM go to one thread that stops the server; every other
+  // thread (solver, renderer, llvmpipe's, the HTTP pool) is made after this
+  // and keeps them blocked.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  std::unique_ptr<FrameSource> source;
+  LiveRun* live = nullptr;
+  std::string out = o.out;
+  if (fs::is_directory(o.input)) {
+    source = std::make_unique<StateDirectory>(o.input);
+    if (out.empty()) out = "out/view";
+  } else {
+    Case c = load_case(o.input);
+    if (o.threads > 0) c.threads = o.threads;
+    if (c.threads == 0)  // a core for the renders
+      c.threads = solver_threads(0, /*movie=*/true, c.preparation.assembly.count,
+                                 c.preparation.assembly.flatness < 1.0);
+    if (out.empty()) out = (fs::path("out") / c.name).string();
+    // Paused until the server is listening, so a port in use stops nothing half-run.
+    auto run = std::make_unique<LiveRun>(std::move(c), out, /*start_paused=*/true);
+    live = run.get();
+    source = std::move(run);
+  }
+  // Beyond loopback, whoever reaches the port could drive the run: a token
+  // is required there, a random one unless given. Only a generated one is
+  // printed (in the address the user opens); a given one is never echoed.
+  const bool loopback = is_loopback_host(o.host);
+  const bool generated = o.token.empty() && !loopback;
+  const std::string token = generated ? random_token() : o.token;
+  ViewServer server(*source, live, (fs::path(out) / "movies").string(), token);
+  const int port = server.bind(o.host, o.port);
+  if (live && !o.paused) live->resume();
+  char name[256] = "this-machine";
+  gethostname(name, sizeof name - 1);
+  // A wildcard address is no place to open: name the machine instead.
+  const std::string host = o.host == "0.0.0.0" || o.host == "::" ? name
+                           : o.host.find(':') != std::string::npos ? "[" + o.host + "]"
+                                                                   : o.host;
+  std::printf("ovaldem view: %s (%s) at http://%s:%d/%s  (Ctrl-C to stop)\n", source->title().c_str(),
+              live ? "live run" : "saved states", host.c_str(), port, generated ? ("?token=" + token).c_str() : "");
+  if (!loopback) {
+    std::printf("  note: listening beyond this machine (%s): whoever reaches port %d and has the %s can watch and "
+                "drive the run (scripts: header 'Authorization: token T')\n",
+                o.host.c_str(), port, generated ? "token in this address" : "token given with --token");
+  } else {
+    std::printf("  from another machine: ssh -N -L %d:localhost:%d %s, then open http://localhost:%d/%s\n", port,
+                port, name, port, o.token.empty() ? "" : "?token= and the token given with --token");
+  }
+  std::fflush(stdout);
+  std::thread stopper([&] {
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    server.stop();
+  });
+  server.serve();
+  // Served to the end: wake the stopper if the server stopped by itself.
+  pthread_kill(stopper.native_handle(), SIGTERM);
+  stopper.join();
+  std::printf("ovaldem view: stopped\n");
+  return 0;
+}
+
+Command view_command() {
+  return {"view", "Browser viewer: watch a case run live, or scrub saved states; renders on this machine",
+          [](CLI::App& cmd) {
+            auto o = std::make_shared<ViewCommandOptions>();
+            cmd.add_option("input", o->input,
+                           "case file (TOML: run it live) or directory of states (e.g. out/CASE/states)")
+                ->required()
+                ->check(CLI::ExistingPath);
+            cmd.add_option("--port", o->port, "TCP port (0: any free one)")
+                ->check(CLI::Range(0, 65535))
+                ->capture_default_str();
+            cmd.add_option("--host", o->host, "address to listen on (loopback by default; beyond it a token is required)")
+                ->capture_default_str();
+            cmd.add_option("--token", o->token,
+                           "secret every request must show (cookie, 'Authorization: token T'); default beyond "
+                           "loopback: a random one, printed in the address");
+            cmd.add_option("--out", o->out, "outputs of a live run and movies (default out/<case> or out/view)");
+            cmd.add_flag("--paused", o->paused, "a live case waits for Run on the page");
+            add_threads_option(cmd, o->threads);
+            return [o] { return run_view(*o); };
+          },
+          /*catches_stop_signals=*/false};
+}
+
+}  // namespace ovaldem::app

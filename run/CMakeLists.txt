@@ -1,0 +1,38 @@
+# The run library: case and study files, preparing and shearing a case with
+# its outputs, the summary, the run directory and resume, series CSV,
+# interrupts and progress, a study's points and tables. Between the solver,
+# renderer and exporters below and the faces (apps/) above.
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The paper's six cases, compiled in (for `ovaldem paper` and studies whose
+# base is one of them).
+set(OVALDEM_PAPER_CASES "")
+foreach(name monotonic-circle monotonic-oval cyclic-dense-circle cyclic-dense-oval cyclic-loose-circle cyclic-loose-oval)
+  set(file ${PROJECT_SOURCE_DIR}/apps/cases/${name}.toml)
+  file(READ ${file} text)
+  string(APPEND OVALDEM_PAPER_CASES "    {\"${name}\", R\"ovaldem_case(${text})ovaldem_case\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+endforeach()
+configure_file(paper_cases.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/run/paper_cases.hpp @ONLY)
+
+add_library(ovaldem_run
+  case_file.cpp
+  study_file.cpp
+  run_directory.cpp
+  series_csv.cpp
+  interrupt.cpp
+  interval.cpp
+  json_file.cpp
+  summary.cpp
+  output_series.cpp
+  output_states.cpp
+  output_frames.cpp
+  output_exports.cpp
+  output_watcher.cpp
+  run_case.cpp
+  sweep_points.cpp
+)
+target_include_directories(ovaldem_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(ovaldem_run PUBLIC ovaldem_solver ovaldem_render ovaldem_export tomlplusplus::tomlplusplus
+                                         nlohmann_json::nlohmann_json)

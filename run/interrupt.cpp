@@ -1,0 +1,37 @@
+#include "run/interrupt.hpp"
+
+#include <atomic>
+#include <csignal>
+
+namespace ovaldem::app {
+
+namespace {
+
+std::atomic<int> g_stop{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the handler stores into it");
+
+extern "C" void on_stop_signal(int signal) { g_stop.store(signal, std::memory_order_relaxed); }
+
+}  // namespace
+
+void catch_stop_signals() {
+  static const bool installed = [] {
+    struct sigaction action {};
+    action.sa_handler = on_stop_signal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGTERM, &action, nullptr);
+    sigaction(SIGINT, &action, nullptr);
+    return true;
+  }();
+  (void)installed;
+}
+
+int stop_signal() { return g_stop.load(std::memory_order_relaxed); }
+
+std::string signal_name(int signal) {
+  if (signal == SIGTERM) return "SIGTERM";
+  if (signal == SIGINT) return "SIGINT";
+  return "signal " + std::to_string(signal);
+}
+
+}  // namespace ovaldem::app

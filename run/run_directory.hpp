@@ -1,0 +1,57 @@
+#pragma once
+// A run's output directory, and how far the run in it got: what `ovaldem run
+// --resume` (and the sweep's executors) continue from.
+//
+//   case.toml          the case as it was run (a resumed run must match it)
+//   specimen.state     the prepared specimen (once preparation is done)
+//   density.json       with a density target: e_min, e_max, the trials
+//   states/*.bin       snapshots every output.state_every_strain of shear
+//   checkpoint.state   the newest checkpoint: every output.checkpoint_minutes
+//                      of wall time, and when a stop signal arrives
+//   series.csv.part    the series as it grows (flushed before every state)
+//   wall_time.json     wall seconds spent so far, over all segments
+//   series.csv, final.state, summary.json: the complete run (summary last)
+//
+// Every file is written under a temporary name and renamed when complete,
+// so whatever has its final name is whole.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "solver/specimen.hpp"
+
+namespace ovaldem::app {
+
+struct WallTime {
+  double prepare_s = 0.0, shear_s = 0.0;
+  int segments = 0;  // runs of the process that worked on it
+};
+// Zeros when the file is absent.
+WallTime read_wall_time(const std::filesystem::path& dir);
+void write_wall_time(const std::filesystem::path& dir, const WallTime& wall);
+
+// density.json: what the density search did (absent: no target).
+void write_density_search(const std::filesystem::path& dir, const DensitySearch& search);
+std::optional<DensitySearch> read_density_search(const std::filesystem::path& dir);
+
+struct ResumePoint {
+  enum class Stage { Fresh, Prepared, Shearing, Complete };
+  Stage stage = Stage::Fresh;
+  std::string state;  // Prepared: specimen.state; Shearing: the newest state of the shear
+};
+// Where a run in `dir` stands. A state that cannot be read is passed over
+// for the next newest, with a note on stderr.
+ResumePoint resume_point(const std::filesystem::path& dir);
+
+// Creates `dir` (and its parents); throws std::runtime_error "cannot create
+// output directory DIR: REASON".
+void make_directory(const std::filesystem::path& dir);
+
+// Makes `dir` this case's: creates it and writes case.toml, or, resuming,
+// refuses (std::runtime_error naming the directory) one that holds another
+// case's run. A fresh run first removes an earlier run's outputs, so that
+// nothing of that run is later taken for this one's.
+void claim_run_directory(const std::filesystem::path& dir, const std::string& case_text, bool resume);
+
+}  // namespace ovaldem::app

@@ -1,0 +1,234 @@
+#include "run/series_csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
+namespace ovaldem::app {
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) out.push_back(field);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// The columns of series.csv, in order: the one list that its header, its
+// rows and their reading go through. Integers (the step, the cycle) are
+// written as such.
+using Field = std::variant<double ShearSample::*, long ShearSample::*, int ShearSample::*>;
+struct Column {
+  const char* name;
+  Field field;
+};
+constexpr Column kColumns[] = {
+    {"time_s", &ShearSample::time},
+    {"step", &ShearSample::step},
+    {"cycle", &ShearSample::cycle},
+    {"gamma", &ShearSample::gamma},
+    {"tau_Pa", &ShearSample::tau},
+    {"sigma_v_top_Pa", &ShearSample::sigma_v_top},
+    {"sigma_v_bottom_Pa", &ShearSample::sigma_v_bottom},
+    {"sxx_Pa", &ShearSample::sxx},
+    {"syy_Pa", &ShearSample::syy},
+    {"sxy_Pa", &ShearSample::sxy},
+    {"friction_deg", &ShearSample::friction_deg},
+    {"coordination", &ShearSample::coordination},
+    {"kinetic_energy_J", &ShearSample::kinetic_energy},
+    {"inertial_number", &ShearSample::inertial_number},
+    {"kappa", &ShearSample::kappa},
+    {"mean_overlap_d", &ShearSample::mean_overlap_d},
+    {"contact_depth_ratio", &ShearSample::contact_depth_ratio},
+    {"plate_work_J", &ShearSample::plate_work},
+    {"gravity_work_J", &ShearSample::gravity_work},
+    {"elastic_energy_J", &ShearSample::elastic_energy},
+    {"dissipated_normal_J", &ShearSample::dissipated_normal},
+    {"dissipated_tangential_J", &ShearSample::dissipated_tangential},
+    {"dissipated_sliding_J", &ShearSample::dissipated_sliding},
+    {"energy_balance_error", &ShearSample::energy_balance_error},
+};
+
+template <class T>
+void append(std::string& out, T v) {
+  char buf[32];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+// Parses one complete row; false if it is not a number for every column.
+bool parse_row(const std::string& line, ShearSample& s) {
+  const char* p = line.data();
+  const char* end = p + line.size();
+  constexpr std::size_t n = std::size(kColumns);
+  for (std::size_t k = 0; k < n; ++k) {
+    double v;
+    const auto [next, ec] = std::from_chars(p, end, v);
+    if (ec != std::errc() || (k + 1 < n ? next == end || *next != ',' : next != end)) return false;
+    p = next + 1;
+    // The step and the cycle are integers a run wrote: anything else (or out
+    // of their types' range, where the conversion would be undefined) is no row.
+    auto integral = [v](double limit) { return std::abs(v) <= limit && v == std::floor(v); };
+    const Field& f = kColumns[k].field;
+    if (auto* real = std::get_if<double ShearSample::*>(&f)) {
+      s.*(*real) = v;
+    } else if (auto* big = std::get_if<long ShearSample::*>(&f)) {
+      if (!integral(9.0e18)) return false;
+      s.*(*big) = static_cast<long>(v);
+    } else {
+      if (!integral(2.0e9)) return false;
+      s.*std::get<int ShearSample::*>(f) = static_cast<int>(v);
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::size_t TextTable::index(const std::string& column, const std::string& path) const {
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (columns[k] == column) return k;
+  std::string known;
+  for (const std::string& c : columns) known += (known.empty() ? "" : ", ") + c;
+  throw std::runtime_error(path + ": no column '" + column + "' (it has " + known + ")");
+}
+
+TextTable read_csv_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::ostringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  TextTable t;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, any = false;
+  long line = 1, row_line = 1;
+  auto end_row = [&] {
+    row.push_back(field);
+    field.clear();
+    if (t.columns.empty()) t.columns = row;
+    else if (row.size() != t.columns.size())
+      throw std::runtime_error(path + ":" + std::to_string(row_line) + ": " + std::to_string(row.size()) +
+                               " fields where the header has " + std::to_string(t.columns.size()));
+    else t.rows.push_back(row);
+    row.clear();
+    any = false;
+    row_line = line + 1;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += text[++i];
+      else if (c == '"') quoted = false;
+      else field += c;
+      line += c == '\n';
+    } else if (c == '"') {
+      quoted = any = true;
+    } else if (c == ',') {
+      row.push_back(field);
+      field.clear();
+      any = true;
+    } else if (c == '\n') {
+      if (any || !field.empty()) end_row();
+      else row_line = line + 1;
+      ++line;
+    } else if (c != '\r') {
+      field += c;
+      any = true;
+    }
+  }
+  if (quoted) throw std::runtime_error(path + ":" + std::to_string(row_line) + ": a quoted field is not closed");
+  if (any || !field.empty()) end_row();
+  if (t.columns.empty()) throw std::runtime_error(path + ": empty file");
+  return t;
+}
+
+const std::string& series_header() {
+  static const std::string header = [] {
+    std::string h;
+    for (const Column& c : kColumns) h += std::string(h.empty() ? "" : ",") + c.name;
+    return h + '\n';
+  }();
+  return header;
+}
+
+std::string series_row(const ShearSample& s) {
+  std::string row;
+  row.reserve(512);
+  for (const Column& c : kColumns) {
+    if (!row.empty()) row += ',';
+    std::visit([&](auto field) { append(row, s.*field); }, c.field);
+  }
+  row += '\n';
+  return row;
+}
+
+SeriesPrefix read_series_prefix(const std::string& path, long last_step) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::ostringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  const std::string& header = series_header();
+  if (text.compare(0, header.size(), header) != 0)
+    throw std::runtime_error(path + ": not a series written by this ovaldem (its header differs)");
+  SeriesPrefix prefix;
+  std::size_t pos = header.size();
+  while (pos < text.size()) {
+    const std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos) break;  // a row cut short by the kill
+    ShearSample s{};
+    if (!parse_row(text.substr(pos, eol - pos), s) || s.step > last_step) break;
+    prefix.samples.push_back(s);
+    pos = eol + 1;
+  }
+  prefix.text = text.substr(0, pos);
+  return prefix;
+}
+
+const std::vector<double>& SeriesTable::column(const std::string& name) const {
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    if (columns[k] == name) return values[k];
+  throw std::runtime_error(path + ": no column '" + name + "'");
+}
+
+SeriesTable read_series_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  SeriesTable t;
+  t.path = path;
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty file");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  t.columns = split(line);
+  t.values.resize(t.columns.size());
+  long number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> fields = split(line);
+    if (fields.size() != t.columns.size())
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": " + std::to_string(fields.size()) +
+                               " fields where the header has " + std::to_string(t.columns.size()));
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const char* begin = fields[k].c_str();
+      char* end = nullptr;
+      const double v = std::strtod(begin, &end);
+      if (end == begin || *end != '\0')
+        throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + fields[k] +
+                                 "' is not a number (column " + t.columns[k] + ")");
+      t.values[k].push_back(v);
+    }
+  }
+  return t;
+}
+
+}  // namespace ovaldem::app

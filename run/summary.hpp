@@ -1,0 +1,40 @@
+#pragma once
+// summary.json of a run: the specimen, the loading, the results (friction,
+// cycles, liquefaction), the regime and energy balance, the final and the
+// active shear band, and the wall time; and the lines `ovaldem run` prints.
+
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "run/case_file.hpp"
+#include "run/run_case.hpp"
+#include "solver/active_band.hpp"
+#include "solver/shear_test.hpp"
+#include "solver/world.hpp"
+
+namespace ovaldem::app {
+
+// The shear zone at the end of the run, from the particles (as `ovaldem
+// band final.state`: bins of one mean diameter), in mean diameters.
+struct FinalBand {
+  bool measured = false;
+  double fwhm_d = 0.0, w10_90_d = 0.0, erf_d = 0.0, centre_mm = 0.0;
+};
+FinalBand final_band(const World& world, const ShearTest& test);
+
+// The active band over the last third of a monotonic shear (where the
+// large-strain friction is taken too), from the run's states in dir/states:
+// the band of each window of output.window strain between two of them,
+// tracked (solver/active_band.hpp). None without states or a band.
+std::optional<ActiveBand> run_active_band(const std::filesystem::path& dir, const Case& c);
+
+// Writes dir/summary.json (under a temporary name, renamed when complete).
+void write_summary(const std::filesystem::path& dir, const Case& c, const CaseResult& r, const ShearSummary& s,
+                   const std::vector<ShearSample>& samples, const FinalBand& band,
+                   const std::optional<ActiveBand>& active);
+
+// The results on stdout (unless quiet).
+void print_summary(const Case& c, const ShearSummary& s, bool quiet);
+
+}  // namespace ovaldem::app

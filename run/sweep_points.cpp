@@ -1,0 +1,551 @@
+#include "run/sweep_points.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <chrono>
+#include <thread>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "run/case_file.hpp"
+#include "run/run_case.hpp"
+#include "solver/output_file.hpp"
+#include "run/interrupt.hpp"
+#include "run/interval.hpp"
+#include "run/json_file.hpp"
+#include "run/run_directory.hpp"
+#include "solver/state_io.hpp"
+
+namespace ovaldem::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A cyclic run's per-cycle values (summary.json "cycles").
+constexpr const char* kCycleKeys[] = {"peak_tau_Pa", "min_tau_Pa", "sigma_v_end_Pa"};
+
+std::string first_line(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+std::string host_name() {
+  char name[256] = {};
+  gethostname(name, sizeof name - 1);
+  return name;
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+
+}  // namespace
+
+const std::vector<SweepColumn>& sweep_columns() {
+  static const std::vector<SweepColumn> columns = {
+      {"packing_fraction", "packing fraction", true},
+      {"void_ratio", "void ratio", true},
+      {"e_min", "void ratio, densest (frictionless deposition)", true},
+      {"e_max", "void ratio, loosest", true},
+      {"relative_density", "relative density", true},
+      {"peak_friction_deg", "mobilised friction angle, peak [\xc2\xb0]", true},
+      {"peak_friction_gamma", "shear strain at the peak friction", true},
+      {"large_strain_friction_deg", "mobilised friction angle, mean over the last third of the strain [\xc2\xb0]", true},
+      {"peak_tau_Pa", "peak shear stress [Pa]", false},
+      {"peak_sigma_v_Pa", "peak vertical stress [Pa]", true},
+      {"kappa_min", "stiffness number kappa = kn / (t sigma_v), least", true},
+      {"gamma_kappa_below_1000", "shear strain where kappa first fell below 1000", false},
+      {"max_mean_overlap_d", "mean overlap / d, largest", false},
+      {"max_contact_depth_ratio", "deepest contact's overlap / its depth limit, largest", false},
+      {"energy_balance_error", "energy balance error at the end", true},
+      {"band_fwhm_d", "shear-zone width, FWHM [d]", true},
+      {"band_10_90_d", "shear-zone width, 10-90% [d]", true},
+      {"band_erf_d", "shear-zone width, erf [d]", true},
+      {"band_centre_mm", "shear-zone centre above the bottom plate [mm]", true},
+      // The active band over the last third of the shear (run/run_case.cpp),
+      // and its standard deviation over the windows.
+      {"active_band_fwhm_d", "active band, FWHM [d]", true},
+      {"active_band_fwhm_sd_d", "active band, FWHM, sd over windows [d]", false},
+      {"active_band_10_90_d", "active band, 10-90% [d]", true},
+      {"active_band_10_90_sd_d", "active band, 10-90%, sd over windows [d]", false},
+      {"active_band_erf_d", "active band, erf [d]", true},
+      {"active_band_erf_sd_d", "active band, erf, sd over windows [d]", false},
+      {"active_band_rotation_d", "active band, rotation s.d. [d]", true},
+      {"active_band_rotation_sd_d", "active band, rotation, sd over windows [d]", false},
+      {"active_band_centre_d", "active band centre above the bottom plate [d]", true},
+      {"active_band_centre_sd_d", "active band centre, sd over windows [d]", false},
+      {"n_liquefaction_sigma", "cycles to liquefaction N_L, sigma_v down to 5% [cycles]", true},
+      {"n_liquefaction_strain", "cycles to liquefaction N_L, 7.5% double amplitude [cycles]", true},
+      {"max_cycles", "the most cycles of the run", false},
+      {"cycles", "", false},
+      {"prepare_wall_s", "wall time of the preparation [s]", false},
+      {"shear_wall_s", "wall time of the shear [s]", false},
+      {"wall_s", "wall time [s]", true},
+      {"run_segments", "runs of the process", false},
+  };
+  return columns;
+}
+
+const char* state_name(PointStatus::State s) {
+  switch (s) {
+    case PointStatus::State::Pending: return "pending";
+    case PointStatus::State::Running: return "running";
+    case PointStatus::State::Done: return "done";
+    case PointStatus::State::Failed: return "failed";
+  }
+  return "?";
+}
+
+PointStatus point_status(const fs::path& dir) {
+  PointStatus s;
+  if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) {
+    s.state = PointStatus::State::Done;
+    try {
+      const Json j = read_json_file((dir / "summary.json").string());
+      s.wall_s = number_or(j, "prepare_wall_s", 0.0) + number_or(j, "shear_wall_s", 0.0);
+    } catch (const std::runtime_error&) {
+    }
+    return s;
+  }
+  if (fs::exists(dir / "running")) {
+    // "host pid [slurm task]": a local process that is gone left its run behind.
+    std::istringstream in(first_line(dir / "running"));
+    std::string host;
+    long pid = 0;
+    in >> host >> pid;
+    const bool gone = host == host_name() && pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    if (!gone) {
+      s.state = PointStatus::State::Running;
+      s.where = first_line(dir / "running");
+      return s;
+    }
+  }
+  if (fs::exists(dir / "error.txt")) {
+    s.state = PointStatus::State::Failed;
+    s.error = first_line(dir / "error.txt");
+    return s;
+  }
+  s.partial = fs::exists(dir / "specimen.state");
+  return s;
+}
+
+void place_points(const Study& study, const fs::path& out) {
+  for (const StudyPoint& p : study.points) {
+    const fs::path copy = out / p.name / "case.toml";
+    if (fs::exists(copy) && read_text_file(copy) != p.case_text)
+      throw std::runtime_error((out / p.name).string() + " holds a run of another case than the study's point " +
+                               p.name + " (was " + study.path + " edited?): remove it, or give another --out");
+  }
+  for (const StudyPoint& p : study.points) {
+    fs::create_directories(out / p.name);
+    if (!fs::exists(out / p.name / "case.toml")) write_text_file(out / p.name / "case.toml", p.case_text);
+  }
+}
+
+namespace {
+
+// FNV-1a, 64 bits, as 16 hex digits: a file name for a preparation key.
+std::string key_name(const std::string& key) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+bool process_gone(const std::string& marker) {
+  std::istringstream in(marker);
+  std::string host;
+  long pid = 0;
+  in >> host >> pid;
+  return host == host_name() && pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+void copy_specimen(const fs::path& from, const fs::path& to) {
+  if (fs::exists(from / "density.json")) fs::copy_file(from / "density.json", to / "density.json", fs::copy_options::overwrite_existing);
+  const fs::path temp = to / ("specimen.state." + std::to_string(getpid()) + ".part");
+  fs::copy_file(from / "specimen.state", temp, fs::copy_options::overwrite_existing);
+  fs::rename(temp, to / "specimen.state");
+}
+
+// The point's specimen from the study's shared ones, prepared here if no
+// other point has it or is making it.
+void obtain_specimen(const Case& c, const fs::path& dir) {
+  const fs::path shared = shared_specimen_dir(dir.parent_path(), c);
+  fs::create_directories(shared);
+  const fs::path lock = shared / "lock";
+  const std::string me = host_name() + " " + std::to_string(getpid());
+  for (bool said = false;; said = true) {
+    if (fs::exists(shared / "specimen.state")) {
+      copy_specimen(shared, dir);
+      std::printf("  specimen: shared with the study's other points that prepare alike (%s)\n",
+                  shared.string().c_str());
+      return;
+    }
+    const int fd = open(lock.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd >= 0) {
+      const std::string line = me + "\n";
+      if (write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
+        close(fd);
+        fs::remove(lock);
+        throw std::runtime_error("cannot write " + lock.string());
+      }
+      close(fd);
+      try {
+        double seconds = 0.0;
+        const Specimen s = prepare_case(c, seconds);
+        if (s.density_search) write_density_search(shared, *s.density_search);
+        save_state((shared / "specimen.state").string(), s.world);
+        copy_specimen(shared, dir);
+        write_wall_time(dir, WallTime{seconds, 0.0, 0});
+      } catch (...) {
+        fs::remove(lock);
+        throw;
+      }
+      fs::remove(lock);
+      return;
+    }
+    // Another point prepares it; a local one that died left its lock.
+    if (process_gone(first_line(lock))) {
+      std::error_code ec;
+      fs::remove(lock, ec);
+      continue;
+    }
+    if (!said) std::printf("  specimen: waiting for %s (%s)\n", shared.string().c_str(), first_line(lock).c_str());
+    std::fflush(stdout);
+    if (const int signal = stop_signal())
+      throw Interrupted(signal_name(signal) + " while waiting for the shared specimen");
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+}
+
+}  // namespace
+
+fs::path shared_specimen_dir(const fs::path& out, const Case& c) {
+  return out / "specimens" / key_name(preparation_key(c));
+}
+
+void run_point(const fs::path& dir, int threads) {
+  const fs::path case_path = dir / "case.toml";
+  if (!fs::exists(case_path))
+    throw std::runtime_error(dir.string() + ": no case.toml (not a point of a study placed by ovaldem sweep)");
+  std::string where = host_name() + " " + std::to_string(getpid());
+  if (const char* job = std::getenv("SLURM_ARRAY_JOB_ID"))
+    where += std::string(" slurm ") + job + "_" + (std::getenv("SLURM_ARRAY_TASK_ID") ? std::getenv("SLURM_ARRAY_TASK_ID") : "");
+  write_text_file(dir / "running", where + "\n");
+  std::error_code ec;
+  fs::remove(dir / "error.txt", ec);
+  try {
+    Case c = load_case(case_path.string());
+    c.threads = threads;
+    if (resume_point(dir).stage == ResumePoint::Stage::Fresh) obtain_specimen(c, dir);
+    run_case_result(c, dir.string(), MovieRequest{}, RunWatcher{}, /*resume=*/true);
+  } catch (const Interrupted&) {
+    fs::remove(dir / "running", ec);
+    throw;
+  } catch (const std::exception& e) {
+    write_text_file(dir / "error.txt", std::string(e.what()) + "\n");
+    fs::remove(dir / "running", ec);
+    throw;
+  }
+  fs::remove(dir / "running", ec);
+}
+
+void write_manifest(const Study& study, const fs::path& out) {
+  Json points = Json::array();
+  for (const StudyPoint& p : study.points) {
+    const PointStatus s = point_status(out / p.name);
+    Json parameters = Json::object();
+    for (const auto& [key, value] : p.parameters) parameters[key] = value;
+    Json point = {{"name", p.name}, {"dir", (out / p.name).string()}, {"parameters", parameters},
+                  {"state", state_name(s.state)}};
+    if (s.partial) point["resumable"] = true;
+    if (!s.error.empty()) point["error"] = s.error;
+    if (!s.where.empty()) point["where"] = s.where;
+    if (s.state == PointStatus::State::Done) point["wall_s"] = s.wall_s;
+    points.push_back(point);
+  }
+  fs::create_directories(out);
+  write_json_file((out / "manifest.json").string(),
+                  {{"study", study.name}, {"file", study.path}, {"base", study.base}, {"points", points}});
+}
+
+namespace {
+
+// The summary's values of a point, by sweep.csv column.
+std::map<std::string, double> summary_values(const Json& j) {
+  std::map<std::string, double> v;
+  auto number = [](const Json& object, const std::string& key) -> std::optional<double> {
+    const auto x = object.find(key);
+    if (x == object.end() || !x->is_number()) return std::nullopt;
+    return x->get<double>();
+  };
+  if (!j.is_object()) return v;
+  for (const SweepColumn& c : sweep_columns())
+    if (const auto x = number(j, c.key)) v[c.key] = *x;
+  if (v.count("prepare_wall_s") && v.count("shear_wall_s")) v["wall_s"] = v["prepare_wall_s"] + v["shear_wall_s"];
+  if (const auto cycles = j.find("cycles"); cycles != j.end() && cycles->is_array())
+    for (std::size_t k = 0; k < cycles->size(); ++k)
+      for (const char* key : kCycleKeys)
+        if (const auto x = (*cycles)[k].is_object() ? number((*cycles)[k], key) : std::nullopt)
+          v["cycle" + std::to_string(k + 1) + "_" + key] = *x;
+  return v;
+}
+
+// sweep.csv's value columns: the registry's, the cycle columns as many as
+// the longest run has, each only if some point has it.
+std::vector<std::string> value_columns(const std::vector<std::map<std::string, double>>& rows) {
+  int cycles = 0;
+  for (const auto& r : rows)
+    while (r.count("cycle" + std::to_string(cycles + 1) + "_peak_tau_Pa")) ++cycles;
+  std::vector<std::string> order;
+  for (const SweepColumn& c : sweep_columns()) {
+    if (std::string(c.key) != "cycles") {
+      order.push_back(c.key);
+      continue;
+    }
+    for (int k = 1; k <= cycles; ++k)
+      for (const char* key : kCycleKeys) order.push_back("cycle" + std::to_string(k) + "_" + key);
+  }
+  std::vector<std::string> present;
+  for (const std::string& c : order)
+    if (std::any_of(rows.begin(), rows.end(), [&](const auto& r) { return r.count(c) > 0; })) present.push_back(c);
+  return present;
+}
+
+bool in_markdown(const std::string& column) {
+  for (const SweepColumn& c : sweep_columns())
+    if (column == c.key) return c.in_markdown;
+  return false;
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// Each point's state and, where it is done, its summary's values.
+void read_points(const Study& study, const fs::path& out, std::vector<PointStatus>& status,
+                 std::vector<std::map<std::string, double>>& values) {
+  for (const StudyPoint& p : study.points) {
+    status.push_back(point_status(out / p.name));
+    std::map<std::string, double> v;
+    if (status.back().state == PointStatus::State::Done) v = summary_values(read_json_file((out / p.name / "summary.json").string()));
+    values.push_back(std::move(v));
+  }
+}
+
+// Two values of an axis are the same when they are as written, or equal
+// numbers ("1.0" and "1").
+bool same_value(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  char* end_a = nullptr;
+  char* end_b = nullptr;
+  const double x = std::strtod(a.c_str(), &end_a), y = std::strtod(b.c_str(), &end_b);
+  return end_a != a.c_str() && *end_a == '\0' && end_b != b.c_str() && *end_b == '\0' && x == y;
+}
+
+}  // namespace
+
+void compare_sweep(const Study& study, const fs::path& out, const std::string& spec) {
+  const std::size_t eq = spec.find('=');
+  const std::size_t comma = spec.find(',', eq == std::string::npos ? 0 : eq);
+  if (eq == std::string::npos || comma == std::string::npos || comma == eq + 1 || comma + 1 == spec.size())
+    throw std::runtime_error("--compare " + spec + ": give KEY=A,B (e.g. elements.flatness=1.0,0.5)");
+  const std::string key = spec.substr(0, eq);
+  const std::string a = spec.substr(eq + 1, comma - eq - 1), b = spec.substr(comma + 1);
+  const auto axis = std::find(study.axes.begin(), study.axes.end(), key);
+  if (axis == study.axes.end()) {
+    std::string axes;
+    for (const std::string& x : study.axes) axes += (axes.empty() ? "" : ", ") + x;
+    throw std::runtime_error(study.path + ": --compare " + key + ": not an axis of the study (its axes: " + axes + ")");
+  }
+  const std::size_t at = static_cast<std::size_t>(axis - study.axes.begin());
+  for (const std::string& v : {a, b})
+    if (std::none_of(study.points.begin(), study.points.end(),
+                     [&](const StudyPoint& p) { return same_value(p.parameters[at].second, v); }))
+      throw std::runtime_error(study.path + ": --compare " + key + ": " + v + " is none of its values");
+  std::vector<PointStatus> status;
+  std::vector<std::map<std::string, double>> values;
+  read_points(study, out, status, values);
+  // The points by the other axes' values (the seed aside), then by side.
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<std::size_t>> side_a, side_b;
+  for (std::size_t k = 0; k < study.points.size(); ++k) {
+    if (status[k].state != PointStatus::State::Done) continue;
+    const auto& params = study.points[k].parameters;
+    std::string group;
+    for (std::size_t x = 0; x < params.size(); ++x)
+      if (x != at && params[x].first != "seed") group += (group.empty() ? "" : ", ") + params[x].first + " = " + params[x].second;
+    const bool is_a = same_value(params[at].second, a), is_b = same_value(params[at].second, b);
+    if (!is_a && !is_b) continue;
+    if (!side_a.count(group) && !side_b.count(group)) order.push_back(group);
+    (is_a ? side_a : side_b)[group].push_back(k);
+    side_a[group];
+    side_b[group];
+  }
+  const std::vector<std::string> columns = value_columns(values);
+  bool any = false;
+  std::printf("compare %s = %s against %s: the difference of the means over the seeds, %s - %s, with its 95%% "
+              "confidence interval (Welch)\n",
+              key.c_str(), a.c_str(), b.c_str(), a.c_str(), b.c_str());
+  for (const std::string& group : order) {
+    if (side_a[group].empty() || side_b[group].empty()) continue;
+    any = true;
+    if (!group.empty()) std::printf("\nat %s:\n", group.c_str());
+    std::printf("  %-28s %18s %18s   %s\n", "column", (a + " (n)").c_str(), (b + " (n)").c_str(),
+                (a + " - " + b + " [95% interval]").c_str());
+    for (const std::string& c : columns) {
+      if (!in_markdown(c)) continue;
+      std::vector<double> xa, xb;
+      for (std::size_t k : side_a[group])
+        if (auto it = values[k].find(c); it != values[k].end()) xa.push_back(it->second);
+      for (std::size_t k : side_b[group])
+        if (auto it = values[k].find(c); it != values[k].end()) xb.push_back(it->second);
+      if (xa.empty() || xb.empty()) continue;
+      const MeanDifference d = mean_difference(xa, xb);
+      const std::string side_text_a = short_number(sample_mean(xa).mean) + " (" + std::to_string(xa.size()) + ")";
+      const std::string side_text_b = short_number(sample_mean(xb).mean) + " (" + std::to_string(xb.size()) + ")";
+      std::string diff = short_number(d.difference);
+      diff += std::isnan(d.half_width) ? " [one seed: no interval]"
+                                       : " [" + short_number(d.difference - d.half_width) + ", " +
+                                             short_number(d.difference + d.half_width) + "]";
+      std::printf("  %-28s %18s %18s   %s\n", c.c_str(), side_text_a.c_str(), side_text_b.c_str(), diff.c_str());
+    }
+  }
+  if (!any)
+    throw std::runtime_error(study.path + ": --compare " + spec + ": no combination of the other axes has done points at both values");
+}
+
+int collect_sweep(const Study& study, const fs::path& out) {
+  std::vector<PointStatus> status;
+  std::vector<std::map<std::string, double>> values;
+  read_points(study, out, status, values);
+  const std::vector<std::string> columns = value_columns(values);
+  int done = 0;
+  std::ostringstream csv;
+  csv << "point";
+  for (const std::string& a : study.axes) csv << ',' << csv_field(a);
+  csv << ",state";
+  for (const std::string& c : columns) csv << ',' << c;
+  csv << ",error\n";
+  for (std::size_t k = 0; k < study.points.size(); ++k) {
+    const StudyPoint& p = study.points[k];
+    done += status[k].state == PointStatus::State::Done;
+    csv << csv_field(p.name);
+    for (const auto& [key, value] : p.parameters) csv << ',' << csv_field(value);
+    csv << ',' << state_name(status[k].state);
+    for (const std::string& c : columns) {
+      csv << ',';
+      if (auto it = values[k].find(c); it != values[k].end()) csv << number_text(it->second);
+    }
+    csv << ',' << csv_field(status[k].error) << '\n';
+  }
+  write_text_file(out / "sweep.csv", csv.str());
+
+  // sweep.md: the same rows, rounded, and where the study has seeds, the
+  // mean, standard deviation and 95% confidence interval of the mean over
+  // them for each other combination.
+  std::ostringstream md;
+  md << "# Study " << study.name << "\n\n";
+  if (!study.description.empty()) md << study.description << "\n\n";
+  md << "Base case `" << study.base << "`, " << study.points.size() << " points (" << done << " done). "
+     << "Written by `ovaldem sweep " << study.path << " --collect`; the values with full precision are in sweep.csv.\n\n";
+  std::vector<std::string> shown;
+  for (const std::string& c : columns)
+    if (in_markdown(c)) shown.push_back(c);
+  auto header = [&](const std::vector<std::string>& first) {
+    md << "|";
+    for (const std::string& f : first) md << " " << f << " |";
+    for (const std::string& c : shown) md << " " << c << " |";
+    md << "\n|";
+    for (std::size_t k = 0; k < first.size() + shown.size(); ++k) md << (k < first.size() ? "---|" : "---:|");
+    md << "\n";
+  };
+  std::vector<std::string> first = {"point"};
+  first.insert(first.end(), study.axes.begin(), study.axes.end());
+  first.push_back("state");
+  header(first);
+  for (std::size_t k = 0; k < study.points.size(); ++k) {
+    md << "| " << study.points[k].name << " |";
+    for (const auto& [key, value] : study.points[k].parameters) md << " " << value << " |";
+    md << " " << state_name(status[k].state) << " |";
+    for (const std::string& c : shown) {
+      auto it = values[k].find(c);
+      md << " " << (it == values[k].end() ? "" : short_number(it->second)) << " |";
+    }
+    md << "\n";
+  }
+  const auto seed_axis = std::find(study.axes.begin(), study.axes.end(), "seed");
+  if (seed_axis != study.axes.end() && done > 0) {
+    const std::size_t seed_index = static_cast<std::size_t>(seed_axis - study.axes.begin());
+    std::vector<std::string> group_keys;
+    for (std::size_t a = 0; a < study.axes.size(); ++a)
+      if (a != seed_index) group_keys.push_back(study.axes[a]);
+    // Groups in the order they first appear.
+    std::vector<std::string> group_order;
+    std::map<std::string, std::vector<std::size_t>> groups;
+    for (std::size_t k = 0; k < study.points.size(); ++k) {
+      if (status[k].state != PointStatus::State::Done) continue;
+      std::string g;
+      for (std::size_t a = 0; a < study.axes.size(); ++a)
+        if (a != seed_index) g += study.points[k].parameters[a].second + "\t";
+      if (!groups.count(g)) group_order.push_back(g);
+      groups[g].push_back(k);
+    }
+    md << "\nMean +- standard deviation over the seeds, and the 95% confidence interval of the mean in brackets "
+          "(Student's t with n - 1 degrees of freedom; n: how many are done):\n\n";
+    std::vector<std::string> f = group_keys;
+    f.push_back("n");
+    header(f);
+    for (const std::string& g : group_order) {
+      const std::vector<std::size_t>& members = groups[g];
+      md << "|";
+      std::istringstream parts(g);
+      for (std::string v; std::getline(parts, v, '\t');) md << " " << v << " |";
+      md << " " << members.size() << " |";
+      for (const std::string& c : shown) {
+        std::vector<double> xs;
+        for (std::size_t k : members)
+          if (auto it = values[k].find(c); it != values[k].end()) xs.push_back(it->second);
+        if (xs.empty()) {
+          md << " |";
+          continue;
+        }
+        const SampleMean m = sample_mean(xs);
+        md << " " << short_number(m.mean) << " ± " << short_number(m.sd);
+        if (m.n > 1) md << " [" << short_number(m.mean - m.half_width) << ", " << short_number(m.mean + m.half_width) << "]";
+        md << " |";
+      }
+      md << "\n";
+    }
+  }
+  bool any_failed = false;
+  for (std::size_t k = 0; k < study.points.size(); ++k)
+    if (status[k].state == PointStatus::State::Failed) {
+      if (!any_failed) md << "\nFailed points:\n\n";
+      any_failed = true;
+      md << "- " << study.points[k].name << ": " << status[k].error << "\n";
+    }
+  write_text_file(out / "sweep.md", md.str());
+  return done;
+}
+
+}  // namespace ovaldem::app
