@@ -177,20 +177,10 @@ void read_guard(const Parser& in, const toml::table& root, Case& c) {
 
 }  // namespace
 
-Case parse_case(const std::string& text, const std::string& path) {
-  Parser in(text, path);
-  Case c;
-  c.path = path;
-  c.text = text;
-  const toml::table& root = in.root();
-  in.only(root, "", {"name", "description", "seed", "threads", "elements", "material", "cell",
-                     "preparation", "compression", "shear", "output", "guard"});
-  c.name = in.text(root, "", "name", "");
-  if (c.name.empty()) in.fail(nullptr, "name", "missing (the case's name, used for output names)");
-  c.description = in.text(root, "", "description", "");
-  const long seed = in.integer(root, "", "seed", 1, 0, 1L << 62);
-  c.threads = static_cast<int>(in.integer(root, "", "threads", 0, 0, 256));
+namespace {
 
+// [elements]: the assembly's count, sizes and shape (paper Table 1).
+void read_elements(const Parser& in, Case& c, long seed) {
   const toml::table& el = in.section("elements");
   in.only(el, "elements.", {"count", "diameter_min", "diameter_max", "flatness"});
   AssemblySpec& a = c.preparation.assembly;
@@ -200,6 +190,10 @@ Case parse_case(const std::string& text, const std::string& path) {
   a.flatness = in.number(el, "elements", "flatness", a.flatness, 0.0, 1.0, true);
   a.seed = static_cast<std::uint64_t>(seed);
 
+}
+
+// [material]: the contact law's constants and the grains' density.
+void read_material(const Parser& in, Case& c) {
   const toml::table& mat = in.section("material");
   in.only(mat, "material.", {"kn", "kt", "eta_n", "eta_t", "friction_deg", "cohesion", "density"});
   ContactParams& k = c.world.contact;
@@ -212,12 +206,20 @@ Case parse_case(const std::string& text, const std::string& path) {
   c.world.wall = k;  // plates: the same law (paper Fig. 3)
   c.world.density = in.number(mat, "material", "density", c.world.density, 0.0, 1e6, true);
 
+}
+
+// [cell]: the periodic cell and the time step.
+void read_cell(const Parser& in, Case& c) {
   const toml::table& cell = in.section("cell");
   in.only(cell, "cell.", {"width", "thickness", "time_step"});
   c.world.width = in.number(cell, "cell", "width", c.world.width, 0.0, 100.0, true);
   c.world.thickness = in.number(cell, "cell", "thickness", c.world.thickness, 0.0, 100.0, true);
   c.world.dt = in.number(cell, "cell", "time_step", c.world.dt, 0.0, 1.0, true);
 
+}
+
+// [preparation] (free fall and settling) and its density target (specimen.hpp: DensityTarget).
+void read_preparation(const Parser& in, Case& c) {
   const toml::table& prep = in.section("preparation");
   in.only(prep, "preparation.",
           {"deposition_friction_deg", "settled_ke_per_element", "settling_damping", "max_time", "target_void_ratio",
@@ -229,7 +231,6 @@ Case parse_case(const std::string& text, const std::string& path) {
       in.number(prep, "preparation", "settled_ke_per_element", p.settled_ke_per_element, 0.0, 1.0, true);
   p.settling_damping = in.number(prep, "preparation", "settling_damping", p.settling_damping, 0.0, 1e6);
   p.max_time = in.number(prep, "preparation", "max_time", p.max_time, 0.0, 1e4, true);
-  // A density target instead of a deposition friction (specimen.hpp: DensityTarget).
   DensityTarget& d = p.density;
   const toml::node* e_node = prep.get("target_void_ratio");
   const toml::node* dr_node = prep.get("target_relative_density");
@@ -251,6 +252,11 @@ Case parse_case(const std::string& text, const std::string& path) {
   d.loosest_friction_deg = in.number(prep, "preparation", "loosest_friction_deg", d.loosest_friction_deg, 0.0, 89.9, true);
   d.max_trials = static_cast<int>(in.integer(prep, "preparation", "density_trials", d.max_trials, 1, 100));
 
+}
+
+// [compression]: one-dimensional compression to sigma_v0.
+void read_compression(const Parser& in, Case& c) {
+  PreparationParams& p = c.preparation;
   const toml::table& comp = in.section("compression");
   in.only(comp, "compression.", {"sigma_v0", "tolerance", "servo_gain", "servo_max_speed"});
   p.sigma_v0 = in.stress(comp, "compression", "sigma_v0", p.sigma_v0);
@@ -258,6 +264,11 @@ Case parse_case(const std::string& text, const std::string& path) {
   p.servo_gain = in.number(comp, "compression", "servo_gain", p.servo_gain, 0.0, 1.0, true);
   p.servo_max_speed = in.number(comp, "compression", "servo_max_speed", p.servo_max_speed, 0.0, 10.0, true);
 
+}
+
+// [shear]: the loading, monotonic or cyclic, strain- or stress-controlled.
+void read_shear(const Parser& in, Case& c) {
+  const PreparationParams& p = c.preparation;
   const toml::table& sh = in.section("shear");
   in.only(sh, "shear.", {"loading", "strain_rate", "final_strain", "amplitude", "cycles", "glue_reach", "csr",
                          "waveform", "frequency", "servo_gain", "servo_integral_time", "servo_max_rate", "liquefaction_sigma_ratio",
@@ -297,18 +308,46 @@ Case parse_case(const std::string& text, const std::string& path) {
     s.gravity = *g->value<bool>();
   }
 
+}
+
+// [output], optional: the series' and states' cadences, checkpoints, the window.
+void read_output(const Parser& in, const toml::table& root, Case& c) {
+  const toml::node* out_node = root.get("output");
+  if (!out_node) return;
+  if (!out_node->is_table()) in.fail(out_node, "output", "must be a section [output]");
+  const toml::table& out = *out_node->as_table();
+  in.only(out, "output.", {"sample_every", "state_every_strain", "checkpoint_minutes", "window"});
+  c.output.sample_every = in.integer(out, "output", "sample_every", c.output.sample_every, 1, 1L << 40);
+  c.output.state_every_strain =
+      in.number(out, "output", "state_every_strain", c.output.state_every_strain, 0.0, 10.0);
+  c.output.checkpoint_minutes =
+      in.number(out, "output", "checkpoint_minutes", c.output.checkpoint_minutes, 0.0, 1e6, true);
+  c.output.window = in.number(out, "output", "window", c.output.window, 0.0, 10.0, true);
+}
+
+}  // namespace
+
+Case parse_case(const std::string& text, const std::string& path) {
+  Parser in(text, path);
+  Case c;
+  c.path = path;
+  c.text = text;
+  const toml::table& root = in.root();
+  in.only(root, "", {"name", "description", "seed", "threads", "elements", "material", "cell",
+                     "preparation", "compression", "shear", "output", "guard"});
+  c.name = in.text(root, "", "name", "");
+  if (c.name.empty()) in.fail(nullptr, "name", "missing (the case's name, used for output names)");
+  c.description = in.text(root, "", "description", "");
+  const long seed = in.integer(root, "", "seed", 1, 0, 1L << 62);
+  c.threads = static_cast<int>(in.integer(root, "", "threads", 0, 0, 256));
+  read_elements(in, c, seed);
+  read_material(in, c);
+  read_cell(in, c);
+  read_preparation(in, c);
+  read_compression(in, c);
+  read_shear(in, c);
   read_guard(in, root, c);
-  if (const toml::node* out_node = root.get("output")) {
-    if (!out_node->is_table()) in.fail(out_node, "output", "must be a section [output]");
-    const toml::table& out = *out_node->as_table();
-    in.only(out, "output.", {"sample_every", "state_every_strain", "checkpoint_minutes", "window"});
-    c.output.sample_every = in.integer(out, "output", "sample_every", c.output.sample_every, 1, 1L << 40);
-    c.output.state_every_strain =
-        in.number(out, "output", "state_every_strain", c.output.state_every_strain, 0.0, 10.0);
-    c.output.checkpoint_minutes =
-        in.number(out, "output", "checkpoint_minutes", c.output.checkpoint_minutes, 0.0, 1e6, true);
-    c.output.window = in.number(out, "output", "window", c.output.window, 0.0, 10.0, true);
-  }
+  read_output(in, root, c);
   return c;
 }
 

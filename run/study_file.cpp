@@ -126,21 +126,20 @@ const StudyPoint* Study::find(const std::string& point) const {
   return nullptr;
 }
 
-Study load_study(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw std::runtime_error("cannot read study file " + path);
-  std::ostringstream all;
-  all << file.rdbuf();
-  Study study;
-  study.path = path;
-  toml::table root;
+namespace {
+
+using Overrides = std::vector<std::pair<std::string, const toml::node*>>;
+
+toml::table parse_toml(const std::string& text, const std::string& name) {
   try {
-    root = toml::parse(all.str(), path);
+    return toml::parse(text, name);
   } catch (const toml::parse_error& e) {
-    throw std::runtime_error(path + ":" + std::to_string(e.source().begin.line) + ": " +
-                             std::string(e.description()));
+    throw std::runtime_error(name + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }
-  StudyParser in(path);
+}
+
+// The study's own keys: name, description, base, combine, compare, threads_per_run.
+void read_header(const toml::table& root, StudyParser& in, Study& study, std::string& combine) {
   const std::set<std::string> known = {"name", "description", "base", "combine", "threads_per_run", "compare", "set", "axes"};
   for (const auto& [k, v] : root)
     if (!known.count(std::string(k.str()))) in.fail(&v, std::string(k.str()), "unknown key (misspelt?)");
@@ -150,7 +149,7 @@ Study load_study(const std::string& path) {
   study.description = in.text(root, "description", "");
   study.base = in.text(root, "base", "");
   if (study.base.empty()) in.fail(nullptr, "base", "missing (a compiled-in case such as \"monotonic-oval\", or a case file)");
-  const std::string combine = in.text(root, "combine", "grid");
+  combine = in.text(root, "combine", "grid");
   if (combine != "grid" && combine != "zip")
     in.fail(root.get("combine"), "combine", "must be \"grid\" or \"zip\", not \"" + combine + "\"");
   study.compare = in.text(root, "compare", "");
@@ -159,19 +158,10 @@ Study load_study(const std::string& path) {
     if (!t->is_integer() || *n < 1 || *n > 256) in.fail(t, "threads_per_run", "must be a whole number in [1, 256]");
     study.threads_per_run = static_cast<int>(*n);
   }
+}
 
-  const std::string base_text = in.base_text(root.get("base"), study.base);
-  const std::string base_name = in.base_path().empty() ? study.base : in.base_path();
-  toml::table base;
-  try {
-    base = toml::parse(base_text, base_name);
-    parse_case(base_text, base_name);
-  } catch (const toml::parse_error& e) {
-    throw std::runtime_error(base_name + ":" + std::to_string(e.source().begin.line) + ": " +
-                             std::string(e.description()));
-  }
-
-  std::vector<Override> set, axes;
+// [set] and [axes], flattened to dotted keys, each key in one place only.
+void read_overrides(const toml::table& root, StudyParser& in, std::vector<Override>& set, std::vector<Override>& axes) {
   for (const char* section : {"set", "axes"}) {
     const toml::node* node = root.get(section);
     if (!node) continue;
@@ -179,7 +169,7 @@ Study load_study(const std::string& path) {
     in.flatten(*node->as_table(), "", section == std::string("set") ? set : axes);
   }
   if (axes.empty()) in.fail(nullptr, "[axes]", "missing or empty (at least one case key and its values)");
-  std::set<std::string> keys;  // each key in one place only
+  std::set<std::string> keys;
   for (const Override& o : set) keys.insert(o.key);
   for (const Override& o : axes) {
     if (keys.count(o.key)) in.fail(o.value, o.key, "set in [set] and varied in [axes]: give it in one of them");
@@ -189,11 +179,18 @@ Study load_study(const std::string& path) {
     for (const Override& o : *list)
       if (o.key == "name" || o.key == "description" || o.key == "threads")
         in.fail(o.value, o.key, o.key == "threads" ? "set threads_per_run instead" : "given by the study to each point");
+}
 
-  // A case from the base and overrides; a refused one is reported at the
-  // study's line of the override that the case parser names.
-  auto build = [&](const std::vector<std::pair<std::string, const toml::node*>>& overrides,
-                   const std::string& name, const std::string& point) {
+// Cases from the base and overrides; a refused one is reported at the
+// study's line of the override that the case parser names.
+struct CaseBuilder {
+  const std::string& path;
+  StudyParser& in;
+  const Study& study;
+  toml::table base;
+  std::string base_name;
+
+  std::string build(const Overrides& overrides, const std::string& name, const std::string& point) const {
     toml::table t = base;
     for (const auto& [key, value] : overrides)
       if (!assign(t, key, *value)) in.fail(value, key, "a part of the key is a value, not a section");
@@ -211,12 +208,14 @@ Study load_study(const std::string& path) {
       throw std::runtime_error(path + ": point " + point + ": " + e.what());
     }
     return text.str();
-  };
+  }
+};
 
-  std::vector<std::pair<std::string, const toml::node*>> fixed;
-  for (const Override& o : set) fixed.push_back({o.key, o.value});
-  build(fixed, study.name, "");
-  // Each axis: its values, each checked on its own.
+// Each axis' values, each checked on its own (with [set]).
+std::vector<std::vector<const toml::node*>> axis_values(const std::vector<Override>& axes, const Overrides& fixed,
+                                                        const CaseBuilder& cases, const std::string& combine,
+                                                        Study& study) {
+  StudyParser& in = cases.in;
   std::vector<std::vector<const toml::node*>> values(axes.size());
   for (std::size_t a = 0; a < axes.size(); ++a) {
     const toml::array* list = axes[a].value->as_array();
@@ -227,9 +226,9 @@ Study load_study(const std::string& path) {
       if (v.is_table() || v.is_array()) in.fail(&v, axes[a].key, "values must be numbers, strings or booleans");
       if (!seen.insert(value_text(v)).second && combine == "grid")
         in.fail(&v, axes[a].key, "the value " + value_text(v) + " is repeated");
-      std::vector<std::pair<std::string, const toml::node*>> one = fixed;
+      Overrides one = fixed;
       one.push_back({axes[a].key, &v});
-      build(one, study.name, "");
+      cases.build(one, study.name, "");
       values[a].push_back(&v);
     }
     study.axes.push_back(axes[a].key);
@@ -240,8 +239,11 @@ Study load_study(const std::string& path) {
         in.fail(axes[a].value, axes[a].key,
                 "has " + std::to_string(values[a].size()) + " values and " + axes[0].key + " " +
                     std::to_string(values[0].size()) + ": zipped axes need as many");
+  return values;
+}
 
-  // Labels in point names: the key's last part, unless two axes share it.
+// Labels in point names: the key's last part, unless two axes share it.
+std::vector<std::string> axis_labels(const std::vector<Override>& axes) {
   std::vector<std::string> labels;
   for (const Override& o : axes) labels.push_back(o.key.substr(o.key.rfind('.') + 1));
   for (std::size_t a = 0; a < axes.size(); ++a)
@@ -250,19 +252,21 @@ Study load_study(const std::string& path) {
         labels[a] = axes[a].key;
         std::replace(labels[a].begin(), labels[a].end(), '.', '-');
       }
+  return labels;
+}
 
+// The points: grid, an odometer with the last axis fastest; zip, all together.
+void add_points(const std::vector<Override>& axes, const std::vector<std::vector<const toml::node*>>& values,
+                const Overrides& fixed, const CaseBuilder& cases, bool zip, Study& study) {
+  const std::vector<std::string> labels = axis_labels(axes);
+  std::size_t count = zip ? values[0].size() : 1;
+  if (!zip)
+    for (const auto& v : values) count *= v.size();
   std::vector<std::size_t> index(axes.size(), 0);
-  const std::size_t count = [&] {
-    std::size_t n = combine == "zip" ? values[0].size() : 1;
-    if (combine == "grid")
-      for (const auto& v : values) n *= v.size();
-    return n;
-  }();
   for (std::size_t k = 0; k < count; ++k) {
-    // Grid: an odometer, the last axis fastest. Zip: all together.
     std::size_t rest = k;
     for (std::size_t a = axes.size(); a-- > 0;) {
-      if (combine == "zip") {
+      if (zip) {
         index[a] = k;
       } else {
         index[a] = rest % values[a].size();
@@ -270,18 +274,46 @@ Study load_study(const std::string& path) {
       }
     }
     StudyPoint p;
-    std::vector<std::pair<std::string, const toml::node*>> overrides = fixed;
+    Overrides overrides = fixed;
     for (std::size_t a = 0; a < axes.size(); ++a) {
       const toml::node& v = *values[a][index[a]];
       overrides.push_back({axes[a].key, &v});
       p.parameters.push_back({axes[a].key, value_text(v)});
       p.name += (a ? "_" : "") + labels[a] + "-" + file_safe(value_text(v));
     }
-    p.case_text = build(overrides, study.name + "/" + p.name, p.name);
+    p.case_text = cases.build(overrides, study.name + "/" + p.name, p.name);
     if (study.find(p.name))
-      in.fail(axes[0].value, "[axes]", "two points would both be " + p.name + " (zipped values repeat)");
+      cases.in.fail(axes[0].value, "[axes]", "two points would both be " + p.name + " (zipped values repeat)");
     study.points.push_back(std::move(p));
   }
+}
+
+}  // namespace
+
+Study load_study(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error("cannot read study file " + path);
+  std::ostringstream all;
+  all << file.rdbuf();
+  Study study;
+  study.path = path;
+  const toml::table root = parse_toml(all.str(), path);
+  StudyParser in(path);
+  std::string combine;
+  read_header(root, in, study, combine);
+
+  const std::string base_text = in.base_text(root.get("base"), study.base);
+  CaseBuilder cases{path, in, study, {}, in.base_path().empty() ? study.base : in.base_path()};
+  cases.base = parse_toml(base_text, cases.base_name);
+  parse_case(base_text, cases.base_name);
+
+  std::vector<Override> set, axes;
+  read_overrides(root, in, set, axes);
+  Overrides fixed;
+  for (const Override& o : set) fixed.push_back({o.key, o.value});
+  cases.build(fixed, study.name, "");
+  const auto values = axis_values(axes, fixed, cases, combine, study);
+  add_points(axes, values, fixed, cases, combine == "zip", study);
   return study;
 }
 
