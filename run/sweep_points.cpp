@@ -434,118 +434,144 @@ void compare_sweep(const Study& study, const fs::path& out, const std::string& s
     throw std::runtime_error(study.path + ": --compare " + spec + ": no combination of the other axes has done points at both values");
 }
 
-int collect_sweep(const Study& study, const fs::path& out) {
+namespace {
+
+// What sweep.csv and sweep.md are made from.
+struct SweepTable {
+  const Study& study;
   std::vector<PointStatus> status;
   std::vector<std::map<std::string, double>> values;
-  read_points(study, out, status, values);
-  const std::vector<std::string> columns = value_columns(values);
+  std::vector<std::string> columns;  // the value columns
   int done = 0;
+};
+
+void write_sweep_csv(const SweepTable& t, const fs::path& out) {
+  const Study& study = t.study;
   std::ostringstream csv;
   csv << "point";
   for (const std::string& a : study.axes) csv << ',' << csv_field(a);
   csv << ",state";
-  for (const std::string& c : columns) csv << ',' << c;
+  for (const std::string& c : t.columns) csv << ',' << c;
   csv << ",error\n";
   for (std::size_t k = 0; k < study.points.size(); ++k) {
     const StudyPoint& p = study.points[k];
-    done += status[k].state == PointStatus::State::Done;
     csv << csv_field(p.name);
     for (const auto& [key, value] : p.parameters) csv << ',' << csv_field(value);
-    csv << ',' << state_name(status[k].state);
-    for (const std::string& c : columns) {
+    csv << ',' << state_name(t.status[k].state);
+    for (const std::string& c : t.columns) {
       csv << ',';
-      if (auto it = values[k].find(c); it != values[k].end()) csv << number_text(it->second);
+      if (auto it = t.values[k].find(c); it != t.values[k].end()) csv << number_text(it->second);
     }
-    csv << ',' << csv_field(status[k].error) << '\n';
+    csv << ',' << csv_field(t.status[k].error) << '\n';
   }
   write_text_file(out / "sweep.csv", csv.str());
+}
 
-  // sweep.md: the same rows, rounded, and where the study has seeds, the
-  // mean, standard deviation and 95% confidence interval of the mean over
-  // them for each other combination.
+// A markdown table's header: `first` columns, then the shown values.
+void markdown_header(std::ostringstream& md, const std::vector<std::string>& first, const std::vector<std::string>& shown) {
+  md << "|";
+  for (const std::string& f : first) md << " " << f << " |";
+  for (const std::string& c : shown) md << " " << c << " |";
+  md << "\n|";
+  for (std::size_t k = 0; k < first.size() + shown.size(); ++k) md << (k < first.size() ? "---|" : "---:|");
+  md << "\n";
+}
+
+// Where the study has seeds: the mean, standard deviation and 95%
+// confidence interval of the mean over them for each other combination.
+void write_seed_means(std::ostringstream& md, const SweepTable& t, const std::vector<std::string>& shown) {
+  const Study& study = t.study;
+  const auto seed_axis = std::find(study.axes.begin(), study.axes.end(), "seed");
+  if (seed_axis == study.axes.end() || t.done == 0) return;
+  const std::size_t seed_index = static_cast<std::size_t>(seed_axis - study.axes.begin());
+  std::vector<std::string> group_keys;
+  for (std::size_t a = 0; a < study.axes.size(); ++a)
+    if (a != seed_index) group_keys.push_back(study.axes[a]);
+  // Groups in the order they first appear.
+  std::vector<std::string> group_order;
+  std::map<std::string, std::vector<std::size_t>> groups;
+  for (std::size_t k = 0; k < study.points.size(); ++k) {
+    if (t.status[k].state != PointStatus::State::Done) continue;
+    std::string g;
+    for (std::size_t a = 0; a < study.axes.size(); ++a)
+      if (a != seed_index) g += study.points[k].parameters[a].second + "\t";
+    if (!groups.count(g)) group_order.push_back(g);
+    groups[g].push_back(k);
+  }
+  md << "\nMean +- standard deviation over the seeds, and the 95% confidence interval of the mean in brackets "
+        "(Student's t with n - 1 degrees of freedom; n: how many are done):\n\n";
+  std::vector<std::string> f = group_keys;
+  f.push_back("n");
+  markdown_header(md, f, shown);
+  for (const std::string& g : group_order) {
+    const std::vector<std::size_t>& members = groups[g];
+    md << "|";
+    std::istringstream parts(g);
+    for (std::string v; std::getline(parts, v, '\t');) md << " " << v << " |";
+    md << " " << members.size() << " |";
+    for (const std::string& c : shown) {
+      std::vector<double> xs;
+      for (std::size_t k : members)
+        if (auto it = t.values[k].find(c); it != t.values[k].end()) xs.push_back(it->second);
+      if (xs.empty()) {
+        md << " |";
+        continue;
+      }
+      const SampleMean m = sample_mean(xs);
+      md << " " << short_number(m.mean) << " ± " << short_number(m.sd);
+      if (m.n > 1) md << " [" << short_number(m.mean - m.half_width) << ", " << short_number(m.mean + m.half_width) << "]";
+      md << " |";
+    }
+    md << "\n";
+  }
+}
+
+// sweep.md: the rows of sweep.csv rounded, the means over seeds, the failures.
+void write_sweep_md(const SweepTable& t, const fs::path& out) {
+  const Study& study = t.study;
   std::ostringstream md;
   md << "# Study " << study.name << "\n\n";
   if (!study.description.empty()) md << study.description << "\n\n";
-  md << "Base case `" << study.base << "`, " << study.points.size() << " points (" << done << " done). "
+  md << "Base case `" << study.base << "`, " << study.points.size() << " points (" << t.done << " done). "
      << "Written by `ovaldem sweep " << study.path << " --collect`; the values with full precision are in sweep.csv.\n\n";
   std::vector<std::string> shown;
-  for (const std::string& c : columns)
+  for (const std::string& c : t.columns)
     if (in_markdown(c)) shown.push_back(c);
-  auto header = [&](const std::vector<std::string>& first) {
-    md << "|";
-    for (const std::string& f : first) md << " " << f << " |";
-    for (const std::string& c : shown) md << " " << c << " |";
-    md << "\n|";
-    for (std::size_t k = 0; k < first.size() + shown.size(); ++k) md << (k < first.size() ? "---|" : "---:|");
-    md << "\n";
-  };
   std::vector<std::string> first = {"point"};
   first.insert(first.end(), study.axes.begin(), study.axes.end());
   first.push_back("state");
-  header(first);
+  markdown_header(md, first, shown);
   for (std::size_t k = 0; k < study.points.size(); ++k) {
     md << "| " << study.points[k].name << " |";
     for (const auto& [key, value] : study.points[k].parameters) md << " " << value << " |";
-    md << " " << state_name(status[k].state) << " |";
+    md << " " << state_name(t.status[k].state) << " |";
     for (const std::string& c : shown) {
-      auto it = values[k].find(c);
-      md << " " << (it == values[k].end() ? "" : short_number(it->second)) << " |";
+      auto it = t.values[k].find(c);
+      md << " " << (it == t.values[k].end() ? "" : short_number(it->second)) << " |";
     }
     md << "\n";
   }
-  const auto seed_axis = std::find(study.axes.begin(), study.axes.end(), "seed");
-  if (seed_axis != study.axes.end() && done > 0) {
-    const std::size_t seed_index = static_cast<std::size_t>(seed_axis - study.axes.begin());
-    std::vector<std::string> group_keys;
-    for (std::size_t a = 0; a < study.axes.size(); ++a)
-      if (a != seed_index) group_keys.push_back(study.axes[a]);
-    // Groups in the order they first appear.
-    std::vector<std::string> group_order;
-    std::map<std::string, std::vector<std::size_t>> groups;
-    for (std::size_t k = 0; k < study.points.size(); ++k) {
-      if (status[k].state != PointStatus::State::Done) continue;
-      std::string g;
-      for (std::size_t a = 0; a < study.axes.size(); ++a)
-        if (a != seed_index) g += study.points[k].parameters[a].second + "\t";
-      if (!groups.count(g)) group_order.push_back(g);
-      groups[g].push_back(k);
-    }
-    md << "\nMean +- standard deviation over the seeds, and the 95% confidence interval of the mean in brackets "
-          "(Student's t with n - 1 degrees of freedom; n: how many are done):\n\n";
-    std::vector<std::string> f = group_keys;
-    f.push_back("n");
-    header(f);
-    for (const std::string& g : group_order) {
-      const std::vector<std::size_t>& members = groups[g];
-      md << "|";
-      std::istringstream parts(g);
-      for (std::string v; std::getline(parts, v, '\t');) md << " " << v << " |";
-      md << " " << members.size() << " |";
-      for (const std::string& c : shown) {
-        std::vector<double> xs;
-        for (std::size_t k : members)
-          if (auto it = values[k].find(c); it != values[k].end()) xs.push_back(it->second);
-        if (xs.empty()) {
-          md << " |";
-          continue;
-        }
-        const SampleMean m = sample_mean(xs);
-        md << " " << short_number(m.mean) << " ± " << short_number(m.sd);
-        if (m.n > 1) md << " [" << short_number(m.mean - m.half_width) << ", " << short_number(m.mean + m.half_width) << "]";
-        md << " |";
-      }
-      md << "\n";
-    }
-  }
+  write_seed_means(md, t, shown);
   bool any_failed = false;
   for (std::size_t k = 0; k < study.points.size(); ++k)
-    if (status[k].state == PointStatus::State::Failed) {
+    if (t.status[k].state == PointStatus::State::Failed) {
       if (!any_failed) md << "\nFailed points:\n\n";
       any_failed = true;
-      md << "- " << study.points[k].name << ": " << status[k].error << "\n";
+      md << "- " << study.points[k].name << ": " << t.status[k].error << "\n";
     }
   write_text_file(out / "sweep.md", md.str());
-  return done;
+}
+
+}  // namespace
+
+int collect_sweep(const Study& study, const fs::path& out) {
+  SweepTable t{study, {}, {}, {}, 0};
+  read_points(study, out, t.status, t.values);
+  t.columns = value_columns(t.values);
+  for (const PointStatus& s : t.status) t.done += s.state == PointStatus::State::Done;
+  write_sweep_csv(t, out);
+  write_sweep_md(t, out);
+  return t.done;
 }
 
 }  // namespace ovaldem::app

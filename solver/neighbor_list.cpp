@@ -64,11 +64,9 @@ bool NeighborList::stale(const Particles& p) const {
   return false;
 }
 
-void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
-  ++rebuilds_;
-  const std::size_t n = p.size();
-
-  // History of the pairs that were touching, sorted by stable-id key.
+// The pairs that were touching, with their springs and warm starts, sorted
+// by stable-id key: what the new list's pairs take over.
+void NeighborList::keep_touching_history(const Particles& p) {
   history_.clear();
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     if (pairs_.touching[k])
@@ -77,8 +75,88 @@ void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
                           pairs_.spring[k], pairs_.warm(k)});
   std::sort(history_.begin(), history_.end(),
             [](const History& a, const History& b) { return a.key < b.key; });
-  pairs_.clear();
+}
 
+// Counting sort of particles into cells: deterministic order. cell_items_
+// holds the slots of each cell in increasing order, and element_start_
+// (for now) each element's cell.
+void NeighborList::bin_elements(const Particles& p, const CellGrid& g) {
+  const std::size_t n = p.size();
+  const std::size_t ncells = static_cast<std::size_t>(g.ncx) * static_cast<std::size_t>(g.ncy);
+  std::vector<std::int32_t>& cell_of = element_start_;
+  cell_of.resize(n);
+  cell_start_.assign(ncells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = std::min(g.ncx - 1, static_cast<int>(p.x[i] / g.cell_w));
+    const int cy = std::min(g.ncy - 1, static_cast<int>((p.y[i] - g.y_min) / g.range));
+    cell_of[i] = cy * g.ncx + cx;
+    ++cell_start_[static_cast<std::size_t>(cell_of[i]) + 1];
+  }
+  for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_items_.resize(n);
+  std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    cell_items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of[i])]++)] = static_cast<std::int32_t>(i);
+}
+
+// A candidate pair: kept when the two may touch before the next rebuild,
+// with its history if it was touching.
+void NeighborList::consider(const Particles& p, std::int32_t a, std::int32_t b) {
+  // Canonical order by stable id, so the stored normal keeps its sense.
+  if (p.id[static_cast<std::size_t>(a)] > p.id[static_cast<std::size_t>(b)]) std::swap(a, b);
+  const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+  double dx = p.x[ub] - p.x[ua];
+  const double shift = -width_ * std::round(dx / width_);  // minimum image
+  dx += shift;
+  const double dy = p.y[ub] - p.y[ua];
+  const double reach = p.semi_major[ua] + p.semi_major[ub] + skin_;
+  if (dx * dx + dy * dy >= reach * reach) return;
+  const double len = std::sqrt(dx * dx + dy * dy);
+  const double turns = turn_reach(p.semi_major[ua], p.semi_minor[ua]) + turn_reach(p.semi_major[ub], p.semi_minor[ub]);
+  if (turns > 0.0 && len > 0.0) {  // ovals: the gap along the line of centres
+    const double ux = dx / len, uy = dy / len;
+    auto support = [&](std::size_t e) {
+      return std::sqrt(p.m11[e] * ux * ux + 2.0 * p.m12[e] * ux * uy + p.m22[e] * uy * uy);
+    };
+    if (len - support(ua) - support(ub) >= skin_ + turns * turn_limit_) return;
+  }
+  const ContactWarmStart line{len > 0.0 ? dx / len : 1.0, len > 0.0 ? dy / len : 0.0};
+  const std::uint64_t key = pair_key(p.id[ua], p.id[ub]);
+  auto it = std::lower_bound(history_.begin(), history_.end(), key,
+                             [](const History& h, std::uint64_t k) { return h.key < k; });
+  if (it != history_.end() && it->key == key) pairs_.push(a, b, shift, it->spring, it->warm, true);
+  else pairs_.push(a, b, shift, 0.0, line, false);
+}
+
+// Element by element in slot order, so that the pairs follow the elements:
+// the later elements of its own cell, then all of the east cell and of the
+// three cells above (a half stencil: every pair once).
+void NeighborList::find_pairs(const Particles& p, const CellGrid& g) {
+  static constexpr int kStencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  const std::vector<std::int32_t>& cell_of = element_start_;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    const int c = cell_of[a];
+    const int cx = c % g.ncx, cy = c / g.ncx;
+    const auto sa = static_cast<std::int32_t>(a);
+    for (std::int32_t t = cell_start_[static_cast<std::size_t>(c)]; t < cell_start_[static_cast<std::size_t>(c) + 1]; ++t) {
+      const std::int32_t b = cell_items_[static_cast<std::size_t>(t)];
+      if (b > sa) consider(p, sa, b);
+    }
+    for (const auto& d : kStencil) {
+      const int ny = cy + d[1];
+      if (ny >= g.ncy) continue;
+      const int nx = (cx + d[0] + g.ncx) % g.ncx;
+      const std::size_t o = static_cast<std::size_t>(ny * g.ncx + nx);
+      for (std::int32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t) consider(p, sa, cell_items_[static_cast<std::size_t>(t)]);
+    }
+  }
+}
+
+void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
+  ++rebuilds_;
+  const std::size_t n = p.size();
+  keep_touching_history(p);
+  pairs_.clear();
   x_built_.resize(n);
   y_built_.resize(n);
   if (n == 0) return;
@@ -116,79 +194,9 @@ void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
     y_built_[i] = p.y[i];
   }
   assume_built_angles(p);
-  const double cell_w = width_ / ncx;
-  const int ncy = static_cast<int>(std::floor((y_max - y_min) / range)) + 1;
-  const std::size_t ncells = static_cast<std::size_t>(ncx) * static_cast<std::size_t>(ncy);
-
-  // Counting sort of particles into cells: deterministic order. cell_items_
-  // holds the slots of each cell in increasing order, and element_start_
-  // (for now) each element's cell.
-  std::vector<std::int32_t>& cell_of = element_start_;
-  cell_of.resize(n);
-  cell_start_.assign(ncells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int cx = std::min(ncx - 1, static_cast<int>(p.x[i] / cell_w));
-    const int cy = std::min(ncy - 1, static_cast<int>((p.y[i] - y_min) / range));
-    cell_of[i] = cy * ncx + cx;
-    ++cell_start_[static_cast<std::size_t>(cell_of[i]) + 1];
-  }
-  for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
-  cell_items_.resize(n);
-  {
-    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      cell_items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of[i])]++)] =
-          static_cast<std::int32_t>(i);
-  }
-
-  auto consider = [&](std::int32_t a, std::int32_t b) {
-    // Canonical order by stable id, so the stored normal keeps its sense.
-    if (p.id[static_cast<std::size_t>(a)] > p.id[static_cast<std::size_t>(b)]) std::swap(a, b);
-    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-    double dx = p.x[ub] - p.x[ua];
-    const double shift = -width_ * std::round(dx / width_);  // minimum image
-    dx += shift;
-    const double dy = p.y[ub] - p.y[ua];
-    const double reach = p.semi_major[ua] + p.semi_major[ub] + skin_;
-    if (dx * dx + dy * dy >= reach * reach) return;
-    const double len = std::sqrt(dx * dx + dy * dy);
-    const double turns = turn_reach(p.semi_major[ua], p.semi_minor[ua]) + turn_reach(p.semi_major[ub], p.semi_minor[ub]);
-    if (turns > 0.0 && len > 0.0) {  // ovals: the gap along the line of centres
-      const double ux = dx / len, uy = dy / len;
-      auto support = [&](std::size_t e) {
-        return std::sqrt(p.m11[e] * ux * ux + 2.0 * p.m12[e] * ux * uy + p.m22[e] * uy * uy);
-      };
-      if (len - support(ua) - support(ub) >= skin_ + turns * turn_limit_) return;
-    }
-    const ContactWarmStart line{len > 0.0 ? dx / len : 1.0, len > 0.0 ? dy / len : 0.0};
-    const std::uint64_t key = pair_key(p.id[ua], p.id[ub]);
-    auto it = std::lower_bound(history_.begin(), history_.end(), key,
-                               [](const History& h, std::uint64_t k) { return h.key < k; });
-    if (it != history_.end() && it->key == key) pairs_.push(a, b, shift, it->spring, it->warm, true);
-    else pairs_.push(a, b, shift, 0.0, line, false);
-  };
-
-  // Element by element in slot order, so that the pairs follow the elements:
-  // the later elements of its own cell, then all of the east cell and of
-  // the three cells above (a half stencil: every pair once).
-  static constexpr int kStencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  for (std::size_t a = 0; a < n; ++a) {
-    const int c = cell_of[a];
-    const int cx = c % ncx, cy = c / ncx;
-    const auto sa = static_cast<std::int32_t>(a);
-    for (std::int32_t t = cell_start_[static_cast<std::size_t>(c)]; t < cell_start_[static_cast<std::size_t>(c) + 1]; ++t) {
-      const std::int32_t b = cell_items_[static_cast<std::size_t>(t)];
-      if (b > sa) consider(sa, b);
-    }
-    for (const auto& d : kStencil) {
-      const int ny = cy + d[1];
-      if (ny >= ncy) continue;
-      const int nx = (cx + d[0] + ncx) % ncx;
-      const std::size_t o = static_cast<std::size_t>(ny * ncx + nx);
-      for (std::int32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t)
-        consider(sa, cell_items_[static_cast<std::size_t>(t)]);
-    }
-  }
+  const CellGrid grid{ncx, static_cast<int>(std::floor((y_max - y_min) / range)) + 1, width_ / ncx, y_min, range};
+  bin_elements(p, grid);
+  find_pairs(p, grid);
   index_elements(n);
 }
 

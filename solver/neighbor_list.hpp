@@ -121,6 +121,16 @@ class NeighborList {
     ContactWarmStart warm;
   };
   std::vector<History> history_;
+  // The binning grid of a rebuild: cells at least an interaction range wide.
+  struct CellGrid {
+    int ncx, ncy;
+    double cell_w, y_min, range;
+  };
+  // The phases of rebuild().
+  void keep_touching_history(const Particles& p);
+  void bin_elements(const Particles& p, const CellGrid& g);
+  void find_pairs(const Particles& p, const CellGrid& g);
+  void consider(const Particles& p, std::int32_t a, std::int32_t b);
 };
 
 }  // namespace ovaldem

@@ -329,6 +329,15 @@ std::string ViewServer::status_json(bool with_renders) const {
 }
 
 void ViewServer::routes() {
+  guard_routes();
+  info_routes();
+  image_routes();
+  control_routes();
+}
+
+// Errors as JSON, the token and loopback checks before any route, and an
+// exception as a 500 naming it.
+void ViewServer::guard_routes() {
   using httplib::Request;
   using httplib::Response;
   http_->set_error_handler(httplib::Server::HandlerWithResponse([](const Request& req, Response& res) {
@@ -370,6 +379,12 @@ void ViewServer::routes() {
     }
   });
 
+}
+
+// The page, what it shows (info, status) and the status as it changes.
+void ViewServer::info_routes() {
+  using httplib::Request;
+  using httplib::Response;
   http_->Get("/", [](const Request&, Response& res) { res.set_content(kViewPage, "text/html; charset=utf-8"); });
 
   http_->Get("/api/info", [this](const Request&, Response& res) {
@@ -416,6 +431,12 @@ void ViewServer::routes() {
         [this](bool) { --streams_; });
   });
 
+}
+
+// Frames for the page and figures to download.
+void ViewServer::image_routes() {
+  using httplib::Request;
+  using httplib::Response;
   const auto serve_image = [this](const Request& req, Response& res, Kind kind) {
     FrameRequest q;
     std::future<Rendered> pending;
@@ -448,6 +469,12 @@ void ViewServer::routes() {
   http_->Get("/api/frame", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Frame); });
   http_->Get("/api/figure", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Figure); });
 
+}
+
+// Running and pausing a live case, and making a movie.
+void ViewServer::control_routes() {
+  using httplib::Request;
+  using httplib::Response;
   const auto control = [this](Response& res, bool run) {
     if (!live_) return answer_error(res, 409, "these are saved states: there is no run to start or pause");
     if (run) live_->resume();

@@ -80,6 +80,10 @@ class ViewServer {
 
  private:
   void routes();
+  void guard_routes();
+  void info_routes();
+  void image_routes();
+  void control_routes();
   // Whether the request shows the token (or none is needed); sets the
   // cookie on the answer to a right `?token=` on the page.
   bool authorized(const httplib::Request& req, httplib::Response& res) const;
