@@ -109,16 +109,18 @@ def main():
     parser.add_argument("--limit", type=int, default=100)
     parser.add_argument("dirs", nargs="+")
     args = parser.parse_args()
-    long = []
+    long, count = [], 0
     for d in args.dirs:
         for path in sorted(pathlib.Path(d).rglob("*")):
             if path.suffix not in (".cpp", ".hpp", ".h", ".cc"):
                 continue
             for name, start, end in functions(path):
+                count += 1
                 if end - start + 1 > args.limit:
                     long.append((end - start + 1, f"{path}:{start}: {name} ({end - start + 1} lines)"))
     for _, text in sorted(long, reverse=True):
         print(text)
+    print(f"long_functions: {count} functions, {len(long)} over {args.limit} lines")
     return 1 if long else 0
 
 

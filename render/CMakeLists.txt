@@ -18,6 +18,8 @@ add_library(ovaldem_render
   video_encoder.cpp
   movie_sink.cpp
   stress_panel.cpp
+  side_panel.cpp
+  compose_frame.cpp
   band_history.cpp
   frame_band.cpp
 )

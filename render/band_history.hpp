@@ -9,6 +9,7 @@
 
 #include "render/image.hpp"
 #include "render/plot.hpp"
+#include "render/side_panel.hpp"
 #include "solver/shear_zone.hpp"
 
 namespace ovaldem::render {
@@ -37,7 +38,7 @@ Axis band_diameter_axis(double top);
 BandPanelAxes band_axes(const std::optional<Axis>& gamma_percent, double top);
 
 // The side panel of the viewer and of movies: the history up to the frame
-// beside the figure, as tall as it and stress_panel_width() wide. Throws
+// beside the figure, as tall as it and side_panel_width() wide. Throws
 // std::invalid_argument for figures under 200 px, or an empty history
 // without both axes (a movie's frames before the band have empty axes).
 Image with_band_panel(const Image& figure, int figure_width, const BandHistory& history, const BandPanelAxes& axes);

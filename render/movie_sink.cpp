@@ -6,7 +6,7 @@
 
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
-#include "render/stress_panel.hpp"
+#include "render/compose_frame.hpp"
 #include "solver/output_file.hpp"
 
 namespace ovaldem::render {
@@ -33,7 +33,6 @@ void MovieSink::consume(const Snapshot& snapshot) {
   if (options_.stress_panel) {
     history_.x.push_back(100.0 * snapshot.gamma);
     history_.y.push_back(snapshot.tau / 1e3);
-    fig.image = with_stress_panel(fig.image, options_.figure.width, history_, options_.panel);
   }
   if (options_.band_panel) {
     // Tracked from frame to frame (measure_band: two bands of near-equal slope).
@@ -41,8 +40,10 @@ void MovieSink::consume(const Snapshot& snapshot) {
       bands_.add(100.0 * snapshot.gamma, *b, snapshot.y_bottom, mean_diameter(snapshot));
       previous_band_ = b;
     }
-    fig.image = with_band_panel(fig.image, options_.figure.width, bands_, options_.band_axes);
   }
+  fig.image = compose_frame(fig.image, options_.figure.width,
+                            {options_.stress_panel ? &history_ : nullptr, options_.panel,
+                             options_.band_panel ? &bands_ : nullptr, options_.band_axes});
   if (!options_.movie.empty()) {
     if (!video_) start_movie(fig);
     video_->add(fig.image);

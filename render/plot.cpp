@@ -28,13 +28,20 @@ Rgb series_colour(std::size_t k) {
 
 namespace {
 
-// What the drawing phases of a plot share.
+// A plot being drawn, and its drawing phases.
 struct PlotCanvas {
   Plot& p;
   const PlotOptions& o;
   TextRenderer& text;
   int font;
   double line_w;
+  Image& img;
+
+  void draw_ticks() const;
+  void draw_series(const std::vector<Series>& series) const;
+  void draw_markers(const std::vector<Marker>& markers) const;
+  void draw_frame() const;
+  void draw_legend(const std::vector<Series>& series) const;
 };
 
 // A log axis plots log10 x (what is not positive is left out).
@@ -67,13 +74,7 @@ std::array<double, 4> data_extent(const std::vector<Series>& series, const std::
   return {x0, x1, y0, y1};
 }
 
-void draw_ticks(const PlotCanvas& c) {
-  Plot& p = c.p;
-  const PlotOptions& o = c.o;
-  TextRenderer& text = c.text;
-  const int font = c.font;
-  const double line_w = c.line_w;
-  Image& img = p.image;
+void PlotCanvas::draw_ticks() const {
   // Ticks at the multiples of the step inside the axis (its ends need not be one).
   auto first_tick = [](const Axis& a) { return std::ceil(a.lo / a.step - 1e-9) * a.step; };
   for (double v = first_tick(p.x); v <= p.x.hi + 1e-9 * p.x.step; v += p.x.step) {
@@ -108,11 +109,7 @@ void draw_ticks(const PlotCanvas& c) {
 
 }
 
-void draw_series(const PlotCanvas& c, const std::vector<Series>& series) {
-  Plot& p = c.p;
-  const int font = c.font;
-  const double line_w = c.line_w;
-  Image& img = p.image;
+void PlotCanvas::draw_series(const std::vector<Series>& series) const {
   // Curves, clipped to the plot area by construction of the axes; spreads
   // as bars with caps; dots.
   const ClipBox area{static_cast<int>(p.left), 0, static_cast<int>(p.right) + 1, img.height};
@@ -156,12 +153,7 @@ void draw_series(const PlotCanvas& c, const std::vector<Series>& series) {
   }
 }
 
-void draw_markers(const PlotCanvas& c, const std::vector<Marker>& markers) {
-  Plot& p = c.p;
-  TextRenderer& text = c.text;
-  const int font = c.font;
-  const double line_w = c.line_w;
-  Image& img = p.image;
+void PlotCanvas::draw_markers(const std::vector<Marker>& markers) const {
   // Marker labels: beside their dot, in the first of eight places (then
   // farther out) that overlaps no label placed before and stays in the
   // plot area; where none is free, the least crowded one.
@@ -193,13 +185,7 @@ void draw_markers(const PlotCanvas& c, const std::vector<Marker>& markers) {
   }
 }
 
-void draw_frame(const PlotCanvas& c) {
-  Plot& p = c.p;
-  const PlotOptions& o = c.o;
-  TextRenderer& text = c.text;
-  const int font = c.font;
-  const double line_w = c.line_w;
-  Image& img = p.image;
+void PlotCanvas::draw_frame() const {
   // Frame, labels, title.
   draw_line(img, p.left, p.bottom, p.right, p.bottom, line_w, kInk);
   draw_line(img, p.left, p.top, p.left, p.bottom, line_w, kInk);
@@ -209,12 +195,7 @@ void draw_frame(const PlotCanvas& c) {
   text.draw(img, o.width / 2, static_cast<int>(1.3 * font), o.title, kInk, TextRenderer::Align::Centre);
 }
 
-void draw_legend(const PlotCanvas& c, const std::vector<Series>& series) {
-  Plot& p = c.p;
-  TextRenderer& text = c.text;
-  const int font = c.font;
-  const double line_w = c.line_w;
-  Image& img = p.image;
+void PlotCanvas::draw_legend(const std::vector<Series>& series) const {
   // The legend in the corner of the plot area that the fewest data cover:
   // points, and the lines between them (sampled), which a legend hides too.
   int rows = 0, label_w = 0;
@@ -293,16 +274,16 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
   p.top = (crowded ? 4.0 : 2.8) * font;
   p.bottom = o.height - 3.8 * font;
   p.image = Image(o.width, o.height, {255, 255, 255});
-  const PlotCanvas canvas{p, o, text, font, std::max(1.5, font / 9.0)};
-  draw_ticks(canvas);
-  draw_series(canvas, series);
-  draw_markers(canvas, markers);
+  const PlotCanvas canvas{p, o, text, font, std::max(1.5, font / 9.0), p.image};
+  canvas.draw_ticks();
+  canvas.draw_series(series);
+  canvas.draw_markers(markers);
   if (o.current) {
     const auto [cx, cy] = p.pixel(o.current->first, o.current->second);
     draw_dot(p.image, cx, cy, 3.5 * canvas.line_w, {200, 30, 30});
   }
-  draw_frame(canvas);
-  draw_legend(canvas, series);
+  canvas.draw_frame();
+  canvas.draw_legend(series);
   return p;
 }
 

@@ -13,18 +13,6 @@ StressPanelAxes stress_panel_axes(const Series& h) {
   return {nice_axis(std::min(0.0, *g_lo), std::max(*g_hi, 1e-3)), nice_axis(std::min(0.0, *t_lo), std::max(*t_hi, 1e-3))};
 }
 
-int stress_panel_width(int figure_height) { return std::max(200, (static_cast<int>(0.8 * figure_height) / 2) * 2); }
-
-PlotOptions side_panel_options(const Image& figure, int figure_width, const std::string& title) {
-  PlotOptions p;
-  p.height = figure.height;
-  p.width = stress_panel_width(figure.height);
-  p.font = std::max(12, figure_width / 55);  // the figure's text size
-  p.x_label = "\xce\xb3 [%]";
-  p.title = title;
-  return p;
-}
-
 Image with_stress_panel(const Image& figure, int figure_width, const Series& history,
                         const StressPanelAxes& axes) {
   PlotOptions p = side_panel_options(figure, figure_width, "stress-strain");

@@ -8,6 +8,7 @@
 
 #include "render/image.hpp"
 #include "render/plot.hpp"
+#include "render/side_panel.hpp"
 
 namespace ovaldem::render {
 
@@ -21,18 +22,8 @@ StressPanelAxes stress_panel_axes(const Series& whole_history);
 
 // `history` holds gamma [%] and tau [kPa] up to the current frame (its last
 // point); `figure_width` is the figure's requested width (sets the text size).
-// Throws std::invalid_argument for figures lower than kMinStressPanelHeight.
+// Throws std::invalid_argument for figures lower than kMinSidePanelHeight.
 Image with_stress_panel(const Image& figure, int figure_width, const Series& history,
                         const StressPanelAxes& axes);
-
-// The panel's width beside a figure of this height (even, for encoders;
-// 200 px at least).
-int stress_panel_width(int figure_height);
-// A side panel's plot against gamma [%] (this one, and the band's of
-// render/band_history.hpp): as tall as the figure, stress_panel_width()
-// wide, in the figure's text size.
-PlotOptions side_panel_options(const Image& figure, int figure_width, const std::string& title);
-// Plots need 200 px of height.
-constexpr int kMinStressPanelHeight = 200;
 
 }  // namespace ovaldem::render

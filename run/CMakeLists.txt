@@ -29,6 +29,7 @@ add_library(ovaldem_run
   output_states.cpp
   output_frames.cpp
   output_exports.cpp
+  output_snapshots.cpp
   output_watcher.cpp
   run_case.cpp
   sweep_points.cpp

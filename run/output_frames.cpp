@@ -62,52 +62,34 @@ int replay_frames(SnapshotSink& sink, const fs::path& states, long step, const s
   return n;
 }
 
-class FramesOutput : public ShearOutput {
- public:
-  explicit FramesOutput(const ShearRun& run) : run_(run) {
-    const MovieRequest& m = run.movie;
-    // The frames are rendered beside the solver: one llvmpipe thread, not
-    // one per core, is what keeps the movie from slowing it (measured: the
-    // shear with a 1920-px movie took 1.16x its time without; 1.08x so).
-    // (Read when the first GL context is made, on the movie's thread; a
-    // user's own setting wins.)
-    setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
-    const render::MovieOptions o = movie_options(run.c, m, run.test);
-    std::unique_ptr<SnapshotSink> sink = std::make_unique<render::MovieSink>(o);
-    // An incremental field's frames, each over the window before it (its
-    // band panel then shows the active band).
-    if (render::info(o.figure.quantity).window)
-      sink = std::make_unique<WindowedSink>(std::move(sink), m.window > 0.0 ? m.window : run.c.output.window);
-    sink_ = std::make_unique<AsyncSink>(std::move(sink), 4);
-    const double rate = run.c.shear.strain_rate * run.c.world.dt;
-    every_ = m.every_strain > 0.0 ? std::max(1L, std::lround(m.every_strain / rate)) : std::max(1L, m.every_steps);
-    if (run.k_start == 0) return;
-    const int n = replay_frames(*sink_, run.dir / "states", run.world.step_count(), run.c.name);
+}  // namespace
+
+std::unique_ptr<ShearOutput> frames_output(const ShearRun& run) {
+  const MovieRequest& m = run.movie;
+  if (!m.wanted()) return nullptr;
+  // The frames are rendered beside the solver: one llvmpipe thread, not one
+  // per core, is what keeps the movie from slowing it (measured: the shear
+  // with a 1920-px movie took 1.16x its time without; 1.08x so). (Read when
+  // the first GL context is made, on the movie's thread; a user's own
+  // setting wins.)
+  setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
+  const render::MovieOptions o = movie_options(run.c, m, run.test);
+  std::unique_ptr<SnapshotSink> sink = std::make_unique<render::MovieSink>(o);
+  // An incremental field's frames, each over the window before it (its
+  // band panel then shows the active band).
+  if (render::info(o.figure.quantity).window)
+    sink = std::make_unique<WindowedSink>(std::move(sink), m.window > 0.0 ? m.window : run.c.output.window);
+  sink = std::make_unique<AsyncSink>(std::move(sink), 4);
+  if (run.k_start > 0) {
+    const int n = replay_frames(*sink, run.dir / "states", run.world.step_count(), run.c.name);
     if (!run.watcher.quiet)
       std::printf("  movie: %d frames before the resume point re-made from %s/states, then every %s\n", n,
                   run.dir.string().c_str(), m.every_strain > 0.0 ? "--every-strain" : "--every steps");
   }
-
-  void before_step(long k) override {
-    if (k % every_ == 0) sink_->consume(make_snapshot(run_.world, &run_.test.state(), run_.c.name));
-  }
-
-  void finish() override {
-    sink_->consume(make_snapshot(run_.world, &run_.test.state(), run_.c.name));
-    sink_->close();
-  }
-
- private:
-  const ShearRun& run_;
-  std::unique_ptr<SnapshotSink> sink_;
-  long every_ = 1;
-};
-
-}  // namespace
-
-std::unique_ptr<ShearOutput> frames_output(const ShearRun& run) {
-  if (!run.movie.wanted()) return nullptr;
-  return std::make_unique<FramesOutput>(run);
+  const double rate = run.c.shear.strain_rate * run.c.world.dt;
+  const long every =
+      m.every_strain > 0.0 ? std::max(1L, std::lround(m.every_strain / rate)) : std::max(1L, m.every_steps);
+  return std::make_unique<SnapshotOutput>(run, std::move(sink), every);
 }
 
 }  // namespace ovaldem::app

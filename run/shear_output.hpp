@@ -19,6 +19,7 @@
 #include "run/run_directory.hpp"
 #include "run/series_csv.hpp"
 #include "solver/shear_test.hpp"
+#include "solver/snapshot_sink.hpp"
 #include "solver/world.hpp"
 
 namespace ovaldem::app {
@@ -78,6 +79,20 @@ class ResumableSaver {
   WallTime& wall_;
   double shear_before_;
   std::chrono::steady_clock::time_point start_;
+};
+
+// Snapshots of the state before every `every`-th step, and of the last, to
+// a sink (frames, exports), which it closes at the end.
+class SnapshotOutput : public ShearOutput {
+ public:
+  SnapshotOutput(const ShearRun& run, std::unique_ptr<SnapshotSink> sink, long every);
+  void before_step(long k) override;
+  void finish() override;
+
+ private:
+  const ShearRun& run_;
+  std::unique_ptr<SnapshotSink> sink_;
+  long every_;
 };
 
 // Each output's maker (its own file), nullptr where the run asks for none.

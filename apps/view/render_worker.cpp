@@ -9,7 +9,7 @@
 #include "render/band_history.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
-#include "render/stress_panel.hpp"
+#include "render/compose_frame.hpp"
 
 namespace ovaldem::app {
 
@@ -20,7 +20,7 @@ int fit_figure_width(const Snapshot& s, render::FigureOptions o, int box_width, 
     o.width = w;
     try {
       const auto [fw, fh] = render::figure_size(s, o);
-      return fh <= box_height && fw + panels * render::stress_panel_width(fh) <= box_width;
+      return fh <= box_height && fw + panels * render::side_panel_width(fh) <= box_width;
     } catch (const std::invalid_argument&) {
       return false;
     }
@@ -120,19 +120,20 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   if (q.kind == FrameRequest::Kind::Frame)
     o.width = fit_figure_width(s, o, q.box_width, q.box_height, int{q.view.panel} + int{q.view.band});
   render::Figure fig = render::render_figure(renderer, s, o);
-  const bool room = fig.image.height >= render::kMinStressPanelHeight;  // else no room for a plot
+  const bool room = fig.image.height >= render::kMinSidePanelHeight;  // else no room for a plot
   out.panel = out.panel && room;
   out.band_panel = out.band_panel && room;
   // Axes over every frame there is, so the curves stay put while scrubbing.
-  if (out.panel) fig.image = render::with_stress_panel(fig.image, o.width, history, source_.panel_axes());
-  if (out.band_panel) fig.image = render::with_band_panel(fig.image, o.width, bands, source_.band_axes());
+  fig.image = render::compose_frame(fig.image, o.width,
+                                    {out.panel ? &history : nullptr, source_.panel_axes(),
+                                     out.band_panel ? &bands : nullptr, source_.band_axes()});
   const bool figure = q.kind == FrameRequest::Kind::Figure;
   out.png = render::encode_png(fig.image, fig.metadata, figure ? o.dpi : 96, figure ? 6 : 1);
   out.width = fig.image.width;
   out.height = fig.image.height;
   out.metadata = std::move(fig.metadata);
   out.range = fig.range;
-  out.window = render::figure_window(s, o);
+  out.window = fig.window;
   out.figure_width = o.width;
   out.mean_diameter = mean_diameter(s);
   out.band = snapshot_band(s);
