@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "helpers.hpp"
 #include "solver/measures.hpp"
 #include "solver/simd.hpp"
 #include "solver/scenes.hpp"
@@ -36,18 +37,7 @@ struct Outcome {
   bool operator==(const Outcome&) const = default;
 };
 
-const Specimen& oval_specimen() {
-  static const Specimen specimen = [] {
-    WorldParams w;
-    w.width = 0.03;
-    PreparationParams p;
-    p.assembly.count = 200;
-    p.assembly.flatness = 0.5;
-    p.deposition_friction_deg = 5.0;
-    return prepare_specimen(w, p);
-  }();
-  return specimen;
-}
+const Specimen& oval_specimen() { return test::small_dense_specimen(200, 0.5); }
 
 Outcome shear_with(int threads, long steps) {
   World world = oval_specimen().world;

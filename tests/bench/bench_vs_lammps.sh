@@ -4,12 +4,12 @@
 # shear stages, one after the other on this machine, on 1 and 2 cores; then
 # the oval/disk ratio of a settled bed. Prints a Markdown table of both and
 # their ratios. Not part of CI (about 5 minutes on 2 cores).
-#   bash tests/bench_vs_lammps.sh [PEER_DIR]    default PEER_DIR: tests/peers/lammps
+#   bash tests/bench/bench_vs_lammps.sh [PEER_DIR]    default PEER_DIR: tests/peers/lammps
 # REPS (default 1) repeats each run; medians are reported. WORK (default
 # /tmp/ovaldem_vs_lammps) keeps the logs.
 set -euo pipefail
-here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-peer="$(cd "${1:-$here/peers/lammps}" && pwd)"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"  # the repository
+peer="$(cd "${1:-$here/tests/peers/lammps}" && pwd)"
 work="${WORK:-/tmp/ovaldem_vs_lammps}"
 reps="${REPS:-1}"
 mkdir -p "$work"

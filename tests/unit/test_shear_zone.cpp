@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "helpers.hpp"
 #include "render/figure.hpp"
 #include "render/frame_band.hpp"
 #include "render/gl_context.hpp"
@@ -131,12 +132,10 @@ TEST_F(ShearZone, ErfProfilesComeBackFromMoviesAtCrf20And30) {
 }
 
 TEST_F(ShearZone, FrameAndParticlesAgreeOnAShearedSpecimen) {
-  WorldParams w;
-  w.width = 0.03;
   PreparationParams prep;
   prep.assembly.count = 300;
   prep.deposition_friction_deg = 0.0;
-  Specimen spec = prepare_specimen(w, prep);
+  Specimen spec = test::cached_specimen(prep);
   ShearParams sp;
   sp.final_strain = 0.10;
   ShearTest test(spec.world, sp);

@@ -35,13 +35,10 @@ PreparationParams small_specimen(double deposition_friction) {
 
 class Shear : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    specimen_ = new Specimen(prepare_specimen(small_cell(), small_specimen(0.0)));
-  }
-  static void TearDownTestSuite() { delete specimen_; }
-  static Specimen* specimen_;
+  static void SetUpTestSuite() { specimen_ = &test::cached_specimen(small_specimen(0.0)); }
+  static const Specimen* specimen_;
 };
-Specimen* Shear::specimen_ = nullptr;
+const Specimen* Shear::specimen_ = nullptr;
 
 double plate_stress(const World& w, const Plate& plate) {
   return std::abs(plate.boundary_fy()) / (w.params().width * w.params().thickness);
@@ -67,7 +64,7 @@ TEST_F(Shear, CompressedToSigmaV0WithinOnePercent) {
 }
 
 TEST_F(Shear, RoughDepositionGivesALooserSpecimen) {
-  const Specimen loose = prepare_specimen(small_cell(), small_specimen(27.0));
+  const Specimen& loose = test::cached_specimen(small_specimen(27.0));
   std::printf("packing: frictionless deposition %.4f, deposition at 27 deg %.4f\n",
               specimen_->packing_fraction, loose.packing_fraction);
   EXPECT_GT(specimen_->packing_fraction - loose.packing_fraction, 0.01);

@@ -24,9 +24,8 @@ class StressControl : public ::testing::Test {
     p.assembly.count = 200;
     p.deposition_friction_deg = 27.0;
     p.sigma_v0 = 98066.5;
-    specimen_ = new Specimen(prepare_specimen(test::small_cell(), p));
+    specimen_ = &test::cached_specimen(p);
   }
-  static void TearDownTestSuite() { delete specimen_; }
   static ShearParams cycles_of(double csr, int cycles) {
     ShearParams s;
     s.loading = ShearParams::Loading::CyclicStress;
@@ -36,9 +35,9 @@ class StressControl : public ::testing::Test {
     s.sigma_v0 = 98066.5;
     return s;
   }
-  static Specimen* specimen_;
+  static const Specimen* specimen_;
 };
-Specimen* StressControl::specimen_ = nullptr;
+const Specimen* StressControl::specimen_ = nullptr;
 
 TEST_F(StressControl, TauFollowsASineWithinFivePercentAndTheHeightStays) {
   World world = specimen_->world;

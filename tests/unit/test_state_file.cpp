@@ -36,7 +36,7 @@ class StateFile : public ::testing::Test {
     p.assembly.count = 24;
     p.assembly.flatness = 0.5;
     p.settling_damping = 20.0;
-    Specimen specimen = prepare_specimen(test::small_cell(), p);
+    const Specimen& specimen = test::cached_specimen(p);
     world_ = new World(specimen.world);
     ShearParams s;
     s.final_strain = 0.01;
