@@ -65,10 +65,12 @@ target_link_libraries(test_paper_outputs PRIVATE ovaldem_render GTest::gtest_mai
 target_compile_definitions(test_paper_outputs PRIVATE OVALDEM_PAPER_OUT="${OVALDEM_TESTS_OUT}/paper-quick")
 gtest_discover_tests(test_paper_outputs DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED paper_quick)
 
-# The viewer over HTTP, served inside the test process.
-
-add_executable(test_view test_view.cpp)
-target_link_libraries(test_view PRIVATE ovaldem_cli PkgConfig::HTTPLIB GTest::gtest_main)
-target_compile_definitions(test_view PRIVATE OVALDEM_TINY_STATES="${OVALDEM_TESTS_OUT}/tiny-shear/states"
-                                             OVALDEM_TINY_CASE="${OVALDEM_TESTS_DIR}/cases/tiny-shear.toml")
-gtest_discover_tests(test_view DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300)
+# The viewer over HTTP, served inside the test process (view_fixture.hpp),
+# by concern.
+foreach(concern frames requests load runs)
+  add_executable(test_view_${concern} test_view_${concern}.cpp)
+  target_link_libraries(test_view_${concern} PRIVATE ovaldem_cli PkgConfig::HTTPLIB GTest::gtest_main)
+  target_compile_definitions(test_view_${concern} PRIVATE OVALDEM_TINY_STATES="${OVALDEM_TESTS_OUT}/tiny-shear/states"
+                                                          OVALDEM_TINY_CASE="${OVALDEM_TESTS_DIR}/cases/tiny-shear.toml")
+  gtest_discover_tests(test_view_${concern} DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300)
+endforeach()
