@@ -103,11 +103,8 @@ ResumePoint resume_point(const fs::path& dir) {
 }
 
 void claim_run_directory(const fs::path& dir, const std::string& case_text, bool resume) {
+  make_directory(dir);
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw std::runtime_error("cannot create output directory " + dir.string() + ": " +
-                             (ec ? ec.message() : std::string("a file of that name exists")));
   const fs::path copy = dir / "case.toml";
   if (resume && fs::exists(copy)) {
     if (read_text_file(copy) != case_text)

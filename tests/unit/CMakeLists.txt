@@ -35,6 +35,17 @@ target_link_libraries(test_summary PRIVATE ovaldem_run GTest::gtest_main)
 target_compile_definitions(test_summary PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_summary DISCOVERY_TIMEOUT 60)
 
+foreach(name test_study_file test_run_directory test_sweep_points)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ovaldem_run GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+add_executable(test_export_fields test_export_fields.cpp)
+target_link_libraries(test_export_fields PRIVATE ovaldem_export GTest::gtest_main)
+gtest_discover_tests(test_export_fields DISCOVERY_TIMEOUT 60)
+
 add_executable(test_case_file test_case_file.cpp)
 target_link_libraries(test_case_file PRIVATE ovaldem_run GTest::gtest_main)
 target_compile_definitions(test_case_file PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,111 @@
+// A run's directory (run/run_directory.hpp): the wall time and density
+// search it keeps, where a run in it stands (what --resume continues
+// from), and claiming it for a case.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "helpers.hpp"
+#include "run/run_directory.hpp"
+#include "solver/output_file.hpp"
+#include "solver/shear_test.hpp"
+#include "solver/state_io.hpp"
+
+namespace ovaldem::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RunDirectory : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ovaldem_run_directory_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // A small specimen, and states of it sheared by `steps` steps.
+  static const Specimen& specimen() {
+    PreparationParams p;
+    p.assembly.count = 24;
+    p.settling_damping = 20.0;
+    return test::cached_specimen(p);
+  }
+  static void save_sheared(const fs::path& path, int steps) {
+    World w = specimen().world;
+    ShearTest t(w, ShearParams{});
+    for (int k = 0; k < steps; ++k) t.step();
+    save_state(path.string(), w, &t);
+  }
+  fs::path dir_;
+};
+
+TEST_F(RunDirectory, WallTimeAndDensitySearchComeBackAsWritten) {
+  EXPECT_EQ(read_wall_time(dir_).segments, 0);  // absent: zeros
+  write_wall_time(dir_, {12.25, 3600.5, 2});
+  const WallTime w = read_wall_time(dir_);
+  EXPECT_EQ(w.prepare_s, 12.25);
+  EXPECT_EQ(w.shear_s, 3600.5);
+  EXPECT_EQ(w.segments, 2);
+
+  EXPECT_FALSE(read_density_search(dir_));
+  DensitySearch d;
+  d.e_min = 0.1234567890123456;
+  d.e_max = 0.3;
+  d.e_target = 0.2;
+  d.trials = {{0.0, 0.1234567890123456}, {27.0, 0.3}, {13.5, 0.21}};
+  write_density_search(dir_, d);
+  const std::optional<DensitySearch> back = read_density_search(dir_);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->e_min, d.e_min);  // bit for bit: a resumed run's summary needs them
+  ASSERT_EQ(back->trials.size(), 3u);
+  EXPECT_EQ(back->trials[2].friction_deg, 13.5);
+  EXPECT_EQ(back->trials[0].void_ratio, d.trials[0].void_ratio);
+}
+
+TEST_F(RunDirectory, TheResumePointIsTheNewestReadableState) {
+  using Stage = ResumePoint::Stage;
+  EXPECT_EQ(resume_point(dir_).stage, Stage::Fresh);
+  save_state((dir_ / "specimen.state").string(), specimen().world);
+  EXPECT_EQ(resume_point(dir_).stage, Stage::Prepared);
+  fs::create_directories(dir_ / "states");
+  save_sheared(dir_ / "states" / "state_00000.bin", 10);
+  save_sheared(dir_ / "states" / "state_00001.bin", 20);
+  EXPECT_EQ(resume_point(dir_).state, (dir_ / "states" / "state_00001.bin").string());
+  save_sheared(dir_ / "checkpoint.state", 25);  // newer than every snapshot
+  EXPECT_EQ(resume_point(dir_).state, (dir_ / "checkpoint.state").string());
+  write_text_file((dir_ / "states" / "state_00002.bin").string(), "not a state");  // passed over, with a note
+  save_sheared(dir_ / "checkpoint.state", 15);
+  const ResumePoint at = resume_point(dir_);
+  EXPECT_EQ(at.stage, Stage::Shearing);
+  EXPECT_EQ(at.state, (dir_ / "states" / "state_00001.bin").string());
+  write_text_file((dir_ / "summary.json").string(), "{}");
+  save_sheared(dir_ / "final.state", 30);
+  EXPECT_EQ(resume_point(dir_).stage, Stage::Complete);
+}
+
+TEST_F(RunDirectory, AClaimKeepsOneCaseAndAFreshRunClearsTheLast) {
+  claim_run_directory(dir_, "name = \"a\"\n", false);
+  EXPECT_EQ(read_text_file((dir_ / "case.toml").string()), "name = \"a\"\n");
+  write_text_file((dir_ / "summary.json").string(), "{}");
+  EXPECT_NO_THROW(claim_run_directory(dir_, "name = \"a\"\n", true));
+  EXPECT_TRUE(fs::exists(dir_ / "summary.json"));  // resuming keeps what is there
+  try {
+    claim_run_directory(dir_, "name = \"b\"\n", true);
+    FAIL() << "another case's run was taken";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(dir_.string() + " holds a run of another case", 0), 0u) << e.what();
+  }
+  claim_run_directory(dir_, "name = \"b\"\n", false);
+  EXPECT_FALSE(fs::exists(dir_ / "summary.json"));  // nothing of the earlier run is taken for this one's
+  EXPECT_EQ(read_text_file((dir_ / "case.toml").string()), "name = \"b\"\n");
+  write_text_file((dir_ / "file").string(), "");
+  EXPECT_THROW(claim_run_directory(dir_ / "file", "", false), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace ovaldem::app

@@ -1,0 +1,95 @@
+// A study's points on disk (run/sweep_points.hpp): each point's state read
+// from its directory alone, the manifest, and sweep.csv with its quoting.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "run/json_file.hpp"
+#include "run/series_csv.hpp"
+#include "run/study_file.hpp"
+#include "run/sweep_points.hpp"
+#include "solver/output_file.hpp"
+
+namespace ovaldem::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SweepPoints : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ovaldem_sweep_points_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "study.toml") << "name = \"points\"\nbase = \"" << OVALDEM_SOURCE_DIR
+                                       << "/tests/cases/tiny-shear.toml\"\n[axes]\nseed = [1, 2, 3, 4]\n";
+    study_ = load_study((dir_ / "study.toml").string());
+    out_ = dir_ / "out";
+    place_points(study_, out_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path point(int k) const { return out_ / study_.points[static_cast<std::size_t>(k)].name; }
+  fs::path dir_, out_;
+  Study study_;
+};
+
+TEST_F(SweepPoints, AStateIsWhatTheDirectoryHolds) {
+  using State = PointStatus::State;
+  EXPECT_EQ(point_status(point(0)).state, State::Pending);
+  EXPECT_FALSE(point_status(point(0)).partial);
+  EXPECT_EQ(read_text_file((point(0) / "case.toml").string()), study_.points[0].case_text);
+
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  write_text_file((point(1) / "running").string(), std::string(host) + " " + std::to_string(::getpid()) + "\n");
+  EXPECT_EQ(point_status(point(1)).state, State::Running);  // this process is alive
+  EXPECT_EQ(point_status(point(1)).where, std::string(host) + " " + std::to_string(::getpid()));
+  // A local process that is gone left its run behind: pending, resumable.
+  write_text_file((point(1) / "running").string(), std::string(host) + " 999999999\n");
+  write_text_file((point(1) / "specimen.state").string(), "");
+  EXPECT_EQ(point_status(point(1)).state, State::Pending);
+  EXPECT_TRUE(point_status(point(1)).partial);
+
+  write_text_file((point(2) / "error.txt").string(), "free fall did not settle, at all\n");
+  EXPECT_EQ(point_status(point(2)).state, State::Failed);
+  EXPECT_EQ(point_status(point(2)).error, "free fall did not settle, at all");
+
+  write_json_file((point(3) / "summary.json").string(),
+                  {{"peak_friction_deg", 21.5}, {"prepare_wall_s", 1.5}, {"shear_wall_s", 2.25}});
+  write_text_file((point(3) / "final.state").string(), "");
+  EXPECT_EQ(point_status(point(3)).state, State::Done);
+  EXPECT_EQ(point_status(point(3)).wall_s, 3.75);
+}
+
+TEST_F(SweepPoints, TheManifestAndTheTableSayTheSame) {
+  write_text_file((point(2) / "error.txt").string(), "a \"quoted\", comma'd error\n");
+  write_json_file((point(3) / "summary.json").string(),
+                  {{"peak_friction_deg", 21.5}, {"void_ratio", nullptr}, {"prepare_wall_s", 1.0}, {"shear_wall_s", 2.0}});
+  write_text_file((point(3) / "final.state").string(), "");
+  write_manifest(study_, out_);
+  const Json m = read_json_file((out_ / "manifest.json").string());
+  EXPECT_EQ(m["study"], "points");
+  ASSERT_EQ(m["points"].size(), 4u);
+  EXPECT_EQ(m["points"][0]["parameters"]["seed"], "1");
+  EXPECT_EQ(m["points"][2]["state"], "failed");
+  EXPECT_EQ(m["points"][2]["error"], "a \"quoted\", comma'd error");
+  EXPECT_EQ(m["points"][3]["wall_s"], 3.0);
+
+  EXPECT_EQ(collect_sweep(study_, out_), 1);
+  const TextTable t = read_csv_text((out_ / "sweep.csv").string());
+  const std::size_t state = t.index("state", "sweep.csv"), error = t.index("error", "sweep.csv");
+  const std::size_t friction = t.index("peak_friction_deg", "sweep.csv");
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(t.rows[2][state], "failed");
+  EXPECT_EQ(t.rows[2][error], "a \"quoted\", comma'd error");  // quoted and read back whole
+  EXPECT_EQ(t.rows[3][friction], "21.5");
+  EXPECT_EQ(t.rows[0][friction], "");
+  EXPECT_THROW(t.index("void_ratio", "sweep.csv"), std::runtime_error);  // null: no value, no column
+}
+
+}  // namespace
+}  // namespace ovaldem::app
