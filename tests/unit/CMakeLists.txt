@@ -72,7 +72,7 @@ target_link_libraries(test_plot PRIVATE ovaldem_run GTest::gtest_main)
 gtest_discover_tests(test_plot DISCOVERY_TIMEOUT 60)
 
 add_executable(test_paper_outputs test_paper_outputs.cpp)
-target_link_libraries(test_paper_outputs PRIVATE ovaldem_render GTest::gtest_main)
+target_link_libraries(test_paper_outputs PRIVATE ovaldem_render nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_paper_outputs PRIVATE OVALDEM_PAPER_OUT="${OVALDEM_TESTS_OUT}/paper-quick")
 gtest_discover_tests(test_paper_outputs DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED paper_quick)
 

@@ -3,6 +3,7 @@
 // and field, and the JSON parses.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -47,19 +48,32 @@ TEST(PaperQuick, MoviesAreH264) {
 }
 
 TEST(PaperQuick, TablesHoldEveryCaseAndField) {
-  const std::string json = read(kOut / "summary.json"), md = read(kOut / "summary.md");
-  for (const char* c : {"monotonic-circle", "monotonic-oval", "cyclic-dense-circle", "cyclic-dense-oval",
-                        "cyclic-loose-circle", "cyclic-loose-oval"}) {
-    EXPECT_NE(json.find(std::string("\"case\": \"") + c + "\""), std::string::npos) << c;
-    EXPECT_NE(md.find(std::string("| ") + c + " |"), std::string::npos) << c;
+  const nlohmann::json j = nlohmann::json::parse(read(kOut / "summary.json"));
+  const std::string md = read(kOut / "summary.md");
+  const char* cases[] = {"monotonic-circle",   "monotonic-oval",    "cyclic-dense-circle",
+                         "cyclic-dense-oval",  "cyclic-loose-circle", "cyclic-loose-oval"};
+  ASSERT_EQ(j["cases"].size(), 6u);
+  EXPECT_EQ(j["quick"], true);
+  EXPECT_GT(j["total_wall_s"].get<double>(), 0.0);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const nlohmann::json& c = j["cases"][k];
+    EXPECT_EQ(c["case"], cases[k]);
+    EXPECT_NE(md.find(std::string("| ") + cases[k] + " |"), std::string::npos) << cases[k];
+    for (const char* key : {"packing_fraction", "void_ratio", "prepare_wall_s", "shear_wall_s"})
+      EXPECT_TRUE(c[key].is_number()) << cases[k] << " " << key;
+    if (k < 2) {  // monotonic: friction and the three widths from particles and frame
+      EXPECT_TRUE(c["peak_friction_deg"].is_number()) << cases[k];
+      for (const char* from : {"particles", "frame"})
+        for (const char* w : {"fwhm", "w10_90", "erf"}) EXPECT_TRUE(c["width_d"][from][w].is_number()) << from << w;
+    } else {  // cyclic: a peak and an end stress per cycle
+      ASSERT_GE(c["cycles"].size(), 1u) << cases[k];
+      EXPECT_TRUE(c["cycles"][0]["peak_tau_Pa"].is_number());
+      EXPECT_TRUE(c["cycles"][0]["sigma_v_end_Pa"].is_number());
+    }
   }
-  for (const char* field : {"\"packing_fraction\"", "\"void_ratio\"", "\"peak_friction_deg\"", "\"width_d\"",
-                            "\"fwhm\"", "\"w10_90\"", "\"erf\"", "\"cycles\"", "\"peak_tau_Pa\"",
-                            "\"sigma_v_end_Pa\"", "\"prepare_wall_s\"", "\"shear_wall_s\"", "\"total_wall_s\""})
-    EXPECT_NE(json.find(field), std::string::npos) << field;
-  // A real JSON parser (python3's) reads it and finds six cases.
+  // Python's json module, strict about NaN and Infinity, reads it too.
   const std::string cmd = "python3 -c \"import json,sys; d=json.load(open('" + (kOut / "summary.json").string() +
-                          "')); sys.exit(0 if len(d['cases']) == 6 else 1)\"";
+                          "'), parse_constant=lambda c: sys.exit('not JSON: ' + c)); sys.exit(0 if len(d['cases']) == 6 else 1)\"";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 
