@@ -43,6 +43,7 @@ option(OVALDEM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED)  # the run library's JSON, and the tests' readers
 
 add_subdirectory(solver)
 add_subdirectory(render)

@@ -3,7 +3,6 @@
 # interrupts and progress, a study's points and tables. Between the solver,
 # renderer and exporters below and the faces (apps/) above.
 find_package(tomlplusplus REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 
 # The paper's six cases, compiled in (for `ovaldem paper` and studies whose
 # base is one of them).
