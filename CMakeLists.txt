@@ -10,10 +10,15 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are linked into the Python module (a shared object) too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Warnings on everywhere; no fused multiply-add contraction so that results do
 # not depend on what the compiler chooses to fuse (determinism: identical runs give identical bytes).
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# Position-independent code (for the Python module) without giving up
+# inlining: a library's functions are not interposed.
+add_compile_options(-fno-semantic-interposition)
 
 # The suite under AddressSanitizer and UndefinedBehaviorSanitizer (a build
 # folder of its own: bash build.sh sanitize); any report fails the test.

@@ -21,15 +21,17 @@ jobs="${JOBS:-$(nproc)}"
 
 packages=(build-essential cmake pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev
           libgtest-dev libbenchmark-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
-          libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libcpp-httplib-dev nlohmann-json3-dev python3)
+          libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libcpp-httplib-dev nlohmann-json3-dev python3
+          pybind11-dev python3-dev python3-numpy python3-pytest)
 action="${1:-build}"
 [ $# -gt 0 ] && shift
 # The browser test of `ovaldem view`: Debian's chromium, driven from Node;
 # the sweep's Slurm test: a one-node cluster (slurm-wlm, munge); the
 # exports' readers: VTK's (python3-vtk9) and LAMMPS's; movies made by
-# another program for `ovaldem band`: FFmpeg's own command line (ffmpeg).
+# another program for `ovaldem band`: FFmpeg's own command line (ffmpeg); the
+# notebook's run in the Python tests: nbclient, ipykernel, matplotlib.
 if [ "$action" = test ]; then
-  packages+=(chromium slurm-wlm munge python3-vtk9 lammps ffmpeg)
+  packages+=(chromium slurm-wlm munge python3-vtk9 lammps ffmpeg python3-nbclient python3-ipykernel python3-matplotlib)
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
 [ "$action" = sanitize ] && packages+=(slurm-wlm munge python3-vtk9 lammps ffmpeg)
@@ -97,6 +99,13 @@ esac
 
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DOVALDEM_BROWSER_TEST="$browser_test" >/dev/null
 cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
+# `import ovaldem` anywhere: a path file in Debian's python3's site directory
+# names the module's folder (or, without the right to write there, PYTHONPATH).
+site="$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')"
+if ls "$build_dir"/python/ovaldem.*.so >/dev/null 2>&1; then
+  if mkdir -p "$site" 2>/dev/null && echo "$build_dir/python" > "$site/ovaldem.pth" 2>/dev/null; then :
+  else echo "build.sh: for import ovaldem: export PYTHONPATH=$build_dir/python" >&2; fi
+fi
 
 case "$action" in
   build) ;;

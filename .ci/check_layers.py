@@ -20,6 +20,7 @@ MAY_USE = {
     "run": {"solver", "render", "export"},
     "apps/view": {"solver", "render", "export", "run"},
     "apps/cli": {"solver", "render", "export", "run", "apps/view"},
+    "apps/python": {"solver", "render", "export", "run", "apps/view", "apps/cli"},
     "apps": {"solver", "render", "export", "run", "apps/view", "apps/cli"},  # main.cpp
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)

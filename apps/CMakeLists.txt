@@ -43,6 +43,27 @@ add_library(ovaldem_cli
 )
 target_include_directories(ovaldem_cli PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ovaldem_cli PUBLIC ovaldem_run ovaldem_view CLI11::CLI11)
+# CLI11 is slow to compile, and every command's file includes it: once.
+target_precompile_headers(ovaldem_cli PRIVATE <CLI/CLI.hpp>)
 
 add_executable(ovaldem main.cpp)
 target_link_libraries(ovaldem PRIVATE ovaldem_cli)
+
+# The Python module (pybind11 from Debian): `import ovaldem` (apps/python).
+# Built into build/python; build.sh puts that folder on python3's path.
+# Not in the sanitizer and fuzz builds: python3 cannot load their objects.
+# For Debian's python3 (its numpy and pytest are Debian packages), not
+# whichever python3 comes first on PATH.
+find_program(OVALDEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH DOC "the Python of the module and its tests")
+if(NOT OVALDEM_SANITIZE AND NOT OVALDEM_FUZZ AND OVALDEM_PYTHON)
+  set(Python_EXECUTABLE ${OVALDEM_PYTHON})
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG)
+endif()
+if(pybind11_FOUND)
+  pybind11_add_module(ovaldem_python NO_EXTRAS python/module.cpp)  # no LTO: its serial link warns
+  set_target_properties(ovaldem_python PROPERTIES OUTPUT_NAME ovaldem LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_link_libraries(ovaldem_python PRIVATE ovaldem_cli)
+else()
+  message(STATUS "Python module: not built (pybind11-dev not found)")
+endif()

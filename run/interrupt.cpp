@@ -28,9 +28,27 @@ void catch_stop_signals() {
 
 int stop_signal() { return g_stop.load(std::memory_order_relaxed); }
 
+void request_stop() { g_stop.store(kStopRequest, std::memory_order_relaxed); }
+
+StopSignalScope::StopSignalScope() {
+  g_stop.store(0, std::memory_order_relaxed);
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, &old_int_);
+  sigaction(SIGTERM, &action, &old_term_);
+}
+
+StopSignalScope::~StopSignalScope() {
+  sigaction(SIGINT, &old_int_, nullptr);
+  sigaction(SIGTERM, &old_term_, nullptr);
+  g_stop.store(0, std::memory_order_relaxed);
+}
+
 std::string signal_name(int signal) {
   if (signal == SIGTERM) return "SIGTERM";
   if (signal == SIGINT) return "SIGINT";
+  if (signal == kStopRequest) return "a stop request";
   return "signal " + std::to_string(signal);
 }
 

@@ -4,6 +4,7 @@
 // step: the shear writes a checkpoint that `--resume` continues from, and
 // the command exits with kInterruptedExit.
 
+#include <csignal>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,26 @@ inline constexpr int kInterruptedExit = 75;
 void catch_stop_signals();
 // The signal that asked the run to stop, or 0.
 int stop_signal();
+
+// Asks a run to stop after its current step, as a signal would, for a
+// caller's own reason (stop_signal() then says kStopRequest).
+inline constexpr int kStopRequest = -1;
+void request_stop();
+
+// For a caller that keeps handlers of its own (the Python module, whose
+// interpreter has its SIGINT): while it lives, SIGINT and SIGTERM ask the
+// run to stop, and no stop is pending when it starts; the handlers before
+// it come back when it ends.
+class StopSignalScope {
+ public:
+  StopSignalScope();
+  ~StopSignalScope();
+  StopSignalScope(const StopSignalScope&) = delete;
+  StopSignalScope& operator=(const StopSignalScope&) = delete;
+
+ private:
+  struct sigaction old_int_{}, old_term_{};
+};
 
 // Thrown by a run that stopped on a signal (after its checkpoint).
 struct Interrupted : std::runtime_error {

@@ -1,6 +1,6 @@
 # The tests, a folder per kind, each with its own CMake file: unit/ (GoogleTest,
 # a module each), cli/ (the command line end to end, studies, Slurm),
-# browser/ (the viewer in chromium), fuzz/ (the readers' fuzz targets and
+# browser/ (the viewer in chromium), python/ (the module under pytest), fuzz/ (the readers' fuzz targets and
 # their replay), bench/ (benchmarks, not in ctest). Shared inputs: cases/,
 # studies/, data/, peers/; every test works under build/tests.
 find_package(GTest REQUIRED)
@@ -11,6 +11,7 @@ set(OVALDEM_TESTS_OUT ${CMAKE_CURRENT_BINARY_DIR})
 add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(browser)
+add_subdirectory(python)
 add_subdirectory(fuzz)
 if(OVALDEM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,339 @@
+// `import ovaldem`: states as numpy arrays, series and summaries, cases run
+// from a script with a callback, figures and bands. A face over the run
+// library, as the command line is: the arrays come from the exporters' one
+// registry of fields (export/fields.hpp), so they hold what `ovaldem export
+// --format csv` writes; a run is run/run_case.hpp's, so its files are those
+// of `ovaldem run`; a figure is render_figure's with the metadata of
+// `ovaldem render`; a band is `ovaldem band`'s.
+
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <toml++/toml.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "apps/cli/commands.hpp"
+#include "export/fields.hpp"
+#include "render/figure.hpp"
+#include "render/gl_context.hpp"
+#include "render/png_io.hpp"
+#include "run/case_file.hpp"
+#include "run/interrupt.hpp"
+#include "run/json_file.hpp"
+#include "run/run_case.hpp"
+#include "run/series_csv.hpp"
+#include "solver/output_file.hpp"
+#include "solver/shear_zone.hpp"
+#include "solver/snapshot.hpp"
+#include "solver/state_io.hpp"
+#include "solver/strain_window.hpp"
+
+namespace py = pybind11;
+
+namespace ovaldem::app {
+namespace {
+
+// A state: the saved world (and its shear, if any), and the snapshot the
+// arrays are read from, in id order.
+struct State {
+  std::string path;  // "" for a state handed to a callback
+  SavedState saved;
+  Snapshot snap;
+};
+
+State load(const std::string& path) {
+  State s{path, load_state(path), {}};
+  const std::string title = std::filesystem::path(path).stem().string();
+  s.snap = make_snapshot(s.saved.world, s.saved.shear ? &*s.saved.shear : nullptr, title);
+  return s;
+}
+
+py::array_t<double> array_of(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
+
+// The columns of a table as `ovaldem export --format csv` names them (the
+// geometry first, then each field's components), each a numpy array.
+py::dict table(const Snapshot& s, const std::vector<exports::Field>& fields, std::size_t rows,
+               const std::vector<std::pair<std::string, std::vector<double>>>& geometry) {
+  py::dict out;
+  for (const auto& [name, values] : geometry) out[py::str(name)] = array_of(values);
+  for (const exports::Field& f : fields) {
+    const std::vector<std::string> suffixes = exports::component_suffixes(f.kind);
+    std::vector<std::vector<double>> columns(suffixes.size(), std::vector<double>(rows));
+    for (std::size_t r = 0; r < rows; ++r) {
+      const exports::FieldValue x = f.value(s, r);
+      for (std::size_t c = 0; c < suffixes.size(); ++c) columns[c][r] = x.v[c];
+    }
+    for (std::size_t c = 0; c < suffixes.size(); ++c) {
+      const std::string name = f.name + suffixes[c];
+      if (f.kind == exports::FieldKind::Integer) {
+        py::array_t<long long> ints(rows);
+        for (std::size_t r = 0; r < rows; ++r) ints.mutable_at(r) = static_cast<long long>(columns[c][r]);
+        out[py::str(name)] = ints;
+      } else {
+        out[py::str(name)] = array_of(columns[c]);
+      }
+    }
+  }
+  return out;
+}
+
+py::dict elements(const State& st) {
+  return table(st.snap, exports::element_fields(), st.snap.size(), {{"x", st.snap.x}, {"y", st.snap.y}});
+}
+
+py::dict contacts(const State& st) {
+  const Snapshot& s = st.snap;
+  std::vector<double> xi, yi, xj, yj;
+  for (const Contact& c : s.network.contacts) {
+    xi.push_back(s.x[static_cast<std::size_t>(c.i)]);
+    yi.push_back(s.y[static_cast<std::size_t>(c.i)]);
+    xj.push_back(c.jx);
+    yj.push_back(c.jy);
+  }
+  return table(s, exports::contact_fields(), s.network.contacts.size(),
+               {{"xi", xi}, {"yi", yi}, {"xj", xj}, {"yj", yj}});
+}
+
+py::object to_pandas(const py::dict& columns) { return py::module_::import("pandas").attr("DataFrame")(columns); }
+
+// A Python value as a TOML node (a case given as a dict).
+void insert_toml(toml::table& t, const std::string& key, const py::handle& v) {
+  if (py::isinstance<py::bool_>(v)) {
+    t.insert_or_assign(key, v.cast<bool>());
+  } else if (py::isinstance<py::int_>(v)) {
+    t.insert_or_assign(key, v.cast<std::int64_t>());
+  } else if (py::isinstance<py::float_>(v)) {
+    t.insert_or_assign(key, v.cast<double>());
+  } else if (py::isinstance<py::str>(v)) {
+    t.insert_or_assign(key, v.cast<std::string>());
+  } else if (py::isinstance<py::dict>(v)) {
+    toml::table inner;
+    for (const auto& [k, x] : v.cast<py::dict>()) insert_toml(inner, py::str(k), x);
+    t.insert_or_assign(key, std::move(inner));
+  } else {
+    throw CaseError("case dict: " + key + ": a number, string, boolean or table, not " +
+                        std::string(py::str(py::type::of(v).attr("__name__"))),
+                    key, "a number, string, boolean or table");
+  }
+}
+
+Case case_of_dict(const py::dict& d) {
+  toml::table t;
+  for (const auto& [k, v] : d) insert_toml(t, py::str(k), v);
+  std::ostringstream text;
+  text << t << "\n";
+  return parse_case(text.str(), "case dict");
+}
+
+// Runs a case: the callback (every `every` steps of the shear, and after
+// the last) gets the state and returns False to stop the run, which then
+// writes its checkpoint as on Ctrl-C. Returns the summary, or None when
+// stopped by the callback; Ctrl-C raises KeyboardInterrupt (checkpoint
+// written, `resume=True` goes on).
+py::object run(const Case& c, const std::string& out, const py::object& callback, long every, bool resume,
+               bool quiet) {
+  RunWatcher watcher;
+  watcher.quiet = quiet;
+  watcher.shear_every = every;
+  if (!callback.is_none())
+    watcher.shear = [&callback](const World& w, const ShearTest& t) {
+      py::gil_scoped_acquire gil;
+      State st{"", SavedState{w, t.state()}, make_snapshot(w, &t.state(), "")};
+      if (callback(st).is(py::bool_(false))) request_stop();
+    };
+  {
+    const StopSignalScope signals;
+    try {
+      py::gil_scoped_release released;
+      run_case_result(c, out, MovieRequest{}, watcher, resume);
+    } catch (const Interrupted& e) {
+      if (stop_signal() == kStopRequest) return py::none();
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+      throw py::error_already_set();
+    }
+  }
+  const std::string path = (out.empty() ? (std::filesystem::path("out") / c.name) : std::filesystem::path(out)).string();
+  return py::module_::import("json").attr("loads")(read_text_file(path + "/summary.json"));
+}
+
+// A figure of a state, as `ovaldem render` draws it with these options.
+struct PyFigure {
+  render::Figure figure;
+  int dpi;
+  std::string png() const { return render::encode_png(figure.image, figure.metadata, dpi); }
+  py::array_t<std::uint8_t> rgb() const {
+    const render::Image& im = figure.image;
+    py::array_t<std::uint8_t> a({im.height, im.width, 3});
+    for (int y = 0; y < im.height; ++y)
+      for (int x = 0; x < im.width; ++x)
+        for (int c = 0; c < 3; ++c) a.mutable_at(y, x, c) = im.pixel(x, y)[static_cast<std::size_t>(c)];
+    return a;
+  }
+};
+
+PyFigure render_state(const State& st, const std::string& color_by, int width, const std::string& colormap,
+                      bool arrows, bool forces, const std::string& title, int dpi, double window) {
+  render::FigureOptions fig;
+  fig.width = width;
+  fig.quantity = render::parse_quantity(color_by);
+  fig.colormap = colormap.empty() ? render::default_colormap(fig.quantity) : colormap;
+  fig.arrows = arrows;
+  fig.forces = forces;
+  fig.dpi = dpi;
+  Snapshot snap = st.snap;
+  if (!title.empty()) snap.case_name = title;
+  if (render::info(fig.quantity).window) {
+    if (st.path.empty()) throw std::invalid_argument(color_by + " needs a state loaded from a file (its window's start lies beside it)");
+    snap = incremental_of_state(st.path, snap, window);
+  }
+  render::GlContext gl;
+  render::EllipseRenderer renderer(gl);
+  return {render::render_figure(renderer, snap, fig), dpi};
+}
+
+// The widths `ovaldem band --json` prints, in metres and mean diameters.
+py::dict band_of(const State& st, double bin) {
+  BandWidth b;
+  double d = 0.0;
+  if (!st.path.empty()) {
+    BandOptions o;
+    o.input = st.path;
+    o.bin_diameters = bin;
+    const BandResult r = measure_band_of(o);
+    b = r.width;
+    d = r.mean_diameter;
+  } else {
+    if (!st.snap.has_reference) throw std::runtime_error("the state has no shear reference (no displacements)");
+    d = mean_diameter(st.snap);
+    b = measure_band(displacement_profile(st.snap, bin * d));
+  }
+  py::dict j;
+  j["mean_diameter_m"] = d;
+  j["centre_m"] = b.centre;
+  j["jump_m"] = b.jump;
+  for (const auto& [key, w] : {std::pair{"fwhm", b.fwhm}, {"w10_90", b.w10_90}, {"erf", b.erf}}) {
+    j[py::str(std::string(key) + "_m")] = w;
+    j[py::str(std::string(key) + "_d")] = w / d;
+  }
+  return j;
+}
+
+// series.csv of a run directory (or the file): a column per quantity, named
+// with its unit as in the CSV.
+py::dict read_series(const std::string& path) {
+  const std::string file = std::filesystem::is_directory(path) ? path + "/series.csv" : path;
+  const SeriesTable t = read_series_csv(file);
+  py::dict out;
+  for (std::size_t c = 0; c < t.columns.size(); ++c) out[py::str(t.columns[c])] = array_of(t.values[c]);
+  return out;
+}
+
+py::object read_json(const std::string& path) {
+  read_json_file(path);  // refuses what is not JSON, naming the file and line
+  return py::module_::import("json").attr("loads")(read_text_file(path));
+}
+
+py::object read_summary(const std::string& path) {
+  return read_json(std::filesystem::is_directory(path) ? path + "/summary.json" : path);
+}
+
+// A study's output folder: its manifest (each point's parameters and state)
+// and its table (sweep.csv as columns of text), as `ovaldem sweep --status`
+// and `--collect` left them.
+py::dict read_study(const std::string& dir) {
+  py::dict out;
+  out["manifest"] = read_json(dir + "/manifest.json");
+  py::dict sweep;
+  if (std::filesystem::exists(dir + "/sweep.csv")) {
+    const TextTable t = read_csv_text(dir + "/sweep.csv");
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+      py::list column;
+      for (const auto& row : t.rows) column.append(row[c]);
+      sweep[py::str(t.columns[c])] = column;
+    }
+  }
+  out["sweep"] = sweep;
+  return out;
+}
+
+void define_state(py::module_& m) {
+  py::class_<State>(m, "State", "A saved state (or one a run hands its callback): numpy arrays in id order.")
+      .def_readonly("path", &State::path, "the file it was loaded from (\"\" in a callback)")
+      .def_property_readonly("step", [](const State& s) { return s.snap.step; }, "steps since the world began")
+      .def_property_readonly("time", [](const State& s) { return s.snap.time; }, "[s]")
+      .def_property_readonly("gamma", [](const State& s) { return s.snap.gamma; }, "shear strain")
+      .def_property_readonly("width", [](const State& s) { return s.snap.width; }, "the periodic cell [m]")
+      .def_property_readonly("y_bottom", [](const State& s) { return s.snap.y_bottom; }, "bottom plate [m]")
+      .def_property_readonly("y_top", [](const State& s) { return s.snap.y_top; }, "top plate [m]")
+      .def_property_readonly("sheared", [](const State& s) { return s.snap.has_reference; },
+                             "whether displacements count from a shear's start")
+      .def("__len__", [](const State& s) { return s.snap.size(); })
+      .def("elements", &elements,
+           "The elements' table: x, y and every field of `ovaldem export --format csv`, a numpy array each")
+      .def("contacts", &contacts, "The contacts' table (pairs, then plates), as the CSV export's")
+      .def("elements_frame", [](const State& s) { return to_pandas(elements(s)); }, "elements() as a pandas DataFrame")
+      .def("contacts_frame", [](const State& s) { return to_pandas(contacts(s)); }, "contacts() as a pandas DataFrame")
+      .def("__repr__", [](const State& s) {
+        return "<ovaldem.State " + std::to_string(s.snap.size()) + " elements, gamma " + std::to_string(s.snap.gamma) +
+               (s.path.empty() ? "" : ", " + s.path) + ">";
+      });
+}
+
+void define_figure(py::module_& m) {
+  py::class_<PyFigure>(m, "Figure", "A rendered figure: its pixels, PNG bytes and metadata")
+      .def_property_readonly("rgb", &PyFigure::rgb, "height x width x 3 uint8")
+      .def_property_readonly("png", [](const PyFigure& f) { return py::bytes(f.png()); },
+                             "the PNG `ovaldem render` writes, metadata included")
+      .def_property_readonly("metadata", [](const PyFigure& f) {
+        py::dict d;
+        for (const auto& [k, v] : f.figure.metadata) d[py::str(k)] = v;
+        return d;
+      })
+      .def_property_readonly("range", [](const PyFigure& f) { return f.figure.range; }, "the colour range used")
+      .def("_repr_png_", [](const PyFigure& f) { return py::bytes(f.png()); })
+      .def("save", [](const PyFigure& f, const std::string& path) {
+        render::write_png(path, f.figure.image, f.figure.metadata, f.dpi);
+      });
+}
+
+void define_case(py::module_& m) {
+  py::class_<Case>(m, "Case", "A case, as a case file (TOML) gives it, checked as `ovaldem run` checks it")
+      .def_readonly("name", &Case::name)
+      .def_readonly("text", &Case::text, "the case as TOML")
+      .def_readwrite("threads", &Case::threads)
+      .def_static("from_file", &load_case, py::arg("path"), "Reads a case file")
+      .def_static("from_toml", &parse_case, py::arg("text"), py::arg("name") = "case text", "Parses TOML text")
+      .def_static("from_dict", &case_of_dict, py::arg("case"), "A dict of the case file's sections and keys");
+}
+
+}  // namespace
+}  // namespace ovaldem::app
+
+PYBIND11_MODULE(ovaldem, m) {
+  using namespace ovaldem::app;
+  m.doc() = "ovaldem: 2D distinct element analysis of sand with circular and oval elements";
+  m.attr("__version__") = OVALDEM_VERSION;
+  py::register_exception<CaseError>(m, "CaseError", PyExc_ValueError);
+  define_state(m);
+  define_figure(m);
+  define_case(m);
+  m.def("load_state", &load, py::arg("path"), "A state file (from run, prepare or shear) as a State");
+  m.def("run", &run, py::arg("case"), py::arg("out") = "", py::arg("callback") = py::none(), py::arg("every") = 1000,
+        py::arg("resume") = false, py::arg("quiet") = true,
+        "Prepares and shears a case into `out` (default out/<case name>), writing what `ovaldem run` writes. "
+        "`callback(state)` is called every `every` steps of the shear and after the last; returning False stops "
+        "the run with a checkpoint (resume=True goes on). Returns the summary, or None when stopped.");
+  m.def("render", &render_state, py::arg("state"), py::arg("color_by") = "ux", py::arg("width") = 1600,
+        py::arg("colormap") = "", py::arg("arrows") = false, py::arg("forces") = false, py::arg("title") = "",
+        py::arg("dpi") = 300, py::arg("window") = 0.02, "A figure of the state, as `ovaldem render` draws it");
+  m.def("band", &band_of, py::arg("state"), py::arg("bin") = 1.0,
+        "The shear zone's centre and widths, as `ovaldem band --json` gives them");
+  m.def("read_series", &read_series, py::arg("run"), "series.csv of a run directory, a numpy array per column");
+  m.def("read_summary", &read_summary, py::arg("run"), "summary.json of a run directory");
+  m.def("read_study", &read_study, py::arg("dir"), "A study's manifest and sweep table (out/STUDY)");
+}

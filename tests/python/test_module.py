@@ -1,0 +1,176 @@
+"""`import ovaldem` (apps/python/module.cpp) against the command line.
+
+Arrays equal the CSV export bit for bit, a run from Python writes the bytes
+`ovaldem run` writes, the callback sees every Nth step and can stop the run
+(which then resumes to the same bytes), a bad key raises naming it, a figure
+is `ovaldem render`'s PNG byte for byte, and a band is `ovaldem band --json`'s.
+
+Run by ctest (python.module) with OVALDEM (the executable) and TINY_CASE
+(tests/cases/tiny-shear.toml) in the environment, PYTHONPATH the module's
+folder (build/python).
+"""
+import csv
+import json
+import os
+import pathlib
+import subprocess
+import tomllib
+
+import pytest
+
+import ovaldem
+
+OVALDEM = os.environ["OVALDEM"]
+TINY_CASE = os.environ["TINY_CASE"]
+
+
+def cli(*args, cwd=None):
+    """Runs `ovaldem ARGS`; its stdout."""
+    return subprocess.run([OVALDEM, *map(str, args)], check=True, capture_output=True, text=True, cwd=cwd).stdout
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    """The tiny case (disks) and an oval variant of it, each run by the command line."""
+    root = tmp_path_factory.mktemp("runs")
+    cli("run", TINY_CASE, "--out", root / "disks")
+    oval = tomllib.loads(pathlib.Path(TINY_CASE).read_text())
+    oval["name"] = "tiny-ovals"
+    oval["elements"]["flatness"] = 0.5
+    case = ovaldem.Case.from_dict(oval)
+    (root / "ovals.toml").write_text(case.text)
+    cli("run", root / "ovals.toml", "--out", root / "ovals")
+    return root
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+@pytest.mark.parametrize("run", ["disks", "ovals"])
+def test_arrays_equal_the_csv_export_bit_for_bit(runs, run, tmp_path):
+    state_path = runs / run / "final.state"
+    cli("export", state_path, "--format", "csv", "-o", tmp_path)
+    state = ovaldem.load_state(str(state_path))
+    for table, stem in ((state.elements(), "elements"), (state.contacts(), "contacts")):
+        header, rows = read_csv(tmp_path / f"final.{stem}.csv")
+        assert list(table) == header
+        assert len(rows) > 0
+        for k, name in enumerate(header):
+            column = table[name]
+            assert len(column) == len(rows)
+            for r, row in enumerate(rows):
+                want = int(row[k]) if column.dtype.kind == "i" else float(row[k])
+                assert column[r] == want, (stem, name, r)
+    assert len(state) == 150
+    assert state.sheared and state.gamma > 0.0
+
+
+def test_a_run_from_python_writes_the_bytes_of_ovaldem_run(runs, tmp_path):
+    summary = ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(tmp_path / "py"))
+    for name in ("series.csv", "final.state", "specimen.state"):
+        assert (tmp_path / "py" / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
+    want = json.loads((runs / "disks" / "summary.json").read_text())
+    for key in want:
+        if not key.endswith("_wall_s"):
+            assert summary[key] == want[key], key
+
+
+def test_the_callback_sees_every_nth_step_and_stops_the_run(runs, tmp_path):
+    seen = []
+
+    def watch(state):
+        seen.append(state.step)
+        return len(seen) < 3  # False on the third call: stop
+
+    out = tmp_path / "stopped"
+    assert ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(out), callback=watch, every=500) is None
+    assert len(seen) == 3
+    assert seen[1] - seen[0] == 500 and seen[2] - seen[1] == 500
+    assert (out / "checkpoint.state").exists() and not (out / "summary.json").exists()
+    # Resumed, it ends as the uninterrupted run.
+    ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(out), resume=True)
+    for name in ("series.csv", "final.state"):
+        assert (out / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
+
+
+def test_ctrl_c_raises_keyboard_interrupt_after_the_checkpoint(runs, tmp_path):
+    import signal
+
+    def press_ctrl_c(state):
+        os.kill(os.getpid(), signal.SIGINT)  # as a terminal's Ctrl-C, while the run holds the handler
+        return True
+
+    out = tmp_path / "interrupted"
+    with pytest.raises(KeyboardInterrupt, match="SIGINT at shear step"):
+        ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(out), callback=press_ctrl_c, every=500)
+    assert (out / "checkpoint.state").exists() and not (out / "summary.json").exists()
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # Python's handler is back
+    ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(out), resume=True)
+    assert (out / "final.state").read_bytes() == (runs / "disks" / "final.state").read_bytes()
+
+
+def test_a_bad_key_raises_naming_it():
+    case = tomllib.loads(pathlib.Path(TINY_CASE).read_text())
+    case["material"]["eta_tt"] = 1.0
+    with pytest.raises(ovaldem.CaseError, match="material.eta_tt: unknown key"):
+        ovaldem.Case.from_dict(case)
+    with pytest.raises(ovaldem.CaseError, match="cannot read case file"):
+        ovaldem.Case.from_file("/nonexistent.toml")
+
+
+def test_render_is_the_png_of_ovaldem_render(runs, tmp_path):
+    state_path = runs / "ovals" / "final.state"
+    cli("render", state_path, "-o", tmp_path / "cli.png", "--width", 600, "--arrows")
+    figure = ovaldem.render(ovaldem.load_state(str(state_path)), width=600, arrows=True)
+    assert figure.png == (tmp_path / "cli.png").read_bytes()
+    assert figure.rgb.shape[1] == 600 and figure.rgb.shape[2] == 3
+    assert figure.metadata["Quantity"] == "ux"
+    assert figure._repr_png_() == figure.png
+
+
+def test_band_is_that_of_ovaldem_band(runs):
+    state_path = runs / "disks" / "final.state"
+    want = json.loads(cli("band", state_path, "--json"))
+    got = ovaldem.band(ovaldem.load_state(str(state_path)))
+    for key, value in want.items():
+        if key == "source":
+            continue
+        digits = 4 if key.endswith("_d") else 6  # what --json prints
+        assert float(f"{got[key]:.{digits}g}") == value, key
+
+
+def test_a_study_is_its_manifest_and_table(tmp_path):
+    study = pathlib.Path(TINY_CASE).parents[1] / "studies" / "tiny.toml"
+    cli("sweep", study, "--out", tmp_path / "s", "--status", cwd=pathlib.Path(TINY_CASE).parents[2])
+    got = ovaldem.read_study(str(tmp_path / "s"))
+    points = got["manifest"]["points"]
+    assert len(points) == 4 and all(p["state"] == "pending" for p in points)
+    assert got["sweep"] == {}  # no --collect yet
+
+
+def test_series_summary_and_help(runs):
+    series = ovaldem.read_series(str(runs / "disks"))
+    header, rows = read_csv(runs / "disks" / "series.csv")
+    assert list(series) == header
+    assert len(series[header[0]]) == len(rows)
+    assert ovaldem.read_summary(str(runs / "disks"))["case"] == "tiny-shear"
+    assert "numpy arrays" in ovaldem.State.__doc__
+    assert ovaldem.__version__
+
+
+def test_the_notebook_runs_on_the_tiny_case(runs):
+    """apps/notebooks/shear-band.ipynb executes, its outputs not kept."""
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    notebook = pathlib.Path(__file__).resolve().parents[2] / "apps" / "notebooks" / "shear-band.ipynb"
+    nb = nbformat.read(notebook, as_version=4)
+    assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code"), "outputs committed"
+    os.environ["OVALDEM_RUN"] = str(runs / "disks")
+    os.environ["OVALDEM_COMPARE"] = str(runs / "ovals")
+    nbclient.NotebookClient(nb, timeout=300, kernel_name="python3").execute()
+    text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
+    assert "states" in text and "peak friction" in text
+    assert sum("image/png" in o.get("data", {}) for c in nb.cells for o in c.get("outputs", [])) >= 5
