@@ -186,8 +186,6 @@ double default_top(const Snapshot& s) {
   return top;
 }
 
-Window figure_window(const Snapshot& s, const FigureOptions& o) { return layout(s, o).window; }
-
 std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& o) {
   const Layout l = layout(s, o);
   return {l.width, l.height};

@@ -83,7 +83,6 @@ double force_width(double fn, double cap, double px_per_diameter);
 struct Window {
   double x0, x1, y0, y1;
 };
-Window figure_window(const Snapshot& s, const FigureOptions& options);
 
 struct Figure {
   Image image;

@@ -12,15 +12,20 @@ static_assert(std::atomic<int>::is_always_lock_free, "the handler stores into it
 
 extern "C" void on_stop_signal(int signal) { g_stop.store(signal, std::memory_order_relaxed); }
 
+// SIGTERM and SIGINT to on_stop_signal; the handlers before into `old_*`.
+void install(struct sigaction* old_int, struct sigaction* old_term) {
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, old_int);
+  sigaction(SIGTERM, &action, old_term);
+}
+
 }  // namespace
 
 void catch_stop_signals() {
   static const bool installed = [] {
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGTERM, &action, nullptr);
-    sigaction(SIGINT, &action, nullptr);
+    install(nullptr, nullptr);
     return true;
   }();
   (void)installed;
@@ -32,11 +37,7 @@ void request_stop() { g_stop.store(kStopRequest, std::memory_order_relaxed); }
 
 StopSignalScope::StopSignalScope() {
   g_stop.store(0, std::memory_order_relaxed);
-  struct sigaction action {};
-  action.sa_handler = on_stop_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, &old_int_);
-  sigaction(SIGTERM, &action, &old_term_);
+  install(&old_int_, &old_term_);
 }
 
 StopSignalScope::~StopSignalScope() {

@@ -222,13 +222,9 @@ Case load_case_with(const std::string& path, int threads) {
   return c;
 }
 
-namespace {
-
-fs::path default_out(const Case& c, const std::string& out) {
+fs::path run_directory(const Case& c, const std::string& out) {
   return out.empty() ? fs::path("out") / c.name : fs::path(out);
 }
-
-}  // namespace
 
 CaseResult shear_saved(const Case& c, const std::string& from_state, const std::string& out,
                        const MovieRequest& movie) {
@@ -238,7 +234,7 @@ CaseResult shear_saved(const Case& c, const std::string& from_state, const std::
   record.height = saved.world.top().y - saved.world.bottom().y;
   record.packing_fraction = specimen_packing_fraction(saved.world);
   record.void_ratio = (1.0 - record.packing_fraction) / record.packing_fraction;
-  return shear_and_report(c, saved.world, std::move(saved.shear), default_out(c, out), record, movie);
+  return shear_and_report(c, saved.world, std::move(saved.shear), run_directory(c, out), record, movie);
 }
 
 namespace {
@@ -259,7 +255,7 @@ CaseResult record_of_specimen(const fs::path& dir) {
 
 CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie,
                            const RunWatcher& watcher, bool resume) {
-  const fs::path dir = default_out(c, out);
+  const fs::path dir = run_directory(c, out);
   require_writable_outputs(movie);
   claim_run_directory(dir, c.text, resume);
   const ResumePoint at = resume ? resume_point(dir) : ResumePoint{};

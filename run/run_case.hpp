@@ -5,6 +5,7 @@
 // exports a MovieRequest asks for). What the command line, the viewer, the
 // sweep and `ovaldem paper` run.
 
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -78,6 +79,8 @@ CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_se
 // into out_dir (default out/<case name>).
 CaseResult shear_saved(const Case& c, const std::string& from_state, const std::string& out_dir,
                        const MovieRequest& movie);
+// Where a case's run writes: `out_dir`, or out/<case name> when it is "".
+std::filesystem::path run_directory(const Case& c, const std::string& out_dir);
 // The case file, its threads overridden by `threads` when > 0.
 Case load_case_with(const std::string& path, int threads);
 

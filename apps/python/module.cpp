@@ -24,7 +24,6 @@
 #include "render/png_io.hpp"
 #include "run/case_file.hpp"
 #include "run/interrupt.hpp"
-#include "run/json_file.hpp"
 #include "run/run_case.hpp"
 #include "run/series_csv.hpp"
 #include "solver/output_file.hpp"
@@ -130,6 +129,18 @@ Case case_of_dict(const py::dict& d) {
   return parse_case(text.str(), "case dict");
 }
 
+// A JSON file as Python's json module reads it; what is not JSON is
+// refused naming the file.
+py::object read_json(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error("cannot read " + path);
+  try {
+    return py::module_::import("json").attr("loads")(read_text_file(path));
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_ValueError)) throw;
+    throw std::runtime_error(path + ": " + std::string(py::str(e.value())));
+  }
+}
+
 // Runs a case: the callback (every `every` steps of the shear, and after
 // the last) gets the state and returns False to stop the run, which then
 // writes its checkpoint as on Ctrl-C. Returns the summary, or None when
@@ -157,8 +168,7 @@ py::object run(const Case& c, const std::string& out, const py::object& callback
       throw py::error_already_set();
     }
   }
-  const std::string path = (out.empty() ? (std::filesystem::path("out") / c.name) : std::filesystem::path(out)).string();
-  return py::module_::import("json").attr("loads")(read_text_file(path + "/summary.json"));
+  return read_json((run_directory(c, out) / "summary.json").string());
 }
 
 // A figure of a state, as `ovaldem render` draws it with these options.
@@ -233,10 +243,6 @@ py::dict read_series(const std::string& path) {
   return out;
 }
 
-py::object read_json(const std::string& path) {
-  read_json_file(path);  // refuses what is not JSON, naming the file and line
-  return py::module_::import("json").attr("loads")(read_text_file(path));
-}
 
 py::object read_summary(const std::string& path) {
   return read_json(std::filesystem::is_directory(path) ? path + "/summary.json" : path);

@@ -155,7 +155,7 @@ TEST_F(Render, ZoomMagnifiesAboutTheCentreAndKeepsTheFrameSize) {
   EXPECT_EQ(zoomed.image.width, whole.image.width);
   EXPECT_EQ(zoomed.image.height, whole.image.height);
   // The window is a quarter of the cell each way, centred on the element.
-  const Window w = figure_window(s, o);
+  const Window w = zoomed.window;
   EXPECT_NEAR(w.x1 - w.x0, 0.02, 1e-15);
   EXPECT_NEAR(w.y1 - w.y0, 0.0125, 1e-15);
   EXPECT_NEAR(0.5 * (w.x0 + w.x1), 0.05, 1e-15);
@@ -179,10 +179,10 @@ TEST_F(Render, ZoomMagnifiesAboutTheCentreAndKeepsTheFrameSize) {
   EXPECT_EQ(plate_row(whole), plate);
   EXPECT_NE(plate_row(zoomed), plate);
   o.centre = std::pair{0.0, -1.0};  // beyond the corner: moved inside the cell
-  const Window corner = figure_window(s, o);
-  EXPECT_DOUBLE_EQ(corner.x0, 0.0);
-  EXPECT_DOUBLE_EQ(corner.y0, 0.0);
-  EXPECT_EQ(plate_row(render_figure(*renderer_, s, o)), plate);
+  const Figure corner = render_figure(*renderer_, s, o);
+  EXPECT_DOUBLE_EQ(corner.window.x0, 0.0);
+  EXPECT_DOUBLE_EQ(corner.window.y0, 0.0);
+  EXPECT_EQ(plate_row(corner), plate);
   o.zoom = 100.0;
   EXPECT_THROW(render_figure(*renderer_, s, o), std::invalid_argument);
 }
