@@ -29,9 +29,10 @@ action="${1:-build}"
 # the sweep's Slurm test: a one-node cluster (slurm-wlm, munge); the
 # exports' readers: VTK's (python3-vtk9) and LAMMPS's; movies made by
 # another program for `ovaldem band`: FFmpeg's own command line (ffmpeg); the
-# notebook's run in the Python tests: nbclient, ipykernel, matplotlib.
+# notebook's run in the Python tests: nbclient, ipykernel, matplotlib; pandas for the
+# tables as DataFrames.
 if [ "$action" = test ]; then
-  packages+=(chromium slurm-wlm munge python3-vtk9 lammps ffmpeg python3-nbclient python3-ipykernel python3-matplotlib)
+  packages+=(chromium slurm-wlm munge python3-vtk9 lammps ffmpeg python3-nbclient python3-ipykernel python3-matplotlib python3-pandas)
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
 [ "$action" = sanitize ] && packages+=(slurm-wlm munge python3-vtk9 lammps ffmpeg)

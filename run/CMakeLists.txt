@@ -31,6 +31,7 @@ add_library(ovaldem_run
   output_snapshots.cpp
   output_watcher.cpp
   run_case.cpp
+  stepped_run.cpp
   sweep_points.cpp
 )
 target_include_directories(ovaldem_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -199,9 +199,9 @@ const std::vector<double>& SeriesTable::column(const std::string& name) const {
   throw std::runtime_error(path + ": no column '" + name + "'");
 }
 
-SeriesTable read_series_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
+namespace {
+
+SeriesTable parse_series(std::istream& in, const std::string& path) {
   SeriesTable t;
   t.path = path;
   std::string line;
@@ -229,6 +229,19 @@ SeriesTable read_series_csv(const std::string& path) {
     }
   }
   return t;
+}
+
+}  // namespace
+
+SeriesTable read_series_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  return parse_series(in, path);
+}
+
+SeriesTable parse_series_csv(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  return parse_series(in, name);
 }
 
 }  // namespace ovaldem::app

@@ -21,6 +21,8 @@ struct SeriesTable {
 // Throws std::runtime_error naming the file and line of a malformed row
 // (wrong number of fields, a field that is not a number).
 SeriesTable read_series_csv(const std::string& path);
+// The same from the file's text; `name` names it in errors.
+SeriesTable parse_series_csv(const std::string& text, const std::string& name);
 
 // A CSV file of text fields (sweep.csv: names, states and errors beside
 // numbers), RFC 4180 quoting. Throws std::runtime_error naming the file

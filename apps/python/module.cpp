@@ -26,6 +26,7 @@
 #include "run/interrupt.hpp"
 #include "run/run_case.hpp"
 #include "run/series_csv.hpp"
+#include "run/stepped_run.hpp"
 #include "solver/output_file.hpp"
 #include "solver/shear_zone.hpp"
 #include "solver/snapshot.hpp"
@@ -141,35 +142,87 @@ py::object read_json(const std::string& path) {
   }
 }
 
-// Runs a case: the callback (every `every` steps of the shear, and after
-// the last) gets the state and returns False to stop the run, which then
-// writes its checkpoint as on Ctrl-C. Returns the summary, or None when
-// stopped by the callback; Ctrl-C raises KeyboardInterrupt (checkpoint
-// written, `resume=True` goes on).
-py::object run(const Case& c, const std::string& out, const py::object& callback, long every, bool resume,
-               bool quiet) {
+// A watcher that calls `callback(state)` every `every` steps of the shear
+// and after the last; False from it stops the run (its checkpoint written).
+RunWatcher watcher_of(const py::object& callback, long every, bool quiet) {
   RunWatcher watcher;
   watcher.quiet = quiet;
   watcher.shear_every = every;
   if (!callback.is_none())
-    watcher.shear = [&callback](const World& w, const ShearTest& t) {
+    watcher.shear = [callback](const World& w, const ShearTest& t) {
       py::gil_scoped_acquire gil;
       State st{"", SavedState{w, t.state()}, make_snapshot(w, &t.state(), "")};
       if (callback(st).is(py::bool_(false))) request_stop();
     };
-  {
-    const StopSignalScope signals;
-    try {
-      py::gil_scoped_release released;
-      run_case_result(c, out, MovieRequest{}, watcher, resume);
-    } catch (const Interrupted& e) {
-      if (stop_signal() == kStopRequest) return py::none();
-      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
-      throw py::error_already_set();
-    }
+  return watcher;
+}
+
+// Calls `work` with the GIL released and Ctrl-C caught: true when it ran
+// to its end, false when a callback stopped it; Ctrl-C raises
+// KeyboardInterrupt with the run's message (where it stopped, what it kept).
+template <typename Work>
+bool interruptible(const Work& work) {
+  const StopSignalScope signals;
+  try {
+    py::gil_scoped_release released;
+    work();
+  } catch (const Interrupted& e) {
+    if (stop_signal() == kStopRequest) return false;
+    PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+    throw py::error_already_set();
   }
+  return true;
+}
+
+// Runs a case (see the docstring at the def): the summary, or None when
+// the callback stopped it.
+py::object run(const Case& c, const std::string& out, const py::object& callback, long every, bool resume,
+               bool quiet) {
+  const RunWatcher watcher = watcher_of(callback, every, quiet);
+  if (!interruptible([&] { run_case_result(c, out, MovieRequest{}, watcher, resume); })) return py::none();
   return read_json((run_directory(c, out) / "summary.json").string());
 }
+
+// A case run from a script a piece at a time: run/stepped_run.hpp.
+struct Simulation {
+  SteppedRun run;
+  bool quiet;
+
+  State state() const {
+    const World* w = run.world();
+    if (!w) throw std::runtime_error("the simulation is fresh: prepare() the specimen first");
+    const ShearState* shear = run.test() ? &run.test()->state() : nullptr;
+    State st{"", SavedState{*w, shear ? std::optional<ShearState>(*shear) : std::nullopt}, {}};
+    st.snap = make_snapshot(*w, shear, run.case_().name);
+    return st;
+  }
+  py::object prepare(const py::object& callback) {
+    RunWatcher watcher;
+    watcher.quiet = quiet;
+    if (!callback.is_none())
+      watcher.prepare = [callback](const World& w, const char* stage, double fraction) {
+        py::gil_scoped_acquire gil;
+        State st{"", SavedState{w, std::nullopt}, make_snapshot(w, nullptr, "")};
+        if (callback(st, stage, fraction).is(py::bool_(false))) request_stop();
+      };
+    if (!interruptible([&] { run.prepare(watcher); })) return py::none();
+    return py::cast(state());
+  }
+  State step(long n) {
+    interruptible([&] { run.step(n); });
+    return state();
+  }
+  py::object shear(const py::object& callback, long every) {
+    const RunWatcher watcher = watcher_of(callback, every, quiet);
+    if (!interruptible([&] { run.shear(watcher); })) return py::none();
+    return read_json((run.directory() / "summary.json").string());
+  }
+  void save(const std::string& path) const {
+    const World* w = run.world();
+    if (!w) throw std::runtime_error("the simulation is fresh: nothing to save");
+    save_state(path, *w, run.test());
+  }
+};
 
 // A figure of a state, as `ovaldem render` draws it with these options.
 struct PyFigure {
@@ -235,12 +288,14 @@ py::dict band_of(const State& st, double bin) {
 
 // series.csv of a run directory (or the file): a column per quantity, named
 // with its unit as in the CSV.
-py::dict read_series(const std::string& path) {
-  const std::string file = std::filesystem::is_directory(path) ? path + "/series.csv" : path;
-  const SeriesTable t = read_series_csv(file);
+py::dict columns_of(const SeriesTable& t) {
   py::dict out;
   for (std::size_t c = 0; c < t.columns.size(); ++c) out[py::str(t.columns[c])] = array_of(t.values[c]);
   return out;
+}
+
+py::dict read_series(const std::string& path) {
+  return columns_of(read_series_csv(std::filesystem::is_directory(path) ? path + "/series.csv" : path));
 }
 
 
@@ -307,6 +362,40 @@ void define_figure(py::module_& m) {
       });
 }
 
+void define_simulation(py::module_& m) {
+  py::class_<Simulation>(m, "Simulation",
+                         "A case run a piece at a time, in its run directory as `ovaldem run` runs it: prepare(), "
+                         "step(n) through the shear, shear() to its end. The files it leaves are those of "
+                         "`ovaldem run` of the case, byte for byte.")
+      .def(py::init([](const Case& c, const std::string& out, bool resume, bool quiet) {
+             return new Simulation{SteppedRun(c, out, resume), quiet};
+           }),
+           py::arg("case"), py::arg("out") = "", py::arg("resume") = false, py::arg("quiet") = true,
+           "Claims `out` (default out/<case name>) for the case; a fresh one removes an earlier run's outputs "
+           "there, resume=True takes up where a run of the same case left it")
+      .def_property_readonly("stage", [](const Simulation& s) {
+        static const char* names[] = {"fresh", "prepared", "shearing", "complete"};
+        return names[static_cast<int>(s.run.stage())];
+      }, "fresh, prepared, shearing or complete")
+      .def_property_readonly("directory", [](const Simulation& s) { return s.run.directory().string(); })
+      .def_property_readonly("state", &Simulation::state, "the state now (the specimen, or the shear's)")
+      .def("prepare", &Simulation::prepare, py::arg("callback") = py::none(),
+           "Prepares the specimen (writes specimen.state) and returns it. `callback(state, stage, fraction)` "
+           "is called every 1000 steps; returning False stops it (nothing is kept; returns None)")
+      .def("step", &Simulation::step, py::arg("n") = 1,
+           "n steps of the shear (fewer where it ends), sampling the series where `ovaldem run` does; "
+           "writes nothing. Returns the state. Ctrl-C raises KeyboardInterrupt between two steps")
+      .def("series", [](const Simulation& s) { return columns_of(parse_series_csv(s.run.series_text(), "series")); },
+           "the series so far, as read_series gives series.csv")
+      .def("checkpoint", [](const Simulation& s) { s.run.checkpoint(); },
+           "Writes checkpoint.state and series.csv.part, from which shear(), resume=True or "
+           "`ovaldem run --resume` go on")
+      .def("shear", &Simulation::shear, py::arg("callback") = py::none(), py::arg("every") = 1000,
+           "The rest of the shear with every output of `ovaldem run` (series.csv, summary.json, final.state, "
+           "states). callback(state) as for run(). Returns the summary, or None when stopped")
+      .def("save", &Simulation::save, py::arg("path"), "Writes the state now to a state file (load_state reads it)");
+}
+
 void define_case(py::module_& m) {
   py::class_<Case>(m, "Case", "A case, as a case file (TOML) gives it, checked as `ovaldem run` checks it")
       .def_readonly("name", &Case::name)
@@ -328,6 +417,7 @@ PYBIND11_MODULE(ovaldem, m) {
   define_state(m);
   define_figure(m);
   define_case(m);
+  define_simulation(m);
   m.def("load_state", &load, py::arg("path"), "A state file (from run, prepare or shear) as a State");
   m.def("run", &run, py::arg("case"), py::arg("out") = "", py::arg("callback") = py::none(), py::arg("every") = 1000,
         py::arg("resume") = false, py::arg("quiet") = true,

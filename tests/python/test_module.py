@@ -78,6 +78,69 @@ def test_a_run_from_python_writes_the_bytes_of_ovaldem_run(runs, tmp_path):
             assert summary[key] == want[key], key
 
 
+def test_prepare_step_and_shear_write_the_bytes_of_ovaldem_run(runs, tmp_path):
+    sim = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), str(tmp_path / "sim"))
+    assert sim.stage == "fresh"
+    with pytest.raises(RuntimeError, match="prepare"):
+        sim.step(10)
+    stages = set()
+    specimen = sim.prepare(callback=lambda state, stage, fraction: stages.add(stage))
+    assert sim.stage == "prepared" and not specimen.sheared and stages
+    state = sim.step(1234)  # not a multiple of the sample cadence
+    assert sim.stage == "shearing" and state.sheared and state.gamma > 0.0
+    # The series so far is the first rows of the uninterrupted run's.
+    want = ovaldem.read_series(str(runs / "disks"))
+    got = sim.series()
+    assert list(got) == list(want) and 0 < len(got["step"]) < len(want["step"])
+    for name in want:
+        assert list(got[name]) == list(want[name][: len(got[name])]), name
+    summary = sim.shear()
+    assert sim.stage == "complete" and summary["case"] == "tiny-shear"
+    for name in ("series.csv", "final.state", "specimen.state"):
+        assert (tmp_path / "sim" / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
+    with pytest.raises(RuntimeError, match="complete"):
+        sim.step(1)
+
+
+def test_a_checkpoint_is_what_ovaldem_run_resume_goes_on_from(runs, tmp_path):
+    out = tmp_path / "stepped"
+    sim = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), str(out))
+    sim.prepare()
+    sim.step(777)
+    sim.checkpoint()
+    cli("run", TINY_CASE, "--out", out, "--resume")
+    for name in ("series.csv", "final.state"):
+        assert (out / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
+    again = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), str(out), resume=True)
+    assert again.stage == "complete"
+    assert again.state.step == ovaldem.load_state(str(out / "final.state")).step
+
+
+def test_a_saved_state_loads_as_it_was(tmp_path):
+    sim = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), str(tmp_path / "run"))
+    sim.prepare()
+    now = sim.step(300)
+    sim.save(str(tmp_path / "now.state"))
+    loaded = ovaldem.load_state(str(tmp_path / "now.state"))
+    assert (loaded.step, loaded.gamma) == (now.step, now.gamma)
+    for table in ("elements", "contacts"):
+        a, b = getattr(now, table)(), getattr(loaded, table)()
+        assert list(a) == list(b)
+        for name in a:
+            assert (a[name] == b[name]).all(), (table, name)
+
+
+def test_tables_as_pandas_frames(runs):
+    pandas = pytest.importorskip("pandas")
+    state = ovaldem.load_state(str(runs / "ovals" / "final.state"))
+    frame = state.elements_frame()
+    assert isinstance(frame, pandas.DataFrame) and len(frame) == len(state)
+    assert (frame["x"].to_numpy() == state.elements()["x"]).all()
+    contacts = state.contacts_frame()
+    assert list(contacts.columns) == list(state.contacts())
+    assert len(contacts) == len(state.contacts()["xi"])
+
+
 def test_the_callback_sees_every_nth_step_and_stops_the_run(runs, tmp_path):
     seen = []
 

@@ -1,0 +1,110 @@
+// A case run a piece at a time (run/stepped_run.hpp).
+
+#include "run/stepped_run.hpp"
+
+#include <stdexcept>
+
+#include "run/interrupt.hpp"
+#include "run/run_directory.hpp"
+#include "run/series_csv.hpp"
+#include "solver/output_file.hpp"
+#include "solver/state_io.hpp"
+
+namespace ovaldem::app {
+
+namespace fs = std::filesystem;
+
+SteppedRun::SteppedRun(Case c, const std::string& out_dir, bool resume)
+    : c_(std::move(c)), dir_(run_directory(c_, out_dir)) {
+  claim_run_directory(dir_, c_.text, resume);
+  if (resume) take_up();
+}
+
+void SteppedRun::take_up() {
+  using At = ResumePoint::Stage;
+  const ResumePoint at = resume_point(dir_);
+  if (at.stage == At::Complete) {
+    load((dir_ / "final.state").string());
+    series_ = read_text_file((dir_ / "series.csv").string());
+    stage_ = Stage::Complete;
+  } else if (at.stage == At::Shearing) {
+    load(at.state);
+    const fs::path part = dir_ / "series.csv.part";
+    series_ = read_series_prefix((fs::exists(part) ? part : dir_ / "series.csv").string(), world_->step_count()).text;
+    stage_ = Stage::Shearing;
+  } else if (at.stage == At::Prepared) {
+    load(at.state);
+    stage_ = Stage::Prepared;
+  }
+}
+
+SteppedRun::~SteppedRun() = default;
+
+void SteppedRun::load(const std::string& state_path) {
+  SavedState s = load_state(state_path);
+  test_.reset();
+  world_ = std::make_unique<World>(std::move(s.world));
+  if (s.shear) test_ = std::make_unique<ShearTest>(*world_, std::move(*s.shear));
+}
+
+void SteppedRun::require(Stage at_least, const char* what) const {
+  if (stage_ == Stage::Complete) throw std::runtime_error(std::string(what) + ": the shear in " + dir_.string() + " is complete");
+  if (stage_ < at_least) throw std::runtime_error(std::string(what) + ": prepare() the specimen first");
+}
+
+void SteppedRun::prepare(const RunWatcher& watcher) {
+  if (stage_ != Stage::Fresh)
+    throw std::runtime_error("prepare(): " + dir_.string() + " already holds the specimen (specimen.state)");
+  double seconds = 0.0;
+  const Specimen s = prepare_case(c_, seconds, watcher);
+  if (s.density_search) write_density_search(dir_, *s.density_search);
+  save_state((dir_ / "specimen.state").string(), s.world);
+  write_wall_time(dir_, WallTime{seconds, 0.0, 0});
+  world_ = std::make_unique<World>(s.world);
+  stage_ = Stage::Prepared;
+}
+
+long SteppedRun::step(long n) {
+  require(Stage::Prepared, "step()");
+  if (!test_) {
+    const AssemblySpec& a = c_.preparation.assembly;
+    world_->set_threads(solver_threads(c_.threads, false, a.count, a.flatness < 1.0));
+    test_ = std::make_unique<ShearTest>(*world_, c_.shear);
+    series_ = series_header();
+    stage_ = Stage::Shearing;
+  }
+  const long every = c_.output.sample_every;
+  long done = 0;
+  for (; done < n && !test_->done(); ++done) {
+    if (const int signal = stop_signal())
+      throw Interrupted(signal_name(signal) + " at shear step " + std::to_string(test_->steps_done()) +
+                        " (gamma " + std::to_string(test_->gamma()) + "): the run stands there, checkpoint() keeps it");
+    const bool measure = test_->steps_done() % every == 0;
+    test_->step(measure);
+    if (measure) series_ += series_row(test_->sample());
+  }
+  return done;
+}
+
+void SteppedRun::checkpoint() const {
+  require(Stage::Prepared, "checkpoint()");
+  if (!test_) return;  // specimen.state is the checkpoint of a prepared run
+  write_text_file((dir_ / "series.csv.part").string(), series_);
+  save_state((dir_ / "checkpoint.state").string(), *world_, test_.get());
+}
+
+CaseResult SteppedRun::shear(const RunWatcher& watcher) {
+  require(Stage::Prepared, "shear()");
+  checkpoint();
+  CaseResult r;
+  try {
+    r = run_case_result(c_, dir_.string(), MovieRequest{}, watcher, true);
+  } catch (const Interrupted&) {
+    take_up();  // from the checkpoint the stop wrote
+    throw;
+  }
+  take_up();
+  return r;
+}
+
+}  // namespace ovaldem::app
