@@ -22,7 +22,7 @@ jobs="${JOBS:-$(nproc)}"
 packages=(build-essential cmake pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev
           libgtest-dev libbenchmark-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
           libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libcpp-httplib-dev nlohmann-json3-dev python3
-          pybind11-dev python3-dev python3-numpy python3-pytest)
+          pybind11-dev python3-dev python3-numpy python3-pytest help2man man-db git)
 action="${1:-build}"
 [ $# -gt 0 ] && shift
 # The browser test of `ovaldem view`: Debian's chromium, driven from Node;

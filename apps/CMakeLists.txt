@@ -27,6 +27,7 @@ target_link_libraries(ovaldem_view PUBLIC ovaldem_run PRIVATE PkgConfig::HTTPLIB
 # The commands, in a library so that the tests can drive them.
 add_library(ovaldem_cli
   cli/command_table.cpp
+  cli/completion_command.cpp
   cli/options.cpp
   cli/demo.cpp
   cli/prepare_command.cpp
@@ -48,6 +49,25 @@ target_precompile_headers(ovaldem_cli PRIVATE <CLI/CLI.hpp>)
 
 add_executable(ovaldem main.cpp)
 target_link_libraries(ovaldem PRIVATE ovaldem_cli)
+
+# The man page from the binary's --help texts (help2man), and the bash
+# completion from its option tables (`ovaldem completion`): both made from
+# the binary, so neither can fall behind it.
+find_program(OVALDEM_HELP2MAN help2man)
+if(OVALDEM_HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/ovaldem.1
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_page.sh $<TARGET_FILE:ovaldem> ${CMAKE_BINARY_DIR}/ovaldem.1
+    DEPENDS ovaldem ${CMAKE_CURRENT_SOURCE_DIR}/cli/man_page.sh
+    COMMENT "Writing the man page (help2man)")
+  add_custom_target(ovaldem_man ALL DEPENDS ${CMAKE_BINARY_DIR}/ovaldem.1)
+else()
+  message(STATUS "Man page: not made (help2man not found)")
+endif()
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/ovaldem.bash-completion
+  COMMAND $<TARGET_FILE:ovaldem> completion > ${CMAKE_BINARY_DIR}/ovaldem.bash-completion
+  DEPENDS ovaldem
+  COMMENT "Writing the bash completion")
+add_custom_target(ovaldem_completion ALL DEPENDS ${CMAKE_BINARY_DIR}/ovaldem.bash-completion)
 
 # The Python module (pybind11 from Debian): `import ovaldem` (apps/python).
 # Built into build/python; build.sh puts that folder on python3's path.

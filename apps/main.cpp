@@ -12,6 +12,28 @@
 
 #include "apps/cli/command.hpp"
 #include "run/interrupt.hpp"
+#include "run/progress.hpp"
+#include "solver/provenance.hpp"
+
+namespace {
+
+// The exit status of a usage error (an unknown command or flag, a bad or
+// missing value), as sysexits' EX_USAGE is for BSD and 2 for GNU tools.
+constexpr int kUsageExit = 2;
+
+// The first word that is not an option, when it names no command (CLI11
+// reports it as "A subcommand is required" or not at all).
+const char* unknown_command(int argc, char** argv) {
+  for (int k = 1; k < argc; ++k) {
+    if (argv[k][0] == '-') continue;  // the top level's options take no values
+    for (const ovaldem::app::Command& c : ovaldem::app::command_table())
+      if (std::string(argv[k]) == c.name) return nullptr;
+    return argv[k];
+  }
+  return nullptr;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace ovaldem::app;
@@ -21,7 +43,18 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"ovaldem " OVALDEM_VERSION
                " - 2D distinct element analysis of sand with circular and oval elements"};
-  app.set_version_flag("--version", "ovaldem " OVALDEM_VERSION);
+  app.set_version_flag("--version", ovaldem::provenance_line());
+  app.add_flag("-q,--quiet", quiet_console(), "No progress and no notes on stderr (results and errors still print)");
+  app.fallthrough();  // --quiet after the command too
+  app.footer(
+      "Exit status:\n"
+      "  0   done\n"
+      "  1   an error: bad input (named by file, line and key), a file that cannot be read or written,\n"
+      "      a run that blew up numerically\n"
+      "  2   a usage error: an unknown command or flag, a bad or missing value\n"
+      "  75  stopped by SIGTERM or Ctrl-C, with a checkpoint written (--resume goes on)\n"
+      "\n"
+      "Progress and notes go to stderr, results to stdout. `ovaldem COMMAND --help` for a command's options.");
   app.require_subcommand(1);
   struct Chosen {
     const Command* command;
@@ -33,13 +66,19 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(c.name, c.help);
     commands.push_back({&c, sub, c.define(*sub)});
   }
+  if (const char* unknown = unknown_command(argc, argv)) {
+    std::string names;
+    for (const Command& c : command_table()) names += std::string(names.empty() ? "" : ", ") + c.name;
+    std::fprintf(stderr, "ovaldem: error: unknown command '%s' (the commands: %s)\n", unknown, names.c_str());
+    return kUsageExit;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     // One line that names the option, as every other error ("ovaldem: error: ...").
     std::fprintf(stderr, "ovaldem: error: %s (see --help)\n", e.what());
-    return e.get_exit_code();
+    return kUsageExit;
   }
   for (const Chosen& c : commands) {
     if (!c.app->parsed()) continue;

@@ -1,5 +1,14 @@
 // A LAMMPS text dump (LAMMPS manual, "dump custom"): the columns that
 // `read_dump` and OVITO take by name, then the element fields.
+//
+// The geometry's columns are named as OVITO 3's LAMMPS dump importer maps
+// them without a custom mapping (LAMMPSTextDumpImporter.cpp,
+// generateAutomaticColumnMapping; docs/ovito-dump-columns.md has the table):
+// x y -> Position.X/Y, and no z, so that OVITO takes the cell as 2D;
+// radius -> Radius; c_shape[1..3] -> Aspherical Shape, which OVITO reads as
+// semi-axes; c_orient[1..4] -> Orientation in OVITO's component order
+// (X, Y, Z, W), where LAMMPS's quatw quati quatj quatk are (W, X, Y, Z).
+// LAMMPS's read_dump takes id, type, x, y, vx and vy by name.
 
 #include <cmath>
 #include <cstdio>
@@ -37,7 +46,8 @@ void write_lammps_dump(const Snapshot& s, const std::filesystem::path& dir, cons
   out += "\n";
   number(out, -half_depth);
   number(out, half_depth);
-  out += "\nITEM: ATOMS id type x y z shapex shapey shapez quatw quati quatj quatk vx vy vz";
+  out += "\nITEM: ATOMS id type x y radius c_shape[1] c_shape[2] c_shape[3] c_orient[1] c_orient[2] c_orient[3] "
+         "c_orient[4] vx vy";
   // id: LAMMPS counts from 1; type: 1 free, 2 and 3 the glued layers.
   const std::vector<Field>& fields = element_fields();
   for (const Field& f : fields)
@@ -50,10 +60,11 @@ void write_lammps_dump(const Snapshot& s, const std::filesystem::path& dir, cons
   out += "\n";
   for (std::size_t i = 0; i < s.size(); ++i) {
     out += std::to_string(i + 1) + " " + std::to_string(1 + s.layer[i]);
-    // Shape as diameters (LAMMPS's convention since 2020); the long axis
-    // turned by theta about z: the quaternion (cos theta/2, 0, 0, sin theta/2).
-    for (double v : {s.x[i], s.y[i], 0.0, 2 * s.a[i], 2 * s.b[i], 2 * s.b[i], std::cos(0.5 * s.theta[i]), 0.0, 0.0,
-                     std::sin(0.5 * s.theta[i]), s.vx[i], s.vy[i], 0.0})
+    // radius: the circle of the same area, sqrt(a b); the shape's semi-axes
+    // (a, b, b: the ellipse extruded by its minor axis); the long axis turned
+    // by theta about z: the quaternion (X, Y, Z, W) = (0, 0, sin theta/2, cos theta/2).
+    for (double v : {s.x[i], s.y[i], std::sqrt(s.a[i] * s.b[i]), s.a[i], s.b[i], s.b[i], 0.0, 0.0,
+                     std::sin(0.5 * s.theta[i]), std::cos(0.5 * s.theta[i]), s.vx[i], s.vy[i]})
       number(out, v);
     for (const Field& f : fields) {
       if (std::string(f.name) == "id") continue;

@@ -12,6 +12,7 @@
 #include "render/ticks.hpp"
 #include "render/text.hpp"
 #include "solver/shear_zone.hpp"
+#include "solver/provenance.hpp"
 
 namespace ovaldem::render {
 
@@ -428,7 +429,7 @@ Metadata figure_metadata(const FigureFrame& f, const QuantityInfo& qi, const Col
   const int left = l.left, cell_w = l.cell_w, height = l.height;
   const double mpp = 1.0 / scale;
   Metadata m = {
-      {"Software", std::string("ovaldem ") + OVALDEM_VERSION},
+      {"Software", software_name()},
       {"Case", s.case_name},
       {"Step", std::to_string(s.step)},
       {"Time", exact(s.time)},

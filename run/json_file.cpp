@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "solver/output_file.hpp"
+#include "solver/provenance.hpp"
 
 namespace ovaldem::app {
 
@@ -39,6 +40,13 @@ double number_or(const Json& object, const std::string& key, double fallback) {
   if (!object.is_object()) return fallback;
   const auto it = object.find(key);
   return it != object.end() && it->is_number() ? it->get<double>() : fallback;
+}
+
+void add_provenance(Json& j) {
+  const Provenance& p = provenance();
+  j["ovaldem_version"] = p.version;
+  j["ovaldem_commit"] = p.commit;
+  j["ovaldem_dirty"] = p.dirty;
 }
 
 }  // namespace ovaldem::app

@@ -26,5 +26,8 @@ Json rounded(double v, int digits = 8);
 // The member `key` of an object as a number, or `fallback` when absent or
 // not a number.
 double number_or(const Json& object, const std::string& key, double fallback);
+// The build that writes a file (solver/provenance.hpp), as the members
+// ovaldem_version, ovaldem_commit and ovaldem_dirty of `j`.
+void add_provenance(Json& j);
 
 }  // namespace ovaldem::app

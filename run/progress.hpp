@@ -1,7 +1,12 @@
 #pragma once
-// A progress bar with ETA on a terminal; silent when stdout is not one.
+// What a run says beside its results: progress and notes, on stderr (the
+// results go to stdout, so that `ovaldem ... > table.txt` holds only them).
+// On a terminal progress is a bar redrawn in place; elsewhere (a Slurm log,
+// `tee`, a file) a plain line every 5% or every minute, whichever comes
+// first. `--quiet` silences both.
 
 #include <chrono>
+#include <cstdarg>
 #include <cstdio>
 #include <string>
 
@@ -9,40 +14,69 @@
 
 namespace ovaldem::app {
 
+// --quiet: no progress and no notes (results and errors still print).
+inline bool& quiet_console() {
+  static bool quiet = false;
+  return quiet;
+}
+
+// "ovaldem: note: ..." on stderr, unless --quiet.
+[[gnu::format(printf, 1, 2)]] inline void note(const char* format, ...) {
+  if (quiet_console()) return;
+  std::fputs("ovaldem: note: ", stderr);
+  va_list args;
+  va_start(args, format);
+  std::vfprintf(stderr, format, args);
+  va_end(args);
+  std::fputc('\n', stderr);
+}
+
 class ProgressBar {
  public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr double kLineStep = 0.05;  // a plain line every 5% ...
+  static constexpr double kLineSeconds = 60.0;  // ... or every minute
+
   explicit ProgressBar(bool wanted = true)
-      : enabled_(wanted && isatty(STDOUT_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
+      : enabled_(wanted && !quiet_console()), terminal_(isatty(STDERR_FILENO) == 1), start_(Clock::now()) {}
 
   void update(const std::string& stage, double fraction) {
     if (!enabled_) return;
+    const Clock::time_point now = Clock::now();
     if (stage != stage_) {
       stage_ = stage;
-      start_ = std::chrono::steady_clock::now();
+      start_ = last_line_ = now;
+      next_line_ = 0.0;
     }
     fraction = fraction < 0 ? 0 : fraction > 1 ? 1 : fraction;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double eta = fraction > 1e-3 ? elapsed * (1.0 - fraction) / fraction : 0.0;
-    constexpr int kWidth = 30;
-    const int filled = static_cast<int>(fraction * kWidth);
-    std::printf("\r  %-12s [%s%s] %5.1f%%  ETA %3d:%02d ", stage.c_str(), std::string(filled, '#').c_str(),
-                std::string(kWidth - filled, '.').c_str(), 100.0 * fraction,
-                static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
-    std::fflush(stdout);
+    const int eta_s = static_cast<int>(eta);
+    if (terminal_) {
+      constexpr int kWidth = 30;
+      const int filled = static_cast<int>(fraction * kWidth);
+      std::fprintf(stderr, "\r  %-12s [%s%s] %5.1f%%  ETA %3d:%02d ", stage.c_str(), std::string(filled, '#').c_str(),
+                   std::string(kWidth - filled, '.').c_str(), 100.0 * fraction, eta_s / 60, eta_s % 60);
+      return;
+    }
+    if (fraction < next_line_ && std::chrono::duration<double>(now - last_line_).count() < kLineSeconds) return;
+    std::fprintf(stderr, "  %s %5.1f%%  %.0f s, ETA %d:%02d\n", stage.c_str(), 100.0 * fraction, elapsed, eta_s / 60,
+                 eta_s % 60);
+    last_line_ = now;
+    next_line_ = (static_cast<int>(fraction / kLineStep) + 1) * kLineStep;
   }
 
   void done() {
     if (!enabled_ || stage_.empty()) return;
-    std::printf("\r%80s\r", "");
-    std::fflush(stdout);
+    if (terminal_) std::fprintf(stderr, "\r%80s\r", "");
     stage_.clear();
   }
 
  private:
-  bool enabled_;
+  bool enabled_, terminal_;
   std::string stage_;
-  std::chrono::steady_clock::time_point start_;
+  Clock::time_point start_, last_line_;
+  double next_line_ = 0.0;
 };
 
 }  // namespace ovaldem::app

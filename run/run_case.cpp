@@ -79,9 +79,9 @@ void set_shear_threads(const Case& c, World& world, const MovieRequest& movie, b
   world.set_threads(threads);
   const int cores = machine_cores();
   if (!quiet && movie.wanted() && threads + 1 > cores)
-    std::printf("  note: %d solver threads and the movie's renderer share %d cores; with a movie, "
-                "%d solver thread%s (the default) run faster\n",
-                threads, cores, std::max(1, cores - 1), cores - 1 > 1 ? "s" : "");
+    note("%d solver threads and the movie's renderer share %d cores; with a movie, "
+         "%d solver thread%s (the default) run faster",
+         threads, cores, std::max(1, cores - 1), cores - 1 > 1 ? "s" : "");
 }
 
 // A numerical blow-up's message with where the shear had got to after the

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "run/json_file.hpp"
+#include "run/progress.hpp"
 #include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
@@ -24,7 +25,7 @@ long shear_step_of(const fs::path& path) {
     const SavedState s = load_state(path.string());
     return s.shear ? s.world.step_count() : -1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "ovaldem: note: passing over %s: %s\n", path.string().c_str(), e.what());
+    note("passing over %s: %s", path.string().c_str(), e.what());
     return -1;
   }
 }

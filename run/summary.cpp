@@ -176,6 +176,7 @@ void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, cons
   j["shear_wall_s"] = rounded(r.shear_seconds);
   j["run_segments"] = r.segments;
   j["shear_steps"] = r.shear_steps;
+  add_provenance(j);
   write_json_file((dir / "summary.json").string(), j);
 }
 

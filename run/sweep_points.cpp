@@ -282,8 +282,10 @@ void write_manifest(const Study& study, const fs::path& out) {
     points.push_back(point);
   }
   fs::create_directories(out);
-  write_json_file((out / "manifest.json").string(),
-                  {{"study", study.name}, {"file", study.path}, {"base", study.base}, {"points", points}});
+  Json manifest = {{"study", study.name}, {"file", study.path}, {"base", study.base}};
+  add_provenance(manifest);
+  manifest["points"] = points;
+  write_json_file((out / "manifest.json").string(), manifest);
 }
 
 namespace {

@@ -23,7 +23,20 @@ add_library(ovaldem_solver
   shear_zone.cpp
   strain_window.cpp
   active_band.cpp
+  provenance.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/provenance_values.cpp
 )
+# The commit a build is made from, read at every build (not at configure
+# time, which would go stale with the next commit). OVALDEM_COMMIT stands in
+# for git where there is none (a source tarball).
+set(OVALDEM_COMMIT "" CACHE STRING "The commit to record where the source is not a git checkout")
+add_custom_target(ovaldem_provenance
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/provenance_values.cpp
+          -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DCOMMIT=${OVALDEM_COMMIT}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/provenance.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/provenance_values.cpp
+  COMMENT "Reading the build's commit")
+add_dependencies(ovaldem_solver ovaldem_provenance)
 target_include_directories(ovaldem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ovaldem_solver PUBLIC Eigen3::Eigen)
 target_compile_definitions(ovaldem_solver PUBLIC OVALDEM_VERSION="${PROJECT_VERSION}")

@@ -23,6 +23,7 @@
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 #include "solver/strain_window.hpp"
+#include "solver/provenance.hpp"
 
 namespace ovaldem::app {
 
@@ -167,7 +168,7 @@ void plot_band_history(const render::BandHistory& h, const BandOptions& o, bool 
             std::filesystem::path(o.input).filename().string() + ")";
   p.x_label = gamma_known ? "\xce\xb3 [%]" : "frame";
   render::write_png(o.plot, render::draw_band_history(h, p).image,
-                    {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "band evolution"}});
+                    {{"Software", software_name()}, {"Plot", "band evolution"}});
   std::fprintf(stderr, "wrote %s (%zu %s with a band)\n", o.plot.c_str(), h.fwhm.x.size(), what);
 }
 
@@ -422,7 +423,7 @@ int run_band(const BandOptions& o) {
                  {at(b.centre), b.centre * 1e3, "centre"},
                  {at(b.fwhm_lo), b.fwhm_lo * 1e3, "half max"}, {at(b.fwhm_hi), b.fwhm_hi * 1e3, "half max"}};
     const render::Plot plot = render::draw_plot({u, slope}, p);
-    render::write_png(o.plot, plot.image, {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "band profile"}});
+    render::write_png(o.plot, plot.image, {{"Software", software_name()}, {"Plot", "band profile"}});
   }
   if (o.json) {
     Json j = {{"source", source},          {"mean_diameter_m", rounded(d_mean, 6)},

@@ -39,5 +39,6 @@ Command paper_command();
 Command sweep_command();
 Command point_command();
 Command view_command();
+Command completion_command();
 
 }  // namespace ovaldem::app

@@ -19,6 +19,7 @@
 #include "run/sweep_points.hpp"
 #include "render/plot.hpp"
 #include "render/png_io.hpp"
+#include "solver/provenance.hpp"
 
 namespace ovaldem::app {
 
@@ -235,7 +236,7 @@ int plot_sweep(const PlotCommandOptions& o) {
   if (o.swap) p.y_axis = axis;
   else if (!o.log_x) p.x_axis = axis;
   const render::Plot plot = render::draw_plot(series, p);
-  render::write_png(o.out, plot.image, {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", "sweep"},
+  render::write_png(o.out, plot.image, {{"Software", software_name()}, {"Plot", "sweep"},
                                         {"Source", path}});
   std::printf("wrote %s (%d x %d px, %zu curves from %zu rows)\n", o.out.c_str(), plot.image.width,
               plot.image.height, curves_drawn, rows_used);
@@ -284,7 +285,7 @@ int run_plot(const PlotCommandOptions& o) {
   p.title = o.title.empty() ? (path_plot ? "stress path" : "stress-strain") : o.title;
   const render::Plot plot = render::draw_plot(series, p);
   render::write_png(o.out, plot.image,
-                    {{"Software", std::string("ovaldem ") + OVALDEM_VERSION}, {"Plot", o.kind}, {"Units", o.units}});
+                    {{"Software", software_name()}, {"Plot", o.kind}, {"Units", o.units}});
   std::printf("wrote %s (%d x %d px, %zu series)\n", o.out.c_str(), plot.image.width, plot.image.height,
               series.size());
   return 0;

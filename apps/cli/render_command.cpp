@@ -9,6 +9,7 @@
 #include "apps/cli/options.hpp"
 #include "render/figure.hpp"
 #include "render/gl_context.hpp"
+#include "run/progress.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 #include "solver/strain_window.hpp"
@@ -47,8 +48,7 @@ int run_render(const RenderOptions& o) {
   Snapshot snap = make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr, title);
   if (render::info(fig.quantity).window) snap = incremental_of_state(o.state, snap, o.window);
   if (!snap.has_reference && render::info(fig.quantity).reference)
-    std::fprintf(stderr, "ovaldem: note: %s has no shear reference; displacements and rotations are zero\n",
-                 o.state.c_str());
+    note("%s has no shear reference; displacements and rotations are zero", o.state.c_str());
   render::GlContext gl;
   render::EllipseRenderer renderer(gl);
   const render::Figure figure = render::render_figure(renderer, snap, fig);

@@ -57,6 +57,10 @@ set_tests_properties(cli.outputs_under_a_full_disk PROPERTIES TIMEOUT 300)
 ovaldem_case_script(cli.exports_read_by_vtk_and_lammps exports.sh exports)
 set_tests_properties(cli.exports_read_by_vtk_and_lammps PROPERTIES TIMEOUT 300)
 
+# The dump's ellipses as OVITO's automatic column mapping and LAMMPS's
+# read_data (atom_style ellipsoid) take them.
+ovaldem_case_script(cli.dump_ellipses_for_ovito_and_lammps dump_ellipses.sh dump-ellipses)
+
 # Studies: the local executor, bad study files, and a real one-node Slurm
 # cluster (started and stopped by the test; needs root, slurm-wlm, munge).
 ovaldem_case_script(sweep.local_executor sweep_local.sh sweep-local)
@@ -68,6 +72,12 @@ add_test(NAME sweep.slurm_cluster
 
 # Alone: its tasks and the cluster's daemons want the machine's cores.
 set_tests_properties(sweep.slurm_cluster PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# --version and summary.json name the commit; progress on stderr; usage
+# errors exit 2; the man page and the bash completion hold every command.
+add_test(NAME cli.conventions
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/conventions.sh $<TARGET_FILE:ovaldem>
+                 ${OVALDEM_TESTS_DIR}/cases/tiny-shear.toml ${OVALDEM_TESTS_OUT}/conventions
+                 ${CMAKE_BINARY_DIR}/ovaldem.1 ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.misspelt_key_is_named
          COMMAND ${EXPECT} 1 "^ovaldem: error: [^ ]*bad-key.toml:18: material.eta_tt: unknown key [(]misspelt[?][)]$"
                  $<TARGET_FILE:ovaldem> run ${OVALDEM_TESTS_DIR}/cases/bad-key.toml)

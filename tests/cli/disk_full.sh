@@ -19,7 +19,8 @@ limited() {
   local expected=${*: -1}
   local args=("${@:1:$#-1}")
   local rc=0
-  (ulimit -f "$kb"; exec "$ovaldem" run "$case_file" --out "$name" "${args[@]}") > "$name.out" 2> "$name.err" || rc=$?
+  # --quiet: the progress lines would stand beside the one error line.
+  (ulimit -f "$kb"; exec "$ovaldem" --quiet run "$case_file" --out "$name" "${args[@]}") > "$name.out" 2> "$name.err" || rc=$?
   [ "$rc" -eq 1 ] || { echo "$name: exit status $rc, not 1"; cat "$name.err"; exit 1; }
   [ "$(wc -l < "$name.err")" -eq 1 ] || { echo "$name: not one line:"; cat "$name.err"; exit 1; }
   grep -q "^ovaldem: error: cannot write $expected: File too large$" "$name.err" ||

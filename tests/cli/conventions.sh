@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The command line's conventions (issue 30): --version names the build's
+# commit and summary.json records it; progress goes to stderr, as plain
+# lines when stderr is a file; --quiet silences it; usage errors exit 2
+# naming the bad command or flag; the man page shows every command; the
+# bash completion lists them and a command's flags.
+#   conventions.sh OVALDEM CASE.toml WORKDIR MAN_PAGE SOURCE_DIR
+set -euo pipefail
+ovaldem=$1 case_file=$2 work=$3 man_page=$4 source_dir=$5
+rm -rf "$work" && mkdir -p "$work"
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+# Provenance: the commit git names, in --version and in the summary.
+"$ovaldem" --version > version.txt
+commit=$(awk '$1 == "commit" { print $2 }' version.txt)
+[[ $commit =~ ^[0-9a-f]{12}$ ]] || fail "--version names no commit: $(cat version.txt)"
+if want=$(git -C "$source_dir" rev-parse --short=12 HEAD 2>/dev/null); then
+  [ "$commit" = "$want" ] || fail "--version says commit $commit, git says $want"
+fi
+grep -Eq '^simd (baseline|avx2|avx512)$' version.txt || fail "--version names no SIMD level"
+version=$(awk 'NR == 1 { print $2 }' version.txt)
+
+# A run with stderr to a file: progress lines there, none on stdout; the
+# summary names the build.
+"$ovaldem" run "$case_file" --out run > out.txt 2> err.txt
+grep -Eq '^  shear +[0-9.]+%  [0-9]+ s, ETA [0-9]+:[0-9]{2}$' err.txt || fail "no progress lines on stderr: $(cat err.txt)"
+grep -Eq '^  (free fall|compression) +[0-9.]+%' err.txt || fail "no preparation progress on stderr"
+! grep -q '%' out.txt || fail "progress on stdout"
+grep -q 'peak mobilised friction angle' out.txt || fail "the results are not on stdout"
+python3 - "$version" "$commit" run/summary.json <<'PY' || fail "summary.json does not name the build"
+import json, sys
+version, commit, path = sys.argv[1:]
+s = json.load(open(path))
+assert s["ovaldem_version"] == version, s["ovaldem_version"]
+assert s["ovaldem_commit"] == commit, s["ovaldem_commit"]
+assert isinstance(s["ovaldem_dirty"], bool)
+PY
+"$ovaldem" run "$case_file" --out quiet --quiet > /dev/null 2> quiet.txt
+[ ! -s quiet.txt ] || fail "--quiet still wrote: $(cat quiet.txt)"
+
+# Usage errors: exit 2, one line naming the culprit.
+status=0; "$ovaldem" frob 2> frob.txt || status=$?
+[ "$status" = 2 ] || fail "ovaldem frob exited $status"
+[ "$(wc -l < frob.txt)" = 1 ] && grep -q "unknown command 'frob'" frob.txt || fail "ovaldem frob said: $(cat frob.txt)"
+status=0; "$ovaldem" run "$case_file" --frobnicate 2> flag.txt || status=$?
+[ "$status" = 2 ] && grep -q -- '--frobnicate' flag.txt || fail "a bad flag exited $status: $(cat flag.txt)"
+
+# The man page: every command of --help, each with its own section.
+commands=$("$ovaldem" --help | sed -n '/^Subcommands:/,/^$/p' | awk 'NR > 1 && NF { print $1 }')
+[ "$(echo "$commands" | wc -l)" -ge 10 ] || fail "--help lists too few commands: $commands"
+MANWIDTH=200 man -l "$man_page" 2>/dev/null | col -b > man.txt
+grep -q '^EXIT\|Exit status' man.txt || fail "the man page has no exit status"
+for c in $commands; do
+  grep -q "^ *ovaldem $c\$" man.txt || fail "the man page has no section for $c"
+done
+
+# The completion: the commands after `ovaldem `, a command's flags after `ovaldem run --`.
+source <("$ovaldem" completion)
+complete_words() { COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); COMPREPLY=(); _ovaldem; echo "${COMPREPLY[*]}"; }
+got=" $(complete_words ovaldem '') "
+for c in $commands; do [[ $got == *" $c "* ]] || fail "completion lacks $c: $got"; done
+got=" $(complete_words ovaldem run x.toml --re) "
+[[ $got == *" --resume "* ]] || fail "completion of run --re: $got"
+got=" $(complete_words ovaldem render s.state --co) "
+[[ $got == *" --color-by "* && $got == *" --colormap "* && $got != *" --resume "* ]] || fail "completion of render --co: $got"
+echo "conventions: ok (commit $commit, $(echo "$commands" | wc -l) commands)"
