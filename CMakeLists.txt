@@ -42,21 +42,32 @@ if(OVALDEM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-option(OVALDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(OVALDEM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# The solver alone (Eigen only: no OSMesa, FFmpeg, CLI11 or toml++), for a
+# project that links ovaldem::solver and draws nothing.
+option(OVALDEM_SOLVER_ONLY "Configure the solver library alone" OFF)
+# Tests and benchmarks only where ovaldem is the project being built, not
+# where another project adds it as a subdirectory.
+option(OVALDEM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(OVALDEM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(GNUInstallDirs)
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)
-find_package(nlohmann_json 3 REQUIRED)  # the run library's JSON, and the tests' readers
-
 add_subdirectory(solver)
-add_subdirectory(render)
-add_subdirectory(export)
-add_subdirectory(run)
-add_subdirectory(apps)
-
-if(OVALDEM_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+if(NOT OVALDEM_SOLVER_ONLY)
+  find_package(nlohmann_json 3 REQUIRED)  # the run library's JSON, and the tests' readers
+  add_subdirectory(render)
+  add_subdirectory(export)
+  add_subdirectory(run)
+  add_subdirectory(apps)
+  if(OVALDEM_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
 endif()
+
+# cmake --install: bin/ovaldem, the libraries, their headers under
+# include/ovaldem/, the CMake package (find_package(ovaldem)), the cases and
+# studies, the man page and the bash completion.
+include(install.cmake)

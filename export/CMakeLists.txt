@@ -9,5 +9,6 @@ add_library(ovaldem_export
   csv_tables.cpp
   export_sink.cpp
 )
-target_include_directories(ovaldem_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(ovaldem_export PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
 target_link_libraries(ovaldem_export PUBLIC ovaldem_solver)

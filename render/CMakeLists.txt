@@ -23,7 +23,8 @@ add_library(ovaldem_render
   band_history.cpp
   frame_band.cpp
 )
-target_include_directories(ovaldem_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(ovaldem_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
 target_link_libraries(ovaldem_render PUBLIC ovaldem_solver PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG PNG::PNG Freetype::Freetype)
 target_compile_definitions(ovaldem_render PRIVATE
   OVALDEM_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

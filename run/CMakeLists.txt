@@ -34,6 +34,7 @@ add_library(ovaldem_run
   stepped_run.cpp
   sweep_points.cpp
 )
-target_include_directories(ovaldem_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(ovaldem_run PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
 target_link_libraries(ovaldem_run PUBLIC ovaldem_solver ovaldem_render ovaldem_export tomlplusplus::tomlplusplus
                                          nlohmann_json::nlohmann_json)

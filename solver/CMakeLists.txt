@@ -37,7 +37,8 @@ add_custom_target(ovaldem_provenance
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/provenance_values.cpp
   COMMENT "Reading the build's commit")
 add_dependencies(ovaldem_solver ovaldem_provenance)
-target_include_directories(ovaldem_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(ovaldem_solver PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
 target_link_libraries(ovaldem_solver PUBLIC Eigen3::Eigen)
 target_compile_definitions(ovaldem_solver PUBLIC OVALDEM_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# cmake --install into a temporary prefix, and a project outside the tree
+# that finds it (find_package(ovaldem)), prepares and shears the tiny case
+# through the libraries and writes the final state `ovaldem run` writes,
+# byte for byte. Also: what the prefix holds, the installed binary runs from
+# it, and a solver-only configure looks for none of the renderer's or the
+# command line's dependencies.
+#   install_and_consume.sh BUILD_DIR SOURCE_DIR CASE.toml WORKDIR
+set -euo pipefail
+build=$1 source=$2 case_file=$3 work=$4
+rm -rf "$work" && mkdir -p "$work"
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+
+cmake --install "$build" --prefix "$work/prefix" > install.log
+for f in bin/ovaldem lib/libovaldem_solver.a lib/libovaldem_render.a include/ovaldem/solver/world.hpp \
+         include/ovaldem/render/figure.hpp lib/cmake/ovaldem/ovaldemConfig.cmake \
+         lib/cmake/ovaldem/ovaldemConfigVersion.cmake share/ovaldem/cases/monotonic-oval.toml \
+         share/man/man1/ovaldem.1 share/bash-completion/completions/ovaldem; do
+  [ -e "prefix/$f" ] || fail "the install has no $f"
+done
+[ ! -e prefix/include/solver ] || fail "headers installed at include/solver, not under include/ovaldem"
+prefix/bin/ovaldem --version | grep -q '^commit ' || fail "the installed ovaldem does not run"
+
+# The consumer, configured and built against the prefix only.
+cmake -S "$source/tests/install/consumer" -B consumer -DCMAKE_PREFIX_PATH="$work/prefix" \
+      -DCMAKE_BUILD_TYPE=Release > consumer-configure.log || { cat consumer-configure.log; fail "find_package(ovaldem)"; }
+cmake --build consumer -j 2 > consumer-build.log || { cat consumer-build.log; fail "the consumer does not build"; }
+consumer/shear_case "$case_file" consumer.state
+prefix/bin/ovaldem run "$case_file" --out run --quiet > run.log
+cmp consumer.state run/final.state || fail "the consumer's final state differs from ovaldem run's"
+echo "consumer: final state identical to ovaldem run's ($(stat -c %s consumer.state) bytes)"
+
+# The solver alone: configured without looking up OSMesa, FFmpeg, CLI11 or toml++.
+cmake -S "$source" -B solver-only -DOVALDEM_SOLVER_ONLY=ON > solver-only.log || { cat solver-only.log; fail "solver-only configure"; }
+! grep -Eq '^(OSMESA|FFMPEG)_FOUND|^CLI11_DIR|^tomlplusplus_DIR' solver-only/CMakeCache.txt ||
+  fail "a solver-only configure looked up the renderer's or the command line's dependencies"
+grep -q '^Eigen3_DIR' solver-only/CMakeCache.txt || fail "the solver-only configure found no Eigen"
+echo "install: ok"
