@@ -28,6 +28,7 @@
 #include "run/series_csv.hpp"
 #include "run/stepped_run.hpp"
 #include "solver/output_file.hpp"
+#include "solver/provenance.hpp"
 #include "solver/shear_zone.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
@@ -413,6 +414,7 @@ PYBIND11_MODULE(ovaldem, m) {
   using namespace ovaldem::app;
   m.doc() = "ovaldem: 2D distinct element analysis of sand with circular and oval elements";
   m.attr("__version__") = OVALDEM_VERSION;
+  m.attr("__commit__") = ovaldem::provenance().commit;  // the build's (solver/provenance.hpp)
   py::register_exception<CaseError>(m, "CaseError", PyExc_ValueError);
   define_state(m);
   define_figure(m);

@@ -36,6 +36,22 @@ assert s["ovaldem_version"] == version, s["ovaldem_version"]
 assert s["ovaldem_commit"] == commit, s["ovaldem_commit"]
 assert isinstance(s["ovaldem_dirty"], bool)
 PY
+# A figure's PNG names the build in its Software text chunk.
+"$ovaldem" render run/final.state -o figure.png --width 400 > /dev/null
+python3 - "$version+$commit" figure.png <<'PY' || fail "the PNG does not name the build"
+import struct, sys
+want, path = sys.argv[1:]
+data = open(path, "rb").read()
+k, texts = 8, {}
+while k < len(data):
+    n, kind = struct.unpack(">I4s", data[k:k + 8])
+    if kind in (b"tEXt", b"iTXt"):
+        key, _, value = data[k + 8:k + 8 + n].partition(b"\0")
+        texts[key.decode()] = value.decode("latin-1")
+    k += 12 + n
+software = texts.get("Software", "")
+assert software.startswith("ovaldem " + want), texts
+PY
 "$ovaldem" run "$case_file" --out quiet --quiet > /dev/null 2> quiet.txt
 [ ! -s quiet.txt ] || fail "--quiet still wrote: $(cat quiet.txt)"
 

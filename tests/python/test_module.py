@@ -222,6 +222,7 @@ def test_series_summary_and_help(runs):
     assert ovaldem.read_summary(str(runs / "disks"))["case"] == "tiny-shear"
     assert "numpy arrays" in ovaldem.State.__doc__
     assert ovaldem.__version__
+    assert ovaldem.__commit__ == ovaldem.read_summary(str(runs / "disks"))["ovaldem_commit"]
 
 
 def test_the_notebook_runs_on_the_tiny_case(runs):
