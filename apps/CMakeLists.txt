@@ -19,6 +19,7 @@ add_library(ovaldem_view
   view/frame_request.cpp
   view/render_worker.cpp
   view/movie_job.cpp
+  view/guarded_server.cpp
   view/view_server.cpp
 )
 target_include_directories(ovaldem_view PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -6,16 +6,15 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <fstream>
 #include <functional>
-#include <list>
 #include <mutex>
 #include <sstream>
 #include <system_error>
 #include <thread>
 
+#include "apps/view/guarded_server.hpp"
 #include "apps/view/page.hpp"  // generated: kViewPage, apps/view/page.html
 #include "run/json_file.hpp"
 
@@ -115,82 +114,6 @@ std::string cookie_value(const std::string& header, const std::string& name) {
   return "";
 }
 
-// httplib's task queue (it runs each accepted connection to its end), with
-// threads started on demand and ended when idle: see view_server.hpp.
-class ElasticPool final : public httplib::TaskQueue {
- public:
-  explicit ElasticPool(std::size_t max_threads) : max_threads_(max_threads) {}
-  ~ElasticPool() override { shutdown(); }
-
-  void enqueue(std::function<void()> job) override {
-    std::lock_guard lock(mutex_);
-    reap();
-    jobs_.push_back(std::move(job));
-    if (jobs_.size() > idle_ && workers_.size() < max_threads_) {
-      try {
-        Worker& w = workers_.emplace_back();
-        w.thread = std::thread([this, &w] { work(w); });
-      } catch (const std::system_error&) {
-        workers_.pop_back();  // out of threads: a running one takes the job when free
-      }
-    }
-    wake_.notify_one();
-  }
-
-  void shutdown() override {
-    std::list<Worker> all;
-    {
-      std::lock_guard lock(mutex_);
-      stopping_ = true;
-      all.swap(workers_);
-    }
-    wake_.notify_all();
-    for (Worker& w : all) w.thread.join();
-  }
-
- private:
-  struct Worker {
-    std::thread thread;
-    bool ended = false;
-  };
-  static constexpr auto kLinger = std::chrono::seconds(3);
-
-  void work(Worker& self) {
-    std::unique_lock lock(mutex_);
-    for (;;) {
-      ++idle_;
-      const bool woken = wake_.wait_for(lock, kLinger, [&] { return stopping_ || !jobs_.empty(); });
-      --idle_;
-      if (!woken || jobs_.empty()) break;  // idle too long, or stopping (accepted connections are closed first)
-      std::function<void()> job = std::move(jobs_.front());
-      jobs_.pop_front();
-      lock.unlock();
-      job();
-      lock.lock();
-    }
-    self.ended = true;  // the next enqueue() joins it
-  }
-
-  // Joins the threads that ended (they hold no lock, so this does not wait on them).
-  void reap() {
-    for (auto w = workers_.begin(); w != workers_.end();)
-      if (w->ended) {
-        w->thread.join();
-        w = workers_.erase(w);
-      } else {
-        ++w;
-      }
-  }
-
-  const std::size_t max_threads_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::list<std::function<void()>> jobs_;
-  std::list<Worker> workers_;
-  std::size_t idle_ = 0;
-  bool stopping_ = false;
-};
-
 // What the server answers to, and whether the request carries options (the
 // others refuse parameters rather than ignore them).
 struct Endpoint {
@@ -257,9 +180,8 @@ bool is_valid_token(const std::string& token) {
 
 ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir, std::string token)
     : source_(source), live_(live), renderer_(source), movie_(source, std::move(out_dir)),
-      http_(std::make_unique<httplib::Server>()), token_(std::move(token)) {
+      http_(std::make_unique<GuardedServer>(kMaxHttpThreads)), token_(std::move(token)) {
   if (!token_.empty() && !is_valid_token(token_)) throw std::invalid_argument("the viewer's token is malformed");
-  http_->new_task_queue = [] { return new ElasticPool(kMaxHttpThreads); };
   // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a
   // second viewer would share a busy port silently instead of failing.
   // Called for the listening socket alone (the last one tried is the one bound).
@@ -269,9 +191,7 @@ ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir, 
     listener_ = sock;
   });
   http_->set_payload_max_length(4096);  // requests carry their options in the query
-  http_->set_keep_alive_timeout(2);
-  http_->set_read_timeout(5);
-  http_->set_write_timeout(5);
+  http_->set_keep_alive_timeout(2);  // an idle kept-alive connection waits in reception this long
   routes();
 }
 
@@ -296,7 +216,7 @@ void ViewServer::serve() { http_->listen_after_bind(); }
 
 void ViewServer::stop() {
   stopping_ = true;
-  http_->stop();
+  http_->stop_serving();
 }
 
 bool ViewServer::authorized(const httplib::Request& req, httplib::Response& res) const {

@@ -26,13 +26,14 @@
 // `Authorization: token T` (scripts), or as `?token=T` on the page, which
 // answers with that cookie. The server never prints the token.
 //
-// Each connection is served on one thread, for as long as it lasts (keep-
-// alive, a frame waiting for its render, an event stream, a client that
-// never finishes its request: 5 s per silent read). Threads are started as
-// connections find none idle, up to kMaxHttpThreads, and end after a few
-// idle seconds, so that waiting frames (at most
-// RenderWorker::kMaxWaitingClients) and slow clients cannot keep
-// /api/status waiting, and a burst leaves no threads behind.
+// No thread waits on a client: a connection reaches one of the HTTP
+// threads only once its request header is in, and goes back to reception
+// between requests (apps/view/guarded_server.hpp: the deadlines for a
+// header and for sending an answer, the per-address limit off loopback).
+// Threads are started as requests find none idle, up to kMaxHttpThreads,
+// and end after a few idle seconds, so that waiting frames (at most
+// RenderWorker::kMaxWaitingClients) cannot keep /api/status waiting, and a
+// burst leaves no threads behind.
 
 #include <atomic>
 #include <memory>
@@ -43,12 +44,13 @@
 #include "apps/view/render_worker.hpp"
 
 namespace httplib {
-class Server;
 struct Request;
 struct Response;
 }
 
 namespace ovaldem::app {
+
+class GuardedServer;
 
 // "localhost", "::1", "127.x.y.z" (a port or brackets may follow).
 bool is_loopback_host(const std::string& host);
@@ -94,7 +96,7 @@ class ViewServer {
   LiveRun* live_;
   RenderWorker renderer_;
   MovieJob movie_;
-  std::unique_ptr<httplib::Server> http_;
+  std::unique_ptr<GuardedServer> http_;
   std::atomic<int> streams_{0};
   std::atomic<bool> stopping_{false};
   bool loopback_ = true;  // bound to a loopback address

@@ -128,6 +128,15 @@ add_test(NAME cli.view_names_the_bad_key
 set_tests_properties(cli.view_names_the_bad_key PROPERTIES
   PASS_REGULAR_EXPRESSION "error: .*bad-key.toml:[0-9]+: material.eta_tt: unknown key.*status 1")
 
+# 150 clients trickling a byte a second starve no one: page, status and
+# frames each answered within 1 s; no trickler kept past the header
+# deadline; the per-address limit off loopback.
+add_test(NAME cli.view_slow_clients
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view_slow_clients.py $<TARGET_FILE:ovaldem>
+                 ${OVALDEM_TESTS_OUT}/tiny-shear/states ${OVALDEM_TESTS_OUT}/view-slow-clients)
+set_tests_properties(cli.view_slow_clients PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 180
+                     PASS_REGULAR_EXPRESSION "slow clients: all checks passed")
+
 # Beyond loopback a token: generated and printed once, or given and never printed.
 add_test(NAME cli.view_token
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/view_token.sh $<TARGET_FILE:ovaldem>

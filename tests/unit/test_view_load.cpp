@@ -214,9 +214,9 @@ TEST_F(View, UnderLoadEveryPageGetsFramesAndStatusStaysQuick) {
   EXPECT_EQ(rendered + superseded, kRequests);
   EXPECT_EQ(s.server().renders() - renders_before, rendered);
 
-  // The hanging clients are let go: silent ones after the 2 s keep-alive
-  // wait, half-sent requests after the 5 s read timeout (a 400) and that
-  // wait again (1 s of slack each) ...
+  // The hanging clients are let go (they wait in reception, on no thread):
+  // silent ones after the 2 s wait for a first byte, half-sent requests at
+  // the 5 s header deadline (a 408), 1 s of slack each ...
   for (std::thread& t : watchers) t.join();
   for (const double t : silent_closed) EXPECT_LT(t, 3.0) << "a silent client was held";
   for (const double t : slow_closed) EXPECT_LT(t, 8.0) << "a client that never finished its request was held";
