@@ -106,25 +106,21 @@ class GuardedStream final : public httplib::Stream {
     return static_cast<ssize_t>(size);
   }
 
-  void get_remote_ip_and_port(std::string& ip, int& port) const override {
-    sockaddr_storage a{};
-    socklen_t len = sizeof a;
-    if (::getpeername(sock_, reinterpret_cast<sockaddr*>(&a), &len) == 0) {
-      ip = address_of(a);
-      port = port_of(a);
-    }
-  }
-  void get_local_ip_and_port(std::string& ip, int& port) const override {
-    sockaddr_storage a{};
-    socklen_t len = sizeof a;
-    if (::getsockname(sock_, reinterpret_cast<sockaddr*>(&a), &len) == 0) {
-      ip = address_of(a);
-      port = port_of(a);
-    }
-  }
+  void get_remote_ip_and_port(std::string& ip, int& port) const override { name(::getpeername, ip, port); }
+  void get_local_ip_and_port(std::string& ip, int& port) const override { name(::getsockname, ip, port); }
   socket_t socket() const override { return sock_; }
 
  private:
+  // The address and port getpeername or getsockname gives.
+  void name(int (*get)(int, sockaddr*, socklen_t*), std::string& ip, int& port) const {
+    sockaddr_storage a{};
+    socklen_t len = sizeof a;
+    if (get(sock_, reinterpret_cast<sockaddr*>(&a), &len) == 0) {
+      ip = address_of(a);
+      port = port_of(a);
+    }
+  }
+
   socket_t sock_;
   std::string buffer_;
   std::size_t pos_ = 0;

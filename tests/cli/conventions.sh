@@ -16,7 +16,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 commit=$(awk '$1 == "commit" { print $2 }' version.txt)
 [[ $commit =~ ^[0-9a-f]{12}$ ]] || fail "--version names no commit: $(cat version.txt)"
 if want=$(git -C "$source_dir" rev-parse --short=12 HEAD 2>/dev/null); then
-  [ "$commit" = "$want" ] || fail "--version says commit $commit, git says $want"
+  [ "$commit" = "$want" ] || fail "--version says commit $commit, git says $want (built before the last commit? rebuild)"
 fi
 grep -Eq '^simd (baseline|avx2|avx512)$' version.txt || fail "--version names no SIMD level"
 version=$(awk 'NR == 1 { print $2 }' version.txt)
