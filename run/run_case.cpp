@@ -48,6 +48,11 @@ int solver_threads(int requested, bool movie, long elements, bool ovals) {
   return std::max(1, machine_cores() - (movie ? 1 : 0));
 }
 
+int case_threads(const Case& c, bool movie) {
+  const AssemblySpec& a = c.preparation.assembly;
+  return solver_threads(c.threads, movie, a.count, a.flatness < 1.0);
+}
+
 namespace {
 
 void print_specimen(const Specimen& s, double seconds, bool quiet) {
@@ -74,8 +79,7 @@ struct ShearResume {
 // The solver's threads for the shear, with a note when they and a movie's
 // renderer want more cores than there are.
 void set_shear_threads(const Case& c, World& world, const MovieRequest& movie, bool quiet) {
-  const AssemblySpec& a = c.preparation.assembly;
-  const int threads = solver_threads(c.threads, movie.wanted(), a.count, a.flatness < 1.0);
+  const int threads = case_threads(c, movie.wanted());
   world.set_threads(threads);
   const int cores = machine_cores();
   if (!quiet && movie.wanted() && threads + 1 > cores)
@@ -209,7 +213,7 @@ Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher)
         bar.update(stage, f);
         if (watcher.prepare) watcher.prepare(w, stage, f);
       },
-      solver_threads(c.threads, false, c.preparation.assembly.count, c.preparation.assembly.flatness < 1.0));
+      case_threads(c, false));
   bar.done();
   seconds = seconds_since(start);
   print_specimen(s, seconds, watcher.quiet);

@@ -23,6 +23,8 @@ namespace ovaldem::app {
 // deposition and 0.96-1.05x in its shear; 1.9x at 10,000 disks; 1.33x in
 // the shear of the paper's 1000 ovals, whose steps cost twice as much).
 int solver_threads(int requested, bool movie, long elements = 1L << 40, bool ovals = true);
+// The same for a case: its threads key, its element count and shape.
+int case_threads(const Case& c, bool movie);
 // The cores of this machine.
 int machine_cores();
 

@@ -67,8 +67,7 @@ void SteppedRun::prepare(const RunWatcher& watcher) {
 long SteppedRun::step(long n) {
   require(Stage::Prepared, "step()");
   if (!test_) {
-    const AssemblySpec& a = c_.preparation.assembly;
-    world_->set_threads(solver_threads(c_.threads, false, a.count, a.flatness < 1.0));
+    world_->set_threads(case_threads(c_, false));
     test_ = std::make_unique<ShearTest>(*world_, c_.shear);
     series_ = series_header();
     stage_ = Stage::Shearing;

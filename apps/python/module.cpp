@@ -39,18 +39,21 @@ namespace py = pybind11;
 namespace ovaldem::app {
 namespace {
 
-// A state: the saved world (and its shear, if any), and the snapshot the
-// arrays are read from, in id order.
+// A state: the snapshot the arrays are read from, in id order, and the
+// file it came from.
 struct State {
-  std::string path;  // "" for a state handed to a callback
-  SavedState saved;
+  std::string path;  // "" for a state handed to a callback or a Simulation's
   Snapshot snap;
 };
 
+State state_of(const World& w, const ShearState* shear, const std::string& title = "") {
+  return {"", make_snapshot(w, shear, title)};
+}
+
 State load(const std::string& path) {
-  State s{path, load_state(path), {}};
-  const std::string title = std::filesystem::path(path).stem().string();
-  s.snap = make_snapshot(s.saved.world, s.saved.shear ? &*s.saved.shear : nullptr, title);
+  const SavedState saved = load_state(path);
+  State s = state_of(saved.world, saved.shear ? &*saved.shear : nullptr, std::filesystem::path(path).stem().string());
+  s.path = path;
   return s;
 }
 
@@ -152,8 +155,7 @@ RunWatcher watcher_of(const py::object& callback, long every, bool quiet) {
   if (!callback.is_none())
     watcher.shear = [callback](const World& w, const ShearTest& t) {
       py::gil_scoped_acquire gil;
-      State st{"", SavedState{w, t.state()}, make_snapshot(w, &t.state(), "")};
-      if (callback(st).is(py::bool_(false))) request_stop();
+      if (callback(state_of(w, &t.state())).is(py::bool_(false))) request_stop();
     };
   return watcher;
 }
@@ -193,9 +195,7 @@ struct Simulation {
     const World* w = run.world();
     if (!w) throw std::runtime_error("the simulation is fresh: prepare() the specimen first");
     const ShearState* shear = run.test() ? &run.test()->state() : nullptr;
-    State st{"", SavedState{*w, shear ? std::optional<ShearState>(*shear) : std::nullopt}, {}};
-    st.snap = make_snapshot(*w, shear, run.case_().name);
-    return st;
+    return state_of(*w, shear, run.case_().name);
   }
   py::object prepare(const py::object& callback) {
     RunWatcher watcher;
@@ -203,8 +203,7 @@ struct Simulation {
     if (!callback.is_none())
       watcher.prepare = [callback](const World& w, const char* stage, double fraction) {
         py::gil_scoped_acquire gil;
-        State st{"", SavedState{w, std::nullopt}, make_snapshot(w, nullptr, "")};
-        if (callback(st, stage, fraction).is(py::bool_(false))) request_stop();
+        if (callback(state_of(w, nullptr), stage, fraction).is(py::bool_(false))) request_stop();
       };
     if (!interruptible([&] { run.prepare(watcher); })) return py::none();
     return py::cast(state());
