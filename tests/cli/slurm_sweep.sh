@@ -29,7 +29,10 @@ wait_until "[ -e $point/states/state_00001.bin ]" 120
 # To the task's step (the run), as Slurm signals ahead of a time limit:
 # `scancel --signal=TERM JOB_0` reaches it too, but then retries for about
 # 95 s to signal the batch step while the task is being requeued.
-scancel --signal=TERM "${job}_0.0"
+# The run may stop (exit 75) before scancel's own confirmation, which then
+# fails with "Invalid job id specified" (seen once in CI): what counts is
+# what the task's log says next, checked below.
+scancel --signal=TERM "${job}_0.0" || echo "scancel: the step had ended before it confirmed"
 log=slurm/slurm/${job}_0.log
 wait_until "grep -q 'requeued' $log" 60
 grep -q 'ovaldem: stopped: SIGTERM at shear step' $log
