@@ -8,10 +8,13 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cases/monotonic-oval.toml OVALDEM_BUILTIN_CASE)
 configure_file(cli/builtin_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/cli/builtin_case.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/monotonic-oval.toml)
-# The viewer's page is compiled in from apps/view/page.html.
+# The viewer's pages are compiled in from apps/view/page.html (a run) and
+# apps/view/study_page.html (a study).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html OVALDEM_VIEW_PAGE)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/view/study_page.html OVALDEM_STUDY_PAGE)
 configure_file(view/page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/view/page.hpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html
+                                                               ${CMAKE_CURRENT_SOURCE_DIR}/view/study_page.html)
 
 # The viewer: an HTTP server over the run library, rendering on this machine.
 add_library(ovaldem_view
@@ -20,6 +23,7 @@ add_library(ovaldem_view
   view/render_worker.cpp
   view/movie_job.cpp
   view/guarded_server.cpp
+  view/study_view.cpp
   view/view_server.cpp
 )
 target_include_directories(ovaldem_view PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

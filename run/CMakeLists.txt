@@ -33,6 +33,8 @@ add_library(ovaldem_run
   run_case.cpp
   stepped_run.cpp
   sweep_points.cpp
+  sweep_plot.cpp
+  child_process.cpp
 )
 target_include_directories(ovaldem_run PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)

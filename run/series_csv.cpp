@@ -104,7 +104,10 @@ TextTable read_csv_text(const std::string& path) {
   if (!in) throw std::runtime_error("cannot open " + path);
   std::ostringstream all;
   all << in.rdbuf();
-  const std::string text = all.str();
+  return parse_csv_text(all.str(), path);
+}
+
+TextTable parse_csv_text(const std::string& text, const std::string& path) {
   TextTable t;
   std::vector<std::string> row;
   std::string field;

@@ -34,6 +34,8 @@ struct TextTable {
   std::size_t index(const std::string& column, const std::string& path) const;
 };
 TextTable read_csv_text(const std::string& path);
+// The same from the file's text; `path` names it in errors.
+TextTable parse_csv_text(const std::string& text, const std::string& path);
 
 // The header line of series.csv (with its newline), units in the names.
 const std::string& series_header();

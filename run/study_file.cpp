@@ -290,6 +290,18 @@ void add_points(const std::vector<Override>& axes, const std::vector<std::vector
 
 }  // namespace
 
+bool is_study_file(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) return false;
+  std::ostringstream all;
+  all << file.rdbuf();
+  try {
+    return toml::parse(all.str()).contains("axes");
+  } catch (const toml::parse_error&) {
+    return false;
+  }
+}
+
 Study load_study(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw std::runtime_error("cannot read study file " + path);

@@ -41,5 +41,7 @@ struct Study {
 
 // Throws std::runtime_error with a one-line "file:line: key: what" message.
 Study load_study(const std::string& path);
+// Whether `path` reads as a study file (TOML with [axes]) rather than a case.
+bool is_study_file(const std::string& path);
 
 }  // namespace ovaldem::app

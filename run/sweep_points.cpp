@@ -25,6 +25,7 @@
 #include "run/interval.hpp"
 #include "run/json_file.hpp"
 #include "run/run_directory.hpp"
+#include "run/series_csv.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -112,6 +113,35 @@ const char* state_name(PointStatus::State s) {
   return "?";
 }
 
+namespace {
+
+// The shear strain of the last whole row of a run's series.csv.part (the
+// rows are written as the shear goes); NaN before the first.
+double reached_gamma(const fs::path& dir) {
+  std::ifstream in(dir / "series.csv.part", std::ios::binary | std::ios::ate);
+  if (!in) return std::nan("");
+  const std::streamoff size = in.tellg(), tail = std::min<std::streamoff>(size, 8192);
+  std::string text(static_cast<std::size_t>(tail), '\0');
+  in.seekg(size - tail);
+  in.read(text.data(), tail);
+  const std::size_t end = text.rfind('\n');
+  if (end == std::string::npos || end == 0) return std::nan("");
+  const std::size_t start = text.rfind('\n', end - 1);
+  if (start == std::string::npos) return std::nan("");  // the header alone
+  const std::string& header = series_header();
+  const std::size_t column = static_cast<std::size_t>(
+      std::count(header.begin(), header.begin() + static_cast<long>(header.find(",gamma,") + 1), ','));
+  std::istringstream row(text.substr(start + 1, end - start - 1));
+  std::string field;
+  for (std::size_t k = 0; k <= column && std::getline(row, field, ','); ++k) {
+  }
+  char* stop = nullptr;
+  const double gamma = std::strtod(field.c_str(), &stop);
+  return stop != field.c_str() ? gamma : std::nan("");
+}
+
+}  // namespace
+
 PointStatus point_status(const fs::path& dir) {
   PointStatus s;
   if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) {
@@ -133,6 +163,7 @@ PointStatus point_status(const fs::path& dir) {
     if (!gone) {
       s.state = PointStatus::State::Running;
       s.where = first_line(dir / "running");
+      s.gamma = reached_gamma(dir);
       return s;
     }
   }
@@ -282,7 +313,8 @@ void write_manifest(const Study& study, const fs::path& out) {
     points.push_back(point);
   }
   fs::create_directories(out);
-  Json manifest = {{"study", study.name}, {"file", study.path}, {"base", study.base}};
+  Json manifest = {{"study", study.name}, {"file", study.path}, {"study_file", fs::absolute(study.path).string()},
+                   {"base", study.base}};
   add_provenance(manifest);
   manifest["points"] = points;
   write_json_file((out / "manifest.json").string(), manifest);
@@ -447,7 +479,7 @@ struct SweepTable {
   int done = 0;
 };
 
-void write_sweep_csv(const SweepTable& t, const fs::path& out) {
+std::string sweep_csv(const SweepTable& t) {
   const Study& study = t.study;
   std::ostringstream csv;
   csv << "point";
@@ -466,7 +498,7 @@ void write_sweep_csv(const SweepTable& t, const fs::path& out) {
     }
     csv << ',' << csv_field(t.status[k].error) << '\n';
   }
-  write_text_file(out / "sweep.csv", csv.str());
+  return csv.str();
 }
 
 // A markdown table's header: `first` columns, then the shown values.
@@ -566,12 +598,23 @@ void write_sweep_md(const SweepTable& t, const fs::path& out) {
 
 }  // namespace
 
-int collect_sweep(const Study& study, const fs::path& out) {
+namespace {
+
+SweepTable read_sweep_table(const Study& study, const fs::path& out) {
   SweepTable t{study, {}, {}, {}, 0};
   read_points(study, out, t.status, t.values);
   t.columns = value_columns(t.values);
   for (const PointStatus& s : t.status) t.done += s.state == PointStatus::State::Done;
-  write_sweep_csv(t, out);
+  return t;
+}
+
+}  // namespace
+
+std::string sweep_csv_text(const Study& study, const fs::path& out) { return sweep_csv(read_sweep_table(study, out)); }
+
+int collect_sweep(const Study& study, const fs::path& out) {
+  const SweepTable t = read_sweep_table(study, out);
+  write_text_file(out / "sweep.csv", sweep_csv(t));
   write_sweep_md(t, out);
   return t.done;
 }

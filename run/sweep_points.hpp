@@ -6,6 +6,7 @@
 // the local executor, Slurm tasks and --status agree, and a study killed
 // at any moment is resumed by running it again.
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@ struct PointStatus {
   std::string error;      // failed: the run's one-line error
   std::string where;      // running: "host pid" or the Slurm task
   double wall_s = 0.0;    // done: preparation + shear wall time
+  double gamma = std::nan("");  // running: the shear strain reached (NaN: not shearing yet)
 };
 const char* state_name(PointStatus::State s);
 
@@ -65,6 +67,9 @@ const std::vector<SweepColumn>& sweep_columns();
 // out/sweep.csv and out/sweep.md: a row per point, its parameters and
 // its summary (run/run_case.cpp's summary.json). Returns how many are done.
 int collect_sweep(const Study& study, const std::filesystem::path& out);
+// What collect_sweep writes to sweep.csv, as text, writing nothing (the
+// viewer's table and plots are read from this, as `ovaldem plot` reads the file).
+std::string sweep_csv_text(const Study& study, const std::filesystem::path& out);
 
 // `ovaldem sweep STUDY --compare KEY=A,B`: for every value column, the
 // difference of the means over the seeds between the done points with KEY

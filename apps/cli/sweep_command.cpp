@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -15,20 +16,17 @@
 #include <stdexcept>
 #include <thread>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "run/case_file.hpp"
+#include "run/child_process.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/options.hpp"
 #include "run/interrupt.hpp"
 #include "run/study_file.hpp"
 #include "run/sweep_points.hpp"
-
-extern char** environ;
 
 namespace ovaldem::app {
 
@@ -37,13 +35,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using State = PointStatus::State;
-
-std::string self_executable() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the ovaldem executable (/proc/self/exe)");
-  return p.string();
-}
 
 std::string clock_text(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
@@ -72,20 +63,7 @@ std::vector<const StudyPoint*> points_to_run(const Study& study, const fs::path&
 }
 
 pid_t spawn_point(const std::string& exe, const fs::path& dir, int threads) {
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  const std::string log = (dir / "log.txt").string();
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<std::string> args = {exe, "point", dir.string(), "--threads", std::to_string(threads)};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &files, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&files);
-  if (rc != 0) throw std::runtime_error("cannot start " + exe + " for the point " + dir.string());
-  return pid;
+  return spawn_logged({exe, "point", dir.string(), "--threads", std::to_string(threads)}, dir / "log.txt");
 }
 
 int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
@@ -244,6 +222,13 @@ int submit_slurm(const Study& study, const fs::path& out, const SweepOptions& o)
     f << slurm_script(study, out, points, o);
     if (!f) throw std::runtime_error("cannot write " + script.string());
   }
+  {  // the options of this submission, for the viewer's "run the pending points" to submit again alike
+    std::ofstream f(out / "slurm" / "options.txt");
+    if (!o.partition.empty()) f << "--partition\n" << o.partition << "\n";
+    if (!o.time.empty()) f << "--time\n" << o.time << "\n";
+    if (o.cpus_per_task > 0) f << "--cpus-per-task\n" << o.cpus_per_task << "\n";
+    for (const std::string& a : o.sbatch_args) f << "--sbatch-arg\n" << a << "\n";
+  }
   write_manifest(study, out);
   const std::string command = "sbatch --parsable '" + script.string() + "' 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
@@ -263,6 +248,13 @@ int submit_slurm(const Study& study, const fs::path& out, const SweepOptions& o)
   return 0;
 }
 
+// A shear strain as a percentage ("4.21%").
+std::string gamma_text(double gamma) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f%%", 100.0 * gamma);
+  return buf;
+}
+
 int print_status(const Study& study, const fs::path& out) {
   std::map<State, int> count;
   std::printf("study %s (%s): %zu points in %s\n", study.name.c_str(), study.path.c_str(), study.points.size(),
@@ -271,7 +263,7 @@ int print_status(const Study& study, const fs::path& out) {
     const PointStatus s = point_status(out / p.name);
     ++count[s.state];
     std::string detail = s.state == State::Failed    ? s.error
-                         : s.state == State::Running ? s.where
+                         : s.state == State::Running ? s.where + (std::isnan(s.gamma) ? "" : ", gamma " + gamma_text(s.gamma))
                          : s.state == State::Done    ? clock_text(s.wall_s)
                          : s.partial                 ? "resumable"
                                                      : "";

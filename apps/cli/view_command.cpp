@@ -15,6 +15,7 @@
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/options.hpp"
+#include "apps/view/study_view.hpp"
 #include "apps/view/view_server.hpp"
 
 namespace ovaldem::app {
@@ -33,9 +34,12 @@ int run_view(const ViewCommandOptions& o) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
   std::unique_ptr<FrameSource> source;
+  std::unique_ptr<StudyView> study;
   LiveRun* live = nullptr;
   std::string out = o.out;
-  if (fs::is_directory(o.input)) {
+  if (is_study(o.input)) {
+    study = open_study(o.input, o.out);
+  } else if (fs::is_directory(o.input)) {
     source = std::make_unique<StateDirectory>(o.input);
     if (out.empty()) out = "out/view";
   } else {
@@ -56,7 +60,9 @@ int run_view(const ViewCommandOptions& o) {
   const bool loopback = is_loopback_host(o.host);
   const bool generated = o.token.empty() && !loopback;
   const std::string token = generated ? random_token() : o.token;
-  ViewServer server(*source, live, (fs::path(out) / "movies").string(), token);
+  std::unique_ptr<ViewServer> served = study ? std::make_unique<ViewServer>(*study, token)
+                                             : std::make_unique<ViewServer>(*source, live, (fs::path(out) / "movies").string(), token);
+  ViewServer& server = *served;
   const int port = server.bind(o.host, o.port);
   if (live && !o.paused) live->resume();
   char name[256] = "this-machine";
@@ -65,8 +71,12 @@ int run_view(const ViewCommandOptions& o) {
   const std::string host = o.host == "0.0.0.0" || o.host == "::" ? name
                            : o.host.find(':') != std::string::npos ? "[" + o.host + "]"
                                                                    : o.host;
-  std::printf("ovaldem view: %s (%s) at http://%s:%d/%s  (Ctrl-C to stop)\n", source->title().c_str(),
-              live ? "live run" : "saved states", host.c_str(), port, generated ? ("?token=" + token).c_str() : "");
+  const std::string title = study ? study->study().name : source->title();
+  const std::string what = study ? "study of " + std::to_string(study->study().points.size()) + " points in " + study->out().string()
+                           : live ? "live run"
+                                  : "saved states";
+  std::printf("ovaldem view: %s (%s) at http://%s:%d/%s  (Ctrl-C to stop)\n", title.c_str(), what.c_str(), host.c_str(),
+              port, generated ? ("?token=" + token).c_str() : "");
   if (!loopback) {
     std::printf("  note: listening beyond this machine (%s): whoever reaches port %d and has the %s can watch and "
                 "drive the run (scripts: header 'Authorization: token T')\n",
@@ -90,11 +100,12 @@ int run_view(const ViewCommandOptions& o) {
 }
 
 Command view_command() {
-  return {"view", "Browser viewer: watch a case run live, or scrub saved states; renders on this machine",
+  return {"view", "Browser viewer: watch a case run live, scrub saved states, or follow a study; renders on this machine",
           [](CLI::App& cmd) {
             auto o = std::make_shared<ViewCommandOptions>();
             cmd.add_option("input", o->input,
-                           "case file (TOML: run it live) or directory of states (e.g. out/CASE/states)")
+                           "case file (TOML: run it live), directory of states (e.g. out/CASE/states), or a study: "
+                           "its folder (out/STUDY) or its file (STUDY.toml)")
                 ->required()
                 ->check(CLI::ExistingPath);
             cmd.add_option("--port", o->port, "TCP port (0: any free one)")
@@ -105,7 +116,7 @@ Command view_command() {
             cmd.add_option("--token", o->token,
                            "secret every request must show (cookie, 'Authorization: token T'); default beyond "
                            "loopback: a random one, printed in the address");
-            cmd.add_option("--out", o->out, "outputs of a live run and movies (default out/<case> or out/view)");
+            cmd.add_option("--out", o->out, "outputs of a live run and movies (default out/<case> or out/view); a study file's folder (default out/<study>)");
             cmd.add_flag("--paused", o->paused, "a live case waits for Run on the page");
             add_threads_option(cmd, o->threads);
             return [o] { return run_view(*o); };

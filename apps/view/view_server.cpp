@@ -9,14 +9,18 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <system_error>
 #include <thread>
 
 #include "apps/view/guarded_server.hpp"
-#include "apps/view/page.hpp"  // generated: kViewPage, apps/view/page.html
+#include "apps/view/page.hpp"  // generated: kViewPage, kStudyPage (apps/view/page.html, study_page.html)
+#include "apps/view/study_view.hpp"
+#include "render/png_io.hpp"
 #include "run/json_file.hpp"
+#include "solver/provenance.hpp"
 
 namespace ovaldem::app {
 
@@ -124,17 +128,30 @@ struct Endpoint {
 constexpr Endpoint kEndpoints[] = {
     {"GET", "/", true},           {"GET", "/api/info", false},    {"GET", "/api/status", false},
     {"GET", "/api/events", false}, {"GET", "/api/frame", true},    {"GET", "/api/figure", true},
-    {"POST", "/api/run", false},  {"POST", "/api/pause", false},  {"POST", "/api/movie", true},
-    {"GET", "/api/movie", false}, {"GET", "/api/movie/file", false},
+    {"GET", "/api/seek", true},   {"POST", "/api/run", false},    {"POST", "/api/pause", false},
+    {"POST", "/api/movie", true}, {"GET", "/api/movie", false},   {"GET", "/api/movie/file", false},
+    {"GET", "/api/study", false}, {"GET", "/api/study/plot", true}, {"POST", "/api/study/retry", true},
+    {"POST", "/api/study/run", false},
 };
+
+// A point's routes are the one run's under /point/NAME.
+constexpr const char* kPointPrefix = "(?:/point/([^/]+))?";
+
+// "/point/NAME/api/frame" -> "/api/frame"; other paths as they are.
+std::string endpoint_path(const std::string& path) {
+  if (path.rfind("/point/", 0) != 0) return path;
+  const std::size_t slash = path.find('/', 7);
+  return slash == std::string::npos ? "" : path.substr(slash);
+}
 
 // 405 for a known path with the wrong method, 400 for parameters where
 // none are taken; else on to the routes (which answer 404 for the rest).
 httplib::Server::HandlerResponse check_endpoint(const httplib::Request& req, httplib::Response& res) {
   const std::string method = req.method == "HEAD" ? "GET" : req.method;
+  const std::string path = endpoint_path(req.path);
   const Endpoint* known = nullptr;
   for (const Endpoint& e : kEndpoints)
-    if (req.path == e.path) {
+    if (path == e.path) {
       known = &e;
       if (method == e.method) {
         if (e.options || req.params.empty()) return httplib::Server::HandlerResponse::Unhandled;
@@ -146,6 +163,54 @@ httplib::Server::HandlerResponse check_endpoint(const httplib::Request& req, htt
   answer_error(res, 405, ascii(req.method) + " " + req.path + ": use " + known->method);
   res.set_header("Allow", known->method);
   return httplib::Server::HandlerResponse::Handled;
+}
+
+// A file's bytes as a download named `name`.
+void send_file(httplib::Response& res, const std::string& path, const char* type, const std::string& name) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (!in) return answer_error(res, 500, "cannot read " + ascii(name));
+  res.set_content(bytes.str(), type);
+  res.set_header("Content-Disposition", "attachment; filename=\"" + ascii(name) + "\"");
+}
+
+// The figure a study page asks for (GET /api/study/plot): the options of
+// `ovaldem plot sweep.csv`, by the same names (y: columns with commas).
+SweepPlotOptions sweep_plot_options(const httplib::Params& params) {
+  SweepPlotOptions o;
+  o.width = 900;
+  o.height = 600;
+  for (const auto& [key, value] : params) {
+    const auto flag = [&] {
+      if (value != "0" && value != "1") throw std::invalid_argument(key + ": give 0 or 1");
+      return value == "1";
+    };
+    const auto size = [&] {
+      std::size_t used = 0;
+      const int v = std::stoi(value, &used);
+      if (used != value.size()) throw std::invalid_argument(key + ": give a whole number of pixels");
+      return v;
+    };
+    if (key == "x") o.x = value;
+    else if (key == "y") {
+      o.y.clear();
+      std::istringstream in(value);
+      for (std::string c; std::getline(in, c, ',');) o.y.push_back(c);
+    } else if (key == "by") o.by = value;
+    else if (key == "bars") {
+      if (value != "ci95" && value != "range") throw std::invalid_argument("bars: give ci95 or range");
+      o.bars = value;
+    } else if (key == "swap") o.swap = flag();
+    else if (key == "log_x") o.log_x = flag();
+    else if (key == "runout") o.runout = value;
+    else if (key == "width") o.width = size();
+    else if (key == "height") o.height = size();
+    else if (key == "title") o.title = value;
+    else throw std::invalid_argument("plot: unknown option '" + ascii(key) + "' (x, y, by, bars, swap, log_x, runout, width, height, title)");
+  }
+  if (o.x.empty() || o.y.empty()) throw std::invalid_argument("plot: give x=PARAMETER and y=COLUMN[,COLUMN...]");
+  return o;
 }
 
 // A file name of our own making for a downloaded figure.
@@ -179,8 +244,13 @@ bool is_valid_token(const std::string& token) {
 }
 
 ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir, std::string token)
-    : source_(source), live_(live), renderer_(source), movie_(source, std::move(out_dir)),
-      http_(std::make_unique<GuardedServer>(kMaxHttpThreads)), token_(std::move(token)) {
+    : ViewServer(std::make_shared<FrameView>(source, live, std::move(out_dir)), nullptr, std::move(token)) {}
+
+ViewServer::ViewServer(StudyView& study, std::string token) : ViewServer(nullptr, &study, std::move(token)) {}
+
+ViewServer::ViewServer(std::shared_ptr<FrameView> single, StudyView* study, std::string token)
+    : single_(std::move(single)), study_(study), http_(std::make_unique<GuardedServer>(kMaxHttpThreads)),
+      token_(std::move(token)) {
   if (!token_.empty() && !is_valid_token(token_)) throw std::invalid_argument("the viewer's token is malformed");
   // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a
   // second viewer would share a busy port silently instead of failing.
@@ -232,20 +302,36 @@ bool ViewServer::authorized(const httplib::Request& req, httplib::Response& res)
   return false;
 }
 
-std::string ViewServer::status_json(bool with_renders) const {
-  Json j = {{"frames", source_.count()}};
-  if (with_renders) j["renders"] = renderer_.renders();
-  if (live_) {
-    const LiveRun::Status s = live_->status();
+namespace {
+
+// The status of a view (the render count changes with every frame: not
+// worth an event).
+std::string status_json(const FrameView& v, bool with_renders) {
+  Json j = {{"frames", v.source.count()}};
+  if (with_renders) j["renders"] = v.renderer.renders();
+  if (v.live) {
+    const LiveRun::Status s = v.live->status();
     j["generation"] = s.generation;
     j["run"] = {{"state", to_string(s.state)}, {"stage", s.stage}, {"fraction", s.fraction}, {"message", s.message}};
   } else {
     j["generation"] = 0;
     j["run"] = nullptr;
   }
-  const MovieJob::Status m = movie_.status();
+  const MovieJob::Status m = v.movie.status();
   j["movie"] = {{"state", to_string(m.state)}, {"done", m.done}, {"total", m.total}, {"file", m.file}, {"error", m.error}};
   return j.dump();
+}
+
+}  // namespace
+
+std::shared_ptr<FrameView> ViewServer::view_of(const httplib::Request& req) const {
+  const std::string point = req.matches.size() > 1 ? req.matches[1].str() : "";
+  if (point.empty()) {
+    if (!single_) throw std::out_of_range("this viewer shows a study: a point's frames are under /point/NAME/");
+    return single_;
+  }
+  if (!study_) throw std::out_of_range("this viewer shows one run: there are no points");
+  return study_->point(point);
 }
 
 void ViewServer::routes() {
@@ -253,6 +339,7 @@ void ViewServer::routes() {
   info_routes();
   image_routes();
   control_routes();
+  if (study_) study_routes();
 }
 
 // Errors as JSON, the token and loopback checks before any route, and an
@@ -292,6 +379,10 @@ void ViewServer::guard_routes() {
   http_->set_exception_handler([](const Request&, Response& res, std::exception_ptr e) {
     try {
       std::rethrow_exception(e);
+    } catch (const std::out_of_range& x) {  // a point, a frame or a file that is not there
+      answer_error(res, 404, x.what());
+    } catch (const Refused& x) {  // an action that does not apply now
+      answer_error(res, 409, x.what());
     } catch (const std::exception& x) {
       answer_error(res, 500, x.what());
     } catch (...) {
@@ -305,24 +396,29 @@ void ViewServer::guard_routes() {
 void ViewServer::info_routes() {
   using httplib::Request;
   using httplib::Response;
-  http_->Get("/", [](const Request&, Response& res) { res.set_content(kViewPage, "text/html; charset=utf-8"); });
+  const std::string P = kPointPrefix;
+  if (!study_) http_->Get("/", [](const Request&, Response& res) { res.set_content(kViewPage, "text/html; charset=utf-8"); });
 
-  http_->Get("/api/info", [this](const Request&, Response& res) {
+  http_->Get(P + "/api/info", [this](const Request& req, Response& res) {
+    const auto v = view_of(req);
     Json quantities = Json::array();
     for (const std::string& key : render::quantity_keys())
       quantities.push_back({{"key", key}, {"label", render::info(render::parse_quantity(key)).label}});
-    const Json info = {{"title", source_.title()},
-                       {"live", live_ != nullptr},
-                       {"frames", source_.count()},
+    const Json info = {{"title", v->source.title()},
+                       {"live", v->live != nullptr},
+                       {"frames", v->source.count()},
                        {"quantities", quantities},
                        {"colormaps", {"viridis", "coolwarm", "grey"}},
                        {"limits", {{"frame_side", kMaxFrameSide}, {"movie_width", kMaxMovieWidth}, {"zoom", render::kMaxZoom}}}};
     res.set_content(info.dump(), "application/json");
   });
 
-  http_->Get("/api/status", [this](const Request&, Response& res) { res.set_content(status_json(true), "application/json"); });
+  http_->Get(P + "/api/status", [this](const Request& req, Response& res) {
+    res.set_content(status_json(*view_of(req), true), "application/json");
+  });
 
-  http_->Get("/api/events", [this](const Request&, Response& res) {
+  http_->Get(P + "/api/events", [this](const Request& req, Response& res) {
+    const auto v = view_of(req);
     if (++streams_ > kMaxEventStreams) {
       --streams_;
       answer_error(res, 503, "too many event streams are open");
@@ -330,12 +426,13 @@ void ViewServer::info_routes() {
     }
     res.set_header("Cache-Control", "no-store");
     // Sends the status whenever it changes (checked five times a second),
-    // and a comment every 10 s so that a vanished client is noticed.
+    // and a comment every 10 s so that a vanished client is noticed. The
+    // stream holds its view, so that a study's point stays open while watched.
     res.set_chunked_content_provider(
         "text/event-stream",
-        [this, last = std::string(), quiet = 0](std::size_t, httplib::DataSink& sink) mutable {
+        [this, v, last = std::string(), quiet = 0](std::size_t, httplib::DataSink& sink) mutable {
           for (int waited = 0; !stopping_; ++waited) {
-            const std::string now = status_json(false);
+            const std::string now = status_json(*v, false);
             if (now != last) {
               last = now;
               const std::string event = "event: status\ndata: " + now + "\n\n";
@@ -351,6 +448,32 @@ void ViewServer::info_routes() {
         [this](bool) { --streams_; });
   });
 
+  // The frame nearest a shear strain (two points side by side at one gamma).
+  http_->Get(P + "/api/seek", [this](const Request& req, Response& res) {
+    const auto v = view_of(req);
+    double gamma = 0.0;
+    try {
+      std::size_t used = 0;
+      const std::string text = req.get_param_value("gamma");
+      gamma = std::stod(text, &used);
+      if (used != text.size() || !std::isfinite(gamma)) throw std::invalid_argument(text);
+    } catch (const std::exception&) {
+      return answer_error(res, 400, "seek: give gamma=G, a number (the shear strain, 0.05 for 5%)");
+    }
+    const std::size_t n = v->source.count();
+    if (n == 0) return answer_error(res, 404, "there are no frames yet");
+    std::size_t best = 0;
+    double best_gap = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto s = v->source.frame(k);
+      const double gap = s->has_reference ? std::abs(s->gamma - gamma) : std::numeric_limits<double>::infinity();
+      if (gap < best_gap || (k == 0 && !s->has_reference)) {
+        best = k;
+        best_gap = std::min(gap, best_gap);
+      }
+    }
+    res.set_content(Json{{"index", best}, {"gamma", v->source.frame(best)->gamma}}.dump(), "application/json");
+  });
 }
 
 // Frames for the page and figures to download.
@@ -358,14 +481,15 @@ void ViewServer::image_routes() {
   using httplib::Request;
   using httplib::Response;
   const auto serve_image = [this](const Request& req, Response& res, Kind kind) {
+    const auto v = view_of(req);
     FrameRequest q;
     std::future<Rendered> pending;
     try {
-      q = parse_frame_request(kind, req.params, source_.count());
+      q = parse_frame_request(kind, req.params, v->source.count());
       // A client without an id is its connection (an id has no '.' or ':'),
       // not its address: the pages behind one SSH tunnel share an address.
       if (kind == Kind::Frame && q.client.empty()) q.client = req.remote_addr + ":" + std::to_string(req.remote_port);
-      pending = renderer_.submit(q);
+      pending = v->renderer.submit(q);
     } catch (const BadRequest& e) {
       return answer_error(res, 400, e.what());
     } catch (const Busy& e) {
@@ -375,7 +499,7 @@ void ViewServer::image_routes() {
       const Rendered r = pending.get();
       res.set_content(r.png, "image/png");
       // Headers carry ASCII only: the rest as JSON's \u escapes.
-      res.set_header("X-Frame-Info", frame_info(q, r, source_.count()).dump(-1, ' ', /*ensure_ascii=*/true));
+      res.set_header("X-Frame-Info", frame_info(q, r, v->source.count()).dump(-1, ' ', /*ensure_ascii=*/true));
       res.set_header("Cache-Control", "no-store");
       if (kind == Kind::Figure) res.set_header("Content-Disposition", "attachment; filename=\"" + figure_name(r, q.index) + "\"");
     } catch (const Superseded& e) {
@@ -386,45 +510,90 @@ void ViewServer::image_routes() {
       answer_error(res, 400, e.what());
     }
   };
-  http_->Get("/api/frame", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Frame); });
-  http_->Get("/api/figure", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Figure); });
-
+  const std::string P = kPointPrefix;
+  http_->Get(P + "/api/frame", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Frame); });
+  http_->Get(P + "/api/figure", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Figure); });
 }
 
 // Running and pausing a live case, and making a movie.
 void ViewServer::control_routes() {
   using httplib::Request;
   using httplib::Response;
-  const auto control = [this](Response& res, bool run) {
-    if (!live_) return answer_error(res, 409, "these are saved states: there is no run to start or pause");
-    if (run) live_->resume();
-    else live_->pause();
-    res.set_content(status_json(true), "application/json");
+  const std::string P = kPointPrefix;
+  const auto control = [this](const Request& req, Response& res, bool run) {
+    const auto v = view_of(req);
+    if (!v->live) return answer_error(res, 409, "these are saved states: there is no run to start or pause");
+    if (run) v->live->resume();
+    else v->live->pause();
+    res.set_content(status_json(*v, true), "application/json");
   };
-  http_->Post("/api/run", [control](const Request&, Response& res) { control(res, true); });
-  http_->Post("/api/pause", [control](const Request&, Response& res) { control(res, false); });
+  http_->Post(P + "/api/run", [control](const Request& req, Response& res) { control(req, res, true); });
+  http_->Post(P + "/api/pause", [control](const Request& req, Response& res) { control(req, res, false); });
 
-  http_->Post("/api/movie", [this](const Request& req, Response& res) {
+  http_->Post(P + "/api/movie", [this](const Request& req, Response& res) {
+    const auto v = view_of(req);
     try {
-      const FrameRequest q = parse_frame_request(Kind::Movie, req.params, source_.count());
-      if (source_.count() == 0) return answer_error(res, 409, "there are no frames yet");
-      if (!movie_.start(q)) return answer_error(res, 409, "a movie is being made already");
+      const FrameRequest q = parse_frame_request(Kind::Movie, req.params, v->source.count());
+      if (v->source.count() == 0) return answer_error(res, 409, "there are no frames yet");
+      if (!v->movie.start(q)) return answer_error(res, 409, "a movie is being made already");
       res.status = 202;
-      res.set_content(status_json(true), "application/json");
+      res.set_content(status_json(*v, true), "application/json");
     } catch (const BadRequest& e) {
       answer_error(res, 400, e.what());
     }
   });
-  http_->Get("/api/movie", [this](const Request&, Response& res) { res.set_content(status_json(true), "application/json"); });
-  http_->Get("/api/movie/file", [this](const Request&, Response& res) {
-    const std::string path = movie_.path();
+  http_->Get(P + "/api/movie", [this](const Request& req, Response& res) {
+    res.set_content(status_json(*view_of(req), true), "application/json");
+  });
+  http_->Get(P + "/api/movie/file", [this](const Request& req, Response& res) {
+    const auto v = view_of(req);
+    const std::string path = v->movie.path();
     if (path.empty()) return answer_error(res, 404, "no movie has been finished yet");
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    if (!in) return answer_error(res, 500, "cannot read the movie");
-    res.set_content(bytes.str(), "video/mp4");
-    res.set_header("Content-Disposition", "attachment; filename=\"" + movie_.status().file + "\"");
+    send_file(res, path, "video/mp4", v->movie.status().file);
+  });
+}
+
+// The study's page, its points' pages, its table and figures, its actions.
+void ViewServer::study_routes() {
+  using httplib::Request;
+  using httplib::Response;
+  http_->Get("/", [](const Request&, Response& res) { res.set_content(kStudyPage, "text/html; charset=utf-8"); });
+  http_->Get("/point/([^/]+)", [](const Request& req, Response& res) {
+    res.set_redirect("/point/" + req.matches[1].str() + "/");
+  });
+  http_->Get("/point/([^/]+)/", [this](const Request& req, Response& res) {
+    study_->point(req.matches[1].str());  // a 404 for a point without frames
+    res.set_content(kViewPage, "text/html; charset=utf-8");
+  });
+  http_->Get("/point/([^/]+)/movies/([^/]+)", [this](const Request& req, Response& res) {
+    const std::string file = req.matches[2].str();
+    send_file(res, study_->movie(req.matches[1].str(), file).string(), "video/mp4", file);
+  });
+  http_->Get("/api/study", [this](const Request&, Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(study_->json().dump(), "application/json");
+  });
+  http_->Get("/api/study/plot", [this](const Request& req, Response& res) {
+    SweepPlot sweep;
+    try {
+      sweep = study_->plot(sweep_plot_options(req.params));
+    } catch (const std::exception& e) {  // a column the table lacks, nothing done yet, a size
+      return answer_error(res, 400, e.what());
+    }
+    Json dots = Json::array();
+    for (const SweepDot& d : sweep.dots) dots.push_back({ascii(d.point), std::lround(d.x), std::lround(d.y)});
+    res.set_content(render::encode_png(sweep.plot.image, {{"Software", software_name()}, {"Plot", "sweep"}}), "image/png");
+    res.set_header("X-Plot-Dots", dots.dump());
+    res.set_header("Cache-Control", "no-store");
+  });
+  http_->Post("/api/study/retry", [this](const Request& req, Response& res) {
+    if (!req.has_param("point")) return answer_error(res, 400, "retry: give point=NAME");
+    res.status = 202;
+    res.set_content(study_->retry(req.get_param_value("point")).dump(), "application/json");
+  });
+  http_->Post("/api/study/run", [this](const Request&, Response& res) {
+    res.status = 202;
+    res.set_content(study_->run_pending().dump(), "application/json");
   });
 }
 

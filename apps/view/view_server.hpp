@@ -10,10 +10,23 @@
 //   GET  /api/events        the same as server-sent events, on every change
 //   GET  /api/frame?...     a frame fitted to the viewport (PNG; X-Frame-Info: JSON)
 //   GET  /api/figure?...    a figure-quality PNG of a chosen width, as `ovaldem render`
+//   GET  /api/seek?gamma=G  the index of the frame nearest a shear strain
 //   POST /api/run, /api/pause   the live run
 //   POST /api/movie?...     make a movie of all frames with one view
 //   GET  /api/movie         the movie job's status
 //   GET  /api/movie/file    the finished movie
+//
+// A study (apps/view/study_view.hpp) is served as a page of its own at /,
+// and each of its points as the page above under /point/NAME/ (every route
+// above with that prefix), made when first asked for:
+//
+//   GET  /api/study         the study, its points' states and its table (JSON)
+//   GET  /api/study/plot?...    a figure of the table, as `ovaldem plot sweep.csv`
+//                           (PNG; X-Plot-Dots: where each point's dot is)
+//   POST /api/study/retry?point=NAME   run a failed point again
+//   POST /api/study/run     run the pending points here (`ovaldem sweep`), or
+//                           submit them to Slurm when the study went there
+//   GET  /point/NAME/movies/FILE   a movie made of the point
 //
 // Malformed requests get 400 with {"error": reason}; a missing frame 404; a
 // request that does not apply (pause a saved run, a second movie) 409; a
@@ -39,9 +52,7 @@
 #include <memory>
 #include <string>
 
-#include "apps/view/frame_source.hpp"
-#include "apps/view/movie_job.hpp"
-#include "apps/view/render_worker.hpp"
+#include "apps/view/frame_view.hpp"
 
 namespace httplib {
 struct Request;
@@ -51,6 +62,7 @@ struct Response;
 namespace ovaldem::app {
 
 class GuardedServer;
+class StudyView;
 
 // "localhost", "::1", "127.x.y.z" (a port or brackets may follow).
 bool is_loopback_host(const std::string& host);
@@ -68,6 +80,8 @@ class ViewServer {
   // `out_dir`. A token (is_valid_token) is required of every request; empty:
   // none, which only a loopback address may be served with.
   ViewServer(FrameSource& source, LiveRun* live, std::string out_dir, std::string token = {});
+  // A study's page and its points.
+  explicit ViewServer(StudyView& study, std::string token = {});
   ~ViewServer();
 
   // Binds (port 0: any free one) and returns the port; throws
@@ -77,25 +91,26 @@ class ViewServer {
   // Serves until stop() (from another thread or a signal handler's thread).
   void serve();
   void stop();
-  long renders() const { return renderer_.renders(); }
+  long renders() const { return single_ ? single_->renderer.renders() : 0; }
   int event_streams() const { return streams_; }
 
  private:
+  ViewServer(std::shared_ptr<FrameView> single, StudyView* study, std::string token);
   void routes();
   void guard_routes();
   void info_routes();
   void image_routes();
   void control_routes();
+  void study_routes();
   // Whether the request shows the token (or none is needed); sets the
   // cookie on the answer to a right `?token=` on the page.
   bool authorized(const httplib::Request& req, httplib::Response& res) const;
-  // The render count changes with every frame: not worth an event.
-  std::string status_json(bool with_renders) const;
+  // What a request's path names: the one run, or the point of /point/NAME/.
+  // Throws std::out_of_range (a 404) when it names none.
+  std::shared_ptr<FrameView> view_of(const httplib::Request& req) const;
 
-  FrameSource& source_;
-  LiveRun* live_;
-  RenderWorker renderer_;
-  MovieJob movie_;
+  std::shared_ptr<FrameView> single_;  // the one run (null for a study)
+  StudyView* study_ = nullptr;
   std::unique_ptr<GuardedServer> http_;
   std::atomic<int> streams_{0};
   std::atomic<bool> stopping_{false};

@@ -1,0 +1,47 @@
+#pragma once
+// A study's results as a figure, from its sweep.csv (run/sweep_points.hpp):
+// for each value column (and each value of a `by` parameter) the points
+// that are done, grouped by the x parameter: their mean (a line), the 95%
+// confidence interval of the mean or their range (bars) and each point (a
+// faint dot); points done without a value drawn as run-outs at another
+// column's value. `ovaldem plot sweep.csv --x ...` and the viewer's study
+// page draw with this one function.
+
+#include <string>
+#include <vector>
+
+#include "render/plot.hpp"
+#include "run/series_csv.hpp"
+
+namespace ovaldem::app {
+
+struct SweepPlotOptions {
+  std::string x;               // the parameter column (e.g. elements.flatness)
+  std::vector<std::string> y;  // the value columns
+  std::string by;              // a curve per value of this column ("" none)
+  std::string bars = "ci95";   // "ci95": the 95% interval of the mean (Student's t); "range"
+  bool swap = false;           // the values across, the parameter up (CSR against N_L)
+  bool log_x = false;          // a logarithmic horizontal axis
+  std::string runout;          // rows done without a value drawn at this column's value
+  int width = 1200, height = 900;
+  std::string title;
+};
+
+// Where a point's dot landed on the figure [px], so that a click finds it.
+struct SweepDot {
+  std::string point;  // the row's `point` column
+  double x, y;
+};
+
+struct SweepPlot {
+  render::Plot plot;
+  std::size_t curves = 0, rows = 0;  // curves drawn, rows they use
+  std::vector<SweepDot> dots;        // a dot per row used
+};
+
+// Throws std::runtime_error naming `source` (the table's file) for a column
+// it lacks, a parameter that is not a number, or no point done with these
+// values; std::invalid_argument for a size outside 200..16384.
+SweepPlot draw_sweep_plot(const TextTable& table, const std::string& source, const SweepPlotOptions& options);
+
+}  // namespace ovaldem::app
