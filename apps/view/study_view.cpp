@@ -39,21 +39,23 @@ std::vector<std::string> movies_of(const fs::path& dir) {
   return files;
 }
 
-// A log's last line that says something (the outcome of an action).
-std::string last_line(const fs::path& log) {
+// What an action's log says of its outcome: its last error line
+// ("ovaldem: error: ..."), else its last line that says something.
+std::string outcome_line(const fs::path& log) {
   std::ifstream in(log, std::ios::binary | std::ios::ate);
   if (!in) return "";
   const std::streamoff size = in.tellg(), tail = std::min<std::streamoff>(size, 4096);
   std::string text(static_cast<std::size_t>(tail), '\0');
   in.seekg(size - tail);
   in.read(text.data(), tail);
-  std::string line;
+  std::string line, error;
   std::istringstream lines(text);
   for (std::string l; std::getline(lines, l, '\n');) {
     if (const auto cr = l.rfind('\r'); cr != std::string::npos) l = l.substr(cr + 1);  // a progress bar's last state
     if (l.find_first_not_of(" \t") != std::string::npos) line = l;
+    if (l.rfind("ovaldem: error: ", 0) == 0) error = l;
   }
-  return line;
+  return error.empty() ? line : error;
 }
 
 Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
@@ -231,7 +233,7 @@ void StudyView::reap() {
         if (a.state != "running" || waitpid(a.pid, &status, WNOHANG) != a.pid) continue;
         a.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
         a.state = a.exit_status == 0 ? "done" : "failed";
-        a.message = last_line(a.log);
+        a.message = outcome_line(a.log);
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));

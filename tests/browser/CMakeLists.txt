@@ -28,6 +28,14 @@ if(have_browser AND NOT OVALDEM_BROWSER_TEST STREQUAL "OFF")
            WORKING_DIRECTORY ${browser_dir})
   set_tests_properties(browser.view_token PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 120
                        PASS_REGULAR_EXPRESSION "all checks passed" FAIL_REGULAR_EXPRESSION "FAIL")
+  # A study: run from the page, a failure and its retry, a point's frame, two side by side.
+  add_test(NAME browser.view_study
+           COMMAND ${OVALDEM_NODE} study.test.mjs $<TARGET_FILE:ovaldem> ${OVALDEM_TESTS_DIR}/studies/tiny.toml
+                   ${OVALDEM_TESTS_OUT}/browser-study
+           WORKING_DIRECTORY ${browser_dir})
+  # Alone, as browser.view: four runs at a time beside chromium.
+  set_tests_properties(browser.view_study PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+                       PASS_REGULAR_EXPRESSION "all checks passed" FAIL_REGULAR_EXPRESSION "FAIL")
 else()
   message(STATUS "browser test of ovaldem view: not run (OVALDEM_BROWSER_TEST=${OVALDEM_BROWSER_TEST}, "
                  "node, chromium and playwright-core found: ${have_browser})")

@@ -50,10 +50,11 @@ gtest_discover_tests(test_paper_outputs DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES
 
 # The viewer over HTTP, served inside the test process (view_fixture.hpp),
 # by concern.
-foreach(concern frames requests load runs)
+foreach(concern frames requests load runs study)
   add_executable(test_view_${concern} test_view_${concern}.cpp)
   target_link_libraries(test_view_${concern} PRIVATE ovaldem_cli PkgConfig::HTTPLIB GTest::gtest_main)
   target_compile_definitions(test_view_${concern} PRIVATE OVALDEM_TINY_STATES="${OVALDEM_TESTS_OUT}/tiny-shear/states"
-                                                          OVALDEM_TINY_CASE="${OVALDEM_TESTS_DIR}/cases/tiny-shear.toml")
+                                                          OVALDEM_TINY_CASE="${OVALDEM_TESTS_DIR}/cases/tiny-shear.toml"
+                                                          OVALDEM_TINY_STUDY="${OVALDEM_TESTS_DIR}/studies/tiny.toml")
   gtest_discover_tests(test_view_${concern} DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300)
 endforeach()

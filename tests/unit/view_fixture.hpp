@@ -30,6 +30,7 @@
 #include <unistd.h>
 
 #include "run/case_file.hpp"
+#include "apps/view/study_view.hpp"
 #include "apps/view/view_server.hpp"
 #include "render/figure.hpp"
 #include "render/gl_context.hpp"
@@ -90,9 +91,9 @@ class Served {
  public:
   Served(FrameSource& source, LiveRun* live, std::string token = {})
       : server_(source, live, scratch("movies").string(), std::move(token)) {
-    port_ = server_.bind("127.0.0.1", 0);
-    thread_ = std::thread([this] { server_.serve(); });
+    start();
   }
+  explicit Served(StudyView& study, std::string token = {}) : server_(study, std::move(token)) { start(); }
   ~Served() {
     server_.stop();
     thread_.join();
@@ -106,6 +107,10 @@ class Served {
   int port() const { return port_; }
 
  private:
+  void start() {
+    port_ = server_.bind("127.0.0.1", 0);
+    thread_ = std::thread([this] { server_.serve(); });
+  }
   ViewServer server_;
   int port_ = 0;
   std::thread thread_;
