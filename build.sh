@@ -26,16 +26,16 @@ packages=(build-essential cmake pkg-config libeigen3-dev libcli11-dev libtomlplu
 action="${1:-build}"
 [ $# -gt 0 ] && shift
 # The browser test of `ovaldem view`: Debian's chromium, driven from Node;
-# the sweep's Slurm test: a one-node cluster (slurm-wlm, munge); the
+# the sweep's Slurm test: a one-node cluster (slurm-wlm, munge) and curl for its study page; the
 # exports' readers: VTK's (python3-vtk9) and LAMMPS's; movies made by
 # another program for `ovaldem band`: FFmpeg's own command line (ffmpeg); the
 # notebook's run in the Python tests: nbclient, ipykernel, matplotlib; pandas for the
 # tables as DataFrames.
 if [ "$action" = test ]; then
-  packages+=(chromium slurm-wlm munge python3-vtk9 lammps ffmpeg python3-nbclient python3-ipykernel python3-matplotlib python3-pandas)
+  packages+=(chromium slurm-wlm munge curl python3-vtk9 lammps ffmpeg python3-nbclient python3-ipykernel python3-matplotlib python3-pandas)
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
-[ "$action" = sanitize ] && packages+=(slurm-wlm munge python3-vtk9 lammps ffmpeg)
+[ "$action" = sanitize ] && packages+=(slurm-wlm munge curl python3-vtk9 lammps ffmpeg)
 [ "$action" = fuzz ] && packages+=(clang libclang-rt-14-dev)
 # ParaView's Python (python3-paraview) conflicts with python3-vtk9, which the
 # tests read exports with: it is unpacked into the build folder, not installed.

@@ -12,7 +12,8 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 # files before the folder that holds them goes.
 [ -d "$work/cluster" ] && bash "$here/slurm_cluster.sh" stop "$work/cluster"
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
-trap 'bash "$here/slurm_cluster.sh" stop "$work/cluster"' EXIT
+viewer=
+trap '[ -n "$viewer" ] && kill "$viewer" 2>/dev/null; bash "$here/slurm_cluster.sh" stop "$work/cluster"' EXIT
 SLURM_CONF=$(bash "$here/slurm_cluster.sh" start "$work/cluster")
 export SLURM_CONF
 
@@ -22,6 +23,15 @@ job=$(tail -n 1 slurm/slurm/jobs.txt | cut -d' ' -f1)
 echo "submitted job array $job"
 # Waits (at most $2 s) for a command to succeed.
 wait_until() { for _ in $(seq $(($2 * 10))); do eval "$1" && return 0; sleep 0.1; done; echo "timed out: $1"; exit 1; }
+
+# The study page over the Slurm study's folder (issue 31): /api/study,
+# asked every 0.2 s while the array runs (beside the checks below, which it
+# must not slow), shows the points as the tasks run them, from the folder alone.
+"$ovaldem" view slurm --port 0 > view.log 2>&1 &
+viewer=$!
+wait_until "grep -q 'at http://' view.log" 20
+base=$(grep -o 'http://127.0.0.1:[0-9]*/' view.log)
+(while kill -0 "$viewer" 2>/dev/null; do curl -sf "${base}api/study" && echo; sleep 0.2; done > study-polls.jsonl) &
 
 # SIGTERM to the first task mid-shear: a checkpoint, exit 75, requeue.
 point=slurm/flatness-1_seed-1
@@ -53,4 +63,22 @@ results() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /wall_s
                       { line = ""; for (i = 1; i <= NF; i++) if (keep[i]) line = line $i ","; print line }' "$1"; }
 diff <(results local/sweep.csv) <(results slurm/sweep.csv) || { echo "Slurm and local sweeps differ"; exit 1; }
 [ "$(grep -c ',done,' slurm/sweep.csv)" -eq 4 ]
+# The page while the array ran, and at the end: all done with their
+# values; nothing left to submit.
+curl -sf "${base}api/study" > study-done.json
+python3 - study-polls.jsonl study-done.json <<'PY'
+import json, sys
+polls = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
+seen = {(p["name"], p["where"]) for s in polls for p in s["points"] if p["state"] == "running" and " slurm " in p["where"]}
+assert polls and all(len(s["points"]) == 4 and s["slurm"] for s in polls), "the page lost the study"
+assert seen, "no poll saw a point running in a Slurm task"
+print(f"study page while Slurm ran it: {len(polls)} polls, points seen running in tasks: {sorted(seen)}")
+s = json.load(open(sys.argv[2]))
+assert s["counts"]["done"] == 4, s["counts"]
+assert all("peak_friction_deg" in p["values"] and p["frames"] for p in s["points"]), s["points"]
+print("study page after the array:", s["counts"])
+PY
+[ "$(curl -s -o refused.json -w '%{http_code}' -X POST -H 'Content-Length: 0' "${base}api/study/run")" = 409 ]
+grep -q 'no pending points' refused.json
+kill "$viewer" && viewer=
 echo "slurm sweep: all checks passed"
