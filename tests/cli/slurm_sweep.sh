@@ -80,5 +80,15 @@ print("study page after the array:", s["counts"])
 PY
 [ "$(curl -s -o refused.json -w '%{http_code}' -X POST -H 'Content-Length: 0' "${base}api/study/run")" = 409 ]
 grep -q 'no pending points' refused.json
+# A point made pending again (its outputs gone) is submitted from the page
+# to Slurm, as the study went there, and runs to done in a new array.
+rm slurm/flatness-0.7_seed-2/{summary.json,final.state}
+[ "$(curl -s -o submitted.json -w '%{http_code}' -X POST -H 'Content-Length: 0' "${base}api/study/run")" = 202 ]
+grep -q 'submit the 1 pending points to Slurm' submitted.json
+wait_until "[ \"\$(wc -l < slurm/slurm/jobs.txt)\" -eq 2 ]" 30
+second=$(tail -n 1 slurm/slurm/jobs.txt | cut -d' ' -f1)
+wait_until "[ -z \"\$(squeue -h -j $second)\" ] && [ -f slurm/flatness-0.7_seed-2/summary.json ]" 120
+wait_until "curl -sf '${base}api/study' | grep -q '\"state\":\"done\",\"exit_status\":0'" 10
+echo "the page submitted the pending point as job array $second, which ran it to done"
 kill "$viewer" && viewer=
 echo "slurm sweep: all checks passed"
