@@ -40,11 +40,12 @@ std::vector<std::string> movies_of(const fs::path& dir) {
 }
 
 // What an action's log says of its outcome: its last error line
-// ("ovaldem: error: ..."), else its last line that says something.
-std::string outcome_line(const fs::path& log) {
+// ("ovaldem: error: ..."), else its last line that says something; of what
+// was written from byte `from` on (a point's log holds its earlier runs too).
+std::string outcome_line(const fs::path& log, std::streamoff from) {
   std::ifstream in(log, std::ios::binary | std::ios::ate);
   if (!in) return "";
-  const std::streamoff size = in.tellg(), tail = std::min<std::streamoff>(size, 4096);
+  const std::streamoff size = in.tellg(), tail = std::min<std::streamoff>(size - std::min(from, size), 4096);
   std::string text(static_cast<std::size_t>(tail), '\0');
   in.seekg(size - tail);
   in.read(text.data(), tail);
@@ -175,6 +176,8 @@ Json StudyView::start(std::vector<std::string> args, const std::string& what, co
   fs::create_directories(log.parent_path());
   std::ofstream(log, std::ios::app) << "ovaldem view: " << what << "\n";
   Action a;
+  std::error_code ec;
+  a.log_start = static_cast<std::streamoff>(fs::file_size(log, ec));
   a.what = what;
   a.point = point;
   a.log = log.string();
@@ -233,7 +236,7 @@ void StudyView::reap() {
         if (a.state != "running" || waitpid(a.pid, &status, WNOHANG) != a.pid) continue;
         a.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
         a.state = a.exit_status == 0 ? "done" : "failed";
-        a.message = outcome_line(a.log);
+        a.message = outcome_line(a.log, a.log_start);
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));

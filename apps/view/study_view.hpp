@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <ios>
 #include <list>
 #include <memory>
 #include <mutex>
@@ -77,6 +78,7 @@ class StudyView {
  private:
   struct Action {
     std::string what, point, log;  // point: "" for the whole study
+    std::streamoff log_start = 0;  // the log's size when the action began
     pid_t pid = 0;
     std::string state = "running";  // running, done, failed
     int exit_status = 0;

@@ -84,6 +84,11 @@ try {
   await page.click(`tr[data-point="${failing}"] button.retry`);
   await waitFor(() => window.ovaldemStudy.study.counts.done === 4, "the retried point done");
   check(await stateOnPage(failing) === "done", "retry from the page ran the failed point to done");
+  await page.waitForFunction(() => window.ovaldemStudy.study.actions.some((a) => a.what.startsWith("retry") && a.state !== "running"),
+                             null, { timeout: 30000 });
+  const retried = (await study()).actions.find((a) => a.what.startsWith("retry"));
+  check(retried.state === "done" && retried.exit_status === 0 && !/error/.test(retried.message),
+        `the retry's outcome is its own, not the first run's error (${retried.state}, exit ${retried.exit_status}: ${retried.message})`);
   await waitFor(() => window.ovaldemStudy.dots.length === 4, "the figure with four points");
 
   // A click on a dot opens its point.
