@@ -196,9 +196,10 @@ Json StudyView::retry(const std::string& name) {
   if (!p) throw std::out_of_range("study " + study_.name + " has no point '" + name + "'");
   const PointStatus s = point_status(out_ / name);
   std::lock_guard<std::mutex> lock(mutex_);
+  // A run of the pending points leaves failed ones alone (`ovaldem sweep`
+  // without --retry-failed), so a retry may go beside it.
   for (const Action& a : actions_)
-    if (a.state == "running" && (a.point == name || a.point.empty()))
-      throw Refused("point " + name + " is being run already (" + a.what + ")");
+    if (a.state == "running" && a.point == name) throw Refused("point " + name + " is being retried already");
   if (s.state != PointStatus::State::Failed)
     throw Refused("point " + name + " is " + state_name(s.state) + ", not failed: there is nothing to retry");
   return start({self_executable(), "point", (out_ / name).string(), "--threads", std::to_string(study_.threads_per_run)},
