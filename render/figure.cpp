@@ -347,7 +347,10 @@ void draw_arrows(const FigureFrame& f, Image& img) {
   }
 }
 
-// The case, gamma, step and time (and the window of an increment, the zoom).
+// The case, gamma, step and time (and the window of an increment, the
+// zoom), on one line; in a narrow figure (a study's point beside another)
+// the time and then the step give way, so that what is drawn is neither cut
+// off at the figure's edge nor run into the colorbar's label.
 void draw_title(const FigureFrame& f, Image& img, const QuantityInfo& qi, TextRenderer& text) {
   const Snapshot& s = f.s;
   const FigureOptions& o = f.o;
@@ -356,18 +359,25 @@ void draw_title(const FigureFrame& f, Image& img, const QuantityInfo& qi, TextRe
   char gamma[32];
   std::snprintf(gamma, sizeof gamma, "%.2f", std::abs(100.0 * s.gamma));
   const bool negative = s.gamma < 0.0 && std::string(gamma) != "0.00";
-  char title[256];
-  std::snprintf(title, sizeof title, "%s   \xce\xb3 = %s%s%%   step %ld   t = %.4f s", s.case_name.c_str(),
-                negative ? "\xe2\x88\x92" : "", gamma, s.step, s.time);
-  std::string heading = title;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s   \xce\xb3 = %s%s%%", s.case_name.c_str(), negative ? "\xe2\x88\x92" : "", gamma);
+  const std::string head = buf;
+  std::string tail;
   if (s.window && qi.window) {  // what the increment spans
-    char span[96];
-    std::snprintf(span, sizeof span, "   over \xce\xb3 %.1f\xe2\x80\x93%.1f%%", 100.0 * s.window->gamma0, 100.0 * s.gamma);
-    heading += span;
+    std::snprintf(buf, sizeof buf, "   over \xce\xb3 %.1f\xe2\x80\x93%.1f%%", 100.0 * s.window->gamma0, 100.0 * s.gamma);
+    tail += buf;
   }
-  if (o.zoom > 1.0) heading += "   zoom \xc3\x97" + format(o.zoom);
+  if (o.zoom > 1.0) tail += "   zoom \xc3\x97" + format(o.zoom);
+  std::snprintf(buf, sizeof buf, "   step %ld", s.step);
+  const std::string step = buf;
+  std::snprintf(buf, sizeof buf, "   t = %.4f s", s.time);
+  const std::string time = buf;
+  // Up to the colorbar's label, which stands at the right end a little lower.
+  const int room = o.width - font / 2 - text.measure(qi.short_label) - font - left;
+  std::string heading = head + step + time + tail;
+  if (text.measure(heading) > room) heading = head + step + tail;
+  if (text.measure(heading) > room) heading = head + tail;
   text.draw(img, left, static_cast<int>(1.9 * font), heading, kInk);
-
 }
 
 // The colorbar beside the cell, with round ticks, and the quantity's label.
