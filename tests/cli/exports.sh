@@ -18,14 +18,16 @@ cd "$work"
 
 # Ovals: the shape tensor's major axis lies along each element's angle (the
 # disks above leave it undefined), so that ParaView's Tensor Glyph draws them
-# as they are.
-sed 's/^flatness = 1.0 /flatness = 0.5 /; s/^final_strain = 0.01/final_strain = 0.002/;
-     s/^state_every_strain = 0.005/state_every_strain = 0.001/' "$case_file" > oval.toml
+# as they are. 40 of them: 150 ovals take 25 s to prepare (2.5 min under
+# ASan), 40 take 1 s, and every one is checked all the same.
+sed -E 's/^flatness = 1.0 /flatness = 0.5 /; s/^final_strain = 0.01/final_strain = 0.002/;
+        s/^state_every_strain = 0.005/state_every_strain = 0.001/; s/^count = 150( |$)/count = 40\1/' "$case_file" > oval.toml
+grep -q '^count = 40' oval.toml
 "$ovaldem" run oval.toml --out oval > oval.log
 "$ovaldem" export oval/states --format vtk -o oval-vtk > /dev/null
 "$ovaldem" export oval/states --format csv -o oval-csv > /dev/null
 /usr/bin/python3 "$here/check_exports.py" oval-vtk oval-csv | tee oval-check.log
-grep -q ', 150 oval axes along their angle' oval-check.log || { echo "ovals: not every axis was checked"; exit 1; }
+grep -q ', 40 oval axes along their angle' oval-check.log || { echo "ovals: not every axis was checked"; exit 1; }
 
 # LAMMPS reads the dump back: the same ids and positions, to the last bit
 # (both sides print 17 significant digits).
