@@ -181,7 +181,9 @@ SweepPlotOptions sweep_plot_options(const httplib::Params& params) {
   SweepPlotOptions o;
   o.width = 900;
   o.height = 600;
-  for (const auto& [key, value] : params) {
+  for (const auto& param : params) {
+    // Not a structured binding: clang 14 (the fuzz build's) cannot capture one in a lambda.
+    const std::string &key = param.first, &value = param.second;
     const auto flag = [&] {
       if (value != "0" && value != "1") throw std::invalid_argument(key + ": give 0 or 1");
       return value == "1";
