@@ -9,6 +9,7 @@ add_library(ovaldem_solver
   leapfrog.cpp
   simd.cpp
   world.cpp
+  step_traffic.cpp
   stability.cpp
   scenes.cpp
   measures.cpp

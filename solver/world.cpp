@@ -1,6 +1,7 @@
 #include "solver/world.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -14,9 +15,6 @@
 namespace ovaldem {
 
 namespace {
-
-// Neighbour-list rebuilds between two spatial re-sorts of the elements.
-constexpr long kReorderEvery = 8;
 
 int blocks_of(std::size_t count, std::size_t block) {
   return static_cast<int>((count + block - 1) / block);
@@ -113,14 +111,25 @@ void World::set_contact(const ContactParams& contact) {
 }
 
 void World::step() {
+  // Each phase's wall time, when timing is on: the time since the last lap.
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point mark = timing_ ? Clock::now() : Clock::time_point{};
+  auto lap = [&](double& seconds) {
+    if (!timing_) return;
+    const Clock::time_point now = Clock::now();
+    seconds += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
   // Broad phase.
   if (rebuild_due_ || (edited_ && neighbors_.stale(p_))) rebuild_neighbors();
   edited_ = false;
+  lap(phase_times_.rebuild);
   // The Love-Weber volume at the positions the forces are taken at.
   const double volume =
       stress_requested_ ? params_.width * stress_height() * params_.thickness : 0.0;
 
   pair_phase();     // narrow phase and contact forces, per pair
+  lap(phase_times_.pairs);
   element_phase();  // per element: pair forces, plates, integration
 
   if (stress_requested_) {
@@ -132,6 +141,8 @@ void World::step() {
   energy_requested_ = false;
   if (bottom_.active) drive_plate(bottom_, -1);
   if (top_.active) drive_plate(top_, +1);
+  lap(phase_times_.elements);
+  phase_times_.steps += timing_ ? 1 : 0;
   time_ += params_.dt;
   ++steps_;
 }

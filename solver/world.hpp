@@ -34,6 +34,9 @@
 
 namespace ovaldem {
 
+// Neighbour-list rebuilds between two spatial re-sorts of the elements.
+constexpr long kReorderEvery = 8;
+
 struct WorldParams {
   double width = 0.08;        // periodic cell width [m] (paper: 8 cm)
   double thickness = 1.0;     // out-of-plane thickness t [m] (particles.hpp)
@@ -98,6 +101,18 @@ class World {
   const Plate& bottom() const { return bottom_; }
   const Plate& top() const { return top_; }
   const NeighborList& neighbors() const { return neighbors_; }
+  // Wall time [s] of each phase of the steps taken while timing is on (the
+  // benchmarks' breakdown, beside step_traffic.hpp's bytes); off, a step
+  // reads no clock.
+  struct PhaseTimes {
+    double rebuild = 0.0, pairs = 0.0, elements = 0.0;
+    long steps = 0;
+  };
+  void time_phases(bool on) {
+    timing_ = on;
+    phase_times_ = {};
+  }
+  const PhaseTimes& phase_times() const { return phase_times_; }
   // Bytes held for the elements, their pairs and the step's buffers.
   std::size_t bytes() const;
   const WorldParams& params() const { return params_; }
@@ -207,6 +222,8 @@ class World {
   bool stress_requested_ = false;
   bool contacts_requested_ = false;
   bool energy_requested_ = false;
+  bool timing_ = false;
+  PhaseTimes phase_times_;
   EnergyLedger ledger_;
   EnergyState energy_;
   int energy_contacts_ = 0;

@@ -8,7 +8,9 @@
 //                compressed to 50 kPa, constant-volume shear at 1 /s
 //   Scale      : free-fall beds of 10^3 to 10^6 elements at the paper's
 //                number of elements per cell width (the cell 8 cm wide per
-//                1000), 3000 steps (300 at 10^6); also bytes per element
+//                1000), 3000 steps (300 at 10^6); also bytes held per
+//                element, the wall time of each phase of the step and the
+//                bytes each streams per element (step_traffic.hpp)
 // Not part of ctest. Run: build/bin/bench_solver --benchmark_repetitions=3
 // (bench/compare_lammps.sh runs the LAMMPS peer beside it).
 
@@ -21,7 +23,9 @@
 
 #include "solver/scenes.hpp"
 #include "solver/shear_test.hpp"
+#include "solver/simd.hpp"
 #include "solver/specimen.hpp"
+#include "solver/step_traffic.hpp"
 
 namespace ovaldem {
 namespace {
@@ -150,6 +154,8 @@ World tiled_free_fall(double flatness, int copies) {
   return world;
 }
 
+// Per particle-step: particle-steps per second, the wall time of each phase
+// [ns] and the bytes each streams (step_traffic.hpp's model).
 void BM_Scale(benchmark::State& state, double flatness) {
   const auto elements = state.range(0);
   const long steps = elements >= 1000000 ? 300 : 3000;
@@ -157,10 +163,23 @@ void BM_Scale(benchmark::State& state, double flatness) {
   world.set_threads(static_cast<int>(state.range(1)));
   world.run(500);  // the contacts' history builds up again, the elements sorted in space
   const long rebuilds = world.neighbors().rebuild_count();
+  world.time_phases(true);
   for (auto _ : state) world.run(steps);
   report(state, world, steps);
-  state.counters["steps_per_rebuild"] =
-      static_cast<double>(steps) / static_cast<double>(world.neighbors().rebuild_count() - rebuilds);
+  const double particle_steps = static_cast<double>(state.iterations() * steps) * static_cast<double>(elements);
+  const double steps_per_rebuild =
+      static_cast<double>(state.iterations() * steps) / static_cast<double>(world.neighbors().rebuild_count() - rebuilds);
+  const World::PhaseTimes& times = world.phase_times();
+  state.counters["steps_per_rebuild"] = steps_per_rebuild;
+  state.counters["particle_steps_per_s"] = particle_steps / (times.rebuild + times.pairs + times.elements);
+  state.counters["ns_rebuild"] = 1e9 * times.rebuild / particle_steps;
+  state.counters["ns_pairs"] = 1e9 * times.pairs / particle_steps;
+  state.counters["ns_elements"] = 1e9 * times.elements / particle_steps;
+  const StepTraffic traffic = step_traffic(world, steps_per_rebuild);
+  state.counters["B_rebuild"] = traffic.rebuild.total();
+  state.counters["B_pairs"] = traffic.pairs.total();
+  state.counters["B_elements"] = traffic.elements.total();
+  state.counters["B_streamed"] = traffic.total();
 }
 BENCHMARK_CAPTURE(BM_Scale, disks, 1.0)
     ->ArgNames({"elements", "threads"})
@@ -178,4 +197,11 @@ BENCHMARK_CAPTURE(BM_Scale, ovals, 0.5)
 }  // namespace
 }  // namespace ovaldem
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("simd", ovaldem::simd::name(ovaldem::simd::level()));
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

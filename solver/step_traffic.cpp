@@ -1,0 +1,92 @@
+#include "solver/step_traffic.hpp"
+
+namespace ovaldem {
+
+namespace {
+
+// Bytes of one entry of an array.
+template <class V>
+double entry(const V& v) {
+  return static_cast<double>(sizeof(v[0]));
+}
+
+// Counts what a phase streams: per element or per pair, read, written, or
+// read and written.
+class Tally {
+ public:
+  Tally(double pairs_per_element) : per_pair_(pairs_per_element) {}
+  void read(double bytes) { t_.read += bytes; }
+  void write(double bytes) { t_.written += bytes; }
+  void update(double bytes) { read(bytes), write(bytes); }
+  void allocate_write(double bytes) { read(bytes), write(bytes); }  // write-only: fetched first
+  double per_pair(double bytes) const { return per_pair_ * bytes; }
+  PhaseTraffic result(double scale = 1.0) const { return {t_.read * scale, t_.written * scale}; }
+
+ private:
+  double per_pair_;
+  PhaseTraffic t_;
+};
+
+}  // namespace
+
+StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
+  const Particles& p = world.particles();
+  const ContactPairs& q = world.neighbors().pairs();
+  const PairForces& f = world.pair_forces();
+  const double n = static_cast<double>(p.size());
+  const double per_pair = static_cast<double>(q.size()) / n;
+  const bool ovals = !p.all_disks();
+  const int plates = world.bottom().active + world.top().active;
+  StepTraffic t;
+
+  {  // pair_forces_block: offsets, geometry, law
+    Tally s(per_pair);
+    s.read(s.per_pair(entry(q.i) + entry(q.j) + entry(q.shift)));
+    s.update(s.per_pair(entry(q.spring) + entry(q.touching)));
+    s.allocate_write(2.0 * s.per_pair(entry(f.fx) + entry(f.fy) + entry(f.torque)));  // both bodies' entries
+    s.read(entry(p.x) + entry(p.y) + entry(p.semi_major) + entry(p.vx) + entry(p.vy) + entry(p.omega));
+    if (ovals) {
+      s.read(entry(p.semi_minor) + entry(p.m11) + entry(p.m12) + entry(p.m22));
+      s.update(s.per_pair(entry(q.warm_nx) + entry(q.warm_ny) + entry(q.warm_inv_sa) + entry(q.warm_inv_sb) +
+                          entry(q.warm_inv_g2)));
+    }
+    t.pairs = s.result();
+  }
+  {  // World::element_block: the sums, the plates, then leapfrog_block
+    Tally s(per_pair);
+    const auto& start = world.neighbors().element_start();
+    const auto& entries = world.neighbors().element_pairs();
+    s.read(entry(start) + 2.0 * s.per_pair(entry(entries)));
+    s.read(2.0 * s.per_pair(entry(f.fx) + entry(f.fy) + entry(f.torque)));
+    s.read(entry(p.layer) + entry(p.y) + entry(p.semi_major) + plates * entry(world.bottom().touching));
+    s.allocate_write(entry(p.fx) + entry(p.fy) + entry(p.torque));
+    // leapfrog_block
+    s.read(entry(p.fx) + entry(p.fy) + entry(p.torque) + entry(p.inv_mass) + entry(p.inv_inertia));
+    s.update(entry(p.x) + entry(p.y) + entry(p.vx) + entry(p.vy) + entry(p.omega) + entry(p.theta));
+    s.read(2.0 * sizeof(double));  // the positions of the last build
+    if (ovals) {
+      s.read(entry(p.semi_major) + entry(p.semi_minor) + sizeof(double));  // and its angles
+      s.update(entry(p.cos_t) + entry(p.sin_t) + entry(p.m11) + entry(p.m12) + entry(p.m22));
+    }
+    t.elements = s.result();
+  }
+  {  // NeighborList::rebuild, per rebuild, then per step
+    Tally s(per_pair);
+    s.update(entry(p.x) + entry(p.image));                                   // wrapped into the cell
+    s.read(entry(p.y) + entry(p.semi_major) + entry(p.semi_minor) + entry(p.id));
+    if (ovals) s.read(entry(p.m11) + entry(p.m12) + entry(p.m22));
+    s.allocate_write(3.0 * sizeof(double) + 2.0 * entry(world.neighbors().element_start()));  // built pose, cells
+    s.read(s.per_pair(entry(q.touching)));                                   // the history kept
+    s.allocate_write(s.per_pair(entry(q.i) + entry(q.j) + entry(q.shift) + entry(q.spring) + entry(q.touching) +
+                                5.0 * entry(q.warm_nx)));
+    s.allocate_write(2.0 * s.per_pair(entry(world.neighbors().element_pairs())) +
+                     entry(world.neighbors().element_start()));
+    double arrays = 0.0;  // one rebuild in kReorderEvery re-sorts them all
+    p.for_each_array([&arrays](const auto& v) { arrays += entry(v); });
+    s.update(arrays / static_cast<double>(kReorderEvery));
+    t.rebuild = s.result(1.0 / steps_per_rebuild);
+  }
+  return t;
+}
+
+}  // namespace ovaldem
