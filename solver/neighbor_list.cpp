@@ -27,24 +27,25 @@ std::uint64_t pair_key(std::int32_t id_a, std::int32_t id_b) {
 void ContactPairs::clear() {
   i.clear();
   j.clear();
-  shift.clear();
+  wrap.clear();
   spring.clear();
   for (auto* v : {&warm_nx, &warm_ny, &warm_inv_sa, &warm_inv_sb, &warm_inv_g2}) v->clear();
   touching.clear();
 }
 
-void ContactPairs::push(std::int32_t a, std::int32_t b, double shift_ab, double spring_ab,
+void ContactPairs::push(std::int32_t a, std::int32_t b, std::int8_t wrap_ab, double spring_ab,
                         const ContactWarmStart& warm_ab, bool touching_ab) {
   i.push_back(a);
   j.push_back(b);
-  shift.push_back(shift_ab);
+  wrap.push_back(wrap_ab);
   spring.push_back(spring_ab);
+  touching.push_back(touching_ab ? 1 : 0);
+  if (!keeps_warm) return;
   warm_nx.push_back(warm_ab.nx);
   warm_ny.push_back(warm_ab.ny);
   warm_inv_sa.push_back(warm_ab.inv_sa);
   warm_inv_sb.push_back(warm_ab.inv_sb);
   warm_inv_g2.push_back(warm_ab.inv_g2);
-  touching.push_back(touching_ab ? 1 : 0);
 }
 
 NeighborList::NeighborList(double skin, double width) : skin_(skin), width_(width) {
@@ -68,11 +69,14 @@ bool NeighborList::stale(const Particles& p) const {
 // by stable-id key: what the new list's pairs take over.
 void NeighborList::keep_touching_history(const Particles& p) {
   history_.clear();
+  history_warm_.clear();
   for (std::size_t k = 0; k < pairs_.size(); ++k)
-    if (pairs_.touching[k])
+    if (pairs_.touching[k]) {
       history_.push_back({pair_key(p.id[static_cast<std::size_t>(pairs_.i[k])],
                                    p.id[static_cast<std::size_t>(pairs_.j[k])]),
-                          pairs_.spring[k], pairs_.warm(k)});
+                          pairs_.spring[k], static_cast<std::int32_t>(history_warm_.size())});
+      if (pairs_.keeps_warm) history_warm_.push_back(pairs_.warm(k));
+    }
   std::sort(history_.begin(), history_.end(),
             [](const History& a, const History& b) { return a.key < b.key; });
 }
@@ -106,8 +110,8 @@ void NeighborList::consider(const Particles& p, std::int32_t a, std::int32_t b) 
   if (p.id[static_cast<std::size_t>(a)] > p.id[static_cast<std::size_t>(b)]) std::swap(a, b);
   const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
   double dx = p.x[ub] - p.x[ua];
-  const double shift = -width_ * std::round(dx / width_);  // minimum image
-  dx += shift;
+  const auto wrap = static_cast<std::int8_t>(-std::round(dx / width_));  // minimum image
+  dx += wrap * width_;
   const double dy = p.y[ub] - p.y[ua];
   const double reach = p.semi_major[ua] + p.semi_major[ub] + skin_;
   if (dx * dx + dy * dy >= reach * reach) return;
@@ -124,8 +128,12 @@ void NeighborList::consider(const Particles& p, std::int32_t a, std::int32_t b) 
   const std::uint64_t key = pair_key(p.id[ua], p.id[ub]);
   auto it = std::lower_bound(history_.begin(), history_.end(), key,
                              [](const History& h, std::uint64_t k) { return h.key < k; });
-  if (it != history_.end() && it->key == key) pairs_.push(a, b, shift, it->spring, it->warm, true);
-  else pairs_.push(a, b, shift, 0.0, line, false);
+  if (it != history_.end() && it->key == key) {
+    const ContactWarmStart warm = pairs_.keeps_warm ? history_warm_[static_cast<std::size_t>(it->pair)] : line;
+    pairs_.push(a, b, wrap, it->spring, warm, true);
+  } else {
+    pairs_.push(a, b, wrap, 0.0, line, false);
+  }
 }
 
 // Element by element in slot order, so that the pairs follow the elements:
@@ -157,6 +165,7 @@ void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
   const std::size_t n = p.size();
   keep_touching_history(p);
   pairs_.clear();
+  pairs_.keeps_warm = !p.all_disks();
   x_built_.resize(n);
   y_built_.resize(n);
   if (n == 0) return;
@@ -228,8 +237,8 @@ void NeighborList::index_elements(std::size_t elements) {
 
 std::size_t NeighborList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return cap(pairs_.i) + cap(pairs_.j) + cap(pairs_.shift) + cap(pairs_.spring) +
-         5 * cap(pairs_.warm_nx) +
+  return cap(pairs_.i) + cap(pairs_.j) + cap(pairs_.wrap) + cap(pairs_.spring) +
+         5 * cap(pairs_.warm_nx) + cap(history_warm_) +
          cap(pairs_.touching) + cap(x_built_) + cap(y_built_) + cap(theta_built_) + cap(element_start_) +
          cap(element_pairs_) + cap(cell_start_) + cap(cell_items_) + cap(history_);
 }

@@ -33,17 +33,20 @@
 namespace ovaldem {
 
 struct ContactPairs {
-  std::vector<std::int32_t> i, j;        // particle slots; j's image near i is at x[j] + shift
-  std::vector<double> shift;             // periodic image offset of j [m]: 0 or +-width
+  std::vector<std::int32_t> i, j;        // particle slots; j's image near i is at x[j] + wrap width
+  std::vector<std::int8_t> wrap;         // periodic image of j, in cell widths: -1, 0 or 1
   std::vector<double> spring;            // tangential spring elongation [m] (contact_law.hpp)
   // Last common normal i -> j and friends (ellipses: ContactWarmStart),
   // field by field: next to the index arrays, a loop over them vectorises.
+  // Kept only where some element is an oval (disks need no search).
+  bool keeps_warm = true;
   std::vector<double> warm_nx, warm_ny, warm_inv_sa, warm_inv_sb, warm_inv_g2;
-  std::vector<std::int64_t> touching;    // 1: in geometric contact at the last force evaluation
-                                         // (64 bits, as wide as the doubles beside it: the loops vectorise)
+  std::vector<std::uint8_t> touching;    // 1: in geometric contact at the last force evaluation
 
   std::size_t size() const { return i.size(); }
+  // (Without kept warm starts: the line of centres along x.)
   ContactWarmStart warm(std::size_t k) const {
+    if (!keeps_warm) return {1.0, 0.0};
     return {warm_nx[k], warm_ny[k], warm_inv_sa[k], warm_inv_sb[k], warm_inv_g2[k]};
   }
   void set_warm(std::size_t k, const ContactWarmStart& w) {
@@ -54,7 +57,7 @@ struct ContactPairs {
     warm_inv_g2[k] = w.inv_g2;
   }
   void clear();
-  void push(std::int32_t a, std::int32_t b, double shift, double spring,
+  void push(std::int32_t a, std::int32_t b, std::int8_t wrap, double spring,
             const ContactWarmStart& warm, bool touching);
 };
 
@@ -118,9 +121,10 @@ class NeighborList {
   struct History {
     std::uint64_t key;
     double spring;
-    ContactWarmStart warm;
+    std::int32_t pair;  // in the old list (for its warm start, when kept)
   };
   std::vector<History> history_;
+  std::vector<ContactWarmStart> history_warm_;  // by History::pair, when kept
   // The binning grid of a rebuild: cells at least an interaction range wide.
   struct CellGrid {
     int ncx, ncy;

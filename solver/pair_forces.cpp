@@ -9,8 +9,8 @@
 namespace ovaldem {
 
 void PairForces::resize(std::size_t pairs) {
-  fx.resize(2 * pairs);
-  fy.resize(2 * pairs);
+  fx.resize(pairs);
+  fy.resize(pairs);
   torque.resize(2 * pairs);
 }
 
@@ -36,17 +36,17 @@ void store_geometry(PairScratch& s, std::size_t m, const ContactGeometry& g, boo
 
 // Centre offsets (j's image minus i) of the block's pairs.
 OVALDEM_SIMD_KERNEL(void, offsets,
-                    (const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t n,
-                     PairScratch& s),
-                    (p, pairs, begin, n, s), {
+                    (const Particles& p, const ContactPairs& pairs, double width, std::size_t begin,
+                     std::size_t n, PairScratch& s),
+                    (p, pairs, width, begin, n, s), {
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
-  const double* shift = pairs.shift.data() + begin;
+  const std::int8_t* wrap = pairs.wrap.data() + begin;
   const double* x = p.x.data();
   const double* y = p.y.data();
 _Pragma("omp simd")
   for (std::size_t m = 0; m < n; ++m) {
-    s.dx[m] = x[J[m]] + shift[m] - x[I[m]];
+    s.dx[m] = x[J[m]] + wrap[m] * width - x[I[m]];
     s.dy[m] = y[J[m]] - y[I[m]];
   }
 })
@@ -99,7 +99,7 @@ OVALDEM_SIMD_KERNEL(void, ellipse_pass,
                     (p, pairs, begin, n, s), {
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
-  const std::int64_t* touching = pairs.touching.data() + begin;
+  const std::uint8_t* touching = pairs.touching.data() + begin;
   double* w_nx = pairs.warm_nx.data() + begin;
   double* w_ny = pairs.warm_ny.data() + begin;
   double* w_sa = pairs.warm_inv_sa.data() + begin;
@@ -182,13 +182,11 @@ OVALDEM_SIMD_KERNEL(void, contact_law_block,
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
   double* spring = pairs.spring.data() + begin;
-  std::int64_t* touching = pairs.touching.data() + begin;
-  const std::size_t M = pairs.size();  // where the second bodies' entries start
-  double* fx_i = out.fx.data() + begin;
-  double* fy_i = out.fy.data() + begin;
+  std::uint8_t* touching = pairs.touching.data() + begin;
+  const std::size_t M = pairs.size();  // where the second bodies' torques start
+  double* fx = out.fx.data() + begin;
+  double* fy = out.fy.data() + begin;
   double* torque_i = out.torque.data() + begin;
-  double* fx_j = out.fx.data() + M + begin;
-  double* fy_j = out.fy.data() + M + begin;
   double* torque_j = out.torque.data() + M + begin;
   const double *vx = p.vx.data(), *vy = p.vy.data(), *w = p.omega.data();
 _Pragma("omp simd")
@@ -208,11 +206,9 @@ _Pragma("omp simd")
     s.loss_n[m] = lost.normal;
     s.loss_t[m] = lost.tangential;
     s.loss_s[m] = lost.sliding;
-    fx_i[m] = F.x;
-    fy_i[m] = F.y;
+    fx[m] = F.x;
+    fy[m] = F.y;
     torque_i[m] = g.ax * F.y - g.ay * F.x;
-    fx_j[m] = -F.x;
-    fy_j[m] = -F.y;
     torque_j[m] = -(g.bx * F.y - g.by * F.x);
     spring[m] = after;
     touching[m] = touch ? 1 : 0;
@@ -267,7 +263,7 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
                        PairScratch& s, PairBlockResult& result) {
   const Particles& p = job.particles;
   const std::size_t n = end - begin;
-  offsets(p, job.pairs, begin, n, s);
+  offsets(p, job.pairs, job.width, begin, n, s);
   if (job.disks_only) disk_geometry(p, job.pairs, begin, n, s);
   else ellipse_geometry(p, job.pairs, begin, n, s);
 

@@ -30,13 +30,16 @@ namespace ovaldem {
 // Pairs per block: the scratch of a block (12 kB) stays in L1.
 constexpr std::size_t kPairBlock = 128;
 
-// The forces of the last step, per pair and body, for M pairs: entry k acts
-// on pair k's first body i, entry M + k on its second body j (the same force
-// reversed, with its own torque), so that an element's sum reads one entry
-// per pair and needs no branch. Arrays, not records: the law's loop writes
-// them contiguously (a loop that stores records does not vectorise).
+// The forces of the last step, for M pairs: (fx, fy)[k] acts on pair k's
+// first body i and its reverse on the second body j; torque[k] turns i and
+// torque[M + k] turns j. An element's sum reads entry k or M + k of its
+// pairs (NeighborList::element_pairs) and negates the force of a second
+// body (exact: the same bits as a stored reverse). Arrays, not records: the
+// law's loop writes them contiguously (a loop that stores records does not
+// vectorise).
 struct PairForces {
-  std::vector<double> fx, fy, torque;  // [N], [N m] per unit thickness
+  std::vector<double> fx, fy;  // [N] per unit thickness, M entries
+  std::vector<double> torque;  // [N m] per unit thickness, 2 M entries
   void resize(std::size_t pairs);
 };
 
@@ -85,6 +88,7 @@ struct PairForceJob {
   PairForces& forces;
   const ContactLaw& law;
   double dt;
+  double width;              // periodic cell width [m] (ContactPairs::wrap)
   double max_overlap_ratio;  // a contact's overlap over its depth limit that stops the run
   bool disks_only;       // every element a disk: the closed form only
   bool stress;           // accumulate F (x) branch over pairs with a free element

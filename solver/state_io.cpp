@@ -270,7 +270,7 @@ class StateCodec {
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       out.value(pairs.i[k]);
       out.value(pairs.j[k]);
-      out.value(pairs.shift[k]);
+      out.value(pairs.wrap[k] * n.width_);  // the image offset [m]
       out.value(pairs.spring[k]);
       const ContactWarmStart warm = pairs.warm(k);
       visit_warm_start(scalar, warm);
@@ -321,6 +321,7 @@ class StateCodec {
       list.assume_built_angles(world.p_);
     }
     const std::uint64_t pairs = in.count();
+    list.pairs_.keeps_warm = !world.p_.all_disks();
     for (std::uint64_t k = 0; k < pairs; ++k) {
       const auto i = in.value<std::int32_t>();
       const auto j = in.value<std::int32_t>();
@@ -332,7 +333,8 @@ class StateCodec {
       if (version < 4) in.skip(kPairPaddingV1);
       if (i < 0 || j < 0 || static_cast<std::uint64_t>(i) >= n || static_cast<std::uint64_t>(j) >= n)
         in.fail("contact list names an element that does not exist");
-      list.pairs_.push(i, j, shift, spring, warm, touching);
+      const std::int8_t wrap = shift > 0.0 ? 1 : shift < 0.0 ? -1 : 0;
+      list.pairs_.push(i, j, wrap, spring, warm, touching);
     }
     list.index_elements(n);
     return std::move(world);

@@ -41,11 +41,11 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
 
   {  // pair_forces_block: offsets, geometry, law
     Tally s(per_pair);
-    s.read(s.per_pair(entry(q.i) + entry(q.j) + entry(q.shift)));
+    s.read(s.per_pair(entry(q.i) + entry(q.j) + entry(q.wrap)));
     s.update(s.per_pair(entry(q.spring) + entry(q.touching)));
-    s.allocate_write(2.0 * s.per_pair(entry(f.fx) + entry(f.fy) + entry(f.torque)));  // both bodies' entries
+    s.allocate_write(s.per_pair(entry(f.fx) + entry(f.fy) + 2.0 * entry(f.torque)));  // torques of both bodies
     s.read(entry(p.x) + entry(p.y) + entry(p.semi_major) + entry(p.vx) + entry(p.vy) + entry(p.omega));
-    if (ovals) {
+    if (q.keeps_warm) {
       s.read(entry(p.semi_minor) + entry(p.m11) + entry(p.m12) + entry(p.m22));
       s.update(s.per_pair(entry(q.warm_nx) + entry(q.warm_ny) + entry(q.warm_inv_sa) + entry(q.warm_inv_sb) +
                           entry(q.warm_inv_g2)));
@@ -57,7 +57,7 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
     const auto& start = world.neighbors().element_start();
     const auto& entries = world.neighbors().element_pairs();
     s.read(entry(start) + 2.0 * s.per_pair(entry(entries)));
-    s.read(2.0 * s.per_pair(entry(f.fx) + entry(f.fy) + entry(f.torque)));
+    s.read(2.0 * s.per_pair(entry(f.fx) + entry(f.fy) + entry(f.torque)));  // each pair by both bodies
     s.read(entry(p.layer) + entry(p.y) + entry(p.semi_major) + plates * entry(world.bottom().touching));
     s.allocate_write(entry(p.fx) + entry(p.fy) + entry(p.torque));
     // leapfrog_block
@@ -77,8 +77,8 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
     if (ovals) s.read(entry(p.m11) + entry(p.m12) + entry(p.m22));
     s.allocate_write(3.0 * sizeof(double) + 2.0 * entry(world.neighbors().element_start()));  // built pose, cells
     s.read(s.per_pair(entry(q.touching)));                                   // the history kept
-    s.allocate_write(s.per_pair(entry(q.i) + entry(q.j) + entry(q.shift) + entry(q.spring) + entry(q.touching) +
-                                5.0 * entry(q.warm_nx)));
+    s.allocate_write(s.per_pair(entry(q.i) + entry(q.j) + entry(q.wrap) + entry(q.spring) + entry(q.touching) +
+                                (q.keeps_warm ? 5.0 * entry(q.warm_nx) : 0.0)));
     s.allocate_write(2.0 * s.per_pair(entry(world.neighbors().element_pairs())) +
                      entry(world.neighbors().element_start()));
     double arrays = 0.0;  // one rebuild in kReorderEvery re-sorts them all

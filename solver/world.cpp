@@ -167,7 +167,7 @@ void World::pair_phase() {
   pair_forces_.resize(m);
   pair_blocks_.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
   if (contacts_requested_) pair_geometry_.resize(m);
-  const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, params_.max_overlap_ratio, disks_only_,
+  const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, params_.width, params_.max_overlap_ratio, disks_only_,
                          stress_requested_, energy_requested_, contacts_requested_ ? &pair_geometry_ : nullptr};
   pool_->for_blocks(static_cast<int>(pair_blocks_.size()), [&](int b, int thread) {
     const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
@@ -283,13 +283,16 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
   double* __restrict fy_out = p_.fy.data();
   double* __restrict torque_out = p_.torque.data();
   const Plate* plates[3] = {nullptr, &bottom_, &top_};  // by Layer
+  const auto pairs = static_cast<std::int32_t>(neighbors_.pairs().size());
   for (std::size_t i = begin; i < end; ++i) {
     // The element's pairs in increasing order: the same sum on any thread.
     double fx = 0.0, fy = 0.0, torque = 0.0;
     for (std::int32_t e = start[i]; e < start[i + 1]; ++e) {
       const std::int32_t k = entries[e];
-      fx += pfx[k];
-      fy += pfy[k];
+      const bool second = k >= pairs;  // the reverse of the pair's force
+      const std::int32_t pair = second ? k - pairs : k;
+      fx += second ? -pfx[pair] : pfx[pair];
+      fy += second ? -pfy[pair] : pfy[pair];
       torque += ptorque[k];
     }
     // The support half-height sqrt(m22) never exceeds the semi-major axis:
@@ -438,7 +441,7 @@ double World::stress_height() const {
 
 int World::contact_count() const {
   int n = 0;
-  for (std::int64_t t : neighbors_.pairs().touching) n += static_cast<int>(t);
+  for (std::uint8_t t : neighbors_.pairs().touching) n += t;
   return n;
 }
 
