@@ -35,7 +35,7 @@ namespace ovaldem {
 struct ContactPairs {
   std::vector<std::int32_t> i, j;        // particle slots; j's image near i is at x[j] + wrap width
   std::vector<std::int8_t> wrap;         // periodic image of j, in cell widths: -1, 0 or 1
-  std::vector<double> spring;            // tangential spring elongation [m] (contact_law.hpp)
+  std::vector<double> spring;            // tangential spring elongation [m] (contact_law.hpp), 0 where not touching
   // Last common normal i -> j and friends (ellipses: ContactWarmStart),
   // field by field: next to the index arrays, a loop over them vectorises.
   // Kept only where some element is an oval (disks need no search).

@@ -99,7 +99,6 @@ OVALDEM_SIMD_KERNEL(void, ellipse_pass,
                     (p, pairs, begin, n, s), {
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
-  const std::uint8_t* touching = pairs.touching.data() + begin;
   double* w_nx = pairs.warm_nx.data() + begin;
   double* w_ny = pairs.warm_ny.data() + begin;
   double* w_sa = pairs.warm_inv_sa.data() + begin;
@@ -122,7 +121,7 @@ _Pragma("omp simd")
     const double gap_tracked = track_ellipse_contact(dx, dy, pa, pb, w, tracked, g);
     const double gap_warm = detail::gap(dx, dy, pa, pb, w.nx, w.ny);
     // (Selects of numbers, no && or ||: GCC vectorises those.)
-    const double was_touching = touching[m] != 0 ? 1.0 : 0.0;
+    const double was_touching = s.was_touching[m];
     const double tracks = gap_tracked == gap_tracked ? was_touching : 0.0;  // not NaN
     const double apart_on_axis = gap_warm > 0.0 ? 1.0 - was_touching : 0.0;
     const double settled = tracks + apart_on_axis;  // 0 or 1
@@ -152,6 +151,7 @@ _Pragma("omp simd")
 // it could not settle (rarely more than a few pairs a block).
 void ellipse_geometry(const Particles& p, ContactPairs& pairs, std::size_t begin, std::size_t n,
                       PairScratch& s) {
+  for (std::size_t m = 0; m < n; ++m) s.was_touching[m] = pairs.touching[begin + m];
   ellipse_pass(p, pairs, begin, n, s);
   for (std::size_t m = 0; m < n; ++m) {
     if (s.search[m] == 0.0) continue;
@@ -174,7 +174,8 @@ void ellipse_geometry(const Particles& p, ContactPairs& pairs, std::size_t begin
 
 // The contact law for every pair of the block (paper Fig. 3), into the
 // pairs' force slots, and the energy each dissipated; the history of pairs
-// that are not in contact is dropped, a new contact starts unloaded.
+// that are not in contact is dropped (their springs are 0: a new contact
+// starts unloaded).
 OVALDEM_SIMD_KERNEL(void, contact_law_block,
                     (const Particles& p, ContactPairs& pairs, PairForces& out, const ContactLaw& law,
                      double dt, std::size_t begin, std::size_t n, PairScratch& s),
@@ -182,7 +183,6 @@ OVALDEM_SIMD_KERNEL(void, contact_law_block,
   const Index* I = pairs.i.data() + begin;
   const Index* J = pairs.j.data() + begin;
   double* spring = pairs.spring.data() + begin;
-  std::uint8_t* touching = pairs.touching.data() + begin;
   const std::size_t M = pairs.size();  // where the second bodies' torques start
   double* fx = out.fx.data() + begin;
   double* fy = out.fy.data() + begin;
@@ -195,7 +195,7 @@ _Pragma("omp simd")
     const bool touch = s.touch[m] > 0.0;
     const ContactGeometry g{s.nx[m], s.ny[m], s.overlap[m], s.ax[m], s.ay[m], s.bx[m], s.by[m], s.depth[m]};
     const ContactKinematics k = kinematics(g, vx[i], vy[i], w[i], vx[j], vy[j], w[j]);
-    const double before = touching[m] ? spring[m] : 0.0;  // a new contact starts unloaded
+    const double before = spring[m];
     double elongation = before;
     const ContactForce law_force =
         contact_force(law, g.overlap, k.approach_rate, k.slip_rate, dt, elongation);
@@ -211,7 +211,6 @@ _Pragma("omp simd")
     torque_i[m] = g.ax * F.y - g.ay * F.x;
     torque_j[m] = -(g.bx * F.y - g.by * F.x);
     spring[m] = after;
-    touching[m] = touch ? 1 : 0;
   }
 })
 
@@ -269,6 +268,8 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
 
   result = PairBlockResult{};
   contact_law_block(p, job.pairs, job.forces, job.law, job.dt, begin, n, s);
+  // (A loop of its own: bytes beside doubles keep the law's loop scalar.)
+  for (std::size_t m = 0; m < n; ++m) job.pairs.touching[begin + m] = s.touch[m] > 0.0 ? 1 : 0;
   if (worst_excess(n, job.max_overlap_ratio, s) > 0.0) {  // the run stops: name the first such pair
     for (std::size_t m = 0; m < n; ++m)
       if (s.touch[m] && s.overlap[m] > job.max_overlap_ratio * s.depth[m]) {

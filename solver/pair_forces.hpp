@@ -71,13 +71,14 @@ struct PairBlockResult {
 // Structure-of-arrays scratch of one block, per thread, reused from block
 // to block: each pair's centre offset and contact geometry by its position
 // m in the block. Flags are doubles, as wide as the data: the loops that
-// mix narrower types with doubles do not vectorise.
+// mix narrower types with doubles do not vectorise (GCC 12).
 struct PairScratch {
   static constexpr std::size_t N = kPairBlock;
   alignas(64) double dx[N], dy[N];
   alignas(64) double overlap[N], nx[N], ny[N], ax[N], ay[N], bx[N], by[N];
   alignas(64) double depth[N];   // ContactGeometry::depth_limit where in contact, else 0
   alignas(64) double touch[N];   // 1: in contact this step
+  alignas(64) double was_touching[N];  // ovals: 1 where in contact at the last step
   alignas(64) double loss_n[N], loss_t[N], loss_s[N];  // ContactForce's dissipated energies
   alignas(64) double search[N];  // ovals: 1 where only the full search can tell
 };

@@ -334,7 +334,7 @@ class StateCodec {
       if (i < 0 || j < 0 || static_cast<std::uint64_t>(i) >= n || static_cast<std::uint64_t>(j) >= n)
         in.fail("contact list names an element that does not exist");
       const std::int8_t wrap = shift > 0.0 ? 1 : shift < 0.0 ? -1 : 0;
-      list.pairs_.push(i, j, wrap, spring, warm, touching);
+      list.pairs_.push(i, j, wrap, touching ? spring : 0.0, warm, touching);
     }
     list.index_elements(n);
     return std::move(world);

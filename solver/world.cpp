@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "solver/collide.hpp"
 #include "solver/contact_kinematics.hpp"
@@ -124,13 +125,13 @@ void World::step() {
   if (rebuild_due_ || (edited_ && neighbors_.stale(p_))) rebuild_neighbors();
   edited_ = false;
   lap(phase_times_.rebuild);
+  const double pairs_before = phase_times_.pairs;
   // The Love-Weber volume at the positions the forces are taken at.
   const double volume =
       stress_requested_ ? params_.width * stress_height() * params_.thickness : 0.0;
 
-  pair_phase();     // narrow phase and contact forces, per pair
+  forces_and_motion();  // per pair: contact forces; per element: their sums, plates, integration
   lap(phase_times_.pairs);
-  element_phase();  // per element: pair forces, plates, integration
 
   if (stress_requested_) {
     const auto& s = stress_sum_;
@@ -142,7 +143,14 @@ void World::step() {
   if (bottom_.active) drive_plate(bottom_, -1);
   if (top_.active) drive_plate(top_, +1);
   lap(phase_times_.elements);
-  phase_times_.steps += timing_ ? 1 : 0;
+  if (timing_) {  // the two phases run interleaved: their wall time split as thread 0 spent it
+    const double both = phase_times_.pairs - pairs_before;
+    const double spent = split_.pairs + split_.elements;
+    const double share = spent > 0.0 ? split_.pairs / spent : 0.0;
+    phase_times_.pairs = pairs_before + both * share;
+    phase_times_.elements += both * (1.0 - share);
+    ++phase_times_.steps;
+  }
   time_ += params_.dt;
   ++steps_;
 }
@@ -159,22 +167,130 @@ void World::rebuild_neighbors() {
     index_ids();
   }
   rebuild_due_ = false;
+  blocks_indexed_ = false;
 }
 
-void World::pair_phase() {
+// What each element block needs of the pairs, for forces_and_motion.
+void World::index_blocks() {
+  const std::int32_t* start = neighbors_.element_start().data();
+  const std::int32_t* entries = neighbors_.element_pairs().data();
+  const auto pairs = static_cast<std::int32_t>(neighbors_.pairs().size());
+  const auto block = static_cast<std::int32_t>(kPairBlock);
+  element_needs_.assign(static_cast<std::size_t>(blocks_of(p_.size(), kElementBlock)), PairBlockRange{});
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    PairBlockRange& need = element_needs_[i / kElementBlock];
+    for (std::int32_t e = start[i]; e < start[i + 1]; ++e) {
+      const std::int32_t k = entries[e], pair = k >= pairs ? k - pairs : k;
+      need.first = std::min(need.first, pair / block);
+      need.last = std::max(need.last, pair / block);
+    }
+  }
+  blocks_indexed_ = true;
+  schedule_.clear();
+}
+
+// Each thread's element blocks in the order their pairs get done: by the
+// last pair block they need.
+void World::plan_schedule(int threads) {
+  const auto blocks = static_cast<long>(element_needs_.size());
+  schedule_.assign(static_cast<std::size_t>(threads), {});
+  for (int t = 0; t < threads; ++t) {
+    std::vector<std::int32_t>& order = schedule_[static_cast<std::size_t>(t)];
+    for (long b = blocks * t / threads; b < blocks * (t + 1) / threads; ++b) order.push_back(static_cast<std::int32_t>(b));
+    std::stable_sort(order.begin(), order.end(), [this](std::int32_t a, std::int32_t b) {
+      return element_needs_[static_cast<std::size_t>(a)].last < element_needs_[static_cast<std::size_t>(b)].last;
+    });
+  }
+  progress_.resize(static_cast<std::size_t>(threads));
+}
+
+void World::forces_and_motion() {
   ContactPairs& pairs = neighbors_.pairs();
-  const std::size_t m = pairs.size();
+  const std::size_t m = pairs.size(), n = p_.size();
   pair_forces_.resize(m);
   pair_blocks_.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
-  if (contacts_requested_) pair_geometry_.resize(m);
+  element_blocks_.resize(static_cast<std::size_t>(blocks_of(n, kElementBlock)));
+  if (contacts_requested_) {
+    pair_geometry_.resize(m);
+    plate_contacts_.assign(2 * n, PlateContact{});
+  }
+  if (!blocks_indexed_) index_blocks();
+  const int threads = pool_.threads();
+  if (schedule_.size() != static_cast<std::size_t>(threads)) plan_schedule(threads);
+  for (Progress& p : progress_) p.done.store(0, std::memory_order_relaxed);
+  split_ = {};
   const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, params_.width, params_.max_overlap_ratio, disks_only_,
                          stress_requested_, energy_requested_, contacts_requested_ ? &pair_geometry_ : nullptr};
-  pool_->for_blocks(static_cast<int>(pair_blocks_.size()), [&](int b, int thread) {
-    const std::size_t begin = static_cast<std::size_t>(b) * kPairBlock;
-    pair_forces_block(job, begin, std::min(m, begin + kPairBlock),
-                      scratch_[static_cast<std::size_t>(thread)].pairs,
-                      pair_blocks_[static_cast<std::size_t>(b)]);
-  });
+  pool_->for_blocks(threads, [&](int t, int) { run_share(job, t); });
+  sum_pair_blocks();
+  sum_element_blocks();
+}
+
+// Thread t's pair blocks in order, each element block of its own as soon as
+// the pairs it needs are done (while their forces are still in cache), and
+// last those that wait for another thread's pairs. Every block writes its
+// own slots, so the order changes no bit of the result.
+void World::run_share(const PairForceJob& job, int t) {
+  const int threads = pool_.threads();
+  const long pair_blocks = static_cast<long>(pair_blocks_.size());
+  const auto begin = static_cast<std::int32_t>(pair_blocks * t / threads);
+  const auto end = static_cast<std::int32_t>(pair_blocks * (t + 1) / threads);
+  ThreadScratch& scratch = scratch_[static_cast<std::size_t>(t)];
+  const std::vector<std::int32_t>& order = schedule_[static_cast<std::size_t>(t)];
+  std::vector<std::int32_t>& waiting = scratch.waiting;
+  waiting.clear();
+  using Clock = std::chrono::steady_clock;
+  const bool timed = timing_ && t == 0;
+  auto timed_run = [&](double& seconds, auto&& body) {
+    if (!timed) return body();
+    const Clock::time_point start = Clock::now();
+    body();
+    seconds += std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  auto elements = [&](std::int32_t b) {
+    timed_run(split_.elements, [&] {
+      const std::size_t first = static_cast<std::size_t>(b) * kElementBlock;
+      element_block(first, std::min(p_.size(), first + kElementBlock), element_blocks_[static_cast<std::size_t>(b)],
+                    scratch);
+    });
+  };
+  std::size_t next = 0;
+  for (std::int32_t b = begin; b < end; ++b) {
+    timed_run(split_.pairs, [&] {
+      const std::size_t first = static_cast<std::size_t>(b) * kPairBlock;
+      pair_forces_block(job, first, std::min(job.pairs.size(), first + kPairBlock), scratch.pairs,
+                        pair_blocks_[static_cast<std::size_t>(b)]);
+    });
+    progress_[static_cast<std::size_t>(t)].done.store(b + 1 - begin, std::memory_order_release);
+    for (; next < order.size() && element_needs_[static_cast<std::size_t>(order[next])].last <= b; ++next) {
+      const PairBlockRange& need = element_needs_[static_cast<std::size_t>(order[next])];
+      if (need.first >= begin) elements(order[next]);
+      else waiting.push_back(order[next]);
+    }
+  }
+  waiting.insert(waiting.end(), order.begin() + static_cast<std::ptrdiff_t>(next), order.end());
+  for (std::int32_t b : waiting) {
+    while (!pairs_done(element_needs_[static_cast<std::size_t>(b)])) std::this_thread::yield();
+    elements(b);
+  }
+}
+
+// Whether every pair block in `need` is done, whichever thread has it.
+bool World::pairs_done(const PairBlockRange& need) const {
+  const int threads = pool_.threads();
+  const long pair_blocks = static_cast<long>(pair_blocks_.size());
+  for (int u = 0; u < threads; ++u) {
+    const auto begin = static_cast<std::int32_t>(pair_blocks * u / threads);
+    const auto end = static_cast<std::int32_t>(pair_blocks * (u + 1) / threads);
+    if (need.last < begin || need.first >= end) continue;
+    if (progress_[static_cast<std::size_t>(u)].done.load(std::memory_order_acquire) < std::min(end, need.last + 1) - begin)
+      return false;
+  }
+  return true;
+}
+
+void World::sum_pair_blocks() {
+  const ContactPairs& pairs = neighbors_.pairs();
   std::array<double, 4> sum{};
   double elastic = 0.0, overlaps = 0.0, depth_ratio = 0.0;
   int contacts = 0;
@@ -200,15 +316,7 @@ void World::pair_phase() {
   }
 }
 
-void World::element_phase() {
-  const std::size_t n = p_.size();
-  if (contacts_requested_) plate_contacts_.assign(2 * n, PlateContact{});
-  element_blocks_.resize(static_cast<std::size_t>(blocks_of(n, kElementBlock)));
-  pool_->for_blocks(static_cast<int>(element_blocks_.size()), [&](int b, int thread) {
-    const std::size_t begin = static_cast<std::size_t>(b) * kElementBlock;
-    element_block(begin, std::min(n, begin + kElementBlock), element_blocks_[static_cast<std::size_t>(b)],
-                  scratch_[static_cast<std::size_t>(thread)]);
-  });
+void World::sum_element_blocks() {
   // Sums over the blocks, in block order.
   ElementBlockResult total{};
   for (const ElementBlockResult& r : element_blocks_) {

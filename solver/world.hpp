@@ -19,6 +19,8 @@
 // snapshots, files) goes by id: slot_of(id).
 
 #include <array>
+#include <atomic>
+#include <climits>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -192,13 +194,31 @@ class World {
   struct ThreadScratch {
     PairScratch pairs;
     LeapfrogScratch elements;
+    std::vector<std::int32_t> waiting;  // element blocks that wait for another thread's pairs
     // A block's velocities before the leapfrog, for the kinetic energy at
     // the step (energy.hpp), when asked.
     double vx[kElementBlock], vy[kElementBlock], omega[kElementBlock];
   };
+  // The pair blocks [first, last] an element block's pairs lie in (none:
+  // last < first).
+  struct PairBlockRange {
+    std::int32_t first = INT32_MAX, last = -1;
+  };
+  // How many of its pair blocks a thread has done in this step.
+  struct alignas(64) Progress {
+    std::atomic<int> done{0};
+    Progress() = default;
+    Progress(const Progress&) {}  // (a copied world starts its own count)
+    Progress& operator=(const Progress&) { return *this; }
+  };
   void rebuild_neighbors();
-  void pair_phase();
-  void element_phase();
+  void index_blocks();
+  void plan_schedule(int threads);
+  void forces_and_motion();
+  void run_share(const PairForceJob& job, int thread);
+  bool pairs_done(const PairBlockRange& need) const;
+  void sum_pair_blocks();
+  void sum_element_blocks();
   void element_block(std::size_t begin, std::size_t end, ElementBlockResult& r,
                      ThreadScratch& scratch);
   // The kinetic energy of the free elements of [begin, end) at this step,
@@ -243,6 +263,15 @@ class World {
   std::vector<ThreadScratch> scratch_;  // one per thread
   std::vector<PairBlockResult> pair_blocks_;
   std::vector<ElementBlockResult> element_blocks_;
+  // The schedule of forces_and_motion: what each element block needs, and
+  // per thread its element blocks in the order they can run.
+  bool blocks_indexed_ = false;
+  std::vector<PairBlockRange> element_needs_;
+  std::vector<std::vector<std::int32_t>> schedule_;
+  std::vector<Progress> progress_;
+  struct {
+    double pairs = 0.0, elements = 0.0;  // thread 0's time in each kind of block (timing on)
+  } split_;
 };
 
 }  // namespace ovaldem
