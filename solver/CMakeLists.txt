@@ -4,6 +4,7 @@ add_library(ovaldem_solver
   contact_law.cpp
   neighbor_list.cpp
   pair_forces.cpp
+  pair_sums.cpp
   spatial_order.cpp
   thread_pool.cpp
   leapfrog.cpp

@@ -82,12 +82,12 @@ void NeighborList::keep_touching_history(const Particles& p) {
 }
 
 // Counting sort of particles into cells: deterministic order. cell_items_
-// holds the slots of each cell in increasing order, and element_start_
-// (for now) each element's cell.
+// holds the slots of each cell in increasing order, cell_of_ each
+// element's cell.
 void NeighborList::bin_elements(const Particles& p, const CellGrid& g) {
   const std::size_t n = p.size();
   const std::size_t ncells = static_cast<std::size_t>(g.ncx) * static_cast<std::size_t>(g.ncy);
-  std::vector<std::int32_t>& cell_of = element_start_;
+  std::vector<std::int32_t>& cell_of = cell_of_;
   cell_of.resize(n);
   cell_start_.assign(ncells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -141,7 +141,7 @@ void NeighborList::consider(const Particles& p, std::int32_t a, std::int32_t b) 
 // three cells above (a half stencil: every pair once).
 void NeighborList::find_pairs(const Particles& p, const CellGrid& g) {
   static constexpr int kStencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  const std::vector<std::int32_t>& cell_of = element_start_;
+  const std::vector<std::int32_t>& cell_of = cell_of_;
   for (std::size_t a = 0; a < p.size(); ++a) {
     const int c = cell_of[a];
     const int cx = c % g.ncx, cy = c / g.ncx;
@@ -206,7 +206,6 @@ void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
   const CellGrid grid{ncx, static_cast<int>(std::floor((y_max - y_min) / range)) + 1, width_ / ncx, y_min, range};
   bin_elements(p, grid);
   find_pairs(p, grid);
-  index_elements(n);
 }
 
 void NeighborList::assume_built_angles(const Particles& p) {
@@ -218,29 +217,12 @@ void NeighborList::assume_built_angles(const Particles& p) {
   turn_limit_ = reach_max > 0.0 ? skin_ / (4.0 * reach_max) : std::numeric_limits<double>::infinity();
 }
 
-void NeighborList::index_elements(std::size_t elements) {
-  element_start_.assign(elements + 1, 0);
-  const std::size_t m = pairs_.size();
-  for (std::size_t k = 0; k < m; ++k) {
-    ++element_start_[static_cast<std::size_t>(pairs_.i[k]) + 1];
-    ++element_start_[static_cast<std::size_t>(pairs_.j[k]) + 1];
-  }
-  for (std::size_t e = 0; e < elements; ++e) element_start_[e + 1] += element_start_[e];
-  element_pairs_.resize(2 * m);
-  std::vector<std::int32_t> fill(element_start_.begin(), element_start_.end() - 1);
-  for (std::size_t k = 0; k < m; ++k) {
-    const auto sk = static_cast<std::int32_t>(k), sm = static_cast<std::int32_t>(m);
-    element_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_.i[k])]++)] = sk;
-    element_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs_.j[k])]++)] = sm + sk;
-  }
-}
-
 std::size_t NeighborList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return cap(pairs_.i) + cap(pairs_.j) + cap(pairs_.wrap) + cap(pairs_.spring) +
          5 * cap(pairs_.warm_nx) + cap(history_warm_) +
-         cap(pairs_.touching) + cap(x_built_) + cap(y_built_) + cap(theta_built_) + cap(element_start_) +
-         cap(element_pairs_) + cap(cell_start_) + cap(cell_items_) + cap(history_);
+         cap(pairs_.touching) + cap(x_built_) + cap(y_built_) + cap(theta_built_) + cap(cell_of_) +
+         cap(cell_start_) + cap(cell_items_) + cap(history_);
 }
 
 }  // namespace ovaldem

@@ -19,10 +19,10 @@
 // place: NeighborList::rebuild.
 //
 // Pairs are stored as a structure of arrays in the order of the element that
-// found them, so that a block of pairs touches a compact range of elements,
-// and every element has the list of its pairs in increasing order
-// (element_pairs): the forces of a step are computed per pair into buffers
-// and summed per element in that fixed order, whatever the thread count.
+// found them, so that a block of pairs touches a compact range of elements:
+// the forces of a step are computed per pair into buffers and summed per
+// element in increasing pair order (pair_sums.hpp), whatever the thread
+// count.
 
 #include <cstdint>
 #include <vector>
@@ -82,14 +82,6 @@ class NeighborList {
 
   ContactPairs& pairs() { return pairs_; }
   const ContactPairs& pairs() const { return pairs_; }
-  // The pairs of element e, entries element_pairs()[element_start()[e] ..
-  // element_start()[e + 1]) in increasing pair order k: k where e is the
-  // pair's first body i, M + k where it is the second body j, for M pairs
-  // (the index of its entry in PairForces, pair_forces.hpp).
-  const std::vector<std::int32_t>& element_start() const { return element_start_; }
-  const std::vector<std::int32_t>& element_pairs() const { return element_pairs_; }
-  // Rebuilds element_start/element_pairs from the pairs (after loading).
-  void index_elements(std::size_t elements);
   // For a list read from a version-1 state file, which kept no angles: the
   // current angles stand for those of the build. (Such a list holds every
   // pair within the auxiliary circles, so none was left out by turn_limit.)
@@ -115,9 +107,8 @@ class NeighborList {
   ContactPairs pairs_;
   std::vector<double> x_built_, y_built_, theta_built_;
   double turn_limit_ = 0.0;
-  std::vector<std::int32_t> element_start_, element_pairs_;
   // Scratch reused across rebuilds.
-  std::vector<std::int32_t> cell_start_, cell_items_;
+  std::vector<std::int32_t> cell_of_, cell_start_, cell_items_;
   struct History {
     std::uint64_t key;
     double spring;

@@ -9,9 +9,10 @@
 namespace ovaldem {
 
 void PairForces::resize(std::size_t pairs) {
-  fx.resize(pairs);
-  fy.resize(pairs);
-  torque.resize(2 * pairs);
+  fx.resize(pairs + 1);
+  fy.resize(pairs + 1);
+  torque.resize(2 * pairs + 1);
+  fx[pairs] = fy[pairs] = torque[2 * pairs] = 0.0;
 }
 
 void PairGeometry::resize(std::size_t pairs) {

@@ -32,14 +32,13 @@ constexpr std::size_t kPairBlock = 128;
 
 // The forces of the last step, for M pairs: (fx, fy)[k] acts on pair k's
 // first body i and its reverse on the second body j; torque[k] turns i and
-// torque[M + k] turns j. An element's sum reads entry k or M + k of its
-// pairs (NeighborList::element_pairs) and negates the force of a second
-// body (exact: the same bits as a stored reverse). Arrays, not records: the
-// law's loop writes them contiguously (a loop that stores records does not
-// vectorise).
+// torque[M + k] turns j. An element's sum (pair_sums.hpp) reads entry k or
+// M + k of its pairs and negates the force of a second body (exact: the
+// same bits as a stored reverse). Arrays, not records: the law's loop
+// writes them contiguously (a loop that stores records does not vectorise).
 struct PairForces {
-  std::vector<double> fx, fy;  // [N] per unit thickness, M entries
-  std::vector<double> torque;  // [N m] per unit thickness, 2 M entries
+  std::vector<double> fx, fy;  // [N] per unit thickness, M entries and a 0
+  std::vector<double> torque;  // [N m] per unit thickness, 2 M entries and a 0
   void resize(std::size_t pairs);
 };
 

@@ -336,7 +336,6 @@ class StateCodec {
       const std::int8_t wrap = shift > 0.0 ? 1 : shift < 0.0 ? -1 : 0;
       list.pairs_.push(i, j, wrap, touching ? spring : 0.0, warm, touching);
     }
-    list.index_elements(n);
     return std::move(world);
   }
 };

@@ -54,9 +54,7 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
   }
   {  // World::element_block: the sums, the plates, then leapfrog_block
     Tally s(per_pair);
-    const auto& start = world.neighbors().element_start();
-    const auto& entries = world.neighbors().element_pairs();
-    s.read(entry(start) + 2.0 * s.per_pair(entry(entries)));
+    s.read(world.pair_sums().slot_bytes_per_element());
     s.read(2.0 * s.per_pair(entry(f.fx) + entry(f.fy) + entry(f.torque)));  // each pair by both bodies
     s.read(entry(p.layer) + entry(p.y) + entry(p.semi_major) + plates * entry(world.bottom().touching));
     s.allocate_write(entry(p.fx) + entry(p.fy) + entry(p.torque));
@@ -75,12 +73,11 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
     s.update(entry(p.x) + entry(p.image));                                   // wrapped into the cell
     s.read(entry(p.y) + entry(p.semi_major) + entry(p.semi_minor) + entry(p.id));
     if (ovals) s.read(entry(p.m11) + entry(p.m12) + entry(p.m22));
-    s.allocate_write(3.0 * sizeof(double) + 2.0 * entry(world.neighbors().element_start()));  // built pose, cells
+    s.allocate_write(3.0 * sizeof(double) + 2.0 * sizeof(std::int32_t));  // built pose, cells
     s.read(s.per_pair(entry(q.touching)));                                   // the history kept
     s.allocate_write(s.per_pair(entry(q.i) + entry(q.j) + entry(q.wrap) + entry(q.spring) + entry(q.touching) +
                                 (q.keeps_warm ? 5.0 * entry(q.warm_nx) : 0.0)));
-    s.allocate_write(2.0 * s.per_pair(entry(world.neighbors().element_pairs())) +
-                     entry(world.neighbors().element_start()));
+    s.allocate_write(world.pair_sums().slot_bytes_per_element());  // then World indexes the sums
     double arrays = 0.0;  // one rebuild in kReorderEvery re-sorts them all
     p.for_each_array([&arrays](const auto& v) { arrays += entry(v); });
     s.update(arrays / static_cast<double>(kReorderEvery));

@@ -167,38 +167,19 @@ void World::rebuild_neighbors() {
     index_ids();
   }
   rebuild_due_ = false;
-  blocks_indexed_ = false;
-}
-
-// What each element block needs of the pairs, for forces_and_motion.
-void World::index_blocks() {
-  const std::int32_t* start = neighbors_.element_start().data();
-  const std::int32_t* entries = neighbors_.element_pairs().data();
-  const auto pairs = static_cast<std::int32_t>(neighbors_.pairs().size());
-  const auto block = static_cast<std::int32_t>(kPairBlock);
-  element_needs_.assign(static_cast<std::size_t>(blocks_of(p_.size(), kElementBlock)), PairBlockRange{});
-  for (std::size_t i = 0; i < p_.size(); ++i) {
-    PairBlockRange& need = element_needs_[i / kElementBlock];
-    for (std::int32_t e = start[i]; e < start[i + 1]; ++e) {
-      const std::int32_t k = entries[e], pair = k >= pairs ? k - pairs : k;
-      need.first = std::min(need.first, pair / block);
-      need.last = std::max(need.last, pair / block);
-    }
-  }
-  blocks_indexed_ = true;
-  schedule_.clear();
+  sums_indexed_ = false;
 }
 
 // Each thread's element blocks in the order their pairs get done: by the
 // last pair block they need.
 void World::plan_schedule(int threads) {
-  const auto blocks = static_cast<long>(element_needs_.size());
+  const auto blocks = static_cast<long>(sums_.blocks());
   schedule_.assign(static_cast<std::size_t>(threads), {});
   for (int t = 0; t < threads; ++t) {
     std::vector<std::int32_t>& order = schedule_[static_cast<std::size_t>(t)];
     for (long b = blocks * t / threads; b < blocks * (t + 1) / threads; ++b) order.push_back(static_cast<std::int32_t>(b));
     std::stable_sort(order.begin(), order.end(), [this](std::int32_t a, std::int32_t b) {
-      return element_needs_[static_cast<std::size_t>(a)].last < element_needs_[static_cast<std::size_t>(b)].last;
+      return sums_.needs(static_cast<std::size_t>(a)).last < sums_.needs(static_cast<std::size_t>(b)).last;
     });
   }
   progress_.resize(static_cast<std::size_t>(threads));
@@ -214,7 +195,11 @@ void World::forces_and_motion() {
     pair_geometry_.resize(m);
     plate_contacts_.assign(2 * n, PlateContact{});
   }
-  if (!blocks_indexed_) index_blocks();
+  if (!sums_indexed_) {
+    sums_.index(pairs, n);
+    sums_indexed_ = true;
+    schedule_.clear();
+  }
   const int threads = pool_.threads();
   if (schedule_.size() != static_cast<std::size_t>(threads)) plan_schedule(threads);
   for (Progress& p : progress_) p.done.store(0, std::memory_order_relaxed);
@@ -262,15 +247,15 @@ void World::run_share(const PairForceJob& job, int t) {
                         pair_blocks_[static_cast<std::size_t>(b)]);
     });
     progress_[static_cast<std::size_t>(t)].done.store(b + 1 - begin, std::memory_order_release);
-    for (; next < order.size() && element_needs_[static_cast<std::size_t>(order[next])].last <= b; ++next) {
-      const PairBlockRange& need = element_needs_[static_cast<std::size_t>(order[next])];
+    for (; next < order.size() && sums_.needs(static_cast<std::size_t>(order[next])).last <= b; ++next) {
+      const PairBlockRange& need = sums_.needs(static_cast<std::size_t>(order[next]));
       if (need.first >= begin) elements(order[next]);
       else waiting.push_back(order[next]);
     }
   }
   waiting.insert(waiting.end(), order.begin() + static_cast<std::ptrdiff_t>(next), order.end());
   for (std::int32_t b : waiting) {
-    while (!pairs_done(element_needs_[static_cast<std::size_t>(b)])) std::this_thread::yield();
+    while (!pairs_done(sums_.needs(static_cast<std::size_t>(b)))) std::this_thread::yield();
     elements(b);
   }
 }
@@ -381,37 +366,26 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
                           ThreadScratch& thread) {
   LeapfrogScratch& scratch = thread.elements;
   r = ElementBlockResult{};
-  const std::int32_t* start = neighbors_.element_start().data();
-  const std::int32_t* entries = neighbors_.element_pairs().data();
-  const double* pfx = pair_forces_.fx.data();
-  const double* pfy = pair_forces_.fy.data();
-  const double* ptorque = pair_forces_.torque.data();
   const std::uint8_t* layer = p_.layer.data();
   double* __restrict fx_out = p_.fx.data();
   double* __restrict fy_out = p_.fy.data();
   double* __restrict torque_out = p_.torque.data();
   const Plate* plates[3] = {nullptr, &bottom_, &top_};  // by Layer
-  const auto pairs = static_cast<std::int32_t>(neighbors_.pairs().size());
+  sums_.sum(begin / kElementBlock, end - begin, pair_forces_, thread.fx, thread.fy, thread.torque);
   for (std::size_t i = begin; i < end; ++i) {
-    // The element's pairs in increasing order: the same sum on any thread.
-    double fx = 0.0, fy = 0.0, torque = 0.0;
-    for (std::int32_t e = start[i]; e < start[i + 1]; ++e) {
-      const std::int32_t k = entries[e];
-      const bool second = k >= pairs;  // the reverse of the pair's force
-      const std::int32_t pair = second ? k - pairs : k;
-      fx += second ? -pfx[pair] : pfx[pair];
-      fy += second ? -pfy[pair] : pfy[pair];
-      torque += ptorque[k];
-    }
+    const std::size_t m = i - begin;
+    double fx = thread.fx[m], fy = thread.fy[m], torque = thread.torque[m];
     // The support half-height sqrt(m22) never exceeds the semi-major axis:
     // an element farther than that from a plate does not touch it.
+    // (Most elements are far from both and were not touching: no call.)
     const double reach = p_.semi_major[i] * (1.0 + 1e-9);
-    if (bottom_.active) plate_contact(bottom_, -1, i, p_.y[i] - bottom_.y < reach, fx, fy, torque, r);
-    if (top_.active) plate_contact(top_, +1, i, top_.y - p_.y[i] < reach, fx, fy, torque, r);
+    const bool near_bottom = p_.y[i] - bottom_.y < reach, near_top = top_.y - p_.y[i] < reach;
+    if (bottom_.active && (near_bottom || bottom_.touching[i]))
+      plate_contact(bottom_, -1, i, near_bottom, fx, fy, torque, r);
+    if (top_.active && (near_top || top_.touching[i])) plate_contact(top_, +1, i, near_top, fx, fy, torque, r);
     fx_out[i] = fx;
     fy_out[i] = fy;
     torque_out[i] = torque;
-    const std::size_t m = i - begin;
     if (layer[i] == kFree) {
       scratch.glued[m] = 0.0;
       scratch.plate_vx[m] = scratch.plate_vy[m] = 0.0;
@@ -565,6 +539,7 @@ std::size_t World::bytes() const {
   add(pair_forces_.fx);
   add(pair_forces_.fy);
   add(pair_forces_.torque);
+  total += sums_.bytes();
   add(scratch_);
   add(pair_blocks_);
   add(element_blocks_);

@@ -20,7 +20,6 @@
 
 #include <array>
 #include <atomic>
-#include <climits>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -30,6 +29,7 @@
 #include "solver/leapfrog.hpp"
 #include "solver/neighbor_list.hpp"
 #include "solver/pair_forces.hpp"
+#include "solver/pair_sums.hpp"
 #include "solver/particles.hpp"
 #include "solver/plate.hpp"
 #include "solver/thread_pool.hpp"
@@ -103,6 +103,7 @@ class World {
   const Plate& bottom() const { return bottom_; }
   const Plate& top() const { return top_; }
   const NeighborList& neighbors() const { return neighbors_; }
+  const PairSums& pair_sums() const { return sums_; }
   // Wall time [s] of each phase of the steps taken while timing is on (the
   // benchmarks' breakdown, beside step_traffic.hpp's bytes); off, a step
   // reads no clock.
@@ -194,15 +195,11 @@ class World {
   struct ThreadScratch {
     PairScratch pairs;
     LeapfrogScratch elements;
+    alignas(64) double fx[kElementBlock], fy[kElementBlock], torque[kElementBlock];  // a block's pair sums
     std::vector<std::int32_t> waiting;  // element blocks that wait for another thread's pairs
     // A block's velocities before the leapfrog, for the kinetic energy at
     // the step (energy.hpp), when asked.
     double vx[kElementBlock], vy[kElementBlock], omega[kElementBlock];
-  };
-  // The pair blocks [first, last] an element block's pairs lie in (none:
-  // last < first).
-  struct PairBlockRange {
-    std::int32_t first = INT32_MAX, last = -1;
   };
   // How many of its pair blocks a thread has done in this step.
   struct alignas(64) Progress {
@@ -212,7 +209,6 @@ class World {
     Progress& operator=(const Progress&) { return *this; }
   };
   void rebuild_neighbors();
-  void index_blocks();
   void plan_schedule(int threads);
   void forces_and_motion();
   void run_share(const PairForceJob& job, int thread);
@@ -263,10 +259,11 @@ class World {
   std::vector<ThreadScratch> scratch_;  // one per thread
   std::vector<PairBlockResult> pair_blocks_;
   std::vector<ElementBlockResult> element_blocks_;
-  // The schedule of forces_and_motion: what each element block needs, and
-  // per thread its element blocks in the order they can run.
-  bool blocks_indexed_ = false;
-  std::vector<PairBlockRange> element_needs_;
+  // The sums of the pairs' forces per element, and the schedule of
+  // forces_and_motion: per thread its element blocks in the order they can
+  // run. Indexed anew after a rebuild.
+  PairSums sums_;
+  bool sums_indexed_ = false;
   std::vector<std::vector<std::int32_t>> schedule_;
   std::vector<Progress> progress_;
   struct {

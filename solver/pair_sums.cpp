@@ -1,0 +1,89 @@
+#include "solver/pair_sums.hpp"
+
+#include <algorithm>
+
+#include "solver/simd.hpp"
+
+namespace ovaldem {
+
+void PairSums::index(const ContactPairs& pairs, std::size_t elements) {
+  const std::size_t m = pairs.size();
+  pairs_ = static_cast<std::int32_t>(m);
+  const std::size_t blocks = (elements + kElementBlock - 1) / kElementBlock;
+  count_.assign(elements, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    ++count_[static_cast<std::size_t>(pairs.i[k])];
+    ++count_[static_cast<std::size_t>(pairs.j[k])];
+  }
+  block_start_.assign(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const auto first = count_.begin() + static_cast<std::ptrdiff_t>(b * kElementBlock);
+    const auto last = count_.begin() + static_cast<std::ptrdiff_t>(std::min(elements, (b + 1) * kElementBlock));
+    const std::int32_t rounds = first == last ? 0 : *std::max_element(first, last);
+    block_start_[b + 1] = block_start_[b] + rounds * static_cast<std::int32_t>(kElementBlock);
+  }
+  // Unused entries name PairForces' zero entries (2 M: torque, M: forces).
+  slots_.assign(static_cast<std::size_t>(block_start_[blocks]), 2 * pairs_);
+  needs_.assign(blocks, PairBlockRange{});
+  std::fill(count_.begin(), count_.end(), 0);
+  auto place = [&](std::int32_t element, std::int32_t slot, std::int32_t pair) {
+    const auto e = static_cast<std::size_t>(element);
+    const std::size_t b = e / kElementBlock;
+    const std::size_t round = static_cast<std::size_t>(count_[e]++);
+    slots_[static_cast<std::size_t>(block_start_[b]) + round * kElementBlock + e % kElementBlock] = slot;
+    PairBlockRange& need = needs_[b];
+    const auto pair_block = static_cast<std::int32_t>(static_cast<std::size_t>(pair) / kPairBlock);
+    need.first = std::min(need.first, pair_block);
+    need.last = std::max(need.last, pair_block);
+  };
+  for (std::int32_t k = 0; k < pairs_; ++k) {  // in increasing pair order
+    place(pairs.i[static_cast<std::size_t>(k)], k, k);
+    place(pairs.j[static_cast<std::size_t>(k)], pairs_ + k, k);
+  }
+}
+
+namespace {
+
+// Entry `slot` of the torques is the pair's first body's (slot < M) or its
+// second's (M + k); the force of a second body is the pair's reversed,
+// -1 x f (exact). The padding slot 2 M reads the zero entries.
+OVALDEM_SIMD_KERNEL(void, sum_rounds,
+                    (const std::int32_t* slots, std::size_t rounds, std::size_t n, std::int32_t pairs,
+                     const PairForces& f, double* __restrict fx, double* __restrict fy, double* __restrict torque),
+                    (slots, rounds, n, pairs, f, fx, fy, torque), {
+  const double *pfx = f.fx.data(), *pfy = f.fy.data(), *pt = f.torque.data();
+  for (std::size_t m = 0; m < n; ++m) fx[m] = fy[m] = torque[m] = 0.0;
+  for (std::size_t r = 0; r < rounds; ++r) {
+    const std::int32_t* slot = slots + r * kElementBlock;
+_Pragma("omp simd")
+    for (std::size_t m = 0; m < n; ++m) {
+      const std::int32_t s = slot[m];
+      const bool second = s >= pairs;
+      const std::int32_t pair = second ? s - pairs : s;
+      const double sign = second ? -1.0 : 1.0;
+      fx[m] += sign * pfx[pair];
+      fy[m] += sign * pfy[pair];
+      torque[m] += pt[s];
+    }
+  }
+})
+
+}  // namespace
+
+void PairSums::sum(std::size_t block, std::size_t n, const PairForces& f, double* fx, double* fy,
+                   double* torque) const {
+  const std::int32_t begin = block_start_[block];
+  const auto rounds = static_cast<std::size_t>((block_start_[block + 1] - begin) / static_cast<std::int32_t>(kElementBlock));
+  sum_rounds(slots_.data() + begin, rounds, n, pairs_, f, fx, fy, torque);
+}
+
+std::size_t PairSums::bytes() const {
+  auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return cap(slots_) + cap(block_start_) + cap(needs_) + cap(count_);
+}
+
+double PairSums::slot_bytes_per_element() const {
+  return count_.empty() ? 0.0 : static_cast<double>(slots_.size() * sizeof(slots_[0])) / static_cast<double>(count_.size());
+}
+
+}  // namespace ovaldem
