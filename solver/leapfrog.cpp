@@ -28,9 +28,9 @@ template <bool kOvals>
   double* __restrict m11 = p.m11.data() + begin;
   double* __restrict m12 = p.m12.data() + begin;
   double* __restrict m22 = p.m22.data() + begin;
-  const double* fx = p.fx.data() + begin;
-  const double* fy = p.fy.data() + begin;
-  const double* torque = p.torque.data() + begin;
+  const double* fx = s.fx;
+  const double* fy = s.fy;
+  const double* torque = s.torque;
   const double* inv_mass = p.inv_mass.data() + begin;
   const double* inv_inertia = p.inv_inertia.data() + begin;
   const double* a = p.semi_major.data() + begin;

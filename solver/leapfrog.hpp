@@ -13,9 +13,11 @@ namespace ovaldem {
 
 constexpr std::size_t kElementBlock = 128;
 
-// Per block, filled by the caller: which elements are glued to a plate and
-// that plate's velocity (a glued element moves with it and never turns).
+// Per block, filled by the caller: the force and torque on each element,
+// which elements are glued to a plate and that plate's velocity (a glued
+// element moves with it and never turns).
 struct LeapfrogScratch {
+  alignas(64) double fx[kElementBlock], fy[kElementBlock], torque[kElementBlock];  // [N], [N m]
   alignas(64) double glued[kElementBlock];  // 1: glued, 0: free
   alignas(64) double plate_vx[kElementBlock], plate_vy[kElementBlock];
 };
@@ -37,7 +39,7 @@ struct LeapfrogResult {
   bool moved = false;     // some element moved beyond the neighbour list's limit
 };
 
-// Elements [begin, end), end - begin <= kElementBlock, forces already summed.
+// Elements [begin, end), end - begin <= kElementBlock, their forces in scratch.
 LeapfrogResult leapfrog_block(const LeapfrogJob& job, std::size_t begin, std::size_t end,
                               const LeapfrogScratch& scratch);
 

@@ -16,9 +16,6 @@ std::size_t Particles::add(double px, double py, double angle, double a, double 
   vx.push_back(0.0);
   vy.push_back(0.0);
   omega.push_back(0.0);
-  fx.push_back(0.0);
-  fy.push_back(0.0);
-  torque.push_back(0.0);
   const double m = rho * std::numbers::pi * a * b * thickness;
   const double inertia_i = m * (a * a + b * b) / 4.0;  // ellipse; disk: m r^2 / 2
   mass.push_back(m);

@@ -1,6 +1,8 @@
 #pragma once
 // Particle state as a structure of arrays: what the contact
-// loop and the integrator touch every step is contiguous.
+// loop and the integrator touch every step is contiguous. The forces of a
+// step are not state: they live in the step's own buffers (world.hpp,
+// World::request_net_forces).
 //
 // Units SI, 2D per unit thickness: a particle is a cylinder `thickness` long
 // out of plane, so its mass is rho * area * thickness and every force is a
@@ -36,9 +38,6 @@ struct Particles {
   // image flags, counted when the neighbour list wraps x into the cell).
   std::vector<std::int32_t> image;
   std::vector<double> vx, vy, omega;  // [m/s], [rad/s]
-
-  // Accumulated this step.
-  std::vector<double> fx, fy, torque;  // [N], [N m] (per unit thickness t)
 
   // Inertia. inv_mass == 0 or inv_inertia == 0 lock translation or rotation.
   std::vector<double> mass, inertia;
@@ -85,7 +84,7 @@ struct Particles {
   template <class Self, class F>
   static void visit_arrays(Self& p, F& f) {
     f(p.id); f(p.x); f(p.y); f(p.theta); f(p.image); f(p.vx); f(p.vy); f(p.omega);
-    f(p.fx); f(p.fy); f(p.torque); f(p.mass); f(p.inertia); f(p.inv_mass); f(p.inv_inertia);
+    f(p.mass); f(p.inertia); f(p.inv_mass); f(p.inv_inertia);
     f(p.layer); f(p.semi_major); f(p.semi_minor); f(p.cos_t); f(p.sin_t); f(p.m11); f(p.m12);
     f(p.m22);
   }

@@ -29,7 +29,7 @@ constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
 //    in the header and a CRC-32 after the contents.
 // 5: the geometry guard's ratio in place of the overlap fraction, the
 //    world's energy ledger, the shear's energy reference and energy guard.
-constexpr std::uint32_t kVersion = 5;
+constexpr std::uint32_t kVersion = 6;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4;  // magic, version, flags
 constexpr std::size_t kV4HeaderBytes = kHeaderBytes + 8;  // and the file's length
 
@@ -288,7 +288,11 @@ class StateCodec {
     const auto steps = in.value<long>();
     const std::uint64_t n = in.count();
     Particles p;
-    auto arrays = [&](auto& a) { a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
+    auto arrays = [&](auto& a) {
+      a = in.array<typename std::remove_reference_t<decltype(a)>::value_type>(n);
+      if (version < 6 && static_cast<const void*>(&a) == &p.omega)
+        for (int skipped = 0; skipped < 3; ++skipped) in.array<double>(n);  // the last step's fx, fy, torque
+    };
     p.for_each_array(arrays);
     check_world(in, params, p);
     std::optional<World> made;

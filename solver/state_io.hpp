@@ -2,12 +2,12 @@
 // Binary state files: everything needed to continue a run bit for bit or to
 // re-render a frame later.
 //
-// Layout, version 5: little-endian, fixed-width values written one by one
+// Layout, version 6: little-endian, fixed-width values written one by one
 // (no structs, no padding: identical states give identical files). bool is
 // u8 (0 or 1), an enum its underlying i32, int i32, long i64, double f64; an
 // array is a u64 count and then its values.
 //   8 bytes   magic "OVALDEM\0"
-//   u32       format version (5; 1 to 4 are still read)
+//   u32       format version (6; 1 to 5 are still read)
 //   u32       content flags (bit 0: a shear test is in progress)
 //   u64       the file's length in bytes (so a truncated file says so)
 //   World     parameters (WorldParams: width, thickness, density, dt,
@@ -35,6 +35,8 @@
 //             whether the balance has its reference and that reference
 //             (kinetic, elastic, potential energy)
 //   u32       CRC-32 (IEEE, as zlib) of every byte before it
+// Versions 1-5 have the last step's net forces (fx, fy, torque) after the
+// angular velocities (read and dropped: a step's forces are not state).
 // Versions 1-4 have the old guard's overlap fraction where 5 has the ratio
 // (read and dropped: the default guard) and no ledger or energy fields (the
 // balance counts from the next sample). Versions 1-3 have no length and no

@@ -57,9 +57,8 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
     s.read(world.pair_sums().slot_bytes_per_element());
     s.read(2.0 * s.per_pair(entry(f.fx) + entry(f.fy) + entry(f.torque)));  // each pair by both bodies
     s.read(entry(p.layer) + entry(p.y) + entry(p.semi_major) + plates * entry(world.bottom().touching));
-    s.allocate_write(entry(p.fx) + entry(p.fy) + entry(p.torque));
-    // leapfrog_block
-    s.read(entry(p.fx) + entry(p.fy) + entry(p.torque) + entry(p.inv_mass) + entry(p.inv_inertia));
+    // leapfrog_block (the forces from the block's scratch)
+    s.read(entry(p.inv_mass) + entry(p.inv_inertia));
     s.update(entry(p.x) + entry(p.y) + entry(p.vx) + entry(p.vy) + entry(p.omega) + entry(p.theta));
     s.read(2.0 * sizeof(double));  // the positions of the last build
     if (ovals) {

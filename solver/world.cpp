@@ -140,6 +140,7 @@ void World::step() {
   }
   contacts_requested_ = false;
   energy_requested_ = false;
+  net_forces_requested_ = false;
   if (bottom_.active) drive_plate(bottom_, -1);
   if (top_.active) drive_plate(top_, +1);
   lap(phase_times_.elements);
@@ -195,6 +196,8 @@ void World::forces_and_motion() {
     pair_geometry_.resize(m);
     plate_contacts_.assign(2 * n, PlateContact{});
   }
+  if (net_forces_requested_)
+    for (std::vector<double>* v : {&net_forces_.fx, &net_forces_.fy, &net_forces_.torque}) v->assign(n, 0.0);
   if (!sums_indexed_) {
     sums_.index(pairs, n);
     sums_indexed_ = true;
@@ -367,14 +370,13 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
   LeapfrogScratch& scratch = thread.elements;
   r = ElementBlockResult{};
   const std::uint8_t* layer = p_.layer.data();
-  double* __restrict fx_out = p_.fx.data();
-  double* __restrict fy_out = p_.fy.data();
-  double* __restrict torque_out = p_.torque.data();
   const Plate* plates[3] = {nullptr, &bottom_, &top_};  // by Layer
-  sums_.sum(begin / kElementBlock, end - begin, pair_forces_, thread.fx, thread.fy, thread.torque);
+  sums_.sum(begin / kElementBlock, end - begin, pair_forces_, scratch.fx, scratch.fy, scratch.torque);
   for (std::size_t i = begin; i < end; ++i) {
     const std::size_t m = i - begin;
-    double fx = thread.fx[m], fy = thread.fy[m], torque = thread.torque[m];
+    double& fx = scratch.fx[m];
+    double& fy = scratch.fy[m];
+    double& torque = scratch.torque[m];
     // The support half-height sqrt(m22) never exceeds the semi-major axis:
     // an element farther than that from a plate does not touch it.
     // (Most elements are far from both and were not touching: no call.)
@@ -383,9 +385,11 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     if (bottom_.active && (near_bottom || bottom_.touching[i]))
       plate_contact(bottom_, -1, i, near_bottom, fx, fy, torque, r);
     if (top_.active && (near_top || top_.touching[i])) plate_contact(top_, +1, i, near_top, fx, fy, torque, r);
-    fx_out[i] = fx;
-    fy_out[i] = fy;
-    torque_out[i] = torque;
+    if (net_forces_requested_) {
+      net_forces_.fx[i] = fx;
+      net_forces_.fy[i] = fy;
+      net_forces_.torque[i] = torque;
+    }
     if (layer[i] == kFree) {
       scratch.glued[m] = 0.0;
       scratch.plate_vx[m] = scratch.plate_vy[m] = 0.0;

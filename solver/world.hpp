@@ -169,6 +169,14 @@ class World {
     double overlap = 0.0;       // [m]
   };
   void request_contacts() { contacts_requested_ = true; }
+  // Keep the net force and torque on every element (by slot) of the next
+  // step, its pairs' and plates' (gravity and damping apart); off, a step
+  // keeps none.
+  struct NetForces {
+    std::vector<double> fx, fy, torque;  // [N], [N m] per unit thickness
+  };
+  void request_net_forces() { net_forces_requested_ = true; }
+  const NetForces& net_forces() const { return net_forces_; }
   // Valid after a step that was asked to keep them: per pair (the
   // neighbour list's order) its geometry and forces, per element slot its
   // contacts with the bottom (2 i) and the top plate (2 i + 1).
@@ -195,7 +203,6 @@ class World {
   struct ThreadScratch {
     PairScratch pairs;
     LeapfrogScratch elements;
-    alignas(64) double fx[kElementBlock], fy[kElementBlock], torque[kElementBlock];  // a block's pair sums
     std::vector<std::int32_t> waiting;  // element blocks that wait for another thread's pairs
     // A block's velocities before the leapfrog, for the kinetic energy at
     // the step (energy.hpp), when asked.
@@ -238,6 +245,8 @@ class World {
   bool stress_requested_ = false;
   bool contacts_requested_ = false;
   bool energy_requested_ = false;
+  bool net_forces_requested_ = false;
+  NetForces net_forces_;
   bool timing_ = false;
   PhaseTimes phase_times_;
   EnergyLedger ledger_;

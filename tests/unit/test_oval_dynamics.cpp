@@ -165,8 +165,9 @@ TEST(OvalDynamics, PairForcesAreEqualAndOppositeWithTorquesAboutTheContactPoint)
   p.vx[1] = -0.01;
   p.omega[0] = 1.5;
   World world(w, std::move(p));
+  world.request_net_forces();
   world.step();
-  const Particles& q = world.particles();
+  const World::NetForces& q = world.net_forces();
   ASSERT_EQ(world.contact_count(), 1);
   EXPECT_NEAR(q.fx[0], -q.fx[1], 1e-12 * std::abs(q.fx[0]));
   EXPECT_NEAR(q.fy[0], -q.fy[1], 1e-12 * std::abs(q.fx[0]));
@@ -208,15 +209,18 @@ TEST(OvalDynamics, StackedOvalsRestOnEachOther) {
   p.add(0.04, 3.0 * kB + 1e-6, 0.0, kA, kB, w.density, w.thickness);
   World world(w, std::move(p));
   world.bottom().active = true;
-  world.run(150000);  // 0.3 s
+  world.run(149999);
+  world.request_net_forces();
+  world.step();  // 0.3 s
   const Particles& q = world.particles();
+  const World::NetForces& f = world.net_forces();
   ASSERT_EQ(world.contact_count(), 1);
   const double weight_top = q.mass[1] * kG;
   // The top oval carries its weight through the pair contact...
-  EXPECT_NEAR(q.fy[1], weight_top, 1e-3 * weight_top);
+  EXPECT_NEAR(f.fy[1], weight_top, 1e-3 * weight_top);
   // ...the lower one passes it on: pair force + plate reaction = its weight + the top's.
   EXPECT_NEAR(-world.bottom().fy, weight_top + q.mass[0] * kG, 1e-3 * weight_top);
-  EXPECT_NEAR(q.fy[0] + world.bottom().fy, -weight_top, 1e-3 * weight_top);
+  EXPECT_NEAR(f.fy[0] + world.bottom().fy, -weight_top, 1e-3 * weight_top);
   EXPECT_LT(kinetic_energy(q), 1e-12);
 }
 

@@ -39,10 +39,12 @@ TEST(Periodic, ContactAcrossTheBoundaryMatchesTheInterior) {
   ASSERT_GT(std::as_const(across).particles().x[across.slot_of(0)], 0.07);
   int loaded_steps = 0;
   for (int s = 0; s < 200; ++s) {
+    inside.request_net_forces();
+    across.request_net_forces();
     inside.step();
     across.step();
-    const Particles& a = std::as_const(inside).particles();
-    const Particles& b = std::as_const(across).particles();
+    const World::NetForces& a = inside.net_forces();
+    const World::NetForces& b = across.net_forces();
     const std::size_t a0 = inside.slot_of(0);
     const double scale = std::abs(a.fx[a0]) + std::abs(a.fy[a0]) + 1e-30;
     if (a.fx[a0] != 0.0) ++loaded_steps;
@@ -63,14 +65,16 @@ TEST(Periodic, ShiftedBedHasTheSameForces) {
   world.run(60000);  // the lower layers have landed and are in contact
   World shifted = world;
   for (double& x : shifted.particles().x) x += 0.5 * world.params().width;
+  world.request_net_forces();
+  shifted.request_net_forces();
   world.step();
   shifted.step();
-  const Particles& a = std::as_const(world).particles();
-  const Particles& b = std::as_const(shifted).particles();
+  const World::NetForces& a = world.net_forces();
+  const World::NetForces& b = shifted.net_forces();
   double scale = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) scale = std::max(scale, std::abs(a.fy[i]));
+  for (double fy : a.fy) scale = std::max(scale, std::abs(fy));
   int loaded = 0;
-  for (std::int32_t id = 0; id < static_cast<std::int32_t>(a.size()); ++id) {
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(a.fx.size()); ++id) {
     const std::size_t i = world.slot_of(id), j = shifted.slot_of(id);
     if (a.fx[i] != 0.0) ++loaded;
     EXPECT_NEAR(a.fx[i], b.fx[j], 1e-7 * scale) << "element " << id;

@@ -149,14 +149,16 @@ TEST_F(Shear, ElementStressesSumToTheSpecimenStress) {
   EXPECT_NEAR(xy / cell, net.specimen.xy, 1e-9 * scale);
 
   World next = world;
+  next.request_net_forces();
   next.step();
   const Particles& q = std::as_const(next).particles();
+  const World::NetForces& f = next.net_forces();
   double largest = 0.0;
-  for (std::size_t s = 0; s < q.size(); ++s) largest = std::max(largest, std::abs(q.fy[s]));
+  for (double fy : f.fy) largest = std::max(largest, std::abs(fy));
   for (std::size_t s = 0; s < q.size(); ++s) {
     const auto id = static_cast<std::size_t>(q.id[s]);
-    EXPECT_NEAR(net.fx[id], q.fx[s], 1e-12 * largest) << "element " << id;
-    EXPECT_NEAR(net.fy[id], q.fy[s], 1e-12 * largest) << "element " << id;
+    EXPECT_NEAR(net.fx[id], f.fx[s], 1e-12 * largest) << "element " << id;
+    EXPECT_NEAR(net.fy[id], f.fy[s], 1e-12 * largest) << "element " << id;
   }
 }
 
