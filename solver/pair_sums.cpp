@@ -10,28 +10,28 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements) {
   const std::size_t m = pairs.size();
   pairs_ = static_cast<std::int32_t>(m);
   const std::size_t blocks = (elements + kElementBlock - 1) / kElementBlock;
+  static_assert(kElementBlock % kSumGroup == 0);
   count_.assign(elements, 0);
   for (std::size_t k = 0; k < m; ++k) {
     ++count_[static_cast<std::size_t>(pairs.i[k])];
     ++count_[static_cast<std::size_t>(pairs.j[k])];
   }
-  block_start_.assign(blocks + 1, 0);
-  for (std::size_t b = 0; b < blocks; ++b) {
-    const auto first = count_.begin() + static_cast<std::ptrdiff_t>(b * kElementBlock);
-    const auto last = count_.begin() + static_cast<std::ptrdiff_t>(std::min(elements, (b + 1) * kElementBlock));
-    const std::int32_t rounds = first == last ? 0 : *std::max_element(first, last);
-    block_start_[b + 1] = block_start_[b] + rounds * static_cast<std::int32_t>(kElementBlock);
+  const std::size_t groups = (elements + kSumGroup - 1) / kSumGroup;
+  group_start_.assign(groups + 1, 0);
+  for (std::size_t g = 0; g < groups; ++g) {
+    const auto first = count_.begin() + static_cast<std::ptrdiff_t>(g * kSumGroup);
+    const auto last = count_.begin() + static_cast<std::ptrdiff_t>(std::min(elements, (g + 1) * kSumGroup));
+    group_start_[g + 1] = group_start_[g] + *std::max_element(first, last) * static_cast<std::int32_t>(kSumGroup);
   }
   // Unused entries name PairForces' zero entries (2 M: torque, M: forces).
-  slots_.assign(static_cast<std::size_t>(block_start_[blocks]), 2 * pairs_);
+  slots_.assign(static_cast<std::size_t>(group_start_[groups]), 2 * pairs_);
   needs_.assign(blocks, PairBlockRange{});
   std::fill(count_.begin(), count_.end(), 0);
   auto place = [&](std::int32_t element, std::int32_t slot, std::int32_t pair) {
     const auto e = static_cast<std::size_t>(element);
-    const std::size_t b = e / kElementBlock;
     const std::size_t round = static_cast<std::size_t>(count_[e]++);
-    slots_[static_cast<std::size_t>(block_start_[b]) + round * kElementBlock + e % kElementBlock] = slot;
-    PairBlockRange& need = needs_[b];
+    slots_[static_cast<std::size_t>(group_start_[e / kSumGroup]) + round * kSumGroup + e % kSumGroup] = slot;
+    PairBlockRange& need = needs_[e / kElementBlock];
     const auto pair_block = static_cast<std::int32_t>(static_cast<std::size_t>(pair) / kPairBlock);
     need.first = std::min(need.first, pair_block);
     need.last = std::max(need.last, pair_block);
@@ -54,7 +54,7 @@ OVALDEM_SIMD_KERNEL(void, sum_rounds,
   const double *pfx = f.fx.data(), *pfy = f.fy.data(), *pt = f.torque.data();
   for (std::size_t m = 0; m < n; ++m) fx[m] = fy[m] = torque[m] = 0.0;
   for (std::size_t r = 0; r < rounds; ++r) {
-    const std::int32_t* slot = slots + r * kElementBlock;
+    const std::int32_t* slot = slots + r * PairSums::kSumGroup;
 _Pragma("omp simd")
     for (std::size_t m = 0; m < n; ++m) {
       const std::int32_t s = slot[m];
@@ -72,14 +72,18 @@ _Pragma("omp simd")
 
 void PairSums::sum(std::size_t block, std::size_t n, const PairForces& f, double* fx, double* fy,
                    double* torque) const {
-  const std::int32_t begin = block_start_[block];
-  const auto rounds = static_cast<std::size_t>((block_start_[block + 1] - begin) / static_cast<std::int32_t>(kElementBlock));
-  sum_rounds(slots_.data() + begin, rounds, n, pairs_, f, fx, fy, torque);
+  const auto group_size = static_cast<std::int32_t>(kSumGroup);
+  for (std::size_t m = 0; m < n; m += kSumGroup) {
+    const std::size_t g = (block * kElementBlock + m) / kSumGroup;
+    const auto rounds = static_cast<std::size_t>((group_start_[g + 1] - group_start_[g]) / group_size);
+    sum_rounds(slots_.data() + group_start_[g], rounds, std::min(kSumGroup, n - m), pairs_, f, fx + m, fy + m,
+               torque + m);
+  }
 }
 
 std::size_t PairSums::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return cap(slots_) + cap(block_start_) + cap(needs_) + cap(count_);
+  return cap(slots_) + cap(group_start_) + cap(needs_) + cap(count_);
 }
 
 double PairSums::slot_bytes_per_element() const {

@@ -1,9 +1,10 @@
 #pragma once
 // The per-element sums of the pair forces of a step (PairForces), laid out
-// to vectorise across the elements of a block: for a block of kElementBlock
+// to vectorise across elements: for a group of kSumGroup consecutive
 // elements, round r holds every element's r-th pair in increasing pair
 // order (a zero entry where it has fewer), so round by round each lane adds
-// one pair to its own element. An element's sum thus takes its pairs in
+// one pair to its own element. (Groups, not whole blocks: a group runs as
+// many rounds as its own busiest element has pairs.) An element's sum thus takes its pairs in
 // increasing order, the same additions on any thread and at any SIMD level
 // (simd.hpp), and no branch depends on how many pairs it has (a scalar loop
 // over a varying count mispredicts about once per element).
@@ -28,6 +29,7 @@ struct PairBlockRange {
 
 class PairSums {
  public:
+  static constexpr std::size_t kSumGroup = 16;  // divides kElementBlock
   // Indexes the pairs of `elements` elements.
   void index(const ContactPairs& pairs, std::size_t elements);
   std::size_t blocks() const { return needs_.size(); }
@@ -41,8 +43,8 @@ class PairSums {
 
  private:
   std::int32_t pairs_ = 0;
-  std::vector<std::int32_t> slots_;        // per block, rounds x kElementBlock entries of PairForces::torque
-  std::vector<std::int32_t> block_start_;  // offset of each block's rounds in slots_, and the end
+  std::vector<std::int32_t> slots_;        // per group, rounds x kSumGroup entries of PairForces::torque
+  std::vector<std::int32_t> group_start_;  // offset of each group's rounds in slots_, and the end
   std::vector<PairBlockRange> needs_;
   std::vector<std::int32_t> count_;        // scratch of index()
 };

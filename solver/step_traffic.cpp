@@ -52,18 +52,21 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
     }
     t.pairs = s.result();
   }
-  {  // World::element_block: the sums, the plates, then leapfrog_block
+  {  // World::element_block, run while the pair blocks it reads are still in
+     // cache: their forces, and what they gathered of its elements, count
+     // in the pair phase only
     Tally s(per_pair);
     s.read(world.pair_sums().slot_bytes_per_element());
-    s.read(2.0 * s.per_pair(entry(f.fx) + entry(f.fy) + entry(f.torque)));  // each pair by both bodies
-    s.read(entry(p.layer) + entry(p.y) + entry(p.semi_major) + plates * entry(world.bottom().touching));
+    s.read(entry(p.layer) + plates * entry(world.bottom().touching));
     // leapfrog_block (the forces from the block's scratch)
     s.read(entry(p.inv_mass) + entry(p.inv_inertia));
-    s.update(entry(p.x) + entry(p.y) + entry(p.vx) + entry(p.vy) + entry(p.omega) + entry(p.theta));
+    s.write(entry(p.x) + entry(p.y) + entry(p.vx) + entry(p.vy) + entry(p.omega));
+    s.update(entry(p.theta));
     s.read(2.0 * sizeof(double));  // the positions of the last build
     if (ovals) {
-      s.read(entry(p.semi_major) + entry(p.semi_minor) + sizeof(double));  // and its angles
-      s.update(entry(p.cos_t) + entry(p.sin_t) + entry(p.m11) + entry(p.m12) + entry(p.m22));
+      s.read(sizeof(double));  // and its angles
+      s.update(entry(p.cos_t) + entry(p.sin_t));
+      s.write(entry(p.m11) + entry(p.m12) + entry(p.m22));
     }
     t.elements = s.result();
   }

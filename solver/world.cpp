@@ -17,6 +17,10 @@ namespace ovaldem {
 
 namespace {
 
+// Steps between two in which thread 0 times its pair and element blocks
+// (the split of the step's time between the two phases).
+constexpr long kSplitEvery = 16;
+
 int blocks_of(std::size_t count, std::size_t block) {
   return static_cast<int>((count + block - 1) / block);
 }
@@ -86,6 +90,16 @@ void World::index_ids() {
   }
 }
 
+World::PhaseTimes World::phase_times() const {
+  // The pair and the element blocks run interleaved: their wall time is
+  // split as thread 0 spent it in each kind.
+  PhaseTimes t = phase_times_;
+  const double spent = split_.pairs + split_.elements;
+  t.pairs = spent > 0.0 ? t.elements * split_.pairs / spent : 0.0;
+  t.elements -= t.pairs;
+  return t;
+}
+
 void World::set_threads(int threads) {
   if (threads < 1) throw std::invalid_argument("threads must be >= 1");
   if (threads == pool_.threads()) return;
@@ -125,13 +139,11 @@ void World::step() {
   if (rebuild_due_ || (edited_ && neighbors_.stale(p_))) rebuild_neighbors();
   edited_ = false;
   lap(phase_times_.rebuild);
-  const double pairs_before = phase_times_.pairs;
   // The Love-Weber volume at the positions the forces are taken at.
   const double volume =
       stress_requested_ ? params_.width * stress_height() * params_.thickness : 0.0;
 
   forces_and_motion();  // per pair: contact forces; per element: their sums, plates, integration
-  lap(phase_times_.pairs);
 
   if (stress_requested_) {
     const auto& s = stress_sum_;
@@ -144,14 +156,7 @@ void World::step() {
   if (bottom_.active) drive_plate(bottom_, -1);
   if (top_.active) drive_plate(top_, +1);
   lap(phase_times_.elements);
-  if (timing_) {  // the two phases run interleaved: their wall time split as thread 0 spent it
-    const double both = phase_times_.pairs - pairs_before;
-    const double spent = split_.pairs + split_.elements;
-    const double share = spent > 0.0 ? split_.pairs / spent : 0.0;
-    phase_times_.pairs = pairs_before + both * share;
-    phase_times_.elements += both * (1.0 - share);
-    ++phase_times_.steps;
-  }
+  phase_times_.steps += timing_ ? 1 : 0;
   time_ += params_.dt;
   ++steps_;
 }
@@ -206,7 +211,6 @@ void World::forces_and_motion() {
   const int threads = pool_.threads();
   if (schedule_.size() != static_cast<std::size_t>(threads)) plan_schedule(threads);
   for (Progress& p : progress_) p.done.store(0, std::memory_order_relaxed);
-  split_ = {};
   const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, params_.width, params_.max_overlap_ratio, disks_only_,
                          stress_requested_, energy_requested_, contacts_requested_ ? &pair_geometry_ : nullptr};
   pool_->for_blocks(threads, [&](int t, int) { run_share(job, t); });
@@ -228,7 +232,8 @@ void World::run_share(const PairForceJob& job, int t) {
   std::vector<std::int32_t>& waiting = scratch.waiting;
   waiting.clear();
   using Clock = std::chrono::steady_clock;
-  const bool timed = timing_ && t == 0;
+  // (Sampled: a clock per block would cost 5% of a step at 10^3 elements.)
+  const bool timed = timing_ && t == 0 && steps_ % kSplitEvery == 0;
   auto timed_run = [&](double& seconds, auto&& body) {
     if (!timed) return body();
     const Clock::time_point start = Clock::now();

@@ -114,8 +114,9 @@ class World {
   void time_phases(bool on) {
     timing_ = on;
     phase_times_ = {};
+    split_ = {};
   }
-  const PhaseTimes& phase_times() const { return phase_times_; }
+  PhaseTimes phase_times() const;
   // Bytes held for the elements, their pairs and the step's buffers.
   std::size_t bytes() const;
   const WorldParams& params() const { return params_; }
@@ -276,7 +277,7 @@ class World {
   std::vector<std::vector<std::int32_t>> schedule_;
   std::vector<Progress> progress_;
   struct {
-    double pairs = 0.0, elements = 0.0;  // thread 0's time in each kind of block (timing on)
+    double pairs = 0.0, elements = 0.0;  // thread 0's time in each kind of block (timing on, sampled)
   } split_;
 };
 

@@ -169,7 +169,7 @@ void BM_Scale(benchmark::State& state, double flatness) {
   const double particle_steps = static_cast<double>(state.iterations() * steps) * static_cast<double>(elements);
   const double steps_per_rebuild =
       static_cast<double>(state.iterations() * steps) / static_cast<double>(world.neighbors().rebuild_count() - rebuilds);
-  const World::PhaseTimes& times = world.phase_times();
+  const World::PhaseTimes times = world.phase_times();
   state.counters["steps_per_rebuild"] = steps_per_rebuild;
   state.counters["particle_steps_per_s"] = particle_steps / (times.rebuild + times.pairs + times.elements);
   state.counters["ns_rebuild"] = 1e9 * times.rebuild / particle_steps;
