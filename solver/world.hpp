@@ -9,9 +9,13 @@
 //   drive plates.
 //
 // Threads: the pair and the element phases run on a pool of T threads in
-// blocks of a fixed size; every pair and element writes its own slot and the
-// sums over blocks are taken in block order, so a state is bit-identical
-// for every T (thread_pool.hpp).
+// blocks of a fixed size, interleaved: each thread does its share of the
+// pair blocks in order and runs each of its element blocks as soon as the
+// pair blocks it reads are done (by it or by another thread), so that their
+// forces are still in cache. Every pair and element writes its own slot
+// and the sums over blocks are taken in block order, so a state is
+// bit-identical for every T and every order the blocks ran in
+// (thread_pool.hpp).
 //
 // Elements are stored in the order of their place in space (slots), which
 // changes as they move; their stable ids (Particles::id, 0..N-1) do not.
