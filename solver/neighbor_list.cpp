@@ -33,6 +33,21 @@ void ContactPairs::clear() {
   touching.clear();
 }
 
+void ContactPairs::append(const ContactPairs& more) {
+  auto add = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+  add(i, more.i);
+  add(j, more.j);
+  add(wrap, more.wrap);
+  add(spring, more.spring);
+  add(touching, more.touching);
+  if (!keeps_warm) return;
+  add(warm_nx, more.warm_nx);
+  add(warm_ny, more.warm_ny);
+  add(warm_inv_sa, more.warm_inv_sa);
+  add(warm_inv_sb, more.warm_inv_sb);
+  add(warm_inv_g2, more.warm_inv_g2);
+}
+
 void ContactPairs::push(std::int32_t a, std::int32_t b, std::int8_t wrap_ab, double spring_ab,
                         const ContactWarmStart& warm_ab, bool touching_ab) {
   i.push_back(a);
@@ -105,7 +120,7 @@ void NeighborList::bin_elements(const Particles& p, const CellGrid& g) {
 
 // A candidate pair: kept when the two may touch before the next rebuild,
 // with its history if it was touching.
-void NeighborList::consider(const Particles& p, std::int32_t a, std::int32_t b) {
+void NeighborList::consider(const Particles& p, std::int32_t a, std::int32_t b, ContactPairs& out) const {
   // Canonical order by stable id, so the stored normal keeps its sense.
   if (p.id[static_cast<std::size_t>(a)] > p.id[static_cast<std::size_t>(b)]) std::swap(a, b);
   const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
@@ -129,38 +144,58 @@ void NeighborList::consider(const Particles& p, std::int32_t a, std::int32_t b) 
   auto it = std::lower_bound(history_.begin(), history_.end(), key,
                              [](const History& h, std::uint64_t k) { return h.key < k; });
   if (it != history_.end() && it->key == key) {
-    const ContactWarmStart warm = pairs_.keeps_warm ? history_warm_[static_cast<std::size_t>(it->pair)] : line;
-    pairs_.push(a, b, wrap, it->spring, warm, true);
+    const ContactWarmStart warm = out.keeps_warm ? history_warm_[static_cast<std::size_t>(it->pair)] : line;
+    out.push(a, b, wrap, it->spring, warm, true);
   } else {
-    pairs_.push(a, b, wrap, 0.0, line, false);
+    out.push(a, b, wrap, 0.0, line, false);
   }
 }
 
-// Element by element in slot order, so that the pairs follow the elements:
-// the later elements of its own cell, then all of the east cell and of the
-// three cells above (a half stencil: every pair once).
-void NeighborList::find_pairs(const Particles& p, const CellGrid& g) {
+// Elements [begin, end) one by one in slot order, so that the pairs follow
+// the elements: the later elements of its own cell, then all of the east
+// cell and of the three cells above (a half stencil: every pair once).
+void NeighborList::find_pairs_of(const Particles& p, const CellGrid& g, std::size_t begin, std::size_t end,
+                                 ContactPairs& out) const {
   static constexpr int kStencil[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  const std::vector<std::int32_t>& cell_of = cell_of_;
-  for (std::size_t a = 0; a < p.size(); ++a) {
-    const int c = cell_of[a];
+  for (std::size_t a = begin; a < end; ++a) {
+    const int c = cell_of_[a];
     const int cx = c % g.ncx, cy = c / g.ncx;
     const auto sa = static_cast<std::int32_t>(a);
     for (std::int32_t t = cell_start_[static_cast<std::size_t>(c)]; t < cell_start_[static_cast<std::size_t>(c) + 1]; ++t) {
       const std::int32_t b = cell_items_[static_cast<std::size_t>(t)];
-      if (b > sa) consider(p, sa, b);
+      if (b > sa) consider(p, sa, b, out);
     }
     for (const auto& d : kStencil) {
       const int ny = cy + d[1];
       if (ny >= g.ncy) continue;
       const int nx = (cx + d[0] + g.ncx) % g.ncx;
       const std::size_t o = static_cast<std::size_t>(ny * g.ncx + nx);
-      for (std::int32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t) consider(p, sa, cell_items_[static_cast<std::size_t>(t)]);
+      for (std::int32_t t = cell_start_[o]; t < cell_start_[o + 1]; ++t)
+        consider(p, sa, cell_items_[static_cast<std::size_t>(t)], out);
     }
   }
 }
 
-void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
+// Thread t searches the t-th of T contiguous ranges of elements; the lists
+// joined in thread order are the list of one search over all elements.
+void NeighborList::find_pairs(const Particles& p, const CellGrid& g, ThreadPool& pool) {
+  const int threads = pool.threads();
+  found_.resize(static_cast<std::size_t>(threads - 1));
+  const std::size_t n = p.size();
+  pool.for_blocks(threads, [&](int t, int) {
+    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+    const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+    ContactPairs& out = t == 0 ? pairs_ : found_[static_cast<std::size_t>(t - 1)];
+    if (t > 0) {
+      out.clear();
+      out.keeps_warm = pairs_.keeps_warm;
+    }
+    find_pairs_of(p, g, begin, end, out);
+  });
+  for (const ContactPairs& more : found_) pairs_.append(more);
+}
+
+void NeighborList::rebuild(Particles& p, ThreadPool& pool, std::vector<std::int32_t>* order) {
   ++rebuilds_;
   const std::size_t n = p.size();
   keep_touching_history(p);
@@ -205,7 +240,7 @@ void NeighborList::rebuild(Particles& p, std::vector<std::int32_t>* order) {
   assume_built_angles(p);
   const CellGrid grid{ncx, static_cast<int>(std::floor((y_max - y_min) / range)) + 1, width_ / ncx, y_min, range};
   bin_elements(p, grid);
-  find_pairs(p, grid);
+  find_pairs(p, grid, pool);
 }
 
 void NeighborList::assume_built_angles(const Particles& p) {
@@ -217,12 +252,17 @@ void NeighborList::assume_built_angles(const Particles& p) {
   turn_limit_ = reach_max > 0.0 ? skin_ / (4.0 * reach_max) : std::numeric_limits<double>::infinity();
 }
 
+std::size_t ContactPairs::bytes() const {
+  auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return cap(i) + cap(j) + cap(wrap) + cap(spring) + 5 * cap(warm_nx) + cap(touching);
+}
+
 std::size_t NeighborList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return cap(pairs_.i) + cap(pairs_.j) + cap(pairs_.wrap) + cap(pairs_.spring) +
-         5 * cap(pairs_.warm_nx) + cap(history_warm_) +
-         cap(pairs_.touching) + cap(x_built_) + cap(y_built_) + cap(theta_built_) + cap(cell_of_) +
-         cap(cell_start_) + cap(cell_items_) + cap(history_);
+  std::size_t found = 0;
+  for (const ContactPairs& f : found_) found += f.bytes();
+  return pairs_.bytes() + found + cap(history_warm_) + cap(x_built_) + cap(y_built_) + cap(theta_built_) +
+         cap(cell_of_) + cap(cell_start_) + cap(cell_items_) + cap(history_);
 }
 
 }  // namespace ovaldem

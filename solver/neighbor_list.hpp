@@ -29,6 +29,7 @@
 
 #include "solver/collide.hpp"
 #include "solver/particles.hpp"
+#include "solver/thread_pool.hpp"
 
 namespace ovaldem {
 
@@ -44,6 +45,7 @@ struct ContactPairs {
   std::vector<std::uint8_t> touching;    // 1: in geometric contact at the last force evaluation
 
   std::size_t size() const { return i.size(); }
+  std::size_t bytes() const;  // held (capacity)
   // (Without kept warm starts: the line of centres along x.)
   ContactWarmStart warm(std::size_t k) const {
     if (!keeps_warm) return {1.0, 0.0};
@@ -57,6 +59,7 @@ struct ContactPairs {
     warm_inv_g2[k] = w.inv_g2;
   }
   void clear();
+  void append(const ContactPairs& more);
   void push(std::int32_t a, std::int32_t b, std::int8_t wrap, double spring,
             const ContactWarmStart& warm, bool touching);
 };
@@ -77,8 +80,11 @@ class NeighborList {
   // particles are first put into the order of their cells along a Morton
   // curve (spatial_order.hpp), so that neighbours in space are neighbours in
   // memory, and *order receives the permutation (new slot s holds what was
-  // in slot (*order)[s]) for the caller's own per-slot arrays.
-  void rebuild(Particles& p, std::vector<std::int32_t>* order = nullptr);
+  // in slot (*order)[s]) for the caller's own per-slot arrays. The search
+  // for pairs runs on the pool's threads, each over a contiguous range of
+  // elements, and their lists are joined in element order: the same list
+  // for any thread count.
+  void rebuild(Particles& p, ThreadPool& pool, std::vector<std::int32_t>* order = nullptr);
 
   ContactPairs& pairs() { return pairs_; }
   const ContactPairs& pairs() const { return pairs_; }
@@ -124,8 +130,11 @@ class NeighborList {
   // The phases of rebuild().
   void keep_touching_history(const Particles& p);
   void bin_elements(const Particles& p, const CellGrid& g);
-  void find_pairs(const Particles& p, const CellGrid& g);
-  void consider(const Particles& p, std::int32_t a, std::int32_t b);
+  void find_pairs(const Particles& p, const CellGrid& g, ThreadPool& pool);
+  void find_pairs_of(const Particles& p, const CellGrid& g, std::size_t begin, std::size_t end,
+                     ContactPairs& out) const;
+  void consider(const Particles& p, std::int32_t a, std::int32_t b, ContactPairs& out) const;
+  std::vector<ContactPairs> found_;  // the pairs found by threads 1, 2, ... (thread 0's go to pairs_)
 };
 
 }  // namespace ovaldem

@@ -164,7 +164,7 @@ void World::step() {
 void World::rebuild_neighbors() {
   std::vector<std::int32_t> order;
   const bool reorder = neighbors_.rebuild_count() % kReorderEvery == 0;
-  neighbors_.rebuild(p_, reorder ? &order : nullptr);
+  neighbors_.rebuild(p_, *pool_, reorder ? &order : nullptr);
   if (reorder) {
     for (Plate* plate : {&bottom_, &top_}) {
       apply_order(plate->spring, order);

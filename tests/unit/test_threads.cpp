@@ -2,7 +2,8 @@
 // 1, 2, 3 and 4 threads (world.hpp: per-pair and per-element slots, sums
 // over blocks in block order). Checked on a sheared oval specimen (plates,
 // glued layers, the Love-Weber stress) and on a free fall of the paper's
-// 1000 ovals (many neighbour-list rebuilds and spatial re-sorts).
+// 1000 ovals (many neighbour-list rebuilds and spatial re-sorts, and the
+// pair list the last rebuild left).
 
 #include <gtest/gtest.h>
 
@@ -57,19 +58,39 @@ TEST(Threads, ShearedOvalsAreBitIdenticalForAnyThreadCount) {
   for (int threads : {2, 3, 4}) EXPECT_EQ(shear_with(threads, 4000), one) << threads << " threads";
 }
 
-std::uint64_t free_fall_with(int threads) {
+// What a free fall leaves: the state hash and the last rebuild's pairs.
+struct FreeFall {
+  std::uint64_t hash;
+  ContactPairs pairs;
+};
+
+FreeFall free_fall_with(int threads) {
   AssemblySpec spec;
   spec.flatness = 0.5;
   World world = make_free_fall(WorldParams{}, spec);
   world.set_threads(threads);
   world.run(40000);  // the first layers land; dozens of rebuilds, several re-sorts
   EXPECT_GE(world.neighbors().rebuild_count(), 17);
-  return state_hash(std::as_const(world).particles());
+  return {state_hash(std::as_const(world).particles()), world.neighbors().pairs()};
 }
 
+// The pair search of a rebuild runs on the threads, each over a range of
+// elements: the joined list must be the one-thread list entry for entry
+// (the state hash cannot see the order of pairs that are apart).
 TEST(Threads, FreeFallOfOvalsIsBitIdenticalForAnyThreadCount) {
-  const std::uint64_t one = free_fall_with(1);
-  for (int threads : {2, 3}) EXPECT_EQ(free_fall_with(threads), one) << threads << " threads";
+  const FreeFall one = free_fall_with(1);
+  ASSERT_GT(one.pairs.size(), 200u);
+  for (int threads : {2, 3}) {
+    const FreeFall many = free_fall_with(threads);
+    EXPECT_EQ(many.hash, one.hash) << threads << " threads";
+    EXPECT_EQ(many.pairs.i, one.pairs.i) << threads << " threads";
+    EXPECT_EQ(many.pairs.j, one.pairs.j) << threads << " threads";
+    EXPECT_EQ(many.pairs.wrap, one.pairs.wrap) << threads << " threads";
+    EXPECT_EQ(many.pairs.spring, one.pairs.spring) << threads << " threads";
+    EXPECT_EQ(many.pairs.touching, one.pairs.touching) << threads << " threads";
+    EXPECT_EQ(many.pairs.warm_nx, one.pairs.warm_nx) << threads << " threads";
+    EXPECT_EQ(many.pairs.warm_inv_g2, one.pairs.warm_inv_g2) << threads << " threads";
+  }
 }
 
 // The SIMD levels (simd.hpp) give the same bits: this binary run again with
