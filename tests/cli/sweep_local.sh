@@ -60,10 +60,14 @@ T
 [ "$(grep -l 'density: e_min' sh/csr-*/log.txt | wc -l)" -eq 1 ] || { echo "the density search ran more than once"; exit 1; }
 grep -q 'shared with the study' sh/csr-0.35/log.txt sh/csr-0.25/log.txt
 cmp sh/csr-0.25/specimen.state sh/csr-0.35/specimen.state
-# N_L is in the table and falls with the stress ratio.
+# N_L is in the table for both points. (That it falls with the stress
+# ratio is StressControl.ALargerCyclicStressRatioLiquefiesSooner's: one
+# 200-disk specimen's N_L is one sample of a wide spread, and these two
+# points came out in either order on trajectories perturbed through the
+# rebuild limit.)
 awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i }
          NR > 1 { n[$(col["shear.csr"])] = $(col["n_liquefaction_sigma"]) }
-         END { if (!(n["0.25"] > n["0.35"] && n["0.35"] > 0)) { print "N_L " n["0.25"] " " n["0.35"]; exit 1 } }' sh/sweep.csv
+         END { if (!(n["0.25"] > 0 && n["0.35"] > 0)) { print "N_L " n["0.25"] " " n["0.35"]; exit 1 } }' sh/sweep.csv
 "$ovaldem" plot sh/sweep.csv --x shear.csr --y n_liquefaction_sigma --swap --log-x -o csr.png | grep -q '1 curves from 2 rows'
 "$ovaldem" plot s/sweep.csv --x seed --y peak_friction_deg,large_strain_friction_deg -o plot.png | grep -q '2 curves from 4 rows'
 echo "local sweep: all checks passed"

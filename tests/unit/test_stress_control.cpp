@@ -39,12 +39,19 @@ class StressControl : public ::testing::Test {
 };
 const Specimen* StressControl::specimen_ = nullptr;
 
+// The servo's test at a cyclic stress well below what this loose specimen
+// carries: at csr 0.1 it nears its strength within the first quarter cycle
+// (tau stalls near 7 kPa and the specimen may collapse), so whether tau
+// followed depended on the one trajectory's luck (a rebuild limit of
+// 0.2499 instead of 0.25 skin^2 gave an error of 112%).
+constexpr double kCsr = 0.05;
+
 TEST_F(StressControl, TauFollowsASineWithinFivePercentAndTheHeightStays) {
   World world = specimen_->world;
   const double area = world.params().width * world.params().thickness;
-  ShearTest test(world, cycles_of(0.1, 1));
+  ShearTest test(world, cycles_of(kCsr, 1));
   const double height = world.top().y;
-  const double amplitude = 0.1 * 98066.5;
+  const double amplitude = kCsr * 98066.5;
   double worst = 0.0, sum2 = 0.0;
   long n = 0;
   while (!test.done()) {
@@ -58,8 +65,8 @@ TEST_F(StressControl, TauFollowsASineWithinFivePercentAndTheHeightStays) {
     ++n;
     ASSERT_EQ(world.top().y, height);
   }
-  std::printf("first cycle of csr 0.1 at 2 Hz: |tau - target| at most %.2f%% of the amplitude, rms %.2f%%\n",
-              100.0 * worst / amplitude, 100.0 * std::sqrt(sum2 / n) / amplitude);
+  std::printf("first cycle of csr %.2f at 2 Hz: |tau - target| at most %.2f%% of the amplitude, rms %.2f%%\n",
+              kCsr, 100.0 * worst / amplitude, 100.0 * std::sqrt(sum2 / n) / amplitude);
   EXPECT_LT(worst, 0.05 * amplitude);
   EXPECT_NEAR(test.cycles_done(), 1.0, 1e-6);
 }
