@@ -35,9 +35,9 @@ template <bool kOvals>
   const double* inv_inertia = p.inv_inertia.data() + begin;
   const double* a = p.semi_major.data() + begin;
   const double* b = p.semi_minor.data() + begin;
-  const double* xb = job.x_built + begin;
-  const double* yb = job.y_built + begin;
-  const double* theta_b = job.theta_built + begin;
+  const float* xb = job.x_built + begin;
+  const float* yb = job.y_built + begin;
+  const float* theta_b = job.theta_built + begin;
   double checksum = 0.0;
   long moved = 0;
 #pragma omp simd reduction(+ : checksum) reduction(| : moved)

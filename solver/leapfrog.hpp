@@ -24,11 +24,11 @@ struct LeapfrogScratch {
 
 struct LeapfrogJob {
   Particles& particles;
-  const double* x_built;  // positions and angles at the last neighbour-list build
-  const double* y_built;
-  const double* theta_built;
-  double moved_limit2;    // squared displacement that makes the list stale [m^2]
-  double turn_limit;      // turn of an oval that makes it stale [rad]
+  const float* x_built;   // positions and angles at the last neighbour-list build
+  const float* y_built;
+  const float* theta_built;
+  double moved_limit2;    // squared displacement from them that makes the list stale [m^2]
+  double turn_limit;      // turn of an oval from them that makes it stale [rad]
   double dt, gravity_x, gravity_y;
   double damping;         // viscous damping of the free elements [1/s] (preparation only)
   bool ovals;             // some elements are ovals: keep their pose in step

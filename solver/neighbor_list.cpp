@@ -70,14 +70,27 @@ NeighborList::NeighborList(double skin, double width) : skin_(skin), width_(widt
 
 bool NeighborList::stale(const Particles& p) const {
   if (x_built_.size() != p.size() || theta_built_.size() != p.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  const double limit2 = moved_check_ * moved_check_;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double dx = p.x[i] - x_built_[i], dy = p.y[i] - y_built_[i];
     if (dx * dx + dy * dy > limit2) return true;
-    if (p.semi_major[i] != p.semi_minor[i] && std::abs(p.theta[i] - theta_built_[i]) > turn_limit_)
+    if (p.semi_major[i] != p.semi_minor[i] && std::abs(p.theta[i] - theta_built_[i]) > turn_check_)
       return true;
   }
   return false;
+}
+
+// Rounding to float moves a value v by at most |v| 2^-24; 2^-23 of the
+// largest stored value bounds it with room to spare, and sqrt(2) of that
+// the displacement (both coordinates).
+void NeighborList::set_checks() {
+  constexpr double kRounding = 0x1p-23;
+  double largest = 0.0, turned = 0.0;
+  for (std::size_t i = 0; i < x_built_.size(); ++i)
+    largest = std::max({largest, std::abs(static_cast<double>(x_built_[i])), std::abs(static_cast<double>(y_built_[i]))});
+  for (const float t : theta_built_) turned = std::max(turned, std::abs(static_cast<double>(t)));
+  moved_check_ = std::max(0.0, 0.5 * skin_ - std::sqrt(2.0) * kRounding * largest);
+  turn_check_ = std::max(0.0, turn_limit_ - kRounding * turned);
 }
 
 // The pairs that were touching, with their springs and warm starts, sorted
@@ -233,10 +246,8 @@ void NeighborList::rebuild(Particles& p, ThreadPool& pool, std::vector<std::int3
     *order = morton_order(p, range);
     apply_order(p, *order);
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    x_built_[i] = p.x[i];
-    y_built_[i] = p.y[i];
-  }
+  x_built_.assign(p.x.begin(), p.x.end());
+  y_built_.assign(p.y.begin(), p.y.end());
   assume_built_angles(p);
   const CellGrid grid{ncx, static_cast<int>(std::floor((y_max - y_min) / range)) + 1, width_ / ncx, y_min, range};
   bin_elements(p, grid);
@@ -244,12 +255,13 @@ void NeighborList::rebuild(Particles& p, ThreadPool& pool, std::vector<std::int3
 }
 
 void NeighborList::assume_built_angles(const Particles& p) {
-  theta_built_ = p.theta;
+  theta_built_.assign(p.theta.begin(), p.theta.end());
   double reach_max = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
     reach_max = std::max(reach_max, turn_reach(p.semi_major[i], p.semi_minor[i]));
   // Turning may close as much of a gap as moving: skin/2 for both together.
   turn_limit_ = reach_max > 0.0 ? skin_ / (4.0 * reach_max) : std::numeric_limits<double>::infinity();
+  set_checks();
 }
 
 std::size_t ContactPairs::bytes() const {

@@ -93,13 +93,21 @@ class NeighborList {
   // pair within the auxiliary circles, so none was left out by turn_limit.)
   void assume_built_angles(const Particles& p);
 
-  // Positions and angles at the last build (what stale compares with).
-  const double* built_x() const { return x_built_.data(); }
-  const double* built_y() const { return y_built_.data(); }
-  const double* built_theta() const { return theta_built_.data(); }
+  // Positions and angles at the last build (what stale compares with), in
+  // single precision: they only decide when to rebuild, and the limits
+  // below are tightened by their rounding.
+  const float* built_x() const { return x_built_.data(); }
+  const float* built_y() const { return y_built_.data(); }
+  const float* built_theta() const { return theta_built_.data(); }
   // The largest turn [rad] of an oval before the list is stale (infinite
   // when every element is a disk).
   double turn_limit() const { return turn_limit_; }
+  // What stale compares with the built pose as stored: skin/2 and
+  // turn_limit less the largest rounding of a stored position or angle, so
+  // that no element has moved more than skin/2 or turned more than
+  // turn_limit from its true built pose while the list is kept.
+  double moved_check() const { return moved_check_; }
+  double turn_check() const { return turn_check_; }
   double skin() const { return skin_; }
   double width() const { return width_; }
   long rebuild_count() const { return rebuilds_; }
@@ -111,8 +119,10 @@ class NeighborList {
   double skin_, width_;
   long rebuilds_ = 0;
   ContactPairs pairs_;
-  std::vector<double> x_built_, y_built_, theta_built_;
+  std::vector<float> x_built_, y_built_, theta_built_;
   double turn_limit_ = 0.0;
+  double moved_check_ = 0.0, turn_check_ = 0.0;
+  void set_checks();  // from skin_, turn_limit_ and the stored pose
   // Scratch reused across rebuilds.
   std::vector<std::int32_t> cell_of_, cell_start_, cell_items_;
   struct History {

@@ -261,9 +261,10 @@ class StateCodec {
     out.value(n.skin_);
     out.value(n.width_);
     out.value(n.rebuilds_);
-    out.array(n.x_built_);
-    out.array(n.y_built_);
-    out.array(n.theta_built_);
+    // (The built pose is kept in single precision, written as doubles: the
+    // file format stays, and a file read back gives the same floats.)
+    for (const std::vector<float>* built : {&n.x_built_, &n.y_built_, &n.theta_built_})
+      out.array(std::vector<double>(built->begin(), built->end()));
     out.value(n.turn_limit_);
     const ContactPairs& pairs = n.pairs_;
     out.value<std::uint64_t>(pairs.size());
@@ -315,12 +316,14 @@ class StateCodec {
     list.skin_ = in.value<double>();
     list.width_ = in.value<double>();
     list.rebuilds_ = in.value<long>();
-    list.x_built_ = in.array<double>();
+    auto floats = [](const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); };
+    list.x_built_ = floats(in.array<double>());
     if (!list.x_built_.empty() && list.x_built_.size() != n) in.fail("the neighbour list was built for other elements");
-    list.y_built_ = in.array<double>(list.x_built_.size());
+    list.y_built_ = floats(in.array<double>(list.x_built_.size()));
     if (version >= 2) {
-      list.theta_built_ = in.array<double>(list.x_built_.size());
+      list.theta_built_ = floats(in.array<double>(list.x_built_.size()));
       list.turn_limit_ = in.value<double>();
+      list.set_checks();
     } else {
       list.assume_built_angles(world.p_);
     }

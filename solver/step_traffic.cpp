@@ -62,9 +62,10 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
     s.read(entry(p.inv_mass) + entry(p.inv_inertia));
     s.write(entry(p.x) + entry(p.y) + entry(p.vx) + entry(p.vy) + entry(p.omega));
     s.update(entry(p.theta));
-    s.read(2.0 * sizeof(double));  // the positions of the last build
+    const float* built = world.neighbors().built_x();
+    s.read(2.0 * sizeof(*built));  // the positions of the last build
     if (ovals) {
-      s.read(sizeof(double));  // and its angles
+      s.read(sizeof(*built));  // and its angles
       s.update(entry(p.cos_t) + entry(p.sin_t));
       s.write(entry(p.m11) + entry(p.m12) + entry(p.m22));
     }
@@ -75,7 +76,7 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
     s.update(entry(p.x) + entry(p.image));                                   // wrapped into the cell
     s.read(entry(p.y) + entry(p.semi_major) + entry(p.semi_minor) + entry(p.id));
     if (ovals) s.read(entry(p.m11) + entry(p.m12) + entry(p.m22));
-    s.allocate_write(3.0 * sizeof(double) + 2.0 * sizeof(std::int32_t));  // built pose, cells
+    s.allocate_write(3.0 * sizeof(*world.neighbors().built_x()) + 2.0 * sizeof(std::int32_t));  // built pose, cells
     s.read(s.per_pair(entry(q.touching)));                                   // the history kept
     s.allocate_write(s.per_pair(entry(q.i) + entry(q.j) + entry(q.wrap) + entry(q.spring) + entry(q.touching) +
                                 (q.keeps_warm ? 5.0 * entry(q.warm_nx) : 0.0)));

@@ -420,7 +420,7 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     }
   }
   const LeapfrogJob job{p_, neighbors_.built_x(), neighbors_.built_y(), neighbors_.built_theta(),
-                        0.25 * neighbors_.skin() * neighbors_.skin(), neighbors_.turn_limit(), params_.dt,
+                        neighbors_.moved_check() * neighbors_.moved_check(), neighbors_.turn_check(), params_.dt,
                         params_.gravity_x, params_.gravity_y, damping_, !disks_only_};
   const LeapfrogResult moved = leapfrog_block(job, begin, end, scratch);
   r.checksum = moved.checksum;
