@@ -15,7 +15,9 @@
 // forces are still in cache. Every pair and element writes its own slot
 // and the sums over blocks are taken in block order, so a state is
 // bit-identical for every T and every order the blocks ran in
-// (thread_pool.hpp).
+// (thread_pool.hpp). A rebuild's pair search runs on the T threads too,
+// each over a contiguous range of elements, their lists joined in element
+// order (neighbor_list.hpp).
 //
 // Elements are stored in the order of their place in space (slots), which
 // changes as they move; their stable ids (Particles::id, 0..N-1) do not.
