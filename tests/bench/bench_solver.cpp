@@ -2,6 +2,8 @@
 // paper's workload: elements of d 2.4-3.6 mm, Table 1, as disks and as the
 // paper's ovals (flatness 0.5), on 1 and 2 threads.
 //   SettledBed : 1000 elements stepping a bed at rest under gravity
+//   PairBlocks : the pair blocks alone (centre offsets, narrow phase,
+//                contact law) on that bed's pairs, frozen; per pair
 //   Deposition : the LAMMPS peer's deposition stage (tests/peers/lammps
 //                in.deposit: 1000 elements, 200,000 steps from the lattice)
 //   Shear      : the LAMMPS peer's shear stage (in.shear): 1000 elements
@@ -17,10 +19,12 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
 
+#include "solver/pair_forces.hpp"
 #include "solver/scenes.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/simd.hpp"
@@ -70,6 +74,37 @@ void BM_SettledBed(benchmark::State& state, double flatness) {
 }
 BENCHMARK_CAPTURE(BM_SettledBed, disks, 1.0)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
 BENCHMARK_CAPTURE(BM_SettledBed, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
+
+// The same input at every iteration: the pairs' state converges to a fixed
+// point of the tracked contacts after the first, so the figure is the
+// kernels' own cost per pair, and kernel changes show through the drift of
+// a shared host better than in BM_SettledBed, whose bed moves on.
+void BM_PairBlocks(benchmark::State& state, double flatness) {
+  const World& world = bed(flatness);
+  const Particles& p = world.particles();
+  ContactPairs pairs = world.neighbors().pairs();
+  PairForces forces;
+  forces.resize(pairs.size());
+  const ContactLaw law(world.params().contact);
+  PairScratch scratch;
+  const WorldParams& params = world.params();
+  const PairForceJob job{p, pairs, forces, law, params.dt, params.width, params.max_overlap_ratio,
+                         p.all_disks(), false, false};
+  for (auto _ : state) {
+    for (std::size_t begin = 0; begin < pairs.size(); begin += kPairBlock) {
+      PairBlockResult result;
+      pair_forces_block(job, begin, std::min(begin + kPairBlock, pairs.size()), scratch, result);
+      benchmark::DoNotOptimize(result);
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs.size()));
+  state.counters["ns_per_pair"] = benchmark::Counter(static_cast<double>(state.iterations() * pairs.size()),
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["touching_fraction"] =
+      static_cast<double>(std::count(pairs.touching.begin(), pairs.touching.end(), 1)) / static_cast<double>(pairs.size());
+}
+BENCHMARK_CAPTURE(BM_PairBlocks, disks, 1.0)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PairBlocks, ovals, 0.5)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
 
 void BM_Deposition(benchmark::State& state, double flatness) {
   constexpr long kSteps = 200000;  // in.deposit's nsteps
