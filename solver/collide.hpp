@@ -172,6 +172,19 @@ inline double gap(double dx, double dy, const EllipsePose& a, const EllipsePose&
          std::sqrt(b.m11 * xx + b.m12 * xy2 + b.m22 * yy);
 }
 
+// Whether the direction u separates the two ellipses, gap(u) > 0, without
+// square roots: d.u > sqrt(qa) + sqrt(qb) exactly when d.u > 0 and
+// h = (d.u)^2 - qa - qb has h > 0 and h^2 > 4 qa qb. 1 or 0 (a number: the
+// vectorised pass selects with it), from support_forms' terms, which that
+// pass computes at the same u for the tracked step.
+inline double separates(double dx, double dy, const EllipsePose& a, const EllipsePose& b, double ux,
+                        double uy) {
+  const SupportForms f = support_forms(a, b, ux, uy);
+  const double dn = dx * ux + dy * uy;
+  const double h = dn * dn - f.qa - f.qb;
+  return dn > 0.0 ? (h > 0.0 ? (h * h > 4.0 * f.qa * f.qb ? 1.0 : 0.0) : 0.0) : 0.0;
+}
+
 // Below this Newton step [rad] the iteration is in its quadratic regime: a
 // tracked contact, whose normal has turned by about omega dt since the last
 // step (1e-6 rad and less), finishes with one step; the gap is then its

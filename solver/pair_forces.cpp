@@ -87,13 +87,15 @@ _Pragma("omp simd")
 // The narrow phase of an assembly with ovals for every pair of the block at
 // once, without branches (vectorises): each pair is tracked as if it had
 // touched last step and tested against last step's separating axis as if it
-// had not, and the answer that applies is kept. Auxiliary circles apart: no
-// contact (paper section 2: the exact test only for pairs whose auxiliary
-// circles touch). Touching last step: the tracked step, unless it cannot
-// track the pair. Not touching: apart while last step's axis still
-// separates them. The rest, and pairs of two disks in a mixed assembly, are
-// flagged for the full search. Every pair's warm start is written back
-// (changed only where tracked).
+// had not, and the answer that applies is kept. Touching last step: the
+// tracked step, unless it cannot track the pair. Not touching: apart while
+// last step's axis still separates them (a pair new to the list starts from
+// the line of centres, which separates every pair whose auxiliary circles
+// are apart: paper section 2's cheap test, here without loading the radii).
+// The rest are flagged for the full search. Every pair's warm start is
+// written back (changed only where tracked). Each value loaded from an
+// element costs about as much as the separating test: the pass loads only
+// the shape matrices.
 OVALDEM_SIMD_KERNEL(void, ellipse_pass,
                     (const Particles& p, ContactPairs& pairs, std::size_t begin, std::size_t n,
                      PairScratch& s),
@@ -105,32 +107,24 @@ OVALDEM_SIMD_KERNEL(void, ellipse_pass,
   double* w_sa = pairs.warm_inv_sa.data() + begin;
   double* w_sb = pairs.warm_inv_sb.data() + begin;
   double* w_g2 = pairs.warm_inv_g2.data() + begin;
-  const double *a = p.semi_major.data(), *b = p.semi_minor.data();
   const double *m11 = p.m11.data(), *m12 = p.m12.data(), *m22 = p.m22.data();
 _Pragma("omp simd")
   for (std::size_t m = 0; m < n; ++m) {
     const Index i = I[m], j = J[m];
     const double dx = s.dx[m], dy = s.dy[m];
-    const double reach = a[i] + a[j];
-    const double near = dx * dx + dy * dy < reach * reach ? 1.0 : 0.0;
-    const double disks = (a[i] == b[i] ? 1.0 : 0.0) * (a[j] == b[j] ? 1.0 : 0.0);  // (no &&: vectorises)
     const EllipsePose pa{m11[i], m12[i], m22[i], 0.0, 0.0};
     const EllipsePose pb{m11[j], m12[j], m22[j], 0.0, 0.0};
     const ContactWarmStart w{w_nx[m], w_ny[m], w_sa[m], w_sb[m], w_g2[m]};
     ContactWarmStart tracked;
     ContactGeometry g;
     const double gap_tracked = track_ellipse_contact(dx, dy, pa, pb, w, tracked, g);
-    const double gap_warm = detail::gap(dx, dy, pa, pb, w.nx, w.ny);
     // (Selects of numbers, no && or ||: GCC vectorises those.)
     const double was_touching = s.was_touching[m];
     const double tracks = gap_tracked == gap_tracked ? was_touching : 0.0;  // not NaN
-    const double apart_on_axis = gap_warm > 0.0 ? 1.0 - was_touching : 0.0;
-    const double settled = tracks + apart_on_axis;  // 0 or 1
-    const double search = disks > 0.0 ? 1.0 : near * (1.0 - settled);
-    const double keep = tracks * near * (1.0 - disks);     // the tracked step's answer counts
-    const bool touch = (gap_tracked <= 0.0 ? keep : 0.0) > 0.0;
-    const bool renew = keep > 0.0;
-    s.search[m] = search;
+    const double apart_on_axis = (1.0 - was_touching) * detail::separates(dx, dy, pa, pb, w.nx, w.ny);
+    const bool touch = (gap_tracked <= 0.0 ? tracks : 0.0) > 0.0;
+    const bool renew = tracks > 0.0;
+    s.search[m] = 1.0 - tracks - apart_on_axis;  // (tracks and apart_on_axis: 0 or 1, never both)
     s.touch[m] = touch ? 1.0 : 0.0;
     s.overlap[m] = touch ? g.overlap : 0.0;
     s.nx[m] = touch ? g.nx : 1.0;
@@ -149,26 +143,29 @@ _Pragma("omp simd")
 })
 
 // Assemblies with ovals: the vectorised pass, then one pair at a time what
-// it could not settle (rarely more than a few pairs a block).
-void ellipse_geometry(const Particles& p, ContactPairs& pairs, std::size_t begin, std::size_t n,
-                      PairScratch& s) {
+// it could not settle (rarely more than a few pairs a block). In a mixed
+// assembly a pair of two disks takes the closed form instead, whatever the
+// pass made of it (such a pair's warm start is never read).
+void ellipse_geometry(const Particles& p, ContactPairs& pairs, bool mixed, std::size_t begin,
+                      std::size_t n, PairScratch& s) {
   for (std::size_t m = 0; m < n; ++m) s.was_touching[m] = pairs.touching[begin + m];
   ellipse_pass(p, pairs, begin, n, s);
+  const double *a = p.semi_major.data(), *b = p.semi_minor.data();
   for (std::size_t m = 0; m < n; ++m) {
-    if (s.search[m] == 0.0) continue;
     const std::size_t k = begin + m;
     const auto i = static_cast<std::size_t>(pairs.i[k]), j = static_cast<std::size_t>(pairs.j[k]);
-    ContactGeometry g;
-    bool touch;
-    if (p.semi_major[i] == p.semi_minor[i] && p.semi_major[j] == p.semi_minor[j]) {
-      touch = collide_disk_disk(s.dx[m], s.dy[m], p.semi_major[i], p.semi_major[j], g);
-    } else {
-      const EllipsePose pi{p.m11[i], p.m12[i], p.m22[i], p.cos_t[i], p.sin_t[i]};
-      const EllipsePose pj{p.m11[j], p.m12[j], p.m22[j], p.cos_t[j], p.sin_t[j]};
-      ContactWarmStart w = pairs.warm(k);
-      touch = collide_ellipse_ellipse(s.dx[m], s.dy[m], pi, pj, w, !pairs.touching[k], g);
-      pairs.set_warm(k, w);
+    if (mixed && a[i] == b[i] && a[j] == b[j]) {
+      ContactGeometry g{1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      store_geometry(s, m, g, collide_disk_disk(s.dx[m], s.dy[m], a[i], a[j], g));
+      continue;
     }
+    if (s.search[m] == 0.0) continue;
+    const EllipsePose pi{p.m11[i], p.m12[i], p.m22[i], p.cos_t[i], p.sin_t[i]};
+    const EllipsePose pj{p.m11[j], p.m12[j], p.m22[j], p.cos_t[j], p.sin_t[j]};
+    ContactWarmStart w = pairs.warm(k);
+    ContactGeometry g;
+    const bool touch = collide_ellipse_ellipse(s.dx[m], s.dy[m], pi, pj, w, !pairs.touching[k], g);
+    pairs.set_warm(k, w);
     if (touch) store_geometry(s, m, g, true);
   }
 }
@@ -264,8 +261,8 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
   const Particles& p = job.particles;
   const std::size_t n = end - begin;
   offsets(p, job.pairs, job.width, begin, n, s);
-  if (job.disks_only) disk_geometry(p, job.pairs, begin, n, s);
-  else ellipse_geometry(p, job.pairs, begin, n, s);
+  if (job.shapes == Particles::Shapes::kDisks) disk_geometry(p, job.pairs, begin, n, s);
+  else ellipse_geometry(p, job.pairs, job.shapes == Particles::Shapes::kMixed, begin, n, s);
 
   result = PairBlockResult{};
   contact_law_block(p, job.pairs, job.forces, job.law, job.dt, begin, n, s);

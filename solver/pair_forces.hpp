@@ -90,7 +90,7 @@ struct PairForceJob {
   double dt;
   double width;              // periodic cell width [m] (ContactPairs::wrap)
   double max_overlap_ratio;  // a contact's overlap over its depth limit that stops the run
-  bool disks_only;       // every element a disk: the closed form only
+  Particles::Shapes shapes;  // of the assembly: which narrow phase runs
   bool stress;           // accumulate F (x) branch over pairs with a free element
   bool energy;           // sum the elastic energy and the overlaps, and the largest depth ratio
   PairGeometry* geometry = nullptr;  // where to keep each pair's geometry, if anywhere

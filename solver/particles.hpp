@@ -76,9 +76,12 @@ struct Particles {
   // vector, without touching theta (the integrator rotates it incrementally).
   void set_pose(std::size_t i, double c, double s);
 
-  // True when every element is a disk: the solver then runs its closed-form
-  // disk kernels only.
-  bool all_disks() const;
+  // Which shapes the assembly holds: disks only (the solver runs its
+  // closed-form disk kernels only), ovals only, or both (the ellipse kernels,
+  // and the closed form for each pair of two disks).
+  enum class Shapes { kDisks, kOvals, kMixed };
+  Shapes shapes() const;
+  bool all_disks() const { return shapes() == Shapes::kDisks; }
 
  private:
   template <class Self, class F>

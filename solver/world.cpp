@@ -70,7 +70,7 @@ World::World(const WorldParams& params, Particles particles)
         << " N/m, smallest mass " << *std::min_element(p_.mass.begin(), p_.mass.end()) << " kg)";
     throw std::invalid_argument(msg.str());
   }
-  disks_only_ = p_.all_disks();
+  shapes_ = p_.shapes();
   for (Plate* plate : {&bottom_, &top_}) {
     plate->spring.assign(p_.size(), 0.0);
     plate->touching.assign(p_.size(), 0);
@@ -211,7 +211,7 @@ void World::forces_and_motion() {
   const int threads = pool_.threads();
   if (schedule_.size() != static_cast<std::size_t>(threads)) plan_schedule(threads);
   for (Progress& p : progress_) p.done.store(0, std::memory_order_relaxed);
-  const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, params_.width, params_.max_overlap_ratio, disks_only_,
+  const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, params_.width, params_.max_overlap_ratio, shapes_,
                          stress_requested_, energy_requested_, contacts_requested_ ? &pair_geometry_ : nullptr};
   pool_->for_blocks(threads, [&](int t, int) { run_share(job, t); });
   sum_pair_blocks();
@@ -421,7 +421,7 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
   }
   const LeapfrogJob job{p_, neighbors_.built_x(), neighbors_.built_y(), neighbors_.built_theta(),
                         neighbors_.moved_check() * neighbors_.moved_check(), neighbors_.turn_check(), params_.dt,
-                        params_.gravity_x, params_.gravity_y, damping_, !disks_only_};
+                        params_.gravity_x, params_.gravity_y, damping_, shapes_ != Particles::Shapes::kDisks};
   const LeapfrogResult moved = leapfrog_block(job, begin, end, scratch);
   r.checksum = moved.checksum;
   r.moved = moved.moved;

@@ -245,7 +245,7 @@ class World {
   Particles p_;
   NeighborList neighbors_;
   Plate bottom_, top_;
-  bool disks_only_;
+  Particles::Shapes shapes_;
   double critical_dt_;
   double time_ = 0.0;
   long steps_ = 0;

@@ -89,7 +89,7 @@ void BM_PairBlocks(benchmark::State& state, double flatness) {
   PairScratch scratch;
   const WorldParams& params = world.params();
   const PairForceJob job{p, pairs, forces, law, params.dt, params.width, params.max_overlap_ratio,
-                         p.all_disks(), false, false};
+                         p.shapes(), false, false};
   for (auto _ : state) {
     for (std::size_t begin = 0; begin < pairs.size(); begin += kPairBlock) {
       PairBlockResult result;

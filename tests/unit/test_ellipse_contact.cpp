@@ -209,5 +209,29 @@ TEST(EllipseContact, LineContactUsesTheSupportPoint) {
   EXPECT_FALSE(collide_ellipse_line(pose.m12, pose.m22, lowest - 1e-9, -1, g));
 }
 
+// The separating-axis test without square roots (detail::separates) agrees
+// with the sign of the gap d.u - sqrt(qa) - sqrt(qb) on random pairs and
+// directions around contact, wherever the gap is beyond rounding (1e-15 of
+// the reach); at 20,000 samples both answers come up thousands of times.
+TEST(EllipseContact, SeparatingTestWithoutRootsMatchesTheGap) {
+  Random rng(2024);
+  int apart = 0, not_apart = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const test::Ellipse a = random_ellipse(rng, 0.3, 1.0), b = random_ellipse(rng, 0.3, 1.0);
+    const double phi = rng.uniform(0.0, 2.0 * std::numbers::pi), psi = rng.uniform(0.0, 2.0 * std::numbers::pi);
+    const double reach = a.A + b.A, dist = rng.uniform(0.3, 1.2) * reach;
+    const double dx = dist * std::cos(phi), dy = dist * std::sin(phi);
+    const double ux = std::cos(psi), uy = std::sin(psi);
+    const double gap = detail::gap(dx, dy, pose_of(a), pose_of(b), ux, uy);
+    if (std::abs(gap) < 1e-15 * reach) continue;
+    const double expected = gap > 0.0 ? 1.0 : 0.0;
+    ASSERT_EQ(detail::separates(dx, dy, pose_of(a), pose_of(b), ux, uy), expected) << "sample " << n << ", gap " << gap;
+    (gap > 0.0 ? apart : not_apart) += 1;
+  }
+  std::printf("apart %d, not apart %d\n", apart, not_apart);
+  EXPECT_GT(apart, 1000);
+  EXPECT_GT(not_apart, 1000);
+}
+
 }  // namespace
 }  // namespace ovaldem

@@ -224,5 +224,50 @@ TEST(OvalDynamics, StackedOvalsRestOnEachOther) {
   EXPECT_LT(kinetic_energy(q), 1e-12);
 }
 
+// An assembly of disks and ovals: a pair of two disks takes the closed form
+// of collide_disk_disk, as in an assembly of disks only (the ellipse kernels
+// leave such pairs to it: pair_forces.cpp), so the two disks' collision goes
+// the same, bit for bit, beside an oval that touches neither. And the oval
+// moving into a disk is a contact of the ellipse kernels: they touch, and
+// the normal force pushes them apart along x.
+TEST(OvalDynamics, MixedAssemblyGivesPairsOfDisksTheClosedForm) {
+  const WorldParams w = test::no_gravity();
+  auto world_of = [&](bool with_oval) {
+    Particles p;
+    p.add(0.020, 0.05, 0.0, 1.5e-3, 1.5e-3, w.density, w.thickness);
+    p.add(0.023, 0.05, 0.0, 1.2e-3, 1.2e-3, w.density, w.thickness);  // 0.3 mm apart: they meet after ~1500 steps
+    p.vx[0] = 0.1;
+    if (with_oval) {
+      p.add(0.060, 0.05, 0.4, kA, kB, w.density, w.thickness);
+      p.add(0.064, 0.05, 0.0, 1.5e-3, 1.5e-3, w.density, w.thickness);
+      p.vx[2] = 0.2;
+    }
+    World world(w, std::move(p));
+    world.request_contacts();
+    return world;
+  };
+  World disks = world_of(false), mixed = world_of(true);
+  ASSERT_EQ(mixed.particles().shapes(), Particles::Shapes::kMixed);
+  auto slot_of = [](const World& world, int id) {
+    const std::vector<std::int32_t>& ids = world.particles().id;
+    return static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+  };
+  bool oval_touched = false;
+  for (int s = 0; s < 2000; ++s) {
+    disks.step();
+    mixed.step();
+    for (int id : {0, 1}) {
+      const std::size_t a = slot_of(disks, id), b = slot_of(mixed, id);
+      ASSERT_EQ(disks.particles().x[a], mixed.particles().x[b]) << "element " << id << ", step " << s;
+      ASSERT_EQ(disks.particles().vx[a], mixed.particles().vx[b]) << "element " << id << ", step " << s;
+    }
+    oval_touched = oval_touched || mixed.contact_count() > (disks.contact_count());
+  }
+  EXPECT_TRUE(oval_touched);
+  const Particles& q = mixed.particles();
+  EXPECT_LT(q.vx[slot_of(mixed, 2)], 0.2);  // the disk it ran into slowed the oval
+  EXPECT_GT(q.vx[slot_of(mixed, 3)], 0.0);  // and pushed the disk on
+}
+
 }  // namespace
 }  // namespace ovaldem
