@@ -4,11 +4,12 @@
 //
 // A block is processed in passes over structure-of-arrays scratch that
 // stays in the L1 cache: the geometry of every pair (disks: the closed form
-// for all pairs at once; ovals: one pass over all pairs that tests the
-// auxiliary circles, tracks the touching pairs by one Newton step and tests
-// the others against last step's separating axis, every pair each way and
-// the answer selected, then the full common-normal search of
-// collide_ellipse_ellipse for the few that pass could not settle), then the
+// for all pairs at once; ovals: one pass over all pairs that tracks the
+// touching pairs by one Newton step and tests the others against last
+// step's separating axis, every pair each way and the answer selected, then
+// the full common-normal search of collide_ellipse_ellipse for the few that
+// pass could not settle, and in a mixed assembly the closed form for pairs
+// of two disks; the auxiliary circles are the neighbour list's), then the
 // contact law for the whole block. Each pair's force goes to its own slot of
 // PairForces, so blocks can run on any thread in any order and give the
 // same bits (the per-element sums come later, in a fixed order: world.cpp).
