@@ -143,3 +143,13 @@ add_test(NAME cli.view_token
                  ${OVALDEM_TESTS_OUT}/tiny-shear/states ${OVALDEM_TESTS_OUT}/view-token)
 set_tests_properties(cli.view_token PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "view token checks passed")
+
+# The solver's SIMD kernels still vectorise (kernels_vectorise.sh): their
+# AVX2 and AVX-512 clones exist only in GCC builds for x86-64, and only an
+# optimised build without sanitizers is held to it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64"
+   AND NOT OVALDEM_SANITIZE AND CMAKE_BUILD_TYPE MATCHES "Release|RelWithDebInfo")
+  add_test(NAME cli.kernels_vectorise
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernels_vectorise.sh $<TARGET_FILE:ovaldem_solver>
+                   ${PROJECT_SOURCE_DIR}/solver)
+endif()
