@@ -93,9 +93,9 @@ _Pragma("omp simd")
 // the line of centres, which separates every pair whose auxiliary circles
 // are apart: paper section 2's cheap test, here without loading the radii).
 // The rest are flagged for the full search. Every pair's warm start is
-// written back (changed only where tracked). Each value loaded from an
-// element costs about as much as the separating test: the pass loads only
-// the shape matrices.
+// written back (changed only where tracked). Of the elements the pass loads
+// only the two shape matrices (no radii, no test for disks: those pairs of
+// a mixed assembly are redone after it).
 OVALDEM_SIMD_KERNEL(void, ellipse_pass,
                     (const Particles& p, ContactPairs& pairs, std::size_t begin, std::size_t n,
                      PairScratch& s),
