@@ -47,6 +47,12 @@ void Particles::set_pose(std::size_t i, double c, double s) {
   m22[i] = m.m22;
 }
 
+bool Particles::all_disks() const {
+  for (std::size_t i = 0; i < size(); ++i)
+    if (semi_major[i] != semi_minor[i]) return false;
+  return true;
+}
+
 Particles::Shapes Particles::shapes() const {
   std::size_t disks = 0;
   for (std::size_t i = 0; i < size(); ++i) disks += semi_major[i] == semi_minor[i] ? 1 : 0;

@@ -81,7 +81,7 @@ struct Particles {
   // and the closed form for each pair of two disks).
   enum class Shapes { kDisks, kOvals, kMixed };
   Shapes shapes() const;
-  bool all_disks() const { return shapes() == Shapes::kDisks; }
+  bool all_disks() const;  // (stops at the first oval: the rebuild asks it)
 
  private:
   template <class Self, class F>

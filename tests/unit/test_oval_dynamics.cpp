@@ -261,7 +261,7 @@ TEST(OvalDynamics, MixedAssemblyGivesPairsOfDisksTheClosedForm) {
       ASSERT_EQ(disks.particles().x[a], mixed.particles().x[b]) << "element " << id << ", step " << s;
       ASSERT_EQ(disks.particles().vx[a], mixed.particles().vx[b]) << "element " << id << ", step " << s;
     }
-    oval_touched = oval_touched || mixed.contact_count() > (disks.contact_count());
+    oval_touched = oval_touched || mixed.contact_count() > disks.contact_count();
   }
   EXPECT_TRUE(oval_touched);
   const Particles& q = mixed.particles();
