@@ -142,14 +142,40 @@ _Pragma("omp simd")
   }
 })
 
+// Flags as doubles (PairScratch) from the pairs' bytes and back, and how
+// many are set: loops of their own, vectorised (in a loop of doubles the
+// bytes' stores would make the compiler assume any double may change).
+OVALDEM_SIMD_KERNEL(void, flags_from_bytes,
+                    (const std::uint8_t* __restrict bytes, std::size_t n, double* __restrict flags),
+                    (bytes, n, flags), {
+_Pragma("omp simd")
+  for (std::size_t m = 0; m < n; ++m) flags[m] = bytes[m];
+})
+
+OVALDEM_SIMD_KERNEL(void, bytes_from_flags,
+                    (const double* __restrict flags, std::size_t n, std::uint8_t* __restrict bytes),
+                    (flags, n, bytes), {
+_Pragma("omp simd")
+  for (std::size_t m = 0; m < n; ++m) bytes[m] = flags[m] > 0.0 ? 1 : 0;
+})
+
+OVALDEM_SIMD_KERNEL(double, flags_set, (const double* flags, std::size_t n), (flags, n), {
+  double set = 0.0;
+_Pragma("omp simd reduction(+ : set)")
+  for (std::size_t m = 0; m < n; ++m) set += flags[m];
+  return set;
+})
+
 // Assemblies with ovals: the vectorised pass, then one pair at a time what
-// it could not settle (rarely more than a few pairs a block). In a mixed
-// assembly a pair of two disks takes the closed form instead, whatever the
-// pass made of it (such a pair's warm start is never read).
+// it could not settle (rarely more than a few pairs a block; most blocks of
+// a bed at rest have none, and the scan is skipped). In a mixed assembly a
+// pair of two disks takes the closed form instead, whatever the pass made
+// of it (such a pair's warm start is never read).
 void ellipse_geometry(const Particles& p, ContactPairs& pairs, bool mixed, std::size_t begin,
                       std::size_t n, PairScratch& s) {
-  for (std::size_t m = 0; m < n; ++m) s.was_touching[m] = pairs.touching[begin + m];
+  flags_from_bytes(pairs.touching.data() + begin, n, s.was_touching);
   ellipse_pass(p, pairs, begin, n, s);
+  if (!mixed && flags_set(s.search, n) == 0.0) return;
   const double *a = p.semi_major.data(), *b = p.semi_minor.data();
   for (std::size_t m = 0; m < n; ++m) {
     const std::size_t k = begin + m;
@@ -266,8 +292,7 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
 
   result = PairBlockResult{};
   contact_law_block(p, job.pairs, job.forces, job.law, job.dt, begin, n, s);
-  // (A loop of its own: bytes beside doubles keep the law's loop scalar.)
-  for (std::size_t m = 0; m < n; ++m) job.pairs.touching[begin + m] = s.touch[m] > 0.0 ? 1 : 0;
+  bytes_from_flags(s.touch, n, job.pairs.touching.data() + begin);
   if (worst_excess(n, job.max_overlap_ratio, s) > 0.0) {  // the run stops: name the first such pair
     for (std::size_t m = 0; m < n; ++m)
       if (s.touch[m] && s.overlap[m] > job.max_overlap_ratio * s.depth[m]) {
