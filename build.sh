@@ -87,7 +87,7 @@ case "$action" in
     slow='^(cli[.]resume_after_kill|cli[.]exports_read_by_vtk_and_lammps|sweep[.]local_executor|sweep[.]slurm_cluster|cli[.]view_slow_clients'
     slow+='|cli[.]paper_quick|PaperQuick[.].*|Simd[.]LevelsGiveTheSameBits|Threads[.]ShearedOvalsAreBitIdentical.*'
     slow+='|Determinism[.]SameInputGivesBitIdenticalState|StressControl[.]ALargerCyclicStressRatioLiquefiesSooner'
-    slow+='|Shear[.]StrainGoesIntoTheSpecimen|Shear[.]RoughDepositionGivesALooserSpecimen)$'
+    slow+='|Shear[.]StrainGoesIntoTheSpecimen|Shear[.]RoughDepositionGivesALooserSpecimen|Shear[.]TinyStrainIsElastic)$'
     cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" --timeout 900 -E "$slow" "$@" ;;
   fuzz)
     seconds="${1:-60}"

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
+#include <vector>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -81,29 +83,71 @@ TEST_F(Shear, TopPlateHeightIsHeldDuringShear) {
   EXPECT_NEAR(test.gamma(), 0.02, 1e-3);
 }
 
-TEST_F(Shear, TinyStrainIsElastic) {
-  World world = specimen_->world;
-  ShearParams p;
-  // Tiny: relative contact displacements (gamma d ~ 1e-8 m) far below the
-  // overlaps (~3e-7 m at 5.9 kPa), so no contact opens and no new one
-  // slides. (At 4e-5 they are half an overlap: the response softens, d2/d1
-  // 1.4-1.9 over six seeds.) Slow: the stress wave of the start, rho c v,
-  // stays far below the elastic rise (at 1e-4 /s: 1.91-1.95 over six seeds).
-  p.strain_rate = 1e-4;
-  p.final_strain = 4e-6;
-  ShearTest test(world, p);
-  double tau0 = 0.0, tau_half = 0.0;
-  test.step(true);
-  tau0 = test.sample().tau;
-  while (!test.done()) {
-    const bool half = std::abs(test.gamma() - 2e-6) < 0.5 * p.strain_rate * world.params().dt;
-    test.step(true);
-    if (half) tau_half = test.sample().tau;
+// The least-squares slope of y over x.
+double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sx += x[i];
+    sy += y[i];
+    sxx += x[i] * x[i];
+    sxy += x[i] * y[i];
   }
-  const double d1 = tau_half - tau0, d2 = test.sample().tau - tau0;
-  std::printf("tau rise at gamma 2e-6: %.2f Pa, at 4e-6: %.2f Pa (ratio %.3f)\n", d1, d2, d2 / d1);
-  EXPECT_GT(d1, 0.0);
-  EXPECT_NEAR(d2 / d1, 2.0, 0.2);
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+// Tiny: relative contact displacements (gamma d ~ 1e-8 m) far below the
+// overlaps (~3e-7 m at 5.9 kPa), so no contact opens and no new one slides,
+// and tau must rise linearly with gamma: the fitted slope of the second half
+// of the ramp equals that of the first. (At 4e-5 they are half an overlap
+// and the response softens.) Slow: the stress wave of the start, rho c v,
+// stays far below the elastic rise.
+//
+// What one sample of tau cannot show: a specimen that passed preparation's
+// kinetic-energy criterion may still move by itself. Of eight 200-disk
+// specimens (four seeds, two orders of the force sums), one had a grain
+// give way a quarter into the ramp and one rang throughout, each by
+// +/-50 Pa on the top plate, against an elastic rise of 50 Pa: secants
+// through single samples gave 2.30 and 0.37 there, where the other six gave
+// 1.77-1.98.
+// So the response is tau of the sheared specimen less tau of its twin left
+// at rest for the same steps, fitted, and the median over four specimens.
+TEST_F(Shear, TinyStrainIsElastic) {
+  std::vector<double> ratios;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    PreparationParams prep = small_specimen(0.0);
+    prep.assembly.seed = seed;
+    const Specimen& specimen = test::cached_specimen(prep);
+    ShearParams p;
+    p.strain_rate = 1e-4;
+    p.final_strain = 4e-6;
+    ShearParams rest = p;  // the same steps, a strain a million times smaller
+    rest.strain_rate *= 1e-6;
+    rest.final_strain *= 1e-6;
+    World sheared_world = specimen.world, rest_world = specimen.world;
+    ShearTest sheared(sheared_world, p), at_rest(rest_world, rest);
+    std::vector<double> gamma[2], rise[2];
+    double tau0 = 0.0;
+    for (long k = 0; !sheared.done(); ++k) {
+      sheared.step(true);
+      at_rest.step(true);
+      const double response = sheared.sample().tau - at_rest.sample().tau;
+      if (k == 0) tau0 = response;
+      const int half = sheared.gamma() < 0.5 * p.final_strain ? 0 : 1;
+      gamma[half].push_back(sheared.gamma());
+      rise[half].push_back(response - tau0);
+    }
+    ASSERT_TRUE(at_rest.done());
+    const double first = fitted_slope(gamma[0], rise[0]), second = fitted_slope(gamma[1], rise[1]);
+    std::printf("seed %d: tau rise at gamma 4e-6 %.2f Pa, fitted slopes %.3g and %.3g Pa (ratio %.3f)\n",
+                static_cast<int>(seed), rise[1].back(), first, second, second / first);
+    EXPECT_GT(first, 0.0) << "seed " << seed;
+    ratios.push_back(second / first);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  const double median = 0.5 * (ratios[1] + ratios[2]);
+  std::printf("median ratio of the halves' slopes %.3f\n", median);
+  EXPECT_NEAR(median, 1.0, 0.2);
 }
 
 // Between bare plates (the compressed specimen, before the boundary layers

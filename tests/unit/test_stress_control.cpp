@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
@@ -19,13 +22,14 @@ namespace {
 // 200 disks, loosely deposited (the material's 27 deg), at 1 kgf/cm2.
 class StressControl : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
+  static PreparationParams loose_specimen() {
     PreparationParams p;
     p.assembly.count = 200;
     p.deposition_friction_deg = 27.0;
     p.sigma_v0 = 98066.5;
-    specimen_ = &test::cached_specimen(p);
+    return p;
   }
+  static void SetUpTestSuite() { specimen_ = &test::cached_specimen(loose_specimen()); }
   static ShearParams cycles_of(double csr, int cycles) {
     ShearParams s;
     s.loading = ShearParams::Loading::CyclicStress;
@@ -71,22 +75,53 @@ TEST_F(StressControl, TauFollowsASineWithinFivePercentAndTheHeightStays) {
   EXPECT_NEAR(test.cycles_done(), 1.0, 1e-6);
 }
 
+// The median of four numbers (+inf for a specimen that did not liquefy).
+double median_of_four(std::array<double, 4> n) {
+  std::sort(n.begin(), n.end());
+  return 0.5 * (n[1] + n[2]);
+}
+
+// The liquefaction curve falls: N_L at csr 0.35 is below N_L at 0.15, by
+// the median over four specimens (seeds 1-4). One 200-disk specimen's N_L
+// is one sample of a wide spread, whose order between two stress ratios
+// a change in the order of the force sums alone can flip: at csr 0.25 and
+// 0.35, N_L went 3.03 / 2.03 cycles under one order and 0.76 / 0.78 under
+// another, and seed 2 gave 2.52 / 3.54. Over eight such specimens (four
+// seeds, two orders) the medians were 6.3 and 1.3 cycles at 0.15 and 0.35
+// in one order, and more than 7 and 0.7 in the other. A specimen that
+// does not liquefy in 10 cycles at 0.15 counts as +inf.
 TEST_F(StressControl, ALargerCyclicStressRatioLiquefiesSooner) {
-  double n_at[2][2];
-  const double csr[2] = {0.25, 0.35};
-  for (int k = 0; k < 2; ++k) {
-    World world = specimen_->world;
-    ShearTest test(world, cycles_of(csr[k], 20));
-    while (!test.done()) test.step();
-    n_at[k][0] = test.state().liquefied_sigma_at;
-    n_at[k][1] = test.state().liquefied_strain_at;
-    std::printf("csr %.2f: N_L %.3f cycles (sigma_v <= 5%%), %.3f cycles (7.5%% double amplitude)\n", csr[k],
-                n_at[k][0], n_at[k][1]);
-    ASSERT_GT(n_at[k][0], 0.0) << "csr " << csr[k] << " did not liquefy by sigma_v in 20 cycles";
-    ASSERT_GT(n_at[k][1], 0.0) << "csr " << csr[k] << " did not reach 7.5% double amplitude in 20 cycles";
+  constexpr double kLow = 0.15, kHigh = 0.35;
+  constexpr int kCycles = 10;
+  std::array<double, 4> by_sigma[2], by_strain[2];
+  for (int seed = 1; seed <= 4; ++seed) {
+    PreparationParams prep = loose_specimen();
+    prep.assembly.seed = static_cast<std::uint64_t>(seed);
+    const Specimen& specimen = test::cached_specimen(prep);
+    for (int k = 0; k < 2; ++k) {
+      const double csr = k == 0 ? kLow : kHigh;
+      World world = specimen.world;
+      ShearTest test(world, cycles_of(csr, kCycles));
+      while (!test.done()) test.step();
+      const double sigma_at = test.state().liquefied_sigma_at, strain_at = test.state().liquefied_strain_at;
+      std::printf("seed %d, csr %.2f: N_L %.3f cycles (sigma_v <= 5%%), %.3f cycles (7.5%% double amplitude)\n",
+                  seed, csr, sigma_at, strain_at);
+      if (k == 1) {
+        ASSERT_GT(sigma_at, 0.0) << "seed " << seed << " did not liquefy by sigma_v in " << kCycles << " cycles at csr " << csr;
+        ASSERT_GT(strain_at, 0.0) << "seed " << seed << " did not reach 7.5% double amplitude in " << kCycles
+                                  << " cycles at csr " << csr;
+      }
+      constexpr double kNever = std::numeric_limits<double>::infinity();
+      by_sigma[k][static_cast<std::size_t>(seed - 1)] = sigma_at > 0.0 ? sigma_at : kNever;
+      by_strain[k][static_cast<std::size_t>(seed - 1)] = strain_at > 0.0 ? strain_at : kNever;
+    }
   }
-  EXPECT_LT(n_at[1][0], n_at[0][0]);
-  EXPECT_LT(n_at[1][1], n_at[0][1]);
+  const double sigma_low = median_of_four(by_sigma[0]), sigma_high = median_of_four(by_sigma[1]);
+  const double strain_low = median_of_four(by_strain[0]), strain_high = median_of_four(by_strain[1]);
+  std::printf("median N_L at csr %.2f / %.2f: %.3f / %.3f cycles (sigma_v), %.3f / %.3f cycles (strain)\n", kLow, kHigh,
+              sigma_low, sigma_high, strain_low, strain_high);
+  EXPECT_LT(sigma_high, sigma_low);
+  EXPECT_LT(strain_high, strain_low);
 }
 
 TEST_F(StressControl, TheTriangleWaveformPeaksAtAQuarterCycle) {
