@@ -122,9 +122,16 @@ cat cut.err
 [ "$(wc -l < cut.csv)" -eq 3 ] || { echo "the cut movie did not give its first two frames"; exit 1; }
 grep -q 'cut short .*: 2 of the 3 frames in its table decode' cut.err
 # An incremental field (issue 27): the movie of dux over a window of 0.5%
-# (one state back), read frame by frame, within 0.5 d of the particles'
-# active band (`band STATES --window`) in every frame with a band, and
-# each frame's window named in the table; averaged over a strain range.
+# (one state back), read frame by frame, within one bin of the profile
+# (1 d) of the particles' active band (`band STATES --window`) in every
+# frame with a band, and each frame's window named in the table; averaged
+# over a strain range. Centre, 10-90 and erf widths: the tiny case is 15 d
+# tall, and a window's strain may spread over most of it (erf width 7 d,
+# frames and particles 0.5 d apart where the band is 3 d wide and they
+# agree to 0.1 d). Not the FWHM: in such a window du_x/dy can have a second
+# peak just above half its maximum, or a dip just below, and the FWHM is
+# then 3.9 d or 10.7 d as one bin's value falls (the same window's PNG and
+# movie frame gave both).
 "$ovaldem" movie "$states" -o dux.mp4 --color-by dux --window 0.005 > /dev/null
 "$ovaldem" band dux.mp4 > dux.csv
 "$ovaldem" band "$states" --window 0.005 > dux-particles.csv
@@ -140,8 +147,8 @@ for m, p in zip(movie, particles):
     if p["erf_d"] == "": continue
     measured += 1
     assert m["gamma0"] == p["gamma0"], "frame and state windows differ"
-    for key in ("centre_d", "fwhm_d", "w10_90_d", "erf_d"):
-        assert abs(float(m[key]) - float(p[key])) <= 0.5, f"frame {m['frame']}: {key} {m[key]} vs particles {p[key]}"
+    for key in ("centre_d", "w10_90_d", "erf_d"):
+        assert abs(float(m[key]) - float(p[key])) <= 1.0, f"frame {m['frame']}: {key} {m[key]} vs particles {p[key]}"
     print(f"dux frame {m['frame']}:", "; ".join(f"{k[:-2]} movie {m[k]} particles {p[k]}" for k in ("centre_d", "fwhm_d", "w10_90_d", "erf_d")))
 assert measured == 2, f"{measured} windows with a band, not 2"
 PY
@@ -151,8 +158,8 @@ python3 - <<'PY'
 import json
 a, m = json.load(open("avg.json")), json.load(open("avg-movie.json"))
 assert a["windows"] == 2 and m["windows"] == 2, (a, m)
-for key in ("centre_d", "fwhm_d", "erf_d"):
-    assert abs(a[key] - m[key]) <= 0.5, (key, a[key], m[key])
+for key in ("centre_d", "10_90_d", "erf_d"):
+    assert abs(a[key] - m[key]) <= 1.0, (key, a[key], m[key])
 print("averaged:", a)
 PY
 if "$ovaldem" band m.mp4 --from-gamma 0 --to-gamma 0.01 2> acc.err; then echo "an accumulated movie was averaged as windows"; exit 1; fi
