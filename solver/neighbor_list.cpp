@@ -48,6 +48,28 @@ void ContactPairs::append(const ContactPairs& more) {
   add(warm_inv_g2, more.warm_inv_g2);
 }
 
+void ContactPairs::put_touching_first() {
+  std::vector<std::int32_t> order;
+  order.reserve(size());
+  for (std::size_t b = 0; b < size(); b += kPairBlock) {
+    const std::size_t e = std::min(b + kPairBlock, size());
+    for (int part = 1; part >= 0; --part)
+      for (std::size_t k = b; k < e; ++k)
+        if (touching[k] == part) order.push_back(static_cast<std::int32_t>(k));
+  }
+  auto permute = [&order](auto& v) {
+    if (v.empty()) return;
+    auto was = v;
+    for (std::size_t k = 0; k < order.size(); ++k) v[k] = was[static_cast<std::size_t>(order[k])];
+  };
+  permute(i);
+  permute(j);
+  permute(wrap);
+  permute(spring);
+  permute(touching);
+  for (auto* v : {&warm_nx, &warm_ny, &warm_inv_sa, &warm_inv_sb, &warm_inv_g2}) permute(*v);
+}
+
 void ContactPairs::push(std::int32_t a, std::int32_t b, std::int8_t wrap_ab, double spring_ab,
                         const ContactWarmStart& warm_ab, bool touching_ab) {
   i.push_back(a);
@@ -206,6 +228,7 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& g, ThreadPool&
     find_pairs_of(p, g, begin, end, out);
   });
   for (const ContactPairs& more : found_) pairs_.append(more);
+  pairs_.put_touching_first();
 }
 
 void NeighborList::rebuild(Particles& p, ThreadPool& pool, std::vector<std::int32_t>* order) {

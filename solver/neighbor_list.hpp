@@ -22,7 +22,10 @@
 // found them, so that a block of pairs touches a compact range of elements:
 // the forces of a step are computed per pair into buffers and summed per
 // element in increasing pair order (pair_sums.hpp), whatever the thread
-// count.
+// count. Within each block of kPairBlock pairs (the unit of the force pass)
+// the pairs that were touching at the build come first, each part in that
+// order: the force pass runs its narrow phase and the contact law in full
+// over a block's head only (pair_forces.cpp).
 
 #include <cstdint>
 #include <vector>
@@ -32,6 +35,9 @@
 #include "solver/thread_pool.hpp"
 
 namespace ovaldem {
+
+// Pairs per block of the force pass: a block's scratch (12 kB) stays in L1.
+constexpr std::size_t kPairBlock = 128;
 
 struct ContactPairs {
   std::vector<std::int32_t> i, j;        // particle slots; j's image near i is at x[j] + wrap width
@@ -60,6 +66,9 @@ struct ContactPairs {
   }
   void clear();
   void append(const ContactPairs& more);
+  // Within each block of kPairBlock pairs, the touching pairs first (each
+  // part in its old order).
+  void put_touching_first();
   void push(std::int32_t a, std::int32_t b, std::int8_t wrap, double spring,
             const ContactWarmStart& warm, bool touching);
 };

@@ -1,5 +1,6 @@
 #include "solver/pair_forces.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "solver/collide.hpp"
@@ -142,6 +143,45 @@ _Pragma("omp simd")
   }
 })
 
+// ellipse_pass for pairs [first, n) of the block, none of which touched last
+// step (a block's tail: the list keeps its touching pairs first), with
+// ellipse_pass's results for them: apart while last step's axis separates
+// them, else flagged for the full search; their warm starts stay.
+OVALDEM_SIMD_KERNEL(void, apart_pass,
+                    (const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t first,
+                     std::size_t n, PairScratch& s),
+                    (p, pairs, begin, first, n, s), {
+  const Index* I = pairs.i.data() + begin;
+  const Index* J = pairs.j.data() + begin;
+  const double* w_nx = pairs.warm_nx.data() + begin;
+  const double* w_ny = pairs.warm_ny.data() + begin;
+  const double *m11 = p.m11.data(), *m12 = p.m12.data(), *m22 = p.m22.data();
+_Pragma("omp simd")
+  for (std::size_t m = first; m < n; ++m) {
+    const Index i = I[m], j = J[m];
+    const EllipsePose pa{m11[i], m12[i], m22[i], 0.0, 0.0};
+    const EllipsePose pb{m11[j], m12[j], m22[j], 0.0, 0.0};
+    s.search[m] = 1.0 - detail::separates(s.dx[m], s.dy[m], pa, pb, w_nx[m], w_ny[m]);
+    s.touch[m] = 0.0;
+    s.overlap[m] = 0.0;
+    s.nx[m] = 1.0;
+    s.ny[m] = 0.0;
+    s.ax[m] = s.ay[m] = s.bx[m] = s.by[m] = 0.0;
+    s.depth[m] = 0.0;
+  }
+})
+
+// One past the last set flag of [0, n), rounded up to a multiple of 8 pairs
+// (at most n): the step of the vector loops (8 pairs with 32-bit indices),
+// so that neither part of a block of 128 leaves pairs to a scalar
+// remainder loop, which costs more than the vector loop's work it saves.
+std::size_t head_end(const double* flags, std::size_t n) {
+  constexpr std::size_t kStep = 8;
+  std::size_t end = n;
+  while (end > 0 && flags[end - 1] == 0.0) --end;
+  return std::min(n, (end + kStep - 1) / kStep * kStep);
+}
+
 // Flags as doubles (PairScratch) from the pairs' bytes and back, and how
 // many are set: loops of their own, vectorised (in a loop of doubles the
 // bytes' stores would make the compiler assume any double may change).
@@ -174,7 +214,9 @@ _Pragma("omp simd reduction(+ : set)")
 void ellipse_geometry(const Particles& p, ContactPairs& pairs, bool mixed, std::size_t begin,
                       std::size_t n, PairScratch& s) {
   flags_from_bytes(pairs.touching.data() + begin, n, s.was_touching);
-  ellipse_pass(p, pairs, begin, n, s);
+  const std::size_t head = head_end(s.was_touching, n);
+  ellipse_pass(p, pairs, begin, head, s);
+  apart_pass(p, pairs, begin, head, n, s);
   if (!mixed && flags_set(s.search, n) == 0.0) return;
   const double *a = p.semi_major.data(), *b = p.semi_minor.data();
   for (std::size_t m = 0; m < n; ++m) {
@@ -291,9 +333,18 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
   else ellipse_geometry(p, job.pairs, job.shapes == Particles::Shapes::kMixed, begin, n, s);
 
   result = PairBlockResult{};
-  contact_law_block(p, job.pairs, job.forces, job.law, job.dt, begin, n, s);
+  // The law over the pairs up to the block's last contact (the list keeps a
+  // block's touching pairs first); the pairs beyond are apart, without force
+  // or spring (as the law leaves them: a contact that opens drops its spring).
+  const std::size_t contacts_end = head_end(s.touch, n);
+  contact_law_block(p, job.pairs, job.forces, job.law, job.dt, begin, contacts_end, s);
+  const std::size_t M = job.pairs.size();
+  for (std::size_t k = begin + contacts_end; k < begin + n; ++k) {
+    job.forces.fx[k] = job.forces.fy[k] = job.forces.torque[k] = job.forces.torque[M + k] = 0.0;
+    job.pairs.spring[k] = 0.0;
+  }
   bytes_from_flags(s.touch, n, job.pairs.touching.data() + begin);
-  if (worst_excess(n, job.max_overlap_ratio, s) > 0.0) {  // the run stops: name the first such pair
+  if (worst_excess(contacts_end, job.max_overlap_ratio, s) > 0.0) {  // the run stops: name the first such pair
     for (std::size_t m = 0; m < n; ++m)
       if (s.touch[m] && s.overlap[m] > job.max_overlap_ratio * s.depth[m]) {
         result.runaway = static_cast<std::int64_t>(begin + m);
@@ -302,7 +353,7 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
         return;
       }
   }
-  result.dissipated = dissipated(n, s);
+  result.dissipated = dissipated(contacts_end, s);
 
   if (PairGeometry* g = job.geometry) {
     for (std::size_t m = 0; m < n; ++m) {

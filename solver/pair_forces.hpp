@@ -28,9 +28,6 @@
 
 namespace ovaldem {
 
-// Pairs per block: the scratch of a block (12 kB) stays in L1.
-constexpr std::size_t kPairBlock = 128;
-
 // The forces of the last step, for M pairs: (fx, fy)[k] acts on pair k's
 // first body i and its reverse on the second body j; torque[k] turns i and
 // torque[M + k] turns j. An element's sum (pair_sums.hpp) reads entry k or

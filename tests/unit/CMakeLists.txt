@@ -30,6 +30,7 @@ ovaldem_test(test_threads)
 ovaldem_test(test_contact_network)
 ovaldem_test(test_state_file)
 ovaldem_test(test_neighbor_list)
+ovaldem_test(test_pair_blocks)
 
 ovaldem_test(test_case_file ovaldem_run)
 ovaldem_test(test_study_file ovaldem_run)
