@@ -1,11 +1,13 @@
 #pragma once
 // Small worlds shared by the tests.
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "solver/specimen.hpp"
 #include "solver/world.hpp"
@@ -66,6 +68,13 @@ inline const Specimen& small_dense_specimen(int count, double flatness) {
   prep.assembly.flatness = flatness;
   prep.deposition_friction_deg = 5.0;
   return cached_specimen(prep);
+}
+
+// The median of `values` (not empty); +inf counts as a value.
+inline double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 // Mass of a disk of diameter d per unit thickness (rho = 2650 kg/m^3).

@@ -106,8 +106,8 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) 
 // What one sample of tau cannot show: a specimen that passed preparation's
 // kinetic-energy criterion may still move by itself. Of eight 200-disk
 // specimens (four seeds, two orders of the force sums), one had a grain
-// give way a quarter into the ramp and one rang throughout, each by
-// +/-50 Pa on the top plate, against an elastic rise of 50 Pa: secants
+// give way a quarter into the ramp and one rang throughout, by up to 47
+// and 55 Pa on the top plate, against an elastic rise of 50 Pa: secants
 // through single samples gave 2.30 and 0.37 there, where the other six gave
 // 1.77-1.98.
 // So the response is tau of the sheared specimen less tau of its twin left
@@ -144,8 +144,7 @@ TEST_F(Shear, TinyStrainIsElastic) {
     EXPECT_GT(first, 0.0) << "seed " << seed;
     ratios.push_back(second / first);
   }
-  std::sort(ratios.begin(), ratios.end());
-  const double median = 0.5 * (ratios[1] + ratios[2]);
+  const double median = test::median(ratios);
   std::printf("median ratio of the halves' slopes %.3f\n", median);
   EXPECT_NEAR(median, 1.0, 0.2);
 }

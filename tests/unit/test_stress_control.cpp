@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
@@ -75,12 +75,6 @@ TEST_F(StressControl, TauFollowsASineWithinFivePercentAndTheHeightStays) {
   EXPECT_NEAR(test.cycles_done(), 1.0, 1e-6);
 }
 
-// The median of four numbers (+inf for a specimen that did not liquefy).
-double median_of_four(std::array<double, 4> n) {
-  std::sort(n.begin(), n.end());
-  return 0.5 * (n[1] + n[2]);
-}
-
 // The liquefaction curve falls: N_L at csr 0.35 is below N_L at 0.15, by
 // the median over four specimens (seeds 1-4). One 200-disk specimen's N_L
 // is one sample of a wide spread, whose order between two stress ratios
@@ -88,12 +82,13 @@ double median_of_four(std::array<double, 4> n) {
 // 0.35, N_L went 3.03 / 2.03 cycles under one order and 0.76 / 0.78 under
 // another, and seed 2 gave 2.52 / 3.54. Over eight such specimens (four
 // seeds, two orders) the medians were 6.3 and 1.3 cycles at 0.15 and 0.35
-// in one order, and more than 7 and 0.7 in the other. A specimen that
-// does not liquefy in 10 cycles at 0.15 counts as +inf.
+// in one order, and more than 10 and 0.69 in the other (two of its four
+// specimens did not liquefy at 0.15). A specimen that does not liquefy in
+// 10 cycles at 0.15 counts as +inf.
 TEST_F(StressControl, ALargerCyclicStressRatioLiquefiesSooner) {
   constexpr double kLow = 0.15, kHigh = 0.35;
   constexpr int kCycles = 10;
-  std::array<double, 4> by_sigma[2], by_strain[2];
+  std::vector<double> by_sigma[2], by_strain[2];  // [csr] over the seeds (+inf: not liquefied)
   for (int seed = 1; seed <= 4; ++seed) {
     PreparationParams prep = loose_specimen();
     prep.assembly.seed = static_cast<std::uint64_t>(seed);
@@ -112,12 +107,12 @@ TEST_F(StressControl, ALargerCyclicStressRatioLiquefiesSooner) {
                                   << " cycles at csr " << csr;
       }
       constexpr double kNever = std::numeric_limits<double>::infinity();
-      by_sigma[k][static_cast<std::size_t>(seed - 1)] = sigma_at > 0.0 ? sigma_at : kNever;
-      by_strain[k][static_cast<std::size_t>(seed - 1)] = strain_at > 0.0 ? strain_at : kNever;
+      by_sigma[k].push_back(sigma_at > 0.0 ? sigma_at : kNever);
+      by_strain[k].push_back(strain_at > 0.0 ? strain_at : kNever);
     }
   }
-  const double sigma_low = median_of_four(by_sigma[0]), sigma_high = median_of_four(by_sigma[1]);
-  const double strain_low = median_of_four(by_strain[0]), strain_high = median_of_four(by_strain[1]);
+  const double sigma_low = test::median(by_sigma[0]), sigma_high = test::median(by_sigma[1]);
+  const double strain_low = test::median(by_strain[0]), strain_high = test::median(by_strain[1]);
   std::printf("median N_L at csr %.2f / %.2f: %.3f / %.3f cycles (sigma_v), %.3f / %.3f cycles (strain)\n", kLow, kHigh,
               sigma_low, sigma_high, strain_low, strain_high);
   EXPECT_LT(sigma_high, sigma_low);
