@@ -16,12 +16,6 @@ namespace {
 // (the largest |ds/dtheta| of its support half-width s, (a^2 - b^2)/(2b)).
 double turn_reach(double a, double b) { return (a * a - b * b) / (2.0 * b); }
 
-std::uint64_t pair_key(std::int32_t id_a, std::int32_t id_b) {
-  const auto lo = static_cast<std::uint64_t>(std::min(id_a, id_b));
-  const auto hi = static_cast<std::uint64_t>(std::max(id_a, id_b));
-  return (lo << 32) | hi;
-}
-
 }  // namespace
 
 void ContactPairs::clear() {
@@ -115,20 +109,39 @@ void NeighborList::set_checks() {
   turn_check_ = std::max(0.0, turn_limit_ - kRounding * turned);
 }
 
-// The pairs that were touching, with their springs and warm starts, sorted
-// by stable-id key: what the new list's pairs take over.
+// The pairs that were touching, with their springs and warm starts, by the
+// lower id of each (ids are 0 .. N-1, World::index_ids): what the new list's
+// pairs take over.
 void NeighborList::keep_touching_history(const Particles& p) {
-  history_.clear();
-  history_warm_.clear();
+  const std::size_t n = p.size();
+  for (const std::int32_t id : p.id)  // (consider() indexes history_start_ by them)
+    if (id < 0 || static_cast<std::size_t>(id) >= n) throw std::invalid_argument("element ids must be 0 .. N-1");
+  history_start_.assign(n + 1, 0);
+  std::size_t kept = 0;
+  auto ids = [&](std::size_t k) {
+    const std::int32_t a = p.id[static_cast<std::size_t>(pairs_.i[k])], b = p.id[static_cast<std::size_t>(pairs_.j[k])];
+    return std::pair<std::int32_t, std::int32_t>{std::min(a, b), std::max(a, b)};
+  };
   for (std::size_t k = 0; k < pairs_.size(); ++k)
     if (pairs_.touching[k]) {
-      history_.push_back({pair_key(p.id[static_cast<std::size_t>(pairs_.i[k])],
-                                   p.id[static_cast<std::size_t>(pairs_.j[k])]),
-                          pairs_.spring[k], static_cast<std::int32_t>(history_warm_.size())});
-      if (pairs_.keeps_warm) history_warm_.push_back(pairs_.warm(k));
+      ++history_start_[static_cast<std::size_t>(ids(k).first) + 1];
+      ++kept;
     }
-  std::sort(history_.begin(), history_.end(),
-            [](const History& a, const History& b) { return a.key < b.key; });
+  for (std::size_t e = 0; e < n; ++e) history_start_[e + 1] += history_start_[e];
+  history_.resize(kept);
+  history_warm_.resize(pairs_.keeps_warm ? kept : 0);
+  // Filled in pair order, each id's next entry at history_start_[lo], which
+  // the fill moves to where id lo + 1's entries begin; shifted back after.
+  std::int32_t w = 0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k)
+    if (pairs_.touching[k]) {
+      const auto [lo, hi] = ids(k);
+      history_[static_cast<std::size_t>(history_start_[static_cast<std::size_t>(lo)]++)] = {hi, w, pairs_.spring[k]};
+      if (pairs_.keeps_warm) history_warm_[static_cast<std::size_t>(w)] = pairs_.warm(k);
+      ++w;
+    }
+  std::copy_backward(history_start_.begin(), history_start_.end() - 1, history_start_.end());
+  history_start_[0] = 0;
 }
 
 // Counting sort of particles into cells: deterministic order. cell_items_
@@ -175,15 +188,16 @@ void NeighborList::consider(const Particles& p, std::int32_t a, std::int32_t b, 
     if (len - support(ua) - support(ub) >= skin_ + turns * turn_limit_) return;
   }
   const ContactWarmStart line{len > 0.0 ? dx / len : 1.0, len > 0.0 ? dy / len : 0.0};
-  const std::uint64_t key = pair_key(p.id[ua], p.id[ub]);
-  auto it = std::lower_bound(history_.begin(), history_.end(), key,
-                             [](const History& h, std::uint64_t k) { return h.key < k; });
-  if (it != history_.end() && it->key == key) {
-    const ContactWarmStart warm = out.keeps_warm ? history_warm_[static_cast<std::size_t>(it->pair)] : line;
-    out.push(a, b, wrap, it->spring, warm, true);
-  } else {
-    out.push(a, b, wrap, 0.0, line, false);
+  const auto lo = static_cast<std::size_t>(p.id[ua]);  // (the lower id: a and b are in id order)
+  const std::int32_t hi = p.id[ub];
+  for (std::int32_t t = history_start_[lo]; t < history_start_[lo + 1]; ++t) {
+    const History& h = history_[static_cast<std::size_t>(t)];
+    if (h.partner != hi) continue;
+    const ContactWarmStart warm = out.keeps_warm ? history_warm_[static_cast<std::size_t>(h.pair)] : line;
+    out.push(a, b, wrap, h.spring, warm, true);
+    return;
   }
+  out.push(a, b, wrap, 0.0, line, false);
 }
 
 // Elements [begin, end) one by one in slot order, so that the pairs follow
@@ -297,7 +311,7 @@ std::size_t NeighborList::bytes() const {
   std::size_t found = 0;
   for (const ContactPairs& f : found_) found += f.bytes();
   return pairs_.bytes() + found + cap(history_warm_) + cap(x_built_) + cap(y_built_) + cap(theta_built_) +
-         cap(cell_of_) + cap(cell_start_) + cap(cell_items_) + cap(history_);
+         cap(cell_of_) + cap(cell_start_) + cap(cell_items_) + cap(history_) + cap(history_start_);
 }
 
 }  // namespace ovaldem

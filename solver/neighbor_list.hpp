@@ -134,12 +134,19 @@ class NeighborList {
   void set_checks();  // from skin_, turn_limit_ and the stored pose
   // Scratch reused across rebuilds.
   std::vector<std::int32_t> cell_of_, cell_start_, cell_items_;
+  // The pairs that were touching at the last force evaluation, by the lower
+  // of their two stable ids: those of id `lo` are history_[history_start_[lo]]
+  // up to history_[history_start_[lo + 1]] (a counting sort, so a lookup
+  // reads one short run where a binary search over all of them missed the
+  // cache at every level; with two threads that search slowed the pair
+  // search by 1.5x at 10^5 elements).
   struct History {
-    std::uint64_t key;
+    std::int32_t partner;  // the higher id
+    std::int32_t pair;     // its warm start in history_warm_, when kept
     double spring;
-    std::int32_t pair;  // in the old list (for its warm start, when kept)
   };
   std::vector<History> history_;
+  std::vector<std::int32_t> history_start_;
   std::vector<ContactWarmStart> history_warm_;  // by History::pair, when kept
   // The binning grid of a rebuild: cells at least an interaction range wide.
   struct CellGrid {
