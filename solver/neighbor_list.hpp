@@ -138,8 +138,8 @@ class NeighborList {
   // of their two stable ids: those of id `lo` are history_[history_start_[lo]]
   // up to history_[history_start_[lo + 1]] (a counting sort, so a lookup
   // reads one short run where a binary search over all of them missed the
-  // cache at every level; with two threads that search slowed the pair
-  // search by 1.5x at 10^5 elements).
+  // cache at its deeper levels; with two threads that search slowed the
+  // pair search by 1.5x at 10^5 elements: docs/PERFORMANCE.md).
   struct History {
     std::int32_t partner;  // the higher id
     std::int32_t pair;     // its warm start in history_warm_, when kept
