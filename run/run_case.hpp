@@ -21,9 +21,9 @@ namespace ovaldem::app {
 // fewer than 4000 disks, whose steps are too short to share (measured
 // here: 2 threads gave 0.94x the throughput of 1 on the paper's 1000-disk
 // deposition and 0.96-1.05x in its shear; 1.1-1.5x at 10,000 disks and
-// 1.8x from 100,000; for the paper's 1000 ovals, whose steps cost twice as
-// much, 1.10x in their deposition and 1.14x in their shear: README
-// "Benchmarks").
+// 1.7-1.8x from 100,000; for the paper's 1000 ovals, whose steps cost
+// twice as much, 1.10x in their deposition and 1.14x in their shear:
+// README "Benchmarks").
 int solver_threads(int requested, bool movie, long elements = 1L << 40, bool ovals = true);
 // The same for a case: its threads key, its element count and shape.
 int case_threads(const Case& c, bool movie);
