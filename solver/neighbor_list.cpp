@@ -234,14 +234,14 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& g, ThreadPool&
   pool.for_blocks(threads, [&](int t, int) {
     const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
     const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
-    ContactPairs& out = t == 0 ? pairs_ : found_[static_cast<std::size_t>(t - 1)];
+    ContactPairs& out = t == 0 ? pairs_ : found_[static_cast<std::size_t>(t - 1)].pairs;
     if (t > 0) {
       out.clear();
       out.keeps_warm = pairs_.keeps_warm;
     }
     find_pairs_of(p, g, begin, end, out);
   });
-  for (const ContactPairs& more : found_) pairs_.append(more);
+  for (const Found& more : found_) pairs_.append(more.pairs);
   pairs_.put_touching_first();
 }
 
@@ -309,7 +309,7 @@ std::size_t ContactPairs::bytes() const {
 std::size_t NeighborList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t found = 0;
-  for (const ContactPairs& f : found_) found += f.bytes();
+  for (const Found& f : found_) found += f.pairs.bytes();
   return pairs_.bytes() + found + cap(history_warm_) + cap(x_built_) + cap(y_built_) + cap(theta_built_) +
          cap(cell_of_) + cap(cell_start_) + cap(cell_items_) + cap(history_) + cap(history_start_);
 }

@@ -127,8 +127,15 @@ class NeighborList {
   friend class StateCodec;  // state_io.cpp
   double skin_, width_;
   long rebuilds_ = 0;
-  ContactPairs pairs_;
-  std::vector<float> x_built_, y_built_, theta_built_;
+  // The list, and each thread's part of it while the search runs
+  // (find_pairs), on cache lines of their own: a push moves a vector's end,
+  // and a line it shares with what the other threads read at every
+  // candidate (skin_, width_, turn_limit_, the cells and the history)
+  // costs them a miss each time. When thread 0's pushes shared a line with
+  // skin_ and width_, two threads searched only 1.2x faster than one at
+  // 10^5 elements, 1.8x without (docs/PERFORMANCE.md).
+  alignas(64) ContactPairs pairs_;
+  alignas(64) std::vector<float> x_built_, y_built_, theta_built_;
   double turn_limit_ = 0.0;
   double moved_check_ = 0.0, turn_check_ = 0.0;
   void set_checks();  // from skin_, turn_limit_ and the stored pose
@@ -160,7 +167,10 @@ class NeighborList {
   void find_pairs_of(const Particles& p, const CellGrid& g, std::size_t begin, std::size_t end,
                      ContactPairs& out) const;
   void consider(const Particles& p, std::int32_t a, std::int32_t b, ContactPairs& out) const;
-  std::vector<ContactPairs> found_;  // the pairs found by threads 1, 2, ... (thread 0's go to pairs_)
+  struct alignas(64) Found {
+    ContactPairs pairs;
+  };
+  std::vector<Found> found_;  // the pairs found by threads 1, 2, ... (thread 0's go to pairs_)
 };
 
 }  // namespace ovaldem
