@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "solver/spatial_order.hpp"
 
@@ -42,26 +43,34 @@ void ContactPairs::append(const ContactPairs& more) {
   add(warm_inv_g2, more.warm_inv_g2);
 }
 
-void ContactPairs::put_touching_first() {
-  std::vector<std::int32_t> order;
-  order.reserve(size());
-  for (std::size_t b = 0; b < size(); b += kPairBlock) {
-    const std::size_t e = std::min(b + kPairBlock, size());
+void ContactPairs::put_touching_first(ThreadPool& pool) {
+  const auto blocks = static_cast<int>((size() + kPairBlock - 1) / kPairBlock);
+  // Block by block, each array through a buffer of one block: no copy of
+  // the whole list, and the blocks are independent, so they run on the
+  // pool's threads (a serial permutation of whole copies was 1.4% of a
+  // step on two threads at 10^5 elements).
+  pool.for_blocks(blocks, [this](int block, int) {
+    const std::size_t b = static_cast<std::size_t>(block) * kPairBlock;
+    const std::size_t n = std::min(kPairBlock, size() - b);
+    static_assert(kPairBlock <= 256, "a block's order is kept in bytes");
+    std::uint8_t order[kPairBlock];
+    std::size_t placed = 0;
     for (int part = 1; part >= 0; --part)
-      for (std::size_t k = b; k < e; ++k)
-        if (touching[k] == part) order.push_back(static_cast<std::int32_t>(k));
-  }
-  auto permute = [&order](auto& v) {
-    if (v.empty()) return;
-    auto was = v;
-    for (std::size_t k = 0; k < order.size(); ++k) v[k] = was[static_cast<std::size_t>(order[k])];
-  };
-  permute(i);
-  permute(j);
-  permute(wrap);
-  permute(spring);
-  permute(touching);
-  for (auto* v : {&warm_nx, &warm_ny, &warm_inv_sa, &warm_inv_sb, &warm_inv_g2}) permute(*v);
+      for (std::size_t k = 0; k < n; ++k)
+        if (touching[b + k] == part) order[placed++] = static_cast<std::uint8_t>(k);
+    auto permute = [&](auto& v) {
+      if (v.empty()) return;
+      std::remove_reference_t<decltype(v[0])> was[kPairBlock];
+      std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(b), n, was);
+      for (std::size_t k = 0; k < n; ++k) v[b + k] = was[order[k]];
+    };
+    permute(i);
+    permute(j);
+    permute(wrap);
+    permute(spring);
+    permute(touching);
+    for (auto* v : {&warm_nx, &warm_ny, &warm_inv_sa, &warm_inv_sb, &warm_inv_g2}) permute(*v);
+  });
 }
 
 void ContactPairs::push(std::int32_t a, std::int32_t b, std::int8_t wrap_ab, double spring_ab,
@@ -242,7 +251,7 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& g, ThreadPool&
     find_pairs_of(p, g, begin, end, out);
   });
   for (const Found& more : found_) pairs_.append(more.pairs);
-  pairs_.put_touching_first();
+  pairs_.put_touching_first(pool);
 }
 
 void NeighborList::rebuild(Particles& p, ThreadPool& pool, std::vector<std::int32_t>* order) {

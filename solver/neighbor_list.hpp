@@ -67,8 +67,8 @@ struct ContactPairs {
   void clear();
   void append(const ContactPairs& more);
   // Within each block of kPairBlock pairs, the touching pairs first (each
-  // part in its old order).
-  void put_touching_first();
+  // part in its old order), the blocks on the pool's threads.
+  void put_touching_first(ThreadPool& pool);
   void push(std::int32_t a, std::int32_t b, std::int8_t wrap, double spring,
             const ContactWarmStart& warm, bool touching);
 };
