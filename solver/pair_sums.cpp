@@ -6,40 +6,67 @@
 
 namespace ovaldem {
 
-void PairSums::index(const ContactPairs& pairs, std::size_t elements) {
+// Each thread indexes the elements of its share of the element blocks,
+// scanning all the pairs for theirs in increasing pair order: the same
+// index for any thread count. (Serial, it was 1.6% of a step on two
+// threads at 10^5 elements.)
+void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool& pool) {
   const std::size_t m = pairs.size();
   pairs_ = static_cast<std::int32_t>(m);
   const std::size_t blocks = (elements + kElementBlock - 1) / kElementBlock;
   static_assert(kElementBlock % kSumGroup == 0);
-  count_.assign(elements, 0);
-  for (std::size_t k = 0; k < m; ++k) {
-    ++count_[static_cast<std::size_t>(pairs.i[k])];
-    ++count_[static_cast<std::size_t>(pairs.j[k])];
-  }
   const std::size_t groups = (elements + kSumGroup - 1) / kSumGroup;
-  group_start_.assign(groups + 1, 0);
-  for (std::size_t g = 0; g < groups; ++g) {
-    const auto first = count_.begin() + static_cast<std::ptrdiff_t>(g * kSumGroup);
-    const auto last = count_.begin() + static_cast<std::ptrdiff_t>(std::min(elements, (g + 1) * kSumGroup));
-    group_start_[g + 1] = group_start_[g] + *std::max_element(first, last) * static_cast<std::int32_t>(kSumGroup);
-  }
-  // Unused entries name PairForces' zero entries (2 M: torque, M: forces).
-  slots_.assign(static_cast<std::size_t>(group_start_[groups]), 2 * pairs_);
+  count_.resize(elements);
+  group_start_.resize(groups + 1);
   needs_.assign(blocks, PairBlockRange{});
-  std::fill(count_.begin(), count_.end(), 0);
-  auto place = [&](std::int32_t element, std::int32_t slot, std::int32_t pair) {
-    const auto e = static_cast<std::size_t>(element);
-    const std::size_t round = static_cast<std::size_t>(count_[e]++);
-    slots_[static_cast<std::size_t>(group_start_[e / kSumGroup]) + round * kSumGroup + e % kSumGroup] = slot;
-    PairBlockRange& need = needs_[e / kElementBlock];
-    const auto pair_block = static_cast<std::int32_t>(static_cast<std::size_t>(pair) / kPairBlock);
-    need.first = std::min(need.first, pair_block);
-    need.last = std::max(need.last, pair_block);
+  const int threads = pool.threads();
+  struct Share {
+    std::size_t begin, end;  // elements
   };
-  for (std::int32_t k = 0; k < pairs_; ++k) {  // in increasing pair order
-    place(pairs.i[static_cast<std::size_t>(k)], k, k);
-    place(pairs.j[static_cast<std::size_t>(k)], pairs_ + k, k);
-  }
+  auto share = [&](int t) {
+    const std::size_t first = blocks * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+    const std::size_t last = blocks * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+    return Share{std::min(elements, first * kElementBlock), std::min(elements, last * kElementBlock)};
+  };
+  const std::int32_t* I = pairs.i.data();
+  const std::int32_t* J = pairs.j.data();
+  // Each group's rounds x kSumGroup entries, first as sizes.
+  pool.for_blocks(threads, [&](int t, int) {
+    const auto [begin, end] = share(t);
+    std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end), 0);
+    for (std::size_t k = 0; k < m; ++k)
+      for (const std::int32_t e : {I[k], J[k]})
+        if (static_cast<std::size_t>(e) - begin < end - begin) ++count_[static_cast<std::size_t>(e)];
+    for (std::size_t g = begin / kSumGroup; g < (end + kSumGroup - 1) / kSumGroup; ++g) {
+      const auto first = count_.begin() + static_cast<std::ptrdiff_t>(g * kSumGroup);
+      const auto last = count_.begin() + static_cast<std::ptrdiff_t>(std::min(end, (g + 1) * kSumGroup));
+      group_start_[g + 1] = *std::max_element(first, last) * static_cast<std::int32_t>(kSumGroup);
+    }
+  });
+  group_start_[0] = 0;
+  for (std::size_t g = 0; g < groups; ++g) group_start_[g + 1] += group_start_[g];
+  slots_.resize(static_cast<std::size_t>(group_start_[groups]));
+  pool.for_blocks(threads, [&](int t, int) {
+    const auto [begin, end] = share(t);
+    // Unused entries name PairForces' zero entries (2 M: torque, M: forces).
+    std::fill(slots_.begin() + group_start_[begin / kSumGroup],
+              slots_.begin() + group_start_[(end + kSumGroup - 1) / kSumGroup], 2 * pairs_);
+    std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end), 0);
+    auto place = [&](std::int32_t element, std::int32_t slot, std::int32_t pair) {
+      const auto e = static_cast<std::size_t>(element);
+      if (e - begin >= end - begin) return;  // another thread's
+      const std::size_t round = static_cast<std::size_t>(count_[e]++);
+      slots_[static_cast<std::size_t>(group_start_[e / kSumGroup]) + round * kSumGroup + e % kSumGroup] = slot;
+      PairBlockRange& need = needs_[e / kElementBlock];
+      const auto pair_block = static_cast<std::int32_t>(static_cast<std::size_t>(pair) / kPairBlock);
+      need.first = std::min(need.first, pair_block);
+      need.last = std::max(need.last, pair_block);
+    };
+    for (std::int32_t k = 0; k < pairs_; ++k) {  // in increasing pair order
+      place(I[k], k, k);
+      place(J[k], pairs_ + k, k);
+    }
+  });
 }
 
 namespace {

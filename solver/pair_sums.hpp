@@ -18,6 +18,7 @@
 #include "solver/leapfrog.hpp"
 #include "solver/neighbor_list.hpp"
 #include "solver/pair_forces.hpp"
+#include "solver/thread_pool.hpp"
 
 namespace ovaldem {
 
@@ -30,8 +31,8 @@ struct PairBlockRange {
 class PairSums {
  public:
   static constexpr std::size_t kSumGroup = 16;  // divides kElementBlock
-  // Indexes the pairs of `elements` elements.
-  void index(const ContactPairs& pairs, std::size_t elements);
+  // Indexes the pairs of `elements` elements, on the pool's threads.
+  void index(const ContactPairs& pairs, std::size_t elements, ThreadPool& pool);
   std::size_t blocks() const { return needs_.size(); }
   const PairBlockRange& needs(std::size_t block) const { return needs_[block]; }
   // The sums over the pairs of the n elements of block `block` into fx, fy

@@ -204,7 +204,7 @@ void World::forces_and_motion() {
   if (net_forces_requested_)
     for (std::vector<double>* v : {&net_forces_.fx, &net_forces_.fy, &net_forces_.torque}) v->assign(n, 0.0);
   if (!sums_indexed_) {
-    sums_.index(pairs, n);
+    sums_.index(pairs, n, *pool_);
     sums_indexed_ = true;
     schedule_.clear();
   }
