@@ -21,6 +21,21 @@ namespace {
 // (the split of the step's time between the two phases).
 constexpr long kSplitEvery = 16;
 
+// Asks for a block's result for writing before the block runs (the block
+// fills a copy of its own and stores it at its end). The main thread reads
+// every block's result after the step (sum_pair_blocks,
+// sum_element_blocks), so at the next step the other threads' result lines
+// are shared with it, and a first store to one waited for that copy to be
+// invalidated with the kernels' stores queued behind it: at 10^5 elements
+// the second thread ran its blocks 10% slower than the first
+// (docs/PERFORMANCE.md).
+template <class Result>
+void claim_for_writing(Result& result) {
+  const char* bytes = reinterpret_cast<const char*>(&result);
+  for (std::size_t offset = 0; offset < sizeof(Result); offset += 64) __builtin_prefetch(bytes + offset, 1);
+  __builtin_prefetch(bytes + sizeof(Result) - 1, 1);
+}
+
 int blocks_of(std::size_t count, std::size_t block) {
   return static_cast<int>((count + block - 1) / block);
 }
@@ -243,16 +258,22 @@ void World::run_share(const PairForceJob& job, int t) {
   auto elements = [&](std::int32_t b) {
     timed_run(split_.elements, [&] {
       const std::size_t first = static_cast<std::size_t>(b) * kElementBlock;
-      element_block(first, std::min(p_.size(), first + kElementBlock), element_blocks_[static_cast<std::size_t>(b)],
-                    scratch);
+      ElementBlockResult& out = element_blocks_[static_cast<std::size_t>(b)];
+      claim_for_writing(out);
+      ElementBlockResult result;
+      element_block(first, std::min(p_.size(), first + kElementBlock), result, scratch);
+      out = result;
     });
   };
   std::size_t next = 0;
   for (std::int32_t b = begin; b < end; ++b) {
     timed_run(split_.pairs, [&] {
       const std::size_t first = static_cast<std::size_t>(b) * kPairBlock;
-      pair_forces_block(job, first, std::min(job.pairs.size(), first + kPairBlock), scratch.pairs,
-                        pair_blocks_[static_cast<std::size_t>(b)]);
+      PairBlockResult& out = pair_blocks_[static_cast<std::size_t>(b)];
+      claim_for_writing(out);
+      PairBlockResult result;
+      pair_forces_block(job, first, std::min(job.pairs.size(), first + kPairBlock), scratch.pairs, result);
+      out = result;
     });
     progress_[static_cast<std::size_t>(t)].done.store(b + 1 - begin, std::memory_order_release);
     for (; next < order.size() && sums_.needs(static_cast<std::size_t>(order[next])).last <= b; ++next) {
