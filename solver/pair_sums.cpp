@@ -45,6 +45,9 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
   });
   group_start_[0] = 0;
   for (std::size_t g = 0; g < groups; ++g) group_start_[g + 1] += group_start_[g];
+  // (reserve first: it takes what is asked, where a growing resize may take
+  // up to twice that)
+  slots_.reserve(static_cast<std::size_t>(group_start_[groups]));
   slots_.resize(static_cast<std::size_t>(group_start_[groups]));
   pool.for_blocks(threads, [&](int t, int) {
     const auto [begin, end] = share(t);
