@@ -32,7 +32,8 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
   const std::int32_t* J = pairs.j.data();
   // Each group's rounds x kSumGroup entries, first as sizes.
   pool.for_blocks(threads, [&](int t, int) {
-    const auto [begin, end] = share(t);
+    const Share mine = share(t);  // (no structured binding: clang 14 cannot capture one)
+    const std::size_t begin = mine.begin, end = mine.end;
     std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end), 0);
     for (std::size_t k = 0; k < m; ++k)
       for (const std::int32_t e : {I[k], J[k]})
@@ -50,7 +51,8 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
   slots_.reserve(static_cast<std::size_t>(group_start_[groups]));
   slots_.resize(static_cast<std::size_t>(group_start_[groups]));
   pool.for_blocks(threads, [&](int t, int) {
-    const auto [begin, end] = share(t);
+    const Share mine = share(t);  // (no structured binding: clang 14 cannot capture one)
+    const std::size_t begin = mine.begin, end = mine.end;
     // Unused entries name PairForces' zero entries (2 M: torque, M: forces).
     std::fill(slots_.begin() + group_start_[begin / kSumGroup],
               slots_.begin() + group_start_[(end + kSumGroup - 1) / kSumGroup], 2 * pairs_);
