@@ -20,6 +20,7 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
   group_start_.resize(groups + 1);
   needs_.assign(blocks, PairBlockRange{});
   const int threads = pool.threads();
+  // (A struct, not a structured binding: clang 14 cannot capture one.)
   struct Share {
     std::size_t begin, end;  // elements
   };
@@ -32,7 +33,7 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
   const std::int32_t* J = pairs.j.data();
   // Each group's rounds x kSumGroup entries, first as sizes.
   pool.for_blocks(threads, [&](int t, int) {
-    const Share mine = share(t);  // (no structured binding: clang 14 cannot capture one)
+    const Share mine = share(t);
     const std::size_t begin = mine.begin, end = mine.end;
     std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end), 0);
     for (std::size_t k = 0; k < m; ++k)
@@ -51,7 +52,7 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
   slots_.reserve(static_cast<std::size_t>(group_start_[groups]));
   slots_.resize(static_cast<std::size_t>(group_start_[groups]));
   pool.for_blocks(threads, [&](int t, int) {
-    const Share mine = share(t);  // (no structured binding: clang 14 cannot capture one)
+    const Share mine = share(t);
     const std::size_t begin = mine.begin, end = mine.end;
     // Unused entries name PairForces' zero entries (2 M: torque, M: forces).
     std::fill(slots_.begin() + group_start_[begin / kSumGroup],
