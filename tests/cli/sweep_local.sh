@@ -47,19 +47,24 @@ if "$ovaldem" sweep study.toml --out s 2> edited.err; then echo "an edited study
 grep -q 'holds a run of another case than the study' edited.err
 # Points that prepare alike share one specimen: one point prepares it
 # (a density search of three or more preparations), the other copies it.
-sed -e 's/^deposition_friction_deg = .*/target_relative_density = 0.5/' -e 's/^loading = .*/loading = "cyclic-stress"\ncsr = 0.35\nfrequency = 2.0/' \
-    -e 's/^sigma_v0 = .*/sigma_v0 = "1.0 kgf\/cm2"/' -e 's/^cycles = .*/cycles = 20/' -e 's/^count = 150/count = 200/' base.toml > stress.toml
+# Cyclic stress ratios at which the 200-disk specimen liquefies whatever its
+# bits: at 0.25 and 0.35 one specimen did and another, its rebuild's pairs
+# in another order, stayed at sigma_v 84-99 kPa for 20 cycles; at 0.5 and
+# 0.7, four specimens (two seeds, two pair orders) took 0.5-14.5 cycles, and
+# a run stops once it has liquefied, so 40 cycles cost only what they need.
+sed -e 's/^deposition_friction_deg = .*/target_relative_density = 0.5/' -e 's/^loading = .*/loading = "cyclic-stress"\ncsr = 0.5\nfrequency = 2.0/' \
+    -e 's/^sigma_v0 = .*/sigma_v0 = "1.0 kgf\/cm2"/' -e 's/^cycles = .*/cycles = 40/' -e 's/^count = 150/count = 200/' base.toml > stress.toml
 cat > shared.toml <<'T'
 name = "shared"
 base = "stress.toml"
 [axes]
-"shear.csr" = [0.25, 0.35]
+"shear.csr" = [0.5, 0.7]
 T
 "$ovaldem" sweep shared.toml --out sh > shared.log
 [ "$(ls sh/specimens | wc -l)" -eq 1 ] || { echo "not one shared specimen"; exit 1; }
 [ "$(grep -l 'density: e_min' sh/csr-*/log.txt | wc -l)" -eq 1 ] || { echo "the density search ran more than once"; exit 1; }
-grep -q 'shared with the study' sh/csr-0.35/log.txt sh/csr-0.25/log.txt
-cmp sh/csr-0.25/specimen.state sh/csr-0.35/specimen.state
+grep -q 'shared with the study' sh/csr-0.7/log.txt sh/csr-0.5/log.txt
+cmp sh/csr-0.5/specimen.state sh/csr-0.7/specimen.state
 # N_L is in the table for both points. (That it falls with the stress
 # ratio is StressControl.ALargerCyclicStressRatioLiquefiesSooner's: one
 # 200-disk specimen's N_L is one sample of a wide spread, and these two
@@ -67,7 +72,7 @@ cmp sh/csr-0.25/specimen.state sh/csr-0.35/specimen.state
 # rebuild limit.)
 awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i }
          NR > 1 { n[$(col["shear.csr"])] = $(col["n_liquefaction_sigma"]) }
-         END { if (!(n["0.25"] > 0 && n["0.35"] > 0)) { print "N_L " n["0.25"] " " n["0.35"]; exit 1 } }' sh/sweep.csv
+         END { if (!(n["0.5"] > 0 && n["0.7"] > 0)) { print "N_L " n["0.5"] " " n["0.7"]; exit 1 } }' sh/sweep.csv
 "$ovaldem" plot sh/sweep.csv --x shear.csr --y n_liquefaction_sigma --swap --log-x -o csr.png | grep -q '1 curves from 2 rows'
 "$ovaldem" plot s/sweep.csv --x seed --y peak_friction_deg,large_strain_friction_deg -o plot.png | grep -q '2 curves from 4 rows'
 echo "local sweep: all checks passed"
