@@ -23,6 +23,7 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
   // (A struct, not a structured binding: clang 14 cannot capture one.)
   struct Share {
     std::size_t begin, end;  // elements
+    bool holds(std::int32_t e) const { return static_cast<std::size_t>(e) - begin < end - begin; }
   };
   auto share = [&](int t) {
     const std::size_t first = blocks * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
@@ -38,7 +39,7 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
     std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end), 0);
     for (std::size_t k = 0; k < m; ++k)
       for (const std::int32_t e : {I[k], J[k]})
-        if (static_cast<std::size_t>(e) - begin < end - begin) ++count_[static_cast<std::size_t>(e)];
+        if (mine.holds(e)) ++count_[static_cast<std::size_t>(e)];
     for (std::size_t g = begin / kSumGroup; g < (end + kSumGroup - 1) / kSumGroup; ++g) {
       const auto first = count_.begin() + static_cast<std::ptrdiff_t>(g * kSumGroup);
       const auto last = count_.begin() + static_cast<std::ptrdiff_t>(std::min(end, (g + 1) * kSumGroup));
@@ -59,8 +60,8 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
               slots_.begin() + group_start_[(end + kSumGroup - 1) / kSumGroup], 2 * pairs_);
     std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end), 0);
     auto place = [&](std::int32_t element, std::int32_t slot, std::int32_t pair) {
+      if (!mine.holds(element)) return;  // another thread's
       const auto e = static_cast<std::size_t>(element);
-      if (e - begin >= end - begin) return;  // another thread's
       const std::size_t round = static_cast<std::size_t>(count_[e]++);
       slots_[static_cast<std::size_t>(group_start_[e / kSumGroup]) + round * kSumGroup + e % kSumGroup] = slot;
       PairBlockRange& need = needs_[e / kElementBlock];

@@ -9,8 +9,12 @@ set -euo pipefail
 ovaldem=$1 study=$2 work=$3
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 # Daemons a killed earlier run left (no trap ran) are stopped by their pid
-# files before the folder that holds them goes.
+# files before the folder that holds them goes, and so is its study page's
+# viewer (if that pid is still an ovaldem view: pids are reused).
 [ -d "$work/cluster" ] && bash "$here/slurm_cluster.sh" stop "$work/cluster"
+if stale=$(cat "$work/viewer.pid" 2>/dev/null) && tr '\0' ' ' < "/proc/$stale/cmdline" 2>/dev/null | grep -q 'ovaldem view'; then
+  kill "$stale"
+fi
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 viewer=
 trap '[ -n "$viewer" ] && kill "$viewer" 2>/dev/null; bash "$here/slurm_cluster.sh" stop "$work/cluster"' EXIT
@@ -29,6 +33,7 @@ wait_until() { for _ in $(seq $(($2 * 10))); do eval "$1" && return 0; sleep 0.1
 # must not slow), shows the points as the tasks run them, from the folder alone.
 "$ovaldem" view slurm --port 0 > view.log 2>&1 &
 viewer=$!
+echo "$viewer" > viewer.pid
 wait_until "grep -q 'at http://' view.log" 20
 base=$(grep -o 'http://127.0.0.1:[0-9]*/' view.log)
 (while kill -0 "$viewer" 2>/dev/null; do curl -sf "${base}api/study" && echo; sleep 0.2; done > study-polls.jsonl) &
