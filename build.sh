@@ -55,6 +55,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+# The browser the tests drive at Debian's current version, as a new machine
+# gets it: a machine that kept an older chromium would pass what a new one fails.
+if [ "$action" = test ] && [ "$(id -u)" -eq 0 ]; then
+  [ ${#missing[@]} -gt 0 ] || apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --only-upgrade chromium chromium-common >/dev/null
+fi
 
 browser_test=AUTO
 if [ "$action" = test ]; then
@@ -113,7 +119,8 @@ fi
 case "$action" in
   build) ;;
   demo)  exec "$build_dir/bin/ovaldem" demo "$@" ;;
-  test)  cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" "$@" ;;
+  test)  bash "$here/tests/versions.sh"
+         cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" "$@" ;;
   bench) exec "$build_dir/bin/bench_solver" "$@" ;;
   paraview)
     pv="$build_dir/python3-paraview"

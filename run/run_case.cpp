@@ -3,6 +3,7 @@
 // loop steps the solver and calls its outputs (run/shear_output.hpp).
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "run/shear_output.hpp"
 #include "run/summary.hpp"
 #include "solver/output_file.hpp"
+#include "solver/thread_pool.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -40,15 +42,28 @@ void require_writable_outputs(const MovieRequest& movie) {
 
 }  // namespace
 
-int machine_cores() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
-
-int solver_threads(int requested, bool movie, long elements, bool ovals) {
-  if (requested > 0) return requested;
-  if (!ovals && elements < 4000) return 1;
-  return std::max(1, machine_cores() - (movie ? 1 : 0));
+CpuBudget usable_cpus() {
+  const int mask = affinity_cpus();
+  CpuBudget b{mask, "the " + std::to_string(mask) + " CPU" + (mask == 1 ? "" : "s") + " this process may run on"};
+  for (const char* name : {"SLURM_CPUS_PER_TASK", "OMP_NUM_THREADS"}) {
+    const char* value = std::getenv(name);
+    char* end = nullptr;
+    const long n = value ? std::strtol(value, &end, 10) : 0;
+    if (value && end != value && *end == '\0' && n >= 1 && n < b.cpus)
+      b = {static_cast<int>(n), std::string(name) + "=" + value};
+  }
+  return b;
 }
 
-int case_threads(const Case& c, bool movie) {
+ThreadChoice solver_threads(int requested, bool movie, long elements, bool ovals) {
+  if (requested > 0) return {requested, "the case's threads key or --threads"};
+  if (!ovals && elements < 4000) return {1, "one below 4000 disks, whose steps are too short to share"};
+  const CpuBudget b = usable_cpus();
+  if (!movie || b.cpus == 1) return {b.cpus, b.source};
+  return {b.cpus - 1, b.source + ", less one for the movie's renderer"};
+}
+
+ThreadChoice case_threads(const Case& c, bool movie) {
   const AssemblySpec& a = c.preparation.assembly;
   return solver_threads(c.threads, movie, a.count, a.flatness < 1.0);
 }
@@ -78,14 +93,18 @@ struct ShearResume {
 
 // The solver's threads for the shear, with a note when they and a movie's
 // renderer want more cores than there are.
-void set_shear_threads(const Case& c, World& world, const MovieRequest& movie, bool quiet) {
-  const int threads = case_threads(c, movie.wanted());
+ThreadChoice set_shear_threads(const Case& c, World& world, const MovieRequest& movie, bool quiet) {
+  const ThreadChoice choice = case_threads(c, movie.wanted());
+  const int threads = choice.threads;
   world.set_threads(threads);
-  const int cores = machine_cores();
-  if (!quiet && movie.wanted() && threads + 1 > cores)
-    note("%d solver threads and the movie's renderer share %d cores; with a movie, "
+  if (quiet) return choice;
+  std::printf("  solver threads: %d (%s)\n", threads, choice.source.c_str());
+  const int cores = usable_cpus().cpus;
+  if (movie.wanted() && threads + 1 > cores)
+    note("%d solver threads and the movie's renderer share %d CPUs; with a movie, "
          "%d solver thread%s (the default) run faster",
          threads, cores, std::max(1, cores - 1), cores - 1 > 1 ? "s" : "");
+  return choice;
 }
 
 // A numerical blow-up's message with where the shear had got to after the
@@ -153,7 +172,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
                             CaseResult record, const MovieRequest& movie, const RunWatcher& watcher = {},
                             ShearResume from = {}) {
   make_directory(dir);
-  set_shear_threads(c, world, movie, watcher.quiet);
+  record.threads = set_shear_threads(c, world, movie, watcher.quiet);
   ShearTest test = resume ? ShearTest(world, std::move(*resume)) : ShearTest(world, c.shear);
   const ShearRun run{c, world, test, dir, movie, watcher, test.steps_done()};
   SeriesOutput rows(run, std::move(from.series));  // first: it refuses a series with a gap
@@ -213,7 +232,7 @@ Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher)
         bar.update(stage, f);
         if (watcher.prepare) watcher.prepare(w, stage, f);
       },
-      case_threads(c, false));
+      case_threads(c, false).threads);
   bar.done();
   seconds = seconds_since(start);
   print_specimen(s, seconds, watcher.quiet);
@@ -231,14 +250,20 @@ fs::path run_directory(const Case& c, const std::string& out) {
 }
 
 CaseResult shear_saved(const Case& c, const std::string& from_state, const std::string& out,
-                       const MovieRequest& movie) {
+                       const MovieRequest& movie, Existing existing) {
   require_writable_outputs(movie);
-  SavedState saved = load_state(from_state);
+  SavedState saved = load_state(from_state);  // before the directory is claimed: it may lie there
+  const fs::path dir = run_directory(c, out);
+  const fs::path specimen = dir / "specimen.state";
+  std::error_code ec;
+  // Its own prepared specimen is no run to refuse or remove.
+  const bool from_its_specimen = fs::equivalent(from_state, specimen, ec) && run_held(dir).rfind("a prepared", 0) == 0;
+  claim_run_directory(dir, c.text, from_its_specimen ? Existing::Resume : existing);
   CaseResult record;
   record.height = saved.world.top().y - saved.world.bottom().y;
   record.packing_fraction = specimen_packing_fraction(saved.world);
   record.void_ratio = (1.0 - record.packing_fraction) / record.packing_fraction;
-  return shear_and_report(c, saved.world, std::move(saved.shear), run_directory(c, out), record, movie);
+  return shear_and_report(c, saved.world, std::move(saved.shear), dir, record, movie);
 }
 
 namespace {
@@ -258,15 +283,19 @@ CaseResult record_of_specimen(const fs::path& dir) {
 }  // namespace
 
 CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie,
-                           const RunWatcher& watcher, bool resume) {
+                           const RunWatcher& watcher, Existing existing) {
   const fs::path dir = run_directory(c, out);
   require_writable_outputs(movie);
-  claim_run_directory(dir, c.text, resume);
+  const std::string held = claim_run_directory(dir, c.text, existing);
+  const bool resume = existing == Existing::Resume;
   const ResumePoint at = resume ? resume_point(dir) : ResumePoint{};
   const bool quiet = watcher.quiet;
-  if (!quiet)
+  if (!quiet) {
     std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
                 c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
+    if (existing == Existing::Overwrite && !held.empty())
+      std::printf("  replacing %s in %s (--overwrite)\n", held.c_str(), dir.string().c_str());
+  }
   using Stage = ResumePoint::Stage;
   switch (at.stage) {
     case Stage::Complete:

@@ -11,24 +11,39 @@
 #include <string>
 
 #include "run/case_file.hpp"
+#include "run/run_directory.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
 
 namespace ovaldem::app {
 
+// The CPUs a run may use, and what says so: the process's affinity mask
+// (taskset, a cgroup's cpuset, Slurm's task binding), capped by
+// SLURM_CPUS_PER_TASK and OMP_NUM_THREADS where they are set.
+struct CpuBudget {
+  int cpus = 1;
+  std::string source;  // "the 2 CPUs this process may run on", "SLURM_CPUS_PER_TASK=1", ...
+};
+CpuBudget usable_cpus();
+
+// How many threads step the solver, and why (summary.json's solver_threads
+// and solver_threads_source).
+struct ThreadChoice {
+  int threads = 1;
+  std::string source;
+};
+
 // The threads a run steps the solver with: the case's (or --threads), else
-// the machine's cores, less one for a movie's render thread; but one for
+// the CPUs it may use, less one for a movie's render thread; but one for
 // fewer than 4000 disks, whose steps are too short to share (measured
 // here: 2 threads gave 0.94x the throughput of 1 on the paper's 1000-disk
 // deposition and 0.96-1.05x in its shear; 1.1-1.5x at 10,000 disks and
 // 1.7-1.8x from 100,000; for the paper's 1000 ovals, whose steps cost
 // twice as much, 1.10x in their deposition and 1.14x in their shear:
 // README "Benchmarks").
-int solver_threads(int requested, bool movie, long elements = 1L << 40, bool ovals = true);
+ThreadChoice solver_threads(int requested, bool movie, long elements = 1L << 40, bool ovals = true);
 // The same for a case: its threads key, its element count and shape.
-int case_threads(const Case& c, bool movie);
-// The cores of this machine.
-int machine_cores();
+ThreadChoice case_threads(const Case& c, bool movie);
 
 // What is streamed from the shear: a movie and/or a PNG sequence, and exports.
 struct MovieRequest {
@@ -53,6 +68,7 @@ struct CaseResult {
   double prepare_seconds = 0.0, shear_seconds = 0.0;
   long shear_steps = 0;
   int segments = 1;  // runs of the process it took (--resume adds one)
+  ThreadChoice threads;  // the shear's solver threads
   std::optional<DensitySearch> density;  // with a density target
   ShearSummary summary;
 };
@@ -68,11 +84,12 @@ struct RunWatcher {
   bool quiet = false;  // the run prints nothing (its caller reports)
 };
 
-// The case's outputs in out_dir (default out/<case name>). With `resume`, a
-// run that was killed there goes on from its newest complete state
-// (run/run_directory.hpp), and a complete one is left.
+// The case's outputs in out_dir (default out/<case name>). A directory that
+// holds a run is refused, unless `existing` says (run/run_directory.hpp):
+// Resume goes on from a killed run's newest complete state and leaves a
+// complete one; Overwrite replaces it (and says so).
 CaseResult run_case_result(const Case& c, const std::string& out_dir, const MovieRequest& movie,
-                           const RunWatcher& watcher = {}, bool resume = false);
+                           const RunWatcher& watcher = {}, Existing existing = Existing::Refuse);
 // Its two halves, for a caller that shears one specimen in several cases
 // (ovaldem paper): the case's specimen (seconds: its wall time), and the
 // shear of a copy of it into out_dir (which also gets specimen.state).
@@ -81,8 +98,10 @@ CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_se
                       const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher = {});
 // The shear of a saved specimen (from `ovaldem prepare`, or part-sheared)
 // into out_dir (default out/<case name>).
+// out_dir may hold that specimen (as specimen.state) and no other run's
+// outputs, unless `existing` is Overwrite.
 CaseResult shear_saved(const Case& c, const std::string& from_state, const std::string& out_dir,
-                       const MovieRequest& movie);
+                       const MovieRequest& movie, Existing existing = Existing::Refuse);
 // Where a case's run writes: `out_dir`, or out/<case name> when it is "".
 std::filesystem::path run_directory(const Case& c, const std::string& out_dir);
 // The case file, its threads overridden by `threads` when > 0.

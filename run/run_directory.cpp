@@ -103,25 +103,62 @@ ResumePoint resume_point(const fs::path& dir) {
   return {Stage::Fresh, ""};
 }
 
-void claim_run_directory(const fs::path& dir, const std::string& case_text, bool resume) {
-  make_directory(dir);
+namespace {
+
+// A run's outputs by name, beside states/*.bin: what Overwrite removes.
+constexpr const char* kRunOutputs[] = {"summary.json", "final.state",    "series.csv",     "checkpoint.state",
+                                       "series.csv.part", "specimen.state", "wall_time.json", "density.json"};
+
+std::vector<fs::path> saved_states(const fs::path& dir) {
+  std::vector<fs::path> bins;
   std::error_code ec;
+  if (fs::is_directory(dir / "states", ec))
+    for (const fs::directory_entry& e : fs::directory_iterator(dir / "states", ec))
+      if (e.path().extension() == ".bin") bins.push_back(e.path());
+  return bins;
+}
+
+std::string taken_message(const fs::path& dir, const std::string& held) {
+  return dir.string() + " holds " + held + ": --resume goes on from it, --overwrite replaces it";
+}
+
+}  // namespace
+
+RunDirectoryTaken::RunDirectoryTaken(const fs::path& dir_, const std::string& held_)
+    : std::runtime_error(taken_message(dir_, held_)), dir(dir_), held(held_) {}
+
+std::string run_held(const fs::path& dir) {
+  using Stage = ResumePoint::Stage;
+  const ResumePoint at = resume_point(dir);
+  if (at.stage == Stage::Complete) return "a complete run (summary.json)";
+  if (at.stage == Stage::Shearing) {
+    const SavedState s = load_state(at.state);
+    char gamma[32];
+    std::snprintf(gamma, sizeof gamma, "%.4f", s.world.top().x / s.shear->height);
+    return std::string("a run interrupted at gamma ") + gamma + " (" + fs::relative(at.state, dir).string() + ")";
+  }
+  if (at.stage == Stage::Prepared) return "a prepared specimen (specimen.state)";
+  for (const char* name : kRunOutputs)
+    if (fs::exists(dir / name)) return std::string("a run's outputs (") + name + ")";
+  const std::vector<fs::path> bins = saved_states(dir);
+  return bins.empty() ? "" : "a run's outputs (states/" + bins.front().filename().string() + ")";
+}
+
+std::string claim_run_directory(const fs::path& dir, const std::string& case_text, Existing existing) {
+  make_directory(dir);
   const fs::path copy = dir / "case.toml";
-  if (resume && fs::exists(copy)) {
-    if (read_text_file(copy) != case_text)
-      throw std::runtime_error(dir.string() + " holds a run of another case (its case.toml differs): "
-                               "resume with that case, or give another --out");
-    return;
+  const std::string held = run_held(dir);
+  if (existing == Existing::Resume && fs::exists(copy) && read_text_file(copy) != case_text)
+    throw std::runtime_error(dir.string() + " holds a run of another case (its case.toml differs): "
+                             "resume with that case, or give another --out");
+  if (existing == Existing::Refuse && !held.empty()) throw RunDirectoryTaken(dir, held);
+  if (existing == Existing::Overwrite) {
+    std::error_code ec;
+    for (const char* name : kRunOutputs) fs::remove(dir / name, ec);
+    for (const fs::path& bin : saved_states(dir)) fs::remove(bin, ec);
   }
-  if (!resume) {
-    for (const char* name : {"checkpoint.state", "series.csv.part", "series.csv", "final.state", "summary.json",
-                             "specimen.state", "wall_time.json", "density.json"})
-      fs::remove(dir / name, ec);
-    if (fs::is_directory(dir / "states"))
-      for (const fs::directory_entry& e : fs::directory_iterator(dir / "states", ec))
-        if (e.path().extension() == ".bin") fs::remove(e.path(), ec);
-  }
-  write_text_file(copy, case_text);
+  if (existing != Existing::Resume || !fs::exists(copy)) write_text_file(copy, case_text);
+  return held;
 }
 
 }  // namespace ovaldem::app

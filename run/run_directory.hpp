@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "solver/specimen.hpp"
@@ -48,10 +49,32 @@ ResumePoint resume_point(const std::filesystem::path& dir);
 // output directory DIR: REASON".
 void make_directory(const std::filesystem::path& dir);
 
-// Makes `dir` this case's: creates it and writes case.toml, or, resuming,
-// refuses (std::runtime_error naming the directory) one that holds another
-// case's run. A fresh run first removes an earlier run's outputs, so that
-// nothing of that run is later taken for this one's.
-void claim_run_directory(const std::filesystem::path& dir, const std::string& case_text, bool resume);
+// What a run does with a directory that already holds a run's outputs.
+enum class Existing {
+  Refuse,     // stops with RunDirectoryTaken: the default, so that no run is lost
+  Resume,     // goes on from where that run stands (a run of the same case only)
+  Overwrite,  // removes them once this run starts (its case read and its outputs checked)
+};
+
+// A fresh run's refusal of a directory that holds a run: `held` says what
+// ("a complete run", "a run interrupted at gamma 0.1234", ...). Each face
+// says its own two ways on (--resume and --overwrite on the command line).
+struct RunDirectoryTaken : std::runtime_error {
+  RunDirectoryTaken(const std::filesystem::path& dir, const std::string& held);
+  std::filesystem::path dir;
+  std::string held;
+};
+
+// What `dir` holds of a run, in words: "a complete run (summary.json)", "a
+// run interrupted at gamma G (FILE)", "a prepared specimen (specimen.state)",
+// "a run's outputs (FILE)"; "" when it holds none (case.toml alone is none).
+std::string run_held(const std::filesystem::path& dir);
+
+// Makes `dir` this case's: creates it and writes case.toml. A directory that
+// holds a run's outputs is refused (Refuse: RunDirectoryTaken), taken up
+// (Resume: std::runtime_error naming the directory when its case.toml is
+// another case's) or emptied of them (Overwrite), so that nothing of an
+// earlier run is later taken for this one's. Returns what it held ("": none).
+std::string claim_run_directory(const std::filesystem::path& dir, const std::string& case_text, Existing existing);
 
 }  // namespace ovaldem::app

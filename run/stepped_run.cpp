@@ -14,10 +14,10 @@ namespace ovaldem::app {
 
 namespace fs = std::filesystem;
 
-SteppedRun::SteppedRun(Case c, const std::string& out_dir, bool resume)
+SteppedRun::SteppedRun(Case c, const std::string& out_dir, Existing existing)
     : c_(std::move(c)), dir_(run_directory(c_, out_dir)) {
-  claim_run_directory(dir_, c_.text, resume);
-  if (resume) take_up();
+  claim_run_directory(dir_, c_.text, existing);
+  if (existing == Existing::Resume) take_up();
 }
 
 void SteppedRun::take_up() {
@@ -67,7 +67,7 @@ void SteppedRun::prepare(const RunWatcher& watcher) {
 long SteppedRun::step(long n) {
   require(Stage::Prepared, "step()");
   if (!test_) {
-    world_->set_threads(case_threads(c_, false));
+    world_->set_threads(case_threads(c_, false).threads);
     test_ = std::make_unique<ShearTest>(*world_, c_.shear);
     series_ = series_header();
     stage_ = Stage::Shearing;
@@ -97,7 +97,7 @@ CaseResult SteppedRun::shear(const RunWatcher& watcher) {
   checkpoint();
   CaseResult r;
   try {
-    r = run_case_result(c_, dir_.string(), MovieRequest{}, watcher, true);
+    r = run_case_result(c_, dir_.string(), MovieRequest{}, watcher, Existing::Resume);
   } catch (const Interrupted&) {
     take_up();  // from the checkpoint the stop wrote
     throw;

@@ -14,6 +14,7 @@
 
 #include "run/case_file.hpp"
 #include "run/run_case.hpp"
+#include "run/run_directory.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/world.hpp"
 
@@ -23,10 +24,11 @@ class SteppedRun {
  public:
   enum class Stage { Fresh, Prepared, Shearing, Complete };
 
-  // Claims `out_dir` (default out/<case name>) for the case. A fresh run
-  // removes an earlier run's outputs there; `resume` takes up where a run
-  // of the same case left it (its specimen, newest state, or end).
-  SteppedRun(Case c, const std::string& out_dir, bool resume);
+  // Claims `out_dir` (default out/<case name>) for the case. A directory
+  // that holds a run is refused (RunDirectoryTaken), unless `existing` is
+  // Overwrite (its outputs removed) or Resume (taken up where a run of the
+  // same case left it: its specimen, newest state, or end).
+  SteppedRun(Case c, const std::string& out_dir, Existing existing);
   ~SteppedRun();
 
   // The specimen, written to specimen.state (and density.json, wall_time.json).

@@ -175,6 +175,8 @@ void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, cons
   j["prepare_wall_s"] = rounded(r.prepare_seconds);
   j["shear_wall_s"] = rounded(r.shear_seconds);
   j["run_segments"] = r.segments;
+  j["solver_threads"] = r.threads.threads;
+  j["solver_threads_source"] = r.threads.source;
   j["shear_steps"] = r.shear_steps;
   add_provenance(j);
   write_json_file((dir / "summary.json").string(), j);

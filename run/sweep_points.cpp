@@ -286,7 +286,7 @@ void run_point(const fs::path& dir, int threads) {
     Case c = load_case(case_path.string());
     c.threads = threads;
     if (resume_point(dir).stage == ResumePoint::Stage::Fresh) obtain_specimen(c, dir);
-    run_case_result(c, dir.string(), MovieRequest{}, RunWatcher{}, /*resume=*/true);
+    run_case_result(c, dir.string(), MovieRequest{}, RunWatcher{}, Existing::Resume);
   } catch (const Interrupted&) {
     fs::remove(dir / "running", ec);
     throw;

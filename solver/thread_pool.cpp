@@ -1,6 +1,9 @@
 #include "solver/thread_pool.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include <sched.h>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -35,10 +38,15 @@ void wait_until(bool spin, std::mutex& m, std::condition_variable& cv, Done done
 
 }  // namespace
 
+int affinity_cpus() {
+  cpu_set_t mask;
+  if (sched_getaffinity(0, sizeof mask, &mask) == 0) return std::max(1, CPU_COUNT(&mask));
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
 ThreadPool::ThreadPool(int threads) : threads_(threads) {
   if (threads < 1) throw std::invalid_argument("threads must be >= 1");
-  const unsigned cores = std::thread::hardware_concurrency();
-  oversubscribed_ = cores > 0 && static_cast<unsigned>(threads) > cores;
+  oversubscribed_ = threads > affinity_cpus();
   errors_.resize(static_cast<std::size_t>(threads));
   workers_.reserve(static_cast<std::size_t>(threads - 1));
   for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });

@@ -24,6 +24,10 @@
 
 namespace ovaldem {
 
+// The CPUs this process may run on: its affinity mask (what taskset, a
+// cgroup's cpuset and Slurm's task binding set), else the machine's cores.
+int affinity_cpus();
+
 class ThreadPool {
  public:
   // threads >= 1; 1 runs everything on the caller, with no worker at all.

@@ -29,15 +29,18 @@ int run_demo(const DemoOptions& options);
 // `threads` (0: the case's) overrides the case file's key in all three.
 int run_prepare(const std::string& case_path, const std::string& out_state, int threads = 0);
 // Shear a prepared (or partly sheared) specimen; outputs go to out_dir
-// (default out/<case name>).
+// (default out/<case name>), which may hold that specimen but no other run
+// unless `existing` is Overwrite.
 int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out_dir,
-              const MovieRequest& movie, int threads = 0);
-// Both. With `resume`, a run that was killed in out_dir goes on from its
-// newest complete state (run/run_directory.hpp), and a complete one is left.
+              const MovieRequest& movie, int threads = 0, Existing existing = Existing::Refuse);
+// Both. A directory that holds a run is refused, resumed (a killed run goes
+// on from its newest complete state, a complete one is left) or replaced, as
+// `existing` says (run/run_directory.hpp).
 int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie,
-             int threads = 0, bool resume = false);
+             int threads = 0, Existing existing = Existing::Refuse);
 // The same for a loaded case (the demo).
-int run_case(const Case& c, const std::string& out_dir, const MovieRequest& movie, bool resume = false);
+int run_case(const Case& c, const std::string& out_dir, const MovieRequest& movie,
+             Existing existing = Existing::Refuse);
 
 struct RenderOptions {
   std::string state, out, color_by = "ux", colormap, range, title;  // colormap "": the quantity's
@@ -146,6 +149,7 @@ struct ViewCommandOptions {
   int port = 8080;
   int threads = 0;      // a live case's solver threads (0: the case's, else automatic)
   bool paused = false;  // a live case starts paused
+  Existing existing = Existing::Refuse;  // a live case's output directory that holds a run
 };
 // The browser viewer (apps/view/view_server.hpp); serves until Ctrl-C.
 int run_view(const ViewCommandOptions& options);

@@ -26,7 +26,8 @@ int run_demo(const DemoOptions& options) {
   std::printf("ovaldem demo: %s\n", c.description.c_str());
   std::printf("  (the paper's full size: %d elements; about a minute on 2 cores)\n",
               c.preparation.assembly.count);
-  run_case(c, dir.string(), movie);
+  // The demo's folder is its own: a second demo replaces the first (and says so).
+  run_case(c, dir.string(), movie, Existing::Overwrite);
 
   // The final frame as a figure-quality PNG, with the paper's Fig. 6 arrows.
   const SavedState final_state = load_state((dir / "final.state").string());

@@ -5,6 +5,15 @@
 
 namespace ovaldem::app {
 
+void add_existing_run_options(CLI::App& cmd, Existing& existing, const std::string& resume) {
+  CLI::Option* overwrite = cmd.add_flag_callback(
+      "--overwrite", [&existing] { existing = Existing::Overwrite; },
+      "replace a run the output directory holds (its outputs are removed once this run has started; without "
+      "this flag such a directory is refused)");
+  if (!resume.empty())
+    cmd.add_flag_callback("--resume", [&existing] { existing = Existing::Resume; }, resume)->excludes(overwrite);
+}
+
 void add_threads_option(CLI::App& cmd, int& n) {
   cmd.add_option("--threads", n,
                  "threads stepping the solver (default: the case's key, else the cores, less one for a movie; 1 below "

@@ -10,6 +10,9 @@
 
 namespace ovaldem::app {
 
+// --resume (where `resume` says what it does) and --overwrite, one of
+// them, into `existing`; an empty `resume` gives --overwrite alone.
+void add_existing_run_options(CLI::App& cmd, Existing& existing, const std::string& resume);
 // --threads N (1..256) into `n`.
 void add_threads_option(CLI::App& cmd, int& n);
 // --color-by, one of the quantities of render/figure.hpp, into `quantity`.

@@ -258,7 +258,7 @@ int run_paper(const PaperOptions& o) {
     rows.push_back(r);
     movies.push_back(movie);
   }
-  const int jobs = o.jobs > 0 ? o.jobs : machine_cores();
+  const int jobs = o.jobs > 0 ? o.jobs : usable_cpus().cpus;
   std::printf("ovaldem paper: %zu cases%s, %d side by side\n", cases.size(), o.quick ? " (quick)" : "", jobs);
   std::fflush(stdout);
   run_side_by_side(cases, movies, dir, jobs, rows);

@@ -7,12 +7,12 @@
 namespace ovaldem::app {
 
 int run_case(const std::string& case_path, const std::string& out, const MovieRequest& movie, int threads,
-             bool resume) {
-  return run_case(load_case_with(case_path, threads), out, movie, resume);
+             Existing existing) {
+  return run_case(load_case_with(case_path, threads), out, movie, existing);
 }
 
-int run_case(const Case& c, const std::string& out, const MovieRequest& movie, bool resume) {
-  run_case_result(c, out, movie, {}, resume);
+int run_case(const Case& c, const std::string& out, const MovieRequest& movie, Existing existing) {
+  run_case_result(c, out, movie, {}, existing);
   return 0;
 }
 
@@ -21,18 +21,18 @@ Command run_command() {
             struct Options {
               std::string case_path, out;
               int threads = 0;
-              bool resume = false;
+              Existing existing = Existing::Refuse;
               MovieRequest movie;
             };
             auto o = std::make_shared<Options>();
             cmd.add_option("case", o->case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
             cmd.add_option("--out", o->out, "output directory (default out/<case name>)");
             add_threads_option(cmd, o->threads);
-            cmd.add_flag("--resume", o->resume,
-                         "continue a killed run in the output directory from its newest complete state (a complete "
-                         "run is left as it is)");
+            add_existing_run_options(cmd, o->existing,
+                                     "continue a killed run in the output directory from its newest complete state (a "
+                                     "complete run is left as it is)");
             add_movie_request_options(cmd, o->movie);
-            return [o] { return run_case(o->case_path, o->out, o->movie, o->threads, o->resume); };
+            return [o] { return run_case(o->case_path, o->out, o->movie, o->threads, o->existing); };
           }};
 }
 

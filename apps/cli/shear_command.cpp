@@ -9,10 +9,10 @@
 namespace ovaldem::app {
 
 int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out,
-              const MovieRequest& movie, int threads) {
+              const MovieRequest& movie, int threads, Existing existing) {
   const Case c = load_case_with(case_path, threads);
   std::printf("ovaldem shear %s from %s\n", c.name.c_str(), from_state.c_str());
-  shear_saved(c, from_state, out, movie);
+  shear_saved(c, from_state, out, movie, existing);
   return 0;
 }
 
@@ -21,6 +21,7 @@ Command shear_command() {
             struct Options {
               std::string case_path, from, out;
               int threads = 0;
+              Existing existing = Existing::Refuse;
               MovieRequest movie;
             };
             auto o = std::make_shared<Options>();
@@ -30,8 +31,9 @@ Command shear_command() {
                 ->check(CLI::ExistingFile);
             cmd.add_option("--out", o->out, "output directory (default out/<case name>)");
             add_threads_option(cmd, o->threads);
+            add_existing_run_options(cmd, o->existing, "");
             add_movie_request_options(cmd, o->movie);
-            return [o] { return run_shear(o->case_path, o->from, o->out, o->movie, o->threads); };
+            return [o] { return run_shear(o->case_path, o->from, o->out, o->movie, o->threads, o->existing); };
           }};
 }
 

@@ -69,7 +69,7 @@ pid_t spawn_point(const std::string& exe, const fs::path& dir, int threads) {
 int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
   place_points(study, out);
   const std::string exe = self_executable();
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, machine_cores() / study.threads_per_run);
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, usable_cpus().cpus / study.threads_per_run);
   int done = 0, failed = 0;
   std::vector<const StudyPoint*> queue = points_to_run(study, out, o.retry_failed, done, failed);
   std::printf("ovaldem sweep %s: %zu points, %d done, %zu to run, %d at a time (%d thread%s each) -> %s\n",

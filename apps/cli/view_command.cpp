@@ -47,10 +47,14 @@ int run_view(const ViewCommandOptions& o) {
     if (o.threads > 0) c.threads = o.threads;
     if (c.threads == 0)  // a core for the renders
       c.threads = solver_threads(0, /*movie=*/true, c.preparation.assembly.count,
-                                 c.preparation.assembly.flatness < 1.0);
+                                 c.preparation.assembly.flatness < 1.0).threads;
     if (out.empty()) out = (fs::path("out") / c.name).string();
+    // Refused here, not on the run's thread once the page is open.
+    if (o.existing == Existing::Refuse)
+      if (const std::string held = run_held(out); !held.empty())
+        throw std::runtime_error(out + " holds " + held + ": --out another folder, or --overwrite replaces it");
     // Paused until the server is listening, so a port in use stops nothing half-run.
-    auto run = std::make_unique<LiveRun>(std::move(c), out, /*start_paused=*/true);
+    auto run = std::make_unique<LiveRun>(std::move(c), out, o.existing, /*start_paused=*/true);
     live = run.get();
     source = std::move(run);
   }
@@ -118,6 +122,7 @@ Command view_command() {
                            "loopback: a random one, printed in the address");
             cmd.add_option("--out", o->out, "outputs of a live run and movies (default out/<case> or out/view); a study file's folder (default out/<study>)");
             cmd.add_flag("--paused", o->paused, "a live case waits for Run on the page");
+            add_existing_run_options(cmd, o->existing, "");
             add_threads_option(cmd, o->threads);
             return [o] { return run_view(*o); };
           },

@@ -179,10 +179,17 @@ bool interruptible(const Work& work) {
 
 // Runs a case (see the docstring at the def): the summary, or None when
 // the callback stopped it.
+// What resume= and overwrite= ask of a directory that holds a run.
+Existing existing_of(bool resume, bool overwrite) {
+  if (resume && overwrite) throw std::invalid_argument("resume=True and overwrite=True: give one of them");
+  return resume ? Existing::Resume : overwrite ? Existing::Overwrite : Existing::Refuse;
+}
+
 py::object run(const Case& c, const std::string& out, const py::object& callback, long every, bool resume,
-               bool quiet) {
+               bool overwrite, bool quiet) {
   const RunWatcher watcher = watcher_of(callback, every, quiet);
-  if (!interruptible([&] { run_case_result(c, out, MovieRequest{}, watcher, resume); })) return py::none();
+  const Existing existing = existing_of(resume, overwrite);
+  if (!interruptible([&] { run_case_result(c, out, MovieRequest{}, watcher, existing); })) return py::none();
   return read_json((run_directory(c, out) / "summary.json").string());
 }
 
@@ -367,12 +374,13 @@ void define_simulation(py::module_& m) {
                          "A case run a piece at a time, in its run directory as `ovaldem run` runs it: prepare(), "
                          "step(n) through the shear, shear() to its end. The files it leaves are those of "
                          "`ovaldem run` of the case, byte for byte.")
-      .def(py::init([](const Case& c, const std::string& out, bool resume, bool quiet) {
-             return new Simulation{SteppedRun(c, out, resume), quiet};
+      .def(py::init([](const Case& c, const std::string& out, bool resume, bool overwrite, bool quiet) {
+             return new Simulation{SteppedRun(c, out, existing_of(resume, overwrite)), quiet};
            }),
-           py::arg("case"), py::arg("out") = "", py::arg("resume") = false, py::arg("quiet") = true,
-           "Claims `out` (default out/<case name>) for the case; a fresh one removes an earlier run's outputs "
-           "there, resume=True takes up where a run of the same case left it")
+           py::arg("case"), py::arg("out") = "", py::arg("resume") = false, py::arg("overwrite") = false,
+           py::arg("quiet") = true,
+           "Claims `out` (default out/<case name>) for the case. One that holds a run raises RunExistsError, "
+           "unless resume=True (take up where a run of the same case left it) or overwrite=True (replace it)")
       .def_property_readonly("stage", [](const Simulation& s) {
         static const char* names[] = {"fresh", "prepared", "shearing", "complete"};
         return names[static_cast<int>(s.run.stage())];
@@ -415,14 +423,25 @@ PYBIND11_MODULE(ovaldem, m) {
   m.attr("__version__") = OVALDEM_VERSION;
   m.attr("__commit__") = ovaldem::provenance().commit;  // the build's (solver/provenance.hpp)
   py::register_exception<CaseError>(m, "CaseError", PyExc_ValueError);
+  // A fresh run into a folder that holds one: FileExistsError, with Python's two ways on.
+  static py::exception<RunDirectoryTaken> run_exists(m, "RunExistsError", PyExc_FileExistsError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const RunDirectoryTaken& e) {
+      run_exists((e.dir.string() + " holds " + e.held + ": resume=True goes on from it, overwrite=True replaces it").c_str());
+    }
+  });
   define_state(m);
   define_figure(m);
   define_case(m);
   define_simulation(m);
   m.def("load_state", &load, py::arg("path"), "A state file (from run, prepare or shear) as a State");
   m.def("run", &run, py::arg("case"), py::arg("out") = "", py::arg("callback") = py::none(), py::arg("every") = 1000,
-        py::arg("resume") = false, py::arg("quiet") = true,
+        py::arg("resume") = false, py::arg("overwrite") = false, py::arg("quiet") = true,
         "Prepares and shears a case into `out` (default out/<case name>), writing what `ovaldem run` writes. "
+        "A folder that holds a run raises RunExistsError, unless resume=True (go on from it; a complete run is "
+        "left) or overwrite=True (replace it). "
         "`callback(state)` is called every `every` steps of the shear and after the last; returning False stops "
         "the run with a checkpoint (resume=True goes on). Returns the summary, or None when stopped.");
   m.def("render", &render_state, py::arg("state"), py::arg("color_by") = "ux", py::arg("width") = 1600,

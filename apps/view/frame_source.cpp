@@ -139,8 +139,9 @@ const char* to_string(LiveRun::State s) {
   return "unknown";
 }
 
-LiveRun::LiveRun(Case c, std::string out_dir, bool start_paused)
-    : case_(std::move(c)), out_dir_(std::move(out_dir)), state_(start_paused ? State::Paused : State::Running) {
+LiveRun::LiveRun(Case c, std::string out_dir, Existing existing, bool start_paused)
+    : case_(std::move(c)), out_dir_(std::move(out_dir)), existing_(existing),
+      state_(start_paused ? State::Paused : State::Running) {
   thread_ = std::thread([this] { run(); });
 }
 
@@ -238,7 +239,7 @@ void LiveRun::run() {
   std::string message;
   try {
     checkpoint("starting", 0.0);
-    run_case_result(case_, out_dir_, MovieRequest{}, watcher);
+    run_case_result(case_, out_dir_, MovieRequest{}, watcher, existing_);
   } catch (const Stopped&) {
     end = State::Stopped;
   } catch (const std::exception& e) {

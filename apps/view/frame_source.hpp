@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "run/case_file.hpp"
+#include "run/run_directory.hpp"
 #include "render/band_history.hpp"
 #include "render/plot.hpp"
 #include "render/stress_panel.hpp"
@@ -120,7 +121,8 @@ class LiveRun : public FrameSource {
   // in time order, so the history stays evenly spaced).
   static constexpr std::size_t kMaxFrames = 1500;
 
-  LiveRun(Case c, std::string out_dir, bool start_paused);
+  // `existing`: what the run does with an out_dir that holds a run (run/run_directory.hpp).
+  LiveRun(Case c, std::string out_dir, Existing existing, bool start_paused);
   ~LiveRun() override;  // stops the run and waits for its thread
   std::string title() const override { return case_.name; }
   bool live() const override { return true; }
@@ -142,6 +144,7 @@ class LiveRun : public FrameSource {
 
   Case case_;
   std::string out_dir_;
+  Existing existing_;
   FrameList frames_;
   mutable std::mutex mutex_;  // the state below; taken before frames_'s
   std::condition_variable changed_;  // wakes a paused run

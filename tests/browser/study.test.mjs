@@ -16,7 +16,7 @@
 import { execFileSync } from "node:child_process";
 import { mkdirSync, readFileSync, readdirSync, rmSync, writeFileSync } from "node:fs";
 import path from "node:path";
-import { launchChromium, startServer } from "./serve.mjs";
+import { launchChromium, samePixels, shownFrame, startServer } from "./serve.mjs";
 
 const [ovaldem, studyFile, scratch] = process.argv.slice(2);
 if (!scratch) {
@@ -116,25 +116,14 @@ try {
   const states = readdirSync(path.join(out, opened, "states")).filter((f) => f.endsWith(".bin") || f.endsWith(".state")).sort();
   check(info.index === states.length - 1, `the point shows its last state (${info.index + 1} of ${states.length})`);
 
-  // The frame against `ovaldem render` of the same state with its options.
-  const lastUrl = new URL(await pane.evaluate(() => window.ovaldemView.lastUrl), pane.url());
-  const q = lastUrl.searchParams, png = path.join(scratch, "render.png");
-  execFileSync(ovaldem, ["render", path.join(out, opened, "states", states[info.index]), "-o", png,
-                         "--width", String(info.figure_width), "--color-by", q.get("color"), "--colormap", q.get("cmap")],
+  // The frame against `ovaldem render` of the same state with its options:
+  // the image, its info and its URL taken together from the pane.
+  const shot = await shownFrame(pane);
+  const q = new URL(shot.url, pane.url()).searchParams, png = path.join(scratch, "render.png");
+  execFileSync(ovaldem, ["render", path.join(out, opened, "states", states[shot.info.index]), "-o", png,
+                         "--width", String(shot.info.figure_width), "--color-by", q.get("color"), "--colormap", q.get("cmap")],
                { stdio: "ignore" });
-  const r = await pane.evaluate(async (dataUrl) => {
-    const load = (src) => new Promise((ok, bad) => { const i = new Image(); i.onload = () => ok(i); i.onerror = bad; i.src = src; });
-    const a = document.getElementById("frame"), b = await load(dataUrl);
-    await a.decode();
-    if (a.naturalWidth !== b.naturalWidth || a.naturalHeight !== b.naturalHeight)
-      return { sameSize: false, size: [a.naturalWidth, a.naturalHeight, b.naturalWidth, b.naturalHeight] };
-    const px = (im) => { const c = document.createElement("canvas"); c.width = im.naturalWidth; c.height = im.naturalHeight;
-      const g = c.getContext("2d"); g.drawImage(im, 0, 0); return g.getImageData(0, 0, c.width, c.height).data; };
-    const p = px(a), o = px(b);
-    let differ = 0;
-    for (let i = 0; i < p.length; i += 4) if (p[i] !== o[i] || p[i + 1] !== o[i + 1] || p[i + 2] !== o[i + 2]) differ++;
-    return { sameSize: true, differ, pixels: p.length / 4 };
-  }, "data:image/png;base64," + readFileSync(png).toString("base64"));
+  const r = await samePixels(pane, shot.png, "data:image/png;base64," + readFileSync(png).toString("base64"));
   check(r.sameSize && r.differ === 0, `the point's frame equals ovaldem render's (${JSON.stringify(r)})`);
 
   // A second point beside it, at the same shear strain as the first.

@@ -12,7 +12,7 @@
 import { execFileSync } from "node:child_process";
 import { mkdirSync, readFileSync, readdirSync } from "node:fs";
 import path from "node:path";
-import { launchChromium, startServer } from "./serve.mjs";
+import { launchChromium, samePixels, shownFrame, startServer } from "./serve.mjs";
 
 const [ovaldem, statesDir, liveCase, scratch] = process.argv.slice(2);
 if (!scratch) {
@@ -61,28 +61,9 @@ async function openPage(base, address = base) {
     return { w: c.width, h: c.height, shownWidth: img.getBoundingClientRect().width, hash: h };
   }, selector);
 
-  // Compares the shown image with a PNG file, in the page (the browser decodes both).
-  const compare = (file) => page.evaluate(async (dataUrl) => {
-    const load = (src) => new Promise((ok, bad) => { const i = new Image(); i.onload = () => ok(i); i.onerror = bad; i.src = src; });
-    const a = document.getElementById("frame"), b = await load(dataUrl);
-    if (a.naturalWidth !== b.naturalWidth || a.naturalHeight !== b.naturalHeight)
-      return { sameSize: false, size: [a.naturalWidth, a.naturalHeight, b.naturalWidth, b.naturalHeight] };
-    const px = (img) => { const c = document.createElement("canvas"); c.width = img.naturalWidth; c.height = img.naturalHeight;
-      const g = c.getContext("2d"); g.drawImage(img, 0, 0); return g.getImageData(0, 0, c.width, c.height).data; };
-    const p = px(a), q = px(b);
-    let differ = 0, max = 0;
-    for (let i = 0; i < p.length; i += 4) {
-      const d = Math.max(Math.abs(p[i] - q[i]), Math.abs(p[i + 1] - q[i + 1]), Math.abs(p[i + 2] - q[i + 2]));
-      if (d > 0) differ++;
-      if (d > max) max = d;
-    }
-    return { sameSize: true, differ, max, pixels: p.length / 4 };
-  }, "data:image/png;base64," + readFileSync(file).toString("base64"));
-
-  // What the page last asked for, as `ovaldem render` options.
-  const renderLike = async (info, name, state, title) => {
-    const url = new URL(await page.evaluate(() => window.ovaldemView.lastUrl), base);
-    const q = url.searchParams, out = path.join(scratch, name + ".png");
+  // What a shown frame was asked with, as `ovaldem render` options.
+  const renderLike = (info, asked, name, state, title) => {
+    const q = new URL(asked, base).searchParams, out = path.join(scratch, name + ".png");
     const args = ["render", state, "-o", out, "--width", String(info.figure_width),
                   "--color-by", q.get("color"), "--colormap", q.get("cmap")];
     if (q.get("arrows") === "1") args.push("--arrows");
@@ -93,15 +74,15 @@ async function openPage(base, address = base) {
     execFileSync(ovaldem, args, { stdio: "ignore" });
     return out;
   };
-  const matches = async (info, name, state = path.join(statesDir, states[info.index]), title = null) => {
-    // The page may have asked for a new size (a layout change) whose frame
-    // is still on its way: compare once the shown frame is the one asked for.
-    let r = await compare(await renderLike(info, name, state, title));
-    for (let k = 0; k < 25 && !r.sameSize; ++k) {
-      await new Promise((done) => setTimeout(done, 200));
-      r = await compare(await renderLike(info, name, state, title));
-    }
-    check(r.sameSize && r.differ === 0, `${name}: the shown image equals ovaldem render's (${JSON.stringify(r)})`);
+  // The shown frame against `ovaldem render` of its state with its options:
+  // the image, its info and its URL taken together (shownFrame), so that a
+  // newer frame (a layout change asks for one) is compared with its own.
+  const matches = async (info, name, state = null, title = null) => {
+    const shot = await shownFrame(page);
+    const file = renderLike(shot.info, shot.url, name, state ?? path.join(statesDir, states[shot.info.index]), title);
+    const r = await samePixels(page, shot.png, "data:image/png;base64," + readFileSync(file).toString("base64"));
+    check(r.sameSize && r.differ === 0 && shot.info.index === info.index,
+          `${name}: the shown image equals ovaldem render's (frame ${shot.info.index + 1}, ${JSON.stringify(r)})`);
   };
 
   await page.goto(address);
@@ -221,7 +202,7 @@ async function savedStates() {
 
 async function liveRun() {
   const out = path.join(scratch, "live");
-  const server = await startServer(ovaldem, [liveCase, "--paused", "--out", out]);
+  const server = await startServer(ovaldem, [liveCase, "--paused", "--overwrite", "--out", out]);
   try {
     const { page, shown, matches, done } = await openPage(server.base);
     await page.waitForFunction(() => /^paused/.test(document.getElementById("run-state").textContent));

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -88,23 +89,54 @@ TEST_F(RunDirectory, TheResumePointIsTheNewestReadableState) {
   EXPECT_EQ(resume_point(dir_).stage, Stage::Complete);
 }
 
-TEST_F(RunDirectory, AClaimKeepsOneCaseAndAFreshRunClearsTheLast) {
-  claim_run_directory(dir_, "name = \"a\"\n", false);
+TEST_F(RunDirectory, WhatADirectoryHoldsIsSaidInWords) {
+  EXPECT_EQ(run_held(dir_), "");
+  write_text_file((dir_ / "case.toml").string(), "name = \"a\"\n");
+  EXPECT_EQ(run_held(dir_), "");  // a claim alone loses nothing
+  write_text_file((dir_ / "series.csv.part").string(), "gamma\n");
+  EXPECT_EQ(run_held(dir_), "a run's outputs (series.csv.part)");
+  save_state((dir_ / "specimen.state").string(), specimen().world);
+  EXPECT_EQ(run_held(dir_), "a prepared specimen (specimen.state)");
+  save_sheared(dir_ / "checkpoint.state", 40);
+  const SavedState s = load_state((dir_ / "checkpoint.state").string());
+  char gamma[32];
+  std::snprintf(gamma, sizeof gamma, "%.4f", s.world.top().x / s.shear->height);
+  EXPECT_GT(s.world.top().x, 0.0);
+  EXPECT_EQ(run_held(dir_), std::string("a run interrupted at gamma ") + gamma + " (checkpoint.state)");
+  write_text_file((dir_ / "summary.json").string(), "{}");
+  save_sheared(dir_ / "final.state", 60);
+  EXPECT_EQ(run_held(dir_), "a complete run (summary.json)");
+}
+
+TEST_F(RunDirectory, AClaimRefusesARunResumesOneCaseOrOverwrites) {
+  EXPECT_EQ(claim_run_directory(dir_, "name = \"a\"\n", Existing::Refuse), "");
   EXPECT_EQ(read_text_file((dir_ / "case.toml").string()), "name = \"a\"\n");
   write_text_file((dir_ / "summary.json").string(), "{}");
-  EXPECT_NO_THROW(claim_run_directory(dir_, "name = \"a\"\n", true));
+  fs::create_directories(dir_ / "states");
+  write_text_file((dir_ / "states" / "state_00000.bin").string(), "a state");
+  try {
+    claim_run_directory(dir_, "name = \"b\"\n", Existing::Refuse);
+    FAIL() << "a fresh run took a directory that holds a run";
+  } catch (const RunDirectoryTaken& e) {
+    EXPECT_EQ(std::string(e.what()),
+              dir_.string() + " holds a run's outputs (summary.json): --resume goes on from it, --overwrite replaces it");
+  }
+  EXPECT_EQ(read_text_file((dir_ / "case.toml").string()), "name = \"a\"\n");  // refused: every byte left
+  EXPECT_EQ(read_text_file((dir_ / "summary.json").string()), "{}");
+  EXPECT_NO_THROW(claim_run_directory(dir_, "name = \"a\"\n", Existing::Resume));
   EXPECT_TRUE(fs::exists(dir_ / "summary.json"));  // resuming keeps what is there
   try {
-    claim_run_directory(dir_, "name = \"b\"\n", true);
+    claim_run_directory(dir_, "name = \"b\"\n", Existing::Resume);
     FAIL() << "another case's run was taken";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind(dir_.string() + " holds a run of another case", 0), 0u) << e.what();
   }
-  claim_run_directory(dir_, "name = \"b\"\n", false);
+  EXPECT_EQ(claim_run_directory(dir_, "name = \"b\"\n", Existing::Overwrite), "a run's outputs (summary.json)");
   EXPECT_FALSE(fs::exists(dir_ / "summary.json"));  // nothing of the earlier run is taken for this one's
+  EXPECT_FALSE(fs::exists(dir_ / "states" / "state_00000.bin"));
   EXPECT_EQ(read_text_file((dir_ / "case.toml").string()), "name = \"b\"\n");
   write_text_file((dir_ / "file").string(), "");
-  EXPECT_THROW(claim_run_directory(dir_ / "file", "", false), std::runtime_error);
+  EXPECT_THROW(claim_run_directory(dir_ / "file", "", Existing::Refuse), std::runtime_error);
 }
 
 }  // namespace

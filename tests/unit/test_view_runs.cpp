@@ -109,7 +109,7 @@ Case long_tiny_case() {
 }
 
 TEST(ViewLive, RunPausesResumesAndFinishes) {
-  LiveRun run(long_tiny_case(), scratch("live").string(), /*start_paused=*/true);
+  LiveRun run(long_tiny_case(), scratch("live").string(), Existing::Overwrite, /*start_paused=*/true);
   Served s(run, &run);
   httplib::Client c = s.client();
   EXPECT_EQ(json_field(c.Get("/api/info")->body, "live"), "true");
@@ -166,7 +166,7 @@ TEST(ViewLive, RunPausesResumesAndFinishes) {
 TEST(ViewLive, AFailedRunSaysWhy) {
   Case c = long_tiny_case();
   c.preparation.max_time = 0.05;  // the free fall cannot settle in this
-  LiveRun run(c, scratch("failing").string(), false);
+  LiveRun run(c, scratch("failing").string(), Existing::Overwrite, false);
   Served s(run, &run);
   httplib::Client client = s.client();
   const std::string status =
