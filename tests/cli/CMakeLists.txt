@@ -48,6 +48,12 @@ set_tests_properties(cli.threads_give_identical_series PROPERTIES FIXTURES_REQUI
 ovaldem_case_script(cli.resume_after_kill resume.sh resume)
 set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
 
+# No default deletes a run: a second run, a shear and a live view into a
+# folder that holds one refuse and leave every byte; --overwrite replaces it;
+# a done study point is left; the default threads under taskset -c 0.
+ovaldem_case_script(cli.no_silent_loss no_silent_loss.sh no-silent-loss)
+set_tests_properties(cli.no_silent_loss PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "all checks passed")
+
 # Outputs under a file-size limit (as on a full disk) and unwritable outputs.
 ovaldem_case_script(cli.outputs_under_a_full_disk disk_full.sh disk-full)
 set_tests_properties(cli.outputs_under_a_full_disk PROPERTIES TIMEOUT 300)

@@ -141,6 +141,33 @@ def test_tables_as_pandas_frames(runs):
     assert len(contacts) == len(state.contacts()["xi"])
 
 
+def tree_bytes(folder):
+    """Every file under `folder`, by relative path, with its bytes."""
+    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def test_a_folder_that_holds_a_run_is_refused_unless_asked(runs, tmp_path):
+    out = tmp_path / "kept"
+    case = ovaldem.Case.from_file(TINY_CASE)
+    ovaldem.run(case, str(out))
+    before = tree_bytes(out)
+    with pytest.raises(FileExistsError, match=r"kept holds a complete run \(summary.json\): resume=True goes on "
+                                              r"from it, overwrite=True replaces it"):
+        ovaldem.run(case, str(out))
+    with pytest.raises(ovaldem.RunExistsError, match="holds a complete run"):
+        ovaldem.Simulation(case, str(out))
+    with pytest.raises(ValueError, match="give one of them"):
+        ovaldem.run(case, str(out), resume=True, overwrite=True)
+    assert tree_bytes(out) == before  # refused: every byte left
+    # overwrite=True: the old outputs go (a stray state of the old run with them), the new run is complete.
+    (out / "states" / "state_99999.bin").write_bytes(b"an earlier run's state")
+    ovaldem.run(case, str(out), overwrite=True)
+    assert not (out / "states" / "state_99999.bin").exists()
+    assert tree_bytes(out).keys() == before.keys()
+    sim = ovaldem.Simulation(case, str(out), overwrite=True)
+    assert sim.stage == "fresh" and not (out / "summary.json").exists() and not (out / "final.state").exists()
+
+
 def test_the_callback_sees_every_nth_step_and_stops_the_run(runs, tmp_path):
     seen = []
 
