@@ -49,6 +49,9 @@ option(OVALDEM_SOLVER_ONLY "Configure the solver library alone" OFF)
 # where another project adds it as a subdirectory.
 option(OVALDEM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(OVALDEM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
+# Every test runs or the suite fails: no test is left out or skipped for a
+# missing dependency (bash build.sh test, and so CI, turns it on).
+option(OVALDEM_REQUIRE_TEST_DEPS "Fail where a test's dependency is missing instead of leaving the test out" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(GNUInstallDirs)

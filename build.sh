@@ -32,7 +32,7 @@ action="${1:-build}"
 # notebook's run in the Python tests: nbclient, ipykernel, matplotlib; pandas for the
 # tables as DataFrames.
 if [ "$action" = test ]; then
-  packages+=(chromium slurm-wlm munge curl python3-vtk9 lammps ffmpeg python3-nbclient python3-ipykernel python3-matplotlib python3-pandas)
+  packages+=(chromium slurm-wlm munge curl python3-vtk9 lammps ffmpeg python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib python3-pandas)
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
 [ "$action" = sanitize ] && packages+=(slurm-wlm munge curl python3-vtk9 lammps ffmpeg)
@@ -106,7 +106,10 @@ case "$action" in
     exec bash "$here/tests/fuzz/run.sh" "$build_dir" "$seconds" "$jobs" "${targets[@]}" ;;
 esac
 
-cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DOVALDEM_BROWSER_TEST="$browser_test" >/dev/null
+require_deps=OFF
+[ "$action" = test ] && require_deps=ON
+cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DOVALDEM_BROWSER_TEST="$browser_test" \
+      -DOVALDEM_REQUIRE_TEST_DEPS="$require_deps" >/dev/null
 cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
 # `import ovaldem` anywhere: a path file in Debian's python3's site directory
 # names the module's folder (or, without the right to write there, PYTHONPATH).

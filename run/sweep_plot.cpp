@@ -239,6 +239,7 @@ SweepPlot draw_sweep_plot(const TextTable& t, const std::string& path, const Swe
       const auto [px, py] = out.plot.pixel(x, series[s].y[k]);
       out.dots.push_back({points[s][k], px, py});
     }
+  out.series = std::move(series);
   return out;
 }
 

@@ -37,6 +37,9 @@ struct SweepPlot {
   render::Plot plot;
   std::size_t curves = 0, rows = 0;  // curves drawn, rows they use
   std::vector<SweepDot> dots;        // a dot per row used
+  // What was drawn: each curve's rows as dots, then its means with their
+  // bars (y_lo, y_hi; x_lo, x_hi swapped), then its run-outs.
+  std::vector<render::Series> series;
 };
 
 // Throws std::runtime_error naming `source` (the table's file) for a column

@@ -44,13 +44,14 @@ for k in (1, 2):
     for key in keys:
         assert abs(float(movie[k][key]) - frame[key]) <= 0.5, f"frame {k}: {key} of the movie off its PNG by more than 0.5 d"
 PY
-[ "$("$ovaldem" band m.mp4 --frame 2 | wc -l)" -eq 2 ] && "$ovaldem" band m.mp4 --frame 2 | grep -q '^2,'
+"$ovaldem" band m.mp4 --frame 2 > frame2.csv
+[ "$(wc -l < frame2.csv)" -eq 2 ] && grep -q '^2,' frame2.csv || { echo "--frame 2 did not give frame 2 alone: $(cat frame2.csv)"; exit 1; }
 "$ovaldem" band m.mp4 --gamma 0.005 | grep -q '^1,' || { echo "--gamma 0.005 did not pick frame 1"; exit 1; }
 if "$ovaldem" band m.mp4 --frame 9 2> nine.err; then echo "frame 9 of 3 accepted"; exit 1; fi
 grep -q 'has 3 frames, not frame 9' nine.err
 "$ovaldem" band m.mp4 --plot evolution.png > /dev/null 2> plot.log
 "$ovaldem" band "$states" --plot states.png > /dev/null 2>> plot.log
-[ -s evolution.png ] && [ -s states.png ]
+[ -s evolution.png ] && [ -s states.png ] || { echo "band --plot wrote no figure"; exit 1; }
 
 # With the stress and band panels beside the particles (fixed axes over
 # the states) the frames are wider, and the band read from them the same:
@@ -102,7 +103,8 @@ PY
 [ "$(wc -l < old.csv)" -eq 4 ] && grep -q '^2,,,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*,[0-9.]*,,$' old.csv || { echo "the stripped movie was not measured"; exit 1; }
 
 # Moved without its frame table: the movie's own calibration, strains unknown.
-mkdir lone && cp m.mp4 lone/
+mkdir lone
+cp m.mp4 lone/
 "$ovaldem" band lone/m.mp4 > lone.csv 2> lone.err
 grep -q 'its frame table m.mp4.frames.csv is not beside it' lone.err
 diff <(cut -d, -f1,4- band.csv) <(cut -d, -f1,4- lone.csv) || { echo "the movie alone measured otherwise"; exit 1; }

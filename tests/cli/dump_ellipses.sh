@@ -10,7 +10,7 @@ cd "$work"
 # 40 ovals (150 take 25 s to prepare, 40 take 1 s; every one is checked).
 sed -E 's/^flatness = 1.0 /flatness = 0.5 /; s/^final_strain = 0.01/final_strain = 0.002/; s/^count = 150( |$)/count = 40\1/' \
     "$case_file" > oval.toml
-grep -q '^flatness = 0.5 ' oval.toml && grep -q '^count = 40' oval.toml
+grep -q '^flatness = 0.5 ' oval.toml && grep -q '^count = 40' oval.toml || { echo "the tiny case's keys moved: oval.toml is not 40 ovals"; exit 1; }
 "$ovaldem" run oval.toml --out oval --quiet > /dev/null
 "$ovaldem" export oval/final.state --format dump -o dump > /dev/null
 "$ovaldem" export oval/final.state --format csv -o csv > /dev/null

@@ -47,5 +47,5 @@ for target in "$@"; do
   fi
 done
 for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
-[ $failed -eq 0 ] && echo "fuzz: all targets ran without a finding"
-exit $failed
+[ $failed -eq 0 ] || exit 1
+echo "fuzz: all targets ran without a finding"

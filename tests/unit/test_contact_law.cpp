@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include "solver/contact_law.hpp"
 #include "helpers.hpp"
@@ -107,6 +108,48 @@ TEST(ContactLaw, SliderCapsTangentialForceAndResetsSpring) {
   // Reversing the slip unloads the spring from the limit, not from zero.
   f = contact_force(law, overlap, 0.0, -1e-3, dt, spring);
   EXPECT_NEAR(f.tangential, law.mu * f.normal - c.kt * 1e-9, 1e-9 * f.normal);
+}
+
+// What a contact dissipates in a step (contact_losses), on inputs worked by
+// hand: a round law (kn 1e6, kt 5e5, eta_n 10, eta_t 2, mu 0.5), dt 1e-6.
+//  - sticking: Fn = 1e6 * 1e-5 + 10 * 0.01 = 10.1 N, the trial Ft = 5e5 *
+//    (3e-6 + 0.02 * 1e-6) + 2 * 0.02 = 1.55 N < 5.05 N; the normal dashpot
+//    10 * 0.01^2 * 1e-6 = 1e-9 J, the tangential 2 * 0.02^2 * 1e-6 = 8e-10 J,
+//    the slider nothing;
+//  - sliding (slip 0.5 m/s, spring 1e-5 m): trial 5e5 * 1.05e-5 + 1 = 6.25 N
+//    > 5.05 N, so Ft = 5.05 N and the spring keeps 1.01e-5 m; the
+//    tangential dashpot nothing, the slider 5.05 * (1.05e-5 - 1.01e-5) =
+//    2.02e-6 J;
+//  - opening fast, the force clamped at 0: Fn would be 10 - 20 < 0, so the
+//    normal loss is -kn delta rate dt = 1e6 * 1e-5 * 2 * 1e-6 = 2e-5 J.
+TEST(ContactLaw, LossesOnHandWorkedInputs) {
+  ContactParams c;
+  c.kn = 1e6;
+  c.kt = 5e5;
+  c.eta_n = 10.0;
+  c.eta_t = 2.0;
+  c.friction_deg = std::atan(0.5) * 180.0 / std::numbers::pi;
+  const ContactLaw law(c);
+  const double dt = 1e-6;
+  auto losses = [&](double overlap, double rate, double slip, double spring) {
+    const double before = spring;
+    const ContactForce f = contact_force(law, overlap, rate, slip, dt, spring);
+    return std::pair{f, contact_losses(law, overlap, rate, slip, dt, f, before, spring)};
+  };
+  const auto [stick, stuck] = losses(1e-5, 0.01, 0.02, 3e-6);
+  EXPECT_NEAR(stick.normal, 10.1, 1e-12);
+  EXPECT_NEAR(stick.tangential, 1.55, 1e-12);
+  EXPECT_NEAR(stuck.normal, 1e-9, 1e-21);
+  EXPECT_NEAR(stuck.tangential, 8e-10, 1e-21);
+  EXPECT_NEAR(stuck.sliding, 0.0, 1e-21);
+  const auto [slide, slid] = losses(1e-5, 0.01, 0.5, 1e-5);
+  EXPECT_NEAR(slide.tangential, 5.05, 1e-12);
+  EXPECT_NEAR(slid.tangential, 0.0, 1e-18);
+  EXPECT_NEAR(slid.sliding, 2.02e-6, 1e-18);
+  const auto [open, opened] = losses(1e-5, -2.0, 0.0, 0.0);
+  EXPECT_EQ(open.normal, 0.0);
+  EXPECT_NEAR(opened.normal, 2e-5, 1e-17);
+  EXPECT_EQ(opened.tangential, 0.0);
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // Energy: with dashpots and friction off, a pair of disks bouncing back and
-// forth through the periodic cell keeps its kinetic energy over 100 impacts;
-// with them on, the world's ledger (energy.hpp) accounts for what an impact
-// and a sliding block lose, each against a measure it does not share; and
-// the balance of a constant-volume shear closes.
+// forth through the periodic cell keeps its kinetic energy over 100 impacts,
+// and a pair pressed together its kinetic plus elastic energy at every step;
+// with them on, the world's ledger (energy.hpp) accounts for what an impact,
+// a sliding block and a stuck, ringing one lose, each against a measure it
+// does not share; and the balance of a constant-volume shear closes.
 
 #include <gtest/gtest.h>
 
@@ -127,6 +128,74 @@ TEST(Energy, SlidingBlockLosesItsKineticEnergyToTheSlider) {
   EXPECT_LT(kinetic_energy(q), 1e-5 * k0);  // at rest but for the ringing of its tangential spring
   EXPECT_NEAR(l.dissipated.total(), k0 - kinetic_energy(q), 1e-3 * k0);
   EXPECT_NEAR(l.dissipated.sliding, coulomb, 5e-3 * coulomb);
+}
+
+// The ledger's stored energy, step by step: two disks pressed head-on with
+// no dashpot, no friction and no gravity hold kinetic (m v(n - 1/2).v(n +
+// 1/2) / 2, energy.hpp) plus elastic energy to rounding at every step both
+// ends of which touch, as the trapezoidal identity says for a linear
+// spring. Kinetic energy taken as m v(n + 1/2)^2 / 2 instead would move
+// the sum by order omega dt of the energy at each step.
+TEST(Energy, AnUndampedPairHoldsItsEnergyToRoundingEveryStep) {
+  WorldParams w = test::no_gravity(5e-7);  // a quarter of the paper's dt: some 60 steps of contact
+  w.contact.eta_n = w.contact.eta_t = 0.0;
+  w.contact.friction_deg = 0.0;
+  World world = test::two_disks(w, 0.020, 0.0228, 0.4, -0.4);
+  double before = -1.0, worst = 0.0, scale = 0.0;
+  int steps_in_contact = 0;
+  for (long s = 0; s < 20000; ++s) {
+    world.request_energy();
+    world.step();
+    if (world.contact_count() == 0) {
+      if (steps_in_contact > 0) break;  // the impact is over
+      continue;
+    }
+    const double now = world.energy().kinetic + world.energy().elastic;
+    if (before >= 0.0) {
+      worst = std::max(worst, std::abs(now - before));
+      ++steps_in_contact;
+    }
+    before = now;
+    scale = std::max(scale, now);
+  }
+  std::printf("undamped pair: %d steps in contact, worst step change of kinetic + elastic %.2e of %.4e J\n",
+              steps_in_contact, worst / scale, scale);
+  ASSERT_GT(steps_in_contact, 40);
+  EXPECT_LT(worst, 1e-12 * scale);
+}
+
+// A block (a disk whose rotation is locked) resting on the bottom plate,
+// nudged too gently to slide: its contact sticks and rings, and what its
+// kinetic energy was goes to the tangential dashpot alone (m v^2 / 2,
+// measured apart from the ledger, within 1%).
+TEST(Energy, AStuckRingingContactLosesItsEnergyToTheTangentialDashpot) {
+  WorldParams w;
+  Particles p;
+  const double r = 1.5e-3;
+  p.add(0.04, r, 0.0, r, r, w.density, w.thickness);
+  p.inv_inertia[0] = 0.0;
+  World world(w, std::move(p));
+  world.bottom().active = true;
+  world.run(50000);  // settled on the plate
+  const double m = world.particles().mass[0];
+  const double omega = std::sqrt(w.wall.kt / m);
+  const double limit = std::tan(w.wall.friction_deg * std::numbers::pi / 180.0) * m * std::abs(w.gravity_y);
+  const double v = 0.2 * limit / (m * omega);  // peak spring force a fifth of the Coulomb limit
+  world.particles().vx[0] = v;
+  world.particles().vy[0] = 0.0;
+  world.reset_ledger();
+  const double k0 = 0.5 * m * v * v;
+  const double decay = 2.0 * m / w.wall.eta_t;  // e-folding time of the ringing's amplitude
+  world.run(std::lround(8.0 * decay / w.dt));
+  const EnergyLedger& l = world.ledger();
+  const double left = kinetic_energy(world.particles()) / k0;
+  std::printf("stuck contact: m v^2 / 2 %.6e J, tangential dashpot %.6e J (%+.3f%%), sliding %.1e J, normal %.1e J, "
+              "kinetic energy left %.1e of it\n",
+              k0, l.dissipated.tangential, 100.0 * (l.dissipated.tangential / k0 - 1.0), l.dissipated.sliding,
+              l.dissipated.normal, left);
+  EXPECT_LT(left, 1e-3);  // rung down: what is left is under a tenth of the tolerance
+  EXPECT_EQ(l.dissipated.sliding, 0.0);  // it never slid
+  EXPECT_NEAR(l.dissipated.tangential, k0, 0.01 * k0);
 }
 
 // Constant-volume shear of a small specimen to 2%, gravity on: the balance

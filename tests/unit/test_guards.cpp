@@ -113,5 +113,43 @@ TEST(Guards, EnergyFromNowhereStopsTheShear) {
   EXPECT_NE(why.find("guard.max_energy_error"), std::string::npos);
 }
 
+// The guard at its threshold: energy given to the specimen at one sample,
+// measured as the guard's ratio by the balance's own terms (created over
+// all the energy in play, energy.hpp) with the guard off, then the same
+// shear with the limit 5% above that ratio runs on and 5% below stops.
+double created_share(World world, double limit, std::string& why) {
+  ShearParams sp;
+  sp.final_strain = 0.01;
+  sp.max_energy_error = limit;
+  ShearTest test(world, sp);
+  for (long k = 0; k < 5000; ++k) test.step(k % 500 == 0);
+  for (std::size_t i = 0; i < world.particles().size(); ++i)
+    if (world.particles().layer[i] == kFree) world.particles().vy[i] += 0.02;
+  try {
+    for (long k = 0; k < 501; ++k) test.step(k % 500 == 0);
+  } catch (const NumericalBlowup& e) {
+    why = e.what();
+  }
+  const ShearSample& s = test.sample();
+  const EnergyState& e0 = test.state().energy0;
+  const double taken = (s.elastic_energy - e0.elastic) + (s.kinetic_energy - e0.kinetic) + s.dissipated_normal +
+                       s.dissipated_tangential + s.dissipated_sliding;
+  const double in_play = e0.elastic + std::abs(e0.kinetic) + std::abs(s.plate_work) + std::abs(s.gravity_work);
+  return (taken - s.plate_work - s.gravity_work) / in_play;
+}
+
+TEST(Guards, TheEnergyGuardStopsJustAboveItsLimitAndNotBelow) {
+  const World world = test::small_dense_specimen(100, 1.0).world;
+  std::string why;
+  const double share = created_share(world, 1e9, why);
+  ASSERT_EQ(why, "");
+  std::printf("energy given at one sample: %.4f of the energy in play\n", share);
+  ASSERT_GT(share, 0.01);  // well above the balance's own error
+  created_share(world, 1.05 * share, why);
+  EXPECT_EQ(why, "") << "stopped with the limit above what was created";
+  created_share(world, 0.95 * share, why);
+  EXPECT_NE(why.find("energy from nowhere"), std::string::npos) << "ran on with the limit below what was created";
+}
+
 }  // namespace
 }  // namespace ovaldem

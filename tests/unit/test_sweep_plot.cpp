@@ -1,0 +1,90 @@
+// A study's figure (run/sweep_plot.hpp): the bars of three seeds at two
+// values of the parameter against intervals worked by hand, the range bars
+// against the samples' extremes, and the two figures told apart.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "run/series_csv.hpp"
+#include "run/sweep_plot.hpp"
+
+namespace ovaldem::app {
+namespace {
+
+// Three seeds at flatness 1.0 (20, 22, 27: mean 23, s^2 = 13 / 2) and at
+// 0.5 (30, 31, 35: mean 32, s^2 = 7 / 2), one point pending.
+const char* kTable =
+    "point,state,elements.flatness,seed,peak_friction_deg\n"
+    "a,done,1.0,1,20\nb,done,1.0,2,22\nc,done,1.0,3,27\n"
+    "d,done,0.5,1,30\ne,done,0.5,2,31\nf,done,0.5,3,35\ng,pending,0.5,4,\n";
+
+SweepPlot figure(const std::string& bars) {
+  SweepPlotOptions o;
+  o.x = "elements.flatness";
+  o.y = {"peak_friction_deg"};
+  o.bars = bars;
+  o.width = 600;
+  o.height = 400;
+  return draw_sweep_plot(parse_csv_text(kTable, "sweep.csv"), "sweep.csv", o);
+}
+
+// The curve's means, by value of the parameter: {x, mean, lo, hi}.
+struct Bar {
+  double x, mean, lo, hi;
+};
+std::vector<Bar> bars_of(const SweepPlot& p) {
+  std::vector<Bar> out;
+  for (const render::Series& s : p.series)
+    if (!s.y_lo.empty())
+      for (std::size_t k = 0; k < s.x.size(); ++k) out.push_back({s.x[k], s.y[k], s.y_lo[k], s.y_hi[k]});
+  return out;
+}
+
+TEST(SweepPlot, BarsAreTheIntervalsOfThreeSeedsWorkedByHand) {
+  // Student's t for 2 degrees of freedom has a closed form: t_p = (2p - 1)
+  // sqrt(2 / (4p (1 - p))), so t_0.975 = 0.95 sqrt(2 / 0.0975) = 4.3026527;
+  // the half widths t s / sqrt(3) are 4.3026527 sqrt(13 / 3) = 8.9566859
+  // and 4.3026527 sqrt(7 / 3) = 6.5724106.
+  const SweepPlot ci = figure("ci95");
+  const std::vector<Bar> b = bars_of(ci);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(ci.rows, 6u);
+  const Bar& at_half = b[0].x < b[1].x ? b[0] : b[1];
+  const Bar& at_one = b[0].x < b[1].x ? b[1] : b[0];
+  EXPECT_NEAR(at_one.x, 1.0, 0.05);  // curves are not spread apart: one curve
+  EXPECT_DOUBLE_EQ(at_one.mean, 23.0);
+  EXPECT_NEAR(at_one.lo, 23.0 - 8.9566859, 1e-6);
+  EXPECT_NEAR(at_one.hi, 23.0 + 8.9566859, 1e-6);
+  EXPECT_DOUBLE_EQ(at_half.mean, 32.0);
+  EXPECT_NEAR(at_half.lo, 32.0 - 6.5724106, 1e-6);
+  EXPECT_NEAR(at_half.hi, 32.0 + 6.5724106, 1e-6);
+
+  // --bars range: the samples' extremes, another figure.
+  const SweepPlot range = figure("range");
+  const std::vector<Bar> r = bars_of(range);
+  ASSERT_EQ(r.size(), 2u);
+  const Bar& r_one = r[0].x > r[1].x ? r[0] : r[1];
+  const Bar& r_half = r[0].x > r[1].x ? r[1] : r[0];
+  EXPECT_EQ(r_one.lo, 20.0);
+  EXPECT_EQ(r_one.hi, 27.0);
+  EXPECT_EQ(r_half.lo, 30.0);
+  EXPECT_EQ(r_half.hi, 35.0);
+  EXPECT_NE(ci.plot.image.rgb, range.plot.image.rgb);
+
+  // And the bar is drawn where it says: the pixel column of the mean at
+  // flatness 1.0 carries the curve's colour at the interval's top end and
+  // not well beyond it.
+  const auto [px, top] = ci.plot.pixel(at_one.x, at_one.hi);
+  const auto [px2, above] = ci.plot.pixel(at_one.x, at_one.hi + 3.0);
+  const render::Image& im = ci.plot.image;
+  auto inked = [&](double x, double y) {
+    const std::size_t i = 3 * (static_cast<std::size_t>(std::lround(y)) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(std::lround(x)));
+    return im.rgb[i] < 200 || im.rgb[i + 1] < 200 || im.rgb[i + 2] < 200;
+  };
+  EXPECT_TRUE(inked(px, top + 1.0));
+  EXPECT_FALSE(inked(px2, above));
+}
+
+}  // namespace
+}  // namespace ovaldem::app
