@@ -298,10 +298,12 @@ void run_point(const fs::path& dir, int threads) {
   fs::remove(dir / "running", ec);
 }
 
-void write_manifest(const Study& study, const fs::path& out) {
+Json study_manifest(const Study& study, const fs::path& out) {
   Json points = Json::array();
+  Json counts = {{"done", 0}, {"running", 0}, {"failed", 0}, {"pending", 0}};
   for (const StudyPoint& p : study.points) {
     const PointStatus s = point_status(out / p.name);
+    counts[state_name(s.state)] = counts[state_name(s.state)].get<int>() + 1;
     Json parameters = Json::object();
     for (const auto& [key, value] : p.parameters) parameters[key] = value;
     Json point = {{"name", p.name}, {"dir", (out / p.name).string()}, {"parameters", parameters},
@@ -312,11 +314,17 @@ void write_manifest(const Study& study, const fs::path& out) {
     if (s.state == PointStatus::State::Done) point["wall_s"] = s.wall_s;
     points.push_back(point);
   }
-  fs::create_directories(out);
   Json manifest = {{"study", study.name}, {"file", study.path}, {"study_file", fs::absolute(study.path).string()},
                    {"base", study.base}};
   add_provenance(manifest);
+  manifest["counts"] = counts;
   manifest["points"] = points;
+  return manifest;
+}
+
+void write_manifest(const Study& study, const fs::path& out) {
+  const Json manifest = study_manifest(study, out);
+  fs::create_directories(out);
   write_json_file((out / "manifest.json").string(), manifest);
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "run/json_file.hpp"
 #include "run/study_file.hpp"
 
 namespace ovaldem::app {
@@ -49,7 +50,10 @@ std::filesystem::path shared_specimen_dir(const std::filesystem::path& out, cons
 // error.txt.
 void run_point(const std::filesystem::path& dir, int threads);
 
-// out/manifest.json: the study and each point's parameters and state.
+// The study, each point's parameters and state, and the count of points in
+// each state: what out/manifest.json holds and `sweep --status --json` prints.
+Json study_manifest(const Study& study, const std::filesystem::path& out);
+// out/manifest.json.
 void write_manifest(const Study& study, const std::filesystem::path& out);
 
 // The values sweep.csv holds after a point's parameters and state, in

@@ -110,6 +110,7 @@ struct SweepOptions {
   std::string study, out;  // out: default out/<study name>
   int jobs = 0;            // local: runs at a time; 0: the cores / the study's threads_per_run
   bool status = false, collect = false, retry_failed = false;
+  bool json = false;       // --status as JSON (the manifest)
   bool slurm = false;      // submit a job array instead of running here
   std::string partition, time;
   int cpus_per_task = 0;   // 0: the study's threads_per_run

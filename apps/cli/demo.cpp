@@ -62,7 +62,7 @@ Command demo_command() {
   return {"demo", "Built-in default case: monotonic shear of the paper's 1000 ovals -> movie, PNG, CSV",
           [](CLI::App& cmd) {
             auto o = std::make_shared<DemoOptions>();
-            cmd.add_option("--out", o->out, "output directory")->capture_default_str();
+            cmd.add_option("-o,--out", o->out, "output directory")->capture_default_str();
             add_threads_option(cmd, o->threads);
             return [o] { return run_demo(*o); };
           }};

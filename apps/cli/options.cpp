@@ -59,7 +59,9 @@ void add_movie_request_options(CLI::App& cmd, MovieRequest& movie) {
   add_color_by_option(cmd, movie.color_by);
   add_window_option(cmd, movie.window, " (default: the case's output.window, 0.02)");
   add_colormap_option(cmd, movie.colormap, "viridis, coolwarm or grey (default: viridis; coolwarm for cyclic)");
-  cmd.add_option("--movie-width", movie.width, "frame width [px]")->check(CLI::Range(200, 7680))->capture_default_str();
+  cmd.add_option("--width,--movie-width", movie.width, "the movie's and frames' width [px] (--movie-width: its old name)")
+      ->check(CLI::Range(200, 7680))
+      ->capture_default_str();
   cmd.add_option("--fps", movie.fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
   cmd.add_option("--crf", movie.crf, "H.264 quality (lower is better)")->check(CLI::Range(0, 51))->capture_default_str();
   cmd.add_flag("--stress-panel", movie.stress_panel, "the tau-gamma curve beside the particles in each frame");

@@ -312,7 +312,7 @@ int run_paper(const PaperOptions& o) {
 Command paper_command() {
   return {"paper", "All six cases of the paper -> figures, movies, comparison table", [](CLI::App& cmd) {
             auto o = std::make_shared<PaperOptions>();
-            cmd.add_option("--out", o->out, "output directory")->capture_default_str();
+            cmd.add_option("-o,--out", o->out, "output directory")->capture_default_str();
             cmd.add_flag("--quick", o->quick, "a reduced variant (150 elements, 2% strain, 2 cycles): a few minutes");
             cmd.add_option("--jobs", o->jobs, "cases run side by side, one solver thread each (default: the cores)")
                 ->check(CLI::Range(1, 64));

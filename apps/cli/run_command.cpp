@@ -26,7 +26,7 @@ Command run_command() {
             };
             auto o = std::make_shared<Options>();
             cmd.add_option("case", o->case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
-            cmd.add_option("--out", o->out, "output directory (default out/<case name>)");
+            cmd.add_option("-o,--out", o->out, "output directory (default out/<case name>)");
             add_threads_option(cmd, o->threads);
             add_existing_run_options(cmd, o->existing,
                                      "continue a killed run in the output directory from its newest complete state (a "

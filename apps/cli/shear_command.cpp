@@ -29,7 +29,7 @@ Command shear_command() {
             cmd.add_option("--from", o->from, "prepared specimen (from ovaldem prepare)")
                 ->required()
                 ->check(CLI::ExistingFile);
-            cmd.add_option("--out", o->out, "output directory (default out/<case name>)");
+            cmd.add_option("-o,--out", o->out, "output directory (default out/<case name>)");
             add_threads_option(cmd, o->threads);
             add_existing_run_options(cmd, o->existing, "");
             add_movie_request_options(cmd, o->movie);

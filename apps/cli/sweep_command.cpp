@@ -255,7 +255,12 @@ std::string gamma_text(double gamma) {
   return buf;
 }
 
-int print_status(const Study& study, const fs::path& out) {
+int print_status(const Study& study, const fs::path& out, bool json) {
+  if (json) {  // what manifest.json holds, on stdout alone
+    std::printf("%s\n", study_manifest(study, out).dump(2).c_str());
+    write_manifest(study, out);
+    return 0;
+  }
   std::map<State, int> count;
   std::printf("study %s (%s): %zu points in %s\n", study.name.c_str(), study.path.c_str(), study.points.size(),
               out.string().c_str());
@@ -285,7 +290,7 @@ int run_study_point(const std::string& dir, int threads) {
 int run_sweep(const SweepOptions& o) {
   const Study study = load_study(o.study);
   const fs::path out = o.out.empty() ? fs::path("out") / study.name : fs::path(o.out);
-  if (o.status) return print_status(study, out);
+  if (o.status) return print_status(study, out, o.json);
   if (!o.compare.empty()) {
     if (o.compare == "study" && study.compare.empty())
       throw std::runtime_error(study.path + ": --compare without KEY=A,B, and the study states no `compare`");
@@ -310,10 +315,12 @@ Command sweep_command() {
             cmd.add_option("study", o->study, "study file (TOML), e.g. apps/studies/shape.toml")
                 ->required()
                 ->check(CLI::ExistingFile);
-            cmd.add_option("--out", o->out, "the study's directory (default out/<study name>)");
+            cmd.add_option("-o,--out", o->out, "the study's directory (default out/<study name>)");
             cmd.add_option("--jobs", o->jobs, "runs at a time here (default: the cores / threads_per_run)")
                 ->check(CLI::Range(1, 256));
             auto* status = cmd.add_flag("--status", o->status, "show each point's state (and write manifest.json)");
+            cmd.add_flag("--json", o->json, "with --status: print manifest.json's JSON (each point's state, the counts)")
+                ->needs(status);
             auto* collect = cmd.add_flag("--collect", o->collect, "gather the done points into sweep.csv and sweep.md");
             auto* compare = cmd.add_option("--compare", o->compare,
                                            "KEY=A,B: each value's difference of the means over the seeds between KEY = "

@@ -120,7 +120,7 @@ Command view_command() {
             cmd.add_option("--token", o->token,
                            "secret every request must show (cookie, 'Authorization: token T'); default beyond "
                            "loopback: a random one, printed in the address");
-            cmd.add_option("--out", o->out, "outputs of a live run and movies (default out/<case> or out/view); a study file's folder (default out/<study>)");
+            cmd.add_option("-o,--out", o->out, "outputs of a live run and movies (default out/<case> or out/view); a study file's folder (default out/<study>)");
             cmd.add_flag("--paused", o->paused, "a live case waits for Run on the page");
             add_existing_run_options(cmd, o->existing, "");
             add_threads_option(cmd, o->threads);

@@ -3,7 +3,8 @@
 # commit and summary.json records it; progress goes to stderr, as plain
 # lines when stderr is a file; --quiet silences it; usage errors exit 2
 # naming the bad command or flag; the man page shows every command; the
-# bash completion lists them and a command's flags.
+# bash completion lists them and a command's flags; -o/--out and --width
+# mean one thing on every command, old spellings kept (issue 47).
 #   conventions.sh OVALDEM CASE.toml WORKDIR MAN_PAGE SOURCE_DIR
 set -euo pipefail
 ovaldem=$1 case_file=$2 work=$3 man_page=$4 source_dir=$5
@@ -80,4 +81,37 @@ got=" $(complete_words ovaldem run x.toml --re) "
 [[ $got == *" --resume "* ]] || fail "completion of run --re: $got"
 got=" $(complete_words ovaldem render s.state --co) "
 [[ $got == *" --color-by "* && $got == *" --colormap "* && $got != *" --resume "* ]] || fail "completion of render --co: $got"
+got=" $(complete_words ovaldem run x.toml --ov) "
+[[ $got == *" --overwrite "* ]] || fail "completion of run --ov: $got"
+
+# One meaning per option: -o/--out a file for a command that writes one, a
+# folder for one that writes a folder, on every command; --width for every
+# figure or movie (--movie-width still taken); sweep --status --json.
+"$ovaldem" run "$case_file" -o short-o --quiet --frames frames-w --width 320 > /dev/null
+[ -s short-o/summary.json ] || fail "run -o DIR wrote no run there"
+"$ovaldem" shear "$case_file" --from short-o/specimen.state -o short-shear --quiet --frames frames-mw --movie-width 288 > /dev/null
+[ -s short-shear/summary.json ] || fail "shear -o DIR wrote no run there"
+"$ovaldem" export short-o/final.state --format csv --out export-long > /dev/null
+ls export-long/*.csv > /dev/null 2>&1 || fail "export --out DIR wrote nothing there"
+python3 - frames-w 320 frames-mw 288 <<'PY' || fail "--width and --movie-width did not set the frames' width"
+import pathlib, struct, sys
+for folder, want in zip(sys.argv[1::2], sys.argv[2::2]):
+    first = sorted(pathlib.Path(folder).glob("frame_*.png"))[0]
+    width = struct.unpack(">I", first.read_bytes()[16:20])[0]
+    assert width == int(want), (folder, width, want)
+PY
+study="$source_dir/tests/studies/tiny.toml"
+"$ovaldem" sweep "$study" -o study --status --json > status.json
+python3 - status.json <<'PY' || fail "sweep --status --json is not the study's state as JSON: $(head -c 300 status.json)"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["study"] == "tiny" and len(s["points"]) == 4, s
+assert s["counts"] == {"done": 0, "running": 0, "failed": 0, "pending": 4}, s["counts"]
+assert all(p["state"] == "pending" for p in s["points"])
+PY
+cmp <(python3 -c 'import json,sys; print(json.dumps(json.load(open(sys.argv[1]))["points"]))' status.json) \
+    <(python3 -c 'import json,sys; print(json.dumps(json.load(open(sys.argv[1]))["points"]))' study/manifest.json) ||
+  fail "sweep --status --json and manifest.json differ"
+status=0; "$ovaldem" sweep "$study" -o study --json 2> json-alone.txt || status=$?
+[ "$status" = 2 ] && grep -q -- '--json requires --status' json-alone.txt || fail "--json without --status: $(cat json-alone.txt)"
 echo "conventions: ok (commit $commit, $(echo "$commands" | wc -l) commands)"
