@@ -30,7 +30,7 @@ done < "$here/breaks.txt"
 build_and_test() {
   local targets=$1 tests=$2 log=$3
   cmake --build "$build" -j "$jobs" --target ${targets//,/ } > "$log" 2>&1 || { echo "    build failed: $log"; return 2; }
-  (cd "$build" && ctest -j "$jobs" -R "$tests" --timeout 600 >> "$log" 2>&1)
+  (cd "$build" && ctest -j "$jobs" -R "$tests" --timeout 600 --output-on-failure >> "$log" 2>&1)
 }
 
 missed=0
