@@ -294,7 +294,7 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
     std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
                 c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
     if (existing == Existing::Overwrite && !held.empty())
-      std::printf("  replacing %s in %s (--overwrite)\n", held.c_str(), dir.string().c_str());
+      std::printf("  replacing %s in %s\n", held.c_str(), dir.string().c_str());
   }
   using Stage = ResumePoint::Stage;
   switch (at.stage) {

@@ -56,7 +56,7 @@ echo "ok   a shear of the folder's own specimen is taken"
 # them), the new run is complete, and the log says what it replaced.
 printf 'an earlier run' > run/states/state_99999.bin
 "$ovaldem" run "$case_file" --out run --overwrite > overwrite.log
-grep -q "replacing a complete run (summary.json) in run (--overwrite)" overwrite.log || fail "--overwrite did not say so"
+grep -q "replacing a complete run (summary.json) in run$" overwrite.log || fail "--overwrite did not say so"
 [ ! -e run/states/state_99999.bin ] || fail "--overwrite kept an earlier run's state"
 for f in series.csv final.state specimen.state states/state_00001.bin; do
   grep -q " ./$f\$" before.sha && sums run | grep -F "./$f" | cmp -s - <(grep -F "./$f" before.sha) ||

@@ -101,10 +101,9 @@ TEST(Energy, ImpactLossIsTheNormalDashpotsDissipation) {
   EXPECT_GT(std::abs(paper_dt), 3.0 * std::abs(fine_dt));  // shrinks with dt: discretisation, not a leak
 }
 
-// A block (a disk whose rotation is locked) launched along the bottom
-// plate slides to rest: its kinetic energy goes to the slider, and the
-// slider's share is the Coulomb work mu m g times the distance slid.
-TEST(Energy, SlidingBlockLosesItsKineticEnergyToTheSlider) {
+// A block (a disk 3 mm across whose rotation is locked) settled on the
+// bottom plate, Table 1, gravity on.
+World block_on_the_plate() {
   WorldParams w;
   Particles p;
   const double r = 1.5e-3;
@@ -112,7 +111,15 @@ TEST(Energy, SlidingBlockLosesItsKineticEnergyToTheSlider) {
   p.inv_inertia[0] = 0.0;
   World world(w, std::move(p));
   world.bottom().active = true;
-  world.run(50000);  // settled on the plate
+  world.run(50000);
+  return world;
+}
+
+// A block launched along the bottom plate slides to rest: its kinetic energy goes to the slider, and the
+// slider's share is the Coulomb work mu m g times the distance slid.
+TEST(Energy, SlidingBlockLosesItsKineticEnergyToTheSlider) {
+  World world = block_on_the_plate();
+  const WorldParams& w = world.params();
   world.particles().vx[0] = 0.05;
   world.reset_ledger();
   const double k0 = kinetic_energy(world.particles()), x0 = world.particles().x[0];
@@ -164,19 +171,12 @@ TEST(Energy, AnUndampedPairHoldsItsEnergyToRoundingEveryStep) {
   EXPECT_LT(worst, 1e-12 * scale);
 }
 
-// A block (a disk whose rotation is locked) resting on the bottom plate,
-// nudged too gently to slide: its contact sticks and rings, and what its
+// A block resting on the bottom plate, nudged too gently to slide: its contact sticks and rings, and what its
 // kinetic energy was goes to the tangential dashpot alone (m v^2 / 2,
 // measured apart from the ledger, within 1%).
 TEST(Energy, AStuckRingingContactLosesItsEnergyToTheTangentialDashpot) {
-  WorldParams w;
-  Particles p;
-  const double r = 1.5e-3;
-  p.add(0.04, r, 0.0, r, r, w.density, w.thickness);
-  p.inv_inertia[0] = 0.0;
-  World world(w, std::move(p));
-  world.bottom().active = true;
-  world.run(50000);  // settled on the plate
+  World world = block_on_the_plate();
+  const WorldParams& w = world.params();
   const double m = world.particles().mass[0];
   const double omega = std::sqrt(w.wall.kt / m);
   const double limit = std::tan(w.wall.friction_deg * std::numbers::pi / 180.0) * m * std::abs(w.gravity_y);
