@@ -31,7 +31,7 @@ refused "a second run" "^ovaldem: error: run holds a complete run \(summary.json
 refused "a shear into it" "^ovaldem: error: run holds a complete run \(summary.json\)" \
   "$ovaldem" shear "$case_file" --from run/specimen.state --out run
 refused "a live view into it" "^ovaldem: error: run holds a complete run \(summary.json\): --out another folder, or --overwrite replaces it$" \
-  "$ovaldem" view "$case_file" --out run --port 0
+  "$ovaldem" view "$case_file" -o run --port 0
 refused "a bad case with --overwrite" "bad-key.toml" "$ovaldem" run "$bad_case" --out run --overwrite
 refused "--resume with --overwrite" "excludes" "$ovaldem" run "$case_file" --out run --resume --overwrite
 sums run | cmp -s - before.sha || fail "a refused command changed the folder"

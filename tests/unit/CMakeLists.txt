@@ -2,15 +2,22 @@
 # values or an independent reference (README "Tests"). One executable per concept, linked with the library it tests (default the
 # solver's); ctest sees each GoogleTest case separately. OVALDEM_SOURCE_DIR
 # finds the shared inputs (tests/cases, tests/data).
+# HELPERS: the cases a test runs as a child process of its own executable
+# (a gtest filter), not tests by themselves: ctest leaves them out.
 function(ovaldem_test name)
-  set(library ${ARGN})
+  cmake_parse_arguments(arg "" "HELPERS" "" ${ARGN})
+  set(library ${arg_UNPARSED_ARGUMENTS})
   if(NOT library)
     set(library ovaldem_solver)
   endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(arg_HELPERS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER -${arg_HELPERS})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 ovaldem_test(test_contact_law)
@@ -26,7 +33,7 @@ ovaldem_test(test_oval_dynamics)
 ovaldem_test(test_shear)
 ovaldem_test(test_stress_control)
 ovaldem_test(test_density_target)
-ovaldem_test(test_threads)
+ovaldem_test(test_threads HELPERS Simd.PrintOutcome)
 ovaldem_test(test_contact_network)
 ovaldem_test(test_state_file)
 ovaldem_test(test_neighbor_list)
@@ -42,7 +49,7 @@ ovaldem_test(test_sweep_plot ovaldem_run)
 ovaldem_test(test_plot ovaldem_run)
 ovaldem_test(test_export_fields ovaldem_export)
 ovaldem_test(test_render ovaldem_render)
-ovaldem_test(test_video ovaldem_render)
+ovaldem_test(test_video ovaldem_render HELPERS VideoChild.*)
 ovaldem_test(test_shear_zone ovaldem_render)
 ovaldem_test(test_active_band ovaldem_render)
 
