@@ -54,6 +54,14 @@ set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
 ovaldem_case_script(cli.no_silent_loss no_silent_loss.sh no-silent-loss)
 set_tests_properties(cli.no_silent_loss PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "all checks passed")
 
+# The demo as a golden run: the built-in case's series, final state and
+# summary against tests/data/golden-demo.json (about a minute).
+add_test(NAME cli.golden_demo
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_demo.sh $<TARGET_FILE:ovaldem>
+                 ${PROJECT_SOURCE_DIR}/apps/cases/monotonic-oval.toml ${OVALDEM_TESTS_OUT}/golden-demo
+                 ${OVALDEM_TESTS_DIR}/data/golden-demo.json)
+set_tests_properties(cli.golden_demo PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "all checks passed")
+
 # Outputs under a file-size limit (as on a full disk) and unwritable outputs.
 ovaldem_case_script(cli.outputs_under_a_full_disk disk_full.sh disk-full)
 set_tests_properties(cli.outputs_under_a_full_disk PROPERTIES TIMEOUT 300)
