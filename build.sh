@@ -57,9 +57,11 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 # The browser the tests drive at Debian's current version, as a new machine
 # gets it: a machine that kept an older chromium would pass what a new one fails.
+# Offline, the one installed is tested, and the line says so.
 if [ "$action" = test ] && [ "$(id -u)" -eq 0 ]; then
-  [ ${#missing[@]} -gt 0 ] || apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --only-upgrade chromium chromium-common >/dev/null
+  { { [ ${#missing[@]} -gt 0 ] || apt-get update -qq; } &&
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --only-upgrade chromium chromium-common >/dev/null; } ||
+    echo "build.sh: chromium could not be brought to Debian's current version: testing the one installed" >&2
 fi
 
 browser_test=AUTO

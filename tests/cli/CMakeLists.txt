@@ -54,6 +54,10 @@ set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
 ovaldem_case_script(cli.no_silent_loss no_silent_loss.sh no-silent-loss)
 set_tests_properties(cli.no_silent_loss PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "all checks passed")
 
+# Every relative link and anchor of the README and docs/*.md resolves.
+add_test(NAME cli.doc_links COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_links.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.doc_links PROPERTIES PASS_REGULAR_EXPRESSION "all checks passed")
+
 # The demo as a golden run: the built-in case's series, final state and
 # summary against tests/data/golden-demo.json (about a minute).
 add_test(NAME cli.golden_demo
