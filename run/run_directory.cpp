@@ -147,7 +147,7 @@ std::string run_held(const fs::path& dir) {
 std::string claim_run_directory(const fs::path& dir, const std::string& case_text, Existing existing) {
   make_directory(dir);
   const fs::path copy = dir / "case.toml";
-  const std::string held = run_held(dir);
+  const std::string held = existing == Existing::Resume ? "" : run_held(dir);  // a resume reads it later
   if (existing == Existing::Resume && fs::exists(copy) && read_text_file(copy) != case_text)
     throw std::runtime_error(dir.string() + " holds a run of another case (its case.toml differs): "
                              "resume with that case, or give another --out");

@@ -74,7 +74,8 @@ std::string run_held(const std::filesystem::path& dir);
 // holds a run's outputs is refused (Refuse: RunDirectoryTaken), taken up
 // (Resume: std::runtime_error naming the directory when its case.toml is
 // another case's) or emptied of them (Overwrite), so that nothing of an
-// earlier run is later taken for this one's. Returns what it held ("": none).
+// earlier run is later taken for this one's. Returns what it held ("": none,
+// and always "" for Resume, which finds that out itself).
 std::string claim_run_directory(const std::filesystem::path& dir, const std::string& case_text, Existing existing);
 
 }  // namespace ovaldem::app

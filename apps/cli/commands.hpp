@@ -101,6 +101,7 @@ BandResult measure_band_of(const BandOptions& options);
 struct PaperOptions {
   std::string out = "out/paper";
   bool quick = false;
+  bool overwrite = false;  // replace the cases' runs a folder holds (else refused)
   int jobs = 0;  // cases run side by side; 0: the machine's cores
 };
 // The paper's six cases, its figures and a comparison table.

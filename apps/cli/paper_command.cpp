@@ -258,6 +258,20 @@ int run_paper(const PaperOptions& o) {
     rows.push_back(r);
     movies.push_back(movie);
   }
+  // Each case's folder claimed before any work: one that holds a run is
+  // refused (nothing of an earlier paper is lost), or emptied with --overwrite.
+  const Existing existing = o.overwrite ? Existing::Overwrite : Existing::Refuse;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const fs::path case_dir = dir / rows[k].name;
+    std::string held;
+    try {
+      held = claim_run_directory(case_dir, cases[k].text, existing);
+    } catch (const RunDirectoryTaken& e) {  // the paper has no --resume
+      throw std::runtime_error(case_dir.string() + " holds " + e.held +
+                               ": --overwrite replaces the paper's runs, or -o names another folder");
+    }
+    if (!held.empty()) std::printf("  replacing %s in %s\n", held.c_str(), case_dir.string().c_str());
+  }
   const int jobs = o.jobs > 0 ? o.jobs : usable_cpus().cpus;
   std::printf("ovaldem paper: %zu cases%s, %d side by side\n", cases.size(), o.quick ? " (quick)" : "", jobs);
   std::fflush(stdout);
@@ -314,6 +328,9 @@ Command paper_command() {
             auto o = std::make_shared<PaperOptions>();
             cmd.add_option("-o,--out", o->out, "output directory")->capture_default_str();
             cmd.add_flag("--quick", o->quick, "a reduced variant (150 elements, 2% strain, 2 cycles): a few minutes");
+            cmd.add_flag("--overwrite", o->overwrite,
+                         "replace the cases' runs the output directory holds (without it such a directory is "
+                         "refused)");
             cmd.add_option("--jobs", o->jobs, "cases run side by side, one solver thread each (default: the cores)")
                 ->check(CLI::Range(1, 64));
             return [o] { return run_paper(*o); };

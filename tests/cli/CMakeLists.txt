@@ -141,6 +141,11 @@ add_test(NAME cli.paper_quick
          COMMAND ${EXPECT} --fresh ${OVALDEM_TESTS_OUT}/paper-quick 0 "ovaldem paper: 6 cases"
                  $<TARGET_FILE:ovaldem> paper --quick --out ${OVALDEM_TESTS_OUT}/paper-quick)
 set_tests_properties(cli.paper_quick PROPERTIES TIMEOUT 600 FIXTURES_SETUP paper_quick)
+# A second paper into the same folder is refused before any work (its runs kept).
+add_test(NAME cli.paper_refuses_to_replace_a_paper
+         COMMAND ${EXPECT} 1 "paper-quick/[a-z-]+ holds a complete run .summary.json.: --overwrite replaces the paper's runs"
+                 $<TARGET_FILE:ovaldem> paper --quick --out ${OVALDEM_TESTS_OUT}/paper-quick)
+set_tests_properties(cli.paper_refuses_to_replace_a_paper PROPERTIES FIXTURES_REQUIRED paper_quick)
 add_test(NAME cli.view_names_the_bad_key
          COMMAND sh -c "$<TARGET_FILE:ovaldem> view ${OVALDEM_TESTS_DIR}/cases/bad-key.toml --port 0 2>&1; echo status $?")
 set_tests_properties(cli.view_names_the_bad_key PROPERTIES
