@@ -95,7 +95,7 @@ case "$action" in
     export LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0"
     slow='^(cli[.]golden_demo|cli[.]resume_after_kill|cli[.]no_silent_loss|cli[.]exports_read_by_vtk_and_lammps'
     slow+='|sweep[.]local_executor|sweep[.]slurm_cluster|cli[.]view_slow_clients'
-    slow+='|cli[.]paper_quick|PaperQuick[.].*|Simd[.]LevelsGiveTheSameBits|Threads[.]ShearedOvalsAreBitIdentical.*'
+    slow+='|cli[.]paper_quick|cli[.]paper_refuses_to_replace_a_paper|PaperQuick[.].*|Simd[.]LevelsGiveTheSameBits|Threads[.]ShearedOvalsAreBitIdentical.*'
     slow+='|Determinism[.]SameInputGivesBitIdenticalState|StressControl[.]ALargerCyclicStressRatioLiquefiesSooner'
     slow+='|Shear[.]StrainGoesIntoTheSpecimen|Shear[.]RoughDepositionGivesALooserSpecimen|Shear[.]TinyStrainIsElastic)$'
     cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" --timeout 900 -E "$slow" "$@" ;;
