@@ -102,6 +102,7 @@ struct PaperOptions {
   std::string out = "out/paper";
   bool quick = false;
   bool overwrite = false;  // replace the cases' runs a folder holds (else refused)
+  int seeds = 1;  // specimens per case: its own seed and the seeds - 1 after it
   int jobs = 0;  // cases run side by side; 0: the machine's cores
 };
 // The paper's six cases, its figures and a comparison table.

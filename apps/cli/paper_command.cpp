@@ -2,6 +2,9 @@
 // of each monotonic case, and a table of our numbers beside the paper's.
 // The cases run side by side, one solver thread each, and cases that
 // prepare alike shear one specimen: the files are those of `ovaldem run`.
+// With --seeds N each case runs on N specimens (its own seed and the N - 1
+// after it): one specimen is one sample of a chaotic system, so the table
+// gives each number's mean and 95% interval over them (run/interval.hpp).
 
 #include <algorithm>
 #include <chrono>
@@ -17,8 +20,10 @@
 #include <thread>
 
 #include "run/case_file.hpp"
+#include "run/interval.hpp"
 #include "run/json_file.hpp"
 #include "solver/output_file.hpp"
+#include "solver/provenance.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/options.hpp"
@@ -43,11 +48,19 @@ void make_quick(Case& c) {
 }
 
 struct Row {
-  std::string name;
+  std::string name;    // the case
+  std::uint64_t seed;  // its specimen's
+  bool own_seed;       // the case's own seed: the figures' and movies' run
+  fs::path folder;     // its run: <out>/<case> for the case's own seed, else <out>/seed<S>/<case>
   bool cyclic;
   CaseResult result;
   BandResult particles, frame;
 };
+
+// "monotonic-oval", or "monotonic-oval seed 3" for a seed not the case's own.
+std::string label(const Row& r) {
+  return r.own_seed ? r.name : r.name + " seed " + std::to_string(r.seed);
+}
 
 std::string number(double v, const char* fmt = "%.4g") {
   char buf[64];
@@ -59,6 +72,7 @@ std::string number(double v, const char* fmt = "%.4g") {
 Json case_json(const Row& r) {
   const CaseResult& c = r.result;
   Json j = {{"case", r.name},
+            {"seed", r.seed},
             {"packing_fraction", rounded(c.packing_fraction, 6)},
             {"void_ratio", rounded(c.void_ratio, 6)},
             {"prepare_wall_s", rounded(c.prepare_seconds, 6)},
@@ -80,10 +94,16 @@ Json case_json(const Row& r) {
   return j;
 }
 
+// What the paper says of a case.
+std::string paper_of(const Row& r) {
+  if (!r.cyclic) return r.name.find("oval") != std::string::npos ? "about 30 deg; width 4.5 d" : "about 20 deg; width 7.5 d";
+  return r.name.find("dense") != std::string::npos ? "peaks fall cycle by cycle" : "sigma_v falls cycle by cycle";
+}
+
 // One case's row of summary.md: its result beside the paper's.
 std::string case_row(const Row& r) {
   const CaseResult& c = r.result;
-  std::string result, paper;
+  std::string result;
   if (!r.cyclic) {
     const double d = r.particles.mean_diameter;
     result = "peak friction " + number(c.summary.peak_friction_deg, "%.1f") + " deg; width/d fwhm " +
@@ -91,7 +111,6 @@ std::string case_row(const Row& r) {
              "), 10-90 " + number(r.particles.width.w10_90 / d, "%.1f") + " (" +
              number(r.frame.width.w10_90 / d, "%.1f") + "), erf " + number(r.particles.width.erf / d, "%.1f") +
              " (" + number(r.frame.width.erf / d, "%.1f") + ")";
-    paper = r.name.find("oval") != std::string::npos ? "about 30 deg; width 4.5 d" : "about 20 deg; width 7.5 d";
   } else {
     result = "peak tau / sigma_v at end per cycle [kPa]:";
     for (const auto& cy : c.summary.cycles) {
@@ -99,26 +118,138 @@ std::string case_row(const Row& r) {
       std::snprintf(cell, sizeof cell, " %.3g/%.3g", cy.peak_tau / 1e3, cy.sigma_v_end / 1e3);
       result += cell;
     }
-    paper = r.name.find("dense") != std::string::npos ? "peaks fall cycle by cycle" : "sigma_v falls cycle by cycle";
   }
-  return "| " + r.name + " | " + number(c.packing_fraction) + " | " + number(c.void_ratio) + " | " + result + " | " +
-         paper + " | " + number(c.prepare_seconds, "%.0f") + " + " + number(c.shear_seconds, "%.0f") + " s |\n";
+  return "| " + r.name + " | " + std::to_string(r.seed) + " | " + number(c.packing_fraction) + " | " + number(c.void_ratio) + " | " + result + " | " +
+         paper_of(r) + " | " + number(c.prepare_seconds, "%.0f") + " + " + number(c.shear_seconds, "%.0f") + " s |\n";
 }
 
-void write_table(const fs::path& dir, const std::vector<Row>& rows, double total_seconds, bool quick) {
-  std::string md = std::string("# ovaldem paper") +
-                   (quick ? " --quick (reduced: 150 elements, 3 cm cell, 2% strain, 2 cycles of 1%)" : "") +
-                   "\n\nTotal wall time " + number(total_seconds, "%.0f") + " s.\n\n" +
-                   "| case | packing fraction | void ratio | result | paper | wall time (prepare + shear) |\n"
-                   "|---|---|---|---|---|---|\n";
+// A number over the seeds' specimens: its mean, the half-width of its 95%
+// interval (Student's t, n - 1 degrees of freedom), the sample's standard
+// deviation and the values, seed by seed.
+Json spread_json(const std::vector<double>& xs) {
+  const SampleMean m = sample_mean(xs);
+  Json values = Json::array();
+  for (double x : xs) values.push_back(rounded(x, 6));
+  return {{"mean", rounded(m.mean, 6)}, {"half_width_95", rounded(m.half_width, 6)}, {"sd", rounded(m.sd, 6)},
+          {"values", values}};
+}
+
+std::string spread_text(const std::vector<double>& xs, const char* fmt) {
+  const SampleMean m = sample_mean(xs);
+  return number(m.mean, fmt) + " ± " + number(m.half_width, fmt);
+}
+
+// What one case gives over its seeds: each number of case_json as a spread.
+// Cycles count up to the fewest any seed ran (a run that stops early has fewer).
+struct Spread {
+  Json json;
+  std::string result;
+};
+Spread over_seeds(const std::vector<const Row*>& runs) {
+  const Row& first = *runs.front();
+  auto values = [&](auto get) {
+    std::vector<double> xs;
+    for (const Row* r : runs) xs.push_back(get(*r));
+    return xs;
+  };
+  Json seeds = Json::array();
+  for (const Row* r : runs) seeds.push_back(r->seed);
+  Spread out;
+  out.json = {{"case", first.name},
+              {"seeds", seeds},
+              {"packing_fraction", spread_json(values([](const Row& r) { return r.result.packing_fraction; }))},
+              {"void_ratio", spread_json(values([](const Row& r) { return r.result.void_ratio; }))}};
+  if (!first.cyclic) {
+    const auto peak = values([](const Row& r) { return r.result.summary.peak_friction_deg; });
+    const auto large = values([](const Row& r) { return r.result.summary.large_strain_friction_deg; });
+    out.json["peak_friction_deg"] = spread_json(peak);
+    out.json["large_strain_friction_deg"] = spread_json(large);
+    out.result = "peak friction " + spread_text(peak, "%.1f") + " deg, " + spread_text(large, "%.1f") +
+                 " deg over the last third; width/d";
+    Json widths = Json::object();
+    for (const char* from : {"particles", "frame"}) {
+      const bool frame = std::string(from) == "frame";
+      const auto width = [&](double BandWidth::*w) {
+        return values([&](const Row& r) {
+          const BandResult& b = frame ? r.frame : r.particles;
+          return b.width.*w / r.particles.mean_diameter;
+        });
+      };
+      const auto fwhm = width(&BandWidth::fwhm), w10_90 = width(&BandWidth::w10_90), erf = width(&BandWidth::erf);
+      widths[from] = {{"fwhm", spread_json(fwhm)}, {"w10_90", spread_json(w10_90)}, {"erf", spread_json(erf)}};
+      out.result += std::string(frame ? " (frame" : "") + " fwhm " + spread_text(fwhm, "%.1f") + ", 10-90 " +
+                    spread_text(w10_90, "%.1f") + ", erf " + spread_text(erf, "%.1f") + (frame ? ")" : "");
+    }
+    out.json["width_d"] = widths;
+    return out;
+  }
+  std::size_t cycles = first.result.summary.cycles.size();
+  for (const Row* r : runs) cycles = std::min(cycles, r->result.summary.cycles.size());
+  Json per_cycle = Json::array();
+  std::string peaks = "peak tau per cycle [kPa]", ends = "sigma_v at cycle ends [kPa]";
+  for (std::size_t k = 0; k < cycles; ++k) {
+    const auto tau = values([k](const Row& r) { return r.result.summary.cycles[k].peak_tau / 1e3; });
+    const auto end = values([k](const Row& r) { return r.result.summary.cycles[k].sigma_v_end / 1e3; });
+    per_cycle.push_back({{"peak_tau_kPa", spread_json(tau)}, {"sigma_v_end_kPa", spread_json(end)}});
+    peaks += std::string(k ? ", " : ": ") + spread_text(tau, "%.3g");
+    ends += std::string(k ? ", " : ": ") + spread_text(end, "%.3g");
+  }
+  out.json["cycles"] = per_cycle;
+  out.result = peaks + "; " + ends;
+  return out;
+}
+
+
+// summary.md and summary.json. With one seed, a row per case; with more, a
+// row per case of means and intervals first, then the row of every run.
+void write_table(const fs::path& dir, const std::vector<Row>& rows, const std::string& command, int seeds,
+                 double total_seconds) {
+  std::string md = "# " + command +
+                   (command.find("--quick") != std::string::npos
+                        ? " (reduced: 150 elements, 3 cm cell, 2% strain, 2 cycles of 1%)"
+                        : "") +
+                   "\n\nWritten by `" + command + "` with ovaldem " + version_with_commit() +
+                   ". Total wall time " + number(total_seconds, "%.0f") + " s.\n\n";
+  Json spreads = Json::array();
+  if (seeds > 1) {
+    md += "Each number is the mean over " + std::to_string(seeds) +
+          " specimens (each case's own seed and the ones after it) ± the half-width of its 95% interval "
+          "(Student's t, " + std::to_string(seeds - 1) + (seeds == 2 ? " degree" : " degrees") + " of freedom).\n\n"
+          "| case | seeds | packing fraction | void ratio | result | paper |\n|---|---|---|---|---|---|\n";
+    const std::size_t cases = rows.size() / static_cast<std::size_t>(seeds);
+    for (std::size_t k = 0; k < cases; ++k) {
+      std::vector<const Row*> runs;
+      for (std::size_t i = k; i < rows.size(); i += cases) runs.push_back(&rows[i]);
+      const Spread s = over_seeds(runs);
+      const auto text = [&](const char* key, const char* fmt) {
+        return number(s.json[key]["mean"].get<double>(), fmt) + " ± " +
+               number(s.json[key]["half_width_95"].get<double>(), "%.2g");
+      };
+      md += "| " + runs.front()->name + " | " + std::to_string(runs.front()->seed) + "-" +
+            std::to_string(runs.back()->seed) + " | " + text("packing_fraction", "%.4f") + " | " +
+            text("void_ratio", "%.4f") + " | " + s.result + " | " + paper_of(*runs.front()) + " |\n";
+      spreads.push_back(s.json);
+    }
+    md += "\nEach run:\n\n";
+  }
+  md += "| case | seed | packing fraction | void ratio | result | paper | wall time (prepare + shear) |\n"
+        "|---|---|---|---|---|---|---|\n";
   Json cases = Json::array();
   for (const Row& r : rows) {
     md += case_row(r);
-    cases.push_back(case_json(r));
+    if (r.own_seed) cases.push_back(case_json(r));
   }
+  Json j = {{"command", command}, {"quick", command.find("--quick") != std::string::npos}, {"seeds", seeds}, {"total_wall_s", rounded(total_seconds, 6)}, {"cases", cases}};
+  if (seeds > 1) {
+    Json runs = Json::array();
+    for (const Row& r : rows)
+      if (!r.own_seed) runs.push_back(case_json(r));
+    j["other_seeds"] = runs;
+    j["over_seeds"] = spreads;
+  }
+  add_provenance(j);
   write_text_file((dir / "summary.md").string(), md);
-  write_json_file((dir / "summary.json").string(),
-                  {{"quick", quick}, {"total_wall_s", rounded(total_seconds, 6)}, {"cases", cases}});
+  write_json_file((dir / "summary.json").string(), j);
 }
 
 // The work of a shear, for the order of the queue: steps times elements,
@@ -134,8 +265,8 @@ double shear_work(const Case& c) {
 // at a time, one solver thread each: the preparations first (they unlock
 // the shears), then the longest shears. Each case's files are what
 // `ovaldem run` writes; a line reports each task as it ends.
-void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>& movies,
-                      const fs::path& dir, int jobs, std::vector<Row>& rows) {
+void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>& movies, int jobs,
+                      std::vector<Row>& rows) {
   struct Specimens {
     std::string key;
     std::vector<std::size_t> cases;
@@ -204,7 +335,7 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
           Specimen s = prepare_case(c, seconds, quiet);
           held.lock();
           prepare->seconds = seconds;
-          report("prepared the specimen of " + c.name + ": packing fraction " +
+          report("prepared the specimen of " + label(rows[prepare->cases.front()]) + ": packing fraction " +
                  number(s.packing_fraction) + ", " + number(seconds, "%.0f") + " s");
           prepare->specimen = std::move(s);
         } else {
@@ -214,10 +345,10 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
           });
           held.unlock();
           CaseResult r = shear_case(cases[shear], *g->specimen, g->seconds,
-                                    (dir / rows[shear].name).string(), movies[shear], quiet);
+                                    rows[shear].folder.string(), movies[shear], quiet);
           held.lock();
           rows[shear].result = r;
-          report("sheared " + rows[shear].name + " in " + number(r.shear_seconds, "%.0f") + " s");
+          report("sheared " + label(rows[shear]) + " in " + number(r.shear_seconds, "%.0f") + " s");
         }
       } catch (...) {
         if (!held.owns_lock()) held.lock();
@@ -242,27 +373,32 @@ int run_paper(const PaperOptions& o) {
   std::vector<Case> cases;
   std::vector<Row> rows;
   std::vector<MovieRequest> movies;
-  for (const PaperCase& pc : kPaperCases) {
-    Case c = parse_case(pc.toml, std::string("built-in case ") + pc.name);
-    if (o.quick) make_quick(c);
-    Row r;
-    r.name = pc.name;
-    r.cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
-    MovieRequest movie;
-    if (!r.cyclic) {
-      movie.movie = (dir / (r.name + ".mp4")).string();
-      movie.width = 960;
-      movie.stress_panel = true;
+  for (int k = 0; k < o.seeds; ++k)  // seed by seed, so rows[i % 6] is case i
+    for (const PaperCase& pc : kPaperCases) {
+      Case c = parse_case(pc.toml, std::string("built-in case ") + pc.name);
+      if (o.quick) make_quick(c);
+      c.preparation.assembly.seed += static_cast<std::uint64_t>(k);
+      Row r;
+      r.name = pc.name;
+      r.seed = c.preparation.assembly.seed;
+      r.own_seed = k == 0;
+      r.folder = k == 0 ? dir / r.name : dir / ("seed" + std::to_string(r.seed)) / r.name;
+      r.cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
+      MovieRequest movie;  // the figures' runs, the cases' own seeds, have the movies
+      if (!r.cyclic && k == 0) {
+        movie.movie = (dir / (r.name + ".mp4")).string();
+        movie.width = 960;
+        movie.stress_panel = true;
+      }
+      cases.push_back(c);
+      rows.push_back(r);
+      movies.push_back(movie);
     }
-    cases.push_back(c);
-    rows.push_back(r);
-    movies.push_back(movie);
-  }
   // Each case's folder claimed before any work: one that holds a run is
   // refused (nothing of an earlier paper is lost), or emptied with --overwrite.
   const Existing existing = o.overwrite ? Existing::Overwrite : Existing::Refuse;
   for (std::size_t k = 0; k < cases.size(); ++k) {
-    const fs::path case_dir = dir / rows[k].name;
+    const fs::path& case_dir = rows[k].folder;
     std::string held;
     try {
       held = claim_run_directory(case_dir, cases[k].text, existing);
@@ -273,9 +409,13 @@ int run_paper(const PaperOptions& o) {
     if (!held.empty()) std::printf("  replacing %s in %s\n", held.c_str(), case_dir.string().c_str());
   }
   const int jobs = o.jobs > 0 ? o.jobs : usable_cpus().cpus;
-  std::printf("ovaldem paper: %zu cases%s, %d side by side\n", cases.size(), o.quick ? " (quick)" : "", jobs);
+  std::string command = "ovaldem paper";
+  if (o.quick) command += " --quick";
+  if (o.seeds > 1) command += " --seeds " + std::to_string(o.seeds);
+  std::printf("ovaldem paper: %zu cases%s, %d seed%s, %d side by side\n", std::size(kPaperCases),
+              o.quick ? " (quick)" : "", o.seeds, o.seeds > 1 ? "s" : "", jobs);
   std::fflush(stdout);
-  run_side_by_side(cases, movies, dir, jobs, rows);
+  run_side_by_side(cases, movies, jobs, rows);
   // Figures: paper Figs. 5 (monotonic), 6 (movements at the end), 8-11 (cyclic).
   const auto csv = [&](const std::string& name) { return (dir / name / "series.csv").string(); };
   const auto plot = [&](std::vector<std::string> inputs, const char* kind, const std::string& out, const std::string& title) {
@@ -298,17 +438,17 @@ int run_paper(const PaperOptions& o) {
   }
   for (Row& r : rows) {
     if (r.cyclic) continue;
-    const std::string state = (dir / r.name / "final.state").string();
+    const std::string state = (r.folder / "final.state").string();
     RenderOptions ro;
     ro.state = state;
     ro.out = (dir / "figures" / ("fig6-" + r.name + ".png")).string();
     ro.arrows = true;
     ro.title = r.name;
     ro.width = 1000;
-    run_render(ro);
+    if (r.own_seed) run_render(ro);
     RenderOptions plain = ro;  // the frame the width is measured on: no arrows
     plain.arrows = false;
-    plain.out = (dir / r.name / "final-ux.png").string();
+    plain.out = (r.folder / "final-ux.png").string();
     run_render(plain);
     BandOptions b;
     b.input = state;
@@ -317,8 +457,8 @@ int run_paper(const PaperOptions& o) {
     r.frame = measure_band_of(b);
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_table(dir, rows, total, o.quick);
-  std::printf("\novaldem paper: %zu cases in %.0f s -> %s/{summary.md,summary.json,figures/,*.mp4}\n", rows.size(),
+  write_table(dir, rows, command, o.seeds, total);
+  std::printf("\novaldem paper: %zu runs in %.0f s -> %s/{summary.md,summary.json,figures/,*.mp4}\n", rows.size(),
               total, dir.string().c_str());
   return 0;
 }
@@ -331,6 +471,11 @@ Command paper_command() {
             cmd.add_flag("--overwrite", o->overwrite,
                          "replace the cases' runs the output directory holds (without it such a directory is "
                          "refused)");
+            cmd.add_option("--seeds", o->seeds,
+                           "run each case on N specimens (its seed and the N - 1 after it): the table gives "
+                           "means and 95% intervals")
+                ->capture_default_str()
+                ->check(CLI::Range(1, 100));
             cmd.add_option("--jobs", o->jobs, "cases run side by side, one solver thread each (default: the cores)")
                 ->check(CLI::Range(1, 64));
             return [o] { return run_paper(*o); };

@@ -136,10 +136,10 @@ add_test(NAME cli.band_of_tiny_case
                  $<TARGET_FILE:ovaldem> band ${TINY}/final.state --plot ${TINY}/band.png)
 set_tests_properties(cli.band_of_tiny_case PROPERTIES FIXTURES_REQUIRED tiny_shear)
 
-# `ovaldem paper --quick` end to end (about half a minute), then its outputs checked.
+# `ovaldem paper --quick --seeds 2` end to end (about half a minute), then its outputs checked.
 add_test(NAME cli.paper_quick
-         COMMAND ${EXPECT} --fresh ${OVALDEM_TESTS_OUT}/paper-quick 0 "ovaldem paper: 6 cases"
-                 $<TARGET_FILE:ovaldem> paper --quick --out ${OVALDEM_TESTS_OUT}/paper-quick)
+         COMMAND ${EXPECT} --fresh ${OVALDEM_TESTS_OUT}/paper-quick 0 "ovaldem paper: 6 cases .quick., 2 seeds"
+                 $<TARGET_FILE:ovaldem> paper --quick --seeds 2 --out ${OVALDEM_TESTS_OUT}/paper-quick)
 set_tests_properties(cli.paper_quick PROPERTIES TIMEOUT 600 FIXTURES_SETUP paper_quick)
 # A second paper into the same folder is refused before any work (its runs kept).
 add_test(NAME cli.paper_refuses_to_replace_a_paper

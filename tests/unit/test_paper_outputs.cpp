@@ -1,14 +1,17 @@
-// The outputs of `ovaldem paper --quick` (run by the ctest cli.paper_quick):
-// every figure decodes, the movies probe as H.264, the tables hold every case
-// and field, and the JSON parses.
+// The outputs of `ovaldem paper --quick --seeds 2` (run by the ctest
+// cli.paper_quick): every figure decodes, the movies probe as H.264, the
+// tables hold every case and field, the JSON parses, and the numbers over
+// the seeds are the mean and 95% interval of each seed's own run.
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "render/png_io.hpp"
 #include "render/video_encoder.hpp"
@@ -71,10 +74,36 @@ TEST(PaperQuick, TablesHoldEveryCaseAndField) {
       EXPECT_TRUE(c["cycles"][0]["sigma_v_end_Pa"].is_number());
     }
   }
+  EXPECT_NE(md.find("Written by `ovaldem paper --quick --seeds 2` with ovaldem "), std::string::npos);
   // Python's json module, strict about NaN and Infinity, reads it too.
   const std::string cmd = "python3 -c \"import json,sys; d=json.load(open('" + (kOut / "summary.json").string() +
                           "'), parse_constant=lambda c: sys.exit('not JSON: ' + c)); sys.exit(0 if len(d['cases']) == 6 else 1)\"";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
+// Each case's mean and interval over seeds 1 and 2, from the summary.json
+// each seed's run wrote itself: mean (a + b) / 2, and the half-width of the
+// 95% interval t(0.975, 1) s / sqrt(2) = 12.7062047 |a - b| / 2.
+TEST(PaperQuick, OverSeedsIsTheMeanAndIntervalOfEachSeedsOwnRun) {
+  const nlohmann::json j = nlohmann::json::parse(read(kOut / "summary.json"));
+  ASSERT_EQ(j["seeds"], 2);
+  ASSERT_EQ(j["over_seeds"].size(), 6u);
+  ASSERT_EQ(j["other_seeds"].size(), 6u);
+  for (const nlohmann::json& s : j["over_seeds"]) {
+    const std::string name = s["case"];
+    EXPECT_EQ(s["seeds"], nlohmann::json::array({1, 2})) << name;
+    const nlohmann::json a = nlohmann::json::parse(read(kOut / name / "summary.json"));
+    const nlohmann::json b = nlohmann::json::parse(read(kOut / "seed2" / name / "summary.json"));
+    std::vector<const char*> keys = {"packing_fraction", "void_ratio"};
+    if (name.rfind("monotonic", 0) == 0) keys.insert(keys.end(), {"peak_friction_deg", "large_strain_friction_deg"});
+    for (const char* key : keys) {
+      const double x = a[key], y = b[key];
+      EXPECT_NE(x, y) << name << " " << key << ": two seeds, two specimens";
+      EXPECT_NEAR(s[key]["mean"].get<double>(), (x + y) / 2, 1e-5 * std::abs(x + y)) << name << " " << key;
+      EXPECT_NEAR(s[key]["half_width_95"].get<double>(), 12.7062047 * std::abs(x - y) / 2, 1e-5 * std::abs(x - y) * 7)
+          << name << " " << key;
+    }
+  }
 }
 
 }  // namespace
