@@ -32,6 +32,7 @@ target_link_libraries(ovaldem_view PUBLIC ovaldem_run PRIVATE PkgConfig::HTTPLIB
 # The commands, in a library so that the tests can drive them.
 add_library(ovaldem_cli
   cli/command_table.cpp
+  cli/reference_command.cpp
   cli/completion_command.cpp
   cli/options.cpp
   cli/demo.cpp

@@ -33,6 +33,31 @@ const char* unknown_command(int argc, char** argv) {
   return nullptr;
 }
 
+// --parse-only (hidden): check a command line against the option tables and
+// run nothing (tests/cli/doc_commands.py checks the docs' command lines so).
+// The checks that files exist are off: a line in the manual reads what an
+// earlier line writes.
+bool parse_only(int argc, char** argv) {
+  for (int k = 1; k < argc; ++k)
+    if (std::string(argv[k]) == "--parse-only") return true;
+  return false;
+}
+
+void skip_existence_checks(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands({}))
+    for (CLI::Option* o : sub->get_options())
+      for (int k = 0;; ++k) {
+        CLI::Validator* v = nullptr;
+        try {
+          v = o->get_validator(k);
+        } catch (const CLI::OptionNotFound&) {
+          break;
+        }
+        const std::string what = v->get_description();  // CLI11 2.1 names its existence checks so
+        if (what == "FILE" || what == "DIR" || what == "PATH(existing)") v->active(false);
+      }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -45,6 +70,8 @@ int main(int argc, char** argv) {
                " - 2D distinct element analysis of sand with circular and oval elements"};
   app.set_version_flag("--version", ovaldem::provenance_line());
   app.add_flag("-q,--quiet", quiet_console(), "No progress and no notes on stderr (results and errors still print)");
+  bool only_parse = parse_only(argc, argv);
+  app.add_flag("--parse-only", only_parse, "Check the command line and run nothing")->group("");
   app.fallthrough();  // --quiet after the command too
   app.footer(
       "Exit status:\n"
@@ -72,8 +99,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ovaldem: error: unknown command '%s' (the commands: %s)\n", unknown, names.c_str());
     return kUsageExit;
   }
+  if (only_parse) skip_existence_checks(app);
   try {
     app.parse(argc, argv);
+    if (only_parse) return 0;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     // One line that names the option, as every other error ("ovaldem: error: ...").

@@ -17,6 +17,7 @@ configure_file(paper_cases.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/run/pape
 
 add_library(ovaldem_run
   case_file.cpp
+  reference.cpp
   study_file.cpp
   run_directory.cpp
   series_csv.cpp

@@ -13,9 +13,24 @@ namespace {
 
 constexpr double kKgfPerCm2 = 98066.5;  // Pa
 
+std::string shortest(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// "(lo, hi]" or "[lo, hi]" (a stream: GCC 12 warns falsely of "(" + string).
+template <class T>
+std::string interval(T lo, T hi, bool open_lo) {
+  std::ostringstream out;
+  out << (open_lo ? "(" : "[") << lo << ", " << hi << "]";
+  return out.str();
+}
+
 class Parser {
  public:
-  Parser(const std::string& text, const std::string& path) : path_(path) {
+  Parser(const std::string& text, const std::string& path, std::vector<CaseKeyRead>* log = nullptr)
+      : path_(path), log_(log) {
     try {
       root_ = toml::parse(text, path);
     } catch (const toml::parse_error& e) {
@@ -35,6 +50,7 @@ class Parser {
 
   // Refuses keys of `table` outside `allowed`.
   void only(const toml::table& table, const std::string& prefix, std::set<std::string> allowed) const {
+    for (const std::string& key : allowed) note(prefix + key, "", "", "");
     for (const auto& [k, v] : table) {
       const std::string key(k.str());
       if (!allowed.count(key)) fail(&v, prefix + key, "unknown key (misspelt?)");
@@ -50,6 +66,7 @@ class Parser {
 
   double number(const toml::table& t, const std::string& sec, const std::string& key, double fallback,
                 double lo, double hi, bool open_lo = false) const {
+    note(sec + "." + key, "number", shortest(fallback), interval(lo, hi, open_lo));
     const toml::node* node = t.get(key);
     if (!node) return fallback;
     std::optional<double> v = node->value<double>();
@@ -60,6 +77,7 @@ class Parser {
 
   long integer(const toml::table& t, const std::string& sec, const std::string& key, long fallback,
                long lo, long hi) const {
+    note(sec + "." + key, "whole number", std::to_string(fallback), interval(lo, hi, false));
     const toml::node* node = t.get(key);
     if (!node) return fallback;
     if (!node->is_integer()) fail(node, sec + "." + key, "must be a whole number");
@@ -74,6 +92,7 @@ class Parser {
 
   std::string text(const toml::table& t, const std::string& sec, const std::string& key,
                    const std::string& fallback) const {
+    note(sec + "." + key, "string", "\"" + fallback + "\"", "");
     const toml::node* node = t.get(key);
     if (!node) return fallback;
     if (!node->is_string()) fail(node, sec + "." + key, "must be a string");
@@ -81,6 +100,7 @@ class Parser {
   }
 
   double stress(const toml::table& t, const std::string& sec, const std::string& key, double fallback) const {
+    note(sec + "." + key, "stress", shortest(fallback) + " Pa", "(0, 1e+09] Pa");
     const toml::node* node = t.get(key);
     if (!node) return fallback;
     double v;
@@ -99,6 +119,14 @@ class Parser {
     return v;
   }
 
+  bool boolean(const toml::table& t, const std::string& sec, const std::string& key, bool fallback) const {
+    note(sec + "." + key, "true or false", fallback ? "true" : "false", "");
+    const toml::node* node = t.get(key);
+    if (!node) return fallback;
+    if (!node->is_boolean()) fail(node, sec + "." + key, "must be true or false");
+    return *node->value<bool>();
+  }
+
   const toml::table& root() const { return root_; }
 
  private:
@@ -110,8 +138,23 @@ class Parser {
     fail(node, key, msg.str());
   }
 
+  // The key's entry of the log: added once, its type, default and range
+  // filled by the first call that reads it (the root's keys have no "." prefix).
+  void note(const std::string& dotted, const std::string& type, const std::string& fallback,
+            const std::string& range) const {
+    if (!log_) return;
+    const std::string key = dotted.rfind(".", 0) == 0 ? dotted.substr(1) : dotted;
+    for (CaseKeyRead& k : *log_)
+      if (k.key == key) {
+        if (k.type.empty()) k = {key, type, fallback, range};
+        return;
+      }
+    log_->push_back({key, type, fallback, range});
+  }
+
   std::string path_;
   toml::table root_;
+  std::vector<CaseKeyRead>* log_;
 };
 
 }  // namespace
@@ -303,10 +346,7 @@ void read_shear(const Parser& in, Case& c) {
       in.number(sh, "shear", "liquefaction_sigma_ratio", s.liquefaction_sigma_ratio, 0.0, 0.99, true);
   s.liquefaction_da_strain = in.number(sh, "shear", "liquefaction_da_strain", s.liquefaction_da_strain, 0.0, 1.0, true);
   s.sigma_v0 = p.sigma_v0;  // the reference of csr and of the sigma_v criterion
-  if (const toml::node* g = sh.get("gravity")) {
-    if (!g->is_boolean()) in.fail(g, "shear.gravity", "must be true or false");
-    s.gravity = *g->value<bool>();
-  }
+  s.gravity = in.boolean(sh, "shear", "gravity", s.gravity);
 
 }
 
@@ -327,8 +367,10 @@ void read_output(const Parser& in, const toml::table& root, Case& c) {
 
 }  // namespace
 
-Case parse_case(const std::string& text, const std::string& path) {
-  Parser in(text, path);
+namespace {
+
+Case parse(const std::string& text, const std::string& path, std::vector<CaseKeyRead>* log) {
+  Parser in(text, path, log);
   Case c;
   c.path = path;
   c.text = text;
@@ -349,6 +391,14 @@ Case parse_case(const std::string& text, const std::string& path) {
   read_guard(in, root, c);
   read_output(in, root, c);
   return c;
+}
+
+}  // namespace
+
+Case parse_case(const std::string& text, const std::string& path) { return parse(text, path, nullptr); }
+
+Case parse_case_logging(const std::string& text, const std::string& path, std::vector<CaseKeyRead>& log) {
+  return parse(text, path, &log);
 }
 
 }  // namespace ovaldem::app

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
@@ -55,6 +56,17 @@ Case parse_case(const std::string& text, const std::string& path);
 // keys prepare bit-identical specimens (ovaldem paper and the sweep's
 // points share one).
 std::string preparation_key(const Case& c);
+
+// A key as the parser reads it: what it must be, its default and its range,
+// in the parser's own terms (run/case_keys.hpp adds units and descriptions).
+// Empty `type`: a key the parser accepts but reads only when it is given.
+struct CaseKeyRead {
+  std::string key;  // dotted ("shear.strain_rate"); a section is its name
+  std::string type, fallback, range;
+};
+// Parses `text` as parse_case does and appends every key the parser accepts
+// or reads to `log`, once each, in the order of the parser's calls.
+Case parse_case_logging(const std::string& text, const std::string& path, std::vector<CaseKeyRead>& log);
 
 // "5.9 kPa" -> 5900. Throws std::invalid_argument naming the text.
 double parse_stress(const std::string& text);

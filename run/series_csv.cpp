@@ -22,38 +22,39 @@ std::vector<std::string> split(const std::string& line) {
 }
 
 // The columns of series.csv, in order: the one list that its header, its
-// rows and their reading go through. Integers (the step, the cycle) are
-// written as such.
+// rows, their reading and the manual's table of them go through. Integers
+// (the step, the cycle) are written as such. Stresses compressive positive.
 using Field = std::variant<double ShearSample::*, long ShearSample::*, int ShearSample::*>;
 struct Column {
   const char* name;
   Field field;
+  const char* what;  // the manual's description
 };
 constexpr Column kColumns[] = {
-    {"time_s", &ShearSample::time},
-    {"step", &ShearSample::step},
-    {"cycle", &ShearSample::cycle},
-    {"gamma", &ShearSample::gamma},
-    {"tau_Pa", &ShearSample::tau},
-    {"sigma_v_top_Pa", &ShearSample::sigma_v_top},
-    {"sigma_v_bottom_Pa", &ShearSample::sigma_v_bottom},
-    {"sxx_Pa", &ShearSample::sxx},
-    {"syy_Pa", &ShearSample::syy},
-    {"sxy_Pa", &ShearSample::sxy},
-    {"friction_deg", &ShearSample::friction_deg},
-    {"coordination", &ShearSample::coordination},
-    {"kinetic_energy_J", &ShearSample::kinetic_energy},
-    {"inertial_number", &ShearSample::inertial_number},
-    {"kappa", &ShearSample::kappa},
-    {"mean_overlap_d", &ShearSample::mean_overlap_d},
-    {"contact_depth_ratio", &ShearSample::contact_depth_ratio},
-    {"plate_work_J", &ShearSample::plate_work},
-    {"gravity_work_J", &ShearSample::gravity_work},
-    {"elastic_energy_J", &ShearSample::elastic_energy},
-    {"dissipated_normal_J", &ShearSample::dissipated_normal},
-    {"dissipated_tangential_J", &ShearSample::dissipated_tangential},
-    {"dissipated_sliding_J", &ShearSample::dissipated_sliding},
-    {"energy_balance_error", &ShearSample::energy_balance_error},
+    {"time_s", &ShearSample::time, "simulated time since the shear began [s]"},
+    {"step", &ShearSample::step, "time steps since the shear began"},
+    {"cycle", &ShearSample::cycle, "cyclic loading: the cycle, from 0; monotonic: 0"},
+    {"gamma", &ShearSample::gamma, "shear strain: the top plate's horizontal travel over the specimen's height"},
+    {"tau_Pa", &ShearSample::tau, "shear stress on the top plate: its horizontal force over the cell's width and thickness"},
+    {"sigma_v_top_Pa", &ShearSample::sigma_v_top, "vertical stress on the top plate"},
+    {"sigma_v_bottom_Pa", &ShearSample::sigma_v_bottom, "vertical stress on the bottom plate (with gravity, larger by the specimen's weight)"},
+    {"sxx_Pa", &ShearSample::sxx, "Love-Weber mean stress between the plates, xx"},
+    {"syy_Pa", &ShearSample::syy, "Love-Weber mean stress between the plates, yy"},
+    {"sxy_Pa", &ShearSample::sxy, "Love-Weber mean stress between the plates, xy"},
+    {"friction_deg", &ShearSample::friction_deg, "mobilised friction angle atan(tau / sigma_v_top) [deg]"},
+    {"coordination", &ShearSample::coordination, "particle-particle contacts per element, 2C/N"},
+    {"kinetic_energy_J", &ShearSample::kinetic_energy, "kinetic energy of the free elements (translation and rotation)"},
+    {"inertial_number", &ShearSample::inertial_number, "gamma_dot d_mean / sqrt(sigma_v_top / rho): quasi-static below 1e-3"},
+    {"kappa", &ShearSample::kappa, "stiffness number kn / (thickness sigma_v_top): rigid grains above 1e4 (infinite where sigma_v_top <= 0)"},
+    {"mean_overlap_d", &ShearSample::mean_overlap_d, "mean overlap of the pairs in contact over the mean diameter"},
+    {"contact_depth_ratio", &ShearSample::contact_depth_ratio, "the deepest contact's overlap over its depth limit (the run stops beyond guard.max_overlap_ratio)"},
+    {"plate_work_J", &ShearSample::plate_work, "work done on the specimen by the plates since the first sample"},
+    {"gravity_work_J", &ShearSample::gravity_work, "work done by gravity since the first sample"},
+    {"elastic_energy_J", &ShearSample::elastic_energy, "energy stored in the contacts' springs"},
+    {"dissipated_normal_J", &ShearSample::dissipated_normal, "energy dissipated by the normal dashpots since the first sample"},
+    {"dissipated_tangential_J", &ShearSample::dissipated_tangential, "energy dissipated by the tangential dashpots since the first sample"},
+    {"dissipated_sliding_J", &ShearSample::dissipated_sliding, "energy dissipated by the Coulomb sliders since the first sample"},
+    {"energy_balance_error", &ShearSample::energy_balance_error, "(work in - change of what is stored - dissipated) / work in; 0 while no work has been done"},
 };
 
 template <class T>
@@ -151,6 +152,12 @@ TextTable parse_csv_text(const std::string& text, const std::string& path) {
   if (any || !field.empty()) end_row();
   if (t.columns.empty()) throw std::runtime_error(path + ": empty file");
   return t;
+}
+
+std::vector<SeriesColumn> series_columns() {
+  std::vector<SeriesColumn> out;
+  for (const Column& c : kColumns) out.push_back({c.name, c.what ? c.what : ""});
+  return out;
 }
 
 const std::string& series_header() {

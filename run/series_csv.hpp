@@ -37,6 +37,13 @@ TextTable read_csv_text(const std::string& path);
 // The same from the file's text; `path` names it in errors.
 TextTable parse_csv_text(const std::string& text, const std::string& path);
 
+// The columns of series.csv in order, each with what it holds (the
+// manual's table; `ovaldem reference series-columns`).
+struct SeriesColumn {
+  std::string name, what;
+};
+std::vector<SeriesColumn> series_columns();
+
 // The header line of series.csv (with its newline), units in the names.
 const std::string& series_header();
 // One row (with its newline). Numbers in their shortest exact form, so that

@@ -33,6 +33,84 @@ std::optional<ActiveBand> run_active_band(const fs::path& dir, const Case& c) {
   return active_band_of_states(state_files((dir / "states").string()), range);
 }
 
+// What each key of summary.json holds: the manual's table (`ovaldem
+// reference summary-keys`). The unit is in the key's name (_Pa, _deg, _d:
+// mean diameters, _mm, _m, _s); a test writes the summary of every kind of
+// run and fails on a key missing here, or listed here and never written.
+const std::vector<SummaryKey>& summary_keys() {
+  static const std::vector<SummaryKey> keys = {
+      {"case", "the case's name"},
+      {"elements", "elements in the specimen"},
+      {"flatness", "short over long axis of the elements (1: disks)"},
+      {"sigma_v0_Pa", "the vertical stress the specimen was compressed to"},
+      {"packing_fraction", "element area over the cell's area between the plates, after compression"},
+      {"void_ratio", "(1 - packing fraction) / packing fraction"},
+      {"height_m", "the specimen's height between the plates after compression"},
+      {"e_min", "with a density target: the void ratio of the frictionless deposition"},
+      {"e_max", "with a density target: the void ratio of the deposition at preparation.loosest_friction_deg"},
+      {"relative_density", "with a density target: (e_max - e) / (e_max - e_min) reached"},
+      {"e_target", "with a density target: the void ratio searched for"},
+      {"density_method", "with a density target: how e_min, e_max and the trials were made"},
+      {"density_trials", "with a density target: every preparation of the search, its deposition friction and void ratio"},
+      {"loading", "\"monotonic\", \"cyclic\" or \"cyclic-stress\""},
+      {"csr", "cyclic-stress: the cyclic stress ratio tau_cyc / sigma_v0"},
+      {"waveform", "cyclic-stress: \"sine\" or \"triangle\""},
+      {"frequency_Hz", "cyclic-stress: the loading's frequency"},
+      {"max_cycles", "cyclic-stress: the most cycles the run was allowed"},
+      {"n_liquefaction_sigma", "cyclic-stress: cycles until sigma_v fell to the criterion; null: not reached"},
+      {"n_liquefaction_strain", "cyclic-stress: cycles until the double-amplitude strain criterion; null: not reached"},
+      {"liquefaction_definition", "cyclic-stress: the two criteria, with their values"},
+      {"strain_rate_per_s", "strain-controlled: |d gamma / dt|"},
+      {"final_gamma", "the shear strain of the last sample"},
+      {"max_inertial_number", "the largest inertial number where sigma_v >= sigma_v0 (quasi-static below 1e-3)"},
+      {"max_inertial_number_definition", "what max_inertial_number is taken over"},
+      {"peak_friction_deg", "monotonic: the largest mobilised friction angle where sigma_v >= sigma_v0"},
+      {"peak_friction_definition", "how peak_friction_deg is taken"},
+      {"large_strain_friction_deg", "monotonic: the mean mobilised friction angle over the last third of the shear"},
+      {"peak_friction_gamma", "monotonic: the shear strain at the peak friction angle"},
+      {"peak_tau_Pa", "monotonic: the largest shear stress"},
+      {"cycles", "cyclic: per cycle, its peak and least shear stress and sigma_v at its end"},
+      {"peak_sigma_v_Pa", "the largest vertical stress on the top plate"},
+      {"kappa_min", "the least stiffness number kn / (t sigma_v_top) over the samples"},
+      {"kappa_max", "the largest stiffness number; null where sigma_v reached 0"},
+      {"gamma_kappa_below_1000", "the first shear strain at which kappa fell below 1000; null: never"},
+      {"kappa_definition", "how kappa is taken"},
+      {"max_mean_overlap_d", "the largest mean overlap of the contacts, in mean diameters"},
+      {"max_contact_depth_ratio", "the deepest contact's overlap over its depth limit, at its largest"},
+      {"contact_depth_ratio_definition", "how the contact depth ratio is taken"},
+      {"energy_balance_error", "the energy balance error at the last sample (series.csv)"},
+      {"max_energy_balance_error", "the largest magnitude of the balance error after the first tenth of the samples"},
+      {"energy_balance_definition", "how the energy balance error is taken"},
+      {"band_fwhm_d", "the final state's shear band: full width at half maximum of the displacement's gradient"},
+      {"band_10_90_d", "the final state's shear band: the width over which u_x rises from 10% to 90%"},
+      {"band_erf_d", "the final state's shear band: the width of an error-function fit to u_x"},
+      {"band_centre_mm", "the final state's shear band: its centre above the bottom plate"},
+      {"band_definition", "how the final band is measured"},
+      {"active_band_fwhm_d", "monotonic with states: the active band's FWHM, mean over the windows of the last third"},
+      {"active_band_fwhm_sd_d", "the sample standard deviation of active_band_fwhm_d over the windows"},
+      {"active_band_10_90_d", "the active band's 10-90% width, mean over the windows"},
+      {"active_band_10_90_sd_d", "its standard deviation over the windows"},
+      {"active_band_erf_d", "the active band's error-function width, mean over the windows"},
+      {"active_band_erf_sd_d", "its standard deviation over the windows"},
+      {"active_band_rotation_d", "the active band's rotation width, mean over the windows"},
+      {"active_band_rotation_sd_d", "its standard deviation over the windows"},
+      {"active_band_centre_d", "the active band's centre above the bottom plate, mean over the windows"},
+      {"active_band_centre_sd_d", "its standard deviation over the windows"},
+      {"active_band_windows", "the windows the active band was measured over"},
+      {"active_band_definition", "how the active band is measured"},
+      {"prepare_wall_s", "wall time of the preparation of the specimen"},
+      {"shear_wall_s", "wall time of the shear"},
+      {"run_segments", "invocations the run took (each --resume adds one)"},
+      {"solver_threads", "threads that stepped the shear's solver"},
+      {"solver_threads_source", "what chose solver_threads"},
+      {"shear_steps", "time steps of the shear"},
+      {"ovaldem_version", "the version of the build that wrote the file"},
+      {"ovaldem_commit", "the git commit it was built from (12 hex digits)"},
+      {"ovaldem_dirty", "whether the build's tree differed from that commit"},
+  };
+  return keys;
+}
+
 namespace {
 
 // A count or a strain, or null where it is none (< 0: never reached).

@@ -34,6 +34,12 @@ void write_summary(const std::filesystem::path& dir, const Case& c, const CaseRe
                    const std::vector<ShearSample>& samples, const FinalBand& band,
                    const std::optional<ActiveBand>& active);
 
+// Every key write_summary may write, with what it holds.
+struct SummaryKey {
+  std::string key, what;
+};
+const std::vector<SummaryKey>& summary_keys();
+
 // The results on stdout (unless quiet).
 void print_summary(const Case& c, const ShearSummary& s, bool quiet);
 

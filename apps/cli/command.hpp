@@ -39,6 +39,7 @@ Command paper_command();
 Command sweep_command();
 Command point_command();
 Command view_command();
+Command reference_command();
 Command completion_command();
 
 }  // namespace ovaldem::app
