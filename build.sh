@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Install what ovaldem needs (Debian 12, as root), build it, and run it.
 #   bash build.sh demo [ARGS...]   build, then run the built-in default case
 #   bash build.sh test             build, then run the whole test suite (ctest),
@@ -8,6 +9,9 @@
 #                                  the suite under them (a report fails its test)
 #   bash build.sh fuzz [SECONDS]   build the readers' libFuzzer targets with clang
 #                                  (build-fuzz) and run each SECONDS (default 60)
+#   bash build.sh docs             build, then the manual (Sphinx) into build/docs/html,
+#                                  warnings as errors; its notebook runs on the demo's
+#                                  case (OVALDEM_RUN names a finished run, else one is made)
 #   bash build.sh bench [ARGS...]  build, then run the solver benchmarks
 #   bash build.sh paraview EXPORT_DIR OUT.png [STEM]
 #                                  a figure of an exported state drawn by
@@ -31,12 +35,18 @@ action="${1:-build}"
 # another program for `ovaldem band`: FFmpeg's own command line (ffmpeg); the
 # notebook's run in the Python tests: nbclient, ipykernel, matplotlib; pandas for the
 # tables as DataFrames.
+# The manual's build (docs.manual): Sphinx, its Markdown (MyST) and notebook
+# (nbsphinx, with pandoc) readers, the Read the Docs theme.
+docs_packages=(python3-sphinx python3-myst-parser python3-nbsphinx python3-sphinx-rtd-theme pandoc python3-ipykernel
+               python3-matplotlib)
 if [ "$action" = test ]; then
-  packages+=(chromium slurm-wlm munge curl python3-vtk9 lammps ffmpeg python3-nbclient python3-nbformat python3-ipykernel python3-matplotlib python3-pandas)
+  packages+=(chromium slurm-wlm munge curl python3-vtk9 lammps ffmpeg python3-nbclient python3-nbformat python3-pandas
+             "${docs_packages[@]}")
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
 [ "$action" = sanitize ] && packages+=(slurm-wlm munge curl python3-vtk9 lammps ffmpeg)
 [ "$action" = fuzz ] && packages+=(clang libclang-rt-14-dev)
+[ "$action" = docs ] && packages+=("${docs_packages[@]}")
 # ParaView's Python (python3-paraview) conflicts with python3-vtk9, which the
 # tests read exports with: it is unpacked into the build folder, not installed.
 if [ "$action" = paraview ]; then
@@ -110,10 +120,15 @@ case "$action" in
     exec bash "$here/tests/fuzz/run.sh" "$build_dir" "$seconds" "$jobs" "${targets[@]}" ;;
 esac
 
-require_deps=OFF
-[ "$action" = test ] && require_deps=ON
-cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DOVALDEM_BROWSER_TEST="$browser_test" \
-      -DOVALDEM_REQUIRE_TEST_DEPS="$require_deps" >/dev/null
+# The test action sets what the suite needs; another action on a configured
+# folder keeps its settings (the docs after the tests rebuild nothing).
+options=(-DCMAKE_BUILD_TYPE=Release)
+if [ "$action" = test ]; then
+  options+=(-DOVALDEM_BROWSER_TEST=ON -DOVALDEM_REQUIRE_TEST_DEPS=ON)
+elif [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  options+=(-DOVALDEM_BROWSER_TEST="$browser_test" -DOVALDEM_REQUIRE_TEST_DEPS=OFF)
+fi
+cmake -S "$here" -B "$build_dir" "${options[@]}" >/dev/null
 cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
 # `import ovaldem` anywhere: a path file in Debian's python3's site directory
 # names the module's folder (or, without the right to write there, PYTHONPATH).
@@ -129,6 +144,15 @@ case "$action" in
   test)  bash "$here/tests/versions.sh"
          cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" "$@" ;;
   bench) exec "$build_dir/bin/bench_solver" "$@" ;;
+  docs)
+    run="${OVALDEM_RUN:-$build_dir/docs/demo-run}"
+    if [ ! -f "$run/summary.json" ]; then
+      echo "build.sh: running the demo's case for the manual's notebook into $run"
+      "$build_dir/bin/ovaldem" run "$here/apps/cases/monotonic-oval.toml" --out "$run" --overwrite --quiet
+    fi
+    rm -rf "$build_dir/docs/html" "$build_dir/docs/doctrees"
+    OVALDEM_BIN="$build_dir/bin/ovaldem" OVALDEM_PYTHONPATH="$build_dir/python" OVALDEM_RUN="$run" \
+      exec /usr/bin/python3 -m sphinx -W --keep-going -q -b html -d "$build_dir/docs/doctrees" "$here/docs" "$build_dir/docs/html" ;;
   paraview)
     pv="$build_dir/python3-paraview"
     if [ ! -d "$pv/usr/lib/python3/dist-packages/paraview" ]; then
@@ -136,5 +160,5 @@ case "$action" in
       (cd "$pv" && apt-get download -qq python3-paraview 2>/dev/null && dpkg -x python3-paraview_*.deb . && rm python3-paraview_*.deb)
     fi
     PYTHONPATH="$pv/usr/lib/python3/dist-packages" exec xvfb-run -a pvbatch "$here/export/paraview_figure.py" "$@" ;;
-  *) echo "build.sh: unknown action '$action' (use demo, test, sanitize, fuzz, bench, paraview or nothing)" >&2; exit 2 ;;
+  *) echo "build.sh: unknown action '$action' (use demo, test, docs, sanitize, fuzz, bench, paraview or nothing)" >&2; exit 2 ;;
 esac

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # What `cmake --install` puts under the prefix (GNUInstallDirs):
 #   bin/ovaldem
 #   lib/libovaldem_{solver,render,export,run}.a

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """The include rules of docs/ARCHITECTURE.md, checked.
 
     python3 .ci/check_layers.py

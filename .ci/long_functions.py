@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Functions longer than a limit (default 100 lines) in C++ sources.
 
     python3 .ci/long_functions.py [--limit N] DIR...

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The faces: the command line (apps/cli, a file per command) and the
 # browser viewer (apps/view), over the run library.
 find_package(CLI11 CONFIG REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // ovaldem: 2D distinct element analysis of sand with circular and oval
 // elements. A loop over the table of commands (apps/cli/command.hpp):
 // each adds its options, the one chosen runs, and an error is one line.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The exporters: snapshots to data files other tools read (VTK for ParaView,
 # LAMMPS dumps for OVITO, CSV tables for pandas), and a sink that writes
 # them as a run goes. A peer of the renderer: it needs only the solver.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // CSV tables of a snapshot: a header row of column names, then a row per
 // element (by id) or per contact, numbers in shortest exact form.
 

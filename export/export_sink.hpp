@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Snapshots into export files as a run goes (run/shear --export DIR), the
 // same sink as movies take: nothing is simulated twice. Each state is named

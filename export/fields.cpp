@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "export/fields.hpp"
 
 #include <cmath>

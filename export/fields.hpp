@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What an export writes of a snapshot, once for every format (one
 // registry): the fields of an element and of a contact, each a scalar, a

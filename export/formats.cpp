@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "export/formats.hpp"
 
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The export formats, once (one registry): what `ovaldem export
 // --format` and `run --export-format` accept, and the writer of each.

@@ -1,9 +1,10 @@
+// SPDX-License-Identifier: MIT
 // A LAMMPS text dump (LAMMPS manual, "dump custom"): the columns that
 // `read_dump` and OVITO take by name, then the element fields.
 //
 // The geometry's columns are named as OVITO 3's LAMMPS dump importer maps
 // them without a custom mapping (LAMMPSTextDumpImporter.cpp,
-// generateAutomaticColumnMapping; docs/ovito-dump-columns.md has the table):
+// generateAutomaticColumnMapping; docs/exports.md has the table):
 // x y -> Position.X/Y, and no z, so that OVITO takes the cell as 2D;
 // radius -> Radius; c_shape[1..3] -> Aspherical Shape, which OVITO reads as
 // semi-axes; c_orient[1..4] -> Orientation in OVITO's component order

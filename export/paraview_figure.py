@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A figure of one exported state drawn by ParaView itself (pvbatch), from the
 # files of `ovaldem export --format vtk`: the elements as Tensor Glyphs of
 # their shape tensor (R diag(a, b, b) R^T, so a unit-diameter sphere scaled by

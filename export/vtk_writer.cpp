@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // VTK XML PolyData with raw appended data (VTK file formats, "XML File
 // Formats": header_type UInt64, each array a byte count then its values).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The off-screen renderer: OSMesa (never libGL: linking it beside OSMesa breaks the off-screen context), libpng,
 # FreeType with DejaVu Sans. Turns solver snapshots into pixels and files.
 find_package(PNG REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/band_history.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The shear band's evolution: its three widths and its centre against the
 // shear strain, in mean diameters (paper section 4.1 gives the widths at the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/colormap.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Perceptual colormaps, as piecewise-linear interpolation between published
 // stops: viridis (matplotlib, the default; sequential), coolwarm (Moreland's

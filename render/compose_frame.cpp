@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/compose_frame.hpp"
 
 namespace ovaldem::render {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A frame as movies and the viewer show it: the figure with, to its right,
 // the stress-strain panel and then the band's panel, each where asked for.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Anti-aliased 2D drawing on an Image (CPU): lines, arrows, markers. Used by
 // the figure overlays and by the plots.

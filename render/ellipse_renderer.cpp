@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/ellipse_renderer.hpp"
 
 #include <sstream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Ellipses as instanced quads with an analytic inside test and analytic
 // anti-aliasing in the fragment shader: exact shapes at any resolution

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A figure of a snapshot: the specimen's elements coloured by a quantity,
 // the plates, a colorbar with ticks and a label with units, a scale bar in

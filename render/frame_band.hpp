@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The displacement profile u_x(y) read back from a rendered frame: each
 // pixel's value by inverting the colormap, pixels the map does not produce

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/gl_context.hpp"
 
 #include <stdexcept>

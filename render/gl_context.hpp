@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The off-screen OpenGL context: OSMesa (llvmpipe), core profile 3.3+.
 // Kept in this one small file so that surfaceless EGL can replace it when

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/movie_sink.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A snapshot sink that renders figures and writes them as a movie and/or a
 // PNG sequence (each frame self-describing, as from `ovaldem render`). The

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Line plots for the paper's curves (tau against gamma, tau against sigma_v;
 // Figs. 5, 8-11) and a study's results (means with their spread): axes with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/png_io.hpp"
 
 #include "solver/output_file.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Figure-quality PNG through libpng: 8-bit RGB, pHYs (dots per inch) and
 // tEXt chunks that make a frame self-describing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the side panels beside a figure share (the stress-strain panel of
 // render/stress_panel.hpp, the band's of render/band_history.hpp): a plot

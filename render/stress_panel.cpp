@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/stress_panel.hpp"
 
 #include <algorithm>

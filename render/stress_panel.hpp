@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The stress-strain side panel of movies and of the viewer: the tau-gamma
 // curve up to the frame with a dot at the current point (paper Fig. 5a,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Text through FreeType with DejaVu Sans, blended into an Image with the
 // glyphs' anti-aliased coverage.

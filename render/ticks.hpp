@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Round tick spacings and axis ranges (1, 2, 2.5 or 5 times a power of ten).
 

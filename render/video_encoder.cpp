@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "render/video_encoder.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // H.264 in MP4 through libavcodec/libavformat/libswscale: yuv420p, BT.709
 // tagged, constant frame rate with correct timestamps and durations.

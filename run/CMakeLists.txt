@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The run library: case and study files, preparing and shearing a case with
 # its outputs, the summary, the run directory and resume, series CSV,
 # interrupts and progress, a study's points and tables. Between the solver,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/case_file.hpp"
 
 #include <cmath>
@@ -207,7 +208,7 @@ Case load_case(const std::string& path) {
 
 namespace {
 
-// [guard], optional: when a run stops (README "Energy, regime and guards").
+// [guard], optional: when a run stops (docs/model.md "Energy, regime and guards").
 void read_guard(const Parser& in, const toml::table& root, Case& c) {
   const toml::node* node = root.get("guard");
   if (!node) return;

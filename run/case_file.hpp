@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Case files (TOML): every parameter of a run in one file. Unknown or
 // misspelt keys, missing sections and out-of-range values are refused with

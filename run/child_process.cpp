@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/child_process.hpp"
 
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Other ovaldem processes started by this one: the local executor's points
 // (`ovaldem point DIR`) and the viewer's actions on a study (`ovaldem sweep`).

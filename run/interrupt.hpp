@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Stopping a run cleanly. SIGTERM (what Slurm sends at preemption and ahead
 // of a time limit) and SIGINT (Ctrl-C) ask the run to stop after its current

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // How sure a number from a few seeds is: the mean of a sample with its
 // confidence interval (Student's t), and the difference of two samples'

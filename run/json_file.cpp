@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/json_file.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // JSON files through nlohmann-json: what ovaldem writes (summaries,
 // manifests, wall times, density searches) and reads back. Objects keep

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // States exported as a shear goes (run/shear_output.hpp; export/), on
 // their own thread, every --export-every-strain.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The movie and PNG frames of a shear (run/shear_output.hpp), rendered on
 // their own thread with a colour range fixed for the whole run (the
 // largest |u_x| the strain history can reach).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The series of a shear (run/shear_output.hpp): a row per sample.
 
 #include <stdexcept>

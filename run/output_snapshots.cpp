@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Snapshots of a shear to a sink (run/shear_output.hpp): what frames and
 // exports have in common.
 

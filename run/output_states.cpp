@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // States and checkpoints of a shear (run/shear_output.hpp): a snapshot
 // every output.state_every_strain of strain path, and checkpoint.state
 // every output.checkpoint_minutes of wall time. Both can be resumed from.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Someone watching the shear (run/shear_output.hpp; the viewer): called
 // every watcher.shear_every steps and once after the last.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What a run says beside its results: progress and notes, on stderr (the
 // results go to stdout, so that `ovaldem ... > table.txt` holds only them).

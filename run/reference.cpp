@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/reference.hpp"
 
 #include <algorithm>

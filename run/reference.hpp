@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The manual's tables of what goes in and what comes out, made from the code
 // that reads and writes them (`ovaldem reference`, docs/case-files.md and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A case file through specimen preparation and constant-volume shear to a
 // time series, a summary and state snapshots (run/run_case.hpp). The shear
 // loop steps the solver and calls its outputs (run/shear_output.hpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A case run end to end: its specimen prepared (or taken from a run
 // directory that holds one), sheared at constant volume, and its outputs
@@ -40,7 +41,7 @@ struct ThreadChoice {
 // deposition and 0.96-1.05x in its shear; 1.1-1.5x at 10,000 disks and
 // 1.7-1.8x from 100,000; for the paper's 1000 ovals, whose steps cost
 // twice as much, 1.10x in their deposition and 1.14x in their shear:
-// README "Benchmarks").
+// docs/PERFORMANCE.md "Benchmarks").
 ThreadChoice solver_threads(int requested, bool movie, long elements = 1L << 40, bool ovals = true);
 // The same for a case: its threads key, its element count and shape.
 ThreadChoice case_threads(const Case& c, bool movie);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/run_directory.hpp"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A run's output directory, and how far the run in it got: what `ovaldem run
 // --resume` (and the sweep's executors) continue from.

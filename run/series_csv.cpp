@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/series_csv.hpp"
 
 #include <charconv>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The time series written by `ovaldem run` (series.csv): its rows, written
 // as the shear goes and read back for plots and for resuming a run.

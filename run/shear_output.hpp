@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The outputs of a shear, each a sink the shear loop (run/run_case.cpp)
 // calls around every step: frames, exports, the watcher, the series,

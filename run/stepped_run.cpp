@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A case run a piece at a time (run/stepped_run.hpp).
 
 #include "run/stepped_run.hpp"

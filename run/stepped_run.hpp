@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A case run by its caller a piece at a time (the Python module's
 // Simulation): prepared, stepped through its shear N steps at a time, and

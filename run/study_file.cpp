@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/study_file.hpp"
 
 #include <charconv>

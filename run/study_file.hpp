@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Study files (TOML): many runs of one base case, each a point of a grid
 // (or a zip) of case keys and their values. See apps/studies/*.toml.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/summary.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // summary.json of a run: the specimen, the loading, the results (friction,
 // cycles, liquefaction), the regime and energy balance, the final and the

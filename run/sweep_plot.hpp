@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A study's results as a figure, from its sweep.csv (run/sweep_points.hpp):
 // for each value column (and each value of a `by` parameter) the points

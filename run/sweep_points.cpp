@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "run/sweep_points.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The points of a study on disk: out/<study>/<point>/ holds a run (see
 // run/run_directory.hpp) and two markers, `running` (host, pid and Slurm

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The DEM library: depends on Eigen only. Never GL, PNG or FFmpeg.
 add_library(ovaldem_solver
   particles.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/active_band.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The active shear band over a strain range (issue 27): the band of each
 // window's incremental field (solver/strain_window.hpp), tracked from one

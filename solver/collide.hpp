@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Contact geometry: pure functions of two shapes and their relative pose,
 // returning a small struct. One function per shape pair, named in argument

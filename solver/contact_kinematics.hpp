@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // From a contact's geometry and the bodies' velocities to what the contact
 // law takes (approach and slip rates), and from the law's magnitudes back to

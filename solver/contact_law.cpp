@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/contact_law.hpp"
 
 #include <numbers>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The paper's contact law (section 2, Fig. 3): a Voigt model (spring + dashpot)
 // in the normal and in the tangential direction, and a Coulomb slider

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/contact_network.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The contact network of a state: every contact with its forces, and each
 // element's net contact force and Love-Weber stress. What force-chain

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/crc32.hpp"
 
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, as zlib and PNG use
 // it): state files end with it. It finds every error burst up to 32 bits

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Where a run's energy goes. The specimen (the free elements and every
 // contact) takes work from the plates, which move the glued layers and touch

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/leapfrog.hpp"
 
 #include <cmath>

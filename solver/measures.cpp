@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/measures.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Scalar measures of a state: energies, packing, coordination, a state hash.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/neighbor_list.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Broad phase: a cell list over the auxiliary (bounding) circles, periodic in
 // x, feeding a Verlet list of candidate pairs that is reused across steps

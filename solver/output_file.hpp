@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Output files that are complete or absent: bytes go to a temporary name and
 // are renamed once all of them are on disk, so a full disk, a file-size limit

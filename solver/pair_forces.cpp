@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/pair_forces.hpp"
 
 #include <algorithm>

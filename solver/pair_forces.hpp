@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Narrow phase and contact law over one block of candidate pairs: the bulk
 // of a time step, batched so that the compiler vectorises it.

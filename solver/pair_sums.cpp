@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/pair_sums.hpp"
 
 #include <algorithm>

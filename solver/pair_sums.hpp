@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The per-element sums of the pair forces of a step (PairForces), laid out
 // to vectorise across elements: for a group of kSumGroup consecutive

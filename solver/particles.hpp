@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Particle state as a structure of arrays: what the contact
 // loop and the integrator touch every step is contiguous. The forces of a
@@ -6,7 +7,7 @@
 //
 // Units SI, 2D per unit thickness: a particle is a cylinder `thickness` long
 // out of plane, so its mass is rho * area * thickness and every force is a
-// force on that length (README "Model").
+// force on that length (docs/model.md).
 //
 // Every element is an ellipse with semi-axes a >= b; a disk is a == b. The
 // auxiliary circle of the paper (section 2) is the circle of radius a.
@@ -43,7 +44,7 @@ struct Particles {
   std::vector<double> mass, inertia;
   std::vector<double> inv_mass, inv_inertia;
 
-  // Rough boundary layers (README "Model"): an element glued to a
+  // Rough boundary layers (docs/model.md): an element glued to a
   // plate moves rigidly with it and does not turn. 0: free, else the Layer.
   std::vector<std::uint8_t> layer;
 

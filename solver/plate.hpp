@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A rigid horizontal plate: an infinite line y = const across the periodic
 // cell (the bottom and top of the paper's specimen). It touches particles

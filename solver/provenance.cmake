@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Writes the build's provenance (solver/provenance.hpp) to OUT, at every
 # build, touching it only when it changed (so nothing recompiles for
 # nothing). Run as cmake -DSOURCE_DIR=... -DOUT=... -DVERSION=...

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The texts of a build's provenance (solver/provenance.hpp); the values
 // themselves are generated at build time (solver/provenance.cmake).
 

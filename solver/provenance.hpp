@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Which build made a result: the version, the git commit it was built from
 // (and whether the tree had uncommitted changes), the build type, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A seeded generator whose stream is the same on every platform and standard
 // library (std::uniform_real_distribution is not): runs are reproducible.

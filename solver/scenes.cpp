@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/scenes.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Scenes written once and shared by the tests, the benchmarks and the app.
 

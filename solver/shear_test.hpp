@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Constant-volume simple shear (paper section 4): the elements touching each
 // plate are glued to it (rough boundaries, no slip), the top plate's height

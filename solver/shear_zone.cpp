@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/shear_zone.hpp"
 
 #include <algorithm>

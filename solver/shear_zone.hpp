@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Shear-zone width from a horizontal displacement profile u_x(y) averaged
 // over x (paper section 4.1: "the ratio of width of shear zone to the mean
@@ -49,7 +50,7 @@ Profile displacement_profile(const Snapshot& s, double bin);
 // have a band (fewer than 5 bins, or no displacement jump). With the band
 // of the previous window of a sequence, the band is tracked: the erf fit
 // starts from its centre, and the fwhm is of the peak nearest its peak
-// (README "Shear-zone width": two bands of near-equal slope).
+// (docs/shear-band.md "Shear-zone width": two bands of near-equal slope).
 BandWidth measure_band(const Profile& p, const BandWidth* previous = nullptr);
 
 // The area-weighted mean |rotation| of the elements in bins (as

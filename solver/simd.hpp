@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Kernels that vectorise are compiled for three instruction sets, and the
 // CPU picks one at run time (Debian's baseline x86-64 has no AVX2):

@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An immutable copy of what a frame needs: the solver's only product for
-// renderers and writers (README "Layout"). No GL, PNG or FFmpeg here.
+// renderers and writers (docs/ARCHITECTURE.md "Layout"). No GL, PNG or FFmpeg here.
 
 #include <cstdint>
 #include <optional>

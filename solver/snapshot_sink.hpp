@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: MIT
 #pragma once
-// Where snapshots go: the solver knows only this interface (README
+// Where snapshots go: the solver knows only this interface (docs/ARCHITECTURE.md
 // "Layout"). AsyncSink runs another sink on its own thread behind a
 // bounded queue, so rendering and encoding overlap with stepping: when the
 // queue is full the solver waits (memory stays bounded), and no snapshot is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/spatial_order.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Spatial order of the elements: slots sorted along a Morton (Z-order) curve
 // through the cells of the broad phase, so that elements near each other in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/specimen.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Specimen preparation (paper section 3): elements generated without overlap
 // above the bottom plate, free fall under 1 g into the periodic cell,

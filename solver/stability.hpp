@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Critical time step of the explicit central-difference scheme.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/state_io.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Binary state files: everything needed to continue a run bit for bit or to
 // re-render a frame later.

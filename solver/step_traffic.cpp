@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/step_traffic.hpp"
 
 namespace ovaldem {

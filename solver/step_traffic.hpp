@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The bytes a time step moves between the cores and memory, phase by phase,
 // per element: what the loops of each phase stream of the arrays they read

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/strain_window.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Incremental fields: the displacement and rotation over the last strain
 // window instead of since the start of shear. What the accumulated field

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "solver/thread_pool.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A small pool of worker threads for the phases of one time step (
 // threads live inside the solver's step).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The DEM world: particles in a cell periodic in x between a bottom and a top
 // plate, stepped by explicit central differences (leapfrog) with a fixed dt.

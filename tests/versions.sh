@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The versions of the Debian packages the tests drive (the browser, LAMMPS,
 # Slurm, FFmpeg, VTK, the compilers), one line each. `bash build.sh test`
 # prints them before the suite (and so CI, first of its output after the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem band`: the shear-zone width of a state or of a rendered frame.
 
 #include <algorithm>
@@ -272,7 +273,7 @@ int run_band_movie(const BandOptions& o) {
                  o.input.c_str(), frames, meta.size());
   // One colour range for a whole movie (the last state's) leaves the first
   // sheared frames a few of its 256 levels: the demo's, at 3-10% of the
-  // range, were off the same state's PNG by up to 1.8 d (README). An
+  // range, were off the same state's PNG by up to 1.8 d (docs/shear-band.md). An
   // incremental field's range is its window's: never coarse.
   if (coarse > 0) {
     char upto[64] = "";

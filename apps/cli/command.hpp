@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A subcommand of `ovaldem`: its name, its one-line help, the options it
 // adds to the command line, and what it runs once they are parsed. main.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the subcommands of `ovaldem` run, each from its options (the
 // commands' files in apps/cli define their command-line options and call
@@ -112,6 +113,7 @@ struct SweepOptions {
   std::string study, out;  // out: default out/<study name>
   int jobs = 0;            // local: runs at a time; 0: the cores / the study's threads_per_run
   bool status = false, collect = false, retry_failed = false;
+  std::vector<std::string> points;  // run only these (their names); none: every point
   bool json = false;       // --status as JSON (the manifest)
   bool slurm = false;      // submit a job array instead of running here
   std::string partition, time;

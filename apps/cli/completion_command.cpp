@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem completion`: the bash completion script, generated from the same
 // option tables the command line parses with (each command's CLI11
 // options), so that it cannot fall behind them. Installed as

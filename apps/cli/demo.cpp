@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem demo`: the built-in default case end to end.
 
 #include <cstdio>

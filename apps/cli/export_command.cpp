@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem export`: a state, or a directory of them, to VTK, LAMMPS dump
 // or CSV files (export/formats.hpp).
 

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: MIT
 # The man page, ovaldem.1, made by help2man from the --help texts: the top
 # level's (commands, global options, exit status) and each command's, so
 # that it says what the binary it was made from parses. Run by the build
@@ -21,7 +22,7 @@ as_roff() { sed -e 's/\\/\\e/g' -e 's/^\./\\\&./' -e "s/^'/\\\\\&'/"; }
     echo ".fi"
   done
   echo "[SEE ALSO]"
-  echo "The README of the source tree, and docs/ARCHITECTURE.md. \\fBovaldem completion\\fR prints the bash completion script."
+  echo "The manual in docs/ of the source tree (bash build.sh docs builds it), and its README. \\fBovaldem completion\\fR prints the bash completion script."
 } >"$include"
 help2man --no-info --no-discard-stderr --section=1 --include="$include" \
   --version-string="$("$ovaldem" --version | awk 'NR == 1 { print $2 }')" \

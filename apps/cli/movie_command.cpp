@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem movie`: re-render a movie (and/or PNG frames) from saved states.
 
 #include <algorithm>

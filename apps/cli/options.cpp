@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "apps/cli/options.hpp"
 
 #include "export/formats.hpp"

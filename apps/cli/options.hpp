@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Options several commands share: --threads, the colour quantity and its
 // strain window, the colormap, and a run's movie and exports.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem paper`: the paper's six cases, its figures (5, 6, 8-11), a movie
 // of each monotonic case, and a table of our numbers beside the paper's.
 // The cases run side by side, one solver thread each, and cases that

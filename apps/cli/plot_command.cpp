@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem plot`: stress-strain and stress-path figures from series.csv
 // files (paper Figs. 5, 8-11), several series on one figure; and a study's
 // results from its sweep.csv, mean and spread over the seeds.

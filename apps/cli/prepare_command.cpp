@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem prepare`: a case's specimen (free fall, settling, compression)
 // into a state file.
 

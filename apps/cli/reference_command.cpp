@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem reference TABLE`: the manual's tables of every case-file key, every
 // series.csv column and every summary.json key, as Markdown, made from the
 // code that reads and writes them (run/reference.hpp). The manual's build

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem render`: a state file to a figure-quality PNG.
 
 #include <cstdio>

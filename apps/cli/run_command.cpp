@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem run`: a case prepared and sheared, or resumed where it stopped.
 
 #include "apps/cli/command.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem shear`: constant-volume simple shear of a prepared specimen.
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem sweep`: a study's points run by the local executor (N child
 // processes at a time) or submitted as a Slurm job array; both run each
 // point through `ovaldem point DIR` (run_point), so a point is resumed the
@@ -43,10 +44,18 @@ std::string clock_text(double seconds) {
   return buf;
 }
 
-// The points to run now: not done, not running elsewhere, and failed ones
-// only when asked to retry them.
-std::vector<const StudyPoint*> points_to_run(const Study& study, const fs::path& out, bool retry_failed,
+// The points to run now: not done, not running elsewhere, failed ones only
+// when asked to retry them, and of those only the ones --points names (all
+// when it names none). A name that is no point of the study is refused.
+std::vector<const StudyPoint*> points_to_run(const Study& study, const fs::path& out, const SweepOptions& o,
                                              int& done, int& failed) {
+  for (const std::string& name : o.points)
+    if (std::none_of(study.points.begin(), study.points.end(), [&](const StudyPoint& p) { return p.name == name; }))
+      throw std::runtime_error("--points: " + name + " is no point of study " + study.name +
+                               " (`ovaldem sweep STUDY --status` lists them)");
+  const auto chosen = [&](const StudyPoint& p) {
+    return o.points.empty() || std::find(o.points.begin(), o.points.end(), p.name) != o.points.end();
+  };
   std::vector<const StudyPoint*> queue;
   done = failed = 0;
   for (const StudyPoint& p : study.points) {
@@ -54,10 +63,10 @@ std::vector<const StudyPoint*> points_to_run(const Study& study, const fs::path&
     if (s.state == State::Done) ++done;
     else if (s.state == State::Running)
       std::printf("  %s: running elsewhere (%s): left to it\n", p.name.c_str(), s.where.c_str());
-    else if (s.state == State::Failed && !retry_failed) {
+    else if (s.state == State::Failed && !o.retry_failed) {
       ++failed;
       std::printf("  %s: failed before (%s): --retry-failed runs it again\n", p.name.c_str(), s.error.c_str());
-    } else queue.push_back(&p);
+    } else if (chosen(p)) queue.push_back(&p);
   }
   return queue;
 }
@@ -71,7 +80,7 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
   const std::string exe = self_executable();
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, usable_cpus().cpus / study.threads_per_run);
   int done = 0, failed = 0;
-  std::vector<const StudyPoint*> queue = points_to_run(study, out, o.retry_failed, done, failed);
+  std::vector<const StudyPoint*> queue = points_to_run(study, out, o, done, failed);
   std::printf("ovaldem sweep %s: %zu points, %d done, %zu to run, %d at a time (%d thread%s each) -> %s\n",
               study.name.c_str(), study.points.size(), done, queue.size(), jobs, study.threads_per_run,
               study.threads_per_run > 1 ? "s" : "", out.string().c_str());
@@ -208,7 +217,7 @@ std::string slurm_script(const Study& study, const fs::path& out, const std::vec
 int submit_slurm(const Study& study, const fs::path& out, const SweepOptions& o) {
   place_points(study, out);
   int done = 0, failed = 0;
-  const std::vector<const StudyPoint*> points = points_to_run(study, out, o.retry_failed, done, failed);
+  const std::vector<const StudyPoint*> points = points_to_run(study, out, o, done, failed);
   if (points.empty()) {
     std::printf("ovaldem sweep %s: nothing to submit (%d done, %d failed)\n", study.name.c_str(), done, failed);
     collect_sweep(study, out);
@@ -328,6 +337,9 @@ Command sweep_command() {
                                            "`compare`)")
                                 ->expected(0, 1);
             cmd.add_flag("--retry-failed", o->retry_failed, "run the failed points again too");
+            auto* points = cmd.add_option("--points", o->points,
+                                          "run only these points (names as --status lists them, comma-separated)")
+                               ->delimiter(',');
             auto* slurm = cmd.add_flag("--slurm", o->slurm, "submit the points as a Slurm job array (sbatch)");
             for (auto* extra :
                  {cmd.add_option("--partition", o->partition, "Slurm partition"),
@@ -337,6 +349,7 @@ Command sweep_command() {
                   cmd.add_option("--sbatch-arg", o->sbatch_args, "an extra #SBATCH line (repeatable)")})
               extra->needs(slurm);
             status->excludes(collect)->excludes(slurm);
+            points->excludes(status)->excludes(collect);
             compare->excludes(status)->excludes(collect)->excludes(slurm);
             return [o, compare] {
               if (compare->count() > 0 && o->compare.empty()) o->compare = "study";

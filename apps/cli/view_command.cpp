@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem view`: watch a live run or scrub saved states in a browser.
 
 #include <csignal>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `import ovaldem`: states as numpy arrays, series and summaries, cases run
 // from a script with a callback, figures and bands. A face over the run
 // library, as the command line is: the arrays come from the exporters' one

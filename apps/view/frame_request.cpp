@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "apps/view/frame_request.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the page may ask the viewer for, parsed and validated from query
 // parameters: known keys only, each at most once, numbers in range. A bad

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "apps/view/frame_source.hpp"
 
 #include <cctype>

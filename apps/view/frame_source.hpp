@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the viewer shows: a sequence of snapshots, either saved states read
 // from a directory or a case running live on its own thread. The viewer

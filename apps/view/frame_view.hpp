@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One sequence of frames the viewer serves: its source (saved states or a
 // live run), the renderer of its frames and its movie job. A viewer of one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's HTTP server, safe from slow and idle clients
 // (apps/view/guarded_server.hpp).
 

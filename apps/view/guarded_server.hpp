@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's HTTP server (cpp-httplib) made safe from slow and idle
 // clients. httplib serves each connection on a pool thread for as long as

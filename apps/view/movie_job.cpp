@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "apps/view/movie_job.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // "Make movie" on the viewer: every frame there is now, rendered with one
 // view through the movie pipeline (render/movie_sink) on a thread of its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "apps/view/render_worker.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's renderer: one thread owns the GL context (OSMesa contexts are
 // bound to the thread that made them) and renders what the HTTP handlers

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "apps/view/study_view.hpp"
 
 #include <algorithm>

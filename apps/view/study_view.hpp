@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the viewer serves of a study (`ovaldem view out/STUDY`): its points'
 // states and table, read from the study's folder as `ovaldem sweep

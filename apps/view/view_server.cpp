@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "apps/view/view_server.hpp"
 
 #include <httplib.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // `ovaldem view`: an HTTP server over the off-screen renderer (remote
 // rendering, as ParaView Web does it). The browser shows images and sends

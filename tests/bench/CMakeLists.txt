@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The benchmarks (Google Benchmark; not part of ctest): bash build.sh bench,
 # build/bin/bench_render, bash tests/bench/scale_series.sh (BM_Scale in
 # alternating rounds, with medians and ranges) and

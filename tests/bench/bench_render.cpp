@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Renderer throughput: milliseconds per frame of N ellipses at a size,
 // including upload and readback; with PNG encoding as a separate case.
 // Not part of ctest. Run: build/bin/bench_render

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Solver throughput in particle-steps per second (items_per_second), on the
 // paper's workload: elements of d 2.4-3.6 mm, Table 1, as disks and as the
 // paper's ovals (flatness 0.5), on 1 and 2 threads.

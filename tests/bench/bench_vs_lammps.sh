@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # ovaldem's solver beside its performance peer, LAMMPS (tests/peers/lammps,
 # gran/hooke/history), on the same 1000-disk deposition and constant-volume
 # shear stages, one after the other on this machine, on 1 and 2 cores; then

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The cost at scale with its spread: BM_Scale (bench_solver) in ROUNDS
 # rounds, each round running every binary once in turn, so that the host's
 # drift (20-30% over minutes on shared virtual cores) falls on all of them

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The viewer end to end in a real headless browser (tests/browser): needs
 # node, Debian's chromium and playwright-core (`bash build.sh test` installs
 # them). AUTO runs it where they are; ON insists.

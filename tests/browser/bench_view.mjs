@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Benchmark of `ovaldem view` (not part of ctest):
 //  1. the cost of watching: a case run live with nobody watching, then with
 //     a page following every frame; the shear's wall time from each run's

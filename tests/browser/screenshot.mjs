@@ -1,5 +1,6 @@
-// A screenshot of `ovaldem view` during a live run (for media/ and the
-// README): the case runs until its shear is `fraction` done, with the
+// SPDX-License-Identifier: MIT
+// A screenshot of `ovaldem view` during a live run (for media/ and
+// docs/viewer.md): the case runs until its shear is `fraction` done, with the
 // stress-strain panel on, and the page is captured while the run goes on.
 //
 //   node screenshot.mjs OVALDEM CASE.toml OUT.png [FRACTION=0.5] [WIDTHxHEIGHT=1600x1000]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shared by the browser scripts: `ovaldem view` on a free port, and
 // Debian's chromium as the issue asks (no bundled browser, no network).
 import { spawn } from "node:child_process";

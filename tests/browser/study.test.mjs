@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The study page of `ovaldem view` in a real headless browser (Debian's
 // chromium driven by playwright-core), over the tiny 4-point study run by
 // the local executor from the page itself:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // End-to-end test of `ovaldem view` in a real headless browser (Debian's
 // chromium driven by playwright-core).
 // Saved states: load the page, recolour, zoom with the wheel, pan by

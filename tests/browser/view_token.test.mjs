@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `ovaldem view --host 0.0.0.0` in Debian's chromium: the address it prints
 // (with its generated token) opens the page, which shows frames, drops the
 // token from its address and keeps it only as an HttpOnly SameSite=Strict

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The command line end to end: `ovaldem` run on the tiny case and on bad
 # input, its outputs checked by these scripts; studies here and on a real
 # one-node Slurm cluster.
@@ -64,7 +65,8 @@ add_test(NAME cli.golden_demo
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_demo.sh $<TARGET_FILE:ovaldem>
                  ${PROJECT_SOURCE_DIR}/apps/cases/monotonic-oval.toml ${OVALDEM_TESTS_OUT}/golden-demo
                  ${OVALDEM_TESTS_DIR}/data/golden-demo.json)
-set_tests_properties(cli.golden_demo PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "all checks passed")
+set_tests_properties(cli.golden_demo PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "all checks passed"
+                     FIXTURES_SETUP golden_demo)
 
 # Outputs under a file-size limit (as on a full disk) and unwritable outputs.
 ovaldem_case_script(cli.outputs_under_a_full_disk disk_full.sh disk-full)
@@ -176,3 +178,15 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kernels_vectorise.sh $<TARGET_FILE:ovaldem_solver>
                    ${PROJECT_SOURCE_DIR}/solver)
 endif()
+
+# Every `ovaldem ...` command line of the README and docs/*.md parses with
+# the real option tables (ovaldem --parse-only runs nothing).
+add_test(NAME cli.doc_commands COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands.py $<TARGET_FILE:ovaldem>
+                                       ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.doc_commands PROPERTIES PASS_REGULAR_EXPRESSION "all checks passed")
+
+# The numbers the docs quote are the files commands wrote: each generated
+# block of README.md and docs/*.md equals what tests/cli/doc_tables.py
+# makes of its file (media/paper/summary.md, tests/data/golden-demo.json).
+add_test(NAME cli.doc_tables COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/doc_tables.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.doc_tables PROPERTIES PASS_REGULAR_EXPRESSION "all checks passed")

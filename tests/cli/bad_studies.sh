@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Bad study files are refused before anything runs, naming the file, the
 # line and the key (issue 15).
 #   bad_studies.sh OVALDEM CASE.toml WORKDIR

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # `ovaldem band MOVIE.mp4` (issue 19). A movie of the tiny case's states at
 # the demo's size (1280 px, crf 20) is measured frame by frame from its own
 # calibration (container tags and the frame table); every width and the

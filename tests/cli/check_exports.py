@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The VTK exports as VTK's own reader sees them (vtkXMLPolyDataReader of
 Debian's python3-vtk9; VTK has no .pvd reader, ParaView's is not packaged
 beside it, so the collections are read as the XML they are).

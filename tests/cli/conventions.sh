@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The command line's conventions (issue 30): --version names the build's
 # commit and summary.json records it; progress goes to stderr, as plain
 # lines when stderr is a file; --quiet silences it; usage errors exit 2

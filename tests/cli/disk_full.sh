@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Outputs under failure (issue 18): a file-size limit (ulimit -f, as a full
 # disk would: the write fails, here with EFBIG) stops the run with one line
 # naming the file and leaves nothing incomplete under a final name; the run

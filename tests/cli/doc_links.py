@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Every relative link of the README and docs/*.md resolves.
 
 A link [text](PATH) or [text](PATH#ANCHOR) or [text](#ANCHOR) must name a

@@ -1,9 +1,10 @@
+# SPDX-License-Identifier: MIT
 """The LAMMPS dump as OVITO and LAMMPS read its ellipses (issue 30).
 
 (a) OVITO: the dump's header mapped by OVITO 3's automatic column mapping,
     a copy of the table in its LAMMPS dump importer
     (src/ovito/particles/import/lammps/LAMMPSTextDumpImporter.cpp,
-    generateAutomaticColumnMapping; docs/ovito-dump-columns.md): every
+    generateAutomaticColumnMapping; docs/exports.md): every
     geometry column maps, the cell is 2D (no Position.Z), and the values
     OVITO takes (Orientation as X, Y, Z, W; Aspherical Shape as semi-axes)
     turn each element's long axis to its angle and size it as the CSV

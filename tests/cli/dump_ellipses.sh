@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The LAMMPS dump of ovals as OVITO's importer and LAMMPS's read_data take
 # its ellipses (tests/cli/dump_ellipses.py).
 #   dump_ellipses.sh OVALDEM CASE.toml WORKDIR

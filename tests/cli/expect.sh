@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # A command-line test that checks both the exit status and the output (a
 # ctest PASS_REGULAR_EXPRESSION alone would ignore the status).
 #   expect.sh [--fresh DIR] STATUS REGEX COMMAND...

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Exports read back by other programs' own readers (issue 17): VTK's
 # vtkXMLPolyDataReader (Debian's python3-vtk9) and LAMMPS's read_dump, and
 # bad arguments refused with one line and nothing passed off as complete.

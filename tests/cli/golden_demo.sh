@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The demo as a golden run: the built-in case (apps/cases/monotonic-oval.toml,
 # what `ovaldem demo` runs, without its movies) run by `ovaldem run`, its
 # series.csv and final.state compared by SHA-256 and its summary's values one

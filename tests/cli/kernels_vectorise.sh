@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: MIT
 # Every SIMD kernel of the solver (OVALDEM_SIMD_KERNEL, solver/simd.hpp) has
 # AVX2 and AVX-512 clones, name_v3 and name_v4, that use vector registers.
 # GCC falls back to scalar code without a word when a loop stops

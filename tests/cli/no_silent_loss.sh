@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # No default deletes a finished run (issue 47). A fresh `ovaldem run`,
 # `shear` or live `view` into a folder that holds a run refuses, with one
 # line naming the folder, what it holds and the ways on, and leaves every

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Runs that survive being killed (issue 15): two identical runs write
 # byte-identical files; a run killed with SIGKILL mid-shear, or stopped with
 # SIGTERM or SIGINT (exit 75, a checkpoint), and then resumed writes the series and the

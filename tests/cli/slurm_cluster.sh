@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # A real one-node Slurm cluster on this machine, for the sweep's tests
-# (README "Studies"): munged, slurmctld and slurmd on localhost,
+# (docs/studies.md): munged, slurmctld and slurmd on localhost,
 # every file of theirs (config, state, spool, logs, pid files, munge's
 # socket) in DIR, so that nothing outside it is touched and a second run
 # starts clean.

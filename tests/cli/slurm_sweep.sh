@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The sweep on a real one-node Slurm cluster (issue 15): a 4-point tiny
 # study submitted with --slurm gives the sweep.csv of the local executor,
 # value for value; an array task sent SIGTERM mid-shear (as Slurm does at

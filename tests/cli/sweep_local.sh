@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The local executor (issue 15): a point that fails is reported with its
 # error and blocks nothing; running the study again skips what is done and
 # leaves the failed point unless --retry-failed; sweep.csv, sweep.md,

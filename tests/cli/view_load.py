@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """The viewer under load beside a live run (issue 18): how much the load slows
 the solver, and what the server process holds meanwhile.
 

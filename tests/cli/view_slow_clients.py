@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """The viewer against slow and idle clients (issue 31; apps/view/guarded_server.hpp).
 
     view_slow_clients.py OVALDEM STATES_DIR WORKDIR [--seconds 30]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # `ovaldem view` beyond loopback (issue 18): --host 0.0.0.0 makes a random
 # token and prints it once, in the address to open; requests without it get
 # 401, the page trades `?token=` for an HttpOnly SameSite=Strict cookie and

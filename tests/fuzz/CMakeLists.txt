@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fuzz targets of the readers (issue 18). With OVALDEM_FUZZ (clang) each is a
 # libFuzzer binary (bash build.sh fuzz [SECONDS] runs them); in every other
 # build each is linked with replay_main.cpp and ctest feeds it its seed

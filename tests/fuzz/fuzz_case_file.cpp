@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The case file parser (run/case_file) on arbitrary text.
 #include <stdexcept>
 #include <string>

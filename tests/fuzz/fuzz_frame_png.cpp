@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A frame read back for its shear zone, as `ovaldem band FRAME.png` does it:
 // the PNG reader, the calibration from its metadata and the colormap's
 // inversion, on arbitrary bytes.

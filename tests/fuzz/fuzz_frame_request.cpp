@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's request parser (apps/view/frame_request) on arbitrary query
 // strings, split as cpp-httplib splits them; the first byte picks the
 // endpoint and the number of frames the viewer has.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the fuzz targets share: the libFuzzer entry point, and a way to hand
 // the readers that take a path their input as a file (in /dev/shm when it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The series CSV readers: `ovaldem plot`'s, and the prefix a resumed run
 // continues (run/series_csv), on arbitrary bytes.
 #include <stdexcept>

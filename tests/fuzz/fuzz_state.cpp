@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The state reader (solver/state_io) on arbitrary bytes. A version-4 input
 // gets its length and checksum made right first, so that the fuzzer reaches
 // the parser behind them (the flips the checksum catches are tested in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The study file parser (run/study_file) on arbitrary text; its base case
 // is looked up beside it, as for a real study.
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The fuzz targets without libFuzzer: each file named (or in a directory
 // named) goes through LLVMFuzzerTestOneInput once, so the seed corpora and
 // every input a fuzzer found (tests/fuzz/regressions) run in every build,

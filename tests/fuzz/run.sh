@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Runs each libFuzzer target for SECONDS, JOBS at a time, on its seeds
 # (seeds.txt) and what earlier runs found (BUILD/corpus/TARGET), and fails if
 # any target crashed, hung or ran out of memory; the input that did it is

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # cmake --install and find_package(ovaldem): the build installed to a
 # temporary prefix, and a project outside the tree built against it. Not in
 # the sanitizer and fuzz builds: their libraries need the sanitizers'

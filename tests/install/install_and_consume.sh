@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # cmake --install into a temporary prefix, and a project outside the tree
 # that finds it (find_package(ovaldem)), prepares and shears the tiny case
 # through the libraries and writes the final state `ovaldem run` writes,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The suite against deliberate breaks (issue 47): each patch of breaks.txt
 # applied alone to a scratch copy of the work tree, what it touches rebuilt,
 # and the tests it names run; a break whose tests all pass is one the suite

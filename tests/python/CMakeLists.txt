@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The Python module (apps/python) under pytest, against the command line:
 # where the module is built (not in the sanitizer and fuzz builds, whose
 # instrumented objects python3 cannot load).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """pytest's set-up for the module's tests.
 
 With OVALDEM_REQUIRE_TEST_DEPS=1 in the environment (what `bash build.sh

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """`import ovaldem` (apps/python/module.cpp) against the command line.
 
 Arrays equal the CSV export bit for bit, a run from Python writes the bytes

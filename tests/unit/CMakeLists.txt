@@ -1,5 +1,6 @@
+# SPDX-License-Identifier: MIT
 # Unit tests: one GoogleTest executable per module, each against analytic
-# values or an independent reference (README "Tests"). One executable per concept, linked with the library it tests (default the
+# values or an independent reference (docs/CONTRIBUTING.md "Tests"). One executable per concept, linked with the library it tests (default the
 # solver's); ctest sees each GoogleTest case separately. OVALDEM_SOURCE_DIR
 # finds the shared inputs (tests/cases, tests/data).
 # HELPERS: the cases a test runs as a child process of its own executable

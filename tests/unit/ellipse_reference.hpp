@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An independent reference for ellipse-ellipse contact, used by the tests.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A test suite whose tests share one off-screen GL context and ellipse
 // renderer (made once for the suite: an OSMesa context is not free).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Synthetic snapshots for the renderer tests: elements at chosen places with
 // a chosen horizontal displacement, in a cell of chosen size.

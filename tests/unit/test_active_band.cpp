@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The active band (issue 27): incremental fields over a strain window, their
 // frames read back from PNGs and from an H.264 movie, one answer for a
 // profile with two near-equal bands, the rotation width, and the window's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Case files: the shipped cases load; mistakes are named with file and line.
 
 #include <gtest/gtest.h>
@@ -131,7 +132,7 @@ TEST(CaseFile, StressControlAndDensityKeysAreNamedWithTheirLine) {
   EXPECT_EQ(error_for("deposition_friction_deg = 5.0", "target_relative_density = 0.6\nloosest_friction_deg = 40"), "");
 }
 
-// The guards' keys (README "Guards"): read, and refused out of range.
+// The guards' keys (docs/model.md "Energy, regime and guards"): read, and refused out of range.
 TEST(CaseFile, GuardKeysAreReadAndChecked) {
   const std::string sample = "state_every_strain = 0.01   # strain between state snapshots";  // the last line
   EXPECT_NE(error_for(sample, sample + "\n[guard]\nmax_overlap_ratio = 1.5").find("guard.max_overlap_ratio: = 1.5 is out of range"),

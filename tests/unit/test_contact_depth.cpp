@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The contact geometry at every depth the guard admits, against an
 // independent computation that shares no code with the solver: for convex
 // bodies the penetration depth along the common normal is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Head-on impact of two disks against the analytic linear spring-dashpot
 // solution, for both forms of the normal law:
 //  - tension allowed: the textbook e = exp(-zeta pi / sqrt(1 - zeta^2)) and

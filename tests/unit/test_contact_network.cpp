@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The contact network of a state (solver/contact_network.hpp): forces of
 // two bodies at rest against the contact law's closed form, the element
 // stress of a loaded disk against its analytic value, periodic contacts,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Specimens at a chosen density (DensityTarget): the search lands within
 // its tolerance of the target void ratio, relative density is measured
 // between the two ends of the preparation, and a target outside them is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Determinism: the paper's 1000-disk free fall run twice gives the same
 // state hash, bit for bit.
 

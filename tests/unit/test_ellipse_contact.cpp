@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Ellipse contact geometry (paper Fig. 4) against an independent reference,
 // the disk limit, and the ellipse-line contact.
 

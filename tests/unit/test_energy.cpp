@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Energy: with dashpots and friction off, a pair of disks bouncing back and
 // forth through the periodic cell keeps its kinetic energy over 100 impacts,
 // and a pair pressed together its kinetic plus elastic energy at every step;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The exports' one registry of fields (export/fields.hpp): every field
 // reads the snapshot's own value, names are unique, and the components
 // of vectors and tensors are named in the order their values come.

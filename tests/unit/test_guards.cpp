@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The guards stop a run for a reason they name: a contact whose overlap has
 // passed the guard's share of the depth at which its geometry fails
 // (WorldParams::max_overlap_ratio), between two elements or against a

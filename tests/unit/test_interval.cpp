@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // How sure a study's numbers are (run/interval.hpp): Student's t quantiles
 // against the printed tables and against an independent integration of the
 // t density; a sample's interval and Welch's difference of two samples

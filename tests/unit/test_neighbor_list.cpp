@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Verlet list's staleness (neighbor_list.hpp): it keeps the built pose
 // in single precision, so the moves it allows must still be within skin/2
 // of the pose as it was in double precision, wherever the specimen lies.

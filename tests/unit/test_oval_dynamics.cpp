@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Oval elements in the world: resting and falling flat on a plate, momentum
 // and energy in a collision, action and reaction with consistent torques.
 

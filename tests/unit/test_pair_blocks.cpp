@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The force pass over a block of pairs (pair_forces.hpp) takes a short cut
 // for a block's tail of pairs that were apart at the last step (the list
 // keeps each block's touching pairs first): a pass that only tests last

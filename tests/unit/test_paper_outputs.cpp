@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The outputs of `ovaldem paper --quick --seeds 2` (run by the ctest
 // cli.paper_quick): every figure decodes, the movies probe as H.264, the
 // tables hold every case and field, the JSON parses, and the numbers over

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Periodic wrap: a contact across the x boundary of the cell gives the same
 // forces, step by step, as the same pair in the middle of the cell.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A disk on the bottom plate: static overlap under gravity, and the Coulomb
 // slider on an incline (gravity tilted by alpha, rotation locked so the disk
 // behaves as a block: it sticks while tan(alpha) < tan(phi_mu), slides at it).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Plots: data land on the expected pixels, ticks are round and cover the
 // data, and malformed series files are named with their line or column.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The manual's generated tables (run/reference.hpp) against the code they
 // describe: every key the case parser reads has a description and none is
 // described that it does not read; the table gives the parser's own default

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The off-screen renderer: exact colours, areas and orientations of the
 // drawn ellipses, periodic images, PNG metadata round trip, bad input.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A run's directory (run/run_directory.hpp): the wall time and density
 // search it keeps, where a run in it stands (what --resume continues
 // from), and claiming it for a case.

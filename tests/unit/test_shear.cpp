@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Specimen preparation and constant-volume simple shear on a small specimen
 // (200 disks in a 3 cm periodic cell).
 

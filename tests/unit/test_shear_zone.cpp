@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shear-zone width: known erf profiles come back with their width from
 // particles and from rendered frames; frame and particles agree on a
 // sheared specimen; bad frames give clear errors.

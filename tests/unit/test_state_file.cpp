@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // State files (solver/state_io): the version 5 layout is deterministic and
 // checked, so that a damaged or cut file is refused naming it, and files of
 // versions 3 and 4 (kept in tests/data) still load.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Stress-controlled cyclic simple shear at constant volume (loading
 // cyclic-stress): the servo makes tau on the top boundary follow its target,
 // the height stays put, and a larger cyclic stress ratio liquefies a loose

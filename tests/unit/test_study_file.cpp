@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Study files (run/study_file.hpp): the points a grid and a zip make, their
 // names and cases, and the errors that name the file, line and key.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // summary.json (run/summary.hpp) is JSON that other tools read: a value
 // that is not finite is written as null, every string is escaped, and
 // Python's own json module reads the file back.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A study's figure (run/sweep_plot.hpp): the bars of three seeds at two
 // values of the parameter against intervals worked by hand, the range bars
 // against the samples' extremes, and the two figures told apart.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A study's points on disk (run/sweep_points.hpp): each point's state read
 // from its directory alone, the manifest, and sweep.csv with its quoting.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Threads change nothing: the same input gives a bit-identical state for
 // 1, 2, 3 and 4 threads (world.hpp: per-pair and per-element slots, sums
 // over blocks in block order). Checked on a sheared oval specimen (plates,

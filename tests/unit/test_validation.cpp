@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bad parameters are refused with a message naming the value.
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Movies: H.264 MP4 with the right frames, size and duration; frames that
 // match the PNGs; a killed run leaves a playable file; the threaded sink
 // neither deadlocks nor drops frames.

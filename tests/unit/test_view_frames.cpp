@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer's frames and figures (apps/view): each equals what `ovaldem
 // render` makes of the same state with the same options, panels, zoom and
 // windows included.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer under load (apps/view): coalesced and bounded requests, many
 // clients, slow and vanished ones, the event stream.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer refuses what it must (apps/view): malformed requests with
 // their reason, other sites, and every request without the token beyond
 // loopback.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer over runs (apps/view): saved states, a movie of them, a
 // directory being written, a live run paused, resumed and finished, and one
 // that fails.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The viewer of a study over HTTP: /api/study says what the study's folder
 // says (as `ovaldem sweep --status` reads it), the figure is the table's, a
 // point's frames are served under /point/NAME/ as a run's are, actions that

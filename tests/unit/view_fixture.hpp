@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What the viewer's tests (test_view_*.cpp) share: a server on a free
 // loopback port serving in the test process, a bare TCP client for the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A project outside ovaldem's tree that finds an installed ovaldem and
 # prepares and shears a case through its libraries (tests/install).
 cmake_minimum_required(VERSION 3.20)

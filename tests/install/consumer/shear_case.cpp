@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Prepares and shears a case through an installed ovaldem's libraries, as
 // `ovaldem run` does, and writes its final state: the test compares it with
 // `ovaldem run`'s, byte for byte.
