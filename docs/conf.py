@@ -15,9 +15,20 @@ import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
 
+
+def given_path(name):
+    """The path in environment variable `name`, absolute. Sphinx runs this
+    file in docs/, so a relative one is taken from where sphinx-build was
+    started (the shell's PWD)."""
+    value = os.environ.get(name)
+    if not value:
+        return None
+    return str(pathlib.Path(os.environ.get("PWD", os.getcwd()), value).resolve())
+
+
 # The generated tables, written before Sphinx reads a page.
 GENERATED = ("case-keys", "series-columns", "summary-keys")
-ovaldem_bin = os.environ.get("OVALDEM_BIN")
+ovaldem_bin = given_path("OVALDEM_BIN")
 if not ovaldem_bin:
     # Sphinx swallows SystemExit's message ("called sys.exit()"): say it first.
     message = "docs/conf.py: set OVALDEM_BIN to the built ovaldem (bash build.sh docs does)"
@@ -34,21 +45,21 @@ for name in GENERATED:
 
 # The built Python module (build/python/ovaldem.*.so), for the API page
 # and for the notebook's kernel.
-if os.environ.get("OVALDEM_PYTHONPATH"):
-    sys.path.insert(0, os.environ["OVALDEM_PYTHONPATH"])
-    os.environ["PYTHONPATH"] = os.pathsep.join(
-        p for p in (os.environ["OVALDEM_PYTHONPATH"], os.environ.get("PYTHONPATH")) if p)
+module_dir = given_path("OVALDEM_PYTHONPATH")
+if module_dir:
+    sys.path.insert(0, module_dir)
+    os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (module_dir, os.environ.get("PYTHONPATH")) if p)
 
 # The notebook, executed at build time on a run of the demo's case (the
 # folder in OVALDEM_RUN; `bash build.sh docs` makes one), so the page shows
 # what today's build gives. Sphinx reads only its source folder: the
 # notebook is copied in (docs/notebook-shear-band.ipynb, ignored by git).
-ovaldem_run = os.environ.get("OVALDEM_RUN")
+ovaldem_run = given_path("OVALDEM_RUN")
 if not ovaldem_run or not (pathlib.Path(ovaldem_run) / "summary.json").is_file():
     message = f"docs/conf.py: set OVALDEM_RUN to a finished run of the demo's case (now: {ovaldem_run!r})"
     print(message, file=sys.stderr)
     raise SystemExit(message)
-os.environ["OVALDEM_RUN"] = str(pathlib.Path(ovaldem_run).resolve())
+os.environ["OVALDEM_RUN"] = ovaldem_run
 os.environ.setdefault("PYDEVD_DISABLE_FILE_VALIDATION", "1")  # the kernel debugger's note on stderr
 shutil.copyfile(HERE.parent / "apps" / "notebooks" / "shear-band.ipynb", HERE / "notebook-shear-band.ipynb")
 
@@ -68,3 +79,5 @@ nbsphinx_timeout = 600
 
 html_theme = "sphinx_rtd_theme"
 html_title = "ovaldem"
+html_static_path = ["_static"]
+html_css_files = ["tables.css"]

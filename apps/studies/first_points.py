@@ -26,8 +26,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 # The studies whose tables (media/STUDY-sweep.csv) the docs quote; the commit
 # each was made at is the last that changed the file (git log).
 TABLES = ["shape", "stiffness", "band-size", "liquefaction"]
-# What the rerun and the table are compared on (besides the point's keys).
-SKIP = {"point", "state", "wall_s", "prepare_wall_s", "shear_wall_s", "error"}
+# Not results: the point's name, state and wall times, its keys (the axes,
+# dotted, and the seed) and the cycles it was allowed.
+SKIP = {"point", "state", "wall_s", "prepare_wall_s", "shear_wall_s", "error", "seed", "max_cycles"}
 
 
 def table_commit(study):
@@ -53,7 +54,7 @@ def compare(first, new):
     """(same, moved): the numbers equal to the table's digits, and those that moved (key, table, now)."""
     same, moved = 0, []
     for key, old in first.items():
-        if key in SKIP or key not in new or old == "":
+        if key in SKIP or "." in key or key not in new or old == "":
             continue
         try:
             float(old)
@@ -74,13 +75,13 @@ def main():
         results = dict(zip(TABLES, pool.map(lambda s: rerun(ovaldem, work, s), TABLES)))
     lines = [f"Each study table's first point rerun by `python3 apps/studies/first_points.py` with ovaldem at commit "
              f"{commit}, against the table (media/STUDY-sweep.csv, eight significant digits):", "",
-             "| study | table made at | first point | rerun | numbers that moved (table -> now) |",
+             "| study | table made at | first point | rerun | the first results that moved (table -> now) |",
              "|---|---|---|---|---|"]
     report = {"commit": commit, "studies": {}}
     for study, (first, new) in results.items():
         same, moved = compare(first, new)
-        verdict = f"all {same} numbers the same" if not moved else f"{len(moved)} of {same + len(moved)} numbers moved"
-        shown = ", ".join(f"{k} {a} -> {b}" for k, a, b in moved[:6]) + (", ..." if len(moved) > 6 else "")
+        verdict = f"all {same} results the same" if not moved else f"{len(moved)} of {same + len(moved)} results moved"
+        shown = ", ".join(f"{k} {a} -> {b}" for k, a, b in moved[:4]) + (", ..." if len(moved) > 4 else "")
         lines.append(f"| {study} | {table_commit(study)} | {first['point']} | {verdict} | {shown or '-'} |")
         report["studies"][study] = {"table_commit": table_commit(study), "point": first["point"], "same": same,
                                     "moved": [{"key": k, "table": a, "now": b} for k, a, b in moved]}

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Every `ovaldem ...` command line of the README and docs/*.md parses.
 
 Each command line in a code block or a code span (`ovaldem ...`, also as

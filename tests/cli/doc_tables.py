@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """The numbers the docs quote are the files' that commands wrote.
 
 A block of a page between
@@ -14,7 +15,9 @@ The kinds of block:
   intervals of `ovaldem paper --seeds N`, with the line naming its command
   and build;
 - tests/data/golden-demo.json: the demo's numbers -- the demo's packing,
-  friction angles and the commit the golden file was written at.
+  friction angles and the commit the golden file was written at;
+- media/study-first-points.md: the studies' first points -- written by
+  apps/studies/first_points.py, which reruns each study table's first point.
 
     python3 doc_tables.py SOURCE_DIR [--update]
 """
@@ -44,7 +47,12 @@ def demo_numbers(text):
             f"for bit by the test `cli.golden_demo`).\n")
 
 
+def whole_file(text):
+    return text
+
+
 MAKERS = {
+    ("media/study-first-points.md", "the studies' first points"): whole_file,
     ("media/paper/summary.md", "the over-seeds table"): over_seeds_table,
     ("tests/data/golden-demo.json", "the demo's numbers"): demo_numbers,
 }
@@ -79,8 +87,8 @@ def main():
     for line in unknown + ([] if update else stale):
         print(line)
     print(f"doc tables: {blocks} generated blocks")
-    if blocks < 3:
-        sys.exit("doc tables: fewer than 3 generated blocks: the README's and results' tables are gone")
+    if blocks < 4:
+        sys.exit("doc tables: fewer than 4 generated blocks: the README's and results' tables are gone")
     if unknown or (stale and not update):
         sys.exit(1)
     print("all checks passed")
