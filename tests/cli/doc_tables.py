@@ -17,7 +17,9 @@ The kinds of block:
 - tests/data/golden-demo.json: the demo's numbers -- the demo's packing,
   friction angles and the commit the golden file was written at;
 - media/study-first-points.md: the studies' first points -- written by
-  apps/studies/first_points.py, which reruns each study table's first point.
+  apps/studies/first_points.py, which reruns each study table's first point;
+- apps/cases/monotonic-oval.toml: Table 1 -- the paper's Table 1 beside the
+  case's own values.
 
     python3 doc_tables.py SOURCE_DIR [--update]
 """
@@ -51,7 +53,33 @@ def whole_file(text):
     return text
 
 
+# The seed paper's Table 1, as it prints it (a citation, not a result).
+PAPER_TABLE_1 = [
+    ("normal stiffness k_n [N/m]", "material", "kn", "6.6e7"),
+    ("tangential stiffness k_t [N/m]", "material", "kt", "6.6e7"),
+    ("normal viscosity eta_n [N s/m]", "material", "eta_n", "200"),
+    ("tangential viscosity eta_t [N s/m]", "material", "eta_t", "0.8"),
+    ("inter-particle friction phi_mu [deg]", "material", "friction_deg", "27"),
+    ("cohesion c", "material", "cohesion", "0 (its text)"),
+    ("time increment [s]", "cell", "time_step", "2e-6"),
+    ("elements", "elements", "count", "1000"),
+]
+
+
+def table_1(text):
+    """The paper's Table 1 beside the values of a case file."""
+    import tomllib
+    case = tomllib.loads(text)
+    rows = ["| Table 1 | the paper | the cases (apps/cases/*.toml) |", "|---|---|---|"]
+    for what, section, key, paper in PAPER_TABLE_1:
+        value = case[section][key]
+        shown = f"{value:g}" if isinstance(value, float) else value
+        rows.append(f"| {what} | {paper} | `{section}.{key} = {shown}` |")
+    return "\n".join(rows) + "\n"
+
+
 MAKERS = {
+    ("apps/cases/monotonic-oval.toml", "Table 1"): table_1,
     ("media/study-first-points.md", "the studies' first points"): whole_file,
     ("media/paper/summary.md", "the over-seeds table"): over_seeds_table,
     ("tests/data/golden-demo.json", "the demo's numbers"): demo_numbers,
@@ -87,8 +115,8 @@ def main():
     for line in unknown + ([] if update else stale):
         print(line)
     print(f"doc tables: {blocks} generated blocks")
-    if blocks < 4:
-        sys.exit("doc tables: fewer than 4 generated blocks: the README's and results' tables are gone")
+    if blocks < 5:
+        sys.exit("doc tables: fewer than 5 generated blocks: the README's and results' tables are gone")
     if unknown or (stale and not update):
         sys.exit(1)
     print("all checks passed")
