@@ -92,7 +92,8 @@ case "$action" in
     # under the sanitizers), the exports' readers, the local and Slurm sweeps, paper --quick; bit-identity over
     # threads and SIMD levels; the longest physics runs; the slow-client
     # test, whose 1 s answers ASan's slowdown would miss, while the viewer's
-    # unit tests take its server through ASan), the browser test
+    # unit tests take its server through ASan; the docs' hundred command
+    # lines, which parse as the other tests' do), the browser test
     # (chromium under ASan's slowdown) and the benchmarks. LeakSanitizer's
     # reports of allocations a library keeps on purpose are suppressed by
     # name in tests/sanitizer/lsan.supp; ours are not.
@@ -104,7 +105,7 @@ case "$action" in
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     export LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0"
     slow='^(cli[.]golden_demo|cli[.]resume_after_kill|cli[.]no_silent_loss|cli[.]exports_read_by_vtk_and_lammps'
-    slow+='|sweep[.]local_executor|sweep[.]slurm_cluster|cli[.]view_slow_clients'
+    slow+='|sweep[.]local_executor|sweep[.]slurm_cluster|cli[.]view_slow_clients|cli[.]doc_commands'
     slow+='|cli[.]paper_quick|cli[.]paper_refuses_to_replace_a_paper|PaperQuick[.].*|Simd[.]LevelsGiveTheSameBits|Threads[.]ShearedOvalsAreBitIdentical.*'
     slow+='|Determinism[.]SameInputGivesBitIdenticalState|StressControl[.]ALargerCyclicStressRatioLiquefiesSooner'
     slow+='|Shear[.]StrainGoesIntoTheSpecimen|Shear[.]RoughDepositionGivesALooserSpecimen|Shear[.]TinyStrainIsElastic)$'
