@@ -11,6 +11,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <toml++/toml.h>
 
@@ -40,6 +41,20 @@ namespace py = pybind11;
 namespace ovaldem::app {
 namespace {
 
+namespace fs = std::filesystem;
+
+// A file or folder a function reads that is not there: Python's
+// FileNotFoundError (the translator in PYBIND11_MODULE), naming it. Paths
+// arrive as str or any os.PathLike (pybind11/stl/filesystem.h).
+struct MissingFile : std::runtime_error {
+  explicit MissingFile(const fs::path& p) : std::runtime_error("no such file or folder: " + p.string()) {}
+};
+
+std::string must_exist(const fs::path& p) {
+  if (!fs::exists(p)) throw MissingFile(p);
+  return p.string();
+}
+
 // A state: the snapshot the arrays are read from, in id order, and the
 // file it came from.
 struct State {
@@ -51,7 +66,8 @@ State state_of(const World& w, const ShearState* shear, const std::string& title
   return {"", make_snapshot(w, shear, title)};
 }
 
-State load(const std::string& path) {
+State load(const fs::path& file) {
+  const std::string path = must_exist(file);
   const SavedState saved = load_state(path);
   State s = state_of(saved.world, saved.shear ? &*saved.shear : nullptr, std::filesystem::path(path).stem().string());
   s.path = path;
@@ -138,7 +154,7 @@ Case case_of_dict(const py::dict& d) {
 // A JSON file as Python's json module reads it; what is not JSON is
 // refused naming the file.
 py::object read_json(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error("cannot read " + path);
+  must_exist(path);
   try {
     return py::module_::import("json").attr("loads")(read_text_file(path));
   } catch (py::error_already_set& e) {
@@ -186,12 +202,12 @@ Existing existing_of(bool resume, bool overwrite) {
   return resume ? Existing::Resume : overwrite ? Existing::Overwrite : Existing::Refuse;
 }
 
-py::object run(const Case& c, const std::string& out, const py::object& callback, long every, bool resume,
+py::object run(const Case& c, const fs::path& out, const py::object& callback, long every, bool resume,
                bool overwrite, bool quiet) {
   const RunWatcher watcher = watcher_of(callback, every, quiet);
   const Existing existing = existing_of(resume, overwrite);
-  if (!interruptible([&] { run_case_result(c, out, MovieRequest{}, watcher, existing); })) return py::none();
-  return read_json((run_directory(c, out) / "summary.json").string());
+  if (!interruptible([&] { run_case_result(c, out.string(), MovieRequest{}, watcher, existing); })) return py::none();
+  return read_json((run_directory(c, out.string()) / "summary.json").string());
 }
 
 // A case run from a script a piece at a time: run/stepped_run.hpp.
@@ -225,10 +241,10 @@ struct Simulation {
     if (!interruptible([&] { run.shear(watcher); })) return py::none();
     return read_json((run.directory() / "summary.json").string());
   }
-  void save(const std::string& path) const {
+  void save(const fs::path& path) const {
     const World* w = run.world();
     if (!w) throw std::runtime_error("the simulation is fresh: nothing to save");
-    save_state(path, *w, run.test());
+    save_state(path.string(), *w, run.test());
   }
 };
 
@@ -302,19 +318,20 @@ py::dict columns_of(const SeriesTable& t) {
   return out;
 }
 
-py::dict read_series(const std::string& path) {
-  return columns_of(read_series_csv(std::filesystem::is_directory(path) ? path + "/series.csv" : path));
+py::dict read_series(const fs::path& path) {
+  return columns_of(read_series_csv(must_exist(fs::is_directory(path) ? path / "series.csv" : path)));
 }
 
 
-py::object read_summary(const std::string& path) {
-  return read_json(std::filesystem::is_directory(path) ? path + "/summary.json" : path);
+py::object read_summary(const fs::path& path) {
+  return read_json((fs::is_directory(path) ? path / "summary.json" : path).string());
 }
 
 // A study's output folder: its manifest (each point's parameters and state)
 // and its table (sweep.csv as columns of text), as `ovaldem sweep --status`
 // and `--collect` left them.
-py::dict read_study(const std::string& dir) {
+py::dict read_study(const fs::path& folder) {
+  const std::string dir = must_exist(folder);
   py::dict out;
   out["manifest"] = read_json(dir + "/manifest.json");
   py::dict sweep;
@@ -365,8 +382,8 @@ void define_figure(py::module_& m) {
       })
       .def_property_readonly("range", [](const PyFigure& f) { return f.figure.range; }, "the colour range used")
       .def("_repr_png_", [](const PyFigure& f) { return py::bytes(f.png()); })
-      .def("save", [](const PyFigure& f, const std::string& path) {
-        render::write_png(path, f.figure.image, f.figure.metadata, f.dpi);
+      .def("save", [](const PyFigure& f, const fs::path& path) {
+        render::write_png(path.string(), f.figure.image, f.figure.metadata, f.dpi);
       });
 }
 
@@ -375,8 +392,8 @@ void define_simulation(py::module_& m) {
                          "A case run a piece at a time, in its run directory as `ovaldem run` runs it: prepare(), "
                          "step(n) through the shear, shear() to its end. The files it leaves are those of "
                          "`ovaldem run` of the case, byte for byte.")
-      .def(py::init([](const Case& c, const std::string& out, bool resume, bool overwrite, bool quiet) {
-             return new Simulation{SteppedRun(c, out, existing_of(resume, overwrite)), quiet};
+      .def(py::init([](const Case& c, const fs::path& out, bool resume, bool overwrite, bool quiet) {
+             return new Simulation{SteppedRun(c, out.string(), existing_of(resume, overwrite)), quiet};
            }),
            py::arg("case"), py::arg("out") = "", py::arg("resume") = false, py::arg("overwrite") = false,
            py::arg("quiet") = true,
@@ -410,7 +427,8 @@ void define_case(py::module_& m) {
       .def_readonly("name", &Case::name)
       .def_readonly("text", &Case::text, "the case as TOML")
       .def_readwrite("threads", &Case::threads)
-      .def_static("from_file", &load_case, py::arg("path"), "Reads a case file")
+      .def_static("from_file", [](const fs::path& path) { return load_case(must_exist(path)); }, py::arg("path"),
+                  "Reads a case file")
       .def_static("from_toml", &parse_case, py::arg("text"), py::arg("name") = "case text", "Parses TOML text")
       .def_static("from_dict", &case_of_dict, py::arg("case"), "A dict of the case file's sections and keys");
 }
@@ -424,6 +442,7 @@ PYBIND11_MODULE(ovaldem, m) {
   m.attr("__version__") = OVALDEM_VERSION;
   m.attr("__commit__") = ovaldem::provenance().commit;  // the build's (solver/provenance.hpp)
   py::register_exception<CaseError>(m, "CaseError", PyExc_ValueError);
+  py::register_exception<MissingFile>(m, "MissingFileError", PyExc_FileNotFoundError);
   // A fresh run into a folder that holds one: FileExistsError, with Python's two ways on.
   static py::exception<RunDirectoryTaken> run_exists(m, "RunExistsError", PyExc_FileExistsError);
   py::register_exception_translator([](std::exception_ptr p) {

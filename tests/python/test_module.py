@@ -208,7 +208,7 @@ def test_a_bad_key_raises_naming_it():
     case["material"]["eta_tt"] = 1.0
     with pytest.raises(ovaldem.CaseError, match="material.eta_tt: unknown key"):
         ovaldem.Case.from_dict(case)
-    with pytest.raises(ovaldem.CaseError, match="cannot read case file"):
+    with pytest.raises(FileNotFoundError, match="nonexistent.toml"):
         ovaldem.Case.from_file("/nonexistent.toml")
 
 
@@ -251,6 +251,25 @@ def test_series_summary_and_help(runs):
     assert "numpy arrays" in ovaldem.State.__doc__
     assert ovaldem.__version__
     assert ovaldem.__commit__ == ovaldem.read_summary(str(runs / "disks"))["ovaldem_commit"]
+
+
+def test_paths_are_path_like_and_a_missing_file_is_file_not_found(runs, tmp_path):
+    """Every path argument takes a pathlib.Path as it takes a str; what is not
+    there raises FileNotFoundError naming it (issue 49)."""
+    run = runs / "disks"
+    assert ovaldem.load_state(run / "final.state").step == ovaldem.load_state(str(run / "final.state")).step
+    assert list(ovaldem.read_series(run)) == list(ovaldem.read_series(str(run)))
+    assert ovaldem.read_summary(run)["case"] == "tiny-shear"
+    assert ovaldem.Case.from_file(pathlib.Path(os.environ["TINY_CASE"])).name == "tiny-shear"
+    ovaldem.render(ovaldem.load_state(run / "final.state"), width=300).save(tmp_path / "f.png")
+    assert (tmp_path / "f.png").stat().st_size > 0
+    for call in (lambda: ovaldem.load_state(tmp_path / "none.state"),
+                 lambda: ovaldem.read_series(tmp_path / "none"),
+                 lambda: ovaldem.read_summary(tmp_path / "none"),
+                 lambda: ovaldem.read_study(tmp_path / "none"),
+                 lambda: ovaldem.Case.from_file(tmp_path / "none.toml")):
+        with pytest.raises(FileNotFoundError, match="none"):
+            call()
 
 
 def test_the_notebook_runs_on_the_tiny_case(runs):
