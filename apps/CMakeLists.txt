@@ -76,8 +76,11 @@ add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/ovaldem.bash-completion
   COMMENT "Writing the bash completion")
 add_custom_target(ovaldem_completion ALL DEPENDS ${CMAKE_BINARY_DIR}/ovaldem.bash-completion)
 
-# The Python module (pybind11 from Debian): `import ovaldem` (apps/python).
-# Built into build/python; build.sh puts that folder on python3's path.
+# The Python package (pybind11 from Debian): `import ovaldem`, its Python
+# half apps/python/ovaldem over the extension ovaldem._ovaldem
+# (apps/python/*.cpp). Built into build/python/ovaldem (the tests put
+# build/python on PYTHONPATH), installed by `cmake --install` into the
+# prefix's site directory, and by `pip install .` (pyproject.toml, setup.py).
 # Not in the sanitizer and fuzz builds: python3 cannot load their objects.
 # For Debian's python3 (its numpy and pytest are Debian packages), not
 # whichever python3 comes first on PATH.
@@ -88,9 +91,25 @@ if(NOT OVALDEM_SANITIZE AND NOT OVALDEM_FUZZ AND OVALDEM_PYTHON)
   find_package(pybind11 2.10 CONFIG)
 endif()
 if(pybind11_FOUND)
-  pybind11_add_module(ovaldem_python NO_EXTRAS python/module.cpp)  # no LTO: its serial link warns
-  set_target_properties(ovaldem_python PROPERTIES OUTPUT_NAME ovaldem LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  set(package ${CMAKE_BINARY_DIR}/python/ovaldem)
+  pybind11_add_module(ovaldem_python NO_EXTRAS python/module.cpp python/state_binding.cpp python/figure_binding.cpp
+                      python/case_binding.cpp python/run_binding.cpp)  # no LTO: its serial link warns
+  set_target_properties(ovaldem_python PROPERTIES OUTPUT_NAME _ovaldem LIBRARY_OUTPUT_DIRECTORY ${package})
   target_link_libraries(ovaldem_python PRIVATE ovaldem_cli)
+  set(package_files __init__.py _ovaldem.pyi py.typed)
+  foreach(file IN LISTS package_files)
+    configure_file(python/ovaldem/${file} ${package}/${file} COPYONLY)
+  endforeach()
+  # The site directory under the prefix as the Python names it for
+  # /usr/local (Debian: lib/python3.11/dist-packages, on its sys.path).
+  execute_process(
+    COMMAND ${OVALDEM_PYTHON} -c "import sysconfig, pathlib; p = pathlib.PurePosixPath(sysconfig.get_path('platlib', \
+vars={'platbase': '/P', 'base': '/P'})); print(p.relative_to('/P/local' if str(p).startswith('/P/local/') else '/P'))"
+    OUTPUT_VARIABLE site OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+  set(OVALDEM_PYTHON_SITE ${site} CACHE STRING "where cmake --install puts the Python package, under the prefix")
+  install(TARGETS ovaldem_python LIBRARY DESTINATION ${OVALDEM_PYTHON_SITE}/ovaldem)
+  list(TRANSFORM package_files PREPEND python/ovaldem/)
+  install(FILES ${package_files} DESTINATION ${OVALDEM_PYTHON_SITE}/ovaldem)
 else()
   message(STATUS "Python module: not built (pybind11-dev not found)")
 endif()

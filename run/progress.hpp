@@ -4,11 +4,13 @@
 // results go to stdout, so that `ovaldem ... > table.txt` holds only them).
 // On a terminal progress is a bar redrawn in place; elsewhere (a Slurm log,
 // `tee`, a file) a plain line every 5% or every minute, whichever comes
-// first. `--quiet` silences both.
+// first. `--quiet` silences both. A caller may take the progress instead
+// (Python's progress bars): a sink given, every update goes to it.
 
 #include <chrono>
 #include <cstdarg>
 #include <cstdio>
+#include <functional>
 #include <string>
 
 #include <unistd.h>
@@ -38,10 +40,19 @@ class ProgressBar {
   static constexpr double kLineStep = 0.05;  // a plain line every 5% ...
   static constexpr double kLineSeconds = 60.0;  // ... or every minute
 
-  explicit ProgressBar(bool wanted = true)
-      : enabled_(wanted && !quiet_console()), terminal_(isatty(STDERR_FILENO) == 1), start_(Clock::now()) {}
+  using Sink = std::function<void(const std::string& stage, double fraction)>;
+
+  explicit ProgressBar(bool wanted = true, Sink sink = {})
+      : enabled_(wanted && !quiet_console()),
+        terminal_(isatty(STDERR_FILENO) == 1),
+        start_(Clock::now()),
+        sink_(std::move(sink)) {}
 
   void update(const std::string& stage, double fraction) {
+    if (sink_) {
+      sink_(stage, fraction);
+      return;
+    }
     if (!enabled_) return;
     const Clock::time_point now = Clock::now();
     if (stage != stage_) {
@@ -68,7 +79,7 @@ class ProgressBar {
   }
 
   void done() {
-    if (!enabled_ || stage_.empty()) return;
+    if (sink_ || !enabled_ || stage_.empty()) return;
     if (terminal_) std::fprintf(stderr, "\r%80s\r", "");
     stage_.clear();
   }
@@ -78,6 +89,7 @@ class ProgressBar {
   std::string stage_;
   Clock::time_point start_, last_line_;
   double next_line_ = 0.0;
+  Sink sink_;
 };
 
 }  // namespace ovaldem::app

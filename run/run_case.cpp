@@ -129,7 +129,7 @@ void shear_loop(const ShearRun& run, const std::vector<ShearOutput*>& outputs, c
   ShearTest& test = run.test;
   const long sample_every = run.c.output.sample_every;
   const long total = test.total_steps();
-  ProgressBar bar(!run.watcher.quiet);
+  ProgressBar bar(!run.watcher.quiet, run.watcher.progress);
   long k = run.k_start;
   try {
     while (!test.done()) {
@@ -222,7 +222,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
 }  // namespace
 
 Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher) {
-  ProgressBar bar(!watcher.quiet);
+  ProgressBar bar(!watcher.quiet, watcher.progress);
   const auto start = Clock::now();
   Specimen s = prepare_specimen(
       c.world, c.preparation,

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "run/case_file.hpp"
+#include "run/progress.hpp"
 #include "run/run_directory.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
@@ -83,6 +84,9 @@ struct RunWatcher {
   std::function<void(const World&, const ShearTest&)> shear;
   long shear_every = 1000;
   bool quiet = false;  // the run prints nothing (its caller reports)
+  // Where the progress goes instead of stderr's bar, even when quiet
+  // (Python's progress bars): the stage and its fraction done.
+  ProgressBar::Sink progress;
 };
 
 // The case's outputs in out_dir (default out/<case name>). A directory that

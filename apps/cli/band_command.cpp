@@ -13,6 +13,7 @@
 #include "apps/cli/command.hpp"
 #include "run/json_file.hpp"
 #include "apps/cli/commands.hpp"
+#include "apps/cli/option_tables.hpp"
 #include "apps/cli/options.hpp"
 #include "render/band_history.hpp"
 #include "render/frame_band.hpp"
@@ -130,30 +131,38 @@ void print_band_row(long k, const std::string& step, double gamma, const WindowB
   std::printf("\n");
 }
 
-// The active band over the windows of a strain range, as text or JSON.
-void print_active_band(const std::optional<ActiveBand>& a, const BandOptions& o, const char* source) {
+// The active band over the windows of a strain range as `--json` prints it.
+Json active_band_json(const std::optional<ActiveBand>& a, const BandOptions& o, const char* source) {
   if (!a) throw std::runtime_error(o.input + ": no window with a band lies in gamma " + std::to_string(o.from_gamma) +
                                    "-" + std::to_string(o.to_gamma));
+  Json j = {{"source", source},
+            {"window", rounded(a->range.window, 6)},
+            {"from_gamma", rounded(a->range.from_gamma, 6)},
+            {"to_gamma", rounded(a->range.to_gamma, 6)},
+            {"windows", a->windows}};
   const std::pair<const char*, const Spread*> rows[] = {
       {"centre", &a->centre}, {"fwhm", &a->fwhm}, {"10_90", &a->w10_90}, {"erf", &a->erf}, {"rotation", &a->rotation}};
+  for (const auto& [key, v] : rows) {
+    if (v->n == 0) continue;
+    j[std::string(key) + "_d"] = rounded(v->mean, 4);
+    j[std::string(key) + "_sd_d"] = rounded(v->sd, 4);
+    j[std::string(key) + "_n"] = v->n;
+  }
+  return j;
+}
+
+// The active band over the windows of a strain range, as text or JSON.
+void print_active_band(const std::optional<ActiveBand>& a, const BandOptions& o, const char* source) {
+  const Json j = active_band_json(a, o, source);
   if (o.json) {
-    Json j = {{"source", source},
-              {"window", rounded(a->range.window, 6)},
-              {"from_gamma", rounded(a->range.from_gamma, 6)},
-              {"to_gamma", rounded(a->range.to_gamma, 6)},
-              {"windows", a->windows}};
-    for (const auto& [key, v] : rows) {
-      if (v->n == 0) continue;
-      j[std::string(key) + "_d"] = rounded(v->mean, 4);
-      j[std::string(key) + "_sd_d"] = rounded(v->sd, 4);
-      j[std::string(key) + "_n"] = v->n;
-    }
     std::printf("%s\n", j.dump().c_str());
     return;
   }
   std::printf("active band of %s (%s): %d windows of %.3g strain in gamma %.3g-%.3g, mean +- standard deviation "
               "over them, in mean diameters\n",
               o.input.c_str(), source, a->windows, a->range.window, a->range.from_gamma, a->range.to_gamma);
+  const std::pair<const char*, const Spread*> rows[] = {
+      {"centre", &a->centre}, {"fwhm", &a->fwhm}, {"10_90", &a->w10_90}, {"erf", &a->erf}, {"rotation", &a->rotation}};
   const char* what[] = {"centre above the bottom plate", "full width at half maximum of d(du_x)/dy",
                         "height of the 10%-90% rise of du_x", "w of du_x = A + B erf((y - c)/w)",
                         "standard deviation of the band of |d theta| over its background"};
@@ -355,13 +364,7 @@ BandResult measure_band_of(const BandOptions& o) {
     } else {
       const SavedState st = load_state(o.input);
       if (!st.shear) throw std::runtime_error(o.input + ": the state has no shear reference (no displacements)");
-      Snapshot s = make_snapshot(st.world, &*st.shear, "");
-      if (o.window > 0.0) s = incremental_of_state(o.input, s, o.window);
-      r.mean_diameter = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
-      r.profile = displacement_profile(s, o.bin_diameters * r.mean_diameter);
-      r.source = "particles";
-      r.windowed = s.window.has_value();
-      if (r.windowed) r.rotation = rotation_width(rotation_profile(s, o.bin_diameters * r.mean_diameter));
+      return measure_band_of(o, make_snapshot(st.world, &*st.shear, ""));
     }
     r.width = measure_band(r.profile);
     r.displacement = true;
@@ -371,18 +374,73 @@ BandResult measure_band_of(const BandOptions& o) {
   }
 }
 
+BandResult measure_band_of(const BandOptions& o, Snapshot s) {
+  const std::string name = o.input.empty() ? "the state" : o.input;
+  if (!s.has_reference) throw std::runtime_error(name + ": the state has no shear reference (no displacements)");
+  if (o.window > 0.0) {
+    if (o.input.empty()) throw std::invalid_argument("a window needs a state loaded from a file (its start lies beside it)");
+    s = incremental_of_state(o.input, s, o.window);
+  }
+  BandResult r;
+  r.mean_diameter = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
+  r.source = "particles";
+  r.windowed = s.window.has_value();
+  try {
+    r.profile = displacement_profile(s, o.bin_diameters * r.mean_diameter);
+    if (r.windowed) r.rotation = rotation_width(rotation_profile(s, o.bin_diameters * r.mean_diameter));
+    r.width = measure_band(r.profile);
+  } catch (const std::invalid_argument& e) {  // a profile the state could not give a band of
+    throw std::runtime_error(name + ": " + e.what());
+  }
+  r.displacement = true;
+  return r;
+}
+
+namespace {
+
+// A band as `--json` prints it.
+Json band_result_json(const BandResult& r) {
+  const double d = r.mean_diameter;
+  if (!r.displacement)  // a frame of drotation
+    return Json({{"source", r.source},
+                 {"mean_diameter_m", rounded(d, 6)},
+                 {"rotation_m", rounded(*r.rotation, 6)},
+                 {"rotation_d", rounded(*r.rotation / d, 4)}});
+  const BandWidth& b = r.width;
+  Json j = {{"source", r.source},          {"mean_diameter_m", rounded(d, 6)},
+            {"centre_m", rounded(b.centre, 6)}, {"jump_m", rounded(b.jump, 6)},
+            {"fwhm_m", rounded(b.fwhm, 6)},    {"fwhm_d", rounded(b.fwhm / d, 4)},
+            {"w10_90_m", rounded(b.w10_90, 6)}, {"w10_90_d", rounded(b.w10_90 / d, 4)},
+            {"erf_m", rounded(b.erf, 6)},      {"erf_d", rounded(b.erf / d, 4)}};
+  if (r.rotation) {
+    j["rotation_m"] = rounded(*r.rotation, 6);
+    j["rotation_d"] = rounded(*r.rotation / d, 4);
+  }
+  return j;
+}
+
+}  // namespace
+
+std::string band_json(const BandOptions& o) {
+  if (is_mp4(o.input)) throw std::invalid_argument(o.input + ": a movie's band is a table of frames (ovaldem band MOVIE)");
+  if (!std::filesystem::is_directory(o.input)) return band_result_json(measure_band_of(o)).dump();
+  if (!(o.window > 0.0) || o.from_gamma < 0.0)
+    throw std::invalid_argument(o.input + ": a run's band is the active band: give a window and a strain range");
+  return active_band_json(active_band_of_states(state_files(o.input), {o.window, o.from_gamma, o.to_gamma},
+                                                o.bin_diameters),
+                          o, "particles")
+      .dump();
+}
+
+std::string band_json(const BandOptions& o, const Snapshot& s) { return band_result_json(measure_band_of(o, s)).dump(); }
+
 int run_band(const BandOptions& o) {
   if (std::filesystem::is_directory(o.input)) return run_band_states(o);
   if (is_mp4(o.input)) return run_band_movie(o);
   const BandResult r = measure_band_of(o);
   if (!r.displacement) {  // a frame of drotation
     if (o.json)
-      std::printf("%s\n", Json({{"source", r.source},
-                                {"mean_diameter_m", rounded(r.mean_diameter, 6)},
-                                {"rotation_m", rounded(*r.rotation, 6)},
-                                {"rotation_d", rounded(*r.rotation / r.mean_diameter, 4)}})
-                               .dump()
-                               .c_str());
+      std::printf("%s\n", band_result_json(r).dump().c_str());
     else
       std::printf("rotation band of %s (%s; d = %.3f mm)\n  rotation %7.2f mm = %5.2f d   standard deviation of the "
                   "band of |d theta| over its background\n",
@@ -427,16 +485,7 @@ int run_band(const BandOptions& o) {
     render::write_png(o.plot, plot.image, {{"Software", software_name()}, {"Plot", "band profile"}});
   }
   if (o.json) {
-    Json j = {{"source", source},          {"mean_diameter_m", rounded(d_mean, 6)},
-              {"centre_m", rounded(b.centre, 6)}, {"jump_m", rounded(b.jump, 6)},
-              {"fwhm_m", rounded(b.fwhm, 6)},    {"fwhm_d", rounded(b.fwhm / d_mean, 4)},
-              {"w10_90_m", rounded(b.w10_90, 6)}, {"w10_90_d", rounded(b.w10_90 / d_mean, 4)},
-              {"erf_m", rounded(b.erf, 6)},      {"erf_d", rounded(b.erf / d_mean, 4)}};
-    if (r.rotation) {
-      j["rotation_m"] = rounded(*r.rotation, 6);
-      j["rotation_d"] = rounded(*r.rotation / d_mean, 4);
-    }
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", band_result_json(r).dump().c_str());
     return 0;
   }
   std::printf("%s of %s (%s; %zu bins of %.2f mean diameters, d = %.3f mm)\n",
@@ -456,6 +505,42 @@ int run_band(const BandOptions& o) {
   return 0;
 }
 
+void add_band_options(CLI::App& cmd, BandOptions& o) {
+  cmd.add_option("--frame", o.frame, "a movie: only this frame (0-based)")->check(CLI::NonNegativeNumber);
+  cmd.add_option("--gamma", o.gamma, "a movie: only the frame nearest this shear strain (0.1 = 10%)")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--window", o.window,
+                 "states: the active band, of the displacement and rotation over the last WINDOW of shear "
+                 "strain (its start among the earlier states)")
+      ->check(CLI::Range(1e-6, 10.0));
+  auto* from = cmd.add_option("--from-gamma", o.from_gamma,
+                              "states with --window, or a movie: the mean and spread over the windows in "
+                              "[FROM, TO] of shear strain")
+                   ->check(CLI::NonNegativeNumber);
+  auto* to = cmd.add_option("--to-gamma", o.to_gamma, "the strain range's end (with --from-gamma)")
+                 ->check(CLI::NonNegativeNumber);
+  from->needs(to);
+  to->needs(from);
+  cmd.add_option("--definition", o.definition, "fwhm, 10-90, erf, rotation (with --window) or all")
+      ->check(CLI::IsMember({"fwhm", "10-90", "erf", "rotation", "all"}))
+      ->capture_default_str();
+  cmd.add_option("--bin", o.bin_diameters, "profile bin height in mean diameters")
+      ->check(CLI::Range(0.05, 20.0))
+      ->capture_default_str();
+  cmd.add_flag("--json", o.json, "print JSON");
+  cmd.add_option("--plot", o.plot,
+                 "write the profile u_x(y) and du_x/dy with the band marked (PNG); a movie or states: the "
+                 "widths and the centre against gamma");
+  cmd.add_option("--mean-diameter", o.mean_diameter_mm, "mean diameter [mm] (default: from the input)")
+      ->check(CLI::PositiveNumber);
+  add_colormap_option(cmd, o.colormap, "frames without metadata: the colormap");
+  cmd.add_option("--range", o.range, "frames without metadata: colour range LO:HI [mm]");
+  cmd.add_option("--metres-per-pixel", o.metres_per_pixel, "frames without metadata: scale")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--origin-y", o.origin_y, "frames without metadata: world y of the top edge [m]")
+      ->each([&o](const std::string&) { o.origin_y_set = true; });
+}
+
 Command band_command() {
   return {"band", "Shear-zone width of a state, or of a frame coloured by ux, dux or drotation", [](CLI::App& cmd) {
             auto o = std::make_shared<BandOptions>();
@@ -464,39 +549,7 @@ Command band_command() {
                            "row per frame or state)")
                 ->required()
                 ->check(CLI::ExistingPath);
-            cmd.add_option("--frame", o->frame, "a movie: only this frame (0-based)")->check(CLI::NonNegativeNumber);
-            cmd.add_option("--gamma", o->gamma, "a movie: only the frame nearest this shear strain (0.1 = 10%)")
-                ->check(CLI::NonNegativeNumber);
-            cmd.add_option("--window", o->window,
-                           "states: the active band, of the displacement and rotation over the last WINDOW of shear "
-                           "strain (its start among the earlier states)")
-                ->check(CLI::Range(1e-6, 10.0));
-            auto* from = cmd.add_option("--from-gamma", o->from_gamma,
-                                        "states with --window, or a movie: the mean and spread over the windows in "
-                                        "[FROM, TO] of shear strain")
-                             ->check(CLI::NonNegativeNumber);
-            auto* to = cmd.add_option("--to-gamma", o->to_gamma, "the strain range's end (with --from-gamma)")
-                           ->check(CLI::NonNegativeNumber);
-            from->needs(to);
-            to->needs(from);
-            cmd.add_option("--definition", o->definition, "fwhm, 10-90, erf, rotation (with --window) or all")
-                ->check(CLI::IsMember({"fwhm", "10-90", "erf", "rotation", "all"}))
-                ->capture_default_str();
-            cmd.add_option("--bin", o->bin_diameters, "profile bin height in mean diameters")
-                ->check(CLI::Range(0.05, 20.0))
-                ->capture_default_str();
-            cmd.add_flag("--json", o->json, "print JSON");
-            cmd.add_option("--plot", o->plot,
-                           "write the profile u_x(y) and du_x/dy with the band marked (PNG); a movie or states: the "
-                           "widths and the centre against gamma");
-            cmd.add_option("--mean-diameter", o->mean_diameter_mm, "mean diameter [mm] (default: from the input)")
-                ->check(CLI::PositiveNumber);
-            add_colormap_option(cmd, o->colormap, "frames without metadata: the colormap");
-            cmd.add_option("--range", o->range, "frames without metadata: colour range LO:HI [mm]");
-            cmd.add_option("--metres-per-pixel", o->metres_per_pixel, "frames without metadata: scale")
-                ->check(CLI::PositiveNumber);
-            cmd.add_option("--origin-y", o->origin_y, "frames without metadata: world y of the top edge [m]")
-                ->each([o](const std::string&) { o->origin_y_set = true; });
+            add_band_options(cmd, *o);
             return [o] { return run_band(*o); };
           }};
 }

@@ -7,8 +7,10 @@
 #include <functional>
 #include <optional>
 
+#include "render/figure.hpp"
 #include "run/run_case.hpp"
 #include "solver/shear_zone.hpp"
+#include "solver/snapshot.hpp"
 
 #include <string>
 #include <utility>
@@ -54,6 +56,9 @@ struct RenderOptions {
 };
 // A state file to a PNG figure.
 int run_render(const RenderOptions& options);
+// The figure of a state (options.state its file, where a strain window's
+// start is found, or "" for one in memory; options.out unused).
+render::Figure render_figure_of(const RenderOptions& options, Snapshot snap);
 // "LO:HI" -> (LO, HI); throws std::invalid_argument naming the text.
 std::pair<double, double> parse_range(const std::string& text);
 
@@ -65,6 +70,8 @@ struct MovieCommandOptions {
 };
 // Saved states (sorted by name) to a movie and/or PNG frames.
 int run_movie(const MovieCommandOptions& options);
+// The same without a word: the number of frames.
+long make_movie(const MovieCommandOptions& options);
 
 struct ExportOptions {
   std::string input;   // a state file or a directory of them
@@ -72,6 +79,8 @@ struct ExportOptions {
 };
 // States to ParaView, OVITO or pandas files (export/formats.hpp).
 int run_export(const ExportOptions& options);
+// The same without a word: the number of states written.
+std::size_t export_states(const ExportOptions& options);
 
 struct BandOptions {
   std::string input, definition = "all", colormap, range, plot;
@@ -98,6 +107,14 @@ struct BandResult {
   std::optional<double> rotation; // the rotation width [m] (incremental fields)
 };
 BandResult measure_band_of(const BandOptions& options);
+// The band of a state in memory (options.input its file, where a window's
+// start is found, or "").
+BandResult measure_band_of(const BandOptions& options, Snapshot snap);
+// What `ovaldem band --json` prints: of a state file or a frame, or the
+// active band over a directory of states (options.window and from_gamma given).
+std::string band_json(const BandOptions& options);
+// The same of a state in memory (measure_band_of's).
+std::string band_json(const BandOptions& options, const Snapshot& snap);
 
 struct PaperOptions {
   std::string out = "out/paper";
@@ -147,6 +164,13 @@ struct PlotCommandOptions {
 // Stress-strain or stress-path figure of one or more series.csv files, or
 // (with x) a study's results from its sweep.csv.
 int run_plot(const PlotCommandOptions& options);
+// The figure run_plot writes, its metadata, and what it drew ("3 series").
+struct PlotFigure {
+  render::Image image;
+  render::Metadata metadata;
+  std::string drew;
+};
+PlotFigure plot_figure_of(const PlotCommandOptions& options);
 
 struct ViewCommandOptions {
   std::string input, host = "127.0.0.1", out;  // input: a case file (live) or a states directory

@@ -7,6 +7,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
+#include "apps/cli/option_tables.hpp"
 #include "apps/cli/options.hpp"
 #include "export/export_sink.hpp"
 #include "solver/output_file.hpp"
@@ -14,7 +15,7 @@
 
 namespace ovaldem::app {
 
-int run_export(const ExportOptions& o) {
+std::size_t export_states(const ExportOptions& o) {
   namespace fs = std::filesystem;
   const exports::ExportFormat& format = exports::export_format(o.format);
   std::vector<std::string> files;
@@ -31,19 +32,26 @@ int run_export(const ExportOptions& o) {
     series.push_back({stem, s.step, s.time, s.gamma});
   }
   format.finish(o.out, series);
-  std::printf("wrote %zu state%s as %s to %s\n", files.size(), files.size() == 1 ? "" : "s", format.key,
+  return files.size();
+}
+
+int run_export(const ExportOptions& o) {
+  const std::size_t n = export_states(o);
+  std::printf("wrote %zu state%s as %s to %s\n", n, n == 1 ? "" : "s", exports::export_format(o.format).key,
               o.out.c_str());
   return 0;
+}
+
+void add_export_options(CLI::App& cmd, ExportOptions& o) {
+  cmd.add_option("--format", o.format, "vtk, dump or csv")->check(CLI::IsMember(export_format_keys()))->capture_default_str();
 }
 
 Command export_command() {
   return {"export", "Write states as VTK (ParaView), LAMMPS dump (OVITO) or CSV files", [](CLI::App& cmd) {
             auto o = std::make_shared<ExportOptions>();
             cmd.add_option("input", o->input, "state file, or a directory of them (e.g. out/CASE/states)")->required();
-            cmd.add_option("--format", o->format, "vtk, dump or csv")
-                ->check(CLI::IsMember(export_format_keys()))
-                ->capture_default_str();
             cmd.add_option("-o,--out", o->out, "directory to write into (created)")->required();
+            add_export_options(cmd, *o);
             return [o] { return run_export(*o); };
           }};
 }

@@ -10,6 +10,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
+#include "apps/cli/option_tables.hpp"
 #include "apps/cli/options.hpp"
 #include "render/movie_sink.hpp"
 #include "solver/snapshot.hpp"
@@ -18,8 +19,9 @@
 
 namespace ovaldem::app {
 
-int run_movie(const MovieCommandOptions& o) {
+long make_movie(const MovieCommandOptions& o) {
   namespace fs = std::filesystem;
+  if (o.out.empty() && o.frames_dir.empty()) throw std::invalid_argument("movie: give --out FILE.mp4 and/or --frames DIR");
   const std::vector<std::string> states = state_files(o.states_dir);
 
   render::MovieOptions m;
@@ -73,9 +75,29 @@ int run_movie(const MovieCommandOptions& o) {
     }
   }
   sink.close();
+  return sink.frames();
+}
+
+int run_movie(const MovieCommandOptions& o) {
+  const long frames = make_movie(o);
   std::printf("wrote %s%s%s (%ld frames from %s)\n", o.out.c_str(), o.out.empty() || o.frames_dir.empty() ? "" : " and ",
-              o.frames_dir.empty() ? "" : (o.frames_dir + "/frame_*.png").c_str(), sink.frames(), o.states_dir.c_str());
+              o.frames_dir.empty() ? "" : (o.frames_dir + "/frame_*.png").c_str(), frames, o.states_dir.c_str());
   return 0;
+}
+
+void add_movie_options(CLI::App& cmd, MovieCommandOptions& o) {
+  add_color_by_option(cmd, o.color_by);
+  add_window_option(cmd, o.window, "; each frame's start among the earlier states")->capture_default_str();
+  add_colormap_option(cmd, o.colormap, "viridis, coolwarm or grey (default: coolwarm for drotation, else viridis)");
+  cmd.add_option("--range", o.range, "colour range LO:HI (default: the last state's)");
+  cmd.add_option("--width", o.width, "frame width [px]")->check(CLI::Range(200, 7680))->capture_default_str();
+  cmd.add_option("--fps", o.fps, "frame rate")->check(CLI::Range(1, 240))->capture_default_str();
+  cmd.add_option("--crf", o.crf, "H.264 quality")->check(CLI::Range(0, 51))->capture_default_str();
+  cmd.add_option("--title", o.title, "title (default: the directory's name)");
+  cmd.add_flag("--arrows", o.arrows, "displacement arrows");
+  cmd.add_flag("--forces", o.forces, "force chains over the elements");
+  cmd.add_flag("--stress-panel", o.stress_panel, "the tau-gamma curve beside the particles");
+  cmd.add_flag("--band-panel", o.band_panel, "the shear band's widths and centre against gamma beside them");
 }
 
 Command movie_command() {
@@ -86,23 +108,8 @@ Command movie_command() {
                 ->check(CLI::ExistingDirectory);
             cmd.add_option("-o,--out", o->out, "MP4 to write");
             cmd.add_option("--frames", o->frames_dir, "also write the frames as PNGs into DIR");
-            add_color_by_option(cmd, o->color_by);
-            add_window_option(cmd, o->window, "; each frame's start among the earlier states")->capture_default_str();
-            add_colormap_option(cmd, o->colormap, "viridis, coolwarm or grey (default: coolwarm for drotation, else viridis)");
-            cmd.add_option("--range", o->range, "colour range LO:HI (default: the last state's)");
-            cmd.add_option("--width", o->width, "frame width [px]")->check(CLI::Range(200, 7680))->capture_default_str();
-            cmd.add_option("--fps", o->fps, "frame rate")->check(CLI::Range(1, 240))->capture_default_str();
-            cmd.add_option("--crf", o->crf, "H.264 quality")->check(CLI::Range(0, 51))->capture_default_str();
-            cmd.add_option("--title", o->title, "title (default: the directory's name)");
-            cmd.add_flag("--arrows", o->arrows, "displacement arrows");
-            cmd.add_flag("--forces", o->forces, "force chains over the elements");
-            cmd.add_flag("--stress-panel", o->stress_panel, "the tau-gamma curve beside the particles");
-            cmd.add_flag("--band-panel", o->band_panel, "the shear band's widths and centre against gamma beside them");
-            return [o] {
-              if (o->out.empty() && o->frames_dir.empty())
-                throw std::runtime_error("movie: give --out FILE.mp4 and/or --frames DIR");
-              return run_movie(*o);
-            };
+            add_movie_options(cmd, *o);
+            return [o] { return run_movie(*o); };
           }};
 }
 

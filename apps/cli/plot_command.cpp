@@ -14,6 +14,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
+#include "apps/cli/option_tables.hpp"
 #include "apps/cli/options.hpp"
 #include "run/series_csv.hpp"
 #include "run/sweep_plot.hpp"
@@ -26,20 +27,26 @@ namespace ovaldem::app {
 namespace {
 
 // sweep.csv: the figure of run/sweep_plot.hpp.
-int plot_sweep(const PlotCommandOptions& o) {
-  if (o.inputs.size() != 1) throw std::runtime_error("plot --x: give one sweep.csv");
+PlotFigure plot_sweep(const PlotCommandOptions& o) {
+  if (o.inputs.size() != 1) throw std::invalid_argument("plot --x: give one sweep.csv");
   const std::string& path = o.inputs[0];
-  const SweepPlot sweep = draw_sweep_plot(read_csv_text(path), path,
-                                          {o.x, o.y, o.by, o.bars, o.swap, o.log_x, o.runout, o.width, o.height, o.title});
-  render::write_png(o.out, sweep.plot.image, {{"Software", software_name()}, {"Plot", "sweep"}, {"Source", path}});
-  std::printf("wrote %s (%d x %d px, %zu curves from %zu rows)\n", o.out.c_str(), sweep.plot.image.width,
-              sweep.plot.image.height, sweep.curves, sweep.rows);
-  return 0;
+  SweepPlot sweep = draw_sweep_plot(read_csv_text(path), path,
+                                    {o.x, o.y, o.by, o.bars, o.swap, o.log_x, o.runout, o.width, o.height, o.title});
+  return {std::move(sweep.plot.image),
+          {{"Software", software_name()}, {"Plot", "sweep"}, {"Source", path}},
+          std::to_string(sweep.curves) + " curves from " + std::to_string(sweep.rows) + " rows"};
 }
 
 }  // namespace
 
 int run_plot(const PlotCommandOptions& o) {
+  const PlotFigure plot = plot_figure_of(o);
+  render::write_png(o.out, plot.image, plot.metadata);
+  std::printf("wrote %s (%d x %d px, %s)\n", o.out.c_str(), plot.image.width, plot.image.height, plot.drew.c_str());
+  return 0;
+}
+
+PlotFigure plot_figure_of(const PlotCommandOptions& o) {
   if (!o.x.empty()) return plot_sweep(o);
   const bool path_plot = o.kind == "stress-path";
   const double unit = o.units == "kgf/cm2" ? 98066.5 : 1e3;  // Pa per shown unit
@@ -77,12 +84,39 @@ int run_plot(const PlotCommandOptions& o) {
     series.push_back(std::move(s));
   }
   p.title = o.title.empty() ? (path_plot ? "stress path" : "stress-strain") : o.title;
-  const render::Plot plot = render::draw_plot(series, p);
-  render::write_png(o.out, plot.image,
-                    {{"Software", software_name()}, {"Plot", o.kind}, {"Units", o.units}});
-  std::printf("wrote %s (%d x %d px, %zu series)\n", o.out.c_str(), plot.image.width, plot.image.height,
-              series.size());
-  return 0;
+  render::Plot plot = render::draw_plot(series, p);
+  return {std::move(plot.image),
+          {{"Software", software_name()}, {"Plot", o.kind}, {"Units", o.units}},
+          std::to_string(series.size()) + " series"};
+}
+
+void add_plot_options(CLI::App& cmd, PlotCommandOptions& o) {
+  cmd.add_option("--kind", o.kind, "stress-strain (tau vs gamma) or stress-path (tau vs sigma_v)")
+      ->check(CLI::IsMember({"stress-strain", "stress-path"}))
+      ->capture_default_str();
+  cmd.add_option("--units", o.units, "kPa or kgf/cm2")
+      ->check(CLI::IsMember({"kPa", "kgf/cm2"}))
+      ->capture_default_str();
+  cmd.add_option("--labels", o.labels, "legend labels (default: the CSVs' directory names)")->delimiter(',');
+  cmd.add_option("--title", o.title, "title");
+  cmd.add_option("--width", o.width, "width [px]")->check(CLI::Range(200, 16384))->capture_default_str();
+  cmd.add_option("--height", o.height, "height [px]")->check(CLI::Range(200, 16384))->capture_default_str();
+  auto* x = cmd.add_option("--x", o.x, "sweep.csv: the parameter on the x axis (e.g. elements.flatness)");
+  cmd.add_option("--bars", o.bars,
+                 "sweep.csv: bars of the 95% confidence interval of the mean (ci95) or of the rows' range")
+      ->check(CLI::IsMember({"ci95", "range"}))
+      ->capture_default_str();
+  cmd.add_option("--y", o.y,
+                 "sweep.csv: the columns to plot (e.g. peak_friction_deg or band_10_90_d,band_erf_d)")
+      ->delimiter(',')
+      ->needs(x);
+  cmd.add_option("--by", o.by, "sweep.csv: a curve per value of this parameter")->needs(x);
+  cmd.add_flag("--swap", o.swap, "sweep.csv: the values across, the --x parameter up (e.g. CSR against N_L)")
+      ->needs(x);
+  cmd.add_flag("--log-x", o.log_x, "sweep.csv: a logarithmic horizontal axis")->needs(x);
+  cmd.add_option("--runout", o.runout,
+                 "sweep.csv: rows without a value drawn at this column's (e.g. max_cycles: not liquefied)")
+      ->needs(x);
 }
 
 Command plot_command() {
@@ -91,33 +125,8 @@ Command plot_command() {
             cmd.add_option("series", o->inputs, "series.csv files (from ovaldem run), or one sweep.csv with --x")
                 ->required()
                 ->check(CLI::ExistingFile);
-            cmd.add_option("--kind", o->kind, "stress-strain (tau vs gamma) or stress-path (tau vs sigma_v)")
-                ->check(CLI::IsMember({"stress-strain", "stress-path"}))
-                ->capture_default_str();
-            cmd.add_option("--units", o->units, "kPa or kgf/cm2")
-                ->check(CLI::IsMember({"kPa", "kgf/cm2"}))
-                ->capture_default_str();
             cmd.add_option("-o,--out", o->out, "PNG to write")->required();
-            cmd.add_option("--labels", o->labels, "legend labels (default: the CSVs' directory names)")->delimiter(',');
-            cmd.add_option("--title", o->title, "title");
-            cmd.add_option("--width", o->width, "width [px]")->check(CLI::Range(200, 16384))->capture_default_str();
-            cmd.add_option("--height", o->height, "height [px]")->check(CLI::Range(200, 16384))->capture_default_str();
-            auto* x = cmd.add_option("--x", o->x, "sweep.csv: the parameter on the x axis (e.g. elements.flatness)");
-            cmd.add_option("--bars", o->bars,
-                           "sweep.csv: bars of the 95% confidence interval of the mean (ci95) or of the rows' range")
-                ->check(CLI::IsMember({"ci95", "range"}))
-                ->capture_default_str();
-            cmd.add_option("--y", o->y,
-                           "sweep.csv: the columns to plot (e.g. peak_friction_deg or band_10_90_d,band_erf_d)")
-                ->delimiter(',')
-                ->needs(x);
-            cmd.add_option("--by", o->by, "sweep.csv: a curve per value of this parameter")->needs(x);
-            cmd.add_flag("--swap", o->swap, "sweep.csv: the values across, the --x parameter up (e.g. CSR against N_L)")
-                ->needs(x);
-            cmd.add_flag("--log-x", o->log_x, "sweep.csv: a logarithmic horizontal axis")->needs(x);
-            cmd.add_option("--runout", o->runout,
-                           "sweep.csv: rows without a value drawn at this column's (e.g. max_cycles: not liquefied)")
-                ->needs(x);
+            add_plot_options(cmd, *o);
             return [o] { return run_plot(*o); };
           }};
 }

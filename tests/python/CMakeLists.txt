@@ -15,7 +15,7 @@ if(TARGET ovaldem_python)
     set(require_deps 0)
   endif()
   add_test(NAME python.module
-           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=$<TARGET_FILE_DIR:ovaldem_python> OVALDEM=$<TARGET_FILE:ovaldem>
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python OVALDEM=$<TARGET_FILE:ovaldem>
                    TINY_CASE=${OVALDEM_TESTS_DIR}/cases/tiny-shear.toml OVALDEM_REQUIRE_TEST_DEPS=${require_deps}
                    ${OVALDEM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}
            WORKING_DIRECTORY ${OVALDEM_TESTS_OUT})

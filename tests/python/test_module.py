@@ -6,55 +6,33 @@ Arrays equal the CSV export bit for bit, a run from Python writes the bytes
 (which then resumes to the same bytes), a bad key raises naming it, a figure
 is `ovaldem render`'s PNG byte for byte, and a band is `ovaldem band --json`'s.
 
-Run by ctest (python.module) with OVALDEM (the executable) and TINY_CASE
-(tests/cases/tiny-shear.toml) in the environment, PYTHONPATH the module's
-folder (build/python).
+The commands' functions (render, band, export, movie, plot) are
+test_commands.py's, the objects for runs and studies test_objects.py's.
 """
 import csv
 import json
 import os
 import pathlib
-import subprocess
+import signal
 import tomllib
+from typing import Any
 
 import pytest
 
 import ovaldem
+from conftest import TINY_CASE, cli, tree_bytes
 
-OVALDEM = os.environ["OVALDEM"]
-TINY_CASE = os.environ["TINY_CASE"]
-
-
-def cli(*args, cwd=None):
-    """Runs `ovaldem ARGS`; its stdout."""
-    return subprocess.run([OVALDEM, *map(str, args)], check=True, capture_output=True, text=True, cwd=cwd).stdout
-
-
-@pytest.fixture(scope="module")
-def runs(tmp_path_factory):
-    """The tiny case (disks) and an oval variant of it, each run by the command line."""
-    root = tmp_path_factory.mktemp("runs")
-    cli("run", TINY_CASE, "--out", root / "disks")
-    oval = tomllib.loads(pathlib.Path(TINY_CASE).read_text())
-    oval["name"] = "tiny-ovals"
-    oval["elements"]["flatness"] = 0.5
-    case = ovaldem.Case.from_dict(oval)
-    (root / "ovals.toml").write_text(case.text)
-    cli("run", root / "ovals.toml", "--out", root / "ovals")
-    return root
-
-
-def read_csv(path):
+def read_csv(path: pathlib.Path) -> tuple[list[str], list[list[str]]]:
     with open(path, newline="") as f:
         rows = list(csv.reader(f))
     return rows[0], rows[1:]
 
 
 @pytest.mark.parametrize("run", ["disks", "ovals"])
-def test_arrays_equal_the_csv_export_bit_for_bit(runs, run, tmp_path):
+def test_arrays_equal_the_csv_export_bit_for_bit(runs: pathlib.Path, run: str, tmp_path: pathlib.Path) -> None:
     state_path = runs / run / "final.state"
     cli("export", state_path, "--format", "csv", "-o", tmp_path)
-    state = ovaldem.load_state(str(state_path))
+    state = ovaldem.load_state(state_path)
     for table, stem in ((state.elements(), "elements"), (state.contacts(), "contacts")):
         header, rows = read_csv(tmp_path / f"final.{stem}.csv")
         assert list(table) == header
@@ -69,8 +47,8 @@ def test_arrays_equal_the_csv_export_bit_for_bit(runs, run, tmp_path):
     assert state.sheared and state.gamma > 0.0
 
 
-def test_a_run_from_python_writes_the_bytes_of_ovaldem_run(runs, tmp_path):
-    summary = ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(tmp_path / "py"))
+def test_a_run_from_python_writes_the_bytes_of_ovaldem_run(runs: pathlib.Path, tmp_path: pathlib.Path) -> None:
+    summary = ovaldem.run(ovaldem.Case.from_file(TINY_CASE), tmp_path / "py")
     for name in ("series.csv", "final.state", "specimen.state"):
         assert (tmp_path / "py" / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
     want = json.loads((runs / "disks" / "summary.json").read_text())
@@ -79,8 +57,8 @@ def test_a_run_from_python_writes_the_bytes_of_ovaldem_run(runs, tmp_path):
             assert summary[key] == want[key], key
 
 
-def test_prepare_step_and_shear_write_the_bytes_of_ovaldem_run(runs, tmp_path):
-    sim = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), str(tmp_path / "sim"))
+def test_prepare_step_and_shear_write_the_bytes_of_ovaldem_run(runs: pathlib.Path, tmp_path: pathlib.Path) -> None:
+    sim = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), tmp_path / "sim")
     assert sim.stage == "fresh"
     with pytest.raises(RuntimeError, match="prepare"):
         sim.step(10)
@@ -90,7 +68,7 @@ def test_prepare_step_and_shear_write_the_bytes_of_ovaldem_run(runs, tmp_path):
     state = sim.step(1234)  # not a multiple of the sample cadence
     assert sim.stage == "shearing" and state.sheared and state.gamma > 0.0
     # The series so far is the first rows of the uninterrupted run's.
-    want = ovaldem.read_series(str(runs / "disks"))
+    want = ovaldem.read_series(runs / "disks")
     got = sim.series()
     assert list(got) == list(want) and 0 < len(got["step"]) < len(want["step"])
     for name in want:
@@ -103,26 +81,26 @@ def test_prepare_step_and_shear_write_the_bytes_of_ovaldem_run(runs, tmp_path):
         sim.step(1)
 
 
-def test_a_checkpoint_is_what_ovaldem_run_resume_goes_on_from(runs, tmp_path):
+def test_a_checkpoint_is_what_ovaldem_run_resume_goes_on_from(runs: pathlib.Path, tmp_path: pathlib.Path) -> None:
     out = tmp_path / "stepped"
-    sim = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), str(out))
+    sim = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), out)
     sim.prepare()
     sim.step(777)
     sim.checkpoint()
     cli("run", TINY_CASE, "--out", out, "--resume")
     for name in ("series.csv", "final.state"):
         assert (out / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
-    again = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), str(out), resume=True)
+    again = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), out, resume=True)
     assert again.stage == "complete"
-    assert again.state.step == ovaldem.load_state(str(out / "final.state")).step
+    assert again.state.step == ovaldem.load_state(out / "final.state").step
 
 
-def test_a_saved_state_loads_as_it_was(tmp_path):
-    sim = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), str(tmp_path / "run"))
+def test_a_saved_state_loads_as_it_was(tmp_path: pathlib.Path) -> None:
+    sim = ovaldem.Simulation(ovaldem.Case.from_file(TINY_CASE), tmp_path / "run")
     sim.prepare()
     now = sim.step(300)
-    sim.save(str(tmp_path / "now.state"))
-    loaded = ovaldem.load_state(str(tmp_path / "now.state"))
+    sim.save(tmp_path / "now.state")
+    loaded = ovaldem.load_state(tmp_path / "now.state")
     assert (loaded.step, loaded.gamma) == (now.step, now.gamma)
     for table in ("elements", "contacts"):
         a, b = getattr(now, table)(), getattr(loaded, table)()
@@ -131,9 +109,9 @@ def test_a_saved_state_loads_as_it_was(tmp_path):
             assert (a[name] == b[name]).all(), (table, name)
 
 
-def test_tables_as_pandas_frames(runs):
+def test_tables_as_pandas_frames(runs: pathlib.Path) -> None:
     pandas = pytest.importorskip("pandas")
-    state = ovaldem.load_state(str(runs / "ovals" / "final.state"))
+    state = ovaldem.load_state(runs / "ovals" / "final.state")
     frame = state.elements_frame()
     assert isinstance(frame, pandas.DataFrame) and len(frame) == len(state)
     assert (frame["x"].to_numpy() == state.elements()["x"]).all()
@@ -142,68 +120,61 @@ def test_tables_as_pandas_frames(runs):
     assert len(contacts) == len(state.contacts()["xi"])
 
 
-def tree_bytes(folder):
-    """Every file under `folder`, by relative path, with its bytes."""
-    return {str(p.relative_to(folder)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
-
-
-def test_a_folder_that_holds_a_run_is_refused_unless_asked(runs, tmp_path):
+def test_a_folder_that_holds_a_run_is_refused_unless_asked(runs: pathlib.Path, tmp_path: pathlib.Path) -> None:
     out = tmp_path / "kept"
     case = ovaldem.Case.from_file(TINY_CASE)
-    ovaldem.run(case, str(out))
+    ovaldem.run(case, out)
     before = tree_bytes(out)
     with pytest.raises(FileExistsError, match=r"kept holds a complete run \(summary.json\): resume=True goes on "
                                               r"from it, overwrite=True replaces it"):
-        ovaldem.run(case, str(out))
+        ovaldem.run(case, out)
     with pytest.raises(ovaldem.RunExistsError, match="holds a complete run"):
-        ovaldem.Simulation(case, str(out))
+        ovaldem.Simulation(case, out)
     with pytest.raises(ValueError, match="give one of them"):
-        ovaldem.run(case, str(out), resume=True, overwrite=True)
+        ovaldem.run(case, out, resume=True, overwrite=True)
     assert tree_bytes(out) == before  # refused: every byte left
     # overwrite=True: the old outputs go (a stray state of the old run with them), the new run is complete.
     (out / "states" / "state_99999.bin").write_bytes(b"an earlier run's state")
-    ovaldem.run(case, str(out), overwrite=True)
+    ovaldem.run(case, out, overwrite=True)
     assert not (out / "states" / "state_99999.bin").exists()
     assert tree_bytes(out).keys() == before.keys()
-    sim = ovaldem.Simulation(case, str(out), overwrite=True)
+    sim = ovaldem.Simulation(case, out, overwrite=True)
     assert sim.stage == "fresh" and not (out / "summary.json").exists() and not (out / "final.state").exists()
 
 
-def test_the_callback_sees_every_nth_step_and_stops_the_run(runs, tmp_path):
-    seen = []
+def test_the_callback_sees_every_nth_step_and_stops_the_run(runs: pathlib.Path, tmp_path: pathlib.Path) -> None:
+    seen: list[int] = []
 
-    def watch(state):
+    def watch(state: ovaldem.State) -> bool:
         seen.append(state.step)
         return len(seen) < 3  # False on the third call: stop
 
     out = tmp_path / "stopped"
-    assert ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(out), callback=watch, every=500) is None
+    assert ovaldem.run(ovaldem.Case.from_file(TINY_CASE), out, callback=watch, every=500) is None
     assert len(seen) == 3
     assert seen[1] - seen[0] == 500 and seen[2] - seen[1] == 500
     assert (out / "checkpoint.state").exists() and not (out / "summary.json").exists()
     # Resumed, it ends as the uninterrupted run.
-    ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(out), resume=True)
+    ovaldem.run(ovaldem.Case.from_file(TINY_CASE), out, resume=True)
     for name in ("series.csv", "final.state"):
         assert (out / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
 
 
-def test_ctrl_c_raises_keyboard_interrupt_after_the_checkpoint(runs, tmp_path):
-    import signal
-
-    def press_ctrl_c(state):
+def test_ctrl_c_raises_keyboard_interrupt_after_the_checkpoint(runs: pathlib.Path, tmp_path: pathlib.Path) -> None:
+    def press_ctrl_c(state: ovaldem.State) -> bool:
         os.kill(os.getpid(), signal.SIGINT)  # as a terminal's Ctrl-C, while the run holds the handler
         return True
 
     out = tmp_path / "interrupted"
     with pytest.raises(KeyboardInterrupt, match="SIGINT at shear step"):
-        ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(out), callback=press_ctrl_c, every=500)
+        ovaldem.run(ovaldem.Case.from_file(TINY_CASE), out, callback=press_ctrl_c, every=500)
     assert (out / "checkpoint.state").exists() and not (out / "summary.json").exists()
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # Python's handler is back
-    ovaldem.run(ovaldem.Case.from_file(TINY_CASE), str(out), resume=True)
+    ovaldem.run(ovaldem.Case.from_file(TINY_CASE), out, resume=True)
     assert (out / "final.state").read_bytes() == (runs / "disks" / "final.state").read_bytes()
 
 
-def test_a_bad_key_raises_naming_it():
+def test_a_bad_key_raises_naming_it() -> None:
     case = tomllib.loads(pathlib.Path(TINY_CASE).read_text())
     case["material"]["eta_tt"] = 1.0
     with pytest.raises(ovaldem.CaseError, match="material.eta_tt: unknown key"):
@@ -212,48 +183,18 @@ def test_a_bad_key_raises_naming_it():
         ovaldem.Case.from_file("/nonexistent.toml")
 
 
-def test_render_is_the_png_of_ovaldem_render(runs, tmp_path):
-    state_path = runs / "ovals" / "final.state"
-    cli("render", state_path, "-o", tmp_path / "cli.png", "--width", 600, "--arrows")
-    figure = ovaldem.render(ovaldem.load_state(str(state_path)), width=600, arrows=True)
-    assert figure.png == (tmp_path / "cli.png").read_bytes()
-    assert figure.rgb.shape[1] == 600 and figure.rgb.shape[2] == 3
-    assert figure.metadata["Quantity"] == "ux"
-    assert figure._repr_png_() == figure.png
-
-
-def test_band_is_that_of_ovaldem_band(runs):
-    state_path = runs / "disks" / "final.state"
-    want = json.loads(cli("band", state_path, "--json"))
-    got = ovaldem.band(ovaldem.load_state(str(state_path)))
-    for key, value in want.items():
-        if key == "source":
-            continue
-        digits = 4 if key.endswith("_d") else 6  # what --json prints
-        assert float(f"{got[key]:.{digits}g}") == value, key
-
-
-def test_a_study_is_its_manifest_and_table(tmp_path):
-    study = pathlib.Path(TINY_CASE).parents[1] / "studies" / "tiny.toml"
-    cli("sweep", study, "--out", tmp_path / "s", "--status", cwd=pathlib.Path(TINY_CASE).parents[2])
-    got = ovaldem.read_study(str(tmp_path / "s"))
-    points = got["manifest"]["points"]
-    assert len(points) == 4 and all(p["state"] == "pending" for p in points)
-    assert got["sweep"] == {}  # no --collect yet
-
-
-def test_series_summary_and_help(runs):
-    series = ovaldem.read_series(str(runs / "disks"))
+def test_series_summary_and_help(runs: pathlib.Path) -> None:
+    series = ovaldem.read_series(runs / "disks")
     header, rows = read_csv(runs / "disks" / "series.csv")
     assert list(series) == header
     assert len(series[header[0]]) == len(rows)
-    assert ovaldem.read_summary(str(runs / "disks"))["case"] == "tiny-shear"
+    assert ovaldem.read_summary(runs / "disks")["case"] == "tiny-shear"
     assert "numpy arrays" in ovaldem.State.__doc__
     assert ovaldem.__version__
-    assert ovaldem.__commit__ == ovaldem.read_summary(str(runs / "disks"))["ovaldem_commit"]
+    assert ovaldem.__commit__ == ovaldem.read_summary(runs / "disks")["ovaldem_commit"]
 
 
-def test_paths_are_path_like_and_a_missing_file_is_file_not_found(runs, tmp_path):
+def test_paths_are_path_like_and_a_missing_file_is_file_not_found(runs: pathlib.Path, tmp_path: pathlib.Path) -> None:
     """Every path argument takes a pathlib.Path as it takes a str; what is not
     there raises FileNotFoundError naming it (issue 49)."""
     run = runs / "disks"
@@ -272,7 +213,7 @@ def test_paths_are_path_like_and_a_missing_file_is_file_not_found(runs, tmp_path
             call()
 
 
-def test_the_notebook_runs_on_the_tiny_case(runs):
+def test_the_notebook_runs_on_the_tiny_case(runs: pathlib.Path) -> None:
     """apps/notebooks/shear-band.ipynb executes, its outputs not kept."""
     nbformat = pytest.importorskip("nbformat")
     nbclient = pytest.importorskip("nbclient")

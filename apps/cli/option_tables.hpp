@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The options of the commands Python offers as functions (render, band,
+// export, movie, plot), past their inputs and outputs: each command's file
+// adds them to its command line, and the Python module (apps/python) parses
+// its keyword arguments with the same table, so both check a value alike
+// and fill the same options.
+
+#include <CLI/CLI.hpp>
+
+#include "apps/cli/commands.hpp"
+
+namespace ovaldem::app {
+
+void add_render_options(CLI::App& cmd, RenderOptions& o);
+void add_band_options(CLI::App& cmd, BandOptions& o);
+void add_export_options(CLI::App& cmd, ExportOptions& o);
+void add_movie_options(CLI::App& cmd, MovieCommandOptions& o);
+void add_plot_options(CLI::App& cmd, PlotCommandOptions& o);
+
+}  // namespace ovaldem::app
