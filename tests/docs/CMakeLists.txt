@@ -19,7 +19,7 @@ if(sphinx_missing)
 endif()
 add_test(NAME docs.manual
          COMMAND ${CMAKE_COMMAND} -E env OVALDEM_BIN=$<TARGET_FILE:ovaldem>
-                 OVALDEM_PYTHONPATH=$<TARGET_FILE_DIR:ovaldem_python> OVALDEM_RUN=${OVALDEM_TESTS_OUT}/golden-demo/run
+                 OVALDEM_PYTHONPATH=${CMAKE_BINARY_DIR}/python OVALDEM_RUN=${OVALDEM_TESTS_OUT}/golden-demo/run
                  /usr/bin/python3 -m sphinx -W --keep-going -q -b html -d ${CMAKE_BINARY_DIR}/docs/doctrees
                  ${PROJECT_SOURCE_DIR}/docs ${CMAKE_BINARY_DIR}/docs/html)
 set_tests_properties(docs.manual PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED golden_demo)

@@ -15,7 +15,7 @@ import os
 import pathlib
 import signal
 import tomllib
-from typing import Any
+from typing import Any, Callable
 
 import pytest
 
@@ -49,6 +49,7 @@ def test_arrays_equal_the_csv_export_bit_for_bit(runs: pathlib.Path, run: str, t
 
 def test_a_run_from_python_writes_the_bytes_of_ovaldem_run(runs: pathlib.Path, tmp_path: pathlib.Path) -> None:
     summary = ovaldem.run(ovaldem.Case.from_file(TINY_CASE), tmp_path / "py")
+    assert summary is not None
     for name in ("series.csv", "final.state", "specimen.state"):
         assert (tmp_path / "py" / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
     want = json.loads((runs / "disks" / "summary.json").read_text())
@@ -62,9 +63,9 @@ def test_prepare_step_and_shear_write_the_bytes_of_ovaldem_run(runs: pathlib.Pat
     assert sim.stage == "fresh"
     with pytest.raises(RuntimeError, match="prepare"):
         sim.step(10)
-    stages = set()
+    stages: set[str] = set()
     specimen = sim.prepare(callback=lambda state, stage, fraction: stages.add(stage))
-    assert sim.stage == "prepared" and not specimen.sheared and stages
+    assert sim.stage == "prepared" and specimen is not None and not specimen.sheared and stages
     state = sim.step(1234)  # not a multiple of the sample cadence
     assert sim.stage == "shearing" and state.sheared and state.gamma > 0.0
     # The series so far is the first rows of the uninterrupted run's.
@@ -74,7 +75,7 @@ def test_prepare_step_and_shear_write_the_bytes_of_ovaldem_run(runs: pathlib.Pat
     for name in want:
         assert list(got[name]) == list(want[name][: len(got[name])]), name
     summary = sim.shear()
-    assert sim.stage == "complete" and summary["case"] == "tiny-shear"
+    assert sim.stage == "complete" and summary is not None and summary["case"] == "tiny-shear"
     for name in ("series.csv", "final.state", "specimen.state"):
         assert (tmp_path / "sim" / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
     with pytest.raises(RuntimeError, match="complete"):
@@ -189,7 +190,7 @@ def test_series_summary_and_help(runs: pathlib.Path) -> None:
     assert list(series) == header
     assert len(series[header[0]]) == len(rows)
     assert ovaldem.read_summary(runs / "disks")["case"] == "tiny-shear"
-    assert "numpy arrays" in ovaldem.State.__doc__
+    assert "numpy arrays" in (ovaldem.State.__doc__ or "")
     assert ovaldem.__version__
     assert ovaldem.__commit__ == ovaldem.read_summary(runs / "disks")["ovaldem_commit"]
 
@@ -204,25 +205,34 @@ def test_paths_are_path_like_and_a_missing_file_is_file_not_found(runs: pathlib.
     assert ovaldem.Case.from_file(pathlib.Path(os.environ["TINY_CASE"])).name == "tiny-shear"
     ovaldem.render(ovaldem.load_state(run / "final.state"), width=300).save(tmp_path / "f.png")
     assert (tmp_path / "f.png").stat().st_size > 0
-    for call in (lambda: ovaldem.load_state(tmp_path / "none.state"),
-                 lambda: ovaldem.read_series(tmp_path / "none"),
-                 lambda: ovaldem.read_summary(tmp_path / "none"),
-                 lambda: ovaldem.read_study(tmp_path / "none"),
-                 lambda: ovaldem.Case.from_file(tmp_path / "none.toml")):
+    calls: list[Callable[[], object]] = [
+        lambda: ovaldem.load_state(tmp_path / "none.state"),
+        lambda: ovaldem.read_series(tmp_path / "none"),
+        lambda: ovaldem.read_summary(tmp_path / "none"),
+        lambda: ovaldem.read_study(tmp_path / "none"),
+        lambda: ovaldem.Case.from_file(tmp_path / "none.toml"),
+        lambda: ovaldem.open_run(tmp_path / "none"),
+        lambda: ovaldem.open_study(tmp_path / "none"),
+    ]
+    for call in calls:
         with pytest.raises(FileNotFoundError, match="none"):
             call()
 
 
-def test_the_notebook_runs_on_the_tiny_case(runs: pathlib.Path) -> None:
-    """apps/notebooks/shear-band.ipynb executes, its outputs not kept."""
+def test_the_notebook_runs_on_the_tiny_case(long_run: pathlib.Path) -> None:
+    """apps/notebooks/shear-band.ipynb executes, its outputs not kept: its
+    figures, its numbers and its runs' progress bars are in its outputs."""
     nbformat = pytest.importorskip("nbformat")
     nbclient = pytest.importorskip("nbclient")
     notebook = pathlib.Path(__file__).resolve().parents[2] / "apps" / "notebooks" / "shear-band.ipynb"
     nb = nbformat.read(notebook, as_version=4)
     assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code"), "outputs committed"
-    os.environ["OVALDEM_RUN"] = str(runs / "disks")
-    os.environ["OVALDEM_COMPARE"] = str(runs / "ovals")
+    os.environ["OVALDEM_RUN"] = str(long_run)
     nbclient.NotebookClient(nb, timeout=300, kernel_name="python3").execute()
-    text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []))
-    assert "states" in text and "peak friction" in text
-    assert sum("image/png" in o.get("data", {}) for c in nb.cells for o in c.get("outputs", [])) >= 5
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    text = "".join(o.get("text", "") for o in outputs if o.get("name") == "stdout")
+    progress = "".join(o.get("text", "") for o in outputs if o.get("name") == "stderr")
+    assert "states" in text and "peak friction" in text and "windows of 0.01 strain" in text
+    assert "flatness-0.5: peak friction" in text
+    assert "free fall" in progress and "shear" in progress and "100.0%" in progress
+    assert sum("image/png" in o.get("data", {}) for o in outputs) == 6

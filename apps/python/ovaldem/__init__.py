@@ -14,6 +14,8 @@ file gives it signatures, progress bars and the objects for runs and studies.
 from __future__ import annotations
 
 import csv
+import importlib
+import importlib.util
 import json
 import math
 import os
@@ -60,7 +62,7 @@ class _Bars:
     def __call__(self, stage: str, fraction: float) -> None:
         percent = round(100.0 * min(max(fraction, 0.0), 1.0), 1)
         if stage != self._stage:
-            self.close()
+            self.close(done=True)  # a stage ends where the next begins (free fall may settle early)
             self._stage = stage
             self._bar = _new_bar(stage)
         if self._bar is not None:
@@ -70,9 +72,14 @@ class _Bars:
             self._shown = int(percent // 10)
             print(f"  {stage} {percent:5.1f}%", file=sys.stderr, flush=True)
 
-    def close(self) -> None:
+    def close(self, done: bool = False) -> None:
         if self._bar is not None:
+            if done:
+                self._bar.n = 100.0
+                self._bar.refresh()
             self._bar.close()
+        elif done and self._stage and self._shown < 10:
+            print(f"  {self._stage} 100.0%", file=sys.stderr, flush=True)
         self._bar, self._shown = None, -1
 
     def __enter__(self) -> _Bars:
@@ -80,18 +87,16 @@ class _Bars:
 
     def __exit__(self, kind: type[BaseException] | None, error: BaseException | None,
                  trace: TracebackType | None) -> None:
-        self.close()
+        self.close(done=error is None)
 
 
 def _new_bar(stage: str) -> Any:
+    # tqdm.auto's widgets need ipywidgets; without it tqdm.auto warns and falls back to tqdm.std.
+    module = "tqdm.auto" if importlib.util.find_spec("ipywidgets") else "tqdm.std"
     try:
-        import ipywidgets  # noqa: F401  (tqdm.auto's widgets need it; without, its fallback warns)
-        from tqdm.auto import tqdm
+        tqdm = importlib.import_module(module).tqdm
     except ImportError:
-        try:
-            from tqdm.std import tqdm
-        except ImportError:
-            return None
+        return None
     return tqdm(total=100.0, desc=f"{stage:>11}", unit="%", bar_format="{desc} {percentage:5.1f}%|{bar}| "
                 "{elapsed}<{remaining}", file=sys.stderr)
 
@@ -367,7 +372,7 @@ def read_study(directory: PathLike) -> dict[str, Any]:
 def _frame(columns: Columns) -> Any:
     """A pandas DataFrame of the columns where pandas is installed, else the columns."""
     try:
-        import pandas
+        pandas = importlib.import_module("pandas")
     except ImportError:
         return columns
     return pandas.DataFrame(columns)
