@@ -34,14 +34,15 @@ action="${1:-build}"
 # exports' readers: VTK's (python3-vtk9) and LAMMPS's; movies made by
 # another program for `ovaldem band`: FFmpeg's own command line (ffmpeg); the
 # notebook's run in the Python tests: nbclient, ipykernel, matplotlib; pandas for the
-# tables as DataFrames.
+# tables as DataFrames; the package's types (mypy, its stubtest), its progress bars
+# (tqdm) and its install into a venv (venv, pip, setuptools, wheel).
 # The manual's build (docs.manual): Sphinx, its Markdown (MyST) and notebook
 # (nbsphinx, with pandoc) readers, the Read the Docs theme.
 docs_packages=(python3-sphinx python3-myst-parser python3-nbsphinx python3-sphinx-rtd-theme pandoc python3-ipykernel
                python3-matplotlib)
 if [ "$action" = test ]; then
   packages+=(chromium slurm-wlm munge curl python3-vtk9 lammps ffmpeg python3-nbclient python3-nbformat python3-pandas
-             "${docs_packages[@]}")
+             python3-mypy python3-tqdm python3-venv python3-pip python3-setuptools python3-wheel "${docs_packages[@]}")
   command -v npm >/dev/null || packages+=(nodejs npm)
 fi
 [ "$action" = sanitize ] && packages+=(slurm-wlm munge curl python3-vtk9 lammps ffmpeg)
@@ -131,12 +132,10 @@ elif [ ! -f "$build_dir/CMakeCache.txt" ]; then
 fi
 cmake -S "$here" -B "$build_dir" "${options[@]}" >/dev/null
 cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
-# `import ovaldem` anywhere: a path file in Debian's python3's site directory
-# names the module's folder (or, without the right to write there, PYTHONPATH).
-site="$(/usr/bin/python3 -c 'import site; print(site.getsitepackages()[0])')"
-if ls "$build_dir"/python/ovaldem.*.so >/dev/null 2>&1; then
-  if mkdir -p "$site" 2>/dev/null && echo "$build_dir/python" > "$site/ovaldem.pth" 2>/dev/null; then :
-  else echo "build.sh: for import ovaldem: export PYTHONPATH=$build_dir/python" >&2; fi
+# `import ovaldem`: build/python on PYTHONPATH, `pip install --no-build-isolation .` into a venv, or
+# `cmake --install` (docs/python.md). Nothing is written outside the build folder.
+if [ "$action" = build ] && [ -d "$build_dir/python/ovaldem" ]; then
+  echo "build.sh: for import ovaldem: export PYTHONPATH=$build_dir/python (or pip install: docs/python.md)" >&2
 fi
 
 case "$action" in

@@ -67,7 +67,10 @@ project = "ovaldem"
 author = "the ovaldem developers"
 copyright = "the ovaldem developers, MIT licence"
 
-extensions = ["myst_parser", "nbsphinx", "sphinx.ext.autodoc", "sphinx.ext.mathjax"]
+# napoleon: the package's docstrings are in numpydoc form.
+extensions = ["myst_parser", "nbsphinx", "sphinx.ext.autodoc", "sphinx.ext.napoleon", "sphinx.ext.mathjax"]
+napoleon_google_docstring = False
+default_role = "code"  # `name` in a docstring is code, as in Markdown
 source_suffix = {".md": "markdown"}
 root_doc = "index"
 # _generated/ holds pages that others include, not pages of their own.

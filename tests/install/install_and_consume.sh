@@ -5,10 +5,12 @@
 # through the libraries and writes the final state `ovaldem run` writes,
 # byte for byte. Also: what the prefix holds, the installed binary runs from
 # it, and a solver-only configure looks for none of the renderer's or the
-# command line's dependencies.
-#   install_and_consume.sh BUILD_DIR SOURCE_DIR CASE.toml WORKDIR
+# command line's dependencies. With PYTHON and SITE (the Python package is
+# built), the package installed under prefix/SITE imports from there and
+# runs the case to the same final state.
+#   install_and_consume.sh BUILD_DIR SOURCE_DIR CASE.toml WORKDIR [PYTHON SITE]
 set -euo pipefail
-build=$1 source=$2 case_file=$3 work=$4
+build=$1 source=$2 case_file=$3 work=$4 python=${5:-} site=${6:-}
 rm -rf "$work" && mkdir -p "$work"
 cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
@@ -31,6 +33,20 @@ consumer/shear_case "$case_file" consumer.state
 prefix/bin/ovaldem run "$case_file" --out run --quiet > run.log
 cmp consumer.state run/final.state || fail "the consumer's final state differs from ovaldem run's"
 echo "consumer: final state identical to ovaldem run's ($(stat -c %s consumer.state) bytes)"
+
+# The Python package, from the prefix alone.
+if [ -n "$python" ]; then
+  for f in __init__.py _ovaldem.pyi py.typed; do
+    [ -e "prefix/$site/ovaldem/$f" ] || fail "the install has no $site/ovaldem/$f"
+  done
+  ls prefix/"$site"/ovaldem/_ovaldem*.so > /dev/null || fail "the install has no $site/ovaldem/_ovaldem*.so"
+  PYTHONPATH="$work/prefix/$site" "$python" -c "
+import sys, ovaldem
+assert ovaldem.__file__.startswith('$work/prefix/'), ovaldem.__file__
+ovaldem.run(ovaldem.Case.from_file(sys.argv[1]), 'python-run', quiet=True)" "$case_file" || fail "the installed package"
+  cmp python-run/final.state run/final.state || fail "the installed package's final state differs from ovaldem run's"
+  echo "python: the package under prefix/$site runs the case to ovaldem run's final state"
+fi
 
 # The solver alone: configured without looking up OSMesa, FFmpeg, CLI11 or toml++.
 cmake -S "$source" -B solver-only -DOVALDEM_SOLVER_ONLY=ON > solver-only.log || { cat solver-only.log; fail "solver-only configure"; }

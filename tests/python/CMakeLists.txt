@@ -20,4 +20,13 @@ if(TARGET ovaldem_python)
                    ${OVALDEM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}
            WORKING_DIRECTORY ${OVALDEM_TESTS_OUT})
   set_tests_properties(python.module PROPERTIES TIMEOUT 600)
+  # mypy --strict on the package, these tests and the notebook; stubtest of the stub.
+  add_test(NAME python.types COMMAND ${OVALDEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/typecheck.py ${CMAKE_BINARY_DIR}/python)
+  set_tests_properties(python.types PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "types: all checks passed")
+  # pip install from the checkout into a venv (pyproject.toml, setup.py).
+  add_test(NAME python.pip_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pip_install.sh ${OVALDEM_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                   $<TARGET_FILE:ovaldem> ${OVALDEM_TESTS_DIR}/cases/tiny-shear.toml ${OVALDEM_TESTS_OUT}/pip-install)
+  set_tests_properties(python.pip_install PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "pip install: the venv imports"
+                       RUN_SERIAL TRUE)  # it builds in the build folder
 endif()

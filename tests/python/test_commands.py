@@ -7,6 +7,7 @@ and a value the command refuses is refused as ValueError naming it.
 """
 import json
 import pathlib
+from typing import Any
 
 import pytest
 
@@ -18,7 +19,7 @@ def test_render_is_the_png_of_ovaldem_render(runs: pathlib.Path, tmp_path: pathl
     state_path = runs / "ovals" / "final.state"
     state = ovaldem.load_state(state_path)
     cx, cy = 0.5e3 * state.width, 0.25e3 * (state.y_bottom + 3 * state.y_top)
-    cases: list[tuple[list[object], dict[str, object]]] = [
+    cases: list[tuple[list[object], dict[str, Any]]] = [
         (["--width", 600, "--arrows"], {"width": 600, "arrows": True}),
         (["--width", 500, "--zoom", 2.5, "--centre", f"{cx!r},{cy!r}", "--no-outline", "--forces", "--force-cap", 0.5,
           "--title", "zoomed", "--dpi", 150, "--colormap", "grey", "--range", "-0.5:2"],
@@ -27,9 +28,9 @@ def test_render_is_the_png_of_ovaldem_render(runs: pathlib.Path, tmp_path: pathl
     ]
     for k, (flags, options) in enumerate(cases):
         cli("render", state_path, "-o", tmp_path / f"cli{k}.png", *flags)
-        figure = ovaldem.render(state, **options)  # type: ignore[arg-type]
+        figure = ovaldem.render(state, **options)
         assert figure.png == (tmp_path / f"cli{k}.png").read_bytes(), flags
-        assert ovaldem.render(state_path, **options).png == figure.png  # type: ignore[arg-type]
+        assert ovaldem.render(state_path, **options).png == figure.png
     figure = ovaldem.render(state, width=600, arrows=True)
     assert figure.rgb.shape[1] == 600 and figure.rgb.shape[2] == 3
     assert figure.metadata["Quantity"] == "ux"

@@ -8,7 +8,7 @@ and the commands as functions (`render`, `band`, `export`, `movie`,
 checks them with the command's own table and gives what the command writes,
 byte for byte; an option left None takes the command's default.
 
-The C++ half is the extension `ovaldem._ovaldem` (apps/python/*.cpp); this
+The C++ half is the extension `ovaldem._ovaldem` (apps/python, its .cpp files); this
 file gives it signatures, progress bars and the objects for runs and studies.
 """
 from __future__ import annotations
