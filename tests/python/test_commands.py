@@ -84,18 +84,22 @@ def test_an_export_is_the_files_of_ovaldem_export(runs: pathlib.Path, tmp_path: 
 
 
 def test_a_movie_is_the_files_of_ovaldem_movie(long_run: pathlib.Path, tmp_path: pathlib.Path) -> None:
-    """The frames and the frame table byte for byte. The MP4s are compared by
-    size alone: x264's frame threads make the H.264 stream vary by a few
-    bytes from one run of `ovaldem movie` to the next (docs/CHANGES.md)."""
+    """Every file byte for byte; with a side panel the frames and the frame
+    table, as the panel's H.264 stream varies from one run of `ovaldem movie`
+    to the next, cause not yet found (docs/CHANGES.md)."""
+    # The same names under two folders: the MP4 names its frame table (movie.mp4.frames.csv) inside.
     cli("movie", long_run / "states", "-o", tmp_path / "cli" / "movie.mp4", "--frames", tmp_path / "cli" / "frames",
-        "--width", 400, "--stress-panel", "--crf", 30)
+        "--width", 400, "--crf", 30, "--color-by", "dux", "--window", 0.01)
     frames = ovaldem.movie(ovaldem.open_run(long_run), tmp_path / "py" / "movie.mp4", frames=tmp_path / "py" / "frames",
-                           width=400, stress_panel=True, crf=30)
+                           width=400, crf=30, color_by="dux", window=0.01)
     assert frames == len(list((tmp_path / "cli" / "frames").glob("frame_*.png"))) > 5
-    made, want = tree_bytes(tmp_path / "py"), tree_bytes(tmp_path / "cli")
-    assert made.keys() == want.keys() and {"movie.mp4", "movie.mp4.frames.csv"} <= made.keys()
-    assert all(made[k] == want[k] for k in made if k != "movie.mp4")
-    assert abs(len(made["movie.mp4"]) - len(want["movie.mp4"])) < 0.02 * len(want["movie.mp4"])
+    made = tree_bytes(tmp_path / "py")
+    assert made == tree_bytes(tmp_path / "cli") and {"movie.mp4", "movie.mp4.frames.csv"} <= made.keys()
+    cli("movie", long_run / "states", "-o", tmp_path / "cli-panel.mp4", "--frames", tmp_path / "cli-panel",
+        "--width", 400, "--stress-panel")
+    ovaldem.movie(long_run / "states", tmp_path / "py-panel.mp4", frames=tmp_path / "py-panel", width=400,
+                  stress_panel=True)
+    assert tree_bytes(tmp_path / "py-panel") == tree_bytes(tmp_path / "cli-panel")
 
 
 def test_a_plot_is_the_png_of_ovaldem_plot(runs: pathlib.Path, tmp_path: pathlib.Path) -> None:
