@@ -67,8 +67,7 @@ int main(int argc, char** argv) {
   // leave no word; ignored, the write fails with EFBIG and the writer names
   // the file, as for a full disk.
   std::signal(SIGXFSZ, SIG_IGN);
-  CLI::App app{"ovaldem " OVALDEM_VERSION
-               " - 2D distinct element analysis of sand with circular and oval elements"};
+  CLI::App app{"ovaldem " OVALDEM_VERSION " - 2D distinct element analysis of sand with circular and oval elements"};
   app.set_version_flag("--version", ovaldem::provenance_line());
   app.add_flag("-q,--quiet", quiet_console(), "No progress and no notes on stderr (results and errors still print)");
   bool only_parse = parse_only(argc, argv);

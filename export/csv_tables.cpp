@@ -19,8 +19,8 @@ void number(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
-std::string table(const Snapshot& s, const std::vector<Field>& fields, std::size_t rows,
-                  const std::string& geometry, void (*geometry_row)(const Snapshot&, std::size_t, std::string&)) {
+std::string table(const Snapshot& s, const std::vector<Field>& fields, std::size_t rows, const std::string& geometry,
+                  void (*geometry_row)(const Snapshot&, std::size_t, std::string&)) {
   std::string out = geometry;
   for (const Field& f : fields)
     for (const std::string& suffix : component_suffixes(f.kind)) {
@@ -35,8 +35,10 @@ std::string table(const Snapshot& s, const std::vector<Field>& fields, std::size
       const FieldValue x = f.value(s, r);
       for (std::size_t c = 0; c < component_suffixes(f.kind).size(); ++c) {
         out += ",";
-        if (f.kind == FieldKind::Integer) out += std::to_string(static_cast<long long>(x.v[0]));
-        else number(out, x.v[c]);
+        if (f.kind == FieldKind::Integer)
+          out += std::to_string(static_cast<long long>(x.v[0]));
+        else
+          number(out, x.v[c]);
       }
     }
     out += "\n";
@@ -48,22 +50,21 @@ std::string table(const Snapshot& s, const std::vector<Field>& fields, std::size
 
 void write_csv_tables(const Snapshot& s, const std::filesystem::path& dir, const std::string& stem) {
   write_text_file(dir / (stem + ".elements.csv"),
-                       table(s, element_fields(), s.size(), "x,y", [](const Snapshot& q, std::size_t i, std::string& out) {
-                         number(out, q.x[i]);
-                         out += ",";
-                         number(out, q.y[i]);
-                       }));
-  write_text_file(dir / (stem + ".contacts.csv"),
-                       table(s, contact_fields(), s.network.contacts.size(), "xi,yi,xj,yj",
-                             [](const Snapshot& q, std::size_t k, std::string& out) {
-                               const Contact& c = q.network.contacts[k];
-                               const auto i = static_cast<std::size_t>(c.i);
-                               for (double v : {q.x[i], q.y[i], c.jx}) {
-                                 number(out, v);
-                                 out += ",";
-                               }
-                               number(out, c.jy);
-                             }));
+                  table(s, element_fields(), s.size(), "x,y", [](const Snapshot& q, std::size_t i, std::string& out) {
+                    number(out, q.x[i]);
+                    out += ",";
+                    number(out, q.y[i]);
+                  }));
+  write_text_file(dir / (stem + ".contacts.csv"), table(s, contact_fields(), s.network.contacts.size(), "xi,yi,xj,yj",
+                                                        [](const Snapshot& q, std::size_t k, std::string& out) {
+                                                          const Contact& c = q.network.contacts[k];
+                                                          const auto i = static_cast<std::size_t>(c.i);
+                                                          for (double v : {q.x[i], q.y[i], c.jx}) {
+                                                            number(out, v);
+                                                            out += ",";
+                                                          }
+                                                          number(out, c.jy);
+                                                        }));
 }
 
 }  // namespace ovaldem::exports

@@ -83,8 +83,7 @@ const std::vector<Field>& contact_fields() {
        [](const Snapshot& s, std::size_t k) { return vector(contact(s, k).nx, contact(s, k).ny); }},
       {"point", K::Vector, "m", "contact point (in i's frame: may lie outside the cell)",
        [](const Snapshot& s, std::size_t k) { return vector(contact(s, k).x, contact(s, k).y); }},
-      {"overlap", K::Scalar, "m", "",
-       [](const Snapshot& s, std::size_t k) { return scalar(contact(s, k).overlap); }},
+      {"overlap", K::Scalar, "m", "", [](const Snapshot& s, std::size_t k) { return scalar(contact(s, k).overlap); }},
   };
   return fields;
 }

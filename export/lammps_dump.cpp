@@ -47,8 +47,9 @@ void write_lammps_dump(const Snapshot& s, const std::filesystem::path& dir, cons
   out += "\n";
   number(out, -half_depth);
   number(out, half_depth);
-  out += "\nITEM: ATOMS id type x y radius c_shape[1] c_shape[2] c_shape[3] c_orient[1] c_orient[2] c_orient[3] "
-         "c_orient[4] vx vy";
+  out +=
+      "\nITEM: ATOMS id type x y radius c_shape[1] c_shape[2] c_shape[3] c_orient[1] c_orient[2] c_orient[3] "
+      "c_orient[4] vx vy";
   // id: LAMMPS counts from 1; type: 1 free, 2 and 3 the glued layers.
   const std::vector<Field>& fields = element_fields();
   for (const Field& f : fields)

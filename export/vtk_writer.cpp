@@ -26,8 +26,9 @@ class Appended {
     std::ostringstream tag;
     tag << "<DataArray type=\"" << type << "\"";
     if (!name.empty()) tag << " Name=\"" << name << "\"";
-    tag << " NumberOfComponents=\"" << components << "\" NumberOfTuples=\"" << values.size() / static_cast<std::size_t>(components)
-        << "\" format=\"appended\" offset=\"" << data_.size() << "\"/>\n";
+    tag << " NumberOfComponents=\"" << components << "\" NumberOfTuples=\""
+        << values.size() / static_cast<std::size_t>(components) << "\" format=\"appended\" offset=\"" << data_.size()
+        << "\"/>\n";
     const std::uint64_t bytes = values.size() * sizeof(T);
     append(&bytes, sizeof bytes);
     append(values.data(), bytes);
@@ -43,11 +44,16 @@ class Appended {
 std::string xml_escaped(const std::string& text) {
   std::string out;
   for (const char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -114,8 +120,10 @@ void write_polydata(const std::filesystem::path& path, Appended& out, const std:
       << "<PolyData>\n"
       << field_data_xml << "<Piece NumberOfPoints=\"" << n_points << "\" NumberOfVerts=\"" << (lines ? 0 : cells)
       << "\" NumberOfLines=\"" << (lines ? cells : 0) << "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-      << "<PointData>\n" << point_data << "</PointData>\n"
-      << "<CellData>\n" << cell_data << "</CellData>\n"
+      << "<PointData>\n"
+      << point_data << "</PointData>\n"
+      << "<CellData>\n"
+      << cell_data << "</CellData>\n"
       << points_xml << (lines ? "<Lines>\n" : "<Verts>\n") << cells_xml << (lines ? "</Lines>\n" : "</Verts>\n")
       << "</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_" << out.data() << "\n</AppendedData>\n</VTKFile>\n";
   write_text_file(path, xml.str());
@@ -163,8 +171,8 @@ void finish_vtk(const std::filesystem::path& dir, const std::vector<SeriesEntry>
       std::ostringstream xml;
       xml << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n";
       for (const SeriesEntry& e : series)
-        xml << "<DataSet timestep=\"" << exact(strain ? e.gamma : e.time) << "\" part=\"0\" file=\"" << xml_escaped(e.stem) << "."
-            << part << ".vtp\"/>\n";
+        xml << "<DataSet timestep=\"" << exact(strain ? e.gamma : e.time) << "\" part=\"0\" file=\""
+            << xml_escaped(e.stem) << "." << part << ".vtp\"/>\n";
       xml << "</Collection>\n</VTKFile>\n";
       write_text_file(dir / (std::string(part) + (strain ? ".gamma.pvd" : ".pvd")), xml.str());
     }

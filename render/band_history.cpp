@@ -20,7 +20,9 @@ BandHistory::BandHistory() {
 }
 
 void BandHistory::add(double x, const BandWidth& b, double plate_bottom, double d) {
-  for (auto [series, v] : {std::pair{&fwhm, b.fwhm / d}, {&w10_90, b.w10_90 / d}, {&erf, b.erf / d},
+  for (auto [series, v] : {std::pair{&fwhm, b.fwhm / d},
+                           {&w10_90, b.w10_90 / d},
+                           {&erf, b.erf / d},
                            {&centre, (b.centre - plate_bottom) / d}}) {
     series->x.push_back(x);
     series->y.push_back(v);

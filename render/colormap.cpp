@@ -9,9 +9,17 @@ namespace ovaldem::render {
 
 Colormap Colormap::named(const std::string& name) {
   if (name == "viridis")  // matplotlib viridis at t = 0, 0.1, ..., 1
-    return Colormap(name, {{68, 1, 84}, {72, 36, 117}, {65, 68, 135}, {53, 95, 141}, {42, 120, 142},
-                           {33, 145, 140}, {34, 168, 132}, {68, 191, 112}, {122, 209, 81},
-                           {189, 223, 38}, {253, 231, 37}});
+    return Colormap(name, {{68, 1, 84},
+                           {72, 36, 117},
+                           {65, 68, 135},
+                           {53, 95, 141},
+                           {42, 120, 142},
+                           {33, 145, 140},
+                           {34, 168, 132},
+                           {68, 191, 112},
+                           {122, 209, 81},
+                           {189, 223, 38},
+                           {253, 231, 37}});
   if (name == "coolwarm")  // Moreland (2009) at t = 0, 0.25, 0.5, 0.75, 1
     return Colormap(name, {{59, 76, 192}, {141, 176, 254}, {221, 221, 221}, {244, 154, 123}, {180, 4, 38}});
   if (name == "grey") return Colormap(name, {{20, 20, 20}, {235, 235, 235}});
@@ -27,8 +35,8 @@ Rgb Colormap::at(double t) const {
   const double f = s - static_cast<double>(k);
   Rgb c;
   for (int i = 0; i < 3; ++i)
-    c[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(
-        std::lround(stops_[k][static_cast<std::size_t>(i)] * (1.0 - f) + stops_[k + 1][static_cast<std::size_t>(i)] * f));
+    c[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(
+        stops_[k][static_cast<std::size_t>(i)] * (1.0 - f) + stops_[k + 1][static_cast<std::size_t>(i)] * f));
   return c;
 }
 

@@ -153,9 +153,8 @@ EllipseRenderer::EllipseRenderer(GlContext&) : impl_(std::make_unique<Impl>()) {
 
 EllipseRenderer::~EllipseRenderer() = default;
 
-Image EllipseRenderer::draw(int width, int height, Rgb background,
-                            const std::vector<EllipseInstance>& ellipses, PixelRect clip,
-                            float outline_px, Rgb outline) const {
+Image EllipseRenderer::draw(int width, int height, Rgb background, const std::vector<EllipseInstance>& ellipses,
+                            PixelRect clip, float outline_px, Rgb outline) const {
   if (width < 1 || height < 1 || width > kMaxSize || height > kMaxSize) {
     std::ostringstream msg;
     msg << "image size " << width << " x " << height << " px is outside 1.." << kMaxSize;
@@ -177,8 +176,8 @@ Image EllipseRenderer::draw(int width, int height, Rgb background,
   glUniform3f(impl_->outline_color, outline[0] / 255.0f, outline[1] / 255.0f, outline[2] / 255.0f);
   glBindVertexArray(impl_->vao);
   glBindBuffer(GL_ARRAY_BUFFER, impl_->instances);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(ellipses.size() * sizeof(EllipseInstance)),
-               ellipses.data(), GL_STREAM_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(ellipses.size() * sizeof(EllipseInstance)), ellipses.data(),
+               GL_STREAM_DRAW);
   glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(ellipses.size()));
   glBindVertexArray(0);
 

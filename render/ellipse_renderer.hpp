@@ -15,10 +15,10 @@ namespace ovaldem::render {
 
 // One ellipse in pixel coordinates, origin at the image's bottom-left.
 struct EllipseInstance {
-  float cx, cy;      // centre [px]
-  float a, b;        // semi-axes [px]
+  float cx, cy;  // centre [px]
+  float a, b;    // semi-axes [px]
   float cos_t, sin_t;
-  float r, g, b_;    // fill colour in [0, 1]
+  float r, g, b_;  // fill colour in [0, 1]
 };
 
 struct PixelRect {
@@ -36,8 +36,8 @@ class EllipseRenderer {
   // std::invalid_argument otherwise), clipped to `clip`, on `background`.
   // outline_px > 0 draws an outline of that width inside each edge. The
   // framebuffer is kept between frames of one size (not thread-safe).
-  Image draw(int width, int height, Rgb background, const std::vector<EllipseInstance>& ellipses,
-             PixelRect clip, float outline_px, Rgb outline) const;
+  Image draw(int width, int height, Rgb background, const std::vector<EllipseInstance>& ellipses, PixelRect clip,
+             float outline_px, Rgb outline) const;
 
   static constexpr int kMaxSize = 16384;
 

@@ -10,10 +10,10 @@
 
 #include "render/colormap.hpp"
 #include "render/draw.hpp"
-#include "render/ticks.hpp"
 #include "render/text.hpp"
-#include "solver/shear_zone.hpp"
+#include "render/ticks.hpp"
 #include "solver/provenance.hpp"
+#include "solver/shear_zone.hpp"
 
 namespace ovaldem::render {
 
@@ -46,7 +46,15 @@ const QuantityInfo kQuantities[] = {
     {Quantity::Ux, "ux", "horizontal displacement u_x [mm]", "u\xe2\x82\x93 [mm]", 1e3, true, false, false, {}},
     {Quantity::Uy, "uy", "vertical displacement u_y [mm]", "u\xe1\xb5\xa7 [mm]", 1e3, true, false, false, {}},
     {Quantity::Displacement, "u", "displacement |u| [mm]", "|u| [mm]", 1e3, true, false, false, {}},
-    {Quantity::Rotation, "rotation", "rotation [deg]", "\xce\xb8 [deg]", 180.0 / std::numbers::pi, true, false, false, {}},
+    {Quantity::Rotation,
+     "rotation",
+     "rotation [deg]",
+     "\xce\xb8 [deg]",
+     180.0 / std::numbers::pi,
+     true,
+     false,
+     false,
+     {}},
     // The active band: u_x over the window as a share of the top plate's
     // displacement over it (0 with the bottom plate, 1 with the top) ...
     {Quantity::Dux, "dux", "u_x over the strain window / the top plate's displacement over it",
@@ -54,16 +62,39 @@ const QuantityInfo kQuantities[] = {
     // ... and the rotation over it per mean diameter d of the top plate's
     // travel, d dtheta / dU: -1 is a disk of diameter d rolling without
     // slip between the plates, the most one contact's rolling can give.
-    {Quantity::Drotation, "drotation", "rotation over the strain window x mean diameter / the top plate's displacement over it",
+    {Quantity::Drotation, "drotation",
+     "rotation over the strain window x mean diameter / the top plate's displacement over it",
      "d \xce\x94\xce\xb8/\xce\x94U", 1.0, true, false, true, std::pair{-1.0, 1.0}},
     {Quantity::Speed, "speed", "speed [mm/s]", "|v| [mm/s]", 1e3, false, false, false, {}},
     {Quantity::Coordination, "coordination", "contacts per element", "contacts", 1.0, false, false, false, {}},
     // Love-Weber stress of the element (contact_network.hpp), compressive positive.
-    {Quantity::MeanStress, "mean-stress", "mean stress of the element (sxx + syy)/2 [kPa]", "p [kPa]", 1e-3, false, true,
-     false, {}},
-    {Quantity::DeviatoricStress, "deviatoric-stress", "deviatoric stress of the element, Mohr radius [kPa]",
-     "q [kPa]", 1e-3, false, true, false, {}},
-    {Quantity::ContactForce, "force", "largest contact force on the element [N]", "|f| [N]", 1.0, false, true, false, {}},
+    {Quantity::MeanStress,
+     "mean-stress",
+     "mean stress of the element (sxx + syy)/2 [kPa]",
+     "p [kPa]",
+     1e-3,
+     false,
+     true,
+     false,
+     {}},
+    {Quantity::DeviatoricStress,
+     "deviatoric-stress",
+     "deviatoric stress of the element, Mohr radius [kPa]",
+     "q [kPa]",
+     1e-3,
+     false,
+     true,
+     false,
+     {}},
+    {Quantity::ContactForce,
+     "force",
+     "largest contact force on the element [N]",
+     "|f| [N]",
+     1.0,
+     false,
+     true,
+     false,
+     {}},
 };
 
 }  // namespace
@@ -93,7 +124,8 @@ Quantity parse_quantity(const std::string& key) {
 
 std::vector<double> element_values(const Snapshot& s, Quantity q) {
   if (info(q).contacts && s.network.stress.size() != s.size())
-    throw std::invalid_argument(std::string("colouring by ") + info(q).key + " needs the contact forces, and this snapshot has none");
+    throw std::invalid_argument(std::string("colouring by ") + info(q).key +
+                                " needs the contact forces, and this snapshot has none");
   if (info(q).window && !s.window)
     throw std::invalid_argument(std::string("colouring by ") + info(q).key +
                                 " needs a strain window (--window STRAIN), and this snapshot has none");
@@ -106,17 +138,39 @@ std::vector<double> element_values(const Snapshot& s, Quantity q) {
   const double scale = info(q).scale;
   for (std::size_t i = 0; i < s.size(); ++i) {
     switch (q) {
-      case Quantity::Ux: v[i] = s.ux[i]; break;
-      case Quantity::Uy: v[i] = s.uy[i]; break;
-      case Quantity::Displacement: v[i] = std::hypot(s.ux[i], s.uy[i]); break;
-      case Quantity::Rotation: v[i] = s.rotation[i]; break;
-      case Quantity::Dux: v[i] = s.ux[i] * per_travel; break;
-      case Quantity::Drotation: v[i] = s.rotation[i] * d * per_travel; break;
-      case Quantity::Speed: v[i] = std::hypot(s.vx[i], s.vy[i]); break;
-      case Quantity::Coordination: v[i] = s.coordination[i]; break;
-      case Quantity::MeanStress: v[i] = s.network.stress[i].mean(); break;
-      case Quantity::DeviatoricStress: v[i] = s.network.stress[i].deviatoric(); break;
-      case Quantity::ContactForce: v[i] = s.network.force[i]; break;
+      case Quantity::Ux:
+        v[i] = s.ux[i];
+        break;
+      case Quantity::Uy:
+        v[i] = s.uy[i];
+        break;
+      case Quantity::Displacement:
+        v[i] = std::hypot(s.ux[i], s.uy[i]);
+        break;
+      case Quantity::Rotation:
+        v[i] = s.rotation[i];
+        break;
+      case Quantity::Dux:
+        v[i] = s.ux[i] * per_travel;
+        break;
+      case Quantity::Drotation:
+        v[i] = s.rotation[i] * d * per_travel;
+        break;
+      case Quantity::Speed:
+        v[i] = std::hypot(s.vx[i], s.vy[i]);
+        break;
+      case Quantity::Coordination:
+        v[i] = s.coordination[i];
+        break;
+      case Quantity::MeanStress:
+        v[i] = s.network.stress[i].mean();
+        break;
+      case Quantity::DeviatoricStress:
+        v[i] = s.network.stress[i].deviatoric();
+        break;
+      case Quantity::ContactForce:
+        v[i] = s.network.force[i];
+        break;
     }
     v[i] *= scale;
   }
@@ -365,7 +419,8 @@ void draw_title(const FigureFrame& f, Image& img, const QuantityInfo& qi, TextRe
   const std::string head = buf;
   std::string tail;
   if (s.window && qi.window) {  // what the increment spans
-    std::snprintf(buf, sizeof buf, "   over \xce\xb3 %.1f\xe2\x80\x93%.1f%%", 100.0 * s.window->gamma0, 100.0 * s.gamma);
+    std::snprintf(buf, sizeof buf, "   over \xce\xb3 %.1f\xe2\x80\x93%.1f%%", 100.0 * s.window->gamma0,
+                  100.0 * s.gamma);
     tail += buf;
   }
   if (o.zoom > 1.0) tail += "   zoom \xc3\x97" + format(o.zoom);
@@ -402,7 +457,6 @@ void draw_colorbar(const FigureFrame& f, Image& img, const Colormap& cmap, std::
     text.draw(img, bar_x1 + font / 3 + font / 3, y + font / 3, tick_label(v, step), kInk);
   }
   text.draw(img, o.width - font / 2, top - font / 3, qi.short_label, kInk, TextRenderer::Align::Right);
-
 }
 
 // The scale bar, and the force chains' legend beside it (the cap and half
@@ -416,7 +470,8 @@ void draw_scale_bar(const FigureFrame& f, Image& img, double force_cap, double p
   const int sb_x0 = left, sb_x1 = left + static_cast<int>(std::lround(bar_m * scale));
   const int sb_y = height - bottom + font;
   img.fill_rect(sb_x0, sb_y, sb_x1, sb_y + std::max(2, font / 5), kInk);
-  const int sb_end = sb_x1 + font / 2 + text.draw(img, sb_x1 + font / 2, sb_y + font / 2, format(bar_m * 1e3) + " mm", kInk);
+  const int sb_end =
+      sb_x1 + font / 2 + text.draw(img, sb_x1 + font / 2, sb_y + font / 2, format(bar_m * 1e3) + " mm", kInk);
 
   if (!f.o.forces) return;  // the force chains' legend
   int x = sb_end + 2 * font;
@@ -426,7 +481,8 @@ void draw_scale_bar(const FigureFrame& f, Image& img, double force_cap, double p
     const double y = sb_y + font / 8.0, half = 0.5 * force_width(force, force_cap, px_per_diameter);
     draw_line(img, x + half, y, x + sample - half, y, 2 * half, kInk);
     x += sample + font / 2;
-    x += text.draw(img, x, sb_y + font / 2, (force == force_cap ? "\xe2\x89\xa5 " : "") + force_text(force), kInk) + font;
+    x += text.draw(img, x, sb_y + font / 2, (force == force_cap ? "\xe2\x89\xa5 " : "") + force_text(force), kInk) +
+         font;
   }
 }
 
@@ -484,13 +540,15 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   const Colormap cmap = Colormap::named(o.colormap);
   const QuantityInfo qi = info(o.quantity);
   const std::vector<double> values = element_values(s, o.quantity);
-  const std::pair<double, double> range = o.range ? *o.range : qi.fixed_range ? *qi.fixed_range : range_of(values, cmap);
+  const std::pair<double, double> range = o.range          ? *o.range
+                                          : qi.fixed_range ? *qi.fixed_range
+                                                           : range_of(values, cmap);
   if (!(range.second > range.first)) throw std::invalid_argument("colour range needs LO < HI");
 
   const PixelRect clip{l.left, l.bottom, l.left + l.cell_w, l.height - l.top};
   const float outline = o.outline ? std::max(1.0f, static_cast<float>(o.width) / 1600.0f) : 0.0f;
-  Image img = renderer.draw(o.width, l.height, kBackground, ellipse_instances(f, values, range, cmap), clip, outline,
-                            kOutline);
+  Image img =
+      renderer.draw(o.width, l.height, kBackground, ellipse_instances(f, values, range, cmap), clip, outline, kOutline);
   draw_plates(f, img);
   const double px_per_diameter = mean_diameter(s) * l.scale;
   const double force_cap = o.forces ? draw_force_chains(f, img, px_per_diameter) : 0.0;

@@ -17,7 +17,17 @@
 namespace ovaldem::render {
 
 enum class Quantity {
-  Ux, Uy, Displacement, Rotation, Dux, Drotation, Speed, Coordination, MeanStress, DeviatoricStress, ContactForce
+  Ux,
+  Uy,
+  Displacement,
+  Rotation,
+  Dux,
+  Drotation,
+  Speed,
+  Coordination,
+  MeanStress,
+  DeviatoricStress,
+  ContactForce
 };
 
 struct QuantityInfo {
@@ -44,7 +54,7 @@ std::string default_colormap(Quantity q);
 Quantity parse_quantity(const std::string& key);
 
 struct FigureOptions {
-  int width = 1600;                       // image width [px]; height follows the cell
+  int width = 1600;  // image width [px]; height follows the cell
   Quantity quantity = Quantity::Ux;
   std::string colormap = "viridis";
   // In the shown unit; automatic: min..max of the data, or -m..m with
@@ -73,7 +83,7 @@ struct FigureOptions {
 };
 
 constexpr double kMaxZoom = 64.0;
-constexpr double kForceWidth = 0.3;      // mean diameters
+constexpr double kForceWidth = 0.3;  // mean diameters
 constexpr double kForceCapOfMean = 3.0;
 
 // The width [px] a force chain's segment of normal force fn [N] is drawn
@@ -106,7 +116,6 @@ std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const s
 // The per-element values of q, in the shown unit.
 std::vector<double> element_values(const Snapshot& s, Quantity q);
 
-Figure render_figure(const EllipseRenderer& renderer, const Snapshot& snapshot,
-                     const FigureOptions& options);
+Figure render_figure(const EllipseRenderer& renderer, const Snapshot& snapshot, const FigureOptions& options);
 
 }  // namespace ovaldem::render

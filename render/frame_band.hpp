@@ -20,14 +20,14 @@ namespace ovaldem::render {
 // How to read a frame. From its PNG metadata (ovaldem's tEXt chunks), each
 // field replaceable from the command line for frames without them.
 struct FrameCalibration {
-  std::string quantity, colormap;  // quantity: ux, dux or drotation
-  double to_si = 1e-3;            // a shown value times this: the profile's (u_x in mm: m)
+  std::string quantity, colormap;         // quantity: ux, dux or drotation
+  double to_si = 1e-3;                    // a shown value times this: the profile's (u_x in mm: m)
   double range_lo = 0.0, range_hi = 0.0;  // in the shown unit (mm for u_x)
   double metres_per_pixel = 0.0;
-  double origin_y = 0.0;                  // world y of the top edge of row 0 [m]
+  double origin_y = 0.0;  // world y of the top edge of row 0 [m]
   double plate_bottom = 0.0, plate_top = 0.0;
-  double mean_diameter = 0.0;             // [m]; 0: unknown
-  int x0 = 0, x1 = 0;                     // columns of the cell
+  double mean_diameter = 0.0;  // [m]; 0: unknown
+  int x0 = 0, x1 = 0;          // columns of the cell
   // How far (RGB distance) a pixel may lie from the colormap and still be
   // read as data: a PNG holds the map's colours exactly (3: rounding); a
   // decoded H.264 frame does not (kVideoTolerance).

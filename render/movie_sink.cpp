@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "render/compose_frame.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
-#include "render/compose_frame.hpp"
 #include "solver/output_file.hpp"
 
 namespace ovaldem::render {

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "render/figure.hpp"
 #include "render/band_history.hpp"
+#include "render/figure.hpp"
 #include "render/plot.hpp"
 #include "render/stress_panel.hpp"
 #include "render/video_encoder.hpp"
@@ -62,8 +62,8 @@ class MovieSink : public SnapshotSink {
   std::unique_ptr<std::ofstream> table_;  // the sidecar, while it is a .part
   std::vector<std::string> table_keys_;
   long frames_ = 0;
-  Series history_;      // gamma [%] and tau [kPa] of the frames so far
-  BandHistory bands_;   // the band of the frames so far that have one
+  Series history_;     // gamma [%] and tau [kPa] of the frames so far
+  BandHistory bands_;  // the band of the frames so far that have one
   std::optional<BandWidth> previous_band_;
 };
 

@@ -22,8 +22,8 @@ constexpr Rgb kGrid{225, 225, 225};
 }  // namespace
 
 Rgb series_colour(std::size_t k) {
-  static const Rgb palette[] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167}, {86, 180, 233},
-                                {230, 159, 0}};
+  static const Rgb palette[] = {{0, 114, 178},   {213, 94, 0},   {0, 158, 115},
+                                {204, 121, 167}, {86, 180, 233}, {230, 159, 0}};
   return palette[k % (sizeof palette / sizeof palette[0])];
 }
 
@@ -105,9 +105,10 @@ void PlotCanvas::draw_ticks() const {
               kInk, TextRenderer::Align::Right);
   }
   // Zero lines where they fall inside (stress paths cross tau = 0).
-  if (p.y.lo < 0.0 && p.y.hi > 0.0) draw_line(img, p.left, p.pixel(0, 0).second, p.right, p.pixel(0, 0).second, 1.0, {160, 160, 160});
-  if (!o.log_x && p.x.lo < 0.0 && p.x.hi > 0.0) draw_line(img, p.pixel(0, 0).first, p.top, p.pixel(0, 0).first, p.bottom, 1.0, {160, 160, 160});
-
+  if (p.y.lo < 0.0 && p.y.hi > 0.0)
+    draw_line(img, p.left, p.pixel(0, 0).second, p.right, p.pixel(0, 0).second, 1.0, {160, 160, 160});
+  if (!o.log_x && p.x.lo < 0.0 && p.x.hi > 0.0)
+    draw_line(img, p.pixel(0, 0).first, p.top, p.pixel(0, 0).first, p.bottom, 1.0, {160, 160, 160});
 }
 
 void PlotCanvas::draw_series(const std::vector<Series>& series) const {
@@ -166,10 +167,10 @@ void PlotCanvas::draw_markers(const std::vector<Marker>& markers) const {
     LabelBox best{};
     int best_hits = -1;
     for (int ring = 1; ring <= 3 && best_hits != 0; ++ring)
-      for (const auto& [dx, dy] : {std::pair{1, -1}, std::pair{1, 1}, std::pair{-1, -1}, std::pair{-1, 1}, std::pair{1, 0},
-                                   std::pair{-1, 0}, std::pair{0, -1}, std::pair{0, 1}}) {
+      for (const auto& [dx, dy] : {std::pair{1, -1}, std::pair{1, 1}, std::pair{-1, -1}, std::pair{-1, 1},
+                                   std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, -1}, std::pair{0, 1}}) {
         const double d = gap + (ring - 1) * 0.9 * font;
-        const double cx = mx + dx * (d + 0.5 * w) , cy = my + dy * (d + 0.5 * h);
+        const double cx = mx + dx * (d + 0.5 * w), cy = my + dy * (d + 0.5 * h);
         const LabelBox b{cx - 0.5 * w, cy - 0.5 * h, cx + 0.5 * w, cy + 0.5 * h};
         if (b.x0 < p.left || b.x1 > p.right || b.y0 < p.top || b.y1 > p.bottom) continue;
         int hits = 0;
@@ -222,7 +223,8 @@ void PlotCanvas::draw_legend(const std::vector<Series>& series) const {
           covered += inside(sr.x[i], sr.y[i]);
           if (sr.line && i + 1 < sr.x.size())
             for (int k = 1; k < 8; ++k)
-              covered += inside(sr.x[i] + k / 8.0 * (sr.x[i + 1] - sr.x[i]), sr.y[i] + k / 8.0 * (sr.y[i + 1] - sr.y[i]));
+              covered +=
+                  inside(sr.x[i] + k / 8.0 * (sr.x[i + 1] - sr.x[i]), sr.y[i] + k / 8.0 * (sr.y[i + 1] - sr.y[i]));
         }
       if (best < 0 || covered < best) {
         best = covered;
@@ -260,7 +262,7 @@ Plot draw_plot(const std::vector<Series>& given, const PlotOptions& o) {
   if (!std::isfinite(x0) && !(o.x_axis && o.y_axis)) throw std::invalid_argument("nothing to plot: no finite data");
 
   Plot p;
-  p.x = o.x_axis ? *o.x_axis
+  p.x = o.x_axis  ? *o.x_axis
         : o.log_x ? Axis{std::floor(x0 + 1e-9), std::max(std::ceil(x1 - 1e-9), std::floor(x0 + 1e-9) + 1.0), 1.0}
                   : nice_axis(x0, x1);
   p.y = o.y_axis ? *o.y_axis : nice_axis(y0, y1);

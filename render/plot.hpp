@@ -55,12 +55,11 @@ struct LabelBox {
 struct Plot {
   Image image;
   Axis x, y;
-  double left, right, top, bottom;  // plot area [px], rows top-down
+  double left, right, top, bottom;      // plot area [px], rows top-down
   std::vector<LabelBox> marker_labels;  // where the markers' labels went, in their order
   // Data coordinates to pixel coordinates (x right, y down).
   std::pair<double, double> pixel(double xv, double yv) const {
-    return {left + (xv - x.lo) / (x.hi - x.lo) * (right - left),
-            bottom - (yv - y.lo) / (y.hi - y.lo) * (bottom - top)};
+    return {left + (xv - x.lo) / (x.hi - x.lo) * (right - left), bottom - (yv - y.lo) / (y.hi - y.lo) * (bottom - top)};
   }
 };
 

@@ -87,8 +87,7 @@ std::string encode_png(const Image& image, const Metadata& text, int dpi, int co
     chunks[k].text = const_cast<char*>(text[k].second.c_str());
   }
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y)
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.at(0, y));
+  for (int y = 0; y < image.height; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.at(0, y));
   std::string out;
   ErrorSink sink;
   if (!encode(&out, image, chunks.data(), static_cast<int>(chunks.size()), rows.data(), dpi, compression, sink))

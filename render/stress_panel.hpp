@@ -24,7 +24,6 @@ StressPanelAxes stress_panel_axes(const Series& whole_history);
 // `history` holds gamma [%] and tau [kPa] up to the current frame (its last
 // point); `figure_width` is the figure's requested width (sets the text size).
 // Throws std::invalid_argument for figures lower than kMinSidePanelHeight.
-Image with_stress_panel(const Image& figure, int figure_width, const Series& history,
-                        const StressPanelAxes& axes);
+Image with_stress_panel(const Image& figure, int figure_width, const Series& history, const StressPanelAxes& axes);
 
 }  // namespace ovaldem::render

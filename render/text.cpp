@@ -74,8 +74,7 @@ int TextRenderer::draw(Image& image, int x, int y, const std::string& text, Rgb 
     for (unsigned r = 0; r < bm.rows; ++r)
       for (unsigned c = 0; c < bm.width; ++c) {
         const double cover = bm.buffer[r * static_cast<unsigned>(bm.pitch) + c] / 255.0;
-        image.blend(pen + g->bitmap_left + static_cast<int>(c), y - g->bitmap_top + static_cast<int>(r),
-                    colour, cover);
+        image.blend(pen + g->bitmap_left + static_cast<int>(c), y - g->bitmap_top + static_cast<int>(r), colour, cover);
       }
     pen += static_cast<int>(g->advance.x >> 6);
   }

@@ -2,12 +2,12 @@
 #include "render/video_encoder.hpp"
 
 #include <algorithm>
-#include <functional>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
-#include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <stdexcept>
 
 extern "C" {
@@ -42,8 +42,10 @@ constexpr int kSwsFlags = SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT | 
 // BT.709 coefficients for RGB -> YUV, limited range.
 void set_bt709(SwsContext* sws, bool to_yuv) {
   const int* coeffs = sws_getCoefficients(SWS_CS_ITU709);
-  if (to_yuv) sws_setColorspaceDetails(sws, coeffs, 1, coeffs, 0, 0, 1 << 16, 1 << 16);
-  else sws_setColorspaceDetails(sws, coeffs, 0, coeffs, 1, 0, 1 << 16, 1 << 16);
+  if (to_yuv)
+    sws_setColorspaceDetails(sws, coeffs, 1, coeffs, 0, 0, 1 << 16, 1 << 16);
+  else
+    sws_setColorspaceDetails(sws, coeffs, 0, coeffs, 1, 0, 1 << 16, 1 << 16);
 }
 
 // libavformat buffers its writes and keeps a failed one (a full disk, a
@@ -88,8 +90,7 @@ void remux_faststart(const std::string& in, const std::string& final_out) {
     check(header, "cannot write " + out);
     AVPacket* pkt = av_packet_alloc();
     while (av_read_frame(src, pkt) >= 0) {
-      av_packet_rescale_ts(pkt, src->streams[pkt->stream_index]->time_base,
-                           dst->streams[pkt->stream_index]->time_base);
+      av_packet_rescale_ts(pkt, src->streams[pkt->stream_index]->time_base, dst->streams[pkt->stream_index]->time_base);
       pkt->pos = -1;
       const int w = av_interleaved_write_frame(dst, pkt);
       av_packet_unref(pkt);
@@ -159,8 +160,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const
   m.width = width;
   m.height = height;
   if (width < 2 || height < 2 || width % 2 || height % 2)
-    throw std::runtime_error("video frames must have even width and height, not " + std::to_string(width) +
-                             " x " + std::to_string(height));
+    throw std::runtime_error("video frames must have even width and height, not " + std::to_string(width) + " x " +
+                             std::to_string(height));
   if (o.fps < 1 || o.fps > 240) throw std::runtime_error("video fps must lie in 1..240");
   av_log_set_level(AV_LOG_ERROR);  // libx264 otherwise prints its statistics
   if (o.crf < 0 || o.crf > 51) throw std::runtime_error("video crf must lie in 0..51");
@@ -207,8 +208,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const
     const int header = avformat_write_header(m.fmt, &opts);
     av_dict_free(&opts);
     check(header, "cannot write " + m.part);
-    m.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P,
-                           kSwsFlags, nullptr, nullptr, nullptr);
+    m.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, kSwsFlags, nullptr,
+                           nullptr, nullptr);
     if (!m.sws) throw std::runtime_error("swscale: no RGB to YUV conversion");
     set_bt709(m.sws, true);
     m.frame = av_frame_alloc();
@@ -241,8 +242,7 @@ long VideoEncoder::frames() const { return impl_->frames; }
 
 void VideoEncoder::add(const Image& img) {
   Impl& m = *impl_;
-  if (img.width != m.width || img.height != m.height)
-    throw std::runtime_error("video frame size changed");
+  if (img.width != m.width || img.height != m.height) throw std::runtime_error("video frame size changed");
   check(av_frame_make_writable(m.frame), "video frame");
   const std::uint8_t* src[1] = {img.rgb.data()};
   const int stride[1] = {3 * img.width};

@@ -65,8 +65,8 @@ class Parser {
     return *node->as_table();
   }
 
-  double number(const toml::table& t, const std::string& sec, const std::string& key, double fallback,
-                double lo, double hi, bool open_lo = false) const {
+  double number(const toml::table& t, const std::string& sec, const std::string& key, double fallback, double lo,
+                double hi, bool open_lo = false) const {
     note(sec + "." + key, "number", shortest(fallback), interval(lo, hi, open_lo));
     const toml::node* node = t.get(key);
     if (!node) return fallback;
@@ -76,8 +76,8 @@ class Parser {
     return *v;
   }
 
-  long integer(const toml::table& t, const std::string& sec, const std::string& key, long fallback,
-               long lo, long hi) const {
+  long integer(const toml::table& t, const std::string& sec, const std::string& key, long fallback, long lo,
+               long hi) const {
     note(sec + "." + key, "whole number", std::to_string(fallback), interval(lo, hi, false));
     const toml::node* node = t.get(key);
     if (!node) return fallback;
@@ -131,8 +131,7 @@ class Parser {
   const toml::table& root() const { return root_; }
 
  private:
-  void check_range(const toml::node* node, const std::string& key, double v, double lo, double hi,
-                   bool open_lo) const {
+  void check_range(const toml::node* node, const std::string& key, double v, double lo, double hi, bool open_lo) const {
     if (std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi) return;
     std::ostringstream msg;
     msg << "= " << v << " is out of range " << (open_lo ? "(" : "[") << lo << ", " << hi << "]";
@@ -183,18 +182,18 @@ std::string preparation_key(const Case& c) {
   const AssemblySpec& a = p.assembly;
   const DensityTarget& d = p.density;
   auto law = [&k](const ContactParams& l) {
-    k << l.kn << ' ' << l.kt << ' ' << l.eta_n << ' ' << l.eta_t << ' ' << l.friction_deg << ' '
-      << l.cohesion << ' ' << l.no_tension << ' ';
+    k << l.kn << ' ' << l.kt << ' ' << l.eta_n << ' ' << l.eta_t << ' ' << l.friction_deg << ' ' << l.cohesion << ' '
+      << l.no_tension << ' ';
   };
-  k << w.width << ' ' << w.thickness << ' ' << w.density << ' ' << w.dt << ' ' << w.gravity_x << ' '
-    << w.gravity_y << ' ' << w.skin << ' ' << w.max_overlap_ratio << ' ';
+  k << w.width << ' ' << w.thickness << ' ' << w.density << ' ' << w.dt << ' ' << w.gravity_x << ' ' << w.gravity_y
+    << ' ' << w.skin << ' ' << w.max_overlap_ratio << ' ';
   law(w.contact);
   law(w.wall);
   k << a.count << ' ' << a.d_min << ' ' << a.d_max << ' ' << a.flatness << ' ' << a.seed << ' '
-    << p.deposition_friction_deg << ' ' << p.settled_ke_per_element << ' ' << p.settling_damping << ' '
-    << p.max_time << ' ' << p.sigma_v0 << ' ' << p.stress_tolerance << ' ' << p.servo_gain << ' '
-    << p.servo_max_speed << ' ' << static_cast<int>(d.kind) << ' ' << d.value << ' ' << d.tolerance << ' '
-    << d.loosest_friction_deg << ' ' << d.max_trials;
+    << p.deposition_friction_deg << ' ' << p.settled_ke_per_element << ' ' << p.settling_damping << ' ' << p.max_time
+    << ' ' << p.sigma_v0 << ' ' << p.stress_tolerance << ' ' << p.servo_gain << ' ' << p.servo_max_speed << ' '
+    << static_cast<int>(d.kind) << ' ' << d.value << ' ' << d.tolerance << ' ' << d.loosest_friction_deg << ' '
+    << d.max_trials;
   return k.str();
 }
 
@@ -233,7 +232,6 @@ void read_elements(const Parser& in, Case& c, long seed) {
   a.d_max = in.number(el, "elements", "diameter_max", a.d_max, a.d_min, 1.0);
   a.flatness = in.number(el, "elements", "flatness", a.flatness, 0.0, 1.0, true);
   a.seed = static_cast<std::uint64_t>(seed);
-
 }
 
 // [material]: the contact law's constants and the grains' density.
@@ -249,7 +247,6 @@ void read_material(const Parser& in, Case& c) {
   k.cohesion = in.number(mat, "material", "cohesion", k.cohesion, 0.0, 1e12);
   c.world.wall = k;  // plates: the same law (paper Fig. 3)
   c.world.density = in.number(mat, "material", "density", c.world.density, 0.0, 1e6, true);
-
 }
 
 // [cell]: the periodic cell and the time step.
@@ -259,7 +256,6 @@ void read_cell(const Parser& in, Case& c) {
   c.world.width = in.number(cell, "cell", "width", c.world.width, 0.0, 100.0, true);
   c.world.thickness = in.number(cell, "cell", "thickness", c.world.thickness, 0.0, 100.0, true);
   c.world.dt = in.number(cell, "cell", "time_step", c.world.dt, 0.0, 1.0, true);
-
 }
 
 // [preparation] (free fall and settling) and its density target (specimen.hpp: DensityTarget).
@@ -279,9 +275,11 @@ void read_preparation(const Parser& in, Case& c) {
   const toml::node* e_node = prep.get("target_void_ratio");
   const toml::node* dr_node = prep.get("target_relative_density");
   if (e_node && dr_node)
-    in.fail(dr_node, "preparation.target_relative_density", "give target_void_ratio or target_relative_density, not both");
+    in.fail(dr_node, "preparation.target_relative_density",
+            "give target_void_ratio or target_relative_density, not both");
   if (e_node && prep.get("deposition_friction_deg"))
-    in.fail(e_node, "preparation.target_void_ratio", "the search sets the deposition friction: leave deposition_friction_deg out");
+    in.fail(e_node, "preparation.target_void_ratio",
+            "the search sets the deposition friction: leave deposition_friction_deg out");
   if (dr_node && prep.get("deposition_friction_deg"))
     in.fail(dr_node, "preparation.target_relative_density",
             "the search sets the deposition friction: leave deposition_friction_deg out");
@@ -293,9 +291,9 @@ void read_preparation(const Parser& in, Case& c) {
     d.value = in.number(prep, "preparation", "target_relative_density", 0.0, 0.0, 1.0);
   }
   d.tolerance = in.number(prep, "preparation", "density_tolerance", d.tolerance, 0.0, 1.0, true);
-  d.loosest_friction_deg = in.number(prep, "preparation", "loosest_friction_deg", d.loosest_friction_deg, 0.0, 89.9, true);
+  d.loosest_friction_deg =
+      in.number(prep, "preparation", "loosest_friction_deg", d.loosest_friction_deg, 0.0, 89.9, true);
   d.max_trials = static_cast<int>(in.integer(prep, "preparation", "density_trials", d.max_trials, 1, 100));
-
 }
 
 // [compression]: one-dimensional compression to sigma_v0.
@@ -307,20 +305,21 @@ void read_compression(const Parser& in, Case& c) {
   p.stress_tolerance = in.number(comp, "compression", "tolerance", p.stress_tolerance, 0.0, 0.5, true);
   p.servo_gain = in.number(comp, "compression", "servo_gain", p.servo_gain, 0.0, 1.0, true);
   p.servo_max_speed = in.number(comp, "compression", "servo_max_speed", p.servo_max_speed, 0.0, 10.0, true);
-
 }
 
 // [shear]: the loading, monotonic or cyclic, strain- or stress-controlled.
 void read_shear(const Parser& in, Case& c) {
   const PreparationParams& p = c.preparation;
   const toml::table& sh = in.section("shear");
-  in.only(sh, "shear.", {"loading", "strain_rate", "final_strain", "amplitude", "cycles", "glue_reach", "csr",
-                         "waveform", "frequency", "servo_gain", "servo_integral_time", "servo_max_rate", "liquefaction_sigma_ratio",
-                         "liquefaction_da_strain", "gravity"});
+  in.only(sh, "shear.",
+          {"loading", "strain_rate", "final_strain", "amplitude", "cycles", "glue_reach", "csr", "waveform",
+           "frequency", "servo_gain", "servo_integral_time", "servo_max_rate", "liquefaction_sigma_ratio",
+           "liquefaction_da_strain", "gravity"});
   ShearParams& s = c.shear;
   const std::string loading = in.text(sh, "shear", "loading", "monotonic");
   bool known = false;
-  for (const auto l : {ShearParams::Loading::Monotonic, ShearParams::Loading::Cyclic, ShearParams::Loading::CyclicStress})
+  for (const auto l :
+       {ShearParams::Loading::Monotonic, ShearParams::Loading::Cyclic, ShearParams::Loading::CyclicStress})
     if (loading == loading_name(l)) {
       s.loading = l;
       known = true;
@@ -336,9 +335,12 @@ void read_shear(const Parser& in, Case& c) {
   // Stress control (loading = "cyclic-stress").
   s.csr = in.number(sh, "shear", "csr", s.csr, 0.0, 10.0, true);
   const std::string waveform = in.text(sh, "shear", "waveform", "sine");
-  if (waveform == "sine") s.waveform = ShearParams::Waveform::Sine;
-  else if (waveform == "triangle") s.waveform = ShearParams::Waveform::Triangle;
-  else in.fail(sh.get("waveform"), "shear.waveform", "must be \"sine\" or \"triangle\", not \"" + waveform + "\"");
+  if (waveform == "sine")
+    s.waveform = ShearParams::Waveform::Sine;
+  else if (waveform == "triangle")
+    s.waveform = ShearParams::Waveform::Triangle;
+  else
+    in.fail(sh.get("waveform"), "shear.waveform", "must be \"sine\" or \"triangle\", not \"" + waveform + "\"");
   s.frequency = in.number(sh, "shear", "frequency", s.frequency, 0.0, 1e4, true);
   s.servo_gain = in.number(sh, "shear", "servo_gain", s.servo_gain, 0.0, 1e6, true);
   s.servo_integral_time = in.number(sh, "shear", "servo_integral_time", s.servo_integral_time, 0.0, 1e3, true);
@@ -348,7 +350,6 @@ void read_shear(const Parser& in, Case& c) {
   s.liquefaction_da_strain = in.number(sh, "shear", "liquefaction_da_strain", s.liquefaction_da_strain, 0.0, 1.0, true);
   s.sigma_v0 = p.sigma_v0;  // the reference of csr and of the sigma_v criterion
   s.gravity = in.boolean(sh, "shear", "gravity", s.gravity);
-
 }
 
 // [output], optional: the series' and states' cadences, checkpoints, the window.
@@ -359,8 +360,7 @@ void read_output(const Parser& in, const toml::table& root, Case& c) {
   const toml::table& out = *out_node->as_table();
   in.only(out, "output.", {"sample_every", "state_every_strain", "checkpoint_minutes", "window"});
   c.output.sample_every = in.integer(out, "output", "sample_every", c.output.sample_every, 1, 1L << 40);
-  c.output.state_every_strain =
-      in.number(out, "output", "state_every_strain", c.output.state_every_strain, 0.0, 10.0);
+  c.output.state_every_strain = in.number(out, "output", "state_every_strain", c.output.state_every_strain, 0.0, 10.0);
   c.output.checkpoint_minutes =
       in.number(out, "output", "checkpoint_minutes", c.output.checkpoint_minutes, 0.0, 1e6, true);
   c.output.window = in.number(out, "output", "window", c.output.window, 0.0, 10.0, true);
@@ -376,8 +376,9 @@ Case parse(const std::string& text, const std::string& path, std::vector<CaseKey
   c.path = path;
   c.text = text;
   const toml::table& root = in.root();
-  in.only(root, "", {"name", "description", "seed", "threads", "elements", "material", "cell",
-                     "preparation", "compression", "shear", "output", "guard"});
+  in.only(root, "",
+          {"name", "description", "seed", "threads", "elements", "material", "cell", "preparation", "compression",
+           "shear", "output", "guard"});
   c.name = in.text(root, "", "name", "");
   if (c.name.empty()) in.fail(nullptr, "name", "missing (the case's name, used for output names)");
   c.description = in.text(root, "", "description", "");

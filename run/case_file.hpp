@@ -18,8 +18,8 @@
 namespace ovaldem::app {
 
 struct OutputParams {
-  long sample_every = 500;         // steps between time-series rows
-  double state_every_strain = 0.0; // strain between state snapshots (0: none)
+  long sample_every = 500;          // steps between time-series rows
+  double state_every_strain = 0.0;  // strain between state snapshots (0: none)
   // Wall time between checkpoints of a shear (checkpoint.state, what
   // --resume continues from after a kill; a stop signal writes one too).
   double checkpoint_minutes = 10.0;

@@ -37,7 +37,8 @@ class StopSignalScope {
   StopSignalScope& operator=(const StopSignalScope&) = delete;
 
  private:
-  struct sigaction old_int_{}, old_term_{};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 // Thrown by a run that stopped on a signal (after its checkpoint).

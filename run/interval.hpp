@@ -30,7 +30,6 @@ struct MeanDifference {
   double half_width = 0.0;  // of its confidence interval; NaN unless both have n >= 2
   double dof = 0.0;         // Welch-Satterthwaite degrees of freedom
 };
-MeanDifference mean_difference(const std::vector<double>& a, const std::vector<double>& b,
-                               double confidence = 0.95);
+MeanDifference mean_difference(const std::vector<double>& a, const std::vector<double>& b, double confidence = 0.95);
 
 }  // namespace ovaldem::app

@@ -37,7 +37,7 @@ inline bool& quiet_console() {
 class ProgressBar {
  public:
   using Clock = std::chrono::steady_clock;
-  static constexpr double kLineStep = 0.05;  // a plain line every 5% ...
+  static constexpr double kLineStep = 0.05;     // a plain line every 5% ...
   static constexpr double kLineSeconds = 60.0;  // ... or every minute
 
   using Sink = std::function<void(const std::string& stage, double fraction)>;

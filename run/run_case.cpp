@@ -4,23 +4,23 @@
 // loop steps the solver and calls its outputs (run/shear_output.hpp).
 
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <thread>
 
-#include "run/run_case.hpp"
 #include "run/interrupt.hpp"
 #include "run/progress.hpp"
+#include "run/run_case.hpp"
 #include "run/run_directory.hpp"
 #include "run/series_csv.hpp"
 #include "run/shear_output.hpp"
 #include "run/summary.hpp"
 #include "solver/output_file.hpp"
-#include "solver/thread_pool.hpp"
 #include "solver/state_io.hpp"
+#include "solver/thread_pool.hpp"
 
 namespace ovaldem::app {
 
@@ -29,9 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Before any work: an output that cannot be written is refused at once, not
 // after the preparation.
@@ -73,14 +71,14 @@ namespace {
 
 void print_specimen(const Specimen& s, double seconds, bool quiet) {
   if (quiet) return;
-  std::printf("  specimen: height %.2f mm, packing fraction %.4f, void ratio %.4f (%.1f s)\n",
-              s.height * 1e3, s.packing_fraction, s.void_ratio, seconds);
+  std::printf("  specimen: height %.2f mm, packing fraction %.4f, void ratio %.4f (%.1f s)\n", s.height * 1e3,
+              s.packing_fraction, s.void_ratio, seconds);
   if (!s.density_search) return;
   const DensitySearch& d = *s.density_search;
-  std::printf("  density: e_min %.4f, e_max %.4f, target %.4f, reached %.4f (relative density %.3f) in %zu "
-              "preparations:",
-              d.e_min, d.e_max, d.e_target, s.void_ratio, (d.e_max - s.void_ratio) / (d.e_max - d.e_min),
-              d.trials.size());
+  std::printf(
+      "  density: e_min %.4f, e_max %.4f, target %.4f, reached %.4f (relative density %.3f) in %zu "
+      "preparations:",
+      d.e_min, d.e_max, d.e_target, s.void_ratio, (d.e_max - s.void_ratio) / (d.e_max - d.e_min), d.trials.size());
   for (const DensitySearch::Trial& t : d.trials) std::printf(" %.2f deg -> %.4f;", t.friction_deg, t.void_ratio);
   std::printf("\n");
 }
@@ -102,9 +100,10 @@ ThreadChoice set_shear_threads(const Case& c, World& world, const MovieRequest& 
   std::printf("  solver threads: %d (%s)\n", threads, choice.source.c_str());
   const int cores = usable_cpus().cpus;
   if (movie.wanted() && threads + 1 > cores)
-    note("%d solver threads and the movie's renderer share %d CPUs; with a movie, "
-         "%d solver thread%s (the default) run faster",
-         threads, cores, std::max(1, cores - 1), cores - 1 > 1 ? "s" : "");
+    note(
+        "%d solver threads and the movie's renderer share %d CPUs; with a movie, "
+        "%d solver thread%s (the default) run faster",
+        threads, cores, std::max(1, cores - 1), cores - 1 > 1 ? "s" : "");
   return choice;
 }
 
@@ -189,8 +188,8 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   // The outputs, in the order they are called: frames and exports see the
   // state before a step; the series, states and checkpoints the one after.
   std::vector<ShearOutput*> outputs;
-  for (ShearOutput* o : {frames.get(), exports.get(), watching.get(), static_cast<ShearOutput*>(&rows), states.get(),
-                         checkpoints.get()})
+  for (ShearOutput* o :
+       {frames.get(), exports.get(), watching.get(), static_cast<ShearOutput*>(&rows), states.get(), checkpoints.get()})
     if (o) outputs.push_back(o);
 
   if (!watcher.quiet) {
@@ -250,8 +249,8 @@ fs::path run_directory(const Case& c, const std::string& out) {
   return out.empty() ? fs::path("out") / c.name : fs::path(out);
 }
 
-CaseResult shear_saved(const Case& c, const std::string& from_state, const std::string& out,
-                       const MovieRequest& movie, Existing existing) {
+CaseResult shear_saved(const Case& c, const std::string& from_state, const std::string& out, const MovieRequest& movie,
+                       Existing existing) {
   require_writable_outputs(movie);
   SavedState saved = load_state(from_state);  // before the directory is claimed: it may lie there
   const fs::path dir = run_directory(c, out);
@@ -283,8 +282,8 @@ CaseResult record_of_specimen(const fs::path& dir) {
 
 }  // namespace
 
-CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie,
-                           const RunWatcher& watcher, Existing existing) {
+CaseResult run_case_result(const Case& c, const std::string& out, const MovieRequest& movie, const RunWatcher& watcher,
+                           Existing existing) {
   const fs::path dir = run_directory(c, out);
   require_writable_outputs(movie);
   const std::string held = claim_run_directory(dir, c.text, existing);
@@ -309,10 +308,11 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
       // removed (to be measured again by a newer ovaldem) has the whole
       // series, and its newest state is the last: it is summarised again.
       const fs::path series = fs::exists(dir / "series.csv.part") || !fs::exists(dir / "series.csv")
-                                  ? dir / "series.csv.part" : dir / "series.csv";
+                                  ? dir / "series.csv.part"
+                                  : dir / "series.csv";
       ShearResume from{read_series_prefix(series.string(), state.world.step_count()), read_wall_time(dir)};
-      return shear_and_report(c, state.world, std::move(state.shear), dir, record_of_specimen(dir), movie,
-                              watcher, std::move(from));
+      return shear_and_report(c, state.world, std::move(state.shear), dir, record_of_specimen(dir), movie, watcher,
+                              std::move(from));
     }
     case Stage::Prepared: {
       if (!quiet) std::printf("  resuming from %s\n", at.state.c_str());
@@ -330,8 +330,8 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
   return shear_case(c, s, prepare_seconds, dir.string(), movie, watcher);
 }
 
-CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_seconds,
-                      const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher) {
+CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_seconds, const std::string& out_dir,
+                      const MovieRequest& movie, const RunWatcher& watcher) {
   const fs::path dir = out_dir;
   make_directory(dir);
   if (specimen.density_search) write_density_search(dir, *specimen.density_search);

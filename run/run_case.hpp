@@ -53,7 +53,7 @@ struct MovieRequest {
   double every_strain = 0.002;  // strain path between frames (0: use every_steps)
   long every_steps = 0;
   std::string color_by = "ux", colormap;  // colormap "": viridis, coolwarm for cyclic
-  double window = 0.0;  // dux, drotation: the strain window (0: the case's output.window)
+  double window = 0.0;                    // dux, drotation: the strain window (0: the case's output.window)
   int width = 1280, fps = 30, crf = 20;
   bool stress_panel = false;  // tau-gamma curve beside the particles
   bool band_panel = false;    // the band's widths against gamma beside that
@@ -69,8 +69,8 @@ struct CaseResult {
   double packing_fraction = 0.0, void_ratio = 0.0, height = 0.0;
   double prepare_seconds = 0.0, shear_seconds = 0.0;
   long shear_steps = 0;
-  int segments = 1;  // runs of the process it took (--resume adds one)
-  ThreadChoice threads;  // the shear's solver threads
+  int segments = 1;                      // runs of the process it took (--resume adds one)
+  ThreadChoice threads;                  // the shear's solver threads
   std::optional<DensitySearch> density;  // with a density target
   ShearSummary summary;
 };
@@ -99,8 +99,8 @@ CaseResult run_case_result(const Case& c, const std::string& out_dir, const Movi
 // (ovaldem paper): the case's specimen (seconds: its wall time), and the
 // shear of a copy of it into out_dir (which also gets specimen.state).
 Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher = {});
-CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_seconds,
-                      const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher = {});
+CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_seconds, const std::string& out_dir,
+                      const MovieRequest& movie, const RunWatcher& watcher = {});
 // The shear of a saved specimen (from `ovaldem prepare`, or part-sheared)
 // into out_dir (default out/<case name>).
 // out_dir may hold that specimen (as specimen.state) and no other run's

@@ -52,8 +52,9 @@ WallTime read_wall_time(const fs::path& dir) {
 }
 
 void write_wall_time(const fs::path& dir, const WallTime& w) {
-  write_json_file((dir / "wall_time.json").string(),
-                  {{"prepare_s", rounded(w.prepare_s, 10)}, {"shear_s", rounded(w.shear_s, 10)}, {"segments", w.segments}});
+  write_json_file(
+      (dir / "wall_time.json").string(),
+      {{"prepare_s", rounded(w.prepare_s, 10)}, {"shear_s", rounded(w.shear_s, 10)}, {"segments", w.segments}});
 }
 
 void write_density_search(const fs::path& dir, const DensitySearch& d) {
@@ -107,7 +108,7 @@ ResumePoint resume_point(const fs::path& dir) {
 namespace {
 
 // A run's outputs by name, beside states/*.bin: what Overwrite removes.
-constexpr const char* kRunOutputs[] = {"summary.json", "final.state",    "series.csv",     "checkpoint.state",
+constexpr const char* kRunOutputs[] = {"summary.json",    "final.state",    "series.csv",     "checkpoint.state",
                                        "series.csv.part", "specimen.state", "wall_time.json", "density.json"};
 
 std::vector<fs::path> saved_states(const fs::path& dir) {
@@ -150,7 +151,8 @@ std::string claim_run_directory(const fs::path& dir, const std::string& case_tex
   const fs::path copy = dir / "case.toml";
   const std::string held = existing == Existing::Resume ? "" : run_held(dir);  // a resume reads it later
   if (existing == Existing::Resume && fs::exists(copy) && read_text_file(copy) != case_text)
-    throw std::runtime_error(dir.string() + " holds a run of another case (its case.toml differs): "
+    throw std::runtime_error(dir.string() +
+                             " holds a run of another case (its case.toml differs): "
                              "resume with that case, or give another --out");
   if (existing == Existing::Refuse && !held.empty()) throw RunDirectoryTaken(dir, held);
   if (existing == Existing::Overwrite) {

@@ -36,26 +36,36 @@ constexpr Column kColumns[] = {
     {"step", &ShearSample::step, "time steps since the shear began"},
     {"cycle", &ShearSample::cycle, "cyclic loading: the cycle, from 0; monotonic: 0"},
     {"gamma", &ShearSample::gamma, "shear strain: the top plate's horizontal travel over the specimen's height"},
-    {"tau_Pa", &ShearSample::tau, "shear stress on the top plate: its horizontal force over the cell's width and thickness"},
+    {"tau_Pa", &ShearSample::tau,
+     "shear stress on the top plate: its horizontal force over the cell's width and thickness"},
     {"sigma_v_top_Pa", &ShearSample::sigma_v_top, "vertical stress on the top plate"},
-    {"sigma_v_bottom_Pa", &ShearSample::sigma_v_bottom, "vertical stress on the bottom plate (with gravity, larger by the specimen's weight)"},
+    {"sigma_v_bottom_Pa", &ShearSample::sigma_v_bottom,
+     "vertical stress on the bottom plate (with gravity, larger by the specimen's weight)"},
     {"sxx_Pa", &ShearSample::sxx, "Love-Weber mean stress between the plates, xx"},
     {"syy_Pa", &ShearSample::syy, "Love-Weber mean stress between the plates, yy"},
     {"sxy_Pa", &ShearSample::sxy, "Love-Weber mean stress between the plates, xy"},
     {"friction_deg", &ShearSample::friction_deg, "mobilised friction angle atan(tau / sigma_v_top) [deg]"},
     {"coordination", &ShearSample::coordination, "particle-particle contacts per element, 2C/N"},
-    {"kinetic_energy_J", &ShearSample::kinetic_energy, "kinetic energy of the free elements (translation and rotation)"},
-    {"inertial_number", &ShearSample::inertial_number, "gamma_dot d_mean / sqrt(sigma_v_top / rho): quasi-static below 1e-3"},
-    {"kappa", &ShearSample::kappa, "stiffness number kn / (thickness sigma_v_top): rigid grains above 1e4 (infinite where sigma_v_top <= 0)"},
+    {"kinetic_energy_J", &ShearSample::kinetic_energy,
+     "kinetic energy of the free elements (translation and rotation)"},
+    {"inertial_number", &ShearSample::inertial_number,
+     "gamma_dot d_mean / sqrt(sigma_v_top / rho): quasi-static below 1e-3"},
+    {"kappa", &ShearSample::kappa,
+     "stiffness number kn / (thickness sigma_v_top): rigid grains above 1e4 (infinite where sigma_v_top <= 0)"},
     {"mean_overlap_d", &ShearSample::mean_overlap_d, "mean overlap of the pairs in contact over the mean diameter"},
-    {"contact_depth_ratio", &ShearSample::contact_depth_ratio, "the deepest contact's overlap over its depth limit (the run stops beyond guard.max_overlap_ratio)"},
+    {"contact_depth_ratio", &ShearSample::contact_depth_ratio,
+     "the deepest contact's overlap over its depth limit (the run stops beyond guard.max_overlap_ratio)"},
     {"plate_work_J", &ShearSample::plate_work, "work done on the specimen by the plates since the first sample"},
     {"gravity_work_J", &ShearSample::gravity_work, "work done by gravity since the first sample"},
     {"elastic_energy_J", &ShearSample::elastic_energy, "energy stored in the contacts' springs"},
-    {"dissipated_normal_J", &ShearSample::dissipated_normal, "energy dissipated by the normal dashpots since the first sample"},
-    {"dissipated_tangential_J", &ShearSample::dissipated_tangential, "energy dissipated by the tangential dashpots since the first sample"},
-    {"dissipated_sliding_J", &ShearSample::dissipated_sliding, "energy dissipated by the Coulomb sliders since the first sample"},
-    {"energy_balance_error", &ShearSample::energy_balance_error, "(work in - change of what is stored - dissipated) / work in; 0 while no work has been done"},
+    {"dissipated_normal_J", &ShearSample::dissipated_normal,
+     "energy dissipated by the normal dashpots since the first sample"},
+    {"dissipated_tangential_J", &ShearSample::dissipated_tangential,
+     "energy dissipated by the tangential dashpots since the first sample"},
+    {"dissipated_sliding_J", &ShearSample::dissipated_sliding,
+     "energy dissipated by the Coulomb sliders since the first sample"},
+    {"energy_balance_error", &ShearSample::energy_balance_error,
+     "(work in - change of what is stored - dissipated) / work in; 0 while no work has been done"},
 };
 
 template <class T>
@@ -118,11 +128,13 @@ TextTable parse_csv_text(const std::string& text, const std::string& path) {
   auto end_row = [&] {
     row.push_back(field);
     field.clear();
-    if (t.columns.empty()) t.columns = row;
+    if (t.columns.empty())
+      t.columns = row;
     else if (row.size() != t.columns.size())
       throw std::runtime_error(path + ":" + std::to_string(row_line) + ": " + std::to_string(row.size()) +
                                " fields where the header has " + std::to_string(t.columns.size()));
-    else t.rows.push_back(row);
+    else
+      t.rows.push_back(row);
     row.clear();
     any = false;
     row_line = line + 1;
@@ -130,9 +142,12 @@ TextTable parse_csv_text(const std::string& text, const std::string& path) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += text[++i];
-      else if (c == '"') quoted = false;
-      else field += c;
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        field += text[++i];
+      else if (c == '"')
+        quoted = false;
+      else
+        field += c;
       line += c == '\n';
     } else if (c == '"') {
       quoted = any = true;
@@ -141,8 +156,10 @@ TextTable parse_csv_text(const std::string& text, const std::string& path) {
       field.clear();
       any = true;
     } else if (c == '\n') {
-      if (any || !field.empty()) end_row();
-      else row_line = line + 1;
+      if (any || !field.empty())
+        end_row();
+      else
+        row_line = line + 1;
       ++line;
     } else if (c != '\r') {
       field += c;

@@ -97,10 +97,10 @@ class SnapshotOutput : public ShearOutput {
 };
 
 // Each output's maker (its own file), nullptr where the run asks for none.
-std::unique_ptr<ShearOutput> frames_output(const ShearRun& run);       // run/output_frames.cpp
-std::unique_ptr<ShearOutput> exports_output(const ShearRun& run);      // run/output_exports.cpp
-std::unique_ptr<ShearOutput> watcher_output(const ShearRun& run);      // run/output_watcher.cpp
-std::unique_ptr<ShearOutput> states_output(const ShearRun& run, ResumableSaver& saver);      // run/output_states.cpp
-std::unique_ptr<ShearOutput> checkpoints_output(const ShearRun& run, ResumableSaver& saver); // run/output_states.cpp
+std::unique_ptr<ShearOutput> frames_output(const ShearRun& run);                              // run/output_frames.cpp
+std::unique_ptr<ShearOutput> exports_output(const ShearRun& run);                             // run/output_exports.cpp
+std::unique_ptr<ShearOutput> watcher_output(const ShearRun& run);                             // run/output_watcher.cpp
+std::unique_ptr<ShearOutput> states_output(const ShearRun& run, ResumableSaver& saver);       // run/output_states.cpp
+std::unique_ptr<ShearOutput> checkpoints_output(const ShearRun& run, ResumableSaver& saver);  // run/output_states.cpp
 
 }  // namespace ovaldem::app

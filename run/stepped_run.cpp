@@ -49,7 +49,8 @@ void SteppedRun::load(const std::string& state_path) {
 }
 
 void SteppedRun::require(Stage at_least, const char* what) const {
-  if (stage_ == Stage::Complete) throw std::runtime_error(std::string(what) + ": the shear in " + dir_.string() + " is complete");
+  if (stage_ == Stage::Complete)
+    throw std::runtime_error(std::string(what) + ": the shear in " + dir_.string() + " is complete");
   if (stage_ < at_least) throw std::runtime_error(std::string(what) + ": prepare() the specimen first");
 }
 
@@ -77,8 +78,8 @@ long SteppedRun::step(long n) {
   long done = 0;
   for (; done < n && !test_->done(); ++done) {
     if (const int signal = stop_signal())
-      throw Interrupted(signal_name(signal) + " at shear step " + std::to_string(test_->steps_done()) +
-                        " (gamma " + std::to_string(test_->gamma()) + "): the run stands there, checkpoint() keeps it");
+      throw Interrupted(signal_name(signal) + " at shear step " + std::to_string(test_->steps_done()) + " (gamma " +
+                        std::to_string(test_->gamma()) + "): the run stands there, checkpoint() keeps it");
     const bool measure = test_->steps_done() % every == 0;
     test_->step(measure);
     if (measure) series_ += series_row(test_->sample());

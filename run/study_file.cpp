@@ -50,8 +50,10 @@ class StudyParser {
   void flatten(const toml::table& t, const std::string& prefix, std::vector<Override>& out) const {
     for (const auto& [k, v] : t) {
       const std::string key = prefix + std::string(k.str());
-      if (const toml::table* sub = v.as_table()) flatten(*sub, key + ".", out);
-      else out.push_back({key, &v});
+      if (const toml::table* sub = v.as_table())
+        flatten(*sub, key + ".", out);
+      else
+        out.push_back({key, &v});
     }
     std::stable_sort(out.begin(), out.end(), [](const Override& a, const Override& b) {
       return a.value->source().begin.line < b.value->source().begin.line;
@@ -141,15 +143,18 @@ toml::table parse_toml(const std::string& text, const std::string& name) {
 
 // The study's own keys: name, description, base, combine, compare, threads_per_run.
 void read_header(const toml::table& root, StudyParser& in, Study& study, std::string& combine) {
-  const std::set<std::string> known = {"name", "description", "base", "combine", "threads_per_run", "compare", "set", "axes"};
+  const std::set<std::string> known = {"name",    "description", "base", "combine", "threads_per_run",
+                                       "compare", "set",         "axes"};
   for (const auto& [k, v] : root)
     if (!known.count(std::string(k.str()))) in.fail(&v, std::string(k.str()), "unknown key (misspelt?)");
   study.name = in.text(root, "name", "");
   if (study.name.empty()) in.fail(nullptr, "name", "missing (the study's name: its output directory)");
-  if (file_safe(study.name) != study.name) in.fail(root.get("name"), "name", "use letters, digits, '.', '-' and '+' only");
+  if (file_safe(study.name) != study.name)
+    in.fail(root.get("name"), "name", "use letters, digits, '.', '-' and '+' only");
   study.description = in.text(root, "description", "");
   study.base = in.text(root, "base", "");
-  if (study.base.empty()) in.fail(nullptr, "base", "missing (a compiled-in case such as \"monotonic-oval\", or a case file)");
+  if (study.base.empty())
+    in.fail(nullptr, "base", "missing (a compiled-in case such as \"monotonic-oval\", or a case file)");
   combine = in.text(root, "combine", "grid");
   if (combine != "grid" && combine != "zip")
     in.fail(root.get("combine"), "combine", "must be \"grid\" or \"zip\", not \"" + combine + "\"");
@@ -179,7 +184,8 @@ void read_overrides(const toml::table& root, StudyParser& in, std::vector<Overri
   for (const std::vector<Override>* list : {&set, &axes})
     for (const Override& o : *list)
       if (o.key == "name" || o.key == "description" || o.key == "threads")
-        in.fail(o.value, o.key, o.key == "threads" ? "set threads_per_run instead" : "given by the study to each point");
+        in.fail(o.value, o.key,
+                o.key == "threads" ? "set threads_per_run instead" : "given by the study to each point");
 }
 
 // Cases from the base and overrides; a refused one is reported at the

@@ -25,14 +25,14 @@
 namespace ovaldem::app {
 
 struct StudyPoint {
-  std::string name;  // its directory: "flatness-0.8_seed-2"
+  std::string name;                                             // its directory: "flatness-0.8_seed-2"
   std::vector<std::pair<std::string, std::string>> parameters;  // key, value as written
-  std::string case_text;  // the point's whole case (TOML), as its run gets it
+  std::string case_text;                                        // the point's whole case (TOML), as its run gets it
 };
 
 struct Study {
   std::string name, description, path;
-  std::string base;  // as written: a compiled-in case's name or a path
+  std::string base;               // as written: a compiled-in case's name or a path
   std::vector<std::string> axes;  // the case keys varied, in the file's order
   int threads_per_run = 1;
   std::string compare;  // KEY=A,B for `sweep --compare` without one; "" none

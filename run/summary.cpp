@@ -52,7 +52,8 @@ const std::vector<SummaryKey>& summary_keys() {
       {"relative_density", "with a density target: (e_max - e) / (e_max - e_min) reached"},
       {"e_target", "with a density target: the void ratio searched for"},
       {"density_method", "with a density target: how e_min, e_max and the trials were made"},
-      {"density_trials", "with a density target: every preparation of the search, its deposition friction and void ratio"},
+      {"density_trials",
+       "with a density target: every preparation of the search, its deposition friction and void ratio"},
       {"loading", "\"monotonic\", \"cyclic\" or \"cyclic-stress\""},
       {"csr", "cyclic-stress: the cyclic stress ratio tau_cyc / sigma_v0"},
       {"waveform", "cyclic-stress: \"sine\" or \"triangle\""},
@@ -264,9 +265,10 @@ void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, cons
 void print_summary(const Case& c, const ShearSummary& s, bool quiet) {
   if (quiet) return;
   if (c.shear.loading == ShearParams::Loading::Monotonic) {
-    std::printf("  peak mobilised friction angle %.2f deg at gamma %.4f (where sigma_v >= sigma_v0); "
-                "mean over the last third %.2f deg; peak tau %.4g Pa\n",
-                s.peak_friction_deg, s.peak_friction_gamma, s.large_strain_friction_deg, s.peak_tau);
+    std::printf(
+        "  peak mobilised friction angle %.2f deg at gamma %.4f (where sigma_v >= sigma_v0); "
+        "mean over the last third %.2f deg; peak tau %.4g Pa\n",
+        s.peak_friction_deg, s.peak_friction_gamma, s.large_strain_friction_deg, s.peak_tau);
     return;
   }
   std::printf("  cycle  peak tau [Pa]  min tau [Pa]  sigma_v at end [Pa]\n");
@@ -274,7 +276,9 @@ void print_summary(const Case& c, const ShearSummary& s, bool quiet) {
     std::printf("  %5zu  %13.5g  %12.5g  %19.5g\n", k + 1, s.cycles[k].peak_tau, s.cycles[k].min_tau,
                 s.cycles[k].sigma_v_end);
   if (c.shear.loading != ShearParams::Loading::CyclicStress) return;
-  auto cycles = [](double n) { return n < 0.0 ? std::string("not reached") : std::to_string(n).substr(0, 6) + " cycles"; };
+  auto cycles = [](double n) {
+    return n < 0.0 ? std::string("not reached") : std::to_string(n).substr(0, 6) + " cycles";
+  };
   std::printf("  liquefaction: sigma_v <= %g sigma_v0 after %s; double-amplitude strain %g after %s (csr %g)\n",
               c.shear.liquefaction_sigma_ratio, cycles(s.n_liquefaction_sigma).c_str(), c.shear.liquefaction_da_strain,
               cycles(s.n_liquefaction_strain).c_str(), c.shear.csr);

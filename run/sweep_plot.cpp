@@ -74,7 +74,7 @@ double number_in(const std::string& field, bool& ok) {
 // The rows of one y column and one value of `by` that are done: their
 // values by x, and the rows without one at the run-out column's value.
 struct CurveRows {
-  std::map<double, std::vector<double>> at;  // x -> the rows' values
+  std::map<double, std::vector<double>> at;              // x -> the rows' values
   std::map<double, std::vector<std::string>> points_at;  // x -> the rows' points
   render::Series runouts;
   std::vector<std::string> runout_points;
@@ -91,7 +91,8 @@ CurveRows curve_rows(const SweepPlotOptions& o, const TextTable& t, const std::s
     if (r[state] != "done" || (!o.by.empty() && r[byi] != group)) continue;
     bool okx = false, oky = false;
     const double x = number_in(r[xi], okx), y = number_in(r[yi], oky);
-    if (!okx) throw std::runtime_error(path + ":" + std::to_string(k + 2) + ": " + o.x + " '" + r[xi] + "' is not a number");
+    if (!okx)
+      throw std::runtime_error(path + ":" + std::to_string(k + 2) + ": " + o.x + " '" + r[xi] + "' is not a number");
     if (!oky) {  // not reached, or not measured for this point
       bool okr = false;
       if (!o.runout.empty()) c.runout_value = number_in(r[t.index(o.runout, path)], okr);
@@ -231,8 +232,10 @@ SweepPlot draw_sweep_plot(const TextTable& t, const std::string& path, const Swe
   p.title = o.title;
   p.log_x = o.log_x;
   const render::Axis axis = parameter_axis(o, series);
-  if (o.swap) p.y_axis = axis;
-  else if (!o.log_x) p.x_axis = axis;
+  if (o.swap)
+    p.y_axis = axis;
+  else if (!o.log_x)
+    p.x_axis = axis;
   out.plot = render::draw_plot(series, p);
   for (std::size_t s = 0; s < series.size(); ++s)
     for (std::size_t k = 0; k < points[s].size(); ++k) {

@@ -20,13 +20,13 @@
 #include <unistd.h>
 
 #include "run/case_file.hpp"
-#include "run/run_case.hpp"
-#include "solver/output_file.hpp"
 #include "run/interrupt.hpp"
 #include "run/interval.hpp"
 #include "run/json_file.hpp"
+#include "run/run_case.hpp"
 #include "run/run_directory.hpp"
 #include "run/series_csv.hpp"
+#include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {
@@ -56,7 +56,6 @@ std::string number_text(double v) {
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
-
 }  // namespace
 
 const std::vector<SweepColumn>& sweep_columns() {
@@ -68,7 +67,8 @@ const std::vector<SweepColumn>& sweep_columns() {
       {"relative_density", "relative density", true},
       {"peak_friction_deg", "mobilised friction angle, peak [\xc2\xb0]", true},
       {"peak_friction_gamma", "shear strain at the peak friction", true},
-      {"large_strain_friction_deg", "mobilised friction angle, mean over the last third of the strain [\xc2\xb0]", true},
+      {"large_strain_friction_deg", "mobilised friction angle, mean over the last third of the strain [\xc2\xb0]",
+       true},
       {"peak_tau_Pa", "peak shear stress [Pa]", false},
       {"peak_sigma_v_Pa", "peak vertical stress [Pa]", true},
       {"kappa_min", "stiffness number kappa = kn / (t sigma_v), least", true},
@@ -106,10 +106,14 @@ const std::vector<SweepColumn>& sweep_columns() {
 
 const char* state_name(PointStatus::State s) {
   switch (s) {
-    case PointStatus::State::Pending: return "pending";
-    case PointStatus::State::Running: return "running";
-    case PointStatus::State::Done: return "done";
-    case PointStatus::State::Failed: return "failed";
+    case PointStatus::State::Pending:
+      return "pending";
+    case PointStatus::State::Running:
+      return "running";
+    case PointStatus::State::Done:
+      return "done";
+    case PointStatus::State::Failed:
+      return "failed";
   }
   return "?";
 }
@@ -210,7 +214,8 @@ bool process_gone(const std::string& marker) {
 }
 
 void copy_specimen(const fs::path& from, const fs::path& to) {
-  if (fs::exists(from / "density.json")) fs::copy_file(from / "density.json", to / "density.json", fs::copy_options::overwrite_existing);
+  if (fs::exists(from / "density.json"))
+    fs::copy_file(from / "density.json", to / "density.json", fs::copy_options::overwrite_existing);
   const fs::path temp = to / ("specimen.state." + std::to_string(getpid()) + ".part");
   fs::copy_file(from / "specimen.state", temp, fs::copy_options::overwrite_existing);
   fs::rename(temp, to / "specimen.state");
@@ -279,7 +284,8 @@ void run_point(const fs::path& dir, int threads) {
     throw std::runtime_error(dir.string() + ": no case.toml (not a point of a study placed by ovaldem sweep)");
   std::string where = host_name() + " " + std::to_string(getpid());
   if (const char* job = std::getenv("SLURM_ARRAY_JOB_ID"))
-    where += std::string(" slurm ") + job + "_" + (std::getenv("SLURM_ARRAY_TASK_ID") ? std::getenv("SLURM_ARRAY_TASK_ID") : "");
+    where += std::string(" slurm ") + job + "_" +
+             (std::getenv("SLURM_ARRAY_TASK_ID") ? std::getenv("SLURM_ARRAY_TASK_ID") : "");
   write_text_file(dir / "running", where + "\n");
   std::error_code ec;
   fs::remove(dir / "error.txt", ec);
@@ -307,15 +313,17 @@ Json study_manifest(const Study& study, const fs::path& out) {
     counts[state_name(s.state)] = counts[state_name(s.state)].get<int>() + 1;
     Json parameters = Json::object();
     for (const auto& [key, value] : p.parameters) parameters[key] = value;
-    Json point = {{"name", p.name}, {"dir", (out / p.name).string()}, {"parameters", parameters},
-                  {"state", state_name(s.state)}};
+    Json point = {
+        {"name", p.name}, {"dir", (out / p.name).string()}, {"parameters", parameters}, {"state", state_name(s.state)}};
     if (s.partial) point["resumable"] = true;
     if (!s.error.empty()) point["error"] = s.error;
     if (!s.where.empty()) point["where"] = s.where;
     if (s.state == PointStatus::State::Done) point["wall_s"] = s.wall_s;
     points.push_back(point);
   }
-  Json manifest = {{"study", study.name}, {"file", study.path}, {"study_file", fs::absolute(study.path).string()},
+  Json manifest = {{"study", study.name},
+                   {"file", study.path},
+                   {"study_file", fs::absolute(study.path).string()},
                    {"base", study.base}};
   add_provenance(manifest);
   manifest["counts"] = counts;
@@ -390,7 +398,8 @@ void read_points(const Study& study, const fs::path& out, std::vector<PointStatu
   for (const StudyPoint& p : study.points) {
     status.push_back(point_status(out / p.name));
     std::map<std::string, double> v;
-    if (status.back().state == PointStatus::State::Done) v = summary_values(read_json_file((out / p.name / "summary.json").string()));
+    if (status.back().state == PointStatus::State::Done)
+      v = summary_values(read_json_file((out / p.name / "summary.json").string()));
     values.push_back(std::move(v));
   }
 }
@@ -436,7 +445,8 @@ void compare_sweep(const Study& study, const fs::path& out, const std::string& s
     const auto& params = study.points[k].parameters;
     std::string group;
     for (std::size_t x = 0; x < params.size(); ++x)
-      if (x != at && params[x].first != "seed") group += (group.empty() ? "" : ", ") + params[x].first + " = " + params[x].second;
+      if (x != at && params[x].first != "seed")
+        group += (group.empty() ? "" : ", ") + params[x].first + " = " + params[x].second;
     const bool is_a = same_value(params[at].second, a), is_b = same_value(params[at].second, b);
     if (!is_a && !is_b) continue;
     if (!side_a.count(group) && !side_b.count(group)) order.push_back(group);
@@ -446,9 +456,10 @@ void compare_sweep(const Study& study, const fs::path& out, const std::string& s
   }
   const std::vector<std::string> columns = value_columns(values);
   bool any = false;
-  std::printf("compare %s = %s against %s: the difference of the means over the seeds, %s - %s, with its 95%% "
-              "confidence interval (Welch)\n",
-              key.c_str(), a.c_str(), b.c_str(), a.c_str(), b.c_str());
+  std::printf(
+      "compare %s = %s against %s: the difference of the means over the seeds, %s - %s, with its 95%% "
+      "confidence interval (Welch)\n",
+      key.c_str(), a.c_str(), b.c_str(), a.c_str(), b.c_str());
   for (const std::string& group : order) {
     if (side_a[group].empty() || side_b[group].empty()) continue;
     any = true;
@@ -474,7 +485,8 @@ void compare_sweep(const Study& study, const fs::path& out, const std::string& s
     }
   }
   if (!any)
-    throw std::runtime_error(study.path + ": --compare " + spec + ": no combination of the other axes has done points at both values");
+    throw std::runtime_error(study.path + ": --compare " + spec +
+                             ": no combination of the other axes has done points at both values");
 }
 
 namespace {
@@ -511,7 +523,8 @@ std::string sweep_csv(const SweepTable& t) {
 }
 
 // A markdown table's header: `first` columns, then the shown values.
-void markdown_header(std::ostringstream& md, const std::vector<std::string>& first, const std::vector<std::string>& shown) {
+void markdown_header(std::ostringstream& md, const std::vector<std::string>& first,
+                     const std::vector<std::string>& shown) {
   md << "|";
   for (const std::string& f : first) md << " " << f << " |";
   for (const std::string& c : shown) md << " " << c << " |";
@@ -562,7 +575,8 @@ void write_seed_means(std::ostringstream& md, const SweepTable& t, const std::ve
       }
       const SampleMean m = sample_mean(xs);
       md << " " << short_number(m.mean) << " ± " << short_number(m.sd);
-      if (m.n > 1) md << " [" << short_number(m.mean - m.half_width) << ", " << short_number(m.mean + m.half_width) << "]";
+      if (m.n > 1)
+        md << " [" << short_number(m.mean - m.half_width) << ", " << short_number(m.mean + m.half_width) << "]";
       md << " |";
     }
     md << "\n";
@@ -576,7 +590,8 @@ void write_sweep_md(const SweepTable& t, const fs::path& out) {
   md << "# Study " << study.name << "\n\n";
   if (!study.description.empty()) md << study.description << "\n\n";
   md << "Base case `" << study.base << "`, " << study.points.size() << " points (" << t.done << " done). "
-     << "Written by `ovaldem sweep " << study.path << " --collect`; the values with full precision are in sweep.csv.\n\n";
+     << "Written by `ovaldem sweep " << study.path
+     << " --collect`; the values with full precision are in sweep.csv.\n\n";
   std::vector<std::string> shown;
   for (const std::string& c : t.columns)
     if (in_markdown(c)) shown.push_back(c);

@@ -20,10 +20,10 @@ namespace ovaldem::app {
 struct PointStatus {
   enum class State { Pending, Running, Done, Failed };
   State state = State::Pending;
-  bool partial = false;   // pending with work to resume (a killed run)
-  std::string error;      // failed: the run's one-line error
-  std::string where;      // running: "host pid" or the Slurm task
-  double wall_s = 0.0;    // done: preparation + shear wall time
+  bool partial = false;         // pending with work to resume (a killed run)
+  std::string error;            // failed: the run's one-line error
+  std::string where;            // running: "host pid" or the Slurm task
+  double wall_s = 0.0;          // done: preparation + shear wall time
   double gamma = std::nan("");  // running: the shear strain reached (NaN: not shearing yet)
 };
 const char* state_name(PointStatus::State s);

@@ -85,7 +85,8 @@ std::optional<ActiveBand> active_band_of_states(const std::vector<std::string>& 
   for (const std::string& f : files) {
     const SavedState st = load_state(f);
     if (!st.shear) continue;  // before the shear
-    const Snapshot s = history.next(make_snapshot(st.world, &*st.shear, ""), std::filesystem::path(f).filename().string());
+    const Snapshot s =
+        history.next(make_snapshot(st.world, &*st.shear, ""), std::filesystem::path(f).filename().string());
     if (s.window) meter.add(s);
   }
   return meter.result();

@@ -17,8 +17,8 @@
 namespace ovaldem {
 
 struct ActiveBandRange {
-  double window = 0.02;                      // strain
-  double from_gamma = 0.2, to_gamma = 0.3;   // the windows lying in [from, to] count
+  double window = 0.02;                     // strain
+  double from_gamma = 0.2, to_gamma = 0.3;  // the windows lying in [from, to] count
 };
 
 // The band of one window, from its incremental snapshot.

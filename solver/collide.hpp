@@ -11,10 +11,10 @@
 namespace ovaldem {
 
 struct ContactGeometry {
-  double nx, ny;    // unit normal from the first body towards the second
-  double overlap;   // penetration along the normal [m], > 0 in contact
-  double ax, ay;    // contact point minus the first body's centre [m]
-  double bx, by;    // contact point minus the second body's centre [m]
+  double nx, ny;   // unit normal from the first body towards the second
+  double overlap;  // penetration along the normal [m], > 0 in contact
+  double ax, ay;   // contact point minus the first body's centre [m]
+  double bx, by;   // contact point minus the second body's centre [m]
   // The overlap at which this contact's geometry stops being valid [m]
   // (the guard of world.hpp compares the overlap with it). For two convex
   // bodies it is the smaller of
@@ -34,8 +34,7 @@ struct ContactGeometry {
 
 // Two disks of radii ra, rb; (dx, dy) = centre of b minus centre of a.
 // Exact closed form. The contact point is the middle of the overlap.
-inline bool collide_disk_disk(double dx, double dy, double ra, double rb,
-                              ContactGeometry& g) {
+inline bool collide_disk_disk(double dx, double dy, double ra, double rb, ContactGeometry& g) {
   const double reach = ra + rb;
   const double d2 = dx * dx + dy * dy;
   if (d2 >= reach * reach) return false;
@@ -66,19 +65,18 @@ inline bool collide_disk_disk(double dx, double dy, double ra, double rb,
 // side*sqrt(m22) from the centre; compare that with the line's distance.
 // A disk of radius r is the special case m11 = m22 = r^2, m12 = 0.
 // (m11 is not needed: only the vertical half-width matters for a horizontal line.)
-inline bool collide_ellipse_line(double m12, double m22, double height, int side,
-                                 ContactGeometry& g) {
-  const double half = std::sqrt(m22);              // support half-height
-  const double overlap = half - side * height;     // side*height: centre-line gap
+inline bool collide_ellipse_line(double m12, double m22, double height, int side, ContactGeometry& g) {
+  const double half = std::sqrt(m22);           // support half-height
+  const double overlap = half - side * height;  // side*height: centre-line gap
   if (overlap <= 0.0) return false;
   g.nx = 0.0;
   g.ny = side;
   g.overlap = overlap;
   // Support point of the ellipse in direction n: M n / sqrt(n^T M n).
   g.ax = side * m12 / half;
-  g.ay = side * half - 0.5 * side * overlap;       // middle of the overlap
-  g.bx = g.by = 0.0;                               // the line has no centre
-  g.depth_limit = half;                            // the centre reaches the line
+  g.ay = side * half - 0.5 * side * overlap;  // middle of the overlap
+  g.bx = g.by = 0.0;                          // the line has no centre
+  g.depth_limit = half;                       // the centre reaches the line
   return true;
 }
 
@@ -131,8 +129,8 @@ inline SupportForms support_forms(const EllipsePose& a, const EllipsePose& b, do
 
 // The gap and its derivatives from the forms and the reciprocal support
 // half-widths inv_a = 1/sqrt(qa), inv_b = 1/sqrt(qb).
-inline GapLocal gap_local(double dx, double dy, const SupportForms& f, double ux, double uy,
-                          double inv_a, double inv_b) {
+inline GapLocal gap_local(double dx, double dy, const SupportForms& f, double ux, double uy, double inv_a,
+                          double inv_b) {
   GapLocal L;
   L.inv_sa = inv_a;
   L.inv_sb = inv_b;
@@ -152,8 +150,7 @@ inline GapLocal gap_local(double dx, double dy, const SupportForms& f, double ux
 }
 
 // Exactly, the reciprocals from square roots.
-inline GapLocal gap_local(double dx, double dy, const EllipsePose& a, const EllipsePose& b,
-                          double ux, double uy) {
+inline GapLocal gap_local(double dx, double dy, const EllipsePose& a, const EllipsePose& b, double ux, double uy) {
   const SupportForms f = support_forms(a, b, ux, uy);
   return gap_local(dx, dy, f, ux, uy, 1.0 / std::sqrt(f.qa), 1.0 / std::sqrt(f.qb));
 }
@@ -166,8 +163,7 @@ constexpr double kNearLimit = 1e-5;
 inline double rsqrt_series(double y, double e) { return y * (1.0 + e * (0.5 + 0.375 * e)); }
 inline double reciprocal_series(double z, double e) { return z * (1.0 + e * (1.0 + e)); }
 
-inline double gap(double dx, double dy, const EllipsePose& a, const EllipsePose& b, double ux,
-                  double uy) {
+inline double gap(double dx, double dy, const EllipsePose& a, const EllipsePose& b, double ux, double uy) {
   const double xx = ux * ux, yy = uy * uy, xy2 = 2.0 * ux * uy;
   return dx * ux + dy * uy - std::sqrt(a.m11 * xx + a.m12 * xy2 + a.m22 * yy) -
          std::sqrt(b.m11 * xx + b.m12 * xy2 + b.m22 * yy);
@@ -178,8 +174,7 @@ inline double gap(double dx, double dy, const EllipsePose& a, const EllipsePose&
 // h = (d.u)^2 - qa - qb has h > 0 and h^2 > 4 qa qb. 1 or 0 (a number: the
 // vectorised pass selects with it), from support_forms' terms, which that
 // pass computes at the same u for the tracked step.
-inline double separates(double dx, double dy, const EllipsePose& a, const EllipsePose& b, double ux,
-                        double uy) {
+inline double separates(double dx, double dy, const EllipsePose& a, const EllipsePose& b, double ux, double uy) {
   const SupportForms f = support_forms(a, b, ux, uy);
   const double dn = dx * ux + dy * uy;
   const double h = dn * dn - f.qa - f.qb;
@@ -206,8 +201,8 @@ constexpr double kSearchStep = 1e-7;
 // branch, for the vectorised tracking) and means something only then.
 // `converged`: false when the search stopped short of the optimum (its depth
 // limit is then 0: ContactGeometry::depth_limit).
-inline bool finish(double dx, double dy, const GapLocal& L, double ux, double uy, double step,
-                   double inv_g2, ContactWarmStart& w, ContactGeometry& g, bool converged = true) {
+inline bool finish(double dx, double dy, const GapLocal& L, double ux, double uy, double step, double inv_g2,
+                   ContactWarmStart& w, ContactGeometry& g, bool converged = true) {
   const double tx = -uy, ty = ux;
   const double c = 1.0 - 0.5 * step * step;  // cos(step) to O(step^4); sin(step) ~ step
   const double nx = c * ux + step * tx, ny = c * uy + step * ty;
@@ -237,15 +232,13 @@ inline bool finish(double dx, double dy, const GapLocal& L, double ux, double uy
 // and g set), or NaN when one step cannot track the pair (the normal or a
 // support half-width changed too much since the last step, or there is no
 // last step): then it needs the full search, and w_out and g mean nothing.
-inline double track_ellipse_contact(double dx, double dy, const EllipsePose& a,
-                                    const EllipsePose& b, const ContactWarmStart& w,
-                                    ContactWarmStart& w_out, ContactGeometry& g) {
+inline double track_ellipse_contact(double dx, double dy, const EllipsePose& a, const EllipsePose& b,
+                                    const ContactWarmStart& w, ContactWarmStart& w_out, ContactGeometry& g) {
   using namespace detail;
   const SupportForms f = support_forms(a, b, w.nx, w.ny);
   const double ea = 1.0 - f.qa * w.inv_sa * w.inv_sa;
   const double eb = 1.0 - f.qb * w.inv_sb * w.inv_sb;
-  const GapLocal L =
-      gap_local(dx, dy, f, w.nx, w.ny, rsqrt_series(w.inv_sa, ea), rsqrt_series(w.inv_sb, eb));
+  const GapLocal L = gap_local(dx, dy, f, w.nx, w.ny, rsqrt_series(w.inv_sa, ea), rsqrt_series(w.inv_sb, eb));
   const double eg = 1.0 - L.g2 * w.inv_g2;
   const double inv_g2 = reciprocal_series(w.inv_g2, eg);
   const double step = -L.g1 * inv_g2;
@@ -253,9 +246,8 @@ inline double track_ellipse_contact(double dx, double dy, const EllipsePose& a,
   const double refined = std::max({std::abs(ea), std::abs(eb), std::abs(eg)});
   // (Nested selects rather than &&: the loops of them vectorise.)
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  return refined < kNearLimit
-             ? (L.g2 < 0.0 ? (std::abs(step) < kFinalStep ? L.g + 0.5 * L.g1 * step : nan) : nan)
-             : nan;
+  return refined < kNearLimit ? (L.g2 < 0.0 ? (std::abs(step) < kFinalStep ? L.g + 0.5 * L.g1 * step : nan) : nan)
+                              : nan;
 }
 
 // Two ellipses; (dx, dy) = centre of b minus centre of a. Paper Fig. 4(b):
@@ -284,9 +276,8 @@ inline double track_ellipse_contact(double dx, double dy, const EllipsePose& a,
 //    best start with a step cap and step halving (never descending).
 // Iterations are bounded; the result is never NaN, and a search that runs out
 // of them says so in g.depth_limit (0).
-inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a,
-                                    const EllipsePose& b, ContactWarmStart& w, bool fresh,
-                                    ContactGeometry& g) {
+inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a, const EllipsePose& b,
+                                    ContactWarmStart& w, bool fresh, ContactGeometry& g) {
   using namespace detail;
   double ux = w.nx, uy = w.ny;
   if (!fresh) {
@@ -312,16 +303,31 @@ inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a,
       ny = cy;
       return false;
     }
-    if (gc > best) { best = gc; ux = cx; uy = cy; }
+    if (gc > best) {
+      best = gc;
+      ux = cx;
+      uy = cy;
+    }
   }
   if (fresh) {
     // The normals of the flat sides, turned from a towards b.
     for (const EllipsePose* e : {&a, &b}) {
       double sx = -e->s, sy = e->c;
-      if (sx * dx + sy * dy < 0.0) { sx = -sx; sy = -sy; }
+      if (sx * dx + sy * dy < 0.0) {
+        sx = -sx;
+        sy = -sy;
+      }
       const double gs = gap(dx, dy, a, b, sx, sy);
-      if (gs > 0.0) { nx = sx; ny = sy; return false; }
-      if (gs > best) { best = gs; ux = sx; uy = sy; }
+      if (gs > 0.0) {
+        nx = sx;
+        ny = sy;
+        return false;
+      }
+      if (gs > best) {
+        best = gs;
+        ux = sx;
+        uy = sy;
+      }
     }
   }
 

@@ -15,8 +15,8 @@ struct ContactKinematics {
   double approach_rate, slip_rate;
 };
 
-inline ContactKinematics kinematics(const ContactGeometry& g, double v1x, double v1y, double w1,
-                                    double v2x, double v2y, double w2) {
+inline ContactKinematics kinematics(const ContactGeometry& g, double v1x, double v1y, double w1, double v2x, double v2y,
+                                    double w2) {
   // v + omega x r, with omega x r = omega * (-r_y, r_x) in 2D.
   const double rx = (v2x - w2 * g.by) - (v1x - w1 * g.ay);
   const double ry = (v2y + w2 * g.bx) - (v1y + w1 * g.ax);

@@ -14,12 +14,12 @@ namespace ovaldem {
 
 // Parameters as the user gives them; Table 1 of the paper by default.
 struct ContactParams {
-  double kn = 6.6e7;          // normal spring [N/m]
-  double kt = 6.6e7;          // tangential spring [N/m]
-  double eta_n = 200.0;       // normal dashpot [N s/m]
-  double eta_t = 0.8;         // tangential dashpot [N s/m]
-  double friction_deg = 27.0; // inter-particle friction angle phi_mu [deg]
-  double cohesion = 0.0;      // c [N]; zero in the paper
+  double kn = 6.6e7;           // normal spring [N/m]
+  double kt = 6.6e7;           // tangential spring [N/m]
+  double eta_n = 200.0;        // normal dashpot [N s/m]
+  double eta_t = 0.8;          // tangential dashpot [N s/m]
+  double friction_deg = 27.0;  // inter-particle friction angle phi_mu [deg]
+  double cohesion = 0.0;       // c [N]; zero in the paper
   // The Voigt element can pull while the overlap closes fast; a granular
   // contact cannot. true: Fn = max(0, kn*delta + eta_n*ddelta/dt).
   bool no_tension = true;
@@ -47,8 +47,7 @@ struct ContactForce {
 // The tangential spring is stored as a scalar along the current tangent: in
 // 2D that is the incremental spring rotated into the new tangent each step
 // with its length kept.
-inline ContactForce contact_force(const ContactLaw& law, double overlap,
-                                  double approach_rate, double slip_rate,
+inline ContactForce contact_force(const ContactLaw& law, double overlap, double approach_rate, double slip_rate,
                                   double dt, double& spring) {
   // Written without branches, so that a loop over many contacts vectorises.
   double fn = law.kn * overlap + law.eta_n * approach_rate;
@@ -86,11 +85,9 @@ struct ContactLosses {
     return *this;
   }
 };
-inline ContactLosses contact_losses(const ContactLaw& law, double overlap, double approach_rate,
-                                    double slip_rate, double dt, const ContactForce& f, double spring_before,
-                                    double spring_after) {
-  return {(f.normal - law.kn * overlap) * approach_rate * dt,
-          (f.tangential - law.kt * spring_after) * slip_rate * dt,
+inline ContactLosses contact_losses(const ContactLaw& law, double overlap, double approach_rate, double slip_rate,
+                                    double dt, const ContactForce& f, double spring_before, double spring_after) {
+  return {(f.normal - law.kn * overlap) * approach_rate * dt, (f.tangential - law.kt * spring_after) * slip_rate * dt,
           f.tangential * (spring_before + slip_rate * dt - spring_after)};
 }
 

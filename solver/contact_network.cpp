@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "solver/contact_network.hpp"
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <numbers>
 
 namespace ovaldem {

@@ -51,11 +51,11 @@ struct Stress2 {
 struct ContactNetwork {
   std::vector<Contact> contacts;  // pairs in the neighbour list's order, then plates by element
   // Per element by id.
-  std::vector<double> fx, fy;     // net contact force [N] (pairs and plates)
-  std::vector<Stress2> stress;    // Love-Weber stress of the element
-  std::vector<double> force;      // largest contact force |f| on the element [N]
-  World::Stress specimen;         // World::stress of the same evaluation
-  double thickness = 1.0;         // [m]
+  std::vector<double> fx, fy;   // net contact force [N] (pairs and plates)
+  std::vector<Stress2> stress;  // Love-Weber stress of the element
+  std::vector<double> force;    // largest contact force |f| on the element [N]
+  World::Stress specimen;       // World::stress of the same evaluation
+  double thickness = 1.0;       // [m]
 };
 
 // Throws NumericalBlowup when the evaluation does.

@@ -12,7 +12,7 @@ namespace {
 // Inlined into each clone of the kernels below (simd.hpp).
 template <bool kOvals>
 [[gnu::always_inline]] inline LeapfrogResult leapfrog(const LeapfrogJob& job, std::size_t begin, std::size_t n,
-                        const LeapfrogScratch& s) {
+                                                      const LeapfrogScratch& s) {
   Particles& p = job.particles;
   const double dt = job.dt, gx = job.gravity_x, gy = job.gravity_y;
   // Viscous damping a = -c v, semi-implicit: v' = ((1 - c dt/2) v + a dt) / (1 + c dt/2);
@@ -90,15 +90,11 @@ template <bool kOvals>
 
 OVALDEM_SIMD_KERNEL(LeapfrogResult, leapfrog_disks,
                     (const LeapfrogJob& job, std::size_t begin, std::size_t n, const LeapfrogScratch& s),
-                    (job, begin, n, s), {
-  return leapfrog<false>(job, begin, n, s);
-})
+                    (job, begin, n, s), { return leapfrog<false>(job, begin, n, s); })
 
 OVALDEM_SIMD_KERNEL(LeapfrogResult, leapfrog_ovals,
                     (const LeapfrogJob& job, std::size_t begin, std::size_t n, const LeapfrogScratch& s),
-                    (job, begin, n, s), {
-  return leapfrog<true>(job, begin, n, s);
-})
+                    (job, begin, n, s), { return leapfrog<true>(job, begin, n, s); })
 
 }  // namespace
 

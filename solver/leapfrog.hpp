@@ -19,20 +19,20 @@ constexpr std::size_t kElementBlock = 128;
 // element moves with it and never turns).
 struct LeapfrogScratch {
   alignas(64) double fx[kElementBlock], fy[kElementBlock], torque[kElementBlock];  // [N], [N m]
-  alignas(64) double glued[kElementBlock];  // 1: glued, 0: free
+  alignas(64) double glued[kElementBlock];                                         // 1: glued, 0: free
   alignas(64) double plate_vx[kElementBlock], plate_vy[kElementBlock];
 };
 
 struct LeapfrogJob {
   Particles& particles;
-  const float* x_built;   // positions and angles at the last neighbour-list build
+  const float* x_built;  // positions and angles at the last neighbour-list build
   const float* y_built;
   const float* theta_built;
-  double moved_limit2;    // squared displacement from them that makes the list stale [m^2]
-  double turn_limit;      // turn of an oval from them that makes it stale [rad]
+  double moved_limit2;  // squared displacement from them that makes the list stale [m^2]
+  double turn_limit;    // turn of an oval from them that makes it stale [rad]
   double dt, gravity_x, gravity_y;
-  double damping;         // viscous damping of the free elements [1/s] (preparation only)
-  bool ovals;             // some elements are ovals: keep their pose in step
+  double damping;  // viscous damping of the free elements [1/s] (preparation only)
+  bool ovals;      // some elements are ovals: keep their pose in step
 };
 
 struct LeapfrogResult {

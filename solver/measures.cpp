@@ -13,8 +13,7 @@ namespace ovaldem {
 double kinetic_energy(const Particles& p) {
   double e = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    e += 0.5 * (p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) +
-                p.inertia[i] * p.omega[i] * p.omega[i]);
+    e += 0.5 * (p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + p.inertia[i] * p.omega[i] * p.omega[i]);
   return e;
 }
 

@@ -100,8 +100,7 @@ bool NeighborList::stale(const Particles& p) const {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double dx = p.x[i] - x_built_[i], dy = p.y[i] - y_built_[i];
     if (dx * dx + dy * dy > limit2) return true;
-    if (p.semi_major[i] != p.semi_minor[i] && std::abs(p.theta[i] - theta_built_[i]) > turn_check_)
-      return true;
+    if (p.semi_major[i] != p.semi_minor[i] && std::abs(p.theta[i] - theta_built_[i]) > turn_check_) return true;
   }
   return false;
 }
@@ -113,7 +112,8 @@ void NeighborList::set_checks() {
   constexpr double kRounding = 0x1p-23;
   double largest = 0.0, turned = 0.0;
   for (std::size_t i = 0; i < x_built_.size(); ++i)
-    largest = std::max({largest, std::abs(static_cast<double>(x_built_[i])), std::abs(static_cast<double>(y_built_[i]))});
+    largest =
+        std::max({largest, std::abs(static_cast<double>(x_built_[i])), std::abs(static_cast<double>(y_built_[i]))});
   for (const float t : theta_built_) turned = std::max(turned, std::abs(static_cast<double>(t)));
   moved_check_ = std::max(0.0, 0.5 * skin_ - std::sqrt(2.0) * kRounding * largest);
   turn_check_ = std::max(0.0, turn_limit_ - kRounding * turned);
@@ -220,7 +220,8 @@ void NeighborList::find_pairs_of(const Particles& p, const CellGrid& g, std::siz
     const int c = cell_of_[a];
     const int cx = c % g.ncx, cy = c / g.ncx;
     const auto sa = static_cast<std::int32_t>(a);
-    for (std::int32_t t = cell_start_[static_cast<std::size_t>(c)]; t < cell_start_[static_cast<std::size_t>(c) + 1]; ++t) {
+    for (std::int32_t t = cell_start_[static_cast<std::size_t>(c)]; t < cell_start_[static_cast<std::size_t>(c) + 1];
+         ++t) {
       const std::int32_t b = cell_items_[static_cast<std::size_t>(t)];
       if (b > sa) consider(p, sa, b, out);
     }

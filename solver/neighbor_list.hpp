@@ -41,15 +41,15 @@ namespace ovaldem {
 constexpr std::size_t kPairBlock = 128;
 
 struct ContactPairs {
-  std::vector<std::int32_t> i, j;        // particle slots; j's image near i is at x[j] + wrap width
-  std::vector<std::int8_t> wrap;         // periodic image of j, in cell widths: -1, 0 or 1
-  std::vector<double> spring;            // tangential spring elongation [m] (contact_law.hpp), 0 where not touching
+  std::vector<std::int32_t> i, j;  // particle slots; j's image near i is at x[j] + wrap width
+  std::vector<std::int8_t> wrap;   // periodic image of j, in cell widths: -1, 0 or 1
+  std::vector<double> spring;      // tangential spring elongation [m] (contact_law.hpp), 0 where not touching
   // Last common normal i -> j and friends (ellipses: ContactWarmStart),
   // field by field: next to the index arrays, a loop over them vectorises.
   // Kept only where some element is an oval (disks need no search).
   bool keeps_warm = true;
   std::vector<double> warm_nx, warm_ny, warm_inv_sa, warm_inv_sb, warm_inv_g2;
-  std::vector<std::uint8_t> touching;    // 1: in geometric contact at the last force evaluation
+  std::vector<std::uint8_t> touching;  // 1: in geometric contact at the last force evaluation
 
   std::size_t size() const { return i.size(); }
   std::size_t bytes() const;  // held (capacity)
@@ -70,8 +70,8 @@ struct ContactPairs {
   // Within each block of kPairBlock pairs, the touching pairs first (each
   // part in its old order), the blocks on the pool's threads.
   void put_touching_first(ThreadPool& pool);
-  void push(std::int32_t a, std::int32_t b, std::int8_t wrap, double spring,
-            const ContactWarmStart& warm, bool touching);
+  void push(std::int32_t a, std::int32_t b, std::int8_t wrap, double spring, const ContactWarmStart& warm,
+            bool touching);
 };
 
 class NeighborList {

@@ -39,52 +39,49 @@ void store_geometry(PairScratch& s, std::size_t m, const ContactGeometry& g, boo
 
 // Centre offsets (j's image minus i) of the block's pairs.
 OVALDEM_SIMD_KERNEL(void, offsets,
-                    (const Particles& p, const ContactPairs& pairs, double width, std::size_t begin,
-                     std::size_t n, PairScratch& s),
+                    (const Particles& p, const ContactPairs& pairs, double width, std::size_t begin, std::size_t n,
+                     PairScratch& s),
                     (p, pairs, width, begin, n, s), {
-  const Index* I = pairs.i.data() + begin;
-  const Index* J = pairs.j.data() + begin;
-  const std::int8_t* wrap = pairs.wrap.data() + begin;
-  const double* x = p.x.data();
-  const double* y = p.y.data();
-_Pragma("omp simd")
-  for (std::size_t m = 0; m < n; ++m) {
-    s.dx[m] = x[J[m]] + wrap[m] * width - x[I[m]];
-    s.dy[m] = y[J[m]] - y[I[m]];
-  }
-})
+                      const Index* I = pairs.i.data() + begin;
+                      const Index* J = pairs.j.data() + begin;
+                      const std::int8_t* wrap = pairs.wrap.data() + begin;
+                      const double* x = p.x.data();
+                      const double* y = p.y.data();
+                      _Pragma("omp simd") for (std::size_t m = 0; m < n; ++m) {
+                        s.dx[m] = x[J[m]] + wrap[m] * width - x[I[m]];
+                        s.dy[m] = y[J[m]] - y[I[m]];
+                      }
+                    })
 
 // collide_disk_disk for every pair of the block, without branches.
 OVALDEM_SIMD_KERNEL(void, disk_geometry,
-                    (const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t n,
-                     PairScratch& s),
+                    (const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t n, PairScratch& s),
                     (p, pairs, begin, n, s), {
-  const Index* I = pairs.i.data() + begin;
-  const Index* J = pairs.j.data() + begin;
-  const double* r = p.semi_major.data();
-_Pragma("omp simd")
-  for (std::size_t m = 0; m < n; ++m) {
-    const double dx = s.dx[m], dy = s.dy[m];
-    const double ri = r[I[m]], rj = r[J[m]];
-    const double reach = ri + rj;
-    const double d2 = dx * dx + dy * dy;
-    const double d = std::sqrt(d2);
-    const bool apart = !(d > 0.0);  // coincident centres: any normal will do
-    const double nx = apart ? 1.0 : dx / d, ny = apart ? 0.0 : dy / d;
-    const bool touch = d2 < reach * reach;
-    const double overlap = touch ? reach - d : 0.0;
-    const double arm_a = ri - 0.5 * overlap, arm_b = rj - 0.5 * overlap;
-    s.touch[m] = touch ? 1.0 : 0.0;
-    s.overlap[m] = overlap;
-    s.nx[m] = nx;
-    s.ny[m] = ny;
-    s.ax[m] = arm_a * nx;
-    s.ay[m] = arm_a * ny;
-    s.bx[m] = -arm_b * nx;
-    s.by[m] = -arm_b * ny;
-    s.depth[m] = reach;  // (where apart the overlap is 0: never beyond it)
-  }
-})
+                      const Index* I = pairs.i.data() + begin;
+                      const Index* J = pairs.j.data() + begin;
+                      const double* r = p.semi_major.data();
+                      _Pragma("omp simd") for (std::size_t m = 0; m < n; ++m) {
+                        const double dx = s.dx[m], dy = s.dy[m];
+                        const double ri = r[I[m]], rj = r[J[m]];
+                        const double reach = ri + rj;
+                        const double d2 = dx * dx + dy * dy;
+                        const double d = std::sqrt(d2);
+                        const bool apart = !(d > 0.0);  // coincident centres: any normal will do
+                        const double nx = apart ? 1.0 : dx / d, ny = apart ? 0.0 : dy / d;
+                        const bool touch = d2 < reach * reach;
+                        const double overlap = touch ? reach - d : 0.0;
+                        const double arm_a = ri - 0.5 * overlap, arm_b = rj - 0.5 * overlap;
+                        s.touch[m] = touch ? 1.0 : 0.0;
+                        s.overlap[m] = overlap;
+                        s.nx[m] = nx;
+                        s.ny[m] = ny;
+                        s.ax[m] = arm_a * nx;
+                        s.ay[m] = arm_a * ny;
+                        s.bx[m] = -arm_b * nx;
+                        s.by[m] = -arm_b * ny;
+                        s.depth[m] = reach;  // (where apart the overlap is 0: never beyond it)
+                      }
+                    })
 
 // The narrow phase of an assembly with ovals for every pair of the block at
 // once, without branches (vectorises): each pair is tracked as if it had
@@ -99,78 +96,76 @@ _Pragma("omp simd")
 // only the two shape matrices (no radii, no test for disks: those pairs of
 // a mixed assembly are redone after it).
 OVALDEM_SIMD_KERNEL(void, ellipse_pass,
-                    (const Particles& p, ContactPairs& pairs, std::size_t begin, std::size_t n,
-                     PairScratch& s),
+                    (const Particles& p, ContactPairs& pairs, std::size_t begin, std::size_t n, PairScratch& s),
                     (p, pairs, begin, n, s), {
-  const Index* I = pairs.i.data() + begin;
-  const Index* J = pairs.j.data() + begin;
-  double* w_nx = pairs.warm_nx.data() + begin;
-  double* w_ny = pairs.warm_ny.data() + begin;
-  double* w_sa = pairs.warm_inv_sa.data() + begin;
-  double* w_sb = pairs.warm_inv_sb.data() + begin;
-  double* w_g2 = pairs.warm_inv_g2.data() + begin;
-  const double *m11 = p.m11.data(), *m12 = p.m12.data(), *m22 = p.m22.data();
-_Pragma("omp simd")
-  for (std::size_t m = 0; m < n; ++m) {
-    const Index i = I[m], j = J[m];
-    const double dx = s.dx[m], dy = s.dy[m];
-    const EllipsePose pa{m11[i], m12[i], m22[i], 0.0, 0.0};
-    const EllipsePose pb{m11[j], m12[j], m22[j], 0.0, 0.0};
-    const ContactWarmStart w{w_nx[m], w_ny[m], w_sa[m], w_sb[m], w_g2[m]};
-    ContactWarmStart tracked;
-    ContactGeometry g;
-    const double gap_tracked = track_ellipse_contact(dx, dy, pa, pb, w, tracked, g);
-    // (Selects of numbers, no && or ||: GCC vectorises those.)
-    const double was_touching = s.was_touching[m];
-    const double tracks = gap_tracked == gap_tracked ? was_touching : 0.0;  // not NaN
-    const double apart_on_axis = (1.0 - was_touching) * detail::separates(dx, dy, pa, pb, w.nx, w.ny);
-    const bool touch = (gap_tracked <= 0.0 ? tracks : 0.0) > 0.0;
-    const bool renew = tracks > 0.0;
-    s.search[m] = 1.0 - tracks - apart_on_axis;  // (tracks and apart_on_axis: 0 or 1, never both)
-    s.touch[m] = touch ? 1.0 : 0.0;
-    s.overlap[m] = touch ? g.overlap : 0.0;
-    s.nx[m] = touch ? g.nx : 1.0;
-    s.ny[m] = touch ? g.ny : 0.0;
-    s.ax[m] = touch ? g.ax : 0.0;
-    s.ay[m] = touch ? g.ay : 0.0;
-    s.bx[m] = touch ? g.bx : 0.0;
-    s.by[m] = touch ? g.by : 0.0;
-    s.depth[m] = touch ? g.depth_limit : 0.0;
-    w_nx[m] = renew ? tracked.nx : w.nx;
-    w_ny[m] = renew ? tracked.ny : w.ny;
-    w_sa[m] = renew ? tracked.inv_sa : w.inv_sa;
-    w_sb[m] = renew ? tracked.inv_sb : w.inv_sb;
-    w_g2[m] = renew ? tracked.inv_g2 : w.inv_g2;
-  }
-})
+                      const Index* I = pairs.i.data() + begin;
+                      const Index* J = pairs.j.data() + begin;
+                      double* w_nx = pairs.warm_nx.data() + begin;
+                      double* w_ny = pairs.warm_ny.data() + begin;
+                      double* w_sa = pairs.warm_inv_sa.data() + begin;
+                      double* w_sb = pairs.warm_inv_sb.data() + begin;
+                      double* w_g2 = pairs.warm_inv_g2.data() + begin;
+                      const double *m11 = p.m11.data(), *m12 = p.m12.data(), *m22 = p.m22.data();
+                      _Pragma("omp simd") for (std::size_t m = 0; m < n; ++m) {
+                        const Index i = I[m], j = J[m];
+                        const double dx = s.dx[m], dy = s.dy[m];
+                        const EllipsePose pa{m11[i], m12[i], m22[i], 0.0, 0.0};
+                        const EllipsePose pb{m11[j], m12[j], m22[j], 0.0, 0.0};
+                        const ContactWarmStart w{w_nx[m], w_ny[m], w_sa[m], w_sb[m], w_g2[m]};
+                        ContactWarmStart tracked;
+                        ContactGeometry g;
+                        const double gap_tracked = track_ellipse_contact(dx, dy, pa, pb, w, tracked, g);
+                        // (Selects of numbers, no && or ||: GCC vectorises those.)
+                        const double was_touching = s.was_touching[m];
+                        const double tracks = gap_tracked == gap_tracked ? was_touching : 0.0;  // not NaN
+                        const double apart_on_axis =
+                            (1.0 - was_touching) * detail::separates(dx, dy, pa, pb, w.nx, w.ny);
+                        const bool touch = (gap_tracked <= 0.0 ? tracks : 0.0) > 0.0;
+                        const bool renew = tracks > 0.0;
+                        s.search[m] = 1.0 - tracks - apart_on_axis;  // (tracks and apart_on_axis: 0 or 1, never both)
+                        s.touch[m] = touch ? 1.0 : 0.0;
+                        s.overlap[m] = touch ? g.overlap : 0.0;
+                        s.nx[m] = touch ? g.nx : 1.0;
+                        s.ny[m] = touch ? g.ny : 0.0;
+                        s.ax[m] = touch ? g.ax : 0.0;
+                        s.ay[m] = touch ? g.ay : 0.0;
+                        s.bx[m] = touch ? g.bx : 0.0;
+                        s.by[m] = touch ? g.by : 0.0;
+                        s.depth[m] = touch ? g.depth_limit : 0.0;
+                        w_nx[m] = renew ? tracked.nx : w.nx;
+                        w_ny[m] = renew ? tracked.ny : w.ny;
+                        w_sa[m] = renew ? tracked.inv_sa : w.inv_sa;
+                        w_sb[m] = renew ? tracked.inv_sb : w.inv_sb;
+                        w_g2[m] = renew ? tracked.inv_g2 : w.inv_g2;
+                      }
+                    })
 
 // ellipse_pass for pairs [first, n) of the block, none of which touched last
 // step (a block's tail: the list keeps its touching pairs first), with
 // ellipse_pass's results for them: apart while last step's axis separates
 // them, else flagged for the full search; their warm starts stay.
 OVALDEM_SIMD_KERNEL(void, apart_pass,
-                    (const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t first,
-                     std::size_t n, PairScratch& s),
+                    (const Particles& p, const ContactPairs& pairs, std::size_t begin, std::size_t first, std::size_t n,
+                     PairScratch& s),
                     (p, pairs, begin, first, n, s), {
-  const Index* I = pairs.i.data() + begin;
-  const Index* J = pairs.j.data() + begin;
-  const double* w_nx = pairs.warm_nx.data() + begin;
-  const double* w_ny = pairs.warm_ny.data() + begin;
-  const double *m11 = p.m11.data(), *m12 = p.m12.data(), *m22 = p.m22.data();
-_Pragma("omp simd")
-  for (std::size_t m = first; m < n; ++m) {
-    const Index i = I[m], j = J[m];
-    const EllipsePose pa{m11[i], m12[i], m22[i], 0.0, 0.0};
-    const EllipsePose pb{m11[j], m12[j], m22[j], 0.0, 0.0};
-    s.search[m] = 1.0 - detail::separates(s.dx[m], s.dy[m], pa, pb, w_nx[m], w_ny[m]);
-    s.touch[m] = 0.0;
-    s.overlap[m] = 0.0;
-    s.nx[m] = 1.0;
-    s.ny[m] = 0.0;
-    s.ax[m] = s.ay[m] = s.bx[m] = s.by[m] = 0.0;
-    s.depth[m] = 0.0;
-  }
-})
+                      const Index* I = pairs.i.data() + begin;
+                      const Index* J = pairs.j.data() + begin;
+                      const double* w_nx = pairs.warm_nx.data() + begin;
+                      const double* w_ny = pairs.warm_ny.data() + begin;
+                      const double *m11 = p.m11.data(), *m12 = p.m12.data(), *m22 = p.m22.data();
+                      _Pragma("omp simd") for (std::size_t m = first; m < n; ++m) {
+                        const Index i = I[m], j = J[m];
+                        const EllipsePose pa{m11[i], m12[i], m22[i], 0.0, 0.0};
+                        const EllipsePose pb{m11[j], m12[j], m22[j], 0.0, 0.0};
+                        s.search[m] = 1.0 - detail::separates(s.dx[m], s.dy[m], pa, pb, w_nx[m], w_ny[m]);
+                        s.touch[m] = 0.0;
+                        s.overlap[m] = 0.0;
+                        s.nx[m] = 1.0;
+                        s.ny[m] = 0.0;
+                        s.ax[m] = s.ay[m] = s.bx[m] = s.by[m] = 0.0;
+                        s.depth[m] = 0.0;
+                      }
+                    })
 
 // One past the last set flag of [0, n), rounded up to a multiple of 8 pairs
 // (at most n): the step of the vector loops (8 pairs with 32-bit indices),
@@ -187,23 +182,16 @@ std::size_t head_end(const double* flags, std::size_t n) {
 // many are set: loops of their own, vectorised (in a loop of doubles the
 // bytes' stores would make the compiler assume any double may change).
 OVALDEM_SIMD_KERNEL(void, flags_from_bytes,
-                    (const std::uint8_t* __restrict bytes, std::size_t n, double* __restrict flags),
-                    (bytes, n, flags), {
-_Pragma("omp simd")
-  for (std::size_t m = 0; m < n; ++m) flags[m] = bytes[m];
-})
+                    (const std::uint8_t* __restrict bytes, std::size_t n, double* __restrict flags), (bytes, n, flags),
+                    { _Pragma("omp simd") for (std::size_t m = 0; m < n; ++m) flags[m] = bytes[m]; })
 
 OVALDEM_SIMD_KERNEL(void, bytes_from_flags,
-                    (const double* __restrict flags, std::size_t n, std::uint8_t* __restrict bytes),
-                    (flags, n, bytes), {
-_Pragma("omp simd")
-  for (std::size_t m = 0; m < n; ++m) bytes[m] = flags[m] > 0.0 ? 1 : 0;
-})
+                    (const double* __restrict flags, std::size_t n, std::uint8_t* __restrict bytes), (flags, n, bytes),
+                    { _Pragma("omp simd") for (std::size_t m = 0; m < n; ++m) bytes[m] = flags[m] > 0.0 ? 1 : 0; })
 
 OVALDEM_SIMD_KERNEL(double, flags_set, (const double* flags, std::size_t n), (flags, n), {
   double set = 0.0;
-_Pragma("omp simd reduction(+ : set)")
-  for (std::size_t m = 0; m < n; ++m) set += flags[m];
+  _Pragma("omp simd reduction(+ : set)") for (std::size_t m = 0; m < n; ++m) set += flags[m];
   return set;
 })
 
@@ -212,8 +200,8 @@ _Pragma("omp simd reduction(+ : set)")
 // a bed at rest have none, and the scan is skipped). In a mixed assembly a
 // pair of two disks takes the closed form instead, whatever the pass made
 // of it (such a pair's warm start is never read).
-void ellipse_geometry(const Particles& p, ContactPairs& pairs, bool mixed, std::size_t begin,
-                      std::size_t n, PairScratch& s) {
+void ellipse_geometry(const Particles& p, ContactPairs& pairs, bool mixed, std::size_t begin, std::size_t n,
+                      PairScratch& s) {
   flags_from_bytes(pairs.touching.data() + begin, n, s.was_touching);
   const std::size_t head = head_end(s.was_touching, n);
   ellipse_pass(p, pairs, begin, head, s);
@@ -244,42 +232,43 @@ void ellipse_geometry(const Particles& p, ContactPairs& pairs, bool mixed, std::
 // that are not in contact is dropped (their springs are 0: a new contact
 // starts unloaded).
 OVALDEM_SIMD_KERNEL(void, contact_law_block,
-                    (const Particles& p, ContactPairs& pairs, PairForces& out, const ContactLaw& law,
-                     double dt, std::size_t begin, std::size_t n, PairScratch& s),
+                    (const Particles& p, ContactPairs& pairs, PairForces& out, const ContactLaw& law, double dt,
+                     std::size_t begin, std::size_t n, PairScratch& s),
                     (p, pairs, out, law, dt, begin, n, s), {
-  const Index* I = pairs.i.data() + begin;
-  const Index* J = pairs.j.data() + begin;
-  double* spring = pairs.spring.data() + begin;
-  const std::size_t M = pairs.size();  // where the second bodies' torques start
-  double* fx = out.fx.data() + begin;
-  double* fy = out.fy.data() + begin;
-  double* torque_i = out.torque.data() + begin;
-  double* torque_j = out.torque.data() + M + begin;
-  const double *vx = p.vx.data(), *vy = p.vy.data(), *w = p.omega.data();
-_Pragma("omp simd")
-  for (std::size_t m = 0; m < n; ++m) {
-    const Index i = I[m], j = J[m];
-    const bool touch = s.touch[m] > 0.0;
-    const ContactGeometry g{s.nx[m], s.ny[m], s.overlap[m], s.ax[m], s.ay[m], s.bx[m], s.by[m], s.depth[m]};
-    const ContactKinematics k = kinematics(g, vx[i], vy[i], w[i], vx[j], vy[j], w[j]);
-    const double before = spring[m];
-    double elongation = before;
-    const ContactForce law_force =
-        contact_force(law, g.overlap, k.approach_rate, k.slip_rate, dt, elongation);
-    const ContactForce f{touch ? law_force.normal : 0.0, touch ? law_force.tangential : 0.0};
-    const double after = touch ? elongation : 0.0;  // contact opened: its history is dropped
-    const Force2 F = force_on_first(g, f);
-    const ContactLosses lost = contact_losses(law, g.overlap, k.approach_rate, k.slip_rate, dt, f, before, after);
-    s.loss_n[m] = lost.normal;
-    s.loss_t[m] = lost.tangential;
-    s.loss_s[m] = lost.sliding;
-    fx[m] = F.x;
-    fy[m] = F.y;
-    torque_i[m] = g.ax * F.y - g.ay * F.x;
-    torque_j[m] = -(g.bx * F.y - g.by * F.x);
-    spring[m] = after;
-  }
-})
+                      const Index* I = pairs.i.data() + begin;
+                      const Index* J = pairs.j.data() + begin;
+                      double* spring = pairs.spring.data() + begin;
+                      const std::size_t M = pairs.size();  // where the second bodies' torques start
+                      double* fx = out.fx.data() + begin;
+                      double* fy = out.fy.data() + begin;
+                      double* torque_i = out.torque.data() + begin;
+                      double* torque_j = out.torque.data() + M + begin;
+                      const double *vx = p.vx.data(), *vy = p.vy.data(), *w = p.omega.data();
+                      _Pragma("omp simd") for (std::size_t m = 0; m < n; ++m) {
+                        const Index i = I[m], j = J[m];
+                        const bool touch = s.touch[m] > 0.0;
+                        const ContactGeometry g{s.nx[m], s.ny[m], s.overlap[m], s.ax[m],
+                                                s.ay[m], s.bx[m], s.by[m],      s.depth[m]};
+                        const ContactKinematics k = kinematics(g, vx[i], vy[i], w[i], vx[j], vy[j], w[j]);
+                        const double before = spring[m];
+                        double elongation = before;
+                        const ContactForce law_force =
+                            contact_force(law, g.overlap, k.approach_rate, k.slip_rate, dt, elongation);
+                        const ContactForce f{touch ? law_force.normal : 0.0, touch ? law_force.tangential : 0.0};
+                        const double after = touch ? elongation : 0.0;  // contact opened: its history is dropped
+                        const Force2 F = force_on_first(g, f);
+                        const ContactLosses lost =
+                            contact_losses(law, g.overlap, k.approach_rate, k.slip_rate, dt, f, before, after);
+                        s.loss_n[m] = lost.normal;
+                        s.loss_t[m] = lost.tangential;
+                        s.loss_s[m] = lost.sliding;
+                        fx[m] = F.x;
+                        fy[m] = F.y;
+                        torque_i[m] = g.ax * F.y - g.ay * F.x;
+                        torque_j[m] = -(g.bx * F.y - g.by * F.x);
+                        spring[m] = after;
+                      }
+                    })
 
 // How far the block's worst contact is beyond its valid depth, overlap -
 // ratio x depth limit (<= 0 for all: every geometry holds; 0 where apart).
@@ -287,8 +276,8 @@ _Pragma("omp simd")
 // vectorising that.
 OVALDEM_SIMD_KERNEL(double, worst_excess, (std::size_t n, double ratio, const PairScratch& s), (n, ratio, s), {
   double worst = 0.0;
-_Pragma("omp simd reduction(max : worst)")
-  for (std::size_t m = 0; m < n; ++m) worst = std::max(worst, s.overlap[m] - ratio * s.depth[m]);
+  _Pragma("omp simd reduction(max : worst)") for (std::size_t m = 0; m < n; ++m) worst =
+      std::max(worst, s.overlap[m] - ratio * s.depth[m]);
   return worst;
 })
 
@@ -302,8 +291,7 @@ OVALDEM_SIMD_KERNEL(ContactLosses, dissipated, (std::size_t n, const PairScratch
   double ln[kLanes] = {}, lt[kLanes] = {}, ls[kLanes] = {};
   std::size_t m = 0;
   for (; m + kLanes <= n; m += kLanes) {
-_Pragma("omp simd")
-    for (std::size_t l = 0; l < kLanes; ++l) {
+    _Pragma("omp simd") for (std::size_t l = 0; l < kLanes; ++l) {
       ln[l] += s.loss_n[m + l];
       lt[l] += s.loss_t[m + l];
       ls[l] += s.loss_s[m + l];
@@ -325,13 +313,15 @@ _Pragma("omp simd")
 
 }  // namespace
 
-void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t end,
-                       PairScratch& s, PairBlockResult& result) {
+void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t end, PairScratch& s,
+                       PairBlockResult& result) {
   const Particles& p = job.particles;
   const std::size_t n = end - begin;
   offsets(p, job.pairs, job.width, begin, n, s);
-  if (job.shapes == Particles::Shapes::kDisks) disk_geometry(p, job.pairs, begin, n, s);
-  else ellipse_geometry(p, job.pairs, job.shapes == Particles::Shapes::kMixed, begin, n, s);
+  if (job.shapes == Particles::Shapes::kDisks)
+    disk_geometry(p, job.pairs, begin, n, s);
+  else
+    ellipse_geometry(p, job.pairs, job.shapes == Particles::Shapes::kMixed, begin, n, s);
 
   result = PairBlockResult{};
   // The law over the pairs up to the block's last contact (the list keeps a

@@ -55,15 +55,15 @@ struct PairGeometry {
 // contacts dissipated, and, on request, its share of the Love-Weber sums,
 // of the elastic energy and of the overlaps.
 struct PairBlockResult {
-  std::int64_t runaway = -1;        // pair index, -1: none
-  double runaway_overlap = 0.0;     // [m]
-  double runaway_depth = 0.0;       // its ContactGeometry::depth_limit [m]
-  ContactLosses dissipated;         // [J] (energy.hpp)
-  std::array<double, 4> stress{};   // xx, yy, xy, yx sums of F (x) branch
-  double elastic = 0.0;             // [J]
-  double overlap_sum = 0.0;         // [m], over the pairs in contact
+  std::int64_t runaway = -1;       // pair index, -1: none
+  double runaway_overlap = 0.0;    // [m]
+  double runaway_depth = 0.0;      // its ContactGeometry::depth_limit [m]
+  ContactLosses dissipated;        // [J] (energy.hpp)
+  std::array<double, 4> stress{};  // xx, yy, xy, yx sums of F (x) branch
+  double elastic = 0.0;            // [J]
+  double overlap_sum = 0.0;        // [m], over the pairs in contact
   int contacts = 0;
-  double depth_ratio = 0.0;         // the largest overlap / depth limit (the guard's measure)
+  double depth_ratio = 0.0;  // the largest overlap / depth limit (the guard's measure)
 };
 
 // Structure-of-arrays scratch of one block, per thread, reused from block
@@ -74,11 +74,11 @@ struct PairScratch {
   static constexpr std::size_t N = kPairBlock;
   alignas(64) double dx[N], dy[N];
   alignas(64) double overlap[N], nx[N], ny[N], ax[N], ay[N], bx[N], by[N];
-  alignas(64) double depth[N];   // ContactGeometry::depth_limit where in contact, else 0
-  alignas(64) double touch[N];   // 1: in contact this step
-  alignas(64) double was_touching[N];  // ovals: 1 where in contact at the last step
+  alignas(64) double depth[N];                         // ContactGeometry::depth_limit where in contact, else 0
+  alignas(64) double touch[N];                         // 1: in contact this step
+  alignas(64) double was_touching[N];                  // ovals: 1 where in contact at the last step
   alignas(64) double loss_n[N], loss_t[N], loss_s[N];  // ContactForce's dissipated energies
-  alignas(64) double search[N];  // ovals: 1 where only the full search can tell
+  alignas(64) double search[N];                        // ovals: 1 where only the full search can tell
 };
 
 struct PairForceJob {
@@ -87,16 +87,16 @@ struct PairForceJob {
   PairForces& forces;
   const ContactLaw& law;
   double dt;
-  double width;              // periodic cell width [m] (ContactPairs::wrap)
-  double max_overlap_ratio;  // a contact's overlap over its depth limit that stops the run
-  Particles::Shapes shapes;  // of the assembly: which narrow phase runs
-  bool stress;           // accumulate F (x) branch over pairs with a free element
-  bool energy;           // sum the elastic energy and the overlaps, and the largest depth ratio
+  double width;                      // periodic cell width [m] (ContactPairs::wrap)
+  double max_overlap_ratio;          // a contact's overlap over its depth limit that stops the run
+  Particles::Shapes shapes;          // of the assembly: which narrow phase runs
+  bool stress;                       // accumulate F (x) branch over pairs with a free element
+  bool energy;                       // sum the elastic energy and the overlaps, and the largest depth ratio
   PairGeometry* geometry = nullptr;  // where to keep each pair's geometry, if anywhere
 };
 
 // Pairs [begin, end) with end - begin <= kPairBlock.
-void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t end,
-                       PairScratch& scratch, PairBlockResult& result);
+void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t end, PairScratch& scratch,
+                       PairBlockResult& result);
 
 }  // namespace ovaldem

@@ -37,7 +37,8 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
   pool.for_blocks(threads, [&](int t, int) {
     const Share mine = share(t);
     const std::size_t begin = mine.begin, end = mine.end;
-    std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end), 0);
+    std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end),
+              0);
     for (std::size_t k = 0; k < m; ++k)
       for (const std::int32_t e : {I[k], J[k]})
         if (mine.holds(e)) ++count_[static_cast<std::size_t>(e)];
@@ -59,7 +60,8 @@ void PairSums::index(const ContactPairs& pairs, std::size_t elements, ThreadPool
     // Unused entries name PairForces' zero entries (2 M: torque, M: forces).
     std::fill(slots_.begin() + group_start_[begin / kSumGroup],
               slots_.begin() + group_start_[(end + kSumGroup - 1) / kSumGroup], 2 * pairs_);
-    std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end), 0);
+    std::fill(count_.begin() + static_cast<std::ptrdiff_t>(begin), count_.begin() + static_cast<std::ptrdiff_t>(end),
+              0);
     auto place = [&](std::int32_t element, std::int32_t slot, std::int32_t pair) {
       if (!mine.holds(element)) return;  // another thread's
       const auto e = static_cast<std::size_t>(element);
@@ -86,22 +88,21 @@ OVALDEM_SIMD_KERNEL(void, sum_rounds,
                     (const std::int32_t* slots, std::size_t rounds, std::size_t n, std::int32_t pairs,
                      const PairForces& f, double* __restrict fx, double* __restrict fy, double* __restrict torque),
                     (slots, rounds, n, pairs, f, fx, fy, torque), {
-  const double *pfx = f.fx.data(), *pfy = f.fy.data(), *pt = f.torque.data();
-  for (std::size_t m = 0; m < n; ++m) fx[m] = fy[m] = torque[m] = 0.0;
-  for (std::size_t r = 0; r < rounds; ++r) {
-    const std::int32_t* slot = slots + r * PairSums::kSumGroup;
-_Pragma("omp simd")
-    for (std::size_t m = 0; m < n; ++m) {
-      const std::int32_t s = slot[m];
-      const bool second = s >= pairs;
-      const std::int32_t pair = second ? s - pairs : s;
-      const double sign = second ? -1.0 : 1.0;
-      fx[m] += sign * pfx[pair];
-      fy[m] += sign * pfy[pair];
-      torque[m] += pt[s];
-    }
-  }
-})
+                      const double *pfx = f.fx.data(), *pfy = f.fy.data(), *pt = f.torque.data();
+                      for (std::size_t m = 0; m < n; ++m) fx[m] = fy[m] = torque[m] = 0.0;
+                      for (std::size_t r = 0; r < rounds; ++r) {
+                        const std::int32_t* slot = slots + r * PairSums::kSumGroup;
+                        _Pragma("omp simd") for (std::size_t m = 0; m < n; ++m) {
+                          const std::int32_t s = slot[m];
+                          const bool second = s >= pairs;
+                          const std::int32_t pair = second ? s - pairs : s;
+                          const double sign = second ? -1.0 : 1.0;
+                          fx[m] += sign * pfx[pair];
+                          fy[m] += sign * pfy[pair];
+                          torque[m] += pt[s];
+                        }
+                      }
+                    })
 
 }  // namespace
 
@@ -122,7 +123,8 @@ std::size_t PairSums::bytes() const {
 }
 
 double PairSums::slot_bytes_per_element() const {
-  return count_.empty() ? 0.0 : static_cast<double>(slots_.size() * sizeof(slots_[0])) / static_cast<double>(count_.size());
+  return count_.empty() ? 0.0
+                        : static_cast<double>(slots_.size() * sizeof(slots_[0])) / static_cast<double>(count_.size());
 }
 
 }  // namespace ovaldem

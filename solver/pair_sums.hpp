@@ -48,7 +48,7 @@ class PairSums {
   std::vector<std::int32_t> slots_;        // per group, rounds x kSumGroup entries of PairForces::torque
   std::vector<std::int32_t> group_start_;  // offset of each group's rounds in slots_, and the end
   std::vector<PairBlockRange> needs_;
-  std::vector<std::int32_t> count_;        // scratch of index()
+  std::vector<std::int32_t> count_;  // scratch of index()
 };
 
 }  // namespace ovaldem

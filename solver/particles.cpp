@@ -6,8 +6,7 @@
 
 namespace ovaldem {
 
-std::size_t Particles::add(double px, double py, double angle, double a, double b,
-                           double rho, double thickness) {
+std::size_t Particles::add(double px, double py, double angle, double a, double b, double rho, double thickness) {
   const std::size_t i = size();
   id.push_back(static_cast<std::int32_t>(i));
   x.push_back(px);
@@ -35,9 +34,7 @@ std::size_t Particles::add(double px, double py, double angle, double a, double 
   return i;
 }
 
-void Particles::refresh_orientation(std::size_t i) {
-  set_pose(i, std::cos(theta[i]), std::sin(theta[i]));
-}
+void Particles::refresh_orientation(std::size_t i) { set_pose(i, std::cos(theta[i]), std::sin(theta[i])); }
 
 void Particles::set_pose(std::size_t i, double c, double s) {
   const ShapeMatrix m = shape_matrix(semi_major[i] * semi_major[i], semi_minor[i] * semi_minor[i], c, s);

@@ -34,7 +34,7 @@ struct Particles {
   std::vector<std::int32_t> id;
 
   // Kinematics. Velocities are leapfrog half-step values v(t - dt/2).
-  std::vector<double> x, y, theta;    // centre [m], orientation of the long axis [rad]
+  std::vector<double> x, y, theta;  // centre [m], orientation of the long axis [rad]
   // Periodic image: the unwrapped centre is x + image * width (LAMMPS-style
   // image flags, counted when the neighbour list wraps x into the cell).
   std::vector<std::int32_t> image;
@@ -62,14 +62,17 @@ struct Particles {
   // Calls f(array) for every per-element array, in declaration order: the
   // one list that state files and the spatial reordering go through.
   template <class F>
-  void for_each_array(F&& f) { visit_arrays(*this, f); }
+  void for_each_array(F&& f) {
+    visit_arrays(*this, f);
+  }
   template <class F>
-  void for_each_array(F&& f) const { visit_arrays(*this, f); }
+  void for_each_array(F&& f) const {
+    visit_arrays(*this, f);
+  }
 
   // Append an ellipse with semi-axes a >= b (a == b: a disk) of density rho
   // [kg/m^3] and out-of-plane thickness [m]. Returns its index.
-  std::size_t add(double x, double y, double theta, double a, double b,
-                  double rho, double thickness);
+  std::size_t add(double x, double y, double theta, double a, double b, double rho, double thickness);
 
   // Recompute cos_t, sin_t and the shape matrix of particle i from theta.
   void refresh_orientation(std::size_t i);
@@ -87,9 +90,25 @@ struct Particles {
  private:
   template <class Self, class F>
   static void visit_arrays(Self& p, F& f) {
-    f(p.id); f(p.x); f(p.y); f(p.theta); f(p.image); f(p.vx); f(p.vy); f(p.omega);
-    f(p.mass); f(p.inertia); f(p.inv_mass); f(p.inv_inertia);
-    f(p.layer); f(p.semi_major); f(p.semi_minor); f(p.cos_t); f(p.sin_t); f(p.m11); f(p.m12);
+    f(p.id);
+    f(p.x);
+    f(p.y);
+    f(p.theta);
+    f(p.image);
+    f(p.vx);
+    f(p.vy);
+    f(p.omega);
+    f(p.mass);
+    f(p.inertia);
+    f(p.inv_mass);
+    f(p.inv_inertia);
+    f(p.layer);
+    f(p.semi_major);
+    f(p.semi_minor);
+    f(p.cos_t);
+    f(p.sin_t);
+    f(p.m11);
+    f(p.m12);
     f(p.m22);
   }
 };

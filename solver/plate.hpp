@@ -19,16 +19,16 @@ enum class PlateDrive {
 struct Plate {
   bool active = false;
   PlateDrive drive = PlateDrive::Fixed;
-  double y = 0.0;               // height of the line [m]
-  double x = 0.0;               // horizontal travel since creation [m]
-  double vx = 0.0, vy = 0.0;    // [m/s]
+  double y = 0.0;             // height of the line [m]
+  double x = 0.0;             // horizontal travel since creation [m]
+  double vx = 0.0, vy = 0.0;  // [m/s]
 
   // Stress servo (drive == Stress): the plate moves towards the specimen while
   // the normal stress it feels is below target, away from it when above:
   // |vy| = min(max_speed, gain * |sigma - target|).
-  double target_stress = 0.0;   // [Pa] compressive positive
-  double servo_gain = 0.0;      // [m/(s Pa)]
-  double max_speed = 0.0;       // [m/s]
+  double target_stress = 0.0;  // [Pa] compressive positive
+  double servo_gain = 0.0;     // [m/(s Pa)]
+  double max_speed = 0.0;      // [m/s]
 
   // Force the particles exerted on the plate line in the last step [N per
   // unit thickness t]; fy > 0 pushes the plate up.

@@ -17,8 +17,9 @@ std::string software_name() { return "ovaldem " + version_with_commit(); }
 
 std::string provenance_line() {
   const Provenance& p = provenance();
-  return std::string("ovaldem ") + p.version + "\ncommit " + p.commit + (p.dirty ? " (dirty: uncommitted changes)" : "") +
-         "\nbuild " + (*p.build_type ? p.build_type : "unspecified") + "\nsimd " + simd::name(simd::level());
+  return std::string("ovaldem ") + p.version + "\ncommit " + p.commit +
+         (p.dirty ? " (dirty: uncommitted changes)" : "") + "\nbuild " +
+         (*p.build_type ? p.build_type : "unspecified") + "\nsimd " + simd::name(simd::level());
 }
 
 }  // namespace ovaldem

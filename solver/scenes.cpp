@@ -2,9 +2,9 @@
 #include "solver/scenes.hpp"
 
 #include <cmath>
-#include <utility>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "solver/measures.hpp"
 #include "solver/random.hpp"
@@ -15,8 +15,7 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
   if (spec.count <= 0) throw std::invalid_argument("element count must be > 0");
   if (!(spec.d_min > 0.0) || !(spec.d_max >= spec.d_min))
     throw std::invalid_argument("element diameters need 0 < d_min <= d_max");
-  if (!(spec.flatness > 0.0) || spec.flatness > 1.0)
-    throw std::invalid_argument("flatness ratio must lie in (0, 1]");
+  if (!(spec.flatness > 0.0) || spec.flatness > 1.0) throw std::invalid_argument("flatness ratio must lie in (0, 1]");
 
   Random rng(spec.seed);
   const double sq = std::sqrt(spec.flatness);
@@ -45,8 +44,8 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
   return world;
 }
 
-long settle(World& world, double ke_per_element, long max_steps,
-            const std::function<void(double)>& progress, double damping, long* damped_steps) {
+long settle(World& world, double ke_per_element, long max_steps, const std::function<void(double)>& progress,
+            double damping, long* damped_steps) {
   const double threshold = ke_per_element * static_cast<double>(world.particles().size());
   long steps = 0, damped = 0;
   while (steps < max_steps) {

@@ -16,8 +16,8 @@ namespace ovaldem {
 // short diameter d*sqrt(flatness).
 struct AssemblySpec {
   int count = 1000;
-  double d_min = 2.4e-3;   // [m]
-  double d_max = 3.6e-3;   // [m]
+  double d_min = 2.4e-3;  // [m]
+  double d_max = 3.6e-3;  // [m]
   double flatness = 1.0;
   std::uint64_t seed = 1;
 };
@@ -34,8 +34,7 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec);
 // returns (World::set_damping; it leaves the world undamped). Returns the
 // steps taken and, in *damped_steps, how many of them were damped.
 // `progress` gets the fraction of max_steps done.
-long settle(World& world, double ke_per_element, long max_steps,
-            const std::function<void(double)>& progress = {}, double damping = 0.0,
-            long* damped_steps = nullptr);
+long settle(World& world, double ke_per_element, long max_steps, const std::function<void(double)>& progress = {},
+            double damping = 0.0, long* damped_steps = nullptr);
 
 }  // namespace ovaldem

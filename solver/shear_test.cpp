@@ -14,27 +14,36 @@ namespace ovaldem {
 
 const char* loading_name(ShearParams::Loading loading) {
   switch (loading) {
-    case ShearParams::Loading::Monotonic: return "monotonic";
-    case ShearParams::Loading::Cyclic: return "cyclic";
-    case ShearParams::Loading::CyclicStress: return "cyclic-stress";
+    case ShearParams::Loading::Monotonic:
+      return "monotonic";
+    case ShearParams::Loading::Cyclic:
+      return "cyclic";
+    case ShearParams::Loading::CyclicStress:
+      return "cyclic-stress";
   }
   return "?";
 }
 
 std::pair<double, double> gamma_extent(const ShearParams& p) {
   switch (p.loading) {
-    case ShearParams::Loading::Monotonic: return {0.0, p.final_strain};
-    case ShearParams::Loading::Cyclic: return {-p.amplitude, p.amplitude};
-    case ShearParams::Loading::CyclicStress: break;
+    case ShearParams::Loading::Monotonic:
+      return {0.0, p.final_strain};
+    case ShearParams::Loading::Cyclic:
+      return {-p.amplitude, p.amplitude};
+    case ShearParams::Loading::CyclicStress:
+      break;
   }
   return {-0.5 * p.liquefaction_da_strain, 0.5 * p.liquefaction_da_strain};
 }
 
 double ShearTest::path_length(const ShearParams& p) {
   switch (p.loading) {
-    case ShearParams::Loading::Monotonic: return p.final_strain;
-    case ShearParams::Loading::Cyclic: return 4.0 * p.amplitude * p.cycles;
-    case ShearParams::Loading::CyclicStress: break;
+    case ShearParams::Loading::Monotonic:
+      return p.final_strain;
+    case ShearParams::Loading::Cyclic:
+      return 4.0 * p.amplitude * p.cycles;
+    case ShearParams::Loading::CyclicStress:
+      break;
   }
   return 0.0;  // not a strain path: see done()
 }
@@ -56,8 +65,7 @@ double ShearTest::tau_target(double t) const {
   if (t <= 0.0) return 0.0;
   const double phase = t * s_.params.frequency;  // in cycles
   const double amplitude = s_.params.csr * s_.params.sigma_v0;
-  if (s_.params.waveform == ShearParams::Waveform::Sine)
-    return amplitude * std::sin(2.0 * std::numbers::pi * phase);
+  if (s_.params.waveform == ShearParams::Waveform::Sine) return amplitude * std::sin(2.0 * std::numbers::pi * phase);
   // Triangle: 0 -> +1 -> -1 -> 0 over a cycle, like the strain history of Fig. 7.
   const double u = phase - std::floor(phase);
   return amplitude * (u < 0.25 ? 4.0 * u : u < 0.75 ? 2.0 - 4.0 * u : 4.0 * u - 4.0);
@@ -90,8 +98,7 @@ ShearTest::ShearTest(World& world, ShearState state)
     throw std::invalid_argument("shear state does not match the world's elements");
 }
 
-ShearTest::ShearTest(World& world, const ShearParams& params)
-    : world_(world), total_path_(path_length(params)) {
+ShearTest::ShearTest(World& world, const ShearParams& params) : world_(world), total_path_(path_length(params)) {
   s_.params = params;
   auto require = [](bool ok, const char* key, double v, const char* rule) {
     if (ok) return;
@@ -111,8 +118,8 @@ ShearTest::ShearTest(World& world, const ShearParams& params)
     require(params.servo_gain > 0.0, "servo_gain", params.servo_gain, "must be > 0 1/s");
     require(params.servo_integral_time > 0.0, "servo_integral_time", params.servo_integral_time, "must be > 0 s");
     require(params.servo_max_rate > 0.0, "servo_max_rate", params.servo_max_rate, "must be > 0 1/s");
-    require(params.liquefaction_sigma_ratio > 0.0 && params.liquefaction_sigma_ratio < 1.0,
-            "liquefaction_sigma_ratio", params.liquefaction_sigma_ratio, "must lie in (0, 1)");
+    require(params.liquefaction_sigma_ratio > 0.0 && params.liquefaction_sigma_ratio < 1.0, "liquefaction_sigma_ratio",
+            params.liquefaction_sigma_ratio, "must lie in (0, 1)");
     require(params.liquefaction_da_strain > 0.0, "liquefaction_da_strain", params.liquefaction_da_strain,
             "must be > 0");
   }
@@ -196,10 +203,12 @@ void ShearTest::step(bool measure) {
   s.step = world_.step_count();
   s.gamma = gamma();
   switch (s_.params.loading) {
-    case ShearParams::Loading::Monotonic: s.cycle = 0; break;
+    case ShearParams::Loading::Monotonic:
+      s.cycle = 0;
+      break;
     case ShearParams::Loading::Cyclic:
-      s.cycle = static_cast<int>(std::min<double>(s_.params.cycles - 1,
-                                                  std::floor((s_.path - 1e-12) / (4.0 * s_.params.amplitude))));
+      s.cycle = static_cast<int>(
+          std::min<double>(s_.params.cycles - 1, std::floor((s_.path - 1e-12) / (4.0 * s_.params.amplitude))));
       break;
     case ShearParams::Loading::CyclicStress:
       s.cycle = static_cast<int>(std::clamp(std::floor(cycles_done() - 1e-12), 0.0, s_.params.cycles - 1.0));
@@ -216,9 +225,7 @@ void ShearTest::step(bool measure) {
   const double rho = world_.params().density;
   constexpr double inf = std::numeric_limits<double>::infinity();
   s.inertial_number = s.sigma_v_top > 0.0 ? rate * s_.d_mean / std::sqrt(s.sigma_v_top / rho) : inf;
-  s.kappa = s.sigma_v_top > 0.0
-                ? world_.params().contact.kn / (world_.params().thickness * s.sigma_v_top)
-                : inf;
+  s.kappa = s.sigma_v_top > 0.0 ? world_.params().contact.kn / (world_.params().thickness * s.sigma_v_top) : inf;
   s.mean_overlap_d = world_.mean_overlap() / s_.d_mean;
   s.contact_depth_ratio = world_.contact_depth_ratio();
   account_energy(s);
@@ -252,8 +259,8 @@ void ShearTest::account_energy(ShearSample& s) {
     msg.precision(4);
     msg << "energy from nowhere: the specimen holds and has dissipated " << created
         << " J more than it held at the start of shear and was given since, " << created / in_play << " of the "
-        << in_play << " J in play (limit " << s_.params.max_energy_error
-        << ", guard.max_energy_error); kinetic energy " << now.kinetic << " J";
+        << in_play << " J in play (limit " << s_.params.max_energy_error << ", guard.max_energy_error); kinetic energy "
+        << now.kinetic << " J";
     throw NumericalBlowup(msg.str());
   }
 }
@@ -281,8 +288,7 @@ void summarize_regime(const std::vector<ShearSample>& samples, ShearSummary& out
 
 }  // namespace
 
-ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params,
-                       double sigma_floor) {
+ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params, double sigma_floor) {
   ShearSummary out;
   summarize_regime(samples, out);
   if (params.loading == ShearParams::Loading::Monotonic) {

@@ -37,15 +37,15 @@ struct ShearParams {
   // t and the cycles count from its end.
   enum class Waveform { Sine, Triangle };
   Waveform waveform = Waveform::Sine;
-  double csr = 0.1;               // cyclic stress ratio tau_cyc / sigma_v0
-  double sigma_v0 = 98066.5;      // the reference vertical stress [Pa]
-  double frequency = 1.0;         // [Hz]
+  double csr = 0.1;           // cyclic stress ratio tau_cyc / sigma_v0
+  double sigma_v0 = 98066.5;  // the reference vertical stress [Pa]
+  double frequency = 1.0;     // [Hz]
   // d gamma/dt = servo_gain (e + integral of e / servo_integral_time), e the
   // error of tau over sigma_v0: the crossover of the loop is about
   // servo_gain G / sigma_v0, G the specimen's shear modulus.
-  double servo_gain = 20.0;           // [1/s]
-  double servo_integral_time = 0.05;  // [s]
-  double servo_max_rate = 1.0;        // cap on |d gamma / dt| [1/s]
+  double servo_gain = 20.0;                // [1/s]
+  double servo_integral_time = 0.05;       // [s]
+  double servo_max_rate = 1.0;             // cap on |d gamma / dt| [1/s]
   double liquefaction_sigma_ratio = 0.05;  // liquefied: sigma_v <= this x sigma_v0
   double liquefaction_da_strain = 0.075;   // liquefied: double-amplitude strain in a cycle
   // Energy guard: the run stops when the specimen holds and has dissipated
@@ -67,15 +67,15 @@ std::pair<double, double> gamma_extent(const ShearParams& p);
 struct ShearSample {
   double time, gamma;
   long step;
-  int cycle;              // cyclic loading: 0-based cycle; monotonic: 0
-  double tau;             // shear stress on the top boundary
-  double sigma_v_top;     // vertical stress on the top boundary
-  double sigma_v_bottom;  // vertical stress on the bottom boundary
-  double sxx, syy, sxy;   // Love-Weber mean stress between the plates
-  double friction_deg;    // mobilised friction angle atan(tau / sigma_v_top)
-  double coordination;    // particle-particle contacts per element, 2C/N
-  double kinetic_energy;  // of the free elements [J] (EnergyState::kinetic)
-  double inertial_number; // gamma_dot d_mean / sqrt(sigma_v_top / rho)
+  int cycle;               // cyclic loading: 0-based cycle; monotonic: 0
+  double tau;              // shear stress on the top boundary
+  double sigma_v_top;      // vertical stress on the top boundary
+  double sigma_v_bottom;   // vertical stress on the bottom boundary
+  double sxx, syy, sxy;    // Love-Weber mean stress between the plates
+  double friction_deg;     // mobilised friction angle atan(tau / sigma_v_top)
+  double coordination;     // particle-particle contacts per element, 2C/N
+  double kinetic_energy;   // of the free elements [J] (EnergyState::kinetic)
+  double inertial_number;  // gamma_dot d_mean / sqrt(sigma_v_top / rho)
   // The energy balance since the first sample of the shear (energy.hpp) [J]:
   // work in by the plates and by gravity, stored (elastic; the kinetic is
   // above), dissipated (normal and tangential dashpots, sliding), and the
@@ -99,17 +99,17 @@ struct ShearSample {
 // Where a shear test stands: enough to resume it from a state file.
 struct ShearState {
   ShearParams params;
-  double path = 0.0;             // strain path travelled
-  double height = 0.0;           // between the plates [m]
-  double d_mean = 0.0;           // mean equivalent diameter [m]
-  long start_step = 0;           // the world's step count when the shear began
+  double path = 0.0;    // strain path travelled
+  double height = 0.0;  // between the plates [m]
+  double d_mean = 0.0;  // mean equivalent diameter [m]
+  long start_step = 0;  // the world's step count when the shear began
   // Cyclic-stress: gamma's extremes in the current cycle, and when (in
   // cycles since the start) each liquefaction criterion was first met
   // (-1: not yet).
   int extremes_cycle = 0;
   double gamma_hi = 0.0, gamma_lo = 0.0;
   double liquefied_sigma_at = -1.0, liquefied_strain_at = -1.0;
-  double servo_integral = 0.0;  // the servo's integral term [1/s]
+  double servo_integral = 0.0;         // the servo's integral term [1/s]
   std::vector<double> x0, y0, theta0;  // reference: start of shear (x unwrapped), by element id
   // What the specimen held at the first sample of the shear, from which the
   // energy balance counts (the world's ledger was reset there); false until
@@ -134,8 +134,8 @@ class ShearTest {
   void step(bool measure = false);
   ShearSample sample() const { return last_; }
 
-  double gamma() const;         // top displacement / specimen height
-  long total_steps() const;     // the whole strain history at this dt (stress control: the most)
+  double gamma() const;      // top displacement / specimen height
+  long total_steps() const;  // the whole strain history at this dt (stress control: the most)
   double progress() const;
   // Cyclic-stress: the target tau at a time of the cycles [Pa] (0 before
   // they start), and the cycles done.
@@ -194,7 +194,6 @@ struct ShearSummary {
 // `sigma_floor` (the initial sigma_v0): where a contracting specimen has
 // lost most of its vertical stress, tau / sigma_v is a ratio of small,
 // noisy numbers, not a strength.
-ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params,
-                       double sigma_floor);
+ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params, double sigma_floor);
 
 }  // namespace ovaldem

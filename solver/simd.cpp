@@ -24,10 +24,14 @@ Level chosen_level() {
   if (!asked || !*asked) return cpu;
   const std::string a = asked;
   Level want;
-  if (a == "baseline") want = Level::kBaseline;
-  else if (a == "avx2") want = Level::kAvx2;
-  else if (a == "avx512") want = Level::kAvx512;
-  else throw std::invalid_argument("OVALDEM_SIMD=" + a + ": use baseline, avx2 or avx512");
+  if (a == "baseline")
+    want = Level::kBaseline;
+  else if (a == "avx2")
+    want = Level::kAvx2;
+  else if (a == "avx512")
+    want = Level::kAvx512;
+  else
+    throw std::invalid_argument("OVALDEM_SIMD=" + a + ": use baseline, avx2 or avx512");
   if (static_cast<int>(want) > static_cast<int>(cpu))
     throw std::invalid_argument("OVALDEM_SIMD=" + a + ": this CPU runs at most " + name(cpu));
   return want;
@@ -42,9 +46,12 @@ Level level() {
 
 const char* name(Level level) {
   switch (level) {
-    case Level::kAvx512: return "avx512";
-    case Level::kAvx2: return "avx2";
-    default: return "baseline";
+    case Level::kAvx512:
+      return "avx512";
+    case Level::kAvx2:
+      return "avx2";
+    default:
+      return "baseline";
   }
 }
 

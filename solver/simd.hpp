@@ -33,17 +33,18 @@ const char* name(Level level);
 }  // namespace ovaldem::simd
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define OVALDEM_SIMD_KERNEL(ret, name, params, args, ...)                                      \
-  __attribute__((target("arch=x86-64-v4,prefer-vector-width=256"))) ret name##_v4 params      \
-      __VA_ARGS__                                                                             \
-  __attribute__((target("arch=x86-64-v3"))) ret name##_v3 params __VA_ARGS__                  \
-  ret name##_v1 params __VA_ARGS__                                                            \
-  ret name params {                                                                           \
-    switch (::ovaldem::simd::level()) {                                                       \
-      case ::ovaldem::simd::Level::kAvx512: return name##_v4 args;                            \
-      case ::ovaldem::simd::Level::kAvx2: return name##_v3 args;                              \
-      default: return name##_v1 args;                                                         \
-    }                                                                                         \
+#define OVALDEM_SIMD_KERNEL(ret, name, params, args, ...)                                            \
+  __attribute__((target("arch=x86-64-v4,prefer-vector-width=256"))) ret name##_v4 params __VA_ARGS__ \
+      __attribute__((target("arch=x86-64-v3")))                                                      \
+      ret name##_v3 params __VA_ARGS__ ret name##_v1 params __VA_ARGS__ ret name params {            \
+    switch (::ovaldem::simd::level()) {                                                              \
+      case ::ovaldem::simd::Level::kAvx512:                                                          \
+        return name##_v4 args;                                                                       \
+      case ::ovaldem::simd::Level::kAvx2:                                                            \
+        return name##_v3 args;                                                                       \
+      default:                                                                                       \
+        return name##_v1 args;                                                                       \
+    }                                                                                                \
   }
 #else
 #define OVALDEM_SIMD_KERNEL(ret, name, params, args, ...) ret name params __VA_ARGS__

@@ -28,9 +28,9 @@ struct Snapshot {
   std::string case_name;
   long step = 0;
   double time = 0.0, gamma = 0.0;
-  double tau = 0.0, sigma_v = 0.0;    // load on the top boundary [Pa] (last step)
-  double width = 0.0;                 // periodic cell [m]
-  double y_bottom = 0.0, y_top = 0.0; // plate heights [m]
+  double tau = 0.0, sigma_v = 0.0;     // load on the top boundary [Pa] (last step)
+  double width = 0.0;                  // periodic cell [m]
+  double y_bottom = 0.0, y_top = 0.0;  // plate heights [m]
   bool has_top = false;
   // Per element: centre (x in [0, width)), long-axis angle, semi-axes.
   std::vector<double> x, y, theta, a, b;

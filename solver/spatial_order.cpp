@@ -37,9 +37,8 @@ std::vector<std::int32_t> morton_order(const Particles& p, double cell) {
     const std::uint32_t cx = index(p.x[i]), cy = index(p.y[i] - y_min);
     keys[i] = {spread_bits(cx) | (spread_bits(cy) << 1), static_cast<std::int32_t>(i)};
   }
-  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return a.code != b.code ? a.code < b.code : a.slot < b.slot;
-  });
+  std::sort(keys.begin(), keys.end(),
+            [](const Key& a, const Key& b) { return a.code != b.code ? a.code < b.code : a.slot < b.slot; });
   std::vector<std::int32_t> order(n);
   for (std::size_t s = 0; s < n; ++s) order[s] = keys[s].slot;
   return order;

@@ -3,9 +3,9 @@
 
 #include <cmath>
 #include <numbers>
-#include <utility>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "solver/measures.hpp"
 
@@ -24,15 +24,15 @@ void check(const PreparationParams& p) {
     msg << "preparation parameter " << key << " = " << v << " is invalid: " << rule;
     throw std::invalid_argument(msg.str());
   };
-  require(p.deposition_friction_deg >= 0.0 && p.deposition_friction_deg < 90.0,
-          "deposition_friction_deg", p.deposition_friction_deg, "must lie in [0, 90) degrees");
+  require(p.deposition_friction_deg >= 0.0 && p.deposition_friction_deg < 90.0, "deposition_friction_deg",
+          p.deposition_friction_deg, "must lie in [0, 90) degrees");
   require(p.settled_ke_per_element > 0.0, "settled_ke_per_element", p.settled_ke_per_element, "must be > 0 J");
   require(p.max_time > 0.0, "max_time", p.max_time, "must be > 0 s");
-  require(p.settling_damping >= 0.0 && std::isfinite(p.settling_damping), "settling_damping",
-          p.settling_damping, "must be a finite rate >= 0 1/s");
+  require(p.settling_damping >= 0.0 && std::isfinite(p.settling_damping), "settling_damping", p.settling_damping,
+          "must be a finite rate >= 0 1/s");
   require(p.sigma_v0 > 0.0, "sigma_v0", p.sigma_v0, "must be > 0 Pa");
-  require(p.stress_tolerance > 0.0 && p.stress_tolerance < 1.0, "stress_tolerance",
-          p.stress_tolerance, "must lie in (0, 1)");
+  require(p.stress_tolerance > 0.0 && p.stress_tolerance < 1.0, "stress_tolerance", p.stress_tolerance,
+          "must lie in (0, 1)");
   require(p.servo_gain > 0.0, "servo_gain", p.servo_gain, "must be > 0 m/(s Pa)");
   require(p.servo_max_speed > 0.0, "servo_max_speed", p.servo_max_speed, "must be > 0 m/s");
   if (p.density.kind == DensityTarget::Kind::None) return;
@@ -51,16 +51,14 @@ void check(const PreparationParams& p) {
 double specimen_packing_fraction(const World& world) {
   const Particles& p = world.particles();
   double area = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    area += std::numbers::pi * p.semi_major[i] * p.semi_minor[i];
+  for (std::size_t i = 0; i < p.size(); ++i) area += std::numbers::pi * p.semi_major[i] * p.semi_minor[i];
   return area / (world.params().width * (world.top().y - world.bottom().y));
 }
 
 namespace {
 
 // One deposition at prep.deposition_friction_deg, settled and compressed.
-Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, const Progress& progress,
-                     int threads) {
+Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, const Progress& progress, int threads) {
   const long max_steps = std::lround(prep.max_time / base.dt);
 
   // Free fall and settling with the deposition friction.
@@ -110,8 +108,8 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
     if (progress && steps % 1000 == 0) progress(world, "compression", static_cast<double>(steps) / max_steps);
     if (steps >= max_steps) {
       std::ostringstream msg;
-      msg << "compression did not reach sigma_v0 = " << prep.sigma_v0 << " Pa within "
-          << prep.max_time << " s (plate stress " << plate_stress(world, plate)
+      msg << "compression did not reach sigma_v0 = " << prep.sigma_v0 << " Pa within " << prep.max_time
+          << " s (plate stress " << plate_stress(world, plate)
           << " Pa); check the servo gains or raise preparation.max_time";
       throw std::runtime_error(msg.str());
     }
@@ -144,8 +142,9 @@ Specimen prepare_at_density(const WorldParams& base, const PreparationParams& pr
   if (search.e_target < search.e_min - d.tolerance || search.e_target > search.e_max + d.tolerance) {
     std::ostringstream msg;
     msg << "preparation." << (by_void_ratio ? "target_void_ratio" : "target_relative_density") << " = " << d.value
-        << " (void ratio " << search.e_target << ") is out of reach: the preparation makes void ratios from " << search.e_min << " (frictionless deposition) to "
-        << search.e_max << " (deposition at " << d.loosest_friction_deg << " deg) for this assembly";
+        << " (void ratio " << search.e_target << ") is out of reach: the preparation makes void ratios from "
+        << search.e_min << " (frictionless deposition) to " << search.e_max << " (deposition at "
+        << d.loosest_friction_deg << " deg) for this assembly";
     throw std::invalid_argument(msg.str());
   }
   auto done = [&](Specimen s) {

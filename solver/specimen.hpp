@@ -51,13 +51,13 @@ struct PreparationParams {
   // settle), off again before compression; 0: none. A numerical aid for
   // depositions that would oscillate for seconds (frictionless grains).
   double settling_damping = 0.0;
-  double max_time = 2.0;                  // per stage, simulated [s]
+  double max_time = 2.0;  // per stage, simulated [s]
 
-  double sigma_v0 = 0.06 * 98066.5;       // target vertical stress [Pa]
-  double stress_tolerance = 0.01;         // relative, held at the end
-  double servo_gain = 3e-7;               // [m/(s Pa)]
-  double servo_max_speed = 0.05;          // [m/s]
-  DensityTarget density;                  // kind None: deposition_friction_deg as given
+  double sigma_v0 = 0.06 * 98066.5;  // target vertical stress [Pa]
+  double stress_tolerance = 0.01;    // relative, held at the end
+  double servo_gain = 3e-7;          // [m/(s Pa)]
+  double servo_max_speed = 0.05;     // [m/s]
+  DensityTarget density;             // kind None: deposition_friction_deg as given
 };
 
 // Progress callbacks receive the world (to watch it), a stage name and a
@@ -70,7 +70,7 @@ struct Specimen {
   double void_ratio;        // (1 - packing) / packing
   double height;            // between the plates [m]
   long deposition_steps, compression_steps;
-  long damped_steps;        // of the deposition steps, those with settling damping
+  long damped_steps;                                           // of the deposition steps, those with settling damping
   std::optional<DensitySearch> density_search = std::nullopt;  // with a density target
 };
 
@@ -80,8 +80,8 @@ struct Specimen {
 // and std::runtime_error when a stage does not converge within max_time or
 // no trial lands within the tolerance.
 // `threads` step the solver (the result does not depend on them).
-Specimen prepare_specimen(const WorldParams& world, const PreparationParams& prep,
-                          const Progress& progress = {}, int threads = 1);
+Specimen prepare_specimen(const WorldParams& world, const PreparationParams& prep, const Progress& progress = {},
+                          int threads = 1);
 
 // Area of the elements over the area between the plates.
 double specimen_packing_fraction(const World& world);

@@ -7,8 +7,7 @@
 
 namespace ovaldem {
 
-double critical_time_step(const Particles& p, const ContactParams& contact,
-                          const ContactParams& wall) {
+double critical_time_step(const Particles& p, const ContactParams& contact, const ContactParams& wall) {
   const double k = std::max({contact.kn, contact.kt, wall.kn, wall.kt});
   double omega2_max = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {

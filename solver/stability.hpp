@@ -12,7 +12,6 @@ namespace ovaldem {
 // either law: a spring acting at arm a (the semi-major axis) on a body of mass
 // m and inertia I gives omega^2 = (k/m) (1 + m a^2 / I) (3k/m for a disk).
 // Several contacts raise the frequency further; users keep dt well below.
-double critical_time_step(const Particles& p, const ContactParams& contact,
-                          const ContactParams& wall);
+double critical_time_step(const Particles& p, const ContactParams& contact, const ContactParams& wall);
 
 }  // namespace ovaldem

@@ -31,7 +31,7 @@ constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
 // 5: the geometry guard's ratio in place of the overlap fraction, the
 //    world's energy ledger, the shear's energy reference and energy guard.
 constexpr std::uint32_t kVersion = 6;
-constexpr std::size_t kHeaderBytes = 8 + 4 + 4;  // magic, version, flags
+constexpr std::size_t kHeaderBytes = 8 + 4 + 4;           // magic, version, flags
 constexpr std::size_t kV4HeaderBytes = kHeaderBytes + 8;  // and the file's length
 
 // Values in their fixed-width little-endian form: bool as u8, an enum as its
@@ -117,7 +117,13 @@ class Reader {
 // The visitors take const or mutable structs alike (writing or reading).
 template <class Visitor, class Contact>
 void visit_contact(Visitor& v, Contact& c) {
-  v(c.kn); v(c.kt); v(c.eta_n); v(c.eta_t); v(c.friction_deg); v(c.cohesion); v(c.no_tension);
+  v(c.kn);
+  v(c.kt);
+  v(c.eta_n);
+  v(c.eta_t);
+  v(c.friction_deg);
+  v(c.cohesion);
+  v(c.no_tension);
 }
 
 // Versions 1-4 end with the old guard's overlap fraction (of the smallest
@@ -125,7 +131,13 @@ void visit_contact(Visitor& v, Contact& c) {
 // the world gets the default guard.
 template <class Visitor, class Params>
 void visit_params(Visitor& v, Params& w, std::uint32_t version) {
-  v(w.width); v(w.thickness); v(w.density); v(w.dt); v(w.gravity_x); v(w.gravity_y); v(w.skin);
+  v(w.width);
+  v(w.thickness);
+  v(w.density);
+  v(w.dt);
+  v(w.gravity_x);
+  v(w.gravity_y);
+  v(w.skin);
   visit_contact(v, w.contact);
   visit_contact(v, w.wall);
   if (version >= 5) {
@@ -138,18 +150,37 @@ void visit_params(Visitor& v, Params& w, std::uint32_t version) {
 
 template <class Visitor, class Ledger>
 void visit_ledger(Visitor& v, Ledger& l) {
-  v(l.plate_work); v(l.dissipated.normal); v(l.dissipated.tangential); v(l.dissipated.sliding);
+  v(l.plate_work);
+  v(l.dissipated.normal);
+  v(l.dissipated.tangential);
+  v(l.dissipated.sliding);
 }
 
 template <class Visitor, class PlateT>
 void visit_plate_scalars(Visitor& v, PlateT& p) {
-  v(p.active); v(p.drive); v(p.y); v(p.x); v(p.vx); v(p.vy); v(p.target_stress);
-  v(p.servo_gain); v(p.max_speed); v(p.fx); v(p.fy); v(p.contacts); v(p.layer_fx); v(p.layer_fy);
+  v(p.active);
+  v(p.drive);
+  v(p.y);
+  v(p.x);
+  v(p.vx);
+  v(p.vy);
+  v(p.target_stress);
+  v(p.servo_gain);
+  v(p.max_speed);
+  v(p.fx);
+  v(p.fy);
+  v(p.contacts);
+  v(p.layer_fx);
+  v(p.layer_fy);
 }
 
 template <class Visitor, class Warm>
 void visit_warm_start(Visitor& v, Warm& w) {
-  v(w.nx); v(w.ny); v(w.inv_sa); v(w.inv_sb); v(w.inv_g2);
+  v(w.nx);
+  v(w.ny);
+  v(w.inv_sa);
+  v(w.inv_sb);
+  v(w.inv_g2);
 }
 
 // Versions 1-3 wrote two structs raw, with their padding (as zeros): a pair
@@ -164,7 +195,10 @@ template <class Visitor, class Params>
 void visit_shear_params(Visitor& v, Params& p, bool padded) {
   v(p.loading);
   if (padded) v.padding(4);
-  v(p.strain_rate); v(p.final_strain); v(p.amplitude); v(p.cycles);
+  v(p.strain_rate);
+  v(p.final_strain);
+  v(p.amplitude);
+  v(p.cycles);
   if (padded) v.padding(4);
   v(p.glue_reach);
 }
@@ -172,8 +206,12 @@ void visit_shear_params(Visitor& v, Params& p, bool padded) {
 // The shear test's progress: scalars, then the reference arrays.
 template <class Visitor, class Arrays, class State>
 void visit_shear(Visitor& scalar, Arrays& arrays, State& s) {
-  scalar(s.path); scalar(s.height); scalar(s.d_mean);
-  arrays(s.x0); arrays(s.y0); arrays(s.theta0);
+  scalar(s.path);
+  scalar(s.height);
+  scalar(s.d_mean);
+  arrays(s.x0);
+  arrays(s.y0);
+  arrays(s.theta0);
 }
 
 // Version 3 on, after the above: when the shear began, the stress-control
@@ -181,10 +219,20 @@ void visit_shear(Visitor& scalar, Arrays& arrays, State& s) {
 template <class Visitor, class State>
 void visit_shear_v3(Visitor& v, State& s) {
   v(s.start_step);
-  v(s.params.waveform); v(s.params.csr); v(s.params.sigma_v0); v(s.params.frequency); v(s.params.servo_gain);
-  v(s.params.servo_integral_time); v(s.params.servo_max_rate); v(s.params.liquefaction_sigma_ratio);
+  v(s.params.waveform);
+  v(s.params.csr);
+  v(s.params.sigma_v0);
+  v(s.params.frequency);
+  v(s.params.servo_gain);
+  v(s.params.servo_integral_time);
+  v(s.params.servo_max_rate);
+  v(s.params.liquefaction_sigma_ratio);
   v(s.params.liquefaction_da_strain);
-  v(s.extremes_cycle); v(s.gamma_hi); v(s.gamma_lo); v(s.liquefied_sigma_at); v(s.liquefied_strain_at);
+  v(s.extremes_cycle);
+  v(s.gamma_hi);
+  v(s.gamma_lo);
+  v(s.liquefied_sigma_at);
+  v(s.liquefied_strain_at);
   v(s.servo_integral);
   v(s.params.gravity);
 }
@@ -194,14 +242,18 @@ template <class Visitor, class State>
 void visit_shear_v5(Visitor& v, State& s) {
   v(s.params.max_energy_error);
   v(s.energy_reference);
-  v(s.energy0.kinetic); v(s.energy0.elastic); v(s.energy0.potential);
+  v(s.energy0.kinetic);
+  v(s.energy0.elastic);
+  v(s.energy0.potential);
 }
 
 // Writes each scalar it is shown.
 struct Put {
   Writer& out;
   template <class T>
-  void operator()(const T& x) { out.value(x); }
+  void operator()(const T& x) {
+    out.value(x);
+  }
   void padding(std::size_t) {}
 };
 
@@ -209,7 +261,9 @@ struct Put {
 struct Get {
   Reader& in;
   template <class T>
-  void operator()(T& x) { x = in.value<T>(); }
+  void operator()(T& x) {
+    x = in.value<T>();
+  }
   void padding(std::size_t n) { in.skip(n); }
 };
 
@@ -392,10 +446,10 @@ SavedState parse_state(std::string_view bytes, const std::string& path) {
   if (version >= 4) {
     const auto length = in.value<std::uint64_t>();
     if (length != bytes.size())
-      in.fail(length > bytes.size() ? "truncated (" + std::to_string(bytes.size()) + " of " +
-                                          std::to_string(length) + " bytes)"
-                                    : "damaged (its header gives a length of " + std::to_string(length) +
-                                          " bytes, the file has " + std::to_string(bytes.size()) + ")");
+      in.fail(length > bytes.size()
+                  ? "truncated (" + std::to_string(bytes.size()) + " of " + std::to_string(length) + " bytes)"
+                  : "damaged (its header gives a length of " + std::to_string(length) + " bytes, the file has " +
+                        std::to_string(bytes.size()) + ")");
     if (length < kV4HeaderBytes + sizeof(std::uint32_t)) in.fail("truncated");
     end = bytes.size() - sizeof(std::uint32_t);
     std::uint32_t stored;
@@ -421,7 +475,8 @@ SavedState parse_state(std::string_view bytes, const std::string& path) {
     if (!enum_at_most(s.params.waveform, ShearParams::Waveform::Triangle)) body.fail("unknown waveform");
     shear = std::move(s);
   }
-  if (body.position() != end) body.fail("damaged (" + std::to_string(end - body.position()) + " bytes after the state)");
+  if (body.position() != end)
+    body.fail("damaged (" + std::to_string(end - body.position()) + " bytes after the state)");
   return {std::move(world), std::move(shear)};
 }
 

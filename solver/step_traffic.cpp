@@ -74,15 +74,15 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
   }
   {  // NeighborList::rebuild, per rebuild, then per step
     Tally s(per_pair);
-    s.update(entry(p.x) + entry(p.image));                                   // wrapped into the cell
+    s.update(entry(p.x) + entry(p.image));  // wrapped into the cell
     s.read(entry(p.y) + entry(p.semi_major) + entry(p.semi_minor) + entry(p.id));
     if (ovals) s.read(entry(p.m11) + entry(p.m12) + entry(p.m22));
     s.allocate_write(3.0 * sizeof(*world.neighbors().built_x()) + 2.0 * sizeof(std::int32_t));  // built pose, cells
-    s.read(s.per_pair(entry(q.touching)));                                   // the history kept
+    s.read(s.per_pair(entry(q.touching)));                                                      // the history kept
     s.allocate_write(s.per_pair(entry(q.i) + entry(q.j) + entry(q.wrap) + entry(q.spring) + entry(q.touching) +
                                 (q.keeps_warm ? 5.0 * entry(q.warm_nx) : 0.0)));
     s.allocate_write(world.pair_sums().slot_bytes_per_element());  // then World indexes the sums
-    double arrays = 0.0;  // one rebuild in kReorderEvery re-sorts them all
+    double arrays = 0.0;                                           // one rebuild in kReorderEvery re-sorts them all
     p.for_each_array([&arrays](const auto& v) { arrays += entry(v); });
     s.update(arrays / static_cast<double>(kReorderEvery));
     t.rebuild = s.result(1.0 / steps_per_rebuild);

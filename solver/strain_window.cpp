@@ -66,8 +66,7 @@ Snapshot incremental_of_state(const std::string& path, const Snapshot& now, doub
 }
 
 WindowHistory::WindowHistory(double window) : window_(window) {
-  if (!(window > 0.0 && window <= 10.0))
-    throw std::invalid_argument("the strain window must be in (0, 10]");
+  if (!(window > 0.0 && window <= 10.0)) throw std::invalid_argument("the strain window must be in (0, 10]");
 }
 
 Snapshot WindowHistory::next(const Snapshot& s, const std::string& name) {

@@ -35,8 +35,7 @@ WindowStart window_start(const Snapshot& s, std::string name);
 // The index in `earlier_gammas` (earlier snapshots' strains, oldest first)
 // a window of `window` strain ending at `gamma` starts from; none when
 // there is no earlier snapshot.
-std::optional<std::size_t> choose_window_start(const std::vector<double>& earlier_gammas, double gamma,
-                                               double window);
+std::optional<std::size_t> choose_window_start(const std::vector<double>& earlier_gammas, double gamma, double window);
 
 // `now` (named `now_name`) with ux, uy and rotation counted from `start`,
 // and its window set. Throws std::invalid_argument when the two are not of

@@ -83,8 +83,7 @@ void ThreadPool::dispatch(Job job, void* context) {
   }
   work_ready_.notify_all();
   run_guarded(0);
-  wait_until(!oversubscribed_, sleep_, work_done_,
-             [this] { return pending_.load(std::memory_order_acquire) == 0; });
+  wait_until(!oversubscribed_, sleep_, work_done_, [this] { return pending_.load(std::memory_order_acquire) == 0; });
   for (std::exception_ptr& e : errors_)
     if (e) {
       std::exception_ptr first = e;

@@ -77,7 +77,7 @@ class ThreadPool {
   std::atomic<std::uint32_t> generation_{0};  // bumped per dispatch
   std::atomic<int> pending_{0};               // workers still running the current job
   std::atomic<bool> stop_{false};
-  std::mutex sleep_;                          // for those that wait longer than a spin
+  std::mutex sleep_;  // for those that wait longer than a spin
   std::condition_variable work_ready_, work_done_;
 };
 

@@ -37,9 +37,7 @@ void claim_for_writing(Result& result) {
   __builtin_prefetch(bytes + sizeof(Result) - 1, 1);
 }
 
-int blocks_of(std::size_t count, std::size_t block) {
-  return static_cast<int>((count + block - 1) / block);
-}
+int blocks_of(std::size_t count, std::size_t block) { return static_cast<int>((count + block - 1) / block); }
 
 // The guard of WorldParams::max_overlap_ratio fired: say which contact and
 // why (b < 0: element a against a plate).
@@ -49,13 +47,13 @@ int blocks_of(std::size_t count, std::size_t block) {
   const std::string pair = b >= 0 ? "elements " + std::to_string(a) + " and " + std::to_string(b)
                                   : "element " + std::to_string(a) + " and a plate";
   if (depth <= 0.0) {
-    msg << "contact geometry not found: the common-normal search between " << pair
-        << " did not converge (overlap " << overlap << " m)";
+    msg << "contact geometry not found: the common-normal search between " << pair << " did not converge (overlap "
+        << overlap << " m)";
   } else {
     msg << "contact geometry no longer valid: the overlap " << overlap << " m between " << pair << " is "
         << overlap / depth << " of the depth " << depth << " m at which "
-        << (b >= 0 ? "their contact geometry fails" : "its centre reaches the plate")
-        << " (limit " << ratio << ", guard.max_overlap_ratio)";
+        << (b >= 0 ? "their contact geometry fails" : "its centre reaches the plate") << " (limit " << ratio
+        << ", guard.max_overlap_ratio)";
   }
   throw NumericalBlowup(msg.str());
 }
@@ -74,16 +72,15 @@ World::World(const WorldParams& params, Particles particles)
   require(std::isfinite(params.thickness) && params.thickness > 0.0, "thickness must be > 0 m");
   require(std::isfinite(params.density) && params.density > 0.0, "density must be > 0 kg/m^3");
   require(std::isfinite(params.dt) && params.dt > 0.0, "time step dt must be > 0 s");
-  require(params.max_overlap_ratio > 0.0 && params.max_overlap_ratio <= 1.0,
-          "max_overlap_ratio must lie in (0, 1]");
+  require(params.max_overlap_ratio > 0.0 && params.max_overlap_ratio <= 1.0, "max_overlap_ratio must lie in (0, 1]");
   require(p_.size() > 0, "the world has no particles");
 
   critical_dt_ = critical_time_step(p_, params.contact, params.wall);
   if (params.dt > critical_dt_) {
     std::ostringstream msg;
-    msg << "time step dt = " << params.dt << " s exceeds the critical step " << critical_dt_
-        << " s (stiffness " << std::max({params.contact.kn, params.contact.kt, params.wall.kn, params.wall.kt})
-        << " N/m, smallest mass " << *std::min_element(p_.mass.begin(), p_.mass.end()) << " kg)";
+    msg << "time step dt = " << params.dt << " s exceeds the critical step " << critical_dt_ << " s (stiffness "
+        << std::max({params.contact.kn, params.contact.kt, params.wall.kn, params.wall.kt}) << " N/m, smallest mass "
+        << *std::min_element(p_.mass.begin(), p_.mass.end()) << " kg)";
     throw std::invalid_argument(msg.str());
   }
   shapes_ = p_.shapes();
@@ -156,8 +153,7 @@ void World::step() {
   edited_ = false;
   lap(phase_times_.rebuild);
   // The Love-Weber volume at the positions the forces are taken at.
-  const double volume =
-      stress_requested_ ? params_.width * stress_height() * params_.thickness : 0.0;
+  const double volume = stress_requested_ ? params_.width * stress_height() * params_.thickness : 0.0;
 
   forces_and_motion();  // per pair: contact forces; per element: their sums, plates, integration
 
@@ -199,7 +195,8 @@ void World::plan_schedule(int threads) {
   schedule_.assign(static_cast<std::size_t>(threads), {});
   for (int t = 0; t < threads; ++t) {
     std::vector<std::int32_t>& order = schedule_[static_cast<std::size_t>(t)];
-    for (long b = blocks * t / threads; b < blocks * (t + 1) / threads; ++b) order.push_back(static_cast<std::int32_t>(b));
+    for (long b = blocks * t / threads; b < blocks * (t + 1) / threads; ++b)
+      order.push_back(static_cast<std::int32_t>(b));
     std::stable_sort(order.begin(), order.end(), [this](std::int32_t a, std::int32_t b) {
       return sums_.needs(static_cast<std::size_t>(a)).last < sums_.needs(static_cast<std::size_t>(b)).last;
     });
@@ -227,8 +224,17 @@ void World::forces_and_motion() {
   const int threads = pool_.threads();
   if (schedule_.size() != static_cast<std::size_t>(threads)) plan_schedule(threads);
   for (Progress& p : progress_) p.done.store(0, std::memory_order_relaxed);
-  const PairForceJob job{p_, pairs, pair_forces_, law_, params_.dt, params_.width, params_.max_overlap_ratio, shapes_,
-                         stress_requested_, energy_requested_, contacts_requested_ ? &pair_geometry_ : nullptr};
+  const PairForceJob job{p_,
+                         pairs,
+                         pair_forces_,
+                         law_,
+                         params_.dt,
+                         params_.width,
+                         params_.max_overlap_ratio,
+                         shapes_,
+                         stress_requested_,
+                         energy_requested_,
+                         contacts_requested_ ? &pair_geometry_ : nullptr};
   pool_->for_blocks(threads, [&](int t, int) { run_share(job, t); });
   sum_pair_blocks();
   sum_element_blocks();
@@ -279,8 +285,10 @@ void World::run_share(const PairForceJob& job, int t) {
     progress_[static_cast<std::size_t>(t)].done.store(b + 1 - begin, std::memory_order_release);
     for (; next < order.size() && sums_.needs(static_cast<std::size_t>(order[next])).last <= b; ++next) {
       const PairBlockRange& need = sums_.needs(static_cast<std::size_t>(order[next]));
-      if (need.first >= begin) elements(order[next]);
-      else waiting.push_back(order[next]);
+      if (need.first >= begin)
+        elements(order[next]);
+      else
+        waiting.push_back(order[next]);
     }
   }
   waiting.insert(waiting.end(), order.begin() + static_cast<std::ptrdiff_t>(next), order.end());
@@ -298,7 +306,8 @@ bool World::pairs_done(const PairBlockRange& need) const {
     const auto begin = static_cast<std::int32_t>(pair_blocks * u / threads);
     const auto end = static_cast<std::int32_t>(pair_blocks * (u + 1) / threads);
     if (need.last < begin || need.first >= end) continue;
-    if (progress_[static_cast<std::size_t>(u)].done.load(std::memory_order_acquire) < std::min(end, need.last + 1) - begin)
+    if (progress_[static_cast<std::size_t>(u)].done.load(std::memory_order_acquire) <
+        std::min(end, need.last + 1) - begin)
       return false;
   }
   return true;
@@ -380,8 +389,9 @@ void World::sum_element_blocks() {
     // the contact forces on them (energy.hpp): on the plate line, the
     // reactions of its contacts; on the layer, its elements' pair and plate
     // forces (the layer's own plate contacts cancel between the two).
-    ledger_.plate_work -= ((total.plate_fx[s] + plate.layer_fx) * plate.vx +
-                           (total.plate_fy[s] + plate.layer_fy) * plate.vy) * params_.dt;
+    ledger_.plate_work -=
+        ((total.plate_fx[s] + plate.layer_fx) * plate.vx + (total.plate_fy[s] + plate.layer_fy) * plate.vy) *
+        params_.dt;
   }
   for (std::size_t c = 0; c < 4; ++c) stress_sum_[c] += total.stress[c];
   if (!std::isfinite(total.checksum)) {
@@ -392,8 +402,7 @@ void World::sum_element_blocks() {
   rebuild_due_ = total.moved;
 }
 
-void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult& r,
-                          ThreadScratch& thread) {
+void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult& r, ThreadScratch& thread) {
   LeapfrogScratch& scratch = thread.elements;
   r = ElementBlockResult{};
   const std::uint8_t* layer = p_.layer.data();
@@ -441,9 +450,17 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
       r.energy.potential -= p_.mass[i] * (params_.gravity_x * x + params_.gravity_y * p_.y[i]);
     }
   }
-  const LeapfrogJob job{p_, neighbors_.built_x(), neighbors_.built_y(), neighbors_.built_theta(),
-                        neighbors_.moved_check() * neighbors_.moved_check(), neighbors_.turn_check(), params_.dt,
-                        params_.gravity_x, params_.gravity_y, damping_, shapes_ != Particles::Shapes::kDisks};
+  const LeapfrogJob job{p_,
+                        neighbors_.built_x(),
+                        neighbors_.built_y(),
+                        neighbors_.built_theta(),
+                        neighbors_.moved_check() * neighbors_.moved_check(),
+                        neighbors_.turn_check(),
+                        params_.dt,
+                        params_.gravity_x,
+                        params_.gravity_y,
+                        damping_,
+                        shapes_ != Particles::Shapes::kDisks};
   const LeapfrogResult moved = leapfrog_block(job, begin, end, scratch);
   r.checksum = moved.checksum;
   r.moved = moved.moved;
@@ -461,8 +478,8 @@ double World::kinetic_at_step(std::size_t begin, std::size_t end, const ThreadSc
   return kinetic;
 }
 
-void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, double& fx,
-                          double& fy, double& torque, ElementBlockResult& r) {
+void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, double& fx, double& fy, double& torque,
+                          ElementBlockResult& r) {
   const int s = side > 0 ? 1 : 0;
   const double height = plate.y - p_.y[i];
   ContactGeometry g;
@@ -482,10 +499,8 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
   plate.touching[i] = 1;
   const double spring_before = plate.spring[i];
   ++r.plate_contacts[s];
-  const ContactKinematics k =
-      kinematics(g, p_.vx[i], p_.vy[i], p_.omega[i], plate.vx, plate.vy, 0.0);
-  const ContactForce f =
-      contact_force(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, plate.spring[i]);
+  const ContactKinematics k = kinematics(g, p_.vx[i], p_.vy[i], p_.omega[i], plate.vx, plate.vy, 0.0);
+  const ContactForce f = contact_force(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, plate.spring[i]);
   r.dissipated +=
       contact_losses(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, f, spring_before, plate.spring[i]);
   if (energy_requested_) {
@@ -498,7 +513,8 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
   torque += g.ax * F.y - g.ay * F.x;
   r.plate_fx[s] -= F.x;
   r.plate_fy[s] -= F.y;
-  if (contacts_requested_) plate_contacts_[2 * i + static_cast<std::size_t>(s)] = {true, F.x, F.y, g.ax, g.ay, g.overlap};
+  if (contacts_requested_)
+    plate_contacts_[2 * i + static_cast<std::size_t>(s)] = {true, F.x, F.y, g.ax, g.ay, g.overlap};
   if (stress_requested_ && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
     r.stress[0] += F.x * g.ax;
     r.stress[1] += F.y * g.ay;
@@ -515,8 +531,8 @@ void World::drive_plate(Plate& plate, int side) {
   }
   if (plate.drive == PlateDrive::Stress) {
     const double stress = side * plate.fy / (params_.width * params_.thickness);
-    const double speed = std::clamp(plate.servo_gain * (plate.target_stress - stress),
-                                    -plate.max_speed, plate.max_speed);
+    const double speed =
+        std::clamp(plate.servo_gain * (plate.target_stress - stress), -plate.max_speed, plate.max_speed);
     plate.vy = -side * speed;  // towards the specimen while the stress is low
   }
   plate.x += plate.vx * dt;
@@ -530,8 +546,7 @@ int World::glue_layer(Layer layer, double reach) {
   for (std::size_t i = 0; i < p_.size(); ++i) {
     if (p_.layer[i] != kFree) continue;
     ContactGeometry g;
-    if (!collide_ellipse_line(p_.m12[i], p_.m22[i], plate.y - p_.y[i] - side * reach, side, g))
-      continue;
+    if (!collide_ellipse_line(p_.m12[i], p_.m22[i], plate.y - p_.y[i] - side * reach, side, g)) continue;
     p_.layer[i] = layer;
     ++glued;
   }

@@ -47,15 +47,15 @@ namespace ovaldem {
 constexpr long kReorderEvery = 8;
 
 struct WorldParams {
-  double width = 0.08;        // periodic cell width [m] (paper: 8 cm)
-  double thickness = 1.0;     // out-of-plane thickness t [m] (particles.hpp)
-  double density = 2650.0;    // rho [kg/m^3] (Toyoura sand)
-  double dt = 2.0e-6;         // time step [s] (Table 1)
-  double gravity_x = 0.0;     // [m/s^2]
+  double width = 0.08;      // periodic cell width [m] (paper: 8 cm)
+  double thickness = 1.0;   // out-of-plane thickness t [m] (particles.hpp)
+  double density = 2650.0;  // rho [kg/m^3] (Toyoura sand)
+  double dt = 2.0e-6;       // time step [s] (Table 1)
+  double gravity_x = 0.0;   // [m/s^2]
   double gravity_y = -9.81;
-  double skin = 0.3e-3;       // Verlet skin [m] (0.1 mean diameter)
-  ContactParams contact;      // particle-particle (Table 1)
-  ContactParams wall;         // particle-plate (Table 1)
+  double skin = 0.3e-3;   // Verlet skin [m] (0.1 mean diameter)
+  ContactParams contact;  // particle-particle (Table 1)
+  ContactParams wall;     // particle-plate (Table 1)
   // Geometry guard: a contact whose overlap passes this fraction of the
   // depth at which its geometry stops being valid (ContactGeometry::
   // depth_limit) stops the run, and so does a common-normal solve that did
@@ -93,7 +93,9 @@ class World {
   // Not part of the saved state: a run that saves states has it off.
   void set_damping(double per_second);
   double damping() const { return damping_; }
-  void run(long steps) { for (long s = 0; s < steps; ++s) step(); }
+  void run(long steps) {
+    for (long s = 0; s < steps; ++s) step();
+  }
 
   // Mutable access may move elements: the next step checks the whole
   // neighbour list again (between steps the integrator keeps that check).
@@ -103,7 +105,9 @@ class World {
   }
   const Particles& particles() const { return p_; }
   // The slot of the element with stable id `id`, and all of them by id.
-  std::size_t slot_of(std::int32_t id) const { return static_cast<std::size_t>(slot_of_id_[static_cast<std::size_t>(id)]); }
+  std::size_t slot_of(std::int32_t id) const {
+    return static_cast<std::size_t>(slot_of_id_[static_cast<std::size_t>(id)]);
+  }
   const std::vector<std::int32_t>& slots_by_id() const { return slot_of_id_; }
   Plate& bottom() { return bottom_; }
   Plate& top() { return top_; }
@@ -199,14 +203,14 @@ class World {
     double plate_fx[2] = {0, 0}, plate_fy[2] = {0, 0};  // contact forces on the plate lines
     int plate_contacts[2] = {0, 0};
     double layer_fx[2] = {0, 0}, layer_fy[2] = {0, 0};  // forces on the glued layers
-    std::array<double, 4> stress{};   // F (x) l of plate contacts with free elements
-    double checksum = 0.0;            // finite while the state is
-    bool moved = false;               // an element went beyond half the skin
-    std::int64_t runaway = -1;        // first element whose plate contact's geometry no longer holds
+    std::array<double, 4> stress{};                     // F (x) l of plate contacts with free elements
+    double checksum = 0.0;                              // finite while the state is
+    bool moved = false;                                 // an element went beyond half the skin
+    std::int64_t runaway = -1;                          // first element whose plate contact's geometry no longer holds
     double runaway_overlap = 0.0, runaway_depth = 0.0;
-    ContactLosses dissipated;         // by plate contacts [J]
-    EnergyState energy;               // on request
-    double depth_ratio = 0.0;         // of plate contacts, on request
+    ContactLosses dissipated;  // by plate contacts [J]
+    EnergyState energy;        // on request
+    double depth_ratio = 0.0;  // of plate contacts, on request
   };
   struct ThreadScratch {
     PairScratch pairs;
@@ -230,14 +234,13 @@ class World {
   bool pairs_done(const PairBlockRange& need) const;
   void sum_pair_blocks();
   void sum_element_blocks();
-  void element_block(std::size_t begin, std::size_t end, ElementBlockResult& r,
-                     ThreadScratch& scratch);
+  void element_block(std::size_t begin, std::size_t end, ElementBlockResult& r, ThreadScratch& scratch);
   // The kinetic energy of the free elements of [begin, end) at this step,
   // from their velocities before (scratch) and after the leapfrog.
   double kinetic_at_step(std::size_t begin, std::size_t end, const ThreadScratch& scratch) const;
   // `near`: within reach of the plate (else no contact, without a root).
-  void plate_contact(Plate& plate, int side, std::size_t i, bool near,
-                     double& fx, double& fy, double& torque, ElementBlockResult& r);
+  void plate_contact(Plate& plate, int side, std::size_t i, bool near, double& fx, double& fy, double& torque,
+                     ElementBlockResult& r);
   void drive_plate(Plate& plate, int side);
   void index_ids();
 

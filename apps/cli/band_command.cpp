@@ -3,15 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
 
 #include "apps/cli/command.hpp"
-#include "run/json_file.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/option_tables.hpp"
 #include "apps/cli/options.hpp"
@@ -20,12 +19,13 @@
 #include "render/plot.hpp"
 #include "render/png_io.hpp"
 #include "render/video_encoder.hpp"
+#include "run/json_file.hpp"
 #include "run/series_csv.hpp"
 #include "solver/active_band.hpp"
+#include "solver/provenance.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 #include "solver/strain_window.hpp"
-#include "solver/provenance.hpp"
 
 namespace ovaldem::app {
 
@@ -88,15 +88,19 @@ MovieMetadata movie_metadata(const std::string& movie) {
   MovieMetadata out;
   std::string table;
   for (const auto& [key, value] : render::video_tags(movie)) {
-    if (key == "FramesTable") table = (fs::path(movie).parent_path() / value).string();
-    else out.tags.emplace_back(key, value);
+    if (key == "FramesTable")
+      table = (fs::path(movie).parent_path() / value).string();
+    else
+      out.tags.emplace_back(key, value);
   }
   if (table.empty()) return out;
   // A killed run's movie.mp4.part has its table's .part beside it.
   if (!fs::exists(table) && fs::exists(table + ".part")) table += ".part";
   if (!fs::exists(table)) {
-    std::fprintf(stderr, "%s: its frame table %s is not beside it: measured with the movie's calibration, the "
-                 "frames' strains unknown\n", movie.c_str(), fs::path(table).filename().c_str());
+    std::fprintf(stderr,
+                 "%s: its frame table %s is not beside it: measured with the movie's calibration, the "
+                 "frames' strains unknown\n",
+                 movie.c_str(), fs::path(table).filename().c_str());
     return out;
   }
   out.has_table = true;
@@ -121,8 +125,8 @@ void print_band_row(long k, const std::string& step, double gamma, const WindowB
   if (std::isfinite(gamma)) std::printf("%.6g", gamma);
   const double d = w.d;
   if (const std::optional<BandWidth>& b = w.band)
-    std::printf(",%.4g,%.4g,%.4g,%.4g,%.4g,", (b->centre - w.plate_bottom) / d, b->fwhm / d, b->w10_90 / d,
-                b->erf / d, b->jump / d);
+    std::printf(",%.4g,%.4g,%.4g,%.4g,%.4g,", (b->centre - w.plate_bottom) / d, b->fwhm / d, b->w10_90 / d, b->erf / d,
+                b->jump / d);
   else
     std::printf(",,,,,,");
   if (windowed && std::isfinite(w.gamma0)) std::printf("%.6g", w.gamma0);
@@ -133,8 +137,9 @@ void print_band_row(long k, const std::string& step, double gamma, const WindowB
 
 // The active band over the windows of a strain range as `--json` prints it.
 Json active_band_json(const std::optional<ActiveBand>& a, const BandOptions& o, const char* source) {
-  if (!a) throw std::runtime_error(o.input + ": no window with a band lies in gamma " + std::to_string(o.from_gamma) +
-                                   "-" + std::to_string(o.to_gamma));
+  if (!a)
+    throw std::runtime_error(o.input + ": no window with a band lies in gamma " + std::to_string(o.from_gamma) + "-" +
+                             std::to_string(o.to_gamma));
   Json j = {{"source", source},
             {"window", rounded(a->range.window, 6)},
             {"from_gamma", rounded(a->range.from_gamma, 6)},
@@ -158,9 +163,10 @@ void print_active_band(const std::optional<ActiveBand>& a, const BandOptions& o,
     std::printf("%s\n", j.dump().c_str());
     return;
   }
-  std::printf("active band of %s (%s): %d windows of %.3g strain in gamma %.3g-%.3g, mean +- standard deviation "
-              "over them, in mean diameters\n",
-              o.input.c_str(), source, a->windows, a->range.window, a->range.from_gamma, a->range.to_gamma);
+  std::printf(
+      "active band of %s (%s): %d windows of %.3g strain in gamma %.3g-%.3g, mean +- standard deviation "
+      "over them, in mean diameters\n",
+      o.input.c_str(), source, a->windows, a->range.window, a->range.from_gamma, a->range.to_gamma);
   const std::pair<const char*, const Spread*> rows[] = {
       {"centre", &a->centre}, {"fwhm", &a->fwhm}, {"10_90", &a->w10_90}, {"erf", &a->erf}, {"rotation", &a->rotation}};
   const char* what[] = {"centre above the bottom plate", "full width at half maximum of d(du_x)/dy",
@@ -217,8 +223,10 @@ int run_band_movie(const BandOptions& o) {
   const bool from_table = movie.has_table;
   const std::string missing = missing_flags(over);
   if (!movie.calibrated() && !missing.empty())
-    throw std::runtime_error(o.input + ": no calibration in the movie (made by another program, or by an older "
-                             "ovaldem: re-render that with `ovaldem movie STATES`); give " + missing);
+    throw std::runtime_error(o.input +
+                             ": no calibration in the movie (made by another program, or by an older "
+                             "ovaldem: re-render that with `ovaldem movie STATES`); give " +
+                             missing);
   auto gamma_of = [&](long k) {
     return from_table && k < static_cast<long>(meta.size())
                ? std::atof(render::metadata_value(meta[static_cast<std::size_t>(k)], "Gamma").c_str())
@@ -233,9 +241,11 @@ int run_band_movie(const BandOptions& o) {
     for (long k = 1; k < static_cast<long>(meta.size()); ++k)
       if (std::abs(gamma_of(k) - o.gamma) < std::abs(gamma_of(chosen) - o.gamma)) chosen = k;
   }
-  const bool windowed = !render::metadata_value(from_table && !meta.empty() ? meta.front() : movie.tags, "WindowStrain").empty();
+  const bool windowed =
+      !render::metadata_value(from_table && !meta.empty() ? meta.front() : movie.tags, "WindowStrain").empty();
   if (averaged && !windowed)
-    throw std::runtime_error(o.input + ": --from-gamma needs a movie of an incremental field (--color-by dux or drotation)");
+    throw std::runtime_error(o.input +
+                             ": --from-gamma needs a movie of an incremental field (--color-by dux or drotation)");
   std::optional<ActiveBandMeter> meter;
   if (averaged) {
     const double window = std::atof(render::metadata_value(meta.front(), "WindowStrain").c_str());
@@ -243,7 +253,7 @@ int run_band_movie(const BandOptions& o) {
   }
   render::BandHistory history;
   std::optional<BandWidth> previous;  // the band is tracked from frame to frame
-  long coarse = 0;  // frames whose jump spans under 10% of the colour range
+  long coarse = 0;                    // frames whose jump spans under 10% of the colour range
   double coarse_gamma = 0.0;
   if (!averaged) std::printf("%s", kBandCsvHeader);
   const long frames = render::for_each_frame(o.input, [&](long k, const render::Image& image) {
@@ -275,8 +285,9 @@ int run_band_movie(const BandOptions& o) {
     if (b) history.add(std::isfinite(g) ? 100.0 * g : static_cast<double>(k), *b, cal.plate_bottom, d);
     return chosen < 0;
   });
-  if (chosen >= frames) throw std::runtime_error(o.input + " has " + std::to_string(frames) + " frames, not frame " +
-                                                 std::to_string(chosen));
+  if (chosen >= frames)
+    throw std::runtime_error(o.input + " has " + std::to_string(frames) + " frames, not frame " +
+                             std::to_string(chosen));
   if (from_table && chosen < 0 && frames < static_cast<long>(meta.size()))
     std::fprintf(stderr, "%s: cut short (a killed run's?): %ld of the %zu frames in its table decode\n",
                  o.input.c_str(), frames, meta.size());
@@ -287,7 +298,8 @@ int run_band_movie(const BandOptions& o) {
   if (coarse > 0) {
     char upto[64] = "";
     if (from_table) std::snprintf(upto, sizeof upto, " (up to gamma %.3g%%)", 100.0 * coarse_gamma);
-    std::fprintf(stderr, "%s: %ld frame%s%s %s a displacement jump under 10%% of the colour range: widths resting on a "
+    std::fprintf(stderr,
+                 "%s: %ld frame%s%s %s a displacement jump under 10%% of the colour range: widths resting on a "
                  "few of its colours, uncertain by a diameter or two (the states give them: ovaldem band STATES_DIR; "
                  "or a movie of --color-by dux)\n",
                  o.input.c_str(), coarse, coarse == 1 ? "" : "s", upto, coarse == 1 ? "has" : "have");
@@ -305,7 +317,8 @@ int run_band_movie(const BandOptions& o) {
 int run_band_states(const BandOptions& o) {
   const std::vector<std::string> files = state_files(o.input);
   if (o.window > 0.0 && o.from_gamma >= 0.0) {
-    print_active_band(active_band_of_states(files, {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters), o, "particles");
+    print_active_band(active_band_of_states(files, {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters), o,
+                      "particles");
     return 0;
   }
   if (o.from_gamma >= 0.0) throw std::runtime_error(o.input + ": --from-gamma needs --window (the active band)");
@@ -378,7 +391,8 @@ BandResult measure_band_of(const BandOptions& o, Snapshot s) {
   const std::string name = o.input.empty() ? "the state" : o.input;
   if (!s.has_reference) throw std::runtime_error(name + ": the state has no shear reference (no displacements)");
   if (o.window > 0.0) {
-    if (o.input.empty()) throw std::invalid_argument("a window needs a state loaded from a file (its start lies beside it)");
+    if (o.input.empty())
+      throw std::invalid_argument("a window needs a state loaded from a file (its start lies beside it)");
     s = incremental_of_state(o.input, s, o.window);
   }
   BandResult r;
@@ -407,11 +421,16 @@ Json band_result_json(const BandResult& r) {
                  {"rotation_m", rounded(*r.rotation, 6)},
                  {"rotation_d", rounded(*r.rotation / d, 4)}});
   const BandWidth& b = r.width;
-  Json j = {{"source", r.source},          {"mean_diameter_m", rounded(d, 6)},
-            {"centre_m", rounded(b.centre, 6)}, {"jump_m", rounded(b.jump, 6)},
-            {"fwhm_m", rounded(b.fwhm, 6)},    {"fwhm_d", rounded(b.fwhm / d, 4)},
-            {"w10_90_m", rounded(b.w10_90, 6)}, {"w10_90_d", rounded(b.w10_90 / d, 4)},
-            {"erf_m", rounded(b.erf, 6)},      {"erf_d", rounded(b.erf / d, 4)}};
+  Json j = {{"source", r.source},
+            {"mean_diameter_m", rounded(d, 6)},
+            {"centre_m", rounded(b.centre, 6)},
+            {"jump_m", rounded(b.jump, 6)},
+            {"fwhm_m", rounded(b.fwhm, 6)},
+            {"fwhm_d", rounded(b.fwhm / d, 4)},
+            {"w10_90_m", rounded(b.w10_90, 6)},
+            {"w10_90_d", rounded(b.w10_90 / d, 4)},
+            {"erf_m", rounded(b.erf, 6)},
+            {"erf_d", rounded(b.erf / d, 4)}};
   if (r.rotation) {
     j["rotation_m"] = rounded(*r.rotation, 6);
     j["rotation_d"] = rounded(*r.rotation / d, 4);
@@ -422,17 +441,20 @@ Json band_result_json(const BandResult& r) {
 }  // namespace
 
 std::string band_json(const BandOptions& o) {
-  if (is_mp4(o.input)) throw std::invalid_argument(o.input + ": a movie's band is a table of frames (ovaldem band MOVIE)");
+  if (is_mp4(o.input))
+    throw std::invalid_argument(o.input + ": a movie's band is a table of frames (ovaldem band MOVIE)");
   if (!std::filesystem::is_directory(o.input)) return band_result_json(measure_band_of(o)).dump();
   if (!(o.window > 0.0) || o.from_gamma < 0.0)
     throw std::invalid_argument(o.input + ": a run's band is the active band: give a window and a strain range");
-  return active_band_json(active_band_of_states(state_files(o.input), {o.window, o.from_gamma, o.to_gamma},
-                                                o.bin_diameters),
-                          o, "particles")
+  return active_band_json(
+             active_band_of_states(state_files(o.input), {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters), o,
+             "particles")
       .dump();
 }
 
-std::string band_json(const BandOptions& o, const Snapshot& s) { return band_result_json(measure_band_of(o, s)).dump(); }
+std::string band_json(const BandOptions& o, const Snapshot& s) {
+  return band_result_json(measure_band_of(o, s)).dump();
+}
 
 int run_band(const BandOptions& o) {
   if (std::filesystem::is_directory(o.input)) return run_band_states(o);
@@ -442,10 +464,10 @@ int run_band(const BandOptions& o) {
     if (o.json)
       std::printf("%s\n", band_result_json(r).dump().c_str());
     else
-      std::printf("rotation band of %s (%s; d = %.3f mm)\n  rotation %7.2f mm = %5.2f d   standard deviation of the "
-                  "band of |d theta| over its background\n",
-                  o.input.c_str(), r.source.c_str(), r.mean_diameter * 1e3, *r.rotation * 1e3,
-                  *r.rotation / r.mean_diameter);
+      std::printf(
+          "rotation band of %s (%s; d = %.3f mm)\n  rotation %7.2f mm = %5.2f d   standard deviation of the "
+          "band of |d theta| over its background\n",
+          o.input.c_str(), r.source.c_str(), r.mean_diameter * 1e3, *r.rotation * 1e3, *r.rotation / r.mean_diameter);
     return 0;
   }
   const BandWidth& b = r.width;
@@ -478,9 +500,11 @@ int run_band(const BandOptions& o) {
         }
       return 1e3 * (y < profile.y.front() ? profile.ux.front() : profile.ux.back());
     };
-    p.markers = {{at(b.y10), b.y10 * 1e3, "10%"}, {at(b.y90), b.y90 * 1e3, "90%"},
+    p.markers = {{at(b.y10), b.y10 * 1e3, "10%"},
+                 {at(b.y90), b.y90 * 1e3, "90%"},
                  {at(b.centre), b.centre * 1e3, "centre"},
-                 {at(b.fwhm_lo), b.fwhm_lo * 1e3, "half max"}, {at(b.fwhm_hi), b.fwhm_hi * 1e3, "half max"}};
+                 {at(b.fwhm_lo), b.fwhm_lo * 1e3, "half max"},
+                 {at(b.fwhm_hi), b.fwhm_hi * 1e3, "half max"}};
     const render::Plot plot = render::draw_plot({u, slope}, p);
     render::write_png(o.plot, plot.image, {{"Software", software_name()}, {"Plot", "band profile"}});
   }

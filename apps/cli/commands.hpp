@@ -39,8 +39,8 @@ int run_shear(const std::string& case_path, const std::string& from_state, const
 // Both. A directory that holds a run is refused, resumed (a killed run goes
 // on from its newest complete state, a complete one is left) or replaced, as
 // `existing` says (run/run_directory.hpp).
-int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie,
-             int threads = 0, Existing existing = Existing::Refuse);
+int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie, int threads = 0,
+             Existing existing = Existing::Refuse);
 // The same for a loaded case (the demo).
 int run_case(const Case& c, const std::string& out_dir, const MovieRequest& movie,
              Existing existing = Existing::Refuse);
@@ -74,7 +74,7 @@ int run_movie(const MovieCommandOptions& options);
 long make_movie(const MovieCommandOptions& options);
 
 struct ExportOptions {
-  std::string input;   // a state file or a directory of them
+  std::string input;  // a state file or a directory of them
   std::string format = "vtk", out;
 };
 // States to ParaView, OVITO or pandas files (export/formats.hpp).
@@ -98,13 +98,13 @@ struct BandOptions {
 // gamma on stdout, --plot their evolution).
 int run_band(const BandOptions& options);
 struct BandResult {
-  BandWidth width;       // with `displacement`
+  BandWidth width;  // with `displacement`
   double mean_diameter = 0.0;
-  std::string source;    // "particles" or "frame"
+  std::string source;  // "particles" or "frame"
   Profile profile;
-  bool displacement = false;      // false: a frame of drotation, the rotation width alone
-  bool windowed = false;          // an incremental field (--window, a frame of dux or drotation)
-  std::optional<double> rotation; // the rotation width [m] (incremental fields)
+  bool displacement = false;       // false: a frame of drotation, the rotation width alone
+  bool windowed = false;           // an incremental field (--window, a frame of dux or drotation)
+  std::optional<double> rotation;  // the rotation width [m] (incremental fields)
 };
 BandResult measure_band_of(const BandOptions& options);
 // The band of a state in memory (options.input its file, where a window's
@@ -120,8 +120,8 @@ struct PaperOptions {
   std::string out = "out/paper";
   bool quick = false;
   bool overwrite = false;  // replace the cases' runs a folder holds (else refused)
-  int seeds = 1;  // specimens per case: its own seed and the seeds - 1 after it
-  int jobs = 0;  // cases run side by side; 0: the machine's cores
+  int seeds = 1;           // specimens per case: its own seed and the seeds - 1 after it
+  int jobs = 0;            // cases run side by side; 0: the machine's cores
 };
 // The paper's six cases, its figures and a comparison table.
 int run_paper(const PaperOptions& options);
@@ -131,12 +131,12 @@ struct SweepOptions {
   int jobs = 0;            // local: runs at a time; 0: the cores / the study's threads_per_run
   bool status = false, collect = false, retry_failed = false;
   std::vector<std::string> points;  // run only these (their names); none: every point
-  bool json = false;       // --status as JSON (the manifest)
-  bool slurm = false;      // submit a job array instead of running here
+  bool json = false;                // --status as JSON (the manifest)
+  bool slurm = false;               // submit a job array instead of running here
   std::string partition, time;
-  int cpus_per_task = 0;   // 0: the study's threads_per_run
+  int cpus_per_task = 0;  // 0: the study's threads_per_run
   std::vector<std::string> sbatch_args;
-  std::string compare;     // KEY=A,B: compare the done points (sweep_points.hpp: compare_sweep); "study": the study's
+  std::string compare;  // KEY=A,B: compare the done points (sweep_points.hpp: compare_sweep); "study": the study's
 };
 // A study (run/study_file.hpp): its points run here N at a time or as a
 // Slurm job array; --status, --collect and --compare report on either.
@@ -174,10 +174,10 @@ PlotFigure plot_figure_of(const PlotCommandOptions& options);
 
 struct ViewCommandOptions {
   std::string input, host = "127.0.0.1", out;  // input: a case file (live) or a states directory
-  std::string token;    // required of every request; empty: generated beyond loopback, none on it
+  std::string token;  // required of every request; empty: generated beyond loopback, none on it
   int port = 8080;
-  int threads = 0;      // a live case's solver threads (0: the case's, else automatic)
-  bool paused = false;  // a live case starts paused
+  int threads = 0;                       // a live case's solver threads (0: the case's, else automatic)
+  bool paused = false;                   // a live case starts paused
   Existing existing = Existing::Refuse;  // a live case's output directory that holds a run
 };
 // The browser viewer (apps/view/view_server.hpp); serves until Ctrl-C.

@@ -35,14 +35,18 @@ std::string completion_script(const CLI::App& top) {
          "_ovaldem() {\n"
          "  local cur=${COMP_WORDS[COMP_CWORD]} command=\"\" words w\n"
          "  for w in \"${COMP_WORDS[@]:1:COMP_CWORD-1}\"; do\n"
-         "    case \" " + commands + " \" in *\" $w \"*) command=$w; break ;; esac\n"
+         "    case \" " +
+         commands +
+         " \" in *\" $w \"*) command=$w; break ;; esac\n"
          "  done\n"
          "  case $command in\n"
-         "    \"\") COMPREPLY=($(compgen -W \"" + commands + " " + flags_of(top) + "\" -- \"$cur\")); return ;;\n" +
-         cases +
+         "    \"\") COMPREPLY=($(compgen -W \"" +
+         commands + " " + flags_of(top) + "\" -- \"$cur\")); return ;;\n" + cases +
          "  esac\n"
          "  if [[ $cur == -* ]]; then\n"
-         "    COMPREPLY=($(compgen -W \"$words " + flags_of(top) + "\" -- \"$cur\"))\n"
+         "    COMPREPLY=($(compgen -W \"$words " +
+         flags_of(top) +
+         "\" -- \"$cur\"))\n"
          "  else\n"
          "    COMPREPLY=($(compgen -f -- \"$cur\"))\n"
          "  fi\n"

@@ -5,12 +5,12 @@
 #include <filesystem>
 
 #include "apps/cli/builtin_case.hpp"  // generated: kBuiltinCase, apps/cases/monotonic-oval.toml
-#include "run/case_file.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/options.hpp"
 #include "render/figure.hpp"
 #include "render/gl_context.hpp"
+#include "run/case_file.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 
@@ -25,8 +25,7 @@ int run_demo(const DemoOptions& options) {
   movie.movie = (dir / "shear-band.mp4").string();
   movie.every_strain = 0.002;  // 150 frames to gamma = 30%: 5 s at 30 fps
   std::printf("ovaldem demo: %s\n", c.description.c_str());
-  std::printf("  (the paper's full size: %d elements; about a minute on 2 cores)\n",
-              c.preparation.assembly.count);
+  std::printf("  (the paper's full size: %d elements; about a minute on 2 cores)\n", c.preparation.assembly.count);
   // The demo's folder is its own: a second demo replaces the first (and says so).
   run_case(c, dir.string(), movie, Existing::Overwrite);
 
@@ -52,10 +51,11 @@ int run_demo(const DemoOptions& options) {
   active.band_panel = true;
   active.title = c.name;
   run_movie(active);
-  std::printf("\n  movie   %s (u_x since the start of shear)\n  movie   %s (u_x over the last %g of strain: the "
-              "active band)\n  figure  %s\n  series  %s\n  summary %s\n",
-              movie.movie.c_str(), active.out.c_str(), c.output.window, png.c_str(),
-              (dir / "series.csv").string().c_str(), (dir / "summary.json").string().c_str());
+  std::printf(
+      "\n  movie   %s (u_x since the start of shear)\n  movie   %s (u_x over the last %g of strain: the "
+      "active band)\n  figure  %s\n  series  %s\n  summary %s\n",
+      movie.movie.c_str(), active.out.c_str(), c.output.window, png.c_str(), (dir / "series.csv").string().c_str(),
+      (dir / "summary.json").string().c_str());
   return 0;
 }
 

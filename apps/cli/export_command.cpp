@@ -19,9 +19,12 @@ std::size_t export_states(const ExportOptions& o) {
   namespace fs = std::filesystem;
   const exports::ExportFormat& format = exports::export_format(o.format);
   std::vector<std::string> files;
-  if (fs::is_directory(o.input)) files = state_files(o.input);
-  else if (fs::is_regular_file(o.input)) files = {o.input};
-  else throw std::runtime_error("no state file or directory " + o.input);
+  if (fs::is_directory(o.input))
+    files = state_files(o.input);
+  else if (fs::is_regular_file(o.input))
+    files = {o.input};
+  else
+    throw std::runtime_error("no state file or directory " + o.input);
   require_writable_directory(o.out, "export");
   std::vector<exports::SeriesEntry> series;
   for (const std::string& file : files) {
@@ -43,7 +46,9 @@ int run_export(const ExportOptions& o) {
 }
 
 void add_export_options(CLI::App& cmd, ExportOptions& o) {
-  cmd.add_option("--format", o.format, "vtk, dump or csv")->check(CLI::IsMember(export_format_keys()))->capture_default_str();
+  cmd.add_option("--format", o.format, "vtk, dump or csv")
+      ->check(CLI::IsMember(export_format_keys()))
+      ->capture_default_str();
 }
 
 Command export_command() {

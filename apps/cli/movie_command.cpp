@@ -21,7 +21,8 @@ namespace ovaldem::app {
 
 long make_movie(const MovieCommandOptions& o) {
   namespace fs = std::filesystem;
-  if (o.out.empty() && o.frames_dir.empty()) throw std::invalid_argument("movie: give --out FILE.mp4 and/or --frames DIR");
+  if (o.out.empty() && o.frames_dir.empty())
+    throw std::invalid_argument("movie: give --out FILE.mp4 and/or --frames DIR");
   const std::vector<std::string> states = state_files(o.states_dir);
 
   render::MovieOptions m;
@@ -59,7 +60,8 @@ long make_movie(const MovieCommandOptions& o) {
       if (!s.has_reference) continue;
       stress.x.push_back(100.0 * s.gamma);
       stress.y.push_back(s.tau / 1e3);
-      if (const std::optional<BandWidth> b = snapshot_band(s)) bands.add(100.0 * s.gamma, *b, s.y_bottom, mean_diameter(s));
+      if (const std::optional<BandWidth> b = snapshot_band(s))
+        bands.add(100.0 * s.gamma, *b, s.y_bottom, mean_diameter(s));
     }
     m.panel = render::stress_panel_axes(stress);
     m.band_axes = render::band_axes(m.panel.gamma_percent, std::max(bands.top(), 1.0));
@@ -80,7 +82,8 @@ long make_movie(const MovieCommandOptions& o) {
 
 int run_movie(const MovieCommandOptions& o) {
   const long frames = make_movie(o);
-  std::printf("wrote %s%s%s (%ld frames from %s)\n", o.out.c_str(), o.out.empty() || o.frames_dir.empty() ? "" : " and ",
+  std::printf("wrote %s%s%s (%ld frames from %s)\n", o.out.c_str(),
+              o.out.empty() || o.frames_dir.empty() ? "" : " and ",
               o.frames_dir.empty() ? "" : (o.frames_dir + "/frame_*.png").c_str(), frames, o.states_dir.c_str());
   return 0;
 }
@@ -101,16 +104,15 @@ void add_movie_options(CLI::App& cmd, MovieCommandOptions& o) {
 }
 
 Command movie_command() {
-  return {"movie", "Re-render a movie from saved states (e.g. out/CASE/states)", [](CLI::App& cmd) {
-            auto o = std::make_shared<MovieCommandOptions>();
-            cmd.add_option("states", o->states_dir, "directory of state files")
-                ->required()
-                ->check(CLI::ExistingDirectory);
-            cmd.add_option("-o,--out", o->out, "MP4 to write");
-            cmd.add_option("--frames", o->frames_dir, "also write the frames as PNGs into DIR");
-            add_movie_options(cmd, *o);
-            return [o] { return run_movie(*o); };
-          }};
+  return {
+      "movie", "Re-render a movie from saved states (e.g. out/CASE/states)", [](CLI::App& cmd) {
+        auto o = std::make_shared<MovieCommandOptions>();
+        cmd.add_option("states", o->states_dir, "directory of state files")->required()->check(CLI::ExistingDirectory);
+        cmd.add_option("-o,--out", o->out, "MP4 to write");
+        cmd.add_option("--frames", o->frames_dir, "also write the frames as PNGs into DIR");
+        add_movie_options(cmd, *o);
+        return [o] { return run_movie(*o); };
+      }};
 }
 
 }  // namespace ovaldem::app

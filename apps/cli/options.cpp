@@ -12,7 +12,9 @@ void add_existing_run_options(CLI::App& cmd, Existing& existing, const std::stri
       "replace a run the output directory holds (its outputs are removed once this run has started; without "
       "this flag such a directory is refused)");
   if (!resume.empty())
-    cmd.add_flag_callback("--resume", [&existing] { existing = Existing::Resume; }, resume)->excludes(overwrite);
+    cmd.add_flag_callback(
+           "--resume", [&existing] { existing = Existing::Resume; }, resume)
+        ->excludes(overwrite);
 }
 
 void add_threads_option(CLI::App& cmd, int& n) {
@@ -33,7 +35,8 @@ CLI::Option* add_window_option(CLI::App& cmd, double& window, const std::string&
   return cmd
       .add_option("--window", window,
                   "the strain window of dux and drotation (their displacement and rotation over the last WINDOW of "
-                  "shear strain)" + start)
+                  "shear strain)" +
+                      start)
       ->check(CLI::Range(1e-6, 10.0));
 }
 
@@ -60,11 +63,14 @@ void add_movie_request_options(CLI::App& cmd, MovieRequest& movie) {
   add_color_by_option(cmd, movie.color_by);
   add_window_option(cmd, movie.window, " (default: the case's output.window, 0.02)");
   add_colormap_option(cmd, movie.colormap, "viridis, coolwarm or grey (default: viridis; coolwarm for cyclic)");
-  cmd.add_option("--width,--movie-width", movie.width, "the movie's and frames' width [px] (--movie-width: its old name)")
+  cmd.add_option("--width,--movie-width", movie.width,
+                 "the movie's and frames' width [px] (--movie-width: its old name)")
       ->check(CLI::Range(200, 7680))
       ->capture_default_str();
   cmd.add_option("--fps", movie.fps, "movie frame rate")->check(CLI::Range(1, 240))->capture_default_str();
-  cmd.add_option("--crf", movie.crf, "H.264 quality (lower is better)")->check(CLI::Range(0, 51))->capture_default_str();
+  cmd.add_option("--crf", movie.crf, "H.264 quality (lower is better)")
+      ->check(CLI::Range(0, 51))
+      ->capture_default_str();
   cmd.add_flag("--stress-panel", movie.stress_panel, "the tau-gamma curve beside the particles in each frame");
   cmd.add_flag("--band-panel", movie.band_panel, "the shear band's widths and centre against gamma beside them");
   cmd.add_flag("--forces", movie.forces, "force chains over the elements in each frame");

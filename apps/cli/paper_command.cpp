@@ -20,15 +20,15 @@
 #include <stdexcept>
 #include <thread>
 
-#include "run/case_file.hpp"
-#include "run/interval.hpp"
-#include "run/json_file.hpp"
-#include "solver/output_file.hpp"
-#include "solver/provenance.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/options.hpp"
+#include "run/case_file.hpp"
+#include "run/interval.hpp"
+#include "run/json_file.hpp"
 #include "run/paper_cases.hpp"  // generated
+#include "solver/output_file.hpp"
+#include "solver/provenance.hpp"
 
 namespace ovaldem::app {
 
@@ -59,9 +59,7 @@ struct Row {
 };
 
 // "monotonic-oval", or "monotonic-oval seed 3" for a seed not the case's own.
-std::string label(const Row& r) {
-  return r.own_seed ? r.name : r.name + " seed " + std::to_string(r.seed);
-}
+std::string label(const Row& r) { return r.own_seed ? r.name : r.name + " seed " + std::to_string(r.seed); }
 
 std::string number(double v, const char* fmt = "%.4g") {
   char buf[64];
@@ -81,7 +79,8 @@ Json case_json(const Row& r) {
   if (!r.cyclic) {
     const double d = r.particles.mean_diameter;
     auto widths = [d](const BandWidth& w) {
-      return Json{{"fwhm", rounded(w.fwhm / d, 6)}, {"w10_90", rounded(w.w10_90 / d, 6)}, {"erf", rounded(w.erf / d, 6)}};
+      return Json{
+          {"fwhm", rounded(w.fwhm / d, 6)}, {"w10_90", rounded(w.w10_90 / d, 6)}, {"erf", rounded(w.erf / d, 6)}};
     };
     j["peak_friction_deg"] = rounded(c.summary.peak_friction_deg, 6);
     j["large_strain_friction_deg"] = rounded(c.summary.large_strain_friction_deg, 6);
@@ -97,7 +96,8 @@ Json case_json(const Row& r) {
 
 // What the paper says of a case.
 std::string paper_of(const Row& r) {
-  if (!r.cyclic) return r.name.find("oval") != std::string::npos ? "about 30 deg; width 4.5 d" : "about 20 deg; width 7.5 d";
+  if (!r.cyclic)
+    return r.name.find("oval") != std::string::npos ? "about 30 deg; width 4.5 d" : "about 20 deg; width 7.5 d";
   return r.name.find("dense") != std::string::npos ? "peaks fall cycle by cycle" : "sigma_v falls cycle by cycle";
 }
 
@@ -110,8 +110,8 @@ std::string case_row(const Row& r) {
     result = "peak friction " + number(c.summary.peak_friction_deg, "%.1f") + " deg; width/d fwhm " +
              number(r.particles.width.fwhm / d, "%.1f") + " (frame " + number(r.frame.width.fwhm / d, "%.1f") +
              "), 10-90 " + number(r.particles.width.w10_90 / d, "%.1f") + " (" +
-             number(r.frame.width.w10_90 / d, "%.1f") + "), erf " + number(r.particles.width.erf / d, "%.1f") +
-             " (" + number(r.frame.width.erf / d, "%.1f") + ")";
+             number(r.frame.width.w10_90 / d, "%.1f") + "), erf " + number(r.particles.width.erf / d, "%.1f") + " (" +
+             number(r.frame.width.erf / d, "%.1f") + ")";
   } else {
     result = "peak tau / sigma_v at end per cycle [kPa]:";
     for (const auto& cy : c.summary.cycles) {
@@ -120,8 +120,9 @@ std::string case_row(const Row& r) {
       result += cell;
     }
   }
-  return "| " + r.name + " | " + std::to_string(r.seed) + " | " + number(c.packing_fraction) + " | " + number(c.void_ratio) + " | " + result + " | " +
-         paper_of(r) + " | " + number(c.prepare_seconds, "%.0f") + " + " + number(c.shear_seconds, "%.0f") + " s |\n";
+  return "| " + r.name + " | " + std::to_string(r.seed) + " | " + number(c.packing_fraction) + " | " +
+         number(c.void_ratio) + " | " + result + " | " + paper_of(r) + " | " + number(c.prepare_seconds, "%.0f") +
+         " + " + number(c.shear_seconds, "%.0f") + " s |\n";
 }
 
 // A number over the seeds' specimens: its mean, the half-width of its 95%
@@ -131,7 +132,9 @@ Json spread_json(const std::vector<double>& xs) {
   const SampleMean m = sample_mean(xs);
   Json values = Json::array();
   for (double x : xs) values.push_back(rounded(x, 6));
-  return {{"mean", rounded(m.mean, 6)}, {"half_width_95", rounded(m.half_width, 6)}, {"sd", rounded(m.sd, 6)},
+  return {{"mean", rounded(m.mean, 6)},
+          {"half_width_95", rounded(m.half_width, 6)},
+          {"sd", rounded(m.sd, 6)},
           {"values", values}};
 }
 
@@ -200,22 +203,23 @@ Spread over_seeds(const std::vector<const Row*>& runs) {
   return out;
 }
 
-
 // summary.md and summary.json. With one seed, a row per case; with more, a
 // row per case of means and intervals first, then the row of every run.
 void write_table(const fs::path& dir, const std::vector<Row>& rows, const std::string& command, int seeds,
                  double total_seconds) {
-  std::string md = "# " + command +
-                   (command.find("--quick") != std::string::npos
-                        ? " (reduced: 150 elements, 3 cm cell, 2% strain, 2 cycles of 1%)"
-                        : "") +
-                   "\n\nWritten by `" + command + "` with ovaldem " + version_with_commit() +
-                   ". Total wall time " + number(total_seconds, "%.0f") + " s.\n\n";
+  std::string md =
+      "# " + command +
+      (command.find("--quick") != std::string::npos ? " (reduced: 150 elements, 3 cm cell, 2% strain, 2 cycles of 1%)"
+                                                    : "") +
+      "\n\nWritten by `" + command + "` with ovaldem " + version_with_commit() + ". Total wall time " +
+      number(total_seconds, "%.0f") + " s.\n\n";
   Json spreads = Json::array();
   if (seeds > 1) {
     md += "Each number is the mean over " + std::to_string(seeds) +
           " specimens (each case's own seed and the ones after it) ± the half-width of its 95% interval "
-          "(Student's t, " + std::to_string(seeds - 1) + (seeds == 2 ? " degree" : " degrees") + " of freedom).\n\n"
+          "(Student's t, " +
+          std::to_string(seeds - 1) + (seeds == 2 ? " degree" : " degrees") +
+          " of freedom).\n\n"
           "| case | seeds | packing fraction | void ratio | result | paper |\n|---|---|---|---|---|---|\n";
     const std::size_t cases = rows.size() / static_cast<std::size_t>(seeds);
     for (std::size_t k = 0; k < cases; ++k) {
@@ -233,14 +237,19 @@ void write_table(const fs::path& dir, const std::vector<Row>& rows, const std::s
     }
     md += "\nEach run:\n\n";
   }
-  md += "| case | seed | packing fraction | void ratio | result | paper | wall time (prepare + shear) |\n"
-        "|---|---|---|---|---|---|---|\n";
+  md +=
+      "| case | seed | packing fraction | void ratio | result | paper | wall time (prepare + shear) |\n"
+      "|---|---|---|---|---|---|---|\n";
   Json cases = Json::array();
   for (const Row& r : rows) {
     md += case_row(r);
     if (r.own_seed) cases.push_back(case_json(r));
   }
-  Json j = {{"command", command}, {"quick", command.find("--quick") != std::string::npos}, {"seeds", seeds}, {"total_wall_s", rounded(total_seconds, 6)}, {"cases", cases}};
+  Json j = {{"command", command},
+            {"quick", command.find("--quick") != std::string::npos},
+            {"seeds", seeds},
+            {"total_wall_s", rounded(total_seconds, 6)},
+            {"cases", cases}};
   if (seeds > 1) {
     Json runs = Json::array();
     for (const Row& r : rows)
@@ -345,8 +354,8 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
             return std::find(s.cases.begin(), s.cases.end(), shear) != s.cases.end();
           });
           held.unlock();
-          CaseResult r = shear_case(cases[shear], *g->specimen, g->seconds,
-                                    rows[shear].folder.string(), movies[shear], quiet);
+          CaseResult r =
+              shear_case(cases[shear], *g->specimen, g->seconds, rows[shear].folder.string(), movies[shear], quiet);
           held.lock();
           rows[shear].result = r;
           report("sheared " + label(rows[shear]) + " in " + number(r.shear_seconds, "%.0f") + " s");
@@ -419,7 +428,8 @@ int run_paper(const PaperOptions& o) {
   run_side_by_side(cases, movies, jobs, rows);
   // Figures: paper Figs. 5 (monotonic), 6 (movements at the end), 8-11 (cyclic).
   const auto csv = [&](const std::string& name) { return (dir / name / "series.csv").string(); };
-  const auto plot = [&](std::vector<std::string> inputs, const char* kind, const std::string& out, const std::string& title) {
+  const auto plot = [&](std::vector<std::string> inputs, const char* kind, const std::string& out,
+                        const std::string& title) {
     PlotCommandOptions p;
     p.inputs = std::move(inputs);
     p.kind = kind;
@@ -429,13 +439,19 @@ int run_paper(const PaperOptions& o) {
     p.height = 750;
     run_plot(p);
   };
-  plot({csv("monotonic-circle"), csv("monotonic-oval")}, "stress-strain", "fig5a.png", "Fig. 5(a) monotonic, stress-strain");
-  plot({csv("monotonic-circle"), csv("monotonic-oval")}, "stress-path", "fig5b.png", "Fig. 5(b) monotonic, stress path");
-  const char* cyclic[][2] = {{"cyclic-dense-circle", "8"}, {"cyclic-dense-oval", "9"},
-                             {"cyclic-loose-circle", "10"}, {"cyclic-loose-oval", "11"}};
+  plot({csv("monotonic-circle"), csv("monotonic-oval")}, "stress-strain", "fig5a.png",
+       "Fig. 5(a) monotonic, stress-strain");
+  plot({csv("monotonic-circle"), csv("monotonic-oval")}, "stress-path", "fig5b.png",
+       "Fig. 5(b) monotonic, stress path");
+  const char* cyclic[][2] = {{"cyclic-dense-circle", "8"},
+                             {"cyclic-dense-oval", "9"},
+                             {"cyclic-loose-circle", "10"},
+                             {"cyclic-loose-oval", "11"}};
   for (const auto& cy : cyclic) {
-    plot({csv(cy[0])}, "stress-strain", std::string("fig") + cy[1] + "a.png", std::string("Fig. ") + cy[1] + "(a) " + cy[0]);
-    plot({csv(cy[0])}, "stress-path", std::string("fig") + cy[1] + "b.png", std::string("Fig. ") + cy[1] + "(b) " + cy[0]);
+    plot({csv(cy[0])}, "stress-strain", std::string("fig") + cy[1] + "a.png",
+         std::string("Fig. ") + cy[1] + "(a) " + cy[0]);
+    plot({csv(cy[0])}, "stress-path", std::string("fig") + cy[1] + "b.png",
+         std::string("Fig. ") + cy[1] + "(b) " + cy[0]);
   }
   for (Row& r : rows) {
     if (r.cyclic) continue;

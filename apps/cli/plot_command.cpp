@@ -16,10 +16,10 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/option_tables.hpp"
 #include "apps/cli/options.hpp"
-#include "run/series_csv.hpp"
-#include "run/sweep_plot.hpp"
 #include "render/plot.hpp"
 #include "render/png_io.hpp"
+#include "run/series_csv.hpp"
+#include "run/sweep_plot.hpp"
 #include "solver/provenance.hpp"
 
 namespace ovaldem::app {
@@ -94,9 +94,7 @@ void add_plot_options(CLI::App& cmd, PlotCommandOptions& o) {
   cmd.add_option("--kind", o.kind, "stress-strain (tau vs gamma) or stress-path (tau vs sigma_v)")
       ->check(CLI::IsMember({"stress-strain", "stress-path"}))
       ->capture_default_str();
-  cmd.add_option("--units", o.units, "kPa or kgf/cm2")
-      ->check(CLI::IsMember({"kPa", "kgf/cm2"}))
-      ->capture_default_str();
+  cmd.add_option("--units", o.units, "kPa or kgf/cm2")->check(CLI::IsMember({"kPa", "kgf/cm2"}))->capture_default_str();
   cmd.add_option("--labels", o.labels, "legend labels (default: the CSVs' directory names)")->delimiter(',');
   cmd.add_option("--title", o.title, "title");
   cmd.add_option("--width", o.width, "width [px]")->check(CLI::Range(200, 16384))->capture_default_str();
@@ -106,13 +104,11 @@ void add_plot_options(CLI::App& cmd, PlotCommandOptions& o) {
                  "sweep.csv: bars of the 95% confidence interval of the mean (ci95) or of the rows' range")
       ->check(CLI::IsMember({"ci95", "range"}))
       ->capture_default_str();
-  cmd.add_option("--y", o.y,
-                 "sweep.csv: the columns to plot (e.g. peak_friction_deg or band_10_90_d,band_erf_d)")
+  cmd.add_option("--y", o.y, "sweep.csv: the columns to plot (e.g. peak_friction_deg or band_10_90_d,band_erf_d)")
       ->delimiter(',')
       ->needs(x);
   cmd.add_option("--by", o.by, "sweep.csv: a curve per value of this parameter")->needs(x);
-  cmd.add_flag("--swap", o.swap, "sweep.csv: the values across, the --x parameter up (e.g. CSR against N_L)")
-      ->needs(x);
+  cmd.add_flag("--swap", o.swap, "sweep.csv: the values across, the --x parameter up (e.g. CSR against N_L)")->needs(x);
   cmd.add_flag("--log-x", o.log_x, "sweep.csv: a logarithmic horizontal axis")->needs(x);
   cmd.add_option("--runout", o.runout,
                  "sweep.csv: rows without a value drawn at this column's (e.g. max_cycles: not liquefied)")

@@ -61,23 +61,26 @@ render::Figure render_figure_of(const RenderOptions& o, Snapshot snap) {
 
 int run_render(const RenderOptions& o) {
   const SavedState saved = load_state(o.state);
-  const Snapshot snap = make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr,
-                                      std::filesystem::path(o.state).stem().string());
+  const Snapshot snap =
+      make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr, std::filesystem::path(o.state).stem().string());
   const render::Figure figure = render_figure_of(o, snap);
   render::write_png(o.out, figure.image, figure.metadata, o.dpi);
-  std::printf("wrote %s (%d x %d px, %s in [%g, %g])\n", o.out.c_str(), figure.image.width,
-              figure.image.height, o.color_by.c_str(), figure.range.first, figure.range.second);
+  std::printf("wrote %s (%d x %d px, %s in [%g, %g])\n", o.out.c_str(), figure.image.width, figure.image.height,
+              o.color_by.c_str(), figure.range.first, figure.range.second);
   return 0;
 }
 
 void add_render_options(CLI::App& cmd, RenderOptions& o) {
   add_color_by_option(cmd, o.color_by);
   add_window_option(cmd, o.window, "; its start among the states beside STATE")->capture_default_str();
-  add_colormap_option(cmd, o.colormap, "viridis, coolwarm (diverging) or grey (default: coolwarm for drotation, else viridis)");
+  add_colormap_option(cmd, o.colormap,
+                      "viridis, coolwarm (diverging) or grey (default: coolwarm for drotation, else viridis)");
   cmd.add_option("--range", o.range,
                  "colour range LO:HI in the quantity's unit (default: the data's; symmetric about 0 for coolwarm)");
   cmd.add_option("--width", o.width, "image width [px]")->check(CLI::Range(200, 16384))->capture_default_str();
-  cmd.add_option("--dpi", o.dpi, "resolution written to the PNG (pHYs)")->check(CLI::Range(1, 10000))->capture_default_str();
+  cmd.add_option("--dpi", o.dpi, "resolution written to the PNG (pHYs)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
   cmd.add_option("--title", o.title, "title (default: the state file's name)");
   cmd.add_flag("--arrows", o.arrows, "displacement arrows from the reference (paper Fig. 6)");
   cmd.add_flag("--no-outline", o.no_outline, "no element outlines");

@@ -20,11 +20,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "run/case_file.hpp"
-#include "run/child_process.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/options.hpp"
+#include "run/case_file.hpp"
+#include "run/child_process.hpp"
 #include "run/interrupt.hpp"
 #include "run/study_file.hpp"
 #include "run/sweep_points.hpp"
@@ -47,8 +47,8 @@ std::string clock_text(double seconds) {
 // The points to run now: not done, not running elsewhere, failed ones only
 // when asked to retry them, and of those only the ones --points names (all
 // when it names none). A name that is no point of the study is refused.
-std::vector<const StudyPoint*> points_to_run(const Study& study, const fs::path& out, const SweepOptions& o,
-                                             int& done, int& failed) {
+std::vector<const StudyPoint*> points_to_run(const Study& study, const fs::path& out, const SweepOptions& o, int& done,
+                                             int& failed) {
   for (const std::string& name : o.points)
     if (std::none_of(study.points.begin(), study.points.end(), [&](const StudyPoint& p) { return p.name == name; }))
       throw std::runtime_error("--points: " + name + " is no point of study " + study.name +
@@ -60,13 +60,15 @@ std::vector<const StudyPoint*> points_to_run(const Study& study, const fs::path&
   done = failed = 0;
   for (const StudyPoint& p : study.points) {
     const PointStatus s = point_status(out / p.name);
-    if (s.state == State::Done) ++done;
+    if (s.state == State::Done)
+      ++done;
     else if (s.state == State::Running)
       std::printf("  %s: running elsewhere (%s): left to it\n", p.name.c_str(), s.where.c_str());
     else if (s.state == State::Failed && !o.retry_failed) {
       ++failed;
       std::printf("  %s: failed before (%s): --retry-failed runs it again\n", p.name.c_str(), s.error.c_str());
-    } else if (chosen(p)) queue.push_back(&p);
+    } else if (chosen(p))
+      queue.push_back(&p);
   }
   return queue;
 }
@@ -155,8 +157,8 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
       say(p.name + ": stopped with its checkpoint; running the sweep again resumes it");
     } else {
       ++failed;
-      say(p.name + ": failed: " + (s.error.empty() ? "exit status " + std::to_string(code) : s.error) + " (log: " +
-          (out / p.name / "log.txt").string() + ")");
+      say(p.name + ": failed: " + (s.error.empty() ? "exit status " + std::to_string(code) : s.error) +
+          " (log: " + (out / p.name / "log.txt").string() + ")");
     }
     write_manifest(study, out);
     progress();
@@ -168,8 +170,8 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
   if (interrupted)
     throw Interrupted(signal_name(interrupted) + ": the sweep stopped; run it again to resume its points");
   if (failed) {
-    std::fprintf(stderr, "ovaldem: error: sweep %s: %d of %zu points failed (see %s/sweep.md)\n",
-                 study.name.c_str(), failed, study.points.size(), out.string().c_str());
+    std::fprintf(stderr, "ovaldem: error: sweep %s: %d of %zu points failed (see %s/sweep.md)\n", study.name.c_str(),
+                 failed, study.points.size(), out.string().c_str());
     return 1;
   }
   return 0;
@@ -250,10 +252,11 @@ int submit_slurm(const Study& study, const fs::path& out, const SweepOptions& o)
   if (rc != 0) throw std::runtime_error("sbatch refused " + script.string() + ": " + reply);
   const std::string job = reply.substr(0, reply.find(';'));
   std::ofstream(out / "slurm" / "jobs.txt", std::ios::app) << job << " " << points.size() << "\n";
-  std::printf("ovaldem sweep %s: submitted job array %s (%zu tasks, script %s)\n"
-              "  follow it with: ovaldem sweep %s --out %s --status\n",
-              study.name.c_str(), job.c_str(), points.size(), script.string().c_str(), study.path.c_str(),
-              out.string().c_str());
+  std::printf(
+      "ovaldem sweep %s: submitted job array %s (%zu tasks, script %s)\n"
+      "  follow it with: ovaldem sweep %s --out %s --status\n",
+      study.name.c_str(), job.c_str(), points.size(), script.string().c_str(), study.path.c_str(),
+      out.string().c_str());
   return 0;
 }
 
@@ -276,11 +279,12 @@ int print_status(const Study& study, const fs::path& out, bool json) {
   for (const StudyPoint& p : study.points) {
     const PointStatus s = point_status(out / p.name);
     ++count[s.state];
-    std::string detail = s.state == State::Failed    ? s.error
-                         : s.state == State::Running ? s.where + (std::isnan(s.gamma) ? "" : ", gamma " + gamma_text(s.gamma))
-                         : s.state == State::Done    ? clock_text(s.wall_s)
-                         : s.partial                 ? "resumable"
-                                                     : "";
+    std::string detail = s.state == State::Failed ? s.error
+                         : s.state == State::Running
+                             ? s.where + (std::isnan(s.gamma) ? "" : ", gamma " + gamma_text(s.gamma))
+                         : s.state == State::Done ? clock_text(s.wall_s)
+                         : s.partial              ? "resumable"
+                                                  : "";
     std::printf("  %-40s %-8s %s\n", p.name.c_str(), state_name(s.state), detail.c_str());
   }
   std::printf("  %d done, %d running, %d failed, %d pending\n", count[State::Done], count[State::Running],
@@ -328,7 +332,8 @@ Command sweep_command() {
             cmd.add_option("--jobs", o->jobs, "runs at a time here (default: the cores / threads_per_run)")
                 ->check(CLI::Range(1, 256));
             auto* status = cmd.add_flag("--status", o->status, "show each point's state (and write manifest.json)");
-            cmd.add_flag("--json", o->json, "with --status: print manifest.json's JSON (each point's state, the counts)")
+            cmd.add_flag("--json", o->json,
+                         "with --status: print manifest.json's JSON (each point's state, the counts)")
                 ->needs(status);
             auto* collect = cmd.add_flag("--collect", o->collect, "gather the done points into sweep.csv and sweep.md");
             auto* compare = cmd.add_option("--compare", o->compare,

@@ -1,23 +1,23 @@
 // SPDX-License-Identifier: MIT
 // `ovaldem view`: watch a live run or scrub saved states in a browser.
 
+#include <pthread.h>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <pthread.h>
 #include <stdexcept>
 #include <string>
 #include <thread>
 
 #include <unistd.h>
 
-#include "run/case_file.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/options.hpp"
 #include "apps/view/study_view.hpp"
 #include "apps/view/view_server.hpp"
+#include "run/case_file.hpp"
 
 namespace ovaldem::app {
 
@@ -47,8 +47,8 @@ int run_view(const ViewCommandOptions& o) {
     Case c = load_case(o.input);
     if (o.threads > 0) c.threads = o.threads;
     if (c.threads == 0)  // a core for the renders
-      c.threads = solver_threads(0, /*movie=*/true, c.preparation.assembly.count,
-                                 c.preparation.assembly.flatness < 1.0).threads;
+      c.threads = solver_threads(0, /*movie=*/true, c.preparation.assembly.count, c.preparation.assembly.flatness < 1.0)
+                      .threads;
     if (out.empty()) out = (fs::path("out") / c.name).string();
     // Refused here, not on the run's thread once the page is open.
     if (o.existing == Existing::Refuse)
@@ -65,30 +65,33 @@ int run_view(const ViewCommandOptions& o) {
   const bool loopback = is_loopback_host(o.host);
   const bool generated = o.token.empty() && !loopback;
   const std::string token = generated ? random_token() : o.token;
-  std::unique_ptr<ViewServer> served = study ? std::make_unique<ViewServer>(*study, token)
-                                             : std::make_unique<ViewServer>(*source, live, (fs::path(out) / "movies").string(), token);
+  std::unique_ptr<ViewServer> served =
+      study ? std::make_unique<ViewServer>(*study, token)
+            : std::make_unique<ViewServer>(*source, live, (fs::path(out) / "movies").string(), token);
   ViewServer& server = *served;
   const int port = server.bind(o.host, o.port);
   if (live && !o.paused) live->resume();
   char name[256] = "this-machine";
   gethostname(name, sizeof name - 1);
   // A wildcard address is no place to open: name the machine instead.
-  const std::string host = o.host == "0.0.0.0" || o.host == "::" ? name
+  const std::string host = o.host == "0.0.0.0" || o.host == "::"   ? name
                            : o.host.find(':') != std::string::npos ? "[" + o.host + "]"
                                                                    : o.host;
   const std::string title = study ? study->study().name : source->title();
-  const std::string what = study ? "study of " + std::to_string(study->study().points.size()) + " points in " + study->out().string()
-                           : live ? "live run"
-                                  : "saved states";
+  const std::string what =
+      study  ? "study of " + std::to_string(study->study().points.size()) + " points in " + study->out().string()
+      : live ? "live run"
+             : "saved states";
   std::printf("ovaldem view: %s (%s) at http://%s:%d/%s  (Ctrl-C to stop)\n", title.c_str(), what.c_str(), host.c_str(),
               port, generated ? ("?token=" + token).c_str() : "");
   if (!loopback) {
-    std::printf("  note: listening beyond this machine (%s): whoever reaches port %d and has the %s can watch and "
-                "drive the run (scripts: header 'Authorization: token T')\n",
-                o.host.c_str(), port, generated ? "token in this address" : "token given with --token");
+    std::printf(
+        "  note: listening beyond this machine (%s): whoever reaches port %d and has the %s can watch and "
+        "drive the run (scripts: header 'Authorization: token T')\n",
+        o.host.c_str(), port, generated ? "token in this address" : "token given with --token");
   } else {
-    std::printf("  from another machine: ssh -N -L %d:localhost:%d %s, then open http://localhost:%d/%s\n", port,
-                port, name, port, o.token.empty() ? "" : "?token= and the token given with --token");
+    std::printf("  from another machine: ssh -N -L %d:localhost:%d %s, then open http://localhost:%d/%s\n", port, port,
+                name, port, o.token.empty() ? "" : "?token= and the token given with --token");
   }
   std::fflush(stdout);
   std::thread stopper([&] {
@@ -105,29 +108,32 @@ int run_view(const ViewCommandOptions& o) {
 }
 
 Command view_command() {
-  return {"view", "Browser viewer: watch a case run live, scrub saved states, or follow a study; renders on this machine",
-          [](CLI::App& cmd) {
-            auto o = std::make_shared<ViewCommandOptions>();
-            cmd.add_option("input", o->input,
-                           "case file (TOML: run it live), directory of states (e.g. out/CASE/states), or a study: "
-                           "its folder (out/STUDY) or its file (STUDY.toml)")
-                ->required()
-                ->check(CLI::ExistingPath);
-            cmd.add_option("--port", o->port, "TCP port (0: any free one)")
-                ->check(CLI::Range(0, 65535))
-                ->capture_default_str();
-            cmd.add_option("--host", o->host, "address to listen on (loopback by default; beyond it a token is required)")
-                ->capture_default_str();
-            cmd.add_option("--token", o->token,
-                           "secret every request must show (cookie, 'Authorization: token T'); default beyond "
-                           "loopback: a random one, printed in the address");
-            cmd.add_option("-o,--out", o->out, "outputs of a live run and movies (default out/<case> or out/view); a study file's folder (default out/<study>)");
-            cmd.add_flag("--paused", o->paused, "a live case waits for Run on the page");
-            add_existing_run_options(cmd, o->existing, "");
-            add_threads_option(cmd, o->threads);
-            return [o] { return run_view(*o); };
-          },
-          /*catches_stop_signals=*/false};
+  return {
+      "view", "Browser viewer: watch a case run live, scrub saved states, or follow a study; renders on this machine",
+      [](CLI::App& cmd) {
+        auto o = std::make_shared<ViewCommandOptions>();
+        cmd.add_option("input", o->input,
+                       "case file (TOML: run it live), directory of states (e.g. out/CASE/states), or a study: "
+                       "its folder (out/STUDY) or its file (STUDY.toml)")
+            ->required()
+            ->check(CLI::ExistingPath);
+        cmd.add_option("--port", o->port, "TCP port (0: any free one)")
+            ->check(CLI::Range(0, 65535))
+            ->capture_default_str();
+        cmd.add_option("--host", o->host, "address to listen on (loopback by default; beyond it a token is required)")
+            ->capture_default_str();
+        cmd.add_option("--token", o->token,
+                       "secret every request must show (cookie, 'Authorization: token T'); default beyond "
+                       "loopback: a random one, printed in the address");
+        cmd.add_option("-o,--out", o->out,
+                       "outputs of a live run and movies (default out/<case> or out/view); a study file's folder "
+                       "(default out/<study>)");
+        cmd.add_flag("--paused", o->paused, "a live case waits for Run on the page");
+        add_existing_run_options(cmd, o->existing, "");
+        add_threads_option(cmd, o->threads);
+        return [o] { return run_view(*o); };
+      },
+      /*catches_stop_signals=*/false};
 }
 
 }  // namespace ovaldem::app

@@ -86,10 +86,11 @@ void define_case(py::module_& m) {
       .def_readonly("name", &Case::name, "The case's name (its runs go to out/NAME by default).")
       .def_readonly("text", &Case::text, "The case as TOML text.")
       .def_readwrite("threads", &Case::threads, "Solver threads (0: automatic).")
-      .def_static("from_file", [](const fs::path& path) { return load_case(must_exist(path)); }, py::arg("path"),
-                  "Reads a case file.\n\nParameters\n----------\npath : str or os.PathLike\n    A case file (TOML).\n\n"
-                  "Raises\n------\nFileNotFoundError\n    When it is not there.\nCaseError\n    A key unknown or out "
-                  "of range, named with its file and line.")
+      .def_static(
+          "from_file", [](const fs::path& path) { return load_case(must_exist(path)); }, py::arg("path"),
+          "Reads a case file.\n\nParameters\n----------\npath : str or os.PathLike\n    A case file (TOML).\n\n"
+          "Raises\n------\nFileNotFoundError\n    When it is not there.\nCaseError\n    A key unknown or out "
+          "of range, named with its file and line.")
       .def_static("from_toml", &parse_case, py::arg("text"), py::arg("name") = "case text",
                   "Parses a case from TOML text; `name` is what errors call it.")
       .def_static("from_dict", &case_of_dict, py::arg("case"),

@@ -89,18 +89,24 @@ py::array_t<std::uint8_t> rgb(const Figure& f) {
 void define_figures(py::module_& m) {
   py::class_<Figure>(m, "Figure", "A rendered figure or plot: its pixels, its PNG and the PNG's metadata.")
       .def_property_readonly("rgb", &rgb, "The pixels, a height x width x 3 uint8 numpy array.")
-      .def_property_readonly("png", [](const Figure& f) { return py::bytes(f.png()); },
-                             "The PNG file the command writes, metadata included, as bytes.")
-      .def_property_readonly("metadata", [](const Figure& f) {
-        py::dict d;
-        for (const auto& [k, v] : f.metadata) d[py::str(k)] = v;
-        return d;
-      }, "The PNG's text chunks (Quantity, Gamma, Range, ...), a dict of str.")
+      .def_property_readonly(
+          "png", [](const Figure& f) { return py::bytes(f.png()); },
+          "The PNG file the command writes, metadata included, as bytes.")
+      .def_property_readonly(
+          "metadata",
+          [](const Figure& f) {
+            py::dict d;
+            for (const auto& [k, v] : f.metadata) d[py::str(k)] = v;
+            return d;
+          },
+          "The PNG's text chunks (Quantity, Gamma, Range, ...), a dict of str.")
       .def_readonly("range", &Figure::range, "The colour range a render used, in the quantity's unit; None for a plot.")
       .def_readonly("dpi", &Figure::dpi, "The resolution written to the PNG.")
       .def("_repr_png_", [](const Figure& f) { return py::bytes(f.png()); })
-      .def("save", [](const Figure& f, const fs::path& path) { render::write_png(path.string(), f.image, f.metadata, f.dpi); },
-           py::arg("path"), "Writes the PNG (through a .part file, as the command does).");
+      .def(
+          "save",
+          [](const Figure& f, const fs::path& path) { render::write_png(path.string(), f.image, f.metadata, f.dpi); },
+          py::arg("path"), "Writes the PNG (through a .part file, as the command does).");
   m.def("_render", &render, py::arg("state"), py::arg("words"));
   m.def("_plot", &plot, py::arg("inputs"), py::arg("words"));
   m.def("_band", &band_of_path, py::arg("input"), py::arg("words"));

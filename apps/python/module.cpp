@@ -28,7 +28,8 @@ PYBIND11_MODULE(_ovaldem, m) {
     } catch (const MissingFile& e) {
       missing(e.what());
     } catch (const RunDirectoryTaken& e) {
-      run_exists((e.dir.string() + " holds " + e.held + ": resume=True goes on from it, overwrite=True replaces it").c_str());
+      run_exists(
+          (e.dir.string() + " holds " + e.held + ": resume=True goes on from it, overwrite=True replaces it").c_str());
     }
   });
   define_state(m);

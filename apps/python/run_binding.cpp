@@ -142,21 +142,28 @@ py::dict columns_of(const SeriesTable& t) {
 void define_runs(py::module_& m) {
   m.def("_run", &run, py::arg("case"), py::arg("out"), py::arg("callback"), py::arg("every"), py::arg("resume"),
         py::arg("overwrite"), py::arg("progress"));
-  m.def("_read_series", [](const fs::path& path) {
-    return columns_of(read_series_csv(must_exist(fs::is_directory(path) ? path / "series.csv" : path)));
-  }, py::arg("path"));
-  m.def("_study_status", [](const fs::path& study_file, const fs::path& out) {
-    return study_manifest(load_study(must_exist(study_file)), out).dump();
-  }, py::arg("study_file"), py::arg("out"));
+  m.def(
+      "_read_series",
+      [](const fs::path& path) {
+        return columns_of(read_series_csv(must_exist(fs::is_directory(path) ? path / "series.csv" : path)));
+      },
+      py::arg("path"));
+  m.def(
+      "_study_status",
+      [](const fs::path& study_file, const fs::path& out) {
+        return study_manifest(load_study(must_exist(study_file)), out).dump();
+      },
+      py::arg("study_file"), py::arg("out"));
   py::class_<Simulation>(m, "_Simulation")
       .def(py::init([](const Case& c, const std::optional<fs::path>& out, bool resume, bool overwrite) {
              return new Simulation{app::SteppedRun(c, out_of(out), existing_of(resume, overwrite))};
            }),
            py::arg("case"), py::arg("out"), py::arg("resume"), py::arg("overwrite"))
-      .def_property_readonly("stage", [](const Simulation& s) {
-        static const char* names[] = {"fresh", "prepared", "shearing", "complete"};
-        return names[static_cast<int>(s.run.stage())];
-      })
+      .def_property_readonly("stage",
+                             [](const Simulation& s) {
+                               static const char* names[] = {"fresh", "prepared", "shearing", "complete"};
+                               return names[static_cast<int>(s.run.stage())];
+                             })
       .def_property_readonly("directory", [](const Simulation& s) { return s.run.directory(); })
       .def_property_readonly("state", &Simulation::state)
       .def("prepare", &Simulation::prepare, py::arg("callback"), py::arg("progress"))

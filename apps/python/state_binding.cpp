@@ -80,14 +80,21 @@ void define_state(py::module_& m) {
                     "A saved state, or one a run hands its callback: its elements and contacts as numpy arrays in id "
                     "order, as `ovaldem export --format csv` writes them.")
       .def_readonly("path", &State::path, "The file it was loaded from; None for a state a run handed over.")
-      .def_property_readonly("step", [](const State& s) { return s.snap.step; }, "Steps since the world began.")
-      .def_property_readonly("time", [](const State& s) { return s.snap.time; }, "Time since the world began [s].")
-      .def_property_readonly("gamma", [](const State& s) { return s.snap.gamma; }, "Shear strain (0.1 = 10%).")
-      .def_property_readonly("width", [](const State& s) { return s.snap.width; }, "The periodic cell's width [m].")
-      .def_property_readonly("y_bottom", [](const State& s) { return s.snap.y_bottom; }, "The bottom plate [m].")
-      .def_property_readonly("y_top", [](const State& s) { return s.snap.y_top; }, "The top plate [m].")
-      .def_property_readonly("sheared", [](const State& s) { return s.snap.has_reference; },
-                             "Whether displacements count from a shear's start.")
+      .def_property_readonly(
+          "step", [](const State& s) { return s.snap.step; }, "Steps since the world began.")
+      .def_property_readonly(
+          "time", [](const State& s) { return s.snap.time; }, "Time since the world began [s].")
+      .def_property_readonly(
+          "gamma", [](const State& s) { return s.snap.gamma; }, "Shear strain (0.1 = 10%).")
+      .def_property_readonly(
+          "width", [](const State& s) { return s.snap.width; }, "The periodic cell's width [m].")
+      .def_property_readonly(
+          "y_bottom", [](const State& s) { return s.snap.y_bottom; }, "The bottom plate [m].")
+      .def_property_readonly(
+          "y_top", [](const State& s) { return s.snap.y_top; }, "The top plate [m].")
+      .def_property_readonly(
+          "sheared", [](const State& s) { return s.snap.has_reference; },
+          "Whether displacements count from a shear's start.")
       .def("__len__", [](const State& s) { return s.snap.size(); })
       .def("elements", &elements,
            "The elements' table.\n\nReturns\n-------\ndict of str to numpy.ndarray\n    x, y [m] and every field of "
@@ -95,10 +102,10 @@ void define_state(py::module_& m) {
       .def("contacts", &contacts,
            "The contacts' table (pairs, then plates).\n\nReturns\n-------\ndict of str to numpy.ndarray\n    xi, yi, "
            "xj, yj [m] and every field of the CSV export's contacts file.")
-      .def("elements_frame", [](const State& s) { return to_pandas(elements(s)); },
-           "elements() as a pandas DataFrame.")
-      .def("contacts_frame", [](const State& s) { return to_pandas(contacts(s)); },
-           "contacts() as a pandas DataFrame.")
+      .def(
+          "elements_frame", [](const State& s) { return to_pandas(elements(s)); }, "elements() as a pandas DataFrame.")
+      .def(
+          "contacts_frame", [](const State& s) { return to_pandas(contacts(s)); }, "contacts() as a pandas DataFrame.")
       .def("__repr__", [](const State& s) {
         return "<ovaldem.State " + std::to_string(s.snap.size()) + " elements, gamma " + std::to_string(s.snap.gamma) +
                (s.path ? ", " + *s.path : "") + ">";

@@ -56,7 +56,8 @@ class Reader {
     throw BadRequest(key + "=" + printable(text) + ": expected 0 or 1");
   }
 
-  std::string choice(const std::string& key, const std::vector<std::string>& options, const std::string& fallback) const {
+  std::string choice(const std::string& key, const std::vector<std::string>& options,
+                     const std::string& fallback) const {
     if (!has(key)) return fallback;
     const std::string& text = value(key);
     for (const std::string& o : options)
@@ -123,11 +124,18 @@ ViewOptions view_options(const Reader& r) {
 }  // namespace
 
 FrameRequest parse_frame_request(FrameRequest::Kind kind, const QueryParams& params, std::size_t frames) {
-  std::set<std::string> keys{"color", "cmap", "window", "lo", "hi", "outline", "arrows", "forces", "panel", "band", "zoom", "cx", "cy", "width"};
+  std::set<std::string> keys{"color",  "cmap",  "window", "lo",   "hi", "outline", "arrows",
+                             "forces", "panel", "band",   "zoom", "cx", "cy",      "width"};
   switch (kind) {
-    case FrameRequest::Kind::Frame: keys.insert({"index", "height", "client"}); break;
-    case FrameRequest::Kind::Figure: keys.insert({"index", "dpi"}); break;
-    case FrameRequest::Kind::Movie: keys.insert("fps"); break;
+    case FrameRequest::Kind::Frame:
+      keys.insert({"index", "height", "client"});
+      break;
+    case FrameRequest::Kind::Figure:
+      keys.insert({"index", "dpi"});
+      break;
+    case FrameRequest::Kind::Movie:
+      keys.insert("fps");
+      break;
   }
   const Reader r(params, keys);
   FrameRequest q;

@@ -46,8 +46,8 @@ struct FrameRequest {
   // Frame: who asks, for coalescing (render_worker.hpp): the page's random
   // id (1 to 64 letters, digits, '-' or '_'); empty when not given.
   std::string client;
-  int fps = 30;                       // Movie
-  ViewOptions view;                   // figure.width: Figure and Movie
+  int fps = 30;      // Movie
+  ViewOptions view;  // figure.width: Figure and Movie
 };
 
 // `frames`: how many there are now (the index must be below it).

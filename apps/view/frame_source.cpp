@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "run/run_case.hpp"
 #include "render/ticks.hpp"
+#include "run/run_case.hpp"
 #include "solver/state_io.hpp"
 #include "solver/strain_window.hpp"
 
@@ -18,8 +18,8 @@ namespace ovaldem::app {
 namespace {
 
 std::out_of_range no_frame(std::size_t index, std::size_t count) {
-  return std::out_of_range("frame " + std::to_string(index) + " does not exist (there are " +
-                           std::to_string(count) + ")");
+  return std::out_of_range("frame " + std::to_string(index) + " does not exist (there are " + std::to_string(count) +
+                           ")");
 }
 
 // Thrown from the watcher to end a run the viewer is leaving.
@@ -131,17 +131,24 @@ std::string file_stem(const std::string& title) {
 
 const char* to_string(LiveRun::State s) {
   switch (s) {
-    case LiveRun::State::Running: return "running";
-    case LiveRun::State::Paused: return "paused";
-    case LiveRun::State::Done: return "done";
-    case LiveRun::State::Failed: return "failed";
-    case LiveRun::State::Stopped: return "stopped";
+    case LiveRun::State::Running:
+      return "running";
+    case LiveRun::State::Paused:
+      return "paused";
+    case LiveRun::State::Done:
+      return "done";
+    case LiveRun::State::Failed:
+      return "failed";
+    case LiveRun::State::Stopped:
+      return "stopped";
   }
   return "unknown";
 }
 
 LiveRun::LiveRun(Case c, std::string out_dir, Existing existing, bool start_paused)
-    : case_(std::move(c)), out_dir_(std::move(out_dir)), existing_(existing),
+    : case_(std::move(c)),
+      out_dir_(std::move(out_dir)),
+      existing_(existing),
       state_(start_paused ? State::Paused : State::Running) {
   thread_ = std::thread([this] { run(); });
 }

@@ -13,11 +13,11 @@
 #include <thread>
 #include <vector>
 
-#include "run/case_file.hpp"
-#include "run/run_directory.hpp"
 #include "render/band_history.hpp"
 #include "render/plot.hpp"
 #include "render/stress_panel.hpp"
+#include "run/case_file.hpp"
+#include "run/run_directory.hpp"
 #include "solver/snapshot.hpp"
 
 namespace ovaldem::app {
@@ -115,7 +115,7 @@ class LiveRun : public FrameSource {
     std::string stage, message;  // message: the error of a failed run
     double fraction;             // of the stage (preparation: of its time limit)
     std::size_t frames;
-    long generation;             // grows when old frames are thinned out
+    long generation;  // grows when old frames are thinned out
   };
 
   // Frames kept at most; beyond, every second one is dropped (oldest first
@@ -147,7 +147,7 @@ class LiveRun : public FrameSource {
   std::string out_dir_;
   Existing existing_;
   FrameList frames_;
-  mutable std::mutex mutex_;  // the state below; taken before frames_'s
+  mutable std::mutex mutex_;         // the state below; taken before frames_'s
   std::condition_variable changed_;  // wakes a paused run
   State state_;
   bool stopping_ = false;

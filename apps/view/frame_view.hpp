@@ -20,7 +20,10 @@ struct FrameView {
       : source(source), live(live), renderer(source), movie(source, std::move(movie_dir)) {}
   // A view that owns its source (a study's point).
   FrameView(std::unique_ptr<FrameSource> owned_source, std::string movie_dir)
-      : owned(std::move(owned_source)), source(*owned), live(nullptr), renderer(source),
+      : owned(std::move(owned_source)),
+        source(*owned),
+        live(nullptr),
+        renderer(source),
         movie(source, std::move(movie_dir)) {}
 
   std::unique_ptr<FrameSource> owned;  // first: outlives the renderer and the movie job

@@ -261,11 +261,12 @@ std::size_t GuardedServer::open() const {
 bool GuardedServer::process_and_close_socket(socket_t sock) {
   sockaddr_storage peer{};
   socklen_t len = sizeof peer;
-  const std::string address = ::getpeername(sock, reinterpret_cast<sockaddr*>(&peer), &len) == 0 ? address_of(peer) : "";
+  const std::string address =
+      ::getpeername(sock, reinterpret_cast<sockaddr*>(&peer), &len) == 0 ? address_of(peer) : "";
   {
     std::lock_guard lock(mutex_);
-    const bool crowded = waiting_.size() >= kMaxConnections ||
-                         (!loopback_address(address) && per_address_[address] >= kMaxPerAddress);
+    const bool crowded =
+        waiting_.size() >= kMaxConnections || (!loopback_address(address) && per_address_[address] >= kMaxPerAddress);
     if (crowded || stopping_) {
       if (per_address_[address] == 0) per_address_.erase(address);
       say(sock, "503 Service Unavailable");
@@ -338,7 +339,8 @@ void GuardedServer::receive() {
         bool keep = true;
         if (fds[k].revents != 0) {
           char chunk[2048];
-          const std::size_t room = std::min(sizeof chunk, kMaxHeaderBytes - std::min(kMaxHeaderBytes, w->received.size()));
+          const std::size_t room =
+              std::min(sizeof chunk, kMaxHeaderBytes - std::min(kMaxHeaderBytes, w->received.size()));
           const ssize_t n = room == 0 ? 0 : ::recv(w->sock, chunk, room, MSG_DONTWAIT);
           if (n > 0) w->received.append(chunk, static_cast<std::size_t>(n));
           if (header_complete(*w)) {

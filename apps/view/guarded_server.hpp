@@ -56,18 +56,18 @@ class GuardedServer final : public httplib::Server {
  private:
   struct Waiting {
     socket_t sock;
-    std::string address;  // the peer's, for the per-address count
-    std::string received;  // what has come of its next request
+    std::string address;                          // the peer's, for the per-address count
+    std::string received;                         // what has come of its next request
     std::chrono::steady_clock::time_point since;  // its arrival, or its previous answer
-    std::size_t served = 0;  // requests answered on it (keep-alive)
+    std::size_t served = 0;                       // requests answered on it (keep-alive)
   };
 
   // httplib calls it for every accepted connection, on its accepting
   // thread (AdmitInline): into reception, or refused.
   bool process_and_close_socket(socket_t sock) override;
-  void receive();          // the reception thread
-  void admit(Waiting w);   // into reception (woken)
-  void serve(Waiting w);   // one request, on a pool thread
+  void receive();         // the reception thread
+  void admit(Waiting w);  // into reception (woken)
+  void serve(Waiting w);  // one request, on a pool thread
   void close(const Waiting& w);
   bool header_complete(const Waiting& w) const;
   std::chrono::steady_clock::time_point deadline(const Waiting& w) const;

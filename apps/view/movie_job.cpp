@@ -14,10 +14,14 @@ namespace ovaldem::app {
 
 const char* to_string(MovieJob::State s) {
   switch (s) {
-    case MovieJob::State::Idle: return "idle";
-    case MovieJob::State::Running: return "running";
-    case MovieJob::State::Done: return "done";
-    case MovieJob::State::Failed: return "failed";
+    case MovieJob::State::Idle:
+      return "idle";
+    case MovieJob::State::Running:
+      return "running";
+    case MovieJob::State::Done:
+      return "done";
+    case MovieJob::State::Failed:
+      return "failed";
   }
   return "unknown";
 }
@@ -94,8 +98,10 @@ void MovieJob::run(FrameRequest q, std::string path) {
     if (render::info(m.figure.quantity).window) window.emplace(q.view.window);
     for (const auto& s : frames) {
       if (stopping_) return;
-      if (window && s->has_reference) sink.consume(window->next(*s, "step " + std::to_string(s->step)));
-      else if (!window) sink.consume(*s);
+      if (window && s->has_reference)
+        sink.consume(window->next(*s, "step " + std::to_string(s->step)));
+      else if (!window)
+        sink.consume(*s);
       std::lock_guard lock(mutex_);
       ++status_.done;
     }

@@ -8,9 +8,9 @@
 #include <unistd.h>
 
 #include "render/band_history.hpp"
+#include "render/compose_frame.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
-#include "render/compose_frame.hpp"
 
 namespace ovaldem::app {
 
@@ -30,13 +30,17 @@ int fit_figure_width(const Snapshot& s, render::FigureOptions o, int box_width, 
   if (!fits(lo)) return lo;
   while (lo < hi) {  // the height grows with the width
     const int mid = lo + (hi - lo + 1) / 2;
-    if (fits(mid)) lo = mid;
-    else hi = mid - 1;
+    if (fits(mid))
+      lo = mid;
+    else
+      hi = mid - 1;
   }
   return lo;
 }
 
-RenderWorker::RenderWorker(FrameSource& source) : source_(source) { thread_ = std::thread([this] { work(); }); }
+RenderWorker::RenderWorker(FrameSource& source) : source_(source) {
+  thread_ = std::thread([this] { work(); });
+}
 
 RenderWorker::~RenderWorker() {
   {
@@ -91,8 +95,10 @@ void RenderWorker::work() {
       if (stopping_) break;
       job = std::move(queue_.front());
       queue_.pop_front();
-      if (job.request.kind == FrameRequest::Kind::Frame) waiting_frames_.erase(job.request.client);
-      else --waiting_figures_;
+      if (job.request.kind == FrameRequest::Kind::Frame)
+        waiting_frames_.erase(job.request.client);
+      else
+        --waiting_figures_;
     }
     try {
       if (gl_error) std::rethrow_exception(gl_error);
@@ -110,8 +116,8 @@ void RenderWorker::work() {
 
 Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRenderer& renderer) {
   Rendered out;
-  out.snapshot = render::info(q.view.figure.quantity).window ? source_.windowed(q.index, q.view.window)
-                                                             : source_.frame(q.index);
+  out.snapshot =
+      render::info(q.view.figure.quantity).window ? source_.windowed(q.index, q.view.window) : source_.frame(q.index);
   const Snapshot& s = *out.snapshot;
   render::FigureOptions o = q.view.figure;
   const render::Series history = q.view.panel ? source_.stress_history(q.index) : render::Series{};
@@ -125,9 +131,9 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   out.panel = out.panel && room;
   out.band_panel = out.band_panel && room;
   // Axes over every frame there is, so the curves stay put while scrubbing.
-  fig.image = render::compose_frame(fig.image, o.width,
-                                    {out.panel ? &history : nullptr, source_.panel_axes(),
-                                     out.band_panel ? &bands : nullptr, source_.band_axes()});
+  fig.image = render::compose_frame(
+      fig.image, o.width,
+      {out.panel ? &history : nullptr, source_.panel_axes(), out.band_panel ? &bands : nullptr, source_.band_axes()});
   const bool figure = q.kind == FrameRequest::Kind::Figure;
   out.png = render::encode_png(fig.image, fig.metadata, figure ? o.dpi : 96, figure ? 6 : 1);
   out.width = fig.image.width;

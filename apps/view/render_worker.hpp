@@ -39,7 +39,7 @@
 namespace ovaldem::app {
 
 struct Rendered {
-  std::string png;  // frames at zlib level 1 (fast), figures at 6 with their dpi
+  std::string png;            // frames at zlib level 1 (fast), figures at 6 with their dpi
   int width = 0, height = 0;  // [px]
   render::Metadata metadata;  // the figure's, as `ovaldem render` writes it
   std::pair<double, double> range;
@@ -95,7 +95,7 @@ class RenderWorker {
   FrameSource& source_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::list<Job> queue_;  // oldest first
+  std::list<Job> queue_;                                                      // oldest first
   std::unordered_map<std::string, std::list<Job>::iterator> waiting_frames_;  // by client
   std::size_t waiting_figures_ = 0;
   bool stopping_ = false;

@@ -104,15 +104,22 @@ Json StudyView::json() const {
       const double v = std::strtod(row[c].c_str(), &end);
       if (!row[c].empty() && end && *end == '\0') values[table.columns[c]] = v;
     }
-    Json point = {{"name", p.name}, {"parameters", parameters}, {"state", state_name(s.state)},
-                  {"error", s.error}, {"where", s.where}, {"resumable", s.partial},
+    Json point = {{"name", p.name},
+                  {"parameters", parameters},
+                  {"state", state_name(s.state)},
+                  {"error", s.error},
+                  {"where", s.where},
+                  {"resumable", s.partial},
                   {"gamma", number_or_null(s.gamma)},
                   {"wall_s", s.state == PointStatus::State::Done ? Json(s.wall_s) : Json(nullptr)},
-                  {"values", values}, {"frames", has_states(dir / "states")}, {"movies", movies_of(dir)}};
+                  {"values", values},
+                  {"frames", has_states(dir / "states")},
+                  {"movies", movies_of(dir)}};
     points.push_back(point);
   }
-  Json j = {{"study", study_.name}, {"description", study_.description}, {"file", study_.path},
-            {"base", study_.base}, {"out", out_.string()}, {"axes", study_.axes},
+  Json j = {{"study", study_.name},         {"description", study_.description},
+            {"file", study_.path},          {"base", study_.base},
+            {"out", out_.string()},         {"axes", study_.axes},
             {"slurm", submitted_to_slurm()}};
   add_provenance(j);
   j["counts"] = counts;
@@ -123,8 +130,12 @@ Json StudyView::json() const {
   Json actions = Json::array();
   std::lock_guard<std::mutex> lock(mutex_);
   for (const Action& a : actions_)
-    actions.push_back({{"what", a.what}, {"point", a.point}, {"state", a.state}, {"exit_status", a.exit_status},
-                       {"message", a.message}, {"log", a.log},
+    actions.push_back({{"what", a.what},
+                       {"point", a.point},
+                       {"state", a.state},
+                       {"exit_status", a.exit_status},
+                       {"message", a.message},
+                       {"log", a.log},
                        {"started", std::chrono::duration<double>(a.started.time_since_epoch()).count()}});
   j["actions"] = actions;
   return j;
@@ -141,7 +152,8 @@ std::shared_ptr<FrameView> StudyView::point(const std::string& name) {
       }
   }
   const fs::path dir = out_ / name;
-  if (!has_states(dir / "states")) throw std::out_of_range("point " + name + " has no states yet (" + (dir / "states").string() + ")");
+  if (!has_states(dir / "states"))
+    throw std::out_of_range("point " + name + " has no states yet (" + (dir / "states").string() + ")");
   // Read outside the lock: a point's states take a while, the table none.
   auto view = std::make_shared<FrameView>(std::make_unique<StateDirectory>((dir / "states").string()),
                                           (dir / "movies").string());
@@ -186,7 +198,8 @@ Json StudyView::start(std::vector<std::string> args, const std::string& what, co
   a.pid = spawn_logged(args, log);
   actions_.push_back(a);
   if (actions_.size() > kActionsKept) {
-    const auto ended = std::find_if(actions_.begin(), actions_.end(), [](const Action& x) { return x.state != "running"; });
+    const auto ended =
+        std::find_if(actions_.begin(), actions_.end(), [](const Action& x) { return x.state != "running"; });
     if (ended != actions_.end()) actions_.erase(ended);
   }
   return {{"what", what}, {"point", point}, {"state", "running"}, {"log", a.log}};
@@ -203,8 +216,9 @@ Json StudyView::retry(const std::string& name) {
     if (a.state == "running" && a.point == name) throw Refused("point " + name + " is being retried already");
   if (s.state != PointStatus::State::Failed)
     throw Refused("point " + name + " is " + state_name(s.state) + ", not failed: there is nothing to retry");
-  return start({self_executable(), "point", (out_ / name).string(), "--threads", std::to_string(study_.threads_per_run)},
-               "retry " + name, name, out_ / name / "log.txt");
+  return start(
+      {self_executable(), "point", (out_ / name).string(), "--threads", std::to_string(study_.threads_per_run)},
+      "retry " + name, name, out_ / name / "log.txt");
 }
 
 Json StudyView::run_pending() {
@@ -216,8 +230,10 @@ Json StudyView::run_pending() {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const Action& a : actions_)
     if (a.state == "running" && a.point.empty()) throw Refused("the study is being run already (" + a.what + ")");
-  if (waiting == 0) throw Refused("study " + study_.name + " has no pending points (failed ones are retried one by one)");
-  std::vector<std::string> args = {self_executable(), "sweep", fs::absolute(study_.path).string(), "--out", out_.string()};
+  if (waiting == 0)
+    throw Refused("study " + study_.name + " has no pending points (failed ones are retried one by one)");
+  std::vector<std::string> args = {self_executable(), "sweep", fs::absolute(study_.path).string(), "--out",
+                                   out_.string()};
   std::string what = "run the " + std::to_string(waiting) + " pending points here";
   if (submitted_to_slurm()) {
     args.push_back("--slurm");
@@ -260,7 +276,8 @@ std::unique_ptr<StudyView> open_study(const std::string& input, const std::strin
   std::string file = manifest.value("study_file", "");
   if (file.empty() || !fs::exists(file)) file = manifest.value("file", "");
   if (file.empty() || !fs::exists(file))
-    throw std::runtime_error(manifest_path + ": the study file it names (" + manifest.value("file", std::string("none")) +
+    throw std::runtime_error(manifest_path + ": the study file it names (" +
+                             manifest.value("file", std::string("none")) +
                              ") is not there: give it, as `ovaldem view STUDY.toml --out " + input + "`");
   return std::make_unique<StudyView>(load_study(file), out.empty() ? fs::path(input) : fs::path(out));
 }

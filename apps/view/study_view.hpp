@@ -93,7 +93,7 @@ class StudyView {
 
   const Study study_;
   const std::filesystem::path out_;
-  mutable std::mutex mutex_;  // what follows
+  mutable std::mutex mutex_;                                            // what follows
   std::list<std::pair<std::string, std::shared_ptr<FrameView>>> open_;  // most recently used first
   std::vector<Action> actions_;
   bool stopping_ = false;

@@ -60,8 +60,11 @@ Json frame_info(const FrameRequest& q, const Rendered& r, std::size_t frames) {
   Json band = nullptr;
   if (r.band) {
     const double d = r.mean_diameter;
-    band = {{"fwhm_d", r.band->fwhm / d}, {"w10_90_d", r.band->w10_90 / d}, {"erf_d", r.band->erf / d},
-            {"centre_mm", 1e3 * r.band->centre}, {"jump_d", r.band->jump / d}};
+    band = {{"fwhm_d", r.band->fwhm / d},
+            {"w10_90_d", r.band->w10_90 / d},
+            {"erf_d", r.band->erf / d},
+            {"centre_mm", 1e3 * r.band->centre},
+            {"jump_d", r.band->jump / d}};
   }
   return {{"index", q.index},
           {"frames", frames},
@@ -95,9 +98,7 @@ std::string host_part(std::string h) {
   return h;
 }
 
-bool is_loopback(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
-}
+bool is_loopback(const std::string& host) { return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0; }
 
 // Compares every byte of the token whatever differs first, so that the
 // answer's time tells nothing of how much of a guess was right.
@@ -127,11 +128,21 @@ struct Endpoint {
   bool options;
 };
 constexpr Endpoint kEndpoints[] = {
-    {"GET", "/", true},           {"GET", "/api/info", false},    {"GET", "/api/status", false},
-    {"GET", "/api/events", false}, {"GET", "/api/frame", true},    {"GET", "/api/figure", true},
-    {"GET", "/api/seek", true},   {"POST", "/api/run", false},    {"POST", "/api/pause", false},
-    {"POST", "/api/movie", true}, {"GET", "/api/movie", false},   {"GET", "/api/movie/file", false},
-    {"GET", "/api/study", false}, {"GET", "/api/study/plot", true}, {"POST", "/api/study/retry", true},
+    {"GET", "/", true},
+    {"GET", "/api/info", false},
+    {"GET", "/api/status", false},
+    {"GET", "/api/events", false},
+    {"GET", "/api/frame", true},
+    {"GET", "/api/figure", true},
+    {"GET", "/api/seek", true},
+    {"POST", "/api/run", false},
+    {"POST", "/api/pause", false},
+    {"POST", "/api/movie", true},
+    {"GET", "/api/movie", false},
+    {"GET", "/api/movie/file", false},
+    {"GET", "/api/study", false},
+    {"GET", "/api/study/plot", true},
+    {"POST", "/api/study/retry", true},
     {"POST", "/api/study/run", false},
 };
 
@@ -195,22 +206,32 @@ SweepPlotOptions sweep_plot_options(const httplib::Params& params) {
       if (used != value.size()) throw std::invalid_argument(key + ": give a whole number of pixels");
       return v;
     };
-    if (key == "x") o.x = value;
+    if (key == "x")
+      o.x = value;
     else if (key == "y") {
       o.y.clear();
       std::istringstream in(value);
       for (std::string c; std::getline(in, c, ',');) o.y.push_back(c);
-    } else if (key == "by") o.by = value;
+    } else if (key == "by")
+      o.by = value;
     else if (key == "bars") {
       if (value != "ci95" && value != "range") throw std::invalid_argument("bars: give ci95 or range");
       o.bars = value;
-    } else if (key == "swap") o.swap = flag();
-    else if (key == "log_x") o.log_x = flag();
-    else if (key == "runout") o.runout = value;
-    else if (key == "width") o.width = size();
-    else if (key == "height") o.height = size();
-    else if (key == "title") o.title = value;
-    else throw std::invalid_argument("plot: unknown option '" + ascii(key) + "' (x, y, by, bars, swap, log_x, runout, width, height, title)");
+    } else if (key == "swap")
+      o.swap = flag();
+    else if (key == "log_x")
+      o.log_x = flag();
+    else if (key == "runout")
+      o.runout = value;
+    else if (key == "width")
+      o.width = size();
+    else if (key == "height")
+      o.height = size();
+    else if (key == "title")
+      o.title = value;
+    else
+      throw std::invalid_argument("plot: unknown option '" + ascii(key) +
+                                  "' (x, y, by, bars, swap, log_x, runout, width, height, title)");
   }
   if (o.x.empty() || o.y.empty()) throw std::invalid_argument("plot: give x=PARAMETER and y=COLUMN[,COLUMN...]");
   return o;
@@ -252,7 +273,9 @@ ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir, 
 ViewServer::ViewServer(StudyView& study, std::string token) : ViewServer(nullptr, &study, std::move(token)) {}
 
 ViewServer::ViewServer(std::shared_ptr<FrameView> single, StudyView* study, std::string token)
-    : single_(std::move(single)), study_(study), http_(std::make_unique<GuardedServer>(kMaxHttpThreads)),
+    : single_(std::move(single)),
+      study_(study),
+      http_(std::make_unique<GuardedServer>(kMaxHttpThreads)),
       token_(std::move(token)) {
   if (!token_.empty() && !is_valid_token(token_)) throw std::invalid_argument("the viewer's token is malformed");
   // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a
@@ -264,7 +287,7 @@ ViewServer::ViewServer(std::shared_ptr<FrameView> single, StudyView* study, std:
     listener_ = sock;
   });
   http_->set_payload_max_length(4096);  // requests carry their options in the query
-  http_->set_keep_alive_timeout(2);  // an idle kept-alive connection waits in reception this long
+  http_->set_keep_alive_timeout(2);     // an idle kept-alive connection waits in reception this long
   routes();
 }
 
@@ -321,7 +344,8 @@ std::string status_json(const FrameView& v, bool with_renders) {
     j["run"] = nullptr;
   }
   const MovieJob::Status m = v.movie.status();
-  j["movie"] = {{"state", to_string(m.state)}, {"done", m.done}, {"total", m.total}, {"file", m.file}, {"error", m.error}};
+  j["movie"] = {
+      {"state", to_string(m.state)}, {"done", m.done}, {"total", m.total}, {"file", m.file}, {"error", m.error}};
   return j.dump();
 }
 
@@ -352,8 +376,8 @@ void ViewServer::guard_routes() {
   using httplib::Response;
   http_->set_error_handler(httplib::Server::HandlerWithResponse([](const Request& req, Response& res) {
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    answer_error(res, res.status, res.status == 404 ? "no such endpoint: " + ascii(req.method + " " + req.path)
-                                                    : "malformed request");
+    answer_error(res, res.status,
+                 res.status == 404 ? "no such endpoint: " + ascii(req.method + " " + req.path) : "malformed request");
     return httplib::Server::HandlerResponse::Handled;
   }));
   // Served on loopback, the viewer answers only requests addressed to
@@ -361,16 +385,19 @@ void ViewServer::guard_routes() {
   // and takes POSTs only from its own pages (no cross-site Run or Pause).
   http_->set_pre_routing_handler([this](const Request& req, Response& res) {
     if (!authorized(req, res)) {
-      answer_error(res, 401, "this viewer needs its token: open the address it printed at start (/?token=...), "
-                             "or send the header 'Authorization: token T'");
+      answer_error(res, 401,
+                   "this viewer needs its token: open the address it printed at start (/?token=...), "
+                   "or send the header 'Authorization: token T'");
       res.set_header("WWW-Authenticate", "token");
       return httplib::Server::HandlerResponse::Handled;
     }
     if (!loopback_) return check_endpoint(req, res);
     const std::string host = req.get_header_value("Host");
     if (!is_loopback(host_part(host))) {
-      answer_error(res, 403, "Host '" + ascii(host.substr(0, 80)) + "' is not this viewer: it serves loopback only "
-                             "(start it with --host to serve beyond)");
+      answer_error(res, 403,
+                   "Host '" + ascii(host.substr(0, 80)) +
+                       "' is not this viewer: it serves loopback only "
+                       "(start it with --host to serve beyond)");
       return httplib::Server::HandlerResponse::Handled;
     }
     if (req.method == "POST" && req.has_header("Origin") && !is_loopback(host_part(req.get_header_value("Origin")))) {
@@ -392,7 +419,6 @@ void ViewServer::guard_routes() {
       answer_error(res, 500, "internal error");
     }
   });
-
 }
 
 // The page, what it shows (info, status) and the status as it changes.
@@ -400,19 +426,21 @@ void ViewServer::info_routes() {
   using httplib::Request;
   using httplib::Response;
   const std::string P = kPointPrefix;
-  if (!study_) http_->Get("/", [](const Request&, Response& res) { res.set_content(kViewPage, "text/html; charset=utf-8"); });
+  if (!study_)
+    http_->Get("/", [](const Request&, Response& res) { res.set_content(kViewPage, "text/html; charset=utf-8"); });
 
   http_->Get(P + "/api/info", [this](const Request& req, Response& res) {
     const auto v = view_of(req);
     Json quantities = Json::array();
     for (const std::string& key : render::quantity_keys())
       quantities.push_back({{"key", key}, {"label", render::info(render::parse_quantity(key)).label}});
-    const Json info = {{"title", v->source.title()},
-                       {"live", v->live != nullptr},
-                       {"frames", v->source.count()},
-                       {"quantities", quantities},
-                       {"colormaps", {"viridis", "coolwarm", "grey"}},
-                       {"limits", {{"frame_side", kMaxFrameSide}, {"movie_width", kMaxMovieWidth}, {"zoom", render::kMaxZoom}}}};
+    const Json info = {
+        {"title", v->source.title()},
+        {"live", v->live != nullptr},
+        {"frames", v->source.count()},
+        {"quantities", quantities},
+        {"colormaps", {"viridis", "coolwarm", "grey"}},
+        {"limits", {{"frame_side", kMaxFrameSide}, {"movie_width", kMaxMovieWidth}, {"zoom", render::kMaxZoom}}}};
     res.set_content(info.dump(), "application/json");
   });
 
@@ -504,7 +532,8 @@ void ViewServer::image_routes() {
       // Headers carry ASCII only: the rest as JSON's \u escapes.
       res.set_header("X-Frame-Info", frame_info(q, r, v->source.count()).dump(-1, ' ', /*ensure_ascii=*/true));
       res.set_header("Cache-Control", "no-store");
-      if (kind == Kind::Figure) res.set_header("Content-Disposition", "attachment; filename=\"" + figure_name(r, q.index) + "\"");
+      if (kind == Kind::Figure)
+        res.set_header("Content-Disposition", "attachment; filename=\"" + figure_name(r, q.index) + "\"");
     } catch (const Superseded& e) {
       answer_error(res, 409, e.what());
     } catch (const std::out_of_range& e) {
@@ -514,8 +543,10 @@ void ViewServer::image_routes() {
     }
   };
   const std::string P = kPointPrefix;
-  http_->Get(P + "/api/frame", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Frame); });
-  http_->Get(P + "/api/figure", [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Figure); });
+  http_->Get(P + "/api/frame",
+             [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Frame); });
+  http_->Get(P + "/api/figure",
+             [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Figure); });
 }
 
 // Running and pausing a live case, and making a movie.
@@ -526,8 +557,10 @@ void ViewServer::control_routes() {
   const auto control = [this](const Request& req, Response& res, bool run) {
     const auto v = view_of(req);
     if (!v->live) return answer_error(res, 409, "these are saved states: there is no run to start or pause");
-    if (run) v->live->resume();
-    else v->live->pause();
+    if (run)
+      v->live->resume();
+    else
+      v->live->pause();
     res.set_content(status_json(*v, true), "application/json");
   };
   http_->Post(P + "/api/run", [control](const Request& req, Response& res) { control(req, res, true); });
@@ -561,9 +594,8 @@ void ViewServer::study_routes() {
   using httplib::Request;
   using httplib::Response;
   http_->Get("/", [](const Request&, Response& res) { res.set_content(kStudyPage, "text/html; charset=utf-8"); });
-  http_->Get("/point/([^/]+)", [](const Request& req, Response& res) {
-    res.set_redirect("/point/" + req.matches[1].str() + "/");
-  });
+  http_->Get("/point/([^/]+)",
+             [](const Request& req, Response& res) { res.set_redirect("/point/" + req.matches[1].str() + "/"); });
   http_->Get("/point/([^/]+)/", [this](const Request& req, Response& res) {
     study_->point(req.matches[1].str());  // a 404 for a point without frames
     res.set_content(kViewPage, "text/html; charset=utf-8");
@@ -585,7 +617,8 @@ void ViewServer::study_routes() {
     }
     Json dots = Json::array();
     for (const SweepDot& d : sweep.dots) dots.push_back({ascii(d.point), std::lround(d.x), std::lround(d.y)});
-    res.set_content(render::encode_png(sweep.plot.image, {{"Software", software_name()}, {"Plot", "sweep"}}), "image/png");
+    res.set_content(render::encode_png(sweep.plot.image, {{"Software", software_name()}, {"Plot", "sweep"}}),
+                    "image/png");
     res.set_header("X-Plot-Dots", dots.dump());
     res.set_header("Cache-Control", "no-store");
   });

@@ -58,7 +58,7 @@
 namespace httplib {
 struct Request;
 struct Response;
-}
+}  // namespace httplib
 
 namespace ovaldem::app {
 

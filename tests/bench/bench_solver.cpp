@@ -73,8 +73,20 @@ void BM_SettledBed(benchmark::State& state, double flatness) {
   for (auto _ : state) world.step();
   report(state, world, 1);
 }
-BENCHMARK_CAPTURE(BM_SettledBed, disks, 1.0)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
-BENCHMARK_CAPTURE(BM_SettledBed, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
+BENCHMARK_CAPTURE(BM_SettledBed, disks, 1.0)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_SettledBed, ovals, 0.5)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMicrosecond)
+    ->MinTime(2.0)
+    ->UseRealTime();
 
 // The same input at every iteration: the pairs' state converges to a fixed
 // point of the tracked contacts after the first, so the figure is the
@@ -89,7 +101,7 @@ void BM_PairBlocks(benchmark::State& state, double flatness) {
   const ContactLaw law(world.params().contact);
   PairScratch scratch;
   const WorldParams& params = world.params();
-  const PairForceJob job{p, pairs, forces, law, params.dt, params.width, params.max_overlap_ratio,
+  const PairForceJob job{p,          pairs, forces, law, params.dt, params.width, params.max_overlap_ratio,
                          p.shapes(), false, false};
   for (auto _ : state) {
     for (std::size_t begin = 0; begin < pairs.size(); begin += kPairBlock) {
@@ -102,7 +114,8 @@ void BM_PairBlocks(benchmark::State& state, double flatness) {
   state.counters["ns_per_pair"] = benchmark::Counter(static_cast<double>(state.iterations() * pairs.size()),
                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["touching_fraction"] =
-      static_cast<double>(std::count(pairs.touching.begin(), pairs.touching.end(), 1)) / static_cast<double>(pairs.size());
+      static_cast<double>(std::count(pairs.touching.begin(), pairs.touching.end(), 1)) /
+      static_cast<double>(pairs.size());
 }
 BENCHMARK_CAPTURE(BM_PairBlocks, disks, 1.0)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
 BENCHMARK_CAPTURE(BM_PairBlocks, ovals, 0.5)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
@@ -119,8 +132,20 @@ void BM_Deposition(benchmark::State& state, double flatness) {
   }
   report(state, *world, kSteps);
 }
-BENCHMARK_CAPTURE(BM_Deposition, disks, 1.0)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Deposition, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Deposition, disks, 1.0)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Deposition, ovals, 0.5)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // A specimen like the peer's (in.compress): deposited with the material's
 // friction, compressed to 50 kPa. Prepared once per flatness.
@@ -152,8 +177,20 @@ void BM_Shear(benchmark::State& state, double flatness) {
   }
   report(state, *world, kSteps);
 }
-BENCHMARK_CAPTURE(BM_Shear, disks, 1.0)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Shear, ovals, 0.5)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Shear, disks, 1.0)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Shear, ovals, 0.5)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // The paper's free fall of 1000 elements after 40,000 steps (the lower
 // layers have landed, the upper still fall), laid side by side `copies`
@@ -177,8 +214,8 @@ World tiled_free_fall(double flatness, int copies) {
   for (int c = 0; c < copies; ++c)
     for (std::size_t i = 0; i < q.size(); ++i) {
       const double x = q.x[i] - width * std::floor(q.x[i] / width) + c * width;
-      const std::size_t k = p.add(x, q.y[i], q.theta[i], q.semi_major[i], q.semi_minor[i], params.density,
-                                  params.thickness);
+      const std::size_t k =
+          p.add(x, q.y[i], q.theta[i], q.semi_major[i], q.semi_minor[i], params.density, params.thickness);
       p.vx[k] = q.vx[i];
       p.vy[k] = q.vy[i];
       p.omega[k] = q.omega[i];
@@ -203,8 +240,8 @@ void BM_Scale(benchmark::State& state, double flatness) {
   for (auto _ : state) world.run(steps);
   report(state, world, steps);
   const double particle_steps = static_cast<double>(state.iterations() * steps) * static_cast<double>(elements);
-  const double steps_per_rebuild =
-      static_cast<double>(state.iterations() * steps) / static_cast<double>(world.neighbors().rebuild_count() - rebuilds);
+  const double steps_per_rebuild = static_cast<double>(state.iterations() * steps) /
+                                   static_cast<double>(world.neighbors().rebuild_count() - rebuilds);
   const World::PhaseTimes times = world.phase_times();
   state.counters["steps_per_rebuild"] = steps_per_rebuild;
   state.counters["particle_steps_per_s"] = particle_steps / (times.rebuild + times.pairs + times.elements);

@@ -25,7 +25,8 @@ inline std::string_view bytes(const std::uint8_t* data, std::size_t size) {
 inline std::string as_file(std::string_view input, const char* suffix) {
   static const std::string dir = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
   const std::string path = dir + "/ovaldem-fuzz-" + std::to_string(getpid()) + suffix;
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(input.data(), static_cast<std::streamsize>(input.size()));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(input.data(), static_cast<std::streamsize>(input.size()));
   return path;
 }
 

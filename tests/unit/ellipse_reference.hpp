@@ -27,9 +27,8 @@ struct ReferenceContact {
 
 // Point of K's boundary for parametric angle tau of ellipse a, with its
 // outward unit normal; (ca, sa), (cb, sb): cos and sin of the two angles.
-inline void boundary_point(const Ellipse& a, const Ellipse& b, double ca, double sa, double cb,
-                           double sb, double tau, double& kx, double& ky, double& nx,
-                           double& ny) {
+inline void boundary_point(const Ellipse& a, const Ellipse& b, double ca, double sa, double cb, double sb, double tau,
+                           double& kx, double& ky, double& nx, double& ny) {
   // Point and normal of a in its body frame, rotated to the world.
   const double px = a.A * std::cos(tau), py = a.B * std::sin(tau);
   const double mx = a.B * std::cos(tau), my = a.A * std::sin(tau);  // normal (scaled)
@@ -53,8 +52,7 @@ inline void boundary_point(const Ellipse& a, const Ellipse& b, double ca, double
   ny = wny;
 }
 
-inline ReferenceContact reference_contact(const Ellipse& a, const Ellipse& b, double dx,
-                                          double dy) {
+inline ReferenceContact reference_contact(const Ellipse& a, const Ellipse& b, double dx, double dy) {
   const double ca = std::cos(a.theta), sa = std::sin(a.theta);
   const double cb = std::cos(b.theta), sb = std::sin(b.theta);
   auto dist2 = [&](double tau) {
@@ -67,7 +65,10 @@ inline ReferenceContact reference_contact(const Ellipse& a, const Ellipse& b, do
   double best_tau = 0.0, best = dist2(0.0);
   for (int k = 1; k < kScan; ++k) {
     const double v = dist2(k * h);
-    if (v < best) { best = v; best_tau = k * h; }
+    if (v < best) {
+      best = v;
+      best_tau = k * h;
+    }
   }
   // Golden-section search around the best sample.
   const double r = 0.5 * (std::sqrt(5.0) - 1.0);
@@ -75,8 +76,19 @@ inline ReferenceContact reference_contact(const Ellipse& a, const Ellipse& b, do
   double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
   double f1 = dist2(x1), f2 = dist2(x2);
   for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
-    if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - r * (hi - lo); f1 = dist2(x1); }
-    else { lo = x1; x1 = x2; f1 = f2; x2 = lo + r * (hi - lo); f2 = dist2(x2); }
+    if (f1 < f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - r * (hi - lo);
+      f1 = dist2(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + r * (hi - lo);
+      f2 = dist2(x2);
+    }
   }
   const double tau = 0.5 * (lo + hi);
   double kx, ky, nx, ny;

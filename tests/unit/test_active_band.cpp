@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "gl_suite.hpp"
 #include "render/figure.hpp"
 #include "render/frame_band.hpp"
 #include "render/gl_context.hpp"
@@ -22,7 +23,6 @@
 #include "solver/active_band.hpp"
 #include "solver/shear_zone.hpp"
 #include "solver/strain_window.hpp"
-#include "gl_suite.hpp"
 #include "synthetic_snapshot.hpp"
 
 namespace ovaldem {
@@ -81,7 +81,8 @@ TEST_F(ActiveBand, DriftingWideningErfBandComesBackFromPngsAndMovieOfDux) {
   {
     std::unique_ptr<render::VideoEncoder> video;
     for (const Field& f : fields) {
-      const Snapshot start = grid_specimen(0.0, 0.0, [](double) { return 0.0; }, [](double) { return 0.0; });
+      const Snapshot start = grid_specimen(
+          0.0, 0.0, [](double) { return 0.0; }, [](double) { return 0.0; });
       const Snapshot now = grid_specimen(
           f.travel, 0.1, [&](double y) { return f.travel * erf_step(y, f.c, f.w); }, [](double) { return 0.0; });
       const Snapshot inc = incremental(now, window_start(start, "start"), 0.02, "end");
@@ -187,8 +188,10 @@ TEST_F(ActiveBand, RotationWidthOfAGaussianBandFromParticlesAndFrame) {
   const double sd = 0.004, travel = 0.002;
   // The spin of the band: dtheta d / dU from -0.1 (background) to -0.6.
   auto theta = [&](double y) { return -(travel / kD) * (0.1 + 0.5 * std::exp(-0.5 * std::pow((y - 0.03) / sd, 2))); };
-  const Snapshot start = grid_specimen(0.0, 0.0, [](double) { return 0.0; }, [](double) { return 0.0; });
-  const Snapshot now = grid_specimen(travel, 0.02, [&](double y) { return travel * erf_step(y, 0.03, sd * std::sqrt(2.0)); }, theta);
+  const Snapshot start = grid_specimen(
+      0.0, 0.0, [](double) { return 0.0; }, [](double) { return 0.0; });
+  const Snapshot now = grid_specimen(
+      travel, 0.02, [&](double y) { return travel * erf_step(y, 0.03, sd * std::sqrt(2.0)); }, theta);
   const Snapshot inc = incremental(now, window_start(start, "start"), 0.02, "end");
   const double particles = rotation_width(rotation_profile(inc, kD));
   render::FigureOptions o;
@@ -217,7 +220,8 @@ TEST(StrainWindow, StartsAtTheLatestSnapshotAWindowBefore) {
   WindowHistory h(0.02);
   for (int k = 0; k <= 6; ++k) {
     const double gamma = 0.01 * k, top = 0.035 * gamma;
-    Snapshot s = grid_specimen(top, gamma, [&](double y) { return top * y / 0.06; }, [&](double) { return -gamma; });
+    Snapshot s = grid_specimen(
+        top, gamma, [&](double y) { return top * y / 0.06; }, [&](double) { return -gamma; });
     const Snapshot inc = h.next(s, "s" + std::to_string(k));
     ASSERT_TRUE(inc.window);
     const double gamma0 = k < 2 ? 0.0 : 0.01 * (k - 2);
@@ -229,7 +233,8 @@ TEST(StrainWindow, StartsAtTheLatestSnapshotAWindowBefore) {
     EXPECT_NEAR(inc.ux[0], s.ux[0] * (gamma - gamma0) / std::max(gamma, 1e-300), 1e-15);
   }
   // A start from another specimen is refused.
-  const Snapshot a = grid_specimen(0.0, 0.0, [](double) { return 0.0; }, [](double) { return 0.0; });
+  const Snapshot a = grid_specimen(
+      0.0, 0.0, [](double) { return 0.0; }, [](double) { return 0.0; });
   Snapshot b = a;
   b.x.pop_back();
   b.ux.pop_back();
@@ -243,8 +248,10 @@ TEST(ActiveBandMeter, MeanAndSpreadOverTheWindowsInTheRange) {
   std::vector<double> in_range;
   for (int k = 2; k <= 30; ++k) {
     const double gamma = 0.01 * k, w = 0.003 + 0.0005 * (k % 3);
-    Snapshot start = grid_specimen(0.0, gamma - 0.02, [](double) { return 0.0; }, [](double) { return 0.0; });
-    Snapshot now = grid_specimen(0.001, gamma, [&](double y) { return 0.001 * erf_step(y, 0.03, w); }, [](double) { return 0.0; });
+    Snapshot start = grid_specimen(
+        0.0, gamma - 0.02, [](double) { return 0.0; }, [](double) { return 0.0; });
+    Snapshot now = grid_specimen(
+        0.001, gamma, [&](double y) { return 0.001 * erf_step(y, 0.03, w); }, [](double) { return 0.0; });
     meter.add(incremental(now, window_start(start, "a"), 0.02, "b"));
     if (gamma - 0.02 >= 0.2 - 1e-9 && gamma <= 0.3 + 1e-9) in_range.push_back(w / kD);
   }

@@ -48,8 +48,8 @@ std::string error_for(const std::string& from, const std::string& to) {
 
 TEST(CaseFile, TheSixPaperCasesLoad) {
   int n = 0;
-  for (const char* name : {"monotonic-circle", "monotonic-oval", "cyclic-dense-circle",
-                           "cyclic-dense-oval", "cyclic-loose-circle", "cyclic-loose-oval"}) {
+  for (const char* name : {"monotonic-circle", "monotonic-oval", "cyclic-dense-circle", "cyclic-dense-oval",
+                           "cyclic-loose-circle", "cyclic-loose-oval"}) {
     const Case c = load_case((kCases / (std::string(name) + ".toml")).string());
     EXPECT_EQ(c.name, name);
     EXPECT_EQ(c.preparation.assembly.count, 1000);
@@ -58,8 +58,7 @@ TEST(CaseFile, TheSixPaperCasesLoad) {
     EXPECT_DOUBLE_EQ(c.world.dt, 2e-6);
     const bool loose = std::string(name).find("loose") != std::string::npos;
     EXPECT_NEAR(c.preparation.sigma_v0, (loose ? 1.0 : 0.06) * 98066.5, 1e-9);
-    EXPECT_DOUBLE_EQ(c.preparation.assembly.flatness,
-                     std::string(name).find("oval") != std::string::npos ? 0.5 : 1.0);
+    EXPECT_DOUBLE_EQ(c.preparation.assembly.flatness, std::string(name).find("oval") != std::string::npos ? 0.5 : 1.0);
     ++n;
   }
   EXPECT_EQ(n, 6);
@@ -95,17 +94,16 @@ TEST(CaseFile, MissingSectionIsNamed) {
 }
 
 TEST(CaseFile, BadValuesAreNamed) {
-  EXPECT_NE(error_for("loading = \"monotonic\"", "loading = \"sideways\"").find("shear.loading"),
-            std::string::npos);
+  EXPECT_NE(error_for("loading = \"monotonic\"", "loading = \"sideways\"").find("shear.loading"), std::string::npos);
   EXPECT_NE(error_for("\"0.06 kgf/cm2\"", "\"0.06 psi\"").find("unknown unit 'psi'"), std::string::npos);
   EXPECT_NE(error_for("count = 1000", "count = 10.5").find("elements.count: must be a whole number"),
             std::string::npos);
   EXPECT_NE(error_for("flatness = 0.5", "flatness = 1.5").find("elements.flatness"), std::string::npos);
-  EXPECT_NE(error_for("seed = 1", "seed = [1").find(scratch_case("ovaldem_bad_case").filename().string() + ":"), std::string::npos);
+  EXPECT_NE(error_for("seed = 1", "seed = [1").find(scratch_case("ovaldem_bad_case").filename().string() + ":"),
+            std::string::npos);
   EXPECT_NE(error_for("seed = 1", "seed = 1\nthreads = -2").find("threads: = -2 is out of range [0, 256]"),
             std::string::npos);
-  EXPECT_NE(error_for("max_time = 3.0", "max_time = 3.0\nsettling_damping = -1")
-                .find("preparation.settling_damping"),
+  EXPECT_NE(error_for("max_time = 3.0", "max_time = 3.0\nsettling_damping = -1").find("preparation.settling_damping"),
             std::string::npos);
 }
 
@@ -118,7 +116,8 @@ TEST(CaseFile, StressControlAndDensityKeysAreNamedWithTheirLine) {
   };
   named(error_for("loading = \"monotonic\"", "loading = \"cyclic-stress\"\nwaveform = \"square\""),
         "shear.waveform: must be \"sine\" or \"triangle\", not \"square\"");
-  named(error_for("loading = \"monotonic\"", "loading = \"cyclic-stress\"\ncsr = -0.1"), "shear.csr: = -0.1 is out of range");
+  named(error_for("loading = \"monotonic\"", "loading = \"cyclic-stress\"\ncsr = -0.1"),
+        "shear.csr: = -0.1 is out of range");
   named(error_for("loading = \"monotonic\"", "frequency = 0"), "shear.frequency: = 0 is out of range");
   named(error_for("loading = \"monotonic\"", "liquefaction_sigma_ratio = 1.5"), "shear.liquefaction_sigma_ratio");
   named(error_for("deposition_friction_deg = 5.0", "target_relative_density = 1.5"),
@@ -135,10 +134,12 @@ TEST(CaseFile, StressControlAndDensityKeysAreNamedWithTheirLine) {
 // The guards' keys (docs/model.md "Energy, regime and guards"): read, and refused out of range.
 TEST(CaseFile, GuardKeysAreReadAndChecked) {
   const std::string sample = "state_every_strain = 0.01   # strain between state snapshots";  // the last line
-  EXPECT_NE(error_for(sample, sample + "\n[guard]\nmax_overlap_ratio = 1.5").find("guard.max_overlap_ratio: = 1.5 is out of range"),
+  EXPECT_NE(error_for(sample, sample + "\n[guard]\nmax_overlap_ratio = 1.5")
+                .find("guard.max_overlap_ratio: = 1.5 is out of range"),
             std::string::npos);
-  EXPECT_NE(error_for(sample, sample + "\n[guard]\nmax_energy_error = 0").find("guard.max_energy_error: = 0 is out of range"),
-            std::string::npos);
+  EXPECT_NE(
+      error_for(sample, sample + "\n[guard]\nmax_energy_error = 0").find("guard.max_energy_error: = 0 is out of range"),
+      std::string::npos);
   EXPECT_NE(error_for(sample, sample + "\n[guard]\nmax_overlap = 0.5").find("guard.max_overlap: unknown key"),
             std::string::npos);
   std::string text = read(kCases / "monotonic-oval.toml");

@@ -53,11 +53,11 @@ Real support_slope(const Shape& e, Real phi) {
 }
 
 struct Reference {
-  Real overlap;       // > 0: overlapping [m]
-  Real phi;           // the normal's angle, a -> b
-  Real px, py;        // the contact point relative to a's centre [m]
-  Real depth_limit;   // [m]
-  int minima;         // local minima of the scan (1: the normal is unique)
+  Real overlap;      // > 0: overlapping [m]
+  Real phi;          // the normal's angle, a -> b
+  Real px, py;       // the contact point relative to a's centre [m]
+  Real depth_limit;  // [m]
+  int minima;        // local minima of the scan (1: the normal is unique)
 };
 
 // f(phi) = h_a + h_b - d.n and its derivative.
@@ -157,8 +157,8 @@ struct Worst {
   Miss fresh{}, tracked{}, disk{};
   double deepest_ratio = 0.0;  // overlap over depth limit, the largest tried
   void add(Miss& w, const Miss& m) {
-    w = {std::max(w.overlap_rel, m.overlap_rel), std::max(w.normal_rad, m.normal_rad),
-         std::max(w.point_m, m.point_m), std::max(w.depth_rel, m.depth_rel)};
+    w = {std::max(w.overlap_rel, m.overlap_rel), std::max(w.normal_rad, m.normal_rad), std::max(w.point_m, m.point_m),
+         std::max(w.depth_rel, m.depth_rel)};
     if (m.overlap_rel > kOverlapTol || m.normal_rad > kNormalTol || m.point_m > kPointTol || m.depth_rel > kDepthTol)
       ++failures;
   }
@@ -232,10 +232,11 @@ Worst check_flatness(double flatness, int count, std::uint64_t seed) {
 }
 
 void report(double flatness, const Worst& w) {
-  std::printf("flatness %.2f: %d pairs, overlap 1e-9 m to %.3f of the depth limit; worst fresh: overlap %.2e "
-              "(relative), normal %.2e rad, point %.2e m, depth limit %.2e; tracked: %.2e, %.2e rad, %.2e m, %.2e",
-              flatness, w.pairs, w.deepest_ratio, w.fresh.overlap_rel, w.fresh.normal_rad, w.fresh.point_m,
-              w.fresh.depth_rel, w.tracked.overlap_rel, w.tracked.normal_rad, w.tracked.point_m, w.tracked.depth_rel);
+  std::printf(
+      "flatness %.2f: %d pairs, overlap 1e-9 m to %.3f of the depth limit; worst fresh: overlap %.2e "
+      "(relative), normal %.2e rad, point %.2e m, depth limit %.2e; tracked: %.2e, %.2e rad, %.2e m, %.2e",
+      flatness, w.pairs, w.deepest_ratio, w.fresh.overlap_rel, w.fresh.normal_rad, w.fresh.point_m, w.fresh.depth_rel,
+      w.tracked.overlap_rel, w.tracked.normal_rad, w.tracked.point_m, w.tracked.depth_rel);
   if (flatness == 1.0)
     std::printf("; disk closed form: %.2e, %.2e rad, %.2e m, %.2e", w.disk.overlap_rel, w.disk.normal_rad,
                 w.disk.point_m, w.disk.depth_rel);
@@ -253,7 +254,9 @@ TEST_P(ContactDepth, MatchesTheSupportFunctionMinimumUpToTheGuardsLimit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Flatness, ContactDepth, ::testing::Values(1.0, 0.8, 0.65, 0.5, 0.4, 0.3),
-                         [](const auto& info) { return "flatness_" + std::to_string(static_cast<int>(info.param * 100)); });
+                         [](const auto& info) {
+                           return "flatness_" + std::to_string(static_cast<int>(info.param * 100));
+                         });
 
 }  // namespace
 }  // namespace ovaldem

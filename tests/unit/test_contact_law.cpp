@@ -15,8 +15,8 @@
 #include <numbers>
 #include <utility>
 
-#include "solver/contact_law.hpp"
 #include "helpers.hpp"
+#include "solver/contact_law.hpp"
 
 namespace ovaldem {
 namespace {
@@ -69,8 +69,8 @@ TEST(ContactLaw, TextbookRestitutionAndDurationWithTensionAllowed) {
   const double e_exact = std::exp(-o.zeta * std::numbers::pi / std::sqrt(1.0 - o.zeta * o.zeta));
   const double t_exact = std::numbers::pi / o.omega_d;
   const Impact got = simulate_impact(false, 0.2);
-  std::printf("tension allowed: zeta %.4f  e %.5f (analytic %.5f)  t_c %.4e s (analytic %.4e s)\n",
-              o.zeta, got.restitution, e_exact, got.duration, t_exact);
+  std::printf("tension allowed: zeta %.4f  e %.5f (analytic %.5f)  t_c %.4e s (analytic %.4e s)\n", o.zeta,
+              got.restitution, e_exact, got.duration, t_exact);
   EXPECT_NEAR(got.restitution, e_exact, 0.01 * e_exact);
   EXPECT_NEAR(got.duration, t_exact, 0.01 * t_exact);
 }
@@ -81,11 +81,10 @@ TEST(ContactLaw, ClampedRestitutionAndDurationWithoutTension) {
   const double phase = std::numbers::pi - std::atan(2.0 * z * s / (1.0 - 2.0 * z * z));
   const double t_end = phase / o.omega_d;
   // d(delta)/dt at t_end over the approach speed (delta(t) = v/omega_d e^{-z w0 t} sin(omega_d t)).
-  const double e_exact =
-      -std::exp(-z * o.omega0 * t_end) * (std::cos(phase) - z / s * std::sin(phase));
+  const double e_exact = -std::exp(-z * o.omega0 * t_end) * (std::cos(phase) - z / s * std::sin(phase));
   const Impact got = simulate_impact(true, 0.2);
-  std::printf("no tension:      zeta %.4f  e %.5f (analytic %.5f)  t_c %.4e s (analytic %.4e s)\n",
-              z, got.restitution, e_exact, got.duration, t_end);
+  std::printf("no tension:      zeta %.4f  e %.5f (analytic %.5f)  t_c %.4e s (analytic %.4e s)\n", z, got.restitution,
+              e_exact, got.duration, t_end);
   EXPECT_NEAR(got.restitution, e_exact, 0.01 * e_exact);
   EXPECT_NEAR(got.duration, t_end, 0.01 * t_end);
   // The two laws differ by far more than the tolerance: the test tells them apart.

@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "solver/specimen.hpp"
 #include "helpers.hpp"
+#include "solver/specimen.hpp"
 
 namespace ovaldem {
 namespace {
@@ -30,8 +30,8 @@ PreparationParams targeted(DensityTarget::Kind kind, double value) {
 
 void print(const Specimen& s) {
   const DensitySearch& d = *s.density_search;
-  std::printf("e_min %.4f, e_max %.4f, target %.4f, reached %.4f in %zu preparations\n", d.e_min, d.e_max,
-              d.e_target, s.void_ratio, d.trials.size());
+  std::printf("e_min %.4f, e_max %.4f, target %.4f, reached %.4f in %zu preparations\n", d.e_min, d.e_max, d.e_target,
+              s.void_ratio, d.trials.size());
 }
 
 TEST(DensityTarget, AVoidRatioBetweenTheEndsIsReachedWithinTheTolerance) {

@@ -49,8 +49,8 @@ struct Errors {
 constexpr double kEquivalentDiameter = 3e-3;
 
 // Judge one call of the solver against the reference.
-void check_pair(const test::Ellipse& a, const test::Ellipse& b, double dx, double dy,
-                ContactWarmStart w, bool fresh, Errors& e) {
+void check_pair(const test::Ellipse& a, const test::Ellipse& b, double dx, double dy, ContactWarmStart w, bool fresh,
+                Errors& e) {
   const test::ReferenceContact ref = test::reference_contact(a, b, dx, dy);
   ContactGeometry g{};
   const bool hit = collide_ellipse_ellipse(dx, dy, pose_of(a), pose_of(b), w, fresh, g);
@@ -70,8 +70,7 @@ void check_pair(const test::Ellipse& a, const test::Ellipse& b, double dx, doubl
   e.overlap_abs = std::max(e.overlap_abs, err);
   if (overlap > 1e-12) e.overlap_rel = std::max(e.overlap_rel, err / overlap);
   if (err > std::max(0.01 * overlap, 1e-9)) ++e.overlap_failures;  // the tolerance
-  e.normal = std::max(e.normal, std::abs(std::atan2(g.nx * ref.ny - g.ny * ref.nx,
-                                                    g.nx * ref.nx + g.ny * ref.ny)));
+  e.normal = std::max(e.normal, std::abs(std::atan2(g.nx * ref.ny - g.ny * ref.nx, g.nx * ref.nx + g.ny * ref.ny)));
   EXPECT_TRUE(std::isfinite(g.overlap) && std::isfinite(g.ax) && std::isfinite(g.bx));
 }
 
@@ -93,8 +92,8 @@ Errors random_pairs(int count, double flat_lo, double flat_hi, std::uint64_t see
     const double ex = std::cos(phi), ey = std::sin(phi);
     const double touch = touching_distance(a, b, ex, ey);
     const double b_min = std::min(a.B, b.B);
-    const double offset = (k % 5 == 0) ? rng.uniform(-1e-6, 1e-6) * kEquivalentDiameter
-                                       : rng.uniform(-0.05, 0.05) * b_min;
+    const double offset =
+        (k % 5 == 0) ? rng.uniform(-1e-6, 1e-6) * kEquivalentDiameter : rng.uniform(-0.05, 0.05) * b_min;
     const double dx = (touch + offset) * ex, dy = (touch + offset) * ey;
     if (start == Start::Fresh) {
       check_pair(a, b, dx, dy, {ex, ey}, true, e);
@@ -110,8 +109,7 @@ Errors random_pairs(int count, double flat_lo, double flat_hi, std::uint64_t see
       const double back = 1.0 - 1e-9 / std::hypot(dx, dy);
       ContactWarmStart w{ex, ey};
       ContactGeometry g0{};
-      const bool touching =
-          collide_ellipse_ellipse(dx * back, dy * back, pose_of(a0), pose_of(b0), w, true, g0);
+      const bool touching = collide_ellipse_ellipse(dx * back, dy * back, pose_of(a0), pose_of(b0), w, true, g0);
       check_pair(a, b, dx, dy, w, !touching, e);
     }
   }
@@ -119,10 +117,10 @@ Errors random_pairs(int count, double flat_lo, double flat_hi, std::uint64_t see
 }
 
 void report_and_check(const char* what, const Errors& e) {
-  std::printf("%s: %d pairs, %d in contact, %d within 1e-9 d of tangency; wrong decisions %d; "
-              "max overlap error %.3e m (relative, for overlaps > 1e-12 m: %.3e); max normal error %.3e rad\n",
-              what, e.pairs, e.contacts, e.excused, e.wrong_decisions, e.overlap_abs, e.overlap_rel,
-              e.normal);
+  std::printf(
+      "%s: %d pairs, %d in contact, %d within 1e-9 d of tangency; wrong decisions %d; "
+      "max overlap error %.3e m (relative, for overlaps > 1e-12 m: %.3e); max normal error %.3e rad\n",
+      what, e.pairs, e.contacts, e.excused, e.wrong_decisions, e.overlap_abs, e.overlap_rel, e.normal);
   EXPECT_EQ(e.wrong_decisions, 0);
   EXPECT_EQ(e.overlap_failures, 0);
   EXPECT_LT(e.normal, 1e-4);
@@ -157,8 +155,7 @@ TEST(EllipseContact, NearParallelLongAxesSideBySide) {
     const test::Ellipse b{2.12e-3, 1.06e-3, base + rng.uniform(-1e-6, 1e-6)};
     const bool side_by_side = k % 2 == 0;
     const double slide = rng.uniform(-0.3e-3, 0.3e-3);
-    const double sep = (side_by_side ? 2.0 * 1.06e-3 : 2.0 * 2.12e-3) *
-                       (1.0 - rng.uniform(-0.02, 0.02));
+    const double sep = (side_by_side ? 2.0 * 1.06e-3 : 2.0 * 2.12e-3) * (1.0 - rng.uniform(-0.02, 0.02));
     const double c = std::cos(base), s = std::sin(base);
     const double along = side_by_side ? slide : sep, across = side_by_side ? sep : slide;
     const double dx = along * c - across * s, dy = along * s + across * c;
@@ -181,9 +178,8 @@ TEST(EllipseContact, FlatnessOneReproducesDisks) {
     ContactWarmStart w{std::cos(phi + 0.3), std::sin(phi + 0.3)};
     ASSERT_TRUE(collide_ellipse_ellipse(dx, dy, pose_of(ea), pose_of(eb), w, true, oval));
     const double scale = ra + rb;
-    for (double diff : {oval.overlap - disk.overlap, oval.nx - disk.nx, oval.ny - disk.ny,
-                        (oval.ax - disk.ax) / scale, (oval.ay - disk.ay) / scale,
-                        (oval.bx - disk.bx) / scale, (oval.by - disk.by) / scale})
+    for (double diff : {oval.overlap - disk.overlap, oval.nx - disk.nx, oval.ny - disk.ny, (oval.ax - disk.ax) / scale,
+                        (oval.ay - disk.ay) / scale, (oval.bx - disk.bx) / scale, (oval.by - disk.by) / scale})
       worst = std::max(worst, std::abs(diff));
     worst = std::max(worst, std::abs(oval.overlap - disk.overlap) / disk.overlap);
   }

@@ -53,8 +53,8 @@ TEST(Energy, ElasticPairConservesEnergyOver100Impacts) {
   ASSERT_EQ(impacts, 100);
   const double fine_dt = worst_energy_error(5e-7, &impacts);
   ASSERT_EQ(impacts, 100);
-  std::printf("worst relative energy error over 100 impacts: %.3e at dt = 2e-6 s, %.3e at dt = 5e-7 s\n",
-              paper_dt, fine_dt);
+  std::printf("worst relative energy error over 100 impacts: %.3e at dt = 2e-6 s, %.3e at dt = 5e-7 s\n", paper_dt,
+              fine_dt);
   EXPECT_LT(fine_dt, 5e-3);
   // At the paper's dt the phase errors add up to about 5% (5.1% here).
   EXPECT_LT(paper_dt, 0.06);
@@ -84,10 +84,11 @@ double impact_ledger_error(double dt) {
   EXPECT_TRUE(touched);
   const double lost = k0 - kinetic_energy(world.particles());
   const EnergyLedger& l = world.ledger();
-  std::printf("impact at dt %.0e s: kinetic energy lost %.6e J (%.1f%%), normal dashpot %.6e J, tangential %.1e, "
-              "sliding %.1e; difference %.2e of the loss\n",
-              dt, lost, 100.0 * lost / k0, l.dissipated.normal, l.dissipated.tangential, l.dissipated.sliding,
-              (l.dissipated.normal - lost) / lost);
+  std::printf(
+      "impact at dt %.0e s: kinetic energy lost %.6e J (%.1f%%), normal dashpot %.6e J, tangential %.1e, "
+      "sliding %.1e; difference %.2e of the loss\n",
+      dt, lost, 100.0 * lost / k0, l.dissipated.normal, l.dissipated.tangential, l.dissipated.sliding,
+      (l.dissipated.normal - lost) / lost);
   EXPECT_GT(lost, 0.3 * k0);  // e ~ 0.69: half the energy goes
   EXPECT_EQ(l.dissipated.tangential, 0.0);
   EXPECT_EQ(l.dissipated.sliding, 0.0);
@@ -97,8 +98,8 @@ double impact_ledger_error(double dt) {
 TEST(Energy, ImpactLossIsTheNormalDashpotsDissipation) {
   const double paper_dt = impact_ledger_error(2e-6);
   const double fine_dt = impact_ledger_error(5e-7);
-  EXPECT_LT(std::abs(paper_dt), 0.06);   // measured: 4.3%
-  EXPECT_LT(std::abs(fine_dt), 0.015);   // 0.8%
+  EXPECT_LT(std::abs(paper_dt), 0.06);                     // measured: 4.3%
+  EXPECT_LT(std::abs(fine_dt), 0.015);                     // 0.8%
   EXPECT_GT(std::abs(paper_dt), 3.0 * std::abs(fine_dt));  // shrinks with dt: discretisation, not a leak
 }
 
@@ -130,9 +131,10 @@ TEST(Energy, SlidingBlockLosesItsKineticEnergyToTheSlider) {
   const double mu = std::tan(w.wall.friction_deg * std::numbers::pi / 180.0);
   const double coulomb = mu * q.mass[0] * std::abs(w.gravity_y) * slid;
   const EnergyLedger& l = world.ledger();
-  std::printf("sliding block: kinetic energy %.6e J, slider %.6e J, tangential dashpot %.2e J, normal %.2e J; "
-              "mu m g x %.6e J (slid %.4f mm)\n",
-              k0, l.dissipated.sliding, l.dissipated.tangential, l.dissipated.normal, coulomb, slid * 1e3);
+  std::printf(
+      "sliding block: kinetic energy %.6e J, slider %.6e J, tangential dashpot %.2e J, normal %.2e J; "
+      "mu m g x %.6e J (slid %.4f mm)\n",
+      k0, l.dissipated.sliding, l.dissipated.tangential, l.dissipated.normal, coulomb, slid * 1e3);
   EXPECT_LT(kinetic_energy(q), 1e-5 * k0);  // at rest but for the ringing of its tangential spring
   EXPECT_NEAR(l.dissipated.total(), k0 - kinetic_energy(q), 1e-3 * k0);
   EXPECT_NEAR(l.dissipated.sliding, coulomb, 5e-3 * coulomb);
@@ -190,11 +192,12 @@ TEST(Energy, AStuckRingingContactLosesItsEnergyToTheTangentialDashpot) {
   world.run(std::lround(8.0 * decay / w.dt));
   const EnergyLedger& l = world.ledger();
   const double left = kinetic_energy(world.particles()) / k0;
-  std::printf("stuck contact: m v^2 / 2 %.6e J, tangential dashpot %.6e J (%+.3f%%), sliding %.1e J, normal %.1e J, "
-              "kinetic energy left %.1e of it\n",
-              k0, l.dissipated.tangential, 100.0 * (l.dissipated.tangential / k0 - 1.0), l.dissipated.sliding,
-              l.dissipated.normal, left);
-  EXPECT_LT(left, 1e-3);  // rung down: what is left is under a tenth of the tolerance
+  std::printf(
+      "stuck contact: m v^2 / 2 %.6e J, tangential dashpot %.6e J (%+.3f%%), sliding %.1e J, normal %.1e J, "
+      "kinetic energy left %.1e of it\n",
+      k0, l.dissipated.tangential, 100.0 * (l.dissipated.tangential / k0 - 1.0), l.dissipated.sliding,
+      l.dissipated.normal, left);
+  EXPECT_LT(left, 1e-3);                 // rung down: what is left is under a tenth of the tolerance
   EXPECT_EQ(l.dissipated.sliding, 0.0);  // it never slid
   EXPECT_NEAR(l.dissipated.tangential, k0, 0.01 * k0);
 }
@@ -220,10 +223,11 @@ void expect_shear_balances(double flatness) {
   const ShearSample& e = samples.back();
   const ShearSample& e0 = samples.front();
   const double work = e.plate_work + e.gravity_work;
-  std::printf("flatness %.1f, gamma %.3f: plate work %.4e J, gravity %.3e J; elastic %.4e -> %.4e J, kinetic %.2e J; "
-              "dissipated: normal %.3e, tangential %.3e, sliding %.4e J; balance error %.2e at the end, worst %.2e\n",
-              flatness, e.gamma, e.plate_work, e.gravity_work, e0.elastic_energy, e.elastic_energy, e.kinetic_energy,
-              e.dissipated_normal, e.dissipated_tangential, e.dissipated_sliding, e.energy_balance_error, worst);
+  std::printf(
+      "flatness %.1f, gamma %.3f: plate work %.4e J, gravity %.3e J; elastic %.4e -> %.4e J, kinetic %.2e J; "
+      "dissipated: normal %.3e, tangential %.3e, sliding %.4e J; balance error %.2e at the end, worst %.2e\n",
+      flatness, e.gamma, e.plate_work, e.gravity_work, e0.elastic_energy, e.elastic_energy, e.kinetic_energy,
+      e.dissipated_normal, e.dissipated_tangential, e.dissipated_sliding, e.energy_balance_error, worst);
   EXPECT_LT(worst, 0.01);
   EXPECT_GT(e.dissipated_sliding, 0.01 * work);
   EXPECT_GT(std::abs(e.elastic_energy - e0.elastic_energy), 0.01 * work);

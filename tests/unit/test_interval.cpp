@@ -29,7 +29,8 @@ namespace fs = std::filesystem;
 
 // P(0 <= T <= t) by Simpson's rule on the t density (no incomplete beta).
 double t_mass(double t, double dof) {
-  const double c = std::exp(std::lgamma(0.5 * (dof + 1.0)) - std::lgamma(0.5 * dof)) / std::sqrt(dof * std::numbers::pi);
+  const double c =
+      std::exp(std::lgamma(0.5 * (dof + 1.0)) - std::lgamma(0.5 * dof)) / std::sqrt(dof * std::numbers::pi);
   auto density = [&](double x) { return c * std::pow(1.0 + x * x / dof, -0.5 * (dof + 1.0)); };
   const int n = 20000;
   const double h = t / n;
@@ -48,8 +49,8 @@ double t_quantile_by_integration(double p, double dof) {
 
 TEST(Interval, StudentQuantilesMatchTheTablesAndAnIntegration) {
   // Two-sided 95%: the 0.975 quantile (printed tables to three decimals).
-  const std::pair<double, double> table[] = {{1, 12.706}, {2, 4.303}, {3, 3.182}, {4, 2.776},
-                                             {5, 2.571}, {10, 2.228}, {30, 2.042}, {1e7, 1.960}};
+  const std::pair<double, double> table[] = {{1, 12.706}, {2, 4.303},  {3, 3.182},  {4, 2.776},
+                                             {5, 2.571},  {10, 2.228}, {30, 2.042}, {1e7, 1.960}};
   for (const auto& [dof, t] : table) EXPECT_NEAR(student_t_quantile(0.975, dof), t, 6e-4) << dof;
   for (const double dof : {2.0, 3.7231, 7.5})
     for (const double p : {0.9, 0.975})

@@ -12,9 +12,9 @@
 namespace ovaldem {
 namespace {
 
-constexpr double kSkin = 1e-4;     // [m]
-constexpr double kWidth = 0.08;    // [m]
-constexpr double kRadius = 1e-3;   // [m]
+constexpr double kSkin = 1e-4;    // [m]
+constexpr double kWidth = 0.08;   // [m]
+constexpr double kRadius = 1e-3;  // [m]
 
 // Two disks apart at height y, and a list built over them.
 struct Pair {

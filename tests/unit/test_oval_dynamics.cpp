@@ -51,8 +51,8 @@ TEST(OvalDynamics, TiltedOvalFallsOverToLieFlatAndRocks) {
   WorldParams w;
   Particles p;
   const double tilt = 30.0 * std::numbers::pi / 180.0;
-  const double half_height = std::sqrt(kA * kA * std::sin(tilt) * std::sin(tilt) +
-                                       kB * kB * std::cos(tilt) * std::cos(tilt));
+  const double half_height =
+      std::sqrt(kA * kA * std::sin(tilt) * std::sin(tilt) + kB * kB * std::cos(tilt) * std::cos(tilt));
   p.add(0.04, half_height, tilt, kA, kB, w.density, w.thickness);
   World world(w, std::move(p));
   world.bottom().active = true;
@@ -67,20 +67,18 @@ TEST(OvalDynamics, TiltedOvalFallsOverToLieFlatAndRocks) {
     }
     if (world.time() > 1.5) late_amplitude = std::max(late_amplitude, std::abs(q.theta[0]));
   }
-  std::printf("flat after %.4f s at height %.6e m (b = %.6e m); amplitude after 1.5 s %.4f rad "
-              "(released at %.4f)\n", flat_time, height_when_flat, kB, late_amplitude, tilt);
+  std::printf(
+      "flat after %.4f s at height %.6e m (b = %.6e m); amplitude after 1.5 s %.4f rad "
+      "(released at %.4f)\n",
+      flat_time, height_when_flat, kB, late_amplitude, tilt);
   ASSERT_GT(flat_time, 0.0);
   EXPECT_LT(flat_time, 0.1);
   EXPECT_NEAR(height_when_flat, kB, 1e-6);  // lying on its flat side
   EXPECT_NEAR(late_amplitude, tilt, 0.05 * tilt);
 }
 
-double linear_momentum_x(const Particles& p) {
-  return p.mass[0] * p.vx[0] + p.mass[1] * p.vx[1];
-}
-double linear_momentum_y(const Particles& p) {
-  return p.mass[0] * p.vy[0] + p.mass[1] * p.vy[1];
-}
+double linear_momentum_x(const Particles& p) { return p.mass[0] * p.vx[0] + p.mass[1] * p.vx[1]; }
+double linear_momentum_y(const Particles& p) { return p.mass[0] * p.vy[0] + p.mass[1] * p.vy[1]; }
 // About the origin, from positions after the step and half-step velocities
 // (the leapfrog pairing that is conserved exactly).
 double angular_momentum(const Particles& p) {
@@ -118,7 +116,7 @@ CollisionResult oval_collision(double dt) {
     world.step();
     contact_steps += world.contact_count();
   }
-  EXPECT_GT(contact_steps, 10);  // they did collide
+  EXPECT_GT(contact_steps, 10);         // they did collide
   EXPECT_EQ(world.contact_count(), 0);  // and separated
   const double pscale = std::abs(q.mass[0] * q.vx[0]) + std::abs(q.mass[1] * q.vx[1]);
   return {(linear_momentum_x(q) - px0) / pscale, (linear_momentum_y(q) - py0) / pscale,
@@ -128,8 +126,8 @@ CollisionResult oval_collision(double dt) {
 TEST(OvalDynamics, CollisionConservesMomentumAndEnergy) {
   const CollisionResult paper = oval_collision(2e-6);
   const CollisionResult fine = oval_collision(5e-7);
-  std::printf("dt 2e-6: momentum %.2e %.2e, angular %.2e, energy %.3e; dt 5e-7: energy %.3e\n",
-              paper.px, paper.py, paper.l, paper.energy, fine.energy);
+  std::printf("dt 2e-6: momentum %.2e %.2e, angular %.2e, energy %.3e; dt 5e-7: energy %.3e\n", paper.px, paper.py,
+              paper.l, paper.energy, fine.energy);
   for (const CollisionResult& r : {paper, fine}) {
     EXPECT_LT(std::abs(r.px), 1e-9);
     EXPECT_LT(std::abs(r.py), 1e-9);
@@ -182,12 +180,13 @@ TEST(OvalDynamics, PairForcesAreEqualAndOppositeWithTorquesAboutTheContactPoint)
   // ellipses overlap, found by testing points of the line against each
   // ellipse's own equation.
   const double fx = q.fx[0], fy = q.fy[0], f = std::hypot(fx, fy);
-  const double l_total = q.torque[0] + q.torque[1] + (before.x[0] * fy - before.y[0] * fx) -
-                         (before.x[1] * fy - before.y[1] * fx);
+  const double l_total =
+      q.torque[0] + q.torque[1] + (before.x[0] * fy - before.y[0] * fx) - (before.x[1] * fy - before.y[1] * fx);
   EXPECT_NEAR(l_total, 0.0, 1e-12 * scale);
   auto inside = [&](std::size_t i, double x, double y) {
     const double c = std::cos(before.theta[i]), sn = std::sin(before.theta[i]);
-    const double u = c * (x - before.x[i]) + sn * (y - before.y[i]), v = -sn * (x - before.x[i]) + c * (y - before.y[i]);
+    const double u = c * (x - before.x[i]) + sn * (y - before.y[i]),
+                 v = -sn * (x - before.x[i]) + c * (y - before.y[i]);
     return (u / kA) * (u / kA) + (v / kB) * (v / kB) <= 1.0;
   };
   // The foot of the perpendicular from r0 to the line, then along it.

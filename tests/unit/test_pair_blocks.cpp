@@ -36,9 +36,7 @@ struct Block {
 };
 
 // The support half-width along x of the oval turned by `tilt`.
-double half_width(double tilt) {
-  return std::hypot(kA * std::cos(tilt), kB * std::sin(tilt));
-}
+double half_width(double tilt) { return std::hypot(kA * std::cos(tilt), kB * std::sin(tilt)); }
 
 // Pair k of `kinds` for each k of `order`, in that order: two fresh
 // elements side by side along x, at a height, tilt and gap of pair k's own

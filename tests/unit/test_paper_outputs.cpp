@@ -54,8 +54,8 @@ TEST(PaperQuick, MoviesAreH264) {
 TEST(PaperQuick, TablesHoldEveryCaseAndField) {
   const nlohmann::json j = nlohmann::json::parse(read(kOut / "summary.json"));
   const std::string md = read(kOut / "summary.md");
-  const char* cases[] = {"monotonic-circle",   "monotonic-oval",    "cyclic-dense-circle",
-                         "cyclic-dense-oval",  "cyclic-loose-circle", "cyclic-loose-oval"};
+  const char* cases[] = {"monotonic-circle",  "monotonic-oval",      "cyclic-dense-circle",
+                         "cyclic-dense-oval", "cyclic-loose-circle", "cyclic-loose-oval"};
   ASSERT_EQ(j["cases"].size(), 6u);
   EXPECT_EQ(j["quick"], true);
   EXPECT_GT(j["total_wall_s"].get<double>(), 0.0);
@@ -77,8 +77,9 @@ TEST(PaperQuick, TablesHoldEveryCaseAndField) {
   }
   EXPECT_NE(md.find("Written by `ovaldem paper --quick --seeds 2` with ovaldem "), std::string::npos);
   // Python's json module, strict about NaN and Infinity, reads it too.
-  const std::string cmd = "python3 -c \"import json,sys; d=json.load(open('" + (kOut / "summary.json").string() +
-                          "'), parse_constant=lambda c: sys.exit('not JSON: ' + c)); sys.exit(0 if len(d['cases']) == 6 else 1)\"";
+  const std::string cmd =
+      "python3 -c \"import json,sys; d=json.load(open('" + (kOut / "summary.json").string() +
+      "'), parse_constant=lambda c: sys.exit('not JSON: ' + c)); sys.exit(0 if len(d['cases']) == 6 else 1)\"";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 

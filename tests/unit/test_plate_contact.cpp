@@ -50,8 +50,7 @@ TEST(PlateContact, SticksBelowTheCoulombLimit) {
   world.run(25000);
   const double creep = std::abs(world.particles().x[0] - x_settled);
   const double ratio = world.bottom().fx / -world.bottom().fy;
-  std::printf("stick: creep %.3e m over 0.05 s, Ft/Fn %.6f (tan alpha %.6f)\n", creep, ratio,
-              std::tan(alpha));
+  std::printf("stick: creep %.3e m over 0.05 s, Ft/Fn %.6f (tan alpha %.6f)\n", creep, ratio, std::tan(alpha));
   EXPECT_LT(creep, 1e-12);
   EXPECT_NEAR(ratio, std::tan(alpha), 5e-3 * std::tan(alpha));
 }
@@ -66,8 +65,8 @@ TEST(PlateContact, SlidesAtTheCoulombLimit) {
   const double accel = (world.particles().vx[0] - v0) / (world.time() - t0);
   const double expected = kG * (std::sin(alpha) - mu * std::cos(alpha));
   const double ratio = world.bottom().fx / -world.bottom().fy;
-  std::printf("slide: Ft/Fn %.6f (tan phi_mu %.6f), acceleration %.5f m/s^2 (analytic %.5f)\n",
-              ratio, mu, accel, expected);
+  std::printf("slide: Ft/Fn %.6f (tan phi_mu %.6f), acceleration %.5f m/s^2 (analytic %.5f)\n", ratio, mu, accel,
+              expected);
   EXPECT_NEAR(ratio, mu, 5e-3 * mu);
   EXPECT_NEAR(accel, expected, 5e-3 * expected);
 }

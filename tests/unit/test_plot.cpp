@@ -6,13 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
-#include <vector>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <vector>
 
-#include "run/series_csv.hpp"
 #include "render/plot.hpp"
+#include "run/series_csv.hpp"
 #include "solver/random.hpp"
 
 namespace ovaldem {
@@ -62,7 +62,10 @@ std::pair<double, double> fit_ticks(const std::vector<double>& pixels, double fi
   double sv = 0, sp = 0, svv = 0, svp = 0;
   for (std::size_t k = 0; k < pixels.size(); ++k) {
     const double v = first + static_cast<double>(k) * step;
-    sv += v; sp += pixels[k]; svv += v * v; svp += v * pixels[k];
+    sv += v;
+    sp += pixels[k];
+    svv += v * v;
+    svp += v * pixels[k];
   }
   const double slope = (n * svp - sv * sp) / (n * svv - sv * sv);
   return {slope, (sp - slope * sv) / n};
@@ -81,7 +84,8 @@ TEST(Plot, MarkersAndLinesLandOnTheExpectedPixels) {
   // outside the plot area, below it and left of it) at the axes' round values.
   const std::vector<double> x_ticks =
       dark_runs(p.image, static_cast<int>(p.bottom) + 3, true, static_cast<int>(p.left) + 1, p.image.width);
-  std::vector<double> y_ticks = dark_runs(p.image, static_cast<int>(p.left) - 3, false, 0, static_cast<int>(p.bottom) + 2);
+  std::vector<double> y_ticks =
+      dark_runs(p.image, static_cast<int>(p.left) - 3, false, 0, static_cast<int>(p.bottom) + 2);
   std::reverse(y_ticks.begin(), y_ticks.end());  // rows run down, values up
   ASSERT_GE(x_ticks.size(), 3u);
   ASSERT_GE(y_ticks.size(), 3u);
@@ -119,8 +123,8 @@ TEST(Plot, TicksAreRoundAndCoverTheData) {
     ASSERT_LE(a.lo, lo + 1e-12 * scale) << lo << " " << hi;
     ASSERT_GE(a.hi, hi - 1e-12 * scale) << lo << " " << hi;
     const double mantissa = a.step / std::pow(10.0, std::floor(std::log10(a.step)));
-    EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
-                std::abs(mantissa - 2.5) < 1e-9 || std::abs(mantissa - 5) < 1e-9)
+    EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 2.5) < 1e-9 ||
+                std::abs(mantissa - 5) < 1e-9)
         << a.step;
     // The axis hugs the data: no more than half a step, or 4% of the span,
     // empty beyond either end; an end off the step's multiples only then.

@@ -207,8 +207,8 @@ TEST_F(Render, AFixedTopKeepsTheFrameThroughADeposition) {
 }
 
 TEST_F(Render, ADivergingColormapCentresItsAutomaticRangeOnZero) {
-  const Snapshot s = cell({{0.02, 0.02, 0.0, 2e-3, 2e-3, 0.0}, {0.05, 0.02, 0.0, 2e-3, 2e-3, 3e-3},
-                           {0.07, 0.03, 0.0, 2e-3, 2e-3, -1e-3}});
+  const Snapshot s = cell(
+      {{0.02, 0.02, 0.0, 2e-3, 2e-3, 0.0}, {0.05, 0.02, 0.0, 2e-3, 2e-3, 3e-3}, {0.07, 0.03, 0.0, 2e-3, 2e-3, -1e-3}});
   FigureOptions o = plain(800);
   o.range.reset();
   o.colormap = "coolwarm";
@@ -277,16 +277,18 @@ TEST_F(Render, ForceChainWidthFollowsTheNormalForce) {
   const double r = 2e-3;
   // Pairs overlapping far enough that the line across a segment's middle
   // stays inside both elements.
-  Snapshot s = cell({{0.020, 0.02, 0.0, r, r, 5e-3}, {0.023, 0.02, 0.0, r, r, 5e-3},
-                     {0.050, 0.03, 0.0, r, r, 5e-3}, {0.053, 0.03, 0.0, r, r, 5e-3}});
+  Snapshot s = cell({{0.020, 0.02, 0.0, r, r, 5e-3},
+                     {0.023, 0.02, 0.0, r, r, 5e-3},
+                     {0.050, 0.03, 0.0, r, r, 5e-3},
+                     {0.053, 0.03, 0.0, r, r, 5e-3}});
   add_contact(s, 0, 1, 0.023, 100.0);  // the cap
   add_contact(s, 2, 3, 0.053, 40.0);
   const auto [f, px_per_m] = with_forces(*renderer_, s);
   const Rgb fill = Colormap::named("viridis").at(0.5);
   const double diameter_px = 2 * r * px_per_m;
   const double full = ink_across(f, 0.0215, 0.02, fill, 16), part = ink_across(f, 0.0515, 0.03, fill, 16);
-  std::printf("force chain widths: %.2f px at the cap (expected %.2f), %.2f px at 0.4 of it (expected %.2f)\n",
-              full, kForceWidth * diameter_px, part, 0.4 * kForceWidth * diameter_px);
+  std::printf("force chain widths: %.2f px at the cap (expected %.2f), %.2f px at 0.4 of it (expected %.2f)\n", full,
+              kForceWidth * diameter_px, part, 0.4 * kForceWidth * diameter_px);
   EXPECT_NEAR(full, kForceWidth * diameter_px, 1.0);
   EXPECT_NEAR(part, 0.4 * kForceWidth * diameter_px, 1.0);
   EXPECT_EQ(metadata_value(f.metadata, "ForceCap"), "100");

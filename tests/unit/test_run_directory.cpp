@@ -119,8 +119,9 @@ TEST_F(RunDirectory, AClaimRefusesARunResumesOneCaseOrOverwrites) {
     claim_run_directory(dir_, "name = \"b\"\n", Existing::Refuse);
     FAIL() << "a fresh run took a directory that holds a run";
   } catch (const RunDirectoryTaken& e) {
-    EXPECT_EQ(std::string(e.what()),
-              dir_.string() + " holds a run's outputs (summary.json): --resume goes on from it, --overwrite replaces it");
+    EXPECT_EQ(
+        std::string(e.what()),
+        dir_.string() + " holds a run's outputs (summary.json): --resume goes on from it, --overwrite replaces it");
   }
   EXPECT_EQ(read_text_file((dir_ / "case.toml").string()), "name = \"a\"\n");  // refused: every byte left
   EXPECT_EQ(read_text_file((dir_ / "summary.json").string()), "{}");

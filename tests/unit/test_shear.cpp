@@ -7,18 +7,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <utility>
-#include <vector>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <utility>
+#include <vector>
 
+#include "helpers.hpp"
 #include "solver/contact_network.hpp"
 #include "solver/measures.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
-#include "helpers.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem {
@@ -57,10 +57,11 @@ TEST_F(Shear, CompressedToSigmaV0WithinOnePercent) {
   for (double m : w.particles().mass) weight += m * std::abs(w.params().gravity_y);
   const double area = w.params().width * w.params().thickness;
   const double from_bottom = (std::abs(w.bottom().boundary_fy()) - weight) / area;
-  std::printf("sigma_v0 target %.1f Pa, bottom plate less the weight %.1f Pa (top plate %.1f Pa, weight %.1f Pa); "
-              "packing %.4f, void ratio %.4f, H %.1f mm\n",
-              target, from_bottom, plate_stress(w, w.top()), weight / area, specimen_->packing_fraction,
-              specimen_->void_ratio, specimen_->height * 1e3);
+  std::printf(
+      "sigma_v0 target %.1f Pa, bottom plate less the weight %.1f Pa (top plate %.1f Pa, weight %.1f Pa); "
+      "packing %.4f, void ratio %.4f, H %.1f mm\n",
+      target, from_bottom, plate_stress(w, w.top()), weight / area, specimen_->packing_fraction, specimen_->void_ratio,
+      specimen_->height * 1e3);
   EXPECT_NEAR(from_bottom, target, 0.01 * target);
   EXPECT_GT(specimen_->packing_fraction, 0.75);
   EXPECT_LT(specimen_->packing_fraction, 0.91);
@@ -68,8 +69,8 @@ TEST_F(Shear, CompressedToSigmaV0WithinOnePercent) {
 
 TEST_F(Shear, RoughDepositionGivesALooserSpecimen) {
   const Specimen& loose = test::cached_specimen(small_specimen(27.0));
-  std::printf("packing: frictionless deposition %.4f, deposition at 27 deg %.4f\n",
-              specimen_->packing_fraction, loose.packing_fraction);
+  std::printf("packing: frictionless deposition %.4f, deposition at 27 deg %.4f\n", specimen_->packing_fraction,
+              loose.packing_fraction);
   EXPECT_GT(specimen_->packing_fraction - loose.packing_fraction, 0.01);
 }
 
@@ -159,8 +160,8 @@ TEST_F(Shear, LoveWeberStressMatchesTheMeanPlateStress) {
   world.step();
   const double top = plate_stress(world, world.top()), bottom = plate_stress(world, world.bottom());
   const double plates = 0.5 * (top + bottom);
-  std::printf("sigma_v top %.1f, bottom %.1f, mean %.1f; Love-Weber syy %.1f, sxx %.1f Pa\n", top,
-              bottom, plates, world.stress().yy, world.stress().xx);
+  std::printf("sigma_v top %.1f, bottom %.1f, mean %.1f; Love-Weber syy %.1f, sxx %.1f Pa\n", top, bottom, plates,
+              world.stress().yy, world.stress().xx);
   EXPECT_NEAR(world.stress().yy, plates, 0.02 * plates);
   EXPECT_GT(bottom, top);  // self-weight
 }
@@ -245,8 +246,8 @@ TEST_F(Shear, ElementStressesSumToTheContactsBranchSum) {
     elements[1] -= vol * e.yy;
     elements[2] -= vol * e.xy;
   }
-  std::printf("%zu contacts, %d periodic; sum f (x) l: %.6g %.6g %.6g N m\n", net.contacts.size(), periodic,
-              branch[0], branch[1], branch[2]);
+  std::printf("%zu contacts, %d periodic; sum f (x) l: %.6g %.6g %.6g N m\n", net.contacts.size(), periodic, branch[0],
+              branch[1], branch[2]);
   EXPECT_GT(periodic, 0);
   const double scale = std::abs(branch[0]) + std::abs(branch[1]);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(elements[k], branch[k], 1e-9 * scale) << "component " << k;

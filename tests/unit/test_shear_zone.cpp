@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "gl_suite.hpp"
 #include "helpers.hpp"
 #include "render/figure.hpp"
 #include "render/frame_band.hpp"
@@ -20,7 +21,6 @@
 #include "solver/shear_test.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/specimen.hpp"
-#include "gl_suite.hpp"
 #include "synthetic_snapshot.hpp"
 
 namespace ovaldem {
@@ -61,8 +61,8 @@ TEST_F(ShearZone, KnownErfProfilesComeBackWithTheirWidth) {
       EXPECT_NEAR(from_frame.centre, c, 0.05 * w);
       EXPECT_NEAR(from_frame.w10_90, 1.8124 * w, 0.05 * 1.8124 * w + 0.001);
     }
-  std::printf("erf width error: frames %.2f%%, particles %.2f%%; fwhm vs 1.665 w: %.2f%%\n",
-              100 * worst_frame, 100 * worst_particles, 100 * worst_fwhm);
+  std::printf("erf width error: frames %.2f%%, particles %.2f%%; fwhm vs 1.665 w: %.2f%%\n", 100 * worst_frame,
+              100 * worst_particles, 100 * worst_fwhm);
   EXPECT_LT(worst_frame, 0.05);
   EXPECT_LT(worst_particles, 0.05);
   EXPECT_LT(worst_fwhm, 0.10);

@@ -12,10 +12,10 @@
 #include <iterator>
 #include <string>
 
+#include "helpers.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
 #include "solver/state_io.hpp"
-#include "helpers.hpp"
 
 namespace ovaldem {
 namespace {
@@ -100,7 +100,8 @@ TEST_F(StateFile, TruncationAtEveryPercentIsRefused) {
       ADD_FAILURE() << "cut at " << percent << "% accepted";
     } catch (const std::runtime_error& e) {
       const std::string why = e.what();
-      EXPECT_TRUE(why.find("truncated") != std::string::npos || why.find("not an ovaldem state file") != std::string::npos)
+      EXPECT_TRUE(why.find("truncated") != std::string::npos ||
+                  why.find("not an ovaldem state file") != std::string::npos)
           << percent << "%: " << why;
     }
   }

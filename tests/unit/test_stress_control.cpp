@@ -13,9 +13,9 @@
 #include <limits>
 #include <vector>
 
+#include "helpers.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
-#include "helpers.hpp"
 
 namespace ovaldem {
 namespace {
@@ -70,8 +70,8 @@ TEST_F(StressControl, TauFollowsASineWithinFivePercentAndTheHeightStays) {
     ++n;
     ASSERT_EQ(world.top().y, height);
   }
-  std::printf("first cycle of csr %.2f at 2 Hz: |tau - target| at most %.2f%% of the amplitude, rms %.2f%%\n",
-              kCsr, 100.0 * worst / amplitude, 100.0 * std::sqrt(sum2 / n) / amplitude);
+  std::printf("first cycle of csr %.2f at 2 Hz: |tau - target| at most %.2f%% of the amplitude, rms %.2f%%\n", kCsr,
+              100.0 * worst / amplitude, 100.0 * std::sqrt(sum2 / n) / amplitude);
   EXPECT_LT(worst, 0.05 * amplitude);
   EXPECT_NEAR(test.cycles_done(), 1.0, 1e-6);
 }
@@ -100,10 +100,11 @@ TEST_F(StressControl, ALargerCyclicStressRatioLiquefiesSooner) {
       ShearTest test(world, cycles_of(csr, kCycles));
       while (!test.done()) test.step();
       const double sigma_at = test.state().liquefied_sigma_at, strain_at = test.state().liquefied_strain_at;
-      std::printf("seed %d, csr %.2f: N_L %.3f cycles (sigma_v <= 5%%), %.3f cycles (7.5%% double amplitude)\n",
-                  seed, csr, sigma_at, strain_at);
+      std::printf("seed %d, csr %.2f: N_L %.3f cycles (sigma_v <= 5%%), %.3f cycles (7.5%% double amplitude)\n", seed,
+                  csr, sigma_at, strain_at);
       if (k == 1) {
-        ASSERT_GT(sigma_at, 0.0) << "seed " << seed << " did not liquefy by sigma_v in " << kCycles << " cycles at csr " << csr;
+        ASSERT_GT(sigma_at, 0.0) << "seed " << seed << " did not liquefy by sigma_v in " << kCycles << " cycles at csr "
+                                 << csr;
         ASSERT_GT(strain_at, 0.0) << "seed " << seed << " did not reach 7.5% double amplitude in " << kCycles
                                   << " cycles at csr " << csr;
       }
@@ -126,10 +127,10 @@ TEST_F(StressControl, TheTriangleWaveformPeaksAtAQuarterCycle) {
   p.waveform = ShearParams::Waveform::Triangle;
   const ShearTest test(world, p);
   const double a = 0.2 * 98066.5;
-  EXPECT_DOUBLE_EQ(test.tau_target(0.125), a);      // a quarter of the 0.5 s period
+  EXPECT_DOUBLE_EQ(test.tau_target(0.125), a);  // a quarter of the 0.5 s period
   EXPECT_DOUBLE_EQ(test.tau_target(0.375), -a);
   EXPECT_NEAR(test.tau_target(0.0625), 0.5 * a, 1e-9 * a);
-  EXPECT_EQ(test.tau_target(-0.01), 0.0);           // the take-up
+  EXPECT_EQ(test.tau_target(-0.01), 0.0);  // the take-up
 }
 
 }  // namespace

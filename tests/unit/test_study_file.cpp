@@ -44,8 +44,9 @@ class StudyFile : public ::testing::Test {
 };
 
 TEST_F(StudyFile, AGridVariesTheLastAxisFastestAndEachPointIsItsCase) {
-  const Study s = load_study(write("[set]\n\"shear.final_strain\" = 0.004\n[axes]\n"
-                                   "\"elements.flatness\" = [1.0, 0.5]\nseed = [1, 2, 3]\n"));
+  const Study s =
+      load_study(write("[set]\n\"shear.final_strain\" = 0.004\n[axes]\n"
+                       "\"elements.flatness\" = [1.0, 0.5]\nseed = [1, 2, 3]\n"));
   ASSERT_EQ(s.points.size(), 6u);
   EXPECT_EQ(s.axes, (std::vector<std::string>{"elements.flatness", "seed"}));
   EXPECT_EQ(s.points[0].name, "flatness-1_seed-1");
@@ -63,8 +64,9 @@ TEST_F(StudyFile, AGridVariesTheLastAxisFastestAndEachPointIsItsCase) {
 }
 
 TEST_F(StudyFile, AZipTakesTheValuesTogether) {
-  const Study s = load_study(write("combine = \"zip\"\n[axes]\n\"elements.flatness\" = [1.0, 0.8, 0.5]\n"
-                                   "seed = [4, 5, 6]\n"));
+  const Study s =
+      load_study(write("combine = \"zip\"\n[axes]\n\"elements.flatness\" = [1.0, 0.8, 0.5]\n"
+                       "seed = [4, 5, 6]\n"));
   ASSERT_EQ(s.points.size(), 3u);
   EXPECT_EQ(s.points[1].name, "flatness-0.8_seed-5");
 }
@@ -80,8 +82,9 @@ TEST_F(StudyFile, ErrorsNameTheFileTheLineAndTheKey) {
   EXPECT_EQ(error_of("[axes]\nseed = [1, 1]\n"), path + ":4: seed: the value 1 is repeated");
   EXPECT_EQ(error_of("combine = \"zip\"\n[axes]\nseed = [1, 2]\n\"elements.flatness\" = [1.0]\n"),
             path + ":6: elements.flatness: has 1 values and seed 2: zipped axes need as many");
-  EXPECT_EQ(error_of("[axes]\n\"material.friction_deg\" = [30.0, 95.0]\n").rfind(path + ":4: material.friction_deg: ", 0),
-            0u);
+  EXPECT_EQ(
+      error_of("[axes]\n\"material.friction_deg\" = [30.0, 95.0]\n").rfind(path + ":4: material.friction_deg: ", 0),
+      0u);
   EXPECT_EQ(error_of("sead = 1\n[axes]\nseed = [1]\n"), path + ":3: sead: unknown key (misspelt?)");
   EXPECT_EQ(error_of(""), path + ": [axes]: missing or empty (at least one case key and its values)");
 }

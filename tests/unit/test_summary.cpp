@@ -69,7 +69,8 @@ TEST_F(Summary, NonFiniteValuesAreNullAndPythonReadsTheFile) {
       "assert j['energy_balance_error'] is None and j['kappa_min'] is None, j\n"
       "assert j['case'] == 'quote \\\" backslash \\\\\\\\ tab \\t newline \\n end', repr(j['case'])\n"
       "assert j['void_ratio'] == 0.25 and j['shear_steps'] == 1234, j\n"
-      "\" " + path;
+      "\" " +
+      path;
   EXPECT_EQ(std::system(check.c_str()), 0) << check;
 }
 

@@ -80,7 +80,8 @@ TEST(SweepPlot, BarsAreTheIntervalsOfThreeSeedsWorkedByHand) {
   const auto [px2, above] = ci.plot.pixel(at_one.x, at_one.hi + 3.0);
   const render::Image& im = ci.plot.image;
   auto inked = [&](double x, double y) {
-    const std::size_t i = 3 * (static_cast<std::size_t>(std::lround(y)) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(std::lround(x)));
+    const std::size_t i = 3 * (static_cast<std::size_t>(std::lround(y)) * static_cast<std::size_t>(im.width) +
+                               static_cast<std::size_t>(std::lround(x)));
     return im.rgb[i] < 200 || im.rgb[i + 1] < 200 || im.rgb[i + 2] < 200;
   };
   EXPECT_TRUE(inked(px, top + 1.0));

@@ -68,8 +68,9 @@ TEST_F(SweepPoints, AStateIsWhatTheDirectoryHolds) {
 
 TEST_F(SweepPoints, TheManifestAndTheTableSayTheSame) {
   write_text_file((point(2) / "error.txt").string(), "a \"quoted\", comma'd error\n");
-  write_json_file((point(3) / "summary.json").string(),
-                  {{"peak_friction_deg", 21.5}, {"void_ratio", nullptr}, {"prepare_wall_s", 1.0}, {"shear_wall_s", 2.0}});
+  write_json_file(
+      (point(3) / "summary.json").string(),
+      {{"peak_friction_deg", 21.5}, {"void_ratio", nullptr}, {"prepare_wall_s", 1.0}, {"shear_wall_s", 2.0}});
   write_text_file((point(3) / "final.state").string(), "");
   write_manifest(study_, out_);
   const Json m = read_json_file((out_ / "manifest.json").string());

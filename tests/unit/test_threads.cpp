@@ -17,9 +17,9 @@
 
 #include "helpers.hpp"
 #include "solver/measures.hpp"
-#include "solver/simd.hpp"
 #include "solver/scenes.hpp"
 #include "solver/shear_test.hpp"
+#include "solver/simd.hpp"
 #include "solver/specimen.hpp"
 
 namespace ovaldem {
@@ -49,8 +49,8 @@ Outcome shear_with(int threads, long steps) {
   ShearTest test(world, p);
   for (long s = 0; s < steps; ++s) test.step(s % 100 == 0);
   const ShearSample& last = test.sample();
-  return {state_hash(std::as_const(world).particles()), bits(last.tau), bits(last.sigma_v_top),
-          bits(last.syy), world.neighbors().rebuild_count()};
+  return {state_hash(std::as_const(world).particles()), bits(last.tau), bits(last.sigma_v_top), bits(last.syy),
+          world.neighbors().rebuild_count()};
 }
 
 TEST(Threads, ShearedOvalsAreBitIdenticalForAnyThreadCount) {
@@ -114,8 +114,8 @@ TEST(Simd, LevelsGiveTheSameBits) {
   int levels = 0;
   for (simd::Level level : {simd::Level::kBaseline, simd::Level::kAvx2, simd::Level::kAvx512}) {
     if (static_cast<int>(level) > static_cast<int>(simd::level())) break;  // the CPU has no such
-    const std::string command = std::string("OVALDEM_PRINT_OUTCOME=1 OVALDEM_SIMD=") + simd::name(level) +
-                                " " + self + " --gtest_filter=Simd.PrintOutcome 2>&1";
+    const std::string command = std::string("OVALDEM_PRINT_OUTCOME=1 OVALDEM_SIMD=") + simd::name(level) + " " + self +
+                                " --gtest_filter=Simd.PrintOutcome 2>&1";
     FILE* child = popen(command.c_str(), "r");
     ASSERT_NE(child, nullptr);
     char line[512];

@@ -6,14 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <vector>
 #include <thread>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -141,7 +141,7 @@ TEST(Video, KilledRunLeavesAPlayableFile) {
   int status = 0;
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the child did not die by a signal";
-  ASSERT_FALSE(fs::exists(path));  // no finished file passed off as complete
+  ASSERT_FALSE(fs::exists(path));                      // no finished file passed off as complete
   const VideoInfo info = probe_video(path + ".part");  // but what was written plays
   std::printf("killed after 60 frames: the .part file decodes %ld frames\n", info.frames);
   EXPECT_GE(info.frames, 30);

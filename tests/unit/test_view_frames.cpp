@@ -164,8 +164,8 @@ TEST_F(View, BandPanelShowsTheWidthsUpToTheFrameBesideTheStressPanel) {
   }
   const render::PngFile with_stress = decode(one->body, "stress.png");
   const render::PngFile with_both = decode(two->body, "band.png");
-  const render::Image expected = render::with_band_panel(
-      with_stress.image, std::stoi(json_field(info, "figure_width")), h, states_->band_axes());
+  const render::Image expected =
+      render::with_band_panel(with_stress.image, std::stoi(json_field(info, "figure_width")), h, states_->band_axes());
   ASSERT_EQ(with_both.image.width, expected.width);
   ASSERT_EQ(with_both.image.height, expected.height);
   EXPECT_TRUE(with_both.image.rgb == expected.rgb) << "the band panel is not the history drawn beside the frame";
@@ -211,8 +211,7 @@ TEST_F(View, DuxFigureIsTheFrameOverItsWindow) {
   o.quantity = render::Quantity::Dux;
   const Snapshot start = *states_->frame(1), end = *states_->frame(2);
   ASSERT_TRUE(start.has_reference && end.gamma - start.gamma > 0.99 * 0.005) << "the tiny case's states are 0.5% apart";
-  const render::Figure direct =
-      render_directly(incremental(end, window_start(start, "frame 1"), 0.005, "frame 2"), o);
+  const render::Figure direct = render_directly(incremental(end, window_start(start, "frame 1"), 0.005, "frame 2"), o);
   EXPECT_TRUE(direct.image.rgb == png.image.rgb);
   EXPECT_EQ(render::metadata_value(png.text, "WindowStartState"), "frame 1");
   EXPECT_EQ(render::metadata_value(png.text, "WindowStrain"), "0.0050000000000000001");

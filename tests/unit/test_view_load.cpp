@@ -18,15 +18,18 @@ TEST_F(View, FastRequestsOfOnePageAreCoalescedNotQueued) {
     std::vector<std::thread> clients;
     for (int k = 0; k < requests; ++k)
       clients.emplace_back([&, k] {
-        const auto r = s.client().Get("/api/frame?index=" + std::to_string(k % 3) + "&width=1600&height=1600&zoom=" +
-                                      std::to_string(1.0 + 0.05 * k) + client);
-        if (r && r->status == 200) ++rendered;
-        else if (r && r->status == 409 && r->body.find("superseded") != std::string::npos) ++superseded;
-        else ++other;
+        const auto r = s.client().Get("/api/frame?index=" + std::to_string(k % 3) +
+                                      "&width=1600&height=1600&zoom=" + std::to_string(1.0 + 0.05 * k) + client);
+        if (r && r->status == 200)
+          ++rendered;
+        else if (r && r->status == 409 && r->body.find("superseded") != std::string::npos)
+          ++superseded;
+        else
+          ++other;
       });
     for (std::thread& t : clients) t.join();
-    std::printf("%d requests%s: %d rendered, %d superseded\n", requests, client.empty() ? " without an id" : " of one page",
-                rendered.load(), superseded.load());
+    std::printf("%d requests%s: %d rendered, %d superseded\n", requests,
+                client.empty() ? " without an id" : " of one page", rendered.load(), superseded.load());
     EXPECT_EQ(other, 0);
     EXPECT_EQ(rendered + superseded, requests);
     EXPECT_EQ(s.server().renders() - before, rendered);  // nothing rendered that nobody got
@@ -95,7 +98,8 @@ TEST_F(View, AClientAskingAgainKeepsItsTurn) {
   std::future<Rendered> a = ask("a", 1.0), b1 = ask("b", 1.0), c = ask("c", 1.0), b2 = ask("b", 2.0);
   EXPECT_THROW(b1.get(), Superseded);
   c.wait();
-  EXPECT_EQ(b2.wait_for(std::chrono::seconds(0)), std::future_status::ready) << "c was rendered before b, who came first";
+  EXPECT_EQ(b2.wait_for(std::chrono::seconds(0)), std::future_status::ready)
+      << "c was rendered before b, who came first";
   for (auto* f : {&a, &b2, &c}) EXPECT_NO_THROW(f->get());
 }
 
@@ -127,9 +131,12 @@ TEST_F(View, UnderLoadEveryPageGetsFramesAndStatusStaysQuick) {
     }
     for (auto& page : pages) {
       const std::string got = page->read_until("\n\n", 5);
-      if (got.find("event: status") != std::string::npos) ++streams_served;
-      else if (got.rfind("HTTP/1.1 503", 0) == 0) ++streams_refused;
-      else ADD_FAILURE() << "an event stream answered: " << got;
+      if (got.find("event: status") != std::string::npos)
+        ++streams_served;
+      else if (got.rfind("HTTP/1.1 503", 0) == 0)
+        ++streams_refused;
+      else
+        ADD_FAILURE() << "an event stream answered: " << got;
     }
     pages.clear();  // dropped
     EXPECT_TRUE(streams_released()) << "wave " << wave << ": dropped event streams are still held";
@@ -188,13 +195,17 @@ TEST_F(View, UnderLoadEveryPageGetsFramesAndStatusStaysQuick) {
         std::vector<std::thread> at_once;
         for (int k = 0; k < kAtOnce; ++k)
           at_once.emplace_back([&, client, burst, k] {
-            const auto r = s.client().Get("/api/frame?index=" + std::to_string((burst + k) % 3) +
-                                          "&width=1000&height=1000&zoom=" + std::to_string(1.0 + 0.1 * (burst * kAtOnce + k)) +
-                                          "&client=load-" + std::to_string(client));
+            const auto r =
+                s.client().Get("/api/frame?index=" + std::to_string((burst + k) % 3) +
+                               "&width=1000&height=1000&zoom=" + std::to_string(1.0 + 0.1 * (burst * kAtOnce + k)) +
+                               "&client=load-" + std::to_string(client));
             std::lock_guard lock(counts_mutex);
-            if (r && r->status == 200) ++frames[client];
-            else if (r && r->status == 409 && r->body.find("superseded") != std::string::npos) ++superseded;
-            else if (++other == 1) first_other = r ? std::to_string(r->status) + " " + r->body : httplib::to_string(r.error());
+            if (r && r->status == 200)
+              ++frames[client];
+            else if (r && r->status == 409 && r->body.find("superseded") != std::string::npos)
+              ++superseded;
+            else if (++other == 1)
+              first_other = r ? std::to_string(r->status) + " " + r->body : httplib::to_string(r.error());
           });
         for (std::thread& t : at_once) t.join();
       }
@@ -223,7 +234,8 @@ TEST_F(View, UnderLoadEveryPageGetsFramesAndStatusStaysQuick) {
   for (const double t : slow_closed) EXPECT_LT(t, 8.0) << "a client that never finished its request was held";
   // ... and the threads started for the burst end once idle.
   int threads_after = thread_count();
-  for (const auto t0 = Clock::now(); threads_after > threads_before + 1 && Clock::now() - t0 < std::chrono::seconds(10);) {
+  for (const auto t0 = Clock::now();
+       threads_after > threads_before + 1 && Clock::now() - t0 < std::chrono::seconds(10);) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     threads_after = thread_count();
   }
@@ -232,18 +244,20 @@ TEST_F(View, UnderLoadEveryPageGetsFramesAndStatusStaysQuick) {
   const double p50 = status_ms[status_ms.size() / 2], p99 = status_ms[(99 * status_ms.size() + 99) / 100 - 1];
   std::printf("event streams: %d served, %d refused (at most %d at once), %d left open after they were dropped\n",
               streams_served, streams_refused, ViewServer::kMaxEventStreams, streams_left);
-  std::printf("bursts: %d clients x %d requests (%d at once) in %.1f s beside %zu slow and %zu silent clients: %d "
-              "rendered, %d superseded; frames per client min %d, mean %.1f\n",
-              kClients, kBursts * kAtOnce, kAtOnce, burst_s, slow.size(), silent.size(), rendered, superseded, fewest,
-              static_cast<double>(rendered) / kClients);
+  std::printf(
+      "bursts: %d clients x %d requests (%d at once) in %.1f s beside %zu slow and %zu silent clients: %d "
+      "rendered, %d superseded; frames per client min %d, mean %.1f\n",
+      kClients, kBursts * kAtOnce, kAtOnce, burst_s, slow.size(), silent.size(), rendered, superseded, fewest,
+      static_cast<double>(rendered) / kClients);
   std::printf("/api/status during the burst: %zu requests, p50 %.1f ms, p99 %.1f ms, max %.1f ms\n", status_ms.size(),
               p50, p99, status_ms.back());
   const int client_threads = kClients * (1 + kAtOnce) + 1 + static_cast<int>(watchers.size());
-  std::printf("threads: %d before, %d at the peak (%d of them this test's clients), %d after; silent clients closed "
-              "after %.1f s, slow ones after %.1f s; peak RSS (VmHWM, the test process with its clients) %ld kB\n",
-              threads_before, threads_peak, client_threads, threads_after,
-              *std::max_element(silent_closed.begin(), silent_closed.end()),
-              *std::max_element(slow_closed.begin(), slow_closed.end()), proc_status_kb("VmHWM"));
+  std::printf(
+      "threads: %d before, %d at the peak (%d of them this test's clients), %d after; silent clients closed "
+      "after %.1f s, slow ones after %.1f s; peak RSS (VmHWM, the test process with its clients) %ld kB\n",
+      threads_before, threads_peak, client_threads, threads_after,
+      *std::max_element(silent_closed.begin(), silent_closed.end()),
+      *std::max_element(slow_closed.begin(), slow_closed.end()), proc_status_kb("VmHWM"));
   EXPECT_LT(p99, 100.0);
   EXPECT_LE(threads_after, threads_before + 1);
   EXPECT_LE(threads_peak, threads_before + client_threads + ViewServer::kMaxHttpThreads);

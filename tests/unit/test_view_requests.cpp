@@ -104,11 +104,18 @@ TEST_F(View, ATokenIsRequiredOfEveryRequest) {
     Served s(*states_, nullptr, token);
     httplib::Client c = s.client();
     const std::string cookie = "ovaldem_token_" + std::to_string(s.port());
-    const std::pair<std::string, std::string> requests[] = {
-        {"GET", "/"}, {"GET", "/api/info"}, {"GET", "/api/status"}, {"GET", "/api/events"},
-        {"GET", "/api/frame?index=0&width=400&height=400"}, {"GET", "/api/figure?index=0&width=400"},
-        {"POST", "/api/run"}, {"POST", "/api/pause"}, {"POST", "/api/movie?width=100"}, {"GET", "/api/movie"},
-        {"GET", "/api/movie/file"}, {"GET", "/api/nothing"}};
+    const std::pair<std::string, std::string> requests[] = {{"GET", "/"},
+                                                            {"GET", "/api/info"},
+                                                            {"GET", "/api/status"},
+                                                            {"GET", "/api/events"},
+                                                            {"GET", "/api/frame?index=0&width=400&height=400"},
+                                                            {"GET", "/api/figure?index=0&width=400"},
+                                                            {"POST", "/api/run"},
+                                                            {"POST", "/api/pause"},
+                                                            {"POST", "/api/movie?width=100"},
+                                                            {"GET", "/api/movie"},
+                                                            {"GET", "/api/movie/file"},
+                                                            {"GET", "/api/nothing"}};
     // The answer (of an event stream: its head and first event).
     const auto send = [&](const std::pair<std::string, std::string>& q,
                           const httplib::Headers& h) -> std::optional<httplib::Response> {

@@ -93,7 +93,8 @@ TEST_F(View, ADirectoryBeingWrittenIsFollowed) {
   fs::copy_file(files[1], temp);
   std::ofstream(dir / "notes.txt") << "not a state";
   fs::rename(temp, dir / fs::path(files[1]).filename());
-  std::string status = wait_for_status(c, [](const std::string& st) { return json_field(st, "frames") == "2"; }, 10);
+  std::string status = wait_for_status(
+      c, [](const std::string& st) { return json_field(st, "frames") == "2"; }, 10);
   EXPECT_EQ(json_field(status, "frames"), "2");
   const auto r = c.Get("/api/frame?index=1&width=400&height=400");
   ASSERT_TRUE(r);
@@ -126,12 +127,14 @@ TEST(ViewLive, RunPausesResumesAndFinishes) {
   ASSERT_EQ(c.Post("/api/run")->status, 200);
   // A movie of the preparation so far: falling grains and a descending
   // plate, in frames of one size.
-  status = wait_for_status(c, [](const std::string& st) { return std::stoi(json_field(st, "frames")) >= 3; }, 120);
+  status = wait_for_status(
+      c, [](const std::string& st) { return std::stoi(json_field(st, "frames")) >= 3; }, 120);
   ASSERT_EQ(json_field(c.Post("/api/pause")->body, "state"), "paused");
   ASSERT_NE(json_field(c.Get("/api/status")->body, "stage"), "shear") << "the preparation was over too soon";
   const std::string prep_frames = json_field(c.Get("/api/status")->body, "frames");
   ASSERT_EQ(c.Post("/api/movie?width=300&color=speed")->status, 202);
-  status = wait_for_status(c, [](const std::string& st) { return nlohmann::json::parse(st)["movie"]["state"] != "running"; }, 60);
+  status = wait_for_status(
+      c, [](const std::string& st) { return nlohmann::json::parse(st)["movie"]["state"] != "running"; }, 60);
   const auto movie = c.Get("/api/movie/file");
   ASSERT_TRUE(movie);
   ASSERT_EQ(movie->status, 200) << status;
@@ -139,7 +142,8 @@ TEST(ViewLive, RunPausesResumesAndFinishes) {
   std::ofstream(copy, std::ios::binary) << movie->body;
   EXPECT_EQ(render::probe_video(copy.string()).frames, std::stol(prep_frames));
   ASSERT_EQ(c.Post("/api/run")->status, 200);
-  status = wait_for_status(c, [](const std::string& st) { return json_field(st, "stage") == "shear"; }, 120);
+  status = wait_for_status(
+      c, [](const std::string& st) { return json_field(st, "stage") == "shear"; }, 120);
   ASSERT_EQ(json_field(status, "stage"), "shear") << status;
   const auto paused = c.Post("/api/pause");
   ASSERT_EQ(paused->status, 200);
@@ -158,7 +162,8 @@ TEST(ViewLive, RunPausesResumesAndFinishes) {
   EXPECT_EQ(json_field(first->get_header_value("X-Frame-Info"), "band"), "null");      // no shear zone
 
   ASSERT_EQ(c.Post("/api/run")->status, 200);
-  status = wait_for_status(c, [](const std::string& st) { return json_field(st, "state") == "done"; }, 120);
+  status = wait_for_status(
+      c, [](const std::string& st) { return json_field(st, "state") == "done"; }, 120);
   ASSERT_EQ(json_field(status, "state"), "done") << status;
   EXPECT_GT(std::stoi(json_field(status, "frames")), n);
   EXPECT_TRUE(fs::exists(scratch("live") / "summary.json"));  // the run's own outputs
@@ -170,8 +175,8 @@ TEST(ViewLive, AFailedRunSaysWhy) {
   LiveRun run(c, scratch("failing").string(), Existing::Overwrite, false);
   Served s(run, &run);
   httplib::Client client = s.client();
-  const std::string status =
-      wait_for_status(client, [](const std::string& st) { return json_field(st, "state") == "failed"; }, 60);
+  const std::string status = wait_for_status(
+      client, [](const std::string& st) { return json_field(st, "state") == "failed"; }, 60);
   EXPECT_EQ(json_field(status, "state"), "failed");
   EXPECT_NE(json_field(status, "message").find("did not settle"), std::string::npos) << status;
 }

@@ -169,13 +169,20 @@ TEST_F(ViewStudy, WithATokenEveryStudyRouteNeedsIt) {
   Served s(*view_, token);
   auto c = s.client();
   const std::string point = "/point/" + name(0);
-  const std::vector<std::string> gets = {"/", "/api/study", "/api/study/plot?x=seed&y=peak_friction_deg", point + "/",
-                                         point + "/api/info", point + "/api/status", point + "/api/frame?index=0&width=400&height=300",
-                                         point + "/api/figure?index=0&width=400", point + "/api/seek?gamma=0",
-                                         point + "/movies/x.mp4", point + "/api/movie"};
+  const std::vector<std::string> gets = {"/",
+                                         "/api/study",
+                                         "/api/study/plot?x=seed&y=peak_friction_deg",
+                                         point + "/",
+                                         point + "/api/info",
+                                         point + "/api/status",
+                                         point + "/api/frame?index=0&width=400&height=300",
+                                         point + "/api/figure?index=0&width=400",
+                                         point + "/api/seek?gamma=0",
+                                         point + "/movies/x.mp4",
+                                         point + "/api/movie"};
   for (const std::string& path : gets) EXPECT_EQ(c.Get(path)->status, 401) << path;
-  for (const std::string& path : {"/api/study/retry?point=" + name(1), std::string("/api/study/run"), point + "/api/movie",
-                                  point + "/api/run"})
+  for (const std::string& path :
+       {"/api/study/retry?point=" + name(1), std::string("/api/study/run"), point + "/api/movie", point + "/api/run"})
     EXPECT_EQ(c.Post(path, "", "text/plain")->status, 401) << path;
   const httplib::Headers auth = {{"Authorization", "token " + token}};
   for (const std::string& path : gets) {

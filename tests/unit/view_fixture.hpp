@@ -30,13 +30,13 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include "run/case_file.hpp"
 #include "apps/view/study_view.hpp"
 #include "apps/view/view_server.hpp"
 #include "render/figure.hpp"
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
 #include "render/video_encoder.hpp"
+#include "run/case_file.hpp"
 #include "solver/state_io.hpp"
 #include "solver/strain_window.hpp"
 
@@ -131,11 +131,14 @@ class RawClient {
   }
   RawClient(const RawClient&) = delete;
   ~RawClient() { ::close(fd_); }
-  void send(const std::string& text) { ASSERT_EQ(::send(fd_, text.data(), text.size(), MSG_NOSIGNAL), static_cast<ssize_t>(text.size())); }
+  void send(const std::string& text) {
+    ASSERT_EQ(::send(fd_, text.data(), text.size(), MSG_NOSIGNAL), static_cast<ssize_t>(text.size()));
+  }
   // What arrives until `end` has come, the server closes, or `seconds` pass.
   std::string read_until(const std::string& end, double seconds) {
     std::string got;
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    const auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
     while (got.find(end) == std::string::npos && wait_readable(deadline)) {
       char buf[4096];
       const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
