@@ -374,6 +374,23 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
   if (failure) std::rethrow_exception(failure);
 }
 
+// Each case's folder claimed before any work: one that holds a run is
+// refused (nothing of an earlier paper is lost), or emptied with --overwrite.
+void claim_case_folders(const std::vector<Case>& cases, const std::vector<Row>& rows, bool overwrite) {
+  const Existing existing = overwrite ? Existing::Overwrite : Existing::Refuse;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const fs::path& case_dir = rows[k].folder;
+    std::string held;
+    try {
+      held = claim_run_directory(case_dir, cases[k].text, existing);
+    } catch (const RunDirectoryTaken& e) {  // the paper has no --resume
+      throw std::runtime_error(case_dir.string() + " holds " + e.held +
+                               ": --overwrite replaces the paper's runs, or -o names another folder");
+    }
+    if (!held.empty()) std::printf("  replacing %s in %s\n", held.c_str(), case_dir.string().c_str());
+  }
+}
+
 }  // namespace
 
 int run_paper(const PaperOptions& o) {
@@ -404,20 +421,7 @@ int run_paper(const PaperOptions& o) {
       rows.push_back(r);
       movies.push_back(movie);
     }
-  // Each case's folder claimed before any work: one that holds a run is
-  // refused (nothing of an earlier paper is lost), or emptied with --overwrite.
-  const Existing existing = o.overwrite ? Existing::Overwrite : Existing::Refuse;
-  for (std::size_t k = 0; k < cases.size(); ++k) {
-    const fs::path& case_dir = rows[k].folder;
-    std::string held;
-    try {
-      held = claim_run_directory(case_dir, cases[k].text, existing);
-    } catch (const RunDirectoryTaken& e) {  // the paper has no --resume
-      throw std::runtime_error(case_dir.string() + " holds " + e.held +
-                               ": --overwrite replaces the paper's runs, or -o names another folder");
-    }
-    if (!held.empty()) std::printf("  replacing %s in %s\n", held.c_str(), case_dir.string().c_str());
-  }
+  claim_case_folders(cases, rows, o.overwrite);
   const int jobs = o.jobs > 0 ? o.jobs : usable_cpus().cpus;
   std::string command = "ovaldem paper";
   if (o.quick) command += " --quick";
