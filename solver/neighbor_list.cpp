@@ -21,27 +21,12 @@ double turn_reach(double a, double b) { return (a * a - b * b) / (2.0 * b); }
 }  // namespace
 
 void ContactPairs::clear() {
-  i.clear();
-  j.clear();
-  wrap.clear();
-  spring.clear();
-  for (auto* v : {&warm_nx, &warm_ny, &warm_inv_sa, &warm_inv_sb, &warm_inv_g2}) v->clear();
-  touching.clear();
+  for_each_array([this](auto array) { (this->*array).clear(); });
 }
 
 void ContactPairs::append(const ContactPairs& more) {
-  auto add = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
-  add(i, more.i);
-  add(j, more.j);
-  add(wrap, more.wrap);
-  add(spring, more.spring);
-  add(touching, more.touching);
-  if (!keeps_warm) return;
-  add(warm_nx, more.warm_nx);
-  add(warm_ny, more.warm_ny);
-  add(warm_inv_sa, more.warm_inv_sa);
-  add(warm_inv_sb, more.warm_inv_sb);
-  add(warm_inv_g2, more.warm_inv_g2);
+  for_each_array(
+      [&](auto array) { (this->*array).insert((this->*array).end(), (more.*array).begin(), (more.*array).end()); });
 }
 
 void ContactPairs::put_touching_first(ThreadPool& pool) {
@@ -65,12 +50,7 @@ void ContactPairs::put_touching_first(ThreadPool& pool) {
       std::copy_n(v.begin() + static_cast<std::ptrdiff_t>(b), n, was);
       for (std::size_t k = 0; k < n; ++k) v[b + k] = was[order[k]];
     };
-    permute(i);
-    permute(j);
-    permute(wrap);
-    permute(spring);
-    permute(touching);
-    for (auto* v : {&warm_nx, &warm_ny, &warm_inv_sa, &warm_inv_sb, &warm_inv_g2}) permute(*v);
+    for_each_array([&](auto array) { permute(this->*array); });
   });
 }
 
@@ -313,8 +293,9 @@ void NeighborList::assume_built_angles(const Particles& p) {
 }
 
 std::size_t ContactPairs::bytes() const {
-  auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return cap(i) + cap(j) + cap(wrap) + cap(spring) + 5 * cap(warm_nx) + cap(touching);
+  std::size_t held = 0;
+  for_each_array([&](auto array) { held += (this->*array).capacity() * sizeof((this->*array)[0]); });
+  return held;
 }
 
 std::size_t NeighborList::bytes() const {

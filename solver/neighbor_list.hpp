@@ -65,6 +65,15 @@ struct ContactPairs {
     warm_inv_sb[k] = w.inv_sb;
     warm_inv_g2[k] = w.inv_g2;
   }
+  // Calls f(&ContactPairs::array) for every per-pair array: the one list
+  // that clear, append, the reordering and bytes() go through (the warm
+  // starts are empty where none are kept).
+  template <class F>
+  static void for_each_array(F&& f) {
+    f(&ContactPairs::i), f(&ContactPairs::j), f(&ContactPairs::wrap), f(&ContactPairs::spring);
+    f(&ContactPairs::warm_nx), f(&ContactPairs::warm_ny), f(&ContactPairs::warm_inv_sa);
+    f(&ContactPairs::warm_inv_sb), f(&ContactPairs::warm_inv_g2), f(&ContactPairs::touching);
+  }
   void clear();
   void append(const ContactPairs& more);
   // Within each block of kPairBlock pairs, the touching pairs first (each

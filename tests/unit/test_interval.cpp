@@ -15,12 +15,11 @@
 #include <sstream>
 #include <string>
 
-#include <unistd.h>
-
 #include "run/interval.hpp"
 #include "run/json_file.hpp"
 #include "run/study_file.hpp"
 #include "run/sweep_points.hpp"
+#include "temp_dir.hpp"
 
 namespace ovaldem::app {
 namespace {
@@ -80,9 +79,6 @@ TEST(Interval, SampleAndWelchDifferenceByHand) {
 class StudyIntervals : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ovaldem_intervals_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     std::ofstream(dir_ / "study.toml") << "name = \"intervals\"\nbase = \"" << OVALDEM_SOURCE_DIR
                                        << "/tests/cases/tiny-shear.toml\"\n[axes]\n\"elements.flatness\" = [1.0, 0.5]\n"
                                           "seed = [1, 2, 3]\n";
@@ -95,8 +91,8 @@ class StudyIntervals : public ::testing::Test {
       std::ofstream(point / "final.state") << "";
     }
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const test::TempDir temp_{"ovaldem_intervals"};
+  const fs::path& dir_ = temp_.path();
   Study study_;
 };
 

@@ -13,13 +13,12 @@
 #include <set>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "run/case_file.hpp"
 #include "run/json_file.hpp"
 #include "run/reference.hpp"
 #include "run/series_csv.hpp"
 #include "run/summary.hpp"
+#include "temp_dir.hpp"
 
 namespace ovaldem::app {
 namespace {
@@ -72,12 +71,6 @@ TEST(Reference, EverySeriesColumnIsDescribedInTheHeadersOrder) {
 
 class SummaryKeys : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ovaldem_reference_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // The keys of the summary of a run of `loading`: every optional part present.
   std::set<std::string> keys_written(ShearParams::Loading loading) {
     Case c = load_case(OVALDEM_SOURCE_DIR "/tests/cases/tiny-shear.toml");
@@ -96,7 +89,8 @@ class SummaryKeys : public ::testing::Test {
     for (auto k = j.begin(); k != j.end(); ++k) keys.insert(k.key());
     return keys;
   }
-  fs::path dir_;
+  const test::TempDir temp_{"ovaldem_reference"};
+  const fs::path& dir_ = temp_.path();
 };
 
 TEST_F(SummaryKeys, EveryKeyWrittenIsDescribedAndEveryDescribedKeyIsWritten) {

@@ -9,13 +9,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
-
 #include "helpers.hpp"
 #include "run/run_directory.hpp"
 #include "solver/output_file.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/state_io.hpp"
+#include "temp_dir.hpp"
 
 namespace ovaldem::app {
 namespace {
@@ -24,12 +23,6 @@ namespace fs = std::filesystem;
 
 class RunDirectory : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ovaldem_run_directory_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // A small specimen, and states of it sheared by `steps` steps.
   static const Specimen& specimen() {
     PreparationParams p;
@@ -43,7 +36,8 @@ class RunDirectory : public ::testing::Test {
     for (int k = 0; k < steps; ++k) t.step();
     save_state(path.string(), w, &t);
   }
-  fs::path dir_;
+  const test::TempDir temp_{"ovaldem_run_directory"};
+  const fs::path& dir_ = temp_.path();
 };
 
 TEST_F(RunDirectory, WallTimeAndDensitySearchComeBackAsWritten) {

@@ -7,10 +7,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
-
 #include "run/case_file.hpp"
 #include "run/study_file.hpp"
+#include "temp_dir.hpp"
 
 namespace ovaldem::app {
 namespace {
@@ -19,11 +18,6 @@ namespace fs = std::filesystem;
 
 class StudyFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ovaldem_study_file_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // A study of the tiny case with `body` after its name and base.
   std::string write(const std::string& body) {
     const fs::path path = dir_ / "study.toml";
@@ -40,7 +34,8 @@ class StudyFile : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
+  const test::TempDir temp_{"ovaldem_study_file"};
+  const fs::path& dir_ = temp_.path();
 };
 
 TEST_F(StudyFile, AGridVariesTheLastAxisFastestAndEachPointIsItsCase) {

@@ -10,12 +10,11 @@
 #include <filesystem>
 #include <limits>
 
-#include <unistd.h>
-
 #include "run/case_file.hpp"
 #include "run/json_file.hpp"
 #include "run/summary.hpp"
 #include "solver/output_file.hpp"
+#include "temp_dir.hpp"
 
 namespace ovaldem::app {
 namespace {
@@ -24,13 +23,8 @@ namespace fs = std::filesystem;
 
 class Summary : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ovaldem_summary_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const test::TempDir temp_{"ovaldem_summary"};
+  const fs::path& dir_ = temp_.path();
 };
 
 TEST_F(Summary, NonFiniteValuesAreNullAndPythonReadsTheFile) {

@@ -14,6 +14,7 @@
 #include "run/study_file.hpp"
 #include "run/sweep_points.hpp"
 #include "solver/output_file.hpp"
+#include "temp_dir.hpp"
 
 namespace ovaldem::app {
 namespace {
@@ -23,18 +24,16 @@ namespace fs = std::filesystem;
 class SweepPoints : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ovaldem_sweep_points_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     std::ofstream(dir_ / "study.toml") << "name = \"points\"\nbase = \"" << OVALDEM_SOURCE_DIR
                                        << "/tests/cases/tiny-shear.toml\"\n[axes]\nseed = [1, 2, 3, 4]\n";
     study_ = load_study((dir_ / "study.toml").string());
     out_ = dir_ / "out";
     place_points(study_, out_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path point(int k) const { return out_ / study_.points[static_cast<std::size_t>(k)].name; }
-  fs::path dir_, out_;
+  const test::TempDir temp_{"ovaldem_sweep_points"};
+  const fs::path& dir_ = temp_.path();
+  fs::path out_;
   Study study_;
 };
 
