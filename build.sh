@@ -94,7 +94,9 @@ case "$action" in
     # threads and SIMD levels; the longest physics runs; the slow-client
     # test, whose 1 s answers ASan's slowdown would miss, while the viewer's
     # unit tests take its server through ASan; the docs' hundred command
-    # lines, which parse as the other tests' do), the browser test
+    # lines, which parse as the other tests' do; the two movie round trips of
+    # band accuracy at crf 20 and 30, whose encoder, decoder and frame band
+    # test_video's cases and cli.band_of_a_movie take through ASan), the browser test
     # (chromium under ASan's slowdown) and the benchmarks. LeakSanitizer's
     # reports of allocations a library keeps on purpose are suppressed by
     # name in tests/sanitizer/lsan.supp; ours are not.
@@ -109,7 +111,8 @@ case "$action" in
     slow+='|sweep[.]local_executor|sweep[.]slurm_cluster|cli[.]view_slow_clients|cli[.]doc_commands'
     slow+='|cli[.]paper_quick|cli[.]paper_refuses_to_replace_a_paper|PaperQuick[.].*|Simd[.]LevelsGiveTheSameBits|Threads[.]ShearedOvalsAreBitIdentical.*'
     slow+='|Determinism[.]SameInputGivesBitIdenticalState|StressControl[.]ALargerCyclicStressRatioLiquefiesSooner'
-    slow+='|Shear[.]StrainGoesIntoTheSpecimen|Shear[.]RoughDepositionGivesALooserSpecimen|Shear[.]TinyStrainIsElastic)$'
+    slow+='|Shear[.]StrainGoesIntoTheSpecimen|Shear[.]RoughDepositionGivesALooserSpecimen|Shear[.]TinyStrainIsElastic'
+    slow+='|ShearZone[.]ErfProfilesComeBackFromMoviesAtCrf20And30|ActiveBand[.]DriftingWideningErfBandComesBackFromPngsAndMovieOfDux)$'
     cd "$build_dir" && exec ctest --output-on-failure -j "$jobs" --timeout 900 -E "$slow" "$@" ;;
   fuzz)
     seconds="${1:-60}"

@@ -85,7 +85,7 @@ void define_case(py::module_& m) {
   py::class_<Case>(m, "Case", "A case as a case file (TOML) gives it, checked as `ovaldem run` checks it.")
       .def_readonly("name", &Case::name, "The case's name (its runs go to out/NAME by default).")
       .def_readonly("text", &Case::text, "The case as TOML text.")
-      .def_readwrite("threads", &Case::threads, "Solver threads (0: automatic).")
+      .def_readwrite("threads", &Case::threads, "The threads that step the solver; 0 lets ovaldem choose.")
       .def_static(
           "from_file", [](const fs::path& path) { return load_case(must_exist(path)); }, py::arg("path"),
           "Reads a case file.\n\nParameters\n----------\npath : str or os.PathLike\n    A case file (TOML).\n\n"

@@ -99,7 +99,7 @@ void define_figures(py::module_& m) {
             for (const auto& [k, v] : f.metadata) d[py::str(k)] = v;
             return d;
           },
-          "The PNG's text chunks (Quantity, Gamma, Range, ...), a dict of str.")
+          "The PNG's text chunks (Quantity, Gamma, RangeLow, RangeHigh, ...), a dict of str.")
       .def_readonly("range", &Figure::range, "The colour range a render used, in the quantity's unit; None for a plot.")
       .def_readonly("dpi", &Figure::dpi, "The resolution written to the PNG.")
       .def("_repr_png_", [](const Figure& f) { return py::bytes(f.png()); })

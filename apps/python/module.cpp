@@ -20,6 +20,10 @@ PYBIND11_MODULE(_ovaldem, m) {
   static py::exception<void> case_error(m, "CaseError", py::make_tuple(error, py::handle(PyExc_ValueError)));
   static py::exception<void> missing(m, "MissingFileError", py::make_tuple(error, py::handle(PyExc_FileNotFoundError)));
   static py::exception<void> run_exists(m, "RunExistsError", py::make_tuple(error, py::handle(PyExc_FileExistsError)));
+  error.doc() = "The base of every error of ovaldem's own.";
+  case_error.doc() = "A case (a file, TOML text or a dict) that `ovaldem run` would refuse: the message names the key.";
+  missing.doc() = "A file or folder a call reads that is not there.";
+  run_exists.doc() = "A run directory that holds a run, given without resume=True or overwrite=True.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -383,6 +383,7 @@ class States(Sequence[State]):
     indexed: len(), [k], [a:b], iteration, at(gamma=)."""
 
     def __init__(self, paths: Sequence[pathlib.Path]) -> None:
+        #: The state files, in order.
         self.paths = list(paths)
         self._gammas: list[float] | None = None
 
@@ -446,6 +447,7 @@ class Run:
 
     @property
     def complete(self) -> bool:
+        """Whether the run finished (its summary.json is written)."""
         return (self.directory / "summary.json").exists()
 
     @property
