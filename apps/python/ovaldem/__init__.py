@@ -13,6 +13,7 @@ file gives it signatures, progress bars and the objects for runs and studies.
 """
 from __future__ import annotations
 
+import contextlib
 import csv
 import importlib
 import importlib.util
@@ -101,30 +102,11 @@ def _new_bar(stage: str) -> Any:
                 "{elapsed}<{remaining}", file=sys.stderr)
 
 
-class _Quiet:
-    def __enter__(self) -> None:
-        return None
-
-    def __exit__(self, kind: type[BaseException] | None, error: BaseException | None,
-                 trace: TracebackType | None) -> None:
-        return None
-
-
 def _progress(quiet: bool, progress: Progress | None) -> Any:
-    """The progress a long call reports to: none, the caller's, or bars."""
-    if quiet:
-        return _Quiet()
-    if progress is not None:
-        return _Given(progress)
+    """The progress a long call reports to, as a context: none, the caller's, or bars."""
+    if quiet or progress is not None:
+        return contextlib.nullcontext(None if quiet else progress)
     return _Bars()
-
-
-class _Given(_Quiet):
-    def __init__(self, progress: Progress) -> None:
-        self._progress = progress
-
-    def __enter__(self) -> Progress:  # type: ignore[override]
-        return self._progress
 
 
 # --- a command's options ---------------------------------------------------
