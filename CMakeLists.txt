@@ -59,6 +59,7 @@ include(GNUInstallDirs)
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 add_subdirectory(solver)
+add_subdirectory(analysis)
 if(NOT OVALDEM_SOLVER_ONLY)
   find_package(nlohmann_json 3 REQUIRED)  # the run library's JSON, and the tests' readers
   add_subdirectory(render)

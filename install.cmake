@@ -1,12 +1,13 @@
 # SPDX-License-Identifier: MIT
 # What `cmake --install` puts under the prefix (GNUInstallDirs):
 #   bin/ovaldem
-#   lib/libovaldem_{solver,render,export,run}.a
-#   include/ovaldem/{solver,render,export,run}/*.hpp  (-I include/ovaldem, so
+#   lib/libovaldem_{solver,analysis,render,export,run}.a
+#   include/ovaldem/{solver,analysis,render,export,run}/*.hpp  (-I include/ovaldem, so
 #       that the headers' own "solver/..." includes resolve, and nothing
 #       lands beside other projects' headers in include/)
 #   lib/cmake/ovaldem/  ovaldemConfig.cmake: find_package(ovaldem) gives
-#       ovaldem::solver, ovaldem::render, ovaldem::export and ovaldem::run,
+#       ovaldem::solver, ovaldem::analysis, ovaldem::render, ovaldem::export and
+#       ovaldem::run,
 #       their dependencies found by the config
 #   share/ovaldem/{cases,studies}, share/man/man1/ovaldem.1,
 #   share/bash-completion/completions/ovaldem
@@ -24,6 +25,7 @@ function(ovaldem_install_library target name)
 endfunction()
 
 ovaldem_install_library(ovaldem_solver solver)
+ovaldem_install_library(ovaldem_analysis analysis)
 if(NOT OVALDEM_SOLVER_ONLY)
   ovaldem_install_library(ovaldem_render render)
   ovaldem_install_library(ovaldem_export export)

@@ -16,13 +16,14 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 # What each layer may include (beside itself).
 MAY_USE = {
     "solver": set(),
-    "render": {"solver"},
+    "analysis": {"solver"},
+    "render": {"solver", "analysis"},
     "export": {"solver"},
-    "run": {"solver", "render", "export"},
-    "apps/view": {"solver", "render", "export", "run"},
-    "apps/cli": {"solver", "render", "export", "run", "apps/view"},
-    "apps/python": {"solver", "render", "export", "run", "apps/view", "apps/cli"},
-    "apps": {"solver", "render", "export", "run", "apps/view", "apps/cli"},  # main.cpp
+    "run": {"solver", "analysis", "render", "export"},
+    "apps/view": {"solver", "analysis", "render", "export", "run"},
+    "apps/cli": {"solver", "analysis", "render", "export", "run", "apps/view"},
+    "apps/python": {"solver", "analysis", "render", "export", "run", "apps/view", "apps/cli"},
+    "apps": {"solver", "analysis", "render", "export", "run", "apps/view", "apps/cli"},  # main.cpp
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 

@@ -26,6 +26,6 @@ add_library(ovaldem_render
 )
 target_include_directories(ovaldem_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
-target_link_libraries(ovaldem_render PUBLIC ovaldem_solver PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG PNG::PNG Freetype::Freetype)
+target_link_libraries(ovaldem_render PUBLIC ovaldem_analysis PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG PNG::PNG Freetype::Freetype)
 target_compile_definitions(ovaldem_render PRIVATE
   OVALDEM_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

@@ -19,7 +19,7 @@ BandHistory::BandHistory() {
   centre.colour = 3;
 }
 
-void BandHistory::add(double x, const BandWidth& b, double plate_bottom, double d) {
+void BandHistory::add(double x, const analysis::BandWidth& b, double plate_bottom, double d) {
   for (auto [series, v] : {std::pair{&fwhm, b.fwhm / d},
                            {&w10_90, b.w10_90 / d},
                            {&erf, b.erf / d},

@@ -8,10 +8,10 @@
 
 #include <optional>
 
+#include "analysis/shear_zone.hpp"
 #include "render/image.hpp"
 #include "render/plot.hpp"
 #include "render/side_panel.hpp"
-#include "solver/shear_zone.hpp"
 
 namespace ovaldem::render {
 
@@ -19,7 +19,7 @@ struct BandHistory {
   Series fwhm, w10_90, erf, centre;  // x: gamma [%] (or frame number); y: [mean diameters]
   BandHistory();
   // A band measured at strain `x`: widths over `d`, its centre above `plate_bottom` [m].
-  void add(double x, const BandWidth& b, double plate_bottom, double d);
+  void add(double x, const analysis::BandWidth& b, double plate_bottom, double d);
   bool empty() const { return fwhm.x.empty(); }
   double top() const;  // the largest value of the four
 };

@@ -8,12 +8,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/shear_zone.hpp"
 #include "render/colormap.hpp"
 #include "render/draw.hpp"
 #include "render/text.hpp"
 #include "render/ticks.hpp"
 #include "solver/provenance.hpp"
-#include "solver/shear_zone.hpp"
 
 namespace ovaldem::render {
 
@@ -133,7 +133,7 @@ std::vector<double> element_values(const Snapshot& s, Quantity q) {
   // shear) has no increments to share out: zero.
   const double top_dx = s.window ? s.window->top_dx : 0.0;
   const double per_travel = top_dx != 0.0 ? 1.0 / top_dx : 0.0;
-  const double d = q == Quantity::Drotation ? mean_diameter(s) : 0.0;
+  const double d = q == Quantity::Drotation ? analysis::mean_diameter(s) : 0.0;
   std::vector<double> v(s.size());
   const double scale = info(q).scale;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -514,7 +514,7 @@ Metadata figure_metadata(const FigureFrame& f, const QuantityInfo& qi, const Col
       {"CellPixels", std::to_string(left) + " " + std::to_string(f.row(Y0 + (w.y1 - w.y0) * scale)) + " " +
                          std::to_string(left + cell_w) + " " + std::to_string(f.row(Y0))},
       {"PlateBottom", exact(s.y_bottom)},
-      {"MeanDiameter", exact(mean_diameter(s))},
+      {"MeanDiameter", exact(analysis::mean_diameter(s))},
       {"PlateTop", exact(s.has_top ? s.y_top : l.y_hi)},
       // The world window shown [m]: x0 x1 y0 y1 (the whole cell unless zoomed).
       {"Window", exact(w.x0) + " " + exact(w.x1) + " " + exact(w.y0) + " " + exact(w.y1)},
@@ -550,7 +550,7 @@ Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const F
   Image img =
       renderer.draw(o.width, l.height, kBackground, ellipse_instances(f, values, range, cmap), clip, outline, kOutline);
   draw_plates(f, img);
-  const double px_per_diameter = mean_diameter(s) * l.scale;
+  const double px_per_diameter = analysis::mean_diameter(s) * l.scale;
   const double force_cap = o.forces ? draw_force_chains(f, img, px_per_diameter) : 0.0;
   if (o.arrows && s.has_reference) draw_arrows(f, img);
   TextRenderer& text = TextRenderer::cached(l.font);

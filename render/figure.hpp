@@ -38,7 +38,7 @@ struct QuantityInfo {
   double scale;             // SI value times scale = the unit shown
   bool reference;           // counts from the start of shear (zero without it)
   bool contacts;            // from the snapshot's contact network
-  // Over a strain window (an incremental snapshot, solver/strain_window.hpp),
+  // Over a strain window (an incremental snapshot, analysis/strain_window.hpp),
   // normalised so that its range is fixed by construction.
   bool window;
   std::optional<std::pair<double, double>> fixed_range;

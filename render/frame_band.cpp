@@ -70,7 +70,7 @@ FrameCalibration calibrate(const PngFile& png, const std::string& path, const Ca
   return c;
 }
 
-Profile frame_profile(const PngFile& png, const FrameCalibration& c, double bin) {
+analysis::Profile frame_profile(const PngFile& png, const FrameCalibration& c, double bin) {
   if (!(bin > 0.0)) throw std::invalid_argument("profile bin must be > 0 m");
   const Colormap map = Colormap::named(c.colormap);
   const double height = c.plate_top - c.plate_bottom;
@@ -90,7 +90,7 @@ Profile frame_profile(const PngFile& png, const FrameCalibration& c, double bin)
       ++count[static_cast<std::size_t>(k)];
     }
   }
-  Profile p;
+  analysis::Profile p;
   for (int k = 0; k < n; ++k)
     if (count[static_cast<std::size_t>(k)] > 0) {
       p.y.push_back(c.plate_bottom + (k + 0.5) * height / n);

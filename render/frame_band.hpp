@@ -3,17 +3,17 @@
 // The displacement profile u_x(y) read back from a rendered frame: each
 // pixel's value by inverting the colormap, pixels the map does not produce
 // (background, outlines, arrows, text, plates) ignored, rows averaged and
-// binned like the particle profile (solver/shear_zone.hpp). A frame of
+// binned like the particle profile (analysis/shear_zone.hpp). A frame of
 // the incremental u_x (dux, a share of the top plate's travel over the
 // window) gives u_x over the window in metres, from the travel its metadata
 // names; one of drotation gives the profile of |d theta d / dU| for the
-// rotation width (solver/shear_zone.hpp, (d)).
+// rotation width (analysis/shear_zone.hpp, (d)).
 
 #include <optional>
 #include <string>
 
+#include "analysis/shear_zone.hpp"
 #include "render/png_io.hpp"
-#include "solver/shear_zone.hpp"
 
 namespace ovaldem::render {
 
@@ -56,6 +56,6 @@ struct CalibrationOverrides {
 FrameCalibration calibrate(const PngFile& png, const std::string& path, const CalibrationOverrides& o);
 
 // The rows' mean value (drotation: mean magnitude) in bins of about `bin` [m].
-Profile frame_profile(const PngFile& png, const FrameCalibration& cal, double bin);
+analysis::Profile frame_profile(const PngFile& png, const FrameCalibration& cal, double bin);
 
 }  // namespace ovaldem::render

@@ -37,8 +37,9 @@ void MovieSink::consume(const Snapshot& snapshot) {
   }
   if (options_.band_panel) {
     // Tracked from frame to frame (measure_band: two bands of near-equal slope).
-    if (const std::optional<BandWidth> b = snapshot_band(snapshot, 1.0, previous_band_ ? &*previous_band_ : nullptr)) {
-      bands_.add(100.0 * snapshot.gamma, *b, snapshot.y_bottom, mean_diameter(snapshot));
+    if (const std::optional<analysis::BandWidth> b =
+            analysis::snapshot_band(snapshot, 1.0, previous_band_ ? &*previous_band_ : nullptr)) {
+      bands_.add(100.0 * snapshot.gamma, *b, snapshot.y_bottom, analysis::mean_diameter(snapshot));
       previous_band_ = b;
     }
   }

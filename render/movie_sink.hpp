@@ -64,7 +64,7 @@ class MovieSink : public SnapshotSink {
   long frames_ = 0;
   Series history_;     // gamma [%] and tau [kPa] of the frames so far
   BandHistory bands_;  // the band of the frames so far that have one
-  std::optional<BandWidth> previous_band_;
+  std::optional<analysis::BandWidth> previous_band_;
 };
 
 }  // namespace ovaldem::render

@@ -26,6 +26,7 @@ add_library(ovaldem_run
   interval.cpp
   json_file.cpp
   summary.cpp
+  state_windows.cpp
   output_series.cpp
   output_states.cpp
   output_frames.cpp
@@ -40,5 +41,5 @@ add_library(ovaldem_run
 )
 target_include_directories(ovaldem_run PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
-target_link_libraries(ovaldem_run PUBLIC ovaldem_solver ovaldem_render ovaldem_export tomlplusplus::tomlplusplus
+target_link_libraries(ovaldem_run PUBLIC ovaldem_solver ovaldem_analysis ovaldem_render ovaldem_export tomlplusplus::tomlplusplus
                                          nlohmann_json::nlohmann_json)

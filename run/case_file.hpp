@@ -23,7 +23,7 @@ struct OutputParams {
   // Wall time between checkpoints of a shear (checkpoint.state, what
   // --resume continues from after a kill; a stop signal writes one too).
   double checkpoint_minutes = 10.0;
-  // The strain window of incremental fields (solver/strain_window.hpp): of
+  // The strain window of incremental fields (analysis/strain_window.hpp): of
   // a movie coloured by dux or drotation, and of the active band the
   // summary gives over the last third of a monotonic shear.
   double window = 0.02;

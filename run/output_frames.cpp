@@ -7,12 +7,12 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "analysis/strain_window.hpp"
 #include "render/movie_sink.hpp"
 #include "render/ticks.hpp"
 #include "run/shear_output.hpp"
 #include "solver/snapshot_sink.hpp"
 #include "solver/state_io.hpp"
-#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -79,7 +79,7 @@ std::unique_ptr<ShearOutput> frames_output(const ShearRun& run) {
   // An incremental field's frames, each over the window before it (its
   // band panel then shows the active band).
   if (render::info(o.figure.quantity).window)
-    sink = std::make_unique<WindowedSink>(std::move(sink), m.window > 0.0 ? m.window : run.c.output.window);
+    sink = std::make_unique<analysis::WindowedSink>(std::move(sink), m.window > 0.0 ? m.window : run.c.output.window);
   sink = std::make_unique<AsyncSink>(std::move(sink), 4);
   if (run.k_start > 0) {
     const int n = replay_frames(*sink, run.dir / "states", run.world.step_count(), run.c.name);

@@ -6,8 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "analysis/shear_zone.hpp"
 #include "run/json_file.hpp"
-#include "solver/shear_zone.hpp"
+#include "run/state_windows.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 
@@ -17,20 +18,20 @@ namespace fs = std::filesystem;
 
 FinalBand final_band(const World& world, const ShearTest& test) {
   const Snapshot s = make_snapshot(world, &test.state(), "");
-  const double d = mean_diameter(s);
+  const double d = analysis::mean_diameter(s);
   try {
-    const BandWidth b = measure_band(displacement_profile(s, d));
+    const analysis::BandWidth b = analysis::measure_band(analysis::displacement_profile(s, d));
     return {true, b.fwhm / d, b.w10_90 / d, b.erf / d, 1e3 * (b.centre - world.bottom().y)};
   } catch (const std::invalid_argument&) {  // no band (a flat profile): left out of the summary
     return {};
   }
 }
 
-std::optional<ActiveBand> run_active_band(const fs::path& dir, const Case& c) {
+std::optional<analysis::ActiveBand> run_active_band(const fs::path& dir, const Case& c) {
   if (c.shear.loading != ShearParams::Loading::Monotonic || !(c.output.state_every_strain > 0.0) ||
       !fs::is_directory(dir / "states"))
     return std::nullopt;
-  const ActiveBandRange range{c.output.window, c.shear.final_strain * 2.0 / 3.0, c.shear.final_strain};
+  const analysis::ActiveBandRange range{c.output.window, c.shear.final_strain * 2.0 / 3.0, c.shear.final_strain};
   return active_band_of_states(state_files((dir / "states").string()), range);
 }
 
@@ -212,7 +213,7 @@ void add_regime(Json& j, const ShearSummary& s) {
       "first sample; max: largest magnitude after the first tenth of the samples";
 }
 
-void add_bands(Json& j, const FinalBand& band, const std::optional<ActiveBand>& active) {
+void add_bands(Json& j, const FinalBand& band, const std::optional<analysis::ActiveBand>& active) {
   if (band.measured) {
     j["band_fwhm_d"] = rounded(band.fwhm_d);
     j["band_10_90_d"] = rounded(band.w10_90_d);
@@ -221,7 +222,7 @@ void add_bands(Json& j, const FinalBand& band, const std::optional<ActiveBand>& 
     j["band_definition"] = "final state, particles, bins of one mean diameter; centre above the bottom plate";
   }
   if (!active) return;
-  auto spread = [&](const std::string& key, const Spread& v) {
+  auto spread = [&](const std::string& key, const analysis::Spread& v) {
     j["active_band_" + key + "_d"] = v.n ? reached(v.mean) : Json(nullptr);
     j["active_band_" + key + "_sd_d"] = v.n ? reached(v.sd) : Json(nullptr);
   };
@@ -245,7 +246,7 @@ void add_bands(Json& j, const FinalBand& band, const std::optional<ActiveBand>& 
 
 void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, const ShearSummary& s,
                    const std::vector<ShearSample>& samples, const FinalBand& band,
-                   const std::optional<ActiveBand>& active) {
+                   const std::optional<analysis::ActiveBand>& active) {
   Json j = Json::object();
   add_specimen(j, c, r);
   add_loading(j, c, s, samples);

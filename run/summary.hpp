@@ -8,9 +8,9 @@
 #include <optional>
 #include <vector>
 
+#include "analysis/active_band.hpp"
 #include "run/case_file.hpp"
 #include "run/run_case.hpp"
-#include "solver/active_band.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/world.hpp"
 
@@ -27,13 +27,13 @@ FinalBand final_band(const World& world, const ShearTest& test);
 // The active band over the last third of a monotonic shear (where the
 // large-strain friction is taken too), from the run's states in dir/states:
 // the band of each window of output.window strain between two of them,
-// tracked (solver/active_band.hpp). None without states or a band.
-std::optional<ActiveBand> run_active_band(const std::filesystem::path& dir, const Case& c);
+// tracked (analysis/active_band.hpp). None without states or a band.
+std::optional<analysis::ActiveBand> run_active_band(const std::filesystem::path& dir, const Case& c);
 
 // Writes dir/summary.json (under a temporary name, renamed when complete).
 void write_summary(const std::filesystem::path& dir, const Case& c, const CaseResult& r, const ShearSummary& s,
                    const std::vector<ShearSample>& samples, const FinalBand& band,
-                   const std::optional<ActiveBand>& active);
+                   const std::optional<analysis::ActiveBand>& active);
 
 // Every key write_summary may write, with what it holds.
 struct SummaryKey {

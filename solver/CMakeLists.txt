@@ -23,9 +23,6 @@ add_library(ovaldem_solver
   contact_network.cpp
   snapshot.cpp
   snapshot_sink.cpp
-  shear_zone.cpp
-  strain_window.cpp
-  active_band.cpp
   provenance.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/provenance_values.cpp
 )

@@ -41,7 +41,7 @@ struct Snapshot {
   std::vector<std::uint8_t> layer;
   bool has_reference = false;
   double top_x = 0.0;  // the top plate's horizontal displacement since the reference [m]
-  // An incremental snapshot (solver/strain_window.hpp) counts ux, uy and
+  // An incremental snapshot (analysis/strain_window.hpp) counts ux, uy and
   // rotation from the start of its window instead.
   std::optional<StrainWindow> window;
   // The contacts, forces and element stresses at these positions; empty for

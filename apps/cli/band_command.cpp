@@ -10,6 +10,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "analysis/active_band.hpp"
+#include "analysis/strain_window.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/option_tables.hpp"
@@ -21,11 +23,10 @@
 #include "render/video_encoder.hpp"
 #include "run/json_file.hpp"
 #include "run/series_csv.hpp"
-#include "solver/active_band.hpp"
+#include "run/state_windows.hpp"
 #include "solver/provenance.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
-#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -116,15 +117,15 @@ MovieMetadata movie_metadata(const std::string& movie) {
 // The band's evolution as CSV (movies and states alike): the centre above
 // the bottom plate, the widths and the displacement jump in mean diameters;
 // of an incremental field, the strain its window starts at and the
-// rotation width (solver/shear_zone.hpp, (d)).
+// rotation width (analysis/shear_zone.hpp, (d)).
 constexpr const char* kBandCsvHeader = "frame,step,gamma,centre_d,fwhm_d,w10_90_d,erf_d,jump_d,gamma0,rotation_d\n";
 
 // One row (a frame or a state); empty widths where there is no band yet.
-void print_band_row(long k, const std::string& step, double gamma, const WindowBand& w, bool windowed) {
+void print_band_row(long k, const std::string& step, double gamma, const analysis::WindowBand& w, bool windowed) {
   std::printf("%ld,%s,", k, step.c_str());
   if (std::isfinite(gamma)) std::printf("%.6g", gamma);
   const double d = w.d;
-  if (const std::optional<BandWidth>& b = w.band)
+  if (const std::optional<analysis::BandWidth>& b = w.band)
     std::printf(",%.4g,%.4g,%.4g,%.4g,%.4g,", (b->centre - w.plate_bottom) / d, b->fwhm / d, b->w10_90 / d, b->erf / d,
                 b->jump / d);
   else
@@ -136,7 +137,7 @@ void print_band_row(long k, const std::string& step, double gamma, const WindowB
 }
 
 // The active band over the windows of a strain range as `--json` prints it.
-Json active_band_json(const std::optional<ActiveBand>& a, const BandOptions& o, const char* source) {
+Json active_band_json(const std::optional<analysis::ActiveBand>& a, const BandOptions& o, const char* source) {
   if (!a)
     throw std::runtime_error(o.input + ": no window with a band lies in gamma " + std::to_string(o.from_gamma) + "-" +
                              std::to_string(o.to_gamma));
@@ -145,7 +146,7 @@ Json active_band_json(const std::optional<ActiveBand>& a, const BandOptions& o, 
             {"from_gamma", rounded(a->range.from_gamma, 6)},
             {"to_gamma", rounded(a->range.to_gamma, 6)},
             {"windows", a->windows}};
-  const std::pair<const char*, const Spread*> rows[] = {
+  const std::pair<const char*, const analysis::Spread*> rows[] = {
       {"centre", &a->centre}, {"fwhm", &a->fwhm}, {"10_90", &a->w10_90}, {"erf", &a->erf}, {"rotation", &a->rotation}};
   for (const auto& [key, v] : rows) {
     if (v->n == 0) continue;
@@ -157,7 +158,7 @@ Json active_band_json(const std::optional<ActiveBand>& a, const BandOptions& o, 
 }
 
 // The active band over the windows of a strain range, as text or JSON.
-void print_active_band(const std::optional<ActiveBand>& a, const BandOptions& o, const char* source) {
+void print_active_band(const std::optional<analysis::ActiveBand>& a, const BandOptions& o, const char* source) {
   const Json j = active_band_json(a, o, source);
   if (o.json) {
     std::printf("%s\n", j.dump().c_str());
@@ -167,7 +168,7 @@ void print_active_band(const std::optional<ActiveBand>& a, const BandOptions& o,
       "active band of %s (%s): %d windows of %.3g strain in gamma %.3g-%.3g, mean +- standard deviation "
       "over them, in mean diameters\n",
       o.input.c_str(), source, a->windows, a->range.window, a->range.from_gamma, a->range.to_gamma);
-  const std::pair<const char*, const Spread*> rows[] = {
+  const std::pair<const char*, const analysis::Spread*> rows[] = {
       {"centre", &a->centre}, {"fwhm", &a->fwhm}, {"10_90", &a->w10_90}, {"erf", &a->erf}, {"rotation", &a->rotation}};
   const char* what[] = {"centre above the bottom plate", "full width at half maximum of d(du_x)/dy",
                         "height of the 10%-90% rise of du_x", "w of du_x = A + B erf((y - c)/w)",
@@ -192,9 +193,9 @@ void plot_band_history(const render::BandHistory& h, const BandOptions& o, bool 
 // previous frame's) or the rotation width (drotation). None before the shear,
 // where the frame is one colour and what varies is the codec's noise (a jump
 // under 2% of the colour range).
-WindowBand measure_frame(const render::PngFile& png, const render::FrameCalibration& cal, double bin,
-                         const BandWidth* previous) {
-  WindowBand w;
+analysis::WindowBand measure_frame(const render::PngFile& png, const render::FrameCalibration& cal, double bin,
+                                   const analysis::BandWidth* previous) {
+  analysis::WindowBand w;
   w.d = cal.mean_diameter;
   w.plate_bottom = cal.plate_bottom;
   const double gamma0 = std::atof(render::metadata_value(png.text, "WindowStartGamma").c_str());
@@ -202,11 +203,11 @@ WindowBand measure_frame(const render::PngFile& png, const render::FrameCalibrat
   w.gamma = std::atof(render::metadata_value(png.text, "Gamma").c_str());
   const double range = (cal.range_hi - cal.range_lo) * std::abs(cal.to_si);
   try {
-    const Profile p = render::frame_profile(png, cal, bin);
+    const analysis::Profile p = render::frame_profile(png, cal, bin);
     if (cal.quantity == "drotation") {
-      w.rotation = rotation_width(p);
+      w.rotation = analysis::rotation_width(p);
     } else {
-      w.band = measure_band(p, previous);
+      w.band = analysis::measure_band(p, previous);
       if (std::abs(w.band->jump) < 0.02 * range) w.band.reset();
     }
   } catch (const std::invalid_argument&) {  // no band yet (a flat profile)
@@ -246,14 +247,14 @@ int run_band_movie(const BandOptions& o) {
   if (averaged && !windowed)
     throw std::runtime_error(o.input +
                              ": --from-gamma needs a movie of an incremental field (--color-by dux or drotation)");
-  std::optional<ActiveBandMeter> meter;
+  std::optional<analysis::ActiveBandMeter> meter;
   if (averaged) {
     const double window = std::atof(render::metadata_value(meta.front(), "WindowStrain").c_str());
-    meter.emplace(ActiveBandRange{window, o.from_gamma, o.to_gamma}, o.bin_diameters);
+    meter.emplace(analysis::ActiveBandRange{window, o.from_gamma, o.to_gamma}, o.bin_diameters);
   }
   render::BandHistory history;
-  std::optional<BandWidth> previous;  // the band is tracked from frame to frame
-  long coarse = 0;                    // frames whose jump spans under 10% of the colour range
+  std::optional<analysis::BandWidth> previous;  // the band is tracked from frame to frame
+  long coarse = 0;                              // frames whose jump spans under 10% of the colour range
   double coarse_gamma = 0.0;
   if (!averaged) std::printf("%s", kBandCsvHeader);
   const long frames = render::for_each_frame(o.input, [&](long k, const render::Image& image) {
@@ -269,10 +270,10 @@ int run_band_movie(const BandOptions& o) {
     const double d = cal.mean_diameter;
     if (!(d > 0.0)) throw std::runtime_error(name + ": no mean diameter; give --mean-diameter MM");
     const double g = gamma_of(k);
-    WindowBand w = measure_frame(png, cal, o.bin_diameters * d, previous ? &*previous : nullptr);
+    analysis::WindowBand w = measure_frame(png, cal, o.bin_diameters * d, previous ? &*previous : nullptr);
     w.gamma = g;
     if (w.band) previous = w.band;
-    const std::optional<BandWidth>& b = w.band;
+    const std::optional<analysis::BandWidth>& b = w.band;
     if (b && std::abs(b->jump) < 0.1 * (cal.range_hi - cal.range_lo) * std::abs(cal.to_si)) {
       ++coarse;
       coarse_gamma = std::max(coarse_gamma, g);
@@ -322,11 +323,11 @@ int run_band_states(const BandOptions& o) {
     return 0;
   }
   if (o.from_gamma >= 0.0) throw std::runtime_error(o.input + ": --from-gamma needs --window (the active band)");
-  std::optional<WindowHistory> windows;
-  std::optional<ActiveBandMeter> meter;  // tracks the band from window to window
+  std::optional<analysis::WindowHistory> windows;
+  std::optional<analysis::ActiveBandMeter> meter;  // tracks the band from window to window
   if (o.window > 0.0) {
     windows.emplace(o.window);
-    meter.emplace(ActiveBandRange{o.window, 0.0, 1e9}, o.bin_diameters);
+    meter.emplace(analysis::ActiveBandRange{o.window, 0.0, 1e9}, o.bin_diameters);
   }
   render::BandHistory history;
   std::printf("%s", kBandCsvHeader);
@@ -334,8 +335,8 @@ int run_band_states(const BandOptions& o) {
   for (const std::string& path : files) {
     const SavedState st = load_state(path);
     Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, "");
-    const double d = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
-    WindowBand w;
+    const double d = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : analysis::mean_diameter(s);
+    analysis::WindowBand w;
     w.gamma = s.gamma;
     w.gamma0 = NAN;
     w.d = d;
@@ -343,12 +344,12 @@ int run_band_states(const BandOptions& o) {
     if (windows && s.has_reference) {
       s = windows->next(s, std::filesystem::path(path).filename().string());
       w.gamma0 = s.window->gamma0;
-      if (const std::optional<WindowBand> m = meter->add(s)) {
+      if (const std::optional<analysis::WindowBand> m = meter->add(s)) {
         w.band = m->band;
         w.rotation = m->rotation;
       }
     } else if (!windows) {
-      w.band = snapshot_band(s, o.bin_diameters);
+      w.band = analysis::snapshot_band(s, o.bin_diameters);
     }
     print_band_row(k++, std::to_string(s.step), s.gamma, w, windows.has_value());
     if (w.band) history.add(100.0 * s.gamma, *w.band, s.y_bottom, d);
@@ -371,7 +372,7 @@ BandResult measure_band_of(const BandOptions& o) {
       r.source = "frame";
       r.windowed = cal.quantity != "ux";
       if (cal.quantity == "drotation") {  // the rotation width alone
-        r.rotation = rotation_width(r.profile);
+        r.rotation = analysis::rotation_width(r.profile);
         return r;
       }
     } else {
@@ -379,7 +380,7 @@ BandResult measure_band_of(const BandOptions& o) {
       if (!st.shear) throw std::runtime_error(o.input + ": the state has no shear reference (no displacements)");
       return measure_band_of(o, make_snapshot(st.world, &*st.shear, ""));
     }
-    r.width = measure_band(r.profile);
+    r.width = analysis::measure_band(r.profile);
     r.displacement = true;
     return r;
   } catch (const std::invalid_argument& e) {  // a profile the input could not give a band of
@@ -396,13 +397,14 @@ BandResult measure_band_of(const BandOptions& o, Snapshot s) {
     s = incremental_of_state(o.input, s, o.window);
   }
   BandResult r;
-  r.mean_diameter = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : mean_diameter(s);
+  r.mean_diameter = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : analysis::mean_diameter(s);
   r.source = "particles";
   r.windowed = s.window.has_value();
   try {
-    r.profile = displacement_profile(s, o.bin_diameters * r.mean_diameter);
-    if (r.windowed) r.rotation = rotation_width(rotation_profile(s, o.bin_diameters * r.mean_diameter));
-    r.width = measure_band(r.profile);
+    r.profile = analysis::displacement_profile(s, o.bin_diameters * r.mean_diameter);
+    if (r.windowed)
+      r.rotation = analysis::rotation_width(analysis::rotation_profile(s, o.bin_diameters * r.mean_diameter));
+    r.width = analysis::measure_band(r.profile);
   } catch (const std::invalid_argument& e) {  // a profile the state could not give a band of
     throw std::runtime_error(name + ": " + e.what());
   }
@@ -420,7 +422,7 @@ Json band_result_json(const BandResult& r) {
                  {"mean_diameter_m", rounded(d, 6)},
                  {"rotation_m", rounded(*r.rotation, 6)},
                  {"rotation_d", rounded(*r.rotation / d, 4)}});
-  const BandWidth& b = r.width;
+  const analysis::BandWidth& b = r.width;
   Json j = {{"source", r.source},
             {"mean_diameter_m", rounded(d, 6)},
             {"centre_m", rounded(b.centre, 6)},
@@ -470,8 +472,8 @@ int run_band(const BandOptions& o) {
           o.input.c_str(), r.source.c_str(), r.mean_diameter * 1e3, *r.rotation * 1e3, *r.rotation / r.mean_diameter);
     return 0;
   }
-  const BandWidth& b = r.width;
-  const Profile& profile = r.profile;
+  const analysis::BandWidth& b = r.width;
+  const analysis::Profile& profile = r.profile;
   const double d_mean = r.mean_diameter;
   const std::string& source = r.source;
   if (!o.plot.empty()) {

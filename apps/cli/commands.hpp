@@ -7,9 +7,9 @@
 #include <functional>
 #include <optional>
 
+#include "analysis/shear_zone.hpp"
 #include "render/figure.hpp"
 #include "run/run_case.hpp"
-#include "solver/shear_zone.hpp"
 #include "solver/snapshot.hpp"
 
 #include <string>
@@ -98,10 +98,10 @@ struct BandOptions {
 // gamma on stdout, --plot their evolution).
 int run_band(const BandOptions& options);
 struct BandResult {
-  BandWidth width;  // with `displacement`
+  analysis::BandWidth width;  // with `displacement`
   double mean_diameter = 0.0;
   std::string source;  // "particles" or "frame"
-  Profile profile;
+  analysis::Profile profile;
   bool displacement = false;       // false: a frame of drotation, the rotation width alone
   bool windowed = false;           // an incremental field (--window, a frame of dux or drotation)
   std::optional<double> rotation;  // the rotation width [m] (incremental fields)

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "analysis/strain_window.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/option_tables.hpp"
@@ -15,7 +16,6 @@
 #include "render/movie_sink.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
-#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -33,7 +33,7 @@ long make_movie(const MovieCommandOptions& o) {
   m.figure.colormap = o.colormap.empty() ? render::default_colormap(m.figure.quantity) : o.colormap;
   // An incremental field: each frame over the window before it, its start
   // among the earlier states.
-  std::optional<WindowHistory> window;
+  std::optional<analysis::WindowHistory> window;
   if (render::info(m.figure.quantity).window) window.emplace(o.window);
   m.figure.arrows = o.arrows;
   m.figure.forces = o.forces;
@@ -60,8 +60,8 @@ long make_movie(const MovieCommandOptions& o) {
       if (!s.has_reference) continue;
       stress.x.push_back(100.0 * s.gamma);
       stress.y.push_back(s.tau / 1e3);
-      if (const std::optional<BandWidth> b = snapshot_band(s))
-        bands.add(100.0 * s.gamma, *b, s.y_bottom, mean_diameter(s));
+      if (const std::optional<analysis::BandWidth> b = analysis::snapshot_band(s))
+        bands.add(100.0 * s.gamma, *b, s.y_bottom, analysis::mean_diameter(s));
     }
     m.panel = render::stress_panel_axes(stress);
     m.band_axes = render::band_axes(m.panel.gamma_percent, std::max(bands.top(), 1.0));

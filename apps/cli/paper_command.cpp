@@ -78,7 +78,7 @@ Json case_json(const Row& r) {
             {"shear_wall_s", rounded(c.shear_seconds, 6)}};
   if (!r.cyclic) {
     const double d = r.particles.mean_diameter;
-    auto widths = [d](const BandWidth& w) {
+    auto widths = [d](const analysis::BandWidth& w) {
       return Json{
           {"fwhm", rounded(w.fwhm / d, 6)}, {"w10_90", rounded(w.w10_90 / d, 6)}, {"erf", rounded(w.erf / d, 6)}};
     };
@@ -173,13 +173,14 @@ Spread over_seeds(const std::vector<const Row*>& runs) {
     Json widths = Json::object();
     for (const char* from : {"particles", "frame"}) {
       const bool frame = std::string(from) == "frame";
-      const auto width = [&](double BandWidth::*w) {
+      const auto width = [&](double analysis::BandWidth::*w) {
         return values([&](const Row& r) {
           const BandResult& b = frame ? r.frame : r.particles;
           return b.width.*w / r.particles.mean_diameter;
         });
       };
-      const auto fwhm = width(&BandWidth::fwhm), w10_90 = width(&BandWidth::w10_90), erf = width(&BandWidth::erf);
+      const auto fwhm = width(&analysis::BandWidth::fwhm), w10_90 = width(&analysis::BandWidth::w10_90),
+                 erf = width(&analysis::BandWidth::erf);
       widths[from] = {{"fwhm", spread_json(fwhm)}, {"w10_90", spread_json(w10_90)}, {"erf", spread_json(erf)}};
       out.result += std::string(frame ? " (frame" : "") + " fwhm " + spread_text(fwhm, "%.1f") + ", 10-90 " +
                     spread_text(w10_90, "%.1f") + ", erf " + spread_text(erf, "%.1f") + (frame ? ")" : "");

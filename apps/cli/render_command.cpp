@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "analysis/strain_window.hpp"
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/cli/option_tables.hpp"
@@ -12,9 +13,9 @@
 #include "render/figure.hpp"
 #include "render/gl_context.hpp"
 #include "run/progress.hpp"
+#include "run/state_windows.hpp"
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
-#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 

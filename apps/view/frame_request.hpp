@@ -29,7 +29,7 @@ struct ViewOptions {
   render::FigureOptions figure;  // quantity, colormap, range, outline, arrows, zoom, centre
   bool panel = false;            // the stress-strain panel beside the frame
   bool band = false;             // the shear band's evolution beside that
-  double window = 0.02;          // dux, drotation: the strain window (solver/strain_window.hpp)
+  double window = 0.02;          // dux, drotation: the strain window (analysis/strain_window.hpp)
 };
 
 // /api/frame: a frame for the page, as large as fits a box (the viewport).

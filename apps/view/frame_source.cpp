@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "analysis/strain_window.hpp"
 #include "render/ticks.hpp"
 #include "run/run_case.hpp"
 #include "solver/state_io.hpp"
-#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -59,7 +59,7 @@ render::BandHistory FrameList::band_history(std::size_t end) const {
 }
 
 void FrameList::push(std::shared_ptr<const Snapshot> s) {
-  Frame f{s, snapshot_band(*s), mean_diameter(*s)};  // outside the lock: a few milliseconds
+  Frame f{s, analysis::snapshot_band(*s), analysis::mean_diameter(*s)};  // outside the lock: a few milliseconds
   std::lock_guard lock(mutex_);
   frames_.push_back(std::move(f));
 }
@@ -177,10 +177,10 @@ std::shared_ptr<const Snapshot> FrameSource::windowed(std::size_t index, double 
       gammas.push_back(f->gamma);
       sheared.push_back(i);
     }
-  const std::optional<std::size_t> k = choose_window_start(gammas, now->gamma, window);
+  const std::optional<std::size_t> k = analysis::choose_window_start(gammas, now->gamma, window);
   const std::size_t start = k ? sheared[*k] : index;
-  return std::make_shared<Snapshot>(
-      incremental(*now, window_start(*frame(start), "frame " + std::to_string(start)), window, name));
+  return std::make_shared<Snapshot>(analysis::incremental(
+      *now, analysis::window_start(*frame(start), "frame " + std::to_string(start)), window, name));
 }
 
 render::BandPanelAxes FrameSource::band_axes() const {

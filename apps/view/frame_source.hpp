@@ -40,7 +40,7 @@ class FrameList {
  private:
   struct Frame {
     std::shared_ptr<const Snapshot> snapshot;
-    std::optional<BandWidth> band;
+    std::optional<analysis::BandWidth> band;
     double mean_diameter;
   };
   mutable std::mutex mutex_;
@@ -60,7 +60,7 @@ class FrameSource {
   virtual render::Series stress_history(std::size_t index) const = 0;
   // The band's evolution up to `index` (the band panel's curves).
   virtual render::BandHistory band_history(std::size_t index) const = 0;
-  // The frame at `index` over a strain window (solver/strain_window.hpp),
+  // The frame at `index` over a strain window (analysis/strain_window.hpp),
   // its start among the frames before it; before the shear, the frame with
   // an empty window (nothing has moved over it).
   std::shared_ptr<const Snapshot> windowed(std::size_t index, double window);

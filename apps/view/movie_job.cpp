@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
+#include "analysis/strain_window.hpp"
 #include "apps/view/render_worker.hpp"
 #include "render/movie_sink.hpp"
-#include "solver/strain_window.hpp"
 
 namespace ovaldem::app {
 
@@ -94,7 +94,7 @@ void MovieJob::run(FrameRequest q, std::string path) {
       m.figure.range = render::automatic_range(*frames.back(), m.figure.quantity, m.figure.colormap);
     render::MovieSink sink(m);
     // An incremental field: each frame over the window before it.
-    std::optional<WindowHistory> window;
+    std::optional<analysis::WindowHistory> window;
     if (render::info(m.figure.quantity).window) window.emplace(q.view.window);
     for (const auto& s : frames) {
       if (stopping_) return;

@@ -142,8 +142,8 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   out.range = fig.range;
   out.window = fig.window;
   out.figure_width = o.width;
-  out.mean_diameter = mean_diameter(s);
-  out.band = snapshot_band(s);
+  out.mean_diameter = analysis::mean_diameter(s);
+  out.band = analysis::snapshot_band(s);
   return out;
 }
 

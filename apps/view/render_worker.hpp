@@ -31,10 +31,10 @@
 #include <thread>
 #include <unordered_map>
 
+#include "analysis/shear_zone.hpp"
 #include "apps/view/frame_request.hpp"
 #include "apps/view/frame_source.hpp"
 #include "render/figure.hpp"
-#include "solver/shear_zone.hpp"
 
 namespace ovaldem::app {
 
@@ -50,7 +50,7 @@ struct Rendered {
   std::shared_ptr<const Snapshot> snapshot;
   // The shear zone of the frame (snapshot_band: from the particles, bins of
   // one mean diameter, as `ovaldem band STATE`).
-  std::optional<BandWidth> band;
+  std::optional<analysis::BandWidth> band;
   double mean_diameter = 0.0;  // [m]
 };
 

@@ -1,72 +1,59 @@
 # SPDX-License-Identifier: MIT
-# Unit tests: one GoogleTest executable per module, each against analytic
-# values or an independent reference (docs/CONTRIBUTING.md "Tests"). One executable per concept, linked with the library it tests (default the
-# solver's); ctest sees each GoogleTest case separately. OVALDEM_SOURCE_DIR
-# finds the shared inputs (tests/cases, tests/data).
+# Unit tests: a GoogleTest executable per layer (test_solver, test_export,
+# test_render, test_run, test_view), a file per module, each against analytic
+# values or an independent reference (docs/CONTRIBUTING.md "Tests"); ctest sees
+# each GoogleTest case separately, and `test_LAYER --gtest_filter=Suite.*` runs
+# one module's. An executable per layer, not per module, and a precompiled
+# header per executable: compiling GoogleTest's and the layer's headers once
+# instead of in each file is what kept CI inside its time (issue 50).
+# OVALDEM_SOURCE_DIR finds the shared inputs (tests/cases, tests/data).
 # HELPERS: the cases a test runs as a child process of its own executable
 # (a gtest filter), not tests by themselves: ctest leaves them out.
-function(ovaldem_test name)
-  cmake_parse_arguments(arg "" "HELPERS" "" ${ARGN})
-  set(library ${arg_UNPARSED_ARGUMENTS})
-  if(NOT library)
-    set(library ovaldem_solver)
-  endif()
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main)
+set(src ${PROJECT_SOURCE_DIR})
+function(ovaldem_unit_tests name)
+  cmake_parse_arguments(arg "" "LIBRARY;HELPERS" "SOURCES;HEADERS;PROPERTIES" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBRARY} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE OVALDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <cmath> <filesystem> <fstream> <string> <vector>
+                                            ${arg_HEADERS})
+  set(discover DISCOVERY_TIMEOUT 60)
   if(arg_HELPERS)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER -${arg_HELPERS})
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    list(APPEND discover TEST_FILTER -${arg_HELPERS})
   endif()
+  if(arg_PROPERTIES)
+    list(APPEND discover PROPERTIES ${arg_PROPERTIES})
+  endif()
+  gtest_discover_tests(${name} ${discover})
 endfunction()
 
-ovaldem_test(test_contact_law)
-ovaldem_test(test_plate_contact)
-ovaldem_test(test_periodic)
-ovaldem_test(test_energy)
-ovaldem_test(test_determinism)
-ovaldem_test(test_validation)
-ovaldem_test(test_ellipse_contact)
-ovaldem_test(test_contact_depth)
-ovaldem_test(test_guards)
-ovaldem_test(test_oval_dynamics)
-ovaldem_test(test_shear)
-ovaldem_test(test_stress_control)
-ovaldem_test(test_density_target)
-ovaldem_test(test_threads HELPERS Simd.PrintOutcome)
-ovaldem_test(test_contact_network)
-ovaldem_test(test_state_file)
-ovaldem_test(test_neighbor_list)
-ovaldem_test(test_pair_blocks)
+ovaldem_unit_tests(test_solver LIBRARY ovaldem_solver HELPERS Simd.PrintOutcome
+  HEADERS ${src}/solver/world.hpp ${src}/solver/shear_test.hpp ${src}/solver/specimen.hpp
+  SOURCES test_contact_law.cpp test_plate_contact.cpp test_periodic.cpp test_energy.cpp test_determinism.cpp
+          test_validation.cpp test_ellipse_contact.cpp test_contact_depth.cpp test_guards.cpp test_oval_dynamics.cpp
+          test_shear.cpp test_stress_control.cpp test_density_target.cpp test_threads.cpp test_contact_network.cpp
+          test_state_file.cpp test_neighbor_list.cpp test_pair_blocks.cpp)
+ovaldem_unit_tests(test_export LIBRARY ovaldem_export SOURCES test_export_fields.cpp)
+ovaldem_unit_tests(test_render LIBRARY ovaldem_render HELPERS VideoChild.*
+  HEADERS ${src}/render/figure.hpp ${src}/render/gl_context.hpp ${src}/render/video_encoder.hpp
+  SOURCES test_render.cpp test_video.cpp test_shear_zone.cpp test_active_band.cpp)
+ovaldem_unit_tests(test_run LIBRARY ovaldem_run
+  HEADERS <nlohmann/json.hpp> ${src}/run/case_file.hpp ${src}/run/study_file.hpp ${src}/run/series_csv.hpp
+  SOURCES test_case_file.cpp test_study_file.cpp test_run_directory.cpp test_sweep_points.cpp test_summary.cpp
+          test_reference.cpp test_interval.cpp test_sweep_plot.cpp test_plot.cpp)
 
-ovaldem_test(test_case_file ovaldem_run)
-ovaldem_test(test_study_file ovaldem_run)
-ovaldem_test(test_run_directory ovaldem_run)
-ovaldem_test(test_sweep_points ovaldem_run)
-ovaldem_test(test_summary ovaldem_run)
-ovaldem_test(test_reference ovaldem_run)
-ovaldem_test(test_interval ovaldem_run)
-ovaldem_test(test_sweep_plot ovaldem_run)
-ovaldem_test(test_plot ovaldem_run)
-ovaldem_test(test_export_fields ovaldem_export)
-ovaldem_test(test_render ovaldem_render)
-ovaldem_test(test_video ovaldem_render HELPERS VideoChild.*)
-ovaldem_test(test_shear_zone ovaldem_render)
-ovaldem_test(test_active_band ovaldem_render)
+# The viewer over HTTP, served inside the test process (view_fixture.hpp),
+# a file per concern.
+ovaldem_unit_tests(test_view LIBRARY ovaldem_view HEADERS "view_fixture.hpp"
+  SOURCES test_view_frames.cpp test_view_requests.cpp test_view_load.cpp test_view_runs.cpp test_view_study.cpp
+  PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300)
+target_link_libraries(test_view PRIVATE PkgConfig::HTTPLIB)
+target_compile_definitions(test_view PRIVATE OVALDEM_TINY_STATES="${OVALDEM_TESTS_OUT}/tiny-shear/states"
+                                             OVALDEM_TINY_CASE="${OVALDEM_TESTS_DIR}/cases/tiny-shear.toml"
+                                             OVALDEM_TINY_STUDY="${OVALDEM_TESTS_DIR}/studies/tiny.toml")
 
+# The files `ovaldem paper --quick` wrote (the paper_quick fixture).
 add_executable(test_paper_outputs test_paper_outputs.cpp)
 target_link_libraries(test_paper_outputs PRIVATE ovaldem_render nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_paper_outputs PRIVATE OVALDEM_PAPER_OUT="${OVALDEM_TESTS_OUT}/paper-quick")
 gtest_discover_tests(test_paper_outputs DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED paper_quick)
-
-# The viewer over HTTP, served inside the test process (view_fixture.hpp),
-# by concern.
-foreach(concern frames requests load runs study)
-  add_executable(test_view_${concern} test_view_${concern}.cpp)
-  target_link_libraries(test_view_${concern} PRIVATE ovaldem_cli PkgConfig::HTTPLIB GTest::gtest_main)
-  target_compile_definitions(test_view_${concern} PRIVATE OVALDEM_TINY_STATES="${OVALDEM_TESTS_OUT}/tiny-shear/states"
-                                                          OVALDEM_TINY_CASE="${OVALDEM_TESTS_DIR}/cases/tiny-shear.toml"
-                                                          OVALDEM_TINY_STUDY="${OVALDEM_TESTS_DIR}/studies/tiny.toml")
-  gtest_discover_tests(test_view_${concern} DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 300)
-endforeach()

@@ -15,17 +15,17 @@
 #include <string>
 #include <vector>
 
+#include "analysis/active_band.hpp"
+#include "analysis/shear_zone.hpp"
+#include "analysis/strain_window.hpp"
 #include "gl_suite.hpp"
 #include "render/figure.hpp"
 #include "render/frame_band.hpp"
 #include "render/gl_context.hpp"
 #include "render/video_encoder.hpp"
-#include "solver/active_band.hpp"
-#include "solver/shear_zone.hpp"
-#include "solver/strain_window.hpp"
 #include "synthetic_snapshot.hpp"
 
-namespace ovaldem {
+namespace ovaldem::analysis {
 namespace {
 
 namespace fs = std::filesystem;
@@ -255,7 +255,7 @@ TEST(ActiveBandMeter, MeanAndSpreadOverTheWindowsInTheRange) {
     meter.add(incremental(now, window_start(start, "a"), 0.02, "b"));
     if (gamma - 0.02 >= 0.2 - 1e-9 && gamma <= 0.3 + 1e-9) in_range.push_back(w / kD);
   }
-  const std::optional<ovaldem::ActiveBand> a = meter.result();
+  const std::optional<ovaldem::analysis::ActiveBand> a = meter.result();
   ASSERT_TRUE(a);
   EXPECT_EQ(a->windows, 9);
   const Spread want = spread_of(in_range);
@@ -265,4 +265,4 @@ TEST(ActiveBandMeter, MeanAndSpreadOverTheWindowsInTheRange) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::analysis

@@ -81,7 +81,7 @@ class SummaryKeys : public ::testing::Test {
     s.cycles.resize(2);
     FinalBand band;
     band.measured = true;
-    ActiveBand active;
+    analysis::ActiveBand active;
     active.windows = 3;
     write_summary(dir_, c, r, s, {}, band, active);
     std::set<std::string> keys;

@@ -23,7 +23,7 @@
 #include "solver/specimen.hpp"
 #include "synthetic_snapshot.hpp"
 
-namespace ovaldem {
+namespace ovaldem::analysis {
 namespace {
 
 namespace fs = std::filesystem;
@@ -192,4 +192,4 @@ TEST_F(ShearZone, BadFramesGiveClearErrors) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::analysis

@@ -135,7 +135,7 @@ TEST(Video, KilledRunLeavesAPlayableFile) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     setenv("OVALDEM_KILLED_MOVIE", path.c_str(), 1);
-    execl("/proc/self/exe", "test_video", "--gtest_filter=VideoChild.EncodeThenDie", nullptr);
+    execl("/proc/self/exe", "test_render", "--gtest_filter=VideoChild.EncodeThenDie", nullptr);
     _exit(127);
   }
   int status = 0;

@@ -92,8 +92,8 @@ TEST_F(View, FrameInfoCarriesTheShearZoneOfTheParticles) {
   httplib::Client c = s.client();
   const std::string info = c.Get("/api/frame?index=2&width=600&height=600")->get_header_value("X-Frame-Info");
   const Snapshot& snap = *states_->frame(2);
-  const double d = mean_diameter(snap);
-  const BandWidth want = measure_band(displacement_profile(snap, d));
+  const double d = analysis::mean_diameter(snap);
+  const analysis::BandWidth want = analysis::measure_band(analysis::displacement_profile(snap, d));
   EXPECT_NEAR(std::stod(json_field(info, "fwhm_d")), want.fwhm / d, 1e-8);
   EXPECT_NEAR(std::stod(json_field(info, "w10_90_d")), want.w10_90 / d, 1e-8);
   EXPECT_NEAR(std::stod(json_field(info, "erf_d")), want.erf / d, 1e-8);
@@ -154,8 +154,8 @@ TEST_F(View, BandPanelShowsTheWidthsUpToTheFrameBesideTheStressPanel) {
   ASSERT_EQ(h.fwhm.x.size(), 2u);  // frames 1 and 2: frame 0 is before the shear
   for (std::size_t k = 0; k < 2; ++k) {
     const Snapshot& snap = *states_->frame(k + 1);
-    const double d = mean_diameter(snap);
-    const BandWidth want = measure_band(displacement_profile(snap, d));
+    const double d = analysis::mean_diameter(snap);
+    const analysis::BandWidth want = analysis::measure_band(analysis::displacement_profile(snap, d));
     EXPECT_NEAR(h.fwhm.x[k], 100.0 * snap.gamma, 1e-12);
     EXPECT_NEAR(h.fwhm.y[k], want.fwhm / d, 1e-12);
     EXPECT_NEAR(h.w10_90.y[k], want.w10_90 / d, 1e-12);
@@ -211,7 +211,8 @@ TEST_F(View, DuxFigureIsTheFrameOverItsWindow) {
   o.quantity = render::Quantity::Dux;
   const Snapshot start = *states_->frame(1), end = *states_->frame(2);
   ASSERT_TRUE(start.has_reference && end.gamma - start.gamma > 0.99 * 0.005) << "the tiny case's states are 0.5% apart";
-  const render::Figure direct = render_directly(incremental(end, window_start(start, "frame 1"), 0.005, "frame 2"), o);
+  const render::Figure direct =
+      render_directly(analysis::incremental(end, analysis::window_start(start, "frame 1"), 0.005, "frame 2"), o);
   EXPECT_TRUE(direct.image.rgb == png.image.rgb);
   EXPECT_EQ(render::metadata_value(png.text, "WindowStartState"), "frame 1");
   EXPECT_EQ(render::metadata_value(png.text, "WindowStrain"), "0.0050000000000000001");

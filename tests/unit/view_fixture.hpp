@@ -30,6 +30,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "analysis/strain_window.hpp"
 #include "apps/view/study_view.hpp"
 #include "apps/view/view_server.hpp"
 #include "render/figure.hpp"
@@ -38,10 +39,10 @@
 #include "render/video_encoder.hpp"
 #include "run/case_file.hpp"
 #include "solver/state_io.hpp"
-#include "solver/strain_window.hpp"
 
+// Not in an anonymous namespace: the five files of test_view share one View
+// fixture (GoogleTest wants one class per suite).
 namespace ovaldem::app {
-namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -201,5 +202,4 @@ class View : public ::testing::Test {
   static inline StateDirectory* states_ = nullptr;
 };
 
-}  // namespace
 }  // namespace ovaldem::app

@@ -14,7 +14,7 @@
 // The band's centre is the fit's c, kept inside the profile (a band against
 // a plate is fitted as the part of an erf that fits in the specimen).
 // And from the elements' rotations (an incremental field's, over a strain
-// window: solver/strain_window.hpp):
+// window: analysis/strain_window.hpp):
 //  (d) rotation: the standard deviation s of a least-squares Gaussian
 //             |dtheta|(y) = r0 + R exp(-(y - c)^2 / (2 s^2)) over its
 //             background r0; the spin of a continuum sheared in an erf
@@ -26,7 +26,7 @@
 
 #include "solver/snapshot.hpp"
 
-namespace ovaldem {
+namespace ovaldem::analysis {
 
 struct Profile {
   std::vector<double> y, ux;  // bin centres [m], mean u_x [m]; empty bins dropped
@@ -70,4 +70,4 @@ double mean_diameter(const Snapshot& s);
 std::optional<BandWidth> snapshot_band(const Snapshot& s, double bin_diameters = 1.0,
                                        const BandWidth* previous = nullptr);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::analysis

@@ -1,14 +1,12 @@
 // SPDX-License-Identifier: MIT
-#include "solver/active_band.hpp"
+#include "analysis/active_band.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <stdexcept>
 
-#include "solver/state_io.hpp"
-#include "solver/strain_window.hpp"
+#include "analysis/strain_window.hpp"
 
-namespace ovaldem {
+namespace ovaldem::analysis {
 
 Spread spread_of(const std::vector<double>& v) {
   Spread s;
@@ -78,18 +76,4 @@ std::optional<ActiveBand> ActiveBandMeter::result() const {
   return a;
 }
 
-std::optional<ActiveBand> active_band_of_states(const std::vector<std::string>& files, const ActiveBandRange& range,
-                                                double bin_diameters) {
-  WindowHistory history(range.window);
-  ActiveBandMeter meter(range, bin_diameters);
-  for (const std::string& f : files) {
-    const SavedState st = load_state(f);
-    if (!st.shear) continue;  // before the shear
-    const Snapshot s =
-        history.next(make_snapshot(st.world, &*st.shear, ""), std::filesystem::path(f).filename().string());
-    if (s.window) meter.add(s);
-  }
-  return meter.result();
-}
-
-}  // namespace ovaldem
+}  // namespace ovaldem::analysis

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "solver/shear_zone.hpp"
+#include "analysis/shear_zone.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
-namespace ovaldem {
+namespace ovaldem::analysis {
 
 double mean_diameter(const Snapshot& s) {
   double sum = 0.0;
@@ -343,4 +343,4 @@ double rotation_width(const Profile& p) {
   return q[3];
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::analysis

@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include "solver/strain_window.hpp"
+#include "analysis/strain_window.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
-#include "solver/state_io.hpp"
-
-namespace ovaldem {
+namespace ovaldem::analysis {
 
 namespace {
 constexpr double kSlack = 0.01;  // of a window: states are saved at the first step past their strain
@@ -40,31 +38,6 @@ Snapshot incremental(const Snapshot& now, const WindowStart& start, double windo
   return s;
 }
 
-Snapshot incremental_of_state(const std::string& path, const Snapshot& now, double window) {
-  namespace fs = std::filesystem;
-  if (!now.has_reference) throw std::runtime_error(path + ": the state has no shear reference: no strain window");
-  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
-  std::vector<std::string> earlier;
-  std::vector<double> gammas;
-  for (const std::string& f : state_files(dir.string())) {
-    if (fs::equivalent(f, path)) break;
-    const SavedState s = load_state(f);
-    if (!s.shear) continue;
-    earlier.push_back(f);
-    gammas.push_back(s.world.top().x / s.shear->height);  // as make_snapshot's gamma
-  }
-  const std::optional<std::size_t> k = choose_window_start(gammas, now.gamma, window);
-  if (!k) throw std::runtime_error(path + ": no earlier sheared state beside it to start a strain window from");
-  const SavedState start = load_state(earlier[*k]);
-  const Snapshot s0 = make_snapshot(start.world, &*start.shear, "");
-  try {
-    return incremental(now, window_start(s0, fs::path(earlier[*k]).filename().string()), window,
-                       fs::path(path).filename().string());
-  } catch (const std::invalid_argument& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-}
-
 WindowHistory::WindowHistory(double window) : window_(window) {
   if (!(window > 0.0 && window <= 10.0)) throw std::invalid_argument("the strain window must be in (0, 10]");
 }
@@ -89,4 +62,4 @@ void WindowedSink::consume(const Snapshot& snapshot) {
   inner_->consume(history_.next(snapshot, "step " + std::to_string(snapshot.step)));
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::analysis

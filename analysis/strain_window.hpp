@@ -21,7 +21,7 @@
 #include "solver/snapshot.hpp"
 #include "solver/snapshot_sink.hpp"
 
-namespace ovaldem {
+namespace ovaldem::analysis {
 
 // What a window needs of its start: where every element was.
 struct WindowStart {
@@ -41,12 +41,6 @@ std::optional<std::size_t> choose_window_start(const std::vector<double>& earlie
 // and its window set. Throws std::invalid_argument when the two are not of
 // one shear (their element counts differ, or `now` has no reference).
 Snapshot incremental(const Snapshot& now, const WindowStart& start, double window, const std::string& now_name);
-
-// The incremental snapshot of `now`, the snapshot of the state file at
-// `path`, over `window` strain, its start among the states beside it (a
-// run's states/, oldest first). Throws std::runtime_error naming the file
-// when it has no shear reference or no earlier sheared state beside it.
-Snapshot incremental_of_state(const std::string& path, const Snapshot& now, double window);
 
 // The window starts a stream of snapshots keeps (a movie, a live run, the
 // viewer): each one consumed becomes a start for later ones, and those a
@@ -75,4 +69,4 @@ class WindowedSink : public SnapshotSink {
   WindowHistory history_;
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::analysis

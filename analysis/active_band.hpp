@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The active shear band over a strain range (issue 27): the band of each
-// window's incremental field (solver/strain_window.hpp), tracked from one
+// window's incremental field (analysis/strain_window.hpp), tracked from one
 // window to the next (measure_band's `previous`), and the mean and spread
 // of every definition over the windows that lie in the range. The spread
 // over windows says how steady the band is; how sure a width is across
@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "solver/shear_zone.hpp"
+#include "analysis/shear_zone.hpp"
 #include "solver/snapshot.hpp"
 
-namespace ovaldem {
+namespace ovaldem::analysis {
 
 struct ActiveBandRange {
   double window = 0.02;                     // strain
@@ -64,9 +64,4 @@ class ActiveBandMeter {
   std::vector<WindowBand> in_range_;
 };
 
-// The meter over a shear's saved states (oldest first, as state_files
-// lists them), each window's start found among them.
-std::optional<ActiveBand> active_band_of_states(const std::vector<std::string>& files, const ActiveBandRange& range,
-                                                double bin_diameters = 1.0);
-
-}  // namespace ovaldem
+}  // namespace ovaldem::analysis
