@@ -21,9 +21,10 @@ MAY_USE = {
     "export": {"solver"},
     "run": {"solver", "analysis", "render", "export"},
     "apps/view": {"solver", "analysis", "render", "export", "run"},
-    "apps/cli": {"solver", "analysis", "render", "export", "run", "apps/view"},
-    "apps/python": {"solver", "analysis", "render", "export", "run", "apps/view", "apps/cli"},
-    "apps": {"solver", "analysis", "render", "export", "run", "apps/view", "apps/cli"},  # main.cpp
+    "apps/options": {"solver", "analysis", "render", "export", "run"},
+    "apps/cli": {"solver", "analysis", "render", "export", "run", "apps/options", "apps/view"},
+    "apps/python": {"solver", "analysis", "render", "export", "run", "apps/options"},
+    "apps": {"solver", "analysis", "render", "export", "run", "apps/options", "apps/view", "apps/cli"},  # main.cpp
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 

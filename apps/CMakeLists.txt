@@ -30,12 +30,18 @@ add_library(ovaldem_view
 target_include_directories(ovaldem_view PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ovaldem_view PUBLIC ovaldem_run PRIVATE PkgConfig::HTTPLIB)
 
+# The commands' option tables (CLI11), shared by the two faces that parse
+# them: the command line and the Python module.
+add_library(ovaldem_options options/common_options.cpp options/option_tables.cpp)
+target_include_directories(ovaldem_options PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ovaldem_options PUBLIC ovaldem_run CLI11::CLI11)
+target_precompile_headers(ovaldem_options PRIVATE <CLI/CLI.hpp>)
+
 # The commands, in a library so that the tests can drive them.
 add_library(ovaldem_cli
   cli/command_table.cpp
   cli/reference_command.cpp
   cli/completion_command.cpp
-  cli/options.cpp
   cli/demo.cpp
   cli/prepare_command.cpp
   cli/shear_command.cpp
@@ -50,7 +56,7 @@ add_library(ovaldem_cli
   cli/view_command.cpp
 )
 target_include_directories(ovaldem_cli PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(ovaldem_cli PUBLIC ovaldem_run ovaldem_view CLI11::CLI11)
+target_link_libraries(ovaldem_cli PUBLIC ovaldem_options ovaldem_view)
 # CLI11 is slow to compile, and every command's file includes it: once.
 target_precompile_headers(ovaldem_cli PRIVATE <CLI/CLI.hpp>)
 
@@ -95,7 +101,7 @@ if(pybind11_FOUND)
   pybind11_add_module(ovaldem_python NO_EXTRAS python/module.cpp python/state_binding.cpp python/figure_binding.cpp
                       python/case_binding.cpp python/run_binding.cpp)  # no LTO: its serial link warns
   set_target_properties(ovaldem_python PROPERTIES OUTPUT_NAME _ovaldem LIBRARY_OUTPUT_DIRECTORY ${package})
-  target_link_libraries(ovaldem_python PRIVATE ovaldem_cli)
+  target_link_libraries(ovaldem_python PRIVATE ovaldem_options)
   set(package_files __init__.py _ovaldem.pyi py.typed)
   foreach(file IN LISTS package_files)
     configure_file(python/ovaldem/${file} ${package}/${file} COPYONLY)

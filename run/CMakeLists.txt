@@ -27,6 +27,11 @@ add_library(ovaldem_run
   json_file.cpp
   summary.cpp
   state_windows.cpp
+  state_figure.cpp
+  state_movie.cpp
+  state_export.cpp
+  band_measurement.cpp
+  plot_figure.cpp
   output_series.cpp
   output_states.cpp
   output_frames.cpp

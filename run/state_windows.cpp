@@ -28,14 +28,15 @@ Snapshot incremental_of_state(const std::string& path, const Snapshot& now, doub
   const Snapshot s0 = make_snapshot(start.world, &*start.shear, "");
   try {
     return analysis::incremental(now, analysis::window_start(s0, fs::path(earlier[*k]).filename().string()), window,
-                       fs::path(path).filename().string());
+                                 fs::path(path).filename().string());
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
 }
 
-std::optional<analysis::ActiveBand> active_band_of_states(const std::vector<std::string>& files, const analysis::ActiveBandRange& range,
-                                                double bin_diameters) {
+std::optional<analysis::ActiveBand> active_band_of_states(const std::vector<std::string>& files,
+                                                          const analysis::ActiveBandRange& range,
+                                                          double bin_diameters) {
   analysis::WindowHistory history(range.window);
   analysis::ActiveBandMeter meter(range, bin_diameters);
   for (const std::string& f : files) {

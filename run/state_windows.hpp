@@ -22,7 +22,8 @@ Snapshot incremental_of_state(const std::string& path, const Snapshot& now, doub
 
 // The meter over a shear's saved states (oldest first, as state_files
 // lists them), each window's start found among them.
-std::optional<analysis::ActiveBand> active_band_of_states(const std::vector<std::string>& files, const analysis::ActiveBandRange& range,
-                                                double bin_diameters = 1.0);
+std::optional<analysis::ActiveBand> active_band_of_states(const std::vector<std::string>& files,
+                                                          const analysis::ActiveBandRange& range,
+                                                          double bin_diameters = 1.0);
 
 }  // namespace ovaldem::app

@@ -7,7 +7,7 @@
 #include "apps/cli/builtin_case.hpp"  // generated: kBuiltinCase, apps/cases/monotonic-oval.toml
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
-#include "apps/cli/options.hpp"
+#include "apps/options/common_options.hpp"
 #include "render/figure.hpp"
 #include "render/gl_context.hpp"
 #include "run/case_file.hpp"

@@ -6,7 +6,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
-#include "apps/cli/options.hpp"
+#include "apps/options/common_options.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::app {

@@ -3,7 +3,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
-#include "apps/cli/options.hpp"
+#include "apps/options/common_options.hpp"
 
 namespace ovaldem::app {
 

@@ -22,7 +22,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
-#include "apps/cli/options.hpp"
+#include "apps/options/common_options.hpp"
 #include "run/case_file.hpp"
 #include "run/child_process.hpp"
 #include "run/interrupt.hpp"

@@ -14,7 +14,7 @@
 
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
-#include "apps/cli/options.hpp"
+#include "apps/options/common_options.hpp"
 #include "apps/view/study_view.hpp"
 #include "apps/view/view_server.hpp"
 #include "run/case_file.hpp"

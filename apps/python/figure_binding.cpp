@@ -2,14 +2,14 @@
 // The commands Python calls as functions: render, plot, band, export and
 // movie. Each takes its options as the command's words (the package turns
 // keyword arguments into them), parses them with the command's own table
-// (apps/cli/option_tables.hpp) and runs what the command runs, so a figure
+// (apps/options/option_tables.hpp) and runs what the command runs, so a figure
 // is the command's PNG byte for byte and a band its `--json`.
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include "apps/cli/option_tables.hpp"
+#include "apps/options/option_tables.hpp"
 #include "apps/python/bindings.hpp"
 #include "render/png_io.hpp"
 

@@ -4,7 +4,7 @@
 // inversion, on arbitrary bytes.
 #include <stdexcept>
 
-#include "apps/cli/commands.hpp"
+#include "run/band_measurement.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "apps/cli/options.hpp"
+#include "apps/options/common_options.hpp"
 
 #include "export/formats.hpp"
 #include "render/figure.hpp"

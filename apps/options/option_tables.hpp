@@ -1,14 +1,19 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The options of the commands Python offers as functions (render, band,
-// export, movie, plot), past their inputs and outputs: each command's file
-// adds them to its command line, and the Python module (apps/python) parses
-// its keyword arguments with the same table, so both check a value alike
-// and fill the same options.
+// export, movie, plot), past their inputs and outputs, into the run
+// library's requests: each command's file (apps/cli) adds them to its
+// command line, and the Python module (apps/python) parses its keyword
+// arguments with the same table, so both check a value alike and fill the
+// same request.
 
 #include <CLI/CLI.hpp>
 
-#include "apps/cli/commands.hpp"
+#include "run/band_measurement.hpp"
+#include "run/plot_figure.hpp"
+#include "run/state_export.hpp"
+#include "run/state_figure.hpp"
+#include "run/state_movie.hpp"
 
 namespace ovaldem::app {
 
