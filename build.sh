@@ -26,7 +26,7 @@ jobs="${JOBS:-$(nproc)}"
 packages=(build-essential cmake pkg-config libeigen3-dev libcli11-dev libtomlplusplus-dev
           libgtest-dev libbenchmark-dev libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
           libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libcpp-httplib-dev nlohmann-json3-dev python3
-          pybind11-dev python3-dev python3-numpy python3-pytest help2man man-db git)
+          pybind11-dev python3-dev python3-numpy python3-pytest help2man man-db git ninja-build)
 action="${1:-build}"
 [ $# -gt 0 ] && shift
 # The browser test of `ovaldem view`: Debian's chromium, driven from Node;
@@ -75,6 +75,17 @@ if [ "$action" = test ] && [ "$(id -u)" -eq 0 ]; then
     echo "build.sh: chromium could not be brought to Debian's current version: testing the one installed" >&2
 fi
 
+# A new build folder is made for Ninja (its schedule keeps both cores busy
+# to the end); one configured before keeps the generator it was made with.
+generator() { [ -f "$1/CMakeCache.txt" ] || echo "-GNinja"; }
+# Builds BUILD_DIR [TARGET...] and says how long it took (CI's phases).
+build() {
+  local dir=$1 t0=$SECONDS
+  shift
+  cmake --build "$dir" -j "$jobs" ${1:+--target "$@"}
+  echo "build.sh: built $(basename "$dir") in $((SECONDS - t0)) s"
+}
+
 browser_test=AUTO
 if [ "$action" = test ]; then
   browser_test=ON
@@ -101,9 +112,9 @@ case "$action" in
     # reports of allocations a library keeps on purpose are suppressed by
     # name in tests/sanitizer/lsan.supp; ours are not.
     build_dir="${BUILD_DIR:-$here/build-asan}"
-    cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
+    cmake -S "$here" -B "$build_dir" $(generator "$build_dir") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
           -DOVALDEM_SANITIZE=ON -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
-    cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
+    build "$build_dir"
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     export LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0"
@@ -117,11 +128,11 @@ case "$action" in
   fuzz)
     seconds="${1:-60}"
     build_dir="${BUILD_DIR:-$here/build-fuzz}"
-    CXX=clang++ cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+    CXX=clang++ cmake -S "$here" -B "$build_dir" $(generator "$build_dir") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
           -DOVALDEM_FUZZ=ON \
           -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
     mapfile -t targets < <(awk '/^fuzz_/ {print $1}' "$here/tests/fuzz/seeds.txt")
-    cmake --build "$build_dir" -j "$jobs" --target "${targets[@]}" -- --no-print-directory
+    build "$build_dir" "${targets[@]}"
     exec bash "$here/tests/fuzz/run.sh" "$build_dir" "$seconds" "$jobs" "${targets[@]}" ;;
 esac
 
@@ -133,8 +144,8 @@ if [ "$action" = test ]; then
 elif [ ! -f "$build_dir/CMakeCache.txt" ]; then
   options+=(-DOVALDEM_BROWSER_TEST="$browser_test" -DOVALDEM_REQUIRE_TEST_DEPS=OFF)
 fi
-cmake -S "$here" -B "$build_dir" "${options[@]}" >/dev/null
-cmake --build "$build_dir" -j "$jobs" -- --no-print-directory
+cmake -S "$here" -B "$build_dir" $(generator "$build_dir") "${options[@]}" >/dev/null
+build "$build_dir"
 # `import ovaldem`: build/python on PYTHONPATH, `pip install --no-build-isolation .` into a venv, or
 # `cmake --install` (docs/python.md). Nothing is written outside the build folder.
 if [ "$action" = build ] && [ -d "$build_dir/python/ovaldem" ]; then
