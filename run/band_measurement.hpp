@@ -83,8 +83,7 @@ analysis::WindowBand measure_frame(const render::PngFile& png, const render::Fra
 
 // The active band over the windows of a strain range as `--json` prints it;
 // throws naming the input when no window with a band lies in the range.
-Json active_band_json(const std::optional<analysis::ActiveBand>& band, const BandOptions& options,
-                      const char* source);
+Json active_band_json(const std::optional<analysis::ActiveBand>& band, const BandOptions& options, const char* source);
 // A band as `--json` prints it.
 Json band_result_json(const BandResult& result);
 
