@@ -27,7 +27,7 @@ constexpr int kUsageExit = 2;
 const char* unknown_command(int argc, char** argv) {
   for (int k = 1; k < argc; ++k) {
     if (argv[k][0] == '-') continue;  // the top level's options take no values
-    for (const ovaldem::app::Command& c : ovaldem::app::command_table())
+    for (const ovaldem::cli::Command& c : ovaldem::cli::command_table())
       if (std::string(argv[k]) == c.name) return nullptr;
     return argv[k];
   }
@@ -62,14 +62,16 @@ void skip_existence_checks(CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace ovaldem::app;
+  using namespace ovaldem::cli;
+  namespace run = ovaldem::run;
   // A file-size limit (ulimit -f) would kill us with SIGXFSZ mid-write and
   // leave no word; ignored, the write fails with EFBIG and the writer names
   // the file, as for a full disk.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"ovaldem " OVALDEM_VERSION " - 2D distinct element analysis of sand with circular and oval elements"};
   app.set_version_flag("--version", ovaldem::provenance_line());
-  app.add_flag("-q,--quiet", quiet_console(), "No progress and no notes on stderr (results and errors still print)");
+  app.add_flag("-q,--quiet", run::quiet_console(),
+               "No progress and no notes on stderr (results and errors still print)");
   bool only_parse = parse_only(argc, argv);
   app.add_flag("--parse-only", only_parse, "Check the command line and run nothing")->group("");
   app.fallthrough();  // --quiet after the command too
@@ -111,12 +113,12 @@ int main(int argc, char** argv) {
   }
   for (const Chosen& c : commands) {
     if (!c.app->parsed()) continue;
-    if (c.command->catches_stop_signals) catch_stop_signals();
+    if (c.command->catches_stop_signals) run::catch_stop_signals();
     try {
       return c.run();
-    } catch (const Interrupted& e) {
+    } catch (const run::Interrupted& e) {
       std::fprintf(stderr, "ovaldem: stopped: %s\n", e.what());
-      return kInterruptedExit;
+      return run::kInterruptedExit;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "ovaldem: error: %s\n", e.what());
       return 1;

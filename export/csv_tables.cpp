@@ -35,7 +35,7 @@ std::string table(const Snapshot& s, const std::vector<Field>& fields, std::size
       const FieldValue x = f.value(s, r);
       for (std::size_t c = 0; c < component_suffixes(f.kind).size(); ++c) {
         out += ",";
-        if (f.kind == FieldKind::Integer)
+        if (f.kind == FieldKind::kInteger)
           out += std::to_string(static_cast<long long>(x.v[0]));
         else
           number(out, x.v[c]);

@@ -15,7 +15,7 @@
 
 namespace ovaldem::exports {
 
-enum class FieldKind { Integer, Scalar, Vector, Tensor };
+enum class FieldKind { kInteger, kScalar, kVector, kTensor };
 
 // A symmetric tensor's components; zz is what a 3x3 view puts out of plane.
 struct TensorValue {

@@ -69,20 +69,20 @@ std::string exact(double v) {
 std::string field_arrays(Appended& out, const Snapshot& s, const std::vector<Field>& fields, std::size_t rows) {
   std::string tags;
   for (const Field& f : fields) {
-    if (f.kind == FieldKind::Integer) {
+    if (f.kind == FieldKind::kInteger) {
       std::vector<std::int64_t> v(rows);
       for (std::size_t r = 0; r < rows; ++r) v[r] = static_cast<std::int64_t>(f.value(s, r).v[0]);
       tags += out.array("Int64", f.name, 1, v);
       continue;
     }
-    const int components = f.kind == FieldKind::Scalar ? 1 : f.kind == FieldKind::Vector ? 3 : 9;
+    const int components = f.kind == FieldKind::kScalar ? 1 : f.kind == FieldKind::kVector ? 3 : 9;
     std::vector<double> v;
     v.reserve(rows * static_cast<std::size_t>(components));
     for (std::size_t r = 0; r < rows; ++r) {
       const FieldValue x = f.value(s, r);
-      if (f.kind == FieldKind::Scalar) v.push_back(x.v[0]);
-      if (f.kind == FieldKind::Vector) v.insert(v.end(), {x.v[0], x.v[1], 0.0});
-      if (f.kind == FieldKind::Tensor) v.insert(v.end(), {x.v[0], x.v[2], 0.0, x.v[2], x.v[1], 0.0, 0.0, 0.0, x.v[3]});
+      if (f.kind == FieldKind::kScalar) v.push_back(x.v[0]);
+      if (f.kind == FieldKind::kVector) v.insert(v.end(), {x.v[0], x.v[1], 0.0});
+      if (f.kind == FieldKind::kTensor) v.insert(v.end(), {x.v[0], x.v[2], 0.0, x.v[2], x.v[1], 0.0, 0.0, 0.0, x.v[3]});
     }
     tags += out.array("Float64", f.name, components, v);
   }

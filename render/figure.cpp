@@ -43,10 +43,10 @@ namespace {
 // Every quantity a figure can colour by, once (render, movie, the viewer and
 // the exports list these).
 const QuantityInfo kQuantities[] = {
-    {Quantity::Ux, "ux", "horizontal displacement u_x [mm]", "u\xe2\x82\x93 [mm]", 1e3, true, false, false, {}},
-    {Quantity::Uy, "uy", "vertical displacement u_y [mm]", "u\xe1\xb5\xa7 [mm]", 1e3, true, false, false, {}},
-    {Quantity::Displacement, "u", "displacement |u| [mm]", "|u| [mm]", 1e3, true, false, false, {}},
-    {Quantity::Rotation,
+    {Quantity::kUx, "ux", "horizontal displacement u_x [mm]", "u\xe2\x82\x93 [mm]", 1e3, true, false, false, {}},
+    {Quantity::kUy, "uy", "vertical displacement u_y [mm]", "u\xe1\xb5\xa7 [mm]", 1e3, true, false, false, {}},
+    {Quantity::kDisplacement, "u", "displacement |u| [mm]", "|u| [mm]", 1e3, true, false, false, {}},
+    {Quantity::kRotation,
      "rotation",
      "rotation [deg]",
      "\xce\xb8 [deg]",
@@ -57,18 +57,18 @@ const QuantityInfo kQuantities[] = {
      {}},
     // The active band: u_x over the window as a share of the top plate's
     // displacement over it (0 with the bottom plate, 1 with the top) ...
-    {Quantity::Dux, "dux", "u_x over the strain window / the top plate's displacement over it",
+    {Quantity::kDux, "dux", "u_x over the strain window / the top plate's displacement over it",
      "\xce\x94u\xe2\x82\x93/\xce\x94U", 1.0, true, false, true, std::pair{0.0, 1.0}},
     // ... and the rotation over it per mean diameter d of the top plate's
     // travel, d dtheta / dU: -1 is a disk of diameter d rolling without
     // slip between the plates, the most one contact's rolling can give.
-    {Quantity::Drotation, "drotation",
+    {Quantity::kDrotation, "drotation",
      "rotation over the strain window x mean diameter / the top plate's displacement over it",
      "d \xce\x94\xce\xb8/\xce\x94U", 1.0, true, false, true, std::pair{-1.0, 1.0}},
-    {Quantity::Speed, "speed", "speed [mm/s]", "|v| [mm/s]", 1e3, false, false, false, {}},
-    {Quantity::Coordination, "coordination", "contacts per element", "contacts", 1.0, false, false, false, {}},
+    {Quantity::kSpeed, "speed", "speed [mm/s]", "|v| [mm/s]", 1e3, false, false, false, {}},
+    {Quantity::kCoordination, "coordination", "contacts per element", "contacts", 1.0, false, false, false, {}},
     // Love-Weber stress of the element (contact_network.hpp), compressive positive.
-    {Quantity::MeanStress,
+    {Quantity::kMeanStress,
      "mean-stress",
      "mean stress of the element (sxx + syy)/2 [kPa]",
      "p [kPa]",
@@ -77,7 +77,7 @@ const QuantityInfo kQuantities[] = {
      true,
      false,
      {}},
-    {Quantity::DeviatoricStress,
+    {Quantity::kDeviatoricStress,
      "deviatoric-stress",
      "deviatoric stress of the element, Mohr radius [kPa]",
      "q [kPa]",
@@ -86,7 +86,7 @@ const QuantityInfo kQuantities[] = {
      true,
      false,
      {}},
-    {Quantity::ContactForce,
+    {Quantity::kContactForce,
      "force",
      "largest contact force on the element [N]",
      "|f| [N]",
@@ -111,7 +111,7 @@ std::vector<std::string> quantity_keys() {
   return keys;
 }
 
-std::string default_colormap(Quantity q) { return q == Quantity::Drotation ? "coolwarm" : "viridis"; }
+std::string default_colormap(Quantity q) { return q == Quantity::kDrotation ? "coolwarm" : "viridis"; }
 
 Quantity parse_quantity(const std::string& key) {
   std::string all;
@@ -133,42 +133,42 @@ std::vector<double> element_values(const Snapshot& s, Quantity q) {
   // shear) has no increments to share out: zero.
   const double top_dx = s.window ? s.window->top_dx : 0.0;
   const double per_travel = top_dx != 0.0 ? 1.0 / top_dx : 0.0;
-  const double d = q == Quantity::Drotation ? analysis::mean_diameter(s) : 0.0;
+  const double d = q == Quantity::kDrotation ? analysis::mean_diameter(s) : 0.0;
   std::vector<double> v(s.size());
   const double scale = info(q).scale;
   for (std::size_t i = 0; i < s.size(); ++i) {
     switch (q) {
-      case Quantity::Ux:
+      case Quantity::kUx:
         v[i] = s.ux[i];
         break;
-      case Quantity::Uy:
+      case Quantity::kUy:
         v[i] = s.uy[i];
         break;
-      case Quantity::Displacement:
+      case Quantity::kDisplacement:
         v[i] = std::hypot(s.ux[i], s.uy[i]);
         break;
-      case Quantity::Rotation:
+      case Quantity::kRotation:
         v[i] = s.rotation[i];
         break;
-      case Quantity::Dux:
+      case Quantity::kDux:
         v[i] = s.ux[i] * per_travel;
         break;
-      case Quantity::Drotation:
+      case Quantity::kDrotation:
         v[i] = s.rotation[i] * d * per_travel;
         break;
-      case Quantity::Speed:
+      case Quantity::kSpeed:
         v[i] = std::hypot(s.vx[i], s.vy[i]);
         break;
-      case Quantity::Coordination:
+      case Quantity::kCoordination:
         v[i] = s.coordination[i];
         break;
-      case Quantity::MeanStress:
+      case Quantity::kMeanStress:
         v[i] = s.network.stress[i].mean();
         break;
-      case Quantity::DeviatoricStress:
+      case Quantity::kDeviatoricStress:
         v[i] = s.network.stress[i].deviatoric();
         break;
-      case Quantity::ContactForce:
+      case Quantity::kContactForce:
         v[i] = s.network.force[i];
         break;
     }
@@ -456,7 +456,7 @@ void draw_colorbar(const FigureFrame& f, Image& img, const Colormap& cmap, std::
     // A space after the tick mark, so that a minus sign is not read as part of it.
     text.draw(img, bar_x1 + font / 3 + font / 3, y + font / 3, tick_label(v, step), kInk);
   }
-  text.draw(img, o.width - font / 2, top - font / 3, qi.short_label, kInk, TextRenderer::Align::Right);
+  text.draw(img, o.width - font / 2, top - font / 3, qi.short_label, kInk, TextRenderer::Align::kRight);
 }
 
 // The scale bar, and the force chains' legend beside it (the cap and half

@@ -17,17 +17,17 @@
 namespace ovaldem::render {
 
 enum class Quantity {
-  Ux,
-  Uy,
-  Displacement,
-  Rotation,
-  Dux,
-  Drotation,
-  Speed,
-  Coordination,
-  MeanStress,
-  DeviatoricStress,
-  ContactForce
+  kUx,
+  kUy,
+  kDisplacement,
+  kRotation,
+  kDux,
+  kDrotation,
+  kSpeed,
+  kCoordination,
+  kMeanStress,
+  kDeviatoricStress,
+  kContactForce
 };
 
 struct QuantityInfo {
@@ -55,7 +55,7 @@ Quantity parse_quantity(const std::string& key);
 
 struct FigureOptions {
   int width = 1600;  // image width [px]; height follows the cell
-  Quantity quantity = Quantity::Ux;
+  Quantity quantity = Quantity::kUx;
   std::string colormap = "viridis";
   // In the shown unit; automatic: min..max of the data, or -m..m with
   // m = max |value| for a diverging colormap (zero at its neutral middle).

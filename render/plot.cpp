@@ -87,14 +87,14 @@ void PlotCanvas::draw_ticks() const {
     const std::string label = o.log_x ? tick_label(std::pow(10.0, std::round(v)), 1.0) : tick_label(v, p.x.step);
     const double half = 0.5 * text.measure(label) + 2.0;
     text.draw(img, static_cast<int>(std::clamp(px, half, o.width - half)), static_cast<int>(p.bottom + 1.4 * font),
-              label, kInk, TextRenderer::Align::Centre);
+              label, kInk, TextRenderer::Align::kCentre);
     for (int m = 2; o.log_x && m <= 9 && v + std::log10(m) < p.x.hi; ++m) {  // minor ticks
       const double mx = p.pixel(v + std::log10(m), 0).first;
       draw_line(img, mx, p.bottom, mx, p.bottom + font / 5.0, line_w, kInk);
       // Labelled at 2 and 5 where the axis spans two decades or less.
       if ((m == 2 || m == 5) && p.x.hi - p.x.lo <= 2.0 + 1e-9)
         text.draw(img, static_cast<int>(mx), static_cast<int>(p.bottom + 1.4 * font),
-                  tick_label(m * std::pow(10.0, std::round(v)), 1.0), kInk, TextRenderer::Align::Centre);
+                  tick_label(m * std::pow(10.0, std::round(v)), 1.0), kInk, TextRenderer::Align::kCentre);
     }
   }
   for (double v = first_tick(p.y); v <= p.y.hi + 1e-9 * p.y.step; v += p.y.step) {
@@ -102,7 +102,7 @@ void PlotCanvas::draw_ticks() const {
     if (o.grid) draw_line(img, p.left, py, p.right, py, 1.0, kGrid);
     draw_line(img, p.left - font / 3.0, py, p.left, py, line_w, kInk);
     text.draw(img, static_cast<int>(p.left - 0.6 * font), static_cast<int>(py + font / 3.0), tick_label(v, p.y.step),
-              kInk, TextRenderer::Align::Right);
+              kInk, TextRenderer::Align::kRight);
   }
   // Zero lines where they fall inside (stress paths cross tau = 0).
   if (p.y.lo < 0.0 && p.y.hi > 0.0)
@@ -192,9 +192,9 @@ void PlotCanvas::draw_frame() const {
   draw_line(img, p.left, p.bottom, p.right, p.bottom, line_w, kInk);
   draw_line(img, p.left, p.top, p.left, p.bottom, line_w, kInk);
   text.draw(img, static_cast<int>(0.5 * (p.left + p.right)), static_cast<int>(o.height - 0.9 * font), o.x_label, kInk,
-            TextRenderer::Align::Centre);
+            TextRenderer::Align::kCentre);
   text.draw(img, static_cast<int>(0.3 * font), static_cast<int>(p.top - 0.8 * font), o.y_label, kInk);
-  text.draw(img, o.width / 2, static_cast<int>(1.3 * font), o.title, kInk, TextRenderer::Align::Centre);
+  text.draw(img, o.width / 2, static_cast<int>(1.3 * font), o.title, kInk, TextRenderer::Align::kCentre);
 }
 
 void PlotCanvas::draw_legend(const std::vector<Series>& series) const {

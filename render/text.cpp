@@ -66,7 +66,7 @@ int TextRenderer::measure(const std::string& text) {
 
 int TextRenderer::draw(Image& image, int x, int y, const std::string& text, Rgb colour, Align align) {
   const int width = measure(text);
-  int pen = align == Align::Left ? x : align == Align::Centre ? x - width / 2 : x - width;
+  int pen = align == Align::kLeft ? x : align == Align::kCentre ? x - width / 2 : x - width;
   for (char32_t cp : decode(text)) {
     if (FT_Load_Char(impl_->face, cp, FT_LOAD_RENDER) != 0) continue;
     const FT_GlyphSlot g = impl_->face->glyph;

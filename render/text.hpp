@@ -22,10 +22,10 @@ class TextRenderer {
   TextRenderer(const TextRenderer&) = delete;
   TextRenderer& operator=(const TextRenderer&) = delete;
 
-  enum class Align { Left, Centre, Right };
+  enum class Align { kLeft, kCentre, kRight };
   // Draws UTF-8 `text` with its baseline at row y; x is the left, centre or
   // right end. Returns the advance width in pixels.
-  int draw(Image& image, int x, int y, const std::string& text, Rgb colour, Align align = Align::Left);
+  int draw(Image& image, int x, int y, const std::string& text, Rgb colour, Align align = Align::kLeft);
   int measure(const std::string& text);
   int pixel_size() const { return size_; }
 

@@ -17,7 +17,7 @@
 #include "run/state_windows.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -225,4 +225,4 @@ std::string band_json(const BandOptions& o, const Snapshot& s) {
   return band_result_json(measure_band_of(o, s)).dump();
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

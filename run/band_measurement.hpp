@@ -18,7 +18,7 @@
 #include "run/json_file.hpp"
 #include "solver/snapshot.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 // The request: the command's options past its input.
 struct BandOptions {
@@ -87,4 +87,4 @@ Json active_band_json(const std::optional<analysis::ActiveBand>& band, const Ban
 // A band as `--json` prints it.
 Json band_result_json(const BandResult& result);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -8,7 +8,7 @@
 
 #include <toml++/toml.h>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -284,10 +284,10 @@ void read_preparation(const Parser& in, Case& c) {
     in.fail(dr_node, "preparation.target_relative_density",
             "the search sets the deposition friction: leave deposition_friction_deg out");
   if (e_node) {
-    d.kind = DensityTarget::Kind::VoidRatio;
+    d.kind = DensityTarget::Kind::kVoidRatio;
     d.value = in.number(prep, "preparation", "target_void_ratio", 0.0, 0.0, 10.0, true);
   } else if (dr_node) {
-    d.kind = DensityTarget::Kind::RelativeDensity;
+    d.kind = DensityTarget::Kind::kRelativeDensity;
     d.value = in.number(prep, "preparation", "target_relative_density", 0.0, 0.0, 1.0);
   }
   d.tolerance = in.number(prep, "preparation", "density_tolerance", d.tolerance, 0.0, 1.0, true);
@@ -319,7 +319,7 @@ void read_shear(const Parser& in, Case& c) {
   const std::string loading = in.text(sh, "shear", "loading", "monotonic");
   bool known = false;
   for (const auto l :
-       {ShearParams::Loading::Monotonic, ShearParams::Loading::Cyclic, ShearParams::Loading::CyclicStress})
+       {ShearParams::Loading::kMonotonic, ShearParams::Loading::kCyclic, ShearParams::Loading::kCyclicStress})
     if (loading == loading_name(l)) {
       s.loading = l;
       known = true;
@@ -336,9 +336,9 @@ void read_shear(const Parser& in, Case& c) {
   s.csr = in.number(sh, "shear", "csr", s.csr, 0.0, 10.0, true);
   const std::string waveform = in.text(sh, "shear", "waveform", "sine");
   if (waveform == "sine")
-    s.waveform = ShearParams::Waveform::Sine;
+    s.waveform = ShearParams::Waveform::kSine;
   else if (waveform == "triangle")
-    s.waveform = ShearParams::Waveform::Triangle;
+    s.waveform = ShearParams::Waveform::kTriangle;
   else
     in.fail(sh.get("waveform"), "shear.waveform", "must be \"sine\" or \"triangle\", not \"" + waveform + "\"");
   s.frequency = in.number(sh, "shear", "frequency", s.frequency, 0.0, 1e4, true);
@@ -403,4 +403,4 @@ Case parse_case_logging(const std::string& text, const std::string& path, std::v
   return parse(text, path, &log);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -15,7 +15,7 @@
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct OutputParams {
   long sample_every = 500;          // steps between time-series rows
@@ -72,4 +72,4 @@ Case parse_case_logging(const std::string& text, const std::string& path, std::v
 // "5.9 kPa" -> 5900. Throws std::invalid_argument naming the text.
 double parse_stress(const std::string& text);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

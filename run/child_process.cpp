@@ -9,7 +9,7 @@
 
 extern char** environ;
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
@@ -37,4 +37,4 @@ pid_t spawn_logged(const std::vector<std::string>& args, const fs::path& log) {
   return pid;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -9,7 +9,7 @@
 
 #include <sys/types.h>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 // The running ovaldem executable (/proc/self/exe); throws std::runtime_error
 // when it cannot be found.
@@ -20,4 +20,4 @@ std::string self_executable();
 // when it cannot start.
 pid_t spawn_logged(const std::vector<std::string>& args, const std::filesystem::path& log);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

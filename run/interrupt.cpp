@@ -4,7 +4,7 @@
 #include <atomic>
 #include <csignal>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -54,4 +54,4 @@ std::string signal_name(int signal) {
   return "signal " + std::to_string(signal);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

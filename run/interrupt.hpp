@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 // The exit status of a run stopped by a signal with its checkpoint written
 // (sysexits' EX_TEMPFAIL: try again, and it goes on).
@@ -49,4 +49,4 @@ struct Interrupted : std::runtime_error {
 // "SIGTERM", "SIGINT" or "signal N".
 std::string signal_name(int signal);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

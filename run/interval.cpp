@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -92,4 +92,4 @@ MeanDifference mean_difference(const std::vector<double>& a, const std::vector<d
   return d;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 // The quantile of Student's t distribution with `dof` degrees of freedom
 // (> 0, not necessarily whole): the t with P(T <= t) = p, for p in (0, 1).
@@ -32,4 +32,4 @@ struct MeanDifference {
 };
 MeanDifference mean_difference(const std::vector<double>& a, const std::vector<double>& b, double confidence = 0.95);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -11,7 +11,7 @@
 #include "solver/output_file.hpp"
 #include "solver/provenance.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 Json read_json_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -50,4 +50,4 @@ void add_provenance(Json& j) {
   j["ovaldem_dirty"] = p.dirty;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 using Json = nlohmann::ordered_json;
 
@@ -31,4 +31,4 @@ double number_or(const Json& object, const std::string& key, double fallback);
 // ovaldem_version, ovaldem_commit and ovaldem_dirty of `j`.
 void add_provenance(Json& j);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -9,7 +9,7 @@
 #include "run/shear_output.hpp"
 #include "solver/snapshot_sink.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 std::unique_ptr<ShearOutput> exports_output(const ShearRun& run) {
   const MovieRequest& m = run.movie;
@@ -22,4 +22,4 @@ std::unique_ptr<ShearOutput> exports_output(const ShearRun& run) {
   return std::make_unique<SnapshotOutput>(run, std::move(sink), every);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -14,7 +14,7 @@
 #include "solver/snapshot_sink.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
@@ -26,10 +26,10 @@ render::MovieOptions movie_options(const Case& c, const MovieRequest& m, const S
   o.frames_dir = m.frames_dir;
   o.figure.width = m.width;
   o.figure.quantity = render::parse_quantity(m.color_by);
-  const bool cyclic = c.shear.loading != ShearParams::Loading::Monotonic;
+  const bool cyclic = c.shear.loading != ShearParams::Loading::kMonotonic;
   o.figure.colormap = !m.colormap.empty() ? m.colormap : cyclic ? "coolwarm" : "viridis";
   const auto [gamma_lo, gamma_hi] = gamma_extent(c.shear);
-  if (o.figure.quantity == render::Quantity::Ux)
+  if (o.figure.quantity == render::Quantity::kUx)
     o.figure.range = {1e3 * test.state().height * gamma_lo, 1e3 * test.state().height * gamma_hi};
   o.video.fps = m.fps;
   o.video.crf = m.crf;
@@ -93,4 +93,4 @@ std::unique_ptr<ShearOutput> frames_output(const ShearRun& run) {
   return std::make_unique<SnapshotOutput>(run, std::move(sink), every);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -7,7 +7,7 @@
 #include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
@@ -58,4 +58,4 @@ void ResumableSaver::save(const fs::path& path) {
   write_wall_time(run_.dir, wall_);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

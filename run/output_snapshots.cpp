@@ -5,7 +5,7 @@
 #include "run/shear_output.hpp"
 #include "solver/snapshot.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 SnapshotOutput::SnapshotOutput(const ShearRun& run, std::unique_ptr<SnapshotSink> sink, long every)
     : run_(run), sink_(std::move(sink)), every_(every) {}
@@ -19,4 +19,4 @@ void SnapshotOutput::finish() {
   sink_->close();
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -7,7 +7,7 @@
 
 #include "run/shear_output.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
@@ -70,4 +70,4 @@ std::unique_ptr<ShearOutput> checkpoints_output(const ShearRun& run, ResumableSa
   return std::make_unique<CheckpointsOutput>(run, saver);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

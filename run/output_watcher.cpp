@@ -4,7 +4,7 @@
 
 #include "run/shear_output.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -27,4 +27,4 @@ std::unique_ptr<ShearOutput> watcher_output(const ShearRun& run) {
   return std::make_unique<WatcherOutput>(run);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -10,7 +10,7 @@
 #include "run/sweep_plot.hpp"
 #include "solver/provenance.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -71,4 +71,4 @@ PlotFigure plot_figure_of(const PlotCommandOptions& o) {
           std::to_string(series.size()) + " series"};
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -10,7 +10,7 @@
 #include "render/image.hpp"
 #include "render/png_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct PlotCommandOptions {
   std::vector<std::string> inputs, labels;
@@ -37,4 +37,4 @@ struct PlotFigure {
 };
 PlotFigure plot_figure_of(const PlotCommandOptions& options);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

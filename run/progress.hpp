@@ -15,7 +15,7 @@
 
 #include <unistd.h>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 // --quiet: no progress and no notes (results and errors still print).
 inline bool& quiet_console() {
@@ -92,4 +92,4 @@ class ProgressBar {
   Sink sink_;
 };
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -9,7 +9,7 @@
 #include "run/series_csv.hpp"
 #include "run/summary.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -204,4 +204,4 @@ std::string reference_table(const std::string& name) {
   return md;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

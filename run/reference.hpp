@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct CaseKey {
   std::string key;  // dotted; a section as [name]
@@ -28,4 +28,4 @@ std::vector<std::string> stale_case_key_descriptions();
 std::string reference_table(const std::string& name);
 const std::vector<std::string>& reference_table_names();
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -22,7 +22,7 @@
 #include "solver/state_io.hpp"
 #include "solver/thread_pool.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -258,7 +258,7 @@ CaseResult shear_saved(const Case& c, const std::string& from_state, const std::
   std::error_code ec;
   // Its own prepared specimen is no run to refuse or remove.
   const bool from_its_specimen = fs::equivalent(from_state, specimen, ec) && run_held(dir).rfind("a prepared", 0) == 0;
-  claim_run_directory(dir, c.text, from_its_specimen ? Existing::Resume : existing);
+  claim_run_directory(dir, c.text, from_its_specimen ? Existing::kResume : existing);
   CaseResult record;
   record.height = saved.world.top().y - saved.world.bottom().y;
   record.packing_fraction = specimen_packing_fraction(saved.world);
@@ -287,21 +287,20 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
   const fs::path dir = run_directory(c, out);
   require_writable_outputs(movie);
   const std::string held = claim_run_directory(dir, c.text, existing);
-  const bool resume = existing == Existing::Resume;
+  const bool resume = existing == Existing::kResume;
   const ResumePoint at = resume ? resume_point(dir) : ResumePoint{};
   const bool quiet = watcher.quiet;
   if (!quiet) {
     std::printf("ovaldem run %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
                 c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
-    if (existing == Existing::Overwrite && !held.empty())
+    if (existing == Existing::kOverwrite && !held.empty())
       std::printf("  replacing %s in %s\n", held.c_str(), dir.string().c_str());
   }
-  using Stage = ResumePoint::Stage;
   switch (at.stage) {
-    case Stage::Complete:
+    case RunStage::kComplete:
       if (!quiet) std::printf("  already complete: %s/summary.json\n", dir.string().c_str());
       return {};
-    case Stage::Shearing: {
+    case RunStage::kShearing: {
       SavedState state = load_state(at.state);
       if (!quiet) std::printf("  resuming from %s\n", at.state.c_str());
       // A killed run's series is its .part; a finished run whose summary was
@@ -314,7 +313,7 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
       return shear_and_report(c, state.world, std::move(state.shear), dir, record_of_specimen(dir), movie, watcher,
                               std::move(from));
     }
-    case Stage::Prepared: {
+    case RunStage::kPrepared: {
       if (!quiet) std::printf("  resuming from %s\n", at.state.c_str());
       SavedState specimen = load_state(at.state);
       const WallTime wall = read_wall_time(dir);
@@ -322,7 +321,7 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
       record.prepare_seconds = wall.prepare_s;  // 0 for a specimen shared from another point
       return shear_and_report(c, specimen.world, std::nullopt, dir, record, movie, watcher, {{}, wall});
     }
-    case Stage::Fresh:
+    case RunStage::kFresh:
       break;
   }
   double prepare_seconds = 0.0;
@@ -346,4 +345,4 @@ CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_se
   return shear_and_report(c, world, std::nullopt, dir, record, movie, watcher);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -17,7 +17,7 @@
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 // The CPUs a run may use, and what says so: the process's affinity mask
 // (taskset, a cgroup's cpuset, Slurm's task binding), capped by
@@ -94,7 +94,7 @@ struct RunWatcher {
 // Resume goes on from a killed run's newest complete state and leaves a
 // complete one; Overwrite replaces it (and says so).
 CaseResult run_case_result(const Case& c, const std::string& out_dir, const MovieRequest& movie,
-                           const RunWatcher& watcher = {}, Existing existing = Existing::Refuse);
+                           const RunWatcher& watcher = {}, Existing existing = Existing::kRefuse);
 // Its two halves, for a caller that shears one specimen in several cases
 // (ovaldem paper): the case's specimen (seconds: its wall time), and the
 // shear of a copy of it into out_dir (which also gets specimen.state).
@@ -106,10 +106,10 @@ CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_se
 // out_dir may hold that specimen (as specimen.state) and no other run's
 // outputs, unless `existing` is Overwrite.
 CaseResult shear_saved(const Case& c, const std::string& from_state, const std::string& out_dir,
-                       const MovieRequest& movie, Existing existing = Existing::Refuse);
+                       const MovieRequest& movie, Existing existing = Existing::kRefuse);
 // Where a case's run writes: `out_dir`, or out/<case name> when it is "".
 std::filesystem::path run_directory(const Case& c, const std::string& out_dir);
 // The case file, its threads overridden by `threads` when > 0.
 Case load_case_with(const std::string& path, int threads);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -13,7 +13,7 @@
 #include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
@@ -79,8 +79,7 @@ std::optional<DensitySearch> read_density_search(const fs::path& dir) {
 }
 
 ResumePoint resume_point(const fs::path& dir) {
-  using Stage = ResumePoint::Stage;
-  if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) return {Stage::Complete, ""};
+  if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) return {RunStage::kComplete, ""};
   fs::path newest;
   long newest_step = -1;
   auto consider = [&](const fs::path& p) {
@@ -100,9 +99,9 @@ ResumePoint resume_point(const fs::path& dir) {
   // The newest readable snapshot: from the last name back.
   for (auto it = states.rbegin(); it != states.rend() && !consider(*it); ++it) {
   }
-  if (newest_step >= 0) return {Stage::Shearing, newest.string()};
-  if (fs::exists(dir / "specimen.state")) return {Stage::Prepared, (dir / "specimen.state").string()};
-  return {Stage::Fresh, ""};
+  if (newest_step >= 0) return {RunStage::kShearing, newest.string()};
+  if (fs::exists(dir / "specimen.state")) return {RunStage::kPrepared, (dir / "specimen.state").string()};
+  return {RunStage::kFresh, ""};
 }
 
 namespace {
@@ -130,16 +129,15 @@ RunDirectoryTaken::RunDirectoryTaken(const fs::path& dir_, const std::string& he
     : std::runtime_error(taken_message(dir_, held_)), dir(dir_), held(held_) {}
 
 std::string run_held(const fs::path& dir) {
-  using Stage = ResumePoint::Stage;
   const ResumePoint at = resume_point(dir);
-  if (at.stage == Stage::Complete) return "a complete run (summary.json)";
-  if (at.stage == Stage::Shearing) {
+  if (at.stage == RunStage::kComplete) return "a complete run (summary.json)";
+  if (at.stage == RunStage::kShearing) {
     const SavedState s = load_state(at.state);
     char gamma[32];
     std::snprintf(gamma, sizeof gamma, "%.4f", s.world.top().x / s.shear->height);
     return std::string("a run interrupted at gamma ") + gamma + " (" + fs::relative(at.state, dir).string() + ")";
   }
-  if (at.stage == Stage::Prepared) return "a prepared specimen (specimen.state)";
+  if (at.stage == RunStage::kPrepared) return "a prepared specimen (specimen.state)";
   for (const char* name : kRunOutputs)
     if (fs::exists(dir / name)) return std::string("a run's outputs (") + name + ")";
   const std::vector<fs::path> bins = saved_states(dir);
@@ -149,19 +147,19 @@ std::string run_held(const fs::path& dir) {
 std::string claim_run_directory(const fs::path& dir, const std::string& case_text, Existing existing) {
   make_directory(dir);
   const fs::path copy = dir / "case.toml";
-  const std::string held = existing == Existing::Resume ? "" : run_held(dir);  // a resume reads it later
-  if (existing == Existing::Resume && fs::exists(copy) && read_text_file(copy) != case_text)
+  const std::string held = existing == Existing::kResume ? "" : run_held(dir);  // a resume reads it later
+  if (existing == Existing::kResume && fs::exists(copy) && read_text_file(copy) != case_text)
     throw std::runtime_error(dir.string() +
                              " holds a run of another case (its case.toml differs): "
                              "resume with that case, or give another --out");
-  if (existing == Existing::Refuse && !held.empty()) throw RunDirectoryTaken(dir, held);
-  if (existing == Existing::Overwrite) {
+  if (existing == Existing::kRefuse && !held.empty()) throw RunDirectoryTaken(dir, held);
+  if (existing == Existing::kOverwrite) {
     std::error_code ec;
     for (const char* name : kRunOutputs) fs::remove(dir / name, ec);
     for (const fs::path& bin : saved_states(dir)) fs::remove(bin, ec);
   }
-  if (existing != Existing::Resume || !fs::exists(copy)) write_text_file(copy, case_text);
+  if (existing != Existing::kResume || !fs::exists(copy)) write_text_file(copy, case_text);
   return held;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -23,7 +23,7 @@
 
 #include "solver/specimen.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct WallTime {
   double prepare_s = 0.0, shear_s = 0.0;
@@ -37,9 +37,12 @@ void write_wall_time(const std::filesystem::path& dir, const WallTime& wall);
 void write_density_search(const std::filesystem::path& dir, const DensitySearch& search);
 std::optional<DensitySearch> read_density_search(const std::filesystem::path& dir);
 
+// How far a run has come: the stages of a run directory, which a resume
+// goes on from and a SteppedRun walks through.
+enum class RunStage { kFresh, kPrepared, kShearing, kComplete };
+
 struct ResumePoint {
-  enum class Stage { Fresh, Prepared, Shearing, Complete };
-  Stage stage = Stage::Fresh;
+  RunStage stage = RunStage::kFresh;
   std::string state;  // Prepared: specimen.state; Shearing: the newest state of the shear
 };
 // Where a run in `dir` stands. A state that cannot be read is passed over
@@ -52,9 +55,9 @@ void make_directory(const std::filesystem::path& dir);
 
 // What a run does with a directory that already holds a run's outputs.
 enum class Existing {
-  Refuse,     // stops with RunDirectoryTaken: the default, so that no run is lost
-  Resume,     // goes on from where that run stands (a run of the same case only)
-  Overwrite,  // removes them once this run starts (its case read and its outputs checked)
+  kRefuse,     // stops with RunDirectoryTaken: the default, so that no run is lost
+  kResume,     // goes on from where that run stands (a run of the same case only)
+  kOverwrite,  // removes them once this run starts (its case read and its outputs checked)
 };
 
 // A fresh run's refusal of a directory that holds a run: `held` says what
@@ -79,4 +82,4 @@ std::string run_held(const std::filesystem::path& dir);
 // and always "" for Resume, which finds that out itself).
 std::string claim_run_directory(const std::filesystem::path& dir, const std::string& case_text, Existing existing);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <variant>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -272,4 +272,4 @@ SeriesTable parse_series_csv(const std::string& text, const std::string& name) {
   return parse_series(in, name);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -8,7 +8,7 @@
 
 #include "solver/shear_test.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct SeriesTable {
   std::string path;
@@ -62,4 +62,4 @@ struct SeriesPrefix {
 };
 SeriesPrefix read_series_prefix(const std::string& path, long last_step);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -23,7 +23,7 @@
 #include "solver/snapshot_sink.hpp"
 #include "solver/world.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 // What every output sees: the run and where it writes.
 struct ShearRun {
@@ -103,4 +103,4 @@ std::unique_ptr<ShearOutput> watcher_output(const ShearRun& run);               
 std::unique_ptr<ShearOutput> states_output(const ShearRun& run, ResumableSaver& saver);       // run/output_states.cpp
 std::unique_ptr<ShearOutput> checkpoints_output(const ShearRun& run, ResumableSaver& saver);  // run/output_states.cpp
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

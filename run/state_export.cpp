@@ -9,7 +9,7 @@
 #include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 std::size_t export_states(const ExportOptions& o) {
   namespace fs = std::filesystem;
@@ -34,4 +34,4 @@ std::size_t export_states(const ExportOptions& o) {
   return files.size();
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct ExportOptions {
   std::string input;  // a state file or a directory of them
@@ -15,4 +15,4 @@ struct ExportOptions {
 // The same without a word: the number of states written.
 std::size_t export_states(const ExportOptions& options);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -7,7 +7,7 @@
 #include "run/progress.hpp"
 #include "run/state_windows.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 std::pair<double, double> parse_range(const std::string& text) {
   const auto colon = text.find(':');
@@ -50,4 +50,4 @@ render::Figure render_figure_of(const RenderOptions& o, Snapshot snap) {
   return render::render_figure(renderer, snap, fig);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

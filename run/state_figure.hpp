@@ -11,7 +11,7 @@
 #include "render/figure.hpp"
 #include "solver/snapshot.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct RenderOptions {
   std::string state, out, color_by = "ux", colormap, range, title;  // colormap "": the quantity's
@@ -28,4 +28,4 @@ render::Figure render_figure_of(const RenderOptions& options, Snapshot snap);
 // "LO:HI" -> (LO, HI); throws std::invalid_argument naming the text.
 std::pair<double, double> parse_range(const std::string& text);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -13,7 +13,7 @@
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 long make_movie(const MovieCommandOptions& o) {
   namespace fs = std::filesystem;
@@ -76,4 +76,4 @@ long make_movie(const MovieCommandOptions& o) {
   return sink.frames();
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

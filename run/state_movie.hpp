@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct MovieCommandOptions {
   std::string states_dir, out, frames_dir, color_by = "ux", colormap, range, title;  // colormap "": the quantity's
@@ -16,4 +16,4 @@ struct MovieCommandOptions {
 // The same without a word: the number of frames.
 long make_movie(const MovieCommandOptions& options);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

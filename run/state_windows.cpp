@@ -7,7 +7,7 @@
 #include "analysis/strain_window.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 Snapshot incremental_of_state(const std::string& path, const Snapshot& now, double window) {
   namespace fs = std::filesystem;
@@ -49,4 +49,4 @@ std::optional<analysis::ActiveBand> active_band_of_states(const std::vector<std:
   return meter.result();
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -12,7 +12,7 @@
 #include "analysis/active_band.hpp"
 #include "solver/snapshot.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 // The incremental snapshot of `now`, the snapshot of the state file at
 // `path`, over `window` strain, its start among the states beside it (a
@@ -26,4 +26,4 @@ std::optional<analysis::ActiveBand> active_band_of_states(const std::vector<std:
                                                           const analysis::ActiveBandRange& range,
                                                           double bin_diameters = 1.0);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -11,31 +11,30 @@
 #include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
 SteppedRun::SteppedRun(Case c, const std::string& out_dir, Existing existing)
     : c_(std::move(c)), dir_(run_directory(c_, out_dir)) {
   claim_run_directory(dir_, c_.text, existing);
-  if (existing == Existing::Resume) take_up();
+  if (existing == Existing::kResume) take_up();
 }
 
 void SteppedRun::take_up() {
-  using At = ResumePoint::Stage;
   const ResumePoint at = resume_point(dir_);
-  if (at.stage == At::Complete) {
+  if (at.stage == RunStage::kComplete) {
     load((dir_ / "final.state").string());
     series_ = read_text_file((dir_ / "series.csv").string());
-    stage_ = Stage::Complete;
-  } else if (at.stage == At::Shearing) {
+    stage_ = RunStage::kComplete;
+  } else if (at.stage == RunStage::kShearing) {
     load(at.state);
     const fs::path part = dir_ / "series.csv.part";
     series_ = read_series_prefix((fs::exists(part) ? part : dir_ / "series.csv").string(), world_->step_count()).text;
-    stage_ = Stage::Shearing;
-  } else if (at.stage == At::Prepared) {
+    stage_ = RunStage::kShearing;
+  } else if (at.stage == RunStage::kPrepared) {
     load(at.state);
-    stage_ = Stage::Prepared;
+    stage_ = RunStage::kPrepared;
   }
 }
 
@@ -48,14 +47,14 @@ void SteppedRun::load(const std::string& state_path) {
   if (s.shear) test_ = std::make_unique<ShearTest>(*world_, std::move(*s.shear));
 }
 
-void SteppedRun::require(Stage at_least, const char* what) const {
-  if (stage_ == Stage::Complete)
+void SteppedRun::require(RunStage at_least, const char* what) const {
+  if (stage_ == RunStage::kComplete)
     throw std::runtime_error(std::string(what) + ": the shear in " + dir_.string() + " is complete");
   if (stage_ < at_least) throw std::runtime_error(std::string(what) + ": prepare() the specimen first");
 }
 
 void SteppedRun::prepare(const RunWatcher& watcher) {
-  if (stage_ != Stage::Fresh)
+  if (stage_ != RunStage::kFresh)
     throw std::runtime_error("prepare(): " + dir_.string() + " already holds the specimen (specimen.state)");
   double seconds = 0.0;
   const Specimen s = prepare_case(c_, seconds, watcher);
@@ -63,16 +62,16 @@ void SteppedRun::prepare(const RunWatcher& watcher) {
   save_state((dir_ / "specimen.state").string(), s.world);
   write_wall_time(dir_, WallTime{seconds, 0.0, 0});
   world_ = std::make_unique<World>(s.world);
-  stage_ = Stage::Prepared;
+  stage_ = RunStage::kPrepared;
 }
 
 long SteppedRun::step(long n) {
-  require(Stage::Prepared, "step()");
+  require(RunStage::kPrepared, "step()");
   if (!test_) {
     world_->set_threads(case_threads(c_, false).threads);
     test_ = std::make_unique<ShearTest>(*world_, c_.shear);
     series_ = series_header();
-    stage_ = Stage::Shearing;
+    stage_ = RunStage::kShearing;
   }
   const long every = c_.output.sample_every;
   long done = 0;
@@ -88,18 +87,18 @@ long SteppedRun::step(long n) {
 }
 
 void SteppedRun::checkpoint() const {
-  require(Stage::Prepared, "checkpoint()");
+  require(RunStage::kPrepared, "checkpoint()");
   if (!test_) return;  // specimen.state is the checkpoint of a prepared run
   write_text_file((dir_ / "series.csv.part").string(), series_);
   save_state((dir_ / "checkpoint.state").string(), *world_, test_.get());
 }
 
 CaseResult SteppedRun::shear(const RunWatcher& watcher) {
-  require(Stage::Prepared, "shear()");
+  require(RunStage::kPrepared, "shear()");
   checkpoint();
   CaseResult r;
   try {
-    r = run_case_result(c_, dir_.string(), MovieRequest{}, watcher, Existing::Resume);
+    r = run_case_result(c_, dir_.string(), MovieRequest{}, watcher, Existing::kResume);
   } catch (const Interrupted&) {
     take_up();  // from the checkpoint the stop wrote
     throw;
@@ -108,4 +107,4 @@ CaseResult SteppedRun::shear(const RunWatcher& watcher) {
   return r;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

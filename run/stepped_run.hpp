@@ -19,12 +19,10 @@
 #include "solver/shear_test.hpp"
 #include "solver/world.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 class SteppedRun {
  public:
-  enum class Stage { Fresh, Prepared, Shearing, Complete };
-
   // Claims `out_dir` (default out/<case name>) for the case. A directory
   // that holds a run is refused (RunDirectoryTaken), unless `existing` is
   // Overwrite (its outputs removed) or Resume (taken up where a run of the
@@ -45,7 +43,7 @@ class SteppedRun {
   // checkpoint first when it was stepped).
   CaseResult shear(const RunWatcher& watcher = {});
 
-  Stage stage() const { return stage_; }
+  RunStage stage() const { return stage_; }
   const Case& case_() const { return c_; }
   const std::filesystem::path& directory() const { return dir_; }
   // The specimen or the shear's world; nullptr while fresh.
@@ -59,14 +57,14 @@ class SteppedRun {
   // Where the run in the directory stands (run/run_directory.hpp's resume point).
   void take_up();
   void load(const std::string& state_path);
-  void require(Stage at_least, const char* what) const;
+  void require(RunStage at_least, const char* what) const;
 
   Case c_;
   std::filesystem::path dir_;
-  Stage stage_ = Stage::Fresh;
+  RunStage stage_ = RunStage::kFresh;
   std::unique_ptr<World> world_;
   std::unique_ptr<ShearTest> test_;
   std::string series_;
 };
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -13,7 +13,7 @@
 #include "run/case_file.hpp"
 #include "run/paper_cases.hpp"  // generated: the compiled-in cases
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -336,4 +336,4 @@ Study load_study(const std::string& path) {
   return study;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -22,7 +22,7 @@
 #include <utility>
 #include <vector>
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct StudyPoint {
   std::string name;                                             // its directory: "flatness-0.8_seed-2"
@@ -45,4 +45,4 @@ Study load_study(const std::string& path);
 // Whether `path` reads as a study file (TOML with [axes]) rather than a case.
 bool is_study_file(const std::string& path);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -12,7 +12,7 @@
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
@@ -28,7 +28,7 @@ FinalBand final_band(const World& world, const ShearTest& test) {
 }
 
 std::optional<analysis::ActiveBand> run_active_band(const fs::path& dir, const Case& c) {
-  if (c.shear.loading != ShearParams::Loading::Monotonic || !(c.output.state_every_strain > 0.0) ||
+  if (c.shear.loading != ShearParams::Loading::kMonotonic || !(c.output.state_every_strain > 0.0) ||
       !fs::is_directory(dir / "states"))
     return std::nullopt;
   const analysis::ActiveBandRange range{c.output.window, c.shear.final_strain * 2.0 / 3.0, c.shear.final_strain};
@@ -148,9 +148,9 @@ void add_specimen(Json& j, const Case& c, const CaseResult& r) {
 void add_loading(Json& j, const Case& c, const ShearSummary& s, const std::vector<ShearSample>& samples) {
   const ShearParams& sp = c.shear;
   j["loading"] = loading_name(sp.loading);
-  if (sp.loading == ShearParams::Loading::CyclicStress) {
+  if (sp.loading == ShearParams::Loading::kCyclicStress) {
     j["csr"] = rounded(sp.csr);
-    j["waveform"] = sp.waveform == ShearParams::Waveform::Sine ? "sine" : "triangle";
+    j["waveform"] = sp.waveform == ShearParams::Waveform::kSine ? "sine" : "triangle";
     j["frequency_Hz"] = rounded(sp.frequency);
     j["max_cycles"] = sp.cycles;
     // Cycles (fractional, from the start of shear) to each criterion; null: not reached.
@@ -175,7 +175,7 @@ void add_loading(Json& j, const Case& c, const ShearSummary& s, const std::vecto
 }
 
 void add_results(Json& j, const Case& c, const ShearSummary& s) {
-  if (c.shear.loading == ShearParams::Loading::Monotonic) {
+  if (c.shear.loading == ShearParams::Loading::kMonotonic) {
     j["peak_friction_deg"] = rounded(s.peak_friction_deg);
     j["peak_friction_definition"] = "max atan(tau/sigma_v) where sigma_v >= sigma_v0";
     j["large_strain_friction_deg"] = rounded(s.large_strain_friction_deg);
@@ -265,7 +265,7 @@ void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, cons
 
 void print_summary(const Case& c, const ShearSummary& s, bool quiet) {
   if (quiet) return;
-  if (c.shear.loading == ShearParams::Loading::Monotonic) {
+  if (c.shear.loading == ShearParams::Loading::kMonotonic) {
     std::printf(
         "  peak mobilised friction angle %.2f deg at gamma %.4f (where sigma_v >= sigma_v0); "
         "mean over the last third %.2f deg; peak tau %.4g Pa\n",
@@ -276,7 +276,7 @@ void print_summary(const Case& c, const ShearSummary& s, bool quiet) {
   for (std::size_t k = 0; k < s.cycles.size(); ++k)
     std::printf("  %5zu  %13.5g  %12.5g  %19.5g\n", k + 1, s.cycles[k].peak_tau, s.cycles[k].min_tau,
                 s.cycles[k].sigma_v_end);
-  if (c.shear.loading != ShearParams::Loading::CyclicStress) return;
+  if (c.shear.loading != ShearParams::Loading::kCyclicStress) return;
   auto cycles = [](double n) {
     return n < 0.0 ? std::string("not reached") : std::to_string(n).substr(0, 6) + " cycles";
   };
@@ -285,4 +285,4 @@ void print_summary(const Case& c, const ShearSummary& s, bool quiet) {
               cycles(s.n_liquefaction_strain).c_str(), c.shear.csr);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -14,7 +14,7 @@
 #include "solver/shear_test.hpp"
 #include "solver/world.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 // The shear zone at the end of the run, from the particles (as `ovaldem
 // band final.state`: bins of one mean diameter), in mean diameters.
@@ -44,4 +44,4 @@ const std::vector<SummaryKey>& summary_keys();
 // The results on stdout (unless quiet).
 void print_summary(const Case& c, const ShearSummary& s, bool quiet);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -13,7 +13,7 @@
 #include "run/interval.hpp"
 #include "run/sweep_points.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace {
 
@@ -247,4 +247,4 @@ SweepPlot draw_sweep_plot(const TextTable& t, const std::string& path, const Swe
   return out;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -14,7 +14,7 @@
 #include "render/plot.hpp"
 #include "run/series_csv.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct SweepPlotOptions {
   std::string x;               // the parameter column (e.g. elements.flatness)
@@ -48,4 +48,4 @@ struct SweepPlot {
 // values; std::invalid_argument for a size outside 200..16384.
 SweepPlot draw_sweep_plot(const TextTable& table, const std::string& source, const SweepPlotOptions& options);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -29,7 +29,7 @@
 #include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
@@ -106,13 +106,13 @@ const std::vector<SweepColumn>& sweep_columns() {
 
 const char* state_name(PointStatus::State s) {
   switch (s) {
-    case PointStatus::State::Pending:
+    case PointStatus::State::kPending:
       return "pending";
-    case PointStatus::State::Running:
+    case PointStatus::State::kRunning:
       return "running";
-    case PointStatus::State::Done:
+    case PointStatus::State::kDone:
       return "done";
-    case PointStatus::State::Failed:
+    case PointStatus::State::kFailed:
       return "failed";
   }
   return "?";
@@ -150,7 +150,7 @@ double reached_gamma(const fs::path& dir) {
 PointStatus point_status(const fs::path& dir) {
   PointStatus s;
   if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) {
-    s.state = PointStatus::State::Done;
+    s.state = PointStatus::State::kDone;
     try {
       const Json j = read_json_file((dir / "summary.json").string());
       s.wall_s = number_or(j, "prepare_wall_s", 0.0) + number_or(j, "shear_wall_s", 0.0);
@@ -166,14 +166,14 @@ PointStatus point_status(const fs::path& dir) {
     in >> host >> pid;
     const bool gone = host == host_name() && pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
     if (!gone) {
-      s.state = PointStatus::State::Running;
+      s.state = PointStatus::State::kRunning;
       s.where = first_line(dir / "running");
       s.gamma = reached_gamma(dir);
       return s;
     }
   }
   if (fs::exists(dir / "error.txt")) {
-    s.state = PointStatus::State::Failed;
+    s.state = PointStatus::State::kFailed;
     s.error = first_line(dir / "error.txt");
     return s;
   }
@@ -292,8 +292,8 @@ void run_point(const fs::path& dir, int threads) {
   try {
     Case c = load_case(case_path.string());
     c.threads = threads;
-    if (resume_point(dir).stage == ResumePoint::Stage::Fresh) obtain_specimen(c, dir);
-    run_case_result(c, dir.string(), MovieRequest{}, RunWatcher{}, Existing::Resume);
+    if (resume_point(dir).stage == RunStage::kFresh) obtain_specimen(c, dir);
+    run_case_result(c, dir.string(), MovieRequest{}, RunWatcher{}, Existing::kResume);
   } catch (const Interrupted&) {
     fs::remove(dir / "running", ec);
     throw;
@@ -318,7 +318,7 @@ Json study_manifest(const Study& study, const fs::path& out) {
     if (s.partial) point["resumable"] = true;
     if (!s.error.empty()) point["error"] = s.error;
     if (!s.where.empty()) point["where"] = s.where;
-    if (s.state == PointStatus::State::Done) point["wall_s"] = s.wall_s;
+    if (s.state == PointStatus::State::kDone) point["wall_s"] = s.wall_s;
     points.push_back(point);
   }
   Json manifest = {{"study", study.name},
@@ -398,7 +398,7 @@ void read_points(const Study& study, const fs::path& out, std::vector<PointStatu
   for (const StudyPoint& p : study.points) {
     status.push_back(point_status(out / p.name));
     std::map<std::string, double> v;
-    if (status.back().state == PointStatus::State::Done)
+    if (status.back().state == PointStatus::State::kDone)
       v = summary_values(read_json_file((out / p.name / "summary.json").string()));
     values.push_back(std::move(v));
   }
@@ -441,7 +441,7 @@ void compare_sweep(const Study& study, const fs::path& out, const std::string& s
   std::vector<std::string> order;
   std::map<std::string, std::vector<std::size_t>> side_a, side_b;
   for (std::size_t k = 0; k < study.points.size(); ++k) {
-    if (status[k].state != PointStatus::State::Done) continue;
+    if (status[k].state != PointStatus::State::kDone) continue;
     const auto& params = study.points[k].parameters;
     std::string group;
     for (std::size_t x = 0; x < params.size(); ++x)
@@ -547,7 +547,7 @@ void write_seed_means(std::ostringstream& md, const SweepTable& t, const std::ve
   std::vector<std::string> group_order;
   std::map<std::string, std::vector<std::size_t>> groups;
   for (std::size_t k = 0; k < study.points.size(); ++k) {
-    if (t.status[k].state != PointStatus::State::Done) continue;
+    if (t.status[k].state != PointStatus::State::kDone) continue;
     std::string g;
     for (std::size_t a = 0; a < study.axes.size(); ++a)
       if (a != seed_index) g += study.points[k].parameters[a].second + "\t";
@@ -612,7 +612,7 @@ void write_sweep_md(const SweepTable& t, const fs::path& out) {
   write_seed_means(md, t, shown);
   bool any_failed = false;
   for (std::size_t k = 0; k < study.points.size(); ++k)
-    if (t.status[k].state == PointStatus::State::Failed) {
+    if (t.status[k].state == PointStatus::State::kFailed) {
       if (!any_failed) md << "\nFailed points:\n\n";
       any_failed = true;
       md << "- " << study.points[k].name << ": " << t.status[k].error << "\n";
@@ -628,7 +628,7 @@ SweepTable read_sweep_table(const Study& study, const fs::path& out) {
   SweepTable t{study, {}, {}, {}, 0};
   read_points(study, out, t.status, t.values);
   t.columns = value_columns(t.values);
-  for (const PointStatus& s : t.status) t.done += s.state == PointStatus::State::Done;
+  for (const PointStatus& s : t.status) t.done += s.state == PointStatus::State::kDone;
   return t;
 }
 
@@ -643,4 +643,4 @@ int collect_sweep(const Study& study, const fs::path& out) {
   return t.done;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -15,11 +15,11 @@
 #include "run/json_file.hpp"
 #include "run/study_file.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 
 struct PointStatus {
-  enum class State { Pending, Running, Done, Failed };
-  State state = State::Pending;
+  enum class State { kPending, kRunning, kDone, kFailed };
+  State state = State::kPending;
   bool partial = false;         // pending with work to resume (a killed run)
   std::string error;            // failed: the run's one-line error
   std::string where;            // running: "host pid" or the Slurm task
@@ -84,4 +84,4 @@ std::string sweep_csv_text(const Study& study, const std::filesystem::path& out)
 // a value is none of its values or no combination has done points at both.
 void compare_sweep(const Study& study, const std::filesystem::path& out, const std::string& spec);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

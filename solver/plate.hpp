@@ -11,14 +11,14 @@
 namespace ovaldem {
 
 enum class PlateDrive {
-  Fixed,     // does not move
-  Velocity,  // moves with the prescribed (vx, vy)
-  Stress,    // servo: vy follows the error in normal stress; vx prescribed
+  kFixed,     // does not move
+  kVelocity,  // moves with the prescribed (vx, vy)
+  kStress,    // servo: vy follows the error in normal stress; vx prescribed
 };
 
 struct Plate {
   bool active = false;
-  PlateDrive drive = PlateDrive::Fixed;
+  PlateDrive drive = PlateDrive::kFixed;
   double y = 0.0;             // height of the line [m]
   double x = 0.0;             // horizontal travel since creation [m]
   double vx = 0.0, vy = 0.0;  // [m/s]

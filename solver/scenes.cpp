@@ -39,7 +39,7 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
   }
   World world(params, std::move(p));
   world.bottom().active = true;
-  world.bottom().drive = PlateDrive::Fixed;
+  world.bottom().drive = PlateDrive::kFixed;
   world.bottom().y = 0.0;
   return world;
 }

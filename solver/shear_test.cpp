@@ -14,11 +14,11 @@ namespace ovaldem {
 
 const char* loading_name(ShearParams::Loading loading) {
   switch (loading) {
-    case ShearParams::Loading::Monotonic:
+    case ShearParams::Loading::kMonotonic:
       return "monotonic";
-    case ShearParams::Loading::Cyclic:
+    case ShearParams::Loading::kCyclic:
       return "cyclic";
-    case ShearParams::Loading::CyclicStress:
+    case ShearParams::Loading::kCyclicStress:
       return "cyclic-stress";
   }
   return "?";
@@ -26,11 +26,11 @@ const char* loading_name(ShearParams::Loading loading) {
 
 std::pair<double, double> gamma_extent(const ShearParams& p) {
   switch (p.loading) {
-    case ShearParams::Loading::Monotonic:
+    case ShearParams::Loading::kMonotonic:
       return {0.0, p.final_strain};
-    case ShearParams::Loading::Cyclic:
+    case ShearParams::Loading::kCyclic:
       return {-p.amplitude, p.amplitude};
-    case ShearParams::Loading::CyclicStress:
+    case ShearParams::Loading::kCyclicStress:
       break;
   }
   return {-0.5 * p.liquefaction_da_strain, 0.5 * p.liquefaction_da_strain};
@@ -38,24 +38,24 @@ std::pair<double, double> gamma_extent(const ShearParams& p) {
 
 double ShearTest::path_length(const ShearParams& p) {
   switch (p.loading) {
-    case ShearParams::Loading::Monotonic:
+    case ShearParams::Loading::kMonotonic:
       return p.final_strain;
-    case ShearParams::Loading::Cyclic:
+    case ShearParams::Loading::kCyclic:
       return 4.0 * p.amplitude * p.cycles;
-    case ShearParams::Loading::CyclicStress:
+    case ShearParams::Loading::kCyclicStress:
       break;
   }
   return 0.0;  // not a strain path: see done()
 }
 
 bool ShearTest::done() const {
-  if (s_.params.loading != ShearParams::Loading::CyclicStress) return s_.path >= total_path_;
+  if (s_.params.loading != ShearParams::Loading::kCyclicStress) return s_.path >= total_path_;
   const bool liquefied = s_.liquefied_sigma_at >= 0.0 && s_.liquefied_strain_at >= 0.0;
   return liquefied || cycles_done() >= s_.params.cycles - 1e-9;
 }
 
 double ShearTest::progress() const {
-  if (s_.params.loading != ShearParams::Loading::CyclicStress) return s_.path / total_path_;
+  if (s_.params.loading != ShearParams::Loading::kCyclicStress) return s_.path / total_path_;
   return cycles_done() / s_.params.cycles;
 }
 
@@ -65,7 +65,7 @@ double ShearTest::tau_target(double t) const {
   if (t <= 0.0) return 0.0;
   const double phase = t * s_.params.frequency;  // in cycles
   const double amplitude = s_.params.csr * s_.params.sigma_v0;
-  if (s_.params.waveform == ShearParams::Waveform::Sine) return amplitude * std::sin(2.0 * std::numbers::pi * phase);
+  if (s_.params.waveform == ShearParams::Waveform::kSine) return amplitude * std::sin(2.0 * std::numbers::pi * phase);
   // Triangle: 0 -> +1 -> -1 -> 0 over a cycle, like the strain history of Fig. 7.
   const double u = phase - std::floor(phase);
   return amplitude * (u < 0.25 ? 4.0 * u : u < 0.75 ? 2.0 - 4.0 * u : 4.0 * u - 4.0);
@@ -111,7 +111,7 @@ ShearTest::ShearTest(World& world, const ShearParams& params) : world_(world), t
   require(params.amplitude > 0.0, "amplitude", params.amplitude, "must be > 0");
   require(params.cycles >= 1, "cycles", params.cycles, "must be >= 1");
   require(params.glue_reach >= 0.0, "glue_reach", params.glue_reach, "must be >= 0 m");
-  if (params.loading == ShearParams::Loading::CyclicStress) {
+  if (params.loading == ShearParams::Loading::kCyclicStress) {
     require(params.csr > 0.0, "csr", params.csr, "must be > 0");
     require(params.sigma_v0 > 0.0, "sigma_v0", params.sigma_v0, "must be > 0 Pa");
     require(params.frequency > 0.0, "frequency", params.frequency, "must be > 0 Hz");
@@ -131,7 +131,7 @@ ShearTest::ShearTest(World& world, const ShearParams& params) : world_(world), t
   world.glue_layer(kBottomLayer, params.glue_reach);
   world.glue_layer(kTopLayer, params.glue_reach);
   for (Plate* plate : {&world.bottom(), &world.top()}) {
-    plate->drive = PlateDrive::Velocity;  // held at its height: constant volume
+    plate->drive = PlateDrive::kVelocity;  // held at its height: constant volume
     plate->vx = plate->vy = 0.0;
     plate->x = 0.0;
   }
@@ -150,7 +150,7 @@ ShearTest::ShearTest(World& world, const ShearParams& params) : world_(world), t
 }
 
 double ShearTest::direction() const {
-  if (s_.params.loading == ShearParams::Loading::Monotonic) return 1.0;
+  if (s_.params.loading == ShearParams::Loading::kMonotonic) return 1.0;
   // Triangular history 0 -> +A -> -A -> 0 per cycle (paper Fig. 7).
   const double a = s_.params.amplitude;
   const double phase = std::fmod(s_.path + 1e-12 * a, 4.0 * a);
@@ -160,7 +160,7 @@ double ShearTest::direction() const {
 double ShearTest::gamma() const { return world_.top().x / s_.height; }
 
 long ShearTest::total_steps() const {
-  if (s_.params.loading == ShearParams::Loading::CyclicStress)
+  if (s_.params.loading == ShearParams::Loading::kCyclicStress)
     return std::lround((s_.params.cycles / s_.params.frequency + kTakeUpTime) / world_.params().dt);
   return std::lround(total_path_ / (s_.params.strain_rate * world_.params().dt));
 }
@@ -168,7 +168,7 @@ long ShearTest::total_steps() const {
 void ShearTest::step(bool measure) {
   const double dt = world_.params().dt;
   const double area = world_.params().width * world_.params().thickness;
-  const bool stress_control = s_.params.loading == ShearParams::Loading::CyclicStress;
+  const bool stress_control = s_.params.loading == ShearParams::Loading::kCyclicStress;
   double rate = s_.params.strain_rate;
   if (stress_control) {
     // The strain rate from the error of the last step's boundary stress
@@ -203,14 +203,14 @@ void ShearTest::step(bool measure) {
   s.step = world_.step_count();
   s.gamma = gamma();
   switch (s_.params.loading) {
-    case ShearParams::Loading::Monotonic:
+    case ShearParams::Loading::kMonotonic:
       s.cycle = 0;
       break;
-    case ShearParams::Loading::Cyclic:
+    case ShearParams::Loading::kCyclic:
       s.cycle = static_cast<int>(
           std::min<double>(s_.params.cycles - 1, std::floor((s_.path - 1e-12) / (4.0 * s_.params.amplitude))));
       break;
-    case ShearParams::Loading::CyclicStress:
+    case ShearParams::Loading::kCyclicStress:
       s.cycle = static_cast<int>(std::clamp(std::floor(cycles_done() - 1e-12), 0.0, s_.params.cycles - 1.0));
       break;
   }
@@ -291,7 +291,7 @@ void summarize_regime(const std::vector<ShearSample>& samples, ShearSummary& out
 ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params, double sigma_floor) {
   ShearSummary out;
   summarize_regime(samples, out);
-  if (params.loading == ShearParams::Loading::Monotonic) {
+  if (params.loading == ShearParams::Loading::kMonotonic) {
     double late_sum = 0.0;
     int late_count = 0;
     for (const ShearSample& s : samples) {

@@ -16,8 +16,8 @@
 namespace ovaldem {
 
 struct ShearParams {
-  enum class Loading { Monotonic, Cyclic, CyclicStress };
-  Loading loading = Loading::Monotonic;
+  enum class Loading { kMonotonic, kCyclic, kCyclicStress };
+  Loading loading = Loading::kMonotonic;
   double strain_rate = 0.2;    // |d gamma / dt| [1/s]
   double final_strain = 0.30;  // monotonic: stop at this gamma
   double amplitude = 0.06;     // cyclic: strain amplitude (paper Fig. 7)
@@ -35,8 +35,8 @@ struct ShearParams {
   // `cycles` have passed. The first kTakeUpTime the servo holds tau at 0
   // (taking up the shear stress that the preparation left on the plate);
   // t and the cycles count from its end.
-  enum class Waveform { Sine, Triangle };
-  Waveform waveform = Waveform::Sine;
+  enum class Waveform { kSine, kTriangle };
+  Waveform waveform = Waveform::kSine;
   double csr = 0.1;           // cyclic stress ratio tau_cyc / sigma_v0
   double sigma_v0 = 98066.5;  // the reference vertical stress [Pa]
   double frequency = 1.0;     // [Hz]

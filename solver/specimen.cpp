@@ -35,10 +35,10 @@ void check(const PreparationParams& p) {
           "must lie in (0, 1)");
   require(p.servo_gain > 0.0, "servo_gain", p.servo_gain, "must be > 0 m/(s Pa)");
   require(p.servo_max_speed > 0.0, "servo_max_speed", p.servo_max_speed, "must be > 0 m/s");
-  if (p.density.kind == DensityTarget::Kind::None) return;
-  require(p.density.kind == DensityTarget::Kind::VoidRatio || (p.density.value >= 0.0 && p.density.value <= 1.0),
+  if (p.density.kind == DensityTarget::Kind::kNone) return;
+  require(p.density.kind == DensityTarget::Kind::kVoidRatio || (p.density.value >= 0.0 && p.density.value <= 1.0),
           "target_relative_density", p.density.value, "must lie in [0, 1]");
-  require(p.density.value > 0.0 || p.density.kind == DensityTarget::Kind::RelativeDensity, "target_void_ratio",
+  require(p.density.value > 0.0 || p.density.kind == DensityTarget::Kind::kRelativeDensity, "target_void_ratio",
           p.density.value, "must be > 0");
   require(p.density.tolerance > 0.0, "density_tolerance", p.density.tolerance, "must be > 0");
   require(p.density.loosest_friction_deg > 0.0 && p.density.loosest_friction_deg < 90.0, "loosest_friction_deg",
@@ -90,7 +90,7 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
   for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.y[i] + std::sqrt(p.m22[i]));
   Plate& plate = world.top();
   plate.active = true;
-  plate.drive = PlateDrive::Stress;
+  plate.drive = PlateDrive::kStress;
   plate.y = top + 1e-4;
   plate.target_stress = prep.sigma_v0;
   plate.servo_gain = prep.servo_gain;
@@ -137,7 +137,7 @@ Specimen prepare_at_density(const WorldParams& base, const PreparationParams& pr
   Specimen loose = trial(d.loosest_friction_deg);
   search.e_min = dense.void_ratio;
   search.e_max = loose.void_ratio;
-  const bool by_void_ratio = d.kind == DensityTarget::Kind::VoidRatio;
+  const bool by_void_ratio = d.kind == DensityTarget::Kind::kVoidRatio;
   search.e_target = by_void_ratio ? d.value : search.e_max - d.value * (search.e_max - search.e_min);
   if (search.e_target < search.e_min - d.tolerance || search.e_target > search.e_max + d.tolerance) {
     std::ostringstream msg;
@@ -172,7 +172,7 @@ Specimen prepare_at_density(const WorldParams& base, const PreparationParams& pr
 Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep, const Progress& progress,
                           int threads) {
   check(prep);
-  if (prep.density.kind == DensityTarget::Kind::None) return prepare_one(base, prep, progress, threads);
+  if (prep.density.kind == DensityTarget::Kind::kNone) return prepare_one(base, prep, progress, threads);
   return prepare_at_density(base, prep, progress, threads);
 }
 

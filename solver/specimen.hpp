@@ -26,8 +26,8 @@ namespace ovaldem {
 // the target. Relative density D_r = (e_max - e) / (e_max - e_min) of the
 // same assembly (elements, seed, cell), so it means the same for every shape.
 struct DensityTarget {
-  enum class Kind { None, VoidRatio, RelativeDensity };
-  Kind kind = Kind::None;
+  enum class Kind { kNone, kVoidRatio, kRelativeDensity };
+  Kind kind = Kind::kNone;
   double value = 0.0;                  // the void ratio, or D_r in [0, 1]
   double tolerance = 0.005;            // on the void ratio
   double loosest_friction_deg = 45.0;  // the deposition friction of e_max [deg]

@@ -363,7 +363,7 @@ class StateCodec {
     world.steps_ = steps;
     for (Plate* plate : {&world.bottom_, &world.top_}) {
       visit_plate_scalars(scalar, *plate);
-      if (!enum_at_most(plate->drive, PlateDrive::Stress)) in.fail("a plate has no known drive");
+      if (!enum_at_most(plate->drive, PlateDrive::kStress)) in.fail("a plate has no known drive");
       plate->spring = in.array<double>(n);
       plate->touching = in.array<std::uint8_t>(n);
     }
@@ -466,13 +466,13 @@ SavedState parse_state(std::string_view bytes, const std::string& path) {
     Get scalar{body};
     auto arrays = [&](auto& a) { a = body.array<typename std::remove_reference_t<decltype(a)>::value_type>(n); };
     visit_shear_params(scalar, s.params, /*padded=*/version < 4);
-    if (!enum_at_most(s.params.loading, ShearParams::Loading::CyclicStress)) body.fail("unknown loading");
+    if (!enum_at_most(s.params.loading, ShearParams::Loading::kCyclicStress)) body.fail("unknown loading");
     visit_shear(scalar, arrays, s);
     // Older files do not say when the shear began: its steps count from here.
     s.start_step = world.step_count();
     if (version >= 3) visit_shear_v3(scalar, s);
     if (version >= 5) visit_shear_v5(scalar, s);
-    if (!enum_at_most(s.params.waveform, ShearParams::Waveform::Triangle)) body.fail("unknown waveform");
+    if (!enum_at_most(s.params.waveform, ShearParams::Waveform::kTriangle)) body.fail("unknown waveform");
     shear = std::move(s);
   }
   if (body.position() != end)

@@ -525,11 +525,11 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
 
 void World::drive_plate(Plate& plate, int side) {
   const double dt = params_.dt;
-  if (plate.drive == PlateDrive::Fixed) {
+  if (plate.drive == PlateDrive::kFixed) {
     plate.vx = plate.vy = 0.0;
     return;
   }
-  if (plate.drive == PlateDrive::Stress) {
+  if (plate.drive == PlateDrive::kStress) {
     const double stress = side * plate.fy / (params_.width * params_.thickness);
     const double speed =
         std::clamp(plate.servo_gain * (plate.target_stress - stress), -plate.max_speed, plate.max_speed);

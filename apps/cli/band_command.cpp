@@ -26,7 +26,7 @@
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 namespace {
 
@@ -53,8 +53,8 @@ void print_band_row(long k, const std::string& step, double gamma, const analysi
 }
 
 // The active band over the windows of a strain range, as text or JSON.
-void print_active_band(const std::optional<analysis::ActiveBand>& a, const BandOptions& o, const char* source) {
-  const Json j = active_band_json(a, o, source);
+void print_active_band(const std::optional<analysis::ActiveBand>& a, const run::BandOptions& o, const char* source) {
+  const run::Json j = run::active_band_json(a, o, source);
   if (o.json) {
     std::printf("%s\n", j.dump().c_str());
     return;
@@ -73,7 +73,7 @@ void print_active_band(const std::optional<analysis::ActiveBand>& a, const BandO
       std::printf("  %-8s %6.2f +- %5.2f d   %s\n", rows[k].first, rows[k].second->mean, rows[k].second->sd, what[k]);
 }
 
-void plot_band_history(const render::BandHistory& h, const BandOptions& o, bool gamma_known, const char* what) {
+void plot_band_history(const render::BandHistory& h, const run::BandOptions& o, bool gamma_known, const char* what) {
   if (h.fwhm.x.size() < 2) throw std::runtime_error(o.input + ": fewer than two " + what + " with a band to plot");
   render::PlotOptions p;
   p.title = std::string("shear zone over the ") + (std::string(what) == "frames" ? "movie" : "states") + " (" +
@@ -86,12 +86,12 @@ void plot_band_history(const render::BandHistory& h, const BandOptions& o, bool 
 
 // The band's evolution over a movie's frames: a CSV row per frame measured,
 // or with --from-gamma the active band over the frames' windows in the range.
-int run_band_movie(const BandOptions& o) {
-  const render::CalibrationOverrides over = calibration_overrides(o);
-  const MovieMetadata movie = movie_metadata(o.input);
+int run_band_movie(const run::BandOptions& o) {
+  const render::CalibrationOverrides over = run::calibration_overrides(o);
+  const run::MovieMetadata movie = run::movie_metadata(o.input);
   const std::vector<render::Metadata>& meta = movie.table;
   const bool from_table = movie.has_table;
-  const std::string missing = missing_calibration_flags(over);
+  const std::string missing = run::missing_calibration_flags(over);
   if (!movie.calibrated() && !missing.empty())
     throw std::runtime_error(o.input +
                              ": no calibration in the movie (made by another program, or by an older "
@@ -139,7 +139,7 @@ int run_band_movie(const BandOptions& o) {
     const double d = cal.mean_diameter;
     if (!(d > 0.0)) throw std::runtime_error(name + ": no mean diameter; give --mean-diameter MM");
     const double g = gamma_of(k);
-    analysis::WindowBand w = measure_frame(png, cal, o.bin_diameters * d, previous ? &*previous : nullptr);
+    analysis::WindowBand w = run::measure_frame(png, cal, o.bin_diameters * d, previous ? &*previous : nullptr);
     w.gamma = g;
     if (w.band) previous = w.band;
     const std::optional<analysis::BandWidth>& b = w.band;
@@ -184,10 +184,10 @@ int run_band_movie(const BandOptions& o) {
 // from the states. With --window, the active band of each state's window
 // (tracked), or with --from-gamma its mean and spread over the windows in
 // the range.
-int run_band_states(const BandOptions& o) {
+int run_band_states(const run::BandOptions& o) {
   const std::vector<std::string> files = state_files(o.input);
   if (o.window > 0.0 && o.from_gamma >= 0.0) {
-    print_active_band(active_band_of_states(files, {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters), o,
+    print_active_band(run::active_band_of_states(files, {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters), o,
                       "particles");
     return 0;
   }
@@ -229,13 +229,13 @@ int run_band_states(const BandOptions& o) {
 
 }  // namespace
 
-int run_band(const BandOptions& o) {
+int run_band(const run::BandOptions& o) {
   if (std::filesystem::is_directory(o.input)) return run_band_states(o);
-  if (is_movie_file(o.input)) return run_band_movie(o);
-  const BandResult r = measure_band_of(o);
+  if (run::is_movie_file(o.input)) return run_band_movie(o);
+  const run::BandResult r = run::measure_band_of(o);
   if (!r.displacement) {  // a frame of drotation
     if (o.json)
-      std::printf("%s\n", band_result_json(r).dump().c_str());
+      std::printf("%s\n", run::band_result_json(r).dump().c_str());
     else
       std::printf(
           "rotation band of %s (%s; d = %.3f mm)\n  rotation %7.2f mm = %5.2f d   standard deviation of the "
@@ -282,7 +282,7 @@ int run_band(const BandOptions& o) {
     render::write_png(o.plot, plot.image, {{"Software", software_name()}, {"Plot", "band profile"}});
   }
   if (o.json) {
-    std::printf("%s\n", band_result_json(r).dump().c_str());
+    std::printf("%s\n", run::band_result_json(r).dump().c_str());
     return 0;
   }
   std::printf("%s of %s (%s; %zu bins of %.2f mean diameters, d = %.3f mm)\n",
@@ -304,15 +304,15 @@ int run_band(const BandOptions& o) {
 
 Command band_command() {
   return {"band", "Shear-zone width of a state, or of a frame coloured by ux, dux or drotation", [](CLI::App& cmd) {
-            auto o = std::make_shared<BandOptions>();
+            auto o = std::make_shared<run::BandOptions>();
             cmd.add_option("input", o->input,
                            "state file, PNG frame, MP4 movie or directory of states (these two: a CSV on stdout, a "
                            "row per frame or state)")
                 ->required()
                 ->check(CLI::ExistingPath);
-            add_band_options(cmd, *o);
+            options::add_band_options(cmd, *o);
             return [o] { return run_band(*o); };
           }};
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

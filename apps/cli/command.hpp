@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 struct Command {
   const char* name;
@@ -43,4 +43,4 @@ Command view_command();
 Command reference_command();
 Command completion_command();
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "apps/cli/command.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 const std::vector<Command>& command_table() {
   static const std::vector<Command> table = {
@@ -12,4 +12,4 @@ const std::vector<Command>& command_table() {
   return table;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

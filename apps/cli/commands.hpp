@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 struct DemoOptions {
   std::string out = "out/demo";
@@ -38,29 +38,29 @@ int run_prepare(const std::string& case_path, const std::string& out_state, int 
 // (default out/<case name>), which may hold that specimen but no other run
 // unless `existing` is Overwrite.
 int run_shear(const std::string& case_path, const std::string& from_state, const std::string& out_dir,
-              const MovieRequest& movie, int threads = 0, Existing existing = Existing::Refuse);
+              const run::MovieRequest& movie, int threads = 0, run::Existing existing = run::Existing::kRefuse);
 // Both. A directory that holds a run is refused, resumed (a killed run goes
 // on from its newest complete state, a complete one is left) or replaced, as
 // `existing` says (run/run_directory.hpp).
-int run_case(const std::string& case_path, const std::string& out_dir, const MovieRequest& movie, int threads = 0,
-             Existing existing = Existing::Refuse);
+int run_case(const std::string& case_path, const std::string& out_dir, const run::MovieRequest& movie, int threads = 0,
+             run::Existing existing = run::Existing::kRefuse);
 // The same for a loaded case (the demo).
-int run_case(const Case& c, const std::string& out_dir, const MovieRequest& movie,
-             Existing existing = Existing::Refuse);
+int run_case(const run::Case& c, const std::string& out_dir, const run::MovieRequest& movie,
+             run::Existing existing = run::Existing::kRefuse);
 
 // A state file to a PNG figure.
-int run_render(const RenderOptions& options);
+int run_render(const run::RenderOptions& options);
 
 // Saved states (sorted by name) to a movie and/or PNG frames.
-int run_movie(const MovieCommandOptions& options);
+int run_movie(const run::MovieCommandOptions& options);
 
 // States to ParaView, OVITO or pandas files (export/formats.hpp).
-int run_export(const ExportOptions& options);
+int run_export(const run::ExportOptions& options);
 
 // Shear-zone width of a state (particles), a rendered frame (pixels), or
 // every frame of a movie (MP4: a CSV of the widths and the centre against
 // gamma on stdout, --plot their evolution).
-int run_band(const BandOptions& options);
+int run_band(const run::BandOptions& options);
 
 struct PaperOptions {
   std::string out = "out/paper";
@@ -92,17 +92,17 @@ int run_study_point(const std::string& dir, int threads);
 
 // Stress-strain or stress-path figure of one or more series.csv files, or
 // (with x) a study's results from its sweep.csv.
-int run_plot(const PlotCommandOptions& options);
+int run_plot(const run::PlotCommandOptions& options);
 
 struct ViewCommandOptions {
   std::string input, host = "127.0.0.1", out;  // input: a case file (live) or a states directory
   std::string token;  // required of every request; empty: generated beyond loopback, none on it
   int port = 8080;
-  int threads = 0;                       // a live case's solver threads (0: the case's, else automatic)
-  bool paused = false;                   // a live case starts paused
-  Existing existing = Existing::Refuse;  // a live case's output directory that holds a run
+  int threads = 0;                                  // a live case's solver threads (0: the case's, else automatic)
+  bool paused = false;                              // a live case starts paused
+  run::Existing existing = run::Existing::kRefuse;  // a live case's output directory that holds a run
 };
 // The browser viewer (apps/view/view_server.hpp); serves until Ctrl-C.
 int run_view(const ViewCommandOptions& options);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

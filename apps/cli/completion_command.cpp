@@ -10,7 +10,7 @@
 
 #include "apps/cli/command.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 namespace {
 
@@ -67,4 +67,4 @@ Command completion_command() {
           false};
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

@@ -14,20 +14,20 @@
 #include "solver/snapshot.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 int run_demo(const DemoOptions& options) {
   namespace fs = std::filesystem;
-  Case c = parse_case(kBuiltinCase, "built-in case (apps/cases/monotonic-oval.toml)");
+  run::Case c = run::parse_case(kBuiltinCase, "built-in case (apps/cases/monotonic-oval.toml)");
   if (options.threads > 0) c.threads = options.threads;
   const fs::path dir = options.out;
-  MovieRequest movie;
+  run::MovieRequest movie;
   movie.movie = (dir / "shear-band.mp4").string();
   movie.every_strain = 0.002;  // 150 frames to gamma = 30%: 5 s at 30 fps
   std::printf("ovaldem demo: %s\n", c.description.c_str());
   std::printf("  (the paper's full size: %d elements; about a minute on 2 cores)\n", c.preparation.assembly.count);
   // The demo's folder is its own: a second demo replaces the first (and says so).
-  run_case(c, dir.string(), movie, Existing::Overwrite);
+  run_case(c, dir.string(), movie, run::Existing::kOverwrite);
 
   // The final frame as a figure-quality PNG, with the paper's Fig. 6 arrows.
   const SavedState final_state = load_state((dir / "final.state").string());
@@ -42,7 +42,7 @@ int run_demo(const DemoOptions& options) {
   // And the active band: the displacement over the last 2% of strain, a
   // frame per saved state (1%), each 0..1 of the top plate's travel over
   // its window, so that the early frames are as readable as the late ones.
-  MovieCommandOptions active;
+  run::MovieCommandOptions active;
   active.states_dir = (dir / "states").string();
   active.out = (dir / "active-band.mp4").string();
   active.color_by = "dux";
@@ -64,9 +64,9 @@ Command demo_command() {
           [](CLI::App& cmd) {
             auto o = std::make_shared<DemoOptions>();
             cmd.add_option("-o,--out", o->out, "output directory")->capture_default_str();
-            add_threads_option(cmd, o->threads);
+            options::add_threads_option(cmd, o->threads);
             return [o] { return run_demo(*o); };
           }};
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

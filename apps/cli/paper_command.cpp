@@ -30,7 +30,7 @@
 #include "solver/output_file.hpp"
 #include "solver/provenance.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 namespace {
 
@@ -38,7 +38,7 @@ namespace fs = std::filesystem;
 
 // A reduced variant that runs in about two minutes: fewer elements in a
 // narrower cell, 2% monotonic strain, two cycles of 1%.
-void make_quick(Case& c) {
+void make_quick(run::Case& c) {
   c.preparation.assembly.count = 150;
   c.world.width = 0.03;
   c.shear.final_strain = 0.02;
@@ -54,8 +54,8 @@ struct Row {
   bool own_seed;       // the case's own seed: the figures' and movies' run
   fs::path folder;     // its run: <out>/<case> for the case's own seed, else <out>/seed<S>/<case>
   bool cyclic;
-  CaseResult result;
-  BandResult particles, frame;
+  run::CaseResult result;
+  run::BandResult particles, frame;
 };
 
 // "monotonic-oval", or "monotonic-oval seed 3" for a seed not the case's own.
@@ -68,28 +68,30 @@ std::string number(double v, const char* fmt = "%.4g") {
 }
 
 // One case's entry of summary.json (six significant digits).
-Json case_json(const Row& r) {
-  const CaseResult& c = r.result;
-  Json j = {{"case", r.name},
-            {"seed", r.seed},
-            {"packing_fraction", rounded(c.packing_fraction, 6)},
-            {"void_ratio", rounded(c.void_ratio, 6)},
-            {"prepare_wall_s", rounded(c.prepare_seconds, 6)},
-            {"shear_wall_s", rounded(c.shear_seconds, 6)}};
+run::Json case_json(const Row& r) {
+  const run::CaseResult& c = r.result;
+  run::Json j = {{"case", r.name},
+                 {"seed", r.seed},
+                 {"packing_fraction", run::rounded(c.packing_fraction, 6)},
+                 {"void_ratio", run::rounded(c.void_ratio, 6)},
+                 {"prepare_wall_s", run::rounded(c.prepare_seconds, 6)},
+                 {"shear_wall_s", run::rounded(c.shear_seconds, 6)}};
   if (!r.cyclic) {
     const double d = r.particles.mean_diameter;
     auto widths = [d](const analysis::BandWidth& w) {
-      return Json{
-          {"fwhm", rounded(w.fwhm / d, 6)}, {"w10_90", rounded(w.w10_90 / d, 6)}, {"erf", rounded(w.erf / d, 6)}};
+      return run::Json{{"fwhm", run::rounded(w.fwhm / d, 6)},
+                       {"w10_90", run::rounded(w.w10_90 / d, 6)},
+                       {"erf", run::rounded(w.erf / d, 6)}};
     };
-    j["peak_friction_deg"] = rounded(c.summary.peak_friction_deg, 6);
-    j["large_strain_friction_deg"] = rounded(c.summary.large_strain_friction_deg, 6);
+    j["peak_friction_deg"] = run::rounded(c.summary.peak_friction_deg, 6);
+    j["large_strain_friction_deg"] = run::rounded(c.summary.large_strain_friction_deg, 6);
     j["width_d"] = {{"particles", widths(r.particles.width)}, {"frame", widths(r.frame.width)}};
     return j;
   }
-  Json cycles = Json::array();
+  run::Json cycles = run::Json::array();
   for (const auto& cy : c.summary.cycles)
-    cycles.push_back({{"peak_tau_Pa", rounded(cy.peak_tau, 6)}, {"sigma_v_end_Pa", rounded(cy.sigma_v_end, 6)}});
+    cycles.push_back(
+        {{"peak_tau_Pa", run::rounded(cy.peak_tau, 6)}, {"sigma_v_end_Pa", run::rounded(cy.sigma_v_end, 6)}});
   j["cycles"] = cycles;
   return j;
 }
@@ -103,7 +105,7 @@ std::string paper_of(const Row& r) {
 
 // One case's row of summary.md: its result beside the paper's.
 std::string case_row(const Row& r) {
-  const CaseResult& c = r.result;
+  const run::CaseResult& c = r.result;
   std::string result;
   if (!r.cyclic) {
     const double d = r.particles.mean_diameter;
@@ -128,25 +130,25 @@ std::string case_row(const Row& r) {
 // A number over the seeds' specimens: its mean, the half-width of its 95%
 // interval (Student's t, n - 1 degrees of freedom), the sample's standard
 // deviation and the values, seed by seed.
-Json spread_json(const std::vector<double>& xs) {
-  const SampleMean m = sample_mean(xs);
-  Json values = Json::array();
-  for (double x : xs) values.push_back(rounded(x, 6));
-  return {{"mean", rounded(m.mean, 6)},
-          {"half_width_95", rounded(m.half_width, 6)},
-          {"sd", rounded(m.sd, 6)},
+run::Json spread_json(const std::vector<double>& xs) {
+  const run::SampleMean m = run::sample_mean(xs);
+  run::Json values = run::Json::array();
+  for (double x : xs) values.push_back(run::rounded(x, 6));
+  return {{"mean", run::rounded(m.mean, 6)},
+          {"half_width_95", run::rounded(m.half_width, 6)},
+          {"sd", run::rounded(m.sd, 6)},
           {"values", values}};
 }
 
 std::string spread_text(const std::vector<double>& xs, const char* fmt) {
-  const SampleMean m = sample_mean(xs);
+  const run::SampleMean m = run::sample_mean(xs);
   return number(m.mean, fmt) + " ± " + number(m.half_width, fmt);
 }
 
 // What one case gives over its seeds: each number of case_json as a spread.
 // Cycles count up to the fewest any seed ran (a run that stops early has fewer).
 struct Spread {
-  Json json;
+  run::Json json;
   std::string result;
 };
 Spread over_seeds(const std::vector<const Row*>& runs) {
@@ -156,7 +158,7 @@ Spread over_seeds(const std::vector<const Row*>& runs) {
     for (const Row* r : runs) xs.push_back(get(*r));
     return xs;
   };
-  Json seeds = Json::array();
+  run::Json seeds = run::Json::array();
   for (const Row* r : runs) seeds.push_back(r->seed);
   Spread out;
   out.json = {{"case", first.name},
@@ -170,12 +172,12 @@ Spread over_seeds(const std::vector<const Row*>& runs) {
     out.json["large_strain_friction_deg"] = spread_json(large);
     out.result = "peak friction " + spread_text(peak, "%.1f") + " deg, " + spread_text(large, "%.1f") +
                  " deg over the last third; width/d";
-    Json widths = Json::object();
+    run::Json widths = run::Json::object();
     for (const char* from : {"particles", "frame"}) {
       const bool frame = std::string(from) == "frame";
       const auto width = [&](double analysis::BandWidth::*w) {
         return values([&](const Row& r) {
-          const BandResult& b = frame ? r.frame : r.particles;
+          const run::BandResult& b = frame ? r.frame : r.particles;
           return b.width.*w / r.particles.mean_diameter;
         });
       };
@@ -190,7 +192,7 @@ Spread over_seeds(const std::vector<const Row*>& runs) {
   }
   std::size_t cycles = first.result.summary.cycles.size();
   for (const Row* r : runs) cycles = std::min(cycles, r->result.summary.cycles.size());
-  Json per_cycle = Json::array();
+  run::Json per_cycle = run::Json::array();
   std::string peaks = "peak tau per cycle [kPa]", ends = "sigma_v at cycle ends [kPa]";
   for (std::size_t k = 0; k < cycles; ++k) {
     const auto tau = values([k](const Row& r) { return r.result.summary.cycles[k].peak_tau / 1e3; });
@@ -214,7 +216,7 @@ void write_table(const fs::path& dir, const std::vector<Row>& rows, const std::s
                                                     : "") +
       "\n\nWritten by `" + command + "` with ovaldem " + version_with_commit() + ". Total wall time " +
       number(total_seconds, "%.0f") + " s.\n\n";
-  Json spreads = Json::array();
+  run::Json spreads = run::Json::array();
   if (seeds > 1) {
     md += "Each number is the mean over " + std::to_string(seeds) +
           " specimens (each case's own seed and the ones after it) ± the half-width of its 95% interval "
@@ -241,33 +243,33 @@ void write_table(const fs::path& dir, const std::vector<Row>& rows, const std::s
   md +=
       "| case | seed | packing fraction | void ratio | result | paper | wall time (prepare + shear) |\n"
       "|---|---|---|---|---|---|---|\n";
-  Json cases = Json::array();
+  run::Json cases = run::Json::array();
   for (const Row& r : rows) {
     md += case_row(r);
     if (r.own_seed) cases.push_back(case_json(r));
   }
-  Json j = {{"command", command},
-            {"quick", command.find("--quick") != std::string::npos},
-            {"seeds", seeds},
-            {"total_wall_s", rounded(total_seconds, 6)},
-            {"cases", cases}};
+  run::Json j = {{"command", command},
+                 {"quick", command.find("--quick") != std::string::npos},
+                 {"seeds", seeds},
+                 {"total_wall_s", run::rounded(total_seconds, 6)},
+                 {"cases", cases}};
   if (seeds > 1) {
-    Json runs = Json::array();
+    run::Json runs = run::Json::array();
     for (const Row& r : rows)
       if (!r.own_seed) runs.push_back(case_json(r));
     j["other_seeds"] = runs;
     j["over_seeds"] = spreads;
   }
-  add_provenance(j);
+  run::add_provenance(j);
   write_text_file((dir / "summary.md").string(), md);
-  write_json_file((dir / "summary.json").string(), j);
+  run::write_json_file((dir / "summary.json").string(), j);
 }
 
 // The work of a shear, for the order of the queue: steps times elements,
 // ovals counted twice.
-double shear_work(const Case& c) {
+double shear_work(const run::Case& c) {
   const ShearParams& s = c.shear;
-  const double path = s.loading == ShearParams::Loading::Cyclic ? 4.0 * s.amplitude * s.cycles : s.final_strain;
+  const double path = s.loading == ShearParams::Loading::kCyclic ? 4.0 * s.amplitude * s.cycles : s.final_strain;
   return path / (s.strain_rate * c.world.dt) * c.preparation.assembly.count *
          (c.preparation.assembly.flatness < 1.0 ? 2.0 : 1.0);
 }
@@ -276,7 +278,7 @@ double shear_work(const Case& c) {
 // at a time, one solver thread each: the preparations first (they unlock
 // the shears), then the longest shears. Each case's files are what
 // `ovaldem run` writes; a line reports each task as it ends.
-void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>& movies, int jobs,
+void run_side_by_side(std::vector<run::Case>& cases, const std::vector<run::MovieRequest>& movies, int jobs,
                       std::vector<Row>& rows) {
   struct Specimens {
     std::string key;
@@ -288,7 +290,7 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
   std::vector<Specimens> groups;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     if (jobs > 1) cases[i].threads = 1;
-    const std::string key = preparation_key(cases[i]);
+    const std::string key = run::preparation_key(cases[i]);
     auto g = std::find_if(groups.begin(), groups.end(), [&](const Specimens& s) { return s.key == key; });
     if (g == groups.end()) g = groups.insert(groups.end(), Specimens{key, {}, std::nullopt, 0.0, false});
     g->cases.push_back(i);
@@ -310,7 +312,7 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     std::fflush(stdout);
   };
-  RunWatcher quiet;
+  run::RunWatcher quiet;
   quiet.quiet = true;
   auto worker = [&] {
     std::unique_lock<std::mutex> held(lock);
@@ -340,10 +342,10 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
       try {
         if (prepare) {
           prepare->started = true;
-          const Case c = cases[prepare->cases.front()];
+          const run::Case c = cases[prepare->cases.front()];
           held.unlock();
           double seconds = 0.0;
-          Specimen s = prepare_case(c, seconds, quiet);
+          Specimen s = run::prepare_case(c, seconds, quiet);
           held.lock();
           prepare->seconds = seconds;
           report("prepared the specimen of " + label(rows[prepare->cases.front()]) + ": packing fraction " +
@@ -355,8 +357,8 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
             return std::find(s.cases.begin(), s.cases.end(), shear) != s.cases.end();
           });
           held.unlock();
-          CaseResult r =
-              shear_case(cases[shear], *g->specimen, g->seconds, rows[shear].folder.string(), movies[shear], quiet);
+          run::CaseResult r = run::shear_case(cases[shear], *g->specimen, g->seconds, rows[shear].folder.string(),
+                                              movies[shear], quiet);
           held.lock();
           rows[shear].result = r;
           report("sheared " + label(rows[shear]) + " in " + number(r.shear_seconds, "%.0f") + " s");
@@ -377,14 +379,14 @@ void run_side_by_side(std::vector<Case>& cases, const std::vector<MovieRequest>&
 
 // Each case's folder claimed before any work: one that holds a run is
 // refused (nothing of an earlier paper is lost), or emptied with --overwrite.
-void claim_case_folders(const std::vector<Case>& cases, const std::vector<Row>& rows, bool overwrite) {
-  const Existing existing = overwrite ? Existing::Overwrite : Existing::Refuse;
+void claim_case_folders(const std::vector<run::Case>& cases, const std::vector<Row>& rows, bool overwrite) {
+  const run::Existing existing = overwrite ? run::Existing::kOverwrite : run::Existing::kRefuse;
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const fs::path& case_dir = rows[k].folder;
     std::string held;
     try {
-      held = claim_run_directory(case_dir, cases[k].text, existing);
-    } catch (const RunDirectoryTaken& e) {  // the paper has no --resume
+      held = run::claim_run_directory(case_dir, cases[k].text, existing);
+    } catch (const run::RunDirectoryTaken& e) {  // the paper has no --resume
       throw std::runtime_error(case_dir.string() + " holds " + e.held +
                                ": --overwrite replaces the paper's runs, or -o names another folder");
     }
@@ -398,12 +400,12 @@ int run_paper(const PaperOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path dir = o.out;
   fs::create_directories(dir / "figures");
-  std::vector<Case> cases;
+  std::vector<run::Case> cases;
   std::vector<Row> rows;
-  std::vector<MovieRequest> movies;
+  std::vector<run::MovieRequest> movies;
   for (int k = 0; k < o.seeds; ++k)  // seed by seed, so rows[i % 6] is case i
-    for (const PaperCase& pc : kPaperCases) {
-      Case c = parse_case(pc.toml, std::string("built-in case ") + pc.name);
+    for (const run::PaperCase& pc : run::kPaperCases) {
+      run::Case c = run::parse_case(pc.toml, std::string("built-in case ") + pc.name);
       if (o.quick) make_quick(c);
       c.preparation.assembly.seed += static_cast<std::uint64_t>(k);
       Row r;
@@ -411,8 +413,8 @@ int run_paper(const PaperOptions& o) {
       r.seed = c.preparation.assembly.seed;
       r.own_seed = k == 0;
       r.folder = k == 0 ? dir / r.name : dir / ("seed" + std::to_string(r.seed)) / r.name;
-      r.cyclic = c.shear.loading == ShearParams::Loading::Cyclic;
-      MovieRequest movie;  // the figures' runs, the cases' own seeds, have the movies
+      r.cyclic = c.shear.loading == ShearParams::Loading::kCyclic;
+      run::MovieRequest movie;  // the figures' runs, the cases' own seeds, have the movies
       if (!r.cyclic && k == 0) {
         movie.movie = (dir / (r.name + ".mp4")).string();
         movie.width = 960;
@@ -423,11 +425,11 @@ int run_paper(const PaperOptions& o) {
       movies.push_back(movie);
     }
   claim_case_folders(cases, rows, o.overwrite);
-  const int jobs = o.jobs > 0 ? o.jobs : usable_cpus().cpus;
+  const int jobs = o.jobs > 0 ? o.jobs : run::usable_cpus().cpus;
   std::string command = "ovaldem paper";
   if (o.quick) command += " --quick";
   if (o.seeds > 1) command += " --seeds " + std::to_string(o.seeds);
-  std::printf("ovaldem paper: %zu cases%s, %d seed%s, %d side by side\n", std::size(kPaperCases),
+  std::printf("ovaldem paper: %zu cases%s, %d seed%s, %d side by side\n", std::size(run::kPaperCases),
               o.quick ? " (quick)" : "", o.seeds, o.seeds > 1 ? "s" : "", jobs);
   std::fflush(stdout);
   run_side_by_side(cases, movies, jobs, rows);
@@ -435,7 +437,7 @@ int run_paper(const PaperOptions& o) {
   const auto csv = [&](const std::string& name) { return (dir / name / "series.csv").string(); };
   const auto plot = [&](std::vector<std::string> inputs, const char* kind, const std::string& out,
                         const std::string& title) {
-    PlotCommandOptions p;
+    run::PlotCommandOptions p;
     p.inputs = std::move(inputs);
     p.kind = kind;
     p.out = (dir / "figures" / out).string();
@@ -461,22 +463,22 @@ int run_paper(const PaperOptions& o) {
   for (Row& r : rows) {
     if (r.cyclic) continue;
     const std::string state = (r.folder / "final.state").string();
-    RenderOptions ro;
+    run::RenderOptions ro;
     ro.state = state;
     ro.out = (dir / "figures" / ("fig6-" + r.name + ".png")).string();
     ro.arrows = true;
     ro.title = r.name;
     ro.width = 1000;
     if (r.own_seed) run_render(ro);
-    RenderOptions plain = ro;  // the frame the width is measured on: no arrows
+    run::RenderOptions plain = ro;  // the frame the width is measured on: no arrows
     plain.arrows = false;
     plain.out = (r.folder / "final-ux.png").string();
     run_render(plain);
-    BandOptions b;
+    run::BandOptions b;
     b.input = state;
-    r.particles = measure_band_of(b);
+    r.particles = run::measure_band_of(b);
     b.input = plain.out;
-    r.frame = measure_band_of(b);
+    r.frame = run::measure_band_of(b);
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_table(dir, rows, command, o.seeds, total);
@@ -504,4 +506,4 @@ Command paper_command() {
           }};
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

@@ -9,14 +9,14 @@
 #include "apps/options/common_options.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 int run_prepare(const std::string& case_path, const std::string& out_state, int threads) {
-  const Case c = load_case_with(case_path, threads);
+  const run::Case c = run::load_case_with(case_path, threads);
   std::printf("ovaldem prepare %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
               c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
   double seconds = 0.0;
-  const Specimen s = prepare_case(c, seconds);
+  const Specimen s = run::prepare_case(c, seconds);
   save_state(out_state, s.world);
   std::printf("  wrote %s\n", out_state.c_str());
   return 0;
@@ -33,9 +33,9 @@ Command prepare_command() {
                 ->required()
                 ->check(CLI::ExistingFile);
             cmd.add_option("-o,--out", o->out, "state file to write")->required();
-            add_threads_option(cmd, o->threads);
+            options::add_threads_option(cmd, o->threads);
             return [o] { return run_prepare(o->case_path, o->out, o->threads); };
           }};
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

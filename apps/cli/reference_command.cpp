@@ -11,19 +11,20 @@
 #include "apps/cli/command.hpp"
 #include "run/reference.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 Command reference_command() {
-  return {"reference", "Print a table of the manual: case-keys, series-columns or summary-keys (Markdown)",
-          [](CLI::App& cmd) {
-            auto table = std::make_shared<std::string>();
-            cmd.add_option("table", *table, "the table")->required()->check(CLI::IsMember(reference_table_names()));
-            return [table] {
-              std::fputs(reference_table(*table).c_str(), stdout);
-              return 0;
-            };
-          },
-          false};
+  return {
+      "reference", "Print a table of the manual: case-keys, series-columns or summary-keys (Markdown)",
+      [](CLI::App& cmd) {
+        auto table = std::make_shared<std::string>();
+        cmd.add_option("table", *table, "the table")->required()->check(CLI::IsMember(run::reference_table_names()));
+        return [table] {
+          std::fputs(run::reference_table(*table).c_str(), stdout);
+          return 0;
+        };
+      },
+      false};
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

@@ -29,13 +29,13 @@
 #include "run/study_file.hpp"
 #include "run/sweep_points.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-using State = PointStatus::State;
+using State = run::PointStatus::State;
 
 std::string clock_text(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
@@ -47,24 +47,25 @@ std::string clock_text(double seconds) {
 // The points to run now: not done, not running elsewhere, failed ones only
 // when asked to retry them, and of those only the ones --points names (all
 // when it names none). A name that is no point of the study is refused.
-std::vector<const StudyPoint*> points_to_run(const Study& study, const fs::path& out, const SweepOptions& o, int& done,
-                                             int& failed) {
+std::vector<const run::StudyPoint*> points_to_run(const run::Study& study, const fs::path& out, const SweepOptions& o,
+                                                  int& done, int& failed) {
   for (const std::string& name : o.points)
-    if (std::none_of(study.points.begin(), study.points.end(), [&](const StudyPoint& p) { return p.name == name; }))
+    if (std::none_of(study.points.begin(), study.points.end(),
+                     [&](const run::StudyPoint& p) { return p.name == name; }))
       throw std::runtime_error("--points: " + name + " is no point of study " + study.name +
                                " (`ovaldem sweep STUDY --status` lists them)");
-  const auto chosen = [&](const StudyPoint& p) {
+  const auto chosen = [&](const run::StudyPoint& p) {
     return o.points.empty() || std::find(o.points.begin(), o.points.end(), p.name) != o.points.end();
   };
-  std::vector<const StudyPoint*> queue;
+  std::vector<const run::StudyPoint*> queue;
   done = failed = 0;
-  for (const StudyPoint& p : study.points) {
-    const PointStatus s = point_status(out / p.name);
-    if (s.state == State::Done)
+  for (const run::StudyPoint& p : study.points) {
+    const run::PointStatus s = run::point_status(out / p.name);
+    if (s.state == State::kDone)
       ++done;
-    else if (s.state == State::Running)
+    else if (s.state == State::kRunning)
       std::printf("  %s: running elsewhere (%s): left to it\n", p.name.c_str(), s.where.c_str());
-    else if (s.state == State::Failed && !o.retry_failed) {
+    else if (s.state == State::kFailed && !o.retry_failed) {
       ++failed;
       std::printf("  %s: failed before (%s): --retry-failed runs it again\n", p.name.c_str(), s.error.c_str());
     } else if (chosen(p))
@@ -74,28 +75,29 @@ std::vector<const StudyPoint*> points_to_run(const Study& study, const fs::path&
 }
 
 pid_t spawn_point(const std::string& exe, const fs::path& dir, int threads) {
-  return spawn_logged({exe, "point", dir.string(), "--threads", std::to_string(threads)}, dir / "log.txt");
+  return run::spawn_logged({exe, "point", dir.string(), "--threads", std::to_string(threads)}, dir / "log.txt");
 }
 
-int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
-  place_points(study, out);
-  const std::string exe = self_executable();
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, usable_cpus().cpus / study.threads_per_run);
+int run_local(const run::Study& study, const fs::path& out, const SweepOptions& o) {
+  run::place_points(study, out);
+  const std::string exe = run::self_executable();
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, run::usable_cpus().cpus / study.threads_per_run);
   int done = 0, failed = 0;
-  std::vector<const StudyPoint*> queue = points_to_run(study, out, o, done, failed);
+  std::vector<const run::StudyPoint*> queue = points_to_run(study, out, o, done, failed);
   std::printf("ovaldem sweep %s: %zu points, %d done, %zu to run, %d at a time (%d thread%s each) -> %s\n",
               study.name.c_str(), study.points.size(), done, queue.size(), jobs, study.threads_per_run,
               study.threads_per_run > 1 ? "s" : "", out.string().c_str());
   std::fflush(stdout);
-  write_manifest(study, out);
+  run::write_manifest(study, out);
   const bool tty = isatty(STDOUT_FILENO) == 1;
-  std::map<pid_t, std::pair<const StudyPoint*, Clock::time_point>> running;
+  std::map<pid_t, std::pair<const run::StudyPoint*, Clock::time_point>> running;
   // Each queued point's shared specimen: a point whose specimen another
   // running point is still making waits for it, so the next to start is
   // one that can work now, if there is one.
-  std::map<const StudyPoint*, fs::path> specimen_of;
-  for (const StudyPoint* p : queue) specimen_of[p] = shared_specimen_dir(out, parse_case(p->case_text, p->name));
-  auto can_work = [&](const StudyPoint* p) {
+  std::map<const run::StudyPoint*, fs::path> specimen_of;
+  for (const run::StudyPoint* p : queue)
+    specimen_of[p] = run::shared_specimen_dir(out, run::parse_case(p->case_text, p->name));
+  auto can_work = [&](const run::StudyPoint* p) {
     if (fs::exists(specimen_of[p] / "specimen.state")) return true;
     for (const auto& [pid, r] : running)
       if (specimen_of[r.first] == specimen_of[p]) return false;
@@ -122,17 +124,17 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
   };
   int interrupted = 0;
   while ((!interrupted && next < queue.size()) || !running.empty()) {
-    if (const int signal = stop_signal(); signal && !interrupted) {
+    if (const int signal = run::stop_signal(); signal && !interrupted) {
       interrupted = signal;
-      say(signal_name(signal) + ": stopping the running points (each writes its checkpoint)");
+      say(run::signal_name(signal) + ": stopping the running points (each writes its checkpoint)");
       for (const auto& [pid, what] : running) kill(pid, SIGTERM);
     }
     while (!interrupted && next < queue.size() && static_cast<int>(running.size()) < jobs) {
       const auto ready = std::find_if(queue.begin() + static_cast<long>(next), queue.end(), can_work);
       if (ready != queue.end()) std::rotate(queue.begin() + static_cast<long>(next), ready, ready + 1);
-      const StudyPoint* p = queue[next++];
+      const run::StudyPoint* p = queue[next++];
       running[spawn_point(exe, out / p->name, study.threads_per_run)] = {p, Clock::now()};
-      write_manifest(study, out);
+      run::write_manifest(study, out);
       if (tty) progress();
     }
     int wstatus = 0;
@@ -143,32 +145,32 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
     }
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const StudyPoint& p = *it->second.first;
+    const run::StudyPoint& p = *it->second.first;
     const double seconds = std::chrono::duration<double>(Clock::now() - it->second.second).count();
     running.erase(it);
     const int code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
-    const PointStatus s = point_status(out / p.name);
-    if (s.state == State::Done) {
+    const run::PointStatus s = run::point_status(out / p.name);
+    if (s.state == State::kDone) {
       ++done;
       ++done_here;
       done_wall += seconds;
       say(p.name + ": done (" + clock_text(seconds) + ")");
-    } else if (code == kInterruptedExit) {
+    } else if (code == run::kInterruptedExit) {
       say(p.name + ": stopped with its checkpoint; running the sweep again resumes it");
     } else {
       ++failed;
       say(p.name + ": failed: " + (s.error.empty() ? "exit status " + std::to_string(code) : s.error) +
           " (log: " + (out / p.name / "log.txt").string() + ")");
     }
-    write_manifest(study, out);
+    run::write_manifest(study, out);
     progress();
   }
   if (tty) std::printf("\n");
-  collect_sweep(study, out);
-  write_manifest(study, out);
+  run::collect_sweep(study, out);
+  run::write_manifest(study, out);
   std::printf("  wrote %s/{sweep.csv,sweep.md,manifest.json}\n", out.string().c_str());
   if (interrupted)
-    throw Interrupted(signal_name(interrupted) + ": the sweep stopped; run it again to resume its points");
+    throw run::Interrupted(run::signal_name(interrupted) + ": the sweep stopped; run it again to resume its points");
   if (failed) {
     std::fprintf(stderr, "ovaldem: error: sweep %s: %d of %zu points failed (see %s/sweep.md)\n", study.name.c_str(),
                  failed, study.points.size(), out.string().c_str());
@@ -179,10 +181,10 @@ int run_local(const Study& study, const fs::path& out, const SweepOptions& o) {
 
 // The job array's batch script: one task per point to run. The signal
 // ahead of the time limit reaches the run (an srun step), which
-// checkpoints and exits with kInterruptedExit; the script then requeues
+// checkpoints and exits with run::kInterruptedExit; the script then requeues
 // its own task, which resumes.
-std::string slurm_script(const Study& study, const fs::path& out, const std::vector<const StudyPoint*>& points,
-                         const SweepOptions& o) {
+std::string slurm_script(const run::Study& study, const fs::path& out,
+                         const std::vector<const run::StudyPoint*>& points, const SweepOptions& o) {
   const int cpus = o.cpus_per_task > 0 ? o.cpus_per_task : study.threads_per_run;
   std::ostringstream s;
   s << "#!/bin/bash\n"
@@ -200,15 +202,15 @@ std::string slurm_script(const Study& study, const fs::path& out, const std::vec
   if (!o.time.empty()) s << "#SBATCH --time=" << o.time << "\n";
   for (const std::string& a : o.sbatch_args) s << "#SBATCH " << a << "\n";
   s << "points=(";
-  for (const StudyPoint* p : points) s << " '" << fs::absolute(out / p->name).string() << "'";
+  for (const run::StudyPoint* p : points) s << " '" << fs::absolute(out / p->name).string() << "'";
   s << " )\n"
     << "point=${points[$SLURM_ARRAY_TASK_ID]}\n"
     << "echo \"ovaldem sweep: task ${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID} on $(hostname): point $point"
        " (restart ${SLURM_RESTART_COUNT:-0})\"\n"
-    << "srun --ntasks=1 --cpus-per-task=" << cpus << " '" << self_executable() << "' point \"$point\" --threads "
+    << "srun --ntasks=1 --cpus-per-task=" << cpus << " '" << run::self_executable() << "' point \"$point\" --threads "
     << study.threads_per_run << "\n"
     << "status=$?\n"
-    << "if [ $status -eq " << kInterruptedExit << " ]; then\n"
+    << "if [ $status -eq " << run::kInterruptedExit << " ]; then\n"
     << "  echo \"ovaldem sweep: $point stopped with its checkpoint: requeued\"\n"
     << "  scontrol requeue \"${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}\"\n"
     << "fi\n"
@@ -216,14 +218,14 @@ std::string slurm_script(const Study& study, const fs::path& out, const std::vec
   return s.str();
 }
 
-int submit_slurm(const Study& study, const fs::path& out, const SweepOptions& o) {
-  place_points(study, out);
+int submit_slurm(const run::Study& study, const fs::path& out, const SweepOptions& o) {
+  run::place_points(study, out);
   int done = 0, failed = 0;
-  const std::vector<const StudyPoint*> points = points_to_run(study, out, o, done, failed);
+  const std::vector<const run::StudyPoint*> points = points_to_run(study, out, o, done, failed);
   if (points.empty()) {
     std::printf("ovaldem sweep %s: nothing to submit (%d done, %d failed)\n", study.name.c_str(), done, failed);
-    collect_sweep(study, out);
-    write_manifest(study, out);
+    run::collect_sweep(study, out);
+    run::write_manifest(study, out);
     return failed ? 1 : 0;
   }
   fs::create_directories(out / "slurm");
@@ -240,7 +242,7 @@ int submit_slurm(const Study& study, const fs::path& out, const SweepOptions& o)
     if (o.cpus_per_task > 0) f << "--cpus-per-task\n" << o.cpus_per_task << "\n";
     for (const std::string& a : o.sbatch_args) f << "--sbatch-arg\n" << a << "\n";
   }
-  write_manifest(study, out);
+  run::write_manifest(study, out);
   const std::string command = "sbatch --parsable '" + script.string() + "' 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run sbatch (is Slurm installed?)");
@@ -267,52 +269,52 @@ std::string gamma_text(double gamma) {
   return buf;
 }
 
-int print_status(const Study& study, const fs::path& out, bool json) {
+int print_status(const run::Study& study, const fs::path& out, bool json) {
   if (json) {  // what manifest.json holds, on stdout alone
-    std::printf("%s\n", study_manifest(study, out).dump(2).c_str());
-    write_manifest(study, out);
+    std::printf("%s\n", run::study_manifest(study, out).dump(2).c_str());
+    run::write_manifest(study, out);
     return 0;
   }
   std::map<State, int> count;
   std::printf("study %s (%s): %zu points in %s\n", study.name.c_str(), study.path.c_str(), study.points.size(),
               out.string().c_str());
-  for (const StudyPoint& p : study.points) {
-    const PointStatus s = point_status(out / p.name);
+  for (const run::StudyPoint& p : study.points) {
+    const run::PointStatus s = run::point_status(out / p.name);
     ++count[s.state];
-    std::string detail = s.state == State::Failed ? s.error
-                         : s.state == State::Running
+    std::string detail = s.state == State::kFailed ? s.error
+                         : s.state == State::kRunning
                              ? s.where + (std::isnan(s.gamma) ? "" : ", gamma " + gamma_text(s.gamma))
-                         : s.state == State::Done ? clock_text(s.wall_s)
-                         : s.partial              ? "resumable"
-                                                  : "";
-    std::printf("  %-40s %-8s %s\n", p.name.c_str(), state_name(s.state), detail.c_str());
+                         : s.state == State::kDone ? clock_text(s.wall_s)
+                         : s.partial               ? "resumable"
+                                                   : "";
+    std::printf("  %-40s %-8s %s\n", p.name.c_str(), run::state_name(s.state), detail.c_str());
   }
-  std::printf("  %d done, %d running, %d failed, %d pending\n", count[State::Done], count[State::Running],
-              count[State::Failed], count[State::Pending]);
-  write_manifest(study, out);
+  std::printf("  %d done, %d running, %d failed, %d pending\n", count[State::kDone], count[State::kRunning],
+              count[State::kFailed], count[State::kPending]);
+  run::write_manifest(study, out);
   return 0;
 }
 
 }  // namespace
 
 int run_study_point(const std::string& dir, int threads) {
-  run_point(dir, threads);
+  run::run_point(dir, threads);
   return 0;
 }
 
 int run_sweep(const SweepOptions& o) {
-  const Study study = load_study(o.study);
+  const run::Study study = run::load_study(o.study);
   const fs::path out = o.out.empty() ? fs::path("out") / study.name : fs::path(o.out);
   if (o.status) return print_status(study, out, o.json);
   if (!o.compare.empty()) {
     if (o.compare == "study" && study.compare.empty())
       throw std::runtime_error(study.path + ": --compare without KEY=A,B, and the study states no `compare`");
-    compare_sweep(study, out, o.compare == "study" ? study.compare : o.compare);
+    run::compare_sweep(study, out, o.compare == "study" ? study.compare : o.compare);
     return 0;
   }
   if (o.collect) {
-    const int done = collect_sweep(study, out);
-    write_manifest(study, out);
+    const int done = run::collect_sweep(study, out);
+    run::write_manifest(study, out);
     std::printf("wrote %s/{sweep.csv,sweep.md,manifest.json}: %d of %zu points done\n", out.string().c_str(), done,
                 study.points.size());
     return 0;
@@ -371,9 +373,9 @@ Command point_command() {
             cmd.add_option("dir", *dir, "the point's directory (out/<study>/<point>, with its case.toml)")
                 ->required()
                 ->check(CLI::ExistingDirectory);
-            add_threads_option(cmd, *threads);
+            options::add_threads_option(cmd, *threads);
             return [dir, threads] { return run_study_point(*dir, *threads); };
           }};
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

@@ -19,11 +19,11 @@
 #include "apps/view/view_server.hpp"
 #include "run/case_file.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::cli {
 
 int run_view(const ViewCommandOptions& o) {
   namespace fs = std::filesystem;
-  if (!o.token.empty() && !is_valid_token(o.token))
+  if (!o.token.empty() && !view::is_valid_token(o.token))
     throw std::runtime_error("--token: give 16 to 256 letters, digits, '-', '.', '_' or '~'");
   // Ctrl-C and SIGTERM go to one thread that stops the server; every other
   // thread (solver, renderer, llvmpipe's, the HTTP pool) is made after this
@@ -34,41 +34,42 @@ int run_view(const ViewCommandOptions& o) {
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-  std::unique_ptr<FrameSource> source;
-  std::unique_ptr<StudyView> study;
-  LiveRun* live = nullptr;
+  std::unique_ptr<view::FrameSource> source;
+  std::unique_ptr<view::StudyView> study;
+  view::LiveRun* live = nullptr;
   std::string out = o.out;
-  if (is_study(o.input)) {
-    study = open_study(o.input, o.out);
+  if (view::is_study(o.input)) {
+    study = view::open_study(o.input, o.out);
   } else if (fs::is_directory(o.input)) {
-    source = std::make_unique<StateDirectory>(o.input);
+    source = std::make_unique<view::StateDirectory>(o.input);
     if (out.empty()) out = "out/view";
   } else {
-    Case c = load_case(o.input);
+    run::Case c = run::load_case(o.input);
     if (o.threads > 0) c.threads = o.threads;
     if (c.threads == 0)  // a core for the renders
-      c.threads = solver_threads(0, /*movie=*/true, c.preparation.assembly.count, c.preparation.assembly.flatness < 1.0)
-                      .threads;
+      c.threads =
+          run::solver_threads(0, /*movie=*/true, c.preparation.assembly.count, c.preparation.assembly.flatness < 1.0)
+              .threads;
     if (out.empty()) out = (fs::path("out") / c.name).string();
     // Refused here, not on the run's thread once the page is open.
-    if (o.existing == Existing::Refuse)
-      if (const std::string held = run_held(out); !held.empty())
+    if (o.existing == run::Existing::kRefuse)
+      if (const std::string held = run::run_held(out); !held.empty())
         throw std::runtime_error(out + " holds " + held + ": --out another folder, or --overwrite replaces it");
     // Paused until the server is listening, so a port in use stops nothing half-run.
-    auto run = std::make_unique<LiveRun>(std::move(c), out, o.existing, /*start_paused=*/true);
+    auto run = std::make_unique<view::LiveRun>(std::move(c), out, o.existing, /*start_paused=*/true);
     live = run.get();
     source = std::move(run);
   }
   // Beyond loopback, whoever reaches the port could drive the run: a token
   // is required there, a random one unless given. Only a generated one is
   // printed (in the address the user opens); a given one is never echoed.
-  const bool loopback = is_loopback_host(o.host);
+  const bool loopback = view::is_loopback_host(o.host);
   const bool generated = o.token.empty() && !loopback;
-  const std::string token = generated ? random_token() : o.token;
-  std::unique_ptr<ViewServer> served =
-      study ? std::make_unique<ViewServer>(*study, token)
-            : std::make_unique<ViewServer>(*source, live, (fs::path(out) / "movies").string(), token);
-  ViewServer& server = *served;
+  const std::string token = generated ? view::random_token() : o.token;
+  std::unique_ptr<view::ViewServer> served =
+      study ? std::make_unique<view::ViewServer>(*study, token)
+            : std::make_unique<view::ViewServer>(*source, live, (fs::path(out) / "movies").string(), token);
+  view::ViewServer& server = *served;
   const int port = server.bind(o.host, o.port);
   if (live && !o.paused) live->resume();
   char name[256] = "this-machine";
@@ -129,11 +130,11 @@ Command view_command() {
                        "outputs of a live run and movies (default out/<case> or out/view); a study file's folder "
                        "(default out/<study>)");
         cmd.add_flag("--paused", o->paused, "a live case waits for Run on the page");
-        add_existing_run_options(cmd, o->existing, "");
-        add_threads_option(cmd, o->threads);
+        options::add_existing_run_options(cmd, o->existing, "");
+        options::add_threads_option(cmd, o->threads);
         return [o] { return run_view(*o); };
       },
       /*catches_stop_signals=*/false};
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::cli

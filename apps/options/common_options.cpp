@@ -4,16 +4,16 @@
 #include "export/formats.hpp"
 #include "render/figure.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::options {
 
-void add_existing_run_options(CLI::App& cmd, Existing& existing, const std::string& resume) {
+void add_existing_run_options(CLI::App& cmd, run::Existing& existing, const std::string& resume) {
   CLI::Option* overwrite = cmd.add_flag_callback(
-      "--overwrite", [&existing] { existing = Existing::Overwrite; },
+      "--overwrite", [&existing] { existing = run::Existing::kOverwrite; },
       "replace a run the output directory holds (its outputs are removed once this run has started; without "
       "this flag such a directory is refused)");
   if (!resume.empty())
     cmd.add_flag_callback(
-           "--resume", [&existing] { existing = Existing::Resume; }, resume)
+           "--resume", [&existing] { existing = run::Existing::kResume; }, resume)
         ->excludes(overwrite);
 }
 
@@ -50,7 +50,7 @@ std::vector<std::string> export_format_keys() {
   return keys;
 }
 
-void add_movie_request_options(CLI::App& cmd, MovieRequest& movie) {
+void add_movie_request_options(CLI::App& cmd, run::MovieRequest& movie) {
   cmd.add_option("--movie", movie.movie, "write a movie of the shear (H.264 MP4)");
   cmd.add_option("--frames", movie.frames_dir, "write the frames as self-describing PNGs into DIR");
   auto* strain = cmd.add_option("--every-strain", movie.every_strain, "strain between frames")
@@ -83,4 +83,4 @@ void add_movie_request_options(CLI::App& cmd, MovieRequest& movie) {
       ->capture_default_str();
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::options

@@ -9,11 +9,11 @@
 
 #include "run/run_case.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::options {
 
 // --resume (where `resume` says what it does) and --overwrite, one of
 // them, into `existing`; an empty `resume` gives --overwrite alone.
-void add_existing_run_options(CLI::App& cmd, Existing& existing, const std::string& resume);
+void add_existing_run_options(CLI::App& cmd, run::Existing& existing, const std::string& resume);
 // --threads N (1..256) into `n`.
 void add_threads_option(CLI::App& cmd, int& n);
 // --color-by, one of the quantities of render/figure.hpp, into `quantity`.
@@ -25,6 +25,6 @@ void add_colormap_option(CLI::App& cmd, std::string& colormap, const std::string
 // The export formats' keys (export/formats.hpp), for a check.
 std::vector<std::string> export_format_keys();
 // shear's and run's --movie, --frames, cadence, look and --export options.
-void add_movie_request_options(CLI::App& cmd, MovieRequest& movie);
+void add_movie_request_options(CLI::App& cmd, run::MovieRequest& movie);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::options

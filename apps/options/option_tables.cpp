@@ -3,9 +3,9 @@
 
 #include "apps/options/common_options.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::options {
 
-void add_render_options(CLI::App& cmd, RenderOptions& o) {
+void add_render_options(CLI::App& cmd, run::RenderOptions& o) {
   add_color_by_option(cmd, o.color_by);
   add_window_option(cmd, o.window, "; its start among the states beside STATE")->capture_default_str();
   add_colormap_option(cmd, o.colormap,
@@ -28,7 +28,7 @@ void add_render_options(CLI::App& cmd, RenderOptions& o) {
   cmd.add_option("--centre,--center", o.centre_mm, "the zoomed window's centre X,Y [mm]")->delimiter(',')->expected(2);
 }
 
-void add_band_options(CLI::App& cmd, BandOptions& o) {
+void add_band_options(CLI::App& cmd, run::BandOptions& o) {
   cmd.add_option("--frame", o.frame, "a movie: only this frame (0-based)")->check(CLI::NonNegativeNumber);
   cmd.add_option("--gamma", o.gamma, "a movie: only the frame nearest this shear strain (0.1 = 10%)")
       ->check(CLI::NonNegativeNumber);
@@ -64,13 +64,13 @@ void add_band_options(CLI::App& cmd, BandOptions& o) {
       ->each([&o](const std::string&) { o.origin_y_set = true; });
 }
 
-void add_export_options(CLI::App& cmd, ExportOptions& o) {
+void add_export_options(CLI::App& cmd, run::ExportOptions& o) {
   cmd.add_option("--format", o.format, "vtk, dump or csv")
       ->check(CLI::IsMember(export_format_keys()))
       ->capture_default_str();
 }
 
-void add_movie_options(CLI::App& cmd, MovieCommandOptions& o) {
+void add_movie_options(CLI::App& cmd, run::MovieCommandOptions& o) {
   add_color_by_option(cmd, o.color_by);
   add_window_option(cmd, o.window, "; each frame's start among the earlier states")->capture_default_str();
   add_colormap_option(cmd, o.colormap, "viridis, coolwarm or grey (default: coolwarm for drotation, else viridis)");
@@ -85,7 +85,7 @@ void add_movie_options(CLI::App& cmd, MovieCommandOptions& o) {
   cmd.add_flag("--band-panel", o.band_panel, "the shear band's widths and centre against gamma beside them");
 }
 
-void add_plot_options(CLI::App& cmd, PlotCommandOptions& o) {
+void add_plot_options(CLI::App& cmd, run::PlotCommandOptions& o) {
   cmd.add_option("--kind", o.kind, "stress-strain (tau vs gamma) or stress-path (tau vs sigma_v)")
       ->check(CLI::IsMember({"stress-strain", "stress-path"}))
       ->capture_default_str();
@@ -110,4 +110,4 @@ void add_plot_options(CLI::App& cmd, PlotCommandOptions& o) {
       ->needs(x);
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::options

@@ -15,12 +15,12 @@
 #include "run/state_figure.hpp"
 #include "run/state_movie.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::options {
 
-void add_render_options(CLI::App& cmd, RenderOptions& o);
-void add_band_options(CLI::App& cmd, BandOptions& o);
-void add_export_options(CLI::App& cmd, ExportOptions& o);
-void add_movie_options(CLI::App& cmd, MovieCommandOptions& o);
-void add_plot_options(CLI::App& cmd, PlotCommandOptions& o);
+void add_render_options(CLI::App& cmd, run::RenderOptions& o);
+void add_band_options(CLI::App& cmd, run::BandOptions& o);
+void add_export_options(CLI::App& cmd, run::ExportOptions& o);
+void add_movie_options(CLI::App& cmd, run::MovieCommandOptions& o);
+void add_plot_options(CLI::App& cmd, run::PlotCommandOptions& o);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::options

@@ -21,7 +21,6 @@ namespace ovaldem::python {
 
 namespace py = pybind11;
 namespace fs = std::filesystem;
-using namespace ovaldem::app;  // the run and command layers are this face's vocabulary
 
 // A file or folder a function reads that is not there: Python's
 // FileNotFoundError (ovaldem.MissingFileError), naming it.

@@ -30,18 +30,18 @@ void insert_toml(toml::table& t, const std::string& key, const py::handle& v) {
     for (const auto& [k, x] : v.cast<py::dict>()) insert_toml(inner, py::str(k), x);
     t.insert_or_assign(key, std::move(inner));
   } else {
-    throw CaseError("case dict: " + key + ": a number, string, boolean or table, not " +
-                        std::string(py::str(py::type::of(v).attr("__name__"))),
-                    key, "a number, string, boolean or table");
+    throw run::CaseError("case dict: " + key + ": a number, string, boolean or table, not " +
+                             std::string(py::str(py::type::of(v).attr("__name__"))),
+                         key, "a number, string, boolean or table");
   }
 }
 
-Case case_of_dict(const py::dict& d) {
+run::Case case_of_dict(const py::dict& d) {
   toml::table t;
   for (const auto& [k, v] : d) insert_toml(t, py::str(k), v);
   std::ostringstream text;
   text << t << "\n";
-  return parse_case(text.str(), "case dict");
+  return run::parse_case(text.str(), "case dict");
 }
 
 // A TOML node as a Python value.
@@ -58,10 +58,10 @@ py::object python_of(const toml::node& n) {
   throw std::invalid_argument("the case holds a value a dict cannot (arrays, dates)");
 }
 
-py::dict dict_of(const Case& c) { return python_of(toml::parse(c.text)).cast<py::dict>(); }
+py::dict dict_of(const run::Case& c) { return python_of(toml::parse(c.text)).cast<py::dict>(); }
 
 // The case with "section.key" set to a value each, checked as a case file.
-Case replaced(const Case& c, const py::dict& changes) {
+run::Case replaced(const run::Case& c, const py::dict& changes) {
   py::dict d = dict_of(c);
   for (const auto& [k, v] : changes) {
     const std::string key = py::str(k);
@@ -71,7 +71,8 @@ Case replaced(const Case& c, const py::dict& changes) {
       const py::str part(key.substr(start, dot - start));
       if (!at.contains(part)) at[part] = py::dict();
       if (!py::isinstance<py::dict>(at[part]))
-        throw CaseError("replace: " + key + ": " + std::string(part) + " is a key, not a section", key, "a section");
+        throw run::CaseError("replace: " + key + ": " + std::string(part) + " is a key, not a section", key,
+                             "a section");
       at = at[part].cast<py::dict>();
     }
     at[py::str(key.substr(start))] = v;
@@ -82,16 +83,16 @@ Case replaced(const Case& c, const py::dict& changes) {
 }  // namespace
 
 void define_case(py::module_& m) {
-  py::class_<Case>(m, "Case", "A case as a case file (TOML) gives it, checked as `ovaldem run` checks it.")
-      .def_readonly("name", &Case::name, "The case's name (its runs go to out/NAME by default).")
-      .def_readonly("text", &Case::text, "The case as TOML text.")
-      .def_readwrite("threads", &Case::threads, "The threads that step the solver; 0 lets ovaldem choose.")
+  py::class_<run::Case>(m, "Case", "A case as a case file (TOML) gives it, checked as `ovaldem run` checks it.")
+      .def_readonly("name", &run::Case::name, "The case's name (its runs go to out/NAME by default).")
+      .def_readonly("text", &run::Case::text, "The case as TOML text.")
+      .def_readwrite("threads", &run::Case::threads, "The threads that step the solver; 0 lets ovaldem choose.")
       .def_static(
-          "from_file", [](const fs::path& path) { return load_case(must_exist(path)); }, py::arg("path"),
+          "from_file", [](const fs::path& path) { return run::load_case(must_exist(path)); }, py::arg("path"),
           "Reads a case file.\n\nParameters\n----------\npath : str or os.PathLike\n    A case file (TOML).\n\n"
           "Raises\n------\nFileNotFoundError\n    When it is not there.\nCaseError\n    A key unknown or out "
           "of range, named with its file and line.")
-      .def_static("from_toml", &parse_case, py::arg("text"), py::arg("name") = "case text",
+      .def_static("from_toml", &run::parse_case, py::arg("text"), py::arg("name") = "case text",
                   "Parses a case from TOML text; `name` is what errors call it.")
       .def_static("from_dict", &case_of_dict, py::arg("case"),
                   "A case from a dict of the case file's sections and keys (as tomllib reads one).")
@@ -100,7 +101,7 @@ void define_case(py::module_& m) {
            "A copy with keys changed.\n\nParameters\n----------\nchanges : dict of str\n    Dotted keys and their "
            "values, e.g. {\"elements.flatness\": 0.8, \"name\": \"flat\"}.\n\nRaises\n------\nCaseError\n    A key "
            "the case files do not have, or a value out of its range, named as `ovaldem run` names it.")
-      .def("__repr__", [](const Case& c) { return "<ovaldem.Case " + c.name + ">"; });
+      .def("__repr__", [](const run::Case& c) { return "<ovaldem.Case " + c.name + ">"; });
 }
 
 }  // namespace ovaldem::python

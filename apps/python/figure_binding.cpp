@@ -33,46 +33,46 @@ Options parse_options(const char* command, void (*add)(CLI::App&, Options&), con
 }
 
 Figure render(const State& st, const std::vector<std::string>& words) {
-  app::RenderOptions o = parse_options("render", &app::add_render_options, words);
+  run::RenderOptions o = parse_options("render", &options::add_render_options, words);
   o.state = st.path.value_or("");
-  const render::Figure f = app::render_figure_of(o, st.snap);
+  const render::Figure f = run::render_figure_of(o, st.snap);
   return {f.image, f.metadata, o.dpi, f.range};
 }
 
 Figure plot(const std::vector<fs::path>& inputs, const std::vector<std::string>& words) {
-  app::PlotCommandOptions o = parse_options("plot", &app::add_plot_options, words);
+  run::PlotCommandOptions o = parse_options("plot", &options::add_plot_options, words);
   for (const fs::path& p : inputs) o.inputs.push_back(must_exist(p));
-  app::PlotFigure f = app::plot_figure_of(o);
+  run::PlotFigure f = run::plot_figure_of(o);
   return {std::move(f.image), std::move(f.metadata), 300, std::nullopt};
 }
 
 std::string band_of_path(const fs::path& input, const std::vector<std::string>& words) {
-  app::BandOptions o = parse_options("band", &app::add_band_options, words);
+  run::BandOptions o = parse_options("band", &options::add_band_options, words);
   o.input = must_exist(input);
-  return app::band_json(o);
+  return run::band_json(o);
 }
 
 std::string band_of_state(const State& st, const std::vector<std::string>& words) {
-  app::BandOptions o = parse_options("band", &app::add_band_options, words);
+  run::BandOptions o = parse_options("band", &options::add_band_options, words);
   o.input = st.path.value_or("");
-  return app::band_json(o, st.snap);
+  return run::band_json(o, st.snap);
 }
 
 std::size_t export_states(const fs::path& input, const fs::path& out, const std::vector<std::string>& words) {
-  app::ExportOptions o = parse_options("export", &app::add_export_options, words);
+  run::ExportOptions o = parse_options("export", &options::add_export_options, words);
   o.input = must_exist(input);
   o.out = out.string();
-  return app::export_states(o);
+  return run::export_states(o);
 }
 
 long movie(const fs::path& states, const std::optional<fs::path>& out, const std::optional<fs::path>& frames,
            const std::vector<std::string>& words) {
-  app::MovieCommandOptions o = parse_options("movie", &app::add_movie_options, words);
+  run::MovieCommandOptions o = parse_options("movie", &options::add_movie_options, words);
   o.states_dir = must_exist(states);
   if (out) o.out = out->string();
   if (frames) o.frames_dir = frames->string();
   py::gil_scoped_release released;  // minutes for a long run; nothing Python is touched
-  return app::make_movie(o);
+  return run::make_movie(o);
 }
 
 py::array_t<std::uint8_t> rgb(const Figure& f) {

@@ -27,11 +27,11 @@ PYBIND11_MODULE(_ovaldem, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const CaseError& e) {
+    } catch (const ovaldem::run::CaseError& e) {
       case_error(e.what());
     } catch (const MissingFile& e) {
       missing(e.what());
-    } catch (const RunDirectoryTaken& e) {
+    } catch (const ovaldem::run::RunDirectoryTaken& e) {
       run_exists(
           (e.dir.string() + " holds " + e.held + ": resume=True goes on from it, overwrite=True replaces it").c_str());
     }

@@ -24,15 +24,15 @@
 namespace ovaldem::python {
 namespace {
 
-using app::Existing;
-using app::RunWatcher;
+using run::Existing;
+using run::RunWatcher;
 
 State state_of(const World& w, const ShearState* shear, const std::string& title = "") {
   return {std::nullopt, make_snapshot(w, shear, title)};
 }
 
 // progress(stage, fraction) from the solver's thread, under the GIL; None: no progress.
-ProgressBar::Sink sink_of(const py::object& progress) {
+run::ProgressBar::Sink sink_of(const py::object& progress) {
   if (progress.is_none()) return {};
   return [progress](const std::string& stage, double fraction) {
     py::gil_scoped_acquire gil;
@@ -42,15 +42,15 @@ ProgressBar::Sink sink_of(const py::object& progress) {
 
 // A watcher that calls `callback(state)` every `every` steps of the shear
 // and after the last; False from it stops the run (its checkpoint written).
-RunWatcher watcher_of(const py::object& callback, long every, const py::object& progress) {
-  RunWatcher watcher;
+run::RunWatcher watcher_of(const py::object& callback, long every, const py::object& progress) {
+  run::RunWatcher watcher;
   watcher.quiet = true;  // Python reports through `progress`
   watcher.progress = sink_of(progress);
   watcher.shear_every = every;
   if (!callback.is_none())
     watcher.shear = [callback](const World& w, const ShearTest& t) {
       py::gil_scoped_acquire gil;
-      if (callback(state_of(w, &t.state())).is(py::bool_(false))) app::request_stop();
+      if (callback(state_of(w, &t.state())).is(py::bool_(false))) run::request_stop();
     };
   return watcher;
 }
@@ -60,12 +60,12 @@ RunWatcher watcher_of(const py::object& callback, long every, const py::object& 
 // KeyboardInterrupt with the run's message (where it stopped, what it kept).
 template <typename Work>
 bool interruptible(const Work& work) {
-  const app::StopSignalScope signals;
+  const run::StopSignalScope signals;
   try {
     py::gil_scoped_release released;
     work();
-  } catch (const app::Interrupted& e) {
-    if (app::stop_signal() == app::kStopRequest) return false;
+  } catch (const run::Interrupted& e) {
+    if (run::stop_signal() == run::kStopRequest) return false;
     PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     throw py::error_already_set();
   }
@@ -73,9 +73,9 @@ bool interruptible(const Work& work) {
 }
 
 // What resume= and overwrite= ask of a directory that holds a run.
-Existing existing_of(bool resume, bool overwrite) {
+run::Existing existing_of(bool resume, bool overwrite) {
   if (resume && overwrite) throw std::invalid_argument("resume=True and overwrite=True: give one of them");
-  return resume ? Existing::Resume : overwrite ? Existing::Overwrite : Existing::Refuse;
+  return resume ? run::Existing::kResume : overwrite ? run::Existing::kOverwrite : run::Existing::kRefuse;
 }
 
 std::string out_of(const std::optional<fs::path>& out) { return out ? out->string() : ""; }
@@ -84,17 +84,17 @@ py::object read_json(const fs::path& path) {
   return py::module_::import("json").attr("loads")(read_text_file(must_exist(path)));
 }
 
-py::object run(const Case& c, const std::optional<fs::path>& out, const py::object& callback, long every, bool resume,
-               bool overwrite, const py::object& progress) {
-  const RunWatcher watcher = watcher_of(callback, every, progress);
-  const Existing existing = existing_of(resume, overwrite);
-  if (!interruptible([&] { app::run_case_result(c, out_of(out), app::MovieRequest{}, watcher, existing); }))
+py::object run(const run::Case& c, const std::optional<fs::path>& out, const py::object& callback, long every,
+               bool resume, bool overwrite, const py::object& progress) {
+  const run::RunWatcher watcher = watcher_of(callback, every, progress);
+  const run::Existing existing = existing_of(resume, overwrite);
+  if (!interruptible([&] { run::run_case_result(c, out_of(out), run::MovieRequest{}, watcher, existing); }))
     return py::none();
-  return read_json(app::run_directory(c, out_of(out)) / "summary.json");
+  return read_json(run::run_directory(c, out_of(out)) / "summary.json");
 }
 
 struct Simulation {
-  app::SteppedRun run;
+  run::SteppedRun run;
 
   State state() const {
     const World* w = run.world();
@@ -103,13 +103,13 @@ struct Simulation {
     return state_of(*w, shear, run.case_().name);
   }
   py::object prepare(const py::object& callback, const py::object& progress) {
-    RunWatcher watcher;
+    run::RunWatcher watcher;
     watcher.quiet = true;
     watcher.progress = sink_of(progress);
     if (!callback.is_none())
       watcher.prepare = [callback](const World& w, const char* stage, double fraction) {
         py::gil_scoped_acquire gil;
-        if (callback(state_of(w, nullptr), stage, fraction).is(py::bool_(false))) app::request_stop();
+        if (callback(state_of(w, nullptr), stage, fraction).is(py::bool_(false))) run::request_stop();
       };
     if (!interruptible([&] { run.prepare(watcher); })) return py::none();
     return py::cast(state());
@@ -119,7 +119,7 @@ struct Simulation {
     return state();
   }
   py::object shear(const py::object& callback, long every, const py::object& progress) {
-    const RunWatcher watcher = watcher_of(callback, every, progress);
+    const run::RunWatcher watcher = watcher_of(callback, every, progress);
     if (!interruptible([&] { run.shear(watcher); })) return py::none();
     return read_json(run.directory() / "summary.json");
   }
@@ -130,7 +130,7 @@ struct Simulation {
   }
 };
 
-py::dict columns_of(const SeriesTable& t) {
+py::dict columns_of(const run::SeriesTable& t) {
   py::dict out;
   for (std::size_t c = 0; c < t.columns.size(); ++c)
     out[py::str(t.columns[c])] = py::array_t<double>(t.values[c].size(), t.values[c].data());
@@ -145,18 +145,18 @@ void define_runs(py::module_& m) {
   m.def(
       "_read_series",
       [](const fs::path& path) {
-        return columns_of(read_series_csv(must_exist(fs::is_directory(path) ? path / "series.csv" : path)));
+        return columns_of(run::read_series_csv(must_exist(fs::is_directory(path) ? path / "series.csv" : path)));
       },
       py::arg("path"));
   m.def(
       "_study_status",
       [](const fs::path& study_file, const fs::path& out) {
-        return study_manifest(load_study(must_exist(study_file)), out).dump();
+        return run::study_manifest(run::load_study(must_exist(study_file)), out).dump();
       },
       py::arg("study_file"), py::arg("out"));
   py::class_<Simulation>(m, "_Simulation")
-      .def(py::init([](const Case& c, const std::optional<fs::path>& out, bool resume, bool overwrite) {
-             return new Simulation{app::SteppedRun(c, out_of(out), existing_of(resume, overwrite))};
+      .def(py::init([](const run::Case& c, const std::optional<fs::path>& out, bool resume, bool overwrite) {
+             return new Simulation{run::SteppedRun(c, out_of(out), existing_of(resume, overwrite))};
            }),
            py::arg("case"), py::arg("out"), py::arg("resume"), py::arg("overwrite"))
       .def_property_readonly("stage",
@@ -168,7 +168,8 @@ void define_runs(py::module_& m) {
       .def_property_readonly("state", &Simulation::state)
       .def("prepare", &Simulation::prepare, py::arg("callback"), py::arg("progress"))
       .def("step", &Simulation::step, py::arg("n"))
-      .def("series", [](const Simulation& s) { return columns_of(parse_series_csv(s.run.series_text(), "series")); })
+      .def("series",
+           [](const Simulation& s) { return columns_of(run::parse_series_csv(s.run.series_text(), "series")); })
       .def("checkpoint", [](const Simulation& s) { s.run.checkpoint(); })
       .def("shear", &Simulation::shear, py::arg("callback"), py::arg("every"), py::arg("progress"))
       .def("save", &Simulation::save, py::arg("path"));

@@ -37,7 +37,7 @@ py::dict table(const Snapshot& s, const std::vector<exports::Field>& fields, std
     }
     for (std::size_t c = 0; c < suffixes.size(); ++c) {
       const std::string name = f.name + suffixes[c];
-      if (f.kind == exports::FieldKind::Integer) {
+      if (f.kind == exports::FieldKind::kInteger) {
         py::array_t<long long> ints(rows);
         for (std::size_t r = 0; r < rows; ++r) ints.mutable_at(r) = static_cast<long long>(columns[c][r]);
         out[py::str(name)] = ints;

@@ -9,7 +9,7 @@
 #include <set>
 #include <vector>
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 namespace {
 
@@ -127,13 +127,13 @@ FrameRequest parse_frame_request(FrameRequest::Kind kind, const QueryParams& par
   std::set<std::string> keys{"color",  "cmap",  "window", "lo",   "hi", "outline", "arrows",
                              "forces", "panel", "band",   "zoom", "cx", "cy",      "width"};
   switch (kind) {
-    case FrameRequest::Kind::Frame:
+    case FrameRequest::Kind::kFrame:
       keys.insert({"index", "height", "client"});
       break;
-    case FrameRequest::Kind::Figure:
+    case FrameRequest::Kind::kFigure:
       keys.insert({"index", "dpi"});
       break;
-    case FrameRequest::Kind::Movie:
+    case FrameRequest::Kind::kMovie:
       keys.insert("fps");
       break;
   }
@@ -141,21 +141,21 @@ FrameRequest parse_frame_request(FrameRequest::Kind kind, const QueryParams& par
   FrameRequest q;
   q.kind = kind;
   q.view = view_options(r);
-  if (kind != FrameRequest::Kind::Movie) {
+  if (kind != FrameRequest::Kind::kMovie) {
     if (frames == 0) throw BadRequest("there are no frames yet");
     q.index = static_cast<std::size_t>(r.integer("index", 0, static_cast<long>(frames) - 1));
   }
   switch (kind) {
-    case FrameRequest::Kind::Frame:
+    case FrameRequest::Kind::kFrame:
       q.box_width = static_cast<int>(r.integer("width", 200, kMaxFrameSide));
       q.box_height = static_cast<int>(r.integer("height", 100, kMaxFrameSide));
       if (r.has("client")) q.client = r.name("client");
       break;
-    case FrameRequest::Kind::Figure:
+    case FrameRequest::Kind::kFigure:
       q.view.figure.width = static_cast<int>(r.integer("width", 200, kMaxFrameSide));
       q.view.figure.dpi = static_cast<int>(r.integer("dpi", 1, 10000, 300));
       break;
-    case FrameRequest::Kind::Movie:
+    case FrameRequest::Kind::kMovie:
       q.view.figure.width = static_cast<int>(r.integer("width", 200, kMaxMovieWidth));
       q.fps = static_cast<int>(r.integer("fps", 1, 60, 30));
       break;
@@ -163,4 +163,4 @@ FrameRequest parse_frame_request(FrameRequest::Kind kind, const QueryParams& par
   return q;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

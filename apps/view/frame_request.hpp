@@ -13,7 +13,7 @@
 
 #include "render/figure.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 struct BadRequest : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
@@ -39,8 +39,8 @@ struct ViewOptions {
 // /api/movie: every frame with one view, as a movie of a chosen width.
 //   width, fps; and the view keys
 struct FrameRequest {
-  enum class Kind { Frame, Figure, Movie };
-  Kind kind = Kind::Frame;
+  enum class Kind { kFrame, kFigure, kMovie };
+  Kind kind = Kind::kFrame;
   std::size_t index = 0;
   int box_width = 0, box_height = 0;  // Frame
   // Frame: who asks, for coalescing (render_worker.hpp): the page's random
@@ -53,4 +53,4 @@ struct FrameRequest {
 // `frames`: how many there are now (the index must be below it).
 FrameRequest parse_frame_request(FrameRequest::Kind kind, const QueryParams& params, std::size_t frames);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -13,7 +13,7 @@
 #include "run/run_case.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 namespace {
 
@@ -131,25 +131,25 @@ std::string file_stem(const std::string& title) {
 
 const char* to_string(LiveRun::State s) {
   switch (s) {
-    case LiveRun::State::Running:
+    case LiveRun::State::kRunning:
       return "running";
-    case LiveRun::State::Paused:
+    case LiveRun::State::kPaused:
       return "paused";
-    case LiveRun::State::Done:
+    case LiveRun::State::kDone:
       return "done";
-    case LiveRun::State::Failed:
+    case LiveRun::State::kFailed:
       return "failed";
-    case LiveRun::State::Stopped:
+    case LiveRun::State::kStopped:
       return "stopped";
   }
   return "unknown";
 }
 
-LiveRun::LiveRun(Case c, std::string out_dir, Existing existing, bool start_paused)
+LiveRun::LiveRun(run::Case c, std::string out_dir, run::Existing existing, bool start_paused)
     : case_(std::move(c)),
       out_dir_(std::move(out_dir)),
       existing_(existing),
-      state_(start_paused ? State::Paused : State::Running) {
+      state_(start_paused ? State::kPaused : State::kRunning) {
   thread_ = std::thread([this] { run(); });
 }
 
@@ -197,13 +197,13 @@ render::StressPanelAxes LiveRun::panel_axes() const {
 
 void LiveRun::pause() {
   std::lock_guard lock(mutex_);
-  if (state_ == State::Running) state_ = State::Paused;
+  if (state_ == State::kRunning) state_ = State::kPaused;
   changed_.notify_all();
 }
 
 void LiveRun::resume() {
   std::lock_guard lock(mutex_);
-  if (state_ == State::Paused) state_ = State::Running;
+  if (state_ == State::kPaused) state_ = State::kRunning;
   changed_.notify_all();
 }
 
@@ -225,12 +225,12 @@ void LiveRun::checkpoint(const char* stage, double fraction) {
   std::unique_lock lock(mutex_);
   stage_ = stage;
   fraction_ = fraction;
-  changed_.wait(lock, [&] { return stopping_ || state_ != State::Paused; });
+  changed_.wait(lock, [&] { return stopping_ || state_ != State::kPaused; });
   if (stopping_) throw Stopped{};
 }
 
 void LiveRun::run() {
-  RunWatcher watcher;
+  run::RunWatcher watcher;
   long calls = 0;
   // The checkpoint comes first, so that nothing is published once pause()
   // has returned (the frame of a paused checkpoint follows the resume).
@@ -243,21 +243,21 @@ void LiveRun::run() {
     checkpoint("shear", test.progress());
     publish(std::make_shared<const Snapshot>(make_snapshot(world, &test.state(), case_.name)));
   };
-  State end = State::Done;
+  State end = State::kDone;
   std::string message;
   try {
     checkpoint("starting", 0.0);
-    run_case_result(case_, out_dir_, MovieRequest{}, watcher, existing_);
+    run::run_case_result(case_, out_dir_, run::MovieRequest{}, watcher, existing_);
   } catch (const Stopped&) {
-    end = State::Stopped;
+    end = State::kStopped;
   } catch (const std::exception& e) {
-    end = State::Failed;
+    end = State::kFailed;
     message = e.what();
   }
   std::lock_guard lock(mutex_);
   state_ = end;
   message_ = message;
-  if (end == State::Done) fraction_ = 1.0;
+  if (end == State::kDone) fraction_ = 1.0;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -20,7 +20,7 @@
 #include "run/run_directory.hpp"
 #include "solver/snapshot.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 // Snapshots shared by the thread that adds them and the viewer's threads.
 class FrameList {
@@ -109,7 +109,7 @@ class StateDirectory : public FrameSource {
 // the shear. The run never waits for a viewer, only for pause().
 class LiveRun : public FrameSource {
  public:
-  enum class State { Running, Paused, Done, Failed, Stopped };
+  enum class State { kRunning, kPaused, kDone, kFailed, kStopped };
   struct Status {
     State state;
     std::string stage, message;  // message: the error of a failed run
@@ -123,7 +123,7 @@ class LiveRun : public FrameSource {
   static constexpr std::size_t kMaxFrames = 1500;
 
   // `existing`: what the run does with an out_dir that holds a run (run/run_directory.hpp).
-  LiveRun(Case c, std::string out_dir, Existing existing, bool start_paused);
+  LiveRun(run::Case c, std::string out_dir, run::Existing existing, bool start_paused);
   ~LiveRun() override;  // stops the run and waits for its thread
   std::string title() const override { return case_.name; }
   bool live() const override { return true; }
@@ -143,9 +143,9 @@ class LiveRun : public FrameSource {
   void publish(std::shared_ptr<const Snapshot> s);
   void checkpoint(const char* stage, double fraction);  // blocks while paused
 
-  Case case_;
+  run::Case case_;
   std::string out_dir_;
-  Existing existing_;
+  run::Existing existing_;
   FrameList frames_;
   mutable std::mutex mutex_;         // the state below; taken before frames_'s
   std::condition_variable changed_;  // wakes a paused run
@@ -163,4 +163,4 @@ const char* to_string(LiveRun::State s);
 // digits and '-'; anything else becomes '_').
 std::string file_stem(const std::string& title);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -12,7 +12,7 @@
 #include "apps/view/movie_job.hpp"
 #include "apps/view/render_worker.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 struct FrameView {
   // `live`: the source when it is a live run (else null); movies go to `movie_dir`.
@@ -33,4 +33,4 @@ struct FrameView {
   MovieJob movie;
 };
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

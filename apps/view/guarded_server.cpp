@@ -21,7 +21,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 namespace {
 
@@ -386,4 +386,4 @@ void GuardedServer::serve(Waiting w) {
   admit(std::move(w));
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

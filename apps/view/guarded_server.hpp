@@ -34,7 +34,7 @@
 #include <thread>
 #include <vector>
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 class GuardedServer final : public httplib::Server {
  public:
@@ -82,4 +82,4 @@ class GuardedServer final : public httplib::Server {
   std::thread reception_;
 };
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -10,17 +10,17 @@
 #include "apps/view/render_worker.hpp"
 #include "render/movie_sink.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 const char* to_string(MovieJob::State s) {
   switch (s) {
-    case MovieJob::State::Idle:
+    case MovieJob::State::kIdle:
       return "idle";
-    case MovieJob::State::Running:
+    case MovieJob::State::kRunning:
       return "running";
-    case MovieJob::State::Done:
+    case MovieJob::State::kDone:
       return "done";
-    case MovieJob::State::Failed:
+    case MovieJob::State::kFailed:
       return "failed";
   }
   return "unknown";
@@ -35,11 +35,11 @@ MovieJob::~MovieJob() {
 
 bool MovieJob::start(const FrameRequest& request) {
   std::lock_guard lock(mutex_);
-  if (status_.state == State::Running) return false;
+  if (status_.state == State::kRunning) return false;
   if (thread_.joinable()) thread_.join();  // the last job, finished
   // A name of our own making: the client never names a path.
   const std::string name = file_stem(source_.title()) + "-movie-" + std::to_string(++made_) + ".mp4";
-  status_ = {State::Running, 0, 0, name, ""};
+  status_ = {State::kRunning, 0, 0, name, ""};
   path_.clear();
   thread_ = std::thread([this, request, p = (std::filesystem::path(out_dir_) / name).string()] { run(request, p); });
   return true;
@@ -107,13 +107,13 @@ void MovieJob::run(FrameRequest q, std::string path) {
     }
     sink.close();
     std::lock_guard lock(mutex_);
-    status_.state = State::Done;
+    status_.state = State::kDone;
     path_ = path;
   } catch (const std::exception& e) {
     std::lock_guard lock(mutex_);
-    status_.state = State::Failed;
+    status_.state = State::kFailed;
     status_.error = e.what();
   }
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -13,13 +13,13 @@
 #include "apps/view/frame_request.hpp"
 #include "apps/view/frame_source.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 class MovieJob {
  public:
-  enum class State { Idle, Running, Done, Failed };
+  enum class State { kIdle, kRunning, kDone, kFailed };
   struct Status {
-    State state = State::Idle;
+    State state = State::kIdle;
     long done = 0, total = 0;
     std::string file, error;  // file: the name only (in the viewer's output directory)
   };
@@ -48,4 +48,4 @@ class MovieJob {
 
 const char* to_string(MovieJob::State s);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -12,7 +12,7 @@
 #include "render/gl_context.hpp"
 #include "render/png_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 void lower_thread_priority() { ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19); }
 
@@ -56,7 +56,7 @@ std::future<Rendered> RenderWorker::submit(const FrameRequest& request) {
   std::future<Rendered> result = job.promise.get_future();
   std::lock_guard lock(mutex_);
   if (stopping_) throw std::runtime_error("the viewer is stopping");
-  if (request.kind == FrameRequest::Kind::Frame) {
+  if (request.kind == FrameRequest::Kind::kFrame) {
     assert(!request.client.empty());
     if (const auto waiting = waiting_frames_.find(request.client); waiting != waiting_frames_.end()) {
       // In the old one's place: asking again does not lose the client its turn.
@@ -95,7 +95,7 @@ void RenderWorker::work() {
       if (stopping_) break;
       job = std::move(queue_.front());
       queue_.pop_front();
-      if (job.request.kind == FrameRequest::Kind::Frame)
+      if (job.request.kind == FrameRequest::Kind::kFrame)
         waiting_frames_.erase(job.request.client);
       else
         --waiting_figures_;
@@ -124,7 +124,7 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   const render::BandHistory bands = q.view.band ? source_.band_history(q.index) : render::BandHistory{};
   out.panel = q.view.panel && !history.x.empty();
   out.band_panel = q.view.band && !bands.empty();
-  if (q.kind == FrameRequest::Kind::Frame)
+  if (q.kind == FrameRequest::Kind::kFrame)
     o.width = fit_figure_width(s, o, q.box_width, q.box_height, int{q.view.panel} + int{q.view.band});
   render::Figure fig = render::render_figure(renderer, s, o);
   const bool room = fig.image.height >= render::kMinSidePanelHeight;  // else no room for a plot
@@ -134,7 +134,7 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   fig.image = render::compose_frame(
       fig.image, o.width,
       {out.panel ? &history : nullptr, source_.panel_axes(), out.band_panel ? &bands : nullptr, source_.band_axes()});
-  const bool figure = q.kind == FrameRequest::Kind::Figure;
+  const bool figure = q.kind == FrameRequest::Kind::kFigure;
   out.png = render::encode_png(fig.image, fig.metadata, figure ? o.dpi : 96, figure ? 6 : 1);
   out.width = fig.image.width;
   out.height = fig.image.height;
@@ -147,4 +147,4 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   return out;
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

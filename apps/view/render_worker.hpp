@@ -36,7 +36,7 @@
 #include "apps/view/frame_source.hpp"
 #include "render/figure.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 struct Rendered {
   std::string png;            // frames at zlib level 1 (fast), figures at 6 with their dpi
@@ -103,4 +103,4 @@ class RenderWorker {
   std::thread thread_;
 };
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

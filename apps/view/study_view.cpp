@@ -14,7 +14,7 @@
 #include "run/sweep_points.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 namespace fs = std::filesystem;
 
@@ -60,11 +60,11 @@ std::string outcome_line(const fs::path& log, std::streamoff from) {
   return error.empty() ? line : error;
 }
 
-Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+run::Json number_or_null(double v) { return std::isfinite(v) ? run::Json(v) : run::Json(nullptr); }
 
 }  // namespace
 
-StudyView::StudyView(Study study, fs::path out) : study_(std::move(study)), out_(std::move(out)) {
+StudyView::StudyView(run::Study study, fs::path out) : study_(std::move(study)), out_(std::move(out)) {
   reaper_ = std::thread([this] { reap(); });
 }
 
@@ -78,25 +78,25 @@ StudyView::~StudyView() {
 
 bool StudyView::submitted_to_slurm() const { return fs::exists(out_ / "slurm" / "jobs.txt"); }
 
-Json StudyView::json() const {
+run::Json StudyView::json() const {
   const std::string table_name = (out_ / "sweep.csv").string();
-  const TextTable table = parse_csv_text(sweep_csv_text(study_, out_), table_name);
+  const run::TextTable table = run::parse_csv_text(run::sweep_csv_text(study_, out_), table_name);
   const std::size_t state_column = table.index("state", table_name), error_column = table.index("error", table_name);
-  Json columns = Json::array(), labels = Json::object();
+  run::Json columns = run::Json::array(), labels = run::Json::object();
   for (std::size_t c = state_column + 1; c < error_column; ++c) columns.push_back(table.columns[c]);
-  Json shown = Json::array();  // the table's columns on the page: sweep.md's
-  for (const SweepColumn& c : sweep_columns()) {
+  run::Json shown = run::Json::array();  // the table's columns on the page: sweep.md's
+  for (const run::SweepColumn& c : run::sweep_columns()) {
     if (*c.label) labels[c.key] = c.label;
     if (c.in_markdown && std::find(columns.begin(), columns.end(), c.key) != columns.end()) shown.push_back(c.key);
   }
   std::map<std::string, int> counts = {{"pending", 0}, {"running", 0}, {"done", 0}, {"failed", 0}};
-  Json points = Json::array();
+  run::Json points = run::Json::array();
   for (std::size_t k = 0; k < study_.points.size(); ++k) {
-    const StudyPoint& p = study_.points[k];
+    const run::StudyPoint& p = study_.points[k];
     const fs::path dir = out_ / p.name;
-    const PointStatus s = point_status(dir);
-    ++counts[state_name(s.state)];
-    Json parameters = Json::object(), values = Json::object();
+    const run::PointStatus s = run::point_status(dir);
+    ++counts[run::state_name(s.state)];
+    run::Json parameters = run::Json::object(), values = run::Json::object();
     for (const auto& [key, value] : p.parameters) parameters[key] = value;
     const std::vector<std::string>& row = table.rows.at(k);
     for (std::size_t c = state_column + 1; c < error_column; ++c) {
@@ -104,30 +104,30 @@ Json StudyView::json() const {
       const double v = std::strtod(row[c].c_str(), &end);
       if (!row[c].empty() && end && *end == '\0') values[table.columns[c]] = v;
     }
-    Json point = {{"name", p.name},
-                  {"parameters", parameters},
-                  {"state", state_name(s.state)},
-                  {"error", s.error},
-                  {"where", s.where},
-                  {"resumable", s.partial},
-                  {"gamma", number_or_null(s.gamma)},
-                  {"wall_s", s.state == PointStatus::State::Done ? Json(s.wall_s) : Json(nullptr)},
-                  {"values", values},
-                  {"frames", has_states(dir / "states")},
-                  {"movies", movies_of(dir)}};
+    run::Json point = {{"name", p.name},
+                       {"parameters", parameters},
+                       {"state", run::state_name(s.state)},
+                       {"error", s.error},
+                       {"where", s.where},
+                       {"resumable", s.partial},
+                       {"gamma", number_or_null(s.gamma)},
+                       {"wall_s", s.state == run::PointStatus::State::kDone ? run::Json(s.wall_s) : run::Json(nullptr)},
+                       {"values", values},
+                       {"frames", has_states(dir / "states")},
+                       {"movies", movies_of(dir)}};
     points.push_back(point);
   }
-  Json j = {{"study", study_.name},         {"description", study_.description},
-            {"file", study_.path},          {"base", study_.base},
-            {"out", out_.string()},         {"axes", study_.axes},
-            {"slurm", submitted_to_slurm()}};
-  add_provenance(j);
+  run::Json j = {{"study", study_.name},         {"description", study_.description},
+                 {"file", study_.path},          {"base", study_.base},
+                 {"out", out_.string()},         {"axes", study_.axes},
+                 {"slurm", submitted_to_slurm()}};
+  run::add_provenance(j);
   j["counts"] = counts;
   j["columns"] = columns;
   j["shown"] = shown;
   j["labels"] = labels;
   j["points"] = points;
-  Json actions = Json::array();
+  run::Json actions = run::Json::array();
   std::lock_guard<std::mutex> lock(mutex_);
   for (const Action& a : actions_)
     actions.push_back({{"what", a.what},
@@ -165,7 +165,7 @@ std::shared_ptr<FrameView> StudyView::point(const std::string& name) {
   // making a movie (its requests in flight keep their own reference).
   for (auto it = open_.end(); open_.size() > kOpenPoints && it != open_.begin();) {
     --it;
-    if (it->second->movie.status().state != MovieJob::State::Running) it = open_.erase(it);
+    if (it->second->movie.status().state != MovieJob::State::kRunning) it = open_.erase(it);
   }
   return view;
 }
@@ -178,13 +178,13 @@ fs::path StudyView::movie(const std::string& point, const std::string& file) con
   return out_ / point / "movies" / file;
 }
 
-SweepPlot StudyView::plot(const SweepPlotOptions& options) const {
+run::SweepPlot StudyView::plot(const run::SweepPlotOptions& options) const {
   const std::string name = (out_ / "sweep.csv").string();
-  return draw_sweep_plot(parse_csv_text(sweep_csv_text(study_, out_), name), name, options);
+  return run::draw_sweep_plot(run::parse_csv_text(run::sweep_csv_text(study_, out_), name), name, options);
 }
 
-Json StudyView::start(std::vector<std::string> args, const std::string& what, const std::string& point,
-                      const fs::path& log) {
+run::Json StudyView::start(std::vector<std::string> args, const std::string& what, const std::string& point,
+                           const fs::path& log) {
   // The caller holds the lock.
   fs::create_directories(log.parent_path());
   std::ofstream(log, std::ios::app) << "ovaldem view: " << what << "\n";
@@ -195,7 +195,7 @@ Json StudyView::start(std::vector<std::string> args, const std::string& what, co
   a.point = point;
   a.log = log.string();
   a.started = std::chrono::system_clock::now();
-  a.pid = spawn_logged(args, log);
+  a.pid = run::spawn_logged(args, log);
   actions_.push_back(a);
   if (actions_.size() > kActionsKept) {
     const auto ended =
@@ -205,34 +205,34 @@ Json StudyView::start(std::vector<std::string> args, const std::string& what, co
   return {{"what", what}, {"point", point}, {"state", "running"}, {"log", a.log}};
 }
 
-Json StudyView::retry(const std::string& name) {
-  const StudyPoint* p = study_.find(name);
+run::Json StudyView::retry(const std::string& name) {
+  const run::StudyPoint* p = study_.find(name);
   if (!p) throw std::out_of_range("study " + study_.name + " has no point '" + name + "'");
-  const PointStatus s = point_status(out_ / name);
+  const run::PointStatus s = run::point_status(out_ / name);
   std::lock_guard<std::mutex> lock(mutex_);
   // A run of the pending points leaves failed ones alone (`ovaldem sweep`
   // without --retry-failed), so a retry may go beside it.
   for (const Action& a : actions_)
     if (a.state == "running" && a.point == name) throw Refused("point " + name + " is being retried already");
-  if (s.state != PointStatus::State::Failed)
-    throw Refused("point " + name + " is " + state_name(s.state) + ", not failed: there is nothing to retry");
+  if (s.state != run::PointStatus::State::kFailed)
+    throw Refused("point " + name + " is " + run::state_name(s.state) + ", not failed: there is nothing to retry");
   return start(
-      {self_executable(), "point", (out_ / name).string(), "--threads", std::to_string(study_.threads_per_run)},
+      {run::self_executable(), "point", (out_ / name).string(), "--threads", std::to_string(study_.threads_per_run)},
       "retry " + name, name, out_ / name / "log.txt");
 }
 
-Json StudyView::run_pending() {
+run::Json StudyView::run_pending() {
   int waiting = 0;
-  for (const StudyPoint& p : study_.points) {
-    const PointStatus::State s = point_status(out_ / p.name).state;
-    waiting += s == PointStatus::State::Pending;
+  for (const run::StudyPoint& p : study_.points) {
+    const run::PointStatus::State s = run::point_status(out_ / p.name).state;
+    waiting += s == run::PointStatus::State::kPending;
   }
   std::lock_guard<std::mutex> lock(mutex_);
   for (const Action& a : actions_)
     if (a.state == "running" && a.point.empty()) throw Refused("the study is being run already (" + a.what + ")");
   if (waiting == 0)
     throw Refused("study " + study_.name + " has no pending points (failed ones are retried one by one)");
-  std::vector<std::string> args = {self_executable(), "sweep", fs::absolute(study_.path).string(), "--out",
+  std::vector<std::string> args = {run::self_executable(), "sweep", fs::absolute(study_.path).string(), "--out",
                                    out_.string()};
   std::string what = "run the " + std::to_string(waiting) + " pending points here";
   if (submitted_to_slurm()) {
@@ -262,24 +262,24 @@ void StudyView::reap() {
 }
 
 bool is_study(const std::string& input) {
-  return fs::is_directory(input) ? fs::exists(fs::path(input) / "manifest.json") : is_study_file(input);
+  return fs::is_directory(input) ? fs::exists(fs::path(input) / "manifest.json") : run::is_study_file(input);
 }
 
 std::unique_ptr<StudyView> open_study(const std::string& input, const std::string& out) {
   if (!fs::is_directory(input)) {
-    Study study = load_study(input);
+    run::Study study = run::load_study(input);
     const fs::path dir = out.empty() ? fs::path("out") / study.name : fs::path(out);
     return std::make_unique<StudyView>(std::move(study), dir);
   }
   const std::string manifest_path = (fs::path(input) / "manifest.json").string();
-  const Json manifest = read_json_file(manifest_path);
+  const run::Json manifest = run::read_json_file(manifest_path);
   std::string file = manifest.value("study_file", "");
   if (file.empty() || !fs::exists(file)) file = manifest.value("file", "");
   if (file.empty() || !fs::exists(file))
     throw std::runtime_error(manifest_path + ": the study file it names (" +
                              manifest.value("file", std::string("none")) +
                              ") is not there: give it, as `ovaldem view STUDY.toml --out " + input + "`");
-  return std::make_unique<StudyView>(load_study(file), out.empty() ? fs::path(input) : fs::path(out));
+  return std::make_unique<StudyView>(run::load_study(file), out.empty() ? fs::path(input) : fs::path(out));
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -27,7 +27,7 @@
 #include "run/study_file.hpp"
 #include "run/sweep_plot.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 // An action that does not apply now (retry a point that has not failed, a
 // second run while one goes): the viewer's 409.
@@ -44,18 +44,18 @@ class StudyView {
   static constexpr std::size_t kActionsKept = 20;
 
   // `out`: the study's folder (its points are out/<point>/).
-  StudyView(Study study, std::filesystem::path out);
+  StudyView(run::Study study, std::filesystem::path out);
   // Waits for no action: their processes go on (each point keeps its own
   // markers, so a later look finds them running or done).
   ~StudyView();
 
-  const Study& study() const { return study_; }
+  const run::Study& study() const { return study_; }
   const std::filesystem::path& out() const { return out_; }
 
   // GET /api/study: the study, each point (parameters, state, its error,
   // where it runs and the strain reached, wall time, its sweep.csv values,
   // whether it has frames and movies), the table's columns, the actions.
-  Json json() const;
+  run::Json json() const;
   // The point's frames (its states/ folder, followed as it grows). Throws
   // std::out_of_range naming the point when the study has none of that
   // name or it has no states yet.
@@ -65,16 +65,16 @@ class StudyView {
   std::filesystem::path movie(const std::string& point, const std::string& file) const;
   // The figure of the table as it is now. Throws std::runtime_error (no
   // such column, nothing done yet) and std::invalid_argument (a size).
-  SweepPlot plot(const SweepPlotOptions& options) const;
+  run::SweepPlot plot(const run::SweepPlotOptions& options) const;
 
   // Runs a failed point again (`ovaldem point DIR`). Throws Refused when
   // it is not failed, or is being retried already.
-  Json retry(const std::string& point);
+  run::Json retry(const std::string& point);
   // The points not done: run here (`ovaldem sweep STUDY --out OUT`), or
   // submitted again to Slurm (`--slurm`, with the options of the first
   // submission) when the study was submitted there. Throws Refused while
   // such a run is going, or when nothing is pending.
-  Json run_pending();
+  run::Json run_pending();
 
  private:
   struct Action {
@@ -86,12 +86,12 @@ class StudyView {
     std::string message;  // the log's last line when it ended
     std::chrono::system_clock::time_point started;
   };
-  Json start(std::vector<std::string> args, const std::string& what, const std::string& point,
-             const std::filesystem::path& log);
+  run::Json start(std::vector<std::string> args, const std::string& what, const std::string& point,
+                  const std::filesystem::path& log);
   void reap();  // the actions' processes, as they end
   bool submitted_to_slurm() const;
 
-  const Study study_;
+  const run::Study study_;
   const std::filesystem::path out_;
   mutable std::mutex mutex_;                                            // what follows
   std::list<std::pair<std::string, std::shared_ptr<FrameView>>> open_;  // most recently used first
@@ -108,4 +108,4 @@ bool is_study(const std::string& input);
 // when the study file is gone or malformed.
 std::unique_ptr<StudyView> open_study(const std::string& input, const std::string& out);
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

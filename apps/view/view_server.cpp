@@ -23,7 +23,7 @@
 #include "run/json_file.hpp"
 #include "solver/provenance.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 namespace {
 
@@ -38,11 +38,11 @@ std::string ascii(std::string s) {
 
 void answer_error(httplib::Response& res, int status, const std::string& reason) {
   res.status = status;
-  res.set_content(Json{{"error", reason}}.dump() + "\n", "application/json");
+  res.set_content(run::Json{{"error", reason}}.dump() + "\n", "application/json");
 }
 
 // A metadata value that is a number, or null.
-Json metadata_number(const render::Metadata& m, const char* key) {
+run::Json metadata_number(const render::Metadata& m, const char* key) {
   try {
     return std::stod(render::metadata_value(m, key));
   } catch (const std::exception&) {
@@ -51,13 +51,13 @@ Json metadata_number(const render::Metadata& m, const char* key) {
 }
 
 // What the page needs of a frame beside its pixels (the X-Frame-Info header).
-Json frame_info(const FrameRequest& q, const Rendered& r, std::size_t frames) {
+run::Json frame_info(const FrameRequest& q, const Rendered& r, std::size_t frames) {
   const Snapshot& s = *r.snapshot;
   const render::Metadata& m = r.metadata;
   std::istringstream cell(render::metadata_value(m, "CellPixels"));
   int c[4] = {0, 0, 0, 0};
   cell >> c[0] >> c[1] >> c[2] >> c[3];
-  Json band = nullptr;
+  run::Json band = nullptr;
   if (r.band) {
     const double d = r.mean_diameter;
     band = {{"fwhm_d", r.band->fwhm / d},
@@ -189,8 +189,8 @@ void send_file(httplib::Response& res, const std::string& path, const char* type
 
 // The figure a study page asks for (GET /api/study/plot): the options of
 // `ovaldem plot sweep.csv`, by the same names (y: columns with commas).
-SweepPlotOptions sweep_plot_options(const httplib::Params& params) {
-  SweepPlotOptions o;
+run::SweepPlotOptions sweep_plot_options(const httplib::Params& params) {
+  run::SweepPlotOptions o;
   o.width = 900;
   o.height = 600;
   for (const auto& param : params) {
@@ -333,7 +333,7 @@ namespace {
 // The status of a view (the render count changes with every frame: not
 // worth an event).
 std::string status_json(const FrameView& v, bool with_renders) {
-  Json j = {{"frames", v.source.count()}};
+  run::Json j = {{"frames", v.source.count()}};
   if (with_renders) j["renders"] = v.renderer.renders();
   if (v.live) {
     const LiveRun::Status s = v.live->status();
@@ -431,10 +431,10 @@ void ViewServer::info_routes() {
 
   http_->Get(P + "/api/info", [this](const Request& req, Response& res) {
     const auto v = view_of(req);
-    Json quantities = Json::array();
+    run::Json quantities = run::Json::array();
     for (const std::string& key : render::quantity_keys())
       quantities.push_back({{"key", key}, {"label", render::info(render::parse_quantity(key)).label}});
-    const Json info = {
+    const run::Json info = {
         {"title", v->source.title()},
         {"live", v->live != nullptr},
         {"frames", v->source.count()},
@@ -503,7 +503,7 @@ void ViewServer::info_routes() {
         best_gap = std::min(gap, best_gap);
       }
     }
-    res.set_content(Json{{"index", best}, {"gamma", v->source.frame(best)->gamma}}.dump(), "application/json");
+    res.set_content(run::Json{{"index", best}, {"gamma", v->source.frame(best)->gamma}}.dump(), "application/json");
   });
 }
 
@@ -519,7 +519,7 @@ void ViewServer::image_routes() {
       q = parse_frame_request(kind, req.params, v->source.count());
       // A client without an id is its connection (an id has no '.' or ':'),
       // not its address: the pages behind one SSH tunnel share an address.
-      if (kind == Kind::Frame && q.client.empty()) q.client = req.remote_addr + ":" + std::to_string(req.remote_port);
+      if (kind == Kind::kFrame && q.client.empty()) q.client = req.remote_addr + ":" + std::to_string(req.remote_port);
       pending = v->renderer.submit(q);
     } catch (const BadRequest& e) {
       return answer_error(res, 400, e.what());
@@ -532,7 +532,7 @@ void ViewServer::image_routes() {
       // Headers carry ASCII only: the rest as JSON's \u escapes.
       res.set_header("X-Frame-Info", frame_info(q, r, v->source.count()).dump(-1, ' ', /*ensure_ascii=*/true));
       res.set_header("Cache-Control", "no-store");
-      if (kind == Kind::Figure)
+      if (kind == Kind::kFigure)
         res.set_header("Content-Disposition", "attachment; filename=\"" + figure_name(r, q.index) + "\"");
     } catch (const Superseded& e) {
       answer_error(res, 409, e.what());
@@ -544,9 +544,9 @@ void ViewServer::image_routes() {
   };
   const std::string P = kPointPrefix;
   http_->Get(P + "/api/frame",
-             [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Frame); });
+             [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::kFrame); });
   http_->Get(P + "/api/figure",
-             [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::Figure); });
+             [serve_image](const Request& req, Response& res) { serve_image(req, res, Kind::kFigure); });
 }
 
 // Running and pausing a live case, and making a movie.
@@ -569,7 +569,7 @@ void ViewServer::control_routes() {
   http_->Post(P + "/api/movie", [this](const Request& req, Response& res) {
     const auto v = view_of(req);
     try {
-      const FrameRequest q = parse_frame_request(Kind::Movie, req.params, v->source.count());
+      const FrameRequest q = parse_frame_request(Kind::kMovie, req.params, v->source.count());
       if (v->source.count() == 0) return answer_error(res, 409, "there are no frames yet");
       if (!v->movie.start(q)) return answer_error(res, 409, "a movie is being made already");
       res.status = 202;
@@ -609,14 +609,14 @@ void ViewServer::study_routes() {
     res.set_content(study_->json().dump(), "application/json");
   });
   http_->Get("/api/study/plot", [this](const Request& req, Response& res) {
-    SweepPlot sweep;
+    run::SweepPlot sweep;
     try {
       sweep = study_->plot(sweep_plot_options(req.params));
     } catch (const std::exception& e) {  // a column the table lacks, nothing done yet, a size
       return answer_error(res, 400, e.what());
     }
-    Json dots = Json::array();
-    for (const SweepDot& d : sweep.dots) dots.push_back({ascii(d.point), std::lround(d.x), std::lround(d.y)});
+    run::Json dots = run::Json::array();
+    for (const run::SweepDot& d : sweep.dots) dots.push_back({ascii(d.point), std::lround(d.x), std::lround(d.y)});
     res.set_content(render::encode_png(sweep.plot.image, {{"Software", software_name()}, {"Plot", "sweep"}}),
                     "image/png");
     res.set_header("X-Plot-Dots", dots.dump());
@@ -633,4 +633,4 @@ void ViewServer::study_routes() {
   });
 }
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -60,7 +60,7 @@ struct Request;
 struct Response;
 }  // namespace httplib
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 class GuardedServer;
 class StudyView;
@@ -121,4 +121,4 @@ class ViewServer {
   std::string cookie_;  // its name: one per port, so that two viewers on a host keep theirs
 };
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -8,7 +8,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    ovaldem::app::parse_case(std::string(ovaldem::fuzz::bytes(data, size)), "fuzz.toml");
+    ovaldem::run::parse_case(std::string(ovaldem::fuzz::bytes(data, size)), "fuzz.toml");
   } catch (const std::runtime_error&) {
   }
   return 0;

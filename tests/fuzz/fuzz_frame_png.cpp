@@ -8,10 +8,10 @@
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  ovaldem::app::BandOptions o;
+  ovaldem::run::BandOptions o;
   o.input = ovaldem::fuzz::as_file(ovaldem::fuzz::bytes(data, size), ".png");
   try {
-    ovaldem::app::measure_band_of(o);
+    ovaldem::run::measure_band_of(o);
   } catch (const std::runtime_error&) {
   }
   return 0;

@@ -11,15 +11,16 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  using ovaldem::app::FrameRequest;
-  const FrameRequest::Kind kinds[] = {FrameRequest::Kind::Frame, FrameRequest::Kind::Figure, FrameRequest::Kind::Movie};
+  using ovaldem::view::FrameRequest;
+  const FrameRequest::Kind kinds[] = {FrameRequest::Kind::kFrame, FrameRequest::Kind::kFigure,
+                                      FrameRequest::Kind::kMovie};
   const FrameRequest::Kind kind = kinds[data[0] % 3];
   const std::size_t frames = data[0] / 3;
   httplib::Params params;
   httplib::detail::parse_query_text(std::string(ovaldem::fuzz::bytes(data + 1, size - 1)), params);
   try {
-    ovaldem::app::parse_frame_request(kind, params, frames);
-  } catch (const ovaldem::app::BadRequest&) {
+    ovaldem::view::parse_frame_request(kind, params, frames);
+  } catch (const ovaldem::view::BadRequest&) {
   }
   return 0;
 }

@@ -9,11 +9,11 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = ovaldem::fuzz::as_file(ovaldem::fuzz::bytes(data, size), ".csv");
   try {
-    ovaldem::app::read_series_csv(path);
+    ovaldem::run::read_series_csv(path);
   } catch (const std::runtime_error&) {
   }
   try {
-    ovaldem::app::read_series_prefix(path, 1000);
+    ovaldem::run::read_series_prefix(path, 1000);
   } catch (const std::runtime_error&) {
   }
   return 0;

@@ -8,7 +8,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    ovaldem::app::load_study(ovaldem::fuzz::as_file(ovaldem::fuzz::bytes(data, size), ".toml"));
+    ovaldem::run::load_study(ovaldem::fuzz::as_file(ovaldem::fuzz::bytes(data, size), ".toml"));
   } catch (const std::runtime_error&) {
   }
   return 0;

@@ -88,7 +88,7 @@ TEST_F(ActiveBand, DriftingWideningErfBandComesBackFromPngsAndMovieOfDux) {
       const Snapshot inc = incremental(now, window_start(start, "start"), 0.02, "end");
       render::FigureOptions o;
       o.width = 1600;
-      o.quantity = render::Quantity::Dux;
+      o.quantity = render::Quantity::kDux;
       const render::Figure fig = render::render_figure(*renderer_, inc, o);
       ASSERT_EQ(fig.range, (std::pair<double, double>{0.0, 1.0}));
       const render::PngFile png{fig.image, fig.metadata, 300};
@@ -196,7 +196,7 @@ TEST_F(ActiveBand, RotationWidthOfAGaussianBandFromParticlesAndFrame) {
   const double particles = rotation_width(rotation_profile(inc, kD));
   render::FigureOptions o;
   o.width = 1600;
-  o.quantity = render::Quantity::Drotation;
+  o.quantity = render::Quantity::kDrotation;
   o.colormap = render::default_colormap(o.quantity);
   const render::Figure fig = render::render_figure(*renderer_, inc, o);
   const render::PngFile png{fig.image, fig.metadata, 300};

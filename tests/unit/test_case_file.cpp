@@ -11,7 +11,7 @@
 
 #include "run/case_file.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -162,4 +162,4 @@ TEST(CaseFile, StressUnits) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

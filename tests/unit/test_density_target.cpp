@@ -36,7 +36,7 @@ void print(const Specimen& s) {
 
 TEST(DensityTarget, AVoidRatioBetweenTheEndsIsReachedWithinTheTolerance) {
   // Half-way between the ends of this assembly (measured: 0.2353 and 0.2681).
-  const Specimen s = prepare_specimen(small_cell(), targeted(DensityTarget::Kind::VoidRatio, 0.25));
+  const Specimen s = prepare_specimen(small_cell(), targeted(DensityTarget::Kind::kVoidRatio, 0.25));
   ASSERT_TRUE(s.density_search.has_value());
   print(s);
   EXPECT_NEAR(s.void_ratio, 0.25, 0.005);
@@ -48,7 +48,7 @@ TEST(DensityTarget, AVoidRatioBetweenTheEndsIsReachedWithinTheTolerance) {
 }
 
 TEST(DensityTarget, RelativeDensityIsMeasuredBetweenTheEnds) {
-  const Specimen s = prepare_specimen(small_cell(), targeted(DensityTarget::Kind::RelativeDensity, 0.7));
+  const Specimen s = prepare_specimen(small_cell(), targeted(DensityTarget::Kind::kRelativeDensity, 0.7));
   print(s);
   const DensitySearch& d = *s.density_search;
   EXPECT_DOUBLE_EQ(d.e_target, d.e_max - 0.7 * (d.e_max - d.e_min));
@@ -57,7 +57,7 @@ TEST(DensityTarget, RelativeDensityIsMeasuredBetweenTheEnds) {
 
 TEST(DensityTarget, AnUnreachableTargetIsRefusedNamingTheRange) {
   try {
-    prepare_specimen(small_cell(), targeted(DensityTarget::Kind::VoidRatio, 0.1));
+    prepare_specimen(small_cell(), targeted(DensityTarget::Kind::kVoidRatio, 0.1));
     FAIL() << "a void ratio of 0.1 was accepted";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();

@@ -75,9 +75,9 @@ void check_pair(const test::Ellipse& a, const test::Ellipse& b, double dx, doubl
 }
 
 enum class Start {
-  Fresh,     // a new pair: the line of centres
-  Stale,     // a normal 1e-3 rad off and no reciprocals: the robust search
-  Tracking,  // last step's full warm start (poses turned by 1e-5 rad since)
+  kFresh,     // a new pair: the line of centres
+  kStale,     // a normal 1e-3 rad off and no reciprocals: the robust search
+  kTracking,  // last step's full warm start (poses turned by 1e-5 rad since)
 };
 
 // Random pairs around contact: overlaps and gaps up to 5% of the smaller
@@ -95,9 +95,9 @@ Errors random_pairs(int count, double flat_lo, double flat_hi, std::uint64_t see
     const double offset =
         (k % 5 == 0) ? rng.uniform(-1e-6, 1e-6) * kEquivalentDiameter : rng.uniform(-0.05, 0.05) * b_min;
     const double dx = (touch + offset) * ex, dy = (touch + offset) * ey;
-    if (start == Start::Fresh) {
+    if (start == Start::kFresh) {
       check_pair(a, b, dx, dy, {ex, ey}, true, e);
-    } else if (start == Start::Stale) {
+    } else if (start == Start::kStale) {
       const test::ReferenceContact ref = test::reference_contact(a, b, dx, dy);
       const double c = std::cos(1e-3), s = std::sin(1e-3);
       check_pair(a, b, dx, dy, {ref.nx * c - ref.ny * s, ref.nx * s + ref.ny * c}, false, e);
@@ -128,19 +128,19 @@ void report_and_check(const char* what, const Errors& e) {
 }
 
 TEST(EllipseContact, MatchesIndependentReferenceOnRandomPairs) {
-  report_and_check("flatness 0.3-1.0, fresh   ", random_pairs(10000, 0.3, 1.0, 11, Start::Fresh));
+  report_and_check("flatness 0.3-1.0, fresh   ", random_pairs(10000, 0.3, 1.0, 11, Start::kFresh));
 }
 
 TEST(EllipseContact, MatchesReferenceFromAStaleNormal) {
-  report_and_check("flatness 0.3-1.0, stale   ", random_pairs(3000, 0.3, 1.0, 12, Start::Stale));
+  report_and_check("flatness 0.3-1.0, stale   ", random_pairs(3000, 0.3, 1.0, 12, Start::kStale));
 }
 
 TEST(EllipseContact, MatchesReferenceWhenTracking) {
-  report_and_check("flatness 0.3-1.0, tracking", random_pairs(3000, 0.3, 1.0, 14, Start::Tracking));
+  report_and_check("flatness 0.3-1.0, tracking", random_pairs(3000, 0.3, 1.0, 14, Start::kTracking));
 }
 
 TEST(EllipseContact, MatchesReferenceForVeryFlatElements) {
-  report_and_check("flatness 0.2-0.3, fresh   ", random_pairs(3000, 0.2, 0.3, 13, Start::Fresh));
+  report_and_check("flatness 0.2-0.3, fresh   ", random_pairs(3000, 0.2, 0.3, 13, Start::kFresh));
 }
 
 TEST(EllipseContact, NearParallelLongAxesSideBySide) {

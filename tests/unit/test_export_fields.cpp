@@ -43,9 +43,9 @@ TEST(ExportFields, EveryColumnNameIsUnique) {
       for (const std::string& suffix : component_suffixes(f.kind))
         EXPECT_TRUE(columns.insert(f.name + suffix).second) << f.name << suffix;
   }
-  EXPECT_EQ(component_suffixes(FieldKind::Scalar), (std::vector<std::string>{""}));
-  EXPECT_EQ(component_suffixes(FieldKind::Vector), (std::vector<std::string>{"_x", "_y"}));
-  EXPECT_EQ(component_suffixes(FieldKind::Tensor), (std::vector<std::string>{"_xx", "_yy", "_xy"}));
+  EXPECT_EQ(component_suffixes(FieldKind::kScalar), (std::vector<std::string>{""}));
+  EXPECT_EQ(component_suffixes(FieldKind::kVector), (std::vector<std::string>{"_x", "_y"}));
+  EXPECT_EQ(component_suffixes(FieldKind::kTensor), (std::vector<std::string>{"_xx", "_yy", "_xy"}));
 }
 
 TEST(ExportFields, EachFieldReadsTheSnapshotsOwnValue) {

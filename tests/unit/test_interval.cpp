@@ -21,7 +21,7 @@
 #include "run/sweep_points.hpp"
 #include "temp_dir.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -125,4 +125,4 @@ TEST_F(StudyIntervals, SweepMdAndCompareGiveTheHandIntervals) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -141,7 +141,7 @@ std::string error_reading(const std::string& text) {
   const fs::path path = fs::temp_directory_path() / "ovaldem_series.csv";
   std::ofstream(path) << text;
   try {
-    const app::SeriesTable t = app::read_series_csv(path.string());
+    const run::SeriesTable t = run::read_series_csv(path.string());
     t.column("tau_Pa");
   } catch (const std::runtime_error& e) {
     return e.what();

@@ -20,7 +20,7 @@
 #include "run/summary.hpp"
 #include "temp_dir.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -100,7 +100,7 @@ TEST_F(SummaryKeys, EveryKeyWrittenIsDescribedAndEveryDescribedKeyIsWritten) {
     EXPECT_TRUE(described.insert(k.key).second) << k.key << " twice";
   }
   for (const auto loading :
-       {ShearParams::Loading::Monotonic, ShearParams::Loading::Cyclic, ShearParams::Loading::CyclicStress})
+       {ShearParams::Loading::kMonotonic, ShearParams::Loading::kCyclic, ShearParams::Loading::kCyclicStress})
     for (const std::string& k : keys_written(loading)) {
       EXPECT_TRUE(described.count(k)) << "summary.json key " << k << " (" << loading_name(loading)
                                       << ") has no description in run/summary.cpp's summary_keys()";
@@ -110,4 +110,4 @@ TEST_F(SummaryKeys, EveryKeyWrittenIsDescribedAndEveryDescribedKeyIsWritten) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

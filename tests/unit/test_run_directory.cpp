@@ -16,7 +16,7 @@
 #include "solver/state_io.hpp"
 #include "temp_dir.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -64,10 +64,9 @@ TEST_F(RunDirectory, WallTimeAndDensitySearchComeBackAsWritten) {
 }
 
 TEST_F(RunDirectory, TheResumePointIsTheNewestReadableState) {
-  using Stage = ResumePoint::Stage;
-  EXPECT_EQ(resume_point(dir_).stage, Stage::Fresh);
+  EXPECT_EQ(resume_point(dir_).stage, RunStage::kFresh);
   save_state((dir_ / "specimen.state").string(), specimen().world);
-  EXPECT_EQ(resume_point(dir_).stage, Stage::Prepared);
+  EXPECT_EQ(resume_point(dir_).stage, RunStage::kPrepared);
   fs::create_directories(dir_ / "states");
   save_sheared(dir_ / "states" / "state_00000.bin", 10);
   save_sheared(dir_ / "states" / "state_00001.bin", 20);
@@ -77,11 +76,11 @@ TEST_F(RunDirectory, TheResumePointIsTheNewestReadableState) {
   write_text_file((dir_ / "states" / "state_00002.bin").string(), "not a state");  // passed over, with a note
   save_sheared(dir_ / "checkpoint.state", 15);
   const ResumePoint at = resume_point(dir_);
-  EXPECT_EQ(at.stage, Stage::Shearing);
+  EXPECT_EQ(at.stage, RunStage::kShearing);
   EXPECT_EQ(at.state, (dir_ / "states" / "state_00001.bin").string());
   write_text_file((dir_ / "summary.json").string(), "{}");
   save_sheared(dir_ / "final.state", 30);
-  EXPECT_EQ(resume_point(dir_).stage, Stage::Complete);
+  EXPECT_EQ(resume_point(dir_).stage, RunStage::kComplete);
 }
 
 TEST_F(RunDirectory, WhatADirectoryHoldsIsSaidInWords) {
@@ -104,13 +103,13 @@ TEST_F(RunDirectory, WhatADirectoryHoldsIsSaidInWords) {
 }
 
 TEST_F(RunDirectory, AClaimRefusesARunResumesOneCaseOrOverwrites) {
-  EXPECT_EQ(claim_run_directory(dir_, "name = \"a\"\n", Existing::Refuse), "");
+  EXPECT_EQ(claim_run_directory(dir_, "name = \"a\"\n", Existing::kRefuse), "");
   EXPECT_EQ(read_text_file((dir_ / "case.toml").string()), "name = \"a\"\n");
   write_text_file((dir_ / "summary.json").string(), "{}");
   fs::create_directories(dir_ / "states");
   write_text_file((dir_ / "states" / "state_00000.bin").string(), "a state");
   try {
-    claim_run_directory(dir_, "name = \"b\"\n", Existing::Refuse);
+    claim_run_directory(dir_, "name = \"b\"\n", Existing::kRefuse);
     FAIL() << "a fresh run took a directory that holds a run";
   } catch (const RunDirectoryTaken& e) {
     EXPECT_EQ(
@@ -119,21 +118,21 @@ TEST_F(RunDirectory, AClaimRefusesARunResumesOneCaseOrOverwrites) {
   }
   EXPECT_EQ(read_text_file((dir_ / "case.toml").string()), "name = \"a\"\n");  // refused: every byte left
   EXPECT_EQ(read_text_file((dir_ / "summary.json").string()), "{}");
-  EXPECT_NO_THROW(claim_run_directory(dir_, "name = \"a\"\n", Existing::Resume));
+  EXPECT_NO_THROW(claim_run_directory(dir_, "name = \"a\"\n", Existing::kResume));
   EXPECT_TRUE(fs::exists(dir_ / "summary.json"));  // resuming keeps what is there
   try {
-    claim_run_directory(dir_, "name = \"b\"\n", Existing::Resume);
+    claim_run_directory(dir_, "name = \"b\"\n", Existing::kResume);
     FAIL() << "another case's run was taken";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind(dir_.string() + " holds a run of another case", 0), 0u) << e.what();
   }
-  EXPECT_EQ(claim_run_directory(dir_, "name = \"b\"\n", Existing::Overwrite), "a run's outputs (summary.json)");
+  EXPECT_EQ(claim_run_directory(dir_, "name = \"b\"\n", Existing::kOverwrite), "a run's outputs (summary.json)");
   EXPECT_FALSE(fs::exists(dir_ / "summary.json"));  // nothing of the earlier run is taken for this one's
   EXPECT_FALSE(fs::exists(dir_ / "states" / "state_00000.bin"));
   EXPECT_EQ(read_text_file((dir_ / "case.toml").string()), "name = \"b\"\n");
   write_text_file((dir_ / "file").string(), "");
-  EXPECT_THROW(claim_run_directory(dir_ / "file", "", Existing::Refuse), std::runtime_error);
+  EXPECT_THROW(claim_run_directory(dir_ / "file", "", Existing::kRefuse), std::runtime_error);
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

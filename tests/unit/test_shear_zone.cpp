@@ -170,7 +170,7 @@ TEST_F(ShearZone, BadFramesGiveClearErrors) {
     EXPECT_NE(std::string(e.what()).find("bare.png: no 'Quantity'"), std::string::npos) << e.what();
   }
   // Coloured by another quantity.
-  o.quantity = render::Quantity::Rotation;
+  o.quantity = render::Quantity::kRotation;
   const render::Figure rot = render::render_figure(*renderer_, s, o);
   try {
     render::calibrate(frame_of(rot), "rotation.png", {});

@@ -33,7 +33,7 @@ class StressControl : public ::testing::Test {
   static void SetUpTestSuite() { specimen_ = &test::cached_specimen(loose_specimen()); }
   static ShearParams cycles_of(double csr, int cycles) {
     ShearParams s;
-    s.loading = ShearParams::Loading::CyclicStress;
+    s.loading = ShearParams::Loading::kCyclicStress;
     s.csr = csr;
     s.frequency = 2.0;
     s.cycles = cycles;
@@ -124,7 +124,7 @@ TEST_F(StressControl, ALargerCyclicStressRatioLiquefiesSooner) {
 TEST_F(StressControl, TheTriangleWaveformPeaksAtAQuarterCycle) {
   World world = specimen_->world;
   ShearParams p = cycles_of(0.2, 1);
-  p.waveform = ShearParams::Waveform::Triangle;
+  p.waveform = ShearParams::Waveform::kTriangle;
   const ShearTest test(world, p);
   const double a = 0.2 * 98066.5;
   EXPECT_DOUBLE_EQ(test.tau_target(0.125), a);  // a quarter of the 0.5 s period

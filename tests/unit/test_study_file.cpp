@@ -11,7 +11,7 @@
 #include "run/study_file.hpp"
 #include "temp_dir.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -85,4 +85,4 @@ TEST_F(StudyFile, ErrorsNameTheFileTheLineAndTheKey) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

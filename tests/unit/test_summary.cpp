@@ -16,7 +16,7 @@
 #include "solver/output_file.hpp"
 #include "temp_dir.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 namespace {
 
 namespace fs = std::filesystem;
@@ -83,4 +83,4 @@ TEST_F(Summary, AReadErrorNamesTheFileAndTheLine) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

@@ -10,7 +10,7 @@
 #include "run/series_csv.hpp"
 #include "run/sweep_plot.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::run {
 namespace {
 
 // Three seeds at flatness 1.0 (20, 22, 27: mean 23, s^2 = 13 / 2) and at
@@ -89,4 +89,4 @@ TEST(SweepPlot, BarsAreTheIntervalsOfThreeSeedsWorkedByHand) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::run

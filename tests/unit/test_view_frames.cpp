@@ -5,7 +5,7 @@
 
 #include "view_fixture.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 namespace {
 
 TEST_F(View, PageIsSelfContained) {
@@ -56,7 +56,7 @@ TEST_F(View, FrameFitsTheBoxAndEqualsTheFigureRenderedDirectly) {
   // The same figure made here, as `ovaldem render` makes it.
   render::FigureOptions o;
   o.width = std::stoi(json_field(info, "figure_width"));
-  o.quantity = render::Quantity::Rotation;
+  o.quantity = render::Quantity::kRotation;
   o.colormap = "coolwarm";
   o.arrows = true;
   const render::Figure direct = render_directly(*states_->frame(1), o);
@@ -78,7 +78,7 @@ TEST_F(View, ForceChainsAndStressColoursAreServed) {
   EXPECT_FALSE(render::metadata_value(png.text, "ForceCap").empty());
   render::FigureOptions o;
   o.width = std::stoi(json_field(r->get_header_value("X-Frame-Info"), "figure_width"));
-  o.quantity = render::Quantity::MeanStress;
+  o.quantity = render::Quantity::kMeanStress;
   o.forces = true;
   const render::Figure direct = render_directly(*states_->frame(1), o);
   ASSERT_EQ(direct.image.width, png.image.width);
@@ -208,7 +208,7 @@ TEST_F(View, DuxFigureIsTheFrameOverItsWindow) {
   const render::PngFile png = decode(r->body, "figure.png");
   render::FigureOptions o;
   o.width = 800;
-  o.quantity = render::Quantity::Dux;
+  o.quantity = render::Quantity::kDux;
   const Snapshot start = *states_->frame(1), end = *states_->frame(2);
   ASSERT_TRUE(start.has_reference && end.gamma - start.gamma > 0.99 * 0.005) << "the tiny case's states are 0.5% apart";
   const render::Figure direct =
@@ -222,4 +222,4 @@ TEST_F(View, DuxFigureIsTheFrameOverItsWindow) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -4,7 +4,7 @@
 
 #include "view_fixture.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 namespace {
 
 // One page (one client id) asking fast is coalesced; requests without an id
@@ -68,7 +68,7 @@ TEST_F(View, WaitingClientsAreBounded) {
   q.client = "client-" + std::to_string(RenderWorker::kMaxWaitingClients - 1);  // still waiting: supersedes
   EXPECT_NO_THROW(pending.push_back(worker.submit(q)));
   FrameRequest figure;
-  figure.kind = FrameRequest::Kind::Figure;
+  figure.kind = FrameRequest::Kind::kFigure;
   figure.view.figure.width = 400;
   EXPECT_NO_THROW(pending.push_back(worker.submit(figure)));
   int rendered = 0, superseded = 0;
@@ -293,4 +293,4 @@ TEST_F(View, AVanishedPageGivesItsEventStreamBack) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

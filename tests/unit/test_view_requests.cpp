@@ -5,7 +5,7 @@
 
 #include "view_fixture.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 namespace {
 
 TEST_F(View, MalformedFrameRequestsAreRefusedWithAReason) {
@@ -203,4 +203,4 @@ TEST_F(View, ATokenIsRequiredOfEveryRequest) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -5,7 +5,7 @@
 
 #include "view_fixture.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 namespace {
 
 TEST_F(View, SavedStatesHaveNoRunToControl) {
@@ -103,15 +103,15 @@ TEST_F(View, ADirectoryBeingWrittenIsFollowed) {
 }
 
 // The tiny case, sheared further so that pausing has time to show.
-Case long_tiny_case() {
-  Case c = load_case(OVALDEM_TINY_CASE);
+run::Case long_tiny_case() {
+  run::Case c = run::load_case(OVALDEM_TINY_CASE);
   c.shear.final_strain = 0.1;
   c.output.state_every_strain = 0.0;
   return c;
 }
 
 TEST(ViewLive, RunPausesResumesAndFinishes) {
-  LiveRun run(long_tiny_case(), scratch("live").string(), Existing::Overwrite, /*start_paused=*/true);
+  LiveRun run(long_tiny_case(), scratch("live").string(), run::Existing::kOverwrite, /*start_paused=*/true);
   Served s(run, &run);
   httplib::Client c = s.client();
   EXPECT_EQ(json_field(c.Get("/api/info")->body, "live"), "true");
@@ -170,9 +170,9 @@ TEST(ViewLive, RunPausesResumesAndFinishes) {
 }
 
 TEST(ViewLive, AFailedRunSaysWhy) {
-  Case c = long_tiny_case();
+  run::Case c = long_tiny_case();
   c.preparation.max_time = 0.05;  // the free fall cannot settle in this
-  LiveRun run(c, scratch("failing").string(), Existing::Overwrite, false);
+  LiveRun run(c, scratch("failing").string(), run::Existing::kOverwrite, false);
   Served s(run, &run);
   httplib::Client client = s.client();
   const std::string status = wait_for_status(
@@ -182,4 +182,4 @@ TEST(ViewLive, AFailedRunSaysWhy) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -12,7 +12,7 @@
 #include "run/series_csv.hpp"
 #include "run/sweep_points.hpp"
 
-namespace ovaldem::app {
+namespace ovaldem::view {
 namespace {
 
 const fs::path kTinyRun = fs::path(OVALDEM_TINY_STATES).parent_path();
@@ -21,9 +21,9 @@ class ViewStudy : public View {
  protected:
   static void SetUpTestSuite() {
     View::SetUpTestSuite();
-    study_ = new Study(load_study(OVALDEM_TINY_STUDY));
+    study_ = new run::Study(run::load_study(OVALDEM_TINY_STUDY));
     out_ = scratch("study");
-    place_points(*study_, out_);
+    run::place_points(*study_, out_);
     const fs::path done = out_ / study_->points[0].name;
     for (const char* f : {"summary.json", "final.state"}) fs::copy_file(kTinyRun / f, done / f);
     fs::copy(kTinyRun / "states", done / "states");
@@ -46,7 +46,7 @@ class ViewStudy : public View {
     View::TearDownTestSuite();
   }
   static std::string name(int k) { return study_->points[static_cast<std::size_t>(k)].name; }
-  static inline Study* study_ = nullptr;
+  static inline run::Study* study_ = nullptr;
   static inline fs::path out_;
   static inline StudyView* view_ = nullptr;
 };
@@ -72,7 +72,7 @@ TEST_F(ViewStudy, ApiStudyIsWhatTheFolderSays) {
   EXPECT_EQ(failed["error"], "cannot create output directory x: Not a directory");
   EXPECT_NE(running["where"].get<std::string>().find(std::to_string(getpid())), std::string::npos);
   // The strain reached: the tenth row's (the row being written does not count).
-  const SeriesTable rows = read_series_csv((kTinyRun / "series.csv").string());
+  const run::SeriesTable rows = run::read_series_csv((kTinyRun / "series.csv").string());
   EXPECT_EQ(running["gamma"].get<double>(), rows.column("gamma").at(9));
   EXPECT_TRUE(done["gamma"].is_null());
   // The values are sweep.csv's: the summary's, to the digits sweep.csv keeps.
@@ -103,8 +103,9 @@ TEST_F(ViewStudy, TheFigureIsTheTablesAndKnowsItsDots) {
   EXPECT_GT(dots[0][1].get<int>(), 0);
   EXPECT_LT(dots[0][1].get<int>(), 700);
   // The same figure as `ovaldem plot` draws from the table.
-  const SweepPlot direct = draw_sweep_plot(parse_csv_text(sweep_csv_text(*study_, out_), "sweep.csv"), "sweep.csv",
-                                           {"seed", {"peak_friction_deg"}, "", "ci95", false, false, "", 700, 500, ""});
+  const run::SweepPlot direct =
+      run::draw_sweep_plot(run::parse_csv_text(run::sweep_csv_text(*study_, out_), "sweep.csv"), "sweep.csv",
+                           {"seed", {"peak_friction_deg"}, "", "ci95", false, false, "", 700, 500, ""});
   EXPECT_EQ(png.image.rgb, direct.plot.image.rgb);
 
   const auto unknown = c.Get("/api/study/plot?x=seed&y=no_such_column");
@@ -196,4 +197,4 @@ TEST_F(ViewStudy, WithATokenEveryStudyRouteNeedsIt) {
 }
 
 }  // namespace
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -42,7 +42,7 @@
 
 // Not in an anonymous namespace: the five files of test_view share one View
 // fixture (GoogleTest wants one class per suite).
-namespace ovaldem::app {
+namespace ovaldem::view {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -202,4 +202,4 @@ class View : public ::testing::Test {
   static inline StateDirectory* states_ = nullptr;
 };
 
-}  // namespace ovaldem::app
+}  // namespace ovaldem::view

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const ovaldem::app::Case c = ovaldem::app::load_case(argv[1]);
+    const ovaldem::run::Case c = ovaldem::run::load_case(argv[1]);
     ovaldem::Specimen specimen = ovaldem::prepare_specimen(c.world, c.preparation);
     ovaldem::World world = specimen.world;
     ovaldem::ShearTest test(world, c.shear);
