@@ -27,7 +27,7 @@ ActiveBandMeter::ActiveBandMeter(ActiveBandRange range, double bin_diameters) : 
     throw std::invalid_argument("the active band needs a window > 0 and a strain range FROM < TO");
 }
 
-std::optional<WindowBand> ActiveBandMeter::add(const Snapshot& s) {
+std::optional<WindowBand> ActiveBandMeter::add(const solver::Snapshot& s) {
   if (!s.window) throw std::invalid_argument("the active band is measured on incremental snapshots");
   const std::optional<BandWidth> b = snapshot_band(s, bin_, previous_ ? &*previous_ : nullptr);
   if (!b) return std::nullopt;

@@ -49,7 +49,7 @@ class ActiveBandMeter {
   explicit ActiveBandMeter(ActiveBandRange range, double bin_diameters = 1.0);
   // An incremental snapshot, in the order of the shear: its band (none
   // where the window has none: a jump under 1% of a mean diameter).
-  std::optional<WindowBand> add(const Snapshot& incremental);
+  std::optional<WindowBand> add(const solver::Snapshot& incremental);
   // A window measured elsewhere (a movie's frame): kept when it lies in the range.
   void record(const WindowBand& w);
   // The band to track the next window's from.

@@ -9,7 +9,7 @@
 
 namespace ovaldem::analysis {
 
-double mean_diameter(const Snapshot& s) {
+double mean_diameter(const solver::Snapshot& s) {
   double sum = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) sum += 2.0 * std::sqrt(s.a[i] * s.b[i]);
   return s.size() ? sum / static_cast<double>(s.size()) : 0.0;
@@ -19,7 +19,7 @@ namespace {
 
 // The area-weighted mean of `value` (one per element) in bins of height
 // about `bin` between the plates.
-Profile area_profile(const Snapshot& s, double bin, const std::vector<double>& value) {
+Profile area_profile(const solver::Snapshot& s, double bin, const std::vector<double>& value) {
   if (!(bin > 0.0)) throw std::invalid_argument("profile bin must be > 0 m");
   const double lo = s.y_bottom, hi = s.has_top ? s.y_top : lo + 1.0;
   const int n = std::max(1, static_cast<int>(std::floor((hi - lo) / bin)));
@@ -56,15 +56,15 @@ Profile area_profile(const Snapshot& s, double bin, const std::vector<double>& v
 
 }  // namespace
 
-Profile displacement_profile(const Snapshot& s, double bin) { return area_profile(s, bin, s.ux); }
+Profile displacement_profile(const solver::Snapshot& s, double bin) { return area_profile(s, bin, s.ux); }
 
-Profile rotation_profile(const Snapshot& s, double bin) {
+Profile rotation_profile(const solver::Snapshot& s, double bin) {
   std::vector<double> magnitude(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) magnitude[i] = std::abs(s.rotation[i]);
   return area_profile(s, bin, magnitude);
 }
 
-std::optional<BandWidth> snapshot_band(const Snapshot& s, double bin_diameters, const BandWidth* previous) {
+std::optional<BandWidth> snapshot_band(const solver::Snapshot& s, double bin_diameters, const BandWidth* previous) {
   if (!s.has_reference || s.size() == 0) return std::nullopt;
   const double d = mean_diameter(s);
   try {

@@ -44,7 +44,7 @@ struct BandWidth {
 
 // Area-weighted mean u_x of the elements (glued layers included, as a frame
 // shows them) in bins of height about `bin` [m] between the plates.
-Profile displacement_profile(const Snapshot& s, double bin);
+Profile displacement_profile(const solver::Snapshot& s, double bin);
 
 // Throws std::invalid_argument when the profile is too short or flat to
 // have a band (fewer than 5 bins, or no displacement jump). With the band
@@ -55,19 +55,19 @@ BandWidth measure_band(const Profile& p, const BandWidth* previous = nullptr);
 
 // The area-weighted mean |rotation| of the elements in bins (as
 // displacement_profile), in the profile's `ux`.
-Profile rotation_profile(const Snapshot& s, double bin);
+Profile rotation_profile(const solver::Snapshot& s, double bin);
 // (d) above [m]. Throws std::invalid_argument for fewer than 5 bins or a
 // flat profile.
 double rotation_width(const Profile& p);
 
 // Mean equivalent diameter sqrt(4 A B) of the elements [m].
-double mean_diameter(const Snapshot& s);
+double mean_diameter(const solver::Snapshot& s);
 
 // The band of a sheared snapshot from its particles, in bins of
 // `bin_diameters` mean diameters; none without a shear reference, or while the displacement jump
 // is under 1% of a mean diameter (before the shear there is no band, only
 // the noise of settling).
-std::optional<BandWidth> snapshot_band(const Snapshot& s, double bin_diameters = 1.0,
+std::optional<BandWidth> snapshot_band(const solver::Snapshot& s, double bin_diameters = 1.0,
                                        const BandWidth* previous = nullptr);
 
 }  // namespace ovaldem::analysis

@@ -30,7 +30,7 @@ struct WindowStart {
   double gamma = 0.0, top_x = 0.0;
   std::vector<double> ux, uy, rotation;
 };
-WindowStart window_start(const Snapshot& s, std::string name);
+WindowStart window_start(const solver::Snapshot& s, std::string name);
 
 // The index in `earlier_gammas` (earlier snapshots' strains, oldest first)
 // a window of `window` strain ending at `gamma` starts from; none when
@@ -40,7 +40,8 @@ std::optional<std::size_t> choose_window_start(const std::vector<double>& earlie
 // `now` (named `now_name`) with ux, uy and rotation counted from `start`,
 // and its window set. Throws std::invalid_argument when the two are not of
 // one shear (their element counts differ, or `now` has no reference).
-Snapshot incremental(const Snapshot& now, const WindowStart& start, double window, const std::string& now_name);
+solver::Snapshot incremental(const solver::Snapshot& now, const WindowStart& start, double window,
+                             const std::string& now_name);
 
 // The window starts a stream of snapshots keeps (a movie, a live run, the
 // viewer): each one consumed becomes a start for later ones, and those a
@@ -49,7 +50,7 @@ class WindowHistory {
  public:
   explicit WindowHistory(double window);
   // The incremental snapshot of `s`, then `s` is kept as a start under `name`.
-  Snapshot next(const Snapshot& s, const std::string& name);
+  solver::Snapshot next(const solver::Snapshot& s, const std::string& name);
   double window() const { return window_; }
 
  private:
@@ -58,14 +59,14 @@ class WindowHistory {
 };
 
 // A sink that passes each snapshot on as its incremental snapshot.
-class WindowedSink : public SnapshotSink {
+class WindowedSink : public solver::SnapshotSink {
  public:
-  WindowedSink(std::unique_ptr<SnapshotSink> inner, double window);
-  void consume(const Snapshot& snapshot) override;
+  WindowedSink(std::unique_ptr<solver::SnapshotSink> inner, double window);
+  void consume(const solver::Snapshot& snapshot) override;
   void close() override { inner_->close(); }
 
  private:
-  std::unique_ptr<SnapshotSink> inner_;
+  std::unique_ptr<solver::SnapshotSink> inner_;
   WindowHistory history_;
 };
 

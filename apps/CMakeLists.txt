@@ -24,6 +24,7 @@ add_library(ovaldem_view
   view/render_worker.cpp
   view/movie_job.cpp
   view/guarded_server.cpp
+  view/access.cpp
   view/study_view.cpp
   view/view_server.cpp
 )

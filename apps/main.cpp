@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   // the file, as for a full disk.
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"ovaldem " OVALDEM_VERSION " - 2D distinct element analysis of sand with circular and oval elements"};
-  app.set_version_flag("--version", ovaldem::provenance_line());
+  app.set_version_flag("--version", ovaldem::solver::provenance_line());
   app.add_flag("-q,--quiet", run::quiet_console(),
                "No progress and no notes on stderr (results and errors still print)");
   bool only_parse = parse_only(argc, argv);

@@ -19,8 +19,9 @@ void number(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 
-std::string table(const Snapshot& s, const std::vector<Field>& fields, std::size_t rows, const std::string& geometry,
-                  void (*geometry_row)(const Snapshot&, std::size_t, std::string&)) {
+std::string table(const solver::Snapshot& s, const std::vector<Field>& fields, std::size_t rows,
+                  const std::string& geometry,
+                  void (*geometry_row)(const solver::Snapshot&, std::size_t, std::string&)) {
   std::string out = geometry;
   for (const Field& f : fields)
     for (const std::string& suffix : component_suffixes(f.kind)) {
@@ -48,23 +49,25 @@ std::string table(const Snapshot& s, const std::vector<Field>& fields, std::size
 
 }  // namespace
 
-void write_csv_tables(const Snapshot& s, const std::filesystem::path& dir, const std::string& stem) {
-  write_text_file(dir / (stem + ".elements.csv"),
-                  table(s, element_fields(), s.size(), "x,y", [](const Snapshot& q, std::size_t i, std::string& out) {
-                    number(out, q.x[i]);
-                    out += ",";
-                    number(out, q.y[i]);
-                  }));
-  write_text_file(dir / (stem + ".contacts.csv"), table(s, contact_fields(), s.network.contacts.size(), "xi,yi,xj,yj",
-                                                        [](const Snapshot& q, std::size_t k, std::string& out) {
-                                                          const Contact& c = q.network.contacts[k];
-                                                          const auto i = static_cast<std::size_t>(c.i);
-                                                          for (double v : {q.x[i], q.y[i], c.jx}) {
-                                                            number(out, v);
-                                                            out += ",";
-                                                          }
-                                                          number(out, c.jy);
-                                                        }));
+void write_csv_tables(const solver::Snapshot& s, const std::filesystem::path& dir, const std::string& stem) {
+  solver::write_text_file(
+      dir / (stem + ".elements.csv"),
+      table(s, element_fields(), s.size(), "x,y", [](const solver::Snapshot& q, std::size_t i, std::string& out) {
+        number(out, q.x[i]);
+        out += ",";
+        number(out, q.y[i]);
+      }));
+  solver::write_text_file(dir / (stem + ".contacts.csv"),
+                          table(s, contact_fields(), s.network.contacts.size(), "xi,yi,xj,yj",
+                                [](const solver::Snapshot& q, std::size_t k, std::string& out) {
+                                  const solver::Contact& c = q.network.contacts[k];
+                                  const auto i = static_cast<std::size_t>(c.i);
+                                  for (double v : {q.x[i], q.y[i], c.jx}) {
+                                    number(out, v);
+                                    out += ",";
+                                  }
+                                  number(out, c.jy);
+                                }));
 }
 
 }  // namespace ovaldem::exports

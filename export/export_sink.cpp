@@ -16,9 +16,9 @@ constexpr const char* kIndexHeader = "stem,step,time,gamma\n";
 
 ExportSink::ExportSink(std::filesystem::path dir, const ExportFormat& format, long resume_step)
     : dir_(std::move(dir)), format_(format) {
-  require_writable_directory(dir_.string(), "export");
+  solver::require_writable_directory(dir_.string(), "export");
   if (resume_step < 0) return;
-  std::istringstream index(read_text_file(dir_ / "index.csv"));
+  std::istringstream index(solver::read_text_file(dir_ / "index.csv"));
   std::string line;
   std::getline(index, line);  // the header
   while (std::getline(index, line)) {
@@ -30,7 +30,7 @@ ExportSink::ExportSink(std::filesystem::path dir, const ExportFormat& format, lo
   }
 }
 
-void ExportSink::consume(const Snapshot& s) {
+void ExportSink::consume(const solver::Snapshot& s) {
   char stem[32];
   std::snprintf(stem, sizeof stem, "step_%09ld", s.step);
   if (!series_.empty() && series_.back().stem == stem) return;  // the last state, sampled twice
@@ -40,7 +40,7 @@ void ExportSink::consume(const Snapshot& s) {
   index.precision(17);
   index << kIndexHeader;
   for (const SeriesEntry& e : series_) index << e.stem << ',' << e.step << ',' << e.time << ',' << e.gamma << '\n';
-  write_text_file(dir_ / "index.csv", index.str());
+  solver::write_text_file(dir_ / "index.csv", index.str());
 }
 
 void ExportSink::close() { format_.finish(dir_, series_); }

@@ -15,11 +15,11 @@
 
 namespace ovaldem::exports {
 
-class ExportSink : public SnapshotSink {
+class ExportSink : public solver::SnapshotSink {
  public:
   // resume_step >= 0: keep the states of the index before that step.
   ExportSink(std::filesystem::path dir, const ExportFormat& format, long resume_step = -1);
-  void consume(const Snapshot& s) override;
+  void consume(const solver::Snapshot& s) override;
   void close() override;
 
  private:

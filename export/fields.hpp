@@ -31,7 +31,7 @@ struct Field {
   FieldKind kind;
   const char* unit;
   const char* meaning;
-  FieldValue (*value)(const Snapshot&, std::size_t);  // element or contact index
+  FieldValue (*value)(const solver::Snapshot&, std::size_t);  // element or contact index
 };
 
 // The in-plane components a field writes and their names' suffixes:

@@ -35,7 +35,7 @@ struct SeriesEntry {
 struct ExportFormat {
   const char* key;
   const char* description;
-  void (*write)(const Snapshot& s, const std::filesystem::path& dir, const std::string& stem);
+  void (*write)(const solver::Snapshot& s, const std::filesystem::path& dir, const std::string& stem);
   // After the last state (may do nothing).
   void (*finish)(const std::filesystem::path& dir, const std::vector<SeriesEntry>& series);
 };
@@ -44,9 +44,9 @@ const std::vector<ExportFormat>& export_formats();
 // Throws std::invalid_argument naming the key and the formats there are.
 const ExportFormat& export_format(const std::string& key);
 
-void write_vtk(const Snapshot& s, const std::filesystem::path& dir, const std::string& stem);
+void write_vtk(const solver::Snapshot& s, const std::filesystem::path& dir, const std::string& stem);
 void finish_vtk(const std::filesystem::path& dir, const std::vector<SeriesEntry>& series);
-void write_lammps_dump(const Snapshot& s, const std::filesystem::path& dir, const std::string& stem);
-void write_csv_tables(const Snapshot& s, const std::filesystem::path& dir, const std::string& stem);
+void write_lammps_dump(const solver::Snapshot& s, const std::filesystem::path& dir, const std::string& stem);
+void write_csv_tables(const solver::Snapshot& s, const std::filesystem::path& dir, const std::string& stem);
 
 }  // namespace ovaldem::exports

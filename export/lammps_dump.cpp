@@ -31,7 +31,7 @@ void number(std::string& out, double v) {
 
 }  // namespace
 
-void write_lammps_dump(const Snapshot& s, const std::filesystem::path& dir, const std::string& stem) {
+void write_lammps_dump(const solver::Snapshot& s, const std::filesystem::path& dir, const std::string& stem) {
   double top = s.y_top;
   if (!s.has_top)
     for (std::size_t i = 0; i < s.size(); ++i) top = std::max(top, s.y[i] + s.a[i]);
@@ -75,7 +75,7 @@ void write_lammps_dump(const Snapshot& s, const std::filesystem::path& dir, cons
     }
     out += "\n";
   }
-  write_text_file(dir / (stem + ".dump"), out);
+  solver::write_text_file(dir / (stem + ".dump"), out);
 }
 
 }  // namespace ovaldem::exports

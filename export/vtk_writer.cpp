@@ -66,7 +66,7 @@ std::string exact(double v) {
 
 // The fields of one table (elements or contacts) as VTK arrays: vectors
 // with z = 0, tensors 3x3 row-major.
-std::string field_arrays(Appended& out, const Snapshot& s, const std::vector<Field>& fields, std::size_t rows) {
+std::string field_arrays(Appended& out, const solver::Snapshot& s, const std::vector<Field>& fields, std::size_t rows) {
   std::string tags;
   for (const Field& f : fields) {
     if (f.kind == FieldKind::kInteger) {
@@ -90,7 +90,7 @@ std::string field_arrays(Appended& out, const Snapshot& s, const std::vector<Fie
 }
 
 // The state's time, step and strain, which ParaView shows with the data.
-std::string field_data(Appended& out, const Snapshot& s) {
+std::string field_data(Appended& out, const solver::Snapshot& s) {
   std::string xml = "<FieldData>\n";
   xml += out.array("Float64", "TimeValue", 1, std::vector<double>{s.time});
   xml += out.array("Int64", "step", 1, std::vector<std::int64_t>{s.step});
@@ -126,12 +126,12 @@ void write_polydata(const std::filesystem::path& path, Appended& out, const std:
       << cell_data << "</CellData>\n"
       << points_xml << (lines ? "<Lines>\n" : "<Verts>\n") << cells_xml << (lines ? "</Lines>\n" : "</Verts>\n")
       << "</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_" << out.data() << "\n</AppendedData>\n</VTKFile>\n";
-  write_text_file(path, xml.str());
+  solver::write_text_file(path, xml.str());
 }
 
 }  // namespace
 
-void write_vtk(const Snapshot& s, const std::filesystem::path& dir, const std::string& stem) {
+void write_vtk(const solver::Snapshot& s, const std::filesystem::path& dir, const std::string& stem) {
   {  // The elements: a point each at its centre.
     Appended out;
     const std::string fd = field_data(out, s);
@@ -144,7 +144,7 @@ void write_vtk(const Snapshot& s, const std::filesystem::path& dir, const std::s
     Appended out;
     const std::string fd = field_data(out, s);
     std::vector<double> points;
-    for (const Contact& c : s.network.contacts) {
+    for (const solver::Contact& c : s.network.contacts) {
       const auto i = static_cast<std::size_t>(c.i);
       points.insert(points.end(), {s.x[i], s.y[i], 0.0, c.jx, c.jy, 0.0});
     }
@@ -174,7 +174,7 @@ void finish_vtk(const std::filesystem::path& dir, const std::vector<SeriesEntry>
         xml << "<DataSet timestep=\"" << exact(strain ? e.gamma : e.time) << "\" part=\"0\" file=\""
             << xml_escaped(e.stem) << "." << part << ".vtp\"/>\n";
       xml << "</Collection>\n</VTKFile>\n";
-      write_text_file(dir / (std::string(part) + (strain ? ".gamma.pvd" : ".pvd")), xml.str());
+      solver::write_text_file(dir / (std::string(part) + (strain ? ".gamma.pvd" : ".pvd")), xml.str());
     }
 }
 

@@ -13,6 +13,7 @@ add_library(ovaldem_render
   colormap.cpp
   text.cpp
   figure.cpp
+  quantity.cpp
   draw.cpp
   plot.cpp
   png_io.cpp

@@ -40,145 +40,6 @@ std::string exact(double v) {
 
 namespace {
 
-// Every quantity a figure can colour by, once (render, movie, the viewer and
-// the exports list these).
-const QuantityInfo kQuantities[] = {
-    {Quantity::kUx, "ux", "horizontal displacement u_x [mm]", "u\xe2\x82\x93 [mm]", 1e3, true, false, false, {}},
-    {Quantity::kUy, "uy", "vertical displacement u_y [mm]", "u\xe1\xb5\xa7 [mm]", 1e3, true, false, false, {}},
-    {Quantity::kDisplacement, "u", "displacement |u| [mm]", "|u| [mm]", 1e3, true, false, false, {}},
-    {Quantity::kRotation,
-     "rotation",
-     "rotation [deg]",
-     "\xce\xb8 [deg]",
-     180.0 / std::numbers::pi,
-     true,
-     false,
-     false,
-     {}},
-    // The active band: u_x over the window as a share of the top plate's
-    // displacement over it (0 with the bottom plate, 1 with the top) ...
-    {Quantity::kDux, "dux", "u_x over the strain window / the top plate's displacement over it",
-     "\xce\x94u\xe2\x82\x93/\xce\x94U", 1.0, true, false, true, std::pair{0.0, 1.0}},
-    // ... and the rotation over it per mean diameter d of the top plate's
-    // travel, d dtheta / dU: -1 is a disk of diameter d rolling without
-    // slip between the plates, the most one contact's rolling can give.
-    {Quantity::kDrotation, "drotation",
-     "rotation over the strain window x mean diameter / the top plate's displacement over it",
-     "d \xce\x94\xce\xb8/\xce\x94U", 1.0, true, false, true, std::pair{-1.0, 1.0}},
-    {Quantity::kSpeed, "speed", "speed [mm/s]", "|v| [mm/s]", 1e3, false, false, false, {}},
-    {Quantity::kCoordination, "coordination", "contacts per element", "contacts", 1.0, false, false, false, {}},
-    // Love-Weber stress of the element (contact_network.hpp), compressive positive.
-    {Quantity::kMeanStress,
-     "mean-stress",
-     "mean stress of the element (sxx + syy)/2 [kPa]",
-     "p [kPa]",
-     1e-3,
-     false,
-     true,
-     false,
-     {}},
-    {Quantity::kDeviatoricStress,
-     "deviatoric-stress",
-     "deviatoric stress of the element, Mohr radius [kPa]",
-     "q [kPa]",
-     1e-3,
-     false,
-     true,
-     false,
-     {}},
-    {Quantity::kContactForce,
-     "force",
-     "largest contact force on the element [N]",
-     "|f| [N]",
-     1.0,
-     false,
-     true,
-     false,
-     {}},
-};
-
-}  // namespace
-
-QuantityInfo info(Quantity q) {
-  for (const QuantityInfo& i : kQuantities)
-    if (i.quantity == q) return i;
-  throw std::logic_error("quantity without an entry in kQuantities");
-}
-
-std::vector<std::string> quantity_keys() {
-  std::vector<std::string> keys;
-  for (const QuantityInfo& i : kQuantities) keys.emplace_back(i.key);
-  return keys;
-}
-
-std::string default_colormap(Quantity q) { return q == Quantity::kDrotation ? "coolwarm" : "viridis"; }
-
-Quantity parse_quantity(const std::string& key) {
-  std::string all;
-  for (const QuantityInfo& i : kQuantities) {
-    if (key == i.key) return i.quantity;
-    all += (all.empty() ? "" : ", ") + std::string(i.key);
-  }
-  throw std::invalid_argument("unknown quantity '" + key + "' (use " + all + ")");
-}
-
-std::vector<double> element_values(const Snapshot& s, Quantity q) {
-  if (info(q).contacts && s.network.stress.size() != s.size())
-    throw std::invalid_argument(std::string("colouring by ") + info(q).key +
-                                " needs the contact forces, and this snapshot has none");
-  if (info(q).window && !s.window)
-    throw std::invalid_argument(std::string("colouring by ") + info(q).key +
-                                " needs a strain window (--window STRAIN), and this snapshot has none");
-  // A window in which the top plate did not move (the first frame of a
-  // shear) has no increments to share out: zero.
-  const double top_dx = s.window ? s.window->top_dx : 0.0;
-  const double per_travel = top_dx != 0.0 ? 1.0 / top_dx : 0.0;
-  const double d = q == Quantity::kDrotation ? analysis::mean_diameter(s) : 0.0;
-  std::vector<double> v(s.size());
-  const double scale = info(q).scale;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    switch (q) {
-      case Quantity::kUx:
-        v[i] = s.ux[i];
-        break;
-      case Quantity::kUy:
-        v[i] = s.uy[i];
-        break;
-      case Quantity::kDisplacement:
-        v[i] = std::hypot(s.ux[i], s.uy[i]);
-        break;
-      case Quantity::kRotation:
-        v[i] = s.rotation[i];
-        break;
-      case Quantity::kDux:
-        v[i] = s.ux[i] * per_travel;
-        break;
-      case Quantity::kDrotation:
-        v[i] = s.rotation[i] * d * per_travel;
-        break;
-      case Quantity::kSpeed:
-        v[i] = std::hypot(s.vx[i], s.vy[i]);
-        break;
-      case Quantity::kCoordination:
-        v[i] = s.coordination[i];
-        break;
-      case Quantity::kMeanStress:
-        v[i] = s.network.stress[i].mean();
-        break;
-      case Quantity::kDeviatoricStress:
-        v[i] = s.network.stress[i].deviatoric();
-        break;
-      case Quantity::kContactForce:
-        v[i] = s.network.force[i];
-        break;
-    }
-    v[i] *= scale;
-  }
-  return v;
-}
-
-namespace {
-
 // Where everything goes, in pixels (font size follows the width), and the
 // world window the cell shows.
 struct Layout {
@@ -189,7 +50,7 @@ struct Layout {
   double scale;  // px per metre
 };
 
-Layout layout(const Snapshot& s, const FigureOptions& o) {
+Layout layout(const solver::Snapshot& s, const FigureOptions& o) {
   if (o.width < 200 || o.width > EllipseRenderer::kMaxSize) {
     std::ostringstream msg;
     msg << "figure width " << o.width << " px is outside 200.." << EllipseRenderer::kMaxSize;
@@ -233,7 +94,7 @@ Layout layout(const Snapshot& s, const FigureOptions& o) {
 
 }  // namespace
 
-double default_top(const Snapshot& s) {
+double default_top(const solver::Snapshot& s) {
   // Up to the top plate (the frame keeps its size through a shear), or the
   // highest element when there is none.
   if (s.has_top) return s.y_top;
@@ -242,7 +103,7 @@ double default_top(const Snapshot& s) {
   return top;
 }
 
-std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& o) {
+std::pair<int, int> figure_size(const solver::Snapshot& s, const FigureOptions& o) {
   const Layout l = layout(s, o);
   return {l.width, l.height};
 }
@@ -269,10 +130,10 @@ double force_width(double fn, double cap, double px_per_diameter) {
 
 namespace {
 
-double automatic_force_cap(const Snapshot& s) {
+double automatic_force_cap(const solver::Snapshot& s) {
   double sum = 0.0;
   int n = 0;
-  for (const Contact& c : s.network.contacts)
+  for (const solver::Contact& c : s.network.contacts)
     if (c.j >= 0) {
       sum += c.fn;
       ++n;
@@ -286,7 +147,7 @@ std::string force_text(double newtons) {
 
 }  // namespace
 
-std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const std::string& colormap) {
+std::pair<double, double> automatic_range(const solver::Snapshot& s, Quantity q, const std::string& colormap) {
   if (info(q).fixed_range) return *info(q).fixed_range;
   return range_of(element_values(s, q), Colormap::named(colormap));
 }
@@ -295,12 +156,12 @@ namespace {
 
 // A figure being drawn: its layout, and world to pixel coordinates.
 struct FigureFrame {
-  const Snapshot& s;
+  const solver::Snapshot& s;
   const FigureOptions& o;
   Layout l;
   double X0, Y0;  // GL coordinates (origin bottom-left) of the window's lower-left corner
 
-  FigureFrame(const Snapshot& snap, const FigureOptions& opts)
+  FigureFrame(const solver::Snapshot& snap, const FigureOptions& opts)
       : s(snap), o(opts), l(layout(snap, opts)), X0(l.left), Y0(l.bottom + l.plate_px) {}
   // World (x, y) -> GL (X, Y).
   std::pair<double, double> to_gl(double x, double y) const {
@@ -315,7 +176,7 @@ struct FigureFrame {
 // The elements and their periodic images inside the window, coloured.
 std::vector<EllipseInstance> ellipse_instances(const FigureFrame& f, const std::vector<double>& values,
                                                std::pair<double, double> range, const Colormap& cmap) {
-  const Snapshot& s = f.s;
+  const solver::Snapshot& s = f.s;
   const Window& w = f.l.window;
   const double scale = f.l.scale;
   std::vector<EllipseInstance> inst;
@@ -338,7 +199,7 @@ std::vector<EllipseInstance> ellipse_instances(const FigureFrame& f, const std::
 
 // A plate is drawn where the window reaches it (within half a pixel).
 void draw_plates(const FigureFrame& f, Image& img) {
-  const Snapshot& s = f.s;
+  const solver::Snapshot& s = f.s;
   const Window& w = f.l.window;
   const double scale = f.l.scale;
   const int left = f.l.left, cell_w = f.l.cell_w, plate_px = f.l.plate_px;
@@ -354,7 +215,7 @@ void draw_plates(const FigureFrame& f, Image& img) {
 
 // Force chains (with options.forces); returns the force drawn at full width.
 double draw_force_chains(const FigureFrame& f, Image& img, double px_per_diameter) {
-  const Snapshot& s = f.s;
+  const solver::Snapshot& s = f.s;
   const FigureOptions& o = f.o;
   const int left = f.l.left, cell_w = f.l.cell_w, height = f.l.height;
   if (s.network.fx.size() != s.size())
@@ -364,7 +225,7 @@ double draw_force_chains(const FigureFrame& f, Image& img, double px_per_diamete
   // Each segment with its periodic copies, clipped to the cell: a contact
   // across the boundary shows on both sides.
   const ClipBox box = f.cell_box();
-  for (const Contact& c : s.network.contacts) {
+  for (const solver::Contact& c : s.network.contacts) {
     const double w_px = force_width(c.fn, force_cap, px_per_diameter);
     if (w_px <= 0.0) continue;
     const auto i = static_cast<std::size_t>(c.i);
@@ -380,7 +241,7 @@ double draw_force_chains(const FigureFrame& f, Image& img, double px_per_diamete
 
 // Displacement arrows (paper Fig. 6), from the reference position.
 void draw_arrows(const FigureFrame& f, Image& img) {
-  const Snapshot& s = f.s;
+  const solver::Snapshot& s = f.s;
   const Window& w = f.l.window;
   const double scale = f.l.scale, Y0 = f.Y0;
   const int left = f.l.left, cell_w = f.l.cell_w, height = f.l.height, font = f.l.font;
@@ -407,7 +268,7 @@ void draw_arrows(const FigureFrame& f, Image& img) {
 // the time and then the step give way, so that what is drawn is neither cut
 // off at the figure's edge nor run into the colorbar's label.
 void draw_title(const FigureFrame& f, Image& img, const QuantityInfo& qi, TextRenderer& text) {
-  const Snapshot& s = f.s;
+  const solver::Snapshot& s = f.s;
   const FigureOptions& o = f.o;
   const int left = f.l.left, font = f.l.font;
   // gamma to two decimals of a percent, with a true minus sign and no "-0.00".
@@ -488,7 +349,7 @@ void draw_scale_bar(const FigureFrame& f, Image& img, double force_cap, double p
 
 Metadata figure_metadata(const FigureFrame& f, const QuantityInfo& qi, const Colormap& cmap,
                          std::pair<double, double> range, double force_cap) {
-  const Snapshot& s = f.s;
+  const solver::Snapshot& s = f.s;
   const FigureOptions& o = f.o;
   const Layout& l = f.l;
   const Window& w = l.window;
@@ -496,7 +357,7 @@ Metadata figure_metadata(const FigureFrame& f, const QuantityInfo& qi, const Col
   const int left = l.left, cell_w = l.cell_w, height = l.height;
   const double mpp = 1.0 / scale;
   Metadata m = {
-      {"Software", software_name()},
+      {"Software", solver::software_name()},
       {"Case", s.case_name},
       {"Step", std::to_string(s.step)},
       {"Time", exact(s.time)},
@@ -521,7 +382,7 @@ Metadata figure_metadata(const FigureFrame& f, const QuantityInfo& qi, const Col
   };
   if (o.forces) m.push_back({"ForceCap", exact(force_cap)});
   if (s.window) {  // an incremental field: the states its window spans
-    const StrainWindow& win = *s.window;
+    const solver::StrainWindow& win = *s.window;
     m.push_back({"WindowStrain", exact(win.strain)});
     m.push_back({"WindowStartState", win.start_name});
     m.push_back({"WindowStartStep", std::to_string(win.step0)});
@@ -534,7 +395,7 @@ Metadata figure_metadata(const FigureFrame& f, const QuantityInfo& qi, const Col
 
 }  // namespace
 
-Figure render_figure(const EllipseRenderer& renderer, const Snapshot& s, const FigureOptions& o) {
+Figure render_figure(const EllipseRenderer& renderer, const solver::Snapshot& s, const FigureOptions& o) {
   const FigureFrame f(s, o);
   const Layout& l = f.l;
   const Colormap cmap = Colormap::named(o.colormap);

@@ -12,46 +12,10 @@
 
 #include "render/ellipse_renderer.hpp"
 #include "render/png_io.hpp"
+#include "render/quantity.hpp"
 #include "solver/snapshot.hpp"
 
 namespace ovaldem::render {
-
-enum class Quantity {
-  kUx,
-  kUy,
-  kDisplacement,
-  kRotation,
-  kDux,
-  kDrotation,
-  kSpeed,
-  kCoordination,
-  kMeanStress,
-  kDeviatoricStress,
-  kContactForce
-};
-
-struct QuantityInfo {
-  Quantity quantity;
-  const char* key;          // command-line and metadata name
-  const char* label;        // long label, with units (metadata)
-  const char* short_label;  // over the colorbar
-  double scale;             // SI value times scale = the unit shown
-  bool reference;           // counts from the start of shear (zero without it)
-  bool contacts;            // from the snapshot's contact network
-  // Over a strain window (an incremental snapshot, analysis/strain_window.hpp),
-  // normalised so that its range is fixed by construction.
-  bool window;
-  std::optional<std::pair<double, double>> fixed_range;
-};
-QuantityInfo info(Quantity q);
-// The keys, in the order the help lists them.
-std::vector<std::string> quantity_keys();
-// The colormap a quantity is drawn with unless one is asked for: coolwarm
-// (diverging about zero) for drotation, viridis for the others.
-std::string default_colormap(Quantity q);
-// A key of quantity_keys(); throws std::invalid_argument naming the text
-// otherwise.
-Quantity parse_quantity(const std::string& key);
 
 struct FigureOptions {
   int width = 1600;  // image width [px]; height follows the cell
@@ -104,18 +68,15 @@ struct Figure {
 };
 
 // The image size render_figure gives, without rendering (width, height).
-std::pair<int, int> figure_size(const Snapshot& s, const FigureOptions& options);
+std::pair<int, int> figure_size(const solver::Snapshot& s, const FigureOptions& options);
 
 // Where the figure of `s` ends by default: the top plate, or the highest
 // element without one [m].
-double default_top(const Snapshot& s);
+double default_top(const solver::Snapshot& s);
 
 // The automatic colour range of `options.range` for this snapshot.
-std::pair<double, double> automatic_range(const Snapshot& s, Quantity q, const std::string& colormap);
+std::pair<double, double> automatic_range(const solver::Snapshot& s, Quantity q, const std::string& colormap);
 
-// The per-element values of q, in the shown unit.
-std::vector<double> element_values(const Snapshot& s, Quantity q);
-
-Figure render_figure(const EllipseRenderer& renderer, const Snapshot& snapshot, const FigureOptions& options);
+Figure render_figure(const EllipseRenderer& renderer, const solver::Snapshot& snapshot, const FigureOptions& options);
 
 }  // namespace ovaldem::render

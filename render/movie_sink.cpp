@@ -28,7 +28,7 @@ MovieSink::MovieSink(MovieOptions options) : options_(std::move(options)) {
 
 MovieSink::~MovieSink() = default;
 
-void MovieSink::consume(const Snapshot& snapshot) {
+void MovieSink::consume(const solver::Snapshot& snapshot) {
   if (!gl_) gl_ = std::make_unique<Gl>();
   Figure fig = render_figure(gl_->renderer, snapshot, options_.figure);
   if (options_.stress_panel) {
@@ -68,7 +68,7 @@ void MovieSink::start_movie(const Figure& first) {
   video_ = std::make_unique<VideoEncoder>(options_.movie, first.image.width, first.image.height, video);
   const std::string part = table_path() + ".part";
   table_ = std::make_unique<std::ofstream>(part, std::ios::binary | std::ios::trunc);
-  if (!*table_) throw std::runtime_error(write_error(part));
+  if (!*table_) throw std::runtime_error(solver::write_error(part));
   *table_ << "frame";
   for (const auto& [key, value] : first.metadata) {
     table_keys_.push_back(key);
@@ -80,11 +80,11 @@ void MovieSink::start_movie(const Figure& first) {
 void MovieSink::write_table_row(const Figure& fig) {
   *table_ << frames_;
   for (const std::string& key : table_keys_) {
-    *table_ << ',' << csv_field(metadata_value(fig.metadata, key));  // labels may hold commas
+    *table_ << ',' << solver::csv_field(metadata_value(fig.metadata, key));  // labels may hold commas
   }
   *table_ << '\n';
   table_->flush();  // a row per frame on disk, as the fragmented movie keeps its frames
-  if (!*table_) throw std::runtime_error(write_error(table_path() + ".part"));
+  if (!*table_) throw std::runtime_error(solver::write_error(table_path() + ".part"));
 }
 
 std::string MovieSink::table_path() const { return options_.movie + ".frames.csv"; }
@@ -93,7 +93,7 @@ void MovieSink::close() {
   if (!video_) return;
   video_->finish();
   table_->close();
-  if (!*table_) throw std::runtime_error(write_error(table_path() + ".part"));
+  if (!*table_) throw std::runtime_error(solver::write_error(table_path() + ".part"));
   std::filesystem::rename(table_path() + ".part", table_path());
 }
 

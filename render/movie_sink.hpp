@@ -43,11 +43,11 @@ struct MovieOptions {
   BandPanelAxes band_axes;
 };
 
-class MovieSink : public SnapshotSink {
+class MovieSink : public solver::SnapshotSink {
  public:
   explicit MovieSink(MovieOptions options);
   ~MovieSink() override;
-  void consume(const Snapshot& snapshot) override;
+  void consume(const solver::Snapshot& snapshot) override;
   void close() override;
   long frames() const { return frames_; }
 

@@ -98,7 +98,7 @@ std::string encode_png(const Image& image, const Metadata& text, int dpi, int co
 void write_png(const std::string& path, const Image& image, const Metadata& text, int dpi) {
   if (image.width < 1 || image.height < 1) throw std::runtime_error("cannot write an empty image to " + path);
   const std::string bytes = encode_png(image, text, dpi);
-  write_file_atomically(path, bytes);
+  solver::write_file_atomically(path, bytes);
 }
 
 namespace {

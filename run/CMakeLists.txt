@@ -40,7 +40,9 @@ add_library(ovaldem_run
   output_watcher.cpp
   run_case.cpp
   stepped_run.cpp
-  sweep_points.cpp
+  point_status.cpp
+  shared_specimen.cpp
+  sweep_table.cpp
   sweep_plot.cpp
   child_process.cpp
 )

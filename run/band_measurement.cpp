@@ -173,9 +173,9 @@ BandResult measure_band_of(const BandOptions& o) {
         return r;
       }
     } else {
-      const SavedState st = load_state(o.input);
+      const solver::SavedState st = solver::load_state(o.input);
       if (!st.shear) throw std::runtime_error(o.input + ": the state has no shear reference (no displacements)");
-      return measure_band_of(o, make_snapshot(st.world, &*st.shear, ""));
+      return measure_band_of(o, solver::make_snapshot(st.world, &*st.shear, ""));
     }
     r.width = analysis::measure_band(r.profile);
     r.displacement = true;
@@ -185,7 +185,7 @@ BandResult measure_band_of(const BandOptions& o) {
   }
 }
 
-BandResult measure_band_of(const BandOptions& o, Snapshot s) {
+BandResult measure_band_of(const BandOptions& o, solver::Snapshot s) {
   const std::string name = o.input.empty() ? "the state" : o.input;
   if (!s.has_reference) throw std::runtime_error(name + ": the state has no shear reference (no displacements)");
   if (o.window > 0.0) {
@@ -216,12 +216,12 @@ std::string band_json(const BandOptions& o) {
   if (!(o.window > 0.0) || o.from_gamma < 0.0)
     throw std::invalid_argument(o.input + ": a run's band is the active band: give a window and a strain range");
   return active_band_json(
-             active_band_of_states(state_files(o.input), {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters), o,
-             "particles")
+             active_band_of_states(solver::state_files(o.input), {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters),
+             o, "particles")
       .dump();
 }
 
-std::string band_json(const BandOptions& o, const Snapshot& s) {
+std::string band_json(const BandOptions& o, const solver::Snapshot& s) {
   return band_result_json(measure_band_of(o, s)).dump();
 }
 

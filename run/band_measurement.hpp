@@ -46,12 +46,12 @@ struct BandResult {
 BandResult measure_band_of(const BandOptions& options);
 // The band of a state in memory (options.input its file, where a window's
 // start is found, or "").
-BandResult measure_band_of(const BandOptions& options, Snapshot snap);
+BandResult measure_band_of(const BandOptions& options, solver::Snapshot snap);
 // What `ovaldem band --json` prints: of a state file or a frame, or the
 // active band over a directory of states (options.window and from_gamma given).
 std::string band_json(const BandOptions& options);
 // The same of a state in memory (measure_band_of's).
-std::string band_json(const BandOptions& options, const Snapshot& snap);
+std::string band_json(const BandOptions& options, const solver::Snapshot& snap);
 
 // An H.264 MP4 (its 'ftyp' box): a movie's band is a table of its frames.
 bool is_movie_file(const std::string& path);

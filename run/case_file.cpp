@@ -177,11 +177,11 @@ double parse_stress(const std::string& text) {
 std::string preparation_key(const Case& c) {
   std::ostringstream k;
   k.precision(17);
-  const WorldParams& w = c.world;
-  const PreparationParams& p = c.preparation;
-  const AssemblySpec& a = p.assembly;
-  const DensityTarget& d = p.density;
-  auto law = [&k](const ContactParams& l) {
+  const solver::WorldParams& w = c.world;
+  const solver::PreparationParams& p = c.preparation;
+  const solver::AssemblySpec& a = p.assembly;
+  const solver::DensityTarget& d = p.density;
+  auto law = [&k](const solver::ContactParams& l) {
     k << l.kn << ' ' << l.kt << ' ' << l.eta_n << ' ' << l.eta_t << ' ' << l.friction_deg << ' ' << l.cohesion << ' '
       << l.no_tension << ' ';
   };
@@ -226,7 +226,7 @@ namespace {
 void read_elements(const Parser& in, Case& c, long seed) {
   const toml::table& el = in.section("elements");
   in.only(el, "elements.", {"count", "diameter_min", "diameter_max", "flatness"});
-  AssemblySpec& a = c.preparation.assembly;
+  solver::AssemblySpec& a = c.preparation.assembly;
   a.count = static_cast<int>(in.integer(el, "elements", "count", a.count, 2, 1000000));
   a.d_min = in.number(el, "elements", "diameter_min", a.d_min, 0.0, 1.0, true);
   a.d_max = in.number(el, "elements", "diameter_max", a.d_max, a.d_min, 1.0);
@@ -238,7 +238,7 @@ void read_elements(const Parser& in, Case& c, long seed) {
 void read_material(const Parser& in, Case& c) {
   const toml::table& mat = in.section("material");
   in.only(mat, "material.", {"kn", "kt", "eta_n", "eta_t", "friction_deg", "cohesion", "density"});
-  ContactParams& k = c.world.contact;
+  solver::ContactParams& k = c.world.contact;
   k.kn = in.number(mat, "material", "kn", k.kn, 0.0, 1e15, true);
   k.kt = in.number(mat, "material", "kt", k.kt, 0.0, 1e15);
   k.eta_n = in.number(mat, "material", "eta_n", k.eta_n, 0.0, 1e12);
@@ -264,14 +264,14 @@ void read_preparation(const Parser& in, Case& c) {
   in.only(prep, "preparation.",
           {"deposition_friction_deg", "settled_ke_per_element", "settling_damping", "max_time", "target_void_ratio",
            "target_relative_density", "density_tolerance", "loosest_friction_deg", "density_trials"});
-  PreparationParams& p = c.preparation;
+  solver::PreparationParams& p = c.preparation;
   p.deposition_friction_deg =
       in.number(prep, "preparation", "deposition_friction_deg", p.deposition_friction_deg, 0.0, 89.9);
   p.settled_ke_per_element =
       in.number(prep, "preparation", "settled_ke_per_element", p.settled_ke_per_element, 0.0, 1.0, true);
   p.settling_damping = in.number(prep, "preparation", "settling_damping", p.settling_damping, 0.0, 1e6);
   p.max_time = in.number(prep, "preparation", "max_time", p.max_time, 0.0, 1e4, true);
-  DensityTarget& d = p.density;
+  solver::DensityTarget& d = p.density;
   const toml::node* e_node = prep.get("target_void_ratio");
   const toml::node* dr_node = prep.get("target_relative_density");
   if (e_node && dr_node)
@@ -284,10 +284,10 @@ void read_preparation(const Parser& in, Case& c) {
     in.fail(dr_node, "preparation.target_relative_density",
             "the search sets the deposition friction: leave deposition_friction_deg out");
   if (e_node) {
-    d.kind = DensityTarget::Kind::kVoidRatio;
+    d.kind = solver::DensityTarget::Kind::kVoidRatio;
     d.value = in.number(prep, "preparation", "target_void_ratio", 0.0, 0.0, 10.0, true);
   } else if (dr_node) {
-    d.kind = DensityTarget::Kind::kRelativeDensity;
+    d.kind = solver::DensityTarget::Kind::kRelativeDensity;
     d.value = in.number(prep, "preparation", "target_relative_density", 0.0, 0.0, 1.0);
   }
   d.tolerance = in.number(prep, "preparation", "density_tolerance", d.tolerance, 0.0, 1.0, true);
@@ -298,7 +298,7 @@ void read_preparation(const Parser& in, Case& c) {
 
 // [compression]: one-dimensional compression to sigma_v0.
 void read_compression(const Parser& in, Case& c) {
-  PreparationParams& p = c.preparation;
+  solver::PreparationParams& p = c.preparation;
   const toml::table& comp = in.section("compression");
   in.only(comp, "compression.", {"sigma_v0", "tolerance", "servo_gain", "servo_max_speed"});
   p.sigma_v0 = in.stress(comp, "compression", "sigma_v0", p.sigma_v0);
@@ -309,18 +309,18 @@ void read_compression(const Parser& in, Case& c) {
 
 // [shear]: the loading, monotonic or cyclic, strain- or stress-controlled.
 void read_shear(const Parser& in, Case& c) {
-  const PreparationParams& p = c.preparation;
+  const solver::PreparationParams& p = c.preparation;
   const toml::table& sh = in.section("shear");
   in.only(sh, "shear.",
           {"loading", "strain_rate", "final_strain", "amplitude", "cycles", "glue_reach", "csr", "waveform",
            "frequency", "servo_gain", "servo_integral_time", "servo_max_rate", "liquefaction_sigma_ratio",
            "liquefaction_da_strain", "gravity"});
-  ShearParams& s = c.shear;
+  solver::ShearParams& s = c.shear;
   const std::string loading = in.text(sh, "shear", "loading", "monotonic");
   bool known = false;
-  for (const auto l :
-       {ShearParams::Loading::kMonotonic, ShearParams::Loading::kCyclic, ShearParams::Loading::kCyclicStress})
-    if (loading == loading_name(l)) {
+  for (const auto l : {solver::ShearParams::Loading::kMonotonic, solver::ShearParams::Loading::kCyclic,
+                       solver::ShearParams::Loading::kCyclicStress})
+    if (loading == solver::loading_name(l)) {
       s.loading = l;
       known = true;
     }
@@ -336,9 +336,9 @@ void read_shear(const Parser& in, Case& c) {
   s.csr = in.number(sh, "shear", "csr", s.csr, 0.0, 10.0, true);
   const std::string waveform = in.text(sh, "shear", "waveform", "sine");
   if (waveform == "sine")
-    s.waveform = ShearParams::Waveform::kSine;
+    s.waveform = solver::ShearParams::Waveform::kSine;
   else if (waveform == "triangle")
-    s.waveform = ShearParams::Waveform::kTriangle;
+    s.waveform = solver::ShearParams::Waveform::kTriangle;
   else
     in.fail(sh.get("waveform"), "shear.waveform", "must be \"sine\" or \"triangle\", not \"" + waveform + "\"");
   s.frequency = in.number(sh, "shear", "frequency", s.frequency, 0.0, 1e4, true);

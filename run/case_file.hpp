@@ -35,9 +35,9 @@ struct Case {
   // Threads that step the solver; 0: automatic (solver_threads). The
   // result does not depend on it.
   int threads = 0;
-  WorldParams world;
-  PreparationParams preparation;
-  ShearParams shear;
+  solver::WorldParams world;
+  solver::PreparationParams preparation;
+  solver::ShearParams shear;
   OutputParams output;
 };
 

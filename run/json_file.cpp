@@ -28,7 +28,7 @@ Json read_json_file(const std::string& path) {
   }
 }
 
-void write_json_file(const std::string& path, const Json& j) { write_text_file(path, j.dump(2) + "\n"); }
+void write_json_file(const std::string& path, const Json& j) { solver::write_text_file(path, j.dump(2) + "\n"); }
 
 Json rounded(double v, int digits) {
   if (!std::isfinite(v)) return nullptr;
@@ -44,7 +44,7 @@ double number_or(const Json& object, const std::string& key, double fallback) {
 }
 
 void add_provenance(Json& j) {
-  const Provenance& p = provenance();
+  const solver::Provenance& p = solver::provenance();
   j["ovaldem_version"] = p.version;
   j["ovaldem_commit"] = p.commit;
   j["ovaldem_dirty"] = p.dirty;

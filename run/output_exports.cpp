@@ -14,7 +14,7 @@ namespace ovaldem::run {
 std::unique_ptr<ShearOutput> exports_output(const ShearRun& run) {
   const MovieRequest& m = run.movie;
   if (m.export_dir.empty()) return nullptr;
-  auto sink = std::make_unique<AsyncSink>(
+  auto sink = std::make_unique<solver::AsyncSink>(
       std::make_unique<exports::ExportSink>(m.export_dir, exports::export_format(m.export_format),
                                             run.k_start > 0 ? run.world.step_count() : -1),
       4);

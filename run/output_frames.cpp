@@ -20,15 +20,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-render::MovieOptions movie_options(const Case& c, const MovieRequest& m, const ShearTest& test) {
+render::MovieOptions movie_options(const Case& c, const MovieRequest& m, const solver::ShearTest& test) {
   render::MovieOptions o;
   o.movie = m.movie;
   o.frames_dir = m.frames_dir;
   o.figure.width = m.width;
   o.figure.quantity = render::parse_quantity(m.color_by);
-  const bool cyclic = c.shear.loading != ShearParams::Loading::kMonotonic;
+  const bool cyclic = c.shear.loading != solver::ShearParams::Loading::kMonotonic;
   o.figure.colormap = !m.colormap.empty() ? m.colormap : cyclic ? "coolwarm" : "viridis";
-  const auto [gamma_lo, gamma_hi] = gamma_extent(c.shear);
+  const auto [gamma_lo, gamma_hi] = solver::gamma_extent(c.shear);
   if (o.figure.quantity == render::Quantity::kUx)
     o.figure.range = {1e3 * test.state().height * gamma_lo, 1e3 * test.state().height * gamma_hi};
   o.video.fps = m.fps;
@@ -46,18 +46,18 @@ render::MovieOptions movie_options(const Case& c, const MovieRequest& m, const S
 // Frames of the shear before `step` for a resumed run's movie, from the
 // snapshots in states/ (the killed run's frames are in its .part movie,
 // which is not continued). Returns how many.
-int replay_frames(SnapshotSink& sink, const fs::path& states, long step, const std::string& name) {
+int replay_frames(solver::SnapshotSink& sink, const fs::path& states, long step, const std::string& name) {
   std::vector<std::string> files;
   try {
-    files = state_files(states.string());
+    files = solver::state_files(states.string());
   } catch (const std::runtime_error&) {  // none saved
     return 0;
   }
   int n = 0;
   for (const std::string& f : files) {
-    const SavedState s = load_state(f);
+    const solver::SavedState s = solver::load_state(f);
     if (!s.shear || s.world.step_count() >= step) break;
-    sink.consume(make_snapshot(s.world, &*s.shear, name));
+    sink.consume(solver::make_snapshot(s.world, &*s.shear, name));
     ++n;
   }
   return n;
@@ -75,12 +75,12 @@ std::unique_ptr<ShearOutput> frames_output(const ShearRun& run) {
   // setting wins.)
   setenv("LP_NUM_THREADS", "1", /*overwrite=*/0);
   const render::MovieOptions o = movie_options(run.c, m, run.test);
-  std::unique_ptr<SnapshotSink> sink = std::make_unique<render::MovieSink>(o);
+  std::unique_ptr<solver::SnapshotSink> sink = std::make_unique<render::MovieSink>(o);
   // An incremental field's frames, each over the window before it (its
   // band panel then shows the active band).
   if (render::info(o.figure.quantity).window)
     sink = std::make_unique<analysis::WindowedSink>(std::move(sink), m.window > 0.0 ? m.window : run.c.output.window);
-  sink = std::make_unique<AsyncSink>(std::move(sink), 4);
+  sink = std::make_unique<solver::AsyncSink>(std::move(sink), 4);
   if (run.k_start > 0) {
     const int n = replay_frames(*sink, run.dir / "states", run.world.step_count(), run.c.name);
     if (!run.watcher.quiet)

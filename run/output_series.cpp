@@ -22,7 +22,7 @@ SeriesOutput::SeriesOutput(const ShearRun& run, SeriesPrefix before)
                                ", which needs " + std::to_string(rows) + ": cannot resume without a gap");
   }
   csv_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!csv_) throw std::runtime_error(write_error(temp_.string()));
+  if (!csv_) throw std::runtime_error(solver::write_error(temp_.string()));
   csv_ << (run.k_start > 0 ? before.text : series_header());
 }
 
@@ -34,13 +34,13 @@ void SeriesOutput::after_step(long, bool measured) {
 
 void SeriesOutput::flush() {
   csv_.flush();
-  if (!csv_) throw std::runtime_error(write_error(temp_.string()));
+  if (!csv_) throw std::runtime_error(solver::write_error(temp_.string()));
 }
 
 void SeriesOutput::commit() {
   const fs::path final_path = run_.dir / "series.csv";
   csv_.close();
-  if (!csv_) throw std::runtime_error(write_error(final_path.string()));
+  if (!csv_) throw std::runtime_error(solver::write_error(final_path.string()));
   fs::rename(temp_, final_path);
 }
 
@@ -53,7 +53,7 @@ double ResumableSaver::seconds() const {
 
 void ResumableSaver::save(const fs::path& path) {
   series_.flush();
-  save_state(path.string(), run_.world, &run_.test);
+  solver::save_state(path.string(), run_.world, &run_.test);
   wall_.shear_s = shear_before_ + seconds();
   write_wall_time(run_.dir, wall_);
 }

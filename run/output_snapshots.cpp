@@ -7,15 +7,15 @@
 
 namespace ovaldem::run {
 
-SnapshotOutput::SnapshotOutput(const ShearRun& run, std::unique_ptr<SnapshotSink> sink, long every)
+SnapshotOutput::SnapshotOutput(const ShearRun& run, std::unique_ptr<solver::SnapshotSink> sink, long every)
     : run_(run), sink_(std::move(sink)), every_(every) {}
 
 void SnapshotOutput::before_step(long k) {
-  if (k % every_ == 0) sink_->consume(make_snapshot(run_.world, &run_.test.state(), run_.c.name));
+  if (k % every_ == 0) sink_->consume(solver::make_snapshot(run_.world, &run_.test.state(), run_.c.name));
 }
 
 void SnapshotOutput::finish() {
-  sink_->consume(make_snapshot(run_.world, &run_.test.state(), run_.c.name));
+  sink_->consume(solver::make_snapshot(run_.world, &run_.test.state(), run_.c.name));
   sink_->close();
 }
 

@@ -21,7 +21,7 @@ PlotFigure plot_sweep(const PlotCommandOptions& o) {
   SweepPlot sweep = draw_sweep_plot(read_csv_text(path), path,
                                     {o.x, o.y, o.by, o.bars, o.swap, o.log_x, o.runout, o.width, o.height, o.title});
   return {std::move(sweep.plot.image),
-          {{"Software", software_name()}, {"Plot", "sweep"}, {"Source", path}},
+          {{"Software", solver::software_name()}, {"Plot", "sweep"}, {"Source", path}},
           std::to_string(sweep.curves) + " curves from " + std::to_string(sweep.rows) + " rows"};
 }
 
@@ -67,7 +67,7 @@ PlotFigure plot_figure_of(const PlotCommandOptions& o) {
   p.title = o.title.empty() ? (path_plot ? "stress path" : "stress-strain") : o.title;
   render::Plot plot = render::draw_plot(series, p);
   return {std::move(plot.image),
-          {{"Software", software_name()}, {"Plot", o.kind}, {"Units", o.units}},
+          {{"Software", solver::software_name()}, {"Plot", o.kind}, {"Units", o.units}},
           std::to_string(series.size()) + " series"};
 }
 

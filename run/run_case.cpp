@@ -34,15 +34,15 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 // Before any work: an output that cannot be written is refused at once, not
 // after the preparation.
 void require_writable_outputs(const MovieRequest& movie) {
-  if (!movie.movie.empty()) require_writable_directory(fs::path(movie.movie).parent_path().string(), "movie");
-  if (!movie.frames_dir.empty()) require_writable_directory(movie.frames_dir, "frames");
-  if (!movie.export_dir.empty()) require_writable_directory(movie.export_dir, "export");
+  if (!movie.movie.empty()) solver::require_writable_directory(fs::path(movie.movie).parent_path().string(), "movie");
+  if (!movie.frames_dir.empty()) solver::require_writable_directory(movie.frames_dir, "frames");
+  if (!movie.export_dir.empty()) solver::require_writable_directory(movie.export_dir, "export");
 }
 
 }  // namespace
 
 CpuBudget usable_cpus() {
-  const int mask = affinity_cpus();
+  const int mask = solver::affinity_cpus();
   CpuBudget b{mask, "the " + std::to_string(mask) + " CPU" + (mask == 1 ? "" : "s") + " this process may run on"};
   for (const char* name : {"SLURM_CPUS_PER_TASK", "OMP_NUM_THREADS"}) {
     const char* value = std::getenv(name);
@@ -63,23 +63,24 @@ ThreadChoice solver_threads(int requested, bool movie, long elements, bool ovals
 }
 
 ThreadChoice case_threads(const Case& c, bool movie) {
-  const AssemblySpec& a = c.preparation.assembly;
+  const solver::AssemblySpec& a = c.preparation.assembly;
   return solver_threads(c.threads, movie, a.count, a.flatness < 1.0);
 }
 
 namespace {
 
-void print_specimen(const Specimen& s, double seconds, bool quiet) {
+void print_specimen(const solver::Specimen& s, double seconds, bool quiet) {
   if (quiet) return;
   std::printf("  specimen: height %.2f mm, packing fraction %.4f, void ratio %.4f (%.1f s)\n", s.height * 1e3,
               s.packing_fraction, s.void_ratio, seconds);
   if (!s.density_search) return;
-  const DensitySearch& d = *s.density_search;
+  const solver::DensitySearch& d = *s.density_search;
   std::printf(
       "  density: e_min %.4f, e_max %.4f, target %.4f, reached %.4f (relative density %.3f) in %zu "
       "preparations:",
       d.e_min, d.e_max, d.e_target, s.void_ratio, (d.e_max - s.void_ratio) / (d.e_max - d.e_min), d.trials.size());
-  for (const DensitySearch::Trial& t : d.trials) std::printf(" %.2f deg -> %.4f;", t.friction_deg, t.void_ratio);
+  for (const solver::DensitySearch::Trial& t : d.trials)
+    std::printf(" %.2f deg -> %.4f;", t.friction_deg, t.void_ratio);
   std::printf("\n");
 }
 
@@ -92,7 +93,7 @@ struct ShearResume {
 
 // The solver's threads for the shear, with a note when they and a movie's
 // renderer want more cores than there are.
-ThreadChoice set_shear_threads(const Case& c, World& world, const MovieRequest& movie, bool quiet) {
+ThreadChoice set_shear_threads(const Case& c, solver::World& world, const MovieRequest& movie, bool quiet) {
   const ThreadChoice choice = case_threads(c, movie.wanted());
   const int threads = choice.threads;
   world.set_threads(threads);
@@ -110,22 +111,22 @@ ThreadChoice set_shear_threads(const Case& c, World& world, const MovieRequest& 
 // A numerical blow-up's message with where the shear had got to after the
 // guard's name ("contact geometry no longer valid: ...", "energy from
 // nowhere: ...").
-NumericalBlowup where_it_blew_up(const NumericalBlowup& e, const Case& c, const ShearTest& test,
-                                 const std::vector<ShearSample>& samples) {
+solver::NumericalBlowup where_it_blew_up(const solver::NumericalBlowup& e, const Case& c, const solver::ShearTest& test,
+                                         const std::vector<solver::ShearSample>& samples) {
   char where[160];
   const double sv = samples.empty() ? 0.0 : samples.back().sigma_v_top;
   std::snprintf(where, sizeof where, "at gamma %.4f, sigma_v %.4g kPa (%.0f x sigma_v0): ", test.gamma(), sv / 1e3,
                 sv / c.preparation.sigma_v0);
   std::string what = e.what();
   const std::size_t colon = what.find(": ");
-  return NumericalBlowup(colon == std::string::npos ? where + what : what.insert(colon + 2, where));
+  return solver::NumericalBlowup(colon == std::string::npos ? where + what : what.insert(colon + 2, where));
 }
 
 // Steps the shear to its end, calling the outputs around every step. A stop
 // signal writes a checkpoint and throws Interrupted.
 void shear_loop(const ShearRun& run, const std::vector<ShearOutput*>& outputs, const SeriesOutput& series,
                 ResumableSaver& saver) {
-  ShearTest& test = run.test;
+  solver::ShearTest& test = run.test;
   const long sample_every = run.c.output.sample_every;
   const long total = test.total_steps();
   ProgressBar bar(!run.watcher.quiet, run.watcher.progress);
@@ -147,7 +148,7 @@ void shear_loop(const ShearRun& run, const std::vector<ShearOutput*>& outputs, c
       for (ShearOutput* o : outputs) o->after_step(k, measure);
       if (measure && k % (sample_every * 20) == 1) bar.update("shear", test.progress());
     }
-  } catch (const NumericalBlowup& e) {
+  } catch (const solver::NumericalBlowup& e) {
     throw where_it_blew_up(e, run.c, test, series.samples());
   }
   bar.done();
@@ -168,12 +169,12 @@ void print_written(const ShearRun& run) {
 
 // Shears `world` (a prepared specimen, or a saved one mid-shear) and writes
 // series.csv, summary.json, final.state and the outputs asked for into `dir`.
-CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearState> resume, const fs::path& dir,
-                            CaseResult record, const MovieRequest& movie, const RunWatcher& watcher = {},
-                            ShearResume from = {}) {
+CaseResult shear_and_report(const Case& c, solver::World& world, std::optional<solver::ShearState> resume,
+                            const fs::path& dir, CaseResult record, const MovieRequest& movie,
+                            const RunWatcher& watcher = {}, ShearResume from = {}) {
   make_directory(dir);
   record.threads = set_shear_threads(c, world, movie, watcher.quiet);
-  ShearTest test = resume ? ShearTest(world, std::move(*resume)) : ShearTest(world, c.shear);
+  solver::ShearTest test = resume ? solver::ShearTest(world, std::move(*resume)) : solver::ShearTest(world, c.shear);
   const ShearRun run{c, world, test, dir, movie, watcher, test.steps_done()};
   SeriesOutput rows(run, std::move(from.series));  // first: it refuses a series with a gap
   WallTime wall = from.wall;
@@ -193,7 +194,7 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
     if (o) outputs.push_back(o);
 
   if (!watcher.quiet) {
-    std::printf("  shear: %s, %ld steps%s\n", loading_name(c.shear.loading), test.total_steps(),
+    std::printf("  shear: %s, %ld steps%s\n", solver::loading_name(c.shear.loading), test.total_steps(),
                 run.k_start > 0 ? (", resumed at step " + std::to_string(run.k_start)).c_str() : "");
     std::fflush(stdout);
   }
@@ -204,8 +205,8 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
   record.shear_steps = test.steps_done();
   record.segments = wall.segments;
   rows.commit();
-  save_state((dir / "final.state").string(), world, &test);
-  ShearSummary summary = summarize(rows.samples(), test.params(), c.preparation.sigma_v0);
+  solver::save_state((dir / "final.state").string(), world, &test);
+  solver::ShearSummary summary = solver::summarize(rows.samples(), test.params(), c.preparation.sigma_v0);
   summary.n_liquefaction_sigma = test.state().liquefied_sigma_at;
   summary.n_liquefaction_strain = test.state().liquefied_strain_at;
   write_summary(dir, c, record, summary, rows.samples(), final_band(world, test), run_active_band(dir, c));
@@ -220,12 +221,12 @@ CaseResult shear_and_report(const Case& c, World& world, std::optional<ShearStat
 
 }  // namespace
 
-Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher) {
+solver::Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher) {
   ProgressBar bar(!watcher.quiet, watcher.progress);
   const auto start = Clock::now();
-  Specimen s = prepare_specimen(
+  solver::Specimen s = solver::prepare_specimen(
       c.world, c.preparation,
-      [&](const World& w, const char* stage, double f) {
+      [&](const solver::World& w, const char* stage, double f) {
         if (const int signal = stop_signal())
           throw Interrupted(signal_name(signal) + " during " + stage +
                             ": the preparation is not kept (--resume starts it again)");
@@ -252,7 +253,7 @@ fs::path run_directory(const Case& c, const std::string& out) {
 CaseResult shear_saved(const Case& c, const std::string& from_state, const std::string& out, const MovieRequest& movie,
                        Existing existing) {
   require_writable_outputs(movie);
-  SavedState saved = load_state(from_state);  // before the directory is claimed: it may lie there
+  solver::SavedState saved = solver::load_state(from_state);  // before the directory is claimed: it may lie there
   const fs::path dir = run_directory(c, out);
   const fs::path specimen = dir / "specimen.state";
   std::error_code ec;
@@ -261,7 +262,7 @@ CaseResult shear_saved(const Case& c, const std::string& from_state, const std::
   claim_run_directory(dir, c.text, from_its_specimen ? Existing::kResume : existing);
   CaseResult record;
   record.height = saved.world.top().y - saved.world.bottom().y;
-  record.packing_fraction = specimen_packing_fraction(saved.world);
+  record.packing_fraction = solver::specimen_packing_fraction(saved.world);
   record.void_ratio = (1.0 - record.packing_fraction) / record.packing_fraction;
   return shear_and_report(c, saved.world, std::move(saved.shear), dir, record, movie);
 }
@@ -271,11 +272,11 @@ namespace {
 // The record of a run whose specimen is saved in `dir`.
 CaseResult record_of_specimen(const fs::path& dir) {
   const std::string path = (dir / "specimen.state").string();
-  const SavedState specimen = load_state(path);
+  const solver::SavedState specimen = solver::load_state(path);
   CaseResult record;
   record.density = read_density_search(dir);
   record.height = specimen.world.top().y - specimen.world.bottom().y;
-  record.packing_fraction = specimen_packing_fraction(specimen.world);
+  record.packing_fraction = solver::specimen_packing_fraction(specimen.world);
   record.void_ratio = (1.0 - record.packing_fraction) / record.packing_fraction;
   return record;
 }
@@ -301,7 +302,7 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
       if (!quiet) std::printf("  already complete: %s/summary.json\n", dir.string().c_str());
       return {};
     case RunStage::kShearing: {
-      SavedState state = load_state(at.state);
+      solver::SavedState state = solver::load_state(at.state);
       if (!quiet) std::printf("  resuming from %s\n", at.state.c_str());
       // A killed run's series is its .part; a finished run whose summary was
       // removed (to be measured again by a newer ovaldem) has the whole
@@ -315,7 +316,7 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
     }
     case RunStage::kPrepared: {
       if (!quiet) std::printf("  resuming from %s\n", at.state.c_str());
-      SavedState specimen = load_state(at.state);
+      solver::SavedState specimen = solver::load_state(at.state);
       const WallTime wall = read_wall_time(dir);
       CaseResult record = record_of_specimen(dir);
       record.prepare_seconds = wall.prepare_s;  // 0 for a specimen shared from another point
@@ -325,23 +326,23 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
       break;
   }
   double prepare_seconds = 0.0;
-  const Specimen s = prepare_case(c, prepare_seconds, watcher);
+  const solver::Specimen s = prepare_case(c, prepare_seconds, watcher);
   return shear_case(c, s, prepare_seconds, dir.string(), movie, watcher);
 }
 
-CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_seconds, const std::string& out_dir,
-                      const MovieRequest& movie, const RunWatcher& watcher) {
+CaseResult shear_case(const Case& c, const solver::Specimen& specimen, double prepare_seconds,
+                      const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher) {
   const fs::path dir = out_dir;
   make_directory(dir);
   if (specimen.density_search) write_density_search(dir, *specimen.density_search);
-  save_state((dir / "specimen.state").string(), specimen.world);
+  solver::save_state((dir / "specimen.state").string(), specimen.world);
   CaseResult record;
   record.density = specimen.density_search;
   record.prepare_seconds = prepare_seconds;
   record.packing_fraction = specimen.packing_fraction;
   record.void_ratio = specimen.void_ratio;
   record.height = specimen.height;
-  World world = specimen.world;
+  solver::World world = specimen.world;
   return shear_and_report(c, world, std::nullopt, dir, record, movie, watcher);
 }
 

@@ -69,10 +69,10 @@ struct CaseResult {
   double packing_fraction = 0.0, void_ratio = 0.0, height = 0.0;
   double prepare_seconds = 0.0, shear_seconds = 0.0;
   long shear_steps = 0;
-  int segments = 1;                      // runs of the process it took (--resume adds one)
-  ThreadChoice threads;                  // the shear's solver threads
-  std::optional<DensitySearch> density;  // with a density target
-  ShearSummary summary;
+  int segments = 1;                              // runs of the process it took (--resume adds one)
+  ThreadChoice threads;                          // the shear's solver threads
+  std::optional<solver::DensitySearch> density;  // with a density target
+  solver::ShearSummary summary;
 };
 
 // Someone watching a run as it goes (the viewer). Both are called on the
@@ -80,8 +80,8 @@ struct CaseResult {
 // it): `prepare` every 1000 steps of the preparation, `shear` every
 // `shear_every` steps of the shear and once after the last.
 struct RunWatcher {
-  Progress prepare;
-  std::function<void(const World&, const ShearTest&)> shear;
+  solver::Progress prepare;
+  std::function<void(const solver::World&, const solver::ShearTest&)> shear;
   long shear_every = 1000;
   bool quiet = false;  // the run prints nothing (its caller reports)
   // Where the progress goes instead of stderr's bar, even when quiet
@@ -98,9 +98,9 @@ CaseResult run_case_result(const Case& c, const std::string& out_dir, const Movi
 // Its two halves, for a caller that shears one specimen in several cases
 // (ovaldem paper): the case's specimen (seconds: its wall time), and the
 // shear of a copy of it into out_dir (which also gets specimen.state).
-Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher = {});
-CaseResult shear_case(const Case& c, const Specimen& specimen, double prepare_seconds, const std::string& out_dir,
-                      const MovieRequest& movie, const RunWatcher& watcher = {});
+solver::Specimen prepare_case(const Case& c, double& seconds, const RunWatcher& watcher = {});
+CaseResult shear_case(const Case& c, const solver::Specimen& specimen, double prepare_seconds,
+                      const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher = {});
 // The shear of a saved specimen (from `ovaldem prepare`, or part-sheared)
 // into out_dir (default out/<case name>).
 // out_dir may hold that specimen (as specimen.state) and no other run's

@@ -23,7 +23,7 @@ namespace {
 // cannot be read.
 long shear_step_of(const fs::path& path) {
   try {
-    const SavedState s = load_state(path.string());
+    const solver::SavedState s = solver::load_state(path.string());
     return s.shear ? s.world.step_count() : -1;
   } catch (const std::exception& e) {
     note("passing over %s: %s", path.string().c_str(), e.what());
@@ -57,17 +57,17 @@ void write_wall_time(const fs::path& dir, const WallTime& w) {
       {{"prepare_s", rounded(w.prepare_s, 10)}, {"shear_s", rounded(w.shear_s, 10)}, {"segments", w.segments}});
 }
 
-void write_density_search(const fs::path& dir, const DensitySearch& d) {
+void write_density_search(const fs::path& dir, const solver::DensitySearch& d) {
   Json trials = Json::array();
-  for (const DensitySearch::Trial& t : d.trials) trials.push_back({t.friction_deg, t.void_ratio});
+  for (const solver::DensitySearch::Trial& t : d.trials) trials.push_back({t.friction_deg, t.void_ratio});
   write_json_file((dir / "density.json").string(),
                   {{"e_min", d.e_min}, {"e_max", d.e_max}, {"e_target", d.e_target}, {"trials", trials}});
 }
 
-std::optional<DensitySearch> read_density_search(const fs::path& dir) {
+std::optional<solver::DensitySearch> read_density_search(const fs::path& dir) {
   if (!fs::exists(dir / "density.json")) return std::nullopt;
   const Json j = read_json_file((dir / "density.json").string());
-  DensitySearch d;
+  solver::DensitySearch d;
   d.e_min = number_or(j, "e_min", 0.0);
   d.e_max = number_or(j, "e_max", 0.0);
   d.e_target = number_or(j, "e_target", 0.0);
@@ -93,7 +93,7 @@ ResumePoint resume_point(const fs::path& dir) {
   consider(dir / "checkpoint.state");
   std::vector<std::string> states;
   if (fs::is_directory(dir / "states")) try {
-      states = state_files((dir / "states").string());
+      states = solver::state_files((dir / "states").string());
     } catch (const std::runtime_error&) {  // none yet
     }
   // The newest readable snapshot: from the last name back.
@@ -132,7 +132,7 @@ std::string run_held(const fs::path& dir) {
   const ResumePoint at = resume_point(dir);
   if (at.stage == RunStage::kComplete) return "a complete run (summary.json)";
   if (at.stage == RunStage::kShearing) {
-    const SavedState s = load_state(at.state);
+    const solver::SavedState s = solver::load_state(at.state);
     char gamma[32];
     std::snprintf(gamma, sizeof gamma, "%.4f", s.world.top().x / s.shear->height);
     return std::string("a run interrupted at gamma ") + gamma + " (" + fs::relative(at.state, dir).string() + ")";
@@ -148,7 +148,7 @@ std::string claim_run_directory(const fs::path& dir, const std::string& case_tex
   make_directory(dir);
   const fs::path copy = dir / "case.toml";
   const std::string held = existing == Existing::kResume ? "" : run_held(dir);  // a resume reads it later
-  if (existing == Existing::kResume && fs::exists(copy) && read_text_file(copy) != case_text)
+  if (existing == Existing::kResume && fs::exists(copy) && solver::read_text_file(copy) != case_text)
     throw std::runtime_error(dir.string() +
                              " holds a run of another case (its case.toml differs): "
                              "resume with that case, or give another --out");
@@ -158,7 +158,7 @@ std::string claim_run_directory(const fs::path& dir, const std::string& case_tex
     for (const char* name : kRunOutputs) fs::remove(dir / name, ec);
     for (const fs::path& bin : saved_states(dir)) fs::remove(bin, ec);
   }
-  if (existing != Existing::kResume || !fs::exists(copy)) write_text_file(copy, case_text);
+  if (existing != Existing::kResume || !fs::exists(copy)) solver::write_text_file(copy, case_text);
   return held;
 }
 

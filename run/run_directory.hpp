@@ -34,8 +34,8 @@ WallTime read_wall_time(const std::filesystem::path& dir);
 void write_wall_time(const std::filesystem::path& dir, const WallTime& wall);
 
 // density.json: what the density search did (absent: no target).
-void write_density_search(const std::filesystem::path& dir, const DensitySearch& search);
-std::optional<DensitySearch> read_density_search(const std::filesystem::path& dir);
+void write_density_search(const std::filesystem::path& dir, const solver::DensitySearch& search);
+std::optional<solver::DensitySearch> read_density_search(const std::filesystem::path& dir);
 
 // How far a run has come: the stages of a run directory, which a resume
 // goes on from and a SteppedRun walks through.

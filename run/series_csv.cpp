@@ -25,46 +25,49 @@ std::vector<std::string> split(const std::string& line) {
 // The columns of series.csv, in order: the one list that its header, its
 // rows, their reading and the manual's table of them go through. Integers
 // (the step, the cycle) are written as such. Stresses compressive positive.
-using Field = std::variant<double ShearSample::*, long ShearSample::*, int ShearSample::*>;
+using Field = std::variant<double solver::ShearSample::*, long solver::ShearSample::*, int solver::ShearSample::*>;
 struct Column {
   const char* name;
   Field field;
   const char* what;  // the manual's description
 };
 constexpr Column kColumns[] = {
-    {"time_s", &ShearSample::time, "simulated time since the shear began [s]"},
-    {"step", &ShearSample::step, "time steps since the shear began"},
-    {"cycle", &ShearSample::cycle, "cyclic loading: the cycle, from 0; monotonic: 0"},
-    {"gamma", &ShearSample::gamma, "shear strain: the top plate's horizontal travel over the specimen's height"},
-    {"tau_Pa", &ShearSample::tau,
+    {"time_s", &solver::ShearSample::time, "simulated time since the shear began [s]"},
+    {"step", &solver::ShearSample::step, "time steps since the shear began"},
+    {"cycle", &solver::ShearSample::cycle, "cyclic loading: the cycle, from 0; monotonic: 0"},
+    {"gamma", &solver::ShearSample::gamma,
+     "shear strain: the top plate's horizontal travel over the specimen's height"},
+    {"tau_Pa", &solver::ShearSample::tau,
      "shear stress on the top plate: its horizontal force over the cell's width and thickness"},
-    {"sigma_v_top_Pa", &ShearSample::sigma_v_top, "vertical stress on the top plate"},
-    {"sigma_v_bottom_Pa", &ShearSample::sigma_v_bottom,
+    {"sigma_v_top_Pa", &solver::ShearSample::sigma_v_top, "vertical stress on the top plate"},
+    {"sigma_v_bottom_Pa", &solver::ShearSample::sigma_v_bottom,
      "vertical stress on the bottom plate (with gravity, larger by the specimen's weight)"},
-    {"sxx_Pa", &ShearSample::sxx, "Love-Weber mean stress between the plates, xx"},
-    {"syy_Pa", &ShearSample::syy, "Love-Weber mean stress between the plates, yy"},
-    {"sxy_Pa", &ShearSample::sxy, "Love-Weber mean stress between the plates, xy"},
-    {"friction_deg", &ShearSample::friction_deg, "mobilised friction angle atan(tau / sigma_v_top) [deg]"},
-    {"coordination", &ShearSample::coordination, "particle-particle contacts per element, 2C/N"},
-    {"kinetic_energy_J", &ShearSample::kinetic_energy,
+    {"sxx_Pa", &solver::ShearSample::sxx, "Love-Weber mean stress between the plates, xx"},
+    {"syy_Pa", &solver::ShearSample::syy, "Love-Weber mean stress between the plates, yy"},
+    {"sxy_Pa", &solver::ShearSample::sxy, "Love-Weber mean stress between the plates, xy"},
+    {"friction_deg", &solver::ShearSample::friction_deg, "mobilised friction angle atan(tau / sigma_v_top) [deg]"},
+    {"coordination", &solver::ShearSample::coordination, "particle-particle contacts per element, 2C/N"},
+    {"kinetic_energy_J", &solver::ShearSample::kinetic_energy,
      "kinetic energy of the free elements (translation and rotation)"},
-    {"inertial_number", &ShearSample::inertial_number,
+    {"inertial_number", &solver::ShearSample::inertial_number,
      "gamma_dot d_mean / sqrt(sigma_v_top / rho): quasi-static below 1e-3"},
-    {"kappa", &ShearSample::kappa,
+    {"kappa", &solver::ShearSample::kappa,
      "stiffness number kn / (thickness sigma_v_top): rigid grains above 1e4 (infinite where sigma_v_top <= 0)"},
-    {"mean_overlap_d", &ShearSample::mean_overlap_d, "mean overlap of the pairs in contact over the mean diameter"},
-    {"contact_depth_ratio", &ShearSample::contact_depth_ratio,
+    {"mean_overlap_d", &solver::ShearSample::mean_overlap_d,
+     "mean overlap of the pairs in contact over the mean diameter"},
+    {"contact_depth_ratio", &solver::ShearSample::contact_depth_ratio,
      "the deepest contact's overlap over its depth limit (the run stops beyond guard.max_overlap_ratio)"},
-    {"plate_work_J", &ShearSample::plate_work, "work done on the specimen by the plates since the first sample"},
-    {"gravity_work_J", &ShearSample::gravity_work, "work done by gravity since the first sample"},
-    {"elastic_energy_J", &ShearSample::elastic_energy, "energy stored in the contacts' springs"},
-    {"dissipated_normal_J", &ShearSample::dissipated_normal,
+    {"plate_work_J", &solver::ShearSample::plate_work,
+     "work done on the specimen by the plates since the first sample"},
+    {"gravity_work_J", &solver::ShearSample::gravity_work, "work done by gravity since the first sample"},
+    {"elastic_energy_J", &solver::ShearSample::elastic_energy, "energy stored in the contacts' springs"},
+    {"dissipated_normal_J", &solver::ShearSample::dissipated_normal,
      "energy dissipated by the normal dashpots since the first sample"},
-    {"dissipated_tangential_J", &ShearSample::dissipated_tangential,
+    {"dissipated_tangential_J", &solver::ShearSample::dissipated_tangential,
      "energy dissipated by the tangential dashpots since the first sample"},
-    {"dissipated_sliding_J", &ShearSample::dissipated_sliding,
+    {"dissipated_sliding_J", &solver::ShearSample::dissipated_sliding,
      "energy dissipated by the Coulomb sliders since the first sample"},
-    {"energy_balance_error", &ShearSample::energy_balance_error,
+    {"energy_balance_error", &solver::ShearSample::energy_balance_error,
      "(work in - change of what is stored - dissipated) / work in; 0 while no work has been done"},
 };
 
@@ -75,7 +78,7 @@ void append(std::string& out, T v) {
 }
 
 // Parses one complete row; false if it is not a number for every column.
-bool parse_row(const std::string& line, ShearSample& s) {
+bool parse_row(const std::string& line, solver::ShearSample& s) {
   const char* p = line.data();
   const char* end = p + line.size();
   constexpr std::size_t n = std::size(kColumns);
@@ -88,14 +91,14 @@ bool parse_row(const std::string& line, ShearSample& s) {
     // of their types' range, where the conversion would be undefined) is no row.
     auto integral = [v](double limit) { return std::abs(v) <= limit && v == std::floor(v); };
     const Field& f = kColumns[k].field;
-    if (auto* real = std::get_if<double ShearSample::*>(&f)) {
+    if (auto* real = std::get_if<double solver::ShearSample::*>(&f)) {
       s.*(*real) = v;
-    } else if (auto* big = std::get_if<long ShearSample::*>(&f)) {
+    } else if (auto* big = std::get_if<long solver::ShearSample::*>(&f)) {
       if (!integral(9.0e18)) return false;
       s.*(*big) = static_cast<long>(v);
     } else {
       if (!integral(2.0e9)) return false;
-      s.*std::get<int ShearSample::*>(f) = static_cast<int>(v);
+      s.*std::get<int solver::ShearSample::*>(f) = static_cast<int>(v);
     }
   }
   return true;
@@ -187,7 +190,7 @@ const std::string& series_header() {
   return header;
 }
 
-std::string series_row(const ShearSample& s) {
+std::string series_row(const solver::ShearSample& s) {
   std::string row;
   row.reserve(512);
   for (const Column& c : kColumns) {
@@ -212,7 +215,7 @@ SeriesPrefix read_series_prefix(const std::string& path, long last_step) {
   while (pos < text.size()) {
     const std::size_t eol = text.find('\n', pos);
     if (eol == std::string::npos) break;  // a row cut short by the kill
-    ShearSample s{};
+    solver::ShearSample s{};
     if (!parse_row(text.substr(pos, eol - pos), s) || s.step > last_step) break;
     prefix.samples.push_back(s);
     pos = eol + 1;

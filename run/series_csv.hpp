@@ -50,7 +50,7 @@ const std::string& series_header();
 // One row (with its newline). Numbers in their shortest exact form, so that
 // a row read back is the sample it was written from, bit for bit (a resumed
 // run's summary is computed from the rows before the resume point).
-std::string series_row(const ShearSample& s);
+std::string series_row(const solver::ShearSample& s);
 
 // What a killed run's series.csv.part holds up to a step: the header and the
 // complete rows with step <= last_step, as text and as samples. Stops at the
@@ -58,7 +58,7 @@ std::string series_row(const ShearSample& s);
 // naming the file when it is missing or its header is not series_header().
 struct SeriesPrefix {
   std::string text;
-  std::vector<ShearSample> samples;
+  std::vector<solver::ShearSample> samples;
 };
 SeriesPrefix read_series_prefix(const std::string& path, long last_step);
 

@@ -28,8 +28,8 @@ namespace ovaldem::run {
 // What every output sees: the run and where it writes.
 struct ShearRun {
   const Case& c;
-  World& world;
-  ShearTest& test;
+  solver::World& world;
+  solver::ShearTest& test;
   std::filesystem::path dir;
   const MovieRequest& movie;
   const RunWatcher& watcher;
@@ -57,11 +57,11 @@ class SeriesOutput : public ShearOutput {
   void flush();
   // Renames series.csv.part to series.csv.
   void commit();
-  const std::vector<ShearSample>& samples() const { return samples_; }
+  const std::vector<solver::ShearSample>& samples() const { return samples_; }
 
  private:
   const ShearRun& run_;
-  std::vector<ShearSample> samples_;
+  std::vector<solver::ShearSample> samples_;
   std::filesystem::path temp_;
   std::ofstream csv_;
 };
@@ -86,13 +86,13 @@ class ResumableSaver {
 // a sink (frames, exports), which it closes at the end.
 class SnapshotOutput : public ShearOutput {
  public:
-  SnapshotOutput(const ShearRun& run, std::unique_ptr<SnapshotSink> sink, long every);
+  SnapshotOutput(const ShearRun& run, std::unique_ptr<solver::SnapshotSink> sink, long every);
   void before_step(long k) override;
   void finish() override;
 
  private:
   const ShearRun& run_;
-  std::unique_ptr<SnapshotSink> sink_;
+  std::unique_ptr<solver::SnapshotSink> sink_;
   long every_;
 };
 

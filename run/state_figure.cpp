@@ -23,7 +23,7 @@ std::pair<double, double> parse_range(const std::string& text) {
   }
 }
 
-render::Figure render_figure_of(const RenderOptions& o, Snapshot snap) {
+render::Figure render_figure_of(const RenderOptions& o, solver::Snapshot snap) {
   render::FigureOptions fig;
   fig.width = o.width;
   fig.quantity = render::parse_quantity(o.color_by);

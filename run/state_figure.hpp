@@ -24,7 +24,7 @@ struct RenderOptions {
 };
 // The figure of a state (options.state its file, where a strain window's
 // start is found, or "" for one in memory; options.out unused).
-render::Figure render_figure_of(const RenderOptions& options, Snapshot snap);
+render::Figure render_figure_of(const RenderOptions& options, solver::Snapshot snap);
 // "LO:HI" -> (LO, HI); throws std::invalid_argument naming the text.
 std::pair<double, double> parse_range(const std::string& text);
 

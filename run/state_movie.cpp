@@ -19,7 +19,7 @@ long make_movie(const MovieCommandOptions& o) {
   namespace fs = std::filesystem;
   if (o.out.empty() && o.frames_dir.empty())
     throw std::invalid_argument("movie: give --out FILE.mp4 and/or --frames DIR");
-  const std::vector<std::string> states = state_files(o.states_dir);
+  const std::vector<std::string> states = solver::state_files(o.states_dir);
 
   render::MovieOptions m;
   m.movie = o.out;
@@ -43,16 +43,16 @@ long make_movie(const MovieCommandOptions& o) {
   if (!o.range.empty()) {
     m.figure.range = parse_range(o.range);
   } else {  // one range for the whole movie: the last state's (the largest displacements)
-    const SavedState last = load_state(states.back());
-    const Snapshot s = make_snapshot(last.world, last.shear ? &*last.shear : nullptr, title);
+    const solver::SavedState last = solver::load_state(states.back());
+    const solver::Snapshot s = solver::make_snapshot(last.world, last.shear ? &*last.shear : nullptr, title);
     m.figure.range = render::automatic_range(s, m.figure.quantity, m.figure.colormap);
   }
   if (o.stress_panel || o.band_panel) {  // fixed axes, over every state, so the curves stay put
     render::Series stress;
     render::BandHistory bands;
     for (const std::string& p : states) {
-      const SavedState st = load_state(p);
-      const Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, title);
+      const solver::SavedState st = solver::load_state(p);
+      const solver::Snapshot s = solver::make_snapshot(st.world, st.shear ? &*st.shear : nullptr, title);
       if (!s.has_reference) continue;
       stress.x.push_back(100.0 * s.gamma);
       stress.y.push_back(s.tau / 1e3);
@@ -64,8 +64,8 @@ long make_movie(const MovieCommandOptions& o) {
   }
   render::MovieSink sink(m);
   for (const std::string& p : states) {
-    const SavedState st = load_state(p);
-    const Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, title);
+    const solver::SavedState st = solver::load_state(p);
+    const solver::Snapshot s = solver::make_snapshot(st.world, st.shear ? &*st.shear : nullptr, title);
     if (!window) {
       sink.consume(s);
     } else if (s.has_reference) {  // (states before the shear have no window)

@@ -18,7 +18,7 @@ namespace ovaldem::run {
 // `path`, over `window` strain, its start among the states beside it (a
 // run's states/, oldest first). Throws std::runtime_error naming the file
 // when it has no shear reference or no earlier sheared state beside it.
-Snapshot incremental_of_state(const std::string& path, const Snapshot& now, double window);
+solver::Snapshot incremental_of_state(const std::string& path, const solver::Snapshot& now, double window);
 
 // The meter over a shear's saved states (oldest first, as state_files
 // lists them), each window's start found among them.

@@ -25,7 +25,7 @@ void SteppedRun::take_up() {
   const ResumePoint at = resume_point(dir_);
   if (at.stage == RunStage::kComplete) {
     load((dir_ / "final.state").string());
-    series_ = read_text_file((dir_ / "series.csv").string());
+    series_ = solver::read_text_file((dir_ / "series.csv").string());
     stage_ = RunStage::kComplete;
   } else if (at.stage == RunStage::kShearing) {
     load(at.state);
@@ -41,10 +41,10 @@ void SteppedRun::take_up() {
 SteppedRun::~SteppedRun() = default;
 
 void SteppedRun::load(const std::string& state_path) {
-  SavedState s = load_state(state_path);
+  solver::SavedState s = solver::load_state(state_path);
   test_.reset();
-  world_ = std::make_unique<World>(std::move(s.world));
-  if (s.shear) test_ = std::make_unique<ShearTest>(*world_, std::move(*s.shear));
+  world_ = std::make_unique<solver::World>(std::move(s.world));
+  if (s.shear) test_ = std::make_unique<solver::ShearTest>(*world_, std::move(*s.shear));
 }
 
 void SteppedRun::require(RunStage at_least, const char* what) const {
@@ -57,11 +57,11 @@ void SteppedRun::prepare(const RunWatcher& watcher) {
   if (stage_ != RunStage::kFresh)
     throw std::runtime_error("prepare(): " + dir_.string() + " already holds the specimen (specimen.state)");
   double seconds = 0.0;
-  const Specimen s = prepare_case(c_, seconds, watcher);
+  const solver::Specimen s = prepare_case(c_, seconds, watcher);
   if (s.density_search) write_density_search(dir_, *s.density_search);
-  save_state((dir_ / "specimen.state").string(), s.world);
+  solver::save_state((dir_ / "specimen.state").string(), s.world);
   write_wall_time(dir_, WallTime{seconds, 0.0, 0});
-  world_ = std::make_unique<World>(s.world);
+  world_ = std::make_unique<solver::World>(s.world);
   stage_ = RunStage::kPrepared;
 }
 
@@ -69,7 +69,7 @@ long SteppedRun::step(long n) {
   require(RunStage::kPrepared, "step()");
   if (!test_) {
     world_->set_threads(case_threads(c_, false).threads);
-    test_ = std::make_unique<ShearTest>(*world_, c_.shear);
+    test_ = std::make_unique<solver::ShearTest>(*world_, c_.shear);
     series_ = series_header();
     stage_ = RunStage::kShearing;
   }
@@ -89,8 +89,8 @@ long SteppedRun::step(long n) {
 void SteppedRun::checkpoint() const {
   require(RunStage::kPrepared, "checkpoint()");
   if (!test_) return;  // specimen.state is the checkpoint of a prepared run
-  write_text_file((dir_ / "series.csv.part").string(), series_);
-  save_state((dir_ / "checkpoint.state").string(), *world_, test_.get());
+  solver::write_text_file((dir_ / "series.csv.part").string(), series_);
+  solver::save_state((dir_ / "checkpoint.state").string(), *world_, test_.get());
 }
 
 CaseResult SteppedRun::shear(const RunWatcher& watcher) {

@@ -47,9 +47,9 @@ class SteppedRun {
   const Case& case_() const { return c_; }
   const std::filesystem::path& directory() const { return dir_; }
   // The specimen or the shear's world; nullptr while fresh.
-  const World* world() const { return world_.get(); }
+  const solver::World* world() const { return world_.get(); }
   // The shear, once stepped (or taken up or finished).
-  const ShearTest* test() const { return test_.get(); }
+  const solver::ShearTest* test() const { return test_.get(); }
   // series.csv as far as the shear has been stepped (header and rows).
   const std::string& series_text() const { return series_; }
 
@@ -62,8 +62,8 @@ class SteppedRun {
   Case c_;
   std::filesystem::path dir_;
   RunStage stage_ = RunStage::kFresh;
-  std::unique_ptr<World> world_;
-  std::unique_ptr<ShearTest> test_;
+  std::unique_ptr<solver::World> world_;
+  std::unique_ptr<solver::ShearTest> test_;
   std::string series_;
 };
 

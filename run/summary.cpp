@@ -16,8 +16,8 @@ namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
-FinalBand final_band(const World& world, const ShearTest& test) {
-  const Snapshot s = make_snapshot(world, &test.state(), "");
+FinalBand final_band(const solver::World& world, const solver::ShearTest& test) {
+  const solver::Snapshot s = solver::make_snapshot(world, &test.state(), "");
   const double d = analysis::mean_diameter(s);
   try {
     const analysis::BandWidth b = analysis::measure_band(analysis::displacement_profile(s, d));
@@ -28,11 +28,11 @@ FinalBand final_band(const World& world, const ShearTest& test) {
 }
 
 std::optional<analysis::ActiveBand> run_active_band(const fs::path& dir, const Case& c) {
-  if (c.shear.loading != ShearParams::Loading::kMonotonic || !(c.output.state_every_strain > 0.0) ||
+  if (c.shear.loading != solver::ShearParams::Loading::kMonotonic || !(c.output.state_every_strain > 0.0) ||
       !fs::is_directory(dir / "states"))
     return std::nullopt;
   const analysis::ActiveBandRange range{c.output.window, c.shear.final_strain * 2.0 / 3.0, c.shear.final_strain};
-  return active_band_of_states(state_files((dir / "states").string()), range);
+  return active_band_of_states(solver::state_files((dir / "states").string()), range);
 }
 
 // What each key of summary.json holds: the manual's table (`ovaldem
@@ -128,7 +128,7 @@ void add_specimen(Json& j, const Case& c, const CaseResult& r) {
   j["void_ratio"] = rounded(r.void_ratio);
   j["height_m"] = rounded(r.height);
   if (!r.density) return;
-  const DensitySearch& d = *r.density;
+  const solver::DensitySearch& d = *r.density;
   j["e_min"] = rounded(d.e_min);
   j["e_max"] = rounded(d.e_max);
   j["relative_density"] = rounded((d.e_max - r.void_ratio) / (d.e_max - d.e_min));
@@ -140,17 +140,18 @@ void add_specimen(Json& j, const Case& c, const CaseResult& r) {
                 c.preparation.density.loosest_friction_deg);
   j["density_method"] = method;
   Json trials = Json::array();
-  for (const DensitySearch::Trial& t : d.trials)
+  for (const solver::DensitySearch::Trial& t : d.trials)
     trials.push_back({{"deposition_friction_deg", rounded(t.friction_deg)}, {"void_ratio", rounded(t.void_ratio)}});
   j["density_trials"] = trials;
 }
 
-void add_loading(Json& j, const Case& c, const ShearSummary& s, const std::vector<ShearSample>& samples) {
-  const ShearParams& sp = c.shear;
-  j["loading"] = loading_name(sp.loading);
-  if (sp.loading == ShearParams::Loading::kCyclicStress) {
+void add_loading(Json& j, const Case& c, const solver::ShearSummary& s,
+                 const std::vector<solver::ShearSample>& samples) {
+  const solver::ShearParams& sp = c.shear;
+  j["loading"] = solver::loading_name(sp.loading);
+  if (sp.loading == solver::ShearParams::Loading::kCyclicStress) {
     j["csr"] = rounded(sp.csr);
-    j["waveform"] = sp.waveform == ShearParams::Waveform::kSine ? "sine" : "triangle";
+    j["waveform"] = sp.waveform == solver::ShearParams::Waveform::kSine ? "sine" : "triangle";
     j["frequency_Hz"] = rounded(sp.frequency);
     j["max_cycles"] = sp.cycles;
     // Cycles (fractional, from the start of shear) to each criterion; null: not reached.
@@ -168,14 +169,14 @@ void add_loading(Json& j, const Case& c, const ShearSummary& s, const std::vecto
   // Quasi-static check, where the specimen carries at least sigma_v0 (I
   // diverges where a liquefied specimen carries nothing).
   double inertial = 0.0;
-  for (const ShearSample& x : samples)
+  for (const solver::ShearSample& x : samples)
     if (x.sigma_v_top >= c.preparation.sigma_v0) inertial = std::max(inertial, x.inertial_number);
   j["max_inertial_number"] = rounded(inertial);
   j["max_inertial_number_definition"] = "over samples with sigma_v >= sigma_v0";
 }
 
-void add_results(Json& j, const Case& c, const ShearSummary& s) {
-  if (c.shear.loading == ShearParams::Loading::kMonotonic) {
+void add_results(Json& j, const Case& c, const solver::ShearSummary& s) {
+  if (c.shear.loading == solver::ShearParams::Loading::kMonotonic) {
     j["peak_friction_deg"] = rounded(s.peak_friction_deg);
     j["peak_friction_definition"] = "max atan(tau/sigma_v) where sigma_v >= sigma_v0";
     j["large_strain_friction_deg"] = rounded(s.large_strain_friction_deg);
@@ -193,7 +194,7 @@ void add_results(Json& j, const Case& c, const ShearSummary& s) {
 }
 
 // The regime (Roux and Combe; GDR MiDi) and the energy balance (series.csv).
-void add_regime(Json& j, const ShearSummary& s) {
+void add_regime(Json& j, const solver::ShearSummary& s) {
   j["peak_sigma_v_Pa"] = rounded(s.peak_sigma_v);
   j["kappa_min"] = reached(s.kappa_min);
   j["kappa_max"] = reached(s.kappa_max);
@@ -244,8 +245,8 @@ void add_bands(Json& j, const FinalBand& band, const std::optional<analysis::Act
 
 }  // namespace
 
-void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, const ShearSummary& s,
-                   const std::vector<ShearSample>& samples, const FinalBand& band,
+void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, const solver::ShearSummary& s,
+                   const std::vector<solver::ShearSample>& samples, const FinalBand& band,
                    const std::optional<analysis::ActiveBand>& active) {
   Json j = Json::object();
   add_specimen(j, c, r);
@@ -263,9 +264,9 @@ void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, cons
   write_json_file((dir / "summary.json").string(), j);
 }
 
-void print_summary(const Case& c, const ShearSummary& s, bool quiet) {
+void print_summary(const Case& c, const solver::ShearSummary& s, bool quiet) {
   if (quiet) return;
-  if (c.shear.loading == ShearParams::Loading::kMonotonic) {
+  if (c.shear.loading == solver::ShearParams::Loading::kMonotonic) {
     std::printf(
         "  peak mobilised friction angle %.2f deg at gamma %.4f (where sigma_v >= sigma_v0); "
         "mean over the last third %.2f deg; peak tau %.4g Pa\n",
@@ -276,7 +277,7 @@ void print_summary(const Case& c, const ShearSummary& s, bool quiet) {
   for (std::size_t k = 0; k < s.cycles.size(); ++k)
     std::printf("  %5zu  %13.5g  %12.5g  %19.5g\n", k + 1, s.cycles[k].peak_tau, s.cycles[k].min_tau,
                 s.cycles[k].sigma_v_end);
-  if (c.shear.loading != ShearParams::Loading::kCyclicStress) return;
+  if (c.shear.loading != solver::ShearParams::Loading::kCyclicStress) return;
   auto cycles = [](double n) {
     return n < 0.0 ? std::string("not reached") : std::to_string(n).substr(0, 6) + " cycles";
   };

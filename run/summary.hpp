@@ -22,7 +22,7 @@ struct FinalBand {
   bool measured = false;
   double fwhm_d = 0.0, w10_90_d = 0.0, erf_d = 0.0, centre_mm = 0.0;
 };
-FinalBand final_band(const World& world, const ShearTest& test);
+FinalBand final_band(const solver::World& world, const solver::ShearTest& test);
 
 // The active band over the last third of a monotonic shear (where the
 // large-strain friction is taken too), from the run's states in dir/states:
@@ -31,8 +31,8 @@ FinalBand final_band(const World& world, const ShearTest& test);
 std::optional<analysis::ActiveBand> run_active_band(const std::filesystem::path& dir, const Case& c);
 
 // Writes dir/summary.json (under a temporary name, renamed when complete).
-void write_summary(const std::filesystem::path& dir, const Case& c, const CaseResult& r, const ShearSummary& s,
-                   const std::vector<ShearSample>& samples, const FinalBand& band,
+void write_summary(const std::filesystem::path& dir, const Case& c, const CaseResult& r, const solver::ShearSummary& s,
+                   const std::vector<solver::ShearSample>& samples, const FinalBand& band,
                    const std::optional<analysis::ActiveBand>& active);
 
 // Every key write_summary may write, with what it holds.
@@ -42,6 +42,6 @@ struct SummaryKey {
 const std::vector<SummaryKey>& summary_keys();
 
 // The results on stdout (unless quiet).
-void print_summary(const Case& c, const ShearSummary& s, bool quiet);
+void print_summary(const Case& c, const solver::ShearSummary& s, bool quiet);
 
 }  // namespace ovaldem::run

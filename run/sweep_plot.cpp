@@ -11,7 +11,9 @@
 #include <stdexcept>
 
 #include "run/interval.hpp"
-#include "run/sweep_points.hpp"
+#include "run/point_status.hpp"
+#include "run/shared_specimen.hpp"
+#include "run/sweep_table.hpp"
 
 namespace ovaldem::run {
 

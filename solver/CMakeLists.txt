@@ -11,6 +11,7 @@ add_library(ovaldem_solver
   leapfrog.cpp
   simd.cpp
   world.cpp
+  plate.cpp
   step_traffic.cpp
   stability.cpp
   scenes.cpp

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 struct ContactGeometry {
   double nx, ny;   // unit normal from the first body towards the second
@@ -366,4 +366,4 @@ inline bool collide_ellipse_ellipse(double dx, double dy, const EllipsePose& a, 
   return finish(dx, dy, here, ux, uy, step, inv_g2, w, g, converged);
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

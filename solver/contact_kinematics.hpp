@@ -7,7 +7,7 @@
 #include "solver/collide.hpp"
 #include "solver/contact_law.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // Relative velocity of body 2 with respect to body 1 at the contact point,
 // resolved along the normal (as an approach rate) and the tangent t = perp(n).
@@ -31,4 +31,4 @@ inline Force2 force_on_first(const ContactGeometry& g, const ContactForce& f) {
   return {-f.normal * g.nx - f.tangential * g.ny, -f.normal * g.ny + f.tangential * g.nx};
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 void require(bool ok, const char* key, double value, const char* rule) {
@@ -34,4 +34,4 @@ ContactLaw::ContactLaw(const ContactParams& p)
   require(std::isfinite(p.cohesion) && p.cohesion >= 0.0, "cohesion", p.cohesion, "the cohesion must be >= 0 N");
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // Parameters as the user gives them; Table 1 of the paper by default.
 struct ContactParams {
@@ -91,4 +91,4 @@ inline ContactLosses contact_losses(const ContactLaw& law, double overlap, doubl
           f.tangential * (spring_before + slip_rate * dt - spring_after)};
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 double Stress2::deviatoric() const { return std::hypot(0.5 * (xx - yy), xy); }
 
@@ -106,4 +106,4 @@ ContactNetwork contact_network(const World& world) {
   return net;
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

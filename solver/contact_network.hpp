@@ -21,7 +21,7 @@
 
 #include "solver/world.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 constexpr std::int32_t kBottomPlateId = -1, kTopPlateId = -2;
 
@@ -61,4 +61,4 @@ struct ContactNetwork {
 // Throws NumericalBlowup when the evaluation does.
 ContactNetwork contact_network(const World& world);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -3,7 +3,7 @@
 
 #include <array>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 std::uint32_t crc32(std::string_view bytes) {
   static const auto table = [] {
@@ -20,4 +20,4 @@ std::uint32_t crc32(std::string_view bytes) {
   return c ^ 0xFFFFFFFFu;
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string_view>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 std::uint32_t crc32(std::string_view bytes);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -21,7 +21,7 @@
 
 #include "solver/contact_law.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // Accumulated every step since World::reset_ledger() [J].
 struct EnergyLedger {
@@ -40,4 +40,4 @@ struct EnergyState {
   double potential = 0.0;  // of the free elements in gravity, -m g.x (x unwrapped)
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -5,7 +5,7 @@
 
 #include "solver/simd.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 
@@ -104,4 +104,4 @@ LeapfrogResult leapfrog_block(const LeapfrogJob& job, std::size_t begin, std::si
                    : leapfrog_disks(job, begin, end - begin, scratch);
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -10,7 +10,7 @@
 
 #include "solver/particles.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 constexpr std::size_t kElementBlock = 128;
 
@@ -44,4 +44,4 @@ struct LeapfrogResult {
 LeapfrogResult leapfrog_block(const LeapfrogJob& job, std::size_t begin, std::size_t end,
                               const LeapfrogScratch& scratch);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -8,7 +8,7 @@
 
 #include "solver/world.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 double kinetic_energy(const Particles& p) {
   double e = 0.0;
@@ -50,4 +50,4 @@ std::uint64_t state_hash(const Particles& p) {
   return h;
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -6,7 +6,7 @@
 
 #include "solver/particles.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 class World;
 
@@ -26,4 +26,4 @@ double coordination_number(const World& world);
 // FNV-1a hash of the bits of positions, angles and velocities, by element id.
 std::uint64_t state_hash(const Particles& p);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

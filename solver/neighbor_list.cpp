@@ -10,7 +10,7 @@
 
 #include "solver/spatial_order.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 
@@ -306,4 +306,4 @@ std::size_t NeighborList::bytes() const {
          cap(cell_of_) + cap(cell_start_) + cap(cell_items_) + cap(history_) + cap(history_start_);
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -35,7 +35,7 @@
 #include "solver/particles.hpp"
 #include "solver/thread_pool.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // Pairs per block of the force pass: a block's scratch (12 kB) stays in L1.
 constexpr std::size_t kPairBlock = 128;
@@ -183,4 +183,4 @@ class NeighborList {
   std::vector<Found> found_;  // the pairs found by threads 1, 2, ... (thread 0's go to pairs_)
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

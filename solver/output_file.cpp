@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 
@@ -77,4 +77,4 @@ std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

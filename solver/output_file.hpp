@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // Writes `bytes` to `temp` (default: path + ".part") and renames it to
 // `path`. Throws std::runtime_error "cannot write PATH: REASON" and removes
@@ -35,4 +35,4 @@ std::string csv_field(const std::string& text);
 // stream failed (EIO when errno says nothing).
 std::string write_error(const std::string& path);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -8,7 +8,7 @@
 #include "solver/contact_kinematics.hpp"
 #include "solver/simd.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 void PairForces::resize(std::size_t pairs) {
   fx.resize(pairs + 1);
@@ -386,4 +386,4 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
   result.stress = {sxx, syy, sxy, syx};
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

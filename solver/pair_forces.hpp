@@ -27,7 +27,7 @@
 #include "solver/neighbor_list.hpp"
 #include "solver/particles.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // The forces of the last step, for M pairs: (fx, fy)[k] acts on pair k's
 // first body i and its reverse on the second body j; torque[k] turns i and
@@ -99,4 +99,4 @@ struct PairForceJob {
 void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t end, PairScratch& scratch,
                        PairBlockResult& result);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

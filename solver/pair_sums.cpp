@@ -5,7 +5,7 @@
 
 #include "solver/simd.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // Each thread indexes the elements of its share of the element blocks,
 // scanning all the pairs for theirs in increasing pair order: the same
@@ -127,4 +127,4 @@ double PairSums::slot_bytes_per_element() const {
                         : static_cast<double>(slots_.size() * sizeof(slots_[0])) / static_cast<double>(count_.size());
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

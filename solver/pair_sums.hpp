@@ -21,7 +21,7 @@
 #include "solver/pair_forces.hpp"
 #include "solver/thread_pool.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // The pair blocks [first, last] an element block's pairs lie in (none:
 // last < first).
@@ -51,4 +51,4 @@ class PairSums {
   std::vector<std::int32_t> count_;  // scratch of index()
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

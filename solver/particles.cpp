@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 std::size_t Particles::add(double px, double py, double angle, double a, double b, double rho, double thickness) {
   const std::size_t i = size();
@@ -57,4 +57,4 @@ Particles::Shapes Particles::shapes() const {
   return disks == size() ? Shapes::kDisks : disks == 0 ? Shapes::kOvals : Shapes::kMixed;
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

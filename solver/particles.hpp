@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 enum Layer : std::uint8_t { kFree = 0, kBottomLayer = 1, kTopLayer = 2 };
 
@@ -113,4 +113,4 @@ struct Particles {
   }
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

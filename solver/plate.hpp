@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 enum class PlateDrive {
   kFixed,     // does not move
@@ -39,6 +39,12 @@ struct Plate {
   // on the boundary is (fx + layer_fx, fy + layer_fy).
   double layer_fx = 0.0, layer_fy = 0.0;
 
+  // One step (dt [s]) of its drive: a fixed plate stands, a velocity-driven
+  // one moves with (vx, vy), a stress-driven one sets vy from the stress its
+  // contacts gave it over `area` (width x thickness) first. `side` is -1 for
+  // the bottom plate, +1 for the top.
+  void advance(int side, double dt, double area);
+
   double boundary_fx() const { return fx + layer_fx; }
   double boundary_fy() const { return fy + layer_fy; }
 
@@ -47,4 +53,4 @@ struct Plate {
   std::vector<std::uint8_t> touching;
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

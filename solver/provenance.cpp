@@ -6,7 +6,7 @@
 
 #include "solver/simd.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 std::string version_with_commit() {
   const Provenance& p = provenance();
@@ -22,4 +22,4 @@ std::string provenance_line() {
          (*p.build_type ? p.build_type : "unspecified") + "\nsimd " + simd::name(simd::level());
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 struct Provenance {
   const char* version;     // the project's version (CMakeLists.txt)
@@ -26,4 +26,4 @@ std::string software_name();
 // The --version text: version, commit, build type and SIMD level.
 std::string provenance_line();
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <random>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 class Random {
  public:
@@ -19,4 +19,4 @@ class Random {
   std::mt19937_64 engine_;
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

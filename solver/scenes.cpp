@@ -9,7 +9,7 @@
 #include "solver/measures.hpp"
 #include "solver/random.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
   if (spec.count <= 0) throw std::invalid_argument("element count must be > 0");
@@ -63,4 +63,4 @@ long settle(World& world, double ke_per_element, long max_steps, const std::func
   return steps;
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

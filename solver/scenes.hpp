@@ -7,7 +7,7 @@
 
 #include "solver/world.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // The paper's assembly (section 2): `count` elements with equivalent
 // diameters uniform in [d_min, d_max] (mean 3 mm), all of one flatness ratio
@@ -37,4 +37,4 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec);
 long settle(World& world, double ke_per_element, long max_steps, const std::function<void(double)>& progress = {},
             double damping = 0.0, long* damped_steps = nullptr);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -10,7 +10,7 @@
 
 #include "solver/measures.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 const char* loading_name(ShearParams::Loading loading) {
   switch (loading) {
@@ -320,4 +320,4 @@ ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParam
   return out;
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -13,7 +13,7 @@
 
 #include "solver/world.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 struct ShearParams {
   enum class Loading { kMonotonic, kCyclic, kCyclicStress };
@@ -196,4 +196,4 @@ struct ShearSummary {
 // noisy numbers, not a strength.
 ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParams& params, double sigma_floor);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ovaldem::simd {
+namespace ovaldem::solver::simd {
 
 namespace {
 
@@ -55,4 +55,4 @@ const char* name(Level level) {
   }
 }
 
-}  // namespace ovaldem::simd
+}  // namespace ovaldem::solver::simd

@@ -22,7 +22,7 @@
 //   })
 // defines `scale` (the dispatcher) and one clone per level.
 
-namespace ovaldem::simd {
+namespace ovaldem::solver::simd {
 
 enum class Level { kBaseline = 0, kAvx2 = 1, kAvx512 = 2 };
 
@@ -30,17 +30,17 @@ enum class Level { kBaseline = 0, kAvx2 = 1, kAvx512 = 2 };
 Level level();
 const char* name(Level level);
 
-}  // namespace ovaldem::simd
+}  // namespace ovaldem::solver::simd
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define OVALDEM_SIMD_KERNEL(ret, name, params, args, ...)                                            \
   __attribute__((target("arch=x86-64-v4,prefer-vector-width=256"))) ret name##_v4 params __VA_ARGS__ \
       __attribute__((target("arch=x86-64-v3")))                                                      \
       ret name##_v3 params __VA_ARGS__ ret name##_v1 params __VA_ARGS__ ret name params {            \
-    switch (::ovaldem::simd::level()) {                                                              \
-      case ::ovaldem::simd::Level::kAvx512:                                                          \
+    switch (::ovaldem::solver::simd::level()) {                                                      \
+      case ::ovaldem::solver::simd::Level::kAvx512:                                                  \
         return name##_v4 args;                                                                       \
-      case ::ovaldem::simd::Level::kAvx2:                                                            \
+      case ::ovaldem::solver::simd::Level::kAvx2:                                                    \
         return name##_v3 args;                                                                       \
       default:                                                                                       \
         return name##_v1 args;                                                                       \

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 Snapshot make_snapshot(const World& world, const ShearState* reference, const std::string& case_name) {
   const Particles& p = world.particles();
@@ -58,4 +58,4 @@ Snapshot make_snapshot(const World& world, const ShearState* reference, const st
   return s;
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

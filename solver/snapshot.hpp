@@ -12,7 +12,7 @@
 #include "solver/shear_test.hpp"
 #include "solver/world.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // The strain window an incremental snapshot's displacements span: from the
 // state `start_name` (step0, gamma0) to the snapshot itself (`end_name`).
@@ -53,4 +53,4 @@ struct Snapshot {
 
 Snapshot make_snapshot(const World& world, const ShearState* reference, const std::string& case_name);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

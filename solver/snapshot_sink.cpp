@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 AsyncSink::AsyncSink(std::unique_ptr<SnapshotSink> inner, std::size_t capacity)
     : inner_(std::move(inner)), capacity_(capacity) {
@@ -85,4 +85,4 @@ void AsyncSink::close() {
   rethrow_locked();
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -15,7 +15,7 @@
 
 #include "solver/snapshot.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 class SnapshotSink {
  public:
@@ -52,4 +52,4 @@ class AsyncSink : public SnapshotSink {
   std::thread worker_;
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

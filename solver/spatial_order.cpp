@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 
@@ -48,4 +48,4 @@ void apply_order(Particles& p, const std::vector<std::int32_t>& order) {
   p.for_each_array([&](auto& v) { apply_order(v, order); });
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -12,7 +12,7 @@
 
 #include "solver/particles.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // The new order of the slots: order[s] is the old slot that goes to slot s.
 // Cells are squares of side `cell` [m] from x = 0 and the lowest centre;
@@ -30,4 +30,4 @@ void apply_order(std::vector<T>& v, const std::vector<std::int32_t>& order) {
 // Every per-element array of p.
 void apply_order(Particles& p, const std::vector<std::int32_t>& order);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

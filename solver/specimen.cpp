@@ -9,7 +9,7 @@
 
 #include "solver/measures.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 
@@ -176,4 +176,4 @@ Specimen prepare_specimen(const WorldParams& base, const PreparationParams& prep
   return prepare_at_density(base, prep, progress, threads);
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

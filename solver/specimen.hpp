@@ -16,7 +16,7 @@
 
 #include "solver/scenes.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // A specimen at a chosen density: the deposition friction is searched for,
 // by bisection between the two ends of what the preparation can make
@@ -86,4 +86,4 @@ Specimen prepare_specimen(const WorldParams& world, const PreparationParams& pre
 // Area of the elements over the area between the plates.
 double specimen_packing_fraction(const World& world);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

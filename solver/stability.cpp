@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 double critical_time_step(const Particles& p, const ContactParams& contact, const ContactParams& wall) {
   const double k = std::max({contact.kn, contact.kt, wall.kn, wall.kt});
@@ -20,4 +20,4 @@ double critical_time_step(const Particles& p, const ContactParams& contact, cons
   return 2.0 / std::sqrt(omega2_max);
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -5,7 +5,7 @@
 #include "solver/contact_law.hpp"
 #include "solver/particles.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // dt_crit = 2 / omega_max over all particles, where omega_max is the highest
 // frequency of one particle held by one contact spring k = max(kn, kt) of
@@ -14,4 +14,4 @@ namespace ovaldem {
 // Several contacts raise the frequency further; users keep dt well below.
 double critical_time_step(const Particles& p, const ContactParams& contact, const ContactParams& wall);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -17,7 +17,7 @@
 #include "solver/crc32.hpp"
 #include "solver/output_file.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 
@@ -500,4 +500,4 @@ std::vector<std::string> state_files(const std::string& dir) {
   return files;
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -55,7 +55,7 @@
 #include "solver/shear_test.hpp"
 #include "solver/world.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 struct SavedState {
   World world;
@@ -77,4 +77,4 @@ SavedState parse_state(std::string_view bytes, const std::string& path);
 // it cannot be read or holds none.
 std::vector<std::string> state_files(const std::string& dir);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "solver/step_traffic.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 
@@ -90,4 +90,4 @@ StepTraffic step_traffic(const World& world, double steps_per_rebuild) {
   return t;
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -18,7 +18,7 @@
 
 #include "solver/world.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 struct PhaseTraffic {
   double read = 0.0, written = 0.0;  // [bytes per element per step]
@@ -36,4 +36,4 @@ struct StepTraffic {
 // every `steps_per_rebuild` steps.
 StepTraffic step_traffic(const World& world, double steps_per_rebuild);
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

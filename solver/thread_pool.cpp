@@ -10,7 +10,7 @@
 #include <immintrin.h>
 #endif
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 
@@ -109,4 +109,4 @@ void ThreadPool::work(int thread) {
   }
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // The CPUs this process may run on: its affinity mask (what taskset, a
 // cgroup's cpuset and Slurm's task binding set), else the machine's cores.
@@ -102,4 +102,4 @@ class ThreadPoolHandle {
   std::unique_ptr<ThreadPool> pool_;
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

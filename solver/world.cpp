@@ -14,7 +14,7 @@
 #include "solver/spatial_order.hpp"
 #include "solver/stability.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 namespace {
 
@@ -165,8 +165,9 @@ void World::step() {
   contacts_requested_ = false;
   energy_requested_ = false;
   net_forces_requested_ = false;
-  if (bottom_.active) drive_plate(bottom_, -1);
-  if (top_.active) drive_plate(top_, +1);
+  const double area = params_.width * params_.thickness;
+  if (bottom_.active) bottom_.advance(-1, params_.dt, area);
+  if (top_.active) top_.advance(+1, params_.dt, area);
   lap(phase_times_.elements);
   phase_times_.steps += timing_ ? 1 : 0;
   time_ += params_.dt;
@@ -523,22 +524,6 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
   }
 }
 
-void World::drive_plate(Plate& plate, int side) {
-  const double dt = params_.dt;
-  if (plate.drive == PlateDrive::kFixed) {
-    plate.vx = plate.vy = 0.0;
-    return;
-  }
-  if (plate.drive == PlateDrive::kStress) {
-    const double stress = side * plate.fy / (params_.width * params_.thickness);
-    const double speed =
-        std::clamp(plate.servo_gain * (plate.target_stress - stress), -plate.max_speed, plate.max_speed);
-    plate.vy = -side * speed;  // towards the specimen while the stress is low
-  }
-  plate.x += plate.vx * dt;
-  plate.y += plate.vy * dt;
-}
-
 int World::glue_layer(Layer layer, double reach) {
   Plate& plate = layer == kTopLayer ? top_ : bottom_;
   const int side = layer == kTopLayer ? +1 : -1;
@@ -592,4 +577,4 @@ std::size_t World::bytes() const {
   return total + neighbors_.bytes();
 }
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -41,7 +41,7 @@
 #include "solver/plate.hpp"
 #include "solver/thread_pool.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 
 // Neighbour-list rebuilds between two spatial re-sorts of the elements.
 constexpr long kReorderEvery = 8;
@@ -241,7 +241,6 @@ class World {
   // `near`: within reach of the plate (else no contact, without a root).
   void plate_contact(Plate& plate, int side, std::size_t i, bool near, double& fx, double& fy, double& torque,
                      ElementBlockResult& r);
-  void drive_plate(Plate& plate, int side);
   void index_ids();
 
   WorldParams params_;
@@ -291,4 +290,4 @@ class World {
   } split_;
 };
 
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

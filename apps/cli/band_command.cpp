@@ -80,7 +80,7 @@ void plot_band_history(const render::BandHistory& h, const run::BandOptions& o, 
             std::filesystem::path(o.input).filename().string() + ")";
   p.x_label = gamma_known ? "\xce\xb3 [%]" : "frame";
   render::write_png(o.plot, render::draw_band_history(h, p).image,
-                    {{"Software", software_name()}, {"Plot", "band evolution"}});
+                    {{"Software", solver::software_name()}, {"Plot", "band evolution"}});
   std::fprintf(stderr, "wrote %s (%zu %s with a band)\n", o.plot.c_str(), h.fwhm.x.size(), what);
 }
 
@@ -185,7 +185,7 @@ int run_band_movie(const run::BandOptions& o) {
 // (tracked), or with --from-gamma its mean and spread over the windows in
 // the range.
 int run_band_states(const run::BandOptions& o) {
-  const std::vector<std::string> files = state_files(o.input);
+  const std::vector<std::string> files = solver::state_files(o.input);
   if (o.window > 0.0 && o.from_gamma >= 0.0) {
     print_active_band(run::active_band_of_states(files, {o.window, o.from_gamma, o.to_gamma}, o.bin_diameters), o,
                       "particles");
@@ -202,8 +202,8 @@ int run_band_states(const run::BandOptions& o) {
   std::printf("%s", kBandCsvHeader);
   long k = 0;
   for (const std::string& path : files) {
-    const SavedState st = load_state(path);
-    Snapshot s = make_snapshot(st.world, st.shear ? &*st.shear : nullptr, "");
+    const solver::SavedState st = solver::load_state(path);
+    solver::Snapshot s = solver::make_snapshot(st.world, st.shear ? &*st.shear : nullptr, "");
     const double d = o.mean_diameter_mm > 0.0 ? o.mean_diameter_mm * 1e-3 : analysis::mean_diameter(s);
     analysis::WindowBand w;
     w.gamma = s.gamma;
@@ -279,7 +279,7 @@ int run_band(const run::BandOptions& o) {
                  {at(b.fwhm_lo), b.fwhm_lo * 1e3, "half max"},
                  {at(b.fwhm_hi), b.fwhm_hi * 1e3, "half max"}};
     const render::Plot plot = render::draw_plot({u, slope}, p);
-    render::write_png(o.plot, plot.image, {{"Software", software_name()}, {"Plot", "band profile"}});
+    render::write_png(o.plot, plot.image, {{"Software", solver::software_name()}, {"Plot", "band profile"}});
   }
   if (o.json) {
     std::printf("%s\n", run::band_result_json(r).dump().c_str());

@@ -30,8 +30,8 @@ int run_demo(const DemoOptions& options) {
   run_case(c, dir.string(), movie, run::Existing::kOverwrite);
 
   // The final frame as a figure-quality PNG, with the paper's Fig. 6 arrows.
-  const SavedState final_state = load_state((dir / "final.state").string());
-  const Snapshot snap = make_snapshot(final_state.world, &*final_state.shear, c.name);
+  const solver::SavedState final_state = solver::load_state((dir / "final.state").string());
+  const solver::Snapshot snap = solver::make_snapshot(final_state.world, &*final_state.shear, c.name);
   render::GlContext gl;
   render::EllipseRenderer renderer(gl);
   render::FigureOptions fig;

@@ -214,7 +214,7 @@ void write_table(const fs::path& dir, const std::vector<Row>& rows, const std::s
       "# " + command +
       (command.find("--quick") != std::string::npos ? " (reduced: 150 elements, 3 cm cell, 2% strain, 2 cycles of 1%)"
                                                     : "") +
-      "\n\nWritten by `" + command + "` with ovaldem " + version_with_commit() + ". Total wall time " +
+      "\n\nWritten by `" + command + "` with ovaldem " + solver::version_with_commit() + ". Total wall time " +
       number(total_seconds, "%.0f") + " s.\n\n";
   run::Json spreads = run::Json::array();
   if (seeds > 1) {
@@ -261,15 +261,16 @@ void write_table(const fs::path& dir, const std::vector<Row>& rows, const std::s
     j["over_seeds"] = spreads;
   }
   run::add_provenance(j);
-  write_text_file((dir / "summary.md").string(), md);
+  solver::write_text_file((dir / "summary.md").string(), md);
   run::write_json_file((dir / "summary.json").string(), j);
 }
 
 // The work of a shear, for the order of the queue: steps times elements,
 // ovals counted twice.
 double shear_work(const run::Case& c) {
-  const ShearParams& s = c.shear;
-  const double path = s.loading == ShearParams::Loading::kCyclic ? 4.0 * s.amplitude * s.cycles : s.final_strain;
+  const solver::ShearParams& s = c.shear;
+  const double path =
+      s.loading == solver::ShearParams::Loading::kCyclic ? 4.0 * s.amplitude * s.cycles : s.final_strain;
   return path / (s.strain_rate * c.world.dt) * c.preparation.assembly.count *
          (c.preparation.assembly.flatness < 1.0 ? 2.0 : 1.0);
 }
@@ -283,7 +284,7 @@ void run_side_by_side(std::vector<run::Case>& cases, const std::vector<run::Movi
   struct Specimens {
     std::string key;
     std::vector<std::size_t> cases;
-    std::optional<Specimen> specimen;
+    std::optional<solver::Specimen> specimen;
     double seconds = 0.0;
     bool started = false;
   };
@@ -345,7 +346,7 @@ void run_side_by_side(std::vector<run::Case>& cases, const std::vector<run::Movi
           const run::Case c = cases[prepare->cases.front()];
           held.unlock();
           double seconds = 0.0;
-          Specimen s = run::prepare_case(c, seconds, quiet);
+          solver::Specimen s = run::prepare_case(c, seconds, quiet);
           held.lock();
           prepare->seconds = seconds;
           report("prepared the specimen of " + label(rows[prepare->cases.front()]) + ": packing fraction " +
@@ -413,7 +414,7 @@ int run_paper(const PaperOptions& o) {
       r.seed = c.preparation.assembly.seed;
       r.own_seed = k == 0;
       r.folder = k == 0 ? dir / r.name : dir / ("seed" + std::to_string(r.seed)) / r.name;
-      r.cyclic = c.shear.loading == ShearParams::Loading::kCyclic;
+      r.cyclic = c.shear.loading == solver::ShearParams::Loading::kCyclic;
       run::MovieRequest movie;  // the figures' runs, the cases' own seeds, have the movies
       if (!r.cyclic && k == 0) {
         movie.movie = (dir / (r.name + ".mp4")).string();

@@ -16,8 +16,8 @@ int run_prepare(const std::string& case_path, const std::string& out_state, int 
   std::printf("ovaldem prepare %s (%d elements, flatness %.2f, sigma_v0 %.4g Pa)\n", c.name.c_str(),
               c.preparation.assembly.count, c.preparation.assembly.flatness, c.preparation.sigma_v0);
   double seconds = 0.0;
-  const Specimen s = run::prepare_case(c, seconds);
-  save_state(out_state, s.world);
+  const solver::Specimen s = run::prepare_case(c, seconds);
+  solver::save_state(out_state, s.world);
   std::printf("  wrote %s\n", out_state.c_str());
   return 0;
 }

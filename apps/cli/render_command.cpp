@@ -12,9 +12,9 @@
 namespace ovaldem::cli {
 
 int run_render(const run::RenderOptions& o) {
-  const SavedState saved = load_state(o.state);
-  const Snapshot snap =
-      make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr, std::filesystem::path(o.state).stem().string());
+  const solver::SavedState saved = solver::load_state(o.state);
+  const solver::Snapshot snap = solver::make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr,
+                                                      std::filesystem::path(o.state).stem().string());
   const render::Figure figure = run::render_figure_of(o, snap);
   render::write_png(o.out, figure.image, figure.metadata, o.dpi);
   std::printf("wrote %s (%d x %d px, %s in [%g, %g])\n", o.out.c_str(), figure.image.width, figure.image.height,

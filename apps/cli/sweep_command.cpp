@@ -26,8 +26,10 @@
 #include "run/case_file.hpp"
 #include "run/child_process.hpp"
 #include "run/interrupt.hpp"
+#include "run/point_status.hpp"
+#include "run/shared_specimen.hpp"
 #include "run/study_file.hpp"
-#include "run/sweep_points.hpp"
+#include "run/sweep_table.hpp"
 
 namespace ovaldem::cli {
 

@@ -15,6 +15,7 @@
 #include "apps/cli/command.hpp"
 #include "apps/cli/commands.hpp"
 #include "apps/options/common_options.hpp"
+#include "apps/view/access.hpp"
 #include "apps/view/study_view.hpp"
 #include "apps/view/view_server.hpp"
 #include "run/case_file.hpp"

@@ -35,7 +35,7 @@ std::string must_exist(const fs::path& p);
 // file it came from (none for one a callback or a Simulation hands over).
 struct State {
   std::optional<std::string> path;
-  Snapshot snap;
+  solver::Snapshot snap;
 };
 
 // A figure as `ovaldem render` or `ovaldem plot` writes it.

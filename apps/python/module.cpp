@@ -13,7 +13,7 @@ PYBIND11_MODULE(_ovaldem, m) {
   using namespace ovaldem::python;
   m.doc() = "The C++ half of the ovaldem package (import ovaldem, not this)";
   m.attr("__version__") = OVALDEM_VERSION;
-  m.attr("__commit__") = ovaldem::provenance().commit;  // the build's (solver/provenance.hpp)
+  m.attr("__commit__") = ovaldem::solver::provenance().commit;  // the build's (solver/provenance.hpp)
   // ovaldem.Error, and beneath it each error that has a standard kind as a
   // subclass of that kind too: `except FileNotFoundError` catches a missing file.
   static py::exception<void> error(m, "Error", PyExc_Exception);

@@ -13,11 +13,13 @@
 #include "apps/python/bindings.hpp"
 #include "run/case_file.hpp"
 #include "run/interrupt.hpp"
+#include "run/point_status.hpp"
 #include "run/run_case.hpp"
 #include "run/series_csv.hpp"
+#include "run/shared_specimen.hpp"
 #include "run/stepped_run.hpp"
 #include "run/study_file.hpp"
-#include "run/sweep_points.hpp"
+#include "run/sweep_table.hpp"
 #include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 
@@ -27,8 +29,8 @@ namespace {
 using run::Existing;
 using run::RunWatcher;
 
-State state_of(const World& w, const ShearState* shear, const std::string& title = "") {
-  return {std::nullopt, make_snapshot(w, shear, title)};
+State state_of(const solver::World& w, const solver::ShearState* shear, const std::string& title = "") {
+  return {std::nullopt, solver::make_snapshot(w, shear, title)};
 }
 
 // progress(stage, fraction) from the solver's thread, under the GIL; None: no progress.
@@ -48,7 +50,7 @@ run::RunWatcher watcher_of(const py::object& callback, long every, const py::obj
   watcher.progress = sink_of(progress);
   watcher.shear_every = every;
   if (!callback.is_none())
-    watcher.shear = [callback](const World& w, const ShearTest& t) {
+    watcher.shear = [callback](const solver::World& w, const solver::ShearTest& t) {
       py::gil_scoped_acquire gil;
       if (callback(state_of(w, &t.state())).is(py::bool_(false))) run::request_stop();
     };
@@ -81,7 +83,7 @@ run::Existing existing_of(bool resume, bool overwrite) {
 std::string out_of(const std::optional<fs::path>& out) { return out ? out->string() : ""; }
 
 py::object read_json(const fs::path& path) {
-  return py::module_::import("json").attr("loads")(read_text_file(must_exist(path)));
+  return py::module_::import("json").attr("loads")(solver::read_text_file(must_exist(path)));
 }
 
 py::object run(const run::Case& c, const std::optional<fs::path>& out, const py::object& callback, long every,
@@ -97,9 +99,9 @@ struct Simulation {
   run::SteppedRun run;
 
   State state() const {
-    const World* w = run.world();
+    const solver::World* w = run.world();
     if (!w) throw std::runtime_error("the simulation is fresh: prepare() the specimen first");
-    const ShearState* shear = run.test() ? &run.test()->state() : nullptr;
+    const solver::ShearState* shear = run.test() ? &run.test()->state() : nullptr;
     return state_of(*w, shear, run.case_().name);
   }
   py::object prepare(const py::object& callback, const py::object& progress) {
@@ -107,7 +109,7 @@ struct Simulation {
     watcher.quiet = true;
     watcher.progress = sink_of(progress);
     if (!callback.is_none())
-      watcher.prepare = [callback](const World& w, const char* stage, double fraction) {
+      watcher.prepare = [callback](const solver::World& w, const char* stage, double fraction) {
         py::gil_scoped_acquire gil;
         if (callback(state_of(w, nullptr), stage, fraction).is(py::bool_(false))) run::request_stop();
       };
@@ -124,9 +126,9 @@ struct Simulation {
     return read_json(run.directory() / "summary.json");
   }
   void save(const fs::path& path) const {
-    const World* w = run.world();
+    const solver::World* w = run.world();
     if (!w) throw std::runtime_error("the simulation is fresh: nothing to save");
-    save_state(path.string(), *w, run.test());
+    solver::save_state(path.string(), *w, run.test());
   }
 };
 

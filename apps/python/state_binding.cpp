@@ -16,15 +16,15 @@ namespace {
 
 State load(const fs::path& file) {
   const std::string path = must_exist(file);
-  const SavedState saved = load_state(path);
-  return {path, make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr, file.stem().string())};
+  const solver::SavedState saved = solver::load_state(path);
+  return {path, solver::make_snapshot(saved.world, saved.shear ? &*saved.shear : nullptr, file.stem().string())};
 }
 
 py::array_t<double> array_of(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
 
 // The columns of a table as `ovaldem export --format csv` names them (the
 // geometry first, then each field's components), each a numpy array.
-py::dict table(const Snapshot& s, const std::vector<exports::Field>& fields, std::size_t rows,
+py::dict table(const solver::Snapshot& s, const std::vector<exports::Field>& fields, std::size_t rows,
                const std::vector<std::pair<std::string, std::vector<double>>>& geometry) {
   py::dict out;
   for (const auto& [name, values] : geometry) out[py::str(name)] = array_of(values);
@@ -54,9 +54,9 @@ py::dict elements(const State& st) {
 }
 
 py::dict contacts(const State& st) {
-  const Snapshot& s = st.snap;
+  const solver::Snapshot& s = st.snap;
   std::vector<double> xi, yi, xj, yj;
-  for (const Contact& c : s.network.contacts) {
+  for (const solver::Contact& c : s.network.contacts) {
     xi.push_back(s.x[static_cast<std::size_t>(c.i)]);
     yi.push_back(s.y[static_cast<std::size_t>(c.i)]);
     xj.push_back(c.jx);

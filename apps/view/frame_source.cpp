@@ -32,7 +32,7 @@ std::size_t FrameList::size() const {
   return frames_.size();
 }
 
-std::shared_ptr<const Snapshot> FrameList::at(std::size_t index) const {
+std::shared_ptr<const solver::Snapshot> FrameList::at(std::size_t index) const {
   std::lock_guard lock(mutex_);
   if (index >= frames_.size()) throw no_frame(index, frames_.size());
   return frames_[index].snapshot;
@@ -58,7 +58,7 @@ render::BandHistory FrameList::band_history(std::size_t end) const {
   return h;
 }
 
-void FrameList::push(std::shared_ptr<const Snapshot> s) {
+void FrameList::push(std::shared_ptr<const solver::Snapshot> s) {
   Frame f{s, analysis::snapshot_band(*s), analysis::mean_diameter(*s)};  // outside the lock: a few milliseconds
   std::lock_guard lock(mutex_);
   frames_.push_back(std::move(f));
@@ -94,7 +94,7 @@ void StateDirectory::load_new(bool first) {
   namespace fs = std::filesystem;
   std::vector<std::string> files;
   try {
-    files = state_files(dir_);
+    files = solver::state_files(dir_);
   } catch (const std::runtime_error&) {
     if (first) throw;
     return;  // gone for a moment: keep what we have
@@ -103,10 +103,10 @@ void StateDirectory::load_new(bool first) {
     if (!last_.empty() && file <= last_) continue;
     last_ = file;  // tried once, good or bad
     try {
-      const SavedState st = load_state(file);
+      const solver::SavedState st = solver::load_state(file);
       // Titled like `ovaldem render` titles a state: by its file's stem.
-      frames_.push(std::make_shared<const Snapshot>(
-          make_snapshot(st.world, st.shear ? &*st.shear : nullptr, fs::path(file).stem().string())));
+      frames_.push(std::make_shared<const solver::Snapshot>(
+          solver::make_snapshot(st.world, st.shear ? &*st.shear : nullptr, fs::path(file).stem().string())));
     } catch (const std::runtime_error& e) {
       if (first) throw;
       std::fprintf(stderr, "ovaldem view: skipping %s\n", e.what());
@@ -162,24 +162,24 @@ LiveRun::~LiveRun() {
   thread_.join();
 }
 
-std::shared_ptr<const Snapshot> FrameSource::windowed(std::size_t index, double window) {
-  const std::shared_ptr<const Snapshot> now = frame(index);
+std::shared_ptr<const solver::Snapshot> FrameSource::windowed(std::size_t index, double window) {
+  const std::shared_ptr<const solver::Snapshot> now = frame(index);
   const std::string name = "frame " + std::to_string(index);
   if (!now->has_reference) {
-    auto still = std::make_shared<Snapshot>(*now);
-    still->window = StrainWindow{window, now->step, now->gamma, 0.0, name, name};
+    auto still = std::make_shared<solver::Snapshot>(*now);
+    still->window = solver::StrainWindow{window, now->step, now->gamma, 0.0, name, name};
     return still;
   }
   std::vector<double> gammas;
   std::vector<std::size_t> sheared;
   for (std::size_t i = 0; i < index; ++i)
-    if (const std::shared_ptr<const Snapshot> f = frame(i); f->has_reference) {
+    if (const std::shared_ptr<const solver::Snapshot> f = frame(i); f->has_reference) {
       gammas.push_back(f->gamma);
       sheared.push_back(i);
     }
   const std::optional<std::size_t> k = analysis::choose_window_start(gammas, now->gamma, window);
   const std::size_t start = k ? sheared[*k] : index;
-  return std::make_shared<Snapshot>(analysis::incremental(
+  return std::make_shared<solver::Snapshot>(analysis::incremental(
       *now, analysis::window_start(*frame(start), "frame " + std::to_string(start)), window, name));
 }
 
@@ -190,7 +190,7 @@ render::BandPanelAxes FrameSource::band_axes() const {
 
 render::StressPanelAxes LiveRun::panel_axes() const {
   render::StressPanelAxes axes = FrameSource::panel_axes();
-  const auto [lo, hi] = gamma_extent(case_.shear);
+  const auto [lo, hi] = solver::gamma_extent(case_.shear);
   axes.gamma_percent = render::nice_axis(100.0 * lo, 100.0 * hi);
   return axes;
 }
@@ -212,7 +212,7 @@ LiveRun::Status LiveRun::status() const {
   return {state_, stage_, message_, fraction_, frames_.size(), generation_};
 }
 
-void LiveRun::publish(std::shared_ptr<const Snapshot> s) {
+void LiveRun::publish(std::shared_ptr<const solver::Snapshot> s) {
   std::lock_guard lock(mutex_);  // the count and the generation change together
   if (frames_.size() >= kMaxFrames) {
     frames_.thin();
@@ -234,14 +234,15 @@ void LiveRun::run() {
   long calls = 0;
   // The checkpoint comes first, so that nothing is published once pause()
   // has returned (the frame of a paused checkpoint follows the resume).
-  watcher.prepare = [&](const World& world, const char* stage, double fraction) {
+  watcher.prepare = [&](const solver::World& world, const char* stage, double fraction) {
     checkpoint(stage, fraction);
-    if (calls++ % 5 == 0) publish(std::make_shared<const Snapshot>(make_snapshot(world, nullptr, case_.name)));
+    if (calls++ % 5 == 0)
+      publish(std::make_shared<const solver::Snapshot>(solver::make_snapshot(world, nullptr, case_.name)));
   };
   watcher.shear_every = std::max(1L, std::lround(0.002 / (case_.shear.strain_rate * case_.world.dt)));
-  watcher.shear = [&](const World& world, const ShearTest& test) {
+  watcher.shear = [&](const solver::World& world, const solver::ShearTest& test) {
     checkpoint("shear", test.progress());
-    publish(std::make_shared<const Snapshot>(make_snapshot(world, &test.state(), case_.name)));
+    publish(std::make_shared<const solver::Snapshot>(solver::make_snapshot(world, &test.state(), case_.name)));
   };
   State end = State::kDone;
   std::string message;

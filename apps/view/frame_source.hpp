@@ -27,19 +27,19 @@ class FrameList {
  public:
   std::size_t size() const;
   // Throws std::out_of_range for an index at or past size().
-  std::shared_ptr<const Snapshot> at(std::size_t index) const;
+  std::shared_ptr<const solver::Snapshot> at(std::size_t index) const;
   // gamma [%] and tau [kPa] of the frames [0, end) that have a shear reference.
   render::Series stress_history(std::size_t end) const;
   // The band's widths and centre of the frames [0, end) that have one.
   render::BandHistory band_history(std::size_t end) const;
   // Measures the frame's band (render::snapshot_band) once, here.
-  void push(std::shared_ptr<const Snapshot> s);
+  void push(std::shared_ptr<const solver::Snapshot> s);
   // Keeps every second frame (the first, the third, ...).
   void thin();
 
  private:
   struct Frame {
-    std::shared_ptr<const Snapshot> snapshot;
+    std::shared_ptr<const solver::Snapshot> snapshot;
     std::optional<analysis::BandWidth> band;
     double mean_diameter;
   };
@@ -54,7 +54,7 @@ class FrameSource {
   virtual bool live() const = 0;
   virtual std::size_t count() const = 0;
   // Throws std::out_of_range for an index at or past count().
-  virtual std::shared_ptr<const Snapshot> frame(std::size_t index) = 0;
+  virtual std::shared_ptr<const solver::Snapshot> frame(std::size_t index) = 0;
   // gamma [%] and tau [kPa] of the sheared frames up to `index` (the
   // stress-strain panel's curve); empty before the shear starts.
   virtual render::Series stress_history(std::size_t index) const = 0;
@@ -63,7 +63,7 @@ class FrameSource {
   // The frame at `index` over a strain window (analysis/strain_window.hpp),
   // its start among the frames before it; before the shear, the frame with
   // an empty window (nothing has moved over it).
-  std::shared_ptr<const Snapshot> windowed(std::size_t index, double window);
+  std::shared_ptr<const solver::Snapshot> windowed(std::size_t index, double window);
   // The same for all frames.
   render::Series stress_history() const { return count() ? stress_history(count() - 1) : render::Series{}; }
   // Fixed axes for the panel, so that the curve stays put while scrubbing:
@@ -86,7 +86,7 @@ class StateDirectory : public FrameSource {
   std::string title() const override { return title_; }
   bool live() const override { return false; }
   std::size_t count() const override { return frames_.size(); }
-  std::shared_ptr<const Snapshot> frame(std::size_t index) override { return frames_.at(index); }
+  std::shared_ptr<const solver::Snapshot> frame(std::size_t index) override { return frames_.at(index); }
   render::Series stress_history(std::size_t index) const override { return frames_.stress_history(index + 1); }
   render::BandHistory band_history(std::size_t index) const override { return frames_.band_history(index + 1); }
 
@@ -128,7 +128,7 @@ class LiveRun : public FrameSource {
   std::string title() const override { return case_.name; }
   bool live() const override { return true; }
   std::size_t count() const override { return frames_.size(); }
-  std::shared_ptr<const Snapshot> frame(std::size_t index) override { return frames_.at(index); }
+  std::shared_ptr<const solver::Snapshot> frame(std::size_t index) override { return frames_.at(index); }
   render::Series stress_history(std::size_t index) const override { return frames_.stress_history(index + 1); }
   render::BandHistory band_history(std::size_t index) const override { return frames_.band_history(index + 1); }
   // The strain axis covers the whole strain history the case will run.
@@ -140,7 +140,7 @@ class LiveRun : public FrameSource {
 
  private:
   void run();
-  void publish(std::shared_ptr<const Snapshot> s);
+  void publish(std::shared_ptr<const solver::Snapshot> s);
   void checkpoint(const char* stage, double fraction);  // blocks while paused
 
   run::Case case_;

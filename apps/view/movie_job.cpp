@@ -62,7 +62,7 @@ void MovieJob::run(FrameRequest q, std::string path) {
     // One phase, in frames of one size: the shear's frames once there are
     // any (the top plate holds still), else the preparation's, up to the
     // highest point any of them reaches (falling grains, a descending plate).
-    std::vector<std::shared_ptr<const Snapshot>> all, sheared;
+    std::vector<std::shared_ptr<const solver::Snapshot>> all, sheared;
     for (std::size_t i = 0, n = source_.count(); i < n; ++i) {
       all.push_back(source_.frame(i));
       if (all.back()->has_reference) sheared.push_back(all.back());
@@ -72,7 +72,7 @@ void MovieJob::run(FrameRequest q, std::string path) {
     if (render::info(q.view.figure.quantity).window && sheared.empty())
       throw std::runtime_error(std::string("a movie of ") + render::info(q.view.figure.quantity).key +
                                " needs the shear, which has not started");
-    const std::vector<std::shared_ptr<const Snapshot>>& frames = sheared.empty() ? all : sheared;
+    const std::vector<std::shared_ptr<const solver::Snapshot>>& frames = sheared.empty() ? all : sheared;
     if (sheared.empty()) {
       double top = 0.0;
       for (const auto& s : frames) top = std::max(top, render::default_top(*s));

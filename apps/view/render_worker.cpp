@@ -16,7 +16,7 @@ namespace ovaldem::view {
 
 void lower_thread_priority() { ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 19); }
 
-int fit_figure_width(const Snapshot& s, render::FigureOptions o, int box_width, int box_height, int panels) {
+int fit_figure_width(const solver::Snapshot& s, render::FigureOptions o, int box_width, int box_height, int panels) {
   const auto fits = [&](int w) {
     o.width = w;
     try {
@@ -118,7 +118,7 @@ Rendered RenderWorker::render(const FrameRequest& q, const render::EllipseRender
   Rendered out;
   out.snapshot =
       render::info(q.view.figure.quantity).window ? source_.windowed(q.index, q.view.window) : source_.frame(q.index);
-  const Snapshot& s = *out.snapshot;
+  const solver::Snapshot& s = *out.snapshot;
   render::FigureOptions o = q.view.figure;
   const render::Series history = q.view.panel ? source_.stress_history(q.index) : render::Series{};
   const render::BandHistory bands = q.view.band ? source_.band_history(q.index) : render::BandHistory{};

@@ -47,7 +47,7 @@ struct Rendered {
   int figure_width = 0;
   bool panel = false;       // drawn (not before the shear has a curve)
   bool band_panel = false;  // drawn (not before the band has a point)
-  std::shared_ptr<const Snapshot> snapshot;
+  std::shared_ptr<const solver::Snapshot> snapshot;
   // The shear zone of the frame (snapshot_band: from the particles, bins of
   // one mean diameter, as `ovaldem band STATE`).
   std::optional<analysis::BandWidth> band;
@@ -68,7 +68,8 @@ void lower_thread_priority();
 
 // The largest figure width whose frame (with `panels` side panels) fits the
 // box; 200 px when none does.
-int fit_figure_width(const Snapshot& s, render::FigureOptions options, int box_width, int box_height, int panels);
+int fit_figure_width(const solver::Snapshot& s, render::FigureOptions options, int box_width, int box_height,
+                     int panels);
 
 class RenderWorker {
  public:

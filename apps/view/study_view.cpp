@@ -10,8 +10,10 @@
 #include <sys/wait.h>
 
 #include "run/child_process.hpp"
+#include "run/point_status.hpp"
 #include "run/series_csv.hpp"
-#include "run/sweep_points.hpp"
+#include "run/shared_specimen.hpp"
+#include "run/sweep_table.hpp"
 #include "solver/state_io.hpp"
 
 namespace ovaldem::view {
@@ -24,7 +26,7 @@ bool has_states(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return false;
   try {
-    return !state_files(dir.string()).empty();
+    return !solver::state_files(dir.string()).empty();
   } catch (const std::runtime_error&) {  // none there yet
     return false;
   }

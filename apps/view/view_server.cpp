@@ -16,6 +16,7 @@
 #include <system_error>
 #include <thread>
 
+#include "apps/view/access.hpp"
 #include "apps/view/guarded_server.hpp"
 #include "apps/view/page.hpp"  // generated: kViewPage, kStudyPage (apps/view/page.html, study_page.html)
 #include "apps/view/study_view.hpp"
@@ -52,7 +53,7 @@ run::Json metadata_number(const render::Metadata& m, const char* key) {
 
 // What the page needs of a frame beside its pixels (the X-Frame-Info header).
 run::Json frame_info(const FrameRequest& q, const Rendered& r, std::size_t frames) {
-  const Snapshot& s = *r.snapshot;
+  const solver::Snapshot& s = *r.snapshot;
   const render::Metadata& m = r.metadata;
   std::istringstream cell(render::metadata_value(m, "CellPixels"));
   int c[4] = {0, 0, 0, 0};
@@ -88,36 +89,6 @@ run::Json frame_info(const FrameRequest& q, const Rendered& r, std::size_t frame
           {"zoom", q.view.figure.zoom},
           {"mean_diameter_mm", 1e3 * r.mean_diameter},
           {"band", band}};
-}
-
-// "localhost:8080" -> "localhost", "[::1]:80" -> "::1", "http://127.0.0.1:9" -> "127.0.0.1".
-std::string host_part(std::string h) {
-  if (const auto scheme = h.find("://"); scheme != std::string::npos) h = h.substr(scheme + 3);
-  if (!h.empty() && h[0] == '[') return h.substr(1, h.find(']') - 1);
-  if (std::count(h.begin(), h.end(), ':') == 1) h = h.substr(0, h.find(':'));
-  return h;
-}
-
-bool is_loopback(const std::string& host) { return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0; }
-
-// Compares every byte of the token whatever differs first, so that the
-// answer's time tells nothing of how much of a guess was right.
-bool same_token(const std::string& given, const std::string& token) {
-  unsigned diff = given.size() != token.size();
-  for (std::size_t i = 0; i < token.size(); ++i)
-    diff |= static_cast<unsigned char>(token[i]) ^ static_cast<unsigned char>(i < given.size() ? given[i] : 0);
-  return diff == 0;
-}
-
-// The value of cookie `name` in a Cookie header ("a=1; b=2"); "" when absent.
-std::string cookie_value(const std::string& header, const std::string& name) {
-  std::istringstream in(header);
-  for (std::string item; std::getline(in, item, ';');) {
-    item.erase(0, item.find_first_not_of(' '));
-    if (item.size() > name.size() && item.compare(0, name.size(), name) == 0 && item[name.size()] == '=')
-      return item.substr(name.size() + 1);
-  }
-  return "";
 }
 
 // What the server answers to, and whether the request carries options (the
@@ -245,28 +216,6 @@ std::string figure_name(const Rendered& r, std::size_t index) {
 
 }  // namespace
 
-bool is_loopback_host(const std::string& host) { return is_loopback(host_part(host)); }
-
-std::string random_token() {
-  unsigned char bytes[32];
-  std::ifstream urandom("/dev/urandom", std::ios::binary);
-  if (!urandom.read(reinterpret_cast<char*>(bytes), sizeof bytes))
-    throw std::runtime_error("cannot read /dev/urandom for the viewer's token (give one with --token)");
-  std::string hex;
-  for (const unsigned char b : bytes) {
-    char digits[3];
-    std::snprintf(digits, sizeof digits, "%02x", b);
-    hex += digits;
-  }
-  return hex;
-}
-
-bool is_valid_token(const std::string& token) {
-  return token.size() >= 16 && token.size() <= 256 && std::all_of(token.begin(), token.end(), [](char ch) {
-           return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '.' || ch == '_' || ch == '~';
-         });
-}
-
 ViewServer::ViewServer(FrameSource& source, LiveRun* live, std::string out_dir, std::string token)
     : ViewServer(std::make_shared<FrameView>(source, live, std::move(out_dir)), nullptr, std::move(token)) {}
 
@@ -393,14 +342,14 @@ void ViewServer::guard_routes() {
     }
     if (!loopback_) return check_endpoint(req, res);
     const std::string host = req.get_header_value("Host");
-    if (!is_loopback(host_part(host))) {
+    if (!is_loopback_host(host)) {
       answer_error(res, 403,
                    "Host '" + ascii(host.substr(0, 80)) +
                        "' is not this viewer: it serves loopback only "
                        "(start it with --host to serve beyond)");
       return httplib::Server::HandlerResponse::Handled;
     }
-    if (req.method == "POST" && req.has_header("Origin") && !is_loopback(host_part(req.get_header_value("Origin")))) {
+    if (req.method == "POST" && req.has_header("Origin") && !is_loopback_host(req.get_header_value("Origin"))) {
       answer_error(res, 403, "cross-site request refused");
       return httplib::Server::HandlerResponse::Handled;
     }
@@ -617,7 +566,7 @@ void ViewServer::study_routes() {
     }
     run::Json dots = run::Json::array();
     for (const run::SweepDot& d : sweep.dots) dots.push_back({ascii(d.point), std::lround(d.x), std::lround(d.y)});
-    res.set_content(render::encode_png(sweep.plot.image, {{"Software", software_name()}, {"Plot", "sweep"}}),
+    res.set_content(render::encode_png(sweep.plot.image, {{"Software", solver::software_name()}, {"Plot", "sweep"}}),
                     "image/png");
     res.set_header("X-Plot-Dots", dots.dump());
     res.set_header("Cache-Control", "no-store");

@@ -65,13 +65,6 @@ namespace ovaldem::view {
 class GuardedServer;
 class StudyView;
 
-// "localhost", "::1", "127.x.y.z" (a port or brackets may follow).
-bool is_loopback_host(const std::string& host);
-// 32 random bytes from /dev/urandom, as 64 hex digits.
-std::string random_token();
-// 16 to 256 letters, digits, '-', '.', '_' or '~' (it goes into a cookie).
-bool is_valid_token(const std::string& token);
-
 class ViewServer {
  public:
   static constexpr int kMaxEventStreams = 4;

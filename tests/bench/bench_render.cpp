@@ -22,7 +22,7 @@ GlContext& context() {
 }
 
 std::vector<EllipseInstance> random_ellipses(int n, int width, int height) {
-  Random rng(42);
+  solver::Random rng(42);
   // Sizes like the paper's specimen: n elements filling ~80% of the frame.
   const double mean_a = std::sqrt(0.8 * width * height / (n * 3.14159 * 0.5));
   std::vector<EllipseInstance> out;

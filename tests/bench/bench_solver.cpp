@@ -32,7 +32,7 @@
 #include "solver/specimen.hpp"
 #include "solver/step_traffic.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 AssemblySpec assembly(double flatness) {
@@ -268,12 +268,12 @@ BENCHMARK_CAPTURE(BM_Scale, ovals, 0.5)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::AddCustomContext("simd", ovaldem::simd::name(ovaldem::simd::level()));
+  benchmark::AddCustomContext("simd", ovaldem::solver::simd::name(ovaldem::solver::simd::level()));
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

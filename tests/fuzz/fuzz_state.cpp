@@ -15,11 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (input.size() >= 28 && input.compare(0, 8, std::string("OVALDEM\0", 8)) == 0 && input[8] == 4) {
     const std::uint64_t length = input.size();
     std::memcpy(input.data() + 16, &length, sizeof length);
-    const std::uint32_t crc = ovaldem::crc32(std::string_view(input).substr(0, input.size() - 4));
+    const std::uint32_t crc = ovaldem::solver::crc32(std::string_view(input).substr(0, input.size() - 4));
     std::memcpy(input.data() + input.size() - 4, &crc, sizeof crc);
   }
   try {
-    ovaldem::parse_state(input, "fuzz.state");
+    ovaldem::solver::parse_state(input, "fuzz.state");
   } catch (const std::runtime_error&) {  // refused, naming the file: fine; anything else is a finding
   }
   return 0;

@@ -9,8 +9,8 @@
 
 namespace ovaldem::test {
 
-inline Snapshot empty_cell(double width, double height, const std::string& name) {
-  Snapshot s;
+inline solver::Snapshot empty_cell(double width, double height, const std::string& name) {
+  solver::Snapshot s;
   s.case_name = name;
   s.width = width;
   s.y_bottom = 0.0;
@@ -20,7 +20,7 @@ inline Snapshot empty_cell(double width, double height, const std::string& name)
   return s;
 }
 
-inline void add_element(Snapshot& s, double x, double y, double theta, double a, double b, double ux) {
+inline void add_element(solver::Snapshot& s, double x, double y, double theta, double a, double b, double ux) {
   s.x.push_back(x);
   s.y.push_back(y);
   s.theta.push_back(theta);

@@ -36,8 +36,8 @@ constexpr double kD = 0.001;  // the synthetic specimens' disks [m]
 // rotated by theta(y) since the start of shear; the top plate has travelled
 // `top_x`.
 template <class U, class Theta>
-Snapshot grid_specimen(double top_x, double gamma, U u, Theta theta) {
-  Snapshot s = test::empty_cell(0.08, 0.06, "synthetic");
+solver::Snapshot grid_specimen(double top_x, double gamma, U u, Theta theta) {
+  solver::Snapshot s = test::empty_cell(0.08, 0.06, "synthetic");
   for (double y = 0.0006; y < 0.06; y += 0.0011)
     for (double x = 0.0006; x < 0.08; x += 0.0011) {
       test::add_element(s, x, y, 0.0, 0.5 * kD, 0.5 * kD, u(y));
@@ -81,11 +81,11 @@ TEST_F(ActiveBand, DriftingWideningErfBandComesBackFromPngsAndMovieOfDux) {
   {
     std::unique_ptr<render::VideoEncoder> video;
     for (const Field& f : fields) {
-      const Snapshot start = grid_specimen(
+      const solver::Snapshot start = grid_specimen(
           0.0, 0.0, [](double) { return 0.0; }, [](double) { return 0.0; });
-      const Snapshot now = grid_specimen(
+      const solver::Snapshot now = grid_specimen(
           f.travel, 0.1, [&](double y) { return f.travel * erf_step(y, f.c, f.w); }, [](double) { return 0.0; });
-      const Snapshot inc = incremental(now, window_start(start, "start"), 0.02, "end");
+      const solver::Snapshot inc = incremental(now, window_start(start, "start"), 0.02, "end");
       render::FigureOptions o;
       o.width = 1600;
       o.quantity = render::Quantity::kDux;
@@ -188,11 +188,11 @@ TEST_F(ActiveBand, RotationWidthOfAGaussianBandFromParticlesAndFrame) {
   const double sd = 0.004, travel = 0.002;
   // The spin of the band: dtheta d / dU from -0.1 (background) to -0.6.
   auto theta = [&](double y) { return -(travel / kD) * (0.1 + 0.5 * std::exp(-0.5 * std::pow((y - 0.03) / sd, 2))); };
-  const Snapshot start = grid_specimen(
+  const solver::Snapshot start = grid_specimen(
       0.0, 0.0, [](double) { return 0.0; }, [](double) { return 0.0; });
-  const Snapshot now = grid_specimen(
+  const solver::Snapshot now = grid_specimen(
       travel, 0.02, [&](double y) { return travel * erf_step(y, 0.03, sd * std::sqrt(2.0)); }, theta);
-  const Snapshot inc = incremental(now, window_start(start, "start"), 0.02, "end");
+  const solver::Snapshot inc = incremental(now, window_start(start, "start"), 0.02, "end");
   const double particles = rotation_width(rotation_profile(inc, kD));
   render::FigureOptions o;
   o.width = 1600;
@@ -220,9 +220,9 @@ TEST(StrainWindow, StartsAtTheLatestSnapshotAWindowBefore) {
   WindowHistory h(0.02);
   for (int k = 0; k <= 6; ++k) {
     const double gamma = 0.01 * k, top = 0.035 * gamma;
-    Snapshot s = grid_specimen(
+    solver::Snapshot s = grid_specimen(
         top, gamma, [&](double y) { return top * y / 0.06; }, [&](double) { return -gamma; });
-    const Snapshot inc = h.next(s, "s" + std::to_string(k));
+    const solver::Snapshot inc = h.next(s, "s" + std::to_string(k));
     ASSERT_TRUE(inc.window);
     const double gamma0 = k < 2 ? 0.0 : 0.01 * (k - 2);
     EXPECT_NEAR(inc.window->gamma0, gamma0, 1e-12) << k;
@@ -233,9 +233,9 @@ TEST(StrainWindow, StartsAtTheLatestSnapshotAWindowBefore) {
     EXPECT_NEAR(inc.ux[0], s.ux[0] * (gamma - gamma0) / std::max(gamma, 1e-300), 1e-15);
   }
   // A start from another specimen is refused.
-  const Snapshot a = grid_specimen(
+  const solver::Snapshot a = grid_specimen(
       0.0, 0.0, [](double) { return 0.0; }, [](double) { return 0.0; });
-  Snapshot b = a;
+  solver::Snapshot b = a;
   b.x.pop_back();
   b.ux.pop_back();
   EXPECT_THROW(incremental(a, window_start(b, "other"), 0.02, "now"), std::invalid_argument);
@@ -248,9 +248,9 @@ TEST(ActiveBandMeter, MeanAndSpreadOverTheWindowsInTheRange) {
   std::vector<double> in_range;
   for (int k = 2; k <= 30; ++k) {
     const double gamma = 0.01 * k, w = 0.003 + 0.0005 * (k % 3);
-    Snapshot start = grid_specimen(
+    solver::Snapshot start = grid_specimen(
         0.0, gamma - 0.02, [](double) { return 0.0; }, [](double) { return 0.0; });
-    Snapshot now = grid_specimen(
+    solver::Snapshot now = grid_specimen(
         0.001, gamma, [&](double y) { return 0.001 * erf_step(y, 0.03, w); }, [](double) { return 0.0; });
     meter.add(incremental(now, window_start(start, "a"), 0.02, "b"));
     if (gamma - 0.02 >= 0.2 - 1e-9 && gamma <= 0.3 + 1e-9) in_range.push_back(w / kD);

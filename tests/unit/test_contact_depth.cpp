@@ -33,7 +33,7 @@
 #include "solver/random.hpp"
 #include "solver/world.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 using Real = long double;
@@ -259,4 +259,4 @@ INSTANTIATE_TEST_SUITE_P(Flatness, ContactDepth, ::testing::Values(1.0, 0.8, 0.6
                          });
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -18,7 +18,7 @@
 #include "helpers.hpp"
 #include "solver/contact_law.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 struct Impact {
@@ -153,4 +153,4 @@ TEST(ContactLaw, LossesOnHandWorkedInputs) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -14,7 +14,7 @@
 #include "solver/contact_network.hpp"
 #include "solver/measures.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 // Two disks of radius r at rest on a horizontal line, overlapping by delta,
@@ -112,4 +112,4 @@ TEST(ContactNetwork, LeavesTheWorldAsItWas) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

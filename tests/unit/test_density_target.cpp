@@ -13,7 +13,7 @@
 #include "helpers.hpp"
 #include "solver/specimen.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 using test::small_cell;
@@ -69,4 +69,4 @@ TEST(DensityTarget, AnUnreachableTargetIsRefusedNamingTheRange) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

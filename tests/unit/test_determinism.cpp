@@ -7,7 +7,7 @@
 #include "solver/measures.hpp"
 #include "solver/scenes.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 std::uint64_t free_fall_hash(std::uint64_t seed, long steps) {
@@ -27,4 +27,4 @@ TEST(Determinism, SameInputGivesBitIdenticalState) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

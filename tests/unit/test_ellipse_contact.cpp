@@ -13,7 +13,7 @@
 #include "solver/collide.hpp"
 #include "solver/random.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 EllipsePose pose_of(const test::Ellipse& e) {
@@ -231,4 +231,4 @@ TEST(EllipseContact, SeparatingTestWithoutRootsMatchesTheGap) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -16,7 +16,7 @@
 #include "solver/measures.hpp"
 #include "solver/shear_test.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 // Leapfrog is symplectic, so the energy does not drift; but each impact
@@ -238,4 +238,4 @@ TEST(Energy, ShearOfDisksBalancesWithinOnePercent) { expect_shear_balances(1.0);
 TEST(Energy, ShearOfOvalsBalancesWithinOnePercent) { expect_shear_balances(0.5); }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

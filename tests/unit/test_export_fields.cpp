@@ -15,8 +15,8 @@
 namespace ovaldem::exports {
 namespace {
 
-Snapshot two_elements() {
-  Snapshot s = test::empty_cell(0.03, 0.02, "fields");
+solver::Snapshot two_elements() {
+  solver::Snapshot s = test::empty_cell(0.03, 0.02, "fields");
   test::add_element(s, 0.005, 0.004, 0.3, 2e-3, 1e-3, 1.5e-4);
   test::add_element(s, 0.012, 0.006, -0.2, 1.5e-3, 1.5e-3, -2e-5);
   s.uy = {3e-6, -4e-6};
@@ -49,7 +49,7 @@ TEST(ExportFields, EveryColumnNameIsUnique) {
 }
 
 TEST(ExportFields, EachFieldReadsTheSnapshotsOwnValue) {
-  const Snapshot s = two_elements();
+  const solver::Snapshot s = two_elements();
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(element_field("id").value(s, i).v[0], static_cast<double>(i));
     EXPECT_EQ(element_field("layer").value(s, i).v[0], s.layer[i]);

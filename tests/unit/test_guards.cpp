@@ -13,7 +13,7 @@
 #include "helpers.hpp"
 #include "solver/shear_test.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 // Steps until the world throws; returns the message ("" if it never does).
@@ -153,4 +153,4 @@ TEST(Guards, TheEnergyGuardStopsJustAboveItsLimitAndNotBelow) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -17,8 +17,10 @@
 
 #include "run/interval.hpp"
 #include "run/json_file.hpp"
+#include "run/point_status.hpp"
+#include "run/shared_specimen.hpp"
 #include "run/study_file.hpp"
-#include "run/sweep_points.hpp"
+#include "run/sweep_table.hpp"
 #include "temp_dir.hpp"
 
 namespace ovaldem::run {

@@ -9,7 +9,7 @@
 
 #include "solver/neighbor_list.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 constexpr double kSkin = 1e-4;    // [m]
@@ -64,4 +64,4 @@ TEST(NeighborList, StaleWithinHalfTheSkinOfTheTrueBuiltPoseFarFromTheOrigin) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

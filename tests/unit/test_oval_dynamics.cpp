@@ -13,7 +13,7 @@
 #include "solver/collide.hpp"
 #include "solver/measures.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 constexpr double kG = 9.81;
@@ -270,4 +270,4 @@ TEST(OvalDynamics, MixedAssemblyGivesPairsOfDisksTheClosedForm) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -16,7 +16,7 @@
 
 #include "solver/pair_forces.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 // The paper's oval (equivalent diameter 3 mm, flatness 0.5).
@@ -154,4 +154,4 @@ TEST(PairBlocks, ApartTailWithANewContactGetsWhatTheFullPassesGive) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

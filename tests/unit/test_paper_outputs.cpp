@@ -17,7 +17,7 @@
 #include "render/png_io.hpp"
 #include "render/video_encoder.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 namespace fs = std::filesystem;
@@ -109,4 +109,4 @@ TEST(PaperQuick, OverSeedsIsTheMeanAndIntervalOfEachSeedsOwnRun) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -11,7 +11,7 @@
 #include "helpers.hpp"
 #include "solver/scenes.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 // Two touching disks with a relative sliding velocity and spins, their
@@ -100,4 +100,4 @@ TEST(Periodic, ElementsLeavingTheCellReenterOnTheOtherSide) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

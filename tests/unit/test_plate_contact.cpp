@@ -10,7 +10,7 @@
 
 #include "helpers.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 constexpr double kG = 9.81;
@@ -72,4 +72,4 @@ TEST(PlateContact, SlidesAtTheCoulombLimit) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

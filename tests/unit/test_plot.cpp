@@ -15,7 +15,7 @@
 #include "run/series_csv.hpp"
 #include "solver/random.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 namespace fs = std::filesystem;
@@ -182,4 +182,4 @@ TEST(Plot, MalformedSeriesAreNamed) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -72,12 +72,12 @@ TEST(Reference, EverySeriesColumnIsDescribedInTheHeadersOrder) {
 class SummaryKeys : public ::testing::Test {
  protected:
   // The keys of the summary of a run of `loading`: every optional part present.
-  std::set<std::string> keys_written(ShearParams::Loading loading) {
+  std::set<std::string> keys_written(solver::ShearParams::Loading loading) {
     Case c = load_case(OVALDEM_SOURCE_DIR "/tests/cases/tiny-shear.toml");
     c.shear.loading = loading;
     CaseResult r;
-    r.density = DensitySearch{0.2, 0.3, 0.25, {{0.0, 0.2}, {45.0, 0.3}}};
-    ShearSummary s;
+    r.density = solver::DensitySearch{0.2, 0.3, 0.25, {{0.0, 0.2}, {45.0, 0.3}}};
+    solver::ShearSummary s;
     s.cycles.resize(2);
     FinalBand band;
     band.measured = true;
@@ -99,10 +99,10 @@ TEST_F(SummaryKeys, EveryKeyWrittenIsDescribedAndEveryDescribedKeyIsWritten) {
     EXPECT_FALSE(k.what.empty()) << k.key;
     EXPECT_TRUE(described.insert(k.key).second) << k.key << " twice";
   }
-  for (const auto loading :
-       {ShearParams::Loading::kMonotonic, ShearParams::Loading::kCyclic, ShearParams::Loading::kCyclicStress})
+  for (const auto loading : {solver::ShearParams::Loading::kMonotonic, solver::ShearParams::Loading::kCyclic,
+                             solver::ShearParams::Loading::kCyclicStress})
     for (const std::string& k : keys_written(loading)) {
-      EXPECT_TRUE(described.count(k)) << "summary.json key " << k << " (" << loading_name(loading)
+      EXPECT_TRUE(described.count(k)) << "summary.json key " << k << " (" << solver::loading_name(loading)
                                       << ") has no description in run/summary.cpp's summary_keys()";
       written.insert(k);
     }

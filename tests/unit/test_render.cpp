@@ -39,8 +39,8 @@ GlContext* Render::gl_ = nullptr;
 EllipseRenderer* Render::renderer_ = nullptr;
 
 // A synthetic 8 cm x 5 cm cell with the given ellipses (x, y, theta, a, b, ux).
-Snapshot cell(const std::vector<std::array<double, 6>>& elements) {
-  Snapshot s = test::empty_cell(0.08, 0.05, "synthetic");
+solver::Snapshot cell(const std::vector<std::array<double, 6>>& elements) {
+  solver::Snapshot s = test::empty_cell(0.08, 0.05, "synthetic");
   for (const auto& e : elements) test::add_element(s, e[0], e[1], e[2], e[3], e[4], e[5]);
   return s;
 }
@@ -62,9 +62,9 @@ std::pair<int, int> pixel_of(const Figure& f, double x, double y) {
 }
 
 TEST_F(Render, CentrePixelsHaveExactlyTheColormapColour) {
-  const Snapshot s = cell({{0.02, 0.02, 0.3, 2e-3, 1e-3, 1e-3},
-                           {0.04, 0.03, 1.2, 1.5e-3, 1.5e-3, 5e-3},
-                           {0.06, 0.015, -0.7, 3e-3, 0.8e-3, 9.5e-3}});
+  const solver::Snapshot s = cell({{0.02, 0.02, 0.3, 2e-3, 1e-3, 1e-3},
+                                   {0.04, 0.03, 1.2, 1.5e-3, 1.5e-3, 5e-3},
+                                   {0.06, 0.015, -0.7, 3e-3, 0.8e-3, 9.5e-3}});
   const Figure f = render_figure(*renderer_, s, plain());
   const Colormap viridis = Colormap::named("viridis");
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -126,7 +126,7 @@ TEST_F(Render, EllipseAreaAndOrientationMatchTheShape) {
   for (double theta_deg : {0.0, 17.0, 45.0, 80.0, 123.0}) {
     for (int width : {800, 1600}) {
       const double a = 3e-3, b = 1.2e-3, theta = theta_deg * std::numbers::pi / 180.0;
-      Snapshot s = cell({{0.04, 0.025, theta, a, b, 2e-3}});
+      solver::Snapshot s = cell({{0.04, 0.025, theta, a, b, 2e-3}});
       s.has_top = true;
       FigureOptions o = plain(width);
       o.colormap = "grey";
@@ -146,7 +146,7 @@ TEST_F(Render, EllipseAreaAndOrientationMatchTheShape) {
 }
 
 TEST_F(Render, ZoomMagnifiesAboutTheCentreAndKeepsTheFrameSize) {
-  const Snapshot s = cell({{0.05, 0.02, 0.4, 1.6e-3, 0.8e-3, 4e-3}});
+  const solver::Snapshot s = cell({{0.05, 0.02, 0.4, 1.6e-3, 0.8e-3, 4e-3}});
   const Rgb fill = Colormap::named("viridis").at(0.4);
   const Figure whole = render_figure(*renderer_, s, plain(1000));
   FigureOptions o = plain(1000);
@@ -189,9 +189,9 @@ TEST_F(Render, ZoomMagnifiesAboutTheCentreAndKeepsTheFrameSize) {
 }
 
 TEST_F(Render, AFixedTopKeepsTheFrameThroughADeposition) {
-  Snapshot falling = cell({{0.03, 0.04, 0.0, 2e-3, 1e-3, 0.0}});
+  solver::Snapshot falling = cell({{0.03, 0.04, 0.0, 2e-3, 1e-3, 0.0}});
   falling.has_top = false;  // no plate yet: by default the figure ends at the highest element
-  Snapshot settled = falling;
+  solver::Snapshot settled = falling;
   settled.y[0] = 0.01;
   EXPECT_DOUBLE_EQ(default_top(falling), 0.042);
   FigureOptions o = plain(800);
@@ -207,7 +207,7 @@ TEST_F(Render, AFixedTopKeepsTheFrameThroughADeposition) {
 }
 
 TEST_F(Render, ADivergingColormapCentresItsAutomaticRangeOnZero) {
-  const Snapshot s = cell(
+  const solver::Snapshot s = cell(
       {{0.02, 0.02, 0.0, 2e-3, 2e-3, 0.0}, {0.05, 0.02, 0.0, 2e-3, 2e-3, 3e-3}, {0.07, 0.03, 0.0, 2e-3, 2e-3, -1e-3}});
   FigureOptions o = plain(800);
   o.range.reset();
@@ -224,7 +224,7 @@ TEST_F(Render, ADivergingColormapCentresItsAutomaticRangeOnZero) {
 }
 
 TEST_F(Render, ElementAcrossThePeriodicBoundaryShowsOnBothSides) {
-  const Snapshot s = cell({{0.0795, 0.02, 0.0, 2e-3, 2e-3, 8e-3}});  // reaches 1.5 mm past x = W
+  const solver::Snapshot s = cell({{0.0795, 0.02, 0.0, 2e-3, 2e-3, 8e-3}});  // reaches 1.5 mm past x = W
   const Figure f = render_figure(*renderer_, s, plain());
   const Rgb want = Colormap::named("viridis").at(0.8);
   const auto [left_c, r] = pixel_of(f, 0.0008, 0.02);  // inside the wrapped part
@@ -237,8 +237,8 @@ TEST_F(Render, ElementAcrossThePeriodicBoundaryShowsOnBothSides) {
 
 // Force chains: a contact between two elements, as a snapshot's network
 // would list it (normal force fn, from i's centre to j's image).
-void add_contact(Snapshot& s, int i, int j, double jx, double fn) {
-  Contact c;
+void add_contact(solver::Snapshot& s, int i, int j, double jx, double fn) {
+  solver::Contact c;
   c.i = i;
   c.j = j;
   c.jx = jx;
@@ -262,7 +262,7 @@ double ink_across(const Figure& f, double x, double y, Rgb under, int reach) {
 }
 
 // The figure with force chains, the cap at 100 N, and its scale [px/m].
-std::pair<Figure, double> with_forces(const EllipseRenderer& renderer, const Snapshot& s) {
+std::pair<Figure, double> with_forces(const EllipseRenderer& renderer, const solver::Snapshot& s) {
   FigureOptions o = plain(1600);
   o.forces = true;
   o.force_cap = 100.0;
@@ -277,10 +277,10 @@ TEST_F(Render, ForceChainWidthFollowsTheNormalForce) {
   const double r = 2e-3;
   // Pairs overlapping far enough that the line across a segment's middle
   // stays inside both elements.
-  Snapshot s = cell({{0.020, 0.02, 0.0, r, r, 5e-3},
-                     {0.023, 0.02, 0.0, r, r, 5e-3},
-                     {0.050, 0.03, 0.0, r, r, 5e-3},
-                     {0.053, 0.03, 0.0, r, r, 5e-3}});
+  solver::Snapshot s = cell({{0.020, 0.02, 0.0, r, r, 5e-3},
+                             {0.023, 0.02, 0.0, r, r, 5e-3},
+                             {0.050, 0.03, 0.0, r, r, 5e-3},
+                             {0.053, 0.03, 0.0, r, r, 5e-3}});
   add_contact(s, 0, 1, 0.023, 100.0);  // the cap
   add_contact(s, 2, 3, 0.053, 40.0);
   const auto [f, px_per_m] = with_forces(*renderer_, s);
@@ -301,7 +301,7 @@ TEST_F(Render, ForceChainWidthFollowsTheNormalForce) {
 // cell, each part clipped to it.
 TEST_F(Render, PeriodicForceChainShowsOnBothSides) {
   const double r = 2e-3;
-  Snapshot s = cell({{0.0785, 0.02, 0.0, r, r, 5e-3}, {0.0015, 0.02, 0.0, r, r, 5e-3}});
+  solver::Snapshot s = cell({{0.0785, 0.02, 0.0, r, r, 5e-3}, {0.0015, 0.02, 0.0, r, r, 5e-3}});
   add_contact(s, 0, 1, 0.0815, 100.0);  // j's image beyond x = W
   const auto [f, px_per_m] = with_forces(*renderer_, s);
   const Rgb fill = Colormap::named("viridis").at(0.5);
@@ -320,7 +320,7 @@ TEST_F(Render, FrameSizeStaysWhenElementsReachIntoTheTopPlate) {
 }
 
 TEST_F(Render, PngRoundTripsPixelsAndMetadata) {
-  const Snapshot s = cell({{0.03, 0.02, 0.5, 2e-3, 1e-3, 4e-3}});
+  const solver::Snapshot s = cell({{0.03, 0.02, 0.5, 2e-3, 1e-3, 4e-3}});
   const Figure f = render_figure(*renderer_, s, plain(600));
   const std::string path = (fs::temp_directory_path() / "ovaldem_roundtrip.png").string();
   write_png(path, f.image, f.metadata, 300);
@@ -335,7 +335,7 @@ TEST_F(Render, PngRoundTripsPixelsAndMetadata) {
 }
 
 TEST_F(Render, BadSizeAndUnwritablePathGiveClearErrorsAndNoFile) {
-  const Snapshot s = cell({{0.03, 0.02, 0.5, 2e-3, 1e-3, 4e-3}});
+  const solver::Snapshot s = cell({{0.03, 0.02, 0.5, 2e-3, 1e-3, 4e-3}});
   FigureOptions o = plain(20000);
   try {
     render_figure(*renderer_, s, o);

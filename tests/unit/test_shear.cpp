@@ -21,7 +21,7 @@
 #include "solver/specimen.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 using test::small_cell;
@@ -331,4 +331,4 @@ TEST_F(Shear, SaveLoadContinueIsBitIdentical) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -30,8 +30,8 @@ namespace fs = std::filesystem;
 
 // A dense grid of 1 mm disks in an 8 cm x 6 cm cell displaced by
 // u_x = J/2 (1 + erf((y - c) / w)).
-Snapshot erf_specimen(double c, double w, double jump) {
-  Snapshot s = test::empty_cell(0.08, 0.06, "erf profile");
+solver::Snapshot erf_specimen(double c, double w, double jump) {
+  solver::Snapshot s = test::empty_cell(0.08, 0.06, "erf profile");
   for (double y = 0.0006; y < 0.06; y += 0.0011)
     for (double x = 0.0006; x < 0.08; x += 0.0011)
       test::add_element(s, x, y, 0.0, 0.0005, 0.0005, 0.5 * jump * (1.0 + std::erf((y - c) / w)));
@@ -46,7 +46,7 @@ TEST_F(ShearZone, KnownErfProfilesComeBackWithTheirWidth) {
   double worst_frame = 0.0, worst_particles = 0.0, worst_fwhm = 0.0;
   for (double w : {0.004, 0.008, 0.012})
     for (double c : {0.024, 0.036}) {
-      const Snapshot s = erf_specimen(c, w, 0.02);
+      const solver::Snapshot s = erf_specimen(c, w, 0.02);
       const BandWidth from_particles = measure_band(displacement_profile(s, 0.001));
       render::FigureOptions o;
       o.width = 1600;
@@ -133,15 +133,15 @@ TEST_F(ShearZone, ErfProfilesComeBackFromMoviesAtCrf20And30) {
 }
 
 TEST_F(ShearZone, FrameAndParticlesAgreeOnAShearedSpecimen) {
-  PreparationParams prep;
+  solver::PreparationParams prep;
   prep.assembly.count = 300;
   prep.deposition_friction_deg = 0.0;
-  Specimen spec = test::cached_specimen(prep);
-  ShearParams sp;
+  solver::Specimen spec = test::cached_specimen(prep);
+  solver::ShearParams sp;
   sp.final_strain = 0.10;
-  ShearTest test(spec.world, sp);
+  solver::ShearTest test(spec.world, sp);
   while (!test.done()) test.step();
-  const Snapshot s = make_snapshot(spec.world, &test.state(), "sheared");
+  const solver::Snapshot s = solver::make_snapshot(spec.world, &test.state(), "sheared");
   const double d = mean_diameter(s);
   const BandWidth particles = measure_band(displacement_profile(s, d));
   render::FigureOptions o;
@@ -158,7 +158,7 @@ TEST_F(ShearZone, FrameAndParticlesAgreeOnAShearedSpecimen) {
 }
 
 TEST_F(ShearZone, BadFramesGiveClearErrors) {
-  const Snapshot s = erf_specimen(0.03, 0.006, 0.02);
+  const solver::Snapshot s = erf_specimen(0.03, 0.006, 0.02);
   render::FigureOptions o;
   o.width = 800;
   render::Figure f = render::render_figure(*renderer_, s, o);

@@ -17,7 +17,7 @@
 #include "solver/specimen.hpp"
 #include "solver/state_io.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 std::string read_bytes(const std::string& path) {
@@ -168,4 +168,4 @@ TEST(StateFileVersions, BadFilesAreRefusedNamingThePath) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

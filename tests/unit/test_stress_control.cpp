@@ -17,7 +17,7 @@
 #include "solver/shear_test.hpp"
 #include "solver/specimen.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 // 200 disks, loosely deposited (the material's 27 deg), at 1 kgf/cm2.
@@ -134,4 +134,4 @@ TEST_F(StressControl, TheTriangleWaveformPeaksAtAQuarterCycle) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

@@ -34,7 +34,7 @@ TEST_F(Summary, NonFiniteValuesAreNullAndPythonReadsTheFile) {
   r.packing_fraction = std::numeric_limits<double>::quiet_NaN();
   r.void_ratio = 0.25;
   r.shear_steps = 1234;
-  ShearSummary s;
+  solver::ShearSummary s;
   s.peak_friction_deg = std::numeric_limits<double>::infinity();
   s.energy_balance_error = -std::numeric_limits<double>::infinity();
   s.large_strain_friction_deg = 21.123456789;  // written to 8 significant digits
@@ -70,7 +70,7 @@ TEST_F(Summary, NonFiniteValuesAreNullAndPythonReadsTheFile) {
 
 TEST_F(Summary, AReadErrorNamesTheFileAndTheLine) {
   const std::string path = (dir_ / "broken.json").string();
-  write_text_file(path, "{\n  \"a\": 1,\n  \"b\": nan\n}\n");
+  solver::write_text_file(path, "{\n  \"a\": 1,\n  \"b\": nan\n}\n");
   try {
     read_json_file(path);
     FAIL() << "parsed";

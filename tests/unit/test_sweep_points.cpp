@@ -10,9 +10,11 @@
 #include <unistd.h>
 
 #include "run/json_file.hpp"
+#include "run/point_status.hpp"
 #include "run/series_csv.hpp"
+#include "run/shared_specimen.hpp"
 #include "run/study_file.hpp"
-#include "run/sweep_points.hpp"
+#include "run/sweep_table.hpp"
 #include "solver/output_file.hpp"
 #include "temp_dir.hpp"
 
@@ -41,36 +43,36 @@ TEST_F(SweepPoints, AStateIsWhatTheDirectoryHolds) {
   using State = PointStatus::State;
   EXPECT_EQ(point_status(point(0)).state, State::kPending);
   EXPECT_FALSE(point_status(point(0)).partial);
-  EXPECT_EQ(read_text_file((point(0) / "case.toml").string()), study_.points[0].case_text);
+  EXPECT_EQ(solver::read_text_file((point(0) / "case.toml").string()), study_.points[0].case_text);
 
   char host[256] = {};
   ::gethostname(host, sizeof host - 1);
-  write_text_file((point(1) / "running").string(), std::string(host) + " " + std::to_string(::getpid()) + "\n");
+  solver::write_text_file((point(1) / "running").string(), std::string(host) + " " + std::to_string(::getpid()) + "\n");
   EXPECT_EQ(point_status(point(1)).state, State::kRunning);  // this process is alive
   EXPECT_EQ(point_status(point(1)).where, std::string(host) + " " + std::to_string(::getpid()));
   // A local process that is gone left its run behind: pending, resumable.
-  write_text_file((point(1) / "running").string(), std::string(host) + " 999999999\n");
-  write_text_file((point(1) / "specimen.state").string(), "");
+  solver::write_text_file((point(1) / "running").string(), std::string(host) + " 999999999\n");
+  solver::write_text_file((point(1) / "specimen.state").string(), "");
   EXPECT_EQ(point_status(point(1)).state, State::kPending);
   EXPECT_TRUE(point_status(point(1)).partial);
 
-  write_text_file((point(2) / "error.txt").string(), "free fall did not settle, at all\n");
+  solver::write_text_file((point(2) / "error.txt").string(), "free fall did not settle, at all\n");
   EXPECT_EQ(point_status(point(2)).state, State::kFailed);
   EXPECT_EQ(point_status(point(2)).error, "free fall did not settle, at all");
 
   write_json_file((point(3) / "summary.json").string(),
                   {{"peak_friction_deg", 21.5}, {"prepare_wall_s", 1.5}, {"shear_wall_s", 2.25}});
-  write_text_file((point(3) / "final.state").string(), "");
+  solver::write_text_file((point(3) / "final.state").string(), "");
   EXPECT_EQ(point_status(point(3)).state, State::kDone);
   EXPECT_EQ(point_status(point(3)).wall_s, 3.75);
 }
 
 TEST_F(SweepPoints, TheManifestAndTheTableSayTheSame) {
-  write_text_file((point(2) / "error.txt").string(), "a \"quoted\", comma'd error\n");
+  solver::write_text_file((point(2) / "error.txt").string(), "a \"quoted\", comma'd error\n");
   write_json_file(
       (point(3) / "summary.json").string(),
       {{"peak_friction_deg", 21.5}, {"void_ratio", nullptr}, {"prepare_wall_s", 1.0}, {"shear_wall_s", 2.0}});
-  write_text_file((point(3) / "final.state").string(), "");
+  solver::write_text_file((point(3) / "final.state").string(), "");
   write_manifest(study_, out_);
   const Json m = read_json_file((out_ / "manifest.json").string());
   EXPECT_EQ(m["study"], "points");

@@ -22,7 +22,7 @@
 #include "solver/simd.hpp"
 #include "solver/specimen.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 std::uint64_t bits(double v) {
@@ -143,4 +143,4 @@ TEST(Threads, ThreadCountIsValidated) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

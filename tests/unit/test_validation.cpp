@@ -8,7 +8,7 @@
 
 #include "helpers.hpp"
 
-namespace ovaldem {
+namespace ovaldem::solver {
 namespace {
 
 Particles one_disk() {
@@ -47,4 +47,4 @@ TEST(Validation, NegativeStiffnessNamesTheKey) {
 }
 
 }  // namespace
-}  // namespace ovaldem
+}  // namespace ovaldem::solver

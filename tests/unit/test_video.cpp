@@ -32,8 +32,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // A synthetic specimen whose elements slide by `shift` of the cell.
-Snapshot frame_snapshot(double shift) {
-  Snapshot s = test::empty_cell(0.08, 0.04, "movie test");
+solver::Snapshot frame_snapshot(double shift) {
+  solver::Snapshot s = test::empty_cell(0.08, 0.04, "movie test");
   for (int k = 0; k < 60; ++k) {
     const double x = std::fmod(0.004 + 0.0125 * (k % 6) + shift * 0.08 * (k / 6) / 10.0, 0.08);
     test::add_element(s, x, 0.003 + 0.0037 * (k / 6), 0.3 * k, 2.1e-3, 1.05e-3, shift * 0.008 * (k / 6) / 10.0);
@@ -149,10 +149,10 @@ TEST(Video, KilledRunLeavesAPlayableFile) {
 }
 
 // A sink that is slow and records what it got.
-struct SlowSink : SnapshotSink {
+struct SlowSink : solver::SnapshotSink {
   std::vector<long>* seen;
   explicit SlowSink(std::vector<long>* s) : seen(s) {}
-  void consume(const Snapshot& s) override {
+  void consume(const solver::Snapshot& s) override {
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
     seen->push_back(s.step);
   }
@@ -161,8 +161,8 @@ struct SlowSink : SnapshotSink {
 TEST(Video, SlowSinkNeitherDeadlocksNorDropsFrames) {
   std::vector<long> seen;
   {
-    AsyncSink sink(std::make_unique<SlowSink>(&seen), 2);
-    Snapshot s;
+    solver::AsyncSink sink(std::make_unique<SlowSink>(&seen), 2);
+    solver::Snapshot s;
     for (long k = 0; k < 60; ++k) {
       s.step = k;
       sink.consume(s);  // blocks while two are queued
@@ -181,7 +181,7 @@ TEST(Video, StressPanelSitsBesideTheParticles) {
   o.stress_panel = true;
   MovieSink sink(o);
   for (int k = 0; k < 5; ++k) {
-    Snapshot s = frame_snapshot(k / 5.0);
+    solver::Snapshot s = frame_snapshot(k / 5.0);
     s.gamma = 0.01 * k;
     s.tau = 1e3 * k;
     sink.consume(s);
@@ -197,13 +197,13 @@ TEST(Video, StressPanelSitsBesideTheParticles) {
   fs::remove(path);
 }
 
-struct FailingSink : SnapshotSink {
-  void consume(const Snapshot&) override { throw std::runtime_error("disk full"); }
+struct FailingSink : solver::SnapshotSink {
+  void consume(const solver::Snapshot&) override { throw std::runtime_error("disk full"); }
 };
 
 TEST(Video, ErrorsOfTheWorkerReachTheSolver) {
-  AsyncSink sink(std::make_unique<FailingSink>(), 2);
-  Snapshot s;
+  solver::AsyncSink sink(std::make_unique<FailingSink>(), 2);
+  solver::Snapshot s;
   EXPECT_THROW(
       {
         for (int k = 0; k < 10; ++k) sink.consume(s);

@@ -91,7 +91,7 @@ TEST_F(View, FrameInfoCarriesTheShearZoneOfTheParticles) {
   Served s(*states_, nullptr);
   httplib::Client c = s.client();
   const std::string info = c.Get("/api/frame?index=2&width=600&height=600")->get_header_value("X-Frame-Info");
-  const Snapshot& snap = *states_->frame(2);
+  const solver::Snapshot& snap = *states_->frame(2);
   const double d = analysis::mean_diameter(snap);
   const analysis::BandWidth want = analysis::measure_band(analysis::displacement_profile(snap, d));
   EXPECT_NEAR(std::stod(json_field(info, "fwhm_d")), want.fwhm / d, 1e-8);
@@ -153,7 +153,7 @@ TEST_F(View, BandPanelShowsTheWidthsUpToTheFrameBesideTheStressPanel) {
   const render::BandHistory h = states_->band_history(2);
   ASSERT_EQ(h.fwhm.x.size(), 2u);  // frames 1 and 2: frame 0 is before the shear
   for (std::size_t k = 0; k < 2; ++k) {
-    const Snapshot& snap = *states_->frame(k + 1);
+    const solver::Snapshot& snap = *states_->frame(k + 1);
     const double d = analysis::mean_diameter(snap);
     const analysis::BandWidth want = analysis::measure_band(analysis::displacement_profile(snap, d));
     EXPECT_NEAR(h.fwhm.x[k], 100.0 * snap.gamma, 1e-12);
@@ -209,7 +209,7 @@ TEST_F(View, DuxFigureIsTheFrameOverItsWindow) {
   render::FigureOptions o;
   o.width = 800;
   o.quantity = render::Quantity::kDux;
-  const Snapshot start = *states_->frame(1), end = *states_->frame(2);
+  const solver::Snapshot start = *states_->frame(1), end = *states_->frame(2);
   ASSERT_TRUE(start.has_reference && end.gamma - start.gamma > 0.99 * 0.005) << "the tiny case's states are 0.5% apart";
   const render::Figure direct =
       render_directly(analysis::incremental(end, analysis::window_start(start, "frame 1"), 0.005, "frame 2"), o);

@@ -81,7 +81,7 @@ TEST_F(View, ABusyPortAndBadStateDirectoriesAreNamed) {
 
 TEST_F(View, ADirectoryBeingWrittenIsFollowed) {
   const fs::path dir = scratch("growing");
-  const std::vector<std::string> files = state_files(OVALDEM_TINY_STATES);
+  const std::vector<std::string> files = solver::state_files(OVALDEM_TINY_STATES);
   ASSERT_GE(files.size(), 3u);
   fs::copy_file(files[0], dir / fs::path(files[0]).filename(), fs::copy_options::overwrite_existing);
   StateDirectory growing(dir.string());

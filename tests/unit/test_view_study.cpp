@@ -8,9 +8,12 @@
 
 #include "view_fixture.hpp"
 
+#include "apps/view/access.hpp"
 #include "apps/view/study_view.hpp"
+#include "run/point_status.hpp"
 #include "run/series_csv.hpp"
-#include "run/sweep_points.hpp"
+#include "run/shared_specimen.hpp"
+#include "run/sweep_table.hpp"
 
 namespace ovaldem::view {
 namespace {

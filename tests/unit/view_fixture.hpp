@@ -31,6 +31,7 @@
 #include <unistd.h>
 
 #include "analysis/strain_window.hpp"
+#include "apps/view/access.hpp"
 #include "apps/view/study_view.hpp"
 #include "apps/view/view_server.hpp"
 #include "render/figure.hpp"
@@ -60,7 +61,7 @@ inline render::PngFile decode(const std::string& bytes, const std::string& name)
 }
 
 // The figure as `ovaldem render` makes it: here, with a context of our own.
-inline render::Figure render_directly(const Snapshot& s, const render::FigureOptions& o) {
+inline render::Figure render_directly(const solver::Snapshot& s, const render::FigureOptions& o) {
   render::GlContext gl;
   render::EllipseRenderer renderer(gl);
   return render::render_figure(renderer, s, o);

@@ -19,12 +19,12 @@ int main(int argc, char** argv) {
   }
   try {
     const ovaldem::run::Case c = ovaldem::run::load_case(argv[1]);
-    ovaldem::Specimen specimen = ovaldem::prepare_specimen(c.world, c.preparation);
-    ovaldem::World world = specimen.world;
-    ovaldem::ShearTest test(world, c.shear);
+    ovaldem::solver::Specimen specimen = ovaldem::solver::prepare_specimen(c.world, c.preparation);
+    ovaldem::solver::World world = specimen.world;
+    ovaldem::solver::ShearTest test(world, c.shear);
     // Samples where `ovaldem run` takes them: the energy balance counts from the first.
     for (long k = 0; !test.done(); ++k) test.step(k % c.output.sample_every == 0);
-    ovaldem::save_state(argv[2], world, &test);
+    ovaldem::solver::save_state(argv[2], world, &test);
     std::printf("sheared %s to gamma %.4f in %ld steps\n", c.name.c_str(), test.gamma(), test.steps_done());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shear_case: %s\n", e.what());

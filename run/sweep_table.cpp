@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "run/sweep_points.hpp"
+#include "run/sweep_table.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -23,6 +23,7 @@
 #include "run/interrupt.hpp"
 #include "run/interval.hpp"
 #include "run/json_file.hpp"
+#include "run/point_status.hpp"
 #include "run/run_case.hpp"
 #include "run/run_directory.hpp"
 #include "run/series_csv.hpp"
@@ -37,19 +38,6 @@ namespace {
 
 // A cyclic run's per-cycle values (summary.json "cycles").
 constexpr const char* kCycleKeys[] = {"peak_tau_Pa", "min_tau_Pa", "sigma_v_end_Pa"};
-
-std::string first_line(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  return line;
-}
-
-std::string host_name() {
-  char name[256] = {};
-  gethostname(name, sizeof name - 1);
-  return name;
-}
 
 std::string number_text(double v) {
   char buf[32];
@@ -102,239 +90,6 @@ const std::vector<SweepColumn>& sweep_columns() {
       {"run_segments", "runs of the process", false},
   };
   return columns;
-}
-
-const char* state_name(PointStatus::State s) {
-  switch (s) {
-    case PointStatus::State::kPending:
-      return "pending";
-    case PointStatus::State::kRunning:
-      return "running";
-    case PointStatus::State::kDone:
-      return "done";
-    case PointStatus::State::kFailed:
-      return "failed";
-  }
-  return "?";
-}
-
-namespace {
-
-// The shear strain of the last whole row of a run's series.csv.part (the
-// rows are written as the shear goes); NaN before the first.
-double reached_gamma(const fs::path& dir) {
-  std::ifstream in(dir / "series.csv.part", std::ios::binary | std::ios::ate);
-  if (!in) return std::nan("");
-  const std::streamoff size = in.tellg(), tail = std::min<std::streamoff>(size, 8192);
-  std::string text(static_cast<std::size_t>(tail), '\0');
-  in.seekg(size - tail);
-  in.read(text.data(), tail);
-  const std::size_t end = text.rfind('\n');
-  if (end == std::string::npos || end == 0) return std::nan("");
-  const std::size_t start = text.rfind('\n', end - 1);
-  if (start == std::string::npos) return std::nan("");  // the header alone
-  const std::string& header = series_header();
-  const std::size_t column = static_cast<std::size_t>(
-      std::count(header.begin(), header.begin() + static_cast<long>(header.find(",gamma,") + 1), ','));
-  std::istringstream row(text.substr(start + 1, end - start - 1));
-  std::string field;
-  for (std::size_t k = 0; k <= column && std::getline(row, field, ','); ++k) {
-  }
-  char* stop = nullptr;
-  const double gamma = std::strtod(field.c_str(), &stop);
-  return stop != field.c_str() ? gamma : std::nan("");
-}
-
-}  // namespace
-
-PointStatus point_status(const fs::path& dir) {
-  PointStatus s;
-  if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) {
-    s.state = PointStatus::State::kDone;
-    try {
-      const Json j = read_json_file((dir / "summary.json").string());
-      s.wall_s = number_or(j, "prepare_wall_s", 0.0) + number_or(j, "shear_wall_s", 0.0);
-    } catch (const std::runtime_error&) {
-    }
-    return s;
-  }
-  if (fs::exists(dir / "running")) {
-    // "host pid [slurm task]": a local process that is gone left its run behind.
-    std::istringstream in(first_line(dir / "running"));
-    std::string host;
-    long pid = 0;
-    in >> host >> pid;
-    const bool gone = host == host_name() && pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
-    if (!gone) {
-      s.state = PointStatus::State::kRunning;
-      s.where = first_line(dir / "running");
-      s.gamma = reached_gamma(dir);
-      return s;
-    }
-  }
-  if (fs::exists(dir / "error.txt")) {
-    s.state = PointStatus::State::kFailed;
-    s.error = first_line(dir / "error.txt");
-    return s;
-  }
-  s.partial = fs::exists(dir / "specimen.state");
-  return s;
-}
-
-void place_points(const Study& study, const fs::path& out) {
-  for (const StudyPoint& p : study.points) {
-    const fs::path copy = out / p.name / "case.toml";
-    if (fs::exists(copy) && read_text_file(copy) != p.case_text)
-      throw std::runtime_error((out / p.name).string() + " holds a run of another case than the study's point " +
-                               p.name + " (was " + study.path + " edited?): remove it, or give another --out");
-  }
-  for (const StudyPoint& p : study.points) {
-    fs::create_directories(out / p.name);
-    if (!fs::exists(out / p.name / "case.toml")) write_text_file(out / p.name / "case.toml", p.case_text);
-  }
-}
-
-namespace {
-
-// FNV-1a, 64 bits, as 16 hex digits: a file name for a preparation key.
-std::string key_name(const std::string& key) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const unsigned char c : key) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
-bool process_gone(const std::string& marker) {
-  std::istringstream in(marker);
-  std::string host;
-  long pid = 0;
-  in >> host >> pid;
-  return host == host_name() && pid > 0 && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
-}
-
-void copy_specimen(const fs::path& from, const fs::path& to) {
-  if (fs::exists(from / "density.json"))
-    fs::copy_file(from / "density.json", to / "density.json", fs::copy_options::overwrite_existing);
-  const fs::path temp = to / ("specimen.state." + std::to_string(getpid()) + ".part");
-  fs::copy_file(from / "specimen.state", temp, fs::copy_options::overwrite_existing);
-  fs::rename(temp, to / "specimen.state");
-}
-
-// The point's specimen from the study's shared ones, prepared here if no
-// other point has it or is making it.
-void obtain_specimen(const Case& c, const fs::path& dir) {
-  const fs::path shared = shared_specimen_dir(dir.parent_path(), c);
-  fs::create_directories(shared);
-  const fs::path lock = shared / "lock";
-  const std::string me = host_name() + " " + std::to_string(getpid());
-  for (bool said = false;; said = true) {
-    if (fs::exists(shared / "specimen.state")) {
-      copy_specimen(shared, dir);
-      std::printf("  specimen: shared with the study's other points that prepare alike (%s)\n",
-                  shared.string().c_str());
-      return;
-    }
-    const int fd = open(lock.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
-    if (fd >= 0) {
-      const std::string line = me + "\n";
-      if (write(fd, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
-        close(fd);
-        fs::remove(lock);
-        throw std::runtime_error("cannot write " + lock.string());
-      }
-      close(fd);
-      try {
-        double seconds = 0.0;
-        const Specimen s = prepare_case(c, seconds);
-        if (s.density_search) write_density_search(shared, *s.density_search);
-        save_state((shared / "specimen.state").string(), s.world);
-        copy_specimen(shared, dir);
-        write_wall_time(dir, WallTime{seconds, 0.0, 0});
-      } catch (...) {
-        fs::remove(lock);
-        throw;
-      }
-      fs::remove(lock);
-      return;
-    }
-    // Another point prepares it; a local one that died left its lock.
-    if (process_gone(first_line(lock))) {
-      std::error_code ec;
-      fs::remove(lock, ec);
-      continue;
-    }
-    if (!said) std::printf("  specimen: waiting for %s (%s)\n", shared.string().c_str(), first_line(lock).c_str());
-    std::fflush(stdout);
-    if (const int signal = stop_signal())
-      throw Interrupted(signal_name(signal) + " while waiting for the shared specimen");
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  }
-}
-
-}  // namespace
-
-fs::path shared_specimen_dir(const fs::path& out, const Case& c) {
-  return out / "specimens" / key_name(preparation_key(c));
-}
-
-void run_point(const fs::path& dir, int threads) {
-  const fs::path case_path = dir / "case.toml";
-  if (!fs::exists(case_path))
-    throw std::runtime_error(dir.string() + ": no case.toml (not a point of a study placed by ovaldem sweep)");
-  std::string where = host_name() + " " + std::to_string(getpid());
-  if (const char* job = std::getenv("SLURM_ARRAY_JOB_ID"))
-    where += std::string(" slurm ") + job + "_" +
-             (std::getenv("SLURM_ARRAY_TASK_ID") ? std::getenv("SLURM_ARRAY_TASK_ID") : "");
-  write_text_file(dir / "running", where + "\n");
-  std::error_code ec;
-  fs::remove(dir / "error.txt", ec);
-  try {
-    Case c = load_case(case_path.string());
-    c.threads = threads;
-    if (resume_point(dir).stage == RunStage::kFresh) obtain_specimen(c, dir);
-    run_case_result(c, dir.string(), MovieRequest{}, RunWatcher{}, Existing::kResume);
-  } catch (const Interrupted&) {
-    fs::remove(dir / "running", ec);
-    throw;
-  } catch (const std::exception& e) {
-    write_text_file(dir / "error.txt", std::string(e.what()) + "\n");
-    fs::remove(dir / "running", ec);
-    throw;
-  }
-  fs::remove(dir / "running", ec);
-}
-
-Json study_manifest(const Study& study, const fs::path& out) {
-  Json points = Json::array();
-  Json counts = {{"done", 0}, {"running", 0}, {"failed", 0}, {"pending", 0}};
-  for (const StudyPoint& p : study.points) {
-    const PointStatus s = point_status(out / p.name);
-    counts[state_name(s.state)] = counts[state_name(s.state)].get<int>() + 1;
-    Json parameters = Json::object();
-    for (const auto& [key, value] : p.parameters) parameters[key] = value;
-    Json point = {
-        {"name", p.name}, {"dir", (out / p.name).string()}, {"parameters", parameters}, {"state", state_name(s.state)}};
-    if (s.partial) point["resumable"] = true;
-    if (!s.error.empty()) point["error"] = s.error;
-    if (!s.where.empty()) point["where"] = s.where;
-    if (s.state == PointStatus::State::kDone) point["wall_s"] = s.wall_s;
-    points.push_back(point);
-  }
-  Json manifest = {{"study", study.name},
-                   {"file", study.path},
-                   {"study_file", fs::absolute(study.path).string()},
-                   {"base", study.base}};
-  add_provenance(manifest);
-  manifest["counts"] = counts;
-  manifest["points"] = points;
-  return manifest;
-}
-
-void write_manifest(const Study& study, const fs::path& out) {
-  const Json manifest = study_manifest(study, out);
-  fs::create_directories(out);
-  write_json_file((out / "manifest.json").string(), manifest);
 }
 
 namespace {
@@ -504,20 +259,20 @@ std::string sweep_csv(const SweepTable& t) {
   const Study& study = t.study;
   std::ostringstream csv;
   csv << "point";
-  for (const std::string& a : study.axes) csv << ',' << csv_field(a);
+  for (const std::string& a : study.axes) csv << ',' << solver::csv_field(a);
   csv << ",state";
   for (const std::string& c : t.columns) csv << ',' << c;
   csv << ",error\n";
   for (std::size_t k = 0; k < study.points.size(); ++k) {
     const StudyPoint& p = study.points[k];
-    csv << csv_field(p.name);
-    for (const auto& [key, value] : p.parameters) csv << ',' << csv_field(value);
+    csv << solver::csv_field(p.name);
+    for (const auto& [key, value] : p.parameters) csv << ',' << solver::csv_field(value);
     csv << ',' << state_name(t.status[k].state);
     for (const std::string& c : t.columns) {
       csv << ',';
       if (auto it = t.values[k].find(c); it != t.values[k].end()) csv << number_text(it->second);
     }
-    csv << ',' << csv_field(t.status[k].error) << '\n';
+    csv << ',' << solver::csv_field(t.status[k].error) << '\n';
   }
   return csv.str();
 }
@@ -617,7 +372,7 @@ void write_sweep_md(const SweepTable& t, const fs::path& out) {
       any_failed = true;
       md << "- " << study.points[k].name << ": " << t.status[k].error << "\n";
     }
-  write_text_file(out / "sweep.md", md.str());
+  solver::write_text_file(out / "sweep.md", md.str());
 }
 
 }  // namespace
@@ -638,7 +393,7 @@ std::string sweep_csv_text(const Study& study, const fs::path& out) { return swe
 
 int collect_sweep(const Study& study, const fs::path& out) {
   const SweepTable t = read_sweep_table(study, out);
-  write_text_file(out / "sweep.csv", sweep_csv(t));
+  solver::write_text_file(out / "sweep.csv", sweep_csv(t));
   write_sweep_md(t, out);
   return t.done;
 }
