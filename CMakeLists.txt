@@ -57,6 +57,15 @@ option(OVALDEM_REQUIRE_TEST_DEPS "Fail where a test's dependency is missing inst
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 include(GNUInstallDirs)
 
+# A library of the installed layers (solver, analysis, render, export, run):
+# its headers found as "LAYER/name.hpp" from the source tree, and from
+# include/ovaldem once installed (install.cmake installs it).
+function(ovaldem_library name)
+  add_library(${name} ${ARGN})
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
+endfunction()
+
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 add_subdirectory(solver)
 add_subdirectory(analysis)

@@ -4,11 +4,9 @@
 # band. Post-processing over the solver's snapshots (Eigen and the solver
 # only): the step never calls them; the renderer, the run library and the
 # faces do. Reads no file (run/state_windows.hpp does, for a run's states).
-add_library(ovaldem_analysis
+ovaldem_library(ovaldem_analysis
   shear_zone.cpp
   strain_window.cpp
   active_band.cpp
 )
-target_include_directories(ovaldem_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
 target_link_libraries(ovaldem_analysis PUBLIC ovaldem_solver)

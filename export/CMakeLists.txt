@@ -2,7 +2,7 @@
 # The exporters: snapshots to data files other tools read (VTK for ParaView,
 # LAMMPS dumps for OVITO, CSV tables for pandas), and a sink that writes
 # them as a run goes. A peer of the renderer: it needs only the solver.
-add_library(ovaldem_export
+ovaldem_library(ovaldem_export
   fields.cpp
   formats.cpp
   vtk_writer.cpp
@@ -10,6 +10,4 @@ add_library(ovaldem_export
   csv_tables.cpp
   export_sink.cpp
 )
-target_include_directories(ovaldem_export PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
 target_link_libraries(ovaldem_export PUBLIC ovaldem_solver)

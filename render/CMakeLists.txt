@@ -7,7 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 
-add_library(ovaldem_render
+ovaldem_library(ovaldem_render
   gl_context.cpp
   ellipse_renderer.cpp
   colormap.cpp
@@ -25,8 +25,6 @@ add_library(ovaldem_render
   band_history.cpp
   frame_band.cpp
 )
-target_include_directories(ovaldem_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
 target_link_libraries(ovaldem_render PUBLIC ovaldem_analysis PRIVATE PkgConfig::OSMESA PkgConfig::FFMPEG PNG::PNG Freetype::Freetype)
 target_compile_definitions(ovaldem_render PRIVATE
   OVALDEM_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

@@ -16,7 +16,7 @@ foreach(name monotonic-circle monotonic-oval cyclic-dense-circle cyclic-dense-ov
 endforeach()
 configure_file(paper_cases.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/run/paper_cases.hpp @ONLY)
 
-add_library(ovaldem_run
+ovaldem_library(ovaldem_run
   case_file.cpp
   reference.cpp
   study_file.cpp
@@ -46,7 +46,6 @@ add_library(ovaldem_run
   sweep_plot.cpp
   child_process.cpp
 )
-target_include_directories(ovaldem_run PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
-                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
+target_include_directories(ovaldem_run PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(ovaldem_run PUBLIC ovaldem_solver ovaldem_analysis ovaldem_render ovaldem_export tomlplusplus::tomlplusplus
                                          nlohmann_json::nlohmann_json)

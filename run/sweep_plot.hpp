@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// A study's results as a figure, from its sweep.csv (run/sweep_points.hpp):
+// A study's results as a figure, from its sweep.csv (run/sweep_table.hpp):
 // for each value column (and each value of a `by` parameter) the points
 // that are done, grouped by the x parameter: their mean (a line), the 95%
 // confidence interval of the mean or their range (bars) and each point (a

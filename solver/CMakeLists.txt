@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # The DEM library: depends on Eigen only. Never GL, PNG or FFmpeg.
-add_library(ovaldem_solver
+ovaldem_library(ovaldem_solver
   particles.cpp
   contact_law.cpp
   neighbor_list.cpp
@@ -38,8 +38,6 @@ add_custom_target(ovaldem_provenance
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/provenance_values.cpp
   COMMENT "Reading the build's commit")
 add_dependencies(ovaldem_solver ovaldem_provenance)
-target_include_directories(ovaldem_solver PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovaldem>)
 target_link_libraries(ovaldem_solver PUBLIC Eigen3::Eigen)
 target_compile_definitions(ovaldem_solver PUBLIC OVALDEM_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)

@@ -11,9 +11,7 @@ double Stress2::deviatoric() const { return std::hypot(0.5 * (xx - yy), xy); }
 
 ContactNetwork contact_network(const World& world) {
   World probe = world;
-  probe.request_stress();
-  probe.request_contacts();
-  probe.step();  // the forces at the positions of `world`; only the copy moves
+  probe.step({.stress = true, .contacts = true});  // the forces at the positions of `world`; only the copy moves
 
   // The evaluation's positions are those before the copy's step: `world`'s,
   // but in the copy's slots (its step may have re-sorted them).

@@ -33,7 +33,7 @@ struct EnergyLedger {
   ContactLosses dissipated;
 };
 
-// What the specimen holds at a step that asked (World::request_energy) [J].
+// What the specimen holds at a step that asked (StepRequest::energy) [J].
 struct EnergyState {
   double kinetic = 0.0;    // free elements, m v(n - 1/2).v(n + 1/2) / 2 and I w w / 2
   double elastic = 0.0;    // contact springs: kn delta^2 / 2 + kt xi^2 / 2, pairs and plates

@@ -42,7 +42,7 @@ struct PairForces {
 };
 
 // The geometry of every pair at the last force evaluation, by pair index,
-// kept only when asked for (World::request_contacts): the overlap (0:
+// kept only when asked for (StepRequest::contacts): the overlap (0:
 // apart), the common normal from the first body to the second and the
 // contact point minus each centre.
 struct PairGeometry {

@@ -3,7 +3,7 @@
 // Particle state as a structure of arrays: what the contact
 // loop and the integrator touch every step is contiguous. The forces of a
 // step are not state: they live in the step's own buffers (world.hpp,
-// World::request_net_forces).
+// StepRequest::net_forces).
 //
 // Units SI, 2D per unit thickness: a particle is a cylinder `thickness` long
 // out of plane, so its mass is rho * area * thickness and every force is a

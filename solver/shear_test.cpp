@@ -187,11 +187,7 @@ void ShearTest::step(bool measure) {
   } else {
     world_.top().vx = direction() * rate * s_.height;
   }
-  if (measure) {
-    world_.request_stress();
-    world_.request_energy();
-  }
-  world_.step();
+  world_.step({.stress = measure, .energy = measure});
   s_.path += rate * dt;
   if (stress_control) track_liquefaction(world_.top().boundary_fy() / area);
   if (!measure) return;

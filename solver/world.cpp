@@ -138,7 +138,8 @@ void World::set_contact(const ContactParams& contact) {
   }
 }
 
-void World::step() {
+void World::step(const StepRequest& request) {
+  request_ = request;
   // Each phase's wall time, when timing is on: the time since the last lap.
   using Clock = std::chrono::steady_clock;
   Clock::time_point mark = timing_ ? Clock::now() : Clock::time_point{};
@@ -153,18 +154,15 @@ void World::step() {
   edited_ = false;
   lap(phase_times_.rebuild);
   // The Love-Weber volume at the positions the forces are taken at.
-  const double volume = stress_requested_ ? params_.width * stress_height() * params_.thickness : 0.0;
+  const double volume = request_.stress ? params_.width * stress_height() * params_.thickness : 0.0;
 
   forces_and_motion();  // per pair: contact forces; per element: their sums, plates, integration
 
-  if (stress_requested_) {
+  if (request_.stress) {
     const auto& s = stress_sum_;
     stress_ = {-s[0] / volume, -s[1] / volume, -0.5 * (s[2] + s[3]) / volume};
-    stress_requested_ = false;
   }
-  contacts_requested_ = false;
-  energy_requested_ = false;
-  net_forces_requested_ = false;
+  request_ = {};
   const double area = params_.width * params_.thickness;
   if (bottom_.active) bottom_.advance(-1, params_.dt, area);
   if (top_.active) top_.advance(+1, params_.dt, area);
@@ -211,11 +209,11 @@ void World::forces_and_motion() {
   pair_forces_.resize(m);
   pair_blocks_.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
   element_blocks_.resize(static_cast<std::size_t>(blocks_of(n, kElementBlock)));
-  if (contacts_requested_) {
+  if (request_.contacts) {
     pair_geometry_.resize(m);
     plate_contacts_.assign(2 * n, PlateContact{});
   }
-  if (net_forces_requested_)
+  if (request_.net_forces)
     for (std::vector<double>* v : {&net_forces_.fx, &net_forces_.fy, &net_forces_.torque}) v->assign(n, 0.0);
   if (!sums_indexed_) {
     sums_.index(pairs, n, *pool_);
@@ -233,9 +231,9 @@ void World::forces_and_motion() {
                          params_.width,
                          params_.max_overlap_ratio,
                          shapes_,
-                         stress_requested_,
-                         energy_requested_,
-                         contacts_requested_ ? &pair_geometry_ : nullptr};
+                         request_.stress,
+                         request_.energy,
+                         request_.contacts ? &pair_geometry_ : nullptr};
   pool_->for_blocks(threads, [&](int t, int) { run_share(job, t); });
   sum_pair_blocks();
   sum_element_blocks();
@@ -333,7 +331,7 @@ void World::sum_pair_blocks() {
     depth_ratio = std::max(depth_ratio, r.depth_ratio);
   }
   stress_sum_ = sum;
-  if (energy_requested_) {
+  if (request_.energy) {
     energy_ = EnergyState{0.0, elastic, 0.0};
     energy_contacts_ = contacts;
     overlap_sum_ = overlaps;
@@ -370,7 +368,7 @@ void World::sum_element_blocks() {
     invalid_geometry(total.runaway_overlap, total.runaway_depth, params_.max_overlap_ratio,
                      p_.id[static_cast<std::size_t>(total.runaway)], -1);
   ledger_.dissipated += total.dissipated;
-  if (energy_requested_) {
+  if (request_.energy) {
     energy_.kinetic = total.energy.kinetic;
     energy_.elastic += total.energy.elastic;
     energy_.potential = total.energy.potential;
@@ -422,7 +420,7 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     if (bottom_.active && (near_bottom || bottom_.touching[i]))
       plate_contact(bottom_, -1, i, near_bottom, fx, fy, torque, r);
     if (top_.active && (near_top || top_.touching[i])) plate_contact(top_, +1, i, near_top, fx, fy, torque, r);
-    if (net_forces_requested_) {
+    if (request_.net_forces) {
       net_forces_.fx[i] = fx;
       net_forces_.fy[i] = fy;
       net_forces_.torque[i] = torque;
@@ -440,7 +438,7 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     scratch.plate_vx[m] = plates[layer[i]]->vx;
     scratch.plate_vy[m] = plates[layer[i]]->vy;
   }
-  if (energy_requested_) {  // before the leapfrog: positions and velocities of step n - 1/2
+  if (request_.energy) {  // before the leapfrog: positions and velocities of step n - 1/2
     for (std::size_t i = begin; i < end; ++i) {
       const std::size_t m = i - begin;
       thread.vx[m] = p_.vx[i];
@@ -465,7 +463,7 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
   const LeapfrogResult moved = leapfrog_block(job, begin, end, scratch);
   r.checksum = moved.checksum;
   r.moved = moved.moved;
-  if (energy_requested_) r.energy.kinetic = kinetic_at_step(begin, end, thread);
+  if (request_.energy) r.energy.kinetic = kinetic_at_step(begin, end, thread);
 }
 
 double World::kinetic_at_step(std::size_t begin, std::size_t end, const ThreadScratch& before) const {
@@ -504,7 +502,7 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
   const ContactForce f = contact_force(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, plate.spring[i]);
   r.dissipated +=
       contact_losses(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, f, spring_before, plate.spring[i]);
-  if (energy_requested_) {
+  if (request_.energy) {
     r.energy.elastic += 0.5 * (wall_law_.kn * g.overlap * g.overlap + wall_law_.kt * plate.spring[i] * plate.spring[i]);
     r.depth_ratio = std::max(r.depth_ratio, g.overlap / g.depth_limit);
   }
@@ -514,9 +512,8 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
   torque += g.ax * F.y - g.ay * F.x;
   r.plate_fx[s] -= F.x;
   r.plate_fy[s] -= F.y;
-  if (contacts_requested_)
-    plate_contacts_[2 * i + static_cast<std::size_t>(s)] = {true, F.x, F.y, g.ax, g.ay, g.overlap};
-  if (stress_requested_ && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
+  if (request_.contacts) plate_contacts_[2 * i + static_cast<std::size_t>(s)] = {true, F.x, F.y, g.ax, g.ay, g.overlap};
+  if (request_.stress && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
     r.stress[0] += F.x * g.ax;
     r.stress[1] += F.y * g.ay;
     r.stress[2] += F.x * g.ay;

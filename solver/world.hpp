@@ -71,13 +71,23 @@ struct NumericalBlowup : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What a step computes beside the motion, asked for by the step that needs
+// it (each costs time; a step asked for none keeps none of them).
+struct StepRequest {
+  bool stress = false;      // World::stress(): the Love-Weber stress of the step's contacts
+  bool energy = false;      // World::energy(), energy_contacts(), mean_overlap()
+  bool contacts = false;    // pair_geometry(), pair_forces(), plate_contacts(): every contact's geometry
+  bool net_forces = false;  // net_forces(): the net force and torque on every element
+};
+
 class World {
  public:
   // Validates the parameters and the time step against the critical step of
   // the lightest particle (throws std::invalid_argument naming both).
   World(const WorldParams& params, Particles particles);
 
-  void step();
+  // One time step; what it computes beside the motion is `request`'s.
+  void step(const StepRequest& request = {});
   // Threads for the step (>= 1; the result does not depend on it).
   void set_threads(int threads);
   int threads() const { return pool_.threads(); }
@@ -149,20 +159,18 @@ class World {
   // second) and plate contacts (l from the centre to the contact point).
   // With glued boundary layers the contacts inside a layer are left out and
   // H runs between the layers' mean centre heights (stress_height()).
-  // Computed when requested before a step.
+  // Computed by a step with StepRequest::stress.
   struct Stress {
     double xx = 0.0, yy = 0.0, xy = 0.0;
   };
-  void request_stress() { stress_requested_ = true; }
   const Stress& stress() const { return stress_; }
   double stress_height() const;
 
   // The energy (energy.hpp). The ledger adds up the plates' work and what
   // the contacts dissipate at every step, from the last reset on; the state
-  // (kinetic, elastic, potential) is taken at the next step when requested.
+  // (kinetic, elastic, potential) is taken by a step with StepRequest::energy.
   const EnergyLedger& ledger() const { return ledger_; }
   void reset_ledger() { ledger_ = {}; }
-  void request_energy() { energy_requested_ = true; }
   const EnergyState& energy() const { return energy_; }
   // Over the pairs in contact at the last step that asked for the energy:
   // their number and mean overlap [m].
@@ -172,22 +180,20 @@ class World {
   // how near the geometry guard (WorldParams::max_overlap_ratio) came.
   double contact_depth_ratio() const { return depth_ratio_; }
 
-  // Keep the geometry of every contact of the next step, pairs and plates
-  // (what contact_network.hpp reads); off, the step keeps none.
+  // The geometry of every contact of a step with StepRequest::contacts,
+  // pairs and plates (what contact_network.hpp reads).
   struct PlateContact {
     bool touching = false;
     double fx = 0.0, fy = 0.0;  // force on the element [N]
     double ax = 0.0, ay = 0.0;  // contact point minus the element's centre [m]
     double overlap = 0.0;       // [m]
   };
-  void request_contacts() { contacts_requested_ = true; }
-  // Keep the net force and torque on every element (by slot) of the next
-  // step, its pairs' and plates' (gravity and damping apart); off, a step
-  // keeps none.
+  // The net force and torque on every element (by slot) of a step with
+  // StepRequest::net_forces, its pairs' and plates' (gravity and damping
+  // apart).
   struct NetForces {
     std::vector<double> fx, fy, torque;  // [N], [N m] per unit thickness
   };
-  void request_net_forces() { net_forces_requested_ = true; }
   const NetForces& net_forces() const { return net_forces_; }
   // Valid after a step that was asked to keep them: per pair (the
   // neighbour list's order) its geometry and forces, per element slot its
@@ -252,10 +258,7 @@ class World {
   double critical_dt_;
   double time_ = 0.0;
   long steps_ = 0;
-  bool stress_requested_ = false;
-  bool contacts_requested_ = false;
-  bool energy_requested_ = false;
-  bool net_forces_requested_ = false;
+  StepRequest request_;  // the running step's (its phases read it); none between steps
   NetForces net_forces_;
   bool timing_ = false;
   PhaseTimes phase_times_;

@@ -82,7 +82,7 @@ struct SweepOptions {
   std::string partition, time;
   int cpus_per_task = 0;  // 0: the study's threads_per_run
   std::vector<std::string> sbatch_args;
-  std::string compare;  // KEY=A,B: compare the done points (sweep_points.hpp: compare_sweep); "study": the study's
+  std::string compare;  // KEY=A,B: compare the done points (run/sweep_table.hpp: compare_sweep); "study": the study's
 };
 // A study (run/study_file.hpp): its points run here N at a time or as a
 // Slurm job array; --status, --collect and --compare report on either.

@@ -2,7 +2,7 @@
 #pragma once
 // What the viewer serves of a study (`ovaldem view out/STUDY`): its points'
 // states and table, read from the study's folder as `ovaldem sweep
-// --status` reads them (run/sweep_points.hpp: no second source of truth),
+// --status` reads them (run/point_status.hpp: no second source of truth),
 // so that a study running here or on a cluster is followed live; its
 // figures, drawn by `ovaldem plot`'s code (run/sweep_plot.hpp); each
 // point's frames, opened when first asked for; and the actions a user takes

@@ -40,8 +40,7 @@ Impact simulate_impact(bool no_tension, double v) {
   long loaded_steps = 0;
   bool was_loaded = false, done = false;
   for (long s = 0; s < 200000 && !done; ++s) {
-    world.request_net_forces();
-    world.step();
+    world.step({.net_forces = true});
     const bool loaded = world.net_forces().fx[0] != 0.0;
     if (loaded) ++loaded_steps;
     if (was_loaded && !loaded) done = true;

@@ -154,8 +154,7 @@ TEST(Energy, AnUndampedPairHoldsItsEnergyToRoundingEveryStep) {
   double before = -1.0, worst = 0.0, scale = 0.0;
   int steps_in_contact = 0;
   for (long s = 0; s < 20000; ++s) {
-    world.request_energy();
-    world.step();
+    world.step({.energy = true});
     if (world.contact_count() == 0) {
       if (steps_in_contact > 0) break;  // the impact is over
       continue;

@@ -164,8 +164,7 @@ TEST(OvalDynamics, PairForcesAreEqualAndOppositeWithTorquesAboutTheContactPoint)
   p.vx[1] = -0.01;
   p.omega[0] = 1.5;
   World world(w, std::move(p));
-  world.request_net_forces();
-  world.step();
+  world.step({.net_forces = true});
   const World::NetForces& q = world.net_forces();
   ASSERT_EQ(world.contact_count(), 1);
   EXPECT_NEAR(q.fx[0], -q.fx[1], 1e-12 * std::abs(q.fx[0]));
@@ -210,8 +209,7 @@ TEST(OvalDynamics, StackedOvalsRestOnEachOther) {
   World world(w, std::move(p));
   world.bottom().active = true;
   world.run(149999);
-  world.request_net_forces();
-  world.step();  // 0.3 s
+  world.step({.net_forces = true});  // 0.3 s
   const Particles& q = world.particles();
   const World::NetForces& f = world.net_forces();
   ASSERT_EQ(world.contact_count(), 1);
@@ -242,9 +240,7 @@ TEST(OvalDynamics, MixedAssemblyGivesPairsOfDisksTheClosedForm) {
       p.add(0.064, 0.05, 0.0, 1.5e-3, 1.5e-3, w.density, w.thickness);
       p.vx[2] = 0.2;
     }
-    World world(w, std::move(p));
-    world.request_contacts();
-    return world;
+    return World(w, std::move(p));
   };
   World disks = world_of(false), mixed = world_of(true);
   ASSERT_EQ(mixed.particles().shapes(), Particles::Shapes::kMixed);
@@ -254,8 +250,9 @@ TEST(OvalDynamics, MixedAssemblyGivesPairsOfDisksTheClosedForm) {
   };
   bool oval_touched = false;
   for (int s = 0; s < 2000; ++s) {
-    disks.step();
-    mixed.step();
+    const StepRequest first{.contacts = s == 0};  // the first step keeps its contacts' geometry
+    disks.step(first);
+    mixed.step(first);
     for (int id : {0, 1}) {
       const std::size_t a = slot_of(disks, id), b = slot_of(mixed, id);
       ASSERT_EQ(disks.particles().x[a], mixed.particles().x[b]) << "element " << id << ", step " << s;

@@ -40,10 +40,8 @@ TEST(Periodic, ContactAcrossTheBoundaryMatchesTheInterior) {
   ASSERT_GT(std::as_const(across).particles().x[across.slot_of(0)], 0.07);
   int loaded_steps = 0;
   for (int s = 0; s < 200; ++s) {
-    inside.request_net_forces();
-    across.request_net_forces();
-    inside.step();
-    across.step();
+    inside.step({.net_forces = true});
+    across.step({.net_forces = true});
     const World::NetForces& a = inside.net_forces();
     const World::NetForces& b = across.net_forces();
     const std::size_t a0 = inside.slot_of(0);
@@ -66,10 +64,8 @@ TEST(Periodic, ShiftedBedHasTheSameForces) {
   world.run(60000);  // the lower layers have landed and are in contact
   World shifted = world;
   for (double& x : shifted.particles().x) x += 0.5 * world.params().width;
-  world.request_net_forces();
-  shifted.request_net_forces();
-  world.step();
-  shifted.step();
+  world.step({.net_forces = true});
+  shifted.step({.net_forces = true});
   const World::NetForces& a = world.net_forces();
   const World::NetForces& b = shifted.net_forces();
   double scale = 0.0;

@@ -156,8 +156,7 @@ TEST_F(Shear, TinyStrainIsElastic) {
 // bottom plate stresses: self-weight makes sigma_yy grow with depth.
 TEST_F(Shear, LoveWeberStressMatchesTheMeanPlateStress) {
   World world = specimen_->world;
-  world.request_stress();
-  world.step();
+  world.step({.stress = true});
   const double top = plate_stress(world, world.top()), bottom = plate_stress(world, world.bottom());
   const double plates = 0.5 * (top + bottom);
   std::printf("sigma_v top %.1f, bottom %.1f, mean %.1f; Love-Weber syy %.1f, sxx %.1f Pa\n", top, bottom, plates,
@@ -194,8 +193,7 @@ TEST_F(Shear, ElementStressesSumToTheSpecimenStress) {
   EXPECT_NEAR(xy / cell, net.specimen.xy, 1e-9 * scale);
 
   World next = world;
-  next.request_net_forces();
-  next.step();
+  next.step({.net_forces = true});
   const Particles& q = std::as_const(next).particles();
   const World::NetForces& f = next.net_forces();
   double largest = 0.0;
