@@ -3,14 +3,10 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include <chrono>
@@ -21,12 +17,9 @@
 
 #include "run/case_file.hpp"
 #include "run/interrupt.hpp"
-#include "run/interval.hpp"
-#include "run/json_file.hpp"
 #include "run/point_status.hpp"
 #include "run/run_case.hpp"
 #include "run/run_directory.hpp"
-#include "run/series_csv.hpp"
 #include "solver/output_file.hpp"
 #include "solver/state_io.hpp"
 

@@ -2,10 +2,8 @@
 #include "run/sweep_table.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -13,22 +11,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <chrono>
-#include <thread>
-
-#include <fcntl.h>
-#include <unistd.h>
-
 #include "run/case_file.hpp"
-#include "run/interrupt.hpp"
 #include "run/interval.hpp"
 #include "run/json_file.hpp"
 #include "run/point_status.hpp"
-#include "run/run_case.hpp"
-#include "run/run_directory.hpp"
 #include "run/series_csv.hpp"
 #include "solver/output_file.hpp"
-#include "solver/state_io.hpp"
 
 namespace ovaldem::run {
 
