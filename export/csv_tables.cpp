@@ -13,7 +13,7 @@ namespace ovaldem::exports {
 
 namespace {
 
-void number(std::string& out, double v) {
+void append_number(std::string& out, double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);
@@ -39,7 +39,7 @@ std::string table(const solver::Snapshot& s, const std::vector<Field>& fields, s
         if (f.kind == FieldKind::kInteger)
           out += std::to_string(static_cast<long long>(x.v[0]));
         else
-          number(out, x.v[c]);
+          append_number(out, x.v[c]);
       }
     }
     out += "\n";
@@ -53,9 +53,9 @@ void write_csv_tables(const solver::Snapshot& s, const std::filesystem::path& di
   solver::write_text_file(
       dir / (stem + ".elements.csv"),
       table(s, element_fields(), s.size(), "x,y", [](const solver::Snapshot& q, std::size_t i, std::string& out) {
-        number(out, q.x[i]);
+        append_number(out, q.x[i]);
         out += ",";
-        number(out, q.y[i]);
+        append_number(out, q.y[i]);
       }));
   solver::write_text_file(dir / (stem + ".contacts.csv"),
                           table(s, contact_fields(), s.network.contacts.size(), "xi,yi,xj,yj",
@@ -63,10 +63,10 @@ void write_csv_tables(const solver::Snapshot& s, const std::filesystem::path& di
                                   const solver::Contact& c = q.network.contacts[k];
                                   const auto i = static_cast<std::size_t>(c.i);
                                   for (double v : {q.x[i], q.y[i], c.jx}) {
-                                    number(out, v);
+                                    append_number(out, v);
                                     out += ",";
                                   }
-                                  number(out, c.jy);
+                                  append_number(out, c.jy);
                                 }));
 }
 

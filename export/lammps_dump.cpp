@@ -23,7 +23,7 @@ namespace ovaldem::exports {
 
 namespace {
 
-void number(std::string& out, double v) {
+void append_column(std::string& out, double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, " %.17g", v);
   out += buf;
@@ -39,14 +39,14 @@ void write_lammps_dump(const solver::Snapshot& s, const std::filesystem::path& d
   for (std::size_t i = 0; i < s.size(); ++i) half_depth = std::max(half_depth, s.a[i]);
   std::string out = "ITEM: TIMESTEP\n" + std::to_string(s.step) + "\nITEM: NUMBER OF ATOMS\n" +
                     std::to_string(s.size()) + "\nITEM: BOX BOUNDS pp ff pp\n";
-  number(out, 0.0);
-  number(out, s.width);
+  append_column(out, 0.0);
+  append_column(out, s.width);
   out += "\n";
-  number(out, s.y_bottom);
-  number(out, top);
+  append_column(out, s.y_bottom);
+  append_column(out, top);
   out += "\n";
-  number(out, -half_depth);
-  number(out, half_depth);
+  append_column(out, -half_depth);
+  append_column(out, half_depth);
   out +=
       "\nITEM: ATOMS id type x y radius c_shape[1] c_shape[2] c_shape[3] c_orient[1] c_orient[2] c_orient[3] "
       "c_orient[4] vx vy";
@@ -67,11 +67,11 @@ void write_lammps_dump(const solver::Snapshot& s, const std::filesystem::path& d
     // by theta about z: the quaternion (X, Y, Z, W) = (0, 0, sin theta/2, cos theta/2).
     for (double v : {s.x[i], s.y[i], std::sqrt(s.a[i] * s.b[i]), s.a[i], s.b[i], s.b[i], 0.0, 0.0,
                      std::sin(0.5 * s.theta[i]), std::cos(0.5 * s.theta[i]), s.vx[i], s.vy[i]})
-      number(out, v);
+      append_column(out, v);
     for (const Field& f : fields) {
       if (std::string(f.name) == "id") continue;
       const FieldValue x = f.value(s, i);
-      for (std::size_t c = 0; c < component_suffixes(f.kind).size(); ++c) number(out, x.v[c]);
+      for (std::size_t c = 0; c < component_suffixes(f.kind).size(); ++c) append_column(out, x.v[c]);
     }
     out += "\n";
   }

@@ -7,6 +7,9 @@
 
 namespace ovaldem::render {
 
+// The ink of the figures' and the plots' lines, ticks and labels.
+constexpr Rgb kInk{25, 25, 25};
+
 // The pixels [x0, x1) x [y0, y1) (rows down) that drawing may touch.
 struct ClipBox {
   int x0 = -1000000, y0 = -1000000, x1 = 1000000, y1 = 1000000;

@@ -20,7 +20,6 @@ namespace ovaldem::render {
 namespace {
 
 constexpr Rgb kBackground{255, 255, 255};
-constexpr Rgb kInk{25, 25, 25};
 constexpr Rgb kPlate{90, 90, 90};
 constexpr Rgb kOutline{40, 40, 40};
 

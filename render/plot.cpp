@@ -16,7 +16,6 @@ namespace ovaldem::render {
 
 namespace {
 
-constexpr Rgb kInk{25, 25, 25};
 constexpr Rgb kGrid{225, 225, 225};
 
 }  // namespace

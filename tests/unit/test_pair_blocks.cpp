@@ -21,7 +21,7 @@ namespace {
 
 // The paper's oval (equivalent diameter 3 mm, flatness 0.5).
 const double kA = 1.5e-3 * std::sqrt(2.0), kB = 1.5e-3 / std::sqrt(2.0);
-constexpr double kWidth = 0.5;  // [m] periodic cell, far wider than the row of pairs
+constexpr double kCellWidth = 0.5;  // [m] periodic cell, far wider than the row of pairs
 
 enum class Kind {
   kTouching,       // in contact last step and now: tracked
@@ -88,7 +88,7 @@ std::vector<PairResult> run_block(Block& b) {
     std::fill(v->begin(), v->end(), std::numeric_limits<double>::quiet_NaN());
   const ContactLaw law{ContactParams{}};
   PairScratch scratch;
-  const PairForceJob job{b.p, b.pairs, forces, law, 1e-6, kWidth, 0.5, b.p.shapes(), false, false};
+  const PairForceJob job{b.p, b.pairs, forces, law, 1e-6, kCellWidth, 0.5, b.p.shapes(), false, false};
   PairBlockResult result;
   pair_forces_block(job, 0, b.pairs.size(), scratch, result);
   EXPECT_EQ(result.runaway, -1);
