@@ -10,27 +10,19 @@ namespace ovaldem::solver {
 double Stress2::deviatoric() const { return std::hypot(0.5 * (xx - yy), xy); }
 
 ContactNetwork contact_network(const World& world) {
-  World probe = world;
-  probe.step({.stress = true, .contacts = true});  // the forces at the positions of `world`; only the copy moves
-
-  // The evaluation's positions are those before the copy's step: `world`'s,
-  // but in the copy's slots (its step may have re-sorted them).
-  const Particles& p = probe.particles();
+  const World::Evaluation e = world.evaluate();  // the forces at the present positions; nothing moves
+  const Particles& p = world.particles();
   const double w = world.params().width;
   const std::size_t n = p.size();
   std::vector<double> cx(n), cy(n);
-  {
-    const Particles& q = world.particles();
-    for (std::size_t s = 0; s < q.size(); ++s) {
-      const std::size_t t = probe.slot_of(q.id[s]);
-      cx[t] = q.x[s] - w * std::floor(q.x[s] / w);
-      cy[t] = q.y[s];
-    }
+  for (std::size_t s = 0; s < n; ++s) {
+    cx[s] = p.x[s] - w * std::floor(p.x[s] / w);
+    cy[s] = p.y[s];
   }
 
   ContactNetwork net;
   net.thickness = world.params().thickness;
-  net.specimen = probe.stress();
+  net.specimen = e.stress;
   net.fx.assign(n, 0.0);
   net.fy.assign(n, 0.0);
   net.force.assign(n, 0.0);
@@ -46,9 +38,9 @@ ContactNetwork contact_network(const World& world) {
     net.force[id] = std::max(net.force[id], std::hypot(fx, fy));
   };
 
-  const ContactPairs& pairs = probe.neighbors().pairs();
-  const PairGeometry& g = probe.pair_geometry();
-  const PairForces& f = probe.pair_forces();
+  const ContactPairs& pairs = e.pairs;
+  const PairGeometry& g = e.geometry;
+  const PairForces& f = e.forces;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (!(g.overlap[k] > 0.0)) continue;
     const auto i = static_cast<std::size_t>(pairs.i[k]), j = static_cast<std::size_t>(pairs.j[k]);
@@ -73,7 +65,7 @@ ContactNetwork contact_network(const World& world) {
     add(j, -c.fx, -c.fy, g.bx[k], g.by[k]);
     net.contacts.push_back(c);
   }
-  const std::vector<World::PlateContact>& plates = probe.plate_contacts();
+  const std::vector<World::PlateContact>& plates = e.plates;
   for (std::size_t s = 0; s < n; ++s)
     for (int side = 0; side < 2; ++side) {
       const World::PlateContact& pc = plates[2 * s + static_cast<std::size_t>(side)];

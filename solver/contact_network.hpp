@@ -4,9 +4,9 @@
 // element's net contact force and Love-Weber stress. What force-chain
 // figures, the stress colourings and the exports show.
 //
-// The forces are those at the state's own positions: the next step's force
-// evaluation, made on a copy of the world, which is left as it was (a
-// state carries the forces of the step before its positions; a saved state
+// The forces are those at the state's own positions, the next step's, by
+// World::evaluate: nothing moves and no contact's history changes (a state
+// carries the forces of the step before its positions; a saved state
 // carries none).
 //
 // Element stress (Love-Weber, compressive positive, as World::stress):

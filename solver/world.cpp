@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -209,10 +210,6 @@ void World::forces_and_motion() {
   pair_forces_.resize(m);
   pair_blocks_.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
   element_blocks_.resize(static_cast<std::size_t>(blocks_of(n, kElementBlock)));
-  if (request_.contacts) {
-    pair_geometry_.resize(m);
-    plate_contacts_.assign(2 * n, PlateContact{});
-  }
   if (request_.net_forces)
     for (std::vector<double>* v : {&net_forces_.fx, &net_forces_.fy, &net_forces_.torque}) v->assign(n, 0.0);
   if (!sums_indexed_) {
@@ -223,17 +220,9 @@ void World::forces_and_motion() {
   const int threads = pool_.threads();
   if (schedule_.size() != static_cast<std::size_t>(threads)) plan_schedule(threads);
   for (Progress& p : progress_) p.done.store(0, std::memory_order_relaxed);
-  const PairForceJob job{p_,
-                         pairs,
-                         pair_forces_,
-                         law_,
-                         params_.dt,
-                         params_.width,
-                         params_.max_overlap_ratio,
-                         shapes_,
-                         request_.stress,
-                         request_.energy,
-                         request_.contacts ? &pair_geometry_ : nullptr};
+  const PairForceJob job{
+      p_,      pairs,           pair_forces_,   law_, params_.dt, params_.width, params_.max_overlap_ratio,
+      shapes_, request_.stress, request_.energy};
   pool_->for_blocks(threads, [&](int t, int) { run_share(job, t); });
   sum_pair_blocks();
   sum_element_blocks();
@@ -412,14 +401,14 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     double& fx = scratch.fx[m];
     double& fy = scratch.fy[m];
     double& torque = scratch.torque[m];
-    // The support half-height sqrt(m22) never exceeds the semi-major axis:
-    // an element farther than that from a plate does not touch it.
-    // (Most elements are far from both and were not touching: no call.)
-    const double reach = p_.semi_major[i] * (1.0 + 1e-9);
-    const bool near_bottom = p_.y[i] - bottom_.y < reach, near_top = top_.y - p_.y[i] < reach;
-    if (bottom_.active && (near_bottom || bottom_.touching[i]))
-      plate_contact(bottom_, -1, i, near_bottom, fx, fy, torque, r);
-    if (top_.active && (near_top || top_.touching[i])) plate_contact(top_, +1, i, near_top, fx, fy, torque, r);
+    PlateSpring after[2];
+    plate_contacts(i, request_, fx, fy, torque, r, after, nullptr);
+    for (int s = 0; s < 2; ++s) {
+      Plate& plate = s == 0 ? bottom_ : top_;
+      if (!plate.active || (!after[s].touch && !plate.touching[i])) continue;  // (most elements: far from both)
+      plate.touching[i] = after[s].touch ? 1 : 0;
+      plate.spring[i] = after[s].spring;
+    }
     if (request_.net_forces) {
       net_forces_.fx[i] = fx;
       net_forces_.fy[i] = fy;
@@ -477,33 +466,44 @@ double World::kinetic_at_step(std::size_t begin, std::size_t end, const ThreadSc
   return kinetic;
 }
 
-void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, double& fx, double& fy, double& torque,
-                          ElementBlockResult& r) {
+void World::plate_contacts(std::size_t i, const StepRequest& request, double& fx, double& fy, double& torque,
+                           ElementBlockResult& r, PlateSpring after[2], PlateContact* records) const {
+  // The support half-height sqrt(m22) never exceeds the semi-major axis:
+  // an element farther than that from a plate does not touch it.
+  // (Most elements are far from both and were not touching: no call.)
+  const double reach = p_.semi_major[i] * (1.0 + 1e-9);
+  const bool near[2] = {p_.y[i] - bottom_.y < reach, top_.y - p_.y[i] < reach};
+  const Plate* plates[2] = {&bottom_, &top_};
+  for (int s = 0; s < 2; ++s) {
+    const Plate& plate = *plates[s];
+    if (!plate.active || !(near[s] || plate.touching[i])) continue;
+    double spring = plate.touching[i] ? plate.spring[i] : 0.0;  // a new contact starts unloaded
+    const bool touch = plate_contact(plate, 2 * s - 1, i, near[s], request, spring, fx, fy, torque, r,
+                                     records ? records + s : nullptr);
+    after[s] = {touch, touch ? spring : 0.0};  // a contact that opens drops its history
+  }
+}
+
+bool World::plate_contact(const Plate& plate, int side, std::size_t i, bool near, const StepRequest& request,
+                          double& spring, double& fx, double& fy, double& torque, ElementBlockResult& r,
+                          PlateContact* record) const {
   const int s = side > 0 ? 1 : 0;
   const double height = plate.y - p_.y[i];
   ContactGeometry g;
-  if (!near || !collide_ellipse_line(p_.m12[i], p_.m22[i], height, side, g)) {
-    if (plate.touching[i]) {  // (only then: most elements are far from a plate)
-      plate.touching[i] = 0;
-      plate.spring[i] = 0.0;
-    }
-    return;
-  }
+  if (!near || !collide_ellipse_line(p_.m12[i], p_.m22[i], height, side, g)) return false;
   if (g.overlap > params_.max_overlap_ratio * g.depth_limit && r.runaway < 0) {
     r.runaway = static_cast<std::int64_t>(i);
     r.runaway_overlap = g.overlap;
     r.runaway_depth = g.depth_limit;
   }
-  if (!plate.touching[i]) plate.spring[i] = 0.0;  // a new contact starts unloaded
-  plate.touching[i] = 1;
-  const double spring_before = plate.spring[i];
+  const double spring_before = spring;
   ++r.plate_contacts[s];
   const ContactKinematics k = kinematics(g, p_.vx[i], p_.vy[i], p_.omega[i], plate.vx, plate.vy, 0.0);
-  const ContactForce f = contact_force(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, plate.spring[i]);
+  const ContactForce f = contact_force(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, spring);
   r.dissipated +=
-      contact_losses(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, f, spring_before, plate.spring[i]);
-  if (request_.energy) {
-    r.energy.elastic += 0.5 * (wall_law_.kn * g.overlap * g.overlap + wall_law_.kt * plate.spring[i] * plate.spring[i]);
+      contact_losses(wall_law_, g.overlap, k.approach_rate, k.slip_rate, params_.dt, f, spring_before, spring);
+  if (request.energy) {
+    r.energy.elastic += 0.5 * (wall_law_.kn * g.overlap * g.overlap + wall_law_.kt * spring * spring);
     r.depth_ratio = std::max(r.depth_ratio, g.overlap / g.depth_limit);
   }
   const Force2 F = force_on_first(g, f);
@@ -512,13 +512,73 @@ void World::plate_contact(Plate& plate, int side, std::size_t i, bool near, doub
   torque += g.ax * F.y - g.ay * F.x;
   r.plate_fx[s] -= F.x;
   r.plate_fy[s] -= F.y;
-  if (request_.contacts) plate_contacts_[2 * i + static_cast<std::size_t>(s)] = {true, F.x, F.y, g.ax, g.ay, g.overlap};
-  if (request_.stress && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
+  if (record) *record = {true, F.x, F.y, g.ax, g.ay, g.overlap};
+  if (request.stress && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
     r.stress[0] += F.x * g.ax;
     r.stress[1] += F.y * g.ay;
     r.stress[2] += F.x * g.ay;
     r.stress[3] += F.y * g.ax;
   }
+  return true;
+}
+
+World::Evaluation World::evaluate() const {
+  Evaluation e;
+  // The list as the next step finds it: rebuilt, where it may lack a
+  // contact, on a copy (the world's elements keep their unwrapped positions
+  // and order; the copies' slots are theirs).
+  const bool stale = rebuild_due_ || (edited_ && neighbors_.stale(p_));
+  std::optional<Particles> wrapped;
+  if (stale) {
+    NeighborList list = neighbors_;
+    wrapped.emplace(p_);
+    list.rebuild(*wrapped, *pool_);
+    e.pairs = list.pairs();
+  } else {
+    e.pairs = neighbors_.pairs();  // a copy: the pair kernel writes each pair's history as it goes
+  }
+  const Particles& p = stale ? *wrapped : p_;
+  const std::size_t m = e.pairs.size(), n = p.size();
+  e.forces.resize(m);
+  e.geometry.resize(m);
+  e.plates.assign(2 * n, PlateContact{});
+  const PairForceJob job{p,       e.pairs, e.forces, law_,       params_.dt, params_.width, params_.max_overlap_ratio,
+                         shapes_, true,    false,    &e.geometry};
+  std::vector<PairBlockResult> blocks(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
+  std::vector<PairScratch> scratch(static_cast<std::size_t>(pool_.threads()));
+  pool_->for_blocks(static_cast<int>(blocks.size()), [&](int b, int t) {
+    const std::size_t first = static_cast<std::size_t>(b) * kPairBlock;
+    pair_forces_block(job, first, std::min(m, first + kPairBlock), scratch[static_cast<std::size_t>(t)],
+                      blocks[static_cast<std::size_t>(b)]);
+  });
+  // The Love-Weber sums in the order a step takes them: the pair blocks',
+  // then the plate contacts' of each element block.
+  std::array<double, 4> sum{}, plates{};
+  for (const PairBlockResult& r : blocks) {
+    if (r.runaway >= 0) {
+      const auto k = static_cast<std::size_t>(r.runaway);
+      invalid_geometry(r.runaway_overlap, r.runaway_depth, params_.max_overlap_ratio,
+                       p.id[static_cast<std::size_t>(e.pairs.i[k])], p.id[static_cast<std::size_t>(e.pairs.j[k])]);
+    }
+    for (std::size_t c = 0; c < 4; ++c) sum[c] += r.stress[c];
+  }
+  // (The plates read heights, velocities and layers alone, the same in a wrapped copy.)
+  for (std::size_t begin = 0; begin < n; begin += kElementBlock) {
+    ElementBlockResult r;
+    for (std::size_t i = begin; i < std::min(n, begin + kElementBlock); ++i) {
+      double fx = 0.0, fy = 0.0, torque = 0.0;
+      PlateSpring after[2];
+      plate_contacts(i, {.stress = true}, fx, fy, torque, r, after, &e.plates[2 * i]);
+    }
+    if (r.runaway >= 0)
+      invalid_geometry(r.runaway_overlap, r.runaway_depth, params_.max_overlap_ratio,
+                       p.id[static_cast<std::size_t>(r.runaway)], -1);
+    for (std::size_t c = 0; c < 4; ++c) plates[c] += r.stress[c];
+  }
+  for (std::size_t c = 0; c < 4; ++c) sum[c] += plates[c];
+  const double volume = params_.width * stress_height() * params_.thickness;
+  e.stress = {-sum[0] / volume, -sum[1] / volume, -0.5 * (sum[2] + sum[3]) / volume};
+  return e;
 }
 
 int World::glue_layer(Layer layer, double reach) {

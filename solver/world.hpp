@@ -76,7 +76,6 @@ struct NumericalBlowup : std::runtime_error {
 struct StepRequest {
   bool stress = false;      // World::stress(): the Love-Weber stress of the step's contacts
   bool energy = false;      // World::energy(), energy_contacts(), mean_overlap()
-  bool contacts = false;    // pair_geometry(), pair_forces(), plate_contacts(): every contact's geometry
   bool net_forces = false;  // net_forces(): the net force and torque on every element
 };
 
@@ -180,8 +179,7 @@ class World {
   // how near the geometry guard (WorldParams::max_overlap_ratio) came.
   double contact_depth_ratio() const { return depth_ratio_; }
 
-  // The geometry of every contact of a step with StepRequest::contacts,
-  // pairs and plates (what contact_network.hpp reads).
+  // A contact of an element with a plate.
   struct PlateContact {
     bool touching = false;
     double fx = 0.0, fy = 0.0;  // force on the element [N]
@@ -195,12 +193,25 @@ class World {
     std::vector<double> fx, fy, torque;  // [N], [N m] per unit thickness
   };
   const NetForces& net_forces() const { return net_forces_; }
-  // Valid after a step that was asked to keep them: per pair (the
-  // neighbour list's order) its geometry and forces, per element slot its
-  // contacts with the bottom (2 i) and the top plate (2 i + 1).
-  const PairGeometry& pair_geometry() const { return pair_geometry_; }
+  // The forces of the last step, per pair of the neighbour list.
   const PairForces& pair_forces() const { return pair_forces_; }
-  const std::vector<PlateContact>& plate_contacts() const { return plate_contacts_; }
+
+  // The contacts at the present positions with the forces the next step
+  // takes, every contact's geometry and the Love-Weber stress, with nothing
+  // moved and no contact's history changed: what a snapshot reads
+  // (contact_network.hpp), where a step's forces are those at the positions
+  // before it. Where an element has moved beyond half the skin since the
+  // list was built, the list may lack a contact: the evaluation's pairs are
+  // then those of a list rebuilt at these positions (the world's is left for
+  // the next step to rebuild).
+  struct Evaluation {
+    ContactPairs pairs;                // the pairs evaluated, by element slot
+    PairGeometry geometry;             // per pair
+    PairForces forces;                 // per pair
+    std::vector<PlateContact> plates;  // per element slot: bottom 2 i, top 2 i + 1
+    Stress stress;                     // as stress()
+  };
+  Evaluation evaluate() const;
 
  private:
   friend class StateCodec;  // state_io.cpp: reads and writes every member
@@ -244,9 +255,24 @@ class World {
   // The kinetic energy of the free elements of [begin, end) at this step,
   // from their velocities before (scratch) and after the leapfrog.
   double kinetic_at_step(std::size_t begin, std::size_t end, const ThreadScratch& scratch) const;
-  // `near`: within reach of the plate (else no contact, without a root).
-  void plate_contact(Plate& plate, int side, std::size_t i, bool near, double& fx, double& fy, double& torque,
-                     ElementBlockResult& r);
+  // A plate contact's history after a step: touching, its tangential spring.
+  struct PlateSpring {
+    bool touch = false;
+    double spring = 0.0;
+  };
+  // Element i's contacts with the active plates, their forces added to
+  // (fx, fy, torque) and to r, each contact's history after this step to
+  // after[side] (0: bottom, 1: top; left where the plate is out of reach)
+  // and, with records, the contacts to records[side].
+  void plate_contacts(std::size_t i, const StepRequest& request, double& fx, double& fy, double& torque,
+                      ElementBlockResult& r, PlateSpring after[2], PlateContact* records) const;
+  // Element i against `plate` (side -1: bottom, +1: top), `near`: within
+  // reach of it (else no contact, without a root). `spring`: the contact's
+  // tangential spring, 0 for a new one, and after this step. Its force is
+  // added to (fx, fy, torque) and to r, and written to *record. Returns
+  // whether they touch.
+  bool plate_contact(const Plate& plate, int side, std::size_t i, bool near, const StepRequest& request, double& spring,
+                     double& fx, double& fy, double& torque, ElementBlockResult& r, PlateContact* record) const;
   void index_ids();
 
   WorldParams params_;
@@ -267,16 +293,14 @@ class World {
   int energy_contacts_ = 0;
   double overlap_sum_ = 0.0;
   double depth_ratio_ = 0.0;
-  PairGeometry pair_geometry_;
-  std::vector<PlateContact> plate_contacts_;
   double damping_ = 0.0;
   std::array<double, 4> stress_sum_{};  // xx, yy, xy, yx sums of f (x) l
   Stress stress_;
 
   std::vector<std::int32_t> slot_of_id_;
-  bool edited_ = true;        // particles may have been moved from outside
-  bool rebuild_due_ = false;  // an element moved beyond half the skin
-  ThreadPoolHandle pool_;
+  bool edited_ = true;             // particles may have been moved from outside
+  bool rebuild_due_ = false;       // an element moved beyond half the skin
+  mutable ThreadPoolHandle pool_;  // a resource, not state: an evaluation uses it too
   PairForces pair_forces_;
   std::vector<ThreadScratch> scratch_;  // one per thread
   std::vector<PairBlockResult> pair_blocks_;

@@ -250,9 +250,8 @@ TEST(OvalDynamics, MixedAssemblyGivesPairsOfDisksTheClosedForm) {
   };
   bool oval_touched = false;
   for (int s = 0; s < 2000; ++s) {
-    const StepRequest first{.contacts = s == 0};  // the first step keeps its contacts' geometry
-    disks.step(first);
-    mixed.step(first);
+    disks.step();
+    mixed.step();
     for (int id : {0, 1}) {
       const std::size_t a = slot_of(disks, id), b = slot_of(mixed, id);
       ASSERT_EQ(disks.particles().x[a], mixed.particles().x[b]) << "element " << id << ", step " << s;
