@@ -17,6 +17,7 @@ endforeach()
 configure_file(paper_cases.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/run/paper_cases.hpp @ONLY)
 
 ovaldem_library(ovaldem_run
+  toml_file.cpp
   case_file.cpp
   reference.cpp
   study_file.cpp

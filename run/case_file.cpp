@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include <toml++/toml.h>
+#include "run/toml_file.hpp"
 
 namespace ovaldem::run {
 
@@ -31,22 +31,10 @@ std::string interval(T lo, T hi, bool open_lo) {
 class Parser {
  public:
   Parser(const std::string& text, const std::string& path, std::vector<CaseKeyRead>* log = nullptr)
-      : path_(path), log_(log) {
-    try {
-      root_ = toml::parse(text, path);
-    } catch (const toml::parse_error& e) {
-      std::ostringstream msg;
-      msg << path << ":" << e.source().begin.line << ": " << e.description();
-      throw CaseError(msg.str());
-    }
-  }
+      : path_(path), root_(parse_toml(text, path)), log_(log) {}
 
   [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& what) const {
-    std::ostringstream msg;
-    msg << path_;
-    if (node && node->source().begin.line > 0) msg << ":" << node->source().begin.line;
-    msg << ": " << key << ": " << what;
-    throw CaseError(msg.str(), key, what);
+    fail_at(path_, node, key, what);
   }
 
   // Refuses keys of `table` outside `allowed`.

@@ -41,6 +41,8 @@ struct Case {
   OutputParams output;
 };
 
+// What is wrong with a case file or a study file (run/study_file.hpp: its
+// keys are a case's and its own few), in one line naming file, line and key.
 struct CaseError : std::runtime_error {
   explicit CaseError(const std::string& message, std::string key_ = "", std::string problem_ = "")
       : std::runtime_error(message), key(std::move(key_)), problem(std::move(problem_)) {}

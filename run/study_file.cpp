@@ -8,10 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <toml++/toml.h>
-
 #include "run/case_file.hpp"
 #include "run/paper_cases.hpp"  // generated: the compiled-in cases
+#include "run/toml_file.hpp"
 
 namespace ovaldem::run {
 
@@ -30,11 +29,7 @@ class StudyParser {
   explicit StudyParser(const std::string& path) : path_(path) {}
 
   [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& what) const {
-    std::ostringstream msg;
-    msg << path_;
-    if (node && node->source().begin.line > 0) msg << ":" << node->source().begin.line;
-    msg << ": " << key << ": " << what;
-    throw std::runtime_error(msg.str());
+    fail_at(path_, node, key, what);
   }
 
   std::string text(const toml::table& t, const std::string& key, const std::string& fallback) const {
@@ -133,14 +128,6 @@ namespace {
 
 using Overrides = std::vector<std::pair<std::string, const toml::node*>>;
 
-toml::table parse_toml(const std::string& text, const std::string& name) {
-  try {
-    return toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    throw std::runtime_error(name + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-  }
-}
-
 // The study's own keys: name, description, base, combine, compare, threads_per_run.
 void read_header(const toml::table& root, StudyParser& in, Study& study, std::string& combine) {
   const std::set<std::string> known = {"name",    "description", "base", "combine", "threads_per_run",
@@ -212,7 +199,7 @@ struct CaseBuilder {
       for (const auto& [key, value] : overrides)
         if (e.key == key || e.key.rfind(key + ".", 0) == 0 || key.rfind(e.key + ".", 0) == 0) at = value;
       if (at) in.fail(at, e.key, e.problem + (point.empty() ? "" : " (point " + point + ")"));
-      throw std::runtime_error(path + ": point " + point + ": " + e.what());
+      throw CaseError(path + ": point " + point + ": " + e.what(), e.key, e.problem);
     }
     return text.str();
   }

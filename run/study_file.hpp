@@ -40,7 +40,8 @@ struct Study {
   const StudyPoint* find(const std::string& point) const;
 };
 
-// Throws std::runtime_error with a one-line "file:line: key: what" message.
+// Throws CaseError (case_file.hpp) with a one-line "file:line: key: what"
+// message (a file that cannot be read: std::runtime_error).
 Study load_study(const std::string& path);
 // Whether `path` reads as a study file (TOML with [axes]) rather than a case.
 bool is_study_file(const std::string& path);
