@@ -10,12 +10,14 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cases/monotonic-oval.toml OVALDEM_BUILTIN_
 configure_file(cli/builtin_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/cli/builtin_case.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/monotonic-oval.toml)
 # The viewer's pages are compiled in from apps/view/page.html (a run) and
-# apps/view/study_page.html (a study).
+# apps/view/study_page.html (a study), with the stylesheet both link (apps/view/page.css).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html OVALDEM_VIEW_PAGE)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/view/study_page.html OVALDEM_STUDY_PAGE)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/view/page.css OVALDEM_PAGE_STYLE)
 configure_file(view/page.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/view/page.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html
-                                                               ${CMAKE_CURRENT_SOURCE_DIR}/view/study_page.html)
+                                                               ${CMAKE_CURRENT_SOURCE_DIR}/view/study_page.html
+                                                               ${CMAKE_CURRENT_SOURCE_DIR}/view/page.css)
 
 # The viewer: an HTTP server over the run library, rendering on this machine.
 add_library(ovaldem_view

@@ -18,7 +18,7 @@
 
 #include "apps/view/access.hpp"
 #include "apps/view/guarded_server.hpp"
-#include "apps/view/page.hpp"  // generated: kViewPage, kStudyPage (apps/view/page.html, study_page.html)
+#include "apps/view/page.hpp"  // generated: kViewPage, kStudyPage, kPageStyle (apps/view/page.html, ...)
 #include "apps/view/study_view.hpp"
 #include "render/png_io.hpp"
 #include "run/json_file.hpp"
@@ -100,6 +100,7 @@ struct Endpoint {
 };
 constexpr Endpoint kEndpoints[] = {
     {"GET", "/", true},
+    {"GET", "/page.css", false},
     {"GET", "/api/info", false},
     {"GET", "/api/status", false},
     {"GET", "/api/events", false},
@@ -377,6 +378,8 @@ void ViewServer::info_routes() {
   const std::string P = kPointPrefix;
   if (!study_)
     http_->Get("/", [](const Request&, Response& res) { res.set_content(kViewPage, "text/html; charset=utf-8"); });
+  http_->Get("/page.css",
+             [](const Request&, Response& res) { res.set_content(kPageStyle, "text/css; charset=utf-8"); });
 
   http_->Get(P + "/api/info", [this](const Request& req, Response& res) {
     const auto v = view_of(req);

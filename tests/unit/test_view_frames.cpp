@@ -17,6 +17,14 @@ TEST_F(View, PageIsSelfContained) {
   EXPECT_NE(r->body.find("<title>ovaldem view</title>"), std::string::npos);
   for (const char* external : {"src=\"http", "href=\"http", "src=\"//", "href=\"//", "@import", "url(http"})
     EXPECT_EQ(r->body.find(external), std::string::npos) << external;
+  // Its stylesheet, the study page's too, from the same server.
+  EXPECT_NE(r->body.find("<link rel=\"stylesheet\" href=\"/page.css\">"), std::string::npos);
+  const auto css = s.client().Get("/page.css");
+  ASSERT_TRUE(css);
+  EXPECT_EQ(css->status, 200);
+  EXPECT_EQ(css->get_header_value("Content-Type"), "text/css; charset=utf-8");
+  EXPECT_NE(css->body.find("--ink"), std::string::npos);
+  for (const char* external : {"@import", "url("}) EXPECT_EQ(css->body.find(external), std::string::npos) << external;
 }
 
 TEST_F(View, InfoAndStatusDescribeTheStates) {

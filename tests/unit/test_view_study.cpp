@@ -174,6 +174,7 @@ TEST_F(ViewStudy, WithATokenEveryStudyRouteNeedsIt) {
   auto c = s.client();
   const std::string point = "/point/" + name(0);
   const std::vector<std::string> gets = {"/",
+                                         "/page.css",
                                          "/api/study",
                                          "/api/study/plot?x=seed&y=peak_friction_deg",
                                          point + "/",
