@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 
 extern "C" {
@@ -31,6 +32,79 @@ std::string av_error(int code) {
 void check(int code, const std::string& what) {
   if (code < 0) throw std::runtime_error(what + ": " + av_error(code));
 }
+
+// FFmpeg's objects, each freed by its own call.
+struct FreeFormat {
+  void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
+};
+struct FreeCodec {
+  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
+};
+struct FreePacket {
+  void operator()(AVPacket* p) const { av_packet_free(&p); }
+};
+struct FreeFrame {
+  void operator()(AVFrame* f) const { av_frame_free(&f); }
+};
+struct FreeScaler {
+  void operator()(SwsContext* s) const { sws_freeContext(s); }
+};
+using FormatInput = std::unique_ptr<AVFormatContext, FreeFormat>;
+
+// A file opened for reading its container (`what`: the error's words);
+// with `probe`, its streams' parameters read too.
+FormatInput open_input(const std::string& path, const std::string& what, bool probe) {
+  AVFormatContext* fmt = nullptr;
+  check(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), what + " " + path);
+  FormatInput input(fmt);
+  if (probe) check(avformat_find_stream_info(fmt, nullptr), "cannot read " + path);
+  return input;
+}
+
+// A video file opened for decoding: its best video stream and a decoder on
+// it, with a packet and a frame to read them through; all freed with it.
+struct VideoInput {
+  explicit VideoInput(const std::string& path)
+      : fmt(open_input(path, "cannot open video", true)), pkt(av_packet_alloc()), frame(av_frame_alloc()) {
+    stream = av_find_best_stream(fmt.get(), AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+    check(stream, "no video stream in " + path);
+    const AVCodecParameters* par = parameters();
+    const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+    if (!codec) throw std::runtime_error(path + ": no decoder for its video");
+    dec.reset(avcodec_alloc_context3(codec));
+    check(avcodec_parameters_to_context(dec.get(), par), "decoder");
+    check(avcodec_open2(dec.get(), codec, nullptr), "decoder");
+  }
+  const AVCodecParameters* parameters() const { return fmt->streams[stream]->codecpar; }
+  // Feeds the stream's packets to the decoder (each shown to `packet`
+  // first) and gives each decoded frame to `take` while `more` holds, then
+  // drains the decoder (unless stopped).
+  template <class Packet, class Take>
+  void decode(const bool& more, Packet&& packet, Take&& take) {
+    while (more && av_read_frame(fmt.get(), pkt.get()) >= 0) {
+      if (pkt->stream_index == stream) {
+        packet(*pkt);
+        if (avcodec_send_packet(dec.get(), pkt.get()) >= 0) receive(more, take);
+      }
+      av_packet_unref(pkt.get());
+    }
+    if (!more) return;
+    avcodec_send_packet(dec.get(), nullptr);
+    receive(more, take);
+  }
+
+  FormatInput fmt;
+  std::unique_ptr<AVCodecContext, FreeCodec> dec;
+  std::unique_ptr<AVPacket, FreePacket> pkt;
+  std::unique_ptr<AVFrame, FreeFrame> frame;
+  int stream = -1;
+
+ private:
+  template <class Take>
+  void receive(const bool& more, Take& take) {
+    while (more && avcodec_receive_frame(dec.get(), frame.get()) >= 0) take(*frame);
+  }
+};
 
 // The frames are read back as data (`ovaldem band MOVIE`), so the colour
 // conversions round exactly: swscale's fast paths truncate, and a viridis
@@ -64,16 +138,14 @@ void close_written(AVFormatContext* fmt, const std::string& path) {
 // temporary name: a failed or killed copy leaves no file named `out`.
 void remux_faststart(const std::string& in, const std::string& final_out) {
   const std::string out = final_out + ".faststart";
-  AVFormatContext* src = nullptr;
-  check(avformat_open_input(&src, in.c_str(), nullptr, nullptr), "cannot reopen " + in);
+  const FormatInput input = open_input(in, "cannot reopen", true);
+  AVFormatContext* src = input.get();
   AVFormatContext* dst = nullptr;
   auto cleanup = [&] {
     if (dst && dst->pb) avio_closep(&dst->pb);
     avformat_free_context(dst);
-    avformat_close_input(&src);
   };
   try {
-    check(avformat_find_stream_info(src, nullptr), "cannot read " + in);
     check(avformat_alloc_output_context2(&dst, nullptr, "mp4", out.c_str()), "cannot write " + out);
     for (unsigned k = 0; k < src->nb_streams; ++k) {
       AVStream* s = avformat_new_stream(dst, nullptr);
@@ -265,63 +337,33 @@ void VideoEncoder::finish() {
 }
 
 VideoInfo probe_video(const std::string& path) {
-  AVFormatContext* fmt = nullptr;
-  check(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), "cannot open video " + path);
+  VideoInput in(path);
   VideoInfo info;
-  AVCodecContext* dec = nullptr;
-  AVPacket* pkt = av_packet_alloc();
-  AVFrame* frame = av_frame_alloc();
-  try {
-    check(avformat_find_stream_info(fmt, nullptr), "cannot read video " + path);
-    const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-    check(s, "no video stream in " + path);
-    const AVCodecParameters* par = fmt->streams[s]->codecpar;
-    info.codec = avcodec_get_name(par->codec_id);
-    for (const AVDictionaryEntry* e = nullptr; (e = av_dict_get(fmt->metadata, "", e, AV_DICT_IGNORE_SUFFIX));)
-      info.tags.emplace_back(e->key, e->value);
-    info.width = par->width;
-    info.height = par->height;
-    const AVCodec* codec = avcodec_find_decoder(par->codec_id);
-    dec = avcodec_alloc_context3(codec);
-    check(avcodec_parameters_to_context(dec, par), "decoder");
-    check(avcodec_open2(dec, codec, nullptr), "decoder");
-    int64_t first = INT64_MAX, last_end = 0;  // presentation span of the packets
-    const AVRational tb = fmt->streams[s]->time_base;
-    auto receive = [&] {
-      while (avcodec_receive_frame(dec, frame) >= 0) ++info.frames;
-    };
-    while (av_read_frame(fmt, pkt) >= 0) {
-      if (pkt->stream_index == s) {
-        first = std::min<int64_t>(first, pkt->pts);
-        last_end = std::max<int64_t>(last_end, pkt->pts + pkt->duration);
-        if (avcodec_send_packet(dec, pkt) >= 0) receive();
-      }
-      av_packet_unref(pkt);
-    }
-    avcodec_send_packet(dec, nullptr);
-    receive();
-    if (info.frames > 0) info.duration = static_cast<double>(last_end - first) * tb.num / tb.den;
-  } catch (...) {
-    av_frame_free(&frame);
-    av_packet_free(&pkt);
-    avcodec_free_context(&dec);
-    avformat_close_input(&fmt);
-    throw;
-  }
-  av_frame_free(&frame);
-  av_packet_free(&pkt);
-  avcodec_free_context(&dec);
-  avformat_close_input(&fmt);
+  const AVCodecParameters* par = in.parameters();
+  info.codec = avcodec_get_name(par->codec_id);
+  for (const AVDictionaryEntry* e = nullptr; (e = av_dict_get(in.fmt->metadata, "", e, AV_DICT_IGNORE_SUFFIX));)
+    info.tags.emplace_back(e->key, e->value);
+  info.width = par->width;
+  info.height = par->height;
+  int64_t first = INT64_MAX, last_end = 0;  // presentation span of the packets
+  const bool all = true;
+  in.decode(
+      all,
+      [&](const AVPacket& pkt) {
+        first = std::min<int64_t>(first, pkt.pts);
+        last_end = std::max<int64_t>(last_end, pkt.pts + pkt.duration);
+      },
+      [&](const AVFrame&) { ++info.frames; });
+  const AVRational tb = in.fmt->streams[in.stream]->time_base;
+  if (info.frames > 0) info.duration = static_cast<double>(last_end - first) * tb.num / tb.den;
   return info;
 }
 
 std::vector<std::pair<std::string, std::string>> video_tags(const std::string& path) {
-  AVFormatContext* fmt = nullptr;
-  check(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), "cannot open video " + path);
+  const FormatInput fmt = open_input(path, "cannot open video", false);
   std::vector<std::pair<std::string, std::string>> tags;
   for (const AVDictionaryEntry* e = nullptr; (e = av_dict_get(fmt->metadata, "", e, AV_DICT_IGNORE_SUFFIX));)
     tags.emplace_back(e->key, e->value);
-  avformat_close_input(&fmt);
   return tags;
 }
 
@@ -329,64 +371,28 @@ long for_each_frame(const std::string& path, const std::function<bool(long, cons
   // A cut file's last fragment is corrupt by nature: libav's complaints about
   // it are no news (errors that matter are thrown below, naming the path).
   av_log_set_level(AV_LOG_FATAL);
-  AVFormatContext* fmt = nullptr;
-  check(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), "cannot open video " + path);
-  AVCodecContext* dec = nullptr;
-  SwsContext* sws = nullptr;
-  AVPacket* pkt = av_packet_alloc();
-  AVFrame* frame = av_frame_alloc();
+  VideoInput in(path);
+  std::unique_ptr<SwsContext, FreeScaler> sws;
+  Image out;
   long seen = 0;
   bool more = true;
-  try {
-    check(avformat_find_stream_info(fmt, nullptr), "cannot read video " + path);
-    const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-    check(s, "no video stream in " + path);
-    const AVCodecParameters* par = fmt->streams[s]->codecpar;
-    const AVCodec* codec = avcodec_find_decoder(par->codec_id);
-    if (!codec) throw std::runtime_error(path + ": no decoder for its video");
-    dec = avcodec_alloc_context3(codec);
-    check(avcodec_parameters_to_context(dec, par), "decoder");
-    check(avcodec_open2(dec, codec, nullptr), "decoder");
-    Image out;
-    auto take = [&] {
-      while (more && avcodec_receive_frame(dec, frame) >= 0) {
-        if (out.width != frame->width || out.height != frame->height) {
-          out = Image(frame->width, frame->height, {0, 0, 0});
-          sws_freeContext(sws);
-          sws = sws_getContext(frame->width, frame->height, static_cast<AVPixelFormat>(frame->format), frame->width,
-                               frame->height, AV_PIX_FMT_RGB24, kSwsFlags, nullptr, nullptr, nullptr);
+  // A cut file (a killed run's .part) ends where its last complete
+  // fragment does: the read stops there, not with an error.
+  in.decode(
+      more, [](const AVPacket&) {},
+      [&](const AVFrame& frame) {
+        if (out.width != frame.width || out.height != frame.height) {
+          out = Image(frame.width, frame.height, {0, 0, 0});
+          sws.reset(sws_getContext(frame.width, frame.height, static_cast<AVPixelFormat>(frame.format), frame.width,
+                                   frame.height, AV_PIX_FMT_RGB24, kSwsFlags, nullptr, nullptr, nullptr));
           if (!sws) throw std::runtime_error(path + ": swscale: no conversion to RGB");
-          set_bt709(sws, false);
+          set_bt709(sws.get(), false);
         }
         std::uint8_t* dst[1] = {out.rgb.data()};
         const int stride[1] = {3 * out.width};
-        sws_scale(sws, frame->data, frame->linesize, 0, frame->height, dst, stride);
+        sws_scale(sws.get(), frame.data, frame.linesize, 0, frame.height, dst, stride);
         more = visit(seen++, out);
-      }
-    };
-    // A cut file (a killed run's .part) ends where its last complete
-    // fragment does: the read stops there, not with an error.
-    while (more && av_read_frame(fmt, pkt) >= 0) {
-      if (pkt->stream_index == s && avcodec_send_packet(dec, pkt) >= 0) take();
-      av_packet_unref(pkt);
-    }
-    if (more) {
-      avcodec_send_packet(dec, nullptr);
-      take();
-    }
-  } catch (...) {
-    sws_freeContext(sws);
-    av_frame_free(&frame);
-    av_packet_free(&pkt);
-    avcodec_free_context(&dec);
-    avformat_close_input(&fmt);
-    throw;
-  }
-  sws_freeContext(sws);
-  av_frame_free(&frame);
-  av_packet_free(&pkt);
-  avcodec_free_context(&dec);
-  avformat_close_input(&fmt);
+      });
   return seen;
 }
 
