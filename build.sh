@@ -111,9 +111,15 @@ case "$action" in
     # (chromium under ASan's slowdown) and the benchmarks. LeakSanitizer's
     # reports of allocations a library keeps on purpose are suppressed by
     # name in tests/sanitizer/lsan.supp; ours are not.
+    # A unity build (each target's sources compiled in batches of 8): the
+    # same code under the sanitizers in half the time (at 4988cdf on 2
+    # cores 251 s, one file at a time 505 s: the header-only CLI11, JSON and
+    # httplib are compiled once a batch), and no two files of a target may
+    # give one name to two things in their anonymous namespaces. The suite's
+    # build keeps one file at a time: it shows a file that lacks an include.
     build_dir="${BUILD_DIR:-$here/build-asan}"
     cmake -S "$here" -B "$build_dir" $(generator "$build_dir") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
-          -DOVALDEM_SANITIZE=ON -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
+          -DCMAKE_UNITY_BUILD=ON -DOVALDEM_SANITIZE=ON -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
     build "$build_dir"
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
