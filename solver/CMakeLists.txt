@@ -4,12 +4,14 @@ ovaldem_library(ovaldem_solver
   particles.cpp
   contact_law.cpp
   neighbor_list.cpp
+  pair_results.cpp
   pair_forces.cpp
   pair_sums.cpp
   spatial_order.cpp
   thread_pool.cpp
   leapfrog.cpp
   simd.cpp
+  step_schedule.cpp
   world.cpp
   plate.cpp
   step_traffic.cpp

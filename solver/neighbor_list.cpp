@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "solver/spatial_order.hpp"
+#include "solver/thread_pool.hpp"
 
 namespace ovaldem::solver {
 

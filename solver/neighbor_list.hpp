@@ -33,9 +33,10 @@
 
 #include "solver/collide.hpp"
 #include "solver/particles.hpp"
-#include "solver/thread_pool.hpp"
 
 namespace ovaldem::solver {
+
+class ThreadPool;  // thread_pool.hpp: the rebuild's pair search runs on it
 
 // Pairs per block of the force pass: a block's scratch (12 kB) stays in L1.
 constexpr std::size_t kPairBlock = 128;

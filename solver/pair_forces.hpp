@@ -25,30 +25,10 @@
 
 #include "solver/contact_law.hpp"
 #include "solver/neighbor_list.hpp"
+#include "solver/pair_results.hpp"
 #include "solver/particles.hpp"
 
 namespace ovaldem::solver {
-
-// The forces of the last step, for M pairs: (fx, fy)[k] acts on pair k's
-// first body i and its reverse on the second body j; torque[k] turns i and
-// torque[M + k] turns j. An element's sum (pair_sums.hpp) reads entry k or
-// M + k of its pairs and negates the force of a second body (exact: the
-// same bits as a stored reverse). Arrays, not records: the law's loop
-// writes them contiguously (a loop that stores records does not vectorise).
-struct PairForces {
-  std::vector<double> fx, fy;  // [N] per unit thickness, M entries and a 0
-  std::vector<double> torque;  // [N m] per unit thickness, 2 M entries and a 0
-  void resize(std::size_t pairs);
-};
-
-// The geometry of every pair at the last force evaluation, by pair index,
-// kept only when asked for (StepRequest::contacts): the overlap (0:
-// apart), the common normal from the first body to the second and the
-// contact point minus each centre.
-struct PairGeometry {
-  std::vector<double> overlap, nx, ny, ax, ay, bx, by;
-  void resize(std::size_t pairs);
-};
 
 // What a block reports: the first of its pairs whose geometry is no longer
 // valid (its overlap beyond the ratio of its depth limit), the energy its

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "solver/step_traffic.hpp"
 
+#include "solver/pair_sums.hpp"
+
 namespace ovaldem::solver {
 
 namespace {

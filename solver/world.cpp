@@ -14,6 +14,7 @@
 #include "solver/leapfrog.hpp"
 #include "solver/spatial_order.hpp"
 #include "solver/stability.hpp"
+#include "solver/step_schedule.hpp"
 
 namespace ovaldem::solver {
 
@@ -90,7 +91,6 @@ World::World(const WorldParams& params, Particles particles)
     plate->touching.assign(p_.size(), 0);
   }
   index_ids();
-  scratch_.resize(1);
 }
 
 void World::index_ids() {
@@ -114,12 +114,9 @@ World::PhaseTimes World::phase_times() const {
   return t;
 }
 
-void World::set_threads(int threads) {
-  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
-  if (threads == pool_.threads()) return;
-  pool_ = ThreadPoolHandle(threads);
-  scratch_.resize(static_cast<std::size_t>(threads));
-}
+void World::set_threads(int threads) { schedule_->set_threads(threads); }
+int World::threads() const { return schedule_->threads(); }
+const PairSums& World::pair_sums() const { return schedule_->sums; }
 
 void World::set_damping(double per_second) {
   if (!(per_second >= 0.0) || !std::isfinite(per_second))
@@ -176,7 +173,7 @@ void World::step(const StepRequest& request) {
 void World::rebuild_neighbors() {
   std::vector<std::int32_t> order;
   const bool reorder = neighbors_.rebuild_count() % kReorderEvery == 0;
-  neighbors_.rebuild(p_, *pool_, reorder ? &order : nullptr);
+  neighbors_.rebuild(p_, *schedule_->pool, reorder ? &order : nullptr);
   if (reorder) {
     for (Plate* plate : {&bottom_, &top_}) {
       apply_order(plate->spring, order);
@@ -185,45 +182,30 @@ void World::rebuild_neighbors() {
     index_ids();
   }
   rebuild_due_ = false;
-  sums_indexed_ = false;
-}
-
-// Each thread's element blocks in the order their pairs get done: by the
-// last pair block they need.
-void World::plan_schedule(int threads) {
-  const auto blocks = static_cast<long>(sums_.blocks());
-  schedule_.assign(static_cast<std::size_t>(threads), {});
-  for (int t = 0; t < threads; ++t) {
-    std::vector<std::int32_t>& order = schedule_[static_cast<std::size_t>(t)];
-    for (long b = blocks * t / threads; b < blocks * (t + 1) / threads; ++b)
-      order.push_back(static_cast<std::int32_t>(b));
-    std::stable_sort(order.begin(), order.end(), [this](std::int32_t a, std::int32_t b) {
-      return sums_.needs(static_cast<std::size_t>(a)).last < sums_.needs(static_cast<std::size_t>(b)).last;
-    });
-  }
-  progress_.resize(static_cast<std::size_t>(threads));
+  schedule_->sums_indexed = false;
 }
 
 void World::forces_and_motion() {
+  StepSchedule& run = *schedule_;
   ContactPairs& pairs = neighbors_.pairs();
   const std::size_t m = pairs.size(), n = p_.size();
   pair_forces_.resize(m);
-  pair_blocks_.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
-  element_blocks_.resize(static_cast<std::size_t>(blocks_of(n, kElementBlock)));
+  run.pair_blocks.resize(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
+  run.element_blocks.resize(static_cast<std::size_t>(blocks_of(n, kElementBlock)));
   if (request_.net_forces)
     for (std::vector<double>* v : {&net_forces_.fx, &net_forces_.fy, &net_forces_.torque}) v->assign(n, 0.0);
-  if (!sums_indexed_) {
-    sums_.index(pairs, n, *pool_);
-    sums_indexed_ = true;
-    schedule_.clear();
+  if (!run.sums_indexed) {
+    run.sums.index(pairs, n, *run.pool);
+    run.sums_indexed = true;
+    run.order.clear();
   }
-  const int threads = pool_.threads();
-  if (schedule_.size() != static_cast<std::size_t>(threads)) plan_schedule(threads);
-  for (Progress& p : progress_) p.done.store(0, std::memory_order_relaxed);
+  const int threads = run.threads();
+  if (run.order.size() != static_cast<std::size_t>(threads)) run.plan();
+  for (StepSchedule::Progress& p : run.progress) p.done.store(0, std::memory_order_relaxed);
   const PairForceJob job{
       p_,      pairs,           pair_forces_,   law_, params_.dt, params_.width, params_.max_overlap_ratio,
       shapes_, request_.stress, request_.energy};
-  pool_->for_blocks(threads, [&](int t, int) { run_share(job, t); });
+  run.pool->for_blocks(threads, [&](int t, int) { run_share(job, t); });
   sum_pair_blocks();
   sum_element_blocks();
 }
@@ -233,12 +215,13 @@ void World::forces_and_motion() {
 // last those that wait for another thread's pairs. Every block writes its
 // own slots, so the order changes no bit of the result.
 void World::run_share(const PairForceJob& job, int t) {
-  const int threads = pool_.threads();
-  const long pair_blocks = static_cast<long>(pair_blocks_.size());
+  StepSchedule& run = *schedule_;
+  const int threads = run.threads();
+  const long pair_blocks = static_cast<long>(run.pair_blocks.size());
   const auto begin = static_cast<std::int32_t>(pair_blocks * t / threads);
   const auto end = static_cast<std::int32_t>(pair_blocks * (t + 1) / threads);
-  ThreadScratch& scratch = scratch_[static_cast<std::size_t>(t)];
-  const std::vector<std::int32_t>& order = schedule_[static_cast<std::size_t>(t)];
+  ThreadScratch& scratch = run.scratch[static_cast<std::size_t>(t)];
+  const std::vector<std::int32_t>& order = run.order[static_cast<std::size_t>(t)];
   std::vector<std::int32_t>& waiting = scratch.waiting;
   waiting.clear();
   using Clock = std::chrono::steady_clock;
@@ -253,7 +236,7 @@ void World::run_share(const PairForceJob& job, int t) {
   auto elements = [&](std::int32_t b) {
     timed_run(split_.elements, [&] {
       const std::size_t first = static_cast<std::size_t>(b) * kElementBlock;
-      ElementBlockResult& out = element_blocks_[static_cast<std::size_t>(b)];
+      ElementBlockResult& out = run.element_blocks[static_cast<std::size_t>(b)];
       claim_for_writing(out);
       ElementBlockResult result;
       element_block(first, std::min(p_.size(), first + kElementBlock), result, scratch);
@@ -264,15 +247,15 @@ void World::run_share(const PairForceJob& job, int t) {
   for (std::int32_t b = begin; b < end; ++b) {
     timed_run(split_.pairs, [&] {
       const std::size_t first = static_cast<std::size_t>(b) * kPairBlock;
-      PairBlockResult& out = pair_blocks_[static_cast<std::size_t>(b)];
+      PairBlockResult& out = run.pair_blocks[static_cast<std::size_t>(b)];
       claim_for_writing(out);
       PairBlockResult result;
       pair_forces_block(job, first, std::min(job.pairs.size(), first + kPairBlock), scratch.pairs, result);
       out = result;
     });
-    progress_[static_cast<std::size_t>(t)].done.store(b + 1 - begin, std::memory_order_release);
-    for (; next < order.size() && sums_.needs(static_cast<std::size_t>(order[next])).last <= b; ++next) {
-      const PairBlockRange& need = sums_.needs(static_cast<std::size_t>(order[next]));
+    run.progress[static_cast<std::size_t>(t)].done.store(b + 1 - begin, std::memory_order_release);
+    for (; next < order.size() && run.sums.needs(static_cast<std::size_t>(order[next])).last <= b; ++next) {
+      const PairBlockRange& need = run.sums.needs(static_cast<std::size_t>(order[next]));
       if (need.first >= begin)
         elements(order[next]);
       else
@@ -281,24 +264,9 @@ void World::run_share(const PairForceJob& job, int t) {
   }
   waiting.insert(waiting.end(), order.begin() + static_cast<std::ptrdiff_t>(next), order.end());
   for (std::int32_t b : waiting) {
-    while (!pairs_done(sums_.needs(static_cast<std::size_t>(b)))) std::this_thread::yield();
+    while (!run.pairs_done(run.sums.needs(static_cast<std::size_t>(b)))) std::this_thread::yield();
     elements(b);
   }
-}
-
-// Whether every pair block in `need` is done, whichever thread has it.
-bool World::pairs_done(const PairBlockRange& need) const {
-  const int threads = pool_.threads();
-  const long pair_blocks = static_cast<long>(pair_blocks_.size());
-  for (int u = 0; u < threads; ++u) {
-    const auto begin = static_cast<std::int32_t>(pair_blocks * u / threads);
-    const auto end = static_cast<std::int32_t>(pair_blocks * (u + 1) / threads);
-    if (need.last < begin || need.first >= end) continue;
-    if (progress_[static_cast<std::size_t>(u)].done.load(std::memory_order_acquire) <
-        std::min(end, need.last + 1) - begin)
-      return false;
-  }
-  return true;
 }
 
 void World::sum_pair_blocks() {
@@ -306,7 +274,7 @@ void World::sum_pair_blocks() {
   std::array<double, 4> sum{};
   double elastic = 0.0, overlaps = 0.0, depth_ratio = 0.0;
   int contacts = 0;
-  for (const PairBlockResult& r : pair_blocks_) {  // in block order
+  for (const PairBlockResult& r : schedule_->pair_blocks) {  // in block order
     if (r.runaway >= 0) {
       const auto k = static_cast<std::size_t>(r.runaway);
       invalid_geometry(r.runaway_overlap, r.runaway_depth, params_.max_overlap_ratio,
@@ -331,7 +299,7 @@ void World::sum_pair_blocks() {
 void World::sum_element_blocks() {
   // Sums over the blocks, in block order.
   ElementBlockResult total{};
-  for (const ElementBlockResult& r : element_blocks_) {
+  for (const ElementBlockResult& r : schedule_->element_blocks) {
     if (r.runaway >= 0 && total.runaway < 0) {
       total.runaway = r.runaway;
       total.runaway_overlap = r.runaway_overlap;
@@ -395,7 +363,7 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
   r = ElementBlockResult{};
   const std::uint8_t* layer = p_.layer.data();
   const Plate* plates[3] = {nullptr, &bottom_, &top_};  // by Layer
-  sums_.sum(begin / kElementBlock, end - begin, pair_forces_, scratch.fx, scratch.fy, scratch.torque);
+  schedule_->sums.sum(begin / kElementBlock, end - begin, pair_forces_, scratch.fx, scratch.fy, scratch.torque);
   for (std::size_t i = begin; i < end; ++i) {
     const std::size_t m = i - begin;
     double& fx = scratch.fx[m];
@@ -532,7 +500,7 @@ World::Evaluation World::evaluate() const {
   if (stale) {
     NeighborList list = neighbors_;
     wrapped.emplace(p_);
-    list.rebuild(*wrapped, *pool_);
+    list.rebuild(*wrapped, *schedule_->pool);
     e.pairs = list.pairs();
   } else {
     e.pairs = neighbors_.pairs();  // a copy: the pair kernel writes each pair's history as it goes
@@ -545,8 +513,8 @@ World::Evaluation World::evaluate() const {
   const PairForceJob job{p,       e.pairs, e.forces, law_,       params_.dt, params_.width, params_.max_overlap_ratio,
                          shapes_, true,    false,    &e.geometry};
   std::vector<PairBlockResult> blocks(static_cast<std::size_t>(blocks_of(m, kPairBlock)));
-  std::vector<PairScratch> scratch(static_cast<std::size_t>(pool_.threads()));
-  pool_->for_blocks(static_cast<int>(blocks.size()), [&](int b, int t) {
+  std::vector<PairScratch> scratch(static_cast<std::size_t>(threads()));
+  schedule_->pool->for_blocks(static_cast<int>(blocks.size()), [&](int b, int t) {
     const std::size_t first = static_cast<std::size_t>(b) * kPairBlock;
     pair_forces_block(job, first, std::min(m, first + kPairBlock), scratch[static_cast<std::size_t>(t)],
                       blocks[static_cast<std::size_t>(b)]);
@@ -627,10 +595,7 @@ std::size_t World::bytes() const {
   add(pair_forces_.fx);
   add(pair_forces_.fy);
   add(pair_forces_.torque);
-  total += sums_.bytes();
-  add(scratch_);
-  add(pair_blocks_);
-  add(element_blocks_);
+  total += schedule_->bytes();
   return total + neighbors_.bytes();
 }
 

@@ -26,22 +26,45 @@
 // snapshots, files) goes by id: slot_of(id).
 
 #include <array>
-#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "solver/contact_law.hpp"
 #include "solver/energy.hpp"
-#include "solver/leapfrog.hpp"
 #include "solver/neighbor_list.hpp"
-#include "solver/pair_forces.hpp"
-#include "solver/pair_sums.hpp"
+#include "solver/pair_results.hpp"
 #include "solver/particles.hpp"
 #include "solver/plate.hpp"
-#include "solver/thread_pool.hpp"
 
 namespace ovaldem::solver {
+
+// What the step runs on (step_schedule.hpp), named only: its pool, scratch
+// and sums are the solver's own.
+struct StepSchedule;
+struct ElementBlockResult;
+struct ThreadScratch;
+struct PairForceJob;
+class PairSums;
+
+// A World's step schedule, on the heap; a copied world gets a copy of its
+// own (on a pool of as many threads).
+class StepScheduleHandle {
+ public:
+  StepScheduleHandle();
+  StepScheduleHandle(const StepScheduleHandle& other);
+  StepScheduleHandle& operator=(const StepScheduleHandle& other);
+  StepScheduleHandle(StepScheduleHandle&&) noexcept;
+  StepScheduleHandle& operator=(StepScheduleHandle&&) noexcept;
+  ~StepScheduleHandle();
+  // (Scratch, not state: a const world's evaluation runs on it too.)
+  StepSchedule& operator*() const { return *p_; }
+  StepSchedule* operator->() const { return p_.get(); }
+
+ private:
+  std::unique_ptr<StepSchedule> p_;
+};
 
 // Neighbour-list rebuilds between two spatial re-sorts of the elements.
 constexpr long kReorderEvery = 8;
@@ -89,7 +112,7 @@ class World {
   void step(const StepRequest& request = {});
   // Threads for the step (>= 1; the result does not depend on it).
   void set_threads(int threads);
-  int threads() const { return pool_.threads(); }
+  int threads() const;
   // Replace the particle-particle contact law (e.g. the deposition friction
   // of the preparation); validated like the constructor's.
   void set_contact(const ContactParams& contact);
@@ -123,7 +146,7 @@ class World {
   const Plate& bottom() const { return bottom_; }
   const Plate& top() const { return top_; }
   const NeighborList& neighbors() const { return neighbors_; }
-  const PairSums& pair_sums() const { return sums_; }
+  const PairSums& pair_sums() const;  // (pair_sums.hpp)
   // Wall time [s] of each phase of the steps taken while timing is on (the
   // benchmarks' breakdown, beside step_traffic.hpp's bytes); off, a step
   // reads no clock.
@@ -215,40 +238,9 @@ class World {
 
  private:
   friend class StateCodec;  // state_io.cpp: reads and writes every member
-  // What a block of elements adds up, per plate (0 bottom, 1 top).
-  struct ElementBlockResult {
-    double plate_fx[2] = {0, 0}, plate_fy[2] = {0, 0};  // contact forces on the plate lines
-    int plate_contacts[2] = {0, 0};
-    double layer_fx[2] = {0, 0}, layer_fy[2] = {0, 0};  // forces on the glued layers
-    std::array<double, 4> stress{};                     // F (x) l of plate contacts with free elements
-    double checksum = 0.0;                              // finite while the state is
-    bool moved = false;                                 // an element went beyond half the skin
-    std::int64_t runaway = -1;                          // first element whose plate contact's geometry no longer holds
-    double runaway_overlap = 0.0, runaway_depth = 0.0;
-    ContactLosses dissipated;  // by plate contacts [J]
-    EnergyState energy;        // on request
-    double depth_ratio = 0.0;  // of plate contacts, on request
-  };
-  struct ThreadScratch {
-    PairScratch pairs;
-    LeapfrogScratch elements;
-    std::vector<std::int32_t> waiting;  // element blocks that wait for another thread's pairs
-    // A block's velocities before the leapfrog, for the kinetic energy at
-    // the step (energy.hpp), when asked.
-    double vx[kElementBlock], vy[kElementBlock], omega[kElementBlock];
-  };
-  // How many of its pair blocks a thread has done in this step.
-  struct alignas(64) Progress {
-    std::atomic<int> done{0};
-    Progress() = default;
-    Progress(const Progress&) {}  // (a copied world starts its own count)
-    Progress& operator=(const Progress&) { return *this; }
-  };
   void rebuild_neighbors();
-  void plan_schedule(int threads);
   void forces_and_motion();
   void run_share(const PairForceJob& job, int thread);
-  bool pairs_done(const PairBlockRange& need) const;
   void sum_pair_blocks();
   void sum_element_blocks();
   void element_block(std::size_t begin, std::size_t end, ElementBlockResult& r, ThreadScratch& scratch);
@@ -298,20 +290,10 @@ class World {
   Stress stress_;
 
   std::vector<std::int32_t> slot_of_id_;
-  bool edited_ = true;             // particles may have been moved from outside
-  bool rebuild_due_ = false;       // an element moved beyond half the skin
-  mutable ThreadPoolHandle pool_;  // a resource, not state: an evaluation uses it too
+  bool edited_ = true;        // particles may have been moved from outside
+  bool rebuild_due_ = false;  // an element moved beyond half the skin
   PairForces pair_forces_;
-  std::vector<ThreadScratch> scratch_;  // one per thread
-  std::vector<PairBlockResult> pair_blocks_;
-  std::vector<ElementBlockResult> element_blocks_;
-  // The sums of the pairs' forces per element, and the schedule of
-  // forces_and_motion: per thread its element blocks in the order they can
-  // run. Indexed anew after a rebuild.
-  PairSums sums_;
-  bool sums_indexed_ = false;
-  std::vector<std::vector<std::int32_t>> schedule_;
-  std::vector<Progress> progress_;
+  StepScheduleHandle schedule_;
   struct {
     double pairs = 0.0, elements = 0.0;  // thread 0's time in each kind of block (timing on, sampled)
   } split_;

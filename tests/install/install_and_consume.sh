@@ -23,11 +23,21 @@ for f in bin/ovaldem lib/libovaldem_solver.a lib/libovaldem_render.a include/ova
   [ -e "prefix/$f" ] || fail "the install has no $f"
 done
 [ ! -e prefix/include/solver ] || fail "headers installed at include/solver, not under include/ovaldem"
+# The public API only: the step's pool, sums, kernels and schedule and the
+# movie's encoder are not installed (install.cmake).
+for f in solver/thread_pool.hpp solver/pair_sums.hpp solver/pair_forces.hpp solver/step_schedule.hpp \
+         solver/leapfrog.hpp render/video_encoder.hpp run/toml_file.hpp; do
+  [ ! -e "prefix/include/ovaldem/$f" ] || fail "the install has the internal header $f"
+done
+# Every installed header, in one file the consumer compiles from the prefix
+# alone: an installed header that includes one left out fails here.
+(cd prefix/include/ovaldem && find . -name '*.hpp' | sort | sed 's|^\./\(.*\)$|#include "\1"|') > all_headers.cpp
+echo "consumer: $(wc -l < all_headers.cpp) installed headers"
 prefix/bin/ovaldem --version | grep -q '^commit ' || fail "the installed ovaldem does not run"
 
 # The consumer, configured and built against the prefix only.
 cmake -S "$source/tests/install/consumer" -B consumer -DCMAKE_PREFIX_PATH="$work/prefix" \
-      -DCMAKE_BUILD_TYPE=Release > consumer-configure.log || { cat consumer-configure.log; fail "find_package(ovaldem)"; }
+      -DCMAKE_BUILD_TYPE=Release -DOVALDEM_ALL_HEADERS="$work/all_headers.cpp" > consumer-configure.log || { cat consumer-configure.log; fail "find_package(ovaldem)"; }
 cmake --build consumer -j 2 > consumer-build.log || { cat consumer-build.log; fail "the consumer does not build"; }
 consumer/shear_case "$case_file" consumer.state
 prefix/bin/ovaldem run "$case_file" --out run --quiet > run.log

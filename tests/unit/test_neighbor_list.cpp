@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "solver/neighbor_list.hpp"
+#include "solver/thread_pool.hpp"
 
 namespace ovaldem::solver {
 namespace {
