@@ -369,14 +369,13 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     double& fx = scratch.fx[m];
     double& fy = scratch.fy[m];
     double& torque = scratch.torque[m];
-    PlateSpring after[2];
-    plate_contacts(i, request_, fx, fy, torque, r, after, nullptr);
-    for (int s = 0; s < 2; ++s) {
-      Plate& plate = s == 0 ? bottom_ : top_;
-      if (!plate.active || (!after[s].touch && !plate.touching[i])) continue;  // (most elements: far from both)
-      plate.touching[i] = after[s].touch ? 1 : 0;
-      plate.spring[i] = after[s].spring;
-    }
+    for_plates_in_reach(i, [&](int side, bool near) {
+      Plate& plate = side < 0 ? bottom_ : top_;
+      double spring = plate.touching[i] ? plate.spring[i] : 0.0;  // a new contact starts unloaded
+      const bool touch = plate_contact(plate, side, i, near, request_, spring, fx, fy, torque, r, nullptr);
+      plate.touching[i] = touch ? 1 : 0;
+      plate.spring[i] = touch ? spring : 0.0;  // a contact that opens drops its history
+    });
     if (request_.net_forces) {
       net_forces_.fx[i] = fx;
       net_forces_.fy[i] = fy;
@@ -434,22 +433,15 @@ double World::kinetic_at_step(std::size_t begin, std::size_t end, const ThreadSc
   return kinetic;
 }
 
-void World::plate_contacts(std::size_t i, const StepRequest& request, double& fx, double& fy, double& torque,
-                           ElementBlockResult& r, PlateSpring after[2], PlateContact* records) const {
+template <class Visit>
+void World::for_plates_in_reach(std::size_t i, Visit&& visit) const {
   // The support half-height sqrt(m22) never exceeds the semi-major axis:
   // an element farther than that from a plate does not touch it.
   // (Most elements are far from both and were not touching: no call.)
   const double reach = p_.semi_major[i] * (1.0 + 1e-9);
-  const bool near[2] = {p_.y[i] - bottom_.y < reach, top_.y - p_.y[i] < reach};
-  const Plate* plates[2] = {&bottom_, &top_};
-  for (int s = 0; s < 2; ++s) {
-    const Plate& plate = *plates[s];
-    if (!plate.active || !(near[s] || plate.touching[i])) continue;
-    double spring = plate.touching[i] ? plate.spring[i] : 0.0;  // a new contact starts unloaded
-    const bool touch = plate_contact(plate, 2 * s - 1, i, near[s], request, spring, fx, fy, torque, r,
-                                     records ? records + s : nullptr);
-    after[s] = {touch, touch ? spring : 0.0};  // a contact that opens drops its history
-  }
+  const bool near_bottom = p_.y[i] - bottom_.y < reach, near_top = top_.y - p_.y[i] < reach;
+  if (bottom_.active && (near_bottom || bottom_.touching[i])) visit(-1, near_bottom);
+  if (top_.active && (near_top || top_.touching[i])) visit(+1, near_top);
 }
 
 bool World::plate_contact(const Plate& plate, int side, std::size_t i, bool near, const StepRequest& request,
@@ -535,8 +527,12 @@ World::Evaluation World::evaluate() const {
     ElementBlockResult r;
     for (std::size_t i = begin; i < std::min(n, begin + kElementBlock); ++i) {
       double fx = 0.0, fy = 0.0, torque = 0.0;
-      PlateSpring after[2];
-      plate_contacts(i, {.stress = true}, fx, fy, torque, r, after, &e.plates[2 * i]);
+      for_plates_in_reach(i, [&](int side, bool near) {
+        const Plate& plate = side < 0 ? bottom_ : top_;
+        double spring = plate.touching[i] ? plate.spring[i] : 0.0;
+        plate_contact(plate, side, i, near, {.stress = true}, spring, fx, fy, torque, r,
+                      &e.plates[2 * i + (side < 0 ? 0 : 1)]);
+      });
     }
     if (r.runaway >= 0)
       invalid_geometry(r.runaway_overlap, r.runaway_depth, params_.max_overlap_ratio,

@@ -247,17 +247,11 @@ class World {
   // The kinetic energy of the free elements of [begin, end) at this step,
   // from their velocities before (scratch) and after the leapfrog.
   double kinetic_at_step(std::size_t begin, std::size_t end, const ThreadScratch& scratch) const;
-  // A plate contact's history after a step: touching, its tangential spring.
-  struct PlateSpring {
-    bool touch = false;
-    double spring = 0.0;
-  };
-  // Element i's contacts with the active plates, their forces added to
-  // (fx, fy, torque) and to r, each contact's history after this step to
-  // after[side] (0: bottom, 1: top; left where the plate is out of reach)
-  // and, with records, the contacts to records[side].
-  void plate_contacts(std::size_t i, const StepRequest& request, double& fx, double& fy, double& torque,
-                      ElementBlockResult& r, PlateSpring after[2], PlateContact* records) const;
+  // Calls visit(side, near) for each active plate element i may touch
+  // (side -1: bottom, +1: top): within its reach (`near`), or touching it
+  // at the last step.
+  template <class Visit>
+  void for_plates_in_reach(std::size_t i, Visit&& visit) const;
   // Element i against `plate` (side -1: bottom, +1: top), `near`: within
   // reach of it (else no contact, without a root). `spring`: the contact's
   // tangential spring, 0 for a new one, and after this step. Its force is
