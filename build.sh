@@ -134,8 +134,9 @@ case "$action" in
   fuzz)
     seconds="${1:-60}"
     build_dir="${BUILD_DIR:-$here/build-fuzz}"
+    # (A unity build too, as the sanitizer's: 97 s one file at a time.)
     CXX=clang++ cmake -S "$here" -B "$build_dir" $(generator "$build_dir") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-          -DOVALDEM_FUZZ=ON \
+          -DCMAKE_UNITY_BUILD=ON -DOVALDEM_FUZZ=ON \
           -DOVALDEM_BUILD_BENCHMARKS=OFF -DOVALDEM_BROWSER_TEST=OFF >/dev/null
     mapfile -t targets < <(awk '/^fuzz_/ {print $1}' "$here/tests/fuzz/seeds.txt")
     build "$build_dir" "${targets[@]}"
