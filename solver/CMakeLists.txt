@@ -3,6 +3,7 @@
 ovaldem_library(ovaldem_solver
   particles.cpp
   contact_law.cpp
+  rolling_law.cpp
   neighbor_list.cpp
   pair_results.cpp
   pair_forces.cpp
