@@ -234,6 +234,8 @@ class World {
     std::vector<PlateContact> plates;  // per element slot: bottom 2 i, top 2 i + 1
     Stress stress;                     // as stress()
   };
+  // It runs on the world's threads, as a step does: one world is evaluated
+  // or stepped by one thread at a time.
   Evaluation evaluate() const;
 
  private:
