@@ -11,6 +11,10 @@
 #include <memory>
 #include <stdexcept>
 
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -120,6 +124,49 @@ void set_bt709(SwsContext* sws, bool to_yuv) {
     sws_setColorspaceDetails(sws, coeffs, 1, coeffs, 0, 0, 1 << 16, 1 << 16);
   else
     sws_setColorspaceDetails(sws, coeffs, 0, coeffs, 1, 0, 1 << 16, 1 << 16);
+}
+
+// x264's assembly for this CPU without its AVX-512 code, as an x264
+// parameter (":asm=FLAGS", the X264_CPU_* bits of x264.h, core 164; "" off
+// x86-64, where x264 chooses). With it, one `ovaldem movie` command (nine
+// states of the tiny case, --width 400 --crf 30 --stress-panel: 824 x 532
+// frames) wrote three different files in eight runs from the same frames,
+// on an AVX-512 EPYC; without it, eight identical ones. The flags are the
+// CPU's own (x264 does not check them, and one it lacks would be an illegal
+// instruction), with the two tuning bits x264 sets on such CPUs.
+std::string x264_cpu_params() {
+#if defined(__x86_64__)
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;  // (clang's __builtin_cpu_supports has no "lzcnt")
+  const bool lzcnt = __get_cpuid(0x80000001, &eax, &ebx, &ecx, &edx) && (ecx & (1u << 5)) != 0;
+  struct Flag {
+    bool has;
+    unsigned bit;
+  };
+  const Flag flags[] = {{true, 0},  // MMX
+                        {__builtin_cpu_supports("sse") != 0, 1},
+                        {__builtin_cpu_supports("sse") != 0, 2},
+                        {__builtin_cpu_supports("sse2") != 0, 3},
+                        {lzcnt, 4},
+                        {__builtin_cpu_supports("sse3") != 0, 5},
+                        {__builtin_cpu_supports("ssse3") != 0, 6},
+                        {__builtin_cpu_supports("sse4.1") != 0, 7},
+                        {__builtin_cpu_supports("sse4.2") != 0, 8},
+                        {__builtin_cpu_supports("avx") != 0, 9},
+                        {__builtin_cpu_supports("xop") != 0, 10},
+                        {__builtin_cpu_supports("fma4") != 0, 11},
+                        {__builtin_cpu_supports("fma") != 0, 12},
+                        {__builtin_cpu_supports("bmi") != 0, 13},
+                        {__builtin_cpu_supports("bmi2") != 0, 14},
+                        {__builtin_cpu_supports("avx2") != 0, 15},
+                        {true, 18},                                   // CACHELINE_64
+                        {__builtin_cpu_supports("ssse3") != 0, 20}};  // SSE2_IS_FAST
+  unsigned mask = 0;
+  for (const Flag& f : flags)
+    if (f.has) mask |= 1u << f.bit;
+  return ":asm=" + std::to_string(mask);
+#else
+  return "";
+#endif
 }
 
 // libavformat buffers its writes and keeps a failed one (a full disk, a
@@ -267,6 +314,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, const
     // Without lookahead x264 holds two or three frames, not a dozen (at
     // 1920 x 2470 each costs some 35 MB): no macroblock tree, no B-frames.
     if (!o.lookahead) params += ":rc-lookahead=0:mbtree=0:bframes=0";
+    params += x264_cpu_params();
     check(av_opt_set(m.codec->priv_data, "x264-params", params.c_str(), 0), "video x264 parameters");
     check(av_opt_set(m.codec->priv_data, "crf", std::to_string(o.crf).c_str(), 0), "video crf");
     check(avcodec_open2(m.codec, h264, nullptr), "cannot open the H.264 encoder");

@@ -133,6 +133,8 @@ add_test(NAME cli.band_of_a_movie
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/band_movie.sh $<TARGET_FILE:ovaldem> ${TINY}/states
                  ${OVALDEM_TESTS_OUT}/band-movie)
 set_tests_properties(cli.band_of_a_movie PROPERTIES FIXTURES_REQUIRED tiny_shear TIMEOUT 120)
+# One movie command, the same bytes every time.
+ovaldem_case_script(cli.movie_is_reproducible movie_reproducible.sh movie-reproducible)
 add_test(NAME cli.band_of_tiny_case
          COMMAND ${EXPECT} 0 "fwhm +[0-9.]+ mm = +[0-9.]+ d.*wrote .*band.png"
                  $<TARGET_FILE:ovaldem> band ${TINY}/final.state --plot ${TINY}/band.png)
