@@ -20,9 +20,8 @@
 // Off by default (mu_r = 0): a contact then has no rolling force, and the
 // step never calls this.
 
+#include <algorithm>
 #include <cmath>
-
-#include "solver/contact_law.hpp"
 
 namespace ovaldem::solver {
 
