@@ -33,9 +33,9 @@ endfunction()
 
 # The world and its parts, preparation, the shear test, state files, snapshots.
 ovaldem_install_library(ovaldem_solver solver HEADERS
-  world particles plate contact_law energy neighbor_list collide pair_results specimen scenes measures shear_test
+  world particles plate contact_law rolling_law energy neighbor_list collide pair_results specimen scenes measures shear_test
   state_io snapshot contact_network snapshot_sink provenance)
-ovaldem_install_library(ovaldem_analysis analysis HEADERS shear_zone strain_window active_band)
+ovaldem_install_library(ovaldem_analysis analysis HEADERS shear_zone strain_window active_band band_voids)
 if(NOT OVALDEM_SOLVER_ONLY)
   # Figures (their renderer and quantities), PNGs, colour maps, plots, frames' bands.
   ovaldem_install_library(ovaldem_render render HEADERS

@@ -8,5 +8,6 @@ ovaldem_library(ovaldem_analysis
   shear_zone.cpp
   strain_window.cpp
   active_band.cpp
+  band_voids.cpp
 )
 target_link_libraries(ovaldem_analysis PUBLIC ovaldem_solver)

@@ -89,6 +89,8 @@ const std::vector<Field>& contact_fields() {
        [](const solver::Snapshot& s, std::size_t k) { return vector(contact(s, k).x, contact(s, k).y); }},
       {"overlap", K::kScalar, "m", "",
        [](const solver::Snapshot& s, std::size_t k) { return scalar(contact(s, k).overlap); }},
+      {"rolling_torque", K::kScalar, "N m", "of the rolling resistance, on i (on j: the opposite); 0 without one",
+       [](const solver::Snapshot& s, std::size_t k) { return scalar(contact(s, k).rolling_torque); }},
   };
   return fields;
 }

@@ -172,6 +172,10 @@ std::string preparation_key(const Case& c) {
   auto law = [&k](const solver::ContactParams& l) {
     k << l.kn << ' ' << l.kt << ' ' << l.eta_n << ' ' << l.eta_t << ' ' << l.friction_deg << ' ' << l.cohesion << ' '
       << l.no_tension << ' ';
+    // (Only where it resists rolling: the keys of specimens made before
+    // the rolling resistance stay theirs.)
+    if (l.rolling.friction > 0.0)
+      k << "rolling " << l.rolling.friction << ' ' << l.rolling.stiffness << ' ' << l.rolling.damping << ' ';
   };
   k << w.width << ' ' << w.thickness << ' ' << w.density << ' ' << w.dt << ' ' << w.gravity_x << ' ' << w.gravity_y
     << ' ' << w.skin << ' ' << w.max_overlap_ratio << ' ';
@@ -225,7 +229,9 @@ void read_elements(const Parser& in, Case& c, long seed) {
 // [material]: the contact law's constants and the grains' density.
 void read_material(const Parser& in, Case& c) {
   const toml::table& mat = in.section("material");
-  in.only(mat, "material.", {"kn", "kt", "eta_n", "eta_t", "friction_deg", "cohesion", "density"});
+  in.only(mat, "material.",
+          {"kn", "kt", "eta_n", "eta_t", "friction_deg", "cohesion", "density", "rolling_friction", "rolling_stiffness",
+           "rolling_damping"});
   solver::ContactParams& k = c.world.contact;
   k.kn = in.number(mat, "material", "kn", k.kn, 0.0, 1e15, true);
   k.kt = in.number(mat, "material", "kt", k.kt, 0.0, 1e15);
@@ -233,6 +239,16 @@ void read_material(const Parser& in, Case& c) {
   k.eta_t = in.number(mat, "material", "eta_t", k.eta_t, 0.0, 1e12);
   k.friction_deg = in.number(mat, "material", "friction_deg", k.friction_deg, 0.0, 89.9);
   k.cohesion = in.number(mat, "material", "cohesion", k.cohesion, 0.0, 1e12);
+  // Rolling resistance (solver/rolling_law.hpp), none by default. Its
+  // spring by default as Ai et al. (2011) give it for their model C,
+  // k_r = 2.25 kn mu_r^2 R*^2 in torque units: k_roll = 2.25 kn mu_r^2.
+  solver::RollingParams& r = k.rolling;
+  r.friction = in.number(mat, "material", "rolling_friction", r.friction, 0.0, 10.0);
+  r.stiffness = in.number(mat, "material", "rolling_stiffness", 2.25 * k.kn * r.friction * r.friction, 0.0, 1e15);
+  r.damping = in.number(mat, "material", "rolling_damping", r.damping, 0.0, 1e12);
+  if (r.friction > 0.0 && !(r.stiffness > 0.0))
+    in.fail(mat.get("rolling_stiffness"), "material.rolling_stiffness",
+            "must be > 0 N/m where material.rolling_friction > 0 (the spring holds the torque below its limit)");
   c.world.wall = k;  // plates: the same law (paper Fig. 3)
   c.world.density = in.number(mat, "material", "density", c.world.density, 0.0, 1e6, true);
 }

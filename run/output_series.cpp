@@ -23,13 +23,13 @@ SeriesOutput::SeriesOutput(const ShearRun& run, SeriesPrefix before)
   }
   csv_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!csv_) throw std::runtime_error(solver::write_error(temp_.string()));
-  csv_ << (run.k_start > 0 ? before.text : series_header());
+  csv_ << (run.k_start > 0 ? before.text : series_header(run.world.resists_rolling()));
 }
 
 void SeriesOutput::after_step(long, bool measured) {
   if (!measured) return;
   samples_.push_back(run_.test.sample());
-  csv_ << series_row(samples_.back());
+  csv_ << series_row(samples_.back(), run_.world.resists_rolling());
 }
 
 void SeriesOutput::flush() {

@@ -62,7 +62,7 @@ double reached_gamma(const fs::path& dir) {
   if (end == std::string::npos || end == 0) return std::nan("");
   const std::size_t start = text.rfind('\n', end - 1);
   if (start == std::string::npos) return std::nan("");  // the header alone
-  const std::string& header = series_header();
+  const std::string& header = series_header(false);     // (gamma's column is the same in both)
   const std::size_t column = static_cast<std::size_t>(
       std::count(header.begin(), header.begin() + static_cast<long>(header.find(",gamma,") + 1), ','));
   std::istringstream row(text.substr(start + 1, end - start - 1));

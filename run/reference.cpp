@@ -43,6 +43,13 @@ const KeyNote kKeyNotes[] = {
     {"material.friction_deg", "deg",
      "the Coulomb slider's friction angle phi_mu, between elements and with the plates"},
     {"material.cohesion", "N/m", "the slider's cohesion c"},
+    {"material.rolling_friction", "",
+     "rolling resistance mu_r (solver/rolling_law.hpp): the rolling torque is capped at mu_r R* Fn, R* the contact's "
+     "effective radius of curvature; 0: none (the paper's elements roll freely)"},
+    {"material.rolling_stiffness", "N/m",
+     "the rolling spring k_roll on the rolling displacement R* theta (a torsion spring k_roll R*^2)",
+     "2.25 kn rolling_friction^2 (Ai et al. 2011)"},
+    {"material.rolling_damping", "N s/m", "the rolling dashpot on the rolling velocity R* (omega_j - omega_i)"},
     {"material.density", "kg/m^3", "the grains' density"},
     {"cell", "", "the periodic cell and the time step", "(required)"},
     {"cell.width", "m", "the cell's width, periodic left and right (the paper's 8 cm)"},

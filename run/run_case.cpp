@@ -209,7 +209,8 @@ CaseResult shear_and_report(const Case& c, solver::World& world, std::optional<s
   solver::ShearSummary summary = solver::summarize(rows.samples(), test.params(), c.preparation.sigma_v0);
   summary.n_liquefaction_sigma = test.state().liquefied_sigma_at;
   summary.n_liquefaction_strain = test.state().liquefied_strain_at;
-  write_summary(dir, c, record, summary, rows.samples(), final_band(world, test), run_active_band(dir, c));
+  const std::optional<analysis::ActiveBand> active = run_active_band(dir, c);
+  write_summary(dir, c, record, summary, rows.samples(), final_band(world, test, active), active);
   std::error_code ec;
   fs::remove(dir / "checkpoint.state", ec);  // the run is complete: final.state says where it ended
   print_shear_done(run, record.shear_steps, segment_seconds);
@@ -310,7 +311,8 @@ CaseResult run_case_result(const Case& c, const std::string& out, const MovieReq
       const fs::path series = fs::exists(dir / "series.csv.part") || !fs::exists(dir / "series.csv")
                                   ? dir / "series.csv.part"
                                   : dir / "series.csv";
-      ShearResume from{read_series_prefix(series.string(), state.world.step_count()), read_wall_time(dir)};
+      ShearResume from{read_series_prefix(series.string(), state.world.step_count(), state.world.resists_rolling()),
+                       read_wall_time(dir)};
       return shear_and_report(c, state.world, std::move(state.shear), dir, record_of_specimen(dir), movie, watcher,
                               std::move(from));
     }

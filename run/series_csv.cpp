@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "run/series_csv.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -29,7 +30,8 @@ using Field = std::variant<double solver::ShearSample::*, long solver::ShearSamp
 struct Column {
   const char* name;
   Field field;
-  const char* what;  // the manual's description
+  const char* what;      // the manual's description
+  bool rolling = false;  // written only where the law resists rolling (the last columns)
 };
 constexpr Column kColumns[] = {
     {"time_s", &solver::ShearSample::time, "simulated time since the shear began [s]"},
@@ -69,6 +71,10 @@ constexpr Column kColumns[] = {
      "energy dissipated by the Coulomb sliders since the first sample"},
     {"energy_balance_error", &solver::ShearSample::energy_balance_error,
      "(work in - change of what is stored - dissipated) / work in; 0 while no work has been done"},
+    {"rolling_energy_J", &solver::ShearSample::rolling_energy,
+     "where the material resists rolling: of elastic_energy_J, what the rolling springs hold", true},
+    {"dissipated_rolling_J", &solver::ShearSample::dissipated_rolling,
+     "where the material resists rolling: energy dissipated by its dashpots and sliders since the first sample", true},
 };
 
 template <class T>
@@ -77,11 +83,19 @@ void append(std::string& out, T v) {
   out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
+// The columns a run writes: all but the rolling ones where its law does
+// not resist rolling.
+std::size_t column_count(bool rolling) {
+  std::size_t n = 0;
+  for (const Column& c : kColumns) n += rolling || !c.rolling;
+  return n;
+}
+
 // Parses one complete row; false if it is not a number for every column.
-bool parse_row(const std::string& line, solver::ShearSample& s) {
+bool parse_row(const std::string& line, solver::ShearSample& s, bool rolling) {
   const char* p = line.data();
   const char* end = p + line.size();
-  constexpr std::size_t n = std::size(kColumns);
+  const std::size_t n = column_count(rolling);
   for (std::size_t k = 0; k < n; ++k) {
     double v;
     const auto [next, ec] = std::from_chars(p, end, v);
@@ -181,19 +195,22 @@ std::vector<SeriesColumn> series_columns() {
   return out;
 }
 
-const std::string& series_header() {
-  static const std::string header = [] {
-    std::string h;
-    for (const Column& c : kColumns) h += std::string(h.empty() ? "" : ",") + c.name;
-    return h + '\n';
+const std::string& series_header(bool rolling) {
+  static const std::array<std::string, 2> headers = [] {
+    std::string h[2];
+    for (int with = 0; with < 2; ++with)
+      for (std::size_t k = 0; k < column_count(with); ++k)
+        h[with] += std::string(h[with].empty() ? "" : ",") + kColumns[k].name;
+    return std::array<std::string, 2>{h[0] + '\n', h[1] + '\n'};
   }();
-  return header;
+  return headers[rolling ? 1 : 0];
 }
 
-std::string series_row(const solver::ShearSample& s) {
+std::string series_row(const solver::ShearSample& s, bool rolling) {
   std::string row;
   row.reserve(512);
-  for (const Column& c : kColumns) {
+  for (std::size_t k = 0; k < column_count(rolling); ++k) {
+    const Column& c = kColumns[k];
     if (!row.empty()) row += ',';
     std::visit([&](auto field) { append(row, s.*field); }, c.field);
   }
@@ -201,22 +218,28 @@ std::string series_row(const solver::ShearSample& s) {
   return row;
 }
 
-SeriesPrefix read_series_prefix(const std::string& path, long last_step) {
+SeriesPrefix read_series_prefix(const std::string& path, long last_step, bool rolling) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open " + path);
   std::ostringstream all;
   all << in.rdbuf();
   const std::string text = all.str();
-  const std::string& header = series_header();
-  if (text.compare(0, header.size(), header) != 0)
+  const std::string& header = series_header(rolling);
+  if (text.compare(0, header.size(), header) != 0) {
+    const std::string& other = series_header(!rolling);
+    if (text.compare(0, other.size(), other) == 0)
+      throw std::runtime_error(path + ": a series " + (rolling ? "without" : "with") +
+                               " the rolling columns, where this run's law " +
+                               (rolling ? "resists rolling" : "does not resist rolling"));
     throw std::runtime_error(path + ": not a series written by this ovaldem (its header differs)");
+  }
   SeriesPrefix prefix;
   std::size_t pos = header.size();
   while (pos < text.size()) {
     const std::size_t eol = text.find('\n', pos);
     if (eol == std::string::npos) break;  // a row cut short by the kill
     solver::ShearSample s{};
-    if (!parse_row(text.substr(pos, eol - pos), s) || s.step > last_step) break;
+    if (!parse_row(text.substr(pos, eol - pos), s, rolling) || s.step > last_step) break;
     prefix.samples.push_back(s);
     pos = eol + 1;
   }

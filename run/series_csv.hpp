@@ -39,27 +39,31 @@ TextTable read_csv_text(const std::string& path);
 TextTable parse_csv_text(const std::string& text, const std::string& path);
 
 // The columns of series.csv in order, each with what it holds (the
-// manual's table; `ovaldem reference series-columns`).
+// manual's table; `ovaldem reference series-columns`). The last two, of
+// the rolling resistance, are written only by a run whose law resists
+// rolling (`rolling`, below: World::resists_rolling): a run without has
+// the columns it had before there was one.
 struct SeriesColumn {
   std::string name, what;
 };
 std::vector<SeriesColumn> series_columns();
 
 // The header line of series.csv (with its newline), units in the names.
-const std::string& series_header();
+const std::string& series_header(bool rolling);
 // One row (with its newline). Numbers in their shortest exact form, so that
 // a row read back is the sample it was written from, bit for bit (a resumed
 // run's summary is computed from the rows before the resume point).
-std::string series_row(const solver::ShearSample& s);
+std::string series_row(const solver::ShearSample& s, bool rolling);
 
 // What a killed run's series.csv.part holds up to a step: the header and the
 // complete rows with step <= last_step, as text and as samples. Stops at the
 // first row past last_step or a row cut short. Throws std::runtime_error
-// naming the file when it is missing or its header is not series_header().
+// naming the file when it is missing or its header is not
+// series_header(rolling).
 struct SeriesPrefix {
   std::string text;
   std::vector<solver::ShearSample> samples;
 };
-SeriesPrefix read_series_prefix(const std::string& path, long last_step);
+SeriesPrefix read_series_prefix(const std::string& path, long last_step, bool rolling);
 
 }  // namespace ovaldem::run

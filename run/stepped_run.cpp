@@ -30,7 +30,9 @@ void SteppedRun::take_up() {
   } else if (at.stage == RunStage::kShearing) {
     load(at.state);
     const fs::path part = dir_ / "series.csv.part";
-    series_ = read_series_prefix((fs::exists(part) ? part : dir_ / "series.csv").string(), world_->step_count()).text;
+    series_ = read_series_prefix((fs::exists(part) ? part : dir_ / "series.csv").string(), world_->step_count(),
+                                 world_->resists_rolling())
+                  .text;
     stage_ = RunStage::kShearing;
   } else if (at.stage == RunStage::kPrepared) {
     load(at.state);
@@ -70,7 +72,7 @@ long SteppedRun::step(long n) {
   if (!test_) {
     world_->set_threads(case_threads(c_, false).threads);
     test_ = std::make_unique<solver::ShearTest>(*world_, c_.shear);
-    series_ = series_header();
+    series_ = series_header(world_->resists_rolling());
     stage_ = RunStage::kShearing;
   }
   const long every = c_.output.sample_every;
@@ -81,7 +83,7 @@ long SteppedRun::step(long n) {
                         std::to_string(test_->gamma()) + "): the run stands there, checkpoint() keeps it");
     const bool measure = test_->steps_done() % every == 0;
     test_->step(measure);
-    if (measure) series_ += series_row(test_->sample());
+    if (measure) series_ += series_row(test_->sample(), world_->resists_rolling());
   }
   return done;
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "analysis/band_voids.hpp"
 #include "analysis/shear_zone.hpp"
 #include "run/json_file.hpp"
 #include "run/state_windows.hpp"
@@ -16,15 +17,26 @@ namespace ovaldem::run {
 
 namespace fs = std::filesystem;
 
-FinalBand final_band(const solver::World& world, const solver::ShearTest& test) {
+FinalBand final_band(const solver::World& world, const solver::ShearTest& test,
+                     const std::optional<analysis::ActiveBand>& active) {
   const solver::Snapshot s = solver::make_snapshot(world, &test.state(), "");
   const double d = analysis::mean_diameter(s);
+  FinalBand out;
   try {
     const analysis::BandWidth b = analysis::measure_band(analysis::displacement_profile(s, d));
-    return {true, b.fwhm / d, b.w10_90 / d, b.erf / d, 1e3 * (b.centre - world.bottom().y)};
+    out = {true, b.fwhm / d, b.w10_90 / d, b.erf / d, 1e3 * (b.centre - world.bottom().y)};
   } catch (const std::invalid_argument&) {  // no band (a flat profile): left out of the summary
-    return {};
   }
+  if (!active || active->centre.n == 0 || active->fwhm.n == 0) return out;
+  try {
+    const analysis::BandVoids v =
+        analysis::band_void_ratios(s, world.bottom().y + active->centre.mean * d, active->fwhm.mean * d);
+    out.voids = true;
+    out.band_void_ratio = v.inside;
+    out.outside_void_ratio = v.outside;
+  } catch (const std::invalid_argument&) {  // a band as wide as the specimen: no outside
+  }
+  return out;
 }
 
 std::optional<analysis::ActiveBand> run_active_band(const fs::path& dir, const Case& c) {
@@ -101,6 +113,13 @@ const std::vector<SummaryKey>& summary_keys() {
       {"active_band_centre_sd_d", "its standard deviation over the windows"},
       {"active_band_windows", "the windows the active band was measured over"},
       {"active_band_definition", "how the active band is measured"},
+      {"band_void_ratio",
+       "with the active band: the final state's void ratio inside it (its mean centre and FWHM), elements by "
+       "centre"},
+      {"outside_void_ratio", "with the active band: the final state's void ratio between the layers outside it"},
+      {"rolling_dissipation_share",
+       "where the material resists rolling: what its rolling resistance dissipated over what it and the sliders "
+       "dissipated, over the shear"},
       {"prepare_wall_s", "wall time of the preparation of the specimen"},
       {"shear_wall_s", "wall time of the shear"},
       {"run_segments", "invocations the run took (each --resume adds one)"},
@@ -214,6 +233,15 @@ void add_regime(Json& j, const solver::ShearSummary& s) {
       "first sample; max: largest magnitude after the first tenth of the samples";
 }
 
+// How the contacts' friction is spent (Estrada et al. 2011 compare the two):
+// rolling against sliding, where the material resists rolling.
+void add_rolling(Json& j, const Case& c, const std::vector<solver::ShearSample>& samples) {
+  if (!(c.world.contact.rolling.friction > 0.0 || c.world.wall.rolling.friction > 0.0)) return;
+  const double rolling = samples.empty() ? 0.0 : samples.back().dissipated_rolling;
+  const double both = rolling + (samples.empty() ? 0.0 : samples.back().dissipated_sliding);
+  j["rolling_dissipation_share"] = both > 0.0 ? rounded(rolling / both) : Json(nullptr);
+}
+
 void add_bands(Json& j, const FinalBand& band, const std::optional<analysis::ActiveBand>& active) {
   if (band.measured) {
     j["band_fwhm_d"] = rounded(band.fwhm_d);
@@ -221,6 +249,10 @@ void add_bands(Json& j, const FinalBand& band, const std::optional<analysis::Act
     j["band_erf_d"] = rounded(band.erf_d);
     j["band_centre_mm"] = rounded(band.centre_mm);
     j["band_definition"] = "final state, particles, bins of one mean diameter; centre above the bottom plate";
+  }
+  if (band.voids) {
+    j["band_void_ratio"] = rounded(band.band_void_ratio);
+    j["outside_void_ratio"] = rounded(band.outside_void_ratio);
   }
   if (!active) return;
   auto spread = [&](const std::string& key, const analysis::Spread& v) {
@@ -253,6 +285,7 @@ void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, cons
   add_loading(j, c, s, samples);
   add_results(j, c, s);
   add_regime(j, s);
+  add_rolling(j, c, samples);
   add_bands(j, band, active);
   j["prepare_wall_s"] = rounded(r.prepare_seconds);
   j["shear_wall_s"] = rounded(r.shear_seconds);

@@ -18,11 +18,16 @@ namespace ovaldem::run {
 
 // The shear zone at the end of the run, from the particles (as `ovaldem
 // band final.state`: bins of one mean diameter), in mean diameters.
+// With the active band, the final state's void ratio inside it (its mean
+// centre and FWHM) and outside it (analysis/band_voids.hpp).
 struct FinalBand {
   bool measured = false;
   double fwhm_d = 0.0, w10_90_d = 0.0, erf_d = 0.0, centre_mm = 0.0;
+  bool voids = false;
+  double band_void_ratio = 0.0, outside_void_ratio = 0.0;
 };
-FinalBand final_band(const solver::World& world, const solver::ShearTest& test);
+FinalBand final_band(const solver::World& world, const solver::ShearTest& test,
+                     const std::optional<analysis::ActiveBand>& active);
 
 // The active band over the last third of a monotonic shear (where the
 // large-strain friction is taken too), from the run's states in dir/states:

@@ -24,7 +24,8 @@ ContactLaw::ContactLaw(const ContactParams& p)
       mu(std::tan(p.friction_deg * std::numbers::pi / 180.0)),
       cohesion(p.cohesion),
       inv_kt(p.kt > 0.0 ? 1.0 / p.kt : 0.0),
-      no_tension(p.no_tension) {
+      no_tension(p.no_tension),
+      rolling(p.rolling) {
   require(std::isfinite(p.kn) && p.kn > 0.0, "kn", p.kn, "the normal stiffness must be > 0 N/m");
   require(std::isfinite(p.kt) && p.kt >= 0.0, "kt", p.kt, "the tangential stiffness must be >= 0 N/m");
   require(std::isfinite(p.eta_n) && p.eta_n >= 0.0, "eta_n", p.eta_n, "the normal viscosity must be >= 0 N s/m");

@@ -5,10 +5,13 @@
 // |Ft| <= c + Fn tan(phi_mu). The law never sees shapes: it takes the
 // overlap, its rate and the tangential velocity from the contact geometry
 // and returns the force magnitudes; contact_losses says what they dissipated.
+// A contact may also resist rolling (rolling_law.hpp; off in the paper).
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+
+#include "solver/rolling_law.hpp"
 
 namespace ovaldem::solver {
 
@@ -23,12 +26,14 @@ struct ContactParams {
   // The Voigt element can pull while the overlap closes fast; a granular
   // contact cannot. true: Fn = max(0, kn*delta + eta_n*ddelta/dt).
   bool no_tension = true;
+  RollingParams rolling;  // rolling resistance (rolling_law.hpp); none in the paper
 };
 
 // Validated, precomputed form used in the inner loop.
 struct ContactLaw {
   double kn, kt, eta_n, eta_t, mu, cohesion, inv_kt;
   bool no_tension;
+  RollingLaw rolling;
 
   // Throws std::invalid_argument naming the offending parameter.
   explicit ContactLaw(const ContactParams& p);
@@ -75,13 +80,16 @@ inline ContactForce contact_force(const ContactLaw& law, double overlap, double 
 //  - sliding: Ft (xi + v_t dt - xi'), 0 while it sticks.
 // A contact given no force and no spring (one that is not touching)
 // dissipates nothing, so that a loop can mask the force alone.
+// `rolling` is what the rolling resistance dissipated (rolling_losses: its
+// dashpot and its slider), 0 where a contact has none.
 struct ContactLosses {
-  double normal = 0.0, tangential = 0.0, sliding = 0.0;
-  double total() const { return normal + tangential + sliding; }
+  double normal = 0.0, tangential = 0.0, sliding = 0.0, rolling = 0.0;
+  double total() const { return normal + tangential + sliding + rolling; }
   ContactLosses& operator+=(const ContactLosses& o) {
     normal += o.normal;
     tangential += o.tangential;
     sliding += o.sliding;
+    rolling += o.rolling;
     return *this;
   }
 };

@@ -54,6 +54,9 @@ ContactNetwork contact_network(const World& world) {
     c.fn = -(c.fx * c.nx + c.fy * c.ny);
     c.ft = -c.fx * c.ny + c.fy * c.nx;
     c.overlap = g.overlap[k];
+    // What turns i beyond the force's moment about its centre, with the
+    // kernel's own expression (so exactly 0 without rolling resistance).
+    c.rolling_torque = f.torque[k] - (g.ax[k] * c.fy - g.ay[k] * c.fx);
     c.x = cx[i] + g.ax[k];
     c.y = cy[i] + g.ay[k];
     // j's image near i: the two share the contact point.
@@ -80,6 +83,7 @@ ContactNetwork contact_network(const World& world) {
       c.fn = -(c.fx * c.nx + c.fy * c.ny);
       c.ft = -c.fx * c.ny + c.fy * c.nx;
       c.overlap = pc.overlap;
+      c.rolling_torque = pc.rolling_torque;
       c.x = c.jx = cx[s] + pc.ax;
       c.y = c.jy = cy[s] + pc.ay;
       add(s, c.fx, c.fy, pc.ax, pc.ay);

@@ -38,6 +38,9 @@ struct Contact {
   double fx = 0.0, fy = 0.0;  // force on i [N]
   double overlap = 0.0;       // [m]
   double shift = 0.0;         // j's image minus j [m]: 0, or +-W for a periodic contact
+  // The rolling resistance's torque on i [N m] (on j: the opposite;
+  // rolling_law.hpp), 0 where the law has none.
+  double rolling_torque = 0.0;
 };
 
 // The symmetric part of a 2D stress tensor [Pa], compressive positive.

@@ -5,7 +5,7 @@
 // the free elements, and from gravity; it stores it as elastic energy in the
 // contacts and as kinetic energy, and the dashpots and sliders dissipate it:
 //
-//   W_plates + W_gravity = dE_elastic + dE_kinetic + D_normal + D_tangential + D_sliding
+//   W_plates + W_gravity = dE_elastic + dE_kinetic + D_normal + D_tangential + D_sliding + D_rolling
 //
 // over any stretch of a run; what is left over, over the work in, is the
 // balance error (ShearSample::energy_balance_error). Units: J, per the
@@ -29,14 +29,16 @@ struct EnergyLedger {
   // each plate and its glued layer, dotted with its velocity, times dt.
   double plate_work = 0.0;
   // What the contacts dissipated (contact_losses of every contact, summed):
-  // normal and tangential dashpots, sliders.
+  // normal and tangential dashpots, sliders, and the rolling resistance's
+  // dashpot and slider (rolling_losses; 0 without one).
   ContactLosses dissipated;
 };
 
 // What the specimen holds at a step that asked (StepRequest::energy) [J].
 struct EnergyState {
   double kinetic = 0.0;    // free elements, m v(n - 1/2).v(n + 1/2) / 2 and I w w / 2
-  double elastic = 0.0;    // contact springs: kn delta^2 / 2 + kt xi^2 / 2, pairs and plates
+  double elastic = 0.0;    // contact springs: kn delta^2 / 2 + kt xi^2 / 2 (+ k_roll xi_r^2 / 2), pairs and plates
+  double rolling = 0.0;    // of `elastic`, what the rolling springs hold (0 without rolling resistance)
   double potential = 0.0;  // of the free elements in gravity, -m g.x (x unwrapped)
 };
 

@@ -56,12 +56,13 @@ void ContactPairs::put_touching_first(ThreadPool& pool) {
 }
 
 void ContactPairs::push(std::int32_t a, std::int32_t b, std::int8_t wrap_ab, double spring_ab,
-                        const ContactWarmStart& warm_ab, bool touching_ab) {
+                        const ContactWarmStart& warm_ab, bool touching_ab, double rolling_ab) {
   i.push_back(a);
   j.push_back(b);
   wrap.push_back(wrap_ab);
   spring.push_back(spring_ab);
   touching.push_back(touching_ab ? 1 : 0);
+  if (keeps_rolling) rolling.push_back(rolling_ab);
   if (!keeps_warm) return;
   warm_nx.push_back(warm_ab.nx);
   warm_ny.push_back(warm_ab.ny);
@@ -121,6 +122,7 @@ void NeighborList::keep_touching_history(const Particles& p) {
   for (std::size_t e = 0; e < n; ++e) history_start_[e + 1] += history_start_[e];
   history_.resize(kept);
   history_warm_.resize(pairs_.keeps_warm ? kept : 0);
+  history_rolling_.resize(pairs_.keeps_rolling ? kept : 0);
   // Filled in pair order, each id's next entry at history_start_[lo], which
   // the fill moves to where id lo + 1's entries begin; shifted back after.
   std::int32_t w = 0;
@@ -129,6 +131,7 @@ void NeighborList::keep_touching_history(const Particles& p) {
       const auto [lo, hi] = ids(k);
       history_[static_cast<std::size_t>(history_start_[static_cast<std::size_t>(lo)]++)] = {hi, w, pairs_.spring[k]};
       if (pairs_.keeps_warm) history_warm_[static_cast<std::size_t>(w)] = pairs_.warm(k);
+      if (pairs_.keeps_rolling) history_rolling_[static_cast<std::size_t>(w)] = pairs_.rolling[k];
       ++w;
     }
   std::copy_backward(history_start_.begin(), history_start_.end() - 1, history_start_.end());
@@ -184,8 +187,9 @@ void NeighborList::consider(const Particles& p, std::int32_t a, std::int32_t b, 
   for (std::int32_t t = history_start_[lo]; t < history_start_[lo + 1]; ++t) {
     const History& h = history_[static_cast<std::size_t>(t)];
     if (h.partner != hi) continue;
-    const ContactWarmStart warm = out.keeps_warm ? history_warm_[static_cast<std::size_t>(h.pair)] : line;
-    out.push(a, b, wrap, h.spring, warm, true);
+    const auto kept = static_cast<std::size_t>(h.pair);
+    const ContactWarmStart warm = out.keeps_warm ? history_warm_[kept] : line;
+    out.push(a, b, wrap, h.spring, warm, true, out.keeps_rolling ? history_rolling_[kept] : 0.0);
     return;
   }
   out.push(a, b, wrap, 0.0, line, false);
@@ -230,6 +234,7 @@ void NeighborList::find_pairs(const Particles& p, const CellGrid& g, ThreadPool&
     if (t > 0) {
       out.clear();
       out.keeps_warm = pairs_.keeps_warm;
+      out.keeps_rolling = pairs_.keeps_rolling;
     }
     find_pairs_of(p, g, begin, end, out);
   });
@@ -283,6 +288,14 @@ void NeighborList::rebuild(Particles& p, ThreadPool& pool, std::vector<std::int3
   find_pairs(p, grid, pool);
 }
 
+void NeighborList::keep_rolling(bool on) {
+  pairs_.keeps_rolling = on;
+  if (on)
+    pairs_.rolling.resize(pairs_.size(), 0.0);
+  else
+    pairs_.rolling.clear();
+}
+
 void NeighborList::assume_built_angles(const Particles& p) {
   theta_built_.assign(p.theta.begin(), p.theta.end());
   double reach_max = 0.0;
@@ -303,8 +316,8 @@ std::size_t NeighborList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t found = 0;
   for (const Found& f : found_) found += f.pairs.bytes();
-  return pairs_.bytes() + found + cap(history_warm_) + cap(x_built_) + cap(y_built_) + cap(theta_built_) +
-         cap(cell_of_) + cap(cell_start_) + cap(cell_items_) + cap(history_) + cap(history_start_);
+  return pairs_.bytes() + found + cap(history_warm_) + cap(history_rolling_) + cap(x_built_) + cap(y_built_) +
+         cap(theta_built_) + cap(cell_of_) + cap(cell_start_) + cap(cell_items_) + cap(history_) + cap(history_start_);
 }
 
 }  // namespace ovaldem::solver

@@ -51,6 +51,10 @@ struct ContactPairs {
   bool keeps_warm = true;
   std::vector<double> warm_nx, warm_ny, warm_inv_sa, warm_inv_sb, warm_inv_g2;
   std::vector<std::uint8_t> touching;  // 1: in geometric contact at the last force evaluation
+  // The rolling spring's displacement [m] (rolling_law.hpp), 0 where not
+  // touching; kept only where the law resists rolling (else empty).
+  bool keeps_rolling = false;
+  std::vector<double> rolling;
 
   std::size_t size() const { return i.size(); }
   std::size_t bytes() const;  // held (capacity)
@@ -68,12 +72,13 @@ struct ContactPairs {
   }
   // Calls f(&ContactPairs::array) for every per-pair array: the one list
   // that clear, append, the reordering and bytes() go through (the warm
-  // starts are empty where none are kept).
+  // starts and the rolling springs are empty where none are kept).
   template <class F>
   static void for_each_array(F&& f) {
     f(&ContactPairs::i), f(&ContactPairs::j), f(&ContactPairs::wrap), f(&ContactPairs::spring);
     f(&ContactPairs::warm_nx), f(&ContactPairs::warm_ny), f(&ContactPairs::warm_inv_sa);
     f(&ContactPairs::warm_inv_sb), f(&ContactPairs::warm_inv_g2), f(&ContactPairs::touching);
+    f(&ContactPairs::rolling);
   }
   void clear();
   void append(const ContactPairs& more);
@@ -81,7 +86,7 @@ struct ContactPairs {
   // part in its old order), the blocks on the pool's threads.
   void put_touching_first(ThreadPool& pool);
   void push(std::int32_t a, std::int32_t b, std::int8_t wrap, double spring, const ContactWarmStart& warm,
-            bool touching);
+            bool touching, double rolling = 0.0);
 };
 
 class NeighborList {
@@ -108,6 +113,9 @@ class NeighborList {
 
   ContactPairs& pairs() { return pairs_; }
   const ContactPairs& pairs() const { return pairs_; }
+  // Whether the pairs keep a rolling spring (the law resists rolling):
+  // turned on, every pair's starts unloaded; off, they are dropped.
+  void keep_rolling(bool on);
   // For a list read from a version-1 state file, which kept no angles: the
   // current angles stand for those of the build. (Such a list holds every
   // pair within the auxiliary circles, so none was left out by turn_limit.)
@@ -160,12 +168,13 @@ class NeighborList {
   // pair search by 1.5x at 10^5 elements: docs/PERFORMANCE.md).
   struct History {
     std::int32_t partner;  // the higher id
-    std::int32_t pair;     // its warm start in history_warm_, when kept
+    std::int32_t pair;     // its warm start in history_warm_ and rolling spring in history_rolling_, when kept
     double spring;
   };
   std::vector<History> history_;
   std::vector<std::int32_t> history_start_;
   std::vector<ContactWarmStart> history_warm_;  // by History::pair, when kept
+  std::vector<double> history_rolling_;         // by History::pair, when kept
   // The binning grid of a rebuild: cells at least an interaction range wide.
   struct CellGrid {
     int ncx, ncy;

@@ -251,11 +251,67 @@ OVALDEM_SIMD_KERNEL(void, contact_law_block,
                         s.loss_n[m] = lost.normal;
                         s.loss_t[m] = lost.tangential;
                         s.loss_s[m] = lost.sliding;
+                        s.fn[m] = f.normal;
                         fx[m] = F.x;
                         fy[m] = F.y;
                         torque_i[m] = g.ax * F.y - g.ay * F.x;
                         torque_j[m] = -(g.bx * F.y - g.by * F.x);
                         spring[m] = after;
+                      }
+                    })
+
+// One pair's rolling resistance, of effective radius r_eff: the torque
+// r_eff F_r added to the first body's and taken from the second's, its
+// losses, and its spring (dropped where the contact opened).
+inline void roll_pair(const RollingLaw& law, double dt, bool touch, double fn, double r_eff, double w_i, double w_j,
+                      double& spring, double& torque_i, double& torque_j, double& lost) {
+  const double rate = r_eff * (w_j - w_i);
+  const double before = spring;
+  double rolled = before;
+  const double law_force = rolling_force(law, fn, rate, dt, rolled);
+  const double force = touch ? law_force : 0.0;
+  const double after = touch ? rolled : 0.0;
+  lost = rolling_losses(law, rate, dt, force, before, after).total();
+  torque_i += r_eff * force;
+  torque_j -= r_eff * force;
+  spring = after;
+}
+
+// The rolling resistance of every pair of the block (rolling_law.hpp),
+// after the law. R* is the effective radius of the two surfaces' radii of
+// curvature at the contact: of two disks R_i R_j / (R_i + R_j) (LAMMPS'
+// R_eff); of an oval, the ellipse's radius of curvature where its outward
+// normal is the common normal (ellipse_curvature_radius_cos, from the
+// cosine of the normal to the long axis: no trigonometry). A loop for each
+// (GCC 12 does not vectorise the select between the two).
+OVALDEM_SIMD_KERNEL(void, rolling_block,
+                    (const Particles& p, ContactPairs& pairs, PairForces& out, const RollingLaw& law, double dt,
+                     bool disks, std::size_t begin, std::size_t n, PairScratch& s),
+                    (p, pairs, out, law, dt, disks, begin, n, s), {
+                      const Index* I = pairs.i.data() + begin;
+                      const Index* J = pairs.j.data() + begin;
+                      double* spring = pairs.rolling.data() + begin;
+                      const std::size_t M = pairs.size();
+                      double* torque_i = out.torque.data() + begin;
+                      double* torque_j = out.torque.data() + M + begin;
+                      const double *a = p.semi_major.data(), *b = p.semi_minor.data(), *w = p.omega.data();
+                      const double *cos_t = p.cos_t.data(), *sin_t = p.sin_t.data();
+                      if (disks) {
+                        _Pragma("omp simd") for (std::size_t m = 0; m < n; ++m) {
+                          const Index i = I[m], j = J[m];
+                          roll_pair(law, dt, s.touch[m] > 0.0, s.fn[m], effective_radius(a[i], a[j]), w[i], w[j],
+                                    spring[m], torque_i[m], torque_j[m], s.loss_r[m]);
+                        }
+                        return;
+                      }
+                      _Pragma("omp simd") for (std::size_t m = 0; m < n; ++m) {
+                        const Index i = I[m], j = J[m];
+                        const double rho_i =
+                            ellipse_curvature_radius_cos(a[i], b[i], s.nx[m] * cos_t[i] + s.ny[m] * sin_t[i]);
+                        const double rho_j =
+                            ellipse_curvature_radius_cos(a[j], b[j], s.nx[m] * cos_t[j] + s.ny[m] * sin_t[j]);
+                        roll_pair(law, dt, s.touch[m] > 0.0, s.fn[m], effective_radius(rho_i, rho_j), w[i], w[j],
+                                  spring[m], torque_i[m], torque_j[m], s.loss_r[m]);
                       }
                     })
 
@@ -300,6 +356,20 @@ OVALDEM_SIMD_KERNEL(ContactLosses, dissipated, (std::size_t n, const PairScratch
   return sum;
 })
 
+// The sum of the block's rolling losses, as `dissipated` takes the others.
+OVALDEM_SIMD_KERNEL(double, rolling_dissipated, (std::size_t n, const PairScratch& s), (n, s), {
+  constexpr std::size_t kLanes = 8;
+  double lr[kLanes] = {};
+  std::size_t m = 0;
+  for (; m + kLanes <= n; m += kLanes) {
+    _Pragma("omp simd") for (std::size_t l = 0; l < kLanes; ++l) lr[l] += s.loss_r[m + l];
+  }
+  for (std::size_t l = 0; m + l < n; ++l) lr[l] += s.loss_r[m + l];
+  double sum = 0.0;
+  for (std::size_t l = 0; l < kLanes; ++l) sum += lr[l];
+  return sum;
+})
+
 }  // namespace
 
 void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t end, PairScratch& s,
@@ -318,10 +388,15 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
   // or spring (as the law leaves them: a contact that opens drops its spring).
   const std::size_t contacts_end = head_end(s.touch, n);
   contact_law_block(p, job.pairs, job.forces, job.law, job.dt, begin, contacts_end, s);
+  const bool rolls = job.law.rolling.on();
+  if (rolls)
+    rolling_block(p, job.pairs, job.forces, job.law.rolling, job.dt, job.shapes == Particles::Shapes::kDisks, begin,
+                  contacts_end, s);
   const std::size_t M = job.pairs.size();
   for (std::size_t k = begin + contacts_end; k < begin + n; ++k) {
     job.forces.fx[k] = job.forces.fy[k] = job.forces.torque[k] = job.forces.torque[M + k] = 0.0;
     job.pairs.spring[k] = 0.0;
+    if (rolls) job.pairs.rolling[k] = 0.0;
   }
   bytes_from_flags(s.touch, n, job.pairs.touching.data() + begin);
   if (worst_excess(contacts_end, job.max_overlap_ratio, s) > 0.0) {  // the run stops: name the first such pair
@@ -334,6 +409,7 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
       }
   }
   result.dissipated = dissipated(contacts_end, s);
+  if (rolls) result.dissipated.rolling = rolling_dissipated(contacts_end, s);
 
   if (PairGeometry* g = job.geometry) {
     for (std::size_t m = 0; m < n; ++m) {
@@ -353,6 +429,11 @@ void pair_forces_block(const PairForceJob& job, std::size_t begin, std::size_t e
       if (!s.touch[m]) continue;
       const double xi = job.pairs.spring[begin + m];
       result.elastic += 0.5 * (kn * s.overlap[m] * s.overlap[m] + kt * xi * xi);
+      if (rolls) {
+        const double stored = rolling_energy(job.law.rolling, job.pairs.rolling[begin + m]);
+        result.elastic += stored;
+        result.rolling_energy += stored;
+      }
       result.overlap_sum += s.overlap[m];
       ++result.contacts;
       result.depth_ratio = std::max(result.depth_ratio, s.overlap[m] / s.depth[m]);

@@ -11,7 +11,8 @@
 // the full common-normal search of collide_ellipse_ellipse for the few that
 // pass could not settle, and in a mixed assembly the closed form for pairs
 // of two disks; the auxiliary circles are the neighbour list's), then the
-// contact law for the whole block. Each pair's force goes to its own slot of
+// contact law for the whole block, and where the law resists rolling its
+// torques (rolling_law.hpp) in a pass of their own. Each pair's force goes to its own slot of
 // PairForces, so blocks can run on any thread in any order and give the
 // same bits (the per-element sums come later, in a fixed order: world.cpp).
 //
@@ -40,7 +41,8 @@ struct PairBlockResult {
   double runaway_depth = 0.0;      // its ContactGeometry::depth_limit [m]
   ContactLosses dissipated;        // [J] (energy.hpp)
   std::array<double, 4> stress{};  // xx, yy, xy, yx sums of F (x) branch
-  double elastic = 0.0;            // [J]
+  double elastic = 0.0;            // [J], the rolling springs' included
+  double rolling_energy = 0.0;     // [J], the rolling springs' alone
   double overlap_sum = 0.0;        // [m], over the pairs in contact
   int contacts = 0;
   double depth_ratio = 0.0;  // the largest overlap / depth limit (the guard's measure)
@@ -58,6 +60,8 @@ struct PairScratch {
   alignas(64) double touch[N];                         // 1: in contact this step
   alignas(64) double was_touching[N];                  // ovals: 1 where in contact at the last step
   alignas(64) double loss_n[N], loss_t[N], loss_s[N];  // ContactForce's dissipated energies
+  alignas(64) double fn[N];                            // the normal force where in contact, else 0
+  alignas(64) double loss_r[N];                        // rolling resistance: its dissipated energy
   alignas(64) double search[N];                        // ovals: 1 where only the full search can tell
 };
 

@@ -48,9 +48,12 @@ struct Plate {
   double boundary_fx() const { return fx + layer_fx; }
   double boundary_fy() const { return fy + layer_fy; }
 
-  // Contact history, one entry per particle slot (stable ids are slots).
+  // Contact history, one entry per particle slot: the tangential spring,
+  // whether touching, and where the law resists rolling the rolling spring
+  // (rolling_law.hpp; else empty).
   std::vector<double> spring;
   std::vector<std::uint8_t> touching;
+  std::vector<double> rolling;
 };
 
 }  // namespace ovaldem::solver

@@ -25,7 +25,8 @@
 
 namespace ovaldem::solver {
 
-// As the user gives them ([contact] in a case file).
+// As the user gives them ([material] in a case file: rolling_friction,
+// rolling_stiffness, rolling_damping; the plates' contacts take the same).
 struct RollingParams {
   double friction = 0.0;   // mu_r, the slider's coefficient (0: no rolling resistance)
   double stiffness = 0.0;  // k_roll [N/m], the spring on the rolling displacement
@@ -78,14 +79,17 @@ inline double rolling_energy(const RollingLaw& law, double spring) { return 0.5 
 inline double effective_radius(double rho_i, double rho_j) { return rho_i * rho_j / (rho_i + rho_j); }
 
 // The radius of curvature of an ellipse of semi-axes a >= b at the point
-// whose outward normal makes the angle `phi` with its major axis [m]:
-// rho = a^2 b^2 / (a^2 cos^2 phi + b^2 sin^2 phi)^(3/2): b^2 / a at the
-// ends of the major axis, a^2 / b at the ends of the minor axis, a disk's
-// radius where a = b.
-inline double ellipse_curvature_radius(double a, double b, double phi) {
-  const double c = std::cos(phi), s = std::sin(phi);
-  const double q = a * a * c * c + b * b * s * s;
+// whose outward normal makes the angle phi with its major axis [m], from
+// cos phi: rho = a^2 b^2 / (a^2 cos^2 phi + b^2 sin^2 phi)^(3/2): b^2 / a at
+// the ends of the major axis, a^2 / b at the ends of the minor axis, a
+// disk's radius where a = b. (The step has cos phi from the normal and the
+// axis without trigonometry.)
+inline double ellipse_curvature_radius_cos(double a, double b, double cos_phi) {
+  const double q = a * a * cos_phi * cos_phi + b * b * (1.0 - cos_phi * cos_phi);
   return a * a * b * b / (q * std::sqrt(q));
+}
+inline double ellipse_curvature_radius(double a, double b, double phi) {
+  return ellipse_curvature_radius_cos(a, b, std::cos(phi));
 }
 
 }  // namespace ovaldem::solver

@@ -244,6 +244,8 @@ void ShearTest::account_energy(ShearSample& s) {
   s.dissipated_normal = ledger.dissipated.normal;
   s.dissipated_tangential = ledger.dissipated.tangential;
   s.dissipated_sliding = ledger.dissipated.sliding;
+  s.rolling_energy = now.rolling;
+  s.dissipated_rolling = ledger.dissipated.rolling;
   const double work_in = s.plate_work + s.gravity_work;
   const double taken = (now.elastic - e0.elastic) + (now.kinetic - e0.kinetic) + ledger.dissipated.total();
   s.energy_balance_error = work_in != 0.0 ? (work_in - taken) / work_in : 0.0;

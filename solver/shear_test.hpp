@@ -84,6 +84,10 @@ struct ShearSample {
   double plate_work, gravity_work, elastic_energy;
   double dissipated_normal, dissipated_tangential, dissipated_sliding;
   double energy_balance_error;
+  // Where the law resists rolling (rolling_law.hpp): what the rolling
+  // springs hold (part of elastic_energy) and what the rolling resistance
+  // dissipated since the first sample [J]; 0 without.
+  double rolling_energy, dissipated_rolling;
   // The regime (Roux and Combe; GDR MiDi): the stiffness number
   // kappa = kn / (t sigma_v_top) (2D: forces per thickness t; infinite where
   // sigma_v_top <= 0) and the mean overlap of the pairs in contact over the

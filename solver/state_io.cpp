@@ -30,7 +30,11 @@ constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
 //    in the header and a CRC-32 after the contents.
 // 5: the geometry guard's ratio in place of the overlap fraction, the
 //    world's energy ledger, the shear's energy reference and energy guard.
-constexpr std::uint32_t kVersion = 6;
+// 6: no forces of the last step among the elements' arrays.
+// 7: the rolling resistance (rolling_law.hpp): each law's parameters, its
+//    losses in the ledger, the plates' and the pairs' rolling springs
+//    (empty arrays where the law has none). Older files have none.
+constexpr std::uint32_t kVersion = 7;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4;           // magic, version, flags
 constexpr std::size_t kV4HeaderBytes = kHeaderBytes + 8;  // and the file's length
 
@@ -116,7 +120,7 @@ class Reader {
 
 // The visitors take const or mutable structs alike (writing or reading).
 template <class Visitor, class Contact>
-void visit_contact(Visitor& v, Contact& c) {
+void visit_contact(Visitor& v, Contact& c, std::uint32_t version) {
   v(c.kn);
   v(c.kt);
   v(c.eta_n);
@@ -124,6 +128,10 @@ void visit_contact(Visitor& v, Contact& c) {
   v(c.friction_deg);
   v(c.cohesion);
   v(c.no_tension);
+  if (version < 7) return;
+  v(c.rolling.friction);
+  v(c.rolling.stiffness);
+  v(c.rolling.damping);
 }
 
 // Versions 1-4 end with the old guard's overlap fraction (of the smallest
@@ -138,8 +146,8 @@ void visit_params(Visitor& v, Params& w, std::uint32_t version) {
   v(w.gravity_x);
   v(w.gravity_y);
   v(w.skin);
-  visit_contact(v, w.contact);
-  visit_contact(v, w.wall);
+  visit_contact(v, w.contact, version);
+  visit_contact(v, w.wall, version);
   if (version >= 5) {
     v(w.max_overlap_ratio);
   } else {
@@ -149,11 +157,12 @@ void visit_params(Visitor& v, Params& w, std::uint32_t version) {
 }
 
 template <class Visitor, class Ledger>
-void visit_ledger(Visitor& v, Ledger& l) {
+void visit_ledger(Visitor& v, Ledger& l, std::uint32_t version) {
   v(l.plate_work);
   v(l.dissipated.normal);
   v(l.dissipated.tangential);
   v(l.dissipated.sliding);
+  if (version >= 7) v(l.dissipated.rolling);
 }
 
 template <class Visitor, class PlateT>
@@ -301,7 +310,7 @@ class StateCodec {
   static void write(Writer& out, const World& world) {
     Put scalar{out};
     visit_params(scalar, world.params_, kVersion);
-    visit_ledger(scalar, world.ledger_);
+    visit_ledger(scalar, world.ledger_, kVersion);
     out.value(world.time_);
     out.value(world.steps_);
     out.value<std::uint64_t>(world.p_.size());
@@ -311,6 +320,7 @@ class StateCodec {
       visit_plate_scalars(scalar, *plate);
       out.array(plate->spring);
       out.array(plate->touching);
+      out.array(plate->rolling);
     }
     const NeighborList& n = world.neighbors_;
     out.value(n.skin_);
@@ -332,6 +342,7 @@ class StateCodec {
       visit_warm_start(scalar, warm);
       out.value(static_cast<bool>(pairs.touching[k]));
     }
+    out.array(pairs.rolling);
   }
 
   static World read(Reader& in, std::uint32_t version) {
@@ -339,7 +350,7 @@ class StateCodec {
     Get scalar{in};
     visit_params(scalar, params, version);
     EnergyLedger ledger;
-    if (version >= 5) visit_ledger(scalar, ledger);
+    if (version >= 5) visit_ledger(scalar, ledger, version);
     const auto time = in.value<double>();
     const auto steps = in.value<long>();
     const std::uint64_t n = in.count();
@@ -366,6 +377,7 @@ class StateCodec {
       if (!enum_at_most(plate->drive, PlateDrive::kStress)) in.fail("a plate has no known drive");
       plate->spring = in.array<double>(n);
       plate->touching = in.array<std::uint8_t>(n);
+      if (version >= 7) plate->rolling = in.array<double>(plate->rolling.size());  // as the wall law keeps them
     }
     NeighborList& list = world.neighbors_;
     list.skin_ = in.value<double>();
@@ -398,6 +410,7 @@ class StateCodec {
       const std::int8_t wrap = shift > 0.0 ? 1 : shift < 0.0 ? -1 : 0;
       list.pairs_.push(i, j, wrap, touching ? spring : 0.0, warm, touching);
     }
+    if (version >= 7) list.pairs_.rolling = in.array<double>(list.pairs_.rolling.size());  // as the law keeps them
     return std::move(world);
   }
 };

@@ -89,7 +89,9 @@ World::World(const WorldParams& params, Particles particles)
   for (Plate* plate : {&bottom_, &top_}) {
     plate->spring.assign(p_.size(), 0.0);
     plate->touching.assign(p_.size(), 0);
+    plate->rolling.assign(wall_law_.rolling.on() ? p_.size() : 0, 0.0);
   }
+  neighbors_.keep_rolling(law_.rolling.on());
   index_ids();
 }
 
@@ -125,15 +127,31 @@ void World::set_damping(double per_second) {
 }
 
 void World::set_contact(const ContactParams& contact) {
-  law_ = ContactLaw(contact);
+  const ContactLaw law(contact);
+  check_time_step(contact, params_.wall);
+  if (law.rolling.on() != law_.rolling.on()) neighbors_.keep_rolling(law.rolling.on());
+  law_ = law;
   params_.contact = contact;
-  critical_dt_ = critical_time_step(p_, params_.contact, params_.wall);
-  if (params_.dt > critical_dt_) {
+}
+
+void World::set_wall(const ContactParams& wall) {
+  const ContactLaw law(wall);
+  check_time_step(params_.contact, wall);
+  if (law.rolling.on() != wall_law_.rolling.on())
+    for (Plate* plate : {&bottom_, &top_}) plate->rolling.assign(law.rolling.on() ? p_.size() : 0, 0.0);
+  wall_law_ = law;
+  params_.wall = wall;
+}
+
+void World::check_time_step(const ContactParams& contact, const ContactParams& wall) {
+  const double critical = critical_time_step(p_, contact, wall);
+  if (params_.dt > critical) {
     std::ostringstream msg;
-    msg << "time step dt = " << params_.dt << " s exceeds the critical step " << critical_dt_
+    msg << "time step dt = " << params_.dt << " s exceeds the critical step " << critical
         << " s of the new contact law";
     throw std::invalid_argument(msg.str());
   }
+  critical_dt_ = critical;
 }
 
 void World::step(const StepRequest& request) {
@@ -178,6 +196,7 @@ void World::rebuild_neighbors() {
     for (Plate* plate : {&bottom_, &top_}) {
       apply_order(plate->spring, order);
       apply_order(plate->touching, order);
+      if (!plate->rolling.empty()) apply_order(plate->rolling, order);
     }
     index_ids();
   }
@@ -272,7 +291,7 @@ void World::run_share(const PairForceJob& job, int t) {
 void World::sum_pair_blocks() {
   const ContactPairs& pairs = neighbors_.pairs();
   std::array<double, 4> sum{};
-  double elastic = 0.0, overlaps = 0.0, depth_ratio = 0.0;
+  double elastic = 0.0, rolling = 0.0, overlaps = 0.0, depth_ratio = 0.0;
   int contacts = 0;
   for (const PairBlockResult& r : schedule_->pair_blocks) {  // in block order
     if (r.runaway >= 0) {
@@ -283,13 +302,14 @@ void World::sum_pair_blocks() {
     for (std::size_t c = 0; c < 4; ++c) sum[c] += r.stress[c];
     ledger_.dissipated += r.dissipated;
     elastic += r.elastic;
+    rolling += r.rolling_energy;
     overlaps += r.overlap_sum;
     contacts += r.contacts;
     depth_ratio = std::max(depth_ratio, r.depth_ratio);
   }
   stress_sum_ = sum;
   if (request_.energy) {
-    energy_ = EnergyState{0.0, elastic, 0.0};
+    energy_ = EnergyState{0.0, elastic, rolling, 0.0};
     energy_contacts_ = contacts;
     overlap_sum_ = overlaps;
     depth_ratio_ = depth_ratio;
@@ -318,6 +338,7 @@ void World::sum_element_blocks() {
     total.dissipated += r.dissipated;
     total.energy.kinetic += r.energy.kinetic;
     total.energy.elastic += r.energy.elastic;
+    total.energy.rolling += r.energy.rolling;
     total.energy.potential += r.energy.potential;
     total.depth_ratio = std::max(total.depth_ratio, r.depth_ratio);
   }
@@ -328,6 +349,7 @@ void World::sum_element_blocks() {
   if (request_.energy) {
     energy_.kinetic = total.energy.kinetic;
     energy_.elastic += total.energy.elastic;
+    energy_.rolling += total.energy.rolling;
     energy_.potential = total.energy.potential;
     depth_ratio_ = std::max(depth_ratio_, total.depth_ratio);
   }
@@ -371,10 +393,13 @@ void World::element_block(std::size_t begin, std::size_t end, ElementBlockResult
     double& torque = scratch.torque[m];
     for_plates_in_reach(i, [&](int side, bool near) {
       Plate& plate = side < 0 ? bottom_ : top_;
+      const bool rolls = !plate.rolling.empty();
       double spring = plate.touching[i] ? plate.spring[i] : 0.0;  // a new contact starts unloaded
-      const bool touch = plate_contact(plate, side, i, near, request_, spring, fx, fy, torque, r, nullptr);
+      double rolling = rolls && plate.touching[i] ? plate.rolling[i] : 0.0;
+      const bool touch = plate_contact(plate, side, i, near, request_, spring, rolling, fx, fy, torque, r, nullptr);
       plate.touching[i] = touch ? 1 : 0;
       plate.spring[i] = touch ? spring : 0.0;  // a contact that opens drops its history
+      if (rolls) plate.rolling[i] = touch ? rolling : 0.0;
     });
     if (request_.net_forces) {
       net_forces_.fx[i] = fx;
@@ -445,8 +470,8 @@ void World::for_plates_in_reach(std::size_t i, Visit&& visit) const {
 }
 
 bool World::plate_contact(const Plate& plate, int side, std::size_t i, bool near, const StepRequest& request,
-                          double& spring, double& fx, double& fy, double& torque, ElementBlockResult& r,
-                          PlateContact* record) const {
+                          double& spring, double& rolling, double& fx, double& fy, double& torque,
+                          ElementBlockResult& r, PlateContact* record) const {
   const int s = side > 0 ? 1 : 0;
   const double height = plate.y - p_.y[i];
   ContactGeometry g;
@@ -470,9 +495,28 @@ bool World::plate_contact(const Plate& plate, int side, std::size_t i, bool near
   fx += F.x;
   fy += F.y;
   torque += g.ax * F.y - g.ay * F.x;
+  double rolling_torque = 0.0;
+  if (wall_law_.rolling.on()) {
+    // Against a plate (which does not turn, and whose curvature is 0) the
+    // element rolls at R* (0 - omega) with R* its own radius of curvature
+    // at the contact (pair_forces.cpp: rolling_block).
+    const double a = p_.semi_major[i], b = p_.semi_minor[i];
+    const double r_eff = a == b ? a : ellipse_curvature_radius_cos(a, b, g.nx * p_.cos_t[i] + g.ny * p_.sin_t[i]);
+    const double rate = -r_eff * p_.omega[i];
+    const double before = rolling;
+    const double force = rolling_force(wall_law_.rolling, f.normal, rate, params_.dt, rolling);
+    r.dissipated.rolling += rolling_losses(wall_law_.rolling, rate, params_.dt, force, before, rolling).total();
+    if (request.energy) {
+      const double stored = rolling_energy(wall_law_.rolling, rolling);
+      r.energy.elastic += stored;
+      r.energy.rolling += stored;
+    }
+    torque += r_eff * force;
+    rolling_torque = r_eff * force;
+  }
   r.plate_fx[s] -= F.x;
   r.plate_fy[s] -= F.y;
-  if (record) *record = {true, F.x, F.y, g.ax, g.ay, g.overlap};
+  if (record) *record = {true, F.x, F.y, g.ax, g.ay, g.overlap, rolling_torque};
   if (request.stress && p_.layer[i] == kFree) {  // F (x) (contact point - centre)
     r.stress[0] += F.x * g.ax;
     r.stress[1] += F.y * g.ay;
@@ -530,7 +574,8 @@ World::Evaluation World::evaluate() const {
       for_plates_in_reach(i, [&](int side, bool near) {
         const Plate& plate = side < 0 ? bottom_ : top_;
         double spring = plate.touching[i] ? plate.spring[i] : 0.0;
-        plate_contact(plate, side, i, near, {.stress = true}, spring, fx, fy, torque, r,
+        double rolling = !plate.rolling.empty() && plate.touching[i] ? plate.rolling[i] : 0.0;
+        plate_contact(plate, side, i, near, {.stress = true}, spring, rolling, fx, fy, torque, r,
                       &e.plates[2 * i + (side < 0 ? 0 : 1)]);
       });
     }
@@ -586,6 +631,7 @@ std::size_t World::bytes() const {
   for (const Plate* plate : {&bottom_, &top_}) {
     add(plate->spring);
     add(plate->touching);
+    add(plate->rolling);
   }
   add(slot_of_id_);
   add(pair_forces_.fx);

@@ -114,8 +114,11 @@ class World {
   void set_threads(int threads);
   int threads() const;
   // Replace the particle-particle contact law (e.g. the deposition friction
-  // of the preparation); validated like the constructor's.
+  // of the preparation), or the particle-plate one; validated like the
+  // constructor's. A law that starts resisting rolling starts every
+  // contact's rolling spring unloaded; one that stops drops them.
   void set_contact(const ContactParams& contact);
+  void set_wall(const ContactParams& wall);
   void set_gravity(double gx, double gy) {
     params_.gravity_x = gx;
     params_.gravity_y = gy;
@@ -163,6 +166,8 @@ class World {
   // Bytes held for the elements, their pairs and the step's buffers.
   std::size_t bytes() const;
   const WorldParams& params() const { return params_; }
+  // Whether a contact law (pairs' or plates') resists rolling (rolling_law.hpp).
+  bool resists_rolling() const { return law_.rolling.on() || wall_law_.rolling.on(); }
 
   double time() const { return time_; }
   long step_count() const { return steps_; }
@@ -205,9 +210,10 @@ class World {
   // A contact of an element with a plate.
   struct PlateContact {
     bool touching = false;
-    double fx = 0.0, fy = 0.0;  // force on the element [N]
-    double ax = 0.0, ay = 0.0;  // contact point minus the element's centre [m]
-    double overlap = 0.0;       // [m]
+    double fx = 0.0, fy = 0.0;    // force on the element [N]
+    double ax = 0.0, ay = 0.0;    // contact point minus the element's centre [m]
+    double overlap = 0.0;         // [m]
+    double rolling_torque = 0.0;  // of the rolling resistance, on the element [N m]
   };
   // The net force and torque on every element (by slot) of a step with
   // StepRequest::net_forces, its pairs' and plates' (gravity and damping
@@ -240,6 +246,8 @@ class World {
 
  private:
   friend class StateCodec;  // state_io.cpp: reads and writes every member
+  // Throws unless dt is below the critical step of these laws; keeps it.
+  void check_time_step(const ContactParams& contact, const ContactParams& wall);
   void rebuild_neighbors();
   void forces_and_motion();
   void run_share(const PairForceJob& job, int thread);
@@ -255,12 +263,13 @@ class World {
   template <class Visit>
   void for_plates_in_reach(std::size_t i, Visit&& visit) const;
   // Element i against `plate` (side -1: bottom, +1: top), `near`: within
-  // reach of it (else no contact, without a root). `spring`: the contact's
-  // tangential spring, 0 for a new one, and after this step. Its force is
-  // added to (fx, fy, torque) and to r, and written to *record. Returns
-  // whether they touch.
+  // reach of it (else no contact, without a root). `spring` and `rolling`:
+  // the contact's tangential and rolling springs, 0 for a new one, and
+  // after this step. Its force is added to (fx, fy, torque) and to r, and
+  // written to *record. Returns whether they touch.
   bool plate_contact(const Plate& plate, int side, std::size_t i, bool near, const StepRequest& request, double& spring,
-                     double& fx, double& fy, double& torque, ElementBlockResult& r, PlateContact* record) const;
+                     double& rolling, double& fx, double& fy, double& torque, ElementBlockResult& r,
+                     PlateContact* record) const;
   void index_ids();
 
   WorldParams params_;

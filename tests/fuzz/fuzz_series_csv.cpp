@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::runtime_error&) {
   }
   try {
-    ovaldem::run::read_series_prefix(path, 1000);
+    ovaldem::run::read_series_prefix(path, 1000, false);
   } catch (const std::runtime_error&) {
   }
   return 0;

@@ -29,7 +29,7 @@ endfunction()
 
 ovaldem_unit_tests(test_solver LIBRARY ovaldem_solver HELPERS Simd.PrintOutcome
   HEADERS ${src}/solver/world.hpp ${src}/solver/shear_test.hpp ${src}/solver/specimen.hpp
-  SOURCES test_contact_law.cpp test_rolling_law.cpp test_plate_contact.cpp test_periodic.cpp test_energy.cpp
+  SOURCES test_contact_law.cpp test_rolling_law.cpp test_rolling_world.cpp test_plate_contact.cpp test_periodic.cpp test_energy.cpp
           test_determinism.cpp test_validation.cpp test_ellipse_contact.cpp test_contact_depth.cpp test_guards.cpp test_oval_dynamics.cpp
           test_shear.cpp test_stress_control.cpp test_density_target.cpp test_threads.cpp test_contact_network.cpp
           test_world_evaluate.cpp test_state_file.cpp test_neighbor_list.cpp test_pair_blocks.cpp)

@@ -40,7 +40,11 @@ const CaseKey& key_of(const std::vector<CaseKey>& keys, const std::string& name)
 // as the table states them.
 TEST(Reference, TheCaseKeyTableGivesTheParsersDefaultsAndRanges) {
   const std::vector<CaseKey> keys = case_keys();
-  EXPECT_EQ(keys.size(), 60u);  // 4 top-level keys, 8 sections, 48 keys in them
+  EXPECT_EQ(keys.size(), 63u);  // 4 top-level keys, 8 sections, 51 keys in them
+  // The rolling spring's default is Ai et al.'s, stated as a formula.
+  const CaseKey& roll = key_of(keys, "material.rolling_stiffness");
+  EXPECT_EQ(roll.unit, "N/m");
+  EXPECT_EQ(roll.fallback, "2.25 kn rolling_friction^2 (Ai et al. 2011)");
   const CaseKey& rate = key_of(keys, "shear.servo_max_rate");
   EXPECT_EQ(rate.type, "number");
   EXPECT_EQ(rate.unit, "1/s");
@@ -66,7 +70,11 @@ TEST(Reference, EverySeriesColumnIsDescribedInTheHeadersOrder) {
     EXPECT_FALSE(c.what.empty()) << c.name;
     header += (header.empty() ? "" : ",") + c.name;
   }
-  EXPECT_EQ(header + "\n", series_header());
+  EXPECT_EQ(header + "\n", series_header(true));
+  // Without rolling resistance: the same less the two rolling columns, last.
+  const std::string rolling = ",rolling_energy_J,dissipated_rolling_J\n";
+  ASSERT_EQ(header.substr(header.size() + 1 - rolling.size()) + "\n", rolling);
+  EXPECT_EQ(header.substr(0, header.size() + 1 - rolling.size()) + "\n", series_header(false));
 }
 
 class SummaryKeys : public ::testing::Test {
@@ -75,12 +83,14 @@ class SummaryKeys : public ::testing::Test {
   std::set<std::string> keys_written(solver::ShearParams::Loading loading) {
     Case c = load_case(OVALDEM_SOURCE_DIR "/tests/cases/tiny-shear.toml");
     c.shear.loading = loading;
+    c.world.contact.rolling.friction = 0.1;  // (the rolling resistance's key)
     CaseResult r;
     r.density = solver::DensitySearch{0.2, 0.3, 0.25, {{0.0, 0.2}, {45.0, 0.3}}};
     solver::ShearSummary s;
     s.cycles.resize(2);
     FinalBand band;
     band.measured = true;
+    band.voids = true;
     analysis::ActiveBand active;
     active.windows = 3;
     write_summary(dir_, c, r, s, {}, band, active);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// State files (solver/state_io): the version 5 layout is deterministic and
+// State files (solver/state_io): the present layout is deterministic and
 // checked, so that a damaged or cut file is refused naming it, and files of
-// versions 3 and 4 (kept in tests/data) still load.
+// versions 3, 4 and 6 (kept in tests/data) still load.
 
 #include <gtest/gtest.h>
 
@@ -110,19 +110,10 @@ TEST_F(StateFile, TruncationAtEveryPercentIsRefused) {
   EXPECT_THROW(parse_state(bytes_ + '\0', "long.state"), std::runtime_error);
 }
 
-// tests/data/tiny-shear-v3.state and -v4.state: the tiny CLI case's final
-// state as versions 3 (before checksums) and 4 (before the energy balance
-// and the present guard) wrote it. Each loads with the default guard and no
-// energy reference, and continues exactly as the same state saved in the
-// current version and loaded back; its balance counts from its next sample.
-void expect_old_version_continues(const std::string& name, char version) {
-  const std::string old_path = std::string(OVALDEM_SOURCE_DIR) + "/tests/data/" + name;
-  SavedState old = load_state(old_path);
-  ASSERT_TRUE(old.shear.has_value());
-  EXPECT_EQ(old.world.particles().size(), 150u);
-  EXPECT_EQ(read_bytes(old_path).substr(8, 4), std::string(1, version) + std::string("\0\0\0", 3));
-  EXPECT_EQ(old.world.params().max_overlap_ratio, WorldParams{}.max_overlap_ratio);
-  EXPECT_FALSE(old.shear->energy_reference);
+// An old state file, loaded, continues exactly as the same state saved in
+// the current version and loaded back does; returns its energy balance
+// error 1000 steps on.
+double continues_as_saved_now(const std::string& name, SavedState& old) {
   ShearTest old_test(old.world, *old.shear);
   const std::string now = temp_path(("ovaldem_now_of_" + name).c_str());
   save_state(now, old.world, &old_test);
@@ -135,14 +126,48 @@ void expect_old_version_continues(const std::string& name, char version) {
   }
   EXPECT_EQ(old.world.particles().x, again.world.particles().x);
   EXPECT_EQ(old.world.particles().theta, again.world.particles().theta);
+  EXPECT_EQ(old.world.particles().omega, again.world.particles().omega);
   EXPECT_EQ(old_test.gamma(), again_test.gamma());
   EXPECT_TRUE(old_test.state().energy_reference);
   EXPECT_EQ(old_test.sample().energy_balance_error, again_test.sample().energy_balance_error);
-  EXPECT_LT(std::abs(old_test.sample().energy_balance_error), 0.05);
+  return old_test.sample().energy_balance_error;
+}
+
+SavedState load_old(const std::string& name, char version) {
+  const std::string path = std::string(OVALDEM_SOURCE_DIR) + "/tests/data/" + name;
+  EXPECT_EQ(read_bytes(path).substr(8, 4), std::string(1, version) + std::string("\0\0\0", 3));
+  SavedState old = load_state(path);
+  EXPECT_TRUE(old.shear.has_value());
+  EXPECT_EQ(old.world.particles().size(), 150u);
+  return old;
+}
+
+// tests/data/tiny-shear-v3.state and -v4.state: the tiny CLI case's final
+// state as versions 3 (before checksums) and 4 (before the energy balance
+// and the present guard) wrote it. Each loads with the default guard and no
+// energy reference; its balance counts from its next sample.
+void expect_old_version_continues(const std::string& name, char version) {
+  SavedState old = load_old(name, version);
+  ASSERT_TRUE(old.shear.has_value());
+  EXPECT_EQ(old.world.params().max_overlap_ratio, WorldParams{}.max_overlap_ratio);
+  EXPECT_FALSE(old.shear->energy_reference);
+  EXPECT_LT(std::abs(continues_as_saved_now(name, old)), 0.05);
 }
 
 TEST(StateFileVersions, VersionThreeStillLoadsAndContinues) { expect_old_version_continues("tiny-shear-v3.state", 3); }
 TEST(StateFileVersions, VersionFourStillLoadsAndContinues) { expect_old_version_continues("tiny-shear-v4.state", 4); }
+
+// tests/data/tiny-shear-v6.state: the same as version 6 wrote it (at
+// 72160e0), before the rolling resistance: it loads with none and keeps its
+// energy balance.
+TEST(StateFileVersions, VersionSixLoadsWithoutRollingResistanceAndContinues) {
+  SavedState old = load_old("tiny-shear-v6.state", 6);
+  ASSERT_TRUE(old.shear.has_value());
+  EXPECT_FALSE(old.world.resists_rolling());
+  EXPECT_TRUE(old.world.neighbors().pairs().rolling.empty());
+  EXPECT_TRUE(old.shear->energy_reference);
+  EXPECT_LT(std::abs(continues_as_saved_now("tiny-shear-v6.state", old)), 0.01);
+}
 
 TEST(StateFileVersions, BadFilesAreRefusedNamingThePath) {
   const std::string junk = temp_path("ovaldem_junk.state");

@@ -4,7 +4,8 @@
 // over blocks in block order). Checked on a sheared oval specimen (plates,
 // glued layers, the Love-Weber stress) and on a free fall of the paper's
 // 1000 ovals (many neighbour-list rebuilds and spatial re-sorts, and the
-// pair list the last rebuild left).
+// pair list the last rebuild left), and on the sheared ovals with rolling
+// resistance.
 
 #include <gtest/gtest.h>
 
@@ -41,9 +42,16 @@ struct Outcome {
 
 const Specimen& oval_specimen() { return test::small_dense_specimen(200, 0.5); }
 
-Outcome shear_with(int threads, long steps) {
+// With `rolling`, both laws resist rolling (rolling_law.hpp), with a dashpot.
+Outcome shear_with(int threads, long steps, bool rolling = false) {
   World world = oval_specimen().world;
   world.set_threads(threads);
+  if (rolling) {
+    ContactParams contact = world.params().contact, wall = world.params().wall;
+    contact.rolling = wall.rolling = {0.2, 2.25 * contact.kn * 0.04, 1e-4};
+    world.set_contact(contact);
+    world.set_wall(wall);
+  }
   ShearParams p;
   p.strain_rate = 2.0;  // fast, so that the neighbour list is rebuilt on the way
   ShearTest test(world, p);
@@ -57,6 +65,12 @@ TEST(Threads, ShearedOvalsAreBitIdenticalForAnyThreadCount) {
   const Outcome one = shear_with(1, 4000);
   EXPECT_GE(one.rebuilds, 3);  // the lists were rebuilt while shearing
   for (int threads : {2, 3, 4}) EXPECT_EQ(shear_with(threads, 4000), one) << threads << " threads";
+}
+
+TEST(Threads, ShearedOvalsWithRollingResistanceAreBitIdenticalForAnyThreadCount) {
+  const Outcome one = shear_with(1, 3000, true);
+  EXPECT_NE(one, shear_with(1, 3000));  // (the rolling resistance changed the run)
+  for (int threads : {2, 3}) EXPECT_EQ(shear_with(threads, 3000, true), one) << threads << " threads";
 }
 
 // What a free fall leaves: the state hash and the last rebuild's pairs.
@@ -99,10 +113,12 @@ TEST(Threads, FreeFallOfOvalsIsBitIdenticalForAnyThreadCount) {
 // outcome, and all must agree.
 TEST(Simd, PrintOutcome) {
   if (!std::getenv("OVALDEM_PRINT_OUTCOME")) GTEST_SKIP() << "run by Simd.LevelsGiveTheSameBits";
-  const Outcome o = shear_with(2, 1500);
-  std::printf("outcome %s %016llx %016llx %016llx %016llx\n", simd::name(simd::level()),
+  // Without and with rolling resistance (its pass is a kernel of its own).
+  const Outcome o = shear_with(2, 1500), r = shear_with(2, 1500, true);
+  std::printf("outcome %s %016llx %016llx %016llx %016llx rolling %016llx %016llx\n", simd::name(simd::level()),
               static_cast<unsigned long long>(o.hash), static_cast<unsigned long long>(o.tau),
-              static_cast<unsigned long long>(o.sigma_v), static_cast<unsigned long long>(o.syy));
+              static_cast<unsigned long long>(o.sigma_v), static_cast<unsigned long long>(o.syy),
+              static_cast<unsigned long long>(r.hash), static_cast<unsigned long long>(r.tau));
 }
 
 TEST(Simd, LevelsGiveTheSameBits) {
