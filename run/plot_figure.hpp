@@ -25,6 +25,9 @@ struct PlotCommandOptions {
   // Rows done without a value (a run that did not liquefy) drawn at this
   // column's value instead, as run-outs (e.g. max_cycles).
   std::string runout;
+  // KEY=A,B,...: the rows with these values of KEY drawn as horizontal
+  // levels (their mean and its interval) across the figure, not as curves.
+  std::string levels;
   // The bars at each x: "ci95", the 95% confidence interval of the mean
   // (Student's t, run/interval.hpp; none for one row), or "range".
   std::string bars = "ci95";

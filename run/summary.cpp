@@ -82,6 +82,8 @@ const std::vector<SummaryKey>& summary_keys() {
       {"peak_friction_deg", "monotonic: the largest mobilised friction angle where sigma_v >= sigma_v0"},
       {"peak_friction_definition", "how peak_friction_deg is taken"},
       {"large_strain_friction_deg", "monotonic: the mean mobilised friction angle over the last third of the shear"},
+      {"initial_coordination", "monotonic: the coordination 2C/N at the first sample of the shear"},
+      {"large_strain_coordination", "monotonic: the mean coordination 2C/N over the last third of the shear"},
       {"peak_friction_gamma", "monotonic: the shear strain at the peak friction angle"},
       {"peak_tau_Pa", "monotonic: the largest shear stress"},
       {"cycles", "cyclic: per cycle, its peak and least shear stress and sigma_v at its end"},
@@ -199,6 +201,8 @@ void add_results(Json& j, const Case& c, const solver::ShearSummary& s) {
     j["peak_friction_deg"] = rounded(s.peak_friction_deg);
     j["peak_friction_definition"] = "max atan(tau/sigma_v) where sigma_v >= sigma_v0";
     j["large_strain_friction_deg"] = rounded(s.large_strain_friction_deg);
+    j["initial_coordination"] = rounded(s.initial_coordination);
+    j["large_strain_coordination"] = rounded(s.large_strain_coordination);
     j["peak_friction_gamma"] = rounded(s.peak_friction_gamma);
     j["peak_tau_Pa"] = rounded(s.peak_tau);
     return;

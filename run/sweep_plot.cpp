@@ -23,6 +23,7 @@ namespace {
 // label, else (a case key) its name.
 std::string axis_name(const std::string& column) {
   if (column == "elements.flatness") return "flatness (short / long axis)";
+  if (column == "material.rolling_friction") return "rolling resistance \xce\xbc\xe1\xb5\xa3";
   if (column == "shear.csr") return "cyclic stress ratio \xcf\x84_cyc / \xcf\x83\xe1\xb5\xa5\xe2\x82\x80";
   for (const SweepColumn& c : sweep_columns())
     if (column == c.key && *c.label) return c.label;
@@ -83,14 +84,39 @@ struct CurveRows {
   double runout_value = 0.0;
 };
 
+// The rows --levels picks: its column and its values, as written.
+struct Levels {
+  std::size_t column = 0;
+  std::vector<std::string> values;
+  bool picks(const std::vector<std::string>& row) const {
+    return !values.empty() && std::find(values.begin(), values.end(), row[column]) != values.end();
+  }
+};
+
+Levels parse_levels(const SweepPlotOptions& o, const TextTable& t, const std::string& path) {
+  Levels l;
+  if (o.levels.empty()) return l;
+  const std::size_t eq = o.levels.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == o.levels.size())
+    throw std::runtime_error("plot --levels '" + o.levels + "': give KEY=A,B,... (e.g. elements.flatness=0.8,0.5)");
+  l.column = t.index(o.levels.substr(0, eq), path);
+  std::string rest = o.levels.substr(eq + 1);
+  for (std::size_t at = 0; at <= rest.size();) {
+    const std::size_t comma = std::min(rest.find(',', at), rest.size());
+    l.values.push_back(rest.substr(at, comma - at));
+    at = comma + 1;
+  }
+  return l;
+}
+
 CurveRows curve_rows(const SweepPlotOptions& o, const TextTable& t, const std::string& path, std::size_t yi,
-                     const std::string& group, std::size_t& rows_used) {
+                     const std::string& group, const Levels& levels, std::size_t& rows_used) {
   const std::size_t xi = t.index(o.x, path), state = t.index("state", path), point = t.index("point", path);
   const std::size_t byi = o.by.empty() ? 0 : t.index(o.by, path);
   CurveRows c;
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
     const auto& r = t.rows[k];
-    if (r[state] != "done" || (!o.by.empty() && r[byi] != group)) continue;
+    if (r[state] != "done" || (!o.by.empty() && r[byi] != group) || levels.picks(r)) continue;
     bool okx = false, oky = false;
     const double x = number_in(r[xi], okx), y = number_in(r[yi], oky);
     if (!okx)
@@ -169,6 +195,47 @@ void add_curve(const SweepPlotOptions& o, CurveRows rows, const std::string& col
   }
 }
 
+// A level: the done rows of one --levels value, their mean of `column` as
+// a line across [lo, hi] of the parameter and its interval (or range) as
+// two faint lines, in `colour`; none where no row has a value.
+bool add_level(const SweepPlotOptions& o, const TextTable& t, const std::string& path, std::size_t yi,
+               const Levels& levels, const std::string& value, const std::string& column, double lo, double hi,
+               int colour, std::vector<render::Series>& series, std::vector<std::vector<std::string>>& points,
+               std::size_t& rows_used) {
+  const std::size_t state = t.index("state", path);
+  std::vector<double> ys;
+  for (const auto& r : t.rows) {
+    bool ok = false;
+    const double y = number_in(r[yi], ok);
+    if (r[state] == "done" && r[levels.column] == value && ok) ys.push_back(y);
+  }
+  if (ys.empty()) return false;
+  rows_used += ys.size();
+  const SampleMean sm = sample_mean(ys);
+  const bool interval = o.bars == "ci95";
+  const double half = interval && ys.size() > 1 ? sm.half_width : 0.0;
+  const double y_lo = interval ? sm.mean - half : *std::min_element(ys.begin(), ys.end());
+  const double y_hi = interval ? sm.mean + half : *std::max_element(ys.begin(), ys.end());
+  auto line = [&](double y, bool faint) {
+    render::Series s;
+    (o.swap ? s.y : s.x) = {lo, hi};
+    (o.swap ? s.x : s.y) = {y, y};
+    s.faint = faint;
+    s.colour = colour;
+    return s;
+  };
+  const std::string what = o.y.size() > 1 ? legend_name(column, o.y) + ", " : "";
+  const std::string key = t.columns[levels.column];
+  render::Series mean = line(sm.mean, false);
+  mean.label = what + key.substr(key.rfind('.') + 1) + " " + value + " (mean of " + std::to_string(ys.size()) +
+               "; faint: " + (interval ? "95% interval" : "range") + ")";
+  series.push_back(line(y_lo, true));
+  series.push_back(line(y_hi, true));
+  series.push_back(std::move(mean));
+  points.insert(points.end(), 3, {});
+  return true;
+}
+
 // Curves side by side by a hair along the parameter, so that their bars
 // (and run-outs) at one value stay apart: on a logarithmic axis by a
 // factor (a shift in the value could push a point below zero).
@@ -209,6 +276,7 @@ SweepPlot draw_sweep_plot(const TextTable& t, const std::string& path, const Swe
   t.index(o.x, path);
   t.index("state", path);
   const std::size_t byi = o.by.empty() ? 0 : t.index(o.by, path);
+  const Levels levels = parse_levels(o, t, path);
   SweepPlot out;
   std::vector<render::Series> series;
   std::vector<std::vector<std::string>> points;  // beside each series
@@ -216,16 +284,26 @@ SweepPlot draw_sweep_plot(const TextTable& t, const std::string& path, const Swe
     const std::size_t yi = t.index(column, path);
     std::vector<std::string> groups;  // values of `by`, in order of appearance
     for (const auto& r : t.rows)
-      if (std::find(groups.begin(), groups.end(), o.by.empty() ? "" : r[byi]) == groups.end())
+      if (!levels.picks(r) && std::find(groups.begin(), groups.end(), o.by.empty() ? "" : r[byi]) == groups.end())
         groups.push_back(o.by.empty() ? "" : r[byi]);
     for (const std::string& g : groups) {
-      CurveRows rows = curve_rows(o, t, path, yi, g, out.rows);
+      CurveRows rows = curve_rows(o, t, path, yi, g, levels, out.rows);
       if (rows.at.empty() && rows.runouts.x.empty()) continue;
       add_curve(o, std::move(rows), column, g, static_cast<int>(out.curves++), series, points);
     }
   }
   if (series.empty()) throw std::runtime_error(path + ": no point that is done has these values");
   spread_curves(o, out.curves, series);
+  const render::Axis axis = parameter_axis(o, series);
+  // The levels across the parameter's axis, after the curves' colours.
+  int colour = static_cast<int>(out.curves);
+  std::size_t drawn = 0;
+  for (const std::string& column : o.y)
+    for (const std::string& value : levels.values)
+      drawn += add_level(o, t, path, t.index(column, path), levels, value, column, axis.lo, axis.hi, colour++, series,
+                         points, out.rows);
+  if (!levels.values.empty() && drawn == 0)
+    throw std::runtime_error("plot --levels '" + o.levels + "': no point that is done has these values in " + path);
   render::PlotOptions p;
   p.width = o.width;
   p.height = o.height;
@@ -233,7 +311,6 @@ SweepPlot draw_sweep_plot(const TextTable& t, const std::string& path, const Swe
   p.y_label = o.swap ? axis_name(o.x) : y_axis_name(o.y);
   p.title = o.title;
   p.log_x = o.log_x;
-  const render::Axis axis = parameter_axis(o, series);
   if (o.swap)
     p.y_axis = axis;
   else if (!o.log_x)

@@ -5,8 +5,11 @@
 // that are done, grouped by the x parameter: their mean (a line), the 95%
 // confidence interval of the mean or their range (bars) and each point (a
 // faint dot); points done without a value drawn as run-outs at another
-// column's value. `ovaldem plot sweep.csv --x ...` and the viewer's study
-// page draw with this one function.
+// column's value; rows picked by `levels` drawn as horizontal levels
+// instead (their mean as a line across the figure, its interval as two
+// faint ones: a reference such as the ovals beside disks against mu_r).
+// `ovaldem plot sweep.csv --x ...` and the viewer's study page draw with
+// this one function.
 
 #include <string>
 #include <vector>
@@ -24,6 +27,7 @@ struct SweepPlotOptions {
   bool swap = false;           // the values across, the parameter up (CSR against N_L)
   bool log_x = false;          // a logarithmic horizontal axis
   std::string runout;          // rows done without a value drawn at this column's value
+  std::string levels;          // KEY=A,B,...: these rows as horizontal levels across the figure ("" none)
   int width = 1200, height = 900;
   std::string title;
 };
@@ -45,7 +49,8 @@ struct SweepPlot {
 
 // Throws std::runtime_error naming `source` (the table's file) for a column
 // it lacks, a parameter that is not a number, or no point done with these
-// values; std::invalid_argument for a size outside 200..16384.
+// values, and naming --levels where it is not KEY=A,B,... of a column with
+// such rows; std::invalid_argument for a size outside 200..16384.
 SweepPlot draw_sweep_plot(const TextTable& table, const std::string& source, const SweepPlotOptions& options);
 
 }  // namespace ovaldem::run

@@ -45,6 +45,8 @@ const std::vector<SweepColumn>& sweep_columns() {
       {"peak_friction_gamma", "shear strain at the peak friction", true},
       {"large_strain_friction_deg", "mobilised friction angle, mean over the last third of the strain [\xc2\xb0]",
        true},
+      {"initial_coordination", "coordination 2C/N, at the start of the shear", true},
+      {"large_strain_coordination", "coordination 2C/N, mean over the last third of the strain", true},
       {"peak_tau_Pa", "peak shear stress [Pa]", false},
       {"peak_sigma_v_Pa", "peak vertical stress [Pa]", true},
       {"kappa_min", "stiffness number kappa = kn / (t sigma_v), least", true},

@@ -290,12 +290,14 @@ ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParam
   ShearSummary out;
   summarize_regime(samples, out);
   if (params.loading == ShearParams::Loading::kMonotonic) {
-    double late_sum = 0.0;
+    double late_sum = 0.0, late_coordination = 0.0;
     int late_count = 0;
+    out.initial_coordination = samples.empty() ? 0.0 : samples.front().coordination;
     for (const ShearSample& s : samples) {
       out.peak_tau = std::max(out.peak_tau, s.tau);
       if (s.gamma >= params.final_strain * 2.0 / 3.0) {
         late_sum += s.friction_deg;
+        late_coordination += s.coordination;
         ++late_count;
       }
       if (s.sigma_v_top < sigma_floor) continue;
@@ -305,6 +307,7 @@ ShearSummary summarize(const std::vector<ShearSample>& samples, const ShearParam
       }
     }
     out.large_strain_friction_deg = late_count ? late_sum / late_count : 0.0;
+    out.large_strain_coordination = late_count ? late_coordination / late_count : 0.0;
     return out;
   }
   for (const ShearSample& s : samples) {

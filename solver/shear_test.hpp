@@ -172,6 +172,9 @@ struct ShearSummary {
   // its mean over the last third of the strain path (the large-strain value).
   double peak_friction_deg = 0.0, peak_friction_gamma = 0.0, peak_tau = 0.0;
   double large_strain_friction_deg = 0.0;
+  // The coordination 2C/N at the start of the shear and its mean over the
+  // last third (a dense specimen loses contacts as it dilates).
+  double initial_coordination = 0.0, large_strain_coordination = 0.0;
   // Cyclic, per cycle: peak tau at +amplitude, trough at -amplitude, and
   // sigma_v on the top at the end of the cycle (the pore-pressure analogue).
   struct Cycle {

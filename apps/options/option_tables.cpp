@@ -108,6 +108,10 @@ void add_plot_options(CLI::App& cmd, run::PlotCommandOptions& o) {
   cmd.add_option("--runout", o.runout,
                  "sweep.csv: rows without a value drawn at this column's (e.g. max_cycles: not liquefied)")
       ->needs(x);
+  cmd.add_option("--levels", o.levels,
+                 "sweep.csv: KEY=A,B,...: the rows with these values of KEY as horizontal levels, their mean and "
+                 "95% interval across the figure (e.g. elements.flatness=0.8,0.5 beside disks against mu_r)")
+      ->needs(x);
 }
 
 }  // namespace ovaldem::options

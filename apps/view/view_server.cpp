@@ -195,6 +195,8 @@ run::SweepPlotOptions sweep_plot_options(const httplib::Params& params) {
       o.log_x = flag();
     else if (key == "runout")
       o.runout = value;
+    else if (key == "levels")
+      o.levels = value;
     else if (key == "width")
       o.width = size();
     else if (key == "height")
@@ -203,7 +205,7 @@ run::SweepPlotOptions sweep_plot_options(const httplib::Params& params) {
       o.title = value;
     else
       throw std::invalid_argument("plot: unknown option '" + ascii(key) +
-                                  "' (x, y, by, bars, swap, log_x, runout, width, height, title)");
+                                  "' (x, y, by, bars, swap, log_x, runout, levels, width, height, title)");
   }
   if (o.x.empty() || o.y.empty()) throw std::invalid_argument("plot: give x=PARAMETER and y=COLUMN[,COLUMN...]");
   return o;

@@ -3,6 +3,7 @@
 // paper's workload: elements of d 2.4-3.6 mm, Table 1, as disks and as the
 // paper's ovals (flatness 0.5), on 1 and 2 threads.
 //   SettledBed : 1000 elements stepping a bed at rest under gravity
+//                (disks_rolling: the disks' with a rolling resistance)
 //   PairBlocks : the pair blocks alone (centre offsets, narrow phase,
 //                contact law) on that bed's pairs, frozen; per pair
 //   Deposition : the LAMMPS peer's deposition stage (tests/peers/lammps
@@ -66,86 +67,28 @@ const World& bed(double flatness) {
 }
 
 // The ratio of the ovals' time per step to the disks' is the paper's
-// "four times" figure (section 2).
-void BM_SettledBed(benchmark::State& state, double flatness) {
+// "four times" figure (section 2). With mu_r > 0 the disks' bed resists
+// rolling (solver/rolling_law.hpp, Ai et al.'s spring) between elements
+// and at the plate: what its pass costs against the disks' and the ovals'
+// steps (issue 51: is a rolling resistance a cheaper stand-in for shape?).
+void BM_SettledBed(benchmark::State& state, double flatness, double mu_r) {
   World world = bed(flatness);
+  if (mu_r > 0.0) {
+    ContactParams contact = world.params().contact, wall = world.params().wall;
+    contact.rolling = wall.rolling = {mu_r, 2.25 * contact.kn * mu_r * mu_r, 0.0};
+    world.set_contact(contact);
+    world.set_wall(wall);
+  }
   world.set_threads(static_cast<int>(state.range(0)));
   for (auto _ : state) world.step();
   report(state, world, 1);
 }
-BENCHMARK_CAPTURE(BM_SettledBed, disks, 1.0)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMicrosecond)
-    ->MinTime(2.0)
-    ->UseRealTime();
-BENCHMARK_CAPTURE(BM_SettledBed, ovals, 0.5)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMicrosecond)
-    ->MinTime(2.0)
-    ->UseRealTime();
-
-// The same input at every iteration: the pairs' state converges to a fixed
-// point of the tracked contacts after the first, so the figure is the
-// kernels' own cost per pair, and kernel changes show through the drift of
-// a shared host better than in BM_SettledBed, whose bed moves on.
-void BM_PairBlocks(benchmark::State& state, double flatness) {
-  const World& world = bed(flatness);
-  const Particles& p = world.particles();
-  ContactPairs pairs = world.neighbors().pairs();
-  PairForces forces;
-  forces.resize(pairs.size());
-  const ContactLaw law(world.params().contact);
-  PairScratch scratch;
-  const WorldParams& params = world.params();
-  const PairForceJob job{p,          pairs, forces, law, params.dt, params.width, params.max_overlap_ratio,
-                         p.shapes(), false, false};
-  for (auto _ : state) {
-    for (std::size_t begin = 0; begin < pairs.size(); begin += kPairBlock) {
-      PairBlockResult result;
-      pair_forces_block(job, begin, std::min(begin + kPairBlock, pairs.size()), scratch, result);
-      benchmark::DoNotOptimize(result);
-    }
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs.size()));
-  state.counters["ns_per_pair"] = benchmark::Counter(static_cast<double>(state.iterations() * pairs.size()),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["touching_fraction"] =
-      static_cast<double>(std::count(pairs.touching.begin(), pairs.touching.end(), 1)) /
-      static_cast<double>(pairs.size());
+void settled_bed_runs(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->MinTime(2.0)->UseRealTime();
 }
-BENCHMARK_CAPTURE(BM_PairBlocks, disks, 1.0)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
-BENCHMARK_CAPTURE(BM_PairBlocks, ovals, 0.5)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
-
-void BM_Deposition(benchmark::State& state, double flatness) {
-  constexpr long kSteps = 200000;  // in.deposit's nsteps
-  std::optional<World> world;
-  for (auto _ : state) {
-    state.PauseTiming();
-    world.emplace(make_free_fall(WorldParams{}, assembly(flatness)));
-    world->set_threads(static_cast<int>(state.range(0)));
-    state.ResumeTiming();
-    world->run(kSteps);
-  }
-  report(state, *world, kSteps);
-}
-BENCHMARK_CAPTURE(BM_Deposition, disks, 1.0)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(1)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Deposition, ovals, 0.5)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(1)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SettledBed, disks, 1.0, 0.0)->Apply(settled_bed_runs);
+BENCHMARK_CAPTURE(BM_SettledBed, disks_rolling, 1.0, 0.2)->Apply(settled_bed_runs);
+BENCHMARK_CAPTURE(BM_SettledBed, ovals, 0.5, 0.0)->Apply(settled_bed_runs);
 
 // A specimen like the peer's (in.compress): deposited with the material's
 // friction, compressed to 50 kPa. Prepared once per flatness.

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // A study's figure (run/sweep_plot.hpp): the bars of three seeds at two
 // values of the parameter against intervals worked by hand, the range bars
-// against the samples' extremes, and the two figures told apart.
+// against the samples' extremes, and the two figures told apart; a level
+// (--levels) against its mean and interval.
 
 #include <gtest/gtest.h>
 
@@ -86,6 +87,52 @@ TEST(SweepPlot, BarsAreTheIntervalsOfThreeSeedsWorkedByHand) {
   };
   EXPECT_TRUE(inked(px, top + 1.0));
   EXPECT_FALSE(inked(px2, above));
+}
+
+// --levels: disks against mu_r as a curve, the ovals at mu_r 0 as a level
+// across the figure: its mean and interval worked by hand (the same three
+// values as the disks' at flatness 0.5 above), the ovals' rows kept out of
+// the curve.
+TEST(SweepPlot, LevelsAreHorizontalLinesAtTheMeanAndItsInterval) {
+  const char* table =
+      "point,state,elements.flatness,material.rolling_friction,peak_friction_deg\n"
+      "a,done,1,0,20\nb,done,1,0,22\nc,done,1,0.2,25\nd,done,1,0.2,27\n"
+      "e,done,0.5,0,30\nf,done,0.5,0,31\ng,done,0.5,0,35\n";
+  SweepPlotOptions o;
+  o.x = "material.rolling_friction";
+  o.y = {"peak_friction_deg"};
+  o.levels = "elements.flatness=0.5";
+  o.width = 600;
+  o.height = 400;
+  const SweepPlot p = draw_sweep_plot(parse_csv_text(table, "sweep.csv"), "sweep.csv", o);
+  EXPECT_EQ(p.rows, 7u);
+  const std::vector<Bar> b = bars_of(p);
+  ASSERT_EQ(b.size(), 2u);  // the disks' two means: the ovals' rows are not on the curve
+  EXPECT_DOUBLE_EQ(b[0].mean + b[1].mean, 21.0 + 26.0);
+  // The level: three flat lines across the parameter's axis, the last the mean.
+  ASSERT_GE(p.series.size(), 3u);
+  const render::Series& lo = p.series[p.series.size() - 3];
+  const render::Series& hi = p.series[p.series.size() - 2];
+  const render::Series& mean = p.series.back();
+  EXPECT_EQ(mean.y, (std::vector<double>{32.0, 32.0}));
+  EXPECT_NEAR(lo.y[0], 32.0 - 6.5724106, 1e-6);
+  EXPECT_NEAR(hi.y[1], 32.0 + 6.5724106, 1e-6);
+  EXPECT_TRUE(lo.faint && hi.faint && !mean.faint);
+  EXPECT_LT(mean.x[0], 0.0);  // across the whole axis, margins included
+  EXPECT_GT(mean.x[1], 0.2);
+  EXPECT_NE(mean.label.find("flatness 0.5 (mean of 3"), std::string::npos) << mean.label;
+  // Bad --levels are named.
+  for (const char* bad : {"elements.flatness", "=0.5", "nope=1", "elements.flatness=0.3"}) {
+    o.levels = bad;
+    try {
+      draw_sweep_plot(parse_csv_text(table, "sweep.csv"), "sweep.csv", o);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_TRUE(std::string(e.what()).find("levels") != std::string::npos ||
+                  std::string(e.what()).find("nope") != std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace

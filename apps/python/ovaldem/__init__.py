@@ -656,7 +656,8 @@ def movie(run: Run | PathLike, out: PathLike | None = None, *, frames: PathLike 
 def plot(*series: Run | PathLike, kind: str | None = None, units: str | None = None,
          labels: Sequence[str] | None = None, title: str | None = None, width: int | None = None,
          height: int | None = None, x: str | None = None, y: Sequence[str] | None = None, by: str | None = None,
-         bars: str | None = None, swap: bool = False, log_x: bool = False, runout: str | None = None) -> Figure:
+         bars: str | None = None, swap: bool = False, log_x: bool = False, runout: str | None = None,
+         levels: str | None = None) -> Figure:
     """A stress-strain or stress-path figure of runs (paper Figs. 5, 8-11), or
     with `x` a study's results from its sweep.csv: `ovaldem plot`'s PNG byte
     for byte.
@@ -686,9 +687,12 @@ def plot(*series: Run | PathLike, kind: str | None = None, units: str | None = N
         sweep.csv: the values across and the parameter up; a logarithmic x axis.
     runout : str, optional
         sweep.csv: rows without a value drawn at this column's value.
+    levels : str, optional
+        sweep.csv: "KEY=A,B,...": the rows with these values of KEY drawn as
+        horizontal levels (their mean and 95% interval) across the figure.
     """
     inputs = [s.directory / "series.csv" if isinstance(s, Run) else s for s in series]
     words = _words(kind=kind, units=units, labels=labels, title=title, width=width, height=height, x=x, y=y, by=by,
-                   bars=bars, swap=swap, log_x=log_x, runout=runout)
+                   bars=bars, swap=swap, log_x=log_x, runout=runout, levels=levels)
     figure: Figure = _checked(lambda: _ovaldem._plot(inputs, words))
     return figure
