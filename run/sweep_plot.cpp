@@ -84,6 +84,31 @@ struct CurveRows {
   double runout_value = 0.0;
 };
 
+// The curves --by asks for: a curve per combination of the values of its
+// columns (one, or several comma-separated), named by them ("flatness 1,
+// rolling_friction 0.4"); "" for every row without --by.
+struct ByColumns {
+  std::vector<std::size_t> columns;
+  std::vector<std::string> names;  // each column's last dotted part
+  std::string group_of(const std::vector<std::string>& row) const {
+    std::string g;
+    for (std::size_t k = 0; k < columns.size(); ++k) g += (k ? ", " : "") + names[k] + " " + row[columns[k]];
+    return g;
+  }
+};
+
+ByColumns parse_by(const SweepPlotOptions& o, const TextTable& t, const std::string& path) {
+  ByColumns by;
+  for (std::size_t at = 0; !o.by.empty() && at <= o.by.size();) {
+    const std::size_t comma = std::min(o.by.find(',', at), o.by.size());
+    const std::string key = o.by.substr(at, comma - at);
+    by.columns.push_back(t.index(key, path));
+    by.names.push_back(key.substr(key.rfind('.') + 1));
+    at = comma + 1;
+  }
+  return by;
+}
+
 // The rows --levels picks: its column and its values, as written.
 struct Levels {
   std::size_t column = 0;
@@ -110,13 +135,12 @@ Levels parse_levels(const SweepPlotOptions& o, const TextTable& t, const std::st
 }
 
 CurveRows curve_rows(const SweepPlotOptions& o, const TextTable& t, const std::string& path, std::size_t yi,
-                     const std::string& group, const Levels& levels, std::size_t& rows_used) {
+                     const ByColumns& by, const std::string& group, const Levels& levels, std::size_t& rows_used) {
   const std::size_t xi = t.index(o.x, path), state = t.index("state", path), point = t.index("point", path);
-  const std::size_t byi = o.by.empty() ? 0 : t.index(o.by, path);
   CurveRows c;
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
     const auto& r = t.rows[k];
-    if (r[state] != "done" || (!o.by.empty() && r[byi] != group) || levels.picks(r)) continue;
+    if (r[state] != "done" || by.group_of(r) != group || levels.picks(r)) continue;
     bool okx = false, oky = false;
     const double x = number_in(r[xi], okx), y = number_in(r[yi], oky);
     if (!okx)
@@ -166,7 +190,7 @@ void add_curve(const SweepPlotOptions& o, CurveRows rows, const std::string& col
     n_min = std::min(n_min, ys.size());
   }
   const std::string what = o.y.size() > 1 ? legend_name(column, o.y) : "";
-  const std::string by = o.by.empty() ? "" : o.by.substr(o.by.rfind('.') + 1) + " " + group;
+  const std::string& by = group;
   mean.label = what + (what.empty() || by.empty() ? "" : ", ") + by;
   const std::string n = n_min == n_max ? std::to_string(n_max) : std::to_string(n_min) + "-" + std::to_string(n_max);
   const std::string bars = o.bars == "ci95" ? "bars: 95% interval" : "bars: range";
@@ -275,7 +299,7 @@ SweepPlot draw_sweep_plot(const TextTable& t, const std::string& path, const Swe
   if (o.y.empty()) throw std::runtime_error("plot --x: give the columns to plot with --y");
   t.index(o.x, path);
   t.index("state", path);
-  const std::size_t byi = o.by.empty() ? 0 : t.index(o.by, path);
+  const ByColumns by = parse_by(o, t, path);
   const Levels levels = parse_levels(o, t, path);
   SweepPlot out;
   std::vector<render::Series> series;
@@ -284,10 +308,10 @@ SweepPlot draw_sweep_plot(const TextTable& t, const std::string& path, const Swe
     const std::size_t yi = t.index(column, path);
     std::vector<std::string> groups;  // values of `by`, in order of appearance
     for (const auto& r : t.rows)
-      if (!levels.picks(r) && std::find(groups.begin(), groups.end(), o.by.empty() ? "" : r[byi]) == groups.end())
-        groups.push_back(o.by.empty() ? "" : r[byi]);
+      if (!levels.picks(r) && std::find(groups.begin(), groups.end(), by.group_of(r)) == groups.end())
+        groups.push_back(by.group_of(r));
     for (const std::string& g : groups) {
-      CurveRows rows = curve_rows(o, t, path, yi, g, levels, out.rows);
+      CurveRows rows = curve_rows(o, t, path, yi, by, g, levels, out.rows);
       if (rows.at.empty() && rows.runouts.x.empty()) continue;
       add_curve(o, std::move(rows), column, g, static_cast<int>(out.curves++), series, points);
     }

@@ -22,7 +22,7 @@ namespace ovaldem::run {
 struct SweepPlotOptions {
   std::string x;               // the parameter column (e.g. elements.flatness)
   std::vector<std::string> y;  // the value columns
-  std::string by;              // a curve per value of this column ("" none)
+  std::string by;              // a curve per value of this column, or of several (comma-separated) ("" none)
   std::string bars = "ci95";   // "ci95": the 95% interval of the mean (Student's t); "range"
   bool swap = false;           // the values across, the parameter up (CSR against N_L)
   bool log_x = false;          // a logarithmic horizontal axis

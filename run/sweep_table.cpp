@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -140,14 +141,20 @@ std::string short_number(double v) {
   return buf;
 }
 
-// Each point's state and, where it is done, its summary's values.
+// Each point's state and, where it is done, its summary's values and the
+// commit of the build that wrote it ("+dirty": from a changed tree).
 void read_points(const Study& study, const fs::path& out, std::vector<PointStatus>& status,
-                 std::vector<std::map<std::string, double>>& values) {
+                 std::vector<std::map<std::string, double>>& values, std::set<std::string>* commits = nullptr) {
   for (const StudyPoint& p : study.points) {
     status.push_back(point_status(out / p.name));
     std::map<std::string, double> v;
-    if (status.back().state == PointStatus::State::kDone)
-      v = summary_values(read_json_file((out / p.name / "summary.json").string()));
+    if (status.back().state == PointStatus::State::kDone) {
+      const Json j = read_json_file((out / p.name / "summary.json").string());
+      v = summary_values(j);
+      if (commits && j.contains("ovaldem_commit") && j["ovaldem_commit"].is_string())
+        commits->insert(j["ovaldem_commit"].get<std::string>() +
+                        (j.value("ovaldem_dirty", false) ? "+dirty" : std::string()));
+    }
     values.push_back(std::move(v));
   }
 }
@@ -246,6 +253,7 @@ struct SweepTable {
   std::vector<std::map<std::string, double>> values;
   std::vector<std::string> columns;  // the value columns
   int done = 0;
+  std::set<std::string> commits;  // of the builds that made the done points
 };
 
 std::string sweep_csv(const SweepTable& t) {
@@ -338,8 +346,17 @@ void write_sweep_md(const SweepTable& t, const fs::path& out) {
   md << "# Study " << study.name << "\n\n";
   if (!study.description.empty()) md << study.description << "\n\n";
   md << "Base case `" << study.base << "`, " << study.points.size() << " points (" << t.done << " done). "
-     << "Written by `ovaldem sweep " << study.path
-     << " --collect`; the values with full precision are in sweep.csv.\n\n";
+     << "Written by `ovaldem sweep " << study.path << " --collect`; the values with full precision are in sweep.csv.";
+  if (!t.commits.empty()) {
+    md << " The runs were made by ovaldem at commit" << (t.commits.size() > 1 ? "s" : "");
+    const char* sep = " ";
+    for (const std::string& c : t.commits) {
+      md << sep << c;
+      sep = ", ";
+    }
+    md << ".";
+  }
+  md << "\n\n";
   std::vector<std::string> shown;
   for (const std::string& c : t.columns)
     if (in_markdown(c)) shown.push_back(c);
@@ -373,8 +390,8 @@ void write_sweep_md(const SweepTable& t, const fs::path& out) {
 namespace {
 
 SweepTable read_sweep_table(const Study& study, const fs::path& out) {
-  SweepTable t{study, {}, {}, {}, 0};
-  read_points(study, out, t.status, t.values);
+  SweepTable t{study, {}, {}, {}, 0, {}};
+  read_points(study, out, t.status, t.values, &t.commits);
   t.columns = value_columns(t.values);
   for (const PointStatus& s : t.status) t.done += s.state == PointStatus::State::kDone;
   return t;

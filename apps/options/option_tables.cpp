@@ -102,7 +102,8 @@ void add_plot_options(CLI::App& cmd, run::PlotCommandOptions& o) {
   cmd.add_option("--y", o.y, "sweep.csv: the columns to plot (e.g. peak_friction_deg or band_10_90_d,band_erf_d)")
       ->delimiter(',')
       ->needs(x);
-  cmd.add_option("--by", o.by, "sweep.csv: a curve per value of this parameter")->needs(x);
+  cmd.add_option("--by", o.by, "sweep.csv: a curve per value of this parameter, or per combination of several (A,B)")
+      ->needs(x);
   cmd.add_flag("--swap", o.swap, "sweep.csv: the values across, the --x parameter up (e.g. CSR against N_L)")->needs(x);
   cmd.add_flag("--log-x", o.log_x, "sweep.csv: a logarithmic horizontal axis")->needs(x);
   cmd.add_option("--runout", o.runout,

@@ -20,13 +20,17 @@
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <optional>
+#include <string>
 
 #include "solver/pair_forces.hpp"
+#include "solver/provenance.hpp"
 #include "solver/scenes.hpp"
 #include "solver/shear_test.hpp"
 #include "solver/simd.hpp"
@@ -89,6 +93,65 @@ void settled_bed_runs(benchmark::internal::Benchmark* b) {
 BENCHMARK_CAPTURE(BM_SettledBed, disks, 1.0, 0.0)->Apply(settled_bed_runs);
 BENCHMARK_CAPTURE(BM_SettledBed, disks_rolling, 1.0, 0.2)->Apply(settled_bed_runs);
 BENCHMARK_CAPTURE(BM_SettledBed, ovals, 0.5, 0.0)->Apply(settled_bed_runs);
+
+// The same input at every iteration: the pairs' state converges to a fixed
+// point of the tracked contacts after the first, so the figure is the
+// kernels' own cost per pair, and kernel changes show through the drift of
+// a shared host better than in BM_SettledBed, whose bed moves on.
+void BM_PairBlocks(benchmark::State& state, double flatness) {
+  const World& world = bed(flatness);
+  const Particles& p = world.particles();
+  ContactPairs pairs = world.neighbors().pairs();
+  PairForces forces;
+  forces.resize(pairs.size());
+  const ContactLaw law(world.params().contact);
+  PairScratch scratch;
+  const WorldParams& params = world.params();
+  const PairForceJob job{p,          pairs, forces, law, params.dt, params.width, params.max_overlap_ratio,
+                         p.shapes(), false, false};
+  for (auto _ : state) {
+    for (std::size_t begin = 0; begin < pairs.size(); begin += kPairBlock) {
+      PairBlockResult result;
+      pair_forces_block(job, begin, std::min(begin + kPairBlock, pairs.size()), scratch, result);
+      benchmark::DoNotOptimize(result);
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * pairs.size()));
+  state.counters["ns_per_pair"] = benchmark::Counter(static_cast<double>(state.iterations() * pairs.size()),
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["touching_fraction"] =
+      static_cast<double>(std::count(pairs.touching.begin(), pairs.touching.end(), 1)) /
+      static_cast<double>(pairs.size());
+}
+BENCHMARK_CAPTURE(BM_PairBlocks, disks, 1.0)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PairBlocks, ovals, 0.5)->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
+
+void BM_Deposition(benchmark::State& state, double flatness) {
+  constexpr long kSteps = 200000;  // in.deposit's nsteps
+  std::optional<World> world;
+  for (auto _ : state) {
+    state.PauseTiming();
+    world.emplace(make_free_fall(WorldParams{}, assembly(flatness)));
+    world->set_threads(static_cast<int>(state.range(0)));
+    state.ResumeTiming();
+    world->run(kSteps);
+  }
+  report(state, *world, kSteps);
+}
+BENCHMARK_CAPTURE(BM_Deposition, disks, 1.0)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Deposition, ovals, 0.5)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // A specimen like the peer's (in.compress): deposited with the material's
 // friction, compressed to 50 kPa. Prepared once per flatness.
@@ -213,9 +276,25 @@ BENCHMARK_CAPTURE(BM_Scale, ovals, 0.5)
 }  // namespace
 }  // namespace ovaldem::solver
 
+namespace {
+
+// The value of the first line of `path` that starts with `key` ("" none).
+std::string first_line(const char* path, const std::string& key) {
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key, 0) == 0) return line.substr(line.find(':') + 2);
+  return "";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  // What a quoted ratio was measured on and with (docs/PERFORMANCE.md).
+  benchmark::AddCustomContext("ovaldem", ovaldem::solver::software_name());
+  benchmark::AddCustomContext("cpu", first_line("/proc/cpuinfo", "model name"));
+  benchmark::AddCustomContext("l2_per_core_KiB", std::to_string(sysconf(_SC_LEVEL2_CACHE_SIZE) / 1024));
   benchmark::AddCustomContext("simd", ovaldem::solver::simd::name(ovaldem::solver::simd::level()));
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -19,7 +19,11 @@ The kinds of block:
 - media/study-first-points.md: the studies' first points -- written by
   apps/studies/first_points.py, which reruns each study table's first point;
 - apps/cases/monotonic-oval.toml: Table 1 -- the paper's Table 1 beside the
-  case's own values.
+  case's own values;
+- media/rolling-sweep.md: the rolling study's means -- its means over the
+  seeds with their 95% intervals, as `ovaldem sweep --collect` wrote them;
+- media/rolling-liquefaction-sweep.csv: N_L of each run -- cycles to
+  liquefaction per material, seed and stress ratio.
 
     python3 doc_tables.py SOURCE_DIR [--update]
 """
@@ -78,7 +82,93 @@ def table_1(text):
     return "\n".join(rows) + "\n"
 
 
+def mean_table(text):
+    """The means table of a sweep.md: its header's names and, per row, the
+    cells by name ("mean +- sd [lo, hi]" where there is a value)."""
+    lines = text[text.index("Mean +- standard deviation"):].splitlines()
+    rows = [line for line in lines if line.startswith("|")]
+    names = [c.strip() for c in rows[0].strip("|").split("|")]
+    return [dict(zip(names, (c.strip() for c in r.strip("|").split("|")))) for r in rows[2:]]
+
+
+def mean_and_interval(cell):
+    """'0.8177 ± 0.003539 [0.8089, 0.8265]' -> '0.8177 [0.8089, 0.8265]'; '' stays."""
+    return re.sub(r" ± \S+", "", cell) if cell else "--"
+
+
+def written_by(text):
+    """The sweep.md's command, and the commits its runs were made at."""
+    line = text[text.index("Written by "):].split("\n")[0]
+    made = line[line.index(" The runs were made"):] if " The runs were made" in line else ""
+    return line.split(";")[0] + "." + made
+
+
+ROLLING_TABLES = [
+    ("packing fraction", "packing_fraction"), ("coordination, start of shear", "initial_coordination"),
+    ("coordination, gamma 20-30%", "large_strain_coordination"), ("peak friction [deg]", "peak_friction_deg"),
+    ("friction, gamma 20-30% [deg]", "large_strain_friction_deg"),
+    ("rolling share of the frictional dissipation", "rolling_dissipation_share"), None,
+    ("active band FWHM [d]", "active_band_fwhm_d"), ("10-90% [d]", "active_band_10_90_d"),
+    ("rotation [d]", "active_band_rotation_d"), ("centre [d]", "active_band_centre_d"),
+    ("void ratio in the band", "band_void_ratio"), ("outside it", "outside_void_ratio"),
+]
+
+
+def rolling_tables(text):
+    """The rolling study's means with their 95% intervals, in two tables:
+    the specimen and its friction, then its active band and the voids."""
+    rows = mean_table(text)
+    out = [written_by(text) + " The mean over the seeds and its 95% interval (Student's t):", ""]
+    parts, part = [], []
+    for column in ROLLING_TABLES + [None]:
+        if column is None:
+            parts.append(part)
+            part = []
+        else:
+            part.append(column)
+    for columns in parts:
+        out.append("| elements | n | " + " | ".join(what for what, _ in columns) + " |")
+        out.append("|---|---|" + "---|" * len(columns))
+        for r in rows:
+            flatness, mu_r = r["elements.flatness"], r["material.rolling_friction"]
+            name = f"disks, mu_r {mu_r}" if flatness == "1" else f"ovals {flatness}"
+            cells = [mean_and_interval(r.get(key, "")) for _, key in columns]
+            out.append(f"| {name} | {r['n']} | " + " | ".join(cells) + " |")
+        out.append("")
+    return "\n".join(out)
+
+
+def liquefaction_table(text):
+    """From a liquefaction sweep.csv: N_L by sigma_v and by strain per
+    material and seed, at each cyclic stress ratio (>N: not within N)."""
+    import csv
+    import io
+    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
+    csrs = sorted({float(r["shear.csr"]) for r in rows})
+    groups = {}
+    for r in rows:
+        mu_r = float(r.get("material.rolling_friction") or 0.0)
+        name = (f"disks, mu_r {mu_r:g}" if float(r["elements.flatness"]) == 1.0
+                else f"ovals {float(r['elements.flatness']):g}")
+        groups.setdefault((name, r["seed"]), {})[float(r["shear.csr"])] = r
+
+    def cycles(r, key):
+        return f"{float(r[key]):.1f}" if r[key] else f">{float(r['max_cycles']):g}"
+
+    out = ["| elements | seed | D_r | e | " + " | ".join(f"csr {c:g}" for c in csrs) + " |",
+           "|---|---|---|---|" + "---|" * len(csrs)]
+    for (name, seed), by_csr in groups.items():
+        first = next(iter(by_csr.values()))
+        cells = [f"{cycles(by_csr[c], 'n_liquefaction_sigma')} / {cycles(by_csr[c], 'n_liquefaction_strain')}"
+                 if c in by_csr else "" for c in csrs]
+        out.append(f"| {name} | {seed} | {float(first['relative_density']):.3f} | {float(first['void_ratio']):.4f} | "
+                   + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
 MAKERS = {
+    ("media/rolling-sweep.md", "the rolling study's means"): rolling_tables,
+    ("media/rolling-liquefaction-sweep.csv", "N_L of each run"): liquefaction_table,
     ("apps/cases/monotonic-oval.toml", "Table 1"): table_1,
     ("media/study-first-points.md", "the studies' first points"): whole_file,
     ("media/paper/summary.md", "the over-seeds table"): over_seeds_table,

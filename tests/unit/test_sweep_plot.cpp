@@ -121,6 +121,17 @@ TEST(SweepPlot, LevelsAreHorizontalLinesAtTheMeanAndItsInterval) {
   EXPECT_LT(mean.x[0], 0.0);  // across the whole axis, margins included
   EXPECT_GT(mean.x[1], 0.2);
   EXPECT_NE(mean.label.find("flatness 0.5 (mean of 3"), std::string::npos) << mean.label;
+  // --by over two columns: a curve per combination, named by both.
+  o.levels.clear();
+  o.by = "elements.flatness,material.rolling_friction";
+  const SweepPlot by_two = draw_sweep_plot(parse_csv_text(table, "sweep.csv"), "sweep.csv", o);
+  EXPECT_EQ(by_two.curves, 3u);  // flatness 1 at mu_r 0 and at 0.2, and flatness 0.5
+  EXPECT_EQ(bars_of(by_two).size(), 3u);
+  bool named = false;
+  for (const render::Series& sr : by_two.series)
+    named = named || sr.label.rfind("flatness 0.5, rolling_friction 0 (", 0) == 0;
+  EXPECT_TRUE(named);
+  o.by.clear();
   // Bad --levels are named.
   for (const char* bad : {"elements.flatness", "=0.5", "nope=1", "elements.flatness=0.3"}) {
     o.levels = bad;

@@ -680,7 +680,7 @@ def plot(*series: Run | PathLike, kind: str | None = None, units: str | None = N
     y : sequence of str, optional
         sweep.csv: the columns up (e.g. ["peak_friction_deg"]).
     by : str, optional
-        sweep.csv: a curve per value of this parameter.
+        sweep.csv: a curve per value of this parameter, or per combination of several ("A,B").
     bars : str, optional
         sweep.csv: ci95 (default, the 95% interval of the mean) or range.
     swap, log_x : bool
