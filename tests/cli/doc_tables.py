@@ -166,7 +166,29 @@ def liquefaction_table(text):
     return "\n".join(out) + "\n"
 
 
+def step_cost(text):
+    """From bench_solver's JSON (--benchmark_out): the SettledBed medians per
+    kind and thread count, and each over the disks' on one thread."""
+    d = json.loads(text)
+    c = d["context"]
+    medians = {}
+    for b in d["benchmarks"]:
+        if b.get("aggregate_name") == "median" and b["name"].startswith("BM_SettledBed/"):
+            kind, threads = b["name"].split("/")[1], b["name"].split("threads:")[1].split("/")[0]
+            medians[(kind, threads)] = b["real_time"]
+    base = medians[("disks", "1")]
+    out = [f"{c['ovaldem']} on {c['cpu']} ({c['simd']}, L2 {c['l2_per_core_KiB']} KiB per core, {c['num_cpus']} "
+           f"CPUs), {c['date'][:10]}:", "",
+           "| elements | threads | time per step [us] | over the disks' on 1 thread |", "|---|---|---|---|"]
+    names = {"disks": "disks", "disks_rolling": "disks, mu_r 0.2", "ovals": "ovals 0.5"}
+    for (kind, threads), t in sorted(medians.items(), key=lambda kv: (list(names).index(kv[0][0]), kv[0][1])):
+        out.append(f"| {names.get(kind, kind)} | {threads} | {t:.1f} | {t / base:.2f} |")
+    return "\n".join(out) + "\n"
+
+
 MAKERS = {
+    ("media/rolling-step-cost.json", "the step's cost"): step_cost,
+    ("media/liquefaction-sweep.csv", "N_L of each run"): liquefaction_table,
     ("media/rolling-sweep.md", "the rolling study's means"): rolling_tables,
     ("media/rolling-liquefaction-sweep.csv", "N_L of each run"): liquefaction_table,
     ("apps/cases/monotonic-oval.toml", "Table 1"): table_1,
