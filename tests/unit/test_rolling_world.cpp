@@ -25,7 +25,7 @@
 namespace ovaldem::solver {
 namespace {
 
-constexpr double kG = 9.81;
+constexpr double kGravity = 9.81;
 constexpr double kR = 1.5e-3;  // the disk's radius [m]
 
 RollingParams rolling(double mu_r, double damping = 0.0) {
@@ -41,7 +41,7 @@ World spinning_disk(const RollingParams& r, double omega0) {
   w.wall.rolling = r;
   Particles p;
   p.add(0.04, kR, 0.0, kR, kR, w.density, w.thickness);
-  p.y[0] = kR - p.mass[0] * kG / w.wall.kn;
+  p.y[0] = kR - p.mass[0] * kGravity / w.wall.kn;
   p.omega[0] = omega0;
   World world(w, std::move(p));
   world.bottom().active = true;
@@ -56,7 +56,7 @@ TEST(RollingWorld, DiskBelowTheLimitRingsAtTheRollingSpringsFrequency) {
   EXPECT_NEAR(I, 0.5 * world.particles().mass[0] * kR * kR, 1e-12 * I);  // a disk's
   const double k_r = r.stiffness * kR * kR;                              // N m/rad (R* = R against a plate)
   const double omega_n = std::sqrt(k_r / I);
-  const double limit = r.friction * kR * world.particles().mass[0] * kG;
+  const double limit = r.friction * kR * world.particles().mass[0] * kGravity;
   ASSERT_LT(std::sqrt(k_r * I) * omega0, 0.6 * limit);
   // Zero crossings of omega from + to -, over about 40 periods.
   const double dt = world.params().dt, theta0 = world.particles().theta[0];
@@ -122,7 +122,7 @@ TEST(RollingWorld, DiskAboveTheLimitSpinsDownAgainstMuRRFnAndTheSliderTakesItsEn
   World world = spinning_disk(r, omega0);
   const Particles& p = world.particles();
   const double I = p.inertia[0];
-  const double torque = r.friction * kR * p.mass[0] * kG;  // mu_r R* Fn
+  const double torque = r.friction * kR * p.mass[0] * kGravity;  // mu_r R* Fn
   const double alpha = torque / I;                         // the spin-down rate
   const double kinetic0 = 0.5 * I * omega0 * omega0;
   // omega against time while it slides: a straight line of slope -alpha.
