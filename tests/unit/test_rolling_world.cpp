@@ -123,7 +123,7 @@ TEST(RollingWorld, DiskAboveTheLimitSpinsDownAgainstMuRRFnAndTheSliderTakesItsEn
   const Particles& p = world.particles();
   const double I = p.inertia[0];
   const double torque = r.friction * kR * p.mass[0] * kGravity;  // mu_r R* Fn
-  const double alpha = torque / I;                         // the spin-down rate
+  const double alpha = torque / I;                               // the spin-down rate
   const double kinetic0 = 0.5 * I * omega0 * omega0;
   // omega against time while it slides: a straight line of slope -alpha.
   double st = 0.0, sw = 0.0, stt = 0.0, stw = 0.0;
