@@ -317,8 +317,8 @@ void read_shear(const Parser& in, Case& c) {
   const toml::table& sh = in.section("shear");
   in.only(sh, "shear.",
           {"loading", "strain_rate", "final_strain", "amplitude", "cycles", "glue_reach", "csr", "waveform",
-           "frequency", "servo_gain", "servo_integral_time", "servo_max_rate", "liquefaction_sigma_ratio",
-           "liquefaction_da_strain", "gravity"});
+           "frequency", "servo_gain", "servo_integral_time", "servo_filter_time", "servo_max_rate",
+           "liquefaction_sigma_ratio", "liquefaction_da_strain", "gravity"});
   solver::ShearParams& s = c.shear;
   const std::string loading = in.text(sh, "shear", "loading", "monotonic");
   bool known = false;
@@ -348,6 +348,7 @@ void read_shear(const Parser& in, Case& c) {
   s.frequency = in.number(sh, "shear", "frequency", s.frequency, 0.0, 1e4, true);
   s.servo_gain = in.number(sh, "shear", "servo_gain", s.servo_gain, 0.0, 1e6, true);
   s.servo_integral_time = in.number(sh, "shear", "servo_integral_time", s.servo_integral_time, 0.0, 1e3, true);
+  s.servo_filter_time = in.number(sh, "shear", "servo_filter_time", s.servo_filter_time, 0.0, 1e3);
   s.servo_max_rate = in.number(sh, "shear", "servo_max_rate", s.servo_max_rate, 0.0, 1e3, true);
   s.liquefaction_sigma_ratio =
       in.number(sh, "shear", "liquefaction_sigma_ratio", s.liquefaction_sigma_ratio, 0.0, 0.99, true);

@@ -90,6 +90,9 @@ const KeyNote kKeyNotes[] = {
     {"shear.frequency", "Hz", "cyclic-stress: the loading's frequency"},
     {"shear.servo_gain", "1/s", "cyclic-stress: d gamma/dt per unit of tau error over sigma_v0"},
     {"shear.servo_integral_time", "s", "cyclic-stress: the servo's integral time"},
+    {"shear.servo_filter_time", "s",
+     "cyclic-stress: the low-pass time of the tau the servo reads (0: unfiltered; it keeps the dashpots' instant "
+     "reply out of the loop)"},
     {"shear.servo_max_rate", "1/s", "cyclic-stress: cap on |d gamma / dt|"},
     {"shear.liquefaction_sigma_ratio", "",
      "cyclic-stress: liquefied when sigma_v falls to this times sigma_v0 (and the strain criterion holds)"},

@@ -118,6 +118,7 @@ ShearTest::ShearTest(World& world, const ShearParams& params) : world_(world), t
     require(params.servo_gain > 0.0, "servo_gain", params.servo_gain, "must be > 0 1/s");
     require(params.servo_integral_time > 0.0, "servo_integral_time", params.servo_integral_time, "must be > 0 s");
     require(params.servo_max_rate > 0.0, "servo_max_rate", params.servo_max_rate, "must be > 0 1/s");
+    require(params.servo_filter_time >= 0.0, "servo_filter_time", params.servo_filter_time, "must be >= 0 s");
     require(params.liquefaction_sigma_ratio > 0.0 && params.liquefaction_sigma_ratio < 1.0, "liquefaction_sigma_ratio",
             params.liquefaction_sigma_ratio, "must lie in (0, 1)");
     require(params.liquefaction_da_strain > 0.0, "liquefaction_da_strain", params.liquefaction_da_strain,
@@ -147,6 +148,8 @@ ShearTest::ShearTest(World& world, const ShearParams& params) : world_(world), t
     d_sum += 2.0 * std::sqrt(p.semi_major[i] * p.semi_minor[i]);
   }
   s_.d_mean = d_sum / static_cast<double>(p.size());
+  // The filter starts from the stress the preparation left on the plate.
+  s_.servo_tau = -world.top().boundary_fx() / (world.params().width * world.params().thickness);
 }
 
 double ShearTest::direction() const {
@@ -171,13 +174,15 @@ void ShearTest::step(bool measure) {
   const bool stress_control = s_.params.loading == ShearParams::Loading::kCyclicStress;
   double rate = s_.params.strain_rate;
   if (stress_control) {
-    // The strain rate from the error of the last step's boundary stress
-    // against this step's target (as a ratio of sigma_v0), proportional and
-    // integral, capped at servo_max_rate; the integral stops growing while
-    // the cap holds (no wind-up).
+    // The strain rate from the error of the last step's boundary stress,
+    // filtered, against this step's target (as a ratio of sigma_v0),
+    // proportional and integral, capped at servo_max_rate; the integral
+    // stops growing while the cap holds (no wind-up).
     const ShearParams& p = s_.params;
     const double tau = -world_.top().boundary_fx() / area;
-    const double e = (tau_target(cycle_time() + dt) - tau) / p.sigma_v0;
+    const double blend = p.servo_filter_time > 0.0 ? std::min(1.0, dt / p.servo_filter_time) : 1.0;
+    s_.servo_tau += blend * (tau - s_.servo_tau);
+    const double e = (tau_target(cycle_time() + dt) - s_.servo_tau) / p.sigma_v0;
     const double wanted = p.servo_gain * e + s_.servo_integral;
     const double gamma_rate = std::clamp(wanted, -p.servo_max_rate, p.servo_max_rate);
     if (gamma_rate == wanted || (wanted > 0.0) != (e > 0.0))

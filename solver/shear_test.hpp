@@ -43,8 +43,16 @@ struct ShearParams {
   // d gamma/dt = servo_gain (e + integral of e / servo_integral_time), e the
   // error of tau over sigma_v0: the crossover of the loop is about
   // servo_gain G / sigma_v0, G the specimen's shear modulus.
-  double servo_gain = 20.0;                // [1/s]
-  double servo_integral_time = 0.05;       // [s]
+  double servo_gain = 20.0;           // [1/s]
+  double servo_integral_time = 0.05;  // [s]
+  // The tau the servo reads is the boundary's, low-pass filtered over this
+  // time. Unfiltered, the plate's speed of one step sets the Voigt
+  // dashpots' share of the next step's tau at once (about servo_gain
+  // H sum(eta) / (W sigma_v0), above 1 for the Table 1 material at the
+  // default gain), and the loop rings at the step's own frequency: the
+  // filter keeps that share below 1 at any gain. 0: unfiltered (the servo
+  // before state files of version 8).
+  double servo_filter_time = 1e-4;         // [s]
   double servo_max_rate = 1.0;             // cap on |d gamma / dt| [1/s]
   double liquefaction_sigma_ratio = 0.05;  // liquefied: sigma_v <= this x sigma_v0
   double liquefaction_da_strain = 0.075;   // liquefied: double-amplitude strain in a cycle
@@ -114,6 +122,7 @@ struct ShearState {
   double gamma_hi = 0.0, gamma_lo = 0.0;
   double liquefied_sigma_at = -1.0, liquefied_strain_at = -1.0;
   double servo_integral = 0.0;         // the servo's integral term [1/s]
+  double servo_tau = 0.0;              // the filtered tau the servo reads [Pa]
   std::vector<double> x0, y0, theta0;  // reference: start of shear (x unwrapped), by element id
   // What the specimen held at the first sample of the shear, from which the
   // energy balance counts (the world's ledger was reset there); false until

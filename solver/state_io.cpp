@@ -34,7 +34,7 @@ constexpr char kMagic[8] = {'O', 'V', 'A', 'L', 'D', 'E', 'M', '\0'};
 // 7: the rolling resistance (rolling_law.hpp): each law's parameters, its
 //    losses in the ledger, the plates' and the pairs' rolling springs
 //    (empty arrays where the law has none). Older files have none.
-constexpr std::uint32_t kVersion = 7;
+constexpr std::uint32_t kVersion = 8;
 constexpr std::size_t kHeaderBytes = 8 + 4 + 4;           // magic, version, flags
 constexpr std::size_t kV4HeaderBytes = kHeaderBytes + 8;  // and the file's length
 
@@ -256,6 +256,13 @@ void visit_shear_v5(Visitor& v, State& s) {
   v(s.energy0.potential);
 }
 
+// Version 8 on: the stress servo's filter and what it reads.
+template <class Visitor, class State>
+void visit_shear_v8(Visitor& v, State& s) {
+  v(s.params.servo_filter_time);
+  v(s.servo_tau);
+}
+
 // Writes each scalar it is shown.
 struct Put {
   Writer& out;
@@ -432,6 +439,7 @@ std::string encode(const World& world, const ShearTest* shear) {
     visit_shear(scalar, arrays, state);
     visit_shear_v3(scalar, state);
     visit_shear_v5(scalar, state);
+    visit_shear_v8(scalar, state);
   }
   std::string& bytes = out.bytes();
   const std::uint64_t length = bytes.size() + sizeof(std::uint32_t);
@@ -485,6 +493,9 @@ SavedState parse_state(std::string_view bytes, const std::string& path) {
     s.start_step = world.step_count();
     if (version >= 3) visit_shear_v3(scalar, s);
     if (version >= 5) visit_shear_v5(scalar, s);
+    // Older files' servo read tau unfiltered: they resume as they ran.
+    s.params.servo_filter_time = 0.0;
+    if (version >= 8) visit_shear_v8(scalar, s);
     if (!enum_at_most(s.params.waveform, ShearParams::Waveform::kTriangle)) body.fail("unknown waveform");
     shear = std::move(s);
   }

@@ -3,27 +3,29 @@
 // Binary state files: everything needed to continue a run bit for bit or to
 // re-render a frame later.
 //
-// Layout, version 6: little-endian, fixed-width values written one by one
+// Layout, version 8: little-endian, fixed-width values written one by one
 // (no structs, no padding: identical states give identical files). bool is
 // u8 (0 or 1), an enum its underlying i32, int i32, long i64, double f64; an
 // array is a u64 count and then its values.
 //   8 bytes   magic "OVALDEM\0"
-//   u32       format version (6; 1 to 5 are still read)
+//   u32       format version (8; 1 to 7 are still read)
 //   u32       content flags (bit 0: a shear test is in progress)
 //   u64       the file's length in bytes (so a truncated file says so)
 //   World     parameters (WorldParams: width, thickness, density, dt,
 //             gravity x, y, skin; the particle and the wall ContactParams:
-//             kn, kt, eta_n, eta_t, friction_deg, cohesion, no_tension; the
-//             geometry guard's ratio), the energy ledger (plate work,
-//             normal and tangential damping, sliding), time (f64), step
+//             kn, kt, eta_n, eta_t, friction_deg, cohesion, no_tension,
+//             rolling friction, stiffness and damping; the geometry guard's
+//             ratio), the energy ledger (plate work, normal and tangential
+//             damping, sliding, rolling), time (f64), step
 //             count (i64), particles (count u64, then every array of
 //             Particles in declaration order, each as count values, in the
 //             order the world stores them: the id array says which is
 //             which), the two plates (scalars, then
-//             spring and touching arrays), the neighbour list (skin, width,
+//             spring, touching and rolling-spring arrays), the neighbour list (skin, width,
 //             rebuild count, built positions and angles, the turn limit (f64),
 //             the pairs: count u64, then per pair i, j (i32), shift, spring,
-//             the warm start nx, ny, inv_sa, inv_sb, inv_g2 (f64), touching)
+//             the warm start nx, ny, inv_sa, inv_sb, inv_g2 (f64), touching,
+//             then the rolling springs as one array)
 //   Shear     (flag bit 0) ShearParams (loading, strain_rate, final_strain,
 //             amplitude, cycles, glue_reach), strain path travelled, height,
 //             mean diameter, reference x (unwrapped), y and theta of every
@@ -34,8 +36,11 @@
 //             the cycles at which each criterion was met, the servo's
 //             integral), gravity during shear, the energy guard's limit,
 //             whether the balance has its reference and that reference
-//             (kinetic, elastic, potential energy)
+//             (kinetic, elastic, potential energy), the stress servo's
+//             filter time and the filtered tau it reads
 //   u32       CRC-32 (IEEE, as zlib) of every byte before it
+// Versions 1-7 have no servo filter (read as 0: unfiltered, as they ran);
+// 1-6 no rolling law, springs or ledger column (read as none).
 // Versions 1-5 have the last step's net forces (fx, fy, torque) after the
 // angular velocities (read and dropped: a step's forces are not state).
 // Versions 1-4 have the old guard's overlap fraction where 5 has the ratio

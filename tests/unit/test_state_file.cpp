@@ -166,6 +166,7 @@ TEST(StateFileVersions, VersionSixLoadsWithoutRollingResistanceAndContinues) {
   EXPECT_FALSE(old.world.resists_rolling());
   EXPECT_TRUE(old.world.neighbors().pairs().rolling.empty());
   EXPECT_TRUE(old.shear->energy_reference);
+  EXPECT_EQ(old.shear->params.servo_filter_time, 0.0);  // its servo read tau unfiltered
   EXPECT_LT(std::abs(continues_as_saved_now("tiny-shear-v6.state", old)), 0.01);
 }
 

@@ -76,6 +76,64 @@ TEST_F(StressControl, TauFollowsASineWithinFivePercentAndTheHeightStays) {
   EXPECT_NEAR(test.cycles_done(), 1.0, 1e-6);
 }
 
+// The servo reads tau filtered: unfiltered, the plate speed it sets in one
+// step moves the next step's tau at once through the Voigt dashpots of the
+// contacts on the glued layer, by more than the error it answered when
+// servo_gain H sum(eta) / (W sigma_v0) > 1, and the loop rings at the step's
+// own frequency (the 1000-disk case at the default gain did, and its energy
+// balance failed within gamma 0.1%). At four times the default gain, over
+// the take-up and a tenth of a cycle, the unfiltered servo must ring (its
+// tau jumps, step to step, by more than 1% of sigma_v0 rms) and the
+// filtered one must not (below 0.05%) and close the energy balance to 1%
+// of the energy moved (in by the plates and gravity, dissipated).
+TEST_F(StressControl, TheFilteredServoDoesNotRingAtTheStepFrequency) {
+  struct Outcome {
+    double jump_rms;     // of tau from step to step, over sigma_v0
+    double balance;      // |work in - energy taken| over the energy moved, at the end
+    bool guard_stopped;  // the energy guard stopped the shear
+  };
+  auto run = [&](double filter_time) {
+    World world = specimen_->world;
+    const double area = world.params().width * world.params().thickness;
+    ShearParams p = cycles_of(kCsr, 1);
+    p.servo_gain = 80.0;
+    p.servo_filter_time = filter_time;
+    ShearTest test(world, p);
+    const long steps = std::lround((ShearTest::kTakeUpTime + 0.05) / world.params().dt);
+    double last = -world.top().boundary_fx() / area, sum2 = 0.0, balance = 0.0;
+    long k = 0;
+    bool stopped = false;
+    for (; k < steps && !stopped; ++k) {
+      try {
+        test.step(k % 100 == 0);
+      } catch (const NumericalBlowup&) {
+        stopped = true;
+      }
+      const double tau = -world.top().boundary_fx() / area;
+      sum2 += (tau - last) * (tau - last);
+      last = tau;
+      if (k % 100 == 0 && k > 0 && !stopped) {
+        const ShearSample& e = test.sample();
+        const double work_in = e.plate_work + e.gravity_work;
+        const double moved = std::abs(e.plate_work) + std::abs(e.gravity_work) + e.dissipated_normal +
+                             e.dissipated_tangential + e.dissipated_sliding;
+        balance = std::abs(e.energy_balance_error * work_in) / moved;
+      }
+    }
+    return Outcome{std::sqrt(sum2 / static_cast<double>(k)) / 98066.5, balance, stopped};
+  };
+  const Outcome unfiltered = run(0.0), filtered = run(ShearParams{}.servo_filter_time);
+  std::printf(
+      "servo gain 80 /s: tau's step-to-step jump rms %.4f%% of sigma_v0 unfiltered (%s), %.4f%% filtered "
+      "(%.0e s), whose energy balance closes to %.2e\n",
+      100.0 * unfiltered.jump_rms, unfiltered.guard_stopped ? "stopped by the energy guard" : "ran",
+      100.0 * filtered.jump_rms, ShearParams{}.servo_filter_time, filtered.balance);
+  EXPECT_GT(unfiltered.jump_rms, 0.01);
+  EXPECT_FALSE(filtered.guard_stopped);
+  EXPECT_LT(filtered.jump_rms, 5e-4);
+  EXPECT_LT(filtered.balance, 0.01);
+}
+
 // The liquefaction curve falls: N_L at csr 0.35 is below N_L at 0.15, by
 // the median over four specimens (seeds 1-4). One 200-disk specimen's N_L
 // is one sample of a wide spread, whose order between two stress ratios
