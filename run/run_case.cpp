@@ -73,6 +73,10 @@ void print_specimen(const solver::Specimen& s, double seconds, bool quiet) {
   if (quiet) return;
   std::printf("  specimen: height %.2f mm, packing fraction %.4f, void ratio %.4f (%.1f s)\n", s.height * 1e3,
               s.packing_fraction, s.void_ratio, seconds);
+  std::printf("  preparation steps:");
+  for (const solver::PreparationStage& stage : s.stages)
+    std::printf(" %s %ld (%.3g s, %.1f s wall)%s", stage.name.c_str(), stage.steps, stage.time, stage.wall,
+                &stage == &s.stages.back() ? "\n" : ";");
   if (!s.density_search) return;
   const solver::DensitySearch& d = *s.density_search;
   std::printf(
@@ -276,6 +280,7 @@ CaseResult record_of_specimen(const fs::path& dir) {
   const solver::SavedState specimen = solver::load_state(path);
   CaseResult record;
   record.density = read_density_search(dir);
+  record.stages = read_preparation_stages(dir);
   record.height = specimen.world.top().y - specimen.world.bottom().y;
   record.packing_fraction = solver::specimen_packing_fraction(specimen.world);
   record.void_ratio = (1.0 - record.packing_fraction) / record.packing_fraction;
@@ -336,10 +341,10 @@ CaseResult shear_case(const Case& c, const solver::Specimen& specimen, double pr
                       const std::string& out_dir, const MovieRequest& movie, const RunWatcher& watcher) {
   const fs::path dir = out_dir;
   make_directory(dir);
-  if (specimen.density_search) write_density_search(dir, *specimen.density_search);
-  solver::save_state((dir / "specimen.state").string(), specimen.world);
+  save_specimen(dir, specimen);
   CaseResult record;
   record.density = specimen.density_search;
+  record.stages = specimen.stages;
   record.prepare_seconds = prepare_seconds;
   record.packing_fraction = specimen.packing_fraction;
   record.void_ratio = specimen.void_ratio;

@@ -72,6 +72,7 @@ struct CaseResult {
   int segments = 1;                              // runs of the process it took (--resume adds one)
   ThreadChoice threads;                          // the shear's solver threads
   std::optional<solver::DensitySearch> density;  // with a density target
+  std::vector<solver::PreparationStage> stages;  // where the preparation's steps went (none: not known)
   solver::ShearSummary summary;
 };
 

@@ -78,6 +78,35 @@ std::optional<solver::DensitySearch> read_density_search(const fs::path& dir) {
   return d;
 }
 
+void write_preparation_stages(const fs::path& dir, const std::vector<solver::PreparationStage>& stages) {
+  Json list = Json::array();
+  for (const solver::PreparationStage& s : stages)
+    list.push_back({{"stage", s.name},
+                    {"steps", s.steps},
+                    {"time_s", rounded(s.time, 10)},
+                    {"wall_s", rounded(s.wall, 4)},
+                    {"ended_by", s.ended_by}});
+  write_json_file((dir / "preparation.json").string(), {{"stages", list}});
+}
+
+std::vector<solver::PreparationStage> read_preparation_stages(const fs::path& dir) {
+  std::vector<solver::PreparationStage> stages;
+  if (!fs::exists(dir / "preparation.json")) return stages;
+  const Json j = read_json_file((dir / "preparation.json").string());
+  if (const auto list = j.find("stages"); list != j.end() && list->is_array())
+    for (const Json& s : *list)
+      if (s.is_object())
+        stages.push_back({s.value("stage", std::string()), s.value("steps", 0L), number_or(s, "time_s", 0.0),
+                          number_or(s, "wall_s", 0.0), s.value("ended_by", std::string())});
+  return stages;
+}
+
+void save_specimen(const fs::path& dir, const solver::Specimen& specimen) {
+  if (specimen.density_search) write_density_search(dir, *specimen.density_search);
+  write_preparation_stages(dir, specimen.stages);
+  solver::save_state((dir / "specimen.state").string(), specimen.world);
+}
+
 ResumePoint resume_point(const fs::path& dir) {
   if (fs::exists(dir / "summary.json") && fs::exists(dir / "final.state")) return {RunStage::kComplete, ""};
   fs::path newest;
@@ -107,8 +136,9 @@ ResumePoint resume_point(const fs::path& dir) {
 namespace {
 
 // A run's outputs by name, beside states/*.bin: what Overwrite removes.
-constexpr const char* kRunOutputs[] = {"summary.json",    "final.state",    "series.csv",     "checkpoint.state",
-                                       "series.csv.part", "specimen.state", "wall_time.json", "density.json"};
+constexpr const char* kRunOutputs[] = {"summary.json",     "final.state",     "series.csv",
+                                       "checkpoint.state", "series.csv.part", "specimen.state",
+                                       "wall_time.json",   "density.json",    "preparation.json"};
 
 std::vector<fs::path> saved_states(const fs::path& dir) {
   std::vector<fs::path> bins;

@@ -6,6 +6,7 @@
 //   case.toml          the case as it was run (a resumed run must match it)
 //   specimen.state     the prepared specimen (once preparation is done)
 //   density.json       with a density target: e_min, e_max, the trials
+//   preparation.json   where the preparation's steps went, by stage
 //   states/*.bin       snapshots every output.state_every_strain of shear
 //   checkpoint.state   the newest checkpoint: every output.checkpoint_minutes
 //                      of wall time, and when a stop signal arrives
@@ -20,6 +21,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "solver/specimen.hpp"
 
@@ -36,6 +38,15 @@ void write_wall_time(const std::filesystem::path& dir, const WallTime& wall);
 // density.json: what the density search did (absent: no target).
 void write_density_search(const std::filesystem::path& dir, const solver::DensitySearch& search);
 std::optional<solver::DensitySearch> read_density_search(const std::filesystem::path& dir);
+
+// preparation.json: the preparation's stages (empty when absent: a run
+// prepared before the file existed).
+void write_preparation_stages(const std::filesystem::path& dir, const std::vector<solver::PreparationStage>& stages);
+std::vector<solver::PreparationStage> read_preparation_stages(const std::filesystem::path& dir);
+
+// A prepared specimen into `dir`: density.json, preparation.json, and last
+// specimen.state (whose presence says the preparation is done).
+void save_specimen(const std::filesystem::path& dir, const solver::Specimen& specimen);
 
 // How far a run has come: the stages of a run directory, which a resume
 // goes on from and a SteppedRun walks through.

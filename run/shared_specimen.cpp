@@ -47,8 +47,8 @@ bool process_gone(const std::string& marker) {
 }
 
 void copy_specimen(const fs::path& from, const fs::path& to) {
-  if (fs::exists(from / "density.json"))
-    fs::copy_file(from / "density.json", to / "density.json", fs::copy_options::overwrite_existing);
+  for (const char* record : {"density.json", "preparation.json"})
+    if (fs::exists(from / record)) fs::copy_file(from / record, to / record, fs::copy_options::overwrite_existing);
   const fs::path temp = to / ("specimen.state." + std::to_string(getpid()) + ".part");
   fs::copy_file(from / "specimen.state", temp, fs::copy_options::overwrite_existing);
   fs::rename(temp, to / "specimen.state");
@@ -80,8 +80,7 @@ void obtain_specimen(const Case& c, const fs::path& dir) {
       try {
         double seconds = 0.0;
         const solver::Specimen s = prepare_case(c, seconds);
-        if (s.density_search) write_density_search(shared, *s.density_search);
-        solver::save_state((shared / "specimen.state").string(), s.world);
+        save_specimen(shared, s);
         copy_specimen(shared, dir);
         write_wall_time(dir, WallTime{seconds, 0.0, 0});
       } catch (...) {

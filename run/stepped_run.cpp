@@ -60,8 +60,7 @@ void SteppedRun::prepare(const RunWatcher& watcher) {
     throw std::runtime_error("prepare(): " + dir_.string() + " already holds the specimen (specimen.state)");
   double seconds = 0.0;
   const solver::Specimen s = prepare_case(c_, seconds, watcher);
-  if (s.density_search) write_density_search(dir_, *s.density_search);
-  solver::save_state((dir_ / "specimen.state").string(), s.world);
+  save_specimen(dir_, s);
   write_wall_time(dir_, WallTime{seconds, 0.0, 0});
   world_ = std::make_unique<solver::World>(s.world);
   stage_ = RunStage::kPrepared;

@@ -123,6 +123,10 @@ const std::vector<SummaryKey>& summary_keys() {
        "where the material resists rolling: what its rolling resistance dissipated over what it and the sliders "
        "dissipated, over the shear"},
       {"prepare_wall_s", "wall time of the preparation of the specimen"},
+      {"prepare_steps_by_stage",
+       "the preparation's stages (fall, landing, settling, compression): each one's steps, simulated time_s and "
+       "what ended it; with a density target, of the trial kept"},
+      {"prepare_wall_s_by_stage", "the wall seconds of each stage of the preparation"},
       {"shear_wall_s", "wall time of the shear"},
       {"run_segments", "invocations the run took (each --resume adds one)"},
       {"solver_threads", "threads that stepped the shear's solver"},
@@ -279,6 +283,19 @@ void add_bands(Json& j, const FinalBand& band, const std::optional<analysis::Act
   j["active_band_definition"] = definition;
 }
 
+// Where the preparation's steps went; the wall seconds apart, so that the
+// first key is the same on every machine.
+void add_preparation_stages(Json& j, const std::vector<solver::PreparationStage>& stages) {
+  if (stages.empty()) return;  // prepared before ovaldem recorded them
+  Json steps = Json::object(), wall = Json::object();
+  for (const solver::PreparationStage& s : stages) {
+    steps[s.name] = {{"steps", s.steps}, {"time_s", rounded(s.time)}, {"ended_by", s.ended_by}};
+    wall[s.name] = rounded(s.wall, 4);
+  }
+  j["prepare_steps_by_stage"] = steps;
+  j["prepare_wall_s_by_stage"] = wall;
+}
+
 }  // namespace
 
 void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, const solver::ShearSummary& s,
@@ -292,6 +309,7 @@ void write_summary(const fs::path& dir, const Case& c, const CaseResult& r, cons
   add_rolling(j, c, samples);
   add_bands(j, band, active);
   j["prepare_wall_s"] = rounded(r.prepare_seconds);
+  add_preparation_stages(j, r.stages);
   j["shear_wall_s"] = rounded(r.shear_seconds);
   j["run_segments"] = r.segments;
   j["solver_threads"] = r.threads.threads;

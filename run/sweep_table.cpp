@@ -79,6 +79,10 @@ const std::vector<SweepColumn>& sweep_columns() {
       {"max_cycles", "the most cycles of the run", false},
       {"cycles", "", false},
       {"prepare_wall_s", "wall time of the preparation [s]", false},
+      {"prepare_fall_steps", "steps of the preparation's free fall", false},
+      {"prepare_landing_steps", "steps of the preparation's landing", false},
+      {"prepare_settling_steps", "steps of the preparation's settling", false},
+      {"prepare_compression_steps", "steps of the preparation's compression", false},
       {"shear_wall_s", "wall time of the shear [s]", false},
       {"wall_s", "wall time [s]", true},
       {"run_segments", "runs of the process", false},
@@ -100,6 +104,10 @@ std::map<std::string, double> summary_values(const Json& j) {
   for (const SweepColumn& c : sweep_columns())
     if (const auto x = number(j, c.key)) v[c.key] = *x;
   if (v.count("prepare_wall_s") && v.count("shear_wall_s")) v["wall_s"] = v["prepare_wall_s"] + v["shear_wall_s"];
+  if (const auto stages = j.find("prepare_steps_by_stage"); stages != j.end() && stages->is_object())
+    for (const auto& [stage, record] : stages->items())
+      if (const auto x = record.is_object() ? number(record, "steps") : std::nullopt)
+        v["prepare_" + stage + "_steps"] = *x;
   if (const auto cycles = j.find("cycles"); cycles != j.end() && cycles->is_array())
     for (std::size_t k = 0; k < cycles->size(); ++k)
       for (const char* key : kCycleKeys)

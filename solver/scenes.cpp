@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "solver/scenes.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -44,23 +45,49 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
   return world;
 }
 
-long settle(World& world, double ke_per_element, long max_steps, const std::function<void(double)>& progress,
-            double damping, long* damped_steps) {
+Settling settle(World& world, double ke_per_element, long max_steps, const std::function<void(double)>& progress,
+                double damping) {
+  using Clock = std::chrono::steady_clock;
   const double threshold = ke_per_element * static_cast<double>(world.particles().size());
-  long steps = 0, damped = 0;
-  while (steps < max_steps) {
-    const long chunk = std::min<long>(1000, max_steps - steps);
+  const double dt = world.params().dt;
+  Settling out;
+  const char* names[] = {"fall", "landing", "settling"};
+  const char* ends[] = {"the settling energy fell below half its peak",
+                        "the settling energy fell below 100 times the criterion (landed)",
+                        "the settling energy fell below preparation.settled_ke_per_element per element"};
+  std::size_t stage = 0;
+  long stage_start = 0;
+  Clock::time_point stage_clock = Clock::now();
+  auto close_stage = [&](const std::string& ended_by) {
+    const Clock::time_point now = Clock::now();
+    const long n = out.steps - stage_start;
+    out.stages.push_back({names[stage], n, static_cast<double>(n) * dt,
+                          std::chrono::duration<double>(now - stage_clock).count(), ended_by});
+    ++stage;
+    stage_start = out.steps;
+    stage_clock = now;
+  };
+  double peak = 0.0;
+  while (out.steps < max_steps) {
+    const long chunk = std::min<long>(1000, max_steps - out.steps);
     world.run(chunk);
-    steps += chunk;
-    if (world.damping() > 0.0) damped += chunk;
-    if (progress) progress(static_cast<double>(steps) / static_cast<double>(max_steps));
+    out.steps += chunk;
+    if (world.damping() > 0.0) out.damped_steps += chunk;
+    if (progress) progress(static_cast<double>(out.steps) / static_cast<double>(max_steps));
     const double moving = settling_energy(std::as_const(world).particles());
-    if (steps >= 20000 && moving < threshold) break;
+    peak = std::max(peak, moving);
+    if (stage == 0 && moving < 0.5 * peak) close_stage(ends[0]);
+    if (stage == 1 && moving < 100.0 * threshold) close_stage(ends[1]);
+    const bool settled = out.steps >= 20000 && moving < threshold;
+    if (stage == 2 && settled) close_stage(ends[2]);
+    if (settled) break;
     if (damping > 0.0 && moving < 100.0 * threshold) world.set_damping(damping);
   }
+  // A stage the loop left open ran out of time (or was skipped: a bed at
+  // rest from the start passes its criteria in one check).
+  while (stage < 3) close_stage(out.steps >= max_steps ? "preparation.max_time" : ends[stage]);
   world.set_damping(0.0);
-  if (damped_steps) *damped_steps = damped;
-  return steps;
+  return out;
 }
 
 }  // namespace ovaldem::solver

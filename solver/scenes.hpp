@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "solver/world.hpp"
 
@@ -27,14 +29,33 @@ struct AssemblySpec {
 // ready to fall freely under gravity into the periodic cell.
 World make_free_fall(const WorldParams& params, const AssemblySpec& spec);
 
+// One stage of a preparation (issue 52: where its steps go): how many steps
+// it took, the simulated and the wall-clock time, and what ended it.
+struct PreparationStage {
+  std::string name;  // "fall", "landing", "settling" or "compression"
+  long steps = 0;
+  double time = 0.0;     // simulated [s]
+  double wall = 0.0;     // wall-clock [s]
+  std::string ended_by;  // the criterion that ended it
+};
+
+// What `settle` did: its steps, how many of them were damped, and its three
+// stages. The fall ends once the settling energy has fallen below half its
+// peak (the cloud has met the bed), the landing once it is below 100 times
+// the criterion (the bed has landed: damping may start), the settling at
+// the criterion; each is judged at the 1000-step checks.
+struct Settling {
+  long steps = 0, damped_steps = 0;
+  std::vector<PreparationStage> stages;
+};
+
 // Steps `world` until its settling energy (measures.hpp) per element falls
 // below ke_per_element [J] (checked every 1000 steps, after at least
 // 20,000) or max_steps pass. Once the bed has landed (settling energy below
 // 100 times the criterion), `damping` [1/s] damps the velocities until it
-// returns (World::set_damping; it leaves the world undamped). Returns the
-// steps taken and, in *damped_steps, how many of them were damped.
+// returns (World::set_damping; it leaves the world undamped).
 // `progress` gets the fraction of max_steps done.
-long settle(World& world, double ke_per_element, long max_steps, const std::function<void(double)>& progress = {},
-            double damping = 0.0, long* damped_steps = nullptr);
+Settling settle(World& world, double ke_per_element, long max_steps, const std::function<void(double)>& progress = {},
+                double damping = 0.0);
 
 }  // namespace ovaldem::solver

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "solver/specimen.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -67,13 +68,12 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
   World world = make_free_fall(deposit, prep.assembly);
   world.set_threads(threads);
   const double threshold = prep.settled_ke_per_element * static_cast<double>(prep.assembly.count);
-  long damped_steps = 0;
-  const long fall_steps = settle(
+  Settling settling = settle(
       world, prep.settled_ke_per_element, max_steps,
       [&](double f) {
         if (progress) progress(world, "free fall", f);
       },
-      prep.settling_damping, &damped_steps);
+      prep.settling_damping);
   const double moving = settling_energy(std::as_const(world).particles());
   if (moving >= threshold) {
     std::ostringstream msg;
@@ -98,6 +98,7 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
 
   // Compress until the stress has stayed within tolerance, with the bed at
   // rest, for 10,000 consecutive steps.
+  const auto compression_start = std::chrono::steady_clock::now();
   long steps = 0, within = 0;
   while (within < 10000) {
     world.step();
@@ -114,9 +115,13 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
       throw std::runtime_error(msg.str());
     }
   }
+  std::vector<PreparationStage> stages = std::move(settling.stages);
+  stages.push_back({"compression", steps, static_cast<double>(steps) * base.dt,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - compression_start).count(),
+                    "sigma_v within compression.tolerance of sigma_v0, the bed at rest, for 10,000 steps"});
   const double phi = specimen_packing_fraction(world);
   const double height = world.top().y - world.bottom().y;
-  return Specimen{std::move(world), phi, (1.0 - phi) / phi, height, fall_steps, steps, damped_steps};
+  return Specimen{std::move(world), phi, (1.0 - phi) / phi, height, std::move(stages)};
 }
 
 // The density search (DensityTarget). The void ratio falls with the

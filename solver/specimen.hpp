@@ -69,8 +69,9 @@ struct Specimen {
   double packing_fraction;  // element area / cell area between the plates
   double void_ratio;        // (1 - packing) / packing
   double height;            // between the plates [m]
-  long deposition_steps, compression_steps;
-  long damped_steps;                                           // of the deposition steps, those with settling damping
+  // Where its preparation's steps went: fall, landing, settling (scenes.hpp:
+  // settle) and compression; with a density target, those of the trial kept.
+  std::vector<PreparationStage> stages;
   std::optional<DensitySearch> density_search = std::nullopt;  // with a density target
 };
 

@@ -18,7 +18,7 @@ python3 - "$work/run" "$reference" "$commit" "$update" <<'PY'
 import hashlib, json, pathlib, sys
 run, reference, commit, update = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3], sys.argv[4]
 # What the build, the machine and the clock set, not the physics.
-not_physics = {"prepare_wall_s", "shear_wall_s", "run_segments", "solver_threads", "solver_threads_source",
+not_physics = {"prepare_wall_s", "prepare_wall_s_by_stage", "shear_wall_s", "run_segments", "solver_threads", "solver_threads_source",
                "ovaldem_version", "ovaldem_commit", "ovaldem_dirty"}
 summary = json.loads((run / "summary.json").read_text())
 got = {

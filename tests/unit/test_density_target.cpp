@@ -55,6 +55,31 @@ TEST(DensityTarget, RelativeDensityIsMeasuredBetweenTheEnds) {
   EXPECT_NEAR(s.void_ratio, d.e_target, 0.005);
 }
 
+// The preparation says where its steps went: the four stages in order, each
+// ended by its criterion, together all the steps the specimen took.
+TEST(Preparation, ItsStepsAreAccountedByStage) {
+  PreparationParams p;
+  p.assembly.count = 150;
+  p.sigma_v0 = 98066.5;
+  const Specimen s = prepare_specimen(small_cell(), p);
+  ASSERT_EQ(s.stages.size(), 4u);
+  const char* names[] = {"fall", "landing", "settling", "compression"};
+  long total = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const PreparationStage& stage = s.stages[k];
+    std::printf("%-12s %7ld steps, %.4f s, %.2f s wall: %s\n", stage.name.c_str(), stage.steps, stage.time, stage.wall,
+                stage.ended_by.c_str());
+    EXPECT_EQ(stage.name, names[k]);
+    EXPECT_DOUBLE_EQ(stage.time, static_cast<double>(stage.steps) * small_cell().dt);
+    EXPECT_GE(stage.wall, 0.0);
+    EXPECT_EQ(stage.ended_by.find("max_time"), std::string::npos) << stage.name << ": " << stage.ended_by;
+    total += stage.steps;
+  }
+  EXPECT_GT(s.stages[0].steps, 0);      // the cloud falls before it lands
+  EXPECT_GT(s.stages[3].steps, 10000);  // compression holds sigma_v0 for 10,000 steps
+  EXPECT_EQ(total, s.world.step_count());
+}
+
 TEST(DensityTarget, AnUnreachableTargetIsRefusedNamingTheRange) {
   try {
     prepare_specimen(small_cell(), targeted(DensityTarget::Kind::kVoidRatio, 0.1));

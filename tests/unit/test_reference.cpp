@@ -73,8 +73,11 @@ TEST(Reference, EverySeriesColumnIsDescribedInTheHeadersOrder) {
   EXPECT_EQ(header + "\n", series_header(true));
   // Without rolling resistance: the same less the two rolling columns, last.
   const std::string rolling = ",rolling_energy_J,dissipated_rolling_J\n";
-  ASSERT_EQ(header.substr(header.size() + 1 - rolling.size()) + "\n", rolling);
-  EXPECT_EQ(header.substr(0, header.size() + 1 - rolling.size()) + "\n", series_header(false));
+  const std::string full = header + "\n";
+  ASSERT_TRUE(full.ends_with(rolling)) << full;
+  std::string without = full.substr(0, full.size() - rolling.size());
+  without.append("\n");
+  EXPECT_EQ(without, series_header(false));
 }
 
 class SummaryKeys : public ::testing::Test {
@@ -86,6 +89,7 @@ class SummaryKeys : public ::testing::Test {
     c.world.contact.rolling.friction = 0.1;  // (the rolling resistance's key)
     CaseResult r;
     r.density = solver::DensitySearch{0.2, 0.3, 0.25, {{0.0, 0.2}, {45.0, 0.3}}};
+    r.stages = {{"fall", 1000, 2e-3, 0.1, "its end"}};
     solver::ShearSummary s;
     s.cycles.resize(2);
     FinalBand band;
