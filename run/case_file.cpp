@@ -186,6 +186,8 @@ std::string preparation_key(const Case& c) {
     << ' ' << p.sigma_v0 << ' ' << p.stress_tolerance << ' ' << p.servo_gain << ' ' << p.servo_max_speed << ' '
     << static_cast<int>(d.kind) << ' ' << d.value << ' ' << d.tolerance << ' ' << d.loosest_friction_deg << ' '
     << d.max_trials;
+  // (Only for packed rows: the keys of lattice clouds stay theirs.)
+  if (a.cloud == solver::AssemblySpec::Cloud::kRows) k << " rows";
   return k.str();
 }
 
@@ -265,10 +267,18 @@ void read_cell(const Parser& in, Case& c) {
 // [preparation] (free fall and settling) and its density target (specimen.hpp: DensityTarget).
 void read_preparation(const Parser& in, Case& c) {
   const toml::table& prep = in.section("preparation");
-  in.only(prep, "preparation.",
-          {"deposition_friction_deg", "settled_ke_per_element", "settling_damping", "max_time", "target_void_ratio",
-           "target_relative_density", "density_tolerance", "loosest_friction_deg", "density_trials"});
+  in.only(
+      prep, "preparation.",
+      {"cloud", "deposition_friction_deg", "settled_ke_per_element", "settling_damping", "max_time",
+       "target_void_ratio", "target_relative_density", "density_tolerance", "loosest_friction_deg", "density_trials"});
   solver::PreparationParams& p = c.preparation;
+  const std::string cloud = in.text(prep, "preparation", "cloud", "lattice");
+  if (cloud == "lattice")
+    p.assembly.cloud = solver::AssemblySpec::Cloud::kLattice;
+  else if (cloud == "rows")
+    p.assembly.cloud = solver::AssemblySpec::Cloud::kRows;
+  else
+    in.fail(prep.get("cloud"), "preparation.cloud", "must be \"lattice\" or \"rows\", not \"" + cloud + "\"");
   p.deposition_friction_deg =
       in.number(prep, "preparation", "deposition_friction_deg", p.deposition_friction_deg, 0.0, 89.9);
   p.settled_ke_per_element =

@@ -56,6 +56,9 @@ const KeyNote kKeyNotes[] = {
     {"cell.thickness", "m", "out of plane: forces and stresses are per this thickness"},
     {"cell.time_step", "s", "the time step (Table 1: 2e-6)"},
     {"preparation", "", "free fall, settling and the density target", "(required)"},
+    {"preparation.cloud", "",
+     "how the cloud stands before it falls: \"lattice\" (a square lattice spaced by the largest element) or "
+     "\"rows\" (packed by each element's own extent: a shorter fall)"},
     {"preparation.deposition_friction_deg", "deg",
      "friction during the fall and settling: the dense/loose knob (5 dense, 27 loose); the material's is restored "
      "before compression"},

@@ -1,31 +1,31 @@
 // SPDX-License-Identifier: MIT
 #include "solver/scenes.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "solver/measures.hpp"
 #include "solver/random.hpp"
 
 namespace ovaldem::solver {
 
-World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
-  if (spec.count <= 0) throw std::invalid_argument("element count must be > 0");
-  if (!(spec.d_min > 0.0) || !(spec.d_max >= spec.d_min))
-    throw std::invalid_argument("element diameters need 0 < d_min <= d_max");
-  if (!(spec.flatness > 0.0) || spec.flatness > 1.0) throw std::invalid_argument("flatness ratio must lie in (0, 1]");
+namespace {
 
-  Random rng(spec.seed);
+constexpr double kCloudSpeed = 0.025;  // the largest random horizontal speed in the cloud [m/s]
+
+// The square lattice: a site per element, spaced by the largest long axis.
+Particles lattice_cloud(const WorldParams& params, const AssemblySpec& spec, Random& rng) {
   const double sq = std::sqrt(spec.flatness);
   const double a_max = 0.5 * spec.d_max / sq;
   const double spacing = 2.0 * a_max * 1.05;  // auxiliary circles never touch
   const int columns = static_cast<int>(std::floor(params.width / spacing));
   if (columns < 1) throw std::invalid_argument("cell narrower than one element");
   const double pitch = params.width / columns;
-
   Particles p;
   for (int k = 0; k < spec.count; ++k) {
     const double d = rng.uniform(spec.d_min, spec.d_max);
@@ -36,8 +36,69 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
     const double y = (row + 0.5) * spacing;
     const double theta = spec.flatness < 1.0 ? rng.uniform(0.0, std::numbers::pi) : 0.0;
     const std::size_t i = p.add(x, y, theta, a, b, params.density, params.thickness);
-    p.vx[i] = rng.uniform(-0.025, 0.025);
+    p.vx[i] = rng.uniform(-kCloudSpeed, kCloudSpeed);
   }
+  return p;
+}
+
+// Packed rows: each element takes the width of its own bounding box at its
+// angle, plus a clearance of 5% of the smallest diameter on each side; a
+// row is as tall as its tallest box. A row's slack is shared among its gaps
+// (no column of holes where the rows end) and the row is shifted by a
+// random fraction of the cell (no column where they begin).
+Particles row_cloud(const WorldParams& params, const AssemblySpec& spec, Random& rng) {
+  const double sq = std::sqrt(spec.flatness);
+  const double clearance = 0.05 * spec.d_min;
+  if (spec.d_max / sq + 2.0 * clearance > params.width) throw std::invalid_argument("cell narrower than one element");
+  struct Pending {
+    double a, b, theta, half_w, vx;
+  };
+  Particles p;
+  std::vector<Pending> row;
+  double row_width = 0.0, row_height = 0.0, row_base = 0.0;
+  auto lay_row = [&] {
+    const double spread = (params.width - row_width) / static_cast<double>(row.size());
+    const double shift = rng.uniform(0.0, params.width);
+    double x = 0.0;
+    for (const Pending& e : row) {
+      x += e.half_w + clearance + 0.5 * spread;
+      const double at = std::fmod(x + shift, params.width);
+      const std::size_t i = p.add(at, row_base + 0.5 * row_height, e.theta, e.a, e.b, params.density, params.thickness);
+      p.vx[i] = e.vx;
+      x += e.half_w + clearance + 0.5 * spread;
+    }
+    row_base += row_height;
+    row.clear();
+    row_width = row_height = 0.0;
+  };
+  for (int k = 0; k < spec.count; ++k) {
+    const double d = rng.uniform(spec.d_min, spec.d_max);
+    const double a = 0.5 * d / sq, b = 0.5 * d * sq;
+    const double theta = spec.flatness < 1.0 ? rng.uniform(0.0, std::numbers::pi) : 0.0;
+    const double c = std::cos(theta), s = std::sin(theta);
+    const double half_w = std::sqrt(a * a * c * c + b * b * s * s);
+    const double half_h = std::sqrt(a * a * s * s + b * b * c * c);
+    const double vx = rng.uniform(-kCloudSpeed, kCloudSpeed);
+    const double width = 2.0 * (half_w + clearance);
+    if (row_width + width > params.width) lay_row();
+    row.push_back({a, b, theta, half_w, vx});
+    row_width += width;
+    row_height = std::max(row_height, 2.0 * (half_h + clearance));
+  }
+  if (!row.empty()) lay_row();
+  return p;
+}
+
+}  // namespace
+
+World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
+  if (spec.count <= 0) throw std::invalid_argument("element count must be > 0");
+  if (!(spec.d_min > 0.0) || !(spec.d_max >= spec.d_min))
+    throw std::invalid_argument("element diameters need 0 < d_min <= d_max");
+  if (!(spec.flatness > 0.0) || spec.flatness > 1.0) throw std::invalid_argument("flatness ratio must lie in (0, 1]");
+  Random rng(spec.seed);
+  Particles p =
+      spec.cloud == AssemblySpec::Cloud::kRows ? row_cloud(params, spec, rng) : lattice_cloud(params, spec, rng);
   World world(params, std::move(p));
   world.bottom().active = true;
   world.bottom().drive = PlateDrive::kFixed;

@@ -22,11 +22,22 @@ struct AssemblySpec {
   double d_max = 3.6e-3;  // [m]
   double flatness = 1.0;
   std::uint64_t seed = 1;
+  // How the cloud is laid out before it falls. kLattice: a square lattice
+  // spaced by the largest element's long axis, whatever each element's size
+  // and angle (the protocol as first built: for ovals of flatness 0.5 the
+  // cloud stands about 3.5 times as tall as the bed it makes). kRows: rows
+  // packed by each element's own extent at its angle, the slack of a row
+  // shared among its gaps and each row shifted at random, so that the cloud
+  // is about as dense as an element's clearance allows and the fall is
+  // short (issue 52).
+  enum class Cloud { kLattice, kRows };
+  Cloud cloud = Cloud::kLattice;
 };
 
-// Elements placed without overlap on a jittered lattice above a fixed bottom
-// plate at y = 0 (random orientations, small random horizontal velocities),
-// ready to fall freely under gravity into the periodic cell.
+// Elements placed without overlap above a fixed bottom plate at y = 0, on a
+// jittered lattice or in packed rows (AssemblySpec::cloud), with random
+// orientations and small random horizontal velocities, ready to fall freely
+// under gravity into the periodic cell.
 World make_free_fall(const WorldParams& params, const AssemblySpec& spec);
 
 // One stage of a preparation (issue 52: where its steps go): how many steps

@@ -32,7 +32,7 @@ ovaldem_unit_tests(test_solver LIBRARY ovaldem_solver HELPERS Simd.PrintOutcome
   SOURCES test_contact_law.cpp test_rolling_law.cpp test_rolling_world.cpp test_plate_contact.cpp test_periodic.cpp test_energy.cpp
           test_determinism.cpp test_validation.cpp test_ellipse_contact.cpp test_contact_depth.cpp test_guards.cpp test_oval_dynamics.cpp
           test_shear.cpp test_stress_control.cpp test_density_target.cpp test_threads.cpp test_contact_network.cpp
-          test_world_evaluate.cpp test_state_file.cpp test_neighbor_list.cpp test_pair_blocks.cpp)
+          test_world_evaluate.cpp test_state_file.cpp test_neighbor_list.cpp test_pair_blocks.cpp test_free_fall_cloud.cpp)
 ovaldem_unit_tests(test_export LIBRARY ovaldem_export SOURCES test_export_fields.cpp)
 ovaldem_unit_tests(test_render LIBRARY ovaldem_render HELPERS VideoChild.*
   HEADERS ${src}/render/figure.hpp ${src}/render/gl_context.hpp ${src}/render/video_encoder.hpp

@@ -105,6 +105,12 @@ TEST(CaseFile, BadValuesAreNamed) {
             std::string::npos);
   EXPECT_NE(error_for("max_time = 3.0", "max_time = 3.0\nsettling_damping = -1").find("preparation.settling_damping"),
             std::string::npos);
+  EXPECT_NE(error_for("max_time = 3.0", "max_time = 3.0\ncloud = \"hexagonal\"")
+                .find("preparation.cloud: must be \"lattice\" or \"rows\", not \"hexagonal\""),
+            std::string::npos);
+  EXPECT_NE(error_for("loading = \"monotonic\"", "loading = \"cyclic-stress\"\nservo_filter_time = -1")
+                .find("shear.servo_filter_time"),
+            std::string::npos);
 }
 
 // The keys of stress-controlled cycles and of density targets (issue 16).

@@ -40,7 +40,7 @@ const CaseKey& key_of(const std::vector<CaseKey>& keys, const std::string& name)
 // as the table states them.
 TEST(Reference, TheCaseKeyTableGivesTheParsersDefaultsAndRanges) {
   const std::vector<CaseKey> keys = case_keys();
-  EXPECT_EQ(keys.size(), 64u);  // 4 top-level keys, 8 sections, 52 keys in them
+  EXPECT_EQ(keys.size(), 65u);  // 4 top-level keys, 8 sections, 53 keys in them
   // The rolling spring's default is Ai et al.'s, stated as a formula.
   const CaseKey& roll = key_of(keys, "material.rolling_stiffness");
   EXPECT_EQ(roll.unit, "N/m");
