@@ -22,8 +22,11 @@ The kinds of block:
   case's own values;
 - media/rolling-sweep.md: the rolling study's means -- its means over the
   seeds with their 95% intervals, as `ovaldem sweep --collect` wrote them;
-- media/rolling-liquefaction-sweep.csv: N_L of each run -- cycles to
-  liquefaction per material, seed and stress ratio.
+- media/rolling-liquefaction-sweep.csv (and media/liquefaction-sweep.csv):
+  N_L of each run -- cycles to liquefaction per material, seed and stress
+  ratio;
+- media/preparation-scaling-sweep.csv: the preparation's stages -- the
+  steps of each stage per element count, shape and cloud, and their growth.
 
     python3 doc_tables.py SOURCE_DIR [--update]
 """
@@ -186,7 +189,35 @@ def step_cost(text):
     return "\n".join(out) + "\n"
 
 
+def preparation_stages(text):
+    """From the preparation-scaling sweep.csv: each point's steps by stage
+    (thousands), their total and its growth over the 1000 elements' of the
+    same shape and cloud, the packing fraction and the wall seconds."""
+    import csv
+    import io
+    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
+    stages = ["fall", "landing", "settling", "compression"]
+
+    def total(r):
+        return sum(float(r[f"prepare_{s}_steps"]) for s in stages)
+
+    base = {(r["elements.flatness"], r["preparation.cloud"]): total(r) for r in rows if r["elements.count"] == "1000"}
+    out = ["| elements | shape | cloud | " + " | ".join(f"{s} [k steps]" for s in stages)
+           + " | total [k steps] | over 1000's | packing fraction | wall [s] |",
+           "|---|---|---|" + "---|" * (len(stages) + 4)]
+    for r in rows:
+        shape = "disks" if float(r["elements.flatness"]) == 1.0 else f"ovals {float(r['elements.flatness']):g}"
+        key = (r["elements.flatness"], r["preparation.cloud"])
+        growth = f"{total(r) / base[key]:.2f}" if key in base else "--"
+        cells = [f"{float(r[f'prepare_{s}_steps']) / 1e3:.0f}" for s in stages]
+        out.append(f"| {r['elements.count']} | {shape} | {r['preparation.cloud']} | " + " | ".join(cells)
+                   + f" | {total(r) / 1e3:.0f} | {growth} | {float(r['packing_fraction']):.4f} | "
+                   f"{float(r['prepare_wall_s']):.0f} |")
+    return "\n".join(out) + "\n"
+
+
 MAKERS = {
+    ("media/preparation-scaling-sweep.csv", "the preparation's stages"): preparation_stages,
     ("media/rolling-step-cost.json", "the step's cost"): step_cost,
     ("media/liquefaction-sweep.csv", "N_L of each run"): liquefaction_table,
     ("media/rolling-sweep.md", "the rolling study's means"): rolling_tables,
