@@ -22,7 +22,14 @@ for f in series.csv final.state specimen.state states/state_00010.bin; do
   cmp "ref/$f" "ref2/$f" || { echo "identical runs differ in $f"; exit 1; }
 done
 
-values() { grep -v -E '"(prepare|shear)_wall_s"|"run_segments"' "$1"; }
+# The summary less what the clock says (wall seconds, and the segments).
+values() {
+  python3 -c 'import json, sys
+s = json.load(open(sys.argv[1]))
+for k in ("prepare_wall_s", "prepare_wall_s_by_stage", "shear_wall_s", "run_segments"):
+    s.pop(k, None)
+print(json.dumps(s, indent=1, sort_keys=True))' "$1"
+}
 same_as_ref() {
   cmp ref/series.csv "$1/series.csv" || { echo "$1: series.csv differs from the uninterrupted run's"; exit 1; }
   cmp ref/final.state "$1/final.state" || { echo "$1: final.state differs"; exit 1; }

@@ -54,7 +54,7 @@ def test_a_run_from_python_writes_the_bytes_of_ovaldem_run(runs: pathlib.Path, t
         assert (tmp_path / "py" / name).read_bytes() == (runs / "disks" / name).read_bytes(), name
     want = json.loads((runs / "disks" / "summary.json").read_text())
     for key in want:
-        if not key.endswith("_wall_s"):
+        if "wall_s" not in key:  # the clock's: prepare_wall_s, its stages, shear_wall_s
             assert summary[key] == want[key], key
 
 
