@@ -192,7 +192,8 @@ def step_cost(text):
 def preparation_stages(text):
     """From the preparation-scaling sweep.csv: each point's steps by stage
     (thousands), their total and its growth over the 1000 elements' of the
-    same shape and cloud, the packing fraction and the wall seconds."""
+    same shape and cloud, the packing fraction, and the wall seconds and
+    their growth likewise."""
     import csv
     import io
     rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
@@ -201,18 +202,21 @@ def preparation_stages(text):
     def total(r):
         return sum(float(r[f"prepare_{s}_steps"]) for s in stages)
 
-    base = {(r["elements.flatness"], r["preparation.cloud"]): total(r) for r in rows if r["elements.count"] == "1000"}
+    first = {(r["elements.flatness"], r["preparation.cloud"]): r for r in rows if r["elements.count"] == "1000"}
+    base = {key: total(r) for key, r in first.items()}
+    wall = {key: float(r["prepare_wall_s"]) for key, r in first.items()}
     out = ["| elements | shape | cloud | " + " | ".join(f"{s} [k steps]" for s in stages)
-           + " | total [k steps] | over 1000's | packing fraction | wall [s] |",
-           "|---|---|---|" + "---|" * (len(stages) + 4)]
+           + " | total [k steps] | over 1000's | packing fraction | wall [s] | over 1000's |",
+           "|---|---|---|" + "---|" * (len(stages) + 5)]
     for r in rows:
         shape = "disks" if float(r["elements.flatness"]) == 1.0 else f"ovals {float(r['elements.flatness']):g}"
         key = (r["elements.flatness"], r["preparation.cloud"])
         growth = f"{total(r) / base[key]:.2f}" if key in base else "--"
+        wall_growth = f"{float(r['prepare_wall_s']) / wall[key]:.1f}" if key in wall else "--"
         cells = [f"{float(r[f'prepare_{s}_steps']) / 1e3:.0f}" for s in stages]
         out.append(f"| {r['elements.count']} | {shape} | {r['preparation.cloud']} | " + " | ".join(cells)
                    + f" | {total(r) / 1e3:.0f} | {growth} | {float(r['packing_fraction']):.4f} | "
-                   f"{float(r['prepare_wall_s']):.0f} |")
+                   f"{float(r['prepare_wall_s']):.1f} | {wall_growth} |")
     return "\n".join(out) + "\n"
 
 
