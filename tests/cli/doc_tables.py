@@ -150,9 +150,11 @@ def liquefaction_table(text):
     csrs = sorted({float(r["shear.csr"]) for r in rows})
     groups = {}
     for r in rows:
+        # A key that is no axis of the study has the base case's value:
+        # apps/cases/cyclic-stress.toml's disks without rolling resistance.
         mu_r = float(r.get("material.rolling_friction") or 0.0)
-        name = (f"disks, mu_r {mu_r:g}" if float(r["elements.flatness"]) == 1.0
-                else f"ovals {float(r['elements.flatness']):g}")
+        flatness = float(r.get("elements.flatness") or 1.0)
+        name = f"disks, mu_r {mu_r:g}" if flatness == 1.0 else f"ovals {flatness:g}"
         groups.setdefault((name, r["seed"]), {})[float(r["shear.csr"])] = r
 
     def cycles(r, key):
