@@ -133,7 +133,6 @@ Settling settle(World& world, double ke_per_element, long max_steps, const std::
     const long chunk = std::min<long>(1000, max_steps - out.steps);
     world.run(chunk);
     out.steps += chunk;
-    if (world.damping() > 0.0) out.damped_steps += chunk;
     if (progress) progress(static_cast<double>(out.steps) / static_cast<double>(max_steps));
     const double moving = settling_energy(std::as_const(world).particles());
     peak = std::max(peak, moving);

@@ -50,13 +50,12 @@ struct PreparationStage {
   std::string ended_by;  // the criterion that ended it
 };
 
-// What `settle` did: its steps, how many of them were damped, and its three
-// stages. The fall ends once the settling energy has fallen below half its
+// What `settle` did: its steps and its three stages. The fall ends once the settling energy has fallen below half its
 // peak (the cloud has met the bed), the landing once it is below 100 times
 // the criterion (the bed has landed: damping may start), the settling at
 // the criterion; each is judged at the 1000-step checks.
 struct Settling {
-  long steps = 0, damped_steps = 0;
+  long steps = 0;
   std::vector<PreparationStage> stages;
 };
 
