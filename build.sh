@@ -100,7 +100,7 @@ case "$action" in
   sanitize)
     # The suite but what is slow under ASan and adds no code path of its
     # own (the golden demo, a full-size run; long repeats of the tiny case:
-    # resume after kill, four movies of one command, no silent loss (its claims are RunDirectory.*'s
+    # resume after kill, the long shear split in three, four movies of one command, no silent loss (its claims are RunDirectory.*'s
     # under the sanitizers), the exports' readers, the local and Slurm sweeps, paper --quick; bit-identity over
     # threads and SIMD levels; the longest physics runs; the slow-client
     # test, whose 1 s answers ASan's slowdown would miss, while the viewer's
@@ -124,7 +124,7 @@ case "$action" in
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     export LSAN_OPTIONS="suppressions=$here/tests/sanitizer/lsan.supp:print_suppressions=0"
-    slow='^(cli[.]golden_demo|cli[.]resume_after_kill|cli[.]movie_is_reproducible|cli[.]no_silent_loss|cli[.]exports_read_by_vtk_and_lammps'
+    slow='^(cli[.]golden_demo|cli[.]resume_after_kill|cli[.]long_shear_split_in_three|cli[.]movie_is_reproducible|cli[.]no_silent_loss|cli[.]exports_read_by_vtk_and_lammps'
     slow+='|sweep[.]local_executor|sweep[.]slurm_cluster|cli[.]view_slow_clients|cli[.]doc_commands'
     slow+='|cli[.]paper_quick|cli[.]paper_refuses_to_replace_a_paper|PaperQuick[.].*|Simd[.]LevelsGiveTheSameBits|Threads[.]ShearedOvalsAreBitIdentical.*'
     slow+='|Determinism[.]SameInputGivesBitIdenticalState|StressControl[.]ALargerCyclicStressRatioLiquefiesSooner'

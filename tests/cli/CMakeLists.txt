@@ -48,6 +48,10 @@ set_tests_properties(cli.threads_give_identical_series PROPERTIES FIXTURES_REQUI
 # --resume, gives the uninterrupted run's files byte for byte.
 ovaldem_case_script(cli.resume_after_kill resume.sh resume)
 set_tests_properties(cli.resume_after_kill PROPERTIES TIMEOUT 300)
+# Shear to gamma 250% (the top plate three cell widths on) stays sound, and
+# the run split over three invocations is the uninterrupted one byte for byte.
+ovaldem_case_script(cli.long_shear_split_in_three long_shear.sh long-shear)
+set_tests_properties(cli.long_shear_split_in_three PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "all checks passed")
 
 # No default deletes a run: a second run, a shear and a live view into a
 # folder that holds one refuse and leave every byte; --overwrite replaces it;

@@ -1,0 +1,194 @@
+# SPDX-License-Identifier: MIT
+"""The active band over the whole shear of the band-large-strain study.
+
+For every done point of `ovaldem sweep apps/studies/band-large-strain.toml`
+this measures the active band in each 2% window of its states (`ovaldem
+band STATES --window 0.02`: a window ending at every 1% of strain) and the
+mobilised friction over the same window (series.csv), then writes into
+MEDIA:
+
+- band-large-strain-windows.csv: a row per point and window (the sweep's
+  keys, gamma at the window's end, the FWHM, 10-90%, erf and rotation
+  widths and the centre in mean diameters, the centre over the height, the
+  friction): `ovaldem plot` draws it with `--x gamma`;
+- band-large-strain-steady.md: whether and from where each run's band is
+  steady, its width and friction there, and the means over the seeds with
+  their 95% intervals;
+- band-large-strain-fwhm.png and band-large-strain-centre.png: the FWHM and
+  the centre against gamma, a curve per size and shape (mean over the seeds,
+  bars their 95% interval).
+
+Steady, stated: the windows are grouped in blocks of 10% of strain (the ten
+windows ending in (0, 10%], (10, 20%], ...). A block agrees with the one
+before when the difference of their mean widths is no larger than the
+standard deviation of its own windows (the window-to-window spread). The
+band is steady from the start of block k-1 when block k and every block
+after it agree with the one before: at least 20% of strain with no drift
+beyond the spread. A run that never meets it is "not steady by gamma 100%".
+
+    python3 apps/studies/band_large_strain.py OVALDEM STUDY_DIR MEDIA_DIR
+"""
+import csv
+import io
+import json
+import math
+import pathlib
+import statistics
+import subprocess
+import sys
+import tomllib
+
+STEM = "band-large-strain"
+BLOCK = 0.10  # strain per block of the steady test
+# Student's t, two-sided 95%, by degrees of freedom (a table, not a result).
+T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
+# ovaldem band's columns and the windows CSV's (the sweep's names, which `ovaldem plot` labels).
+WIDTHS = {"fwhm_d": "active_band_fwhm_d", "w10_90_d": "active_band_10_90_d", "erf_d": "active_band_erf_d",
+          "rotation_d": "active_band_rotation_d"}
+
+
+def run_windows(ovaldem, point_dir):
+    """The band CSV of a point's states (windows of 2%), less the first state's empty row."""
+    out = subprocess.run([ovaldem, "--quiet", "band", str(point_dir / "states"), "--window", "0.02"],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        raise SystemExit(f"{STEM}: ovaldem band {point_dir}/states failed: {out.stderr.strip()}")
+    return [r for r in csv.DictReader(io.StringIO(out.stdout)) if r["fwhm_d"] != ""]
+
+
+def window_friction(series, gamma0, gamma1):
+    """The mean mobilised friction angle over the samples with gamma in (gamma0, gamma1]."""
+    values = [f for g, f in series if gamma0 < g <= gamma1]
+    return statistics.fmean(values) if values else math.nan
+
+
+def steady_from(values):
+    """(gamma where the band is steady from, or None) under the block test of the module's doc.
+    values: (gamma at the window's end, width)."""
+    blocks = {}
+    for gamma, w in values:
+        blocks.setdefault(min(int((gamma - 1e-9) / BLOCK), 9), []).append(w)
+    keys = sorted(blocks)
+    agree = {}
+    for before, k in zip(keys, keys[1:]):
+        spread = statistics.stdev(blocks[k]) if len(blocks[k]) > 1 else 0.0
+        agree[k] = abs(statistics.fmean(blocks[k]) - statistics.fmean(blocks[before])) <= spread
+    start = None
+    for k in reversed(keys[1:]):
+        if not agree[k]:
+            break
+        start = k - 1
+    return None if start is None else start * BLOCK
+
+
+def interval(values, digits=1):
+    """'mean [lo, hi]' of the seeds (Student's t), or the one value."""
+    if len(values) == 1:
+        return f"{values[0]:.{digits}f} (one seed)"
+    m = statistics.fmean(values)
+    h = T95[len(values) - 1] * statistics.stdev(values) / math.sqrt(len(values))
+    return f"{m:.{digits}f} [{m - h:.{digits}f}, {m + h:.{digits}f}]"
+
+
+def shape_name(flatness):
+    return "circles" if float(flatness) == 1.0 else f"ovals {float(flatness):g}"
+
+
+def main():
+    if len(sys.argv) != 4:
+        raise SystemExit(__doc__.strip().splitlines()[-1].strip())
+    ovaldem, study, media = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+    manifest = json.loads((study / "manifest.json").read_text(encoding="utf-8"))
+    points = manifest["points"]
+    for p in points:  # the manifest's states are as of the sweep's start: a run is done once summarised
+        p["state"] = "done" if (study / p["name"] / "summary.json").exists() else "not done"
+    done = [p for p in points if p["state"] == "done"]
+    rows, runs = [], []
+    for p in done:
+        d = study / p["name"]
+        case = tomllib.loads((d / "case.toml").read_text(encoding="utf-8"))
+        summary = json.loads((d / "summary.json").read_text(encoding="utf-8"))
+        mean_d = (case["elements"]["diameter_min"] + case["elements"]["diameter_max"]) / 2
+        height_d = summary["height_m"] / mean_d
+        series = [(float(r["gamma"]), float(r["friction_deg"])) for r in csv.DictReader(open(d / "series.csv"))]
+        keys = {"elements.count": case["elements"]["count"], "elements.flatness": case["elements"]["flatness"],
+                "seed": case["seed"]}
+        windows = run_windows(ovaldem, d)
+        for w in windows:
+            g, g0 = float(w["gamma"]), float(w["gamma0"])
+            rows.append({"point": f"{p['name']}@{g:.2f}", "state": "done", **keys, "gamma": f"{g:.4f}",
+                         **{name: w[k] for k, name in WIDTHS.items()}, "active_band_centre_d": w["centre_d"],
+                         "centre_over_height": f"{float(w['centre_d']) / height_d:.4f}",
+                         "friction_deg": f"{window_friction(series, g0, g):.4f}"})
+        fwhm = [(float(w["gamma"]), float(w["fwhm_d"])) for w in windows]
+        start = steady_from(fwhm)
+        run = {"name": p["name"], **keys, "commit": summary["ovaldem_commit"][:7], "height_d": height_d, "steady_from": start,
+               "final_gamma": summary["final_gamma"], "energy_balance_error": summary["energy_balance_error"],
+               "max_energy_balance_error": summary["max_energy_balance_error"], "kappa_min": summary["kappa_min"],
+               "shear_wall_s": summary.get("shear_wall_s"), "prepare_wall_s": summary.get("prepare_wall_s")}
+        if start is not None:
+            steady = [w for w in windows if float(w["gamma"]) > start + 1e-9]
+            for k in list(WIDTHS) + ["centre_d"]:
+                vals = [float(w[k]) for w in steady if w[k] != ""]
+                run[k] = (statistics.fmean(vals), statistics.stdev(vals))
+            run["friction_deg"] = window_friction(series, start, 2.0)
+        runs.append(run)
+
+    media.mkdir(parents=True, exist_ok=True)
+    header = ["point", "state", "elements.count", "elements.flatness", "seed", "gamma"] + list(WIDTHS.values()) + [
+        "active_band_centre_d", "centre_over_height", "friction_deg"]
+    with open(media / f"{STEM}-windows.csv", "w", newline="", encoding="utf-8") as f:
+        out = csv.DictWriter(f, fieldnames=header, lineterminator="\n")
+        out.writeheader()
+        out.writerows(rows)
+    (media / f"{STEM}-steady.md").write_text(steady_table(manifest, done, runs), encoding="utf-8")
+    for column, what, title in [("active_band_fwhm_d", "fwhm", "The active band's FWHM over 2% windows"),
+                                ("centre_over_height", "centre", "The active band's centre over the height")]:
+        subprocess.run([ovaldem, "--quiet", "plot", str(media / f"{STEM}-windows.csv"), "--x", "gamma", "--y", column,
+                        "--by", "elements.count,elements.flatness", "--title", title,
+                        "-o", str(media / f"{STEM}-{what}.png")], check=True)
+    print(f"{STEM}: {len(done)} of {len(points)} points measured, {len(rows)} windows -> {media}")
+
+
+def steady_table(manifest, done, runs):
+    points = manifest["points"]
+    commit = subprocess.run(["git", "log", "-1", "--format=%h"], capture_output=True, text=True,
+                            cwd=pathlib.Path(__file__).parent).stdout.strip()
+    lines = [f"Written by `python3 apps/studies/band_large_strain.py` at {commit} from {len(done)} of "
+             f"{len(points)} points of `ovaldem sweep apps/studies/band-large-strain.toml`, whose runs were made "
+             f"at {', '.join(sorted({r['commit'] for r in runs}))}"
+             + ("" if len(done) == len(points) else
+                f" (not yet done: {', '.join(p['name'] for p in points if p['state'] != 'done')})") + ".",
+             "", "Each run (widths and centre in mean diameters, mean +- sd over the steady windows; "
+             "friction over the steady strain):", "",
+             "| elements | shape | seed | height [d] | steady from gamma | FWHM | 10-90% | rotation s | centre | "
+             "centre / height | friction [deg] | energy balance (max) | kappa_min |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in sorted(runs, key=lambda r: (r["elements.count"], -r["elements.flatness"], r["seed"])):
+        head = f"| {r['elements.count']} | {shape_name(r['elements.flatness'])} | {r['seed']} | {r['height_d']:.0f} | "
+        tail = f" | {r['max_energy_balance_error']:.1e} | {r['kappa_min']:.0f} |"
+        if r["steady_from"] is None:
+            lines.append(head + "not steady by 100% | -- | -- | -- | -- | -- | --" + tail)
+            continue
+        cells = [f"{r[k][0]:.1f} +- {r[k][1]:.1f}" for k in ("fwhm_d", "w10_90_d", "rotation_d", "centre_d")]
+        lines.append(head + f"{r['steady_from']:.0%} | " + " | ".join(cells)
+                     + f" | {r['centre_d'][0] / r['height_d']:.2f} | {r['friction_deg']:.1f}" + tail)
+    lines += ["", "Over the seeds whose band is steady (mean [95% interval], Student's t):", "",
+              "| elements | shape | steady | FWHM | 10-90% | rotation s | centre / height | friction [deg] |",
+              "|---|---|---|---|---|---|---|---|"]
+    groups = {}
+    for r in runs:
+        groups.setdefault((r["elements.count"], -r["elements.flatness"]), []).append(r)
+    for (count, flat), rs in sorted(groups.items()):
+        steady = [r for r in rs if r["steady_from"] is not None]
+        cells = ["--"] * 5
+        if steady:
+            cells = [interval([r[k][0] for r in steady]) for k in ("fwhm_d", "w10_90_d", "rotation_d")]
+            cells.append(interval([r["centre_d"][0] / r["height_d"] for r in steady], 2))
+            cells.append(interval([r["friction_deg"] for r in steady]))
+        lines.append(f"| {count} | {shape_name(-flat)} | {len(steady)} of {len(rs)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    main()
