@@ -11,20 +11,23 @@ MEDIA:
   keys, gamma at the window's end, the FWHM, 10-90%, erf and rotation
   widths and the centre in mean diameters, the centre over the height, the
   friction): `ovaldem plot` draws it with `--x gamma`;
+- band-large-strain-blocks.csv: the same per block of 10% of strain (the
+  means over the ten windows ending in (0, 10%], (10, 20%], ...), gamma at
+  the block's middle;
 - band-large-strain-steady.md: whether and from where each run's band is
   steady, its width and friction there, and the means over the seeds with
   their 95% intervals;
-- band-large-strain-fwhm.png and band-large-strain-centre.png: the FWHM and
-  the centre against gamma, a curve per size and shape (mean over the seeds,
-  bars their 95% interval).
+- band-large-strain-fwhm.png and band-large-strain-centre.png: the block
+  means of the FWHM and of the centre over the height against gamma, a curve
+  per size and shape (the mean over the seeds, bars their range; a 2% window
+  alone wanders by several diameters from one to the next).
 
-Steady, stated: the windows are grouped in blocks of 10% of strain (the ten
-windows ending in (0, 10%], (10, 20%], ...). A block agrees with the one
-before when the difference of their mean widths is no larger than the
-standard deviation of its own windows (the window-to-window spread). The
-band is steady from the start of block k-1 when block k and every block
-after it agree with the one before: at least 20% of strain with no drift
-beyond the spread. A run that never meets it is "not steady by gamma 100%".
+Steady, stated: the FWHM is steady from gamma_s, the least multiple of 10%
+up to 70% (so that at least 30% of strain is left) for which the
+least-squares line through the windows ending in (gamma_s, 100%] changes
+over that span by less than the standard deviation of the windows about it:
+no drift beyond the window-to-window spread. A run that never meets it is
+"not steady by gamma 100%".
 
     python3 apps/studies/band_large_strain.py OVALDEM STUDY_DIR MEDIA_DIR
 """
@@ -39,12 +42,15 @@ import sys
 import tomllib
 
 STEM = "band-large-strain"
-BLOCK = 0.10  # strain per block of the steady test
+BLOCK = 0.10  # strain per block
 # Student's t, two-sided 95%, by degrees of freedom (a table, not a result).
 T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
 # ovaldem band's columns and the windows CSV's (the sweep's names, which `ovaldem plot` labels).
 WIDTHS = {"fwhm_d": "active_band_fwhm_d", "w10_90_d": "active_band_10_90_d", "erf_d": "active_band_erf_d",
           "rotation_d": "active_band_rotation_d"}
+
+
+BLOCK_COLUMNS = list(WIDTHS.values()) + ["active_band_centre_d", "centre_over_height", "friction_deg"]
 
 
 def run_windows(ovaldem, point_dir):
@@ -62,23 +68,40 @@ def window_friction(series, gamma0, gamma1):
     return statistics.fmean(values) if values else math.nan
 
 
+def drift_within_spread(values):
+    """Whether the least-squares line through (gamma, width) changes over its span by less than
+    the standard deviation of the widths about it."""
+    gs, ws = [g for g, _ in values], [w for _, w in values]
+    gm, wm = statistics.fmean(gs), statistics.fmean(ws)
+    slope = sum((g - gm) * (w - wm) for g, w in values) / sum((g - gm) ** 2 for g in gs)
+    residual = statistics.stdev([w - wm - slope * (g - gm) for g, w in values])
+    return abs(slope) * (max(gs) - min(gs)) < residual
+
+
 def steady_from(values):
-    """(gamma where the band is steady from, or None) under the block test of the module's doc.
-    values: (gamma at the window's end, width)."""
+    """The gamma the band is steady from under the module's test, or None. values: (gamma at the
+    window's end, width)."""
+    for k in range(8):
+        if drift_within_spread([(g, w) for g, w in values if g > k * BLOCK + 1e-9]):
+            return k * BLOCK
+    return None
+
+
+def block_rows(rows):
+    """A row per block of 10%: the means of the windows' columns that end in it."""
     blocks = {}
-    for gamma, w in values:
-        blocks.setdefault(min(int((gamma - 1e-9) / BLOCK), 9), []).append(w)
-    keys = sorted(blocks)
-    agree = {}
-    for before, k in zip(keys, keys[1:]):
-        spread = statistics.stdev(blocks[k]) if len(blocks[k]) > 1 else 0.0
-        agree[k] = abs(statistics.fmean(blocks[k]) - statistics.fmean(blocks[before])) <= spread
-    start = None
-    for k in reversed(keys[1:]):
-        if not agree[k]:
-            break
-        start = k - 1
-    return None if start is None else start * BLOCK
+    for r in rows:
+        blocks.setdefault(min(int((float(r["gamma"]) - 1e-9) / BLOCK), 9), []).append(r)
+    out = []
+    for k, rs in sorted(blocks.items()):
+        row = {key: rs[0][key] for key in ("elements.count", "elements.flatness", "seed")}
+        row.update({"point": rs[0]["point"].split("@")[0] + f"@{k * 10}-{k * 10 + 10}%", "state": "done",
+                    "gamma": f"{(k + 0.5) * BLOCK:.2f}", "windows": len(rs)})
+        for key in BLOCK_COLUMNS:
+            vals = [float(r[key]) for r in rs if r[key] != ""]
+            row[key] = f"{statistics.fmean(vals):.4f}" if vals else ""
+        out.append(row)
+    return out
 
 
 def interval(values, digits=1):
@@ -103,7 +126,7 @@ def main():
     for p in points:  # the manifest's states are as of the sweep's start: a run is done once summarised
         p["state"] = "done" if (study / p["name"] / "summary.json").exists() else "not done"
     done = [p for p in points if p["state"] == "done"]
-    rows, runs = [], []
+    rows, blocks, runs = [], [], []
     for p in done:
         d = study / p["name"]
         case = tomllib.loads((d / "case.toml").read_text(encoding="utf-8"))
@@ -114,12 +137,14 @@ def main():
         keys = {"elements.count": case["elements"]["count"], "elements.flatness": case["elements"]["flatness"],
                 "seed": case["seed"]}
         windows = run_windows(ovaldem, d)
+        first = len(rows)
         for w in windows:
             g, g0 = float(w["gamma"]), float(w["gamma0"])
             rows.append({"point": f"{p['name']}@{g:.2f}", "state": "done", **keys, "gamma": f"{g:.4f}",
                          **{name: w[k] for k, name in WIDTHS.items()}, "active_band_centre_d": w["centre_d"],
                          "centre_over_height": f"{float(w['centre_d']) / height_d:.4f}",
                          "friction_deg": f"{window_friction(series, g0, g):.4f}"})
+        blocks += block_rows(rows[first:])
         fwhm = [(float(w["gamma"]), float(w["fwhm_d"])) for w in windows]
         start = steady_from(fwhm)
         run = {"name": p["name"], **keys, "commit": summary["ovaldem_commit"][:7], "height_d": height_d, "steady_from": start,
@@ -135,17 +160,18 @@ def main():
         runs.append(run)
 
     media.mkdir(parents=True, exist_ok=True)
-    header = ["point", "state", "elements.count", "elements.flatness", "seed", "gamma"] + list(WIDTHS.values()) + [
-        "active_band_centre_d", "centre_over_height", "friction_deg"]
-    with open(media / f"{STEM}-windows.csv", "w", newline="", encoding="utf-8") as f:
-        out = csv.DictWriter(f, fieldnames=header, lineterminator="\n")
-        out.writeheader()
-        out.writerows(rows)
+    keys = ["point", "state", "elements.count", "elements.flatness", "seed", "gamma"]
+    for name, table, extra in [("windows", rows, []), ("blocks", blocks, ["windows"])]:
+        with open(media / f"{STEM}-{name}.csv", "w", newline="", encoding="utf-8") as f:
+            out = csv.DictWriter(f, fieldnames=keys + extra + BLOCK_COLUMNS, lineterminator="\n")
+            out.writeheader()
+            out.writerows(table)
     (media / f"{STEM}-steady.md").write_text(steady_table(manifest, done, runs), encoding="utf-8")
-    for column, what, title in [("active_band_fwhm_d", "fwhm", "The active band's FWHM over 2% windows"),
-                                ("centre_over_height", "centre", "The active band's centre over the height")]:
-        subprocess.run([ovaldem, "--quiet", "plot", str(media / f"{STEM}-windows.csv"), "--x", "gamma", "--y", column,
-                        "--by", "elements.count,elements.flatness", "--title", title,
+    for column, what, title in [
+            ("active_band_fwhm_d", "fwhm", "The active band's FWHM, mean of the 2% windows in each 10% of strain"),
+            ("centre_over_height", "centre", "The active band's centre over the height, mean in each 10% of strain")]:
+        subprocess.run([ovaldem, "--quiet", "plot", str(media / f"{STEM}-blocks.csv"), "--x", "gamma", "--y", column,
+                        "--by", "elements.count,elements.flatness", "--bars", "range", "--title", title,
                         "-o", str(media / f"{STEM}-{what}.png")], check=True)
     print(f"{STEM}: {len(done)} of {len(points)} points measured, {len(rows)} windows -> {media}")
 
