@@ -106,9 +106,16 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
   return world;
 }
 
+PreparationStage StageClock::close(std::string name, long steps, double dt, std::string ended_by) {
+  const std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now();
+  PreparationStage stage{std::move(name), steps, static_cast<double>(steps) * dt,
+                         std::chrono::duration<double>(now - start_).count(), std::move(ended_by)};
+  start_ = now;
+  return stage;
+}
+
 Settling settle(World& world, double ke_per_element, long max_steps, const std::function<void(double)>& progress,
                 double damping) {
-  using Clock = std::chrono::steady_clock;
   const double threshold = ke_per_element * static_cast<double>(world.particles().size());
   const double dt = world.params().dt;
   Settling out;
@@ -118,15 +125,11 @@ Settling settle(World& world, double ke_per_element, long max_steps, const std::
                         "the settling energy fell below preparation.settled_ke_per_element per element"};
   std::size_t stage = 0;
   long stage_start = 0;
-  Clock::time_point stage_clock = Clock::now();
+  StageClock clock;
   auto close_stage = [&](const std::string& ended_by) {
-    const Clock::time_point now = Clock::now();
-    const long n = out.steps - stage_start;
-    out.stages.push_back({names[stage], n, static_cast<double>(n) * dt,
-                          std::chrono::duration<double>(now - stage_clock).count(), ended_by});
+    out.stages.push_back(clock.close(names[stage], out.steps - stage_start, dt, ended_by));
     ++stage;
     stage_start = out.steps;
-    stage_clock = now;
   };
   double peak = 0.0;
   while (out.steps < max_steps) {

@@ -2,6 +2,7 @@
 #pragma once
 // Scenes written once and shared by the tests, the benchmarks and the app.
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -48,6 +49,18 @@ struct PreparationStage {
   double time = 0.0;     // simulated [s]
   double wall = 0.0;     // wall-clock [s]
   std::string ended_by;  // the criterion that ended it
+};
+
+// The wall clock of a preparation's stages, one after another: `close`
+// makes a stage's record from its steps and what ended it, with the wall
+// time since the last close (or since the clock was made), and starts the
+// next stage's time.
+class StageClock {
+ public:
+  PreparationStage close(std::string name, long steps, double dt, std::string ended_by);
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 // What `settle` did: its steps and its three stages. The fall ends once the settling energy has fallen below half its

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "solver/specimen.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -98,7 +97,7 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
 
   // Compress until the stress has stayed within tolerance, with the bed at
   // rest, for 10,000 consecutive steps.
-  const auto compression_start = std::chrono::steady_clock::now();
+  StageClock clock;
   long steps = 0, within = 0;
   while (within < 10000) {
     world.step();
@@ -116,9 +115,8 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
     }
   }
   std::vector<PreparationStage> stages = std::move(settling.stages);
-  stages.push_back({"compression", steps, static_cast<double>(steps) * base.dt,
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - compression_start).count(),
-                    "sigma_v within compression.tolerance of sigma_v0, the bed at rest, for 10,000 steps"});
+  stages.push_back(clock.close("compression", steps, base.dt,
+                               "sigma_v within compression.tolerance of sigma_v0, the bed at rest, for 10,000 steps"));
   const double phi = specimen_packing_fraction(world);
   const double height = world.top().y - world.bottom().y;
   return Specimen{std::move(world), phi, (1.0 - phi) / phi, height, std::move(stages)};
