@@ -48,8 +48,6 @@ T95 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8:
 # ovaldem band's columns and the windows CSV's (the sweep's names, which `ovaldem plot` labels).
 WIDTHS = {"fwhm_d": "active_band_fwhm_d", "w10_90_d": "active_band_10_90_d", "erf_d": "active_band_erf_d",
           "rotation_d": "active_band_rotation_d"}
-
-
 BLOCK_COLUMNS = list(WIDTHS.values()) + ["active_band_centre_d", "centre_over_height", "friction_deg"]
 
 
@@ -117,6 +115,34 @@ def shape_name(flatness):
     return "circles" if float(flatness) == 1.0 else f"ovals {float(flatness):g}"
 
 
+def measure_point(ovaldem, d, name):
+    """A done point's windows, its blocks and its run record (the steady band's values where it has one)."""
+    case = tomllib.loads((d / "case.toml").read_text(encoding="utf-8"))
+    summary = json.loads((d / "summary.json").read_text(encoding="utf-8"))
+    mean_d = (case["elements"]["diameter_min"] + case["elements"]["diameter_max"]) / 2
+    height_d = summary["height_m"] / mean_d
+    with open(d / "series.csv", encoding="utf-8") as f:
+        series = [(float(r["gamma"]), float(r["friction_deg"])) for r in csv.DictReader(f)]
+    keys = {"elements.count": case["elements"]["count"], "elements.flatness": case["elements"]["flatness"],
+            "seed": case["seed"]}
+    windows = run_windows(ovaldem, d)
+    rows = [{"point": f"{name}@{float(w['gamma']):.2f}", "state": "done", **keys, "gamma": f"{float(w['gamma']):.4f}",
+             **{column: w[k] for k, column in WIDTHS.items()}, "active_band_centre_d": w["centre_d"],
+             "centre_over_height": f"{float(w['centre_d']) / height_d:.4f}",
+             "friction_deg": f"{window_friction(series, float(w['gamma0']), float(w['gamma'])):.4f}"}
+            for w in windows]
+    start = steady_from([(float(w["gamma"]), float(w["fwhm_d"])) for w in windows])
+    run = {**keys, "commit": summary["ovaldem_commit"][:7], "height_d": height_d, "steady_from": start,
+           "max_energy_balance_error": summary["max_energy_balance_error"], "kappa_min": summary["kappa_min"]}
+    if start is not None:
+        steady = [w for w in windows if float(w["gamma"]) > start + 1e-9]
+        for k in list(WIDTHS) + ["centre_d"]:
+            vals = [float(w[k]) for w in steady if w[k] != ""]
+            run[k] = (statistics.fmean(vals), statistics.stdev(vals))
+        run["friction_deg"] = window_friction(series, start, math.inf)
+    return rows, block_rows(rows), run
+
+
 def main():
     if len(sys.argv) != 4:
         raise SystemExit(__doc__.strip().splitlines()[-1].strip())
@@ -128,35 +154,9 @@ def main():
     done = [p for p in points if p["state"] == "done"]
     rows, blocks, runs = [], [], []
     for p in done:
-        d = study / p["name"]
-        case = tomllib.loads((d / "case.toml").read_text(encoding="utf-8"))
-        summary = json.loads((d / "summary.json").read_text(encoding="utf-8"))
-        mean_d = (case["elements"]["diameter_min"] + case["elements"]["diameter_max"]) / 2
-        height_d = summary["height_m"] / mean_d
-        series = [(float(r["gamma"]), float(r["friction_deg"])) for r in csv.DictReader(open(d / "series.csv"))]
-        keys = {"elements.count": case["elements"]["count"], "elements.flatness": case["elements"]["flatness"],
-                "seed": case["seed"]}
-        windows = run_windows(ovaldem, d)
-        first = len(rows)
-        for w in windows:
-            g, g0 = float(w["gamma"]), float(w["gamma0"])
-            rows.append({"point": f"{p['name']}@{g:.2f}", "state": "done", **keys, "gamma": f"{g:.4f}",
-                         **{name: w[k] for k, name in WIDTHS.items()}, "active_band_centre_d": w["centre_d"],
-                         "centre_over_height": f"{float(w['centre_d']) / height_d:.4f}",
-                         "friction_deg": f"{window_friction(series, g0, g):.4f}"})
-        blocks += block_rows(rows[first:])
-        fwhm = [(float(w["gamma"]), float(w["fwhm_d"])) for w in windows]
-        start = steady_from(fwhm)
-        run = {"name": p["name"], **keys, "commit": summary["ovaldem_commit"][:7], "height_d": height_d, "steady_from": start,
-               "final_gamma": summary["final_gamma"], "energy_balance_error": summary["energy_balance_error"],
-               "max_energy_balance_error": summary["max_energy_balance_error"], "kappa_min": summary["kappa_min"],
-               "shear_wall_s": summary.get("shear_wall_s"), "prepare_wall_s": summary.get("prepare_wall_s")}
-        if start is not None:
-            steady = [w for w in windows if float(w["gamma"]) > start + 1e-9]
-            for k in list(WIDTHS) + ["centre_d"]:
-                vals = [float(w[k]) for w in steady if w[k] != ""]
-                run[k] = (statistics.fmean(vals), statistics.stdev(vals))
-            run["friction_deg"] = window_friction(series, start, 2.0)
+        point_rows, point_blocks, run = measure_point(ovaldem, study / p["name"], p["name"])
+        rows += point_rows
+        blocks += point_blocks
         runs.append(run)
 
     media.mkdir(parents=True, exist_ok=True)
