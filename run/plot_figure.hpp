@@ -31,6 +31,7 @@ struct PlotCommandOptions {
   // The bars at each x: "ci95", the 95% confidence interval of the mean
   // (Student's t, run/interval.hpp; none for one row), or "range".
   std::string bars = "ci95";
+  std::string x_label, y_label;  // the axes' names ("": the columns')
 };
 // The figure run_plot writes, its metadata, and what it drew ("3 series").
 struct PlotFigure {

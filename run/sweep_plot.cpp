@@ -331,8 +331,10 @@ SweepPlot draw_sweep_plot(const TextTable& t, const std::string& path, const Swe
   render::PlotOptions p;
   p.width = o.width;
   p.height = o.height;
-  p.x_label = o.swap ? y_axis_name(o.y) : axis_name(o.x);
-  p.y_label = o.swap ? axis_name(o.x) : y_axis_name(o.y);
+  p.x_label = !o.x_label.empty() ? o.x_label : o.swap ? y_axis_name(o.y) : axis_name(o.x);
+  p.y_label = !o.y_label.empty() ? o.y_label : o.swap ? axis_name(o.x) : y_axis_name(o.y);
+  out.x_label = p.x_label;
+  out.y_label = p.y_label;
   p.title = o.title;
   p.log_x = o.log_x;
   if (o.swap)

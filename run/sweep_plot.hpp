@@ -30,6 +30,7 @@ struct SweepPlotOptions {
   std::string levels;          // KEY=A,B,...: these rows as horizontal levels across the figure ("" none)
   int width = 1200, height = 900;
   std::string title;
+  std::string x_label, y_label;  // the axes' names ("": the columns' labels, as axis_name gives them)
 };
 
 // Where a point's dot landed on the figure [px], so that a click finds it.
@@ -41,6 +42,7 @@ struct SweepDot {
 struct SweepPlot {
   render::Plot plot;
   std::size_t curves = 0, rows = 0;  // curves drawn, rows they use
+  std::string x_label, y_label;      // the axes' names as drawn
   std::vector<SweepDot> dots;        // a dot per row used
   // What was drawn: each curve's rows as dots, then its means with their
   // bars (y_lo, y_hi; x_lo, x_hi swapped), then its run-outs.

@@ -113,6 +113,10 @@ void add_plot_options(CLI::App& cmd, run::PlotCommandOptions& o) {
                  "sweep.csv: KEY=A,B,...: the rows with these values of KEY as horizontal levels, their mean and "
                  "95% interval across the figure (e.g. elements.flatness=0.8,0.5 beside disks against mu_r)")
       ->needs(x);
+  cmd.add_option("--x-label", o.x_label, "sweep.csv: the horizontal axis's name (default: its column's label)")
+      ->needs(x);
+  cmd.add_option("--y-label", o.y_label, "sweep.csv: the vertical axis's name (default: its columns' label)")
+      ->needs(x);
 }
 
 }  // namespace ovaldem::options

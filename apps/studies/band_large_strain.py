@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: MIT
 """The active band over the whole shear of the band-large-strain study.
 
-For every done point of `ovaldem sweep apps/studies/band-large-strain.toml`
-this measures the active band in each 2% window of its states (`ovaldem
+It gathers the study's table (`ovaldem sweep --collect`: MEDIA gets
+band-large-strain-sweep.csv and .md) and its circles-against-ovals
+comparison over the last third of the shear (`--compare`, into
+band-large-strain-compare.md). For every done point it measures the active band in each 2% window of its states (`ovaldem
 band STATES --window 0.02`: a window ending at every 1% of strain) and the
 mobilised friction over the same window (series.csv), then writes into
 MEDIA:
@@ -35,12 +37,15 @@ import csv
 import io
 import json
 import math
+import os
 import pathlib
+import shutil
 import statistics
 import subprocess
 import sys
 import tomllib
 
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 STEM = "band-large-strain"
 BLOCK = 0.10  # strain per block
 # Student's t, two-sided 95%, by degrees of freedom (a table, not a result).
@@ -146,7 +151,7 @@ def measure_point(ovaldem, d, name):
 def main():
     if len(sys.argv) != 4:
         raise SystemExit(__doc__.strip().splitlines()[-1].strip())
-    ovaldem, study, media = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
+    ovaldem, study, media = str(pathlib.Path(sys.argv[1]).resolve()), pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
     manifest = json.loads((study / "manifest.json").read_text(encoding="utf-8"))
     points = manifest["points"]
     for p in points:  # the manifest's states are as of the sweep's start: a run is done once summarised
@@ -160,6 +165,15 @@ def main():
         runs.append(run)
 
     media.mkdir(parents=True, exist_ok=True)
+    study_file = os.path.relpath(manifest["study_file"], ROOT)  # run from the repository's root, as the docs say
+    sweep = [ovaldem, "--quiet", "sweep", study_file, "-o", str(study.resolve())]
+    subprocess.run(sweep + ["--collect"], check=True, capture_output=True, cwd=ROOT)
+    for ext in ("csv", "md"):
+        shutil.copyfile(study / f"sweep.{ext}", media / f"{STEM}-sweep.{ext}")
+    compare = subprocess.run(sweep + ["--compare"], check=True, capture_output=True, text=True, cwd=ROOT).stdout
+    (media / f"{STEM}-compare.md").write_text(
+        f"`ovaldem sweep apps/studies/{STEM}.toml --compare` (over the last third of the shear, gamma 67-100%):\n\n"
+        f"```text\n{compare.strip()}\n```\n", encoding="utf-8")
     keys = ["point", "state", "elements.count", "elements.flatness", "seed", "gamma"]
     for name, table, extra in [("windows", rows, []), ("blocks", blocks, ["windows"])]:
         with open(media / f"{STEM}-{name}.csv", "w", newline="", encoding="utf-8") as f:
@@ -167,19 +181,21 @@ def main():
             out.writeheader()
             out.writerows(table)
     (media / f"{STEM}-steady.md").write_text(steady_table(manifest, done, runs), encoding="utf-8")
-    for column, what, title in [
-            ("active_band_fwhm_d", "fwhm", "The active band's FWHM, mean of the 2% windows in each 10% of strain"),
-            ("centre_over_height", "centre", "The active band's centre over the height, mean in each 10% of strain")]:
+    for column, what, y_label, title in [
+            ("active_band_fwhm_d", "fwhm", "active band, FWHM [d]",
+             "The active band's FWHM, mean of the 2% windows in each 10% of strain"),
+            ("centre_over_height", "centre", "active band centre / specimen height",
+             "The active band's centre, mean of the 2% windows in each 10% of strain")]:
         subprocess.run([ovaldem, "--quiet", "plot", str(media / f"{STEM}-blocks.csv"), "--x", "gamma", "--y", column,
                         "--by", "elements.count,elements.flatness", "--bars", "range", "--title", title,
+                        "--x-label", "shear strain gamma (the middle of each 10%)", "--y-label", y_label,
                         "-o", str(media / f"{STEM}-{what}.png")], check=True)
     print(f"{STEM}: {len(done)} of {len(points)} points measured, {len(rows)} windows -> {media}")
 
 
 def steady_table(manifest, done, runs):
     points = manifest["points"]
-    commit = subprocess.run(["git", "log", "-1", "--format=%h"], capture_output=True, text=True,
-                            cwd=pathlib.Path(__file__).parent).stdout.strip()
+    commit = subprocess.run(["git", "log", "-1", "--format=%h"], capture_output=True, text=True, cwd=ROOT).stdout.strip()
     lines = [f"Written by `python3 apps/studies/band_large_strain.py` at {commit} from {len(done)} of "
              f"{len(points)} points of `ovaldem sweep apps/studies/band-large-strain.toml`, whose runs were made "
              f"at {', '.join(sorted({r['commit'] for r in runs}))}"

@@ -27,8 +27,9 @@ The kinds of block:
   ratio;
 - media/preparation-scaling-sweep.csv: the preparation's stages -- the
   steps of each stage per element count, shape and cloud, and their growth;
-- media/band-large-strain-steady.md: the band at large strain -- written by
-  apps/studies/band_large_strain.py from the band-large-strain study's runs.
+- media/band-large-strain-steady.md and -compare.md: the band at large
+  strain, circles against ovals -- written by apps/studies/band_large_strain.py
+  from the band-large-strain study's runs.
 
     python3 doc_tables.py SOURCE_DIR [--update]
 """
@@ -226,6 +227,7 @@ def preparation_stages(text):
 
 MAKERS = {
     ("media/band-large-strain-steady.md", "the band at large strain"): whole_file,
+    ("media/band-large-strain-compare.md", "circles against ovals"): whole_file,
     ("media/preparation-scaling-sweep.csv", "the preparation's stages"): preparation_stages,
     ("media/rolling-step-cost.json", "the step's cost"): step_cost,
     ("media/liquefaction-sweep.csv", "N_L of each run"): liquefaction_table,

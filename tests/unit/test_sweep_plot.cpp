@@ -2,7 +2,8 @@
 // A study's figure (run/sweep_plot.hpp): the bars of three seeds at two
 // values of the parameter against intervals worked by hand, the range bars
 // against the samples' extremes, and the two figures told apart; a level
-// (--levels) against its mean and interval.
+// (--levels) against its mean and interval; the axes' names from the
+// columns' labels, or as given (--x-label, --y-label).
 
 #include <gtest/gtest.h>
 
@@ -144,6 +145,21 @@ TEST(SweepPlot, LevelsAreHorizontalLinesAtTheMeanAndItsInterval) {
           << e.what();
     }
   }
+}
+
+TEST(SweepPlot, AxesAreNamedByTheirColumnsUnlessNamedByHand) {
+  const SweepPlot by_columns = figure("ci95");
+  EXPECT_EQ(by_columns.x_label, "flatness (short / long axis)");
+  EXPECT_EQ(by_columns.y_label, "mobilised friction angle, peak [\xc2\xb0]");
+  SweepPlotOptions o;
+  o.x = "elements.flatness";
+  o.y = {"peak_friction_deg"};
+  o.x_label = "shape";
+  o.y_label = "friction at the peak [deg]";
+  const SweepPlot named = draw_sweep_plot(parse_csv_text(kTable, "sweep.csv"), "sweep.csv", o);
+  EXPECT_EQ(named.x_label, "shape");
+  EXPECT_EQ(named.y_label, "friction at the peak [deg]");
+  EXPECT_EQ(named.rows, by_columns.rows);
 }
 
 }  // namespace

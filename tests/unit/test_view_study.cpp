@@ -108,7 +108,7 @@ TEST_F(ViewStudy, TheFigureIsTheTablesAndKnowsItsDots) {
   // The same figure as `ovaldem plot` draws from the table.
   const run::SweepPlot direct =
       run::draw_sweep_plot(run::parse_csv_text(run::sweep_csv_text(*study_, out_), "sweep.csv"), "sweep.csv",
-                           {"seed", {"peak_friction_deg"}, "", "ci95", false, false, "", "", 700, 500, ""});
+                           {"seed", {"peak_friction_deg"}, "", "ci95", false, false, "", "", 700, 500, "", "", ""});
   EXPECT_EQ(png.image.rgb, direct.plot.image.rgb);
 
   const auto unknown = c.Get("/api/study/plot?x=seed&y=no_such_column");
