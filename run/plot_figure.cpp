@@ -18,10 +18,9 @@ namespace {
 PlotFigure plot_sweep(const PlotCommandOptions& o) {
   if (o.inputs.size() != 1) throw std::invalid_argument("plot --x: give one sweep.csv");
   const std::string& path = o.inputs[0];
-  SweepPlot sweep =
-      draw_sweep_plot(read_csv_text(path), path,
-                      {o.x, o.y, o.by, o.bars, o.swap, o.log_x, o.runout, o.levels, o.width, o.height, o.title,
-                       o.x_label, o.y_label});
+  SweepPlot sweep = draw_sweep_plot(
+      read_csv_text(path), path,
+      {o.x, o.y, o.by, o.bars, o.swap, o.log_x, o.runout, o.levels, o.width, o.height, o.title, o.x_label, o.y_label});
   return {std::move(sweep.plot.image),
           {{"Software", solver::software_name()}, {"Plot", "sweep"}, {"Source", path}},
           std::to_string(sweep.curves) + " curves from " + std::to_string(sweep.rows) + " rows"};

@@ -115,8 +115,7 @@ void add_plot_options(CLI::App& cmd, run::PlotCommandOptions& o) {
       ->needs(x);
   cmd.add_option("--x-label", o.x_label, "sweep.csv: the horizontal axis's name (default: its column's label)")
       ->needs(x);
-  cmd.add_option("--y-label", o.y_label, "sweep.csv: the vertical axis's name (default: its columns' label)")
-      ->needs(x);
+  cmd.add_option("--y-label", o.y_label, "sweep.csv: the vertical axis's name (default: its columns' label)")->needs(x);
 }
 
 }  // namespace ovaldem::options
