@@ -27,6 +27,8 @@ The kinds of block:
   ratio;
 - media/preparation-scaling-sweep.csv: the preparation's stages -- the
   steps of each stage per element count, shape and cloud, and their growth;
+- media/settling-damping-sweep.csv: the damped settling -- each seed's
+  packing, coordination and steps per damping;
 - media/band-large-strain-steady.md and -compare.md: the band at large
   strain, circles against ovals -- written by apps/studies/band_large_strain.py
   from the band-large-strain study's runs.
@@ -194,6 +196,31 @@ def step_cost(text):
     return "\n".join(out) + "\n"
 
 
+def settling_damping(text):
+    """From the settling-damping sweep.csv: per damping, each seed's packing
+    fraction, coordination, settling steps and preparation steps."""
+    import csv
+    import io
+    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
+    stages = ["fall", "landing", "settling", "compression"]
+    out = ["| settling damping [1/s] | packing fraction, seeds 1 / 2 / 3 | coordination | settling [k steps] "
+           "| preparation [k steps] |", "|---|---|---|---|---|"]
+    for damping in dict.fromkeys(r["preparation.settling_damping"] for r in rows):
+        rs = sorted((r for r in rows if r["preparation.settling_damping"] == damping), key=lambda r: int(r["seed"]))
+
+        def cells(f):
+            return " / ".join(f(r) for r in rs)
+
+        def steps(r):
+            return sum(float(r["prepare_" + stage + "_steps"]) for stage in stages) / 1e3
+        packing = cells(lambda r: format(float(r["packing_fraction"]), ".4f"))
+        coordination = cells(lambda r: format(float(r["initial_coordination"]), ".2f"))
+        settling = cells(lambda r: format(float(r["prepare_settling_steps"]) / 1e3, ".0f"))
+        total = cells(lambda r: format(steps(r), ".0f"))
+        out.append(f"| {damping} | {packing} | {coordination} | {settling} | {total} |")
+    return "\n".join(out) + "\n"
+
+
 def preparation_stages(text):
     """From the preparation-scaling sweep.csv: each point's steps by stage
     (thousands), their total and its growth over the 1000 elements' of the
@@ -226,6 +253,7 @@ def preparation_stages(text):
 
 
 MAKERS = {
+    ("media/settling-damping-sweep.csv", "the damped settling"): settling_damping,
     ("media/band-large-strain-steady.md", "the band at large strain"): whole_file,
     ("media/band-large-strain-compare.md", "circles against ovals"): whole_file,
     ("media/preparation-scaling-sweep.csv", "the preparation's stages"): preparation_stages,
