@@ -25,7 +25,8 @@ from concurrent.futures import ThreadPoolExecutor
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 # The studies whose tables (media/STUDY-sweep.csv) the docs quote; the commit
 # each was made at is the last that changed the file (git log).
-TABLES = ["shape", "stiffness", "band-size", "liquefaction", "rolling", "rolling-liquefaction"]
+TABLES = ["shape", "stiffness", "band-size", "liquefaction", "rolling", "rolling-liquefaction", "settling-damping",
+          "band-large-strain"]
 # Not results: the point's name, state and wall times, its keys (the axes,
 # dotted, and the seed) and the cycles it was allowed.
 SKIP = {"point", "state", "wall_s", "prepare_wall_s", "shear_wall_s", "error", "seed", "max_cycles"}
