@@ -85,7 +85,9 @@ void write_preparation_stages(const fs::path& dir, const std::vector<solver::Pre
                     {"steps", s.steps},
                     {"time_s", rounded(s.time, 10)},
                     {"wall_s", rounded(s.wall, 4)},
-                    {"ended_by", s.ended_by}});
+                    {"ended_by", s.ended_by},
+                    {"rebuilds", s.rebuilds},
+                    {"free_flight_share", rounded(s.free_flight, 10)}});
   write_json_file((dir / "preparation.json").string(), {{"stages", list}});
 }
 
@@ -97,7 +99,8 @@ std::vector<solver::PreparationStage> read_preparation_stages(const fs::path& di
     for (const Json& s : *list)
       if (s.is_object())
         stages.push_back({s.value("stage", std::string()), s.value("steps", 0L), number_or(s, "time_s", 0.0),
-                          number_or(s, "wall_s", 0.0), s.value("ended_by", std::string())});
+                          number_or(s, "wall_s", 0.0), s.value("ended_by", std::string()), s.value("rebuilds", -1L),
+                          number_or(s, "free_flight_share", -1.0)});
   return stages;
 }
 

@@ -124,8 +124,9 @@ const std::vector<SummaryKey>& summary_keys() {
        "dissipated, over the shear"},
       {"prepare_wall_s", "wall time of the preparation of the specimen"},
       {"prepare_steps_by_stage",
-       "the preparation's stages (fall, landing, settling, compression): each one's steps, simulated time_s and "
-       "what ended it; with a density target, of the trial kept"},
+       "the preparation's stages (fall, landing, settling, compression): each one's steps, simulated time_s, "
+       "what ended it, its neighbour-list rebuilds and free_flight_share (of its element-steps, those in which the "
+       "element touched nothing, sampled every 1000 steps); with a density target, of the trial kept"},
       {"prepare_wall_s_by_stage", "the wall seconds of each stage of the preparation"},
       {"shear_wall_s", "wall time of the shear"},
       {"run_segments", "invocations the run took (each --resume adds one)"},
@@ -290,6 +291,8 @@ void add_preparation_stages(Json& j, const std::vector<solver::PreparationStage>
   Json steps = Json::object(), wall = Json::object();
   for (const solver::PreparationStage& s : stages) {
     steps[s.name] = {{"steps", s.steps}, {"time_s", rounded(s.time)}, {"ended_by", s.ended_by}};
+    if (s.rebuilds >= 0) steps[s.name]["rebuilds"] = s.rebuilds;  // -1: prepared before they were counted
+    if (s.free_flight >= 0.0) steps[s.name]["free_flight_share"] = rounded(s.free_flight, 4);
     wall[s.name] = rounded(s.wall, 4);
   }
   j["prepare_steps_by_stage"] = steps;

@@ -83,6 +83,8 @@ const std::vector<SweepColumn>& sweep_columns() {
       {"prepare_landing_steps", "steps of the preparation's landing", false},
       {"prepare_settling_steps", "steps of the preparation's settling", false},
       {"prepare_compression_steps", "steps of the preparation's compression", false},
+      {"prepare_steps_per_rebuild", "the preparation's steps per neighbour-list rebuild", false},
+      {"prepare_free_flight_share", "share of the preparation's element-steps in free flight", false},
       {"shear_wall_s", "wall time of the shear [s]", false},
       {"wall_s", "wall time [s]", true},
       {"run_segments", "runs of the process", false},
@@ -104,10 +106,23 @@ std::map<std::string, double> summary_values(const Json& j) {
   for (const SweepColumn& c : sweep_columns())
     if (const auto x = number(j, c.key)) v[c.key] = *x;
   if (v.count("prepare_wall_s") && v.count("shear_wall_s")) v["wall_s"] = v["prepare_wall_s"] + v["shear_wall_s"];
-  if (const auto stages = j.find("prepare_steps_by_stage"); stages != j.end() && stages->is_object())
-    for (const auto& [stage, record] : stages->items())
-      if (const auto x = record.is_object() ? number(record, "steps") : std::nullopt)
-        v["prepare_" + stage + "_steps"] = *x;
+  if (const auto stages = j.find("prepare_steps_by_stage"); stages != j.end() && stages->is_object()) {
+    // The whole preparation's cost figures, where every stage has them.
+    double steps = 0.0, rebuilds = 0.0, free_steps = 0.0;
+    bool counted = true;
+    for (const auto& [stage, record] : stages->items()) {
+      const auto x = record.is_object() ? number(record, "steps") : std::nullopt;
+      if (!x) continue;
+      v["prepare_" + stage + "_steps"] = *x;
+      const auto r = number(record, "rebuilds"), f = number(record, "free_flight_share");
+      counted = counted && r && f;
+      steps += *x;
+      rebuilds += r.value_or(0.0);
+      free_steps += *x * f.value_or(0.0);
+    }
+    if (counted && rebuilds > 0.0) v["prepare_steps_per_rebuild"] = rounded(steps / rebuilds, 4).get<double>();
+    if (counted && steps > 0.0) v["prepare_free_flight_share"] = rounded(free_steps / steps, 4).get<double>();
+  }
   if (const auto cycles = j.find("cycles"); cycles != j.end() && cycles->is_array())
     for (std::size_t k = 0; k < cycles->size(); ++k)
       for (const char* key : kCycleKeys)

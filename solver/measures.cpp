@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -28,6 +29,19 @@ double settling_energy(const Particles& p) {
 
 double coordination_number(const World& world) {
   return 2.0 * world.contact_count() / static_cast<double>(world.particles().size());
+}
+
+int free_element_count(const World& world) {
+  const std::size_t n = world.particles().size();
+  std::vector<std::uint8_t> touches(n, 0);
+  const ContactPairs& pairs = world.neighbors().pairs();
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (pairs.touching[k])
+      touches[static_cast<std::size_t>(pairs.i[k])] = touches[static_cast<std::size_t>(pairs.j[k])] = 1;
+  for (const Plate* plate : {&world.bottom(), &world.top()})
+    if (plate->touching.size() == n)
+      for (std::size_t s = 0; s < n; ++s) touches[s] |= plate->touching[s];
+  return static_cast<int>(std::count(touches.begin(), touches.end(), std::uint8_t{0}));
 }
 
 std::uint64_t state_hash(const Particles& p) {

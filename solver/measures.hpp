@@ -23,6 +23,10 @@ double settling_energy(const Particles& p);
 // Mean number of particle-particle contacts per element, 2 C / N.
 double coordination_number(const World& world);
 
+// Elements touching nothing, neither another element nor a plate, at the
+// last force evaluation: in free flight, as most of a falling cloud is.
+int free_element_count(const World& world);
+
 // FNV-1a hash of the bits of positions, angles and velocities, by element id.
 std::uint64_t state_hash(const Particles& p);
 

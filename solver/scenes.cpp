@@ -106,18 +106,30 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec) {
   return world;
 }
 
-PreparationStage StageClock::close(std::string name, long steps, double dt, std::string ended_by) {
+StageMeter::StageMeter(const World& world) : world_(world), rebuilds_at_start_(world.neighbors().rebuild_count()) {}
+
+void StageMeter::sample(long steps) { free_element_steps_ += static_cast<double>(steps) * free_element_count(world_); }
+
+PreparationStage StageMeter::close(std::string name, long steps, std::string ended_by) {
   const std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now();
-  PreparationStage stage{std::move(name), steps, static_cast<double>(steps) * dt,
-                         std::chrono::duration<double>(now - start_).count(), std::move(ended_by)};
+  const long rebuilds = world_.neighbors().rebuild_count();
+  const double element_steps = static_cast<double>(steps) * static_cast<double>(world_.particles().size());
+  PreparationStage stage{std::move(name),
+                         steps,
+                         static_cast<double>(steps) * world_.params().dt,
+                         std::chrono::duration<double>(now - start_).count(),
+                         std::move(ended_by),
+                         rebuilds - rebuilds_at_start_,
+                         element_steps > 0.0 ? free_element_steps_ / element_steps : 0.0};
   start_ = now;
+  rebuilds_at_start_ = rebuilds;
+  free_element_steps_ = 0.0;
   return stage;
 }
 
 Settling settle(World& world, double ke_per_element, long max_steps, const std::function<void(double)>& progress,
                 double damping) {
   const double threshold = ke_per_element * static_cast<double>(world.particles().size());
-  const double dt = world.params().dt;
   Settling out;
   const char* names[] = {"fall", "landing", "settling"};
   const char* ends[] = {"the settling energy fell below half its peak",
@@ -125,9 +137,9 @@ Settling settle(World& world, double ke_per_element, long max_steps, const std::
                         "the settling energy fell below preparation.settled_ke_per_element per element"};
   std::size_t stage = 0;
   long stage_start = 0;
-  StageClock clock;
+  StageMeter meter(world);
   auto close_stage = [&](const std::string& ended_by) {
-    out.stages.push_back(clock.close(names[stage], out.steps - stage_start, dt, ended_by));
+    out.stages.push_back(meter.close(names[stage], out.steps - stage_start, ended_by));
     ++stage;
     stage_start = out.steps;
   };
@@ -136,6 +148,7 @@ Settling settle(World& world, double ke_per_element, long max_steps, const std::
     const long chunk = std::min<long>(1000, max_steps - out.steps);
     world.run(chunk);
     out.steps += chunk;
+    meter.sample(chunk);
     if (progress) progress(static_cast<double>(out.steps) / static_cast<double>(max_steps));
     const double moving = settling_energy(std::as_const(world).particles());
     peak = std::max(peak, moving);

@@ -42,25 +42,37 @@ struct AssemblySpec {
 World make_free_fall(const WorldParams& params, const AssemblySpec& spec);
 
 // One stage of a preparation (issue 52: where its steps go): how many steps
-// it took, the simulated and the wall-clock time, and what ended it.
+// it took, the simulated and the wall-clock time, what ended it, and what
+// its steps cost: the neighbour-list rebuilds they made and the share of
+// its element-steps in which the element touched nothing (free flight: an
+// element on its way down costs a step like one in the bed). A record read
+// from a run prepared before ovaldem counted these holds -1 for both.
 struct PreparationStage {
   std::string name;  // "fall", "landing", "settling" or "compression"
   long steps = 0;
   double time = 0.0;     // simulated [s]
   double wall = 0.0;     // wall-clock [s]
   std::string ended_by;  // the criterion that ended it
+  long rebuilds = 0;
+  double free_flight = 0.0;  // in [0, 1], sampled at the 1000-step checks
 };
 
-// The wall clock of a preparation's stages, one after another: `close`
-// makes a stage's record from its steps and what ended it, with the wall
-// time since the last close (or since the clock was made), and starts the
-// next stage's time.
-class StageClock {
+// Measures a preparation's stages, one after another, on `world`: `sample`
+// counts the elements in free flight now for the `steps` taken since the
+// last sample; `close` makes a stage's record from its steps and what ended
+// it, with the wall time and the rebuilds since the last close (or since
+// the meter was made), and starts the next stage's.
+class StageMeter {
  public:
-  PreparationStage close(std::string name, long steps, double dt, std::string ended_by);
+  explicit StageMeter(const World& world);
+  void sample(long steps);
+  PreparationStage close(std::string name, long steps, std::string ended_by);
 
  private:
+  const World& world_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  long rebuilds_at_start_;
+  double free_element_steps_ = 0.0;
 };
 
 // What `settle` did: its steps and its three stages. The fall ends once the settling energy has fallen below half its

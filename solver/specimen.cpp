@@ -97,7 +97,7 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
 
   // Compress until the stress has stayed within tolerance, with the bed at
   // rest, for 10,000 consecutive steps.
-  StageClock clock;
+  StageMeter meter(world);
   long steps = 0, within = 0;
   while (within < 10000) {
     world.step();
@@ -105,7 +105,10 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
     const double error = std::abs(plate_stress(world, plate) / prep.sigma_v0 - 1.0);
     within = error < prep.stress_tolerance ? within + 1 : 0;
     if (within == 10000 && kinetic_energy(std::as_const(world).particles()) > threshold) within = 0;
-    if (progress && steps % 1000 == 0) progress(world, "compression", static_cast<double>(steps) / max_steps);
+    if (steps % 1000 == 0) {
+      meter.sample(1000);
+      if (progress) progress(world, "compression", static_cast<double>(steps) / max_steps);
+    }
     if (steps >= max_steps) {
       std::ostringstream msg;
       msg << "compression did not reach sigma_v0 = " << prep.sigma_v0 << " Pa within " << prep.max_time
@@ -114,8 +117,9 @@ Specimen prepare_one(const WorldParams& base, const PreparationParams& prep, con
       throw std::runtime_error(msg.str());
     }
   }
+  meter.sample(steps % 1000);
   std::vector<PreparationStage> stages = std::move(settling.stages);
-  stages.push_back(clock.close("compression", steps, base.dt,
+  stages.push_back(meter.close("compression", steps,
                                "sigma_v within compression.tolerance of sigma_v0, the bed at rest, for 10,000 steps"));
   const double phi = specimen_packing_fraction(world);
   const double height = world.top().y - world.bottom().y;

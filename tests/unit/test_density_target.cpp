@@ -56,7 +56,9 @@ TEST(DensityTarget, RelativeDensityIsMeasuredBetweenTheEnds) {
 }
 
 // The preparation says where its steps went: the four stages in order, each
-// ended by its criterion, together all the steps the specimen took.
+// ended by its criterion, together all the steps and all the neighbour-list
+// rebuilds the specimen took; the falling cloud is mostly in free flight,
+// the settled bed almost never.
 TEST(Preparation, ItsStepsAreAccountedByStage) {
   PreparationParams p;
   p.assembly.count = 150;
@@ -64,17 +66,23 @@ TEST(Preparation, ItsStepsAreAccountedByStage) {
   const Specimen s = prepare_specimen(small_cell(), p);
   ASSERT_EQ(s.stages.size(), 4u);
   const char* names[] = {"fall", "landing", "settling", "compression"};
-  long total = 0;
+  long total = 0, rebuilds = 0;
   for (std::size_t k = 0; k < 4; ++k) {
     const PreparationStage& stage = s.stages[k];
-    std::printf("%-12s %7ld steps, %.4f s, %.2f s wall: %s\n", stage.name.c_str(), stage.steps, stage.time, stage.wall,
-                stage.ended_by.c_str());
+    std::printf("%-12s %7ld steps, %.4f s, %.2f s wall, %ld rebuilds, %.3f in free flight: %s\n", stage.name.c_str(),
+                stage.steps, stage.time, stage.wall, stage.rebuilds, stage.free_flight, stage.ended_by.c_str());
     EXPECT_EQ(stage.name, names[k]);
     EXPECT_DOUBLE_EQ(stage.time, static_cast<double>(stage.steps) * small_cell().dt);
     EXPECT_GE(stage.wall, 0.0);
     EXPECT_EQ(stage.ended_by.find("max_time"), std::string::npos) << stage.name << ": " << stage.ended_by;
+    EXPECT_GE(stage.free_flight, 0.0);
+    EXPECT_LE(stage.free_flight, 1.0);
     total += stage.steps;
+    rebuilds += stage.rebuilds;
   }
+  EXPECT_EQ(rebuilds, s.world.neighbors().rebuild_count());
+  EXPECT_GT(s.stages[0].free_flight, 0.5);  // 22 rows of 7: only the lowest lands at once
+  EXPECT_LT(s.stages[2].free_flight, 0.1);
   EXPECT_GT(s.stages[0].steps, 0);      // the cloud falls before it lands
   EXPECT_GT(s.stages[3].steps, 10000);  // compression holds sigma_v0 for 10,000 steps
   EXPECT_EQ(total, s.world.step_count());

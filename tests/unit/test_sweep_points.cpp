@@ -94,5 +94,30 @@ TEST_F(SweepPoints, TheManifestAndTheTableSayTheSame) {
   EXPECT_THROW(t.index("void_ratio", "sweep.csv"), std::runtime_error);  // null: no value, no column
 }
 
+// sweep.csv's cost of a preparation (issue 52): steps per rebuild and the
+// share of element-steps in free flight over all its stages, weighted by
+// their steps; none where a stage was prepared before they were counted.
+TEST_F(SweepPoints, ThePreparationsCostIsSummedOverItsStages) {
+  const Json stage_a = {{"steps", 3000}, {"rebuilds", 100}, {"free_flight_share", 0.8}};
+  const Json stage_b = {{"steps", 1000}, {"rebuilds", 20}, {"free_flight_share", 0.0}};
+  const Json old_stage = {{"steps", 1000}};
+  for (int k : {1, 3}) {
+    const Json stages =
+        k == 1 ? Json{{"fall", stage_a}, {"landing", old_stage}} : Json{{"fall", stage_a}, {"landing", stage_b}};
+    write_json_file((point(k) / "summary.json").string(),
+                    {{"prepare_steps_by_stage", stages}, {"prepare_wall_s", 1.0}, {"shear_wall_s", 2.0}});
+    solver::write_text_file((point(k) / "final.state").string(), "");
+  }
+  EXPECT_EQ(collect_sweep(study_, out_), 2);
+  const TextTable t = read_csv_text((out_ / "sweep.csv").string());
+  const std::size_t per_rebuild = t.index("prepare_steps_per_rebuild", "sweep.csv");
+  const std::size_t free_flight = t.index("prepare_free_flight_share", "sweep.csv");
+  EXPECT_EQ(t.rows[3][per_rebuild], "33.33");  // 4000 steps, 120 rebuilds, to 4 digits
+  EXPECT_EQ(t.rows[3][free_flight], "0.6");    // (3000 x 0.8 + 1000 x 0) / 4000
+  EXPECT_EQ(t.rows[1][per_rebuild], "");
+  EXPECT_EQ(t.rows[1][free_flight], "");
+  EXPECT_EQ(t.rows[1][t.index("prepare_landing_steps", "sweep.csv")], "1000");
+}
+
 }  // namespace
 }  // namespace ovaldem::run
