@@ -27,8 +27,12 @@ The kinds of block:
   ratio;
 - media/preparation-scaling-sweep.csv: the preparation's stages -- the
   steps of each stage per element count, shape and cloud, and their growth;
+  and the preparation's cost -- the fall against the cloud's height, the
+  cost per element-step, the rebuilds and the free flight;
 - media/settling-damping-sweep.csv: the damped settling -- each seed's
-  packing, coordination and steps per damping;
+  packing, coordination and steps per damping; its sweep.md and
+  media/band-large-strain-sweep.md: today's 1000 ovals and 4000 elements --
+  the specimens' packing and coordination over the seeds;
 - media/band-large-strain-steady.md and -compare.md: the band at large
   strain, circles against ovals -- written by apps/studies/band_large_strain.py
   from the band-large-strain study's runs.
@@ -252,11 +256,95 @@ def preparation_stages(text):
     return "\n".join(out) + "\n"
 
 
+def specimen_intervals(label, keep):
+    """A maker: from a sweep.md's means, the packing fraction and the
+    coordination at the start of shear of the rows `keep` takes, each a
+    mean over the seeds with its 95% interval, and the commit of the runs."""
+    def make(text):
+        made = written_by(text).split(" The runs were made by ovaldem at commit ")[-1].rstrip(".")
+        cells = []
+        for row in mean_table(text):
+            name = keep(row)
+            if name:
+                cells.append(f"{name} (n = {row['n']}): packing fraction "
+                             f"{mean_and_interval(row['packing_fraction'])}, coordination "
+                             f"{mean_and_interval(row['initial_coordination'])}")
+        return f"{label}, runs at {made}: " + "; ".join(cells) + ".\n"
+    return make
+
+
+def shape_of(row):
+    return "disks" if float(row["elements.flatness"]) == 1.0 else f"ovals {float(row['elements.flatness']):g}"
+
+
+def preparation_cost(text):
+    """From the preparation-scaling sweep.csv: what a step of each
+    preparation costs and why -- the cloud's height and the fall's steps
+    over the 1000 elements', the square root of that height ratio (a fall
+    from rest lasts as long), the wall nanoseconds per element-step, the
+    steps per neighbour-list rebuild, the share of element-steps in free
+    flight and the wall time's growth if those cost nothing; then, for the
+    ovals from the lattice, the least steps the stages after the fall would
+    have to take, the same at both sizes, for the preparation at 16,000
+    elements to stay within 1.2 x 16 times that at 1000."""
+    import csv
+    import io
+    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
+    stages = ["fall", "landing", "settling", "compression"]
+
+    def steps(r, which=stages):
+        return sum(float(r[f"prepare_{s}_steps"]) for s in which)
+
+    def height(r):  # the bed's height goes as the elements per cell width
+        return float(r["elements.count"]) / float(r["cell.width"])
+
+    def ns(r):
+        return float(r["prepare_wall_s"]) / (steps(r) * float(r["elements.count"])) * 1e9
+
+    def free_wall(r):
+        return float(r["prepare_wall_s"]) * (1.0 - float(r["prepare_free_flight_share"]))
+
+    first = {(r["elements.flatness"], r["preparation.cloud"]): r for r in rows if r["elements.count"] == "1000"}
+    out = ["| elements | shape | cloud | height over 1000's | fall over 1000's | sqrt of the height's | "
+           "ns per element-step | over 1000's | steps per rebuild | free flight [% of element-steps] | "
+           "wall over 1000's, free flight free |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        shape = "disks" if float(r["elements.flatness"]) == 1.0 else f"ovals {float(r['elements.flatness']):g}"
+        b = first[(r["elements.flatness"], r["preparation.cloud"])]
+        h = height(r) / height(b)
+        out.append(f"| {r['elements.count']} | {shape} | {r['preparation.cloud']} | {h:.0f} | "
+                   f"{float(r['prepare_fall_steps']) / float(b['prepare_fall_steps']):.2f} | {h ** 0.5:.2f} | "
+                   f"{ns(r):.0f} | {ns(r) / ns(b):.2f} | {float(r['prepare_steps_per_rebuild']):.0f} | "
+                   f"{100 * float(r['prepare_free_flight_share']):.1f} | {free_wall(r) / free_wall(b):.1f} |")
+    small = first[("0.5", "lattice")]
+    large = next(r for r in rows if (r["elements.flatness"], r["preparation.cloud"], r["elements.count"])
+                 == ("0.5", "lattice", "16000"))
+    # With the stages after the fall taking the same R steps at both sizes
+    # (the best case: none grows) and the same cost per element-step, the
+    # ratio (F_16000 + R) / (F_1000 + R) is within 1.2 only for R at least:
+    fall_small, fall_large = steps(small, ["fall"]), steps(large, ["fall"])
+    least = (fall_large - 1.2 * fall_small) / 0.2
+    out.append("")
+    out.append(f"From rest, the ovals' fall from the lattice takes {fall_small / 1e3:.0f}k steps at 1000 elements and "
+               f"{fall_large / 1e3:.0f}k at 16,000. Were the stages after it to take the same steps at both sizes "
+               f"(none of them growing) at the same cost per element-step, the preparation at 16,000 would be "
+               f"within 1.2 x 16 times that at 1000 only if those stages took at least {least / 1e3:.0f}k steps, "
+               f"more than the 1000 ovals' whole preparation takes now ({steps(small) / 1e3:.0f}k).")
+    return "\n".join(out) + "\n"
+
+
 MAKERS = {
     ("media/settling-damping-sweep.csv", "the damped settling"): settling_damping,
     ("media/band-large-strain-steady.md", "the band at large strain"): whole_file,
     ("media/band-large-strain-compare.md", "circles against ovals"): whole_file,
     ("media/preparation-scaling-sweep.csv", "the preparation's stages"): preparation_stages,
+    ("media/preparation-scaling-sweep.csv", "the preparation's cost"): preparation_cost,
+    ("media/settling-damping-sweep.md", "today's 1000 ovals"): specimen_intervals(
+        "1000 elements (settling-damping, undamped)",
+        lambda r: "ovals 0.5" if r["preparation.settling_damping"] == "0" else None),
+    ("media/band-large-strain-sweep.md", "today's 4000 elements"): specimen_intervals(
+        "4000 elements (band-large-strain)", lambda r: shape_of(r) if r["elements.count"] == "4000" else None),
     ("media/rolling-step-cost.json", "the step's cost"): step_cost,
     ("media/liquefaction-sweep.csv", "N_L of each run"): liquefaction_table,
     ("media/rolling-sweep.md", "the rolling study's means"): rolling_tables,
