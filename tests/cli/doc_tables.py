@@ -286,7 +286,8 @@ def preparation_cost(text):
     flight and the wall time's growth if those cost nothing; then, for the
     ovals from the lattice, the least steps the stages after the fall would
     have to take, the same at both sizes, for the preparation at 16,000
-    elements to stay within 1.2 x 16 times that at 1000."""
+    elements to stay within 1.2 x 16 times that at 1000, and the most they
+    could take at 16,000 as they are at 1000."""
     import csv
     import io
     rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
@@ -330,7 +331,11 @@ def preparation_cost(text):
                f"{fall_large / 1e3:.0f}k at 16,000. Were the stages after it to take the same steps at both sizes "
                f"(none of them growing) at the same cost per element-step, the preparation at 16,000 would be "
                f"within 1.2 x 16 times that at 1000 only if those stages took at least {least / 1e3:.0f}k steps, "
-               f"more than the 1000 ovals' whole preparation takes now ({steps(small) / 1e3:.0f}k).")
+               f"more than the 1000 ovals' whole preparation takes now ({steps(small) / 1e3:.0f}k). As they are "
+               f"at 1000 elements, those stages would have to take at most "
+               f"{(1.2 * steps(small) - fall_large) / 1e3:.0f}k steps at 16,000, against the "
+               f"{steps(small, stages[1:]) / 1e3:.0f}k they take at 1000 and the "
+               f"{steps(large, stages[1:]) / 1e3:.0f}k at 16,000: fewer for a bed four times as tall.")
     return "\n".join(out) + "\n"
 
 
