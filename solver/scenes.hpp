@@ -44,9 +44,9 @@ World make_free_fall(const WorldParams& params, const AssemblySpec& spec);
 // One stage of a preparation (issue 52: where its steps go): how many steps
 // it took, the simulated and the wall-clock time, what ended it, and what
 // its steps cost: the neighbour-list rebuilds they made and the share of
-// its element-steps in which the element touched nothing (free flight: an
-// element on its way down costs a step like one in the bed). A record read
-// from a run prepared before ovaldem counted these holds -1 for both.
+// its element-steps in which the element touched nothing (free flight: the
+// most that a step skipping such elements could save). A record read from
+// a run prepared before ovaldem counted these holds -1 for both.
 struct PreparationStage {
   std::string name;  // "fall", "landing", "settling" or "compression"
   long steps = 0;
