@@ -39,6 +39,8 @@ The kinds of block:
 
     python3 doc_tables.py SOURCE_DIR [--update]
 """
+import csv
+import io
 import json
 import pathlib
 import re
@@ -153,9 +155,7 @@ def rolling_tables(text):
 def liquefaction_table(text):
     """From a liquefaction sweep.csv: N_L by sigma_v and by strain per
     material and seed, at each cyclic stress ratio (>N: not within N)."""
-    import csv
-    import io
-    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
+    rows = done_rows(text)
     csrs = sorted({float(r["shear.csr"]) for r in rows})
     groups = {}
     for r in rows:
@@ -200,13 +200,28 @@ def step_cost(text):
     return "\n".join(out) + "\n"
 
 
+# A preparation's stages, as sweep.csv's prepare_STAGE_steps name them.
+STAGES = ["fall", "landing", "settling", "compression"]
+
+
+def done_rows(text):
+    """The rows of a sweep.csv whose runs are done."""
+    return [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
+
+
+def prepare_steps(row, stages=STAGES):
+    """A sweep.csv row's preparation steps over `stages`."""
+    return sum(float(row[f"prepare_{s}_steps"]) for s in stages)
+
+
+def shape_of(row):
+    return "disks" if float(row["elements.flatness"]) == 1.0 else f"ovals {float(row['elements.flatness']):g}"
+
+
 def settling_damping(text):
     """From the settling-damping sweep.csv: per damping, each seed's packing
     fraction, coordination, settling steps and preparation steps."""
-    import csv
-    import io
-    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
-    stages = ["fall", "landing", "settling", "compression"]
+    rows = done_rows(text)
     out = ["| settling damping [1/s] | packing fraction, seeds 1 / 2 / 3 | coordination | settling [k steps] "
            "| preparation [k steps] |", "|---|---|---|---|---|"]
     for damping in dict.fromkeys(r["preparation.settling_damping"] for r in rows):
@@ -214,13 +229,10 @@ def settling_damping(text):
 
         def cells(f):
             return " / ".join(f(r) for r in rs)
-
-        def steps(r):
-            return sum(float(r["prepare_" + stage + "_steps"]) for stage in stages) / 1e3
         packing = cells(lambda r: format(float(r["packing_fraction"]), ".4f"))
         coordination = cells(lambda r: format(float(r["initial_coordination"]), ".2f"))
         settling = cells(lambda r: format(float(r["prepare_settling_steps"]) / 1e3, ".0f"))
-        total = cells(lambda r: format(steps(r), ".0f"))
+        total = cells(lambda r: format(prepare_steps(r) / 1e3, ".0f"))
         out.append(f"| {damping} | {packing} | {coordination} | {settling} | {total} |")
     return "\n".join(out) + "\n"
 
@@ -230,28 +242,21 @@ def preparation_stages(text):
     (thousands), their total and its growth over the 1000 elements' of the
     same shape and cloud, the packing fraction, and the wall seconds and
     their growth likewise."""
-    import csv
-    import io
-    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
-    stages = ["fall", "landing", "settling", "compression"]
-
-    def total(r):
-        return sum(float(r[f"prepare_{s}_steps"]) for s in stages)
-
+    rows = done_rows(text)
     first = {(r["elements.flatness"], r["preparation.cloud"]): r for r in rows if r["elements.count"] == "1000"}
-    base = {key: total(r) for key, r in first.items()}
+    base = {key: prepare_steps(r) for key, r in first.items()}
     wall = {key: float(r["prepare_wall_s"]) for key, r in first.items()}
-    out = ["| elements | shape | cloud | " + " | ".join(f"{s} [k steps]" for s in stages)
+    out = ["| elements | shape | cloud | " + " | ".join(f"{s} [k steps]" for s in STAGES)
            + " | total [k steps] | over 1000's | packing fraction | wall [s] | over 1000's |",
-           "|---|---|---|" + "---|" * (len(stages) + 5)]
+           "|---|---|---|" + "---|" * (len(STAGES) + 5)]
     for r in rows:
-        shape = "disks" if float(r["elements.flatness"]) == 1.0 else f"ovals {float(r['elements.flatness']):g}"
+        shape = shape_of(r)
         key = (r["elements.flatness"], r["preparation.cloud"])
-        growth = f"{total(r) / base[key]:.2f}" if key in base else "--"
+        growth = f"{prepare_steps(r) / base[key]:.2f}" if key in base else "--"
         wall_growth = f"{float(r['prepare_wall_s']) / wall[key]:.1f}" if key in wall else "--"
-        cells = [f"{float(r[f'prepare_{s}_steps']) / 1e3:.0f}" for s in stages]
+        cells = [f"{float(r[f'prepare_{s}_steps']) / 1e3:.0f}" for s in STAGES]
         out.append(f"| {r['elements.count']} | {shape} | {r['preparation.cloud']} | " + " | ".join(cells)
-                   + f" | {total(r) / 1e3:.0f} | {growth} | {float(r['packing_fraction']):.4f} | "
+                   + f" | {prepare_steps(r) / 1e3:.0f} | {growth} | {float(r['packing_fraction']):.4f} | "
                    f"{float(r['prepare_wall_s']):.1f} | {wall_growth} |")
     return "\n".join(out) + "\n"
 
@@ -273,10 +278,6 @@ def specimen_intervals(label, keep):
     return make
 
 
-def shape_of(row):
-    return "disks" if float(row["elements.flatness"]) == 1.0 else f"ovals {float(row['elements.flatness']):g}"
-
-
 def preparation_cost(text):
     """From the preparation-scaling sweep.csv: what a step of each
     preparation costs and why -- the cloud's height and the fall's steps
@@ -288,19 +289,13 @@ def preparation_cost(text):
     have to take, the same at both sizes, for the preparation at 16,000
     elements to stay within 1.2 x 16 times that at 1000, and the most they
     could take at 16,000 as they are at 1000."""
-    import csv
-    import io
-    rows = [r for r in csv.DictReader(io.StringIO(text)) if r["state"] == "done"]
-    stages = ["fall", "landing", "settling", "compression"]
-
-    def steps(r, which=stages):
-        return sum(float(r[f"prepare_{s}_steps"]) for s in which)
+    rows = done_rows(text)
 
     def height(r):  # the bed's height goes as the elements per cell width
         return float(r["elements.count"]) / float(r["cell.width"])
 
     def ns(r):
-        return float(r["prepare_wall_s"]) / (steps(r) * float(r["elements.count"])) * 1e9
+        return float(r["prepare_wall_s"]) / (prepare_steps(r) * float(r["elements.count"])) * 1e9
 
     def free_wall(r):
         return float(r["prepare_wall_s"]) * (1.0 - float(r["prepare_free_flight_share"]))
@@ -311,7 +306,7 @@ def preparation_cost(text):
            "wall over 1000's, free flight free |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        shape = "disks" if float(r["elements.flatness"]) == 1.0 else f"ovals {float(r['elements.flatness']):g}"
+        shape = shape_of(r)
         b = first[(r["elements.flatness"], r["preparation.cloud"])]
         h = height(r) / height(b)
         out.append(f"| {r['elements.count']} | {shape} | {r['preparation.cloud']} | {h:.0f} | "
@@ -324,18 +319,18 @@ def preparation_cost(text):
     # With the stages after the fall taking the same R steps at both sizes
     # (the best case: none grows) and the same cost per element-step, the
     # ratio (F_16000 + R) / (F_1000 + R) is within 1.2 only for R at least:
-    fall_small, fall_large = steps(small, ["fall"]), steps(large, ["fall"])
+    fall_small, fall_large = prepare_steps(small, ["fall"]), prepare_steps(large, ["fall"])
     least = (fall_large - 1.2 * fall_small) / 0.2
     out.append("")
     out.append(f"From rest, the ovals' fall from the lattice takes {fall_small / 1e3:.0f}k steps at 1000 elements and "
                f"{fall_large / 1e3:.0f}k at 16,000. Were the stages after it to take the same steps at both sizes "
                f"(none of them growing) at the same cost per element-step, the preparation at 16,000 would be "
                f"within 1.2 x 16 times that at 1000 only if those stages took at least {least / 1e3:.0f}k steps, "
-               f"more than the 1000 ovals' whole preparation takes now ({steps(small) / 1e3:.0f}k). As they are "
-               f"at 1000 elements, those stages would have to take at most "
-               f"{(1.2 * steps(small) - fall_large) / 1e3:.0f}k steps at 16,000, against the "
-               f"{steps(small, stages[1:]) / 1e3:.0f}k they take at 1000 and the "
-               f"{steps(large, stages[1:]) / 1e3:.0f}k at 16,000: fewer for a bed four times as tall.")
+               f"more than the 1000 ovals' whole preparation takes now ({prepare_steps(small) / 1e3:.0f}k). "
+               f"As they are at 1000 elements, those stages would have to take at most "
+               f"{(1.2 * prepare_steps(small) - fall_large) / 1e3:.0f}k steps at 16,000, against the "
+               f"{prepare_steps(small, STAGES[1:]) / 1e3:.0f}k they take at 1000 and the "
+               f"{prepare_steps(large, STAGES[1:]) / 1e3:.0f}k at 16,000: fewer for a bed four times as tall.")
     return "\n".join(out) + "\n"
 
 
